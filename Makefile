@@ -1,0 +1,30 @@
+# The two commands of the README: `make demo` and `make test`. Both install
+# what is missing (scripts/setup), build into build/, and run.
+BUILD ?= build
+JOBS  ?= 2
+BIN   := $(abspath $(BUILD))/bin
+
+.PHONY: all setup build test unit e2e demo bench clean
+
+all: build
+
+setup:
+	@bash scripts/setup
+
+build: setup
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@cmake --build $(BUILD) -j$(JOBS)
+
+unit: build
+	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+
+e2e: build
+	PAM_BIN=$(BIN) bats --jobs 1 tests/e2e
+
+test: unit e2e
+
+demo: build
+	@PAM_BIN=$(BIN) bash scripts/demo
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,83 @@
+#include "core/file_bytes.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "core/error.h"
+
+namespace pam {
+
+std::string read_file_bytes(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) throw_io("cannot read", path, std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) throw_io("cannot read", path, "is a directory");
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw_io("cannot read", path, std::strerror(errno));
+  std::string bytes;
+  if (S_ISREG(st.st_mode)) {
+    bytes.resize(static_cast<std::size_t>(st.st_size));
+    std::size_t got = bytes.empty() ? 0 : std::fread(bytes.data(), 1, bytes.size(), f);
+    bytes.resize(got);
+  } else {  // a pipe or a device: read until EOF
+    char buf[1 << 16];
+    std::size_t got;
+    while ((got = std::fread(buf, 1, sizeof buf, f)) > 0) bytes.append(buf, got);
+  }
+  bool failed = std::ferror(f) != 0;
+  std::fclose(f);
+  if (failed) throw_io("cannot read", path, "read error");
+  return bytes;
+}
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  std::string dir = ".", name = path_;
+  auto slash = path_.rfind('/');
+  if (slash != std::string::npos) {
+    dir = path_.substr(0, slash == 0 ? 1 : slash);
+    name = path_.substr(slash + 1);
+  }
+  struct stat st {};
+  if (::stat(path_.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    throw_io("cannot write", path_, "is a directory");
+  tmp_path_ = dir + "/." + name + ".tmp." + std::to_string(::getpid());
+  file_ = std::fopen(tmp_path_.c_str(), "wb");
+  if (!file_) throw_io("cannot write", path_, std::strerror(errno));
+  buffer_ = std::make_unique<char[]>(kBufferSize);
+  std::setvbuf(file_, buffer_.get(), _IOFBF, kBufferSize);
+}
+
+AtomicFile::~AtomicFile() {
+  if (file_) std::fclose(file_);
+  if (!committed_) std::remove(tmp_path_.c_str());
+}
+
+void AtomicFile::write(const void* data, std::size_t size) {
+  if (size && std::fwrite(data, 1, size, file_) != size)
+    throw_io("cannot write", path_, std::strerror(errno));
+}
+
+void AtomicFile::commit() {
+  int rc = std::fclose(file_);
+  file_ = nullptr;
+  if (rc != 0) throw_io("cannot write", path_, std::strerror(errno));
+  if (std::rename(tmp_path_.c_str(), path_.c_str()) != 0)
+    throw_io("cannot write", path_, std::strerror(errno));
+  committed_ = true;
+}
+
+void write_file_atomically(const std::string& path, std::string_view content) {
+  if (path == "-") {
+    if (std::fwrite(content.data(), 1, content.size(), stdout) != content.size())
+      throw_io("cannot write", "<stdout>", std::strerror(errno));
+    std::fflush(stdout);
+    return;
+  }
+  AtomicFile f(path);
+  f.write(content);
+  f.commit();
+}
+
+}  // namespace pam

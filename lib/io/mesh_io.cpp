@@ -1,0 +1,102 @@
+#include "io/mesh_io.h"
+
+#include <cmath>
+
+#include "core/error.h"
+#include "core/file_bytes.h"
+
+namespace pam {
+
+const char* format_name(MeshFormat f) {
+  switch (f) {
+    case MeshFormat::MeditAscii: return "mesh";
+    case MeshFormat::MeditBinary: return "meshb";
+    case MeshFormat::Vtk: return "vtk";
+    case MeshFormat::Msh: return "msh";
+  }
+  return "?";
+}
+
+std::optional<MeshFormat> format_from_name(const std::string& name) {
+  if (name == "mesh") return MeshFormat::MeditAscii;
+  if (name == "meshb") return MeshFormat::MeditBinary;
+  if (name == "vtk") return MeshFormat::Vtk;
+  if (name == "msh") return MeshFormat::Msh;
+  return std::nullopt;
+}
+
+MeshFormat format_for_path(const std::string& path, const std::string& override_name) {
+  std::string name = override_name;
+  if (name.empty()) {
+    auto slash = path.rfind('/');
+    auto dot = path.rfind('.');
+    if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) name = path.substr(dot + 1);
+  }
+  if (auto f = format_from_name(name)) return *f;
+  throw_bad_input("unknown format", path, 0,
+                  "'" + name + "'; expected one of: mesh, meshb, vtk, msh (or give -f FORMAT)");
+}
+
+Mesh read_mesh(const std::string& path, const ReadOptions& options, std::vector<std::string>* warnings) {
+  MeshFormat f = format_for_path(path, options.format);
+  std::string bytes = read_file_bytes(path);
+  if (bytes.empty()) throw_bad_input("cannot read mesh", path, 0, "empty file");
+  Mesh m;
+  switch (f) {
+    case MeshFormat::MeditAscii: m = read_medit_ascii(bytes, path, warnings); break;
+    case MeshFormat::MeditBinary: m = read_medit_binary(bytes, path, warnings); break;
+    case MeshFormat::Vtk: m = read_vtk_legacy(bytes, path, warnings); break;
+    case MeshFormat::Msh: m = read_gmsh_msh(bytes, path, warnings); break;
+  }
+  check_read_mesh(m, path);
+  return m;
+}
+
+void write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& options) {
+  MeshFormat f = format_for_path(path, options.format);
+  std::string bytes;
+  switch (f) {
+    case MeshFormat::MeditAscii: bytes = medit_ascii_bytes(mesh, options); break;
+    case MeshFormat::MeditBinary: bytes = medit_binary_bytes(mesh, options); break;
+    case MeshFormat::Vtk: bytes = vtk_legacy_bytes(mesh, options); break;
+    case MeshFormat::Msh:
+      throw_bad_input("cannot write mesh", path, 0, "writing MSH is not supported; write .mesh, .meshb or .vtk");
+  }
+  write_file_atomically(path, bytes);
+}
+
+void check_read_mesh(const Mesh& mesh, const std::string& path) {
+  const std::size_t n = mesh.node_count();
+  if (mesh.coords.size() != 3 * n) throw_internal("coordinate array does not match the node count");
+  for (std::size_t i = 0; i < mesh.coords.size(); ++i)
+    if (!std::isfinite(mesh.coords[i]))
+      throw_bad_input("cannot read mesh", path, 0,
+                      "non-finite coordinate of node " + std::to_string(i / 3 + 1));
+  for (const auto& b : mesh.blocks) {
+    if (b.nodes.size() != b.size() * static_cast<std::size_t>(b.stride()))
+      throw_internal(std::string("connectivity of ") + element_type_plural(b.type) + " does not match its refs");
+    for (std::size_t k = 0; k < b.nodes.size(); ++k)
+      if (b.nodes[k] < 0 || static_cast<std::size_t>(b.nodes[k]) >= n)
+        throw_bad_input("cannot read mesh", path, 0,
+                        std::string(element_type_name(b.type)) + " " + std::to_string(k / b.stride() + 1) +
+                            " has node index " + std::to_string(static_cast<long long>(b.nodes[k]) + 1) +
+                            " out of range [1, " + std::to_string(n) + "]");
+  }
+  for (Index c : mesh.corners)
+    if (c < 0 || static_cast<std::size_t>(c) >= n)
+      throw_bad_input("cannot read mesh", path, 0, "corner index out of range");
+  for (Index c : mesh.required_vertices)
+    if (c < 0 || static_cast<std::size_t>(c) >= n)
+      throw_bad_input("cannot read mesh", path, 0, "required vertex index out of range");
+  for (Index r : mesh.ridges)
+    if (r < 0 || static_cast<std::size_t>(r) >= mesh.block(ElementType::Edge).size())
+      throw_bad_input("cannot read mesh", path, 0, "ridge index out of range");
+  for (const auto& a : mesh.point_data)
+    if (a.values.size() != n * static_cast<std::size_t>(a.components))
+      throw_bad_input("cannot read mesh", path, 0, "point data '" + a.name + "' has the wrong length");
+  for (const auto& a : mesh.cell_data)
+    if (a.values.size() != mesh.element_count() * static_cast<std::size_t>(a.components))
+      throw_bad_input("cannot read mesh", path, 0, "cell data '" + a.name + "' has the wrong length");
+}
+
+}  // namespace pam

@@ -1,0 +1,60 @@
+#pragma once
+// Reading and writing meshes in the formats users already have; the format
+// follows the file's extension unless overridden (-f).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mesh/mesh.h"
+
+namespace pam {
+
+enum class MeshFormat { MeditAscii, MeditBinary, Vtk, Msh };
+
+// "mesh", "meshb", "vtk", "msh"
+const char* format_name(MeshFormat f);
+// Accepts the names above; nullopt otherwise.
+std::optional<MeshFormat> format_from_name(const std::string& name);
+// From the extension of `path`, or from `override_name` when it is not empty.
+// Throws BadInput: "unknown format 'stl'; expected one of: mesh, meshb, vtk, msh".
+MeshFormat format_for_path(const std::string& path, const std::string& override_name = "");
+
+struct ReadOptions {
+  std::string format;  // empty: by extension
+};
+
+struct WriteOptions {
+  std::string format;       // empty: by extension
+  bool vtk_binary = false;  // VTK legacy BINARY instead of ASCII
+  // MEDIT: 1 (float32 coordinates in .meshb), 2 (float64, 32-bit offsets),
+  // 3 (64-bit offsets), 4 (64-bit integers). ASCII .mesh writes "MeshVersionFormatted 2"
+  // unless 1 is asked for.
+  int medit_version = 2;
+};
+
+// Throws pam::Error (BadInput or Io) naming the file and line or byte offset.
+// Warnings (skipped keywords, ...) are appended to *warnings when given.
+Mesh read_mesh(const std::string& path, const ReadOptions& options = {},
+               std::vector<std::string>* warnings = nullptr);
+
+// Writes atomically (temporary file + rename).
+void write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& options = {});
+
+// Per-format entry points (used by read_mesh/write_mesh and by tests).
+Mesh read_medit_ascii(const std::string& bytes, const std::string& path, std::vector<std::string>* warnings);
+Mesh read_medit_binary(const std::string& bytes, const std::string& path, std::vector<std::string>* warnings);
+Mesh read_vtk_legacy(const std::string& bytes, const std::string& path, std::vector<std::string>* warnings);
+Mesh read_gmsh_msh(const std::string& bytes, const std::string& path, std::vector<std::string>* warnings);
+
+// Each returns the file's content; write_mesh writes it atomically.
+std::string medit_ascii_bytes(const Mesh& mesh, const WriteOptions& options);
+std::string medit_binary_bytes(const Mesh& mesh, const WriteOptions& options);
+std::string vtk_legacy_bytes(const Mesh& mesh, const WriteOptions& options);
+
+// Checks a mesh a reader produced: node indices in range, refs arrays of the
+// right length, finite coordinates, data arrays of the right length. Throws
+// BadInput naming `path` (line 0) otherwise. Every reader calls it last.
+void check_read_mesh(const Mesh& mesh, const std::string& path);
+
+}  // namespace pam

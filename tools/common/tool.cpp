@@ -1,0 +1,74 @@
+#include "common/tool.h"
+
+#include <cstdio>
+#include <iostream>
+#include <new>
+
+#include "core/error.h"
+
+#ifndef PAM_VERSION
+#define PAM_VERSION "0.1.0"
+#endif
+
+namespace pam::cli {
+
+void add_common_flags(CLI::App& app, CommonOptions& o, CommonFlags which) {
+  auto* in = app.add_option("-i,--input", o.inputs, which.many_inputs ? "input mesh (repeat to compare)" : "input mesh");
+  if (!which.many_inputs) in->expected(1);
+  in->required();
+  if (which.output) app.add_option("-o,--output", o.output, "output file; its extension picks the format");
+  app.add_option("-f,--format", o.format, "output format: mesh, meshb, vtk (default: by extension)");
+  app.add_option("--input-format", o.input_format, "input format: mesh, meshb, vtk, msh (default: by extension)");
+  if (which.model) app.add_option("--model", o.model, "design model (geometry mesh)");
+  app.add_option("--json", o.json, "write the JSON report to FILE ('-' for stdout)");
+  app.add_flag("-q,--quiet", o.quiet, "print only errors");
+  app.add_flag("-v,--verbose", o.verbose, "print more");
+  app.add_flag("--progress", o.progress, "show progress on stderr");
+  app.add_flag("--print-options", o.print_options, "print the options in effect (with defaults) and exit");
+  app.set_version_flag("--version", std::string("pam ") + PAM_VERSION);
+}
+
+void Log::info(const std::string& msg) const {
+  if (!options_.quiet) std::fprintf(stderr, "%s: %s\n", tool_.c_str(), msg.c_str());
+}
+void Log::verbose(const std::string& msg) const {
+  if (options_.verbose && !options_.quiet) std::fprintf(stderr, "%s: %s\n", tool_.c_str(), msg.c_str());
+}
+void Log::warn(const std::string& msg) const {
+  if (!options_.quiet) std::fprintf(stderr, "%s: warning: %s\n", tool_.c_str(), msg.c_str());
+}
+void Log::progress(const std::string& msg) const {
+  if (options_.progress) std::fprintf(stderr, "%s: %s\n", tool_.c_str(), msg.c_str());
+}
+void Log::error(const std::string& msg) const { std::fprintf(stderr, "%s: error: %s\n", tool_.c_str(), msg.c_str()); }
+
+int run(const std::string& tool, CLI::App& app, int argc, char** argv, const CommonOptions& options,
+        const std::function<int()>& body) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help, --version
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: error: %s\n", tool.c_str(), e.what());
+    std::fprintf(stderr, "%s: run '%s --help' for usage\n", tool.c_str(), tool.c_str());
+    return kUsage;
+  }
+  if (options.print_options) {
+    std::cout << app.config_to_str(true, true);
+    return kDone;
+  }
+  try {
+    return body();
+  } catch (const pam::Error& e) {
+    std::fprintf(stderr, "%s: error: %s\n", tool.c_str(), e.what());
+    return e.kind() == ErrorKind::Internal ? kInternal : kBadInput;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "%s: error: out of memory\n", tool.c_str());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: error: internal error: %s (please report this)\n", tool.c_str(), e.what());
+    return kInternal;
+  }
+}
+
+}  // namespace pam::cli

@@ -1,0 +1,60 @@
+#pragma once
+// Command-line plumbing shared by every pam tool: the common flags of
+// ARCHITECTURE §3, the one-line error format and the exit codes of §4.
+// The library never prints; this is the only place that does.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace pam::cli {
+
+enum ExitCode : int { kDone = 0, kCheckFailed = 1, kUsage = 2, kBadInput = 3, kInternal = 4 };
+
+struct CommonOptions {
+  std::vector<std::string> inputs;  // -i/--input (repeatable where the tool allows) or positional
+  std::string output;               // -o/--output
+  std::string format;               // -f/--format: output format override
+  std::string input_format;         // --input-format
+  std::string model;                // --model
+  std::string json;                 // --json FILE|-
+  bool quiet = false;
+  bool verbose = false;
+  bool progress = false;
+  bool print_options = false;
+
+  const std::string& input() const { return inputs.front(); }
+};
+
+struct CommonFlags {
+  bool output = true;       // tool takes -o
+  bool model = true;        // tool takes --model
+  bool many_inputs = false; // -i may repeat
+};
+
+void add_common_flags(CLI::App& app, CommonOptions& options, CommonFlags which = {});
+
+// Messages on stderr, prefixed with the tool's name.
+class Log {
+ public:
+  Log(std::string tool, const CommonOptions& options) : tool_(std::move(tool)), options_(options) {}
+  void info(const std::string& msg) const;     // hidden by -q
+  void verbose(const std::string& msg) const;  // shown with -v
+  void warn(const std::string& msg) const;     // hidden by -q
+  void progress(const std::string& msg) const; // shown with --progress
+  void error(const std::string& msg) const;    // always
+  const std::string& tool() const { return tool_; }
+
+ private:
+  std::string tool_;
+  const CommonOptions& options_;
+};
+
+// Parses argv into `app`, then runs `body`. CLI11 errors give exit 2 (help
+// and --version give 0); pam::Error gives "tool: error: ..." and 3 (bad input,
+// I/O) or 4 (internal); any other exception is an internal error (4).
+int run(const std::string& tool, CLI::App& app, int argc, char** argv, const CommonOptions& options,
+        const std::function<int()>& body);
+
+}  // namespace pam::cli
