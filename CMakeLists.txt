@@ -30,6 +30,7 @@ find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
 
 add_subdirectory(lib)
 add_subdirectory(tools)
+add_subdirectory(bench)
 
 enable_testing()
 add_subdirectory(tests)
