@@ -1,0 +1,148 @@
+#pragma once
+// The design model (ARCHITECTURE §2.3): the geometry of a CAD model at one set
+// of parameter values, given as a geometry mesh (a fine surface mesh whose
+// refs name the model entities). Every tool that puts a node back on the
+// geometry (reassign, smooth, refine) projects through this class.
+//
+// Entities are addressed by (dim, id): vertices 0, edges 1, faces 2,
+// volumes 3; ids are the refs of the geometry mesh (MSH: the entity tags).
+// The hierarchy comes from MSH $Entities when present, otherwise from shared
+// mesh pieces (corners at edge ends, edge elements on triangle sides,
+// triangles on tet sides or closed shells of triangles).
+//
+// Geometry queries are const and safe to call from one thread at a time; the
+// AABB trees behind projection are built lazily on first use and cached.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mesh/mesh.h"
+
+namespace pam {
+
+using Vec3 = std::array<double, 3>;
+
+// A model entity: dimension 0..3 and id (the ref). Ordered by (dim, id) so
+// that containers of keys iterate deterministically.
+struct EntityKey {
+  int dim = 0;
+  int id = 0;
+  friend auto operator<=>(const EntityKey&, const EntityKey&) = default;
+};
+
+// "vertex 3", "edge 12", "face 4", "volume 1".
+std::string entity_name(EntityKey e);
+// "vertex", "edge", "face", "volume"; dim outside 0..3 gives "entity".
+const char* entity_dim_name(int dim);
+
+struct BoundingBox {
+  Vec3 min{0, 0, 0};
+  Vec3 max{0, 0, 0};
+  double diagonal() const;
+  // Coordinates of p in the box scaled to [0,1]^3 (a flat axis maps to 0.5).
+  Vec3 relative(const Vec3& p) const;
+};
+
+// Where a projection landed.
+struct Projection {
+  Vec3 point{0, 0, 0};  // closest point on the entity's discrete geometry
+  double distance = 0;  // |query - point|
+  EntityKey on;         // the design entity hit (a member of a union)
+  Index piece = kNoIndex;  // segment (edges) or triangle (faces) index inside that entity
+};
+
+class DesignModel {
+ public:
+  // Builds the model from a geometry mesh. `source` names the file in errors.
+  // Throws BadInput when the mesh cannot describe a model (no refs, an edge
+  // chain that branches, a vertex id used twice). Derivations the file did
+  // not state (a corner put on a closed edge, volumes from closed shells) are
+  // appended to *notes when given.
+  static DesignModel from_mesh(Mesh geometry, const std::string& source = "",
+                               std::vector<std::string>* notes = nullptr);
+  // read_mesh + from_mesh.
+  static DesignModel load(const std::string& path, std::vector<std::string>* notes = nullptr);
+
+  DesignModel(DesignModel&&) noexcept;
+  DesignModel& operator=(DesignModel&&) noexcept;
+  ~DesignModel();
+
+  const std::string& source() const;
+  // The geometry mesh the model was built from; index lists below point into it.
+  const Mesh& mesh() const;
+  // Highest entity dimension present (2 for a 2D or surface model, 3 with volumes).
+  int top_dimension() const;
+
+  // ---- entities and hierarchy ----
+  // ids: sorted ids of the entities of dimension dim (empty for dim outside 0..3).
+  const std::vector<int>& ids(int dim) const;
+  bool has(EntityKey e) const;
+  // Sorted ids of the dim-1 entities bounding e (empty for vertices).
+  const std::vector<int>& boundary(EntityKey e) const;
+  // Sorted ids of the dim+1 entities that e bounds (empty for top-dimensional entities).
+  const std::vector<int>& cobounding(EntityKey e) const;
+  // Two distinct entities of the same dim are adjacent when they share a
+  // bounding entity (vertices: when an edge joins them).
+  bool adjacent(EntityKey a, EntityKey b) const;
+
+  // ---- discrete geometry ----
+  Vec3 vertex_point(int vertex) const;
+  // {start, end} vertex ids of an edge; equal for a closed edge.
+  std::array<int, 2> edge_vertices(int edge) const;
+  bool edge_is_closed(int edge) const;
+  // #P node indices into mesh() ordered from the start vertex to the end
+  // vertex; a closed edge starts at its corner and repeats it at the end.
+  const std::vector<Index>& edge_polyline(int edge) const;
+  // #T triangles of a face, node indices into mesh() (quads split in two).
+  const std::vector<std::array<Index, 3>>& face_triangles(int face) const;
+
+  // ---- projection (closest point; AABB tree per entity, built once) ----
+  // Throws BadInput for an unknown entity; a vertex projects to its point.
+  Projection project(EntityKey e, const Vec3& p) const;
+  // Closest point over a union of entities of any dimensions (ties: first in `entities`).
+  Projection project(const std::vector<EntityKey>& entities, const Vec3& p) const;
+
+  // ---- arc length along edges ----
+  // Point at normalised arc length t in [0,1] from the start vertex (t is
+  // clamped for open edges and taken modulo 1 for closed edges).
+  Vec3 point_at(int edge, double t) const;
+  // Normalised arc length of the closest point on the edge to p, in [0,1].
+  double parameter_of(int edge, const Vec3& p) const;
+
+  // ---- sizes ----
+  double edge_length(int edge) const;
+  double face_area(int face) const;
+  // Sum of the lengths of the edges bounding the face (a seam counted once).
+  double face_perimeter(int face) const;
+  // Smallest distance between two boundary edges of the face that share no
+  // vertex (the width of a strip, of a fillet, the gap to a hole). A face
+  // without such a pair (a disc, a triangle) gives its hydraulic diameter.
+  double face_width(int face) const;
+  // 4 A / P.
+  double hydraulic_diameter(int face) const;
+  // Enclosed volume from the bounding faces' triangles, oriented consistently.
+  double volume(int volume) const;
+  // Total measure of an entity: 0 for a vertex, length, area, volume.
+  double measure(EntityKey e) const;
+  // The size a feature is compared with the mesh size by: edge length, face
+  // width, and for a volume 6 V / (its boundary area).
+  double feature_size(EntityKey e) const;
+  // Centroid of the entity's discrete geometry (length/area weighted; a
+  // volume's from its boundary triangles).
+  Vec3 centroid(EntityKey e) const;
+
+  const BoundingBox& bounding_box() const;
+  // Relative tolerances use this: tol = factor * diagonal.
+  double diagonal() const { return bounding_box().diagonal(); }
+
+  struct Impl;
+
+ private:
+  explicit DesignModel(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pam
