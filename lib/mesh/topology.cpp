@@ -1,0 +1,454 @@
+#include "mesh/topology.h"
+
+#include <algorithm>
+#include <string>
+
+#include "core/error.h"
+
+namespace pam {
+
+namespace {
+
+using Edge2 = std::array<std::int8_t, 2>;
+using Side4 = std::array<std::int8_t, 4>;
+
+constexpr Edge2 kEdgeEdges[] = {{0, 1}};
+constexpr Edge2 kTriangleEdges[] = {{0, 1}, {1, 2}, {2, 0}};
+constexpr Edge2 kQuadEdges[] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}};
+constexpr Edge2 kTetEdges[] = {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}};
+constexpr Edge2 kHexEdges[] = {{0, 1}, {1, 2}, {3, 2}, {0, 3}, {4, 5}, {5, 6},
+                               {7, 6}, {4, 7}, {0, 4}, {1, 5}, {3, 7}, {2, 6}};
+
+constexpr Side4 kTriangleSides[] = {{0, 1, -1, -1}, {1, 2, -1, -1}, {2, 0, -1, -1}};
+constexpr Side4 kQuadSides[] = {{0, 1, -1, -1}, {1, 2, -1, -1}, {2, 3, -1, -1}, {3, 0, -1, -1}};
+// vtkTetra's faces; each is outward for det[p1-p0, p2-p0, p3-p0] > 0.
+constexpr Side4 kTetSides[] = {{0, 1, 3, -1}, {1, 2, 3, -1}, {2, 0, 3, -1}, {0, 2, 1, -1}};
+// vtkHexahedron's faces (x-, x+, y-, y+, z-, z+ on the unit cube), outward.
+constexpr Side4 kHexSides[] = {{0, 4, 7, 3}, {1, 2, 6, 5}, {0, 1, 5, 4},
+                               {3, 7, 6, 2}, {0, 3, 2, 1}, {4, 5, 6, 7}};
+
+std::string element_label(const ElementSet& set, Index e) {
+  const ElementSpan& s = set.span_of(e);
+  return std::string(element_type_name(s.type)) + " " + std::to_string(e - s.first);
+}
+
+// Every node of every element in [0, node_count).
+void check_node_range(const ElementSet& set, Index node_count) {
+  for (const ElementSpan& s : set.spans()) {
+    const std::size_t n = static_cast<std::size_t>(s.count) * nodes_per_element(s.type);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (s.nodes[i] < 0 || s.nodes[i] >= node_count) {
+        const Index e = s.first + static_cast<Index>(i / nodes_per_element(s.type));
+        throw_bad_input("bad mesh", "", 0,
+                        element_label(set, e) + " has node index " + std::to_string(s.nodes[i]) +
+                            " outside [0, " + std::to_string(node_count) + ")");
+      }
+    }
+  }
+}
+
+// Offsets of a downward adjacency with `per_type(type)` entries per element.
+template <class PerType>
+std::vector<Index> downward_offsets(const ElementSet& set, PerType per_type) {
+  std::vector<Index> offsets(static_cast<std::size_t>(set.size()) + 1, 0);
+  for (const ElementSpan& s : set.spans()) {
+    const Index d = per_type(s.type);
+    for (Index i = 0; i < s.count; ++i) offsets[s.first + i + 1] = d;
+  }
+  for (std::size_t i = 1; i < offsets.size(); ++i) offsets[i] += offsets[i - 1];
+  return offsets;
+}
+
+// Counting sort of `uses` (one bucket key per use) into bucket order; returns
+// the bucket offsets and the use ids in bucket order, stable in use id.
+void bucket_by_key(const std::vector<Index>& keys, Index bucket_count, std::vector<Index>& offsets,
+                   std::vector<Index>& order) {
+  offsets.assign(static_cast<std::size_t>(bucket_count) + 1, 0);
+  for (Index k : keys) ++offsets[k + 1];
+  for (std::size_t i = 1; i < offsets.size(); ++i) offsets[i] += offsets[i - 1];
+  order.resize(keys.size());
+  std::vector<Index> cursor(offsets.begin(), offsets.end() - 1);
+  for (std::size_t u = 0; u < keys.size(); ++u) order[cursor[keys[u]]++] = static_cast<Index>(u);
+}
+
+// Insertion sort of at most four keys: cheaper than std::sort at this size.
+void sort_small(Index* key, int n) {
+  for (int i = 1; i < n; ++i)
+    for (int j = i; j > 0 && key[j - 1] > key[j]; --j) std::swap(key[j - 1], key[j]);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+
+int local_edge_count(ElementType t) {
+  switch (t) {
+    case ElementType::Edge: return 1;
+    case ElementType::Triangle: return 3;
+    case ElementType::Quadrilateral: return 4;
+    case ElementType::Tetrahedron: return 6;
+    case ElementType::Hexahedron: return 12;
+  }
+  return 0;
+}
+
+const std::array<std::int8_t, 2>& local_edge(ElementType t, int k) {
+  switch (t) {
+    case ElementType::Edge: return kEdgeEdges[k];
+    case ElementType::Triangle: return kTriangleEdges[k];
+    case ElementType::Quadrilateral: return kQuadEdges[k];
+    case ElementType::Tetrahedron: return kTetEdges[k];
+    case ElementType::Hexahedron: return kHexEdges[k];
+  }
+  return kEdgeEdges[0];
+}
+
+int local_side_count(ElementType t) {
+  switch (t) {
+    case ElementType::Edge: return 0;
+    case ElementType::Triangle: return 3;
+    case ElementType::Quadrilateral: return 4;
+    case ElementType::Tetrahedron: return 4;
+    case ElementType::Hexahedron: return 6;
+  }
+  return 0;
+}
+
+ElementType local_side_type(ElementType t, int k) {
+  switch (t) {
+    case ElementType::Tetrahedron: return ElementType::Triangle;
+    case ElementType::Hexahedron: return ElementType::Quadrilateral;
+    default: return ElementType::Edge;
+  }
+}
+
+const std::array<std::int8_t, 4>& local_side(ElementType t, int k) {
+  switch (t) {
+    case ElementType::Triangle: return kTriangleSides[k];
+    case ElementType::Quadrilateral: return kQuadSides[k];
+    case ElementType::Tetrahedron: return kTetSides[k];
+    case ElementType::Hexahedron: return kHexSides[k];
+    case ElementType::Edge: break;
+  }
+  throw_internal("local_side: edge elements have no sides");
+}
+
+// ---------------------------------------------------------------------------
+
+Csr invert_adjacency(std::span<const Index> a2b, int degree, Index b_count) {
+  Csr b2a;
+  b2a.offsets.assign(static_cast<std::size_t>(b_count) + 1, 0);
+  const std::size_t a_count = degree > 0 ? a2b.size() / degree : 0;
+  // An a that lists the same b twice (a degenerate element) counts once.
+  auto first_occurrence = [&](std::size_t a, int k) {
+    const Index b = a2b[a * degree + k];
+    if (b == kNoIndex) return false;
+    for (int j = 0; j < k; ++j)
+      if (a2b[a * degree + j] == b) return false;
+    return true;
+  };
+  for (std::size_t a = 0; a < a_count; ++a)
+    for (int k = 0; k < degree; ++k)
+      if (first_occurrence(a, k)) ++b2a.offsets[a2b[a * degree + k] + 1];
+  for (std::size_t i = 1; i < b2a.offsets.size(); ++i) b2a.offsets[i] += b2a.offsets[i - 1];
+  b2a.values.resize(static_cast<std::size_t>(b2a.offsets.back()));
+  std::vector<Index> cursor(b2a.offsets.begin(), b2a.offsets.end() - 1);
+  for (std::size_t a = 0; a < a_count; ++a)
+    for (int k = 0; k < degree; ++k)
+      if (first_occurrence(a, k)) b2a.values[cursor[a2b[a * degree + k]]++] = static_cast<Index>(a);
+  return b2a;
+}
+
+// ---------------------------------------------------------------------------
+
+ElementSet::ElementSet(const Mesh& mesh, std::initializer_list<ElementType> types) {
+  for (ElementType t : kAllElementTypes) {
+    if (std::find(types.begin(), types.end(), t) == types.end()) continue;
+    const ElementBlock& b = mesh.block(t);
+    if (!b.empty()) add(t, b.nodes, b.refs.data());
+  }
+}
+
+void ElementSet::add(ElementType type, std::span<const Index> nodes, const Ref* refs) {
+  const Index count = static_cast<Index>(nodes.size() / nodes_per_element(type));
+  if (count == 0) return;
+  spans_.push_back(ElementSpan{type, nodes.data(), refs, count, size_});
+  size_ += count;
+}
+
+const ElementSpan& ElementSet::span_of(Index e) const {
+  for (const ElementSpan& s : spans_)
+    if (e < s.first + s.count) return s;
+  throw_internal("element id " + std::to_string(e) + " outside its element set");
+}
+
+const Index* ElementSet::nodes(Index e) const {
+  const ElementSpan& s = span_of(e);
+  return s.nodes + static_cast<std::size_t>(e - s.first) * nodes_per_element(s.type);
+}
+
+Ref ElementSet::ref(Index e) const {
+  const ElementSpan& s = span_of(e);
+  return s.refs ? s.refs[e - s.first] : 0;
+}
+
+int ElementSet::dimension() const {
+  int d = 0;
+  for (const ElementSpan& s : spans_) d = std::max(d, element_dimension(s.type));
+  return d;
+}
+
+ElementSet volume_elements(const Mesh& mesh) {
+  return ElementSet(mesh, {ElementType::Tetrahedron, ElementType::Hexahedron});
+}
+
+ElementSet surface_elements(const Mesh& mesh) {
+  return ElementSet(mesh, {ElementType::Triangle, ElementType::Quadrilateral});
+}
+
+ElementSet top_elements(const Mesh& mesh) {
+  switch (mesh.top_dimension()) {
+    case 3: return volume_elements(mesh);
+    case 2: return surface_elements(mesh);
+    case 1: return ElementSet(mesh, {ElementType::Edge});
+    default: return ElementSet();
+  }
+}
+
+// ---------------------------------------------------------------------------
+
+Csr nodes2elements(const ElementSet& elements, Index node_count) {
+  check_node_range(elements, node_count);
+  Csr n2e;
+  n2e.offsets.assign(static_cast<std::size_t>(node_count) + 1, 0);
+  // A node repeated inside one (degenerate) element is listed once.
+  auto repeated = [](const Index* v, int k) {
+    for (int j = 0; j < k; ++j)
+      if (v[j] == v[k]) return true;
+    return false;
+  };
+  for (const ElementSpan& s : elements.spans()) {
+    const int m = nodes_per_element(s.type);
+    for (Index i = 0; i < s.count; ++i) {
+      const Index* v = s.nodes + static_cast<std::size_t>(i) * m;
+      for (int k = 0; k < m; ++k)
+        if (!repeated(v, k)) ++n2e.offsets[v[k] + 1];
+    }
+  }
+  for (std::size_t i = 1; i < n2e.offsets.size(); ++i) n2e.offsets[i] += n2e.offsets[i - 1];
+  n2e.values.resize(static_cast<std::size_t>(n2e.offsets.back()));
+  std::vector<Index> cursor(n2e.offsets.begin(), n2e.offsets.end() - 1);
+  for (const ElementSpan& s : elements.spans()) {
+    const int m = nodes_per_element(s.type);
+    for (Index i = 0; i < s.count; ++i) {
+      const Index* v = s.nodes + static_cast<std::size_t>(i) * m;
+      for (int k = 0; k < m; ++k)
+        if (!repeated(v, k)) n2e.values[cursor[v[k]]++] = s.first + i;
+    }
+  }
+  return n2e;
+}
+
+// ---------------------------------------------------------------------------
+
+Index Edges::find(Index a, Index b) const {
+  if (a > b) std::swap(a, b);
+  Index lo = 0, hi = size();
+  while (lo < hi) {
+    const Index mid = lo + (hi - lo) / 2;
+    const Index ma = ev2v[2 * static_cast<std::size_t>(mid)];
+    const Index mb = ev2v[2 * static_cast<std::size_t>(mid) + 1];
+    if (ma < a || (ma == a && mb < b))
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  if (lo < size() && ev2v[2 * static_cast<std::size_t>(lo)] == a &&
+      ev2v[2 * static_cast<std::size_t>(lo) + 1] == b)
+    return lo;
+  return kNoIndex;
+}
+
+Edges unique_edges(const ElementSet& elements, Index node_count) {
+  check_node_range(elements, node_count);
+  Edges out;
+  out.elems2edges.offsets =
+      downward_offsets(elements, [](ElementType t) { return static_cast<Index>(local_edge_count(t)); });
+  const std::size_t use_count = static_cast<std::size_t>(out.elems2edges.offsets.back());
+
+  // Each use (element, local edge) is keyed by its lower node (the bucket)
+  // and its higher node (the order inside the bucket).
+  std::vector<Index> lows(use_count), highs(use_count), owners(use_count);
+  for (const ElementSpan& s : elements.spans()) {
+    const int m = nodes_per_element(s.type);
+    const int ne = local_edge_count(s.type);
+    for (Index i = 0; i < s.count; ++i) {
+      const Index* v = s.nodes + static_cast<std::size_t>(i) * m;
+      const std::size_t u0 = static_cast<std::size_t>(out.elems2edges.offsets[s.first + i]);
+      for (int k = 0; k < ne; ++k) {
+        const Index a = v[local_edge(s.type, k)[0]], b = v[local_edge(s.type, k)[1]];
+        lows[u0 + k] = std::min(a, b);
+        highs[u0 + k] = std::max(a, b);
+        owners[u0 + k] = s.first + i;
+      }
+    }
+  }
+  std::vector<Index> bucket_offsets, order;
+  bucket_by_key(lows, node_count, bucket_offsets, order);
+  for (Index n = 0; n < node_count; ++n) {
+    auto first = order.begin() + bucket_offsets[n], last = order.begin() + bucket_offsets[n + 1];
+    // Order is by use id already, so sorting by (high, use) keeps it deterministic.
+    std::sort(first, last, [&](Index x, Index y) { return highs[x] != highs[y] ? highs[x] < highs[y] : x < y; });
+  }
+
+  out.elems2edges.values.resize(use_count);
+  out.edges2elems.offsets.push_back(0);
+  out.edges2elems.values.reserve(use_count);
+  for (std::size_t i = 0; i < use_count;) {
+    const Index u = order[i];
+    const Index edge = static_cast<Index>(out.ev2v.size() / 2);
+    out.ev2v.push_back(lows[u]);
+    out.ev2v.push_back(highs[u]);
+    std::size_t j = i;
+    for (; j < use_count && lows[order[j]] == lows[u] && highs[order[j]] == highs[u]; ++j) {
+      const Index w = order[j];
+      out.elems2edges.values[w] = edge;
+      const Index e = owners[w];
+      // A degenerate element may hold one edge twice; list it once.
+      if (j == i || out.edges2elems.values.back() != e) out.edges2elems.values.push_back(e);
+    }
+    out.edges2elems.offsets.push_back(static_cast<Index>(out.edges2elems.values.size()));
+    i = j;
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------
+
+Index Faces::opposite(Index f, Index e) const {
+  if (faces2elems.row_size(f) != 2) return kNoIndex;
+  const auto r = faces2elems.row(f);
+  return r[0] == e ? r[1] : (r[1] == e ? r[0] : kNoIndex);
+}
+
+std::vector<Index> Faces::boundary_faces() const {
+  std::vector<Index> out;
+  for (Index f = 0; f < size(); ++f)
+    if (is_boundary(f)) out.push_back(f);
+  return out;
+}
+
+Faces unique_faces(const ElementSet& elements, Index node_count) {
+  check_node_range(elements, node_count);
+  Faces out;
+  const int dim = elements.dimension();
+  bool has_quads = false;
+  for (const ElementSpan& s : elements.spans()) {
+    if (element_dimension(s.type) != dim || dim < 2)
+      throw_internal("unique_faces needs elements of one dimension, 2 or 3");
+    has_quads = has_quads || s.type == ElementType::Hexahedron;
+  }
+  out.stride = dim == 2 ? 2 : (has_quads ? 4 : 3);
+  out.elems2faces.offsets =
+      downward_offsets(elements, [](ElementType t) { return static_cast<Index>(local_side_count(t)); });
+  const std::size_t use_count = static_cast<std::size_t>(out.elems2faces.offsets.back());
+
+  // Sorted node key of each use: the lowest node is the bucket, the other
+  // (up to three, kNoIndex-padded) order the uses inside it.
+  struct Rest {
+    Index k[3];
+  };
+  std::vector<Index> lows(use_count), owners(use_count);
+  std::vector<Rest> rests(use_count);
+  for (const ElementSpan& s : elements.spans()) {
+    const int m = nodes_per_element(s.type);
+    const int ns = local_side_count(s.type);
+    for (Index i = 0; i < s.count; ++i) {
+      const Index* v = s.nodes + static_cast<std::size_t>(i) * m;
+      const std::size_t u0 = static_cast<std::size_t>(out.elems2faces.offsets[s.first + i]);
+      for (int k = 0; k < ns; ++k) {
+        const auto& side = local_side(s.type, k);
+        const int sn = nodes_per_element(local_side_type(s.type, k));
+        Index key[4] = {kNoIndex, kNoIndex, kNoIndex, kNoIndex};
+        for (int j = 0; j < sn; ++j) key[j] = v[side[j]];
+        sort_small(key, sn);
+        lows[u0 + k] = key[0];
+        rests[u0 + k] = Rest{{key[1], key[2], key[3]}};
+        owners[u0 + k] = s.first + i;
+      }
+    }
+  }
+  std::vector<Index> bucket_offsets, order;
+  bucket_by_key(lows, node_count, bucket_offsets, order);
+  auto key_less = [&](Index x, Index y) {
+    const Rest &a = rests[x], &b = rests[y];
+    if (a.k[0] != b.k[0]) return a.k[0] < b.k[0];
+    if (a.k[1] != b.k[1]) return a.k[1] < b.k[1];
+    return a.k[2] < b.k[2];
+  };
+  auto same_key = [&](Index x, Index y) {
+    return lows[x] == lows[y] && rests[x].k[0] == rests[y].k[0] && rests[x].k[1] == rests[y].k[1] &&
+           rests[x].k[2] == rests[y].k[2];
+  };
+  for (Index n = 0; n < node_count; ++n) {
+    auto first = order.begin() + bucket_offsets[n], last = order.begin() + bucket_offsets[n + 1];
+    std::sort(first, last, [&](Index x, Index y) { return key_less(x, y) || (!key_less(y, x) && x < y); });
+  }
+
+  out.elems2faces.values.resize(use_count);
+  out.faces2elems.offsets.push_back(0);
+  out.faces2elems.values.reserve(use_count);
+  out.faces2elem_sides.reserve(use_count);
+  for (std::size_t i = 0; i < use_count;) {
+    const Index u = order[i];
+    const Index face = out.faces2elems.rows();
+    {
+      // The face as its first (lowest id) element sees it: outward from it.
+      const Index e = owners[u];
+      const int k = u - out.elems2faces.offsets[e];
+      const ElementType t = elements.type(e);
+      const Index* v = elements.nodes(e);
+      const int sn = nodes_per_element(local_side_type(t, k));
+      for (int j = 0; j < out.stride; ++j) out.face2verts.push_back(j < sn ? v[local_side(t, k)[j]] : kNoIndex);
+    }
+    std::size_t j = i;
+    for (; j < use_count && same_key(order[j], u); ++j) {
+      const Index w = order[j];
+      const Index e = owners[w];
+      out.elems2faces.values[w] = face;
+      out.faces2elems.values.push_back(e);
+      out.faces2elem_sides.push_back(static_cast<std::int8_t>(w - out.elems2faces.offsets[e]));
+    }
+    out.faces2elems.offsets.push_back(static_cast<Index>(out.faces2elems.values.size()));
+    i = j;
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------
+
+Csr nodes2nodes(const Edges& edges, Index node_count) {
+  // Edges come sorted by (low, high), so filling rows in edge order leaves
+  // every row sorted: a row receives its lower neighbours (from earlier
+  // buckets) before its higher ones (from its own bucket).
+  Csr n2n;
+  n2n.offsets.assign(static_cast<std::size_t>(node_count) + 1, 0);
+  for (Index e = 0; e < edges.size(); ++e) {
+    const Index a = edges.ev2v[2 * static_cast<std::size_t>(e)], b = edges.ev2v[2 * static_cast<std::size_t>(e) + 1];
+    if (a == b) continue;
+    ++n2n.offsets[a + 1];
+    ++n2n.offsets[b + 1];
+  }
+  for (std::size_t i = 1; i < n2n.offsets.size(); ++i) n2n.offsets[i] += n2n.offsets[i - 1];
+  n2n.values.resize(static_cast<std::size_t>(n2n.offsets.back()));
+  std::vector<Index> cursor(n2n.offsets.begin(), n2n.offsets.end() - 1);
+  for (Index e = 0; e < edges.size(); ++e) {
+    const Index a = edges.ev2v[2 * static_cast<std::size_t>(e)], b = edges.ev2v[2 * static_cast<std::size_t>(e) + 1];
+    if (a == b) continue;
+    n2n.values[cursor[a]++] = b;
+    n2n.values[cursor[b]++] = a;
+  }
+  return n2n;
+}
+
+}  // namespace pam
