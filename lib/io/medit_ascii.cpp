@@ -1,7 +1,277 @@
-// Placeholder while the reader is being written: replaced by its owner.
+// MEDIT / INRIA ASCII .mesh: reading (versions 1-4, Dimension 2 or 3) and
+// writing (version 2, or 1 when asked). Indices are 1-based in the file and
+// 0-based in pam::Mesh; the conversion happens only here.
+
+#include <charconv>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <string_view>
+
 #include "core/error.h"
+#include "io/medit_keywords.h"
 #include "io/mesh_io.h"
+#include "io/text_scanner.h"
+
 namespace pam {
-Mesh read_medit_ascii(const std::string&, const std::string& path, std::vector<std::string>*) { throw_bad_input("cannot read mesh", path, 0, "MEDIT reader missing"); }
-std::string medit_ascii_bytes(const Mesh&, const WriteOptions&) { throw_internal("MEDIT writer missing"); }
+namespace {
+
+constexpr std::int64_t kMaxRef = std::numeric_limits<Ref>::max();
+constexpr std::int64_t kMinRef = std::numeric_limits<Ref>::min();
+constexpr std::int64_t kMaxCount = std::numeric_limits<Index>::max();
+
+bool is_known_keyword(std::string_view t) {
+  return t == "Vertices" || t == "Dimension" || t == "Corners" || t == "RequiredVertices" || t == "Ridges" ||
+         t == "End" || t == "MeshVersionFormatted" || medit::element_type_from_keyword(t).has_value();
 }
+
+class AsciiReader {
+ public:
+  AsciiReader(const std::string& bytes, const std::string& path, std::vector<std::string>* warnings)
+      : s_(bytes, path), path_(path), warnings_(warnings) {
+    s_.set_comment_char('#');
+  }
+
+  Mesh read() {
+    if (s_.at_end()) s_.fail("empty file (no MeshVersionFormatted)");
+    std::string_view first = s_.next_token();
+    if (first != "MeshVersionFormatted")
+      s_.fail("expected 'MeshVersionFormatted' at the start of a .mesh file, found '" + printable(first) + "'");
+    s_.next_int_in(1, 4, "MeshVersionFormatted");
+    bool ended = false;
+    while (!s_.at_end()) {
+      std::string_view kw = s_.next_token();
+      if (kw == "End") {
+        ended = true;
+        break;
+      }
+      if (kw == "Dimension") {
+        mesh_.dimension = static_cast<int>(s_.next_int_in(2, 3, "Dimension"));
+        have_dimension_ = true;
+      } else if (kw == "Vertices") {
+        read_vertices();
+      } else if (auto type = medit::element_type_from_keyword(kw)) {
+        read_elements(*type);
+      } else if (kw == "Corners") {
+        read_index_list(mesh_.corners, "corner", vertex_limit());
+      } else if (kw == "RequiredVertices") {
+        read_index_list(mesh_.required_vertices, "required vertex", vertex_limit());
+      } else if (kw == "Ridges") {
+        read_index_list(mesh_.ridges, "ridge", edge_limit());
+      } else if (kw == "MeshVersionFormatted") {
+        s_.fail("MeshVersionFormatted given twice");
+      } else {
+        skip_unknown(kw);
+      }
+    }
+    if (!ended) warn("no End keyword (the file may be truncated)");
+    return std::move(mesh_);
+  }
+
+ private:
+  static std::string printable(std::string_view t) {
+    std::string s;
+    for (char c : t.substr(0, 40)) s += (c >= 32 && c < 127) ? c : '?';
+    if (t.size() > 40) s += "...";
+    return s;
+  }
+
+  void warn(const std::string& msg) {
+    if (warnings_) warnings_->push_back(path_ + ":" + std::to_string(s_.line()) + ": " + msg);
+  }
+
+  // Limits for 1-based indices; 0 when the referenced block has not been read
+  // yet (then check_read_mesh checks them after the whole file is read).
+  std::int64_t vertex_limit() const { return vertices_read_ ? static_cast<std::int64_t>(mesh_.node_count()) : 0; }
+  std::int64_t edge_limit() const {
+    return edges_read_ ? static_cast<std::int64_t>(mesh_.block(ElementType::Edge).size()) : 0;
+  }
+
+  std::int64_t read_count(std::size_t min_bytes_each, const char* what) {
+    std::int64_t count = s_.next_int(what);
+    check_count_fits(count, min_bytes_each, s_.remaining_bytes(), path_, s_.line(), what);
+    if (count > kMaxCount)
+      s_.fail(std::string(what) + " count " + std::to_string(count) + " exceeds the supported maximum " +
+              std::to_string(kMaxCount));
+    return count;
+  }
+
+  // A 1-based index in [1, limit] (limit 0: not known yet), returned 0-based.
+  Index read_index(std::int64_t limit, const char* what, std::size_t item) {
+    std::int64_t v = s_.next_int(what);
+    std::int64_t hi = limit > 0 ? limit : kMaxCount;
+    if (v < 1 || v > hi) {
+      std::string range = limit > 0 ? "[1, " + std::to_string(limit) + "]" : "[1, ...]";
+      s_.fail(std::string(what) + " " + std::to_string(v) + " of item " + std::to_string(item + 1) +
+              " out of range " + range + " (MEDIT indices start at 1)");
+    }
+    return static_cast<Index>(v - 1);
+  }
+
+  Ref read_ref() { return static_cast<Ref>(s_.next_int_in(kMinRef, kMaxRef, "ref")); }
+
+  void read_vertices() {
+    if (!have_dimension_) s_.fail("Vertices before Dimension");
+    const int dim = mesh_.dimension;
+    // "x y r\n" or "x y z r\n": at least two bytes per number.
+    std::int64_t count = read_count(static_cast<std::size_t>(2 * (dim + 1)), "vertex");
+    std::size_t first = mesh_.node_count();
+    if (first + static_cast<std::size_t>(count) > static_cast<std::size_t>(kMaxCount))
+      s_.fail("too many vertices");
+    mesh_.coords.resize(3 * (first + count));
+    mesh_.node_refs.resize(first + count);
+    double* c = mesh_.coords.data() + 3 * first;
+    Ref* r = mesh_.node_refs.data() + first;
+    for (std::int64_t i = 0; i < count; ++i) {
+      c[0] = s_.next_double("coordinate");
+      c[1] = s_.next_double("coordinate");
+      c[2] = dim == 3 ? s_.next_double("coordinate") : 0.0;
+      *r++ = read_ref();
+      c += 3;
+    }
+    vertices_read_ = true;
+  }
+
+  void read_elements(ElementType type) {
+    ElementBlock& b = mesh_.block(type);
+    const int stride = b.stride();
+    std::int64_t count = read_count(static_cast<std::size_t>(2 * (stride + 1)), element_type_name(type));
+    std::size_t first = b.size();
+    b.nodes.resize((first + count) * stride);
+    b.refs.resize(first + count);
+    const std::int64_t limit = vertex_limit();
+    Index* n = b.nodes.data() + first * stride;
+    for (std::int64_t e = 0; e < count; ++e) {
+      for (int k = 0; k < stride; ++k) *n++ = read_index(limit, "vertex index", first + e);
+      b.refs[first + e] = read_ref();
+    }
+    if (type == ElementType::Edge) edges_read_ = true;
+  }
+
+  void read_index_list(std::vector<Index>& out, const char* what, std::int64_t limit) {
+    std::int64_t count = read_count(2, what);
+    std::size_t first = out.size();
+    out.resize(first + count);
+    std::string index_name = std::string(what) + " index";
+    for (std::int64_t i = 0; i < count; ++i) out[first + i] = read_index(limit, index_name.c_str(), first + i);
+  }
+
+  // Keywords pam does not keep (Normals, Tangents, Prisms, ...): everything up
+  // to the next keyword pam knows is skipped.
+  void skip_unknown(std::string_view kw) {
+    std::int64_t line = s_.line();
+    if (warnings_)
+      warnings_->push_back(path_ + ":" + std::to_string(line) + ": skipped keyword '" + printable(kw) +
+                           "' (not used by pam)");
+    while (!s_.at_end() && !is_known_keyword(s_.peek_token())) (void)s_.next_token();
+  }
+
+  TextScanner s_;
+  const std::string& path_;
+  std::vector<std::string>* warnings_;
+  Mesh mesh_;
+  bool have_dimension_ = false;
+  bool vertices_read_ = false;
+  bool edges_read_ = false;
+};
+
+// Appends numbers into a buffer sized once for the worst case, so the writer
+// never reallocates and never goes through a stream.
+class TextBuffer {
+ public:
+  explicit TextBuffer(std::size_t capacity) { out_.resize(capacity); p_ = out_.data(); }
+  void text(std::string_view s) {
+    std::memcpy(p_, s.data(), s.size());
+    p_ += s.size();
+  }
+  void ch(char c) { *p_++ = c; }
+  template <class T>
+  void number(T v) {
+    auto r = std::to_chars(p_, out_.data() + out_.size(), v);
+    p_ = r.ptr;
+  }
+  std::string finish() {
+    out_.resize(static_cast<std::size_t>(p_ - out_.data()));
+    return std::move(out_);
+  }
+
+ private:
+  std::string out_;
+  char* p_ = nullptr;
+};
+
+// Worst-case text widths: "-2.2250738585072014e-308" and "-2147483648".
+constexpr std::size_t kDoubleWidth = 24;
+constexpr std::size_t kIntWidth = 11;
+constexpr std::size_t kKeywordLine = 48;
+
+}  // namespace
+
+Mesh read_medit_ascii(const std::string& bytes, const std::string& path, std::vector<std::string>* warnings) {
+  return AsciiReader(bytes, path, warnings).read();
+}
+
+std::string medit_ascii_bytes(const Mesh& mesh, const WriteOptions& options) {
+  const int dim = mesh.dimension == 2 ? 2 : 3;
+  const std::size_t n = mesh.node_count();
+  std::size_t capacity = 4 * kKeywordLine + n * (dim * (kDoubleWidth + 1) + kIntWidth + 1);
+  for (const auto& b : mesh.blocks)
+    capacity += kKeywordLine + b.size() * (static_cast<std::size_t>(b.stride()) + 1) * (kIntWidth + 1);
+  capacity += 3 * kKeywordLine +
+              (mesh.corners.size() + mesh.required_vertices.size() + mesh.ridges.size()) * (kIntWidth + 1);
+
+  TextBuffer out(capacity);
+  out.text(options.medit_version == 1 ? "MeshVersionFormatted 1\n\nDimension " : "MeshVersionFormatted 2\n\nDimension ");
+  out.number(dim);
+  out.text("\n\nVertices\n");
+  out.number(n);
+  out.ch('\n');
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* p = mesh.coords.data() + 3 * i;
+    for (int k = 0; k < dim; ++k) {
+      out.number(p[k]);  // shortest representation that reads back bit-exactly
+      out.ch(' ');
+    }
+    out.number(mesh.node_refs[i]);
+    out.ch('\n');
+  }
+  for (const auto& b : mesh.blocks) {
+    if (b.empty()) continue;
+    out.text("\n");
+    out.text(medit::element_keyword(b.type).name);
+    out.ch('\n');
+    out.number(b.size());
+    out.ch('\n');
+    const int stride = b.stride();
+    const Index* e = b.nodes.data();
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      for (int k = 0; k < stride; ++k) {
+        out.number(static_cast<std::int64_t>(*e++) + 1);
+        out.ch(' ');
+      }
+      out.number(b.refs[i]);
+      out.ch('\n');
+    }
+  }
+  // One index per line: readers such as meshio skip these lists line by line.
+  auto index_list = [&](const char* name, const std::vector<Index>& list) {
+    if (list.empty()) return;
+    out.text("\n");
+    out.text(name);
+    out.ch('\n');
+    out.number(list.size());
+    out.ch('\n');
+    for (Index v : list) {
+      out.number(static_cast<std::int64_t>(v) + 1);
+      out.ch('\n');
+    }
+  };
+  index_list("Corners", mesh.corners);
+  index_list("RequiredVertices", mesh.required_vertices);
+  index_list("Ridges", mesh.ridges);
+  out.text("\nEnd\n");
+  return out.finish();
+}
+
+}  // namespace pam
