@@ -1,0 +1,138 @@
+#include "io/vtk_msh_cursor.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace pam {
+
+namespace {
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+}  // namespace
+
+std::string printable_token(std::string_view t) {
+  std::string s;
+  for (char c : t.substr(0, 40)) s += (c >= 32 && c < 127) ? c : '?';
+  if (t.size() > 40) s += "...";
+  return s;
+}
+
+MixedCursor::MixedCursor(std::string_view bytes, std::string path) : bytes_(bytes), path_(std::move(path)) {}
+
+void MixedCursor::fail(const std::string& why) const { throw_bad_input("cannot read mesh", path_, line_, why); }
+
+void MixedCursor::fail_at_line(std::int64_t line, const std::string& why) const {
+  throw_bad_input("cannot read mesh", path_, line, why);
+}
+
+void MixedCursor::skip_space() {
+  while (pos_ < bytes_.size() && is_space(bytes_[pos_])) {
+    if (bytes_[pos_] == '\n') ++line_;
+    ++pos_;
+  }
+}
+
+bool MixedCursor::at_end() {
+  skip_space();
+  return pos_ >= bytes_.size();
+}
+
+std::string_view MixedCursor::peek_token() {
+  skip_space();
+  std::size_t end = pos_;
+  while (end < bytes_.size() && !is_space(bytes_[end])) ++end;
+  return bytes_.substr(pos_, end - pos_);
+}
+
+std::string_view MixedCursor::next_token() {
+  std::string_view t = peek_token();
+  if (t.empty()) fail("unexpected end of file");
+  pos_ += t.size();
+  return t;
+}
+
+std::string_view MixedCursor::rest_of_line() {
+  std::size_t start = pos_;
+  while (pos_ < bytes_.size() && bytes_[pos_] != '\n') ++pos_;
+  std::string_view s = bytes_.substr(start, pos_ - start);
+  if (pos_ < bytes_.size()) {
+    ++pos_;
+    ++line_;
+  }
+  if (!s.empty() && s.back() == '\r') s.remove_suffix(1);
+  return s;
+}
+
+std::int64_t MixedCursor::next_int(const char* what_is_expected) {
+  std::string_view t = next_token();
+  const char* b = t.data();
+  const char* e = t.data() + t.size();
+  if (*b == '+') ++b;
+  std::int64_t v = 0;
+  auto [p, ec] = std::from_chars(b, e, v);
+  if (ec == std::errc::result_out_of_range)
+    fail(std::string(what_is_expected) + " out of range: '" + printable_token(t) + "'");
+  if (ec != std::errc() || p != e) fail(std::string("expected ") + what_is_expected + ", found '" + printable_token(t) + "'");
+  return v;
+}
+
+std::int64_t MixedCursor::next_int_in(std::int64_t lo, std::int64_t hi, const char* what_is_expected) {
+  std::int64_t v = next_int(what_is_expected);
+  if (v < lo || v > hi)
+    fail(std::string(what_is_expected) + " " + std::to_string(v) + " out of range [" + std::to_string(lo) + ", " +
+         std::to_string(hi) + "]");
+  return v;
+}
+
+double MixedCursor::next_number(const char* what_is_expected) {
+  std::string_view t = next_token();
+  const char* b = t.data();
+  const char* e = t.data() + t.size();
+  if (*b == '+') ++b;
+  double v = 0;
+  auto [p, ec] = std::from_chars(b, e, v);
+  if (ec == std::errc::result_out_of_range && p == e) {
+    // from_chars reports both overflow and underflow this way; an underflow
+    // (a negative exponent) is a harmless zero, an overflow is infinite.
+    bool negative_exponent = t.find("e-") != std::string_view::npos || t.find("E-") != std::string_view::npos;
+    v = negative_exponent ? 0.0 : HUGE_VAL;
+    ec = std::errc();
+  }
+  if (ec != std::errc() || p != e) fail(std::string("expected ") + what_is_expected + ", found '" + printable_token(t) + "'");
+  return v;
+}
+
+double MixedCursor::next_finite(const char* what_is_expected) {
+  double v = next_number(what_is_expected);
+  if (!std::isfinite(v)) fail(std::string("non-finite ") + what_is_expected);
+  return v;
+}
+
+const char* MixedCursor::take_bytes(std::size_t n, const std::string& what_is_read) {
+  if (n > remaining_bytes())
+    fail("truncated " + what_is_read + ": needs " + std::to_string(n) + " bytes at byte offset " +
+         std::to_string(pos_) + ", only " + std::to_string(remaining_bytes()) + " left");
+  const char* p = bytes_.data() + pos_;
+  line_ += std::count(p, p + n, '\n');
+  pos_ += n;
+  return p;
+}
+
+void MixedCursor::skip_line_ending() {
+  if (pos_ < bytes_.size() && bytes_[pos_] == '\r') ++pos_;
+  if (pos_ < bytes_.size() && bytes_[pos_] == '\n') {
+    ++pos_;
+    ++line_;
+  }
+}
+
+void MixedCursor::skip_to(std::size_t offset) {
+  if (offset <= pos_) return;
+  offset = std::min(offset, bytes_.size());
+  line_ += std::count(bytes_.data() + pos_, bytes_.data() + offset, '\n');
+  pos_ = offset;
+}
+
+}  // namespace pam
