@@ -1,0 +1,317 @@
+#include "quality/mesh_quality.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "core/error.h"
+#include "quality/hex_quad_metrics.h"
+#include "quality/simplex_metrics.h"
+#include "quality/vec3.h"
+
+namespace pam {
+
+namespace {
+
+// Local edges per element type, in VTK/MEDIT node order.
+const std::vector<std::array<int, 2>>& local_edges(ElementType t) {
+  static const std::vector<std::array<int, 2>> edge = {{0, 1}};
+  static const std::vector<std::array<int, 2>> tri = {{0, 1}, {1, 2}, {2, 0}};
+  static const std::vector<std::array<int, 2>> quad = {{0, 1}, {1, 2}, {2, 3}, {3, 0}};
+  static const std::vector<std::array<int, 2>> tet = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  static const std::vector<std::array<int, 2>> hex = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
+                                                      {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  switch (t) {
+    case ElementType::Edge: return edge;
+    case ElementType::Triangle: return tri;
+    case ElementType::Quadrilateral: return quad;
+    case ElementType::Tetrahedron: return tet;
+    case ElementType::Hexahedron: return hex;
+  }
+  return edge;
+}
+
+// The value of metric `m` from the per-type metric structs; the switch is the
+// one place that maps catalog names to kernel fields.
+double pick(Metric m, const TetMetrics& q) {
+  switch (m) {
+    case Metric::RadiusEdge: return q.radius_edge;
+    case Metric::RadiusRatio: return q.radius_ratio;
+    case Metric::AspectRatio: return q.aspect_ratio;
+    case Metric::MeanRatio: return q.mean_ratio;
+    case Metric::ScaledJacobian: return q.scaled_jacobian;
+    case Metric::Jacobian: return q.jacobian;
+    case Metric::MinDihedral: return q.min_dihedral;
+    case Metric::MaxDihedral: return q.max_dihedral;
+    case Metric::EdgeRatio: return q.edge_ratio;
+    case Metric::Volume: return q.volume;
+    default: throw_internal(std::string("metric ") + metric_name(m) + " is not a tetrahedron metric");
+  }
+}
+double pick(Metric m, const TriangleMetrics& q) {
+  switch (m) {
+    case Metric::RadiusEdge: return q.radius_edge;
+    case Metric::MinAngle: return q.min_angle;
+    case Metric::MaxAngle: return q.max_angle;
+    case Metric::AspectRatio: return q.aspect_ratio;
+    case Metric::ScaledJacobian: return q.scaled_jacobian;
+    case Metric::EdgeRatio: return q.edge_ratio;
+    case Metric::Area: return q.area;
+    default: throw_internal(std::string("metric ") + metric_name(m) + " is not a triangle metric");
+  }
+}
+template <class Q>
+double pick_quad_hex(Metric m, const Q& q) {
+  switch (m) {
+    case Metric::ScaledJacobian: return q.scaled_jacobian;
+    case Metric::Shape: return q.shape;
+    case Metric::Skew: return q.skew;
+    case Metric::Condition: return q.condition;
+    case Metric::EdgeRatio: return q.edge_ratio;
+    case Metric::Taper: return q.taper;
+    case Metric::Stretch: return q.stretch;
+    case Metric::Jacobian: return q.jacobian;
+    default: throw_internal(std::string("metric ") + metric_name(m) + " is not a quad/hex metric");
+  }
+}
+double pick(Metric m, const QuadMetrics& q) { return m == Metric::Area ? q.area : pick_quad_hex(m, q); }
+double pick(Metric m, const HexMetrics& q) { return m == Metric::Volume ? q.volume : pick_quad_hex(m, q); }
+
+bool is_sizing(Metric m) { return metric_info(m).needs_size; }
+
+}  // namespace
+
+const std::vector<double>* TypeQuality::find(Metric m) const {
+  for (std::size_t k = 0; k < metrics.size(); ++k)
+    if (metrics[k] == m) return &values[k];
+  return nullptr;
+}
+
+bool is_planar(const Mesh& mesh) {
+  if (mesh.dimension == 2) return true;
+  if (mesh.top_dimension() > 2) return false;
+  for (std::size_t n = 0; n < mesh.node_count(); ++n)
+    if (mesh.coords[3 * n + 2] != 0.0) return false;
+  return mesh.node_count() > 0;
+}
+
+MeshQuality mesh_quality(const Mesh& mesh, const QualityOptions& options, const std::string& path) {
+  MeshQuality result;
+  result.planar = is_planar(mesh);
+
+  const DataArray* size_array = nullptr;
+  if (options.size > 0) {
+    result.size_source = "--size";
+    result.size = options.size;
+  } else if ((size_array = mesh.find_point_data("size")) != nullptr) {
+    if (size_array->components != 1 || size_array->values.size() != mesh.node_count())
+      throw_bad_input("bad size array", path, 0, "point array 'size' must have one value per node");
+    for (std::size_t n = 0; n < size_array->values.size(); ++n)
+      if (!(size_array->values[n] > 0) || !std::isfinite(size_array->values[n]))
+        throw_bad_input("bad size array", path, 0,
+                        "point array 'size' must be positive; node " + std::to_string(n + 1) + " has " +
+                            std::to_string(size_array->values[n]));
+    result.size_source = "point array 'size'";
+  }
+  const bool have_size = !result.size_source.empty();
+  for (Metric m : options.metrics)
+    if (is_sizing(m) && !have_size)
+      throw_bad_input("cannot compute metric", path, 0,
+                      std::string("'") + metric_name(m) + "' needs a target size: give --size H or a point array 'size'");
+
+  for (ElementType t : kAllElementTypes) {
+    const ElementBlock& block = mesh.block(t);
+    TypeQuality& tq = result.types[static_cast<int>(t)];
+    tq.type = t;
+    tq.count = block.size();
+    if (block.empty()) continue;
+    for (const MetricDefinition& d : metric_definitions()) {
+      if (d.type != t) continue;
+      const bool wanted = options.metrics.empty()
+                              ? (!is_sizing(d.metric) || have_size)
+                              : std::find(options.metrics.begin(), options.metrics.end(), d.metric) != options.metrics.end();
+      if (wanted) tq.metrics.push_back(d.metric);
+    }
+    tq.values.assign(tq.metrics.size(), std::vector<double>(block.size(), 0.0));
+    tq.validity.assign(block.size(), Validity::Valid);
+
+    const int stride = block.stride();
+    const auto& edges = local_edges(t);
+    for (std::size_t e = 0; e < block.size(); ++e) {
+      const Index* nodes = block.element(e);
+      const double* p[8];
+      for (int k = 0; k < stride; ++k) p[k] = mesh.point(nodes[k]);
+      Validity validity = Validity::Valid;
+      auto store = [&](auto const& q) {
+        validity = q.validity;
+        for (std::size_t k = 0; k < tq.metrics.size(); ++k)
+          if (!is_sizing(tq.metrics[k])) tq.values[k][e] = pick(tq.metrics[k], q);
+      };
+      switch (t) {
+        case ElementType::Edge: break;
+        case ElementType::Triangle: store(triangle_metrics(p[0], p[1], p[2], result.planar)); break;
+        case ElementType::Quadrilateral: store(quad_metrics(p, result.planar)); break;
+        case ElementType::Tetrahedron: store(tet_metrics(p[0], p[1], p[2], p[3])); break;
+        case ElementType::Hexahedron: store(hex_metrics(p)); break;
+      }
+      if (t == ElementType::Edge && p[0][0] == p[1][0] && p[0][1] == p[1][1] && p[0][2] == p[1][2])
+        validity = Validity::Degenerate;
+      tq.validity[e] = validity;
+      if (validity == Validity::Inverted) ++tq.inverted;
+      if (validity == Validity::Degenerate) ++tq.degenerate;
+
+      if (have_size) {
+        double smax = 0, smin = kMetricMax;
+        for (const auto& ed : edges) {
+          const double* a = p[ed[0]];
+          const double* b = p[ed[1]];
+          const double len = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                                       (a[2] - b[2]) * (a[2] - b[2]));
+          const double target = size_array ? 0.5 * (size_array->values[nodes[ed[0]]] + size_array->values[nodes[ed[1]]])
+                                           : options.size;
+          smax = std::max(smax, len / target);
+          smin = std::min(smin, len / target);
+        }
+        for (std::size_t k = 0; k < tq.metrics.size(); ++k) {
+          if (tq.metrics[k] == Metric::SizeMax) tq.values[k][e] = smax;
+          if (tq.metrics[k] == Metric::SizeMin) tq.values[k][e] = smin;
+        }
+      }
+    }
+    result.inverted += tq.inverted;
+    result.degenerate += tq.degenerate;
+  }
+  return result;
+}
+
+Stats stats(const std::vector<double>& values) {
+  std::vector<std::size_t> all(values.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  return stats(values, all);
+}
+
+Stats stats(const std::vector<double>& values, const std::vector<std::size_t>& subset) {
+  Stats s;
+  s.count = subset.size();
+  if (subset.empty()) return s;
+  s.min = s.max = values[subset[0]];
+  s.argmin = s.argmax = subset[0];
+  double sum = 0;
+  std::vector<double> sorted;
+  sorted.reserve(subset.size());
+  for (std::size_t i : subset) {
+    const double v = values[i];
+    if (v < s.min) { s.min = v; s.argmin = i; }
+    if (v > s.max) { s.max = v; s.argmax = i; }
+    sum += v;
+    sorted.push_back(v);
+  }
+  s.mean = sum / static_cast<double>(subset.size());
+  const std::size_t mid = sorted.size() / 2;
+  std::nth_element(sorted.begin(), sorted.begin() + mid, sorted.end());
+  s.median = sorted[mid];
+  if (sorted.size() % 2 == 0) {
+    const double lower = *std::max_element(sorted.begin(), sorted.begin() + mid);
+    s.median = 0.5 * (lower + s.median);
+  }
+  return s;
+}
+
+std::vector<RefSummary> by_ref(const ElementBlock& block, const TypeQuality& quality) {
+  std::map<Ref, std::vector<std::size_t>> members;  // ordered: deterministic output
+  for (std::size_t e = 0; e < block.size(); ++e) members[block.refs[e]].push_back(e);
+  std::vector<RefSummary> out;
+  for (const auto& [ref, elems] : members) {
+    RefSummary r;
+    r.ref = ref;
+    r.count = elems.size();
+    for (std::size_t e : elems) {
+      if (quality.validity[e] == Validity::Inverted) ++r.inverted;
+      if (quality.validity[e] == Validity::Degenerate) ++r.degenerate;
+    }
+    for (const auto& v : quality.values) r.metrics.push_back(stats(v, elems));
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::vector<double> histogram_edges(Metric m, ElementType t, const std::vector<const MeshQuality*>& meshes) {
+  HistogramBins bins = metric_info(m).histogram;
+  if (bins.from_data) {
+    bool any = false;
+    double lo = 0, hi = 0;
+    for (const MeshQuality* q : meshes) {
+      const std::vector<double>* v = q->of(t).find(m);
+      if (!v || v->empty()) continue;
+      const auto [mn, mx] = std::minmax_element(v->begin(), v->end());
+      lo = any ? std::min(lo, *mn) : *mn;
+      hi = any ? std::max(hi, *mx) : *mx;
+      any = true;
+    }
+    if (!any || !(hi > lo)) {
+      // One value (or none): a unit-wide bin range around it.
+      lo = lo - 0.5;
+      hi = lo + 1.0;
+    }
+    bins.lo = lo;
+    bins.hi = hi;
+  }
+  std::vector<double> edges(bins.bins + 1);
+  for (int i = 0; i <= bins.bins; ++i) edges[i] = bins.lo + (bins.hi - bins.lo) * i / bins.bins;
+  edges.back() = bins.hi;
+  return edges;
+}
+
+Histogram histogram(const std::vector<double>& values, const std::vector<double>& edges) {
+  Histogram h;
+  h.edges = edges;
+  const std::size_t bins = edges.size() - 1;
+  h.counts.assign(bins, 0);
+  const double lo = edges.front(), hi = edges.back();
+  for (double v : values) {
+    if (v < lo) { ++h.below; continue; }
+    if (v > hi) { ++h.above; continue; }
+    // The last bin is closed on the right so that the ideal value of a
+    // bounded metric (1 for a shape measure) falls inside.
+    auto bin = static_cast<std::size_t>((v - lo) / (hi - lo) * static_cast<double>(bins));
+    if (bin >= bins) bin = bins - 1;
+    // Guard the rounding of the division against the exact edges.
+    while (bin > 0 && v < edges[bin]) --bin;
+    while (bin + 1 < bins && v >= edges[bin + 1]) ++bin;
+    ++h.counts[bin];
+  }
+  return h;
+}
+
+void add_quality_arrays(Mesh& mesh, const MeshQuality& quality) {
+  const std::size_t total = mesh.element_count();
+  std::vector<Metric> present;
+  for (const MetricInfo& info : metric_infos())
+    for (const TypeQuality& tq : quality.types)
+      if (tq.find(info.metric)) {
+        present.push_back(info.metric);
+        break;
+      }
+  for (Metric m : present) {
+    DataArray a;
+    a.name = std::string("quality:") + metric_name(m);
+    a.values.assign(total, 0.0);
+    for (const TypeQuality& tq : quality.types) {
+      const std::vector<double>* v = tq.find(m);
+      if (!v) continue;
+      std::copy(v->begin(), v->end(), a.values.begin() + static_cast<std::ptrdiff_t>(mesh.cell_offset(tq.type)));
+    }
+    mesh.set_cell_data(std::move(a));
+  }
+  DataArray status;
+  status.name = "quality:status";
+  status.integer = true;
+  status.values.assign(total, 0.0);
+  for (const TypeQuality& tq : quality.types) {
+    const std::size_t off = mesh.cell_offset(tq.type);
+    for (std::size_t e = 0; e < tq.validity.size(); ++e) status.values[off + e] = static_cast<double>(tq.validity[e]);
+  }
+  mesh.set_cell_data(std::move(status));
+}
+
+}  // namespace pam

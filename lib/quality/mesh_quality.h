@@ -1,0 +1,95 @@
+#pragma once
+// Per-element quality arrays for a whole mesh, one set per element type, and
+// what is derived from them: statistics, per-ref summaries, histograms with
+// fixed bins, and the cell-data arrays written for ParaView.
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "quality/element_validity.h"
+#include "quality/metric_catalog.h"
+
+namespace pam {
+
+struct QualityOptions {
+  // Metrics to compute; empty: every metric that applies (sizing metrics only
+  // when a target size is known).
+  std::vector<Metric> metrics;
+  // Target edge length; 0: use the point array "size" when the mesh has one.
+  double size = 0;
+};
+
+struct TypeQuality {
+  ElementType type = ElementType::Edge;
+  std::size_t count = 0;
+  std::size_t inverted = 0;
+  std::size_t degenerate = 0;
+  std::vector<Validity> validity;            // #count
+  std::vector<Metric> metrics;               // computed metrics, catalog order
+  std::vector<std::vector<double>> values;   // #metrics by #count
+
+  // nullptr when the metric was not computed for this type.
+  const std::vector<double>* find(Metric m) const;
+};
+
+struct MeshQuality {
+  std::array<TypeQuality, kElementTypeCount> types;
+  std::size_t inverted = 0;
+  std::size_t degenerate = 0;
+  bool planar = false;       // 2D mesh: triangles and quads carry an orientation
+  std::string size_source;   // "", "--size", "point array 'size'"
+  double size = 0;           // the --size value when size_source is "--size"
+
+  const TypeQuality& of(ElementType t) const { return types[static_cast<int>(t)]; }
+};
+
+// Throws BadInput when a sizing metric is asked for without a target size,
+// or when the 'size' point array is not positive everywhere.
+MeshQuality mesh_quality(const Mesh& mesh, const QualityOptions& options, const std::string& path = "");
+
+// True for a mesh whose elements lie in the xy plane (Dimension 2, or no
+// volume elements and every z exactly 0).
+bool is_planar(const Mesh& mesh);
+
+struct Stats {
+  std::size_t count = 0;
+  double min = 0, max = 0, mean = 0, median = 0;
+  std::size_t argmin = 0, argmax = 0;  // element index within its type's block
+};
+
+// Median of an even count is the mean of the two middle values.
+Stats stats(const std::vector<double>& values);
+Stats stats(const std::vector<double>& values, const std::vector<std::size_t>& subset);
+
+struct RefSummary {
+  Ref ref = 0;
+  std::size_t count = 0;
+  std::size_t inverted = 0;
+  std::size_t degenerate = 0;
+  std::vector<Stats> metrics;  // parallel to TypeQuality::metrics
+};
+
+// Ascending by ref.
+std::vector<RefSummary> by_ref(const ElementBlock& block, const TypeQuality& quality);
+
+struct Histogram {
+  std::vector<double> edges;  // #bins + 1, ascending
+  std::vector<std::size_t> counts;
+  std::size_t below = 0;  // values < edges.front()
+  std::size_t above = 0;  // values > edges.back()
+};
+
+// Bin edges for `m` on type `t`: the catalog's fixed bins, or for dimensional
+// metrics the range of the data over all `meshes` measured together.
+std::vector<double> histogram_edges(Metric m, ElementType t, const std::vector<const MeshQuality*>& meshes);
+Histogram histogram(const std::vector<double>& values, const std::vector<double>& edges);
+
+// Adds one cell-data array per computed metric, named "quality:<metric>", and
+// "quality:status" (0 valid, 1 degenerate, 2 inverted). Elements a metric
+// does not apply to get 0.
+void add_quality_arrays(Mesh& mesh, const MeshQuality& quality);
+
+}  // namespace pam
