@@ -131,6 +131,8 @@ def main():
     ap.add_argument("--vt", help="pam.vt/1 virtual topology on top of --model")
     ap.add_argument("--match-bbox", action="store_true", help="label entities by bounding-box match to the mesh model")
     ap.add_argument("--warp", help="python file defining warp(x, y, z) -> (x, y, z), applied to every node")
+    ap.add_argument("--warp-arg", action="append", default=[], metavar="NAME=VALUE",
+                    help="a number passed to warp() as a keyword argument (repeatable)")
     ap.add_argument("--planar", action="store_true", help="write a 2D mesh (Dimension 2)")
     args = ap.parse_args()
     try:
@@ -152,7 +154,14 @@ def main():
                     labels[(dim, tag)] = model.design_to_model[(dim, tag)]
         else:
             labels = {}
-        warp = runpy.run_path(args.warp)["warp"] if args.warp else None
+        warp = None
+        if args.warp:
+            warp_function = runpy.run_path(args.warp)["warp"]
+            warp_args = {}
+            for item in args.warp_arg:
+                name, _, value = item.partition("=")
+                warp_args[name] = float(value)
+            warp = lambda x, y, z: warp_function(x, y, z, **warp_args)
         points, refs, cells, corners = convert(msh, labels, warp, model, args.planar)
         medit.write(args.output, points, refs, cells, corners, 2 if args.planar else 3)
     except (msh41.MshError, VtError, OSError) as e:
