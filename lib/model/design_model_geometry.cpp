@@ -1,0 +1,259 @@
+// DesignModel's geometric queries: projection dispatch, arc length along
+// edges, sizes and centroids.
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "model/design_model.h"
+#include "model/design_model_impl.h"
+#include "model/vec3.h"
+
+namespace pam {
+
+double segment_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
+  // Closest points of two segments: minimise |p0 + s d1 - q0 - t d2| over
+  // [0,1]^2, clamping s and t in turn.
+  Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  double a = dot(d1, d1), e = dot(d2, d2), f = dot(d2, r);
+  double s = 0, t = 0;
+  const double eps = 1e-300;
+  if (a <= eps && e <= eps) return norm(r);
+  if (a <= eps) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    double c = dot(d1, r);
+    if (e <= eps) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      double b = dot(d1, d2);
+      double denom = a * e - b * b;
+      s = denom > eps ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0) {
+        t = 0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1) {
+        t = 1;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return distance(p0 + s * d1, q0 + t * d2);
+}
+
+Projection DesignModel::project(EntityKey e, const Vec3& p) const {
+  impl_->require(e);
+  switch (e.dim) {
+    case 0: {
+      Projection r;
+      r.on = e;
+      r.point = vertex_point(e.id);
+      r.distance = distance(r.point, p);
+      return r;
+    }
+    case 1: return project_on_edge(*impl_, e.id, p);
+    case 2: return project_on_face(*impl_, e.id, p);
+    default: {
+      // A point of a volume is its own projection when inside; the model
+      // keeps no solid test, so project onto the boundary instead.
+      Projection best;
+      best.distance = INFINITY;
+      for (int f : boundary(e)) {
+        Projection q = project_on_face(*impl_, f, p);
+        if (q.distance < best.distance) best = q;
+      }
+      return best;
+    }
+  }
+}
+
+Projection DesignModel::project(const std::vector<EntityKey>& entities, const Vec3& p) const {
+  if (entities.empty()) throw_internal("projection onto an empty union of entities");
+  Projection best;
+  best.distance = INFINITY;
+  for (EntityKey e : entities) {
+    Projection q = project(e, p);
+    if (q.distance < best.distance) best = q;
+  }
+  return best;
+}
+
+Vec3 DesignModel::point_at(int edge, double t) const {
+  const auto& poly = edge_polyline(edge);
+  const auto& arc = impl_->edge_arc.at(edge);
+  double length = arc.back();
+  if (edge_is_closed(edge)) {
+    t = t - std::floor(t);
+  } else {
+    t = std::clamp(t, 0.0, 1.0);
+  }
+  if (poly.size() == 1 || length <= 0) return impl_->point(poly.front());
+  double s = t * length;
+  auto it = std::upper_bound(arc.begin(), arc.end(), s);
+  std::size_t i = it == arc.begin() ? 0 : static_cast<std::size_t>(it - arc.begin()) - 1;
+  if (i + 1 >= poly.size()) return impl_->point(poly.back());
+  double seg = arc[i + 1] - arc[i];
+  double w = seg > 0 ? (s - arc[i]) / seg : 0.0;
+  Vec3 a = impl_->point(poly[i]), b = impl_->point(poly[i + 1]);
+  return a + w * (b - a);
+}
+
+double DesignModel::parameter_of(int edge, const Vec3& p) const {
+  impl_->require({1, edge});
+  const auto& poly = impl_->edge_polyline.at(edge);
+  const auto& arc = impl_->edge_arc.at(edge);
+  if (poly.size() < 2 || arc.back() <= 0) return 0.0;
+  Projection q = project_on_edge(*impl_, edge, p);
+  std::size_t i = static_cast<std::size_t>(q.piece);
+  double s = arc[i] + distance(impl_->point(poly[i]), q.point);
+  return std::clamp(s / arc.back(), 0.0, 1.0);
+}
+
+double DesignModel::edge_length(int edge) const {
+  impl_->require({1, edge});
+  return impl_->edge_arc.at(edge).back();
+}
+
+double DesignModel::face_area(int face) const {
+  double area = 0;
+  for (const auto& t : face_triangles(face)) {
+    Vec3 a = impl_->point(t[0]), b = impl_->point(t[1]), c = impl_->point(t[2]);
+    area += 0.5 * norm(cross(b - a, c - a));
+  }
+  return area;
+}
+
+double DesignModel::face_perimeter(int face) const {
+  double p = 0;
+  for (int e : boundary({2, face})) p += edge_length(e);
+  return p;
+}
+
+double DesignModel::hydraulic_diameter(int face) const {
+  double perimeter = face_perimeter(face);
+  return perimeter > 0 ? 4 * face_area(face) / perimeter : 0.0;
+}
+
+namespace {
+
+double polyline_distance(const DesignModel& model, int a, int b) {
+  const auto& pa = model.edge_polyline(a);
+  const auto& pb = model.edge_polyline(b);
+  auto pt = [&](Index n) {
+    const double* x = model.mesh().point(n);
+    return Vec3{x[0], x[1], x[2]};
+  };
+  double best = INFINITY;
+  if (pa.size() == 1 || pb.size() == 1) {
+    for (Index x : pa)
+      for (Index y : pb) best = std::min(best, distance(pt(x), pt(y)));
+    return best;
+  }
+  for (std::size_t i = 0; i + 1 < pa.size(); ++i) {
+    Vec3 p0 = pt(pa[i]), p1 = pt(pa[i + 1]);
+    for (std::size_t j = 0; j + 1 < pb.size(); ++j)
+      best = std::min(best, segment_distance(p0, p1, pt(pb[j]), pt(pb[j + 1])));
+  }
+  return best;
+}
+
+}  // namespace
+
+double DesignModel::face_width(int face) const {
+  const auto& edges = boundary({2, face});
+  double best = INFINITY;
+  for (std::size_t i = 0; i < edges.size(); ++i)
+    for (std::size_t j = i + 1; j < edges.size(); ++j) {
+      auto va = edge_vertices(edges[i]);
+      auto vb = edge_vertices(edges[j]);
+      bool share = va[0] == vb[0] || va[0] == vb[1] || va[1] == vb[0] || va[1] == vb[1];
+      if (!share) best = std::min(best, polyline_distance(*this, edges[i], edges[j]));
+    }
+  return std::isfinite(best) ? best : hydraulic_diameter(face);
+}
+
+double DesignModel::volume(int volume) const {
+  impl_->require({3, volume});
+  const auto& faces = boundary({3, volume});
+  const auto& sign = impl_->volume_face_sign.at(volume);
+  double six_v = 0;
+  for (std::size_t i = 0; i < faces.size(); ++i)
+    for (const auto& t : impl_->face_triangles.at(faces[i])) {
+      Vec3 a = impl_->point(t[0]), b = impl_->point(t[1]), c = impl_->point(t[2]);
+      six_v += sign[i] * dot(a, cross(b, c));
+    }
+  return six_v / 6.0;
+}
+
+double DesignModel::measure(EntityKey e) const {
+  switch (e.dim) {
+    case 0: impl_->require(e); return 0.0;
+    case 1: return edge_length(e.id);
+    case 2: return face_area(e.id);
+    case 3: return volume(e.id);
+  }
+  impl_->unknown(e);
+}
+
+double DesignModel::feature_size(EntityKey e) const {
+  switch (e.dim) {
+    case 0: impl_->require(e); return 0.0;
+    case 1: return edge_length(e.id);
+    case 2: return face_width(e.id);
+    case 3: {
+      double area = 0;
+      for (int f : boundary(e)) area += face_area(f);
+      return area > 0 ? 6 * volume(e.id) / area : 0.0;
+    }
+  }
+  impl_->unknown(e);
+}
+
+Vec3 DesignModel::centroid(EntityKey e) const {
+  impl_->require(e);
+  Vec3 sum{0, 0, 0};
+  double weight = 0;
+  auto pt = [&](Index n) { return impl_->point(n); };
+  switch (e.dim) {
+    case 0: return vertex_point(e.id);
+    case 1: {
+      const auto& poly = edge_polyline(e.id);
+      for (std::size_t i = 0; i + 1 < poly.size(); ++i) {
+        double w = distance(pt(poly[i]), pt(poly[i + 1]));
+        sum = sum + (0.5 * w) * (pt(poly[i]) + pt(poly[i + 1]));
+        weight += w;
+      }
+      if (weight <= 0) return pt(poly.front());
+      break;
+    }
+    case 2: {
+      for (const auto& t : face_triangles(e.id)) {
+        Vec3 a = pt(t[0]), b = pt(t[1]), c = pt(t[2]);
+        double w = 0.5 * norm(cross(b - a, c - a));
+        sum = sum + (w / 3.0) * (a + b + c);
+        weight += w;
+      }
+      if (weight <= 0) return pt(face_triangles(e.id).front()[0]);
+      break;
+    }
+    default: {
+      // Centroid of the enclosed solid: sum over the oriented boundary of
+      // the tetrahedra (origin, a, b, c).
+      const auto& faces = boundary(e);
+      const auto& sign = impl_->volume_face_sign.at(e.id);
+      for (std::size_t i = 0; i < faces.size(); ++i)
+        for (const auto& t : impl_->face_triangles.at(faces[i])) {
+          Vec3 a = pt(t[0]), b = pt(t[1]), c = pt(t[2]);
+          double w = sign[i] * dot(a, cross(b, c)) / 6.0;
+          sum = sum + (w / 4.0) * (a + b + c);
+          weight += w;
+        }
+      if (std::abs(weight) <= 0) return {0, 0, 0};
+      break;
+    }
+  }
+  return (1.0 / weight) * sum;
+}
+
+}  // namespace pam

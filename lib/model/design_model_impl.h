@@ -1,0 +1,51 @@
+#pragma once
+// Private state of DesignModel, shared by its .cpp files (construction,
+// sizes, projection). Not part of the public API.
+
+#include <map>
+#include <memory>
+
+#include "model/design_model.h"
+
+namespace pam {
+
+// AABB trees per entity; defined where CGAL is included (entity_projection.cpp).
+struct ProjectionCache;
+struct ProjectionCacheDeleter {
+  void operator()(ProjectionCache* cache) const;
+};
+
+struct DesignModel::Impl {
+  std::string source;
+  Mesh mesh;
+  int top_dim = 0;
+  std::array<std::vector<int>, 4> ids;
+  std::map<EntityKey, std::vector<int>> boundary;
+  std::map<EntityKey, std::vector<int>> cobounding;
+
+  std::map<int, Index> vertex_node;                          // vertex id -> node
+  std::map<int, std::vector<Index>> edge_polyline;           // edge id -> ordered nodes
+  std::map<int, std::vector<double>> edge_arc;               // cumulative length per polyline node
+  std::map<int, std::array<int, 2>> edge_vertices;           // {start, end}
+  std::map<int, std::vector<std::array<Index, 3>>> face_triangles;
+  // Per volume, per bounding face (in boundary order): +1 when the face's
+  // triangles point out of the volume, -1 when they point in.
+  std::map<int, std::vector<int>> volume_face_sign;
+  BoundingBox bbox;
+
+  std::unique_ptr<ProjectionCache, ProjectionCacheDeleter> cache;
+
+  Vec3 point(Index n) const {
+    const double* p = mesh.point(n);
+    return {p[0], p[1], p[2]};
+  }
+  [[noreturn]] void unknown(EntityKey e) const;
+  void require(EntityKey e) const;
+};
+
+// Closest point on one design edge / face (entity_projection.cpp).
+Projection project_on_edge(const DesignModel::Impl& impl, int edge, const Vec3& p);
+Projection project_on_face(const DesignModel::Impl& impl, int face, const Vec3& p);
+ProjectionCache* make_projection_cache();
+
+}  // namespace pam
