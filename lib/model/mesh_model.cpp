@@ -51,14 +51,25 @@ void MeshModel::build() {
         continue;
       }
       EntityKey lifted = key;
-      const auto& cob = dim < 3 ? d.cobounding(key) : std::vector<int>{};
-      std::set<EntityKey> targets;
-      for (int c : cob) targets.insert(design_to_mesh_.at({dim + 1, c}));
-      if (targets.size() == 1) {
-        EntityKey t = *targets.begin();
-        auto mem = members_.find(t);
-        bool composite = mem != members_.end() && mem->second.size() >= 2;
-        if (t.dim > dim + 1 || (composite && cob.size() >= 2)) lifted = t;
+      if (dim < 3) {
+        // Lifts of the cobounding entities, split by whether they stayed at
+        // dim + 1 or were themselves absorbed higher up.
+        std::map<EntityKey, int> next_dim;
+        std::set<EntityKey> higher;
+        for (int c : d.cobounding(key)) {
+          EntityKey t = design_to_mesh_.at({dim + 1, c});
+          if (t.dim == dim + 1)
+            ++next_dim[t];
+          else
+            higher.insert(t);
+        }
+        if (next_dim.empty() && higher.size() == 1) {
+          lifted = *higher.begin();
+        } else if (next_dim.size() == 1 && next_dim.begin()->second >= 2) {
+          EntityKey t = next_dim.begin()->first;
+          auto mem = members_.find(t);
+          if (mem != members_.end() && mem->second.size() >= 2) lifted = t;
+        }
       }
       design_to_mesh_[key] = lifted;
     }
