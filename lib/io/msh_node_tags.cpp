@@ -1,0 +1,23 @@
+#include "io/msh_node_tags.h"
+
+#include <algorithm>
+
+namespace pam {
+
+bool MshNodeTags::insert(std::uint64_t tag, Index index) {
+  if (tag < dense_limit_) {
+    if (tag >= dense_.size()) dense_.resize(std::min<std::uint64_t>(dense_limit_, std::max<std::uint64_t>(tag + 1, 2 * dense_.size())), kNoIndex);
+    if (dense_[tag] != kNoIndex) return false;
+    dense_[tag] = index;
+    return true;
+  }
+  return sparse_.emplace(tag, index).second;
+}
+
+Index MshNodeTags::find(std::uint64_t tag) const {
+  if (tag < dense_limit_) return tag < dense_.size() ? dense_[tag] : kNoIndex;
+  auto it = sparse_.find(tag);
+  return it == sparse_.end() ? kNoIndex : it->second;
+}
+
+}  // namespace pam

@@ -1,0 +1,201 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <set>
+
+#include "core/error.h"
+#include "core/file_bytes.h"
+#include "io/mesh_io.h"
+
+namespace pam {
+namespace {
+
+std::string sample(const std::string& name) { return std::string(PAM_TEST_DATA) + "/msh/" + name; }
+
+Mesh read_sample(const std::string& name, std::vector<std::string>* warnings = nullptr) {
+  return read_gmsh_msh(read_file_bytes(sample(name)), sample(name), warnings);
+}
+
+std::string bad_input_message(const std::string& text) {
+  try {
+    read_gmsh_msh(text, "bad.msh", nullptr);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BadInput);
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return "";
+}
+
+// Counts as meshio reads the same mesh re-saved by gmsh without parametric
+// coordinates (meshio does not read those): 162 nodes, 10 vertices, 61
+// lines, 310 triangles, 445 tetrahedra.
+TEST(GmshMsh, ReadsTheAsciiSampleWithEntityRefs) {
+  Mesh m = read_sample("tiny_ascii.msh");
+  EXPECT_EQ(m.node_count(), 162u);
+  EXPECT_EQ(m.corners.size(), 10u);
+  EXPECT_EQ(m.block(ElementType::Edge).size(), 61u);
+  EXPECT_EQ(m.block(ElementType::Triangle).size(), 310u);
+  EXPECT_EQ(m.block(ElementType::Tetrahedron).size(), 445u);
+  EXPECT_EQ(m.dimension, 3);
+  ASSERT_TRUE(m.msh.has_value());
+  const MshModel& model = *m.msh;
+  std::size_t per_dim[4] = {};
+  std::set<int> tags[4];
+  for (const MshEntity& e : model.entities) {
+    ++per_dim[e.dim];
+    tags[e.dim].insert(e.tag);
+  }
+  EXPECT_EQ(per_dim[0], 10u);
+  EXPECT_EQ(per_dim[1], 15u);
+  EXPECT_EQ(per_dim[2], 7u);
+  EXPECT_EQ(per_dim[3], 1u);
+  // Every element's ref is an entity of its own dimension.
+  for (Ref r : m.block(ElementType::Edge).refs) EXPECT_TRUE(tags[1].count(r)) << r;
+  for (Ref r : m.block(ElementType::Triangle).refs) EXPECT_TRUE(tags[2].count(r)) << r;
+  for (Ref r : m.block(ElementType::Tetrahedron).refs) EXPECT_EQ(r, 3);
+  // A corner's node ref is its point entity's tag, and it is classified on it.
+  std::set<int> corner_refs;
+  for (Index c : m.corners) {
+    corner_refs.insert(m.node_refs[c]);
+    EXPECT_EQ(model.node_entity_dim[c], 0);
+    EXPECT_EQ(model.node_entity_tag[c], m.node_refs[c]);
+  }
+  EXPECT_EQ(corner_refs, tags[0]);
+  // A curve is bounded by signed point tags.
+  for (const MshEntity& e : model.entities)
+    if (e.dim == 1)
+      for (int b : e.bounding) EXPECT_TRUE(tags[0].count(std::abs(b))) << b;
+}
+
+TEST(GmshMsh, ParametricCoordinatesFollowTheNodesEntity) {
+  Mesh m = read_sample("tiny_ascii.msh");
+  const MshModel& model = *m.msh;
+  EXPECT_TRUE(model.has_parametric);
+  ASSERT_EQ(model.node_param.size(), 2 * m.node_count());
+  std::size_t on[4] = {};
+  for (std::size_t i = 0; i < m.node_count(); ++i) {
+    int dim = model.node_entity_dim[i];
+    ++on[dim];
+    bool has_u = !std::isnan(model.node_param[2 * i]), has_v = !std::isnan(model.node_param[2 * i + 1]);
+    EXPECT_EQ(has_u, dim == 1 || dim == 2) << i;
+    EXPECT_EQ(has_v, dim == 2) << i;
+    if (dim != 0) EXPECT_EQ(m.node_refs[i], 0);
+  }
+  EXPECT_EQ(on[0], 10u);
+  EXPECT_GT(on[1], 0u);
+  EXPECT_GT(on[2], 0u);
+  EXPECT_GT(on[3], 0u);
+}
+
+// gmsh writes ASCII doubles with 16 significant digits, one short of a
+// round trip, so the two encodings agree to the last bit or two only.
+void expect_close(const std::vector<double>& a, const std::vector<double>& b, const char* what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (std::isnan(a[i]) || std::isnan(b[i])) {
+      EXPECT_EQ(std::isnan(a[i]), std::isnan(b[i])) << what << " " << i;
+      continue;
+    }
+    EXPECT_NEAR(a[i], b[i], 1e-15 * (1 + std::abs(a[i]))) << what << " " << i;
+  }
+}
+
+TEST(GmshMsh, BinaryAndAsciiSamplesAgree) {
+  for (const char* base : {"tiny", "tiny2d"}) {
+    Mesh a = read_sample(std::string(base) + "_ascii.msh");
+    Mesh b = read_sample(std::string(base) + "_binary.msh");
+    expect_close(a.coords, b.coords, base);
+    EXPECT_EQ(a.node_refs, b.node_refs);
+    EXPECT_EQ(a.corners, b.corners);
+    for (int t = 0; t < kElementTypeCount; ++t) {
+      EXPECT_EQ(a.blocks[t].nodes, b.blocks[t].nodes);
+      EXPECT_EQ(a.blocks[t].refs, b.blocks[t].refs);
+    }
+    EXPECT_EQ(a.msh->node_entity_dim, b.msh->node_entity_dim);
+    EXPECT_EQ(a.msh->node_entity_tag, b.msh->node_entity_tag);
+    expect_close(a.msh->node_param, b.msh->node_param, base);
+    ASSERT_EQ(a.msh->entities.size(), b.msh->entities.size());
+    for (std::size_t i = 0; i < a.msh->entities.size(); ++i) {
+      EXPECT_EQ(a.msh->entities[i].tag, b.msh->entities[i].tag);
+      expect_close({a.msh->entities[i].bbox.begin(), a.msh->entities[i].bbox.end()},
+                   {b.msh->entities[i].bbox.begin(), b.msh->entities[i].bbox.end()}, "bbox");
+      EXPECT_EQ(a.msh->entities[i].bounding, b.msh->entities[i].bounding);
+    }
+  }
+}
+
+TEST(GmshMsh, PlanarQuadSampleIsTwoDimensional) {
+  Mesh m = read_sample("tiny2d_binary.msh");
+  EXPECT_EQ(m.dimension, 2);
+  EXPECT_EQ(m.node_count(), 65u);
+  EXPECT_EQ(m.block(ElementType::Quadrilateral).size(), 49u);
+  EXPECT_EQ(m.block(ElementType::Edge).size(), 32u);
+  EXPECT_EQ(m.corners.size(), 5u);
+  EXPECT_TRUE(m.block(ElementType::Tetrahedron).empty());
+}
+
+const char* kSparse =
+    "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"
+    "$PhysicalNames\n1\n2 7 \"plate\"\n$EndPhysicalNames\n"
+    "$Entities\n1 0 1 0\n4 0 0 0 0\n6 0 0 0 1 1 0 1 7 0\n$EndEntities\n"
+    "$PartitionedEntities\n1\n0\n$EndPartitionedEntities\n"
+    "$Nodes\n2 4 10 1000000000000\n0 4 0 1\n10\n0 0 0\n2 6 0 3\n20\n1000000000000\n30\n1 0 0\n0 1 0\n1 1 0\n$EndNodes\n"
+    "$Elements\n2 3 1 3\n0 4 15 1\n1 10\n2 6 2 2\n2 10 20 1000000000000\n3 20 30 1000000000000\n$EndElements\n"
+    "$NodeData\n1\n\"u\"\n$EndNodeData\n";
+
+TEST(GmshMsh, SparseTagsAndSkippedSections) {
+  std::vector<std::string> warnings;
+  Mesh m = read_gmsh_msh(kSparse, "sparse.msh", &warnings);
+  EXPECT_EQ(m.node_count(), 4u);
+  EXPECT_EQ(m.block(ElementType::Triangle).nodes, std::vector<Index>({0, 1, 2, 1, 3, 2}));
+  EXPECT_EQ(m.block(ElementType::Triangle).refs, std::vector<Ref>({6, 6}));
+  EXPECT_EQ(m.corners, std::vector<Index>({0}));
+  EXPECT_EQ(m.node_refs, std::vector<Ref>({4, 0, 0, 0}));
+  EXPECT_EQ(m.msh->entities[1].physical_tags, std::vector<int>({7}));
+  EXPECT_FALSE(m.msh->has_parametric);
+  EXPECT_EQ(m.dimension, 2);
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_NE(warnings[0].find("$PartitionedEntities"), std::string::npos);
+  EXPECT_NE(warnings[1].find("$NodeData"), std::string::npos);
+}
+
+std::string with(std::string text, const std::string& from, const std::string& to) {
+  std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+TEST(GmshMsh, RejectsBadInputNamingWhatIsWrong) {
+  std::string msg = bad_input_message(with(kSparse, "2 6 2 2\n", "2 6 8 2\n"));
+  EXPECT_NE(msg.find("element type 8"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("second-order"), std::string::npos) << msg;
+  msg = bad_input_message(with(kSparse, "3 20 30 1000000000000\n", "3 20 30 77\n"));
+  EXPECT_NE(msg.find("node tag 77"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'bad.msh':36:"), std::string::npos) << msg;
+  msg = bad_input_message(with(kSparse, "2 4 10 1000000000000\n", "2 1000000000000 10 1000000000000\n"));
+  EXPECT_NE(msg.find("does not fit"), std::string::npos) << msg;
+  msg = bad_input_message(std::string(kSparse).substr(0, std::string(kSparse).find("$EndElements")));
+  EXPECT_NE(msg.find("$EndElements"), std::string::npos) << msg;
+  msg = bad_input_message(std::string(kSparse).substr(0, std::string(kSparse).find("1 1 0\n")));
+  EXPECT_NE(msg.find("unexpected end of file"), std::string::npos) << msg;
+  msg = bad_input_message(with(kSparse, "20\n1000000000000\n", "20\n20\n"));
+  EXPECT_NE(msg.find("defined twice"), std::string::npos) << msg;
+  msg = bad_input_message("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n");
+  EXPECT_NE(msg.find("MSH 2.2 is not supported; re-save with gmsh -format msh41"), std::string::npos) << msg;
+  EXPECT_NE(bad_input_message("garbage").find("not a gmsh MSH file"), std::string::npos);
+}
+
+TEST(GmshMsh, RejectsTruncatedBinary) {
+  std::string bytes = read_file_bytes(sample("tiny_binary.msh"));
+  std::size_t cut = bytes.find("$Nodes") + 500;
+  std::string msg = bad_input_message(bytes.substr(0, cut));
+  EXPECT_NE(msg.find("does not fit"), std::string::npos) << msg;
+  cut = bytes.find("$Elements") + 5000;
+  msg = bad_input_message(bytes.substr(0, cut));
+  EXPECT_TRUE(msg.find("truncated") != std::string::npos || msg.find("does not fit") != std::string::npos) << msg;
+}
+
+}  // namespace
+}  // namespace pam
