@@ -54,11 +54,11 @@ class AsciiReader {
       } else if (auto type = medit::element_type_from_keyword(kw)) {
         read_elements(*type);
       } else if (kw == "Corners") {
-        read_index_list(mesh_.corners, "corner", vertex_limit());
+        read_index_list(mesh_.corners, "corner", "vertex index", vertex_limit());
       } else if (kw == "RequiredVertices") {
-        read_index_list(mesh_.required_vertices, "required vertex", vertex_limit());
+        read_index_list(mesh_.required_vertices, "required vertex", "vertex index", vertex_limit());
       } else if (kw == "Ridges") {
-        read_index_list(mesh_.ridges, "ridge", edge_limit());
+        read_index_list(mesh_.ridges, "ridge", "edge index", edge_limit());
       } else if (kw == "MeshVersionFormatted") {
         s_.fail("MeshVersionFormatted given twice");
       } else {
@@ -98,12 +98,13 @@ class AsciiReader {
   }
 
   // A 1-based index in [1, limit] (limit 0: not known yet), returned 0-based.
-  Index read_index(std::int64_t limit, const char* what, std::size_t item) {
+  // item_name/item say whose index it is ("tetrahedron", 0) for the message.
+  Index read_index(std::int64_t limit, const char* what, const char* item_name, std::size_t item) {
     std::int64_t v = s_.next_int(what);
     std::int64_t hi = limit > 0 ? limit : kMaxCount;
-    if (v < 1 || v > hi) {
+    if (v < 1 || v > hi) [[unlikely]] {
       std::string range = limit > 0 ? "[1, " + std::to_string(limit) + "]" : "[1, ...]";
-      s_.fail(std::string(what) + " " + std::to_string(v) + " of item " + std::to_string(item + 1) +
+      s_.fail(std::string(item_name) + " " + std::to_string(item + 1) + ": " + what + " " + std::to_string(v) +
               " out of range " + range + " (MEDIT indices start at 1)");
     }
     return static_cast<Index>(v - 1);
@@ -143,18 +144,18 @@ class AsciiReader {
     const std::int64_t limit = vertex_limit();
     Index* n = b.nodes.data() + first * stride;
     for (std::int64_t e = 0; e < count; ++e) {
-      for (int k = 0; k < stride; ++k) *n++ = read_index(limit, "vertex index", first + e);
+      for (int k = 0; k < stride; ++k) *n++ = read_index(limit, "vertex index", element_type_name(type), first + e);
       b.refs[first + e] = read_ref();
     }
     if (type == ElementType::Edge) edges_read_ = true;
   }
 
-  void read_index_list(std::vector<Index>& out, const char* what, std::int64_t limit) {
+  // what: "corner"; index_name: what its values index ("vertex index").
+  void read_index_list(std::vector<Index>& out, const char* what, const char* index_name, std::int64_t limit) {
     std::int64_t count = read_count(2, what);
     std::size_t first = out.size();
     out.resize(first + count);
-    std::string index_name = std::string(what) + " index";
-    for (std::int64_t i = 0; i < count; ++i) out[first + i] = read_index(limit, index_name.c_str(), first + i);
+    for (std::int64_t i = 0; i < count; ++i) out[first + i] = read_index(limit, index_name, what, first + i);
   }
 
   // Keywords pam does not keep (Normals, Tangents, Prisms, ...): everything up

@@ -160,15 +160,15 @@ class BinaryReader {
       return true;
     }
     if (code == medit::kCorners) {
-      read_index_list(mesh_.corners, "corner", vertex_limit());
+      read_index_list(mesh_.corners, "corner", "vertex index", vertex_limit());
       return true;
     }
     if (code == medit::kRequiredVertices) {
-      read_index_list(mesh_.required_vertices, "required vertex", vertex_limit());
+      read_index_list(mesh_.required_vertices, "required vertex", "vertex index", vertex_limit());
       return true;
     }
     if (code == medit::kRidges) {
-      read_index_list(mesh_.ridges, "ridge", edges_read_ ? mesh_.block(ElementType::Edge).size() : 0);
+      read_index_list(mesh_.ridges, "ridge", "edge index", edges_read_ ? mesh_.block(ElementType::Edge).size() : 0);
       return true;
     }
     if (code == medit::kVersionFormatted) fail_at(path_, keyword_at, "MeshVersionFormatted inside a binary file");
@@ -179,12 +179,13 @@ class BinaryReader {
 
   // A 1-based index at p in [1, limit] (limit 0: not known yet, checked by
   // check_read_mesh after the whole file), returned 0-based.
-  Index index_at(const char* p, std::size_t limit, const char* what) {
+  Index index_at(const char* p, std::size_t limit, const char* what, const char* item_name, std::size_t item) {
     const std::int64_t v = static_cast<std::int64_t>(load<typename L::Int, L::Swap>(p));
     const std::int64_t hi = limit ? static_cast<std::int64_t>(limit) : kMaxCount;
     if (v < 1 || v > hi) [[unlikely]]
       fail_at(path_, static_cast<std::size_t>(p - data_),
-              std::string(what) + " " + std::to_string(v) + " out of range [1, " +
+              std::string(item_name) + " " + std::to_string(item + 1) + ": " + what + " " + std::to_string(v) +
+                  " out of range [1, " +
                   (limit ? std::to_string(limit) : std::string("...")) + "] (MEDIT indices start at 1)");
     return static_cast<Index>(v - 1);
   }
@@ -235,7 +236,7 @@ class BinaryReader {
     Ref* r = b.refs.data() + first;
     const char* p = data_ + pos_;
     for (std::size_t e = 0; e < count; ++e) {
-      for (int k = 0; k < stride; ++k, p += sizeof(Int)) *n++ = index_at(p, limit, "vertex index");
+      for (int k = 0; k < stride; ++k, p += sizeof(Int)) *n++ = index_at(p, limit, "vertex index", element_type_name(type), first + e);
       r[e] = ref_at(p);
       p += sizeof(Int);
     }
@@ -243,14 +244,15 @@ class BinaryReader {
     if (type == ElementType::Edge) edges_read_ = true;
   }
 
-  void read_index_list(std::vector<Index>& out, const char* what, std::size_t limit) {
+  // what: "corner"; index_name: what its values index ("vertex index").
+  void read_index_list(std::vector<Index>& out, const char* what, const char* index_name, std::size_t limit) {
     using Int = typename L::Int;
     const std::size_t count = take_count(sizeof(Int), what);
     const std::size_t first = out.size();
     out.resize(first + count);
-    const std::string index_name = std::string(what) + " index";
     const char* p = data_ + pos_;
-    for (std::size_t i = 0; i < count; ++i, p += sizeof(Int)) out[first + i] = index_at(p, limit, index_name.c_str());
+    for (std::size_t i = 0; i < count; ++i, p += sizeof(Int))
+      out[first + i] = index_at(p, limit, index_name, what, first + i);
     pos_ += count * sizeof(Int);
   }
 

@@ -116,7 +116,7 @@ TEST(MeditAscii, RejectsMalformedInputNamingTheLine) {
   expect_bad_input([] { read_text("Dimension 3\n"); }, "MeshVersionFormatted", 1);
   expect_bad_input([] { read_text("\n\n"); }, "empty", 3);
   expect_bad_input([&] { read_text(head + "Edges\n1\n0 2 1\n"); }, "vertex index 0", 9);
-  expect_bad_input([&] { read_text(head + "Edges\n1\n1 3 1\n"); }, "vertex index 3 of item 1 out of range [1, 2]", 9);
+  expect_bad_input([&] { read_text(head + "Edges\n1\n1 3 1\n"); }, "edge 1: vertex index 3 out of range [1, 2]", 9);
   expect_bad_input([&] { read_text(head + "Edges\n2\n1 2 1000\n2 1"); }, "unexpected end of file", 10);
   expect_bad_input([&] { read_text(head + "Edges\n-1\n"); }, "negative", 8);
   expect_bad_input([&] { read_text(head + "Edges\n1000000000000\n1 2 0\n"); }, "does not fit", 8);
@@ -127,8 +127,8 @@ TEST(MeditAscii, RejectsMalformedInputNamingTheLine) {
   expect_bad_input([] { read_text("MeshVersionFormatted 2\nVertices\n1\n0 0 0 0\n"); }, "before Dimension", 2);
   expect_bad_input([] { read_text("MeshVersionFormatted 7\n"); }, "out of range", 1);
   expect_bad_input([] { read_text("MeshVersionFormatted 2\nDimension 4\n"); }, "Dimension", 2);
-  expect_bad_input([&] { read_text(head + "Corners\n1\n3\n"); }, "corner index 3", 9);
-  expect_bad_input([&] { read_text(head + "Edges\n1\n1 2 1\nRidges\n1\n2\n"); }, "ridge index 2", 12);
+  expect_bad_input([&] { read_text(head + "Corners\n1\n3\n"); }, "corner 1: vertex index 3", 9);
+  expect_bad_input([&] { read_text(head + "Edges\n1\n1 2 1\nRidges\n1\n2\n"); }, "ridge 1: edge index 2", 12);
   expect_bad_input([&] { read_text(head + "Edges\n1\n1 2 x\n"); }, "expected ref", 9);
   expect_bad_input([] { read_text(std::string("\x7f\x45LF\x01\x02", 6)); }, "MeshVersionFormatted", 1);
 }

@@ -193,7 +193,7 @@ TEST(MeditBinary, RejectsMalformedInputNamingTheByte) {
   std::memcpy(&inside[24], &at60, 4);
   expect_bad_input([&] { read_bytes(inside); }, "points inside");
 
-  expect_bad_input([] { read_bytes(triangle_v2(false, 0).str()); }, "byte 136: vertex index 0 out of range [1, 3]");
+  expect_bad_input([] { read_bytes(triangle_v2(false, 0).str()); }, "byte 136: triangle 1: vertex index 0 out of range [1, 3]");
   expect_bad_input([] { read_bytes(triangle_v2(false, 4).str()); }, "vertex index 4");
 
   Bytes huge;
