@@ -1,0 +1,64 @@
+#include "smooth/laplacian_sweep.h"
+
+namespace pam::smooth {
+namespace {
+
+// Which neighbours pull a node: a curve node follows its curve and vertex
+// neighbours, a surface node its boundary neighbours; a free node all.
+bool pulls(NodeMotion node, NodeMotion neighbour) {
+  switch (node) {
+    case NodeMotion::Curve: return neighbour == NodeMotion::Curve || neighbour == NodeMotion::Fixed;
+    case NodeMotion::Surface: return neighbour != NodeMotion::Free;
+    case NodeMotion::Free:
+    case NodeMotion::Fixed: break;
+  }
+  return true;
+}
+
+}  // namespace
+
+SweepResult laplacian_sweep(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
+                            const std::vector<std::uint8_t>& movable, double relaxation,
+                            LaplacianAcceptance acceptance) {
+  SweepResult result;
+  for (std::size_t i = 0; i < movable.size(); ++i) {
+    const Index node = static_cast<Index>(i);
+    if (!movable[i]) continue;
+    const NodeMotion motion = constraints.motion(node);
+    if (motion == NodeMotion::Fixed) continue;
+    std::size_t count = 0;
+    const Index* nbrs = domain.neighbours_of(node, &count);
+    Vec3 sum{0, 0, 0};
+    std::size_t used = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+      if (!pulls(motion, constraints.motion(nbrs[k]))) continue;
+      sum = sum + to_vec3(mesh.point(nbrs[k]));
+      ++used;
+    }
+    if (used == 0) {
+      for (std::size_t k = 0; k < count; ++k) sum = sum + to_vec3(mesh.point(nbrs[k]));
+      used = count;
+    }
+    if (used == 0) continue;
+    const Vec3 old = to_vec3(mesh.point(node));
+    const Vec3 centroid = (1.0 / static_cast<double>(used)) * sum;
+    const Vec3 target = constrained_position(mesh, domain, constraints, node, old + relaxation * (centroid - old));
+    if (target == old) continue;
+
+    const PatchShape before = patch_shape(mesh, domain, node);
+    place(mesh, node, target);
+    const PatchShape after = patch_shape(mesh, domain, node);
+    bool keep = after.invalid <= before.invalid;
+    if (keep && acceptance == LaplacianAcceptance::ImproveWorst)
+      keep = after.worst_mean_ratio > before.worst_mean_ratio;
+    if (!keep) {
+      place(mesh, node, old);
+      continue;
+    }
+    ++result.nodes_moved;
+    result.max_displacement = std::max(result.max_displacement, norm(target - old));
+  }
+  return result;
+}
+
+}  // namespace pam::smooth

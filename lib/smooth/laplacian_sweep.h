@@ -1,0 +1,29 @@
+#pragma once
+// Laplacian smoothing: each node moves towards the centroid of its edge
+// neighbours (Gauss-Seidel, in node index order, so a sweep is
+// deterministic and uses the newest positions). A boundary node averages
+// only its boundary neighbours (so a face node is not pulled into the
+// volume) and is projected back onto its entity.
+
+#include <cstdint>
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "smooth/node_constraints.h"
+#include "smooth/node_patch.h"
+#include "smooth/smoothing_domain.h"
+
+namespace pam::smooth {
+
+enum class LaplacianAcceptance {
+  KeepValid,     // plain Laplacian: keep a move unless it inverts an element
+  ImproveWorst,  // smart Laplacian: keep it only if the patch's worst mean ratio rises
+};
+
+// movable: #nodes flags; only nodes with a nonzero flag move.
+// relaxation: fraction of the way to the centroid, in (0, 1].
+SweepResult laplacian_sweep(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
+                            const std::vector<std::uint8_t>& movable, double relaxation,
+                            LaplacianAcceptance acceptance);
+
+}  // namespace pam::smooth

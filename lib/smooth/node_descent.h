@@ -1,0 +1,35 @@
+#pragma once
+// Line-searched steepest descent for one node: the step shared by the
+// optimisation and untangling kernels. The node moves in its move basis
+// (tangent space for a boundary node) and every trial point is projected
+// back onto its entity before the objective is evaluated, so the descent
+// sees the constrained objective and never leaves the geometry.
+
+#include <functional>
+
+#include "mesh/mesh.h"
+#include "smooth/node_constraints.h"
+#include "smooth/smoothing_domain.h"
+
+namespace pam::smooth {
+
+struct DescentOptions {
+  int max_steps = 8;             // descent steps per call
+  double first_step = 0.25;      // first trial step, times the patch length
+  int max_halvings = 30;         // backtracking limit per step
+  double difference_step = 1e-6; // central-difference step, times the patch length
+  double min_decrease = 1e-10;   // relative decrease below which a step stops the descent
+};
+
+struct DescentResult {
+  Vec3 position{0, 0, 0};  // best constrained position found
+  double value = 0;        // objective there
+  bool improved = false;   // strictly better than the start
+};
+
+// objective: evaluated with the node placed at the trial position (the mesh
+// is written, then restored: on return the node is where it started).
+DescentResult descend(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints, Index node,
+                      const std::function<double()>& objective, const DescentOptions& options = {});
+
+}  // namespace pam::smooth

@@ -1,0 +1,28 @@
+#pragma once
+// Optimisation-based local smoothing (Knupp; Freitag & Plassmann): each node
+// in turn moves to lower the sum of squared inverse mean ratios of its
+// patch, a barrier that is infinite once a corner flattens, by line-searched
+// steepest descent in its tangent space (node_descent.h). A move is kept
+// only if the exact orientation test passes and the patch's worst mean
+// ratio does not drop, so the mesh's worst element never gets worse.
+
+#include <cstdint>
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "smooth/node_constraints.h"
+#include "smooth/node_descent.h"
+#include "smooth/node_patch.h"
+#include "smooth/smoothing_domain.h"
+
+namespace pam::smooth {
+
+// The objective the sweep minimises for `node` at its current position.
+double patch_distortion(const Mesh& mesh, const SmoothingDomain& domain, Index node);
+
+// movable: #nodes flags. Nodes whose patch holds an inverted element are
+// left to untangling_sweep.
+SweepResult optimization_sweep(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
+                               const std::vector<std::uint8_t>& movable, const DescentOptions& options = {});
+
+}  // namespace pam::smooth

@@ -1,0 +1,126 @@
+#include "smooth/smooth.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+#include "smooth/laplacian_sweep.h"
+#include "smooth/optimization_sweep.h"
+#include "smooth/smoothing_region.h"
+#include "smooth/untangling_sweep.h"
+
+namespace pam::smooth {
+namespace {
+
+void check_options(const SmoothOptions& o) {
+  auto bad = [](const std::string& why) { throw_bad_input("bad smoothing option", "", 0, why); };
+  if (o.iterations < 0) bad("iterations must be >= 0, got " + std::to_string(o.iterations));
+  if (o.untangling_iterations < 0)
+    bad("untangling iterations must be >= 0, got " + std::to_string(o.untangling_iterations));
+  if (!(o.relaxation > 0 && o.relaxation <= 1)) bad("relaxation must be in (0, 1], got " + std::to_string(o.relaxation));
+  if (o.layers < 0) bad("layers must be >= 0, got " + std::to_string(o.layers));
+}
+
+}  // namespace
+
+const char* smooth_method_name(SmoothMethod m) {
+  switch (m) {
+    case SmoothMethod::Laplace: return "laplace";
+    case SmoothMethod::Smart: return "smart";
+    case SmoothMethod::Optimize: return "optimize";
+  }
+  return "?";
+}
+
+std::optional<SmoothMethod> smooth_method_from_name(const std::string& name) {
+  for (SmoothMethod m : {SmoothMethod::Laplace, SmoothMethod::Smart, SmoothMethod::Optimize})
+    if (name == smooth_method_name(m)) return m;
+  return std::nullopt;
+}
+
+QualitySummary quality_summary(const Mesh& mesh, const SmoothingDomain& domain) {
+  QualitySummary s;
+  s.elements = domain.element_count();
+  double sum = 0;
+  double worst = std::numeric_limits<double>::infinity();
+  for (std::size_t e = 0; e < s.elements; ++e) {
+    const ElementView v = domain.view(mesh, e);
+    const double q = mean_ratio(mesh, domain.frame(), v);
+    worst = std::min(worst, q);
+    sum += q;
+    if (!is_valid(mesh, domain.frame(), v)) ++s.inverted;
+  }
+  s.worst_mean_ratio = s.elements ? worst : 0;
+  s.mean_mean_ratio = s.elements ? sum / static_cast<double>(s.elements) : 0;
+  return s;
+}
+
+SmoothReport smooth(Mesh& mesh, const NodeConstraints& constraints, const SmoothOptions& options) {
+  check_options(options);
+  const auto started = std::chrono::steady_clock::now();
+  const SmoothingDomain domain(mesh, constraints);
+  SmoothReport report;
+  report.method = options.method;
+  report.frame = domain.frame();
+  report.before = quality_summary(mesh, domain);
+
+  std::vector<std::uint8_t> selected(domain.element_count(), 1);
+  if (!options.poor_cells.empty()) {
+    selected = grow_by_layers(mesh, domain, domain_elements_from_cells(mesh, domain, options.poor_cells),
+                              options.layers);
+  } else if (options.only_below_mean_ratio) {
+    selected = grow_by_layers(mesh, domain, elements_below_mean_ratio(mesh, domain, *options.only_below_mean_ratio),
+                              options.layers);
+  }
+  report.elements_selected = static_cast<std::size_t>(std::count(selected.begin(), selected.end(), 1));
+
+  std::vector<std::uint8_t> movable = nodes_of_elements(mesh, domain, selected);
+  const std::vector<std::uint8_t> used =
+      nodes_of_elements(mesh, domain, std::vector<std::uint8_t>(domain.element_count(), 1));
+  for (std::size_t n = 0; n < movable.size(); ++n) {
+    const NodeMotion m = constraints.motion(static_cast<Index>(n));
+    if (used[n]) ++report.nodes_by_motion[static_cast<int>(m)];
+    if (m == NodeMotion::Fixed) movable[n] = 0;
+    if (movable[n]) ++report.nodes_movable;
+  }
+  const std::vector<double> input_coords = mesh.coords;
+
+  std::size_t inverted = report.before.inverted;
+  for (int sweep = 0; sweep < options.untangling_iterations && inverted > 0; ++sweep) {
+    const SweepResult r = untangling_sweep(mesh, domain, constraints, movable);
+    ++report.untangling_sweeps;
+    if (r.nodes_moved == 0) break;
+    inverted = quality_summary(mesh, domain).inverted;
+  }
+
+  for (int sweep = 0; sweep < options.iterations; ++sweep) {
+    SweepResult r;
+    switch (options.method) {
+      case SmoothMethod::Laplace:
+        r = laplacian_sweep(mesh, domain, constraints, movable, options.relaxation, LaplacianAcceptance::KeepValid);
+        break;
+      case SmoothMethod::Smart:
+        r = laplacian_sweep(mesh, domain, constraints, movable, options.relaxation,
+                            LaplacianAcceptance::ImproveWorst);
+        break;
+      case SmoothMethod::Optimize: r = optimization_sweep(mesh, domain, constraints, movable); break;
+    }
+    ++report.sweeps;
+    if (r.nodes_moved == 0) break;
+  }
+
+  for (std::size_t n = 0; n < mesh.node_count(); ++n)
+    for (int k = 0; k < 3; ++k)
+      if (mesh.coords[3 * n + k] != input_coords[3 * n + k]) {
+        ++report.nodes_moved;
+        break;
+      }
+  report.after = quality_summary(mesh, domain);
+  if (options.measure_time)
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return report;
+}
+
+}  // namespace pam::smooth

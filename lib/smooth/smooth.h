@@ -1,0 +1,75 @@
+#pragma once
+// Smoothing (§4.2): better node positions, same connectivity. The driver
+// builds the smoothing domain, untangles inverted elements first (any
+// method), then runs the chosen method's sweeps until a sweep moves nothing
+// or the sweep budget is spent, and reports quality before and after.
+//
+// Guarantees (each checked per move with exact orientation predicates):
+// a valid input never gains an inverted element; the count of inverted
+// elements never rises; Fixed nodes never move; Curve and Surface nodes
+// that move land on their entity's projection. Same input, same output:
+// nodes are visited in index order and nothing is random.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "smooth/node_constraints.h"
+#include "smooth/smoothing_domain.h"
+
+namespace pam::smooth {
+
+enum class SmoothMethod {
+  Laplace,   // global Laplacian, moves that would invert are refused
+  Smart,     // smart Laplacian: a move is kept only if the patch's worst element improves
+  Optimize,  // local optimisation of the mean ratio (optimization_sweep.h)
+};
+
+// "laplace", "smart", "optimize".
+const char* smooth_method_name(SmoothMethod m);
+std::optional<SmoothMethod> smooth_method_from_name(const std::string& name);
+
+struct SmoothOptions {
+  SmoothMethod method = SmoothMethod::Optimize;
+  int iterations = 10;           // sweeps of the method
+  int untangling_iterations = 50;  // sweeps of untangling, while inverted elements remain
+  double relaxation = 0.5;       // Laplacian: fraction of the way to the centroid, (0, 1]
+  // Only the poor region: elements below this mean ratio (and inverted ones)...
+  std::optional<double> only_below_mean_ratio;
+  // ...or, for other metrics, one flag per mesh element in cell-data order.
+  std::vector<std::uint8_t> poor_cells;
+  int layers = 0;                // rings of elements added around the poor region
+  bool measure_time = false;     // timings only on request (deterministic reports)
+};
+
+struct QualitySummary {
+  std::size_t elements = 0;
+  std::size_t inverted = 0;   // failing the exact orientation test
+  double worst_mean_ratio = 0;
+  double mean_mean_ratio = 0;
+};
+
+struct SmoothReport {
+  SmoothMethod method = SmoothMethod::Optimize;
+  OrientationFrame frame = OrientationFrame::Volume;
+  int sweeps = 0;             // method sweeps run
+  int untangling_sweeps = 0;  // untangling sweeps run
+  std::size_t nodes_moved = 0;        // nodes whose final position differs from the input
+  std::size_t nodes_movable = 0;      // nodes that were allowed to move
+  std::size_t elements_selected = 0;  // elements of the region (all, without a region)
+  std::array<std::size_t, 4> nodes_by_motion{};  // fixed, curve, surface, free (nodes of elements)
+  QualitySummary before, after;
+  std::optional<double> seconds;  // only with SmoothOptions::measure_time
+};
+
+QualitySummary quality_summary(const Mesh& mesh, const SmoothingDomain& domain);
+
+// Smooths mesh in place. Throws BadInput for a mesh without elements of
+// dimension 2 or 3, a bad option (iterations < 0, relaxation outside (0, 1],
+// layers < 0) or poor_cells of the wrong length.
+SmoothReport smooth(Mesh& mesh, const NodeConstraints& constraints, const SmoothOptions& options);
+
+}  // namespace pam::smooth

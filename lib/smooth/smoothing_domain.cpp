@@ -1,0 +1,146 @@
+#include "smooth/smoothing_domain.h"
+
+#include <algorithm>
+#include <map>
+#include <utility>
+
+#include "core/error.h"
+
+namespace pam::smooth {
+namespace {
+
+// Element edges as local node pairs, VTK order.
+const std::vector<std::pair<int, int>>& local_edges(ElementType t) {
+  static const std::vector<std::pair<int, int>> tri = {{0, 1}, {1, 2}, {2, 0}};
+  static const std::vector<std::pair<int, int>> quad = {{0, 1}, {1, 2}, {2, 3}, {3, 0}};
+  static const std::vector<std::pair<int, int>> tet = {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}};
+  static const std::vector<std::pair<int, int>> hex = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
+                                                       {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  static const std::vector<std::pair<int, int>> none;
+  switch (t) {
+    case ElementType::Triangle: return tri;
+    case ElementType::Quadrilateral: return quad;
+    case ElementType::Tetrahedron: return tet;
+    case ElementType::Hexahedron: return hex;
+    case ElementType::Edge: break;
+  }
+  return none;
+}
+
+// The element's own normal: Newell's formula, robust for warped quads.
+Vec3 geometric_normal(const Mesh& mesh, const DomainElement& de) {
+  const ElementBlock& b = mesh.block(de.type);
+  const Index* v = b.element(de.index);
+  const int n = b.stride();
+  Vec3 s{0, 0, 0};
+  for (int i = 0; i < n; ++i) s = s + cross(to_vec3(mesh.point(v[i])), to_vec3(mesh.point(v[(i + 1) % n])));
+  return normalized(s);
+}
+
+}  // namespace
+
+SmoothingDomain::SmoothingDomain(const Mesh& mesh, const NodeConstraints& constraints) {
+  const int top = mesh.top_dimension();
+  if (top < 2)
+    throw_bad_input("cannot smooth mesh", "", 0,
+                    "it has no triangles, quadrilaterals, tetrahedra or hexahedra");
+  frame_ = top == 3 ? OrientationFrame::Volume
+                    : (mesh.dimension == 2 ? OrientationFrame::Plane : OrientationFrame::Surface);
+  for (ElementType t : kAllElementTypes) {
+    if (element_dimension(t) != top) continue;
+    const ElementBlock& b = mesh.block(t);
+    for (std::size_t i = 0; i < b.size(); ++i) elements_.push_back({t, static_cast<Index>(i)});
+  }
+
+  const std::size_t nodes = mesh.node_count();
+  node2elems_offsets_.assign(nodes + 1, 0);
+  for (const DomainElement& de : elements_) {
+    const ElementBlock& b = mesh.block(de.type);
+    const Index* v = b.element(de.index);
+    for (int k = 0; k < b.stride(); ++k) ++node2elems_offsets_[v[k] + 1];
+  }
+  for (std::size_t n = 0; n < nodes; ++n) node2elems_offsets_[n + 1] += node2elems_offsets_[n];
+  node2elems_.resize(node2elems_offsets_.back());
+  std::vector<Index> fill(node2elems_offsets_.begin(), node2elems_offsets_.end() - 1);
+  for (std::size_t e = 0; e < elements_.size(); ++e) {
+    const ElementBlock& b = mesh.block(elements_[e].type);
+    const Index* v = b.element(elements_[e].index);
+    for (int k = 0; k < b.stride(); ++k) node2elems_[fill[v[k]]++] = static_cast<Index>(e);
+  }
+
+  // Edge neighbours, sorted and unique per node, so that every sweep visits
+  // them in the same order.
+  std::vector<std::vector<Index>> neighbours(nodes);
+  for (const DomainElement& de : elements_) {
+    const ElementBlock& b = mesh.block(de.type);
+    const Index* v = b.element(de.index);
+    for (const auto& [i, j] : local_edges(de.type)) {
+      neighbours[v[i]].push_back(v[j]);
+      neighbours[v[j]].push_back(v[i]);
+    }
+  }
+  node2neighbours_offsets_.assign(nodes + 1, 0);
+  for (std::size_t n = 0; n < nodes; ++n) {
+    auto& list = neighbours[n];
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    node2neighbours_offsets_[n + 1] = node2neighbours_offsets_[n] + static_cast<Index>(list.size());
+    node2neighbours_.insert(node2neighbours_.end(), list.begin(), list.end());
+  }
+
+  if (frame_ != OrientationFrame::Surface) return;
+  // Reference normals: the surface's normal where the element has Surface
+  // nodes, aligned with the first one so that an unoriented normal field
+  // does not cancel itself out.
+  normals_.resize(elements_.size());
+  std::vector<std::uint8_t> from_surface(elements_.size(), 0);
+  std::map<Ref, double> agreement_by_ref;  // sum of sign(geometric . surface) per face ref
+  for (std::size_t e = 0; e < elements_.size(); ++e) {
+    const ElementBlock& b = mesh.block(elements_[e].type);
+    const Index* v = b.element(elements_[e].index);
+    Vec3 sum{0, 0, 0};
+    bool any = false;
+    for (int k = 0; k < b.stride(); ++k) {
+      if (constraints.motion(v[k]) != NodeMotion::Surface) continue;
+      Vec3 n = normalized(constraints.direction(v[k], to_vec3(mesh.point(v[k]))));
+      if (any && dot(n, sum) < 0) n = -1.0 * n;
+      sum = sum + n;
+      any = true;
+    }
+    const Vec3 own = geometric_normal(mesh, elements_[e]);
+    if (any && norm(sum) > 0) {
+      normals_[e] = normalized(sum);
+      from_surface[e] = 1;
+      agreement_by_ref[b.refs[elements_[e].index]] += dot(own, normals_[e]) >= 0 ? 1.0 : -1.0;
+    } else {
+      normals_[e] = own;
+    }
+  }
+  for (std::size_t e = 0; e < elements_.size(); ++e) {
+    if (!from_surface[e]) continue;
+    const Ref r = mesh.block(elements_[e].type).refs[elements_[e].index];
+    if (agreement_by_ref[r] < 0) normals_[e] = -1.0 * normals_[e];
+  }
+}
+
+ElementView SmoothingDomain::view(const Mesh& mesh, std::size_t e) const {
+  ElementView v;
+  v.type = elements_[e].type;
+  v.nodes = mesh.block(v.type).element(elements_[e].index);
+  if (!normals_.empty()) v.normal = normals_[e];
+  return v;
+}
+
+const Index* SmoothingDomain::elements_of(Index node, std::size_t* count) const {
+  const Index b = node2elems_offsets_[node], e = node2elems_offsets_[node + 1];
+  *count = static_cast<std::size_t>(e - b);
+  return node2elems_.data() + b;
+}
+
+const Index* SmoothingDomain::neighbours_of(Index node, std::size_t* count) const {
+  const Index b = node2neighbours_offsets_[node], e = node2neighbours_offsets_[node + 1];
+  *count = static_cast<std::size_t>(e - b);
+  return node2neighbours_.data() + b;
+}
+
+}  // namespace pam::smooth

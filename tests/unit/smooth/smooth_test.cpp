@@ -1,0 +1,212 @@
+#include "smooth/smooth.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "smooth/smoothing_fixtures.h"
+
+namespace pam::smooth {
+namespace {
+
+using testing::BoxConstraints;
+
+Mesh grid(ElementType type, int n) {
+  return element_dimension(type) == 3 ? testing::cube_grid(n, type) : testing::square_grid(n, type);
+}
+
+constexpr SmoothMethod kMethods[] = {SmoothMethod::Laplace, SmoothMethod::Smart, SmoothMethod::Optimize};
+constexpr ElementType kTypes[] = {ElementType::Tetrahedron, ElementType::Hexahedron, ElementType::Triangle,
+                                  ElementType::Quadrilateral};
+
+TEST(SmoothSmooth, MethodNamesRoundTrip) {
+  for (SmoothMethod m : kMethods) EXPECT_EQ(smooth_method_from_name(smooth_method_name(m)), m);
+  EXPECT_FALSE(smooth_method_from_name("laplacian").has_value());
+}
+
+// Property: from a valid input no method produces an inverted element, the
+// worst mean ratio does not drop (smart, optimize), Fixed nodes stay and
+// boundary nodes stay on their walls; over several seeds.
+TEST(SmoothSmooth, NeverInvertsAValidInput) {
+  for (ElementType type : kTypes)
+    for (unsigned seed : {1u, 2u, 3u, 4u}) {
+      const int n = element_dimension(type) == 3 ? 3 : 5;
+      Mesh input = grid(type, n);
+      const BoxConstraints box(input);
+      testing::perturb(input, box, 1.0 / n, 0.45, seed);
+      for (SmoothMethod method : kMethods) {
+        Mesh m = input;
+        SmoothOptions o;
+        o.method = method;
+        o.iterations = 4;
+        const SmoothReport r = smooth(m, box, o);
+        ASSERT_EQ(r.before.inverted, 0u);
+        EXPECT_EQ(r.after.inverted, 0u) << element_type_name(type) << " " << smooth_method_name(method) << " " << seed;
+        if (method != SmoothMethod::Laplace) {
+          EXPECT_GE(r.after.worst_mean_ratio, r.before.worst_mean_ratio);
+        }
+        for (Index v = 0; v < static_cast<Index>(m.node_count()); ++v) {
+          EXPECT_TRUE(box.holds(v, m.point(v)));
+          if (box.motion(v) == NodeMotion::Fixed) {
+            for (int k = 0; k < 3; ++k) EXPECT_EQ(m.point(v)[k], input.point(v)[k]);
+          }
+        }
+      }
+    }
+}
+
+TEST(SmoothSmooth, OptimizeImprovesEveryElementType) {
+  for (ElementType type : kTypes) {
+    const int n = element_dimension(type) == 3 ? 4 : 6;
+    Mesh m = grid(type, n);
+    const BoxConstraints box(m);
+    testing::perturb(m, box, 1.0 / n, 0.4, 99);
+    const SmoothReport r = smooth(m, box, {});
+    EXPECT_GT(r.after.worst_mean_ratio, r.before.worst_mean_ratio + 0.05) << element_type_name(type);
+    EXPECT_GT(r.after.mean_mean_ratio, r.before.mean_mean_ratio) << element_type_name(type);
+    EXPECT_GT(r.nodes_moved, 0u);
+    EXPECT_LE(r.nodes_moved, r.nodes_movable);
+  }
+}
+
+TEST(SmoothSmooth, IdenticalAcrossRuns) {
+  for (SmoothMethod method : kMethods) {
+    Mesh a = testing::cube_grid(3, ElementType::Tetrahedron);
+    const BoxConstraints box(a);
+    testing::perturb(a, box, 1.0 / 3, 0.4, 17);
+    Mesh b = a;
+    SmoothOptions o;
+    o.method = method;
+    const SmoothReport ra = smooth(a, box, o);
+    const SmoothReport rb = smooth(b, box, o);
+    EXPECT_EQ(a.coords, b.coords);  // bit for bit
+    EXPECT_EQ(ra.nodes_moved, rb.nodes_moved);
+    EXPECT_EQ(ra.after.worst_mean_ratio, rb.after.worst_mean_ratio);
+    EXPECT_FALSE(ra.seconds.has_value());
+  }
+}
+
+TEST(SmoothSmooth, UntanglesAndReportsIt) {
+  Mesh m = testing::cube_grid(4, ElementType::Hexahedron);
+  const BoxConstraints box(m);
+  m.point(testing::grid_node(4, 2, 2, 2))[2] += 0.4;  // through the layer above
+  const SmoothReport r = smooth(m, box, {});
+  EXPECT_GT(r.before.inverted, 0u);
+  EXPECT_EQ(r.after.inverted, 0u);
+  EXPECT_GT(r.untangling_sweeps, 0);
+  EXPECT_GT(r.after.worst_mean_ratio, 0.0);
+}
+
+TEST(SmoothSmooth, ReportsWhatCannotBeUntangled) {
+  // Every node of this single tet is a corner of the box: nothing may move.
+  Mesh m = testing::cube_grid(1, ElementType::Tetrahedron);
+  std::swap(m.block(ElementType::Tetrahedron).element(0)[1], m.block(ElementType::Tetrahedron).element(0)[2]);
+  const BoxConstraints box(m);
+  const SmoothReport r = smooth(m, box, {});
+  EXPECT_EQ(r.before.inverted, 1u);
+  EXPECT_EQ(r.after.inverted, 1u);
+  EXPECT_EQ(r.nodes_moved, 0u);
+  EXPECT_EQ(r.nodes_movable, 0u);
+}
+
+TEST(SmoothSmooth, SphereSurfaceStaysOnTheSphere) {
+  Mesh m = testing::sphere_mesh(5);
+  const testing::SphereConstraints sphere({0, 1, 2});
+  testing::perturb(m, sphere, 0.25, 0.4, 8);
+  for (SmoothMethod method : kMethods) {
+    Mesh s = m;
+    SmoothOptions o;
+    o.method = method;
+    const SmoothReport r = smooth(s, sphere, o);
+    EXPECT_EQ(r.frame, OrientationFrame::Surface);
+    EXPECT_EQ(r.after.inverted, 0u);
+    EXPECT_GT(r.after.mean_mean_ratio, r.before.mean_mean_ratio) << smooth_method_name(method);
+    for (Index v = 0; v < static_cast<Index>(s.node_count()); ++v) EXPECT_NEAR(norm(to_vec3(s.point(v))), 1.0, 1e-14);
+    for (Index v = 0; v < 3; ++v) EXPECT_EQ(to_vec3(s.point(v)), to_vec3(m.point(v)));
+  }
+}
+
+TEST(SmoothSmooth, DiskBoundaryStaysOnTheCircle) {
+  Mesh m = testing::disk_grid(8, ElementType::Triangle);
+  const testing::CircleConstraints circle(m);
+  const SmoothReport r = smooth(m, circle, {});
+  EXPECT_EQ(r.after.inverted, 0u);
+  EXPECT_GT(r.after.worst_mean_ratio, r.before.worst_mean_ratio);
+  EXPECT_EQ(r.nodes_by_motion[static_cast<int>(NodeMotion::Curve)], 32u);
+  for (Index v = 0; v < static_cast<Index>(m.node_count()); ++v)
+    if (circle.motion(v) == NodeMotion::Curve) {
+      EXPECT_NEAR(std::hypot(m.point(v)[0], m.point(v)[1]), 1.0, 1e-14);
+    }
+}
+
+// Nodes of the 10x10 quad grid outside the 5x5 block of nodes centred on
+// node (5, 5) must not move.
+void expect_only_centre_moved(const Mesh& m, const Mesh& input) {
+  for (Index v = 0; v < static_cast<Index>(m.node_count()); ++v) {
+    const int i = v % 11, j = v / 11;
+    if (std::abs(i - 5) > 2 || std::abs(j - 5) > 2) {
+      EXPECT_EQ(to_vec3(m.point(v)), to_vec3(input.point(v)));
+    }
+  }
+}
+
+Mesh grid_with_a_bad_node() {
+  Mesh m = testing::square_grid(10, ElementType::Quadrilateral);
+  const Index bad = testing::grid_node(10, 5, 5);
+  m.point(bad)[0] += 0.07;
+  m.point(bad)[1] += 0.06;
+  return m;
+}
+
+TEST(SmoothSmooth, PoorCellsAndLayersBoundTheRegion) {
+  Mesh m = grid_with_a_bad_node();
+  const BoxConstraints box(m);
+  const Mesh input = m;
+  SmoothOptions o;
+  o.poor_cells.assign(m.element_count(), 0);
+  for (int q : {44, 45, 54, 55}) o.poor_cells[q] = 1;  // the 4 quads around node (5, 5)
+  o.layers = 1;
+  const SmoothReport r = smooth(m, box, o);
+  EXPECT_EQ(r.elements_selected, 16u);
+  EXPECT_EQ(r.nodes_movable, 25u);
+  EXPECT_GT(r.after.worst_mean_ratio, r.before.worst_mean_ratio);
+  expect_only_centre_moved(m, input);
+}
+
+TEST(SmoothSmooth, OnlyBelowMovesOnlyThePoorRegion) {
+  Mesh m = grid_with_a_bad_node();
+  const BoxConstraints box(m);
+  const Mesh input = m;
+  SmoothOptions o;
+  o.only_below_mean_ratio = 0.6;
+  o.layers = 1;
+  const SmoothReport r = smooth(m, box, o);
+  EXPECT_GE(r.elements_selected, 9u);
+  EXPECT_LE(r.elements_selected, 16u);
+  EXPECT_GT(r.after.worst_mean_ratio, r.before.worst_mean_ratio);
+  expect_only_centre_moved(m, input);
+}
+
+TEST(SmoothSmooth, TimingOnlyWhenAsked) {
+  Mesh m = testing::square_grid(3, ElementType::Triangle);
+  const BoxConstraints box(m);
+  SmoothOptions o;
+  o.measure_time = true;
+  EXPECT_TRUE(smooth(m, box, o).seconds.has_value());
+}
+
+TEST(SmoothSmooth, BadOptionsAreBadInput) {
+  Mesh m = testing::square_grid(2, ElementType::Triangle);
+  const BoxConstraints box(m);
+  SmoothOptions o;
+  o.iterations = -1;
+  EXPECT_THROW(smooth(m, box, o), pam::Error);
+  o = {};
+  o.relaxation = 0;
+  EXPECT_THROW(smooth(m, box, o), pam::Error);
+  o = {};
+  o.layers = -2;
+  EXPECT_THROW(smooth(m, box, o), pam::Error);
+}
+
+}  // namespace
+}  // namespace pam::smooth

@@ -1,0 +1,77 @@
+#include "smooth/smoothing_domain.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "smooth/smoothing_fixtures.h"
+
+namespace pam::smooth {
+namespace {
+
+using testing::cube_grid;
+using testing::grid_node;
+using testing::sphere_mesh;
+using testing::square_grid;
+
+TEST(SmoothSmoothingDomain, HexGridAdjacency) {
+  const Mesh m = cube_grid(2, ElementType::Hexahedron);
+  const FreeExceptListed all_free({});
+  const SmoothingDomain d(m, all_free);
+  EXPECT_EQ(d.frame(), OrientationFrame::Volume);
+  EXPECT_EQ(d.element_count(), 8u);
+  std::size_t count = 0;
+  const Index centre = grid_node(2, 1, 1, 1);
+  d.elements_of(centre, &count);
+  EXPECT_EQ(count, 8u);
+  const Index* nbrs = d.neighbours_of(centre, &count);
+  ASSERT_EQ(count, 6u);
+  for (std::size_t i = 1; i < count; ++i) EXPECT_LT(nbrs[i - 1], nbrs[i]);
+  d.elements_of(grid_node(2, 0, 0, 0), &count);
+  EXPECT_EQ(count, 1u);
+}
+
+TEST(SmoothSmoothingDomain, FramesFollowTheMesh) {
+  const FreeExceptListed all_free({});
+  EXPECT_EQ(SmoothingDomain(square_grid(2, ElementType::Triangle), all_free).frame(), OrientationFrame::Plane);
+  EXPECT_EQ(SmoothingDomain(cube_grid(1, ElementType::Tetrahedron), all_free).frame(), OrientationFrame::Volume);
+  EXPECT_EQ(SmoothingDomain(sphere_mesh(2), testing::SphereConstraints()).frame(), OrientationFrame::Surface);
+}
+
+TEST(SmoothSmoothingDomain, TetsAreMeasuredNotTheirBoundaryTriangles) {
+  Mesh m = cube_grid(1, ElementType::Tetrahedron);
+  const Index face[3] = {0, 1, 2};
+  m.block(ElementType::Triangle).add(face, 5);
+  const SmoothingDomain d(m, FreeExceptListed({}));
+  EXPECT_EQ(d.element_count(), 6u);
+  for (std::size_t e = 0; e < d.element_count(); ++e) EXPECT_EQ(d.element(e).type, ElementType::Tetrahedron);
+}
+
+struct InwardSphere : testing::SphereConstraints {
+  Vec3 direction(Index, const Vec3& p) const override { return -1.0 * normalized(p); }
+};
+
+TEST(SmoothSmoothingDomain, SurfaceNormalsAgreeWithMostElements) {
+  Mesh m = sphere_mesh(3);
+  // Flip one triangle: with an outward sphere normal field it must be the
+  // only one found inverted, whichever sign the normal field has.
+  Index* t = m.block(ElementType::Triangle).element(4);
+  std::swap(t[1], t[2]);
+  const SmoothingDomain d(m, testing::SphereConstraints());
+  EXPECT_EQ(testing::inverted_count(m, d), 1u);
+  EXPECT_FALSE(is_valid(m, d.frame(), d.view(m, 4)));
+  const SmoothingDomain inward(m, InwardSphere());
+  EXPECT_EQ(testing::inverted_count(m, inward), 1u);
+  EXPECT_FALSE(is_valid(m, inward.frame(), inward.view(m, 4)));
+}
+
+TEST(SmoothSmoothingDomain, MeshWithoutCellsIsBadInput) {
+  Mesh m;
+  m.add_node(0, 0, 0);
+  m.add_node(1, 0, 0);
+  const Index e[2] = {0, 1};
+  m.block(ElementType::Edge).add(e, 1);
+  EXPECT_THROW(SmoothingDomain(m, FreeExceptListed({})), pam::Error);
+}
+
+}  // namespace
+}  // namespace pam::smooth
