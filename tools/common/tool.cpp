@@ -15,7 +15,7 @@ namespace pam::cli {
 void add_common_flags(CLI::App& app, CommonOptions& o, CommonFlags which) {
   auto* in = app.add_option("-i,--input", o.inputs, which.many_inputs ? "input mesh (repeat to compare)" : "input mesh");
   if (!which.many_inputs) in->expected(1);
-  in->required();
+  if (which.input_required) in->required();
   if (which.output) app.add_option("-o,--output", o.output, "output file; its extension picks the format");
   app.add_option("-f,--format", o.format, "output format: mesh, meshb, vtk (default: by extension)");
   app.add_option("--input-format", o.input_format, "input format: mesh, meshb, vtk, msh (default: by extension)");

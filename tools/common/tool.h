@@ -31,6 +31,7 @@ struct CommonFlags {
   bool output = true;       // tool takes -o
   bool model = true;        // tool takes --model
   bool many_inputs = false; // -i may repeat
+  bool input_required = true; // false: the tool checks itself (e.g. quality --list-metrics needs no input)
 };
 
 void add_common_flags(CLI::App& app, CommonOptions& options, CommonFlags which = {});

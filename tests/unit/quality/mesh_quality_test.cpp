@@ -1,0 +1,158 @@
+#include "quality/mesh_quality.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "quality/quality_report.h"
+
+namespace pam {
+namespace {
+
+// Two tets sharing a face, one of them inverted, plus a boundary triangle.
+Mesh two_tets(bool invert_second) {
+  Mesh m;
+  m.add_node(0, 0, 0);
+  m.add_node(1, 0, 0);
+  m.add_node(0, 1, 0);
+  m.add_node(0, 0, 1);
+  m.add_node(0.4, 0.4, -1);
+  const Index t1[4] = {0, 1, 2, 3};
+  const Index t2a[4] = {0, 2, 1, 4};
+  const Index t2b[4] = {0, 1, 2, 4};
+  m.block(ElementType::Tetrahedron).add(t1, 1);
+  m.block(ElementType::Tetrahedron).add(invert_second ? t2b : t2a, 2);
+  const Index tri[3] = {0, 1, 3};
+  m.block(ElementType::Triangle).add(tri, 7);
+  return m;
+}
+
+TEST(QualityMeshQuality, CountsInvertedElementsPerType) {
+  const MeshQuality ok = mesh_quality(two_tets(false), {});
+  EXPECT_EQ(ok.inverted, 0u);
+  const MeshQuality bad = mesh_quality(two_tets(true), {});
+  EXPECT_EQ(bad.inverted, 1u);
+  EXPECT_EQ(bad.of(ElementType::Tetrahedron).inverted, 1u);
+  EXPECT_EQ(bad.of(ElementType::Tetrahedron).validity[1], Validity::Inverted);
+  EXPECT_LT((*bad.of(ElementType::Tetrahedron).find(Metric::ScaledJacobian))[1], 0);
+  EXPECT_FALSE(bad.planar);
+}
+
+TEST(QualityMeshQuality, SelectsMetricsAndSizing) {
+  QualityOptions opt;
+  opt.metrics = {Metric::RadiusEdge, Metric::SizeMax};
+  opt.size = 0.5;
+  const MeshQuality q = mesh_quality(two_tets(false), opt);
+  const TypeQuality& tets = q.of(ElementType::Tetrahedron);
+  ASSERT_EQ(tets.metrics.size(), 2u);
+  EXPECT_EQ(tets.find(Metric::MinDihedral), nullptr);
+  // Longest edge of the first tet is sqrt(2); / 0.5.
+  EXPECT_NEAR((*tets.find(Metric::SizeMax))[0], 2 * std::sqrt(2.0), 1e-12);
+  EXPECT_EQ(q.size_source, "--size");
+
+  QualityOptions no_size;
+  no_size.metrics = {Metric::SizeMin};
+  EXPECT_THROW(mesh_quality(two_tets(false), no_size), Error);
+}
+
+TEST(QualityMeshQuality, PointSizeArrayGivesPerEdgeTargets) {
+  Mesh m = two_tets(false);
+  DataArray size;
+  size.name = "size";
+  size.values = {1, 1, 1, 1, 1};
+  m.set_point_data(size);
+  const MeshQuality q = mesh_quality(m, {});
+  EXPECT_EQ(q.size_source, "point array 'size'");
+  EXPECT_NEAR((*q.of(ElementType::Triangle).find(Metric::SizeMin))[0], 1.0, 1e-12);
+  size.values[0] = 0;
+  m.set_point_data(size);
+  EXPECT_THROW(mesh_quality(m, {}), Error);
+}
+
+TEST(QualityMeshQuality, StatsMedianAndArgs) {
+  const Stats s = stats({3, 1, 4, 1, 5, 9});
+  EXPECT_EQ(s.count, 6u);
+  EXPECT_EQ(s.min, 1);
+  EXPECT_EQ(s.max, 9);
+  EXPECT_EQ(s.argmax, 5u);
+  EXPECT_EQ(s.argmin, 1u);
+  EXPECT_DOUBLE_EQ(s.mean, 23.0 / 6.0);
+  EXPECT_DOUBLE_EQ(s.median, 3.5);
+  EXPECT_DOUBLE_EQ(stats({2, 7, 5}).median, 5);
+}
+
+TEST(QualityMeshQuality, HistogramUsesFixedBinsWithClosedLastBin) {
+  const std::vector<double> edges = histogram_edges(Metric::ScaledJacobian, ElementType::Tetrahedron, {});
+  ASSERT_EQ(edges.size(), 21u);
+  EXPECT_EQ(edges.front(), -1);
+  EXPECT_EQ(edges.back(), 1);
+  const Histogram h = histogram({-2, -1, 0, 0.999, 1, 1.5}, edges);
+  EXPECT_EQ(h.below, 1u);
+  EXPECT_EQ(h.above, 1u);
+  EXPECT_EQ(h.counts.front(), 1u);
+  EXPECT_EQ(h.counts[10], 1u);
+  EXPECT_EQ(h.counts.back(), 2u);
+  std::size_t total = h.below + h.above;
+  for (auto c : h.counts) total += c;
+  EXPECT_EQ(total, 6u);
+}
+
+TEST(QualityMeshQuality, DimensionalBinsSpanBothMeshes) {
+  const MeshQuality a = mesh_quality(two_tets(false), {});
+  Mesh bigger = two_tets(false);
+  for (double& c : bigger.coords) c *= 2;
+  const MeshQuality b = mesh_quality(bigger, {});
+  const std::vector<double>& va = *a.of(ElementType::Tetrahedron).find(Metric::Volume);
+  const std::vector<double>& vb = *b.of(ElementType::Tetrahedron).find(Metric::Volume);
+  const std::vector<double> edges = histogram_edges(Metric::Volume, ElementType::Tetrahedron, {&a, &b});
+  EXPECT_DOUBLE_EQ(edges.front(), std::min(*std::min_element(va.begin(), va.end()), *std::min_element(vb.begin(), vb.end())));
+  EXPECT_DOUBLE_EQ(edges.back(), 8 * *std::max_element(va.begin(), va.end()));
+}
+
+TEST(QualityMeshQuality, QualityArraysCoverEveryElementInBlockOrder) {
+  Mesh m = two_tets(true);
+  const MeshQuality q = mesh_quality(m, {});
+  add_quality_arrays(m, q);
+  const DataArray* sj = m.find_cell_data("quality:scaled_jacobian");
+  ASSERT_NE(sj, nullptr);
+  ASSERT_EQ(sj->values.size(), 3u);  // triangle first, then the two tets
+  EXPECT_GT(sj->values[0], 0);
+  EXPECT_LT(sj->values[2], 0);
+  const DataArray* vol = m.find_cell_data("quality:volume");
+  ASSERT_NE(vol, nullptr);
+  EXPECT_EQ(vol->values[0], 0);  // does not apply to the triangle
+  const DataArray* status = m.find_cell_data("quality:status");
+  ASSERT_NE(status, nullptr);
+  EXPECT_EQ(status->values[2], 2);
+}
+
+TEST(QualityMeshQuality, ReportHasStableKeysAndByRef) {
+  Mesh m = two_tets(true);
+  const MeshQuality q = mesh_quality(m, {});
+  MeasuredMesh mm{"two.mesh", &m, &q, {evaluate(parse_requirement("inverted==0"), q)}};
+  QualityReportOptions opt;
+  opt.by_ref = true;
+  opt.exit_code = 1;
+  const auto j = quality_report({mm}, opt);
+  std::vector<std::string> keys;
+  for (auto it = j.begin(); it != j.end(); ++it) keys.push_back(it.key());
+  ASSERT_GE(keys.size(), 6u);
+  EXPECT_EQ(keys[0], "schema");
+  EXPECT_EQ(keys[1], "tool");
+  EXPECT_EQ(keys[2], "input");
+  EXPECT_EQ(j["schema"], "pam.report/1");
+  EXPECT_EQ(j["status"], "requirements_failed");
+  EXPECT_EQ(j["inverted"], 1);
+  EXPECT_EQ(j["counts"]["tetrahedra"], 2);
+  EXPECT_EQ(j["by_ref"]["tetrahedra"].size(), 2u);
+  EXPECT_EQ(j["by_ref"]["tetrahedra"][1]["ref"], 2);
+  EXPECT_EQ(j["by_ref"]["tetrahedra"][1]["inverted"], 1);
+  EXPECT_FALSE(j["requirements"][0]["passed"]);
+  EXPECT_TRUE(j["metrics"]["tetrahedra"].contains("radius_edge"));
+  EXPECT_EQ(quality_report({mm}, opt).dump(), j.dump());
+}
+
+}  // namespace
+}  // namespace pam

@@ -1,0 +1,124 @@
+#include "quality/simplex_metrics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace pam {
+namespace {
+
+// Regular tetrahedron with edge 2 sqrt(2), positively oriented, exact in doubles.
+const double kA[3] = {1, 1, 1}, kB[3] = {1, -1, -1}, kC[3] = {-1, -1, 1}, kD[3] = {-1, 1, -1};
+
+TEST(QualitySimplexMetrics, RegularTetHasTheDocumentedIdealValues) {
+  const TetMetrics m = tet_metrics(kA, kB, kC, kD);
+  EXPECT_EQ(m.validity, Validity::Valid);
+  EXPECT_NEAR(m.radius_edge, std::sqrt(6.0) / 4.0, 1e-12);
+  EXPECT_NEAR(m.radius_ratio, 1.0, 1e-12);
+  EXPECT_NEAR(m.aspect_ratio, 1.0, 1e-12);
+  EXPECT_NEAR(m.mean_ratio, 1.0, 1e-12);
+  EXPECT_NEAR(m.scaled_jacobian, 1.0, 1e-12);
+  EXPECT_NEAR(m.edge_ratio, 1.0, 1e-12);
+  EXPECT_NEAR(m.min_dihedral, std::acos(1.0 / 3.0) * 180.0 / M_PI, 1e-9);
+  EXPECT_NEAR(m.max_dihedral, std::acos(1.0 / 3.0) * 180.0 / M_PI, 1e-9);
+  const double edge = 2.0 * std::sqrt(2.0);
+  EXPECT_NEAR(m.volume, edge * edge * edge / (6.0 * std::sqrt(2.0)), 1e-12);
+  EXPECT_NEAR(m.jacobian, 6.0 * m.volume, 1e-12);
+}
+
+TEST(QualitySimplexMetrics, InvertedTetHasNegativeJacobianAndIsFlagged) {
+  const TetMetrics m = tet_metrics(kA, kB, kD, kC);
+  EXPECT_EQ(m.validity, Validity::Inverted);
+  EXPECT_LT(m.jacobian, 0);
+  EXPECT_LT(m.scaled_jacobian, 0);
+  EXPECT_LT(m.mean_ratio, 0);
+  EXPECT_LT(m.volume, 0);
+  EXPECT_NEAR(m.scaled_jacobian, -1.0, 1e-12);
+  // Shape ratios do not depend on the orientation.
+  EXPECT_NEAR(m.radius_edge, std::sqrt(6.0) / 4.0, 1e-12);
+}
+
+TEST(QualitySimplexMetrics, FlatTetIsDegenerateWithFiniteValues) {
+  const double a[3] = {0, 0, 0}, b[3] = {1, 0, 0}, c[3] = {0, 1, 0}, d[3] = {1, 1, 0};
+  const TetMetrics m = tet_metrics(a, b, c, d);
+  EXPECT_EQ(m.validity, Validity::Degenerate);
+  EXPECT_EQ(m.volume, 0);
+  EXPECT_EQ(m.scaled_jacobian, 0);
+  EXPECT_EQ(m.radius_ratio, kMetricMax);
+  EXPECT_TRUE(std::isfinite(m.min_dihedral));
+}
+
+TEST(QualitySimplexMetrics, RightTetKnownValues) {
+  // Corner tet of the unit cube: R = sqrt(3)/2, shortest edge 1.
+  const double a[3] = {0, 0, 0}, b[3] = {1, 0, 0}, c[3] = {0, 1, 0}, d[3] = {0, 0, 1};
+  const TetMetrics m = tet_metrics(a, b, c, d);
+  EXPECT_NEAR(m.radius_edge, std::sqrt(3.0) / 2.0, 1e-12);
+  EXPECT_NEAR(m.min_dihedral, std::acos(1.0 / std::sqrt(3.0)) * 180.0 / M_PI, 1e-9);
+  EXPECT_NEAR(m.max_dihedral, 90.0, 1e-9);
+  EXPECT_NEAR(m.edge_ratio, std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(m.volume, 1.0 / 6.0, 1e-15);
+  // sqrt(2) det / max corner product: det 1, worst corner (at b) 1 * sqrt(2) * sqrt(2).
+  EXPECT_NEAR(m.scaled_jacobian, std::sqrt(2.0) / 2.0, 1e-12);
+}
+
+TEST(QualitySimplexMetrics, EquilateralTriangleHasTheDocumentedIdealValues) {
+  const double a[3] = {0, 0, 0}, b[3] = {1, 0, 0}, c[3] = {0.5, std::sqrt(3.0) / 2.0, 0};
+  for (bool planar : {true, false}) {
+    const TriangleMetrics m = triangle_metrics(a, b, c, planar);
+    EXPECT_EQ(m.validity, Validity::Valid);
+    EXPECT_NEAR(m.radius_edge, 1.0 / std::sqrt(3.0), 1e-12);
+    EXPECT_NEAR(m.min_angle, 60.0, 1e-9);
+    EXPECT_NEAR(m.max_angle, 60.0, 1e-9);
+    EXPECT_NEAR(m.aspect_ratio, 1.0, 1e-12);
+    EXPECT_NEAR(m.scaled_jacobian, 1.0, 1e-12);
+    EXPECT_NEAR(m.edge_ratio, 1.0, 1e-12);
+    EXPECT_NEAR(m.area, std::sqrt(3.0) / 4.0, 1e-12);
+  }
+}
+
+TEST(QualitySimplexMetrics, ClockwisePlanarTriangleIsInvertedSurfaceTriangleIsNot) {
+  const double a[3] = {0, 0, 0}, b[3] = {1, 0, 0}, c[3] = {0, 1, 0};
+  const TriangleMetrics planar = triangle_metrics(a, c, b, true);
+  EXPECT_EQ(planar.validity, Validity::Inverted);
+  EXPECT_LT(planar.scaled_jacobian, 0);
+  EXPECT_NEAR(planar.area, -0.5, 1e-15);
+  const TriangleMetrics surface = triangle_metrics(a, c, b, false);
+  EXPECT_EQ(surface.validity, Validity::Valid);
+  EXPECT_GT(surface.scaled_jacobian, 0);
+  EXPECT_NEAR(surface.max_angle, 90.0, 1e-9);
+}
+
+TEST(QualitySimplexMetrics, CollinearSurfaceTriangleIsDegenerate) {
+  const double a[3] = {0, 0, 0}, b[3] = {1, 1, 1}, c[3] = {2, 2, 2};
+  const TriangleMetrics m = triangle_metrics(a, b, c, false);
+  EXPECT_EQ(m.validity, Validity::Degenerate);
+  EXPECT_EQ(m.area, 0);
+  EXPECT_EQ(m.radius_edge, kMetricMax);
+  EXPECT_NEAR(m.max_angle, 180.0, 1e-9);
+}
+
+TEST(QualitySimplexMetrics, MetricsAreInvariantUnderScalingAndTranslation) {
+  const double a[3] = {0.1, 0.2, 0.3}, b[3] = {1.3, 0.1, 0.2}, c[3] = {0.4, 1.1, 0.1}, d[3] = {0.3, 0.5, 0.9};
+  double a2[3], b2[3], c2[3], d2[3];
+  for (int i = 0; i < 3; ++i) {
+    a2[i] = 7 * a[i] + 3;
+    b2[i] = 7 * b[i] + 3;
+    c2[i] = 7 * c[i] + 3;
+    d2[i] = 7 * d[i] + 3;
+  }
+  const TetMetrics m1 = tet_metrics(a, b, c, d), m2 = tet_metrics(a2, b2, c2, d2);
+  EXPECT_NEAR(m1.radius_edge, m2.radius_edge, 1e-12);
+  EXPECT_NEAR(m1.radius_ratio, m2.radius_ratio, 1e-12);
+  EXPECT_NEAR(m1.aspect_ratio, m2.aspect_ratio, 1e-12);
+  EXPECT_NEAR(m1.mean_ratio, m2.mean_ratio, 1e-12);
+  EXPECT_NEAR(m1.scaled_jacobian, m2.scaled_jacobian, 1e-12);
+  EXPECT_NEAR(m1.min_dihedral, m2.min_dihedral, 1e-9);
+  EXPECT_NEAR(m2.volume, 343 * m1.volume, 1e-9);
+  // Every shape ratio is at least its ideal value.
+  EXPECT_GE(m1.radius_ratio, 1 - 1e-12);
+  EXPECT_GE(m1.aspect_ratio, 1 - 1e-12);
+  EXPECT_LE(m1.mean_ratio, 1 + 1e-12);
+}
+
+}  // namespace
+}  // namespace pam

@@ -1,0 +1,182 @@
+// quality: measure a mesh, gate on requirements, write a report, the mesh with
+// per-element metric arrays and an SVG histogram (ARCHITECTURE §3, §4).
+
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "common/tool.h"
+#include "core/error.h"
+#include "core/file_bytes.h"
+#include "io/mesh_io.h"
+#include "quality/histogram_svg.h"
+#include "quality/mesh_quality.h"
+#include "quality/metric_catalog.h"
+#include "quality/quality_report.h"
+#include "quality/requirement.h"
+
+namespace {
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+std::vector<pam::Metric> parse_metric_names(const std::vector<std::string>& names) {
+  std::vector<pam::Metric> out;
+  for (const std::string& n : names) {
+    auto m = pam::metric_from_name(n);
+    if (!m) pam::throw_bad_input("unknown metric '" + n + "'", "", 0, "expected one of: " + pam::metric_names_list());
+    out.push_back(*m);
+  }
+  return out;
+}
+
+void add_unique(std::vector<pam::Metric>& list, pam::Metric m) {
+  for (pam::Metric x : list)
+    if (x == m) return;
+  list.push_back(m);
+}
+
+void print_summary(const pam::cli::Log& log, const pam::MeasuredMesh& m) {
+  const pam::MeshQuality& q = *m.quality;
+  std::string counts = std::to_string(m.mesh->node_count()) + " nodes";
+  for (pam::ElementType t : pam::kAllElementTypes)
+    if (q.of(t).count) counts += ", " + std::to_string(q.of(t).count) + " " + pam::element_type_plural(t);
+  log.info(m.path + ": " + counts);
+  for (const pam::MetricDefinition& d : pam::metric_definitions()) {
+    if (!d.main) continue;
+    const std::vector<double>* v = q.of(d.type).find(d.metric);
+    if (!v || v->empty()) continue;
+    const pam::Stats s = pam::stats(*v);
+    log.info(std::string("  ") + pam::element_type_plural(d.type) + " " + pam::metric_name(d.metric) + ": min " +
+             fmt(s.min) + ", median " + fmt(s.median) + ", max " + fmt(s.max));
+  }
+  log.info("  inverted " + std::to_string(q.inverted) + ", degenerate " + std::to_string(q.degenerate));
+  for (const pam::RequirementResult& r : m.requirements) {
+    if (r.passed)
+      log.info("  requirement " + r.requirement.expr + ": passed");
+    else
+      log.info("  requirement " + r.requirement.expr + ": FAILED (" + std::to_string(r.failing) + " of " +
+               std::to_string(r.evaluated) + " elements, worst " + fmt(r.worst) + ")");
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"quality: measure the elements of a mesh, gate on requirements, report.\n"
+               "  quality -i MESH [-i MESH2] [-o MESH_WITH_METRICS] [--json FILE|-] [--plot FILE.svg]\n"
+               "          [--metrics a,b,c] [--require EXPR]... [--by-ref] [--size H] [--list-metrics]"};
+  pam::cli::CommonOptions o;
+  pam::cli::add_common_flags(app, o, {.output = true, .model = false, .many_inputs = true, .input_required = false});
+  std::string plot;
+  std::vector<std::string> metric_names;
+  std::vector<std::string> requirement_texts;
+  bool by_ref = false;
+  bool list_metrics = false;
+  double size = 0;
+  app.add_option("--plot", plot, "write an SVG histogram of the chosen metrics (before/after with two inputs)");
+  app.add_option("--metrics", metric_names, "metrics to compute, comma separated (default: all that apply)")
+      ->delimiter(',');
+  app.add_option("--require", requirement_texts,
+                 "quality gate, e.g. \"radius_edge<=2.5\", \"min_dihedral>=10\", \"inverted==0\" (repeatable; "
+                 "exit 1 when one fails)");
+  app.add_flag("--by-ref", by_ref, "add per-ref summaries to the report");
+  app.add_option("--size", size, "target edge length H for size_max/size_min (edge length / H)")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--list-metrics", list_metrics, "print every metric with its formula, range and ideal value, and exit");
+
+  return pam::cli::run("quality", app, argc, argv, o, [&]() -> int {
+    const pam::cli::Log log("quality", o);
+    if (list_metrics) {
+      std::cout << pam::metric_catalog_text();
+      return pam::cli::kDone;
+    }
+    if (o.inputs.empty()) {
+      log.error("no input mesh; give -i MESH (run 'quality --help' for usage)");
+      return pam::cli::kUsage;
+    }
+    if (o.inputs.size() > 2) {
+      log.error("at most two inputs (before and after); got " + std::to_string(o.inputs.size()));
+      return pam::cli::kUsage;
+    }
+    if (!o.output.empty() && o.inputs.size() > 1) {
+      log.error("-o writes one mesh: give a single -i with -o");
+      return pam::cli::kUsage;
+    }
+    if (!o.output.empty()) pam::format_for_path(o.output, o.format);  // fail before any work
+
+    std::vector<pam::Requirement> requirements;
+    for (const std::string& text : requirement_texts) requirements.push_back(pam::parse_requirement(text));
+    pam::QualityOptions qopt;
+    qopt.metrics = parse_metric_names(metric_names);
+    qopt.size = size;
+    if (!qopt.metrics.empty())
+      for (const pam::Requirement& r : requirements)
+        if (r.subject == pam::RequirementSubject::Metric) add_unique(qopt.metrics, r.metric);
+
+    std::vector<pam::Mesh> meshes;
+    std::vector<pam::MeshQuality> qualities;
+    meshes.reserve(o.inputs.size());
+    qualities.reserve(o.inputs.size());
+    for (const std::string& path : o.inputs) {
+      std::vector<std::string> warnings;
+      pam::ReadOptions ropt;
+      ropt.format = o.input_format;
+      meshes.push_back(pam::read_mesh(path, ropt, &warnings));
+      for (const std::string& w : warnings) log.warn(w);
+      log.progress("measuring " + path);
+      qualities.push_back(pam::mesh_quality(meshes.back(), qopt, path));
+    }
+
+    std::vector<pam::MeasuredMesh> measured;
+    bool passed = true;
+    for (std::size_t k = 0; k < meshes.size(); ++k) {
+      pam::MeasuredMesh m{o.inputs[k], &meshes[k], &qualities[k], {}};
+      for (const pam::Requirement& r : requirements) {
+        m.requirements.push_back(pam::evaluate(r, qualities[k]));
+        if (m.requirements.back().evaluated == 0)
+          log.warn("requirement '" + r.expr + "' measures no element of " + o.inputs[k]);
+        passed = passed && m.requirements.back().passed;
+      }
+      measured.push_back(std::move(m));
+    }
+    const int exit_code = passed ? pam::cli::kDone : pam::cli::kCheckFailed;
+
+    // Everything is computed before anything is written, so a failure leaves
+    // no fresh-looking output behind.
+    std::string json_text;
+    if (!o.json.empty()) {
+      pam::QualityReportOptions ropt;
+      ropt.output = o.output;
+      ropt.exit_code = exit_code;
+      ropt.by_ref = by_ref;
+      json_text = pam::quality_report(measured, ropt).dump(2) + "\n";
+    }
+    std::string svg_text;
+    if (!plot.empty()) {
+      std::vector<pam::Metric> plotted = qopt.metrics;
+      if (plotted.empty())
+        for (const pam::MetricDefinition& d : pam::metric_definitions())
+          if (d.main) add_unique(plotted, d.metric);
+      std::vector<pam::HistogramSeries> series;
+      for (std::size_t k = 0; k < meshes.size(); ++k) series.push_back({o.inputs[k], &qualities[k]});
+      svg_text = pam::histogram_svg(series, plotted);
+    }
+    if (!o.output.empty()) {
+      pam::Mesh with_metrics = meshes.front();
+      pam::add_quality_arrays(with_metrics, qualities.front());
+      pam::WriteOptions wopt;
+      wopt.format = o.format;
+      pam::write_mesh(with_metrics, o.output, wopt);
+    }
+    if (!o.json.empty()) pam::write_file_atomically(o.json, json_text);
+    if (!plot.empty()) pam::write_file_atomically(plot, svg_text);
+
+    for (const pam::MeasuredMesh& m : measured) print_summary(log, m);
+    return exit_code;
+  });
+}
