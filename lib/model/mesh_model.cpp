@@ -20,12 +20,12 @@ void add_unique(std::vector<int>& v, int x) {
 MeshModel::MeshModel(const DesignModel& design, VirtualTopology vt, const std::string& vt_path)
     : design_(&design), vt_(std::move(vt)) {
   check_virtual_topology(vt_, design, vt_path);
-  build();
+  build(vt_path);
 }
 
-MeshModel::MeshModel(const DesignModel& design) : design_(&design) { build(); }
+MeshModel::MeshModel(const DesignModel& design) : design_(&design) { build(""); }
 
-void MeshModel::build() {
+void MeshModel::build(const std::string& vt_path) {
   const DesignModel& d = *design_;
   std::map<EntityKey, int> composite_of;
   for (const VirtualEntity& ve : vt_.entities) {
@@ -75,7 +75,11 @@ void MeshModel::build() {
     }
 
   for (auto& [design_key, mesh_key] : design_to_mesh_)
-    if (design_key == mesh_key) {
+    if (design_key == mesh_key && !composite_of.count(design_key)) {
+      if (members_.count(design_key))
+        throw_bad_input("bad virtual topology", vt_path, 0,
+                        "virtual " + entity_name(design_key) + " has the id of a design " +
+                            entity_dim_name(design_key.dim) + " that no composite names; pick another id");
       ids_[design_key.dim].push_back(design_key.id);
       members_[design_key] = {design_key.id};
     }

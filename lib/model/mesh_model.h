@@ -67,7 +67,7 @@ class MeshModel {
     bool reversed = false;
     double start_length = 0;  // arc length before this piece
   };
-  void build();
+  void build(const std::string& vt_path);
   const std::vector<EdgeChainPiece>& chain(int edge) const;
 
   const DesignModel* design_;

@@ -178,13 +178,6 @@ void check_virtual_topology(const VirtualTopology& vt, const DesignModel& design
                             " (members of a composite must be connected)");
     }
   }
-  for (const VirtualEntity& ve : vt.entities) {
-    EntityKey key{ve.dim, ve.id};
-    if (design.has(key) && !member_of.count(key))
-      throw_bad_input(kWhat, path, 0,
-                      "virtual " + entity_name(key) + " has the id of a design " + entity_dim_name(ve.dim) +
-                          " that no composite names; pick another id");
-  }
   for (const SuppressedFeature& sf : vt.suppressed)
     if (!design.has({sf.dim, sf.id}))
       throw_bad_input(kWhat, path, 0,

@@ -45,7 +45,8 @@ VirtualTopology read_virtual_topology(const std::string& path);
 // `path` when an entity it names does not exist, a composite's members are
 // not connected (faces through shared edges, edges as a chain through shared
 // vertices, volumes through shared faces), a design entity belongs to two
-// composites, or a virtual id collides with an unnamed design entity.
+// composites. (A virtual id that collides with an unnamed design entity is
+// found by MeshModel, which knows which design entities are absorbed.)
 void check_virtual_topology(const VirtualTopology& vt, const DesignModel& design, const std::string& path);
 
 // The file's text: stable key order, two-space indent, trailing newline.

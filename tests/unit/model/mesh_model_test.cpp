@@ -80,6 +80,15 @@ TEST_F(MeshModelOnSplitTop, CompositeEdgeArcLengthRunsOverItsPiecesInOrder) {
   }
 }
 
+TEST_F(MeshModelOnSplitTop, CompositeMayKeepTheIdOfAMember) {
+  VirtualTopology vt;
+  vt.entities.push_back({2, 6, {6, 7}, {}, ""});
+  MeshModel mm(design, vt, "keep.vt.json");
+  EXPECT_EQ(mm.members({2, 6}), (std::vector<int>{6, 7}));
+  EXPECT_FALSE(mm.has({2, 7}));
+  EXPECT_NEAR(mm.measure({2, 6}), 8.0, 1e-12);
+}
+
 TEST_F(MeshModelOnSplitTop, SplitEntitiesHaveNoGeometry) {
   VirtualTopology vt;
   vt.entities.push_back({2, 300, {}, 1, "cut"});
@@ -102,6 +111,18 @@ TEST_F(MeshModelOnSplitTop, RejectsCompositesOfFacesThatDoNotTouch) {
     EXPECT_NE(std::string(e.what()).find("apart.vt.json"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("not adjacent"), std::string::npos) << e.what();
   }
+}
+
+TEST_F(MeshModelOnSplitTop, RejectsAVirtualIdThatClashesWithADesignEntity) {
+  VirtualTopology vt;
+  vt.entities.push_back({2, 2, {6, 7}, {}, ""});  // face 2 (+x) stays a face of its own
+  EXPECT_THROW(MeshModel(design, vt, "clash.vt.json"), Error);
+  // An absorbed design entity may share its id with a virtual one.
+  vt = merged_top();
+  vt.entities[1].id = cut;  // the cut is absorbed into face 100
+  MeshModel ok(design, vt, "ok.vt.json");
+  EXPECT_TRUE(ok.has({1, cut}));
+  EXPECT_EQ(ok.members({1, cut}), (std::vector<int>{front_a, front_b}));
 }
 
 }  // namespace

@@ -75,10 +75,6 @@ TEST(VirtualTopology, CheckNamesEntitiesTheDesignDoesNotHave) {
   e = error_of([&] { check_virtual_topology(vt, box, "twice.vt.json"); });
   EXPECT_NE(e.find("two composites"), std::string::npos) << e;
 
-  vt.entities = {{2, 2, {1, 3}, {}, ""}};  // id 2 is a design face nobody renames
-  e = error_of([&] { check_virtual_topology(vt, box, "clash.vt.json"); });
-  EXPECT_NE(e.find("has the id of a design face"), std::string::npos) << e;
-
   vt.entities.clear();
   vt.suppressed = {{2, 77, "", 0.1}};
   e = error_of([&] { check_virtual_topology(vt, box, "s.vt.json"); });
