@@ -1,0 +1,49 @@
+#include "smooth/model_constraints.h"
+
+#include <string>
+
+#include "core/error.h"
+
+namespace pam::smooth {
+
+ModelConstraints::ModelConstraints(const MeshModel& model, std::vector<EntityKey> node_entities, bool planar)
+    : model_(&model), entities_(std::move(node_entities)) {
+  motions_.resize(entities_.size(), NodeMotion::Fixed);
+  for (std::size_t n = 0; n < entities_.size(); ++n) {
+    const EntityKey e = entities_[n];
+    if (e.dim < 0) continue;
+    if (!model.has(e))
+      throw_bad_input("cannot smooth on the model", model.design().source(), 0,
+                      "node " + std::to_string(n + 1) + " lies on " + entity_name(e) +
+                          ", which the model does not have");
+    switch (e.dim) {
+      case 0: motions_[n] = NodeMotion::Fixed; break;
+      case 1: motions_[n] = model.has_geometry(e) ? NodeMotion::Curve : NodeMotion::Free; break;
+      case 2: motions_[n] = model.has_geometry(e) && !planar ? NodeMotion::Surface : NodeMotion::Free; break;
+      default: motions_[n] = NodeMotion::Free; break;
+    }
+  }
+}
+
+Vec3 ModelConstraints::project(Index node, const Vec3& p) const {
+  return model_->project(entities_[static_cast<std::size_t>(node)], p).point;
+}
+
+Vec3 ModelConstraints::direction(Index node, const Vec3& p) const {
+  const Projection hit = model_->project(entities_[static_cast<std::size_t>(node)], p);
+  const DesignModel& design = model_->design();
+  const Mesh& geometry = design.mesh();
+  if (hit.piece == kNoIndex) return {0, 0, 0};
+  auto at = [&](Index i) { return to_vec3(geometry.point(i)); };
+  if (hit.on.dim == 1) {
+    const auto& polyline = design.edge_polyline(hit.on.id);
+    return normalized(at(polyline[hit.piece + 1]) - at(polyline[hit.piece]));
+  }
+  if (hit.on.dim == 2) {
+    const auto& t = design.face_triangles(hit.on.id)[hit.piece];
+    return normalized(cross(at(t[1]) - at(t[0]), at(t[2]) - at(t[0])));
+  }
+  return {0, 0, 0};
+}
+
+}  // namespace pam::smooth

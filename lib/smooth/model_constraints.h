@@ -1,0 +1,37 @@
+#pragma once
+// NodeConstraints over a mesh model: each node moves on the mesh-model entity
+// it is classified on (ARCHITECTURE §2.2) and is projected onto that
+// entity's design geometry. Vertices are fixed; nodes of an edge slide along
+// it; nodes of a face slide on it; nodes of a volume, of a split face or
+// edge (no design geometry, §2.4), and of the face of a planar 2D mesh (the
+// plane itself) are free.
+
+#include <vector>
+
+#include "model/mesh_model.h"
+#include "smooth/node_constraints.h"
+
+namespace pam::smooth {
+
+class ModelConstraints : public NodeConstraints {
+ public:
+  // model must outlive this object. node_entities: #nodes mesh-model
+  // entities, one per node; a node with dim < 0 (on no entity) is fixed.
+  // planar: the mesh is a planar 2D mesh (its faces' nodes are free).
+  // Throws BadInput naming the first node classified on an entity the model
+  // does not have.
+  ModelConstraints(const MeshModel& model, std::vector<EntityKey> node_entities, bool planar);
+
+  NodeMotion motion(Index node) const override { return motions_[static_cast<std::size_t>(node)]; }
+  Vec3 project(Index node, const Vec3& p) const override;
+  Vec3 direction(Index node, const Vec3& p) const override;
+
+  const EntityKey& entity(Index node) const { return entities_[static_cast<std::size_t>(node)]; }
+
+ private:
+  const MeshModel* model_;
+  std::vector<EntityKey> entities_;
+  std::vector<NodeMotion> motions_;
+};
+
+}  // namespace pam::smooth
