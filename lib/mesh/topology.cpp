@@ -59,17 +59,35 @@ std::vector<Index> downward_offsets(const ElementSet& set, PerType per_type) {
   return offsets;
 }
 
-// Counting sort of `uses` (one bucket key per use) into bucket order; returns
-// the bucket offsets and the use ids in bucket order, stable in use id.
-void bucket_by_key(const std::vector<Index>& keys, Index bucket_count, std::vector<Index>& offsets,
-                   std::vector<Index>& order) {
-  offsets.assign(static_cast<std::size_t>(bucket_count) + 1, 0);
-  for (Index k : keys) ++offsets[k + 1];
-  for (std::size_t i = 1; i < offsets.size(); ++i) offsets[i] += offsets[i - 1];
-  order.resize(keys.size());
-  std::vector<Index> cursor(offsets.begin(), offsets.end() - 1);
-  for (std::size_t u = 0; u < keys.size(); ++u) order[cursor[keys[u]]++] = static_cast<Index>(u);
+// Two 32-bit values in one 64-bit key that sorts by (high, low); kNoIndex
+// sorts after every node.
+std::uint64_t pack(Index high, Index low) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(high)) << 32) | static_cast<std::uint32_t>(low);
 }
+Index high_half(std::uint64_t k) { return static_cast<Index>(static_cast<std::uint32_t>(k >> 32)); }
+Index low_half(std::uint64_t k) { return static_cast<Index>(static_cast<std::uint32_t>(k)); }
+
+// The element of a downward slot (use) id, from the set's spans: each span
+// has a fixed number of slots per element.
+class UseOwner {
+ public:
+  UseOwner(const ElementSet& set, const std::vector<Index>& offsets, int (*per_type)(ElementType)) {
+    for (const ElementSpan& s : set.spans())
+      spans_.push_back({offsets[s.first], offsets[s.first + s.count], s.first, per_type(s.type)});
+  }
+  Index operator()(Index u) const {
+    for (const Span& s : spans_)
+      if (u < s.last_use) return s.first_element + (u - s.first_use) / s.per_element;
+    return kNoIndex;
+  }
+
+ private:
+  struct Span {
+    Index first_use, last_use, first_element;
+    int per_element;
+  };
+  std::vector<Span> spans_;
+};
 
 // Insertion sort of at most four keys: cheaper than std::sort at this size.
 void sort_small(Index* key, int n) {
@@ -270,55 +288,50 @@ Index Edges::find(Index a, Index b) const {
 }
 
 Edges unique_edges(const ElementSet& elements, Index node_count) {
-  check_node_range(elements, node_count);
   Edges out;
   out.elems2edges.offsets =
       downward_offsets(elements, [](ElementType t) { return static_cast<Index>(local_edge_count(t)); });
   const std::size_t use_count = static_cast<std::size_t>(out.elems2edges.offsets.back());
+  const UseOwner owner(elements, out.elems2edges.offsets, local_edge_count);
 
-  // Each use (element, local edge) is keyed by its lower node (the bucket)
-  // and its higher node (the order inside the bucket).
-  std::vector<Index> lows(use_count), highs(use_count), owners(use_count);
-  for (const ElementSpan& s : elements.spans()) {
-    const int m = nodes_per_element(s.type);
-    const int ne = local_edge_count(s.type);
-    for (Index i = 0; i < s.count; ++i) {
-      const Index* v = s.nodes + static_cast<std::size_t>(i) * m;
-      const std::size_t u0 = static_cast<std::size_t>(out.elems2edges.offsets[s.first + i]);
-      for (int k = 0; k < ne; ++k) {
-        const Index a = v[local_edge(s.type, k)[0]], b = v[local_edge(s.type, k)[1]];
-        lows[u0 + k] = std::min(a, b);
-        highs[u0 + k] = std::max(a, b);
-        owners[u0 + k] = s.first + i;
-      }
-    }
-  }
-  std::vector<Index> bucket_offsets, order;
-  bucket_by_key(lows, node_count, bucket_offsets, order);
-  for (Index n = 0; n < node_count; ++n) {
-    auto first = order.begin() + bucket_offsets[n], last = order.begin() + bucket_offsets[n + 1];
-    // Order is by use id already, so sorting by (high, use) keeps it deterministic.
-    std::sort(first, last, [&](Index x, Index y) { return highs[x] != highs[y] ? highs[x] < highs[y] : x < y; });
-  }
-
+  // The uses (element, local edge) of each edge are found from its lower
+  // node through node-to-element adjacency, so every bucket is gathered,
+  // sorted by (higher node, use id) and emitted in one place: no scatter over
+  // all uses, which costs more in cache misses than the small sorts do.
+  const Csr n2e = nodes2elements(elements, node_count);
   out.elems2edges.values.resize(use_count);
   out.edges2elems.offsets.push_back(0);
   out.edges2elems.values.reserve(use_count);
-  for (std::size_t i = 0; i < use_count;) {
-    const Index u = order[i];
-    const Index edge = static_cast<Index>(out.ev2v.size() / 2);
-    out.ev2v.push_back(lows[u]);
-    out.ev2v.push_back(highs[u]);
-    std::size_t j = i;
-    for (; j < use_count && lows[order[j]] == lows[u] && highs[order[j]] == highs[u]; ++j) {
-      const Index w = order[j];
-      out.elems2edges.values[w] = edge;
-      const Index e = owners[w];
-      // A degenerate element may hold one edge twice; list it once.
-      if (j == i || out.edges2elems.values.back() != e) out.edges2elems.values.push_back(e);
+  out.ev2v.reserve(use_count / 2);
+  std::vector<std::uint64_t> bucket;
+  for (Index low = 0; low < node_count; ++low) {
+    bucket.clear();
+    for (Index e : n2e.row(low)) {
+      const ElementSpan& s = elements.span_of(e);
+      const Index* v = s.nodes + static_cast<std::size_t>(e - s.first) * nodes_per_element(s.type);
+      const Index u0 = out.elems2edges.offsets[e];
+      for (int k = 0, ne = local_edge_count(s.type); k < ne; ++k) {
+        const Index a = v[local_edge(s.type, k)[0]], b = v[local_edge(s.type, k)[1]];
+        if (std::min(a, b) == low) bucket.push_back(pack(std::max(a, b), u0 + k));
+      }
     }
-    out.edges2elems.offsets.push_back(static_cast<Index>(out.edges2elems.values.size()));
-    i = j;
+    std::sort(bucket.begin(), bucket.end());
+    for (auto it = bucket.begin(); it != bucket.end();) {
+      const Index high = high_half(*it);
+      const Index edge = static_cast<Index>(out.ev2v.size() / 2);
+      out.ev2v.push_back(low);
+      out.ev2v.push_back(high);
+      const std::size_t row_start = out.edges2elems.values.size();
+      for (; it != bucket.end() && high_half(*it) == high; ++it) {
+        const Index u = low_half(*it);
+        out.elems2edges.values[u] = edge;
+        const Index e = owner(u);
+        // A degenerate element may hold one edge twice; list it once.
+        if (out.edges2elems.values.size() == row_start || out.edges2elems.values.back() != e)
+          out.edges2elems.values.push_back(e);
+      }
+      out.edges2elems.offsets.push_back(static_cast<Index>(out.edges2elems.values.size()));
+    }
   }
   return out;
 }
@@ -339,7 +352,6 @@ std::vector<Index> Faces::boundary_faces() const {
 }
 
 Faces unique_faces(const ElementSet& elements, Index node_count) {
-  check_node_range(elements, node_count);
   Faces out;
   const int dim = elements.dimension();
   bool has_quads = false;
@@ -352,75 +364,67 @@ Faces unique_faces(const ElementSet& elements, Index node_count) {
   out.elems2faces.offsets =
       downward_offsets(elements, [](ElementType t) { return static_cast<Index>(local_side_count(t)); });
   const std::size_t use_count = static_cast<std::size_t>(out.elems2faces.offsets.back());
+  const UseOwner owner(elements, out.elems2faces.offsets, local_side_count);
 
-  // Sorted node key of each use: the lowest node is the bucket, the other
-  // (up to three, kNoIndex-padded) order the uses inside it.
-  struct Rest {
-    Index k[3];
-  };
-  std::vector<Index> lows(use_count), owners(use_count);
-  std::vector<Rest> rests(use_count);
-  for (const ElementSpan& s : elements.spans()) {
-    const int m = nodes_per_element(s.type);
-    const int ns = local_side_count(s.type);
-    for (Index i = 0; i < s.count; ++i) {
-      const Index* v = s.nodes + static_cast<std::size_t>(i) * m;
-      const std::size_t u0 = static_cast<std::size_t>(out.elems2faces.offsets[s.first + i]);
-      for (int k = 0; k < ns; ++k) {
-        const auto& side = local_side(s.type, k);
-        const int sn = nodes_per_element(local_side_type(s.type, k));
-        Index key[4] = {kNoIndex, kNoIndex, kNoIndex, kNoIndex};
-        for (int j = 0; j < sn; ++j) key[j] = v[side[j]];
-        sort_small(key, sn);
-        lows[u0 + k] = key[0];
-        rests[u0 + k] = Rest{{key[1], key[2], key[3]}};
-        owners[u0 + k] = s.first + i;
-      }
+  // As for edges: each bucket (faces whose lowest node is `low`) is gathered
+  // through node-to-element adjacency, sorted by the rest of the sorted node
+  // key (kNoIndex-padded) and the use id, and emitted.
+  struct FaceKey {
+    std::uint64_t second_third;  // nodes 1 and 2 of the sorted key
+    std::uint64_t fourth_use;    // node 3 (kNoIndex for triangles and 2D sides) and the use id
+    bool operator<(const FaceKey& o) const {
+      return second_third != o.second_third ? second_third < o.second_third : fourth_use < o.fourth_use;
     }
-  }
-  std::vector<Index> bucket_offsets, order;
-  bucket_by_key(lows, node_count, bucket_offsets, order);
-  auto key_less = [&](Index x, Index y) {
-    const Rest &a = rests[x], &b = rests[y];
-    if (a.k[0] != b.k[0]) return a.k[0] < b.k[0];
-    if (a.k[1] != b.k[1]) return a.k[1] < b.k[1];
-    return a.k[2] < b.k[2];
   };
-  auto same_key = [&](Index x, Index y) {
-    return lows[x] == lows[y] && rests[x].k[0] == rests[y].k[0] && rests[x].k[1] == rests[y].k[1] &&
-           rests[x].k[2] == rests[y].k[2];
-  };
-  for (Index n = 0; n < node_count; ++n) {
-    auto first = order.begin() + bucket_offsets[n], last = order.begin() + bucket_offsets[n + 1];
-    std::sort(first, last, [&](Index x, Index y) { return key_less(x, y) || (!key_less(y, x) && x < y); });
-  }
-
+  const Csr n2e = nodes2elements(elements, node_count);
   out.elems2faces.values.resize(use_count);
   out.faces2elems.offsets.push_back(0);
   out.faces2elems.values.reserve(use_count);
   out.faces2elem_sides.reserve(use_count);
-  for (std::size_t i = 0; i < use_count;) {
-    const Index u = order[i];
-    const Index face = out.faces2elems.rows();
-    {
-      // The face as its first (lowest id) element sees it: outward from it.
-      const Index e = owners[u];
-      const int k = u - out.elems2faces.offsets[e];
-      const ElementType t = elements.type(e);
-      const Index* v = elements.nodes(e);
-      const int sn = nodes_per_element(local_side_type(t, k));
-      for (int j = 0; j < out.stride; ++j) out.face2verts.push_back(j < sn ? v[local_side(t, k)[j]] : kNoIndex);
+  out.face2verts.reserve(use_count / 2 * out.stride + out.stride);
+  std::vector<FaceKey> bucket;
+  for (Index low = 0; low < node_count; ++low) {
+    bucket.clear();
+    for (Index e : n2e.row(low)) {
+      const ElementSpan& s = elements.span_of(e);
+      const Index* v = s.nodes + static_cast<std::size_t>(e - s.first) * nodes_per_element(s.type);
+      const Index u0 = out.elems2faces.offsets[e];
+      for (int k = 0, ns = local_side_count(s.type); k < ns; ++k) {
+        const auto& side = local_side(s.type, k);
+        const int sn = nodes_per_element(local_side_type(s.type, k));
+        bool has_lower = false;
+        for (int j = 0; j < sn; ++j) has_lower = has_lower || v[side[j]] < low;
+        if (has_lower) continue;  // the side belongs to a lower node's bucket
+        Index key[4] = {kNoIndex, kNoIndex, kNoIndex, kNoIndex};
+        for (int j = 0; j < sn; ++j) key[j] = v[side[j]];
+        sort_small(key, sn);
+        if (key[0] == low) bucket.push_back(FaceKey{pack(key[1], key[2]), pack(key[3], u0 + k)});
+      }
     }
-    std::size_t j = i;
-    for (; j < use_count && same_key(order[j], u); ++j) {
-      const Index w = order[j];
-      const Index e = owners[w];
-      out.elems2faces.values[w] = face;
-      out.faces2elems.values.push_back(e);
-      out.faces2elem_sides.push_back(static_cast<std::int8_t>(w - out.elems2faces.offsets[e]));
+    std::sort(bucket.begin(), bucket.end());
+    for (auto it = bucket.begin(); it != bucket.end();) {
+      const std::uint64_t second_third = it->second_third;
+      const Index fourth = high_half(it->fourth_use);
+      const Index face = out.faces2elems.rows();
+      {
+        // The face as its first (lowest id) element sees it: outward from it.
+        const Index u = low_half(it->fourth_use);
+        const Index e = owner(u);
+        const int k = u - out.elems2faces.offsets[e];
+        const ElementType t = elements.type(e);
+        const Index* v = elements.nodes(e);
+        const int sn = nodes_per_element(local_side_type(t, k));
+        for (int j = 0; j < out.stride; ++j) out.face2verts.push_back(j < sn ? v[local_side(t, k)[j]] : kNoIndex);
+      }
+      for (; it != bucket.end() && it->second_third == second_third && high_half(it->fourth_use) == fourth; ++it) {
+        const Index u = low_half(it->fourth_use);
+        const Index e = owner(u);
+        out.elems2faces.values[u] = face;
+        out.faces2elems.values.push_back(e);
+        out.faces2elem_sides.push_back(static_cast<std::int8_t>(u - out.elems2faces.offsets[e]));
+      }
+      out.faces2elems.offsets.push_back(static_cast<Index>(out.faces2elems.values.size()));
     }
-    out.faces2elems.offsets.push_back(static_cast<Index>(out.faces2elems.values.size()));
-    i = j;
   }
   return out;
 }
