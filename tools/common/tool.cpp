@@ -17,6 +17,8 @@ void add_common_flags(CLI::App& app, CommonOptions& o, CommonFlags which) {
   if (!which.many_inputs) in->expected(1);
   if (which.input_required) in->required();
   if (which.output) app.add_option("-o,--output", o.output, "output file; its extension picks the format");
+  if (which.output)
+    app.add_flag("--vtk-binary", o.vtk_binary, "write a .vtk output as VTK legacy BINARY (big-endian) instead of ASCII");
   app.add_option("-f,--format", o.format, "output format: mesh, meshb, vtk (default: by extension)");
   app.add_option("--input-format", o.input_format, "input format: mesh, meshb, vtk, msh (default: by extension)");
   if (which.model) app.add_option("--model", o.model, "design model (geometry mesh)");

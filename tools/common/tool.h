@@ -23,6 +23,7 @@ struct CommonOptions {
   bool verbose = false;
   bool progress = false;
   bool print_options = false;
+  bool vtk_binary = false;          // --vtk-binary: .vtk output as VTK legacy BINARY (WriteOptions::vtk_binary)
 
   const std::string& input() const { return inputs.front(); }
 };
