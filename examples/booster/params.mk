@@ -1,0 +1,11 @@
+# booster: the original slab and the slab stretched 1.5x along X and Z
+# (Figure 16), plus 1.25x and 2x for a sweep.
+H        := 0.55
+HGEO     := 0.2
+SETS     := old new s125 s200
+SET_old  := -setnumber sx 1 -setnumber sz 1
+SET_new  := -setnumber sx 1.5 -setnumber sz 1.5
+SET_s125 := -setnumber sx 1.25 -setnumber sz 1.25
+SET_s200 := -setnumber sx 2 -setnumber sz 2
+MESHER   := tetgen
+TETGEN_FLAGS := -pYq2.0AQ
