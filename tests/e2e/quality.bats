@@ -1,0 +1,194 @@
+#!/usr/bin/env bats
+# The quality tool end to end: documented ideal values, inverted elements,
+# requirements and their exit codes, the report against its schema, the SVG,
+# determinism, and what is (not) written on errors.
+
+bats_require_minimum_version 1.5.0
+
+setup() {
+  : "${PAM_BIN:?set PAM_BIN to the folder holding the pam executables}"
+  DATA="$BATS_TEST_DIRNAME/../data/quality"
+  TOOLS="$BATS_TEST_DIRNAME/../tools"
+  SCHEMA="$BATS_TEST_DIRNAME/../../schemas/quality-report.schema.json"
+  OUT="$BATS_TEST_TMPDIR/out"  # bats keeps its own files in BATS_TEST_TMPDIR
+  mkdir -p "$OUT"
+  PY=/usr/bin/python3
+}
+
+# json_value FILE EXPR: prints the python expression EXPR evaluated on the report `r`.
+json_value() {
+  "$PY" -c 'import json,sys; r=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))' "$1" "$2"
+}
+
+# near VALUE EXPECTED [TOL]
+near() {
+  "$PY" -c 'import sys; a,b,t=float(sys.argv[1]),float(sys.argv[2]),float(sys.argv[3]); sys.exit(0 if abs(a-b)<=t else 1)' \
+    "$1" "$2" "${3:-1e-9}" || { echo "$1 is not $2"; return 1; }
+}
+
+@test "regular tetrahedron gives the documented ideal values" {
+  run -0 "$PAM_BIN/quality" -q -i "$DATA/regular_tet.mesh" --json "$OUT/r.json"
+  near "$(json_value "$OUT/r.json" "r['metrics']['tetrahedra']['radius_edge']['min']")" 0.6123724356957945
+  for m in radius_ratio aspect_ratio mean_ratio scaled_jacobian edge_ratio; do
+    near "$(json_value "$OUT/r.json" "r['metrics']['tetrahedra']['$m']['max']")" 1
+  done
+  near "$(json_value "$OUT/r.json" "r['metrics']['tetrahedra']['min_dihedral']['min']")" 70.52877936550931
+  [ "$(json_value "$OUT/r.json" "r['inverted']")" = 0 ]
+}
+
+@test "equilateral triangle, unit square and unit cube give the documented ideal values" {
+  run -0 "$PAM_BIN/quality" -q -i "$DATA/equilateral_triangle.mesh" --json "$OUT/t.json"
+  near "$(json_value "$OUT/t.json" "r['metrics']['triangles']['radius_edge']['min']")" 0.5773502691896258
+  near "$(json_value "$OUT/t.json" "r['metrics']['triangles']['min_angle']['min']")" 60 1e-7
+  near "$(json_value "$OUT/t.json" "r['metrics']['triangles']['max_angle']['max']")" 60 1e-7
+  near "$(json_value "$OUT/t.json" "r['metrics']['triangles']['aspect_ratio']['max']")" 1 1e-12
+  near "$(json_value "$OUT/t.json" "r['metrics']['triangles']['scaled_jacobian']['min']")" 1 1e-12
+  [ "$(json_value "$OUT/t.json" "r['planar']")" = True ]
+
+  run -0 "$PAM_BIN/quality" -q -i "$DATA/unit_square.mesh" --json "$OUT/q.json"
+  run -0 "$PAM_BIN/quality" -q -i "$DATA/unit_cube.mesh" --json "$OUT/h.json"
+  for pair in q.json:quadrilaterals h.json:hexahedra; do
+    f="$OUT/${pair%%:*}"; t="${pair##*:}"
+    for m in scaled_jacobian shape condition edge_ratio stretch jacobian; do
+      near "$(json_value "$f" "r['metrics']['$t']['$m']['min']")" 1
+    done
+    for m in skew taper; do
+      near "$(json_value "$f" "r['metrics']['$t']['$m']['max']")" 0
+    done
+  done
+  near "$(json_value "$OUT/q.json" "r['metrics']['quadrilaterals']['area']['min']")" 1
+  near "$(json_value "$OUT/h.json" "r['metrics']['hexahedra']['volume']['min']")" 1
+}
+
+@test "an inverted tetrahedron has a negative Jacobian and is counted" {
+  run -0 "$PAM_BIN/quality" -q -i "$DATA/inverted_tet.mesh" --json "$OUT/r.json" -o "$OUT/m.vtk"
+  [ "$(json_value "$OUT/r.json" "r['inverted']")" = 1 ]
+  [ "$(json_value "$OUT/r.json" "r['validity']['tetrahedra']['inverted']")" = 1 ]
+  near "$(json_value "$OUT/r.json" "r['metrics']['tetrahedra']['scaled_jacobian']['min']")" -1
+  [ "$(json_value "$OUT/r.json" "r['metrics']['tetrahedra']['scaled_jacobian']['min_element']")" = 2 ]
+  "$PY" -c 'import sys,json; r=json.load(open(sys.argv[1])); assert r["metrics"]["tetrahedra"]["jacobian"]["min"] < 0 and r["metrics"]["tetrahedra"]["volume"]["min"] < 0' "$OUT/r.json"
+  grep -q "quality:status" "$OUT/m.vtk"
+}
+
+@test "a failed requirement exits 1 and still writes the report, mesh and plot" {
+  run -1 --separate-stderr "$PAM_BIN/quality" -i "$DATA/inverted_tet.mesh" --require "inverted==0" \
+    --require "radius_edge<=2.5" --json "$OUT/r.json" -o "$OUT/m.mesh" --plot "$OUT/p.svg"
+  [ -s "$OUT/r.json" ] && [ -s "$OUT/m.mesh" ] && [ -s "$OUT/p.svg" ]
+  [ "$(json_value "$OUT/r.json" "r['status']")" = requirements_failed ]
+  [ "$(json_value "$OUT/r.json" "r['exit_code']")" = 1 ]
+  [ "$(json_value "$OUT/r.json" "[q['passed'] for q in r['requirements']]")" = "[False, True]" ]
+  [ "$(json_value "$OUT/r.json" "r['requirements'][0]['failing']")" = 1 ]
+  [[ "$stderr" == *"requirement inverted==0: FAILED"* ]]
+}
+
+@test "passing requirements exit 0" {
+  run -0 "$PAM_BIN/quality" -q -i "$DATA/regular_tet.mesh" --require "radius_edge<=2.5" --require "min_dihedral>=10" \
+    --require "inverted==0" --require "scaled_jacobian>=0.3" --json "$OUT/r.json"
+  [ "$(json_value "$OUT/r.json" "r['status']")" = ok ]
+}
+
+@test "a malformed requirement is bad input: exit 3, one line naming the valid metrics, nothing written" {
+  run -3 --separate-stderr "$PAM_BIN/quality" -i "$DATA/regular_tet.mesh" --require "radius_edge=<2" \
+    --json "$OUT/r.json" -o "$OUT/m.vtk"
+  [ "${#stderr_lines[@]}" -eq 1 ]
+  [[ "$stderr" == "quality: error: bad requirement 'radius_edge=<2'"* ]]
+  run -3 --separate-stderr "$PAM_BIN/quality" -i "$DATA/regular_tet.mesh" --require "sliver<=2"
+  [[ "$stderr" == *"unknown metric 'sliver'"*"radius_edge"*"min_dihedral"*"inverted"* ]]
+  [ ! -e "$OUT/r.json" ] && [ ! -e "$OUT/m.vtk" ]
+}
+
+@test "unknown --metrics name and unknown output format are bad input with nothing written" {
+  run -3 --separate-stderr "$PAM_BIN/quality" -i "$DATA/regular_tet.mesh" --metrics radius_edge,foo --json "$OUT/r.json"
+  [[ "$stderr" == *"unknown metric 'foo'"*"expected one of: radius_edge"* ]]
+  run -3 --separate-stderr "$PAM_BIN/quality" -i "$DATA/regular_tet.mesh" -o "$OUT/m.stl" --json "$OUT/r.json"
+  [[ "$stderr" == *"unknown format"* ]]
+  [ ! -e "$OUT/r.json" ] && [ ! -e "$OUT/m.stl" ]
+  # No temporary file left behind either.
+  [ -z "$(ls -A "$OUT")" ] || { ls -la "$OUT"; return 1; }
+}
+
+@test "an unreadable mesh is exit 3 and writes nothing" {
+  echo "garbage" > "$OUT/bad.mesh"
+  run -3 --separate-stderr "$PAM_BIN/quality" -i "$OUT/bad.mesh" --json "$OUT/r.json" --plot "$OUT/p.svg"
+  [ "${#stderr_lines[@]}" -eq 1 ]
+  [[ "$stderr" == "quality: error: "*"'$OUT/bad.mesh'"* ]]
+  [ ! -e "$OUT/r.json" ] && [ ! -e "$OUT/p.svg" ]
+}
+
+@test "--list-metrics works without -i; a missing -i is a usage error" {
+  run -0 --separate-stderr "$PAM_BIN/quality" --list-metrics
+  [[ "$output" == *"radius_edge"*"formula:"*"ideal:"*"acceptable:"* ]]
+  [[ "$output" == *"mean ratio uses power 2/3"* ]]
+  run -2 --separate-stderr "$PAM_BIN/quality" --json "$OUT/r.json"
+  [[ "$stderr" == *"no input mesh"* ]]
+  [ ! -e "$OUT/r.json" ]
+}
+
+@test "plain run prints a short summary on stderr and nothing on stdout" {
+  run -0 --separate-stderr "$PAM_BIN/quality" -i "$DATA/regular_tet.mesh"
+  [ -z "$output" ]
+  [[ "$stderr" == *"4 nodes, 1 tetrahedra"* ]]
+  [[ "$stderr" == *"radius_edge: min 0.6124, median 0.6124, max 0.6124"* ]]
+  [[ "$stderr" == *"inverted 0, degenerate 0"* ]]
+}
+
+@test "--json - puts the report alone on stdout" {
+  run -0 --separate-stderr "$PAM_BIN/quality" -i "$DATA/unit_cube.mesh" --json -
+  echo "$output" > "$OUT/r.json"
+  "$PY" "$TOOLS/check_json_schema.py" "$SCHEMA" "$OUT/r.json"
+}
+
+@test "reports validate against the schema (one input, --by-ref, --size; and before/after)" {
+  "$PY" "$TOOLS/make_random_meshes.py" "$OUT" 3
+  run -0 "$PAM_BIN/quality" -q -i "$OUT/tets.vtk" --by-ref --size 0.3 --json "$OUT/r1.json" --require "size_max<=10"
+  run "$PY" "$TOOLS/check_json_schema.py" "$SCHEMA" "$OUT/r1.json"
+  [ "$status" -eq 0 ] || { echo "$output"; return 1; }
+  [ "$(json_value "$OUT/r1.json" "'size_max' in r['metrics']['tetrahedra']")" = True ]
+  [ "$(json_value "$OUT/r1.json" "r['by_ref']['tetrahedra'][0]['count']")" -gt 0 ]
+  run -0 "$PAM_BIN/quality" -q -i "$OUT/tris.vtk" -i "$OUT/surface_tris.vtk" --json "$OUT/r2.json"
+  run "$PY" "$TOOLS/check_json_schema.py" "$SCHEMA" "$OUT/r2.json"
+  [ "$status" -eq 0 ] || { echo "$output"; return 1; }
+  [ "$(json_value "$OUT/r2.json" "r['after']['input']")" = "$OUT/surface_tris.vtk" ]
+  # A report that breaks the schema is caught by the checker.
+  "$PY" -c 'import json,sys; r=json.load(open(sys.argv[1])); del r["counts"]; r["status"]="maybe"; json.dump(r,open(sys.argv[2],"w"))' \
+    "$OUT/r1.json" "$OUT/broken.json"
+  run -1 "$PY" "$TOOLS/check_json_schema.py" "$SCHEMA" "$OUT/broken.json"
+  [[ "$output" == *"missing required key 'counts'"* ]]
+}
+
+@test "the before/after SVG is well-formed XML with bars of both meshes" {
+  "$PY" "$TOOLS/make_random_meshes.py" "$OUT" 3
+  run -0 "$PAM_BIN/quality" -q -i "$OUT/tets.vtk" -i "$OUT/hexes.vtk" --plot "$OUT/cmp.svg"
+  run -0 "$PAM_BIN/quality" -q -i "$OUT/tets.vtk" -i "$OUT/tets.vtk" --metrics radius_edge,min_dihedral --plot "$OUT/same.svg"
+  "$PY" - "$OUT/same.svg" <<'PY'
+import sys, xml.etree.ElementTree as ET
+root = ET.parse(sys.argv[1]).getroot()
+ns = "{http://www.w3.org/2000/svg}"
+assert root.tag == ns + "svg", root.tag
+fills = {r.get("fill") for r in root.iter(ns + "rect")}
+assert {"#4c78a8", "#f58518"} <= fills, fills
+titles = [t.text for t in root.iter(ns + "text")]
+assert any("tetrahedra: radius_edge" in (t or "") for t in titles), titles
+assert any("tetrahedra: min_dihedral (degrees)" in (t or "") for t in titles), titles
+PY
+  "$PY" -c 'import sys, xml.etree.ElementTree as ET; ET.parse(sys.argv[1])' "$OUT/cmp.svg"
+}
+
+@test "reruns give byte-identical report, plot and mesh" {
+  "$PY" "$TOOLS/make_random_meshes.py" "$OUT" 3
+  for k in 1 2; do
+    run -0 "$PAM_BIN/quality" -q -i "$OUT/hexes.vtk" --by-ref --json "$OUT/r.json" --plot "$OUT/p.svg" -o "$OUT/m.vtk"
+    for f in r.json p.svg m.vtk; do mv "$OUT/$f" "$OUT/$k.$f"; done
+  done
+  mv "$OUT/1.r.json" "$OUT/r1.json"; mv "$OUT/2.r.json" "$OUT/r2.json"
+  mv "$OUT/1.p.svg" "$OUT/p1.svg"; mv "$OUT/2.p.svg" "$OUT/p2.svg"
+  mv "$OUT/1.m.vtk" "$OUT/m1.vtk"; mv "$OUT/2.m.vtk" "$OUT/m2.vtk"
+  cmp "$OUT/r1.json" "$OUT/r2.json"
+  cmp "$OUT/p1.svg" "$OUT/p2.svg"
+  cmp "$OUT/m1.vtk" "$OUT/m2.vtk"
+}
+
+@test "-o with two inputs is a usage error" {
+  run -2 --separate-stderr "$PAM_BIN/quality" -i "$DATA/unit_cube.mesh" -i "$DATA/unit_cube.mesh" -o "$OUT/m.vtk"
+  [ ! -e "$OUT/m.vtk" ]
+}
