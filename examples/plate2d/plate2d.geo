@@ -15,14 +15,16 @@ DefineConstant[
 Rectangle(1) = {0, 0, 0, width, height};
 Disk(2) = {0.4 * width, 0.5 * height, 0, radius};
 BooleanDifference{ Surface{1}; Delete; }{ Surface{2}; Delete; }
+// Found before the stretch: Dilate turns the circle into a spline whose
+// bounding box is its control polygon's.
+hole() = Curve In BoundingBox {0.4 * width - radius - 0.01, 0.5 * height - radius - 0.01, -1,
+                               0.4 * width + radius + 0.01, 0.5 * height + radius + 0.01, 1};
 Dilate {{0, 0, 0}, {sx, 1, 1}} { Surface{1}; }
 
 Mesh.MeshSizeMax = h;
 If (analysis)
   // The grading that makes Figure 7 a graded mesh: h/4 on the hole growing
   // to h at the plate's edges.
-  hole() = Curve In BoundingBox {0.4 * width - radius - 0.01, 0.5 * height - radius - 0.01, -1,
-                                 0.4 * width + radius + 0.01, 0.5 * height + radius + 0.01, 1};
   Field[1] = Distance;
   Field[1].CurvesList = {hole()};
   Field[2] = Threshold;
