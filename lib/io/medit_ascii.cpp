@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -21,9 +22,15 @@ constexpr std::int64_t kMaxRef = std::numeric_limits<Ref>::max();
 constexpr std::int64_t kMinRef = std::numeric_limits<Ref>::min();
 constexpr std::int64_t kMaxCount = std::numeric_limits<Index>::max();
 
+// "Hexaedra" is how some MEDIT writers (Dobrzynski's) spell Hexahedra.
+std::optional<ElementType> element_type_of(std::string_view keyword) {
+  if (keyword == "Hexaedra") return ElementType::Hexahedron;
+  return medit::element_type_from_keyword(keyword);
+}
+
 bool is_known_keyword(std::string_view t) {
   return t == "Vertices" || t == "Dimension" || t == "Corners" || t == "RequiredVertices" || t == "Ridges" ||
-         t == "End" || t == "MeshVersionFormatted" || medit::element_type_from_keyword(t).has_value();
+         t == "End" || t == "MeshVersionFormatted" || element_type_of(t).has_value();
 }
 
 class AsciiReader {
@@ -51,7 +58,7 @@ class AsciiReader {
         have_dimension_ = true;
       } else if (kw == "Vertices") {
         read_vertices();
-      } else if (auto type = medit::element_type_from_keyword(kw)) {
+      } else if (auto type = element_type_of(kw)) {
         read_elements(*type);
       } else if (kw == "Corners") {
         read_index_list(mesh_.corners, "corner", "vertex index", vertex_limit());

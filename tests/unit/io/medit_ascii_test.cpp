@@ -103,7 +103,7 @@ TEST(MeditAscii, ReadsTwoDimensionalVersionOneWithQuadsAndHexes) {
   std::string hex = "MeshVersionFormatted 2\nDimension 3\nVertices\n8\n";
   for (int i = 0; i < 8; ++i)
     hex += std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " + std::to_string(i >> 2) + " 0\n";
-  hex += "Hexahedra\n1\n1 2 4 3 5 6 8 7 9\n";  // no End: tolerated with a warning
+  hex += "Hexaedra\n1\n1 2 4 3 5 6 8 7 9\n";  // another writer's spelling; no End: tolerated with a warning
   std::vector<std::string> warnings;
   Mesh h = read_text(hex, &warnings);
   EXPECT_EQ(h.block(ElementType::Hexahedron).nodes, (std::vector<Index>{0, 1, 3, 2, 4, 5, 7, 6}));
@@ -145,7 +145,8 @@ Mesh awkward_mesh() {
   Mesh m;
   m.add_node(0.1, 1e-300, -0.0, 4);
   m.add_node(123456789.123456789, -2.5e17, 1.0 / 3.0, -2);
-  m.add_node(std::numeric_limits<double>::max(), std::numeric_limits<double>::min(), 7, 0);
+  m.add_node(std::numeric_limits<double>::max(), std::numeric_limits<double>::min(),
+             std::numeric_limits<double>::denorm_min(), 0);
   m.add_node(-1, 2, 3, 2147483647);
   Index tet[] = {0, 1, 2, 3}, edge[] = {3, 0};
   m.block(ElementType::Tetrahedron).add(tet, -7);
