@@ -1,0 +1,57 @@
+#!/usr/bin/env bats
+# The .vtk files pam writes, ASCII and BINARY, read the same in readers that
+# share no code with pam: meshio and VTK's vtkUnstructuredGridReader (through
+# tests/tools/check_vtk_reader.py, against gmsh's own re-save of the source
+# mesh) and gmsh itself.
+
+bats_require_minimum_version 1.5.0
+
+setup() {
+  DATA="$BATS_TEST_DIRNAME/../data/msh"
+  CHECK="$BATS_TEST_DIRNAME/../tools/check_vtk_reader.py"
+  OUT="$BATS_TEST_TMPDIR/out"
+  mkdir -p "$OUT"
+}
+
+# reference SAMPLE: gmsh re-saves the sample without parametric coordinates,
+# which meshio cannot read, into $OUT/ref.msh.
+reference() {
+  gmsh "$DATA/$1" -0 -format msh41 -o "$OUT/ref.msh" >/dev/null
+}
+
+@test "ASCII .vtk: meshio and VTK read our counts, refs and coordinates" {
+  reference tiny_ascii.msh
+  run -0 "$PAM_BIN/quality" -q -i "$DATA/tiny_ascii.msh" -o "$OUT/x.vtk"
+  /usr/bin/python3 "$CHECK" "$OUT/x.vtk" "$OUT/ref.msh"
+}
+
+@test "BINARY .vtk (--vtk-binary): meshio and VTK read our counts, refs and coordinates" {
+  reference tiny_ascii.msh
+  run -0 "$PAM_BIN/quality" -q -i "$DATA/tiny_ascii.msh" -o "$OUT/x.vtk" --vtk-binary
+  /usr/bin/python3 "$CHECK" "$OUT/x.vtk" "$OUT/ref.msh" --binary
+}
+
+@test "quadrangles: a planar quad mesh from binary MSH reads the same in meshio and VTK" {
+  reference tiny2d_binary.msh
+  run -0 "$PAM_BIN/quality" -q -i "$DATA/tiny2d_binary.msh" -o "$OUT/q.vtk"
+  /usr/bin/python3 "$CHECK" "$OUT/q.vtk" "$OUT/ref.msh"
+}
+
+@test "gmsh opens our ASCII and BINARY .vtk with all points and cells" {
+  run -0 "$PAM_BIN/quality" -q -i "$DATA/tiny_ascii.msh" -o "$OUT/a.vtk"
+  run -0 "$PAM_BIN/quality" -q -i "$DATA/tiny_ascii.msh" -o "$OUT/b.vtk" --vtk-binary
+  [ "$(sed -n 3p "$OUT/a.vtk")" = ASCII ]
+  [ "$(sed -n 3p "$OUT/b.vtk")" = BINARY ]
+  for f in a b; do
+    run -0 gmsh "$OUT/$f.vtk" -0 -o "$OUT/$f.msh"
+    [[ "$output" == *"Reading 162 points"* ]]
+    [[ "$output" == *"Reading 826 cells"* ]]
+    [ -s "$OUT/$f.msh" ]
+  done
+}
+
+@test "writing the same .vtk twice gives byte-identical files" {
+  run -0 "$PAM_BIN/quality" -q -i "$DATA/tiny_binary.msh" -o "$OUT/1.vtk"
+  run -0 "$PAM_BIN/quality" -q -i "$DATA/tiny_binary.msh" -o "$OUT/2.vtk"
+  cmp "$OUT/1.vtk" "$OUT/2.vtk"
+}
