@@ -6,6 +6,8 @@
 #   MESH_DIM      2 or 3: dimension of the analysis mesh
 #   MESHER        gmsh (default) or tetgen (gmsh surface mesh + TetGen tets)
 #   CONVERT       extra msh2medit.py flags (--match-bbox, --warp, --planar)
+# With PAM_BIN set (the folder of the pam executables), `all` also writes
+# out/quality-old.json, pam's quality report on the original mesh.
 # The .geo gets `-setnumber analysis 1` for the analysis mesh, so it can set
 # up hex sweeps or a simplified copy that the design models must not have.
 
@@ -27,8 +29,9 @@ HELPERS   := $(TOOLS)/msh41.py $(TOOLS)/medit.py $(TOOLS)/mesh_model.py
 GMSH_RUN   = $(GMSH) $(GEO) -nopopup -format msh41
 
 .DELETE_ON_ERROR:
-.PHONY: all models
-all: $(OUT)/mesh-old.mesh $(OUT)/tags.ok
+.PHONY: all models quality
+all: $(OUT)/mesh-old.mesh $(OUT)/tags.ok $(if $(PAM_BIN),$(OUT)/quality-old.json)
+quality: $(OUT)/quality-old.json
 models: $(MODELS)
 
 $(OUT):
@@ -45,6 +48,10 @@ $(OUT)/model-%.msh: $(GEO) params.mk | $(OUT)
 $(OUT)/tags.ok: $(MODELS) $(TOOLS)/check_tags.py $(TOOLS)/msh41.py
 	$(PY) $(TOOLS)/check_tags.py $(MODELS)
 	touch $@
+
+$(OUT)/quality-old.json: $(OUT)/mesh-old.mesh
+	$(if $(PAM_BIN),,$(error set PAM_BIN to the folder holding pam's quality))
+	$(PAM_BIN)/quality -q -i $< --json $@
 
 ifeq ($(MESHER),tetgen)
 # The paper's booster mesh was made by Delaunay refinement: gmsh meshes the
