@@ -46,10 +46,13 @@ std::string histogram_svg(const std::vector<HistogramSeries>& series, const std:
     Metric metric;
   };
   std::vector<Panel> panels;
-  if (!series.empty())
-    for (ElementType t : kAllElementTypes)
-      for (Metric m : metrics)
-        if (series.front().quality->of(t).find(m)) panels.push_back({t, m});
+  for (ElementType t : kAllElementTypes)
+    for (Metric m : metrics)
+      for (const HistogramSeries& s : series)
+        if (s.quality->of(t).find(m)) {
+          panels.push_back({t, m});
+          break;
+        }
 
   std::vector<const MeshQuality*> all;
   for (const HistogramSeries& s : series) all.push_back(s.quality);

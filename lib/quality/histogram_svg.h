@@ -17,7 +17,7 @@ struct HistogramSeries {
 };
 
 // metrics: the metrics to draw; each is drawn for every element type it was
-// computed on in the first series. Returns a standalone SVG document.
+// computed on in any series. Returns a standalone SVG document.
 std::string histogram_svg(const std::vector<HistogramSeries>& series, const std::vector<Metric>& metrics);
 
 }  // namespace pam

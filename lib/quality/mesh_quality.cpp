@@ -114,7 +114,9 @@ MeshQuality mesh_quality(const Mesh& mesh, const QualityOptions& options, const 
     result.size_source = "point array 'size'";
   }
   const bool have_size = !result.size_source.empty();
-  for (Metric m : options.metrics)
+  std::vector<Metric> asked = options.metrics;
+  asked.insert(asked.end(), options.required.begin(), options.required.end());
+  for (Metric m : asked)
     if (is_sizing(m) && !have_size)
       throw_bad_input("cannot compute metric", path, 0,
                       std::string("'") + metric_name(m) + "' needs a target size: give --size H or a point array 'size'");
@@ -127,9 +129,11 @@ MeshQuality mesh_quality(const Mesh& mesh, const QualityOptions& options, const 
     if (block.empty()) continue;
     for (const MetricDefinition& d : metric_definitions()) {
       if (d.type != t) continue;
-      const bool wanted = options.metrics.empty()
-                              ? (!is_sizing(d.metric) || have_size)
-                              : std::find(options.metrics.begin(), options.metrics.end(), d.metric) != options.metrics.end();
+      const auto listed = [&](const std::vector<Metric>& list) {
+        return std::find(list.begin(), list.end(), d.metric) != list.end();
+      };
+      const bool wanted = listed(options.required) ||
+                          (options.metrics.empty() ? (!is_sizing(d.metric) || have_size) : listed(options.metrics));
       if (wanted) tq.metrics.push_back(d.metric);
     }
     tq.values.assign(tq.metrics.size(), std::vector<double>(block.size(), 0.0));

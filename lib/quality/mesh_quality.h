@@ -18,6 +18,9 @@ struct QualityOptions {
   // Metrics to compute; empty: every metric that applies (sizing metrics only
   // when a target size is known).
   std::vector<Metric> metrics;
+  // Metrics computed in addition (those a requirement gates on), whatever
+  // `metrics` says.
+  std::vector<Metric> required;
   // Target edge length; 0: use the point array "size" when the mesh has one.
   double size = 0;
 };

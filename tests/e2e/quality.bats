@@ -188,6 +188,13 @@ PY
   cmp "$OUT/m1.vtk" "$OUT/m2.vtk"
 }
 
+@test "a gate on size_max without a target size is bad input" {
+  run -3 --separate-stderr "$PAM_BIN/quality" -i "$DATA/regular_tet.mesh" --require "size_max<=1.5" --json "$OUT/r.json"
+  [[ "$stderr" == *"needs a target size"* ]]
+  [ ! -e "$OUT/r.json" ]
+  run -1 "$PAM_BIN/quality" -q -i "$DATA/regular_tet.mesh" --require "size_max<=1.5" --size 1
+}
+
 @test "-o with two inputs is a usage error" {
   run -2 --separate-stderr "$PAM_BIN/quality" -i "$DATA/unit_cube.mesh" -i "$DATA/unit_cube.mesh" -o "$OUT/m.vtk"
   [ ! -e "$OUT/m.vtk" ]

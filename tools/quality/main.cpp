@@ -114,9 +114,8 @@ int main(int argc, char** argv) {
     pam::QualityOptions qopt;
     qopt.metrics = parse_metric_names(metric_names);
     qopt.size = size;
-    if (!qopt.metrics.empty())
-      for (const pam::Requirement& r : requirements)
-        if (r.subject == pam::RequirementSubject::Metric) add_unique(qopt.metrics, r.metric);
+    for (const pam::Requirement& r : requirements)
+      if (r.subject == pam::RequirementSubject::Metric) add_unique(qopt.required, r.metric);
 
     std::vector<pam::Mesh> meshes;
     std::vector<pam::MeshQuality> qualities;

@@ -55,6 +55,13 @@ TEST(QualityMeshQuality, SelectsMetricsAndSizing) {
   QualityOptions no_size;
   no_size.metrics = {Metric::SizeMin};
   EXPECT_THROW(mesh_quality(two_tets(false), no_size), Error);
+  QualityOptions gated;
+  gated.required = {Metric::SizeMax};
+  EXPECT_THROW(mesh_quality(two_tets(false), gated), Error);
+  gated.size = 1;
+  const MeshQuality all = mesh_quality(two_tets(false), gated);
+  EXPECT_NE(all.of(ElementType::Tetrahedron).find(Metric::SizeMax), nullptr);
+  EXPECT_NE(all.of(ElementType::Tetrahedron).find(Metric::MinDihedral), nullptr);
 }
 
 TEST(QualityMeshQuality, PointSizeArrayGivesPerEdgeTargets) {
