@@ -18,12 +18,13 @@ bool pulls(NodeMotion node, NodeMotion neighbour) {
 }  // namespace
 
 SweepResult laplacian_sweep(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
-                            const std::vector<std::uint8_t>& movable, double relaxation,
+                            ActiveNodes& active, double relaxation,
                             LaplacianAcceptance acceptance) {
   SweepResult result;
-  for (std::size_t i = 0; i < movable.size(); ++i) {
+  for (std::size_t i = 0; i < active.size(); ++i) {
     const Index node = static_cast<Index>(i);
-    if (!movable[i]) continue;
+    if (!active.is_active(node)) continue;
+    active.settle(node);
     const NodeMotion motion = constraints.motion(node);
     if (motion == NodeMotion::Fixed) continue;
     std::size_t count = 0;
@@ -55,8 +56,8 @@ SweepResult laplacian_sweep(Mesh& mesh, const SmoothingDomain& domain, const Nod
       place(mesh, node, old);
       continue;
     }
-    ++result.nodes_moved;
-    result.max_displacement = std::max(result.max_displacement, norm(target - old));
+    result.record(norm(target - old));
+    active.wake_patch(mesh, domain, node);
   }
   return result;
 }

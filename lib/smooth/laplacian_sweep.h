@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mesh/mesh.h"
+#include "smooth/active_nodes.h"
 #include "smooth/node_constraints.h"
 #include "smooth/node_patch.h"
 #include "smooth/smoothing_domain.h"
@@ -20,10 +21,10 @@ enum class LaplacianAcceptance {
   ImproveWorst,  // smart Laplacian: keep it only if the patch's worst mean ratio rises
 };
 
-// movable: #nodes flags; only nodes with a nonzero flag move.
+// Visits the active nodes in index order (active_nodes.h).
 // relaxation: fraction of the way to the centroid, in (0, 1].
 SweepResult laplacian_sweep(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
-                            const std::vector<std::uint8_t>& movable, double relaxation,
+                            ActiveNodes& active, double relaxation,
                             LaplacianAcceptance acceptance);
 
 }  // namespace pam::smooth

@@ -1,5 +1,6 @@
 #include "smooth/node_descent.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "smooth/node_patch.h"
@@ -17,6 +18,7 @@ DescentResult descend(Mesh& mesh, const SmoothingDomain& domain, const NodeConst
     place(mesh, node, p);
     return objective();
   };
+  double trial_step = options.first_step * length;
   for (int step = 0; step < options.max_steps; ++step) {
     place(mesh, node, best.position);
     const MoveBasis basis = move_basis(mesh, domain, constraints, node);
@@ -39,8 +41,8 @@ DescentResult descend(Mesh& mesh, const SmoothingDomain& domain, const NodeConst
     Vec3 direction{0, 0, 0};
     for (int i = 0; i < basis.size; ++i) direction = direction + (-gradient[i] / gradient_norm) * basis.axes[i];
 
-    double s = options.first_step * length;
     bool found = false;
+    double s = trial_step;
     for (int k = 0; k < options.max_halvings; ++k, s *= 0.5) {
       const Vec3 trial = constrained_position(mesh, domain, constraints, node, best.position + s * direction);
       const double f = value_at(trial);
@@ -51,6 +53,10 @@ DescentResult descend(Mesh& mesh, const SmoothingDomain& domain, const NodeConst
         best.value = f;
         best.improved = true;
         found = decrease > options.min_decrease * std::abs(f);
+        // The next step starts from twice this one: near a minimum the
+        // accepted steps shrink, and restarting from first_step would spend
+        // most evaluations on halving.
+        trial_step = std::min(2 * s, options.first_step * length);
         break;
       }
     }

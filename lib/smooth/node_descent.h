@@ -18,7 +18,7 @@ struct DescentOptions {
   double first_step = 0.25;      // first trial step, times the patch length
   int max_halvings = 30;         // backtracking limit per step
   double difference_step = 1e-6; // central-difference step, times the patch length
-  double min_decrease = 1e-10;   // relative decrease below which a step stops the descent
+  double min_decrease = 1e-6;    // relative decrease below which a step stops the descent
 };
 
 struct DescentResult {

@@ -6,7 +6,9 @@
 // node is never written, and a move is kept only if the exact orientation
 // test says it does not invert a valid element.
 
+#include <algorithm>
 #include <cstddef>
+#include <vector>
 
 #include "mesh/mesh.h"
 #include "smooth/node_constraints.h"
@@ -19,6 +21,11 @@ namespace pam::smooth {
 struct SweepResult {
   std::size_t nodes_moved = 0;
   double max_displacement = 0;
+
+  void record(double displacement) {
+    ++nodes_moved;
+    max_displacement = std::max(max_displacement, displacement);
+  }
 };
 
 // The node's patch measured as the kernels need it.

@@ -4,6 +4,11 @@
 #include <limits>
 
 namespace pam::smooth {
+namespace {
+
+constexpr double kMinRelativeGain = 1e-5;
+
+}  // namespace
 
 double patch_distortion(const Mesh& mesh, const SmoothingDomain& domain, Index node) {
   std::size_t count = 0;
@@ -19,16 +24,21 @@ double patch_distortion(const Mesh& mesh, const SmoothingDomain& domain, Index n
 }
 
 SweepResult optimization_sweep(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
-                               const std::vector<std::uint8_t>& movable, const DescentOptions& options) {
+                               ActiveNodes& active, const DescentOptions& options) {
   SweepResult result;
-  for (std::size_t i = 0; i < movable.size(); ++i) {
+  for (std::size_t i = 0; i < active.size(); ++i) {
     const Index node = static_cast<Index>(i);
-    if (!movable[i] || constraints.motion(node) == NodeMotion::Fixed) continue;
+    if (!active.is_active(node)) continue;
+    active.settle(node);
+    if (constraints.motion(node) == NodeMotion::Fixed) continue;
     const PatchShape before = patch_shape(mesh, domain, node);
     if (before.invalid > 0) continue;
     const DescentResult best =
         descend(mesh, domain, constraints, node, [&] { return patch_distortion(mesh, domain, node); }, options);
-    if (!best.improved) continue;
+    // A gain this small is not worth a move: it would keep the node's
+    // neighbours awake for nothing (active_nodes.h).
+    const double start = patch_distortion(mesh, domain, node);
+    if (!best.improved || !(best.value < start * (1 - kMinRelativeGain))) continue;
     const Vec3 old = to_vec3(mesh.point(node));
     place(mesh, node, best.position);
     const PatchShape after = patch_shape(mesh, domain, node);
@@ -36,8 +46,8 @@ SweepResult optimization_sweep(Mesh& mesh, const SmoothingDomain& domain, const 
       place(mesh, node, old);
       continue;
     }
-    ++result.nodes_moved;
-    result.max_displacement = std::max(result.max_displacement, norm(best.position - old));
+    result.record(norm(best.position - old));
+    active.wake_patch(mesh, domain, node);
   }
   return result;
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "mesh/mesh.h"
+#include "smooth/active_nodes.h"
 #include "smooth/node_constraints.h"
 #include "smooth/node_descent.h"
 #include "smooth/node_patch.h"
@@ -20,9 +21,9 @@ namespace pam::smooth {
 // The objective the sweep minimises for `node` at its current position.
 double patch_distortion(const Mesh& mesh, const SmoothingDomain& domain, Index node);
 
-// movable: #nodes flags. Nodes whose patch holds an inverted element are
-// left to untangling_sweep.
+// Visits the active nodes in index order; nodes whose patch holds an
+// inverted element are left to untangling_sweep.
 SweepResult optimization_sweep(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
-                               const std::vector<std::uint8_t>& movable, const DescentOptions& options = {});
+                               ActiveNodes& active, const DescentOptions& options = {});
 
 }  // namespace pam::smooth

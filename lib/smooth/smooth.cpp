@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "smooth/active_nodes.h"
 #include "smooth/laplacian_sweep.h"
 #include "smooth/optimization_sweep.h"
 #include "smooth/smoothing_region.h"
@@ -57,7 +58,7 @@ QualitySummary quality_summary(const Mesh& mesh, const SmoothingDomain& domain) 
   return s;
 }
 
-SmoothReport smooth(Mesh& mesh, const NodeConstraints& constraints, const SmoothOptions& options) {
+SmoothReport smooth_mesh(Mesh& mesh, const NodeConstraints& constraints, const SmoothOptions& options) {
   check_options(options);
   const auto started = std::chrono::steady_clock::now();
   const SmoothingDomain domain(mesh, constraints);
@@ -88,24 +89,25 @@ SmoothReport smooth(Mesh& mesh, const NodeConstraints& constraints, const Smooth
   const std::vector<double> input_coords = mesh.coords;
 
   std::size_t inverted = report.before.inverted;
+  ActiveNodes active(movable);
   for (int sweep = 0; sweep < options.untangling_iterations && inverted > 0; ++sweep) {
-    const SweepResult r = untangling_sweep(mesh, domain, constraints, movable);
+    const SweepResult r = untangling_sweep(mesh, domain, constraints, active);
     ++report.untangling_sweeps;
     if (r.nodes_moved == 0) break;
     inverted = quality_summary(mesh, domain).inverted;
   }
 
+  active.wake_all();
   for (int sweep = 0; sweep < options.iterations; ++sweep) {
     SweepResult r;
     switch (options.method) {
       case SmoothMethod::Laplace:
-        r = laplacian_sweep(mesh, domain, constraints, movable, options.relaxation, LaplacianAcceptance::KeepValid);
+        r = laplacian_sweep(mesh, domain, constraints, active, options.relaxation, LaplacianAcceptance::KeepValid);
         break;
       case SmoothMethod::Smart:
-        r = laplacian_sweep(mesh, domain, constraints, movable, options.relaxation,
-                            LaplacianAcceptance::ImproveWorst);
+        r = laplacian_sweep(mesh, domain, constraints, active, options.relaxation, LaplacianAcceptance::ImproveWorst);
         break;
-      case SmoothMethod::Optimize: r = optimization_sweep(mesh, domain, constraints, movable); break;
+      case SmoothMethod::Optimize: r = optimization_sweep(mesh, domain, constraints, active); break;
     }
     ++report.sweeps;
     if (r.nodes_moved == 0) break;

@@ -70,6 +70,6 @@ QualitySummary quality_summary(const Mesh& mesh, const SmoothingDomain& domain);
 // Smooths mesh in place. Throws BadInput for a mesh without elements of
 // dimension 2 or 3, a bad option (iterations < 0, relaxation outside (0, 1],
 // layers < 0) or poor_cells of the wrong length.
-SmoothReport smooth(Mesh& mesh, const NodeConstraints& constraints, const SmoothOptions& options);
+SmoothReport smooth_mesh(Mesh& mesh, const NodeConstraints& constraints, const SmoothOptions& options);
 
 }  // namespace pam::smooth

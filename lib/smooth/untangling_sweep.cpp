@@ -30,12 +30,14 @@ double patch_tangle(const Mesh& mesh, const SmoothingDomain& domain, Index node,
 }
 
 SweepResult untangling_sweep(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
-                             const std::vector<std::uint8_t>& movable, const DescentOptions& options) {
+                             ActiveNodes& active, const DescentOptions& options) {
   SweepResult result;
   const bool volume = domain.frame() == OrientationFrame::Volume;
-  for (std::size_t i = 0; i < movable.size(); ++i) {
+  for (std::size_t i = 0; i < active.size(); ++i) {
     const Index node = static_cast<Index>(i);
-    if (!movable[i] || constraints.motion(node) == NodeMotion::Fixed) continue;
+    if (!active.is_active(node)) continue;
+    active.settle(node);
+    if (constraints.motion(node) == NodeMotion::Fixed) continue;
     const std::vector<std::uint8_t> valid_before = patch_validity(mesh, domain, node);
     if (std::all_of(valid_before.begin(), valid_before.end(), [](std::uint8_t v) { return v != 0; })) continue;
     // beta: a tenth of the determinant of a right-angled corner with the
@@ -56,8 +58,8 @@ SweepResult untangling_sweep(Mesh& mesh, const SmoothingDomain& domain, const No
       place(mesh, node, old);
       continue;
     }
-    ++result.nodes_moved;
-    result.max_displacement = std::max(result.max_displacement, norm(best.position - old));
+    result.record(norm(best.position - old));
+    active.wake_patch(mesh, domain, node);
   }
   return result;
 }

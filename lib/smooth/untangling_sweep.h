@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mesh/mesh.h"
+#include "smooth/active_nodes.h"
 #include "smooth/node_constraints.h"
 #include "smooth/node_descent.h"
 #include "smooth/node_patch.h"
@@ -22,9 +23,9 @@ namespace pam::smooth {
 // The untangling objective of `node`'s patch with threshold beta.
 double patch_tangle(const Mesh& mesh, const SmoothingDomain& domain, Index node, double beta);
 
-// Visits, in index order, the movable nodes whose patch holds an element
+// Visits, in index order, the active nodes whose patch holds an element
 // that fails the exact orientation test.
 SweepResult untangling_sweep(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
-                             const std::vector<std::uint8_t>& movable, const DescentOptions& options = {});
+                             ActiveNodes& active, const DescentOptions& options = {});
 
 }  // namespace pam::smooth

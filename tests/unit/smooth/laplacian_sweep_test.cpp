@@ -9,7 +9,7 @@ namespace {
 
 using testing::BoxConstraints;
 
-std::vector<std::uint8_t> all(const Mesh& m) { return std::vector<std::uint8_t>(m.node_count(), 1); }
+ActiveNodes all(const Mesh& m) { return ActiveNodes(std::vector<std::uint8_t>(m.node_count(), 1)); }
 
 TEST(SmoothLaplacianSweep, RestoresAPerturbedQuadGridTowardsSquares) {
   Mesh m = testing::square_grid(6, ElementType::Quadrilateral);
@@ -17,7 +17,8 @@ TEST(SmoothLaplacianSweep, RestoresAPerturbedQuadGridTowardsSquares) {
   testing::perturb(m, box, 1.0 / 6, 0.4, 7);
   const SmoothingDomain d(m, box);
   const double before = testing::worst_mean_ratio(m, d);
-  for (int i = 0; i < 20; ++i) laplacian_sweep(m, d, box, all(m), 1.0, LaplacianAcceptance::KeepValid);
+  ActiveNodes active = all(m);
+  for (int i = 0; i < 20; ++i) laplacian_sweep(m, d, box, active, 1.0, LaplacianAcceptance::KeepValid);
   EXPECT_GT(testing::worst_mean_ratio(m, d), before);
   EXPECT_GT(testing::worst_mean_ratio(m, d), 0.9);
   EXPECT_EQ(testing::inverted_count(m, d), 0u);
@@ -30,8 +31,9 @@ TEST(SmoothLaplacianSweep, SmartLaplacianNeverLowersAPatchWorst) {
   testing::perturb(m, box, 0.25, 0.3, 11);
   const SmoothingDomain d(m, box);
   double worst = testing::worst_mean_ratio(m, d);
+  ActiveNodes active = all(m);
   for (int i = 0; i < 5; ++i) {
-    const SweepResult r = laplacian_sweep(m, d, box, all(m), 0.5, LaplacianAcceptance::ImproveWorst);
+    const SweepResult r = laplacian_sweep(m, d, box, active, 0.5, LaplacianAcceptance::ImproveWorst);
     const double now = testing::worst_mean_ratio(m, d);
     EXPECT_GE(now, worst);
     worst = now;
@@ -58,7 +60,8 @@ TEST(SmoothLaplacianSweep, RefusesAMoveThatWouldInvert) {
   const FreeExceptListed c(fixed);
   const SmoothingDomain d(m, c);
   ASSERT_EQ(testing::inverted_count(m, d), 0u);
-  const SweepResult r = laplacian_sweep(m, d, c, {1, 0, 0, 0, 0}, 1.0, LaplacianAcceptance::KeepValid);
+  ActiveNodes active({1, 0, 0, 0, 0});
+  const SweepResult r = laplacian_sweep(m, d, c, active, 1.0, LaplacianAcceptance::KeepValid);
   EXPECT_EQ(r.nodes_moved, 0u);
   EXPECT_EQ(m.point(0)[0], 0.1);
   EXPECT_EQ(testing::inverted_count(m, d), 0u);
@@ -72,7 +75,8 @@ TEST(SmoothLaplacianSweep, OnlyFlaggedNodesMove) {
   std::vector<std::uint8_t> movable(m.node_count(), 0);
   movable[testing::grid_node(4, 2, 2)] = 1;
   const SmoothingDomain d(m, box);
-  laplacian_sweep(m, d, box, movable, 1.0, LaplacianAcceptance::KeepValid);
+  ActiveNodes active(movable);
+  laplacian_sweep(m, d, box, active, 1.0, LaplacianAcceptance::KeepValid);
   for (std::size_t n = 0; n < m.node_count(); ++n)
     if (!movable[n]) {
       for (int k = 0; k < 3; ++k) EXPECT_EQ(m.coords[3 * n + k], before[3 * n + k]);

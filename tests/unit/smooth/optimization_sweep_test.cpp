@@ -27,7 +27,7 @@ TEST_P(SmoothOptimizationSweep, ImprovesTheWorstMeanRatioOfAPerturbedGrid) {
   const SmoothingDomain d(m, box);
   const std::vector<double> start = m.coords;
   const double before = testing::worst_mean_ratio(m, d);
-  const std::vector<std::uint8_t> movable(m.node_count(), 1);
+  ActiveNodes movable(std::vector<std::uint8_t>(m.node_count(), 1));
   for (int i = 0; i < 6; ++i) {
     const double worst = testing::worst_mean_ratio(m, d);
     optimization_sweep(m, d, box, movable);
@@ -56,7 +56,7 @@ TEST(SmoothOptimizationSweepSphere, SurfaceNodesStayOnTheSphere) {
   const SmoothingDomain d(m, sphere);
   const double before = testing::worst_mean_ratio(m, d);
   const Vec3 pinned = to_vec3(m.point(0));
-  const std::vector<std::uint8_t> movable(m.node_count(), 1);
+  ActiveNodes movable(std::vector<std::uint8_t>(m.node_count(), 1));
   for (int i = 0; i < 5; ++i) optimization_sweep(m, d, sphere, movable);
   EXPECT_GT(testing::worst_mean_ratio(m, d), before);
   EXPECT_EQ(testing::inverted_count(m, d), 0u);

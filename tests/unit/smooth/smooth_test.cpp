@@ -38,7 +38,7 @@ TEST(SmoothSmooth, NeverInvertsAValidInput) {
         SmoothOptions o;
         o.method = method;
         o.iterations = 4;
-        const SmoothReport r = smooth(m, box, o);
+        const SmoothReport r = smooth_mesh(m, box, o);
         ASSERT_EQ(r.before.inverted, 0u);
         EXPECT_EQ(r.after.inverted, 0u) << element_type_name(type) << " " << smooth_method_name(method) << " " << seed;
         if (method != SmoothMethod::Laplace) {
@@ -60,7 +60,7 @@ TEST(SmoothSmooth, OptimizeImprovesEveryElementType) {
     Mesh m = grid(type, n);
     const BoxConstraints box(m);
     testing::perturb(m, box, 1.0 / n, 0.4, 99);
-    const SmoothReport r = smooth(m, box, {});
+    const SmoothReport r = smooth_mesh(m, box, {});
     EXPECT_GT(r.after.worst_mean_ratio, r.before.worst_mean_ratio + 0.05) << element_type_name(type);
     EXPECT_GT(r.after.mean_mean_ratio, r.before.mean_mean_ratio) << element_type_name(type);
     EXPECT_GT(r.nodes_moved, 0u);
@@ -76,8 +76,8 @@ TEST(SmoothSmooth, IdenticalAcrossRuns) {
     Mesh b = a;
     SmoothOptions o;
     o.method = method;
-    const SmoothReport ra = smooth(a, box, o);
-    const SmoothReport rb = smooth(b, box, o);
+    const SmoothReport ra = smooth_mesh(a, box, o);
+    const SmoothReport rb = smooth_mesh(b, box, o);
     EXPECT_EQ(a.coords, b.coords);  // bit for bit
     EXPECT_EQ(ra.nodes_moved, rb.nodes_moved);
     EXPECT_EQ(ra.after.worst_mean_ratio, rb.after.worst_mean_ratio);
@@ -89,7 +89,7 @@ TEST(SmoothSmooth, UntanglesAndReportsIt) {
   Mesh m = testing::cube_grid(4, ElementType::Hexahedron);
   const BoxConstraints box(m);
   m.point(testing::grid_node(4, 2, 2, 2))[2] += 0.4;  // through the layer above
-  const SmoothReport r = smooth(m, box, {});
+  const SmoothReport r = smooth_mesh(m, box, {});
   EXPECT_GT(r.before.inverted, 0u);
   EXPECT_EQ(r.after.inverted, 0u);
   EXPECT_GT(r.untangling_sweeps, 0);
@@ -101,7 +101,7 @@ TEST(SmoothSmooth, ReportsWhatCannotBeUntangled) {
   Mesh m = testing::cube_grid(1, ElementType::Tetrahedron);
   std::swap(m.block(ElementType::Tetrahedron).element(0)[1], m.block(ElementType::Tetrahedron).element(0)[2]);
   const BoxConstraints box(m);
-  const SmoothReport r = smooth(m, box, {});
+  const SmoothReport r = smooth_mesh(m, box, {});
   EXPECT_EQ(r.before.inverted, 1u);
   EXPECT_EQ(r.after.inverted, 1u);
   EXPECT_EQ(r.nodes_moved, 0u);
@@ -116,7 +116,7 @@ TEST(SmoothSmooth, SphereSurfaceStaysOnTheSphere) {
     Mesh s = m;
     SmoothOptions o;
     o.method = method;
-    const SmoothReport r = smooth(s, sphere, o);
+    const SmoothReport r = smooth_mesh(s, sphere, o);
     EXPECT_EQ(r.frame, OrientationFrame::Surface);
     EXPECT_EQ(r.after.inverted, 0u);
     EXPECT_GT(r.after.mean_mean_ratio, r.before.mean_mean_ratio) << smooth_method_name(method);
@@ -128,7 +128,7 @@ TEST(SmoothSmooth, SphereSurfaceStaysOnTheSphere) {
 TEST(SmoothSmooth, DiskBoundaryStaysOnTheCircle) {
   Mesh m = testing::disk_grid(8, ElementType::Triangle);
   const testing::CircleConstraints circle(m);
-  const SmoothReport r = smooth(m, circle, {});
+  const SmoothReport r = smooth_mesh(m, circle, {});
   EXPECT_EQ(r.after.inverted, 0u);
   EXPECT_GT(r.after.worst_mean_ratio, r.before.worst_mean_ratio);
   EXPECT_EQ(r.nodes_by_motion[static_cast<int>(NodeMotion::Curve)], 32u);
@@ -165,7 +165,7 @@ TEST(SmoothSmooth, PoorCellsAndLayersBoundTheRegion) {
   o.poor_cells.assign(m.element_count(), 0);
   for (int q : {44, 45, 54, 55}) o.poor_cells[q] = 1;  // the 4 quads around node (5, 5)
   o.layers = 1;
-  const SmoothReport r = smooth(m, box, o);
+  const SmoothReport r = smooth_mesh(m, box, o);
   EXPECT_EQ(r.elements_selected, 16u);
   EXPECT_EQ(r.nodes_movable, 25u);
   EXPECT_GT(r.after.worst_mean_ratio, r.before.worst_mean_ratio);
@@ -179,7 +179,7 @@ TEST(SmoothSmooth, OnlyBelowMovesOnlyThePoorRegion) {
   SmoothOptions o;
   o.only_below_mean_ratio = 0.6;
   o.layers = 1;
-  const SmoothReport r = smooth(m, box, o);
+  const SmoothReport r = smooth_mesh(m, box, o);
   EXPECT_GE(r.elements_selected, 9u);
   EXPECT_LE(r.elements_selected, 16u);
   EXPECT_GT(r.after.worst_mean_ratio, r.before.worst_mean_ratio);
@@ -191,7 +191,7 @@ TEST(SmoothSmooth, TimingOnlyWhenAsked) {
   const BoxConstraints box(m);
   SmoothOptions o;
   o.measure_time = true;
-  EXPECT_TRUE(smooth(m, box, o).seconds.has_value());
+  EXPECT_TRUE(smooth_mesh(m, box, o).seconds.has_value());
 }
 
 TEST(SmoothSmooth, BadOptionsAreBadInput) {
@@ -199,13 +199,13 @@ TEST(SmoothSmooth, BadOptionsAreBadInput) {
   const BoxConstraints box(m);
   SmoothOptions o;
   o.iterations = -1;
-  EXPECT_THROW(smooth(m, box, o), pam::Error);
+  EXPECT_THROW(smooth_mesh(m, box, o), pam::Error);
   o = {};
   o.relaxation = 0;
-  EXPECT_THROW(smooth(m, box, o), pam::Error);
+  EXPECT_THROW(smooth_mesh(m, box, o), pam::Error);
   o = {};
   o.layers = -2;
-  EXPECT_THROW(smooth(m, box, o), pam::Error);
+  EXPECT_THROW(smooth_mesh(m, box, o), pam::Error);
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ TEST_P(SmoothUntanglingSweep, UntanglesAGrid) {
   const SmoothingDomain d(m, box);
   std::size_t inverted = testing::inverted_count(m, d);
   ASSERT_GT(inverted, 0u);
-  const std::vector<std::uint8_t> movable(m.node_count(), 1);
+  ActiveNodes movable(std::vector<std::uint8_t>(m.node_count(), 1));
   for (int i = 0; i < 30 && inverted > 0; ++i) {
     untangling_sweep(m, d, box, movable);
     const std::size_t now = testing::inverted_count(m, d);
@@ -65,7 +65,8 @@ TEST(SmoothUntanglingSweepObjective, ValidPatchesAreNotVisited) {
   testing::perturb(m, box, 1.0 / 3, 0.3, 9);
   const std::vector<double> before = m.coords;
   const SmoothingDomain d(m, box);
-  const SweepResult r = untangling_sweep(m, d, box, std::vector<std::uint8_t>(m.node_count(), 1));
+  ActiveNodes active(std::vector<std::uint8_t>(m.node_count(), 1));
+  const SweepResult r = untangling_sweep(m, d, box, active);
   EXPECT_EQ(r.nodes_moved, 0u);
   EXPECT_EQ(m.coords, before);
 }
