@@ -118,8 +118,12 @@ class DesignModel {
   // Sum of the lengths of the edges bounding the face (a seam counted once).
   double face_perimeter(int face) const;
   // Smallest distance between two boundary edges of the face that share no
-  // vertex (the width of a strip, of a fillet, the gap to a hole). A face
-  // without such a pair (a disc, a triangle) gives its hydraulic diameter.
+  // vertex (the width of a strip, of a fillet, the gap to a hole), counting
+  // only spans across the face: square to both edges (|cos| <= 0.2), the
+  // middle within 0.35 of the span's length from the face (a fillet's
+  // sagging chord counts) and clear of every other boundary edge by half
+  // the span (the mouth of a U-shaped face does not count). A face without
+  // such a span (a disc, a triangle) gives its hydraulic diameter.
   double face_width(int face) const;
   // 4 A / P.
   double hydraulic_diameter(int face) const;

@@ -11,14 +11,18 @@
 
 namespace pam {
 
-double segment_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
+double segment_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1, Vec3* on_p, Vec3* on_q) {
   // Closest points of two segments: minimise |p0 + s d1 - q0 - t d2| over
   // [0,1]^2, clamping s and t in turn.
   Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
   double a = dot(d1, d1), e = dot(d2, d2), f = dot(d2, r);
   double s = 0, t = 0;
   const double eps = 1e-300;
-  if (a <= eps && e <= eps) return norm(r);
+  if (a <= eps && e <= eps) {
+    if (on_p) *on_p = p0;
+    if (on_q) *on_q = q0;
+    return norm(r);
+  }
   if (a <= eps) {
     t = std::clamp(f / e, 0.0, 1.0);
   } else {
@@ -39,7 +43,10 @@ double segment_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Ve
       }
     }
   }
-  return distance(p0 + s * d1, q0 + t * d2);
+  Vec3 cp = p0 + s * d1, cq = q0 + t * d2;
+  if (on_p) *on_p = cp;
+  if (on_q) *on_q = cq;
+  return distance(cp, cq);
 }
 
 Projection DesignModel::project(EntityKey e, const Vec3& p) const {
@@ -137,25 +144,62 @@ double DesignModel::hydraulic_diameter(int face) const {
 
 namespace {
 
-double polyline_distance(const DesignModel& model, int a, int b) {
+// When a span between two boundary edges counts as "across the face": it
+// is square to both edges (within about 12 degrees), its middle lies within 0.35 of its length from the face (a 90-degree fillet's
+// chord sags 0.21 of its length, a 120-degree one 0.29), and at least half
+// its length from every other boundary edge (a span that hugs another edge
+// runs along the boundary, not across: the mouth of a U-shaped face has its
+// middle off the face, or, near the U's bottom, close to the bottom edge).
+constexpr double kOffFaceTolerance = 0.35;
+constexpr double kClearOfOtherEdges = 0.5;
+// |cos| of the angle between a span and each edge it joins, at most.
+constexpr double kSquareTolerance = 0.2;
+
+// Smallest span between two polylines whose middle lies on the face, or
+// infinity when none does.
+double across_distance(const DesignModel& model, const DesignModel::Impl& impl, int face, int a, int b, double bound) {
   const auto& pa = model.edge_polyline(a);
   const auto& pb = model.edge_polyline(b);
-  auto pt = [&](Index n) {
-    const double* x = model.mesh().point(n);
-    return Vec3{x[0], x[1], x[2]};
+  struct Span {
+    double length;
+    Vec3 from, to;
   };
-  double best = INFINITY;
-  if (pa.size() == 1 || pb.size() == 1) {
-    for (Index x : pa)
-      for (Index y : pb) best = std::min(best, distance(pt(x), pt(y)));
-    return best;
+  std::vector<Span> spans;
+  auto add = [&](const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
+    Vec3 cp, cq;
+    double d = segment_distance(p0, p1, q0, q1, &cp, &cq);
+    if (!(d < bound) || d <= 0) return;
+    // A span across is square to both edges; a slanted one (from the end of
+    // one segment to the end of another) cuts a corner or a gap.
+    Vec3 dir = (1.0 / d) * (cq - cp);
+    for (Vec3 t : {p1 - p0, q1 - q0}) {
+      double len = norm(t);
+      if (len > 0 && std::abs(dot(dir, t)) > kSquareTolerance * len) return;
+    }
+    spans.push_back({d, cp, cq});
+  };
+  for (std::size_t i = 0; i < std::max<std::size_t>(pa.size() - 1, 1); ++i) {
+    Vec3 p0 = impl.point(pa[i]), p1 = impl.point(pa[std::min(i + 1, pa.size() - 1)]);
+    for (std::size_t j = 0; j < std::max<std::size_t>(pb.size() - 1, 1); ++j)
+      add(p0, p1, impl.point(pb[j]), impl.point(pb[std::min(j + 1, pb.size() - 1)]));
   }
-  for (std::size_t i = 0; i + 1 < pa.size(); ++i) {
-    Vec3 p0 = pt(pa[i]), p1 = pt(pa[i + 1]);
-    for (std::size_t j = 0; j + 1 < pb.size(); ++j)
-      best = std::min(best, segment_distance(p0, p1, pt(pb[j]), pt(pb[j + 1])));
+  std::sort(spans.begin(), spans.end(), [](const Span& x, const Span& y) { return x.length < y.length; });
+  const double floor = 1e-9 * impl.bbox.diagonal();
+  for (const Span& s : spans) {
+    bool across = true;
+    // The quarter points and the middle must all be on the face and clear
+    // of the other edges (a diagonal over a U's mouth has a quarter point off it).
+    for (double w : {0.25, 0.5, 0.75}) {
+      Vec3 x = s.from + w * (s.to - s.from);
+      double clearance = kClearOfOtherEdges * s.length * (w == 0.5 ? 1.0 : 0.5);
+      if (project_on_face(impl, face, x).distance > kOffFaceTolerance * s.length + floor) across = false;
+      for (int other : model.boundary({2, face}))
+        if (across && other != a && other != b && project_on_edge(impl, other, x).distance < clearance) across = false;
+      if (!across) break;
+    }
+    if (across) return s.length;
   }
-  return best;
+  return INFINITY;
 }
 
 }  // namespace
@@ -168,7 +212,7 @@ double DesignModel::face_width(int face) const {
       auto va = edge_vertices(edges[i]);
       auto vb = edge_vertices(edges[j]);
       bool share = va[0] == vb[0] || va[0] == vb[1] || va[1] == vb[0] || va[1] == vb[1];
-      if (!share) best = std::min(best, polyline_distance(*this, edges[i], edges[j]));
+      if (!share) best = std::min(best, across_distance(*this, *impl_, face, edges[i], edges[j], best));
     }
   return std::isfinite(best) ? best : hydraulic_diameter(face);
 }

@@ -18,7 +18,9 @@ inline Vec3 cross(const Vec3& a, const Vec3& b) {
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 inline double distance(const Vec3& a, const Vec3& b) { return norm(a - b); }
 
-// Smallest distance between segments [p0,p1] and [q0,q1].
-double segment_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1);
+// Smallest distance between segments [p0,p1] and [q0,q1]; the closest
+// points go to *on_p and *on_q when given.
+double segment_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1, Vec3* on_p = nullptr,
+                        Vec3* on_q = nullptr);
 
 }  // namespace pam
