@@ -15,6 +15,7 @@ A region is matched to the design volume whose bounding faces are exactly the
 faces its tets touch; no interior point per volume has to be given."""
 
 import argparse
+import os
 
 import medit
 import msh2medit
@@ -41,11 +42,10 @@ def write_smesh(msh, path):
         for nodes, etag in facets:
             f.write("3 %d %d %d %d\n" % (index[nodes[0]], index[nodes[1]], index[nodes[2]], etag))
         f.write("# no holes\n0\n# no region points: -A numbers the regions\n0\n")
-    import os
     os.replace(tmp, path)
 
 
-def read_table(path, columns_wanted):
+def read_table(path):
     with open(path) as f:
         rows = [line.split("#")[0].split() for line in f]
     rows = [r for r in rows if r]
@@ -54,7 +54,7 @@ def read_table(path, columns_wanted):
 
 
 def tets_by_volume(msh, base):
-    header, node_rows = read_table(base + ".node", None)
+    header, node_rows = read_table(base + ".node")
     tags = sorted(msh.nodes)
     if header[0] < len(tags):
         raise ValueError(f"'{base}.node' has {header[0]} nodes, fewer than the {len(tags)} of the surface mesh")
@@ -67,7 +67,7 @@ def tets_by_volume(msh, base):
         p, q = points[first + i], msh.nodes[t]
         if max(abs(a - b) for a, b in zip(p, q)) > 1e-9 * (1 + max(abs(c) for c in q)):
             raise ValueError(f"TetGen moved or reordered surface node {t}: was it run with -Y?")
-    ele_header, ele_rows = read_table(base + ".ele", None)
+    ele_header, ele_rows = read_table(base + ".ele")
     if ele_header[1] != 4 or ele_header[2] < 1:
         raise ValueError(f"'{base}.ele' needs linear tets with a region attribute (TetGen -A)")
     face_of = {}
