@@ -199,3 +199,33 @@ TEST(GmshMsh, RejectsTruncatedBinary) {
 
 }  // namespace
 }  // namespace pam
+
+namespace pam {
+namespace {
+
+// A damaged file is bad input, never a crash or another kind of error.
+void expect_read_or_bad_input(const std::string& bytes) {
+  try {
+    read_gmsh_msh(bytes, "damaged.msh", nullptr);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BadInput) << e.what();
+  }
+}
+
+TEST(GmshMsh, DamagedFilesAreBadInputNeverACrash) {
+  for (const char* name : {"tiny2d_ascii.msh", "tiny2d_binary.msh"}) {
+    const std::string bytes = read_file_bytes(sample(name));
+    for (std::size_t n = 0; n < bytes.size(); n += 3) expect_read_or_bad_input(bytes.substr(0, n));
+    std::uint32_t state = 11;
+    for (int k = 0; k < 3000; ++k) {
+      state = state * 1664525u + 1013904223u;
+      std::string damaged = bytes;
+      damaged[state % damaged.size()] = static_cast<char>(state >> 24);
+      expect_read_or_bad_input(damaged);
+    }
+  }
+  expect_read_or_bad_input(kSparse);
+}
+
+}  // namespace
+}  // namespace pam

@@ -231,3 +231,35 @@ TEST(VtkLegacy, RejectsTruncatedBinary) {
 
 }  // namespace
 }  // namespace pam
+
+namespace pam {
+namespace {
+
+// A damaged file is bad input, never a crash or another kind of error:
+// every truncation and a spread of single-byte corruptions of both encodings.
+void expect_read_or_bad_input(const std::string& bytes) {
+  try {
+    read_vtk_legacy(bytes, "damaged.vtk", nullptr);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BadInput) << e.what();
+  }
+}
+
+TEST(VtkLegacy, DamagedFilesAreBadInputNeverACrash) {
+  for (bool binary : {false, true}) {
+    WriteOptions o;
+    o.vtk_binary = binary;
+    const std::string bytes = vtk_legacy_bytes(mixed_mesh(), o);
+    for (std::size_t n = 0; n < bytes.size(); ++n) expect_read_or_bad_input(bytes.substr(0, n));
+    std::uint32_t state = 7;
+    for (int k = 0; k < 2000; ++k) {
+      state = state * 1664525u + 1013904223u;
+      std::string damaged = bytes;
+      damaged[state % damaged.size()] = static_cast<char>(state >> 24);
+      expect_read_or_bad_input(damaged);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pam
