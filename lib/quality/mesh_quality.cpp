@@ -88,11 +88,10 @@ const std::vector<double>* TypeQuality::find(Metric m) const {
 }
 
 bool is_planar(const Mesh& mesh) {
-  if (mesh.dimension == 2) return true;
-  if (mesh.top_dimension() > 2) return false;
-  for (std::size_t n = 0; n < mesh.node_count(); ++n)
-    if (mesh.coords[3 * n + 2] != 0.0) return false;
-  return mesh.node_count() > 0;
+  // The readers decide: MEDIT says Dimension 2; the VTK and MSH readers set
+  // 2 for a mesh without volume elements whose z are all 0. A MEDIT
+  // "Dimension 3" surface that happens to lie in z = 0 stays a surface.
+  return mesh.dimension == 2;
 }
 
 MeshQuality mesh_quality(const Mesh& mesh, const QualityOptions& options, const std::string& path) {

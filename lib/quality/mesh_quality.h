@@ -53,8 +53,8 @@ struct MeshQuality {
 // or when the 'size' point array is not positive everywhere.
 MeshQuality mesh_quality(const Mesh& mesh, const QualityOptions& options, const std::string& path = "");
 
-// True for a mesh whose elements lie in the xy plane (Dimension 2, or no
-// volume elements and every z exactly 0).
+// True for a 2D mesh (mesh.dimension == 2): its triangles and quads lie in
+// the xy plane and carry an orientation.
 bool is_planar(const Mesh& mesh);
 
 struct Stats {

@@ -40,6 +40,23 @@ TEST(QualityMeshQuality, CountsInvertedElementsPerType) {
   EXPECT_FALSE(bad.planar);
 }
 
+TEST(QualityMeshQuality, ClockwiseTriangleIsInvertedOnlyInA2DMesh) {
+  Mesh m;
+  m.add_node(0, 0, 0);
+  m.add_node(0, 1, 0);
+  m.add_node(1, 0, 0);
+  const Index tri[3] = {0, 1, 2};
+  m.block(ElementType::Triangle).add(tri, 1);
+  const MeshQuality surface = mesh_quality(m, {});
+  EXPECT_FALSE(surface.planar);
+  EXPECT_EQ(surface.inverted, 0u);
+  m.dimension = 2;
+  const MeshQuality planar = mesh_quality(m, {});
+  EXPECT_TRUE(planar.planar);
+  EXPECT_EQ(planar.inverted, 1u);
+  EXPECT_LT((*planar.of(ElementType::Triangle).find(Metric::Area))[0], 0);
+}
+
 TEST(QualityMeshQuality, SelectsMetricsAndSizing) {
   QualityOptions opt;
   opt.metrics = {Metric::RadiusEdge, Metric::SizeMax};
