@@ -1,0 +1,100 @@
+#pragma once
+// Delaunay refinement of a triangle mesh after its model changed (paper
+// §5.1.1, Figures 7 and 8), for planar 2D meshes and for surface meshes,
+// each face (triangle ref) in its own geometry:
+//  (1) Lawson edge flips toward the constrained Delaunay triangulation,
+//      never across a constrained edge (boundary, edge elements, curves
+//      between faces of different refs) and never folding a surface;
+//  (2) the radius-edge ratio of every triangle;
+//  (3) while a triangle's radius-edge ratio exceeds B (or, with a target
+//      size H, its longest edge exceeds 1.5 H), insertion of its
+//      circumcentre (on a surface projected onto the triangle's model face)
+//      followed by flips; Ruppert's rule: a circumcentre that falls beyond a
+//      constrained edge or inside one's diametral circle splits that edge at
+//      its midpoint instead, the new node placed on the model edge.
+// Triangles are taken worst first, ties by lower index. Untouched triangles
+// keep their node ids and come out first in their input order; new nodes
+// are appended.
+
+#include <cstdint>
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "model/mesh_model.h"
+#include "refine/refine_tets.h"
+
+namespace pam::refine {
+
+struct RefineTriangleOptions {
+  double radius_edge = 2.0;  // B; radius-edge 2 is a smallest angle of 14.48 degrees
+  double size = 0;           // H; 0: no sizing
+  bool swap = true;
+  bool insert = true;
+  // Insertions allowed; negative: 10 * (bad triangles after step 1) + 1000.
+  std::int64_t max_insertions = -1;
+  // A constrained edge shorter than this fraction of the bounding-box
+  // diagonal is never split (the guard that ends refinement near small
+  // input angles).
+  double min_split_fraction = 1e-4;
+  // Surface meshes: how far (degrees) a new triangle may turn away from its
+  // face's normal, unless the triangles it replaces already did more.
+  double fold_angle = 30.0;
+};
+
+// Area of one face (triangle ref) before and after.
+struct FaceAreaChange {
+  Ref ref = 0;
+  double before = 0;
+  double after = 0;
+  double relative_change() const { return before != 0 ? (after - before) / before : 0; }
+};
+
+struct TriangleRefineStats {
+  bool planar = true;
+  std::int64_t triangles_before = 0, triangles_after = 0;
+  std::int64_t nodes_before = 0, nodes_after = 0;
+  std::int64_t bad_input = 0;         // triangles over the bound as given (the paper's count)
+  std::int64_t bad_before = 0;        // after step 1 (flips)
+  std::int64_t bad_after = 0;
+  std::int64_t oversized_before = 0;  // longest edge over 1.5 H (with a size), after step 1
+  std::int64_t oversized_after = 0;
+  std::int64_t insertions_interior = 0;  // circumcentres
+  std::int64_t insertions_edge = 0;      // constrained-edge midpoints
+  std::int64_t rejected = 0;             // attempts that inserted nothing
+  std::int64_t skipped_short_edges = 0;
+  std::int64_t max_insertions = 0;
+  std::int64_t swap_flips = 0;    // step 1
+  std::int64_t repair_flips = 0;  // after insertions
+  std::int64_t kept = 0, created = 0, removed = 0;  // triangles
+  double max_projection = 0;  // largest distance a new node moved onto the model
+  double worst_radius_edge_before = 0, worst_radius_edge_after = 0;
+  double min_angle_before = 0, min_angle_after = 0;  // degrees
+  std::vector<FaceAreaChange> faces;                  // by increasing ref
+  double max_relative_area_change = 0;
+  bool target_met = true;
+  std::int64_t insertions() const { return insertions_interior + insertions_edge; }
+};
+
+struct TriangleRefineResult {
+  Mesh mesh;
+  TriangleRefineStats stats;
+  // One per new node, in node order; kind Interior (entity: the face ref) or
+  // BoundaryEdge (entity: the edge ref), tet fields unused.
+  std::vector<NodeLineage> lineage;
+};
+
+// A 2D mesh (dimension 2) is refined in the plane; otherwise the triangles
+// are a surface. model may be null: new nodes then stay on the discrete
+// geometry, exact for polygonal models. Throws BadInput for a mesh the
+// engine cannot work on (volume elements, quads, an inverted planar triangle).
+TriangleRefineResult refine_triangles(const Mesh& mesh, const MeshModel* model, const RefineTriangleOptions& options);
+
+// Counts of a triangle mesh's quality against a bound (for reports and tests).
+struct TriangleQualityCount {
+  std::int64_t over_bound = 0;
+  double worst_radius_edge = 0;
+  double min_angle = 180;
+};
+TriangleQualityCount triangle_quality(const Mesh& mesh, double radius_edge_bound);
+
+}  // namespace pam::refine
