@@ -1,0 +1,34 @@
+#pragma once
+// From a mesh's node classification (lib/mesh/classification.h) to the
+// mesh-model entity each node moves on (model_constraints.h), with the two
+// repairs that keep smoothing from wrecking a mesh whose file says less than
+// it should:
+// - a node on the boundary or on an interface of the top-dimensional
+//   elements that the classification puts inside a volume (or, for a 2D or
+//   surface mesh, inside a face) has no boundary element to say where it
+//   belongs: it is pinned rather than let loose across the boundary;
+// - model edges and vertices the classification derived (the file had no
+//   edge elements, or lacked corners) carry ids of its own: a node of a
+//   derived edge is matched to the nearest model edge, a derived vertex is
+//   pinned.
+// Nodes on two entities at once (classification conflicts) are pinned.
+
+#include <cstddef>
+#include <vector>
+
+#include "mesh/classification.h"
+#include "mesh/mesh.h"
+#include "model/mesh_model.h"
+
+namespace pam::smooth {
+
+struct NodeEntities {
+  std::vector<EntityKey> entities;   // #nodes; dim -1: pinned
+  std::size_t pinned_boundary = 0;   // boundary/interface nodes classified in the interior
+  std::size_t pinned_conflicts = 0;  // nodes of classification conflicts
+  std::size_t matched_derived = 0;   // nodes of derived edges matched to the nearest model edge
+};
+
+NodeEntities node_entities(const Mesh& mesh, const Classification& classification, const MeshModel& model);
+
+}  // namespace pam::smooth

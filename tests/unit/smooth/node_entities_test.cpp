@@ -1,0 +1,96 @@
+#include "smooth/node_entities.h"
+
+#include <gtest/gtest.h>
+
+#include "smooth/smoothing_fixtures.h"
+
+namespace pam::smooth {
+namespace {
+
+using testing::grid_node;
+
+// The unit square z = 0 as a design model: corners 1..4, edges 1..4 (edge 1
+// along y = 0, edge 2 along x = 1, ...), face 1.
+DesignModel unit_square_model() {
+  Mesh g;
+  g.dimension = 2;
+  g.add_node(0, 0, 0, 1);
+  g.add_node(1, 0, 0, 2);
+  g.add_node(1, 1, 0, 3);
+  g.add_node(0, 1, 0, 4);
+  g.corners = {0, 1, 2, 3};
+  for (Index i = 0; i < 4; ++i) {
+    const Index e[2] = {i, static_cast<Index>((i + 1) % 4)};
+    g.block(ElementType::Edge).add(e, i + 1);
+  }
+  const Index t1[3] = {0, 1, 2}, t2[3] = {0, 2, 3};
+  g.block(ElementType::Triangle).add(t1, 1);
+  g.block(ElementType::Triangle).add(t2, 1);
+  return DesignModel::from_mesh(std::move(g), "square.mesh");
+}
+
+TEST(SmoothNodeEntities, FileClassificationIsKept) {
+  const DesignModel design = unit_square_model();
+  const MeshModel model(design);
+  Mesh m = testing::square_grid(2, ElementType::Quadrilateral);
+  m.corners = {grid_node(2, 0, 0), grid_node(2, 2, 0), grid_node(2, 2, 2), grid_node(2, 0, 2)};
+  m.node_refs[grid_node(2, 0, 0)] = 1;
+  m.node_refs[grid_node(2, 2, 0)] = 2;
+  m.node_refs[grid_node(2, 2, 2)] = 3;
+  m.node_refs[grid_node(2, 0, 2)] = 4;
+  const Index bottom[2][2] = {{grid_node(2, 0, 0), grid_node(2, 1, 0)}, {grid_node(2, 1, 0), grid_node(2, 2, 0)}};
+  for (const auto& e : bottom) m.block(ElementType::Edge).add(e, 1);
+  const NodeEntities n = node_entities(m, node_classification(m), model);
+  EXPECT_EQ(n.entities[grid_node(2, 0, 0)], (EntityKey{0, 1}));
+  EXPECT_EQ(n.entities[grid_node(2, 1, 0)], (EntityKey{1, 1}));
+  EXPECT_EQ(n.entities[grid_node(2, 1, 1)], (EntityKey{2, 1}));
+  // The other sides have no edge elements: their middle nodes are on the
+  // border but classified on the face, so they are pinned.
+  EXPECT_EQ(n.entities[grid_node(2, 2, 1)].dim, -1);
+  EXPECT_EQ(n.pinned_boundary, 3u);
+  EXPECT_EQ(n.matched_derived, 0u);
+}
+
+TEST(SmoothNodeEntities, DerivedEdgesAreMatchedToTheNearestModelEdge) {
+  const DesignModel design = unit_square_model();
+  const MeshModel model(design);
+  Mesh m = testing::square_grid(2, ElementType::Quadrilateral);
+  const Classification c = node_classification(m);
+  ASSERT_TRUE(c.edges_derived);
+  const NodeEntities n = node_entities(m, c, model);
+  EXPECT_EQ(n.entities[grid_node(2, 1, 0)], (EntityKey{1, 1}));
+  EXPECT_EQ(n.entities[grid_node(2, 2, 1)], (EntityKey{1, 2}));
+  EXPECT_EQ(n.entities[grid_node(2, 1, 2)], (EntityKey{1, 3}));
+  EXPECT_EQ(n.entities[grid_node(2, 0, 1)], (EntityKey{1, 4}));
+  EXPECT_EQ(n.entities[grid_node(2, 1, 1)], (EntityKey{2, 1}));
+  EXPECT_GE(n.matched_derived, 4u);
+}
+
+TEST(SmoothNodeEntities, VolumeMeshWithoutBoundaryTrianglesPinsItsBoundary) {
+  const DesignModel design = unit_square_model();
+  const MeshModel model(design);
+  const Mesh m = testing::cube_grid(2, ElementType::Tetrahedron);
+  const NodeEntities n = node_entities(m, node_classification(m), model);
+  EXPECT_EQ(n.pinned_boundary, 26u);
+  EXPECT_EQ(n.entities[grid_node(2, 1, 1, 1)], (EntityKey{3, 1}));
+}
+
+TEST(SmoothNodeEntities, InterfaceBetweenVolumesIsPinnedWithoutTriangles) {
+  const DesignModel design = unit_square_model();
+  const MeshModel model(design);
+  Mesh m = testing::cube_grid(4, ElementType::Hexahedron);
+  // Volume 2 is the upper half: the nodes of the plane z = 0.5 are on the interface.
+  ElementBlock& hexes = m.block(ElementType::Hexahedron);
+  for (std::size_t e = 0; e < hexes.size(); ++e)
+    if (m.point(hexes.element(e)[0])[2] >= 0.5) hexes.refs[e] = 2;
+  const NodeEntities n = node_entities(m, node_classification(m), model);
+  EXPECT_EQ(n.entities[grid_node(4, 2, 2, 2)].dim, -1);  // interface node
+  EXPECT_EQ(n.entities[grid_node(4, 2, 2, 1)].dim, 3);   // inside volume 1
+  // The classification puts the 25 nodes of the plane z = 0.5 on both
+  // volumes (conflicts); the other 5^3 - 3^3 - 16 outer nodes are boundary.
+  EXPECT_EQ(n.pinned_conflicts, 25u);
+  EXPECT_EQ(n.pinned_boundary, 98u - 16u);
+}
+
+}  // namespace
+}  // namespace pam::smooth
