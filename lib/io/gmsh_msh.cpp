@@ -1,4 +1,4 @@
-// gmsh MSH 4.1 reader, ASCII and binary: $Entities (the model's entity
+// gmsh MSH 4.1 reader, ASCII and binary (and MSH 2.2 ASCII, see msh_v2.h): $Entities (the model's entity
 // hierarchy), $Nodes (with each node's entity and, with
 // Mesh.SaveParametric=1, its u or u v on that entity) and $Elements, whose
 // refs are the tags of the entities they lie on (ARCHITECTURE §2.2). Point
@@ -10,6 +10,7 @@
 #include "io/byte_order.h"
 #include "io/mesh_io.h"
 #include "io/msh_node_tags.h"
+#include "io/msh_v2.h"
 #include "io/text_scanner.h"
 #include "io/vtk_msh_cursor.h"
 
@@ -55,7 +56,7 @@ class MshReader {
       : c_(bytes, path), warnings_(warnings) {}
 
   Mesh read() {
-    read_format();
+    if (read_format() == 2) return read_msh2_ascii_sections(c_, warnings_);
     while (!c_.at_end()) {
       std::int64_t line = c_.line();
       std::string_view name = c_.next_token();
@@ -81,16 +82,24 @@ class MshReader {
     if (warnings_) warnings_->push_back(msg);
   }
 
-  void read_format() {
+  // Returns the major version: 4 (MSH 4.1) or 2 (MSH 2.2 ASCII).
+  int read_format() {
     std::string_view first = c_.next_token();
     if (first != "$MeshFormat") c_.fail_at_line(1, "not a gmsh MSH file: it must start with $MeshFormat");
     std::string_view version = c_.next_token();
-    if (version.substr(0, 2) == "2." || version.substr(0, 2) == "1." || version == "4" || version == "4.0" ||
-        version.substr(0, 2) == "3.")
+    const bool v22 = version == "2.2";
+    if (!v22 && (version.substr(0, 2) == "2." || version.substr(0, 2) == "1." || version == "4" || version == "4.0" ||
+                 version.substr(0, 2) == "3."))
       c_.fail("MSH " + printable_token(version) + " is not supported; re-save with gmsh -format msh41");
-    if (version != "4.1") c_.fail("unknown MSH version '" + printable_token(version) + "'; pam reads MSH 4.1");
+    if (!v22 && version != "4.1")
+      c_.fail("unknown MSH version '" + printable_token(version) + "'; pam reads MSH 4.1 and MSH 2.2 ASCII");
     std::int64_t file_type = c_.next_int_in(0, 1, "a file type (0 ASCII, 1 binary)");
     c_.next_int_in(8, 8, "a data size (8)");
+    if (v22) {
+      if (file_type == 1) c_.fail("binary MSH 2.2 is not supported; re-save with gmsh -format msh41");
+      expect_end("MeshFormat", 1);
+      return 2;
+    }
     binary_ = file_type == 1;
     if (binary_) {
       c_.rest_of_line();
@@ -100,6 +109,7 @@ class MshReader {
       else c_.fail("binary MSH byte-order mark is not the integer 1");
     }
     expect_end("MeshFormat", 1);
+    return 4;
   }
 
   void expect_end(const std::string& section, std::int64_t start_line) {

@@ -7,3 +7,4 @@ gmsh tiny.geo -3 -format msh41 -save_parametric -o tiny_ascii.msh >/dev/null
 gmsh tiny.geo -3 -format msh41 -save_parametric -bin -o tiny_binary.msh >/dev/null
 gmsh tiny2d.geo -2 -format msh41 -save_parametric -o tiny2d_ascii.msh >/dev/null
 gmsh tiny2d.geo -2 -format msh41 -save_parametric -bin -o tiny2d_binary.msh >/dev/null
+gmsh tiny2d.geo -2 -format msh22 -o tiny2d_v22.msh >/dev/null

@@ -136,6 +136,37 @@ TEST(GmshMsh, PlanarQuadSampleIsTwoDimensional) {
   EXPECT_TRUE(m.block(ElementType::Tetrahedron).empty());
 }
 
+// MSH 2.2 ASCII of the same planar mesh: the same nodes, elements and
+// entity refs, without an entity hierarchy.
+TEST(GmshMsh, ReadsMsh22AsciiLikeMsh41) {
+  Mesh a = read_sample("tiny2d_ascii.msh");
+  Mesh b = read_sample("tiny2d_v22.msh");
+  EXPECT_FALSE(b.msh.has_value());
+  EXPECT_EQ(b.dimension, 2);
+  ASSERT_EQ(a.node_count(), b.node_count());
+  // Compare through coordinates: the two layouts may number nodes differently.
+  auto key = [](const Mesh& m, Index n) {
+    return std::array<double, 3>{m.point(n)[0], m.point(n)[1], m.point(n)[2]};
+  };
+  for (int t = 0; t < kElementTypeCount; ++t) {
+    std::multiset<std::pair<std::vector<std::array<double, 3>>, Ref>> ea, eb;
+    for (auto [m, set] : {std::pair{&a, &ea}, std::pair{&b, &eb}}) {
+      const ElementBlock& blk = m->blocks[t];
+      for (std::size_t e = 0; e < blk.size(); ++e) {
+        std::vector<std::array<double, 3>> pts;
+        for (int j = 0; j < blk.stride(); ++j) pts.push_back(key(*m, blk.element(e)[j]));
+        set->insert({pts, blk.refs[e]});
+      }
+    }
+    EXPECT_EQ(ea, eb) << element_type_name(a.blocks[t].type);
+  }
+  std::multiset<std::pair<std::array<double, 3>, Ref>> ca, cb;
+  for (Index c : a.corners) ca.insert({key(a, c), a.node_refs[c]});
+  for (Index c : b.corners) cb.insert({key(b, c), b.node_refs[c]});
+  EXPECT_EQ(ca, cb);
+  EXPECT_EQ(ca.size(), 5u);
+}
+
 const char* kSparse =
     "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"
     "$PhysicalNames\n1\n2 7 \"plate\"\n$EndPhysicalNames\n"
@@ -182,8 +213,10 @@ TEST(GmshMsh, RejectsBadInputNamingWhatIsWrong) {
   EXPECT_NE(msg.find("unexpected end of file"), std::string::npos) << msg;
   msg = bad_input_message(with(kSparse, "20\n1000000000000\n", "20\n20\n"));
   EXPECT_NE(msg.find("defined twice"), std::string::npos) << msg;
-  msg = bad_input_message("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n");
-  EXPECT_NE(msg.find("MSH 2.2 is not supported; re-save with gmsh -format msh41"), std::string::npos) << msg;
+  msg = bad_input_message("$MeshFormat\n2.2 1 8\n$EndMeshFormat\n");
+  EXPECT_NE(msg.find("binary MSH 2.2 is not supported; re-save with gmsh -format msh41"), std::string::npos) << msg;
+  msg = bad_input_message("$MeshFormat\n4 0 8\n$EndMeshFormat\n");
+  EXPECT_NE(msg.find("MSH 4 is not supported; re-save with gmsh -format msh41"), std::string::npos) << msg;
   EXPECT_NE(bad_input_message("garbage").find("not a gmsh MSH file"), std::string::npos);
 }
 
@@ -213,7 +246,7 @@ void expect_read_or_bad_input(const std::string& bytes) {
 }
 
 TEST(GmshMsh, DamagedFilesAreBadInputNeverACrash) {
-  for (const char* name : {"tiny2d_ascii.msh", "tiny2d_binary.msh"}) {
+  for (const char* name : {"tiny2d_ascii.msh", "tiny2d_binary.msh", "tiny2d_v22.msh"}) {
     const std::string bytes = read_file_bytes(sample(name));
     for (std::size_t n = 0; n < bytes.size(); n += 3) expect_read_or_bad_input(bytes.substr(0, n));
     std::uint32_t state = 11;
