@@ -4,7 +4,10 @@
 // --repeat runs, so the figure is the build cost and not the first-touch
 // page faults of a cold allocator.
 //
-//   bench_topology [cubes_per_side=55] [repeat=3]
+//   bench_topology [cubes_per_side=55] [repeat=3] [shuffled]
+//
+// "shuffled" renumbers the nodes and reorders the tets at random first: the
+// worst case for memory locality (a mesher's output lies in between).
 
 #include <algorithm>
 #include <chrono>
@@ -45,11 +48,13 @@ Timing best_of(int repeat, const std::function<void()>& run) {
 int main(int argc, char** argv) {
   const int n = argc > 1 ? std::atoi(argv[1]) : 55;
   const int repeat = argc > 2 ? std::atoi(argv[2]) : 3;
-  if (n < 1 || repeat < 1) {
-    std::fprintf(stderr, "usage: bench_topology [cubes_per_side>=1] [repeat>=1]\n");
+  const bool shuffle = argc > 3 && std::string(argv[3]) == "shuffled";
+  if (n < 1 || repeat < 1 || (argc > 3 && !shuffle)) {
+    std::fprintf(stderr, "usage: bench_topology [cubes_per_side>=1] [repeat>=1] [shuffled]\n");
     return 2;
   }
-  const pam::Mesh mesh = pam::test::tet_grid(n, n, n, {.boundary = false, .edges = false, .corners = false});
+  pam::Mesh mesh = pam::test::tet_grid(n, n, n, {.boundary = false, .edges = false, .corners = false});
+  if (shuffle) mesh = pam::test::shuffled(mesh);
   const pam::Index nodes = static_cast<pam::Index>(mesh.node_count());
   const pam::ElementSet tets = pam::volume_elements(mesh);
 
@@ -61,7 +66,8 @@ int main(int argc, char** argv) {
     face_count = f.size();
     boundary_count = static_cast<pam::Index>(f.boundary_faces().size());
   });
-  std::printf("tets %d nodes %d (wall / cpu seconds, best of %d)\n", tets.size(), nodes, repeat);
+  std::printf("tets %d nodes %d%s (wall / cpu seconds, best of %d)\n", tets.size(), nodes,
+              shuffle ? " shuffled" : "", repeat);
   std::printf("nodes2elements  %6.3f / %6.3f  (%d entries)\n", t_n2e.wall, t_n2e.cpu, n2e_size);
   std::printf("unique_edges    %6.3f / %6.3f  (%d edges)\n", t_edges.wall, t_edges.cpu, edge_count);
   std::printf("unique_faces    %6.3f / %6.3f  (%d faces, %d on the boundary)\n", t_faces.wall, t_faces.cpu,

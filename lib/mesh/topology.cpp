@@ -80,6 +80,18 @@ class UseOwner {
       if (u < s.last_use) return s.first_element + (u - s.first_use) / s.per_element;
     return kNoIndex;
   }
+  // Which local slot of its element use u is.
+  int local(Index u) const {
+    for (const Span& s : spans_)
+      if (u < s.last_use) return (u - s.first_use) % s.per_element;
+    return -1;
+  }
+  // First use of element e of span number `span`: computed, not looked up,
+  // to save a random read per visit when the element order is scattered.
+  Index first_use(std::size_t span, Index e) const {
+    const Span& s = spans_[span];
+    return s.first_use + (e - s.first_element) * s.per_element;
+  }
 
  private:
   struct Span {
@@ -309,7 +321,7 @@ Edges unique_edges(const ElementSet& elements, Index node_count) {
     for (Index e : n2e.row(low)) {
       const ElementSpan& s = elements.span_of(e);
       const Index* v = s.nodes + static_cast<std::size_t>(e - s.first) * nodes_per_element(s.type);
-      const Index u0 = out.elems2edges.offsets[e];
+      const Index u0 = owner.first_use(static_cast<std::size_t>(&s - elements.spans().data()), e);
       for (int k = 0, ne = local_edge_count(s.type); k < ne; ++k) {
         const Index a = v[local_edge(s.type, k)[0]], b = v[local_edge(s.type, k)[1]];
         if (std::min(a, b) == low) bucket.push_back(pack(std::max(a, b), u0 + k));
@@ -388,7 +400,7 @@ Faces unique_faces(const ElementSet& elements, Index node_count) {
     for (Index e : n2e.row(low)) {
       const ElementSpan& s = elements.span_of(e);
       const Index* v = s.nodes + static_cast<std::size_t>(e - s.first) * nodes_per_element(s.type);
-      const Index u0 = out.elems2faces.offsets[e];
+      const Index u0 = owner.first_use(static_cast<std::size_t>(&s - elements.spans().data()), e);
       for (int k = 0, ns = local_side_count(s.type); k < ns; ++k) {
         const auto& side = local_side(s.type, k);
         const int sn = nodes_per_element(local_side_type(s.type, k));
@@ -410,7 +422,7 @@ Faces unique_faces(const ElementSet& elements, Index node_count) {
         // The face as its first (lowest id) element sees it: outward from it.
         const Index u = low_half(it->fourth_use);
         const Index e = owner(u);
-        const int k = u - out.elems2faces.offsets[e];
+        const int k = owner.local(u);
         const ElementType t = elements.type(e);
         const Index* v = elements.nodes(e);
         const int sn = nodes_per_element(local_side_type(t, k));
@@ -421,7 +433,7 @@ Faces unique_faces(const ElementSet& elements, Index node_count) {
         const Index e = owner(u);
         out.elems2faces.values[u] = face;
         out.faces2elems.values.push_back(e);
-        out.faces2elem_sides.push_back(static_cast<std::int8_t>(u - out.elems2faces.offsets[e]));
+        out.faces2elem_sides.push_back(static_cast<std::int8_t>(owner.local(u)));
       }
       out.faces2elems.offsets.push_back(static_cast<Index>(out.faces2elems.values.size()));
     }
