@@ -1,0 +1,116 @@
+# The paper's pipeline (ARCHITECTURE §6): carry an old mesh over to a changed
+# design model and repair it only where it has to.
+#
+#   make -f scripts/adapt.mk OUT=DIR OLD_MESH=old.mesh OLD_MODEL=old.msh \
+#        NEW_MODEL=new.msh [OLD_VT=old.vt.json] [RADIUS_EDGE=2.5] [MIN_DIHEDRAL=10]
+#
+# Stages, each a file target with its JSON report in a side file:
+#   vtcopy   -> DIR/new.vt.json, DIR/map.json          (§3)
+#   reassign -> DIR/copied.mesh                         (§4.1)
+#   smooth   -> DIR/smoothed.mesh                       (§4.2)
+#   gate     -> DIR/gate.json, DIR/gate.status          (quality; 0 pass, 1 fail)
+#   repair   -> DIR/repaired.mesh: the gate passed: the smoothed mesh as is;
+#               failed: simplices -> refine (§5.1.1) then smooth again;
+#               hexahedra -> needs `hexsheet` (§5.2), which does not exist yet:
+#               the pipeline stops with exit 1 saying so.
+#   final    -> DIR/final.mesh, DIR/final-gate.json
+#   summary  -> DIR/summary.json (every stage's report, in order)
+# The exit status is the final gate's: 0 the mesh meets the requirements,
+# 1 it does not (the mesh and reports are still written), 3 bad input.
+# A sweep is this file run once per new model, in parallel with `make -j`
+# (see examples/Makefile's `sweep-<name>` targets).
+
+ifndef OUT
+$(error OUT is not set: make -f scripts/adapt.mk OUT=DIR OLD_MESH=... OLD_MODEL=... NEW_MODEL=...)
+endif
+ifndef OLD_MESH
+$(error OLD_MESH is not set)
+endif
+ifndef OLD_MODEL
+$(error OLD_MODEL is not set)
+endif
+ifndef NEW_MODEL
+$(error NEW_MODEL is not set)
+endif
+
+TOP          := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/..)
+BIN          ?= $(TOP)/build/bin
+PYTHON       ?= /usr/bin/python3
+RADIUS_EDGE  ?= 2.5
+MIN_DIHEDRAL ?= 5
+SCALED_JACOBIAN ?= 0.2
+SMOOTH_FLAGS ?= --method smart --iterations 5
+REFINE_FLAGS ?=
+QUIET        ?= -q
+
+# The gate on simplices is the paper's radius-edge bound plus no slivers and
+# no inverted element; on hexahedra a scaled-Jacobian floor.
+SIMPLEX_GATE := --require "inverted==0" --require "radius_edge<=$(RADIUS_EDGE)" --require "min_dihedral>=$(MIN_DIHEDRAL)"
+HEX_GATE     := --require "inverted==0" --require "scaled_jacobian>=$(SCALED_JACOBIAN)"
+
+VT_FLAG := $(if $(OLD_VT),--vt $(OLD_VT))
+
+.DELETE_ON_ERROR:
+.PHONY: all
+all: $(OUT)/summary.json
+	@status=$$(cat $(OUT)/final.status); \
+	 if [ "$$status" != 0 ]; then echo "adapt: final gate failed: see $(OUT)/final-gate.json" >&2; fi; \
+	 exit $$status
+
+$(OUT)/.dir:
+	@mkdir -p $(OUT) && touch $@
+
+# ---- §3: virtual topology copy and parameter check ----
+$(OUT)/new.vt.json $(OUT)/map.json &: $(OLD_MODEL) $(NEW_MODEL) $(OLD_VT) | $(OUT)/.dir
+	$(BIN)/vtcopy $(QUIET) --from $(OLD_MODEL) $(VT_FLAG) --to $(NEW_MODEL) \
+	  -o $(OUT)/new.vt.json --map $(OUT)/map.json --json $(OUT)/vtcopy.json
+
+# ---- §4.1: mesh reassignment ----
+$(OUT)/copied.mesh: $(OLD_MESH) $(OUT)/map.json $(OUT)/new.vt.json
+	$(BIN)/reassign $(QUIET) -i $(OLD_MESH) --from $(OLD_MODEL) --to $(NEW_MODEL) \
+	  --map $(OUT)/map.json --vt $(OUT)/new.vt.json -o $@ --json $(OUT)/reassign.json \
+	  || [ $$? -eq 1 ]   # 1: the copy has inverted elements; smoothing untangles them
+
+# ---- §4.2: smoothing ----
+$(OUT)/smoothed.mesh: $(OUT)/copied.mesh
+	$(BIN)/smooth $(QUIET) -i $< --model $(NEW_MODEL) --vt $(OUT)/new.vt.json $(SMOOTH_FLAGS) \
+	  -o $@ --json $(OUT)/smooth.json
+
+# ---- the quality gate: its exit status decides which repairs run ----
+$(OUT)/gate.status: $(OUT)/smoothed.mesh
+	@gate='$(SIMPLEX_GATE)'; \
+	 if $(PYTHON) $(TOP)/scripts/mesh_kind.py $< | grep -q hex; then gate='$(HEX_GATE)'; fi; \
+	 eval $(BIN)/quality $(QUIET) -i $< --json $(OUT)/gate.json $$gate; rc=$$?; \
+	 if [ $$rc -gt 1 ]; then exit $$rc; fi; echo $$rc > $@
+
+# ---- §5: connectivity repair, only where the gate failed ----
+# Later stages slot in here: coarsening (§5.1.3) where elements shrank, and
+# whisker-sheet removal/split (§5.2.2) for hexahedral meshes.
+$(OUT)/repaired.mesh: $(OUT)/smoothed.mesh $(OUT)/gate.status
+	@if [ "$$(cat $(OUT)/gate.status)" = 0 ]; then \
+	   cp $< $@; \
+	 elif $(PYTHON) $(TOP)/scripts/mesh_kind.py $< | grep -q hex; then \
+	   echo "adapt: the hexahedral mesh fails the gate (see $(OUT)/gate.json) and needs the" \
+	        "whisker-sheet stage (hexsheet, paper §5.2), which pam does not have yet" >&2; \
+	   exit 1; \
+	 else \
+	   $(BIN)/refine $(QUIET) -i $< --model $(NEW_MODEL) --vt $(OUT)/new.vt.json \
+	     --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REFINE_FLAGS) \
+	     -o $(OUT)/refined.mesh --json $(OUT)/refine.json --lineage $(OUT)/refine-lineage.json \
+	     || [ $$? -eq 1 ]; \
+	   $(BIN)/smooth $(QUIET) -i $(OUT)/refined.mesh --model $(NEW_MODEL) --vt $(OUT)/new.vt.json \
+	     $(SMOOTH_FLAGS) -o $@ --json $(OUT)/smooth-after-refine.json; \
+	 fi
+
+# ---- the final gate; the mesh is kept whatever it says ----
+$(OUT)/final.mesh: $(OUT)/repaired.mesh
+	cp $< $@
+
+$(OUT)/final.status: $(OUT)/final.mesh
+	@gate='$(SIMPLEX_GATE)'; \
+	 if $(PYTHON) $(TOP)/scripts/mesh_kind.py $< | grep -q hex; then gate='$(HEX_GATE)'; fi; \
+	 eval $(BIN)/quality $(QUIET) -i $< --json $(OUT)/final-gate.json --plot $(OUT)/final-quality.svg $$gate; rc=$$?; \
+	 if [ $$rc -gt 1 ]; then exit $$rc; fi; echo $$rc > $@
+
+$(OUT)/summary.json: $(OUT)/final.status
+	$(PYTHON) $(TOP)/scripts/collect_reports.py $(OUT) > $@.tmp && mv $@.tmp $@
