@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "geom/predicates.h"
 #include "quality/simplex_metrics.h"
@@ -25,7 +26,8 @@ double ratio_or_max(double num, double den) {
 // inverted element never shows a non-negative Jacobian, a degenerate one
 // never a positive one.
 void match_sign(Validity validity, double& value) {
-  if (validity == Validity::Inverted && value >= 0) value = -std::fabs(value);
+  // A rounded zero still has to read as negative: the smallest normal double.
+  if (validity == Validity::Inverted && value >= 0) value = value > 0 ? -value : -std::numeric_limits<double>::min();
   if (validity == Validity::Degenerate && value > 0) value = 0;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "geom/predicates.h"
 #include "quality/vec3.h"
@@ -77,6 +78,13 @@ TetMetrics tet_metrics(const double* pa, const double* pb, const double* pc, con
     m.aspect_ratio = kMetricMax;
     m.mean_ratio = 0;
     m.scaled_jacobian = 0;
+  }
+  if (m.validity == Validity::Inverted) {
+    // Exactly inverted but (nearly) flat in floating point, where a value can
+    // round or underflow to zero: it still has to read as negative, so that an
+    // inverted element never passes a "jacobian > 0" gate.
+    for (double* v : {&m.jacobian, &m.volume, &m.mean_ratio, &m.scaled_jacobian})
+      if (!(*v < 0)) *v = -std::numeric_limits<double>::min();
   }
 
   // Dihedral angle at edge (p, q) between the faces through r and s: the

@@ -48,6 +48,18 @@ TEST(QualitySimplexMetrics, FlatTetIsDegenerateWithFiniteValues) {
   EXPECT_TRUE(std::isfinite(m.min_dihedral));
 }
 
+TEST(QualitySimplexMetrics, NearlyFlatInvertedTetStillReadsNegative) {
+  // d lies a hair below the plane of a, b, c: the floating-point determinant
+  // may round to zero, the exact predicate still says inverted.
+  const double a[3] = {0, 0, 0}, b[3] = {1, 0, 0}, c[3] = {0, 1, 0}, d[3] = {0.3, 0.3, -1e-300};
+  const TetMetrics m = tet_metrics(a, b, c, d);
+  EXPECT_EQ(m.validity, Validity::Inverted);
+  EXPECT_LT(m.jacobian, 0);
+  EXPECT_LT(m.scaled_jacobian, 0);
+  EXPECT_LT(m.mean_ratio, 0);
+  EXPECT_LT(m.volume, 0);
+}
+
 TEST(QualitySimplexMetrics, RightTetKnownValues) {
   // Corner tet of the unit cube: R = sqrt(3)/2, shortest edge 1.
   const double a[3] = {0, 0, 0}, b[3] = {1, 0, 0}, c[3] = {0, 1, 0}, d[3] = {0, 0, 1};
