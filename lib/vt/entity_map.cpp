@@ -1,0 +1,124 @@
+#include "vt/entity_map.h"
+
+#include "core/error.h"
+#include "core/file_bytes.h"
+
+namespace pam {
+
+namespace {
+
+constexpr const char* kSchema = "pam.map/1";
+constexpr const char* kDimKeys[4] = {"vertices", "edges", "faces", "volumes"};
+
+nlohmann::ordered_json key_json(EntityKey e) {
+  nlohmann::ordered_json j;
+  j["dim"] = e.dim;
+  j["id"] = e.id;
+  return j;
+}
+
+}  // namespace
+
+bool entity_map_passed(const EntityMapContent& m) {
+  if (!m.correspondence.complete) return false;
+  for (const FeatureCheck& fc : m.feature_checks)
+    if (!fc.passed) return false;
+  return true;
+}
+
+nlohmann::ordered_json entity_map_checks_json(const EntityMapContent& m) {
+  const EntityCorrespondence& c = m.correspondence;
+  nlohmann::ordered_json checks;
+  checks["passed"] = entity_map_passed(m);
+  nlohmann::ordered_json conn;
+  conn["passed"] = c.complete;
+  conn["new_entities"] = nlohmann::ordered_json::array();
+  for (EntityKey e : c.new_entities) conn["new_entities"].push_back(key_json(e));
+  conn["missing_entities"] = nlohmann::ordered_json::array();
+  for (EntityKey e : c.missing_entities) conn["missing_entities"].push_back(key_json(e));
+  conn["differences"] = c.differences;
+  checks["connectivity"] = conn;
+  checks["suppressed"] = nlohmann::ordered_json::array();
+  for (const FeatureCheck& fc : m.feature_checks) {
+    nlohmann::ordered_json s;
+    s["dim"] = fc.old_entity.dim;
+    s["old_id"] = fc.old_entity.id;
+    s["new_id"] = fc.new_id;
+    s["why"] = fc.why;
+    s["old_size"] = fc.old_size;
+    s["new_size"] = fc.new_size;
+    s["mesh_size"] = fc.mesh_size;
+    s["passed"] = fc.passed;
+    checks["suppressed"].push_back(s);
+  }
+  return checks;
+}
+
+std::string entity_map_json(const EntityMapContent& m) {
+  const EntityCorrespondence& c = m.correspondence;
+  nlohmann::ordered_json doc;
+  doc["schema"] = kSchema;
+  doc["old_model"] = m.old_model;
+  doc["new_model"] = m.new_model;
+  doc["old_vt"] = m.old_vt.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(m.old_vt);
+  doc["complete"] = c.complete;
+  doc["matched_by"] = c.by_ids ? "ids" : c.complete ? "graph" : "nearest";
+  nlohmann::ordered_json o2n;
+  for (int dim = 0; dim <= 3; ++dim) {
+    o2n[kDimKeys[dim]] = nlohmann::ordered_json::object();
+    for (auto [o, n] : c.old_to_new[dim]) o2n[kDimKeys[dim]][std::to_string(o)] = n;
+  }
+  doc["old_to_new"] = o2n;
+  doc["matches"] = nlohmann::ordered_json::array();
+  for (const EntityMatch& em : c.matches) {
+    nlohmann::ordered_json j;
+    j["dim"] = em.old_entity.dim;
+    j["old"] = em.old_entity.id;
+    j["new"] = em.new_id;
+    j["how"] = match_how_name(em.how);
+    doc["matches"].push_back(j);
+  }
+  doc["mesh_model"] = m.mesh_model ? nlohmann::ordered_json::parse(virtual_topology_json(*m.mesh_model))
+                                   : nlohmann::ordered_json(nullptr);
+  doc["checks"] = entity_map_checks_json(m);
+  return doc.dump(2) + "\n";
+}
+
+EntityMap parse_entity_map(const std::string& text, const std::string& path) {
+  const char* what = "bad entity map";
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw_bad_input(what, path, 0, std::string("not JSON (") + e.what() + ")");
+  }
+  if (!doc.is_object() || doc.value("schema", "") != kSchema)
+    throw_bad_input(what, path, 0, std::string("\"schema\" must be \"") + kSchema + "\"");
+  EntityMap map;
+  try {
+    map.complete = doc.at("complete").get<bool>();
+    map.passed = doc.at("checks").at("passed").get<bool>();
+    for (int dim = 0; dim <= 3; ++dim)
+      for (const auto& [old_id, new_id] : doc.at("old_to_new").at(kDimKeys[dim]).items()) {
+        std::size_t used = 0;
+        int o = 0;
+        try {
+          o = std::stoi(old_id, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != old_id.size() || old_id.empty())
+          throw_bad_input(what, path, 0, "old_to_new." + std::string(kDimKeys[dim]) + ": '" + old_id + "' is not an id");
+        map.old_to_new[dim][o] = new_id.get<int>();
+      }
+  } catch (const nlohmann::json::exception& e) {
+    throw_bad_input(what, path, 0, e.what());
+  }
+  if (doc.contains("mesh_model") && !doc["mesh_model"].is_null())
+    map.mesh_model = parse_virtual_topology(doc["mesh_model"].dump(), path);
+  return map;
+}
+
+EntityMap read_entity_map(const std::string& path) { return parse_entity_map(read_file_bytes(path), path); }
+
+}  // namespace pam
