@@ -1,0 +1,142 @@
+// Face nodes (§4.1, §4.1.1, Figure 5). The face's boundary nodes (on its
+// edges and vertices) are placed already. The background method needs the
+// old face in a plane: the face's mesh is projected onto its best-fit plane,
+// which is a parameterisation only when no element folds over (every
+// element keeps its orientation, exact orient2d). Then the boundary nodes
+// are Delaunay-triangulated in that plane, each face node is located with
+// its barycentric weights, the same weights over the boundary nodes' new
+// positions place it, and it is projected onto the new face. A face that
+// folds in every plane (a cylinder around a hole, a closed surface) is placed
+// by the harmonic map of its boundary displacement over its own mesh, then
+// projected likewise.
+#include <Eigen/Eigenvalues>
+#include <map>
+
+#include "geom/predicates.h"
+#include "mesh/topology.h"
+#include "model/vec3.h"
+#include "reassign/background_mesh.h"
+#include "reassign/harmonic_interior.h"
+#include "reassign/placement_context.h"
+
+namespace pam::reassign_detail {
+
+namespace {
+
+// The triangles and quads of one face.
+struct FacePatch {
+  std::vector<ElementType> types;
+  std::vector<const Index*> elements;
+};
+
+// Unit axes of the best-fit plane of the points (the two largest principal
+// directions of their covariance).
+std::array<Vec3, 2> best_fit_axes(const std::vector<Vec3>& points) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const Vec3& p : points) mean += Eigen::Vector3d(p[0], p[1], p[2]);
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const Vec3& p : points) {
+    const Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - mean;
+    cov += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);  // ascending eigenvalues
+  const Eigen::Vector3d a = eig.eigenvectors().col(2), b = eig.eigenvectors().col(1);
+  return {Vec3{a[0], a[1], a[2]}, Vec3{b[0], b[1], b[2]}};
+}
+
+// True when the patch projected onto the plane keeps every element's
+// orientation the same (all counter-clockwise or all clockwise, none flat).
+bool projects_injectively(const FacePatch& patch, const std::map<Index, std::array<double, 3>>& plane) {
+  int sign = 0;
+  for (std::size_t e = 0; e < patch.elements.size(); ++e) {
+    const Index* v = patch.elements[e];
+    const int corners = nodes_per_element(patch.types[e]);
+    for (int k = 1; k + 1 < corners; ++k) {
+      const Sign s = orient2d(plane.at(v[0]).data(), plane.at(v[k]).data(), plane.at(v[k + 1]).data());
+      if (s == Sign::Zero) return false;
+      const int si = s == Sign::Positive ? 1 : -1;
+      if (sign == 0) sign = si;
+      if (si != sign) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+void place_face_nodes(PlacementContext& c, std::size_t* faces_background, std::size_t* faces_harmonic) {
+  std::map<int, FacePatch> patches;  // by old face id
+  for (ElementType t : {ElementType::Triangle, ElementType::Quadrilateral}) {
+    const ElementBlock& block = c.old_mesh.block(t);
+    for (std::size_t e = 0; e < block.size(); ++e) {
+      FacePatch& p = patches[block.refs[e]];
+      p.types.push_back(t);
+      p.elements.push_back(block.element(e));
+    }
+  }
+
+  const std::size_t node_count = c.old_mesh.node_count();
+  for (const auto& [face_id, patch] : patches) {
+    const EntityKey old_face{2, face_id};
+    // Nodes of the face: to place (on this face, with geometry) or placed.
+    std::vector<Index> boundary, inner;
+    std::map<Index, std::array<double, 3>> plane;  // node -> (x, y, 0) in the face's plane
+    for (std::size_t e = 0; e < patch.elements.size(); ++e)
+      for (int k = 0; k < nodes_per_element(patch.types[e]); ++k) plane.emplace(patch.elements[e][k], std::array<double, 3>{});
+    for (const auto& [n, unused] : plane) {
+      const std::size_t i = static_cast<std::size_t>(n);
+      if (c.placed[i])
+        boundary.push_back(n);
+      else if (c.old_entities[i] == old_face && c.new_model.has_geometry(c.new_entities[i]))
+        inner.push_back(n);
+    }
+    if (inner.empty()) continue;
+    const EntityKey new_face = c.new_entities[static_cast<std::size_t>(inner.front())];
+
+    std::vector<Vec3> points;
+    for (const auto& [n, unused] : plane) points.push_back(c.old_point(n));
+    const std::array<Vec3, 2> axes = best_fit_axes(points);
+    for (auto& [n, xy] : plane) {
+      const Vec3 p = c.old_point(n);
+      xy = {dot(p, axes[0]), dot(p, axes[1]), 0};
+    }
+
+    if (boundary.size() >= 3 && projects_injectively(patch, plane)) {
+      std::vector<std::array<double, 2>> bpts, ipts;
+      for (Index n : boundary) bpts.push_back({plane[n][0], plane[n][1]});
+      for (Index n : inner) ipts.push_back({plane[n][0], plane[n][1]});
+      for (const BarycentricPlacement& p : triangle_background(bpts, boundary, ipts, inner)) {
+        const Vec3 x = c.displaced(p.node, p);
+        c.set(p.node, c.on_new_geometry(p.node, c.new_model.project(new_face, x).point), PlacementMethod::FaceBackground);
+      }
+      ++*faces_background;
+      continue;
+    }
+
+    std::vector<NodeRole> roles(node_count, NodeRole::Ignored);
+    std::vector<double> displacement(3 * node_count, 0.0);
+    for (Index n : boundary) {
+      roles[static_cast<std::size_t>(n)] = NodeRole::Known;
+      const Vec3 d = Vec3{c.coords[3 * n], c.coords[3 * n + 1], c.coords[3 * n + 2]} - c.old_point(n);
+      for (std::size_t k = 0; k < 3; ++k) displacement[3 * static_cast<std::size_t>(n) + k] = d[k];
+    }
+    for (Index n : inner) roles[static_cast<std::size_t>(n)] = NodeRole::Free;
+    std::vector<Index> edges;
+    for (std::size_t e = 0; e < patch.elements.size(); ++e)
+      for (int k = 0; k < local_edge_count(patch.types[e]); ++k) {
+        const auto& le = local_edge(patch.types[e], k);
+        edges.push_back(patch.elements[e][le[0]]);
+        edges.push_back(patch.elements[e][le[1]]);
+      }
+    harmonic_displacement(roles, edges, displacement);
+    for (Index n : inner) {
+      const std::size_t i = 3 * static_cast<std::size_t>(n);
+      const Vec3 x = c.old_point(n) + Vec3{displacement[i], displacement[i + 1], displacement[i + 2]};
+      c.set(n, c.on_new_geometry(n, c.new_model.project(new_face, x).point), PlacementMethod::FaceHarmonic);
+    }
+    ++*faces_harmonic;
+  }
+}
+
+}  // namespace pam::reassign_detail

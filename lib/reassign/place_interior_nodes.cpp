@@ -1,0 +1,95 @@
+// Interior nodes (§4.1.1), and nodes on entities without design geometry (a
+// split face between two sweeps), which are placed the same way and keep
+// their classification: by the tetrahedral background mesh of every placed
+// node, by the harmonic extension of the placed nodes' displacement over the
+// mesh edges, or left where they were for the smoother (the paper's second
+// alternative).
+#include <algorithm>
+
+#include "core/error.h"
+#include "mesh/topology.h"
+#include "model/vec3.h"
+#include "reassign/harmonic_interior.h"
+#include "reassign/placement_context.h"
+
+namespace pam::reassign_detail {
+
+namespace {
+
+void place_harmonic(PlacementContext& c, const std::vector<Index>& boundary, const std::vector<Index>& interior) {
+  const std::size_t node_count = c.old_mesh.node_count();
+  std::vector<NodeRole> roles(node_count, NodeRole::Ignored);
+  std::vector<double> displacement(3 * node_count, 0.0);
+  for (Index n : boundary) {
+    const std::size_t i = static_cast<std::size_t>(n);
+    roles[i] = NodeRole::Known;
+    for (std::size_t k = 0; k < 3; ++k) displacement[3 * i + k] = c.coords[3 * i + k] - c.old_mesh.coords[3 * i + k];
+  }
+  for (Index n : interior) roles[static_cast<std::size_t>(n)] = NodeRole::Free;
+  const ElementSet elements = top_elements(c.old_mesh);
+  const Edges edges = unique_edges(elements, static_cast<Index>(node_count));
+  harmonic_displacement(roles, edges.ev2v, displacement);
+  for (Index n : interior) {
+    const std::size_t i = 3 * static_cast<std::size_t>(n);
+    c.set(n, c.old_point(n) + Vec3{displacement[i], displacement[i + 1], displacement[i + 2]},
+          PlacementMethod::VolumeHarmonic);
+  }
+}
+
+}  // namespace
+
+std::optional<VolumeBackground> place_interior_nodes(PlacementContext& c, const ReassignOptions& options) {
+  const std::size_t node_count = c.old_mesh.node_count();
+  std::vector<std::uint8_t> on_element(node_count, 0);
+  for (const ElementBlock& b : c.old_mesh.blocks)
+    for (Index n : b.nodes) on_element[static_cast<std::size_t>(n)] = 1;
+  std::vector<Index> boundary, interior;
+  for (std::size_t i = 0; i < node_count; ++i) {
+    if (c.placed[i])
+      boundary.push_back(static_cast<Index>(i));
+    else if (on_element[i])
+      interior.push_back(static_cast<Index>(i));
+    else
+      c.set(static_cast<Index>(i), c.old_point(static_cast<Index>(i)), PlacementMethod::Kept);
+  }
+  if (interior.empty()) return std::nullopt;
+
+  switch (options.interior) {
+    case InteriorMethod::Keep:
+      for (Index n : interior) c.set(n, c.old_point(n), PlacementMethod::Kept);
+      return std::nullopt;
+    case InteriorMethod::Harmonic:
+      place_harmonic(c, boundary, interior);
+      return std::nullopt;
+    case InteriorMethod::Background: break;
+  }
+
+  // A planar or surface mesh has no volume to triangulate: its few interior
+  // nodes (on entities without geometry) follow the harmonic extension.
+  if (c.old_mesh.top_dimension() < 3) {
+    place_harmonic(c, boundary, interior);
+    return std::nullopt;
+  }
+  std::optional<VolumeBackground> built;
+  const VolumeBackground* background = options.background;
+  if (background) {
+    bool same = background->placements.size() == interior.size();
+    for (std::size_t k = 0; same && k < interior.size(); ++k) {
+      const BarycentricPlacement& p = background->placements[k];
+      same = p.node == interior[k];
+      for (Index o : p.of) same = same && (o == kNoIndex || c.placed[static_cast<std::size_t>(o)]);
+    }
+    if (!same)
+      throw_bad_input("background mesh does not fit", "", 0,
+                      "it places other interior nodes than this mesh has (built with another mesh model?); delete "
+                      "it to rebuild it");
+  } else {
+    built = volume_background(c.old_mesh.coords, boundary, interior);
+    background = &*built;
+  }
+  for (const BarycentricPlacement& p : background->placements)
+    c.set(p.node, c.displaced(p.node, p), PlacementMethod::VolumeBackground);
+  return built;
+}
+
+}  // namespace pam::reassign_detail

@@ -1,0 +1,50 @@
+#pragma once
+// What the placement steps of reassign (place_*.cpp) share: the two mesh
+// models, each node's entity in both, and the copy's coordinates and
+// methods being filled in. Internal to lib/reassign.
+
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "model/mesh_model.h"
+#include "reassign/reassign.h"
+
+namespace pam::reassign_detail {
+
+struct PlacementContext {
+  const Mesh& old_mesh;
+  const MeshModel& old_model;
+  const MeshModel& new_model;
+  const std::vector<EntityKey>& old_entities;  // #nodes
+  const std::vector<EntityKey>& new_entities;  // #nodes, the counterparts
+  const std::map<int, int>& new_vertex_ids;    // old mesh-model vertex -> new
+  std::vector<double>& coords;                 // 3 * #nodes, the copy
+  std::vector<std::int8_t>& placed;            // #nodes, 1 once a node has its new position
+  std::vector<PlacementMethod>& methods;       // #nodes
+
+  Vec3 old_point(Index n) const;
+  // Where the new geometry puts node n: the point `on_new` found on its new
+  // entity, plus the node's old offset from the old geometry (old point
+  // minus its projection onto its old entity). The geometry is a fine
+  // discretization of the CAD; a mesh node lies on the CAD, a little off
+  // the facets, and keeps that sub-tolerance offset instead of snapping onto
+  // them, so a model reassigned onto itself moves nothing.
+  Vec3 on_new_geometry(Index n, const Vec3& on_new) const;
+  // Old point of n moved by sum_k weights[k] * (displacement of node of[k]).
+  Vec3 displaced(Index n, const BarycentricPlacement& p) const;
+  void set(Index n, const Vec3& p, PlacementMethod m);
+  // New id of an old mesh-model vertex.
+  int new_vertex(int old_vertex) const;
+};
+
+void place_vertices(PlacementContext& c);
+void place_edge_nodes(PlacementContext& c);
+// Adds the faces placed by each method to the counts.
+void place_face_nodes(PlacementContext& c, std::size_t* faces_background, std::size_t* faces_harmonic);
+// Places every node not yet placed that lies on an element. Returns the
+// volume background when it built one.
+std::optional<VolumeBackground> place_interior_nodes(PlacementContext& c, const ReassignOptions& options);
+
+}  // namespace pam::reassign_detail

@@ -1,0 +1,170 @@
+#include "reassign/reassign.h"
+
+#include <cmath>
+
+#include "model/vec3.h"
+
+#include "core/error.h"
+#include "reassign/node_classification.h"
+#include "reassign/placement_context.h"
+
+namespace pam {
+
+namespace reassign_detail {
+
+Vec3 PlacementContext::old_point(Index n) const {
+  const double* p = old_mesh.point(n);
+  return {p[0], p[1], p[2]};
+}
+
+Vec3 PlacementContext::on_new_geometry(Index n, const Vec3& on_new) const {
+  const Vec3 p = old_point(n);
+  const EntityKey& e = old_entities[static_cast<std::size_t>(n)];
+  return on_new + (p - old_model.project(e, p).point);
+}
+
+Vec3 PlacementContext::displaced(Index n, const BarycentricPlacement& p) const {
+  Vec3 x = old_point(n);
+  for (std::size_t k = 0; k < 4; ++k) {
+    if (p.of[k] == kNoIndex) continue;
+    const std::size_t i = 3 * static_cast<std::size_t>(p.of[k]);
+    for (std::size_t d = 0; d < 3; ++d) x[d] += p.weights[k] * (coords[i + d] - old_mesh.coords[i + d]);
+  }
+  return x;
+}
+
+void PlacementContext::set(Index n, const Vec3& p, PlacementMethod m) {
+  const std::size_t i = static_cast<std::size_t>(n);
+  for (std::size_t k = 0; k < 3; ++k) coords[3 * i + k] = p[k];
+  placed[i] = 1;
+  methods[i] = m;
+}
+
+int PlacementContext::new_vertex(int old_vertex) const {
+  auto it = new_vertex_ids.find(old_vertex);
+  if (it == new_vertex_ids.end()) throw_internal("vertex " + std::to_string(old_vertex) + " was not mapped");
+  return it->second;
+}
+
+}  // namespace reassign_detail
+
+namespace {
+
+bool is_virtual(const MeshModel& model, EntityKey e) {
+  for (const VirtualEntity& v : model.virtual_topology().entities)
+    if (v.dim == e.dim && v.id == e.id) return true;
+  return false;
+}
+
+// The new mesh-model entity of an old one: a virtual entity keeps its id
+// (mesh-model ids are what the refs carry), a design entity follows the map.
+EntityKey counterpart(EntityKey old_entity, const MeshModel& old_model, const MeshModel& new_model,
+                      const EntityMap& map) {
+  const EntityKey e{old_entity.dim,
+                    is_virtual(old_model, old_entity) ? old_entity.id : map.to_new(old_entity)};
+  if (!new_model.has(e)) {
+    const std::string what = "the new model does not fit the mesh";
+    const std::string why = "old " + entity_name(old_entity) + " corresponds to " + entity_name(e) +
+                            ", which has no geometry in the new model" +
+                            (is_virtual(old_model, old_entity) ? " (a virtual entity: is it in the --vt file?)" : "");
+    throw_bad_input(what, new_model.design().source(), 0, why);
+  }
+  return e;
+}
+
+}  // namespace
+
+const char* interior_method_name(InteriorMethod m) {
+  switch (m) {
+    case InteriorMethod::Background: return "background";
+    case InteriorMethod::Harmonic: return "harmonic";
+    case InteriorMethod::Keep: return "keep";
+  }
+  return "?";
+}
+
+std::optional<InteriorMethod> interior_method_from_name(const std::string& name) {
+  for (InteriorMethod m : {InteriorMethod::Background, InteriorMethod::Harmonic, InteriorMethod::Keep})
+    if (name == interior_method_name(m)) return m;
+  return std::nullopt;
+}
+
+const char* placement_method_name(PlacementMethod m) {
+  switch (m) {
+    case PlacementMethod::Vertex: return "vertex";
+    case PlacementMethod::ArcLength: return "arc_length";
+    case PlacementMethod::FaceBackground: return "face_background";
+    case PlacementMethod::FaceHarmonic: return "face_harmonic";
+    case PlacementMethod::VolumeBackground: return "background";
+    case PlacementMethod::VolumeHarmonic: return "harmonic";
+    case PlacementMethod::Kept: return "keep";
+  }
+  return "?";
+}
+
+Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshModel& new_model, const EntityMap& map,
+                   const ReassignOptions& options, ReassignReport* report) {
+  ReassignReport local;
+  ReassignReport& r = report ? *report : local;
+  r = ReassignReport{};
+  const std::size_t node_count = old_mesh.node_count();
+
+  r.node_entities = node_entities(old_mesh);
+  std::vector<EntityKey> new_entities(node_count, EntityKey{-1, 0});
+  std::map<EntityKey, EntityKey> seen;
+  for (std::size_t i = 0; i < node_count; ++i) {
+    const EntityKey e = r.node_entities[i];
+    if (e.dim < 0) {
+      ++r.unclassified_nodes;
+      continue;
+    }
+    ++r.nodes_by_dim[static_cast<std::size_t>(e.dim)];
+    auto it = seen.find(e);
+    if (it == seen.end()) {
+      if (!old_model.has(e))
+        throw_bad_input("mesh classified on entities the model does not have", options.mesh_path, 0,
+                        "node " + std::to_string(i + 1) + " lies on " + entity_name(e) + ", which the old model '" +
+                            old_model.design().source() + "' (with its mesh model) does not have");
+      it = seen.emplace(e, counterpart(e, old_model, new_model, map)).first;
+    }
+    new_entities[i] = it->second;
+    if (!new_model.has_geometry(it->second)) ++r.nodes_without_geometry;
+  }
+  // Edge ends need the vertices' counterparts even where no node names them.
+  std::map<int, int> new_vertex_ids;
+  for (int v : old_model.ids(0)) new_vertex_ids[v] = counterpart({0, v}, old_model, new_model, map).id;
+
+  Mesh copy = old_mesh;
+  std::vector<std::int8_t> placed(node_count, 0);
+  r.methods.assign(node_count, PlacementMethod::Kept);
+  reassign_detail::PlacementContext c{old_mesh,     old_model,  new_model, r.node_entities, new_entities,
+                                      new_vertex_ids, copy.coords, placed,    r.methods};
+  reassign_detail::place_vertices(c);
+  reassign_detail::place_edge_nodes(c);
+  reassign_detail::place_face_nodes(c, &r.faces_background, &r.faces_harmonic);
+  r.built_background = reassign_detail::place_interior_nodes(c, options);
+
+  r.displacement.assign(3 * node_count, 0.0);
+  double sum = 0;
+  for (std::size_t i = 0; i < node_count; ++i) {
+    ++r.nodes_by_method[static_cast<std::size_t>(r.methods[i])];
+    double d2 = 0;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double d = copy.coords[3 * i + k] - old_mesh.coords[3 * i + k];
+      r.displacement[3 * i + k] = d;
+      d2 += d * d;
+    }
+    const double d = std::sqrt(d2);
+    sum += d;
+    if (r.max_displacement_node == kNoIndex || d > r.max_displacement) {
+      r.max_displacement = d;
+      r.max_displacement_node = static_cast<Index>(i);
+    }
+  }
+  r.mean_displacement = node_count ? sum / static_cast<double>(node_count) : 0;
+  r.model_size = new_model.design().diagonal();
+  r.validation = validate(copy);
+  return copy;
+}
+
+}  // namespace pam

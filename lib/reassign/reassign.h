@@ -1,0 +1,78 @@
+#pragma once
+// Mesh reassignment (§4.1): the old mesh, same connectivity, placed on the
+// new model entity by entity in the order of the hierarchy: vertex nodes on
+// the new vertices; edge nodes at the same normalised arc length of the new
+// edge; face nodes by a background triangulation of the face's boundary
+// nodes (§4.1.1), or a harmonic map where the face has no planar
+// parameterisation, then projected onto the new face; interior nodes by a
+// tetrahedral background mesh, a harmonic extension, or kept in place.
+// Every node and element keeps its index and ref.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "mesh/validate.h"
+#include "model/mesh_model.h"
+#include "reassign/background_mesh.h"
+#include "reassign/entity_map.h"
+
+namespace pam {
+
+enum class InteriorMethod { Background, Harmonic, Keep };
+// "background", "harmonic", "keep".
+const char* interior_method_name(InteriorMethod m);
+std::optional<InteriorMethod> interior_method_from_name(const std::string& name);
+
+// How one node was placed.
+enum class PlacementMethod : std::int8_t {
+  Vertex,            // at its new model vertex
+  ArcLength,         // same normalised arc length on the new edge
+  FaceBackground,    // barycentric in the face's background triangulation, projected
+  FaceHarmonic,      // harmonic map of the face's boundary displacement, projected
+  VolumeBackground,  // barycentric in the tetrahedral background mesh
+  VolumeHarmonic,    // harmonic extension of the boundary displacement
+  Kept,              // old position (--interior keep, or a node of no element)
+};
+constexpr int kPlacementMethodCount = 7;
+// "vertex", "arc_length", "face_background", "face_harmonic", "background", "harmonic", "keep".
+const char* placement_method_name(PlacementMethod m);
+
+struct ReassignOptions {
+  InteriorMethod interior = InteriorMethod::Background;
+  // A volume background built before for this old mesh (background_file.h);
+  // nullptr: build it (when the interior method needs one).
+  const VolumeBackground* background = nullptr;
+  std::string mesh_path;  // names the old mesh in errors
+};
+
+struct ReassignReport {
+  std::vector<EntityKey> node_entities;    // #nodes, old mesh-model entity ({-1, 0}: none)
+  std::vector<PlacementMethod> methods;    // #nodes
+  std::vector<double> displacement;        // 3 * #nodes, new - old
+  std::array<std::size_t, 4> nodes_by_dim{};  // by the dimension of the node's entity
+  std::size_t unclassified_nodes = 0;      // on no element (kept)
+  std::size_t nodes_without_geometry = 0;  // on a split entity, placed as interior nodes
+  std::array<std::size_t, kPlacementMethodCount> nodes_by_method{};
+  std::size_t faces_background = 0;        // faces placed by their background triangulation
+  std::size_t faces_harmonic = 0;          // faces without a planar parameterisation
+  double max_displacement = 0;
+  double mean_displacement = 0;
+  Index max_displacement_node = kNoIndex;
+  double model_size = 0;                   // bounding-box diagonal of the new design model
+  // The volume background built in this run (to save with --background).
+  std::optional<VolumeBackground> built_background;
+  Validation validation;                   // of the copy, exact predicates
+};
+
+// old_model: the mesh model the old mesh's refs name (on the old design
+// model); new_model: the same mesh model on the new design model; map: old
+// -> new design ids. Throws BadInput when the mesh names an entity the old
+// model lacks, when an entity has no counterpart or no geometry in the new
+// model, or when a given background belongs to other interior nodes.
+Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshModel& new_model, const EntityMap& map,
+                   const ReassignOptions& options, ReassignReport* report);
+
+}  // namespace pam

@@ -1,0 +1,137 @@
+#include "reassign/reassign_report.h"
+
+#include "quality/metric_catalog.h"
+
+namespace pam {
+
+namespace {
+
+using nlohmann::ordered_json;
+
+ordered_json or_null(const std::string& s) { return s.empty() ? ordered_json(nullptr) : ordered_json(s); }
+
+ordered_json quality_summary_json(const MeshQuality& q) {
+  ordered_json j;
+  ordered_json counts = ordered_json::object();
+  for (ElementType t : kAllElementTypes)
+    if (q.of(t).count) counts[element_type_plural(t)] = q.of(t).count;
+  j["counts"] = counts;
+  j["inverted"] = q.inverted;
+  j["degenerate"] = q.degenerate;
+  ordered_json metrics = ordered_json::object();
+  for (ElementType t : kAllElementTypes) {
+    const TypeQuality& tq = q.of(t);
+    if (tq.count == 0) continue;
+    ordered_json per = ordered_json::object();
+    for (const MetricDefinition& d : metric_definitions()) {
+      if (!d.main || d.type != t) continue;
+      const std::vector<double>* v = tq.find(d.metric);
+      if (!v || v->empty()) continue;
+      const Stats s = stats(*v);
+      per[metric_name(d.metric)] = {{"min", s.min}, {"max", s.max}, {"mean", s.mean}, {"median", s.median}};
+    }
+    metrics[element_type_plural(t)] = per;
+  }
+  j["metrics"] = metrics;
+  return j;
+}
+
+}  // namespace
+
+std::size_t tets_above_radius_edge(const MeshQuality& quality, double bound) {
+  const std::vector<double>* v = quality.of(ElementType::Tetrahedron).find(Metric::RadiusEdge);
+  if (!v) return 0;
+  std::size_t n = 0;
+  for (double x : *v) n += x > bound;
+  return n;
+}
+
+ordered_json reassign_report(const ReassignReport& r, const Mesh& copy, const MeshQuality& quality,
+                             const ReassignReportInputs& in) {
+  ordered_json j;
+  j["schema"] = "pam.report/1";
+  j["tool"] = "reassign";
+  j["input"] = in.input;
+  j["output"] = or_null(in.output);
+  j["status"] = in.exit_code == 0 ? "ok" : "inverted_elements";
+  j["exit_code"] = in.exit_code;
+  j["from"] = in.from;
+  j["to"] = in.to;
+  j["map"] = or_null(in.map);
+  j["vt"] = or_null(in.vt);
+  j["interior"] = interior_method_name(in.interior);
+  ordered_json bg;
+  bg["file"] = or_null(in.background);
+  bg["reused"] = in.background_reused;
+  bg["tets"] = r.built_background ? ordered_json(r.built_background->tets.size()) : ordered_json(nullptr);
+  j["background"] = bg;
+
+  ordered_json nodes;
+  nodes["total"] = copy.node_count();
+  static const std::array<const char*, 4> dims = {"vertices", "edges", "faces", "volumes"};
+  ordered_json by_dim = ordered_json::object();
+  for (std::size_t d = 0; d < 4; ++d) by_dim[dims[d]] = r.nodes_by_dim[d];
+  nodes["by_entity_dimension"] = by_dim;
+  nodes["unclassified"] = r.unclassified_nodes;
+  nodes["without_geometry"] = r.nodes_without_geometry;
+  ordered_json by_method = ordered_json::object();
+  for (int m = 0; m < kPlacementMethodCount; ++m)
+    by_method[placement_method_name(static_cast<PlacementMethod>(m))] = r.nodes_by_method[static_cast<std::size_t>(m)];
+  nodes["by_method"] = by_method;
+  j["nodes"] = nodes;
+  j["faces"] = {{"background", r.faces_background}, {"harmonic", r.faces_harmonic}};
+
+  ordered_json disp;
+  disp["max"] = r.max_displacement;
+  disp["mean"] = r.mean_displacement;
+  disp["max_node"] = r.max_displacement_node == kNoIndex ? ordered_json(nullptr) : ordered_json(r.max_displacement_node + 1);
+  disp["model_size"] = r.model_size;
+  disp["max_relative"] = r.model_size > 0 ? r.max_displacement / r.model_size : 0.0;
+  j["displacement"] = disp;
+
+  ordered_json validity;
+  validity["inverted"] = r.validation.inverted.count;
+  validity["degenerate"] = r.validation.degenerate.count;
+  ordered_json first = ordered_json::array();
+  for (const ElementId& e : r.validation.inverted.first)
+    first.push_back({{"type", element_type_name(e.type)}, {"index", e.index + 1}});
+  validity["first_inverted"] = first;
+  j["validity"] = validity;
+
+  ordered_json q = quality_summary_json(quality);
+  if (quality.of(ElementType::Tetrahedron).count)
+    q["radius_edge_above"] = {{"bound", in.radius_edge_bound},
+                              {"count", tets_above_radius_edge(quality, in.radius_edge_bound)},
+                              {"of", quality.of(ElementType::Tetrahedron).count}};
+  j["quality"] = q;
+  return j;
+}
+
+std::string lineage_json(const ReassignReport& r, const Mesh& copy) {
+  ordered_json j;
+  j["schema"] = "pam.lineage/1";
+  j["tool"] = "reassign";
+  j["nodes"] = copy.node_count();
+  j["elements"] = copy.element_count();
+  j["ids"] = "kept";
+  ordered_json disp = ordered_json::array();
+  ordered_json method = ordered_json::array();
+  for (std::size_t i = 0; i < copy.node_count(); ++i) {
+    disp.push_back({r.displacement[3 * i], r.displacement[3 * i + 1], r.displacement[3 * i + 2]});
+    method.push_back(placement_method_name(r.methods[i]));
+  }
+  j["displacement"] = std::move(disp);
+  j["method"] = std::move(method);
+  return j.dump() + "\n";
+}
+
+Mesh lineage_mesh(const ReassignReport& r, const Mesh& copy) {
+  Mesh out = copy;
+  out.set_point_data({"reassign:displacement", 3, false, r.displacement});
+  DataArray method{"reassign:method", 1, true, {}};
+  for (PlacementMethod m : r.methods) method.values.push_back(static_cast<double>(m));
+  out.set_point_data(std::move(method));
+  return out;
+}
+
+}  // namespace pam

@@ -1,0 +1,170 @@
+// reassign: copy an old mesh onto a changed model, same connectivity, nodes
+// placed entity by entity (paper §4.1; ARCHITECTURE §3).
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "common/tool.h"
+#include "core/error.h"
+#include "core/file_bytes.h"
+#include "io/mesh_io.h"
+#include "model/design_model.h"
+#include "model/mesh_model.h"
+#include "quality/mesh_quality.h"
+#include "reassign/background_file.h"
+#include "reassign/entity_map.h"
+#include "reassign/reassign.h"
+#include "reassign/reassign_report.h"
+#include "vt/virtual_topology.h"
+
+namespace {
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"reassign: place an old mesh on a changed model (same connectivity, new node positions).\n"
+               "  reassign -i OLD_MESH --from OLD_MODEL --to NEW_MODEL [--map MAP.json] [--vt NEW.vt.json]\n"
+               "           -o NEW_MESH [--interior background|harmonic|keep] [--background FILE]\n"
+               "           [--lineage FILE.json|FILE.vtk] [--json REPORT|-]\n"
+               "Exit 0: done; 1: the copy has inverted elements (it is still written, for smooth to untangle);\n"
+               "3: bad input (a map naming missing entities, an entity without geometry, a mesh on entities\n"
+               "the model lacks)."};
+  pam::cli::CommonOptions o;
+  pam::cli::add_common_flags(app, o, {.output = true, .model = false});
+  std::string from, to, map_path, vt_path, from_vt_path, interior_name = "background", background_path, lineage_path;
+  double radius_edge_bound = 2.5;
+  app.add_option("--from", from, "old design model (geometry mesh the old mesh was made on)")->required();
+  app.add_option("--to", to, "new design model (geometry mesh of the changed parameters)")->required();
+  app.add_option("--map", map_path, "entity map old -> new design ids (vtcopy's .map.json); default: same ids");
+  app.add_option("--vt", vt_path, "mesh model (virtual topology) on the new design model, .vt.json");
+  app.add_option("--from-vt", from_vt_path,
+                 "mesh model on the old design model (default: --vt taken back through --map)");
+  app.add_option("--interior", interior_name, "interior nodes: background (tet background mesh, §4.1.1), harmonic "
+                                              "(Laplace extension of the boundary displacement), keep (old positions)")
+      ->check(CLI::IsMember({"background", "harmonic", "keep"}));
+  app.add_option("--background", background_path,
+                 "volume background mesh file (JSON): read when it exists, else built and written, so it is built "
+                 "once for many variants");
+  app.add_option("--lineage", lineage_path,
+                 "write each node's displacement and placement method: JSON, or VTK point data when FILE ends in .vtk");
+  app.add_option("--radius-edge-bound", radius_edge_bound, "report the tets above this radius-edge ratio")
+      ->check(CLI::PositiveNumber);
+
+  return pam::cli::run("reassign", app, argc, argv, o, [&]() -> int {
+    const pam::cli::Log log("reassign", o);
+    if (o.output.empty()) {
+      log.error("no output mesh; give -o NEW_MESH (run 'reassign --help' for usage)");
+      return pam::cli::kUsage;
+    }
+    pam::format_for_path(o.output, o.format);  // fail before any work
+    if (!lineage_path.empty() && ends_with(lineage_path, ".vtk")) pam::format_for_path(lineage_path);
+
+    std::vector<std::string> warnings;
+    pam::ReadOptions ropt;
+    ropt.format = o.input_format;
+    const pam::Mesh old_mesh = pam::read_mesh(o.input(), ropt, &warnings);
+    for (const std::string& w : warnings) log.warn(w);
+    log.progress("reading models");
+    std::vector<std::string> notes;
+    const pam::DesignModel old_design = pam::DesignModel::load(from, &notes);
+    const pam::DesignModel new_design = pam::DesignModel::load(to, &notes);
+    for (const std::string& n : notes) log.verbose(n);
+
+    const pam::EntityMap map = map_path.empty() ? pam::EntityMap{} : pam::read_entity_map(map_path);
+    pam::check_entity_map(map, old_design, new_design);
+    pam::VirtualTopology new_vt, old_vt;
+    if (!vt_path.empty()) new_vt = pam::read_virtual_topology(vt_path);
+    if (!from_vt_path.empty())
+      old_vt = pam::read_virtual_topology(from_vt_path);
+    else
+      old_vt = pam::virtual_topology_on_old(new_vt, map);
+    const pam::MeshModel old_model(old_design, old_vt, from_vt_path.empty() ? vt_path : from_vt_path);
+    const pam::MeshModel new_model(new_design, new_vt, vt_path);
+
+    pam::ReassignOptions options;
+    options.interior = *pam::interior_method_from_name(interior_name);
+    options.mesh_path = o.input();
+    std::optional<pam::VolumeBackground> stored;
+    const bool reuse_background = !background_path.empty() && std::filesystem::exists(background_path) &&
+                                  options.interior == pam::InteriorMethod::Background;
+    if (reuse_background) {
+      stored = pam::parse_background(pam::read_file_bytes(background_path), background_path, old_mesh);
+      options.background = &*stored;
+    }
+
+    log.progress("placing nodes");
+    pam::ReassignReport report;
+    pam::Mesh copy;
+    try {
+      copy = pam::reassign_mesh(old_mesh, old_model, new_model, map, options, &report);
+    } catch (const pam::Error& e) {
+      // The background file is the one input reassign_mesh cannot name.
+      if (reuse_background && e.path().empty() && e.what() == std::string("background mesh does not fit: ") + e.why())
+        throw pam::Error(e.kind(), "background mesh does not fit", background_path, 0, e.why());
+      throw;
+    }
+    log.progress("measuring the copy");
+    const pam::MeshQuality quality = pam::mesh_quality(copy, {}, o.output);
+    const std::size_t inverted = report.validation.inverted.count;
+    const int exit_code = inverted ? pam::cli::kCheckFailed : pam::cli::kDone;
+
+    // Everything is computed before anything is written.
+    std::string json_text;
+    if (!o.json.empty()) {
+      pam::ReassignReportInputs in;
+      in.input = o.input();
+      in.output = o.output;
+      in.from = from;
+      in.to = to;
+      in.map = map_path;
+      in.vt = vt_path;
+      in.background = background_path;
+      in.background_reused = reuse_background;
+      in.interior = options.interior;
+      in.exit_code = exit_code;
+      in.radius_edge_bound = radius_edge_bound;
+      json_text = pam::reassign_report(report, copy, quality, in).dump(2) + "\n";
+    }
+    pam::WriteOptions wopt;
+    wopt.format = o.format;
+    wopt.vtk_binary = o.vtk_binary;
+    pam::write_mesh(copy, o.output, wopt);
+    if (!background_path.empty() && report.built_background)
+      pam::write_file_atomically(background_path, pam::background_json(*report.built_background, old_mesh));
+    if (!lineage_path.empty()) {
+      if (ends_with(lineage_path, ".vtk")) {
+        pam::WriteOptions lopt;
+        lopt.vtk_binary = o.vtk_binary;
+        pam::write_mesh(pam::lineage_mesh(report, copy), lineage_path, lopt);
+      } else {
+        pam::write_file_atomically(lineage_path, pam::lineage_json(report, copy));
+      }
+    }
+    if (!o.json.empty()) pam::write_file_atomically(o.json, json_text);
+
+    log.info(o.output + ": " + std::to_string(copy.node_count()) + " nodes placed (" +
+             std::to_string(report.nodes_by_dim[0]) + " on vertices, " + std::to_string(report.nodes_by_dim[1]) +
+             " on edges, " + std::to_string(report.nodes_by_dim[2]) + " on faces, " +
+             std::to_string(report.nodes_by_dim[3]) + " inside), interior by " + interior_name);
+    log.info("  displacement: max " + fmt(report.max_displacement) + ", mean " + fmt(report.mean_displacement));
+    if (quality.of(pam::ElementType::Tetrahedron).count)
+      log.info("  tets with radius-edge > " + fmt(radius_edge_bound) + ": " +
+               std::to_string(pam::tets_above_radius_edge(quality, radius_edge_bound)) + " of " +
+               std::to_string(quality.of(pam::ElementType::Tetrahedron).count));
+    log.info("  inverted " + std::to_string(inverted) + ", degenerate " +
+             std::to_string(report.validation.degenerate.count));
+    if (inverted) log.warn("the copy has inverted elements; smooth may untangle them (exit 1)");
+    return exit_code;
+  });
+}
