@@ -1,0 +1,286 @@
+#!/usr/bin/env bats
+# The smooth tool end to end on small models generated here: a square (2D,
+# quads and triangles) and a cube (hexes with boundary quads and edges).
+# Checks the report, that vertices stay, that boundary nodes stay on their
+# sides, that nothing is inverted, determinism, exit codes and messages.
+
+bats_require_minimum_version 1.5.0
+
+setup() {
+  : "${PAM_BIN:?set PAM_BIN to the folder holding the pam executables}"
+  OUT="$BATS_TEST_TMPDIR/out"
+  mkdir -p "$OUT"
+  PY=/usr/bin/python3
+}
+
+json_value() {
+  "$PY" -c 'import json,sys; r=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))' "$1" "$2"
+}
+
+# gen KIND N: writes $OUT/model.mesh (the geometry mesh: corners 1..,
+# edges, faces) and $OUT/mesh.mesh (a structured mesh of it, interior and
+# face nodes displaced by a fixed pseudo-random pattern, boundary nodes
+# classified by Edges/Quadrilaterals/Corners). KIND: quads, tris, hexes.
+gen() {
+  "$PY" - "$1" "$2" "$OUT" <<'EOF'
+import sys, math
+kind, n, out = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+L = 4.0
+def wobble(i, k):  # deterministic, in (-0.5, 0.5)
+    return math.sin(12.9898 * i + 78.233 * k) * 43758.5453 % 1.0 - 0.5
+def write(path, dim, nodes, blocks, corners):
+    with open(path, "w") as f:
+        f.write("MeshVersionFormatted 2\nDimension %d\nVertices\n%d\n" % (dim, len(nodes)))
+        for p, r in nodes:
+            f.write(" ".join(repr(c) for c in p[:dim]) + " %d\n" % r)
+        for name, elems in blocks:
+            if elems:
+                f.write("%s\n%d\n" % (name, len(elems)))
+                for e, r in elems:
+                    f.write(" ".join(str(v + 1) for v in e) + " %d\n" % r)
+        f.write("Corners\n%d\n%s\n" % (len(corners), "\n".join(str(c + 1) for c in corners)))
+        f.write("End\n")
+h = L / n
+if kind in ("quads", "tris"):
+    # model: the square with corners 1..4, sides 1..4 (1: y=0, 2: x=L, 3: y=L, 4: x=0), face 1
+    mn = [((0, 0, 0), 1), ((L, 0, 0), 2), ((L, L, 0), 3), ((0, L, 0), 4)]
+    write(out + "/model.mesh", 2, mn,
+          [("Edges", [((i, (i + 1) % 4), i + 1) for i in range(4)]),
+           ("Triangles", [((0, 1, 2), 1), ((0, 2, 3), 1)])], [0, 1, 2, 3])
+    idx = lambda i, j: j * (n + 1) + i
+    nodes = []
+    for j in range(n + 1):
+        for i in range(n + 1):
+            x, y = i * h, j * h
+            if 0 < i < n and 0 < j < n:
+                x += 0.6 * h * wobble(idx(i, j), 1)
+                y += 0.6 * h * wobble(idx(i, j), 2)
+            elif 0 < i < n:
+                x += 0.6 * h * wobble(idx(i, j), 1)
+            elif 0 < j < n:
+                y += 0.6 * h * wobble(idx(i, j), 2)
+            ref = {idx(0, 0): 1, idx(n, 0): 2, idx(n, n): 3, idx(0, n): 4}.get(idx(i, j), 0)
+            nodes.append(((x, y, 0), ref))
+    edges = []
+    for i in range(n):
+        edges += [((idx(i, 0), idx(i + 1, 0)), 1), ((idx(n, i), idx(n, i + 1)), 2),
+                  ((idx(i + 1, n), idx(i, n)), 3), ((idx(0, i + 1), idx(0, i)), 4)]
+    cells = []
+    for j in range(n):
+        for i in range(n):
+            a, b, c, d = idx(i, j), idx(i + 1, j), idx(i + 1, j + 1), idx(i, j + 1)
+            cells += [((a, b, c, d), 1)] if kind == "quads" else [((a, b, c), 1), ((a, c, d), 1)]
+    write(out + "/mesh.mesh", 2, nodes,
+          [("Edges", edges), ("Quadrilaterals" if kind == "quads" else "Triangles", cells)],
+          [idx(0, 0), idx(n, 0), idx(n, n), idx(0, n)])
+else:
+    # model: the cube [0,L]^3, corners 1..8, its 12 edges, faces 1..6 (x=0, x=L, y=0, y=L, z=0, z=L)
+    cid = lambda a, b, c: a + 2 * b + 4 * c
+    mn = [((L * (k & 1), L * ((k >> 1) & 1), L * (k >> 2)), k + 1) for k in range(8)]
+    medges, eid = [], {}
+    for k in range(8):
+        for bit in (1, 2, 4):
+            if not k & bit:
+                eid[(k, k | bit)] = len(medges) + 1
+                medges.append(((k, k | bit), len(medges) + 1))
+    quads = {1: (0, 4, 6, 2), 2: (1, 3, 7, 5), 3: (0, 1, 5, 4), 4: (2, 6, 7, 3), 5: (0, 2, 3, 1), 6: (4, 5, 7, 6)}
+    mtris = []
+    for f, (a, b, c, d) in quads.items():
+        mtris += [((a, b, c), f), ((a, c, d), f)]
+    write(out + "/model.mesh", 3, mn, [("Edges", medges), ("Triangles", mtris)], list(range(8)))
+    idx = lambda i, j, k: (k * (n + 1) + j) * (n + 1) + i
+    def on(v): return 0 if v == 0 else (1 if v == n else -1)
+    nodes, corners = [], []
+    for k in range(n + 1):
+        for j in range(n + 1):
+            for i in range(n + 1):
+                p = [i * h, j * h, k * h]
+                for a, v in enumerate((i, j, k)):
+                    if 0 < v < n:
+                        p[a] += 0.5 * h * wobble(idx(i, j, k), a + 1)
+                s = [on(i), on(j), on(k)]
+                ref = 0
+                if -1 not in s:
+                    ref = cid(s[0], s[1], s[2]) + 1
+                    corners.append(idx(i, j, k))
+                nodes.append((tuple(p), ref))
+    # edges of the cube: runs along one axis with the other two on walls
+    edges = []
+    for (ka, kb), r in [(e, eid[e]) for e in sorted(eid)]:
+        a = [(ka >> t) & 1 for t in range(3)]
+        b = [(kb >> t) & 1 for t in range(3)]
+        axis = [t for t in range(3) if a[t] != b[t]][0]
+        for s in range(n):
+            p, q = [a[t] * n for t in range(3)], [a[t] * n for t in range(3)]
+            p[axis], q[axis] = s, s + 1
+            edges.append(((idx(*p), idx(*q)), r))
+    bquads, hexes = [], []
+    for k in range(n):
+        for j in range(n):
+            for i in range(n):
+                hexes.append(((idx(i, j, k), idx(i + 1, j, k), idx(i + 1, j + 1, k), idx(i, j + 1, k),
+                               idx(i, j, k + 1), idx(i + 1, j, k + 1), idx(i + 1, j + 1, k + 1), idx(i, j + 1, k + 1)), 1))
+    for u in range(n):
+        for v in range(n):
+            bquads += [((idx(0, u, v), idx(0, u, v + 1), idx(0, u + 1, v + 1), idx(0, u + 1, v)), 1),
+                       ((idx(n, u, v), idx(n, u + 1, v), idx(n, u + 1, v + 1), idx(n, u, v + 1)), 2),
+                       ((idx(u, 0, v), idx(u + 1, 0, v), idx(u + 1, 0, v + 1), idx(u, 0, v + 1)), 3),
+                       ((idx(u, n, v), idx(u, n, v + 1), idx(u + 1, n, v + 1), idx(u + 1, n, v)), 4),
+                       ((idx(u, v, 0), idx(u, v + 1, 0), idx(u + 1, v + 1, 0), idx(u + 1, v, 0)), 5),
+                       ((idx(u, v, n), idx(u + 1, v, n), idx(u + 1, v + 1, n), idx(u, v + 1, n)), 6)]
+    write(out + "/mesh.mesh", 3, nodes, [("Edges", edges), ("Quadrilaterals", bquads), ("Hexahedra", hexes)], corners)
+EOF
+}
+
+# check_boundary IN OUT L: vertices unchanged, nodes of each boundary
+# element still on its wall (x, y or z exactly 0 or L where the input had it).
+check_boundary() {
+  "$PY" - "$1" "$2" "$3" <<'EOF'
+import sys
+def read(path):
+    toks = open(path).read().split()
+    i, dim, pts, corners = 0, 3, [], []
+    while i < len(toks):
+        t = toks[i]
+        if t == "Dimension": dim = int(toks[i + 1]); i += 2
+        elif t == "Vertices":
+            n = int(toks[i + 1]); i += 2
+            for _ in range(n):
+                pts.append([float(v) for v in toks[i:i + dim]]); i += dim + 1
+        elif t == "Corners":
+            n = int(toks[i + 1]); corners = [int(v) - 1 for v in toks[i + 2:i + 2 + n]]; i += 2 + n
+        else: i += 1
+    return pts, corners
+a, ca = read(sys.argv[1])
+b, cb = read(sys.argv[2])
+L = float(sys.argv[3])
+assert len(a) == len(b) and ca == cb
+for c in ca:
+    assert a[c] == b[c], ("vertex moved", c, a[c], b[c])
+walls = 0
+for p, q in zip(a, b):
+    for x, y in zip(p, q):
+        if x in (0.0, L):
+            walls += 1
+            assert y == x, ("left its wall", p, q)
+print(walls)
+EOF
+}
+
+@test "quads of a square: better worst mean ratio, vertices fixed, sides kept, exit 0" {
+  gen quads 6
+  run -0 --separate-stderr "$PAM_BIN/smooth" -i "$OUT/mesh.mesh" --model "$OUT/model.mesh" -o "$OUT/s.mesh" --json "$OUT/r.json"
+  [ "$(json_value "$OUT/r.json" "r['schema']")" = "pam.report/1" ]
+  [ "$(json_value "$OUT/r.json" "r['tool']")" = "smooth" ]
+  [ "$(json_value "$OUT/r.json" "r['status']")" = "done" ]
+  [ "$(json_value "$OUT/r.json" "r['after']['inverted']")" = 0 ]
+  [ "$(json_value "$OUT/r.json" "r['after']['worst_mean_ratio'] > r['before']['worst_mean_ratio'] + 0.05")" = True ]
+  [ "$(json_value "$OUT/r.json" "r['nodes']['fixed']")" = 4 ]
+  [ "$(json_value "$OUT/r.json" "r['nodes']['curve']")" = 20 ]
+  [ "$(json_value "$OUT/r.json" "r['nodes']['free']")" = 25 ]
+  [ "$(json_value "$OUT/r.json" "'seconds' in r")" = False ]
+  [[ "$stderr" == *"smooth: "*"mean ratio: worst"* ]]
+  run -0 check_boundary "$OUT/mesh.mesh" "$OUT/s.mesh" 4.0
+  [ "$output" -ge 28 ]  # coordinates on a wall: 2 per corner, 1 per side node
+}
+
+@test "every method on triangles: no inverted element, worst never worse for smart and optimize" {
+  gen tris 6
+  for m in laplace smart optimize; do
+    run -0 "$PAM_BIN/smooth" -q -i "$OUT/mesh.mesh" --model "$OUT/model.mesh" -o "$OUT/$m.mesh" --method "$m" \
+      --iterations 5 --json "$OUT/$m.json"
+    [ "$(json_value "$OUT/$m.json" "r['after']['inverted']")" = 0 ]
+    [ "$(json_value "$OUT/$m.json" "r['method']")" = "$m" ]
+    run -0 check_boundary "$OUT/mesh.mesh" "$OUT/$m.mesh" 4.0
+    [ "$output" -ge 28 ]
+  done
+  for m in smart optimize; do
+    [ "$(json_value "$OUT/$m.json" "r['after']['worst_mean_ratio'] >= r['before']['worst_mean_ratio']")" = True ]
+  done
+}
+
+@test "hexes of a cube: face nodes stay on their faces, edge nodes on their edges" {
+  gen hexes 4
+  run -0 "$PAM_BIN/smooth" -q -i "$OUT/mesh.mesh" --model "$OUT/model.mesh" -o "$OUT/s.vtk" --json "$OUT/r.json"
+  [ "$(json_value "$OUT/r.json" "r['after']['inverted']")" = 0 ]
+  [ "$(json_value "$OUT/r.json" "r['after']['worst_mean_ratio'] > r['before']['worst_mean_ratio']")" = True ]
+  [ "$(json_value "$OUT/r.json" "(r['nodes']['fixed'], r['nodes']['curve'], r['nodes']['surface'], r['nodes']['free'])")" = "(8, 36, 54, 27)" ]
+  run -0 "$PAM_BIN/smooth" -q -i "$OUT/mesh.mesh" --model "$OUT/model.mesh" -o "$OUT/s.mesh"
+  run -0 check_boundary "$OUT/mesh.mesh" "$OUT/s.mesh" 4.0
+  [ "$output" -ge 98 ]
+}
+
+@test "the same inputs give byte-identical outputs and reports" {
+  gen hexes 3
+  run -0 "$PAM_BIN/smooth" -q -i "$OUT/mesh.mesh" --model "$OUT/model.mesh" -o "$OUT/a.mesh" --json "$OUT/a.json"
+  run -0 "$PAM_BIN/smooth" -q -i "$OUT/mesh.mesh" --model "$OUT/model.mesh" -o "$OUT/b.mesh" --json "$OUT/b.json"
+  cmp "$OUT/a.mesh" "$OUT/b.mesh"
+  sed 's/"output": ".*"/X/' "$OUT/a.json" > "$OUT/a.cmp"
+  sed 's/"output": ".*"/X/' "$OUT/b.json" > "$OUT/b.cmp"
+  cmp "$OUT/a.cmp" "$OUT/b.cmp"
+}
+
+@test "--only-below with --layers smooths only the poor region" {
+  gen quads 8
+  run -0 "$PAM_BIN/smooth" -q -i "$OUT/mesh.mesh" --model "$OUT/model.mesh" -o "$OUT/all.mesh" --json "$OUT/all.json"
+  run -0 "$PAM_BIN/smooth" -q -i "$OUT/mesh.mesh" --model "$OUT/model.mesh" -o "$OUT/r.mesh" \
+    --only-below "shape<0.7" --layers 1 --json "$OUT/r.json"
+  [ "$(json_value "$OUT/r.json" "r['only_below']")" = "shape<0.7" ]
+  [ "$(json_value "$OUT/r.json" "0 < r['elements_selected'] < 64")" = True ]
+  [ "$(json_value "$OUT/r.json" "r['nodes']['moved'] < r['nodes']['total'] - 4")" = True ]
+  [ "$(json_value "$OUT/r.json" "r['after']['worst_mean_ratio'] > r['before']['worst_mean_ratio']")" = True ]
+  [ "$(json_value "$OUT/all.json" "r['elements_selected']")" = 64 ]
+}
+
+@test "an inverted element that cannot be untangled: exit 1, mesh and report written" {
+  gen quads 2
+  # Reverse the corner quad at the origin: all its corners lie on the
+  # boundary, two of them on vertices, so no move can fix it.
+  "$PY" - "$OUT/mesh.mesh" <<'EOF'
+import sys
+p = sys.argv[1]
+lines = open(p).read().split("\n")
+q = lines.index("Quadrilaterals")
+a, b, c, d, r = lines[q + 2].split()
+lines[q + 2] = " ".join([a, d, c, b, r])
+open(p, "w").write("\n".join(lines))
+EOF
+  run -1 --separate-stderr "$PAM_BIN/smooth" -i "$OUT/mesh.mesh" --model "$OUT/model.mesh" -o "$OUT/s.mesh" --json "$OUT/r.json"
+  [ -f "$OUT/s.mesh" ]
+  [ "$(json_value "$OUT/r.json" "r['status']")" = "inverted elements remain" ]
+  [ "$(json_value "$OUT/r.json" "r['exit_code']")" = 1 ]
+  [ "$(json_value "$OUT/r.json" "r['after']['inverted'] >= 1")" = True ]
+  [[ "$stderr" == *"smooth: warning: "*" inverted elements remain"* ]]
+}
+
+@test "a mesh classified on an entity the model lacks: exit 3, one error line, nothing written" {
+  gen quads 3
+  sed -i 's/^\(.*\) 4$/\1 9/' "$OUT/mesh.mesh"  # side 4 -> side 9 (and corner 4 -> 9)
+  run -3 --separate-stderr "$PAM_BIN/smooth" -i "$OUT/mesh.mesh" --model "$OUT/model.mesh" -o "$OUT/s.mesh" --json "$OUT/r.json"
+  [[ "$stderr" == "smooth: error: "*"which the model does not have"* ]]
+  [ "$(printf '%s\n' "$stderr" | wc -l)" = 1 ]
+  [ ! -e "$OUT/s.mesh" ]
+  [ ! -e "$OUT/r.json" ]
+}
+
+@test "usage errors exit 2 and name the problem" {
+  gen quads 2
+  run -2 --separate-stderr "$PAM_BIN/smooth" -i "$OUT/mesh.mesh" --model "$OUT/model.mesh"
+  [[ "$stderr" == *"no output mesh"* ]]
+  run -2 --separate-stderr "$PAM_BIN/smooth" -i "$OUT/mesh.mesh" -o "$OUT/s.mesh"
+  [[ "$stderr" == *"no model"* ]]
+  run -2 --separate-stderr "$PAM_BIN/smooth" -i "$OUT/mesh.mesh" --model "$OUT/model.mesh" -o "$OUT/s.mesh" --method jiggle
+  [[ "$stderr" == *"--method"* ]]
+  run -2 --separate-stderr "$PAM_BIN/smooth" -i "$OUT/mesh.mesh" --model "$OUT/model.mesh" -o "$OUT/s.mesh" --only-below "inverted==0"
+  [[ "$stderr" == *"--only-below needs a metric"* ]]
+  [ ! -e "$OUT/s.mesh" ]
+}
+
+@test "a bad --only-below expression or a missing model file: exit 3" {
+  gen quads 2
+  run -3 --separate-stderr "$PAM_BIN/smooth" -i "$OUT/mesh.mesh" --model "$OUT/model.mesh" -o "$OUT/s.mesh" --only-below "wobble<2"
+  [[ "$stderr" == "smooth: error: bad requirement 'wobble<2'"* ]]
+  run -3 --separate-stderr "$PAM_BIN/smooth" -i "$OUT/mesh.mesh" --model "$OUT/missing.mesh" -o "$OUT/s.mesh"
+  [[ "$stderr" == "smooth: error: "*"missing.mesh"* ]]
+  [ ! -e "$OUT/s.mesh" ]
+}
