@@ -148,6 +148,9 @@ TriangleMetrics triangle_metrics(const double* pa, const double* pb, const doubl
     m.aspect_ratio = kMetricMax;
     m.scaled_jacobian = 0;
   }
+  if (m.validity == Validity::Inverted)
+    for (double* v : {&m.area, &m.scaled_jacobian})
+      if (!(*v < 0)) *v = -std::numeric_limits<double>::min();
   return m;
 }
 
