@@ -4,6 +4,7 @@
 // hexes, keeping file order inside a block); VTK_VERTEX cells become corners.
 // Cell data is permuted the same way so it stays attached to its element.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 
@@ -214,8 +215,8 @@ class VtkReader {
   }
 
   void read_points(const KeywordLine& k) {
-    if (have_points_line_) c_.fail_at_line(k.line, "a second POINTS section");
-    have_points_line_ = k.line;
+    if (points_line_) c_.fail_at_line(k.line, "a second POINTS section");
+    points_line_ = k.line;
     std::int64_t n = arg_int(k, 0, 0, kMaxIndexCount, "a point count");
     VtkValueType type = arg_type(k, 1);
     VtkValues v(c_, binary_, type, 3 * n, k.line, "POINTS");
@@ -564,7 +565,7 @@ class VtkReader {
   MixedCursor c_;
   std::vector<std::string>* warnings_;
   bool binary_ = false;
-  std::int64_t have_points_line_ = 0;
+  std::int64_t points_line_ = 0;
   VtkContent content_;
   Section section_ = Section::None;
   std::int64_t section_count_ = 0;

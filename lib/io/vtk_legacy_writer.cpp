@@ -21,6 +21,7 @@ class VtkWriter {
   VtkWriter(const Mesh& mesh, bool binary) : mesh_(mesh), binary_(binary) {}
 
   std::string bytes() {
+    out_.reserve(size_estimate());
     out_ += "# vtk DataFile Version 3.0\npam\n";
     out_ += binary_ ? "BINARY\n" : "ASCII\n";
     out_ += "DATASET UNSTRUCTURED_GRID\n";
@@ -69,7 +70,6 @@ class VtkWriter {
     out_ += "POINTS ";
     text(static_cast<std::int64_t>(n));
     out_ += " double\n";
-    out_.reserve(out_.size() + n * (binary_ ? 24 : 60));
     for (std::size_t i = 0; i < n; ++i) {
       const double* p = mesh_.point(static_cast<Index>(i));
       float64(p[0], ' ');
@@ -77,6 +77,20 @@ class VtkWriter {
       float64(p[2], '\n');
     }
     end_block();
+  }
+
+  // Enough for the usual file in one allocation: growing a string of tens of
+  // MB by doubling copies it and touches fresh pages several times over.
+  std::size_t size_estimate() const {
+    const std::size_t value = binary_ ? 8 : 20;  // a double; ASCII: ~17 digits + separator
+    const std::size_t index = binary_ ? 4 : 8;
+    std::size_t connectivity = 2 * mesh_.corners.size();
+    for (const auto& b : mesh_.blocks) connectivity += b.size() * (b.stride() + 1);
+    std::size_t size = 1024 + 3 * mesh_.node_count() * value + connectivity * index + 2 * cell_count() * index +
+                       mesh_.node_count() * index;
+    for (const auto& a : mesh_.cell_data) size += (cell_count() * a.components) * value + 64;
+    for (const auto& a : mesh_.point_data) size += a.values.size() * value + 64;
+    return size;
   }
 
   std::size_t cell_count() const { return mesh_.element_count() + mesh_.corners.size(); }
