@@ -128,6 +128,27 @@ void check_conformity(const Mesh& mesh, const ElementSet& top, const Faces& face
   for (Index f = 0; f < faces.size(); ++f)
     if (faces.is_boundary(f) && !std::binary_search(boundary_keys.begin(), boundary_keys.end(), face_keys[f]))
       report.unreferenced_boundary_faces.add(face_nodes(faces, f));
+
+  // Quad boundary faces covered by boundary triangles on three of their corners.
+  if (faces.stride == 4) {
+    std::vector<Key> boundary_triangles;
+    for (Index f = 0; f < faces.size(); ++f)
+      if (faces.is_boundary(f) && faces.node_count(f) == 3) boundary_triangles.push_back(face_keys[f]);
+    std::sort(boundary_triangles.begin(), boundary_triangles.end());
+    for (Index f = 0; f < faces.size(); ++f) {
+      if (!faces.is_boundary(f) || faces.node_count(f) != 4) continue;
+      const Index* q = faces.nodes(f);
+      for (int skip = 0; skip < 4; ++skip) {
+        Index corner[3];
+        for (int j = 0, c = 0; j < 4; ++j)
+          if (j != skip) corner[c++] = q[j];
+        if (std::binary_search(boundary_triangles.begin(), boundary_triangles.end(), sorted_key(corner, 3))) {
+          report.nonconforming_faces.add(face_nodes(faces, f));
+          break;
+        }
+      }
+    }
+  }
   for (ElementType t : boundary_types) {
     const ElementBlock& b = mesh.block(t);
     for (std::size_t e = 0; e < b.size(); ++e)
@@ -189,7 +210,7 @@ void check_boundary_curves(const Faces& sides, Index node_count, Validation& rep
 
 bool Validation::valid() const {
   return out_of_range.empty() && repeated_nodes.empty() && inverted.empty() && degenerate.empty() &&
-         nonmanifold_faces.empty() && detached_boundary_elements.empty() && nonmanifold_edges.empty() &&
+         nonmanifold_faces.empty() && nonconforming_faces.empty() && detached_boundary_elements.empty() && nonmanifold_edges.empty() &&
          nonmanifold_vertices.empty();
 }
 

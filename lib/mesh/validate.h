@@ -62,6 +62,9 @@ struct Validation {
   // Conformity of the top-dimension elements (volumes; 2D elements of a
   // planar mesh). Skipped when any index is out of range.
   Findings<FaceNodes> nonmanifold_faces;  // a face (side) of three or more elements
+  // A hex face split into two tet faces (a tet-hex interface without
+  // pyramids): each piece looks like boundary, so it is checked for here.
+  Findings<FaceNodes> nonconforming_faces;
   // Boundary faces with no boundary element on them (a triangle/quad for a
   // volume mesh, an edge element for a planar mesh). Allowed in a file, so
   // not counted by valid(), but tools that keep refs need to know.

@@ -220,6 +220,19 @@ TEST(Classification, RidgesOfOneFaceOnlyWhenAsked) {
   EXPECT_TRUE(node_classification(m, {.ridge_angle_degrees = 91}).derived_edges.empty());
 }
 
+TEST(Classification, RidgesIgnoreHowNeighboursAreOriented) {
+  // The same one-face box surface with every other triangle reversed: flat
+  // neighbours stay flat, the box edges stay ridges.
+  Mesh m = tet_grid(2, 2, 2, {.edges = false, .corners = false});
+  m.block(ElementType::Tetrahedron).clear();
+  ElementBlock& tris = m.block(ElementType::Triangle);
+  std::fill(tris.refs.begin(), tris.refs.end(), 1);
+  for (std::size_t t = 0; t < tris.size(); t += 2) std::swap(tris.element(t)[1], tris.element(t)[2]);
+  const Classification c = node_classification(m, {.ridge_angle_degrees = 45});
+  EXPECT_EQ(c.derived_edges.size(), 12u * 2);
+  EXPECT_EQ(c.derived_corners.size(), 8u);
+}
+
 TEST(Classification, DerivedResultsFollowTheNodesWhenRenumbered) {
   const Mesh a = tet_grid(2, 2, 3, {.edges = false, .corners = false});
   const Mesh b = shuffled(a, 5);

@@ -20,7 +20,7 @@ constexpr GridModel kBare{.boundary = false, .edges = false, .corners = false};
 
 std::size_t total_findings(const Validation& v) {
   return v.out_of_range.count + v.repeated_nodes.count + v.inverted.count + v.degenerate.count +
-         v.nonmanifold_faces.count + v.unreferenced_boundary_faces.count + v.detached_boundary_elements.count +
+         v.nonmanifold_faces.count + v.nonconforming_faces.count + v.unreferenced_boundary_faces.count + v.detached_boundary_elements.count +
          v.nonmanifold_edges.count + v.nonmanifold_vertices.count;
 }
 
@@ -198,6 +198,32 @@ TEST(Validate, TetsTouchingAlongAnEdgeOrAtANodeMakeANonManifoldBoundary) {
   EXPECT_EQ(w.nonmanifold_edges.count, 0u);
   EXPECT_EQ(w.nonmanifold_vertices.count, 1u);
   EXPECT_EQ(w.nonmanifold_vertices.first[0], 0);
+}
+
+TEST(Validate, HexFaceMetByTwoTetFacesIsNonConforming) {
+  // A unit hex and, on its top face (4, 5, 6, 7), two tets up to an apex,
+  // split along the diagonal 4-6: no pyramid in between.
+  Mesh m = hex_grid(1, 1, 1, kBare);
+  const Index* h = m.block(ElementType::Hexahedron).element(0);
+  const Index top[4] = {h[4], h[5], h[6], h[7]};
+  const Index apex = m.add_node(0.5, 0.5, 2.0);
+  const Index a[4] = {top[0], top[1], top[2], apex}, b[4] = {top[0], top[2], top[3], apex};
+  m.block(ElementType::Tetrahedron).add(a, 2);
+  m.block(ElementType::Tetrahedron).add(b, 2);
+  const Validation v = validate(m);
+  EXPECT_EQ(v.inverted.count, 0u);
+  EXPECT_EQ(v.nonconforming_faces.count, 1u);
+  ASSERT_EQ(v.nonconforming_faces.first.size(), 1u);
+  EXPECT_NE(v.nonconforming_faces.first[0][3], kNoIndex);
+  EXPECT_FALSE(v.valid());
+
+  // Tets that only touch the hex at an edge are not an interface.
+  Mesh apart = hex_grid(1, 1, 1, kBare);
+  const Index far = apart.add_node(0.5, -1.0, 2.0);
+  const Index* g = apart.block(ElementType::Hexahedron).element(0);
+  const Index c[4] = {g[4], g[5], far, apart.add_node(0.5, -0.5, 3.0)};
+  apart.block(ElementType::Tetrahedron).add(c, 2);
+  EXPECT_EQ(validate(apart).nonconforming_faces.count, 0u);
 }
 
 TEST(Validate, BoundaryElementOffTheVolumeIsDetached) {
