@@ -67,8 +67,12 @@ std::optional<VtkValueType> vtk_value_type(std::string_view name) {
       {"unsigned_char", 1, true, false}, {"char", 1, true, true},         {"signed_char", 1, true, true},
       {"unsigned_short", 2, true, false}, {"short", 2, true, true},       {"unsigned_int", 4, true, false},
       {"int", 4, true, true},             {"unsigned_long", 8, true, false}, {"long", 8, true, true},
-      {"vtktypeint64", 8, true, true},    {"vtktypeuint64", 8, true, false}, {"vtkidtype", 8, true, true},
-      {"float", 4, false, true},          {"double", 8, false, true},
+      {"vtkidtype", 8, true, true},       {"float", 4, false, true},        {"double", 8, false, true},
+      // VTK 5.1 (meshio, ParaView) names types by size.
+      {"vtktypeint8", 1, true, true},     {"vtktypeuint8", 1, true, false},  {"vtktypeint16", 2, true, true},
+      {"vtktypeuint16", 2, true, false},  {"vtktypeint32", 4, true, true},   {"vtktypeuint32", 4, true, false},
+      {"vtktypeint64", 8, true, true},    {"vtktypeuint64", 8, true, false}, {"vtktypefloat32", 4, false, true},
+      {"vtktypefloat64", 8, false, true},
   };
   for (const Row& r : rows)
     if (n == r.name) return VtkValueType{r.name, r.bytes, r.integer, r.is_signed};

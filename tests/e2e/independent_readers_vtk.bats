@@ -2,7 +2,8 @@
 # The .vtk files pam writes, ASCII and BINARY, read the same in readers that
 # share no code with pam: meshio and VTK's vtkUnstructuredGridReader (through
 # tests/tools/check_vtk_reader.py, against gmsh's own re-save of the source
-# mesh) and gmsh itself.
+# mesh) and gmsh itself. And the other way: pam reads the .vtk files meshio
+# (VTK 4.2 and 5.1 layouts) and gmsh write.
 
 bats_require_minimum_version 1.5.0
 
@@ -54,4 +55,26 @@ reference() {
   run -0 "$PAM_BIN/quality" -q -i "$DATA/tiny_binary.msh" -o "$OUT/1.vtk"
   run -0 "$PAM_BIN/quality" -q -i "$DATA/tiny_binary.msh" -o "$OUT/2.vtk"
   cmp "$OUT/1.vtk" "$OUT/2.vtk"
+}
+
+@test "pam reads meshio's VTK 4.2 and 5.1, ASCII and BINARY" {
+  reference tiny_ascii.msh
+  for version in 4.2 5.1; do
+    for encoding in ascii binary; do
+      rm -f "$OUT/m.vtk" "$OUT/back.vtk"
+      /usr/bin/python3 "$BATS_TEST_DIRNAME/../tools/write_vtk_with_meshio.py" "$OUT/ref.msh" "$OUT/m.vtk" $version $encoding 2>/dev/null
+      run -0 "$PAM_BIN/quality" -q -i "$OUT/m.vtk" -o "$OUT/back.vtk"
+      /usr/bin/python3 "$CHECK" "$OUT/back.vtk" "$OUT/ref.msh"
+    done
+  done
+}
+
+@test "pam reads gmsh's own ASCII and binary VTK" {
+  reference tiny_ascii.msh
+  for bin in "" -bin; do
+    rm -f "$OUT/g.vtk" "$OUT/back.vtk"
+    gmsh "$OUT/ref.msh" -0 -format vtk $bin -o "$OUT/g.vtk" >/dev/null
+    run -0 "$PAM_BIN/quality" -q -i "$OUT/g.vtk" -o "$OUT/back.vtk"
+    /usr/bin/python3 "$CHECK" "$OUT/back.vtk" "$OUT/ref.msh" --no-refs
+  done
 }

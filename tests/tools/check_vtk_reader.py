@@ -2,7 +2,10 @@
 """Checks a .vtk file pam wrote with two readers pam does not share code with:
 meshio and VTK's own vtkUnstructuredGridReader.
 
-usage: check_vtk_reader.py OURS.vtk REFERENCE.msh [--binary]
+usage: check_vtk_reader.py OURS.vtk REFERENCE.msh [--binary] [--no-refs]
+
+--no-refs: the mesh came from a file without refs (gmsh's own .vtk), so
+medit:ref is all zeros and only geometry and connectivity are compared.
 
 REFERENCE.msh is the same mesh as gmsh itself saved it (MSH 4.1 without
 parametric coordinates, which meshio cannot read); meshio reads it as the
@@ -28,6 +31,7 @@ def cells_with_refs(mesh, ref_name):
 def main():
     ours_path, ref_path = sys.argv[1], sys.argv[2]
     want_binary = "--binary" in sys.argv[3:]
+    check_refs = "--no-refs" not in sys.argv[3:]
     problems = []
 
     with open(ours_path, "rb") as f:
@@ -60,8 +64,14 @@ def main():
 
     if "medit:ref" not in ours.cell_data:
         problems.append("meshio finds no medit:ref cell data")
-    elif cells_with_refs(ours, "medit:ref") != cells_with_refs(ref, "gmsh:geometrical"):
-        problems.append("cells or their medit:ref differ from the reference's entity tags")
+    else:
+        ours_cells = cells_with_refs(ours, "medit:ref")
+        ref_cells = cells_with_refs(ref, "gmsh:geometrical")
+        if not check_refs:
+            ours_cells = [(t, n, 0) for t, n, _ in ours_cells]
+            ref_cells = sorted((t, n, 0) for t, n, _ in ref_cells)
+        if ours_cells != ref_cells:
+            problems.append("cells or their medit:ref differ from the reference's entity tags")
 
     # A corner's node carries its point entity's tag; every other node 0.
     node_refs = ours.point_data.get("medit:ref")
@@ -73,6 +83,8 @@ def main():
             if block.type == "vertex":
                 expected[block.data[:, 0]] = refs
         # meshio gives SCALARS arrays as (n, 1) columns
+        if not check_refs:
+            expected[:] = 0
         if not np.array_equal(np.asarray(node_refs).reshape(-1).astype(np.int64), expected):
             problems.append("point medit:ref is not the point entity tag at corners and 0 elsewhere")
 
