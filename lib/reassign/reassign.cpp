@@ -59,7 +59,7 @@ bool is_virtual(const MeshModel& model, EntityKey e) {
 // The new mesh-model entity of an old one: a virtual entity keeps its id
 // (mesh-model ids are what the refs carry), a design entity follows the map.
 EntityKey counterpart(EntityKey old_entity, const MeshModel& old_model, const MeshModel& new_model,
-                      const EntityMap& map) {
+                      const DesignIdMap& map) {
   const EntityKey e{old_entity.dim,
                     is_virtual(old_model, old_entity) ? old_entity.id : map.to_new(old_entity)};
   if (!new_model.has(e)) {
@@ -102,7 +102,7 @@ const char* placement_method_name(PlacementMethod m) {
   return "?";
 }
 
-Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshModel& new_model, const EntityMap& map,
+Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshModel& new_model, const DesignIdMap& map,
                    const ReassignOptions& options, ReassignReport* report) {
   ReassignReport local;
   ReassignReport& r = report ? *report : local;

@@ -17,7 +17,7 @@
 #include "mesh/validate.h"
 #include "model/mesh_model.h"
 #include "reassign/background_mesh.h"
-#include "reassign/entity_map.h"
+#include "reassign/design_id_map.h"
 
 namespace pam {
 
@@ -72,7 +72,7 @@ struct ReassignReport {
 // -> new design ids. Throws BadInput when the mesh names an entity the old
 // model lacks, when an entity has no counterpart or no geometry in the new
 // model, or when a given background belongs to other interior nodes.
-Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshModel& new_model, const EntityMap& map,
+Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshModel& new_model, const DesignIdMap& map,
                    const ReassignOptions& options, ReassignReport* report);
 
 }  // namespace pam

@@ -13,7 +13,8 @@
 #include "model/mesh_model.h"
 #include "quality/mesh_quality.h"
 #include "reassign/background_file.h"
-#include "reassign/entity_map.h"
+#include "reassign/design_id_map.h"
+#include "vt/entity_map.h"
 #include "reassign/reassign.h"
 #include "reassign/reassign_report.h"
 #include "vt/virtual_topology.h"
@@ -81,16 +82,21 @@ int main(int argc, char** argv) {
     const pam::DesignModel new_design = pam::DesignModel::load(to, &notes);
     for (const std::string& n : notes) log.verbose(n);
 
-    const pam::EntityMap map = map_path.empty() ? pam::EntityMap{} : pam::read_entity_map(map_path);
-    pam::check_entity_map(map, old_design, new_design);
+    pam::DesignIdMap map;
     pam::VirtualTopology new_vt, old_vt;
+    if (!map_path.empty()) {
+      const pam::EntityMap file = pam::read_entity_map(map_path);
+      map = pam::DesignIdMap::from_entity_map(file, map_path);
+      new_vt = file.mesh_model;  // the mesh model vtcopy rebased; --vt overrides it
+    }
+    pam::check_design_id_map(map, old_design, new_design);
     if (!vt_path.empty()) new_vt = pam::read_virtual_topology(vt_path);
     if (!from_vt_path.empty())
       old_vt = pam::read_virtual_topology(from_vt_path);
     else
       old_vt = pam::virtual_topology_on_old(new_vt, map);
-    const pam::MeshModel old_model(old_design, old_vt, from_vt_path.empty() ? vt_path : from_vt_path);
-    const pam::MeshModel new_model(new_design, new_vt, vt_path);
+    const pam::MeshModel old_model(old_design, old_vt, !from_vt_path.empty() ? from_vt_path : !vt_path.empty() ? vt_path : map_path);
+    const pam::MeshModel new_model(new_design, new_vt, vt_path.empty() ? map_path : vt_path);
 
     pam::ReassignOptions options;
     options.interior = *pam::interior_method_from_name(interior_name);
