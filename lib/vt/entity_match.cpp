@@ -327,6 +327,14 @@ EntityCorrespondence match_entities(const DesignModel& old_model, const DesignMo
       }
       std::sort(out.matches.begin(), out.matches.end(),
                 [](const EntityMatch& p, const EntityMatch& q) { return p.old_entity < q.old_entity; });
+      // The graph and the geometry confirm the ids (they had moved across
+      // the model only because the shape changed a lot): say so.
+      bool identity = ids_agree;
+      for (const EntityMatch& m : out.matches) identity = identity && m.new_id == m.old_entity.id;
+      if (identity) {
+        out.by_ids = true;
+        for (EntityMatch& m : out.matches) m.how = MatchHow::Id;
+      }
       return out;
     }
   }
