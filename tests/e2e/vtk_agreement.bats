@@ -33,6 +33,14 @@ agrees() {
 @test "surface quadrilaterals agree with vtkMeshQuality" { agrees surface_quads 1000; }
 @test "hexahedra agree with vtkMeshQuality" { agrees hexes 1500; }
 
+@test "binary VTK output carries the same arrays" {
+  run -0 "$PAM_BIN/quality" -q -i "$MESHES/hexes.vtk" -o "$MESHES/hexes.bin.vtk" --vtk-binary
+  grep -q "^BINARY" "$MESHES/hexes.bin.vtk"
+  run /usr/bin/python3 "$BATS_TEST_DIRNAME/../tools/vtk_quality_compare.py" "$MESHES/hexes.bin.vtk"
+  echo "$output"
+  [ "$status" -eq 0 ]
+}
+
 @test "the comparison fails on a metric that disagrees" {
   run -0 "$PAM_BIN/quality" -q -i "$MESHES/quads.vtk" -o "$MESHES/q.vtk"
   # Scale one of our arrays: the checker must notice.

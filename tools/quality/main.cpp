@@ -170,6 +170,7 @@ int main(int argc, char** argv) {
       pam::add_quality_arrays(with_metrics, qualities.front());
       pam::WriteOptions wopt;
       wopt.format = o.format;
+      wopt.vtk_binary = o.vtk_binary;
       pam::write_mesh(with_metrics, o.output, wopt);
     }
     if (!o.json.empty()) pam::write_file_atomically(o.json, json_text);
