@@ -47,22 +47,35 @@ bool keeps_orientation(const TriComplex& c, std::span<const std::array<Index, 3>
       if (orient2d(c.point(t[0]), c.point(t[1]), c.point(t[2])) != Sign::Positive) return false;
     return true;
   }
-  Vec3 old_sum{0, 0, 0}, where{0, 0, 0};
-  for (const auto& t : before) {
-    old_sum = old_sum + unit(normal_of(c, t));
-    where = where + centroid(c, t);
-  }
-  where = (1.0 / static_cast<double>(before.size())) * where;
-  Vec3 reference = ctx.geometry ? ctx.geometry->normal(ref, where) : Vec3{0, 0, 0};
-  if (norm(reference) == 0) reference = unit(old_sum);
-  if (dot(reference, old_sum) < 0) reference = -1.0 * reference;
-  if (norm(reference) == 0) return false;
-  double worst_old = 1;  // smallest cosine to the reference
-  for (const auto& t : before) worst_old = std::min(worst_old, dot(unit(normal_of(c, t)), reference));
-  const double floor = std::min(worst_old, std::cos(ctx.fold_angle * std::numbers::pi / 180.0));
-  for (const auto& t : after) {
+  const double limit = std::cos(ctx.fold_angle * std::numbers::pi / 180.0);
+  for (const auto& t : after)
     if (collinear3d(c.point(t[0]), c.point(t[1]), c.point(t[2]))) return false;
-    const double cosine = dot(unit(normal_of(c, t)), reference);
+  if (!ctx.geometry || !ctx.geometry->has_face(ref)) {
+    // No geometry but the mesh: every new triangle must face within the
+    // fold angle of every triangle it replaces, so a crease of the discrete
+    // surface (a ridge inside one face) is never cut.
+    for (const auto& t : after) {
+      const Vec3 n = unit(normal_of(c, t));
+      for (const auto& o : before)
+        if (dot(n, unit(normal_of(c, o))) < limit) return false;
+    }
+    return true;
+  }
+  // Each triangle is compared with the face's normal where it lies; the
+  // geometry mesh's orientation may be opposite to ours, which the triangles
+  // being replaced tell.
+  double orientation = 0, worst_old = 1;
+  std::vector<double> old_cos;
+  for (const auto& t : before) {
+    const double cosine = dot(unit(normal_of(c, t)), ctx.geometry->normal(ref, centroid(c, t)));
+    orientation += cosine;
+    old_cos.push_back(cosine);
+  }
+  const double sign = orientation < 0 ? -1.0 : 1.0;
+  for (double cosine : old_cos) worst_old = std::min(worst_old, sign * cosine);
+  const double floor = std::min(worst_old, limit);
+  for (const auto& t : after) {
+    const double cosine = sign * dot(unit(normal_of(c, t)), ctx.geometry->normal(ref, centroid(c, t)));
     if (!(cosine > 0) || cosine < floor) return false;
   }
   return true;

@@ -20,8 +20,10 @@ namespace pam::refine {
 
 struct TriFlipContext {
   const TriFaceGeometry* geometry = nullptr;  // may be null
-  // A new surface triangle may turn away from the face's normal by this much
-  // (degrees), or by as much as the triangles it replaces already did.
+  // A new surface triangle may turn away from the face's normal (where it
+  // lies) by this much, in degrees, or by as much as the triangles it
+  // replaces already did. Without face geometry: away from the normal of
+  // each triangle it replaces, so creases of the mesh are kept.
   double fold_angle = 30.0;
   std::int64_t flips = 0;
 };
