@@ -109,6 +109,22 @@ Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshM
   r = ReassignReport{};
   const std::size_t node_count = old_mesh.node_count();
 
+  // Every ref names an entity, including those no node ends up classified
+  // on (a triangle whose nodes all lie on its face's edges).
+  for (ElementType t : kAllElementTypes) {
+    const ElementBlock& block = old_mesh.block(t);
+    Ref checked = 0;
+    for (std::size_t e = 0; e < block.size(); ++e) {
+      if (e > 0 && block.refs[e] == checked) continue;
+      checked = block.refs[e];
+      const EntityKey entity{element_dimension(t), checked};
+      if (!old_model.has(entity))
+        throw_bad_input("mesh classified on entities the model does not have", options.mesh_path, 0,
+                        std::string(element_type_name(t)) + " " + std::to_string(e + 1) + " lies on " +
+                            entity_name(entity) + ", which the old model '" + old_model.design().source() +
+                            "' (with its mesh model) does not have");
+    }
+  }
   r.node_entities = node_entities(old_mesh);
   std::vector<EntityKey> new_entities(node_count, EntityKey{-1, 0});
   std::map<EntityKey, EntityKey> seen;

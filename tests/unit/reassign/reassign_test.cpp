@@ -1,0 +1,161 @@
+#include "reassign/reassign.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "mesh/generated_meshes_test_support.h"
+#include "model/vec3.h"
+
+namespace pam {
+namespace {
+
+// A 3 x 3 x 3 box as the design model (coarse geometry mesh, refs as
+// generated_meshes_test_support.h gives them), optionally stretched along x.
+DesignModel box_model(double stretch_x, const std::string& name) {
+  Mesh g = test::tet_grid(2, 2, 2, {.h = 1.5});
+  for (std::size_t n = 0; n < g.node_count(); ++n) g.coords[3 * n] *= stretch_x;
+  return DesignModel::from_mesh(std::move(g), name);
+}
+
+// The analysis mesh: finer, the same refs, slightly shaken inside so that
+// the interior is not a lattice the placement could get right by accident.
+Mesh analysis_mesh() {
+  Mesh m = test::tet_grid(3, 3, 3, {.h = 1.0});
+  for (std::size_t n = 0; n < m.node_count(); ++n) {
+    double* p = m.point(static_cast<Index>(n));
+    bool inside = true;
+    for (int k = 0; k < 3; ++k) inside = inside && p[k] > 0.5 && p[k] < 2.5;
+    if (inside) {
+      p[0] += 0.11;
+      p[1] -= 0.07;
+      p[2] += 0.05;
+    }
+  }
+  return m;
+}
+
+double max_distance_to_stretch(const Mesh& old_mesh, const Mesh& copy, double stretch_x) {
+  double worst = 0;
+  for (std::size_t n = 0; n < old_mesh.node_count(); ++n) {
+    const double* a = old_mesh.point(static_cast<Index>(n));
+    const double* b = copy.point(static_cast<Index>(n));
+    worst = std::max(worst, distance(Vec3{a[0] * stretch_x, a[1], a[2]}, Vec3{b[0], b[1], b[2]}));
+  }
+  return worst;
+}
+
+TEST(ReassignMesh, OntoItsOwnModelMovesNothing) {
+  const DesignModel design = box_model(1.0, "box.mesh");
+  const MeshModel model(design);
+  const Mesh old_mesh = analysis_mesh();
+  for (InteriorMethod m : {InteriorMethod::Background, InteriorMethod::Harmonic, InteriorMethod::Keep}) {
+    ReassignReport report;
+    const Mesh copy = reassign_mesh(old_mesh, model, model, DesignIdMap{}, {.interior = m}, &report);
+    EXPECT_LE(report.max_displacement, 1e-12 * design.diagonal()) << interior_method_name(m);
+    EXPECT_EQ(report.validation.inverted.count, 0u);
+  }
+}
+
+TEST(ReassignMesh, AnAffineStretchIsReproducedByTheBackgroundMeshes) {
+  const DesignModel old_design = box_model(1.0, "old.mesh");
+  const DesignModel new_design = box_model(2.0, "new.mesh");
+  const MeshModel old_model(old_design), new_model(new_design);
+  const Mesh old_mesh = analysis_mesh();
+  ReassignReport report;
+  const Mesh copy = reassign_mesh(old_mesh, old_model, new_model, DesignIdMap{}, {}, &report);
+  EXPECT_LE(max_distance_to_stretch(old_mesh, copy, 2.0), 1e-12);
+  EXPECT_EQ(report.nodes_by_method[static_cast<int>(PlacementMethod::Vertex)], 8u);
+  EXPECT_EQ(report.nodes_by_method[static_cast<int>(PlacementMethod::ArcLength)], 12u * 2u);
+  EXPECT_EQ(report.nodes_by_method[static_cast<int>(PlacementMethod::FaceBackground)], 6u * 4u);
+  EXPECT_EQ(report.nodes_by_method[static_cast<int>(PlacementMethod::VolumeBackground)], 8u);
+  EXPECT_EQ(report.faces_background, 6u);
+  ASSERT_TRUE(report.built_background.has_value());
+  EXPECT_EQ(report.built_background->placements.size(), 8u);
+}
+
+TEST(ReassignMesh, KeepsConnectivityRefsAndPutsBoundaryNodesOnTheNewGeometry) {
+  // A non-affine change: the new box is stretched and its x+ side pushed out
+  // further at the top, so nodes must land on the new faces, not on an
+  // affine image.
+  Mesh g = test::tet_grid(2, 2, 2, {.h = 1.5});
+  for (std::size_t n = 0; n < g.node_count(); ++n) g.coords[3 * n] *= 1.0 + 0.2 * g.coords[3 * n + 2];
+  const DesignModel new_design = DesignModel::from_mesh(std::move(g), "warped.mesh");
+  const DesignModel old_design = box_model(1.0, "old.mesh");
+  const MeshModel old_model(old_design), new_model(new_design);
+  const Mesh old_mesh = analysis_mesh();
+  for (InteriorMethod m : {InteriorMethod::Background, InteriorMethod::Harmonic, InteriorMethod::Keep}) {
+    ReassignReport report;
+    const Mesh copy = reassign_mesh(old_mesh, old_model, new_model, DesignIdMap{}, {.interior = m}, &report);
+    for (std::size_t t = 0; t < kElementTypeCount; ++t) {
+      EXPECT_EQ(copy.blocks[t].nodes, old_mesh.blocks[t].nodes);
+      EXPECT_EQ(copy.blocks[t].refs, old_mesh.blocks[t].refs);
+    }
+    EXPECT_EQ(copy.node_refs, old_mesh.node_refs);
+    for (std::size_t n = 0; n < copy.node_count(); ++n) {
+      const EntityKey e = report.node_entities[n];
+      if (e.dim == 3) continue;
+      const double* p = copy.point(static_cast<Index>(n));
+      EXPECT_LE(new_model.project(e, {p[0], p[1], p[2]}).distance, 1e-12 * new_design.diagonal())
+          << "node " << n << " on " << entity_name(e);
+    }
+    if (m != InteriorMethod::Keep) EXPECT_EQ(report.validation.inverted.count, 0u) << interior_method_name(m);
+  }
+}
+
+TEST(ReassignMesh, AGivenBackgroundGivesTheSameCopy) {
+  const DesignModel old_design = box_model(1.0, "old.mesh");
+  const DesignModel new_design = box_model(1.7, "new.mesh");
+  const MeshModel old_model(old_design), new_model(new_design);
+  const Mesh old_mesh = analysis_mesh();
+  ReassignReport built;
+  const Mesh first = reassign_mesh(old_mesh, old_model, new_model, DesignIdMap{}, {}, &built);
+  ASSERT_TRUE(built.built_background);
+  ReassignReport reused;
+  const Mesh second =
+      reassign_mesh(old_mesh, old_model, new_model, DesignIdMap{}, {.background = &*built.built_background}, &reused);
+  EXPECT_EQ(first.coords, second.coords);
+  EXPECT_FALSE(reused.built_background);
+
+  VolumeBackground wrong = *built.built_background;
+  wrong.placements.pop_back();
+  EXPECT_THROW(reassign_mesh(old_mesh, old_model, new_model, DesignIdMap{}, {.background = &wrong}, nullptr), Error);
+}
+
+TEST(ReassignMesh, AMeshOnEntitiesTheModelLacksIsBadInput) {
+  const DesignModel design = box_model(1.0, "box.mesh");
+  const MeshModel model(design);
+  Mesh old_mesh = analysis_mesh();
+  old_mesh.block(ElementType::Triangle).refs[0] = 99;
+  try {
+    reassign_mesh(old_mesh, model, model, DesignIdMap{}, {.mesh_path = "old.mesh"}, nullptr);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BadInput);
+    EXPECT_EQ(e.path(), "old.mesh");
+    EXPECT_NE(e.why().find("face 99"), std::string::npos) << e.why();
+  }
+}
+
+TEST(ReassignMesh, AnEntityWithoutCounterpartInTheNewModelIsBadInput) {
+  const DesignModel old_design = box_model(1.0, "old.mesh");
+  const DesignModel new_design = box_model(1.0, "new.mesh");
+  const MeshModel old_model(old_design), new_model(new_design);
+  DesignIdMap map;
+  map.identity = false;
+  map.path = "m.map.json";
+  for (int d = 0; d < 4; ++d)
+    for (int id : old_design.ids(d)) map.old_to_new[static_cast<std::size_t>(d)][id] = id;
+  map.old_to_new[2][3] = 42;  // face 3 -> a face the new model lacks
+  EXPECT_THROW(reassign_mesh(analysis_mesh(), old_model, new_model, map, {}, nullptr), Error);
+}
+
+TEST(ReassignMesh, NamesOfMethods) {
+  EXPECT_EQ(interior_method_from_name("harmonic"), InteriorMethod::Harmonic);
+  EXPECT_FALSE(interior_method_from_name("magic"));
+  EXPECT_STREQ(placement_method_name(PlacementMethod::ArcLength), "arc_length");
+}
+
+}  // namespace
+}  // namespace pam
