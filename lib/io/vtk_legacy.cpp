@@ -45,14 +45,19 @@ class VtkValues {
     return type_.bytes == 4 ? static_cast<double>(load<float>(p, ByteOrder::Big)) : load<double>(p, ByteOrder::Big);
   }
 
+  // Each branch widens to int64 on its own: a ?: of int32 and uint32 would
+  // convert both to uint32 and turn -1 into 4294967295.
   std::int64_t next_int() {
     if (!binary_) return c_.next_int(what_.c_str());
     if (!type_.integer) fail(what_ + " must have an integer type, not " + type_.name);
     const char* p = data_ + (i_++) * type_.bytes;
     switch (type_.bytes) {
-      case 1: return type_.is_signed ? load<std::int8_t>(p, ByteOrder::Big) : load<std::uint8_t>(p, ByteOrder::Big);
-      case 2: return type_.is_signed ? load<std::int16_t>(p, ByteOrder::Big) : load<std::uint16_t>(p, ByteOrder::Big);
-      case 4: return type_.is_signed ? load<std::int32_t>(p, ByteOrder::Big) : load<std::uint32_t>(p, ByteOrder::Big);
+      case 1: return type_.is_signed ? std::int64_t{load<std::int8_t>(p, ByteOrder::Big)}
+                               : std::int64_t{load<std::uint8_t>(p, ByteOrder::Big)};
+      case 2: return type_.is_signed ? std::int64_t{load<std::int16_t>(p, ByteOrder::Big)}
+                               : std::int64_t{load<std::uint16_t>(p, ByteOrder::Big)};
+      case 4: return type_.is_signed ? std::int64_t{load<std::int32_t>(p, ByteOrder::Big)}
+                               : std::int64_t{load<std::uint32_t>(p, ByteOrder::Big)};
       default: {
         if (type_.is_signed) return load<std::int64_t>(p, ByteOrder::Big);
         std::uint64_t u = load<std::uint64_t>(p, ByteOrder::Big);
