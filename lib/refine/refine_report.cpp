@@ -1,0 +1,136 @@
+#include "refine/refine_report.h"
+
+#include <map>
+
+#include "quality/mesh_quality.h"
+#include "quality/simplex_metrics.h"
+
+namespace pam::refine {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::map<Ref, long double> volumes_by_ref(const Mesh& m) {
+  std::map<Ref, long double> out;
+  const ElementBlock& t = m.block(ElementType::Tetrahedron);
+  for (std::size_t e = 0; e < t.size(); ++e) {
+    const Index* v = t.element(e);
+    out[t.refs[e]] += tet_metrics(m.point(v[0]), m.point(v[1]), m.point(v[2]), m.point(v[3])).volume;
+  }
+  return out;
+}
+
+Json tet_quality_summary(const Mesh& m) {
+  QualityOptions qo;
+  qo.metrics = {Metric::RadiusEdge, Metric::MinDihedral, Metric::MeanRatio};
+  const MeshQuality q = mesh_quality(m, qo);
+  const TypeQuality& tq = q.of(ElementType::Tetrahedron);
+  Json j;
+  j["count"] = tq.count;
+  j["inverted"] = tq.inverted;
+  j["degenerate"] = tq.degenerate;
+  for (Metric metric : qo.metrics) {
+    const std::vector<double>* v = tq.find(metric);
+    if (!v) continue;
+    const Stats s = stats(*v);
+    j[metric_name(metric)] = Json{{"min", s.min}, {"max", s.max}, {"mean", s.mean}, {"median", s.median}};
+  }
+  return j;
+}
+
+}  // namespace
+
+std::vector<RegionVolume> region_volumes(const Mesh& before, const Mesh& after) {
+  const auto b = volumes_by_ref(before), a = volumes_by_ref(after);
+  std::map<Ref, RegionVolume> all;
+  for (const auto& [ref, v] : b) all[ref] = {ref, static_cast<double>(v), 0.0};
+  for (const auto& [ref, v] : a) {
+    all[ref].ref = ref;
+    all[ref].after = static_cast<double>(v);
+  }
+  std::vector<RegionVolume> out;
+  for (const auto& [ref, v] : all) out.push_back(v);
+  return out;
+}
+
+Json refine_report(const RefineReportInput& in) {
+  const RefineStats& s = in.result->stats;
+  const RefineOptions& o = *in.options;
+  const Mesh& after = in.result->mesh;
+  Json j;
+  j["schema"] = "pam.report/1";
+  j["tool"] = "refine";
+  j["input"] = in.input;
+  j["output"] = in.output;
+  j["model"] = in.model;
+  j["status"] = s.target_met ? "target met" : "target not met";
+  j["exit_code"] = in.exit_code;
+  j["engine"] = "pam";
+  j["options"] = Json{{"radius_edge", o.radius_edge}, {"min_dihedral", o.min_dihedral}, {"size", o.size},
+                      {"swap", o.swap},           {"insert", o.insert},             {"sliver", o.sliver},
+                      {"max_insertions", s.max_insertions}};
+  const std::size_t tets_before = in.before->block(ElementType::Tetrahedron).size();
+  j["tets"] = Json{{"before", tets_before},
+                   {"after", after.block(ElementType::Tetrahedron).size()},
+                   {"kept", s.kept},
+                   {"created", s.created},
+                   {"removed", s.removed},
+                   {"kept_fraction", tets_before ? static_cast<double>(s.kept) / static_cast<double>(tets_before) : 1.0}};
+  j["nodes"] = Json{{"before", in.before->node_count()},
+                    {"after", after.node_count()},
+                    {"inserted", after.node_count() - in.before->node_count()}};
+  j["insertions"] = Json{{"interior", s.insertions_interior},
+                         {"boundary_face", s.insertions_face},
+                         {"boundary_edge", s.insertions_edge},
+                         {"total", s.insertions()},
+                         {"rejected", s.rejected},
+                         {"skipped_short_edges", s.skipped_short_edges}};
+  j["flips"] = Json{{"swap", Json{{"2-3", s.swap_flips.flip23}, {"3-2", s.swap_flips.flip32}}},
+                    {"sliver", Json{{"2-3", s.sliver_flips.flip23}, {"3-2", s.sliver_flips.flip32}}}};
+  j["perturbations"] = s.perturbations;
+  j["bad"] = Json{{"radius_edge_before", s.bad_before}, {"radius_edge_after", s.bad_after},
+                  {"oversized_before", s.oversized_before}, {"oversized_after", s.oversized_after},
+                  {"slivers_before", s.slivers_before}, {"slivers_after", s.slivers_after}};
+  j["quality"] = Json{{"before", tet_quality_summary(*in.before)}, {"after", tet_quality_summary(after)}};
+  Json vols = Json::array();
+  double worst = 0;
+  for (const RegionVolume& v : region_volumes(*in.before, after)) {
+    vols.push_back(Json{{"ref", v.ref}, {"before", v.before}, {"after", v.after}, {"relative_change", v.relative_change()}});
+    worst = std::max(worst, std::abs(v.relative_change()));
+  }
+  j["volumes"] = vols;
+  j["max_relative_volume_change"] = worst;
+  j["max_projection_distance"] = s.max_projection;
+  j["target_met"] = s.target_met;
+  return j;
+}
+
+Json lineage_json(const RefineResult& r, Index input_nodes) {
+  Json j;
+  j["schema"] = "pam.refine-lineage/1";
+  j["input_nodes"] = input_nodes;
+  Json nodes = Json::array();
+  for (const NodeLineage& l : r.lineage) {
+    Json n;
+    n["node"] = l.node;
+    n["kind"] = insertion_kind_name(l.kind);
+    n["entity"] = l.entity;
+    n["tet"] = l.tet;
+    n["tet_barycentric"] = l.tet_barycentric;
+    if (l.kind == InsertionKind::BoundaryFace) {
+      n["triangle"] = l.triangle;
+      n["triangle_barycentric"] = l.triangle_barycentric;
+    }
+    if (l.kind == InsertionKind::BoundaryEdge) {
+      n["edge"] = l.edge;
+      n["edge_parameter"] = l.edge_parameter;
+    }
+    n["projected"] = l.projected;
+    nodes.push_back(n);
+  }
+  j["nodes"] = nodes;
+  return j;
+}
+
+}  // namespace pam::refine

@@ -1,0 +1,88 @@
+#pragma once
+// Delaunay refinement of a tetrahedral mesh after its model changed (paper
+// §5.1.1, the four steps): (1) flips toward Delaunay and better quality,
+// (2) the quality of every tet, (3) while a tet's radius-edge ratio exceeds
+// the bound (or its longest edge exceeds 1.5 H with a target size H),
+// insertion of its circumcentre, or of the midpoint / circumcentre of the
+// boundary edge / face the circumcentre encroaches, the new boundary node
+// projected onto its model entity, (4) sliver removal by flips and vertex
+// perturbation. Tets are taken worst first, ties by index.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "model/mesh_model.h"
+#include "refine/flips.h"
+
+namespace pam::refine {
+
+struct RefineOptions {
+  double radius_edge = 2.0;  // B: the target worst radius-edge ratio
+  // D in degrees: tets with a smaller dihedral angle are slivers to remove.
+  double min_dihedral = 5.0;
+  double size = 0;           // H; 0: no sizing
+  bool swap = true;
+  bool insert = true;
+  bool sliver = true;
+  // Insertions allowed; negative: 10 * (bad tets after step 2) + 1000.
+  std::int64_t max_insertions = -1;
+  // Shewchuk's guard: a constrained edge shorter than this fraction of the
+  // mesh's bounding-box diagonal is never split.
+  double min_split_fraction = 1e-4;
+  std::uint32_t seed = 1;  // perturbation's random sequence
+};
+
+enum class InsertionKind : std::uint8_t { Interior, BoundaryFace, BoundaryEdge };
+const char* insertion_kind_name(InsertionKind k);
+
+// Where a new node came from, in the input mesh's terms.
+struct NodeLineage {
+  Index node = kNoIndex;
+  InsertionKind kind = InsertionKind::Interior;
+  Ref entity = 0;                    // volume, face or edge ref it lies on
+  Index tet = kNoIndex;              // input tet holding (or nearest to) it
+  std::array<double, 4> tet_barycentric{};
+  Index triangle = kNoIndex;         // BoundaryFace: input triangle under it (-1 when none)
+  std::array<double, 3> triangle_barycentric{};
+  std::array<Index, 2> edge{kNoIndex, kNoIndex};  // BoundaryEdge: input edge's end nodes
+  double edge_parameter = 0;         // 0 at edge[0], 1 at edge[1]
+  bool projected = false;            // moved onto design geometry
+};
+
+struct RefineStats {
+  std::int64_t bad_before = 0;        // tets over the bound after step 1
+  std::int64_t bad_after = 0;
+  std::int64_t oversized_before = 0;  // tets over 1.5 H (with --size)
+  std::int64_t oversized_after = 0;
+  std::int64_t slivers_before = 0;
+  std::int64_t slivers_after = 0;
+  std::int64_t insertions_interior = 0;
+  std::int64_t insertions_face = 0;
+  std::int64_t insertions_edge = 0;
+  std::int64_t rejected = 0;          // insertions that found no valid cavity
+  std::int64_t skipped_short_edges = 0;
+  std::int64_t max_insertions = 0;
+  FlipCounts swap_flips;              // step 1
+  FlipCounts sliver_flips;            // step 4
+  std::int64_t perturbations = 0;
+  std::int64_t kept = 0, created = 0, removed = 0;
+  double max_projection = 0;          // largest distance a boundary node moved onto the model
+  bool target_met = true;
+  std::int64_t insertions() const { return insertions_interior + insertions_face + insertions_edge; }
+};
+
+struct RefineResult {
+  Mesh mesh;
+  RefineStats stats;
+  std::vector<NodeLineage> lineage;  // one per new node, in node order
+};
+
+// model may be null: boundary splits then stay on the discrete boundary,
+// which is exact for polyhedral models. Throws BadInput for a mesh refine
+// cannot work on (no tets, hexes, an inverted tet, non-manifold faces).
+RefineResult refine_tets(const Mesh& mesh, const MeshModel* model, const RefineOptions& options);
+
+}  // namespace pam::refine

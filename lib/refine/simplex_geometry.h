@@ -1,0 +1,45 @@
+#pragma once
+// Constructions on tets and triangles that refine needs besides the quality
+// metrics (lib/quality): circumcentres, diametral balls, barycentric
+// coordinates. All inexact: decisions that must not be wrong (orientation,
+// in-sphere) go through lib/geom/predicates.h.
+
+#include <array>
+
+namespace pam::refine {
+
+using Point = std::array<double, 3>;
+
+inline Point to_point(const double* p) { return {p[0], p[1], p[2]}; }
+inline double dist2(const double* a, const double* b) {
+  const double x = a[0] - b[0], y = a[1] - b[1], z = a[2] - b[2];
+  return x * x + y * y + z * z;
+}
+
+// Centre of the sphere through the four corners. A flat tet gives non-finite
+// coordinates.
+Point tet_circumcenter(const double* a, const double* b, const double* c, const double* d);
+
+// Centre of the circle through the three corners, in their plane.
+Point triangle_circumcenter(const double* a, const double* b, const double* c);
+
+// Radius-edge ratio of a tet, from the quality library's definition.
+double tet_radius_edge(const double* a, const double* b, const double* c, const double* d);
+// Smallest dihedral angle of a tet in degrees, from the quality library.
+double tet_min_dihedral(const double* a, const double* b, const double* c, const double* d);
+// Longest edge length.
+double tet_longest_edge(const double* a, const double* b, const double* c, const double* d);
+
+// Barycentric coordinates of p in the tet (sum 1; negative outside).
+std::array<double, 4> tet_barycentric(const double* a, const double* b, const double* c, const double* d,
+                                      const double* p);
+// Barycentric coordinates of p's projection onto the triangle's plane.
+std::array<double, 3> triangle_barycentric(const double* a, const double* b, const double* c, const double* p);
+
+// True when p lies strictly inside the sphere having segment ab as diameter.
+bool inside_diametral_ball(const double* a, const double* b, const double* p);
+// True when p lies strictly inside the smallest sphere through the triangle's
+// corners (its equatorial sphere), Shewchuk's encroachment of a subfacet.
+bool inside_equatorial_sphere(const double* a, const double* b, const double* c, const double* p);
+
+}  // namespace pam::refine

@@ -1,0 +1,149 @@
+#include "refine/sliver_removal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "geom/predicates.h"
+#include "quality/simplex_metrics.h"
+#include "refine/simplex_geometry.h"
+
+namespace pam::refine {
+
+namespace {
+
+struct StarShape {
+  bool valid = true;
+  double min_dihedral = 180;
+  double worst_radius_edge = 0;
+};
+
+StarShape star_shape(const TetComplex& c, const std::vector<Index>& star) {
+  StarShape s;
+  for (Index t : star) {
+    const Index* v = c.tet(t);
+    const double *a = c.point(v[0]), *b = c.point(v[1]), *d = c.point(v[2]), *e = c.point(v[3]);
+    if (orient3d(a, b, d, e) != Sign::Positive) {
+      s.valid = false;
+      return s;
+    }
+    const TetMetrics m = tet_metrics(a, b, d, e);
+    s.min_dihedral = std::min(s.min_dihedral, m.min_dihedral);
+    s.worst_radius_edge = std::max(s.worst_radius_edge, m.radius_edge);
+  }
+  return s;
+}
+
+void node_star(const TetComplex& c, Index v, std::vector<Index>& star) {
+  star.clear();
+  star.push_back(c.node_tet[v]);
+  for (std::size_t q = 0; q < star.size(); ++q) {
+    const Index t = star[q];
+    const int sv = c.slot_of(t, v);
+    for (int k = 0; k < 4; ++k) {
+      if (k == sv) continue;
+      const Index n = c.neighbor(t, k);
+      if (n != kNoIndex && std::find(star.begin(), star.end(), n) == star.end()) star.push_back(n);
+    }
+  }
+}
+
+// Uniform in [-1, 1) from the generator's raw output, so the sequence does
+// not depend on the standard library's distributions.
+double symmetric_unit(std::mt19937& rng) { return static_cast<double>(rng()) / 2147483648.0 - 1.0; }
+
+bool perturb(TetComplex& c, Index v, const SliverOptions& o, std::vector<Index>& star) {
+  node_star(c, v, star);
+  const StarShape old = star_shape(c, star);
+  double shortest2 = INFINITY;
+  for (Index t : star)
+    for (int k = 0; k < 4; ++k)
+      if (c.tet(t)[k] != v) shortest2 = std::min(shortest2, dist2(c.point(v), c.point(c.tet(t)[k])));
+  const double radius = 0.15 * std::sqrt(shortest2);
+  std::mt19937 rng(o.seed * 2654435761u + static_cast<std::uint32_t>(v));
+  double* x = c.coords.data() + 3 * static_cast<std::size_t>(v);
+  const Point home{x[0], x[1], x[2]};
+  Point best = home;
+  double best_min = old.min_dihedral;
+  const double re_cap = std::max(o.radius_edge_bound, old.worst_radius_edge);
+  for (int i = 0; i < o.candidates; ++i) {
+    double d[3];
+    do {
+      for (double& di : d) di = symmetric_unit(rng);
+    } while (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] > 1.0);
+    for (int k = 0; k < 3; ++k) x[k] = home[k] + radius * d[k];
+    const StarShape s = star_shape(c, star);
+    if (s.valid && s.min_dihedral > best_min + 1e-9 && s.worst_radius_edge <= re_cap) {
+      best_min = s.min_dihedral;
+      best = {x[0], x[1], x[2]};
+    }
+  }
+  for (int k = 0; k < 3; ++k) x[k] = best[k];
+  return best != home;
+}
+
+std::vector<Index> slivers(const TetComplex& c, double min_dihedral) {
+  std::vector<std::pair<double, Index>> found;
+  for (Index t = 0; t < c.tet_slots(); ++t) {
+    if (!c.alive(t)) continue;
+    const Index* v = c.tet(t);
+    const double d = tet_min_dihedral(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]));
+    if (d < min_dihedral) found.push_back({d, t});
+  }
+  std::sort(found.begin(), found.end());
+  std::vector<Index> out;
+  for (const auto& f : found) out.push_back(f.second);
+  return out;
+}
+
+}  // namespace
+
+std::int64_t count_slivers(const TetComplex& c, double min_dihedral) {
+  return static_cast<std::int64_t>(slivers(c, min_dihedral).size());
+}
+
+SliverStats remove_slivers(TetComplex& c, const SliverOptions& o) {
+  SliverStats st;
+  std::vector<std::uint8_t> node_free(static_cast<std::size_t>(c.node_count()), 1);
+  for (const SurfaceTriangle& s : c.triangles)
+    if (s.alive)
+      for (Index v : s.nodes) node_free[v] = 0;
+  for (const ConstrainedEdge& e : c.edges)
+    if (e.alive)
+      for (Index v : e.nodes) node_free[v] = 0;
+
+  FlipContext ctx;
+  ctx.rule = FlipRule::Dihedral;
+  ctx.radius_edge_bound = o.radius_edge_bound;
+  ctx.min_dihedral_bound = o.min_dihedral;
+  std::vector<Index> list = slivers(c, o.min_dihedral);
+  st.slivers_before = static_cast<std::int64_t>(list.size());
+  std::vector<Index> star;
+  for (int pass = 0; pass < 6 && !list.empty(); ++pass) {
+    bool changed = false;
+    for (Index t : list) {
+      if (!c.alive(t)) continue;
+      if (try_flips_of(c, t, ctx)) {
+        changed = true;
+        continue;
+      }
+      for (int k = 0; k < 4; ++k) {
+        const Index v = c.tet(t)[k];
+        if (!node_free[v]) continue;
+        if (perturb(c, v, o, star)) {
+          ++st.perturbations;
+          changed = true;
+          break;
+        }
+      }
+    }
+    list = slivers(c, o.min_dihedral);
+    if (!changed) break;
+  }
+  st.flips = ctx.counts;
+  st.slivers_after = static_cast<std::int64_t>(list.size());
+  return st;
+}
+
+}  // namespace pam::refine

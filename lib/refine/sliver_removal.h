@@ -1,0 +1,37 @@
+#pragma once
+// Step 4 of refine: tets with a dihedral angle below the bound are removed
+// by flips (Dihedral rule), then by perturbing one of their free nodes (a
+// node on no constrained triangle or edge, so boundaries and region volumes
+// stay exactly as they are): candidate positions in a ball of 15% of the
+// node's shortest edge, from a fixed-seed generator, the best one kept when
+// every tet around the node stays positive (exact orient3d), the smallest
+// dihedral there rises, and the worst radius-edge there stays at most
+// max(B, its old value).
+
+#include <cstdint>
+
+#include "refine/flips.h"
+#include "refine/tet_complex.h"
+
+namespace pam::refine {
+
+struct SliverOptions {
+  double min_dihedral = 5.0;  // degrees
+  double radius_edge_bound = 2.0;
+  std::uint32_t seed = 1;
+  int candidates = 24;  // positions tried per node
+};
+
+struct SliverStats {
+  std::int64_t slivers_before = 0;
+  std::int64_t slivers_after = 0;
+  FlipCounts flips;
+  std::int64_t perturbations = 0;
+};
+
+SliverStats remove_slivers(TetComplex& c, const SliverOptions& options);
+
+// Tets with a dihedral angle below min_dihedral (degrees).
+std::int64_t count_slivers(const TetComplex& c, double min_dihedral);
+
+}  // namespace pam::refine

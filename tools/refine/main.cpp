@@ -1,0 +1,133 @@
+// refine: flips, Delaunay refinement and sliver removal of a simplicial mesh
+// after its model changed (paper §5.1.1; ARCHITECTURE §3, §4).
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/tool.h"
+#include "core/error.h"
+#include "core/file_bytes.h"
+#include "io/mesh_io.h"
+#include "model/design_model.h"
+#include "model/mesh_model.h"
+#include "refine/refine_report.h"
+#include "refine/refine_tets.h"
+#include "vt/virtual_topology.h"
+
+namespace {
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"refine: repair the bad tetrahedra of a mesh locally (paper §5.1.1): flips toward Delaunay,\n"
+               "circumcentre insertion while a tet's radius-edge ratio exceeds B (boundary edges and faces\n"
+               "split instead when encroached, new boundary nodes projected onto the model), sliver removal.\n"
+               "  refine -i MESH [--model MODEL [--vt VT.json]] -o OUT [--radius-edge B] [--min-dihedral D]\n"
+               "         [--size H] [--no-swap] [--no-insert] [--no-sliver] [--max-insertions N]\n"
+               "         [--lineage FILE] [--json REPORT|-]\n"
+               "Exit 0: target met; 1: not met (output written and valid); 3: bad input."};
+  pam::cli::CommonOptions o;
+  pam::cli::add_common_flags(app, o, {.output = true, .model = true, .many_inputs = false, .input_required = true});
+  pam::refine::RefineOptions ro;
+  std::string vt_path, lineage_path;
+  bool no_swap = false, no_insert = false, no_sliver = false;
+  app.add_option("--vt", vt_path, "mesh model (virtual topology) over --model, a .vt.json");
+  app.add_option("--radius-edge", ro.radius_edge, "B: refine while a tet's circumradius / shortest edge > B")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--min-dihedral", ro.min_dihedral,
+                 "D in degrees: remove tets with a dihedral angle < D by flips and node perturbation (0: off)")
+      ->check(CLI::Range(0.0, 60.0))
+      ->capture_default_str();
+  app.add_option("--size", ro.size, "H: also split tets whose longest edge exceeds 1.5 H")->check(CLI::PositiveNumber);
+  app.add_flag("--no-swap", no_swap, "skip the Delaunay flips (step 1)");
+  app.add_flag("--no-insert", no_insert, "no point insertion (flips and sliver removal only)");
+  app.add_flag("--no-sliver", no_sliver, "skip sliver removal (step 4)");
+  app.add_option("--max-insertions", ro.max_insertions,
+                 "insertion budget (default: 10 x the bad tets after step 1 + 1000)");
+  app.add_option("--lineage", lineage_path, "write, per new node, the input tet/face/edge and barycentrics (JSON)");
+
+  return pam::cli::run("refine", app, argc, argv, o, [&]() -> int {
+    const pam::cli::Log log("refine", o);
+    ro.swap = !no_swap;
+    ro.insert = !no_insert;
+    ro.sliver = !no_sliver;
+    if (o.output.empty()) {
+      log.error("no output mesh; give -o OUT (run 'refine --help' for usage)");
+      return pam::cli::kUsage;
+    }
+    if (!vt_path.empty() && o.model.empty()) {
+      log.error("--vt needs --model (the design model it is built on)");
+      return pam::cli::kUsage;
+    }
+    pam::format_for_path(o.output, o.format);  // fail before any work
+
+    std::vector<std::string> warnings;
+    pam::ReadOptions ropt;
+    ropt.format = o.input_format;
+    const pam::Mesh mesh = pam::read_mesh(o.input(), ropt, &warnings);
+    for (const std::string& w : warnings) log.warn(w);
+
+    std::optional<pam::DesignModel> design;
+    std::unique_ptr<pam::MeshModel> model;
+    if (!o.model.empty()) {
+      std::vector<std::string> notes;
+      design.emplace(pam::DesignModel::load(o.model, &notes));
+      for (const std::string& n : notes) log.verbose(n);
+      if (vt_path.empty())
+        model = std::make_unique<pam::MeshModel>(*design);
+      else
+        model = std::make_unique<pam::MeshModel>(*design, pam::read_virtual_topology(vt_path), vt_path);
+    }
+
+    // Dispatch on what the mesh holds: tetrahedra go to the tet engine.
+    if (mesh.block(pam::ElementType::Tetrahedron).empty())
+      pam::throw_bad_input("cannot refine", o.input(), 0,
+                           "no tetrahedra; this build refines tetrahedral meshes (triangle meshes are not handled)");
+    pam::refine::RefineResult result;
+    try {
+      log.progress("refining " + o.input());
+      result = pam::refine::refine_tets(mesh, model.get(), ro);
+    } catch (const pam::Error& e) {
+      if (e.path().empty() && e.kind() == pam::ErrorKind::BadInput)
+        throw pam::Error(e.kind(), "cannot refine", o.input(), 0, e.why());
+      throw;
+    }
+    const pam::refine::RefineStats& s = result.stats;
+    const int exit_code = s.target_met ? pam::cli::kDone : pam::cli::kCheckFailed;
+
+    pam::WriteOptions wopt;
+    wopt.format = o.format;
+    pam::write_mesh(result.mesh, o.output, wopt);
+    if (!lineage_path.empty())
+      pam::write_file_atomically(lineage_path,
+                                 pam::refine::lineage_json(result, static_cast<pam::Index>(mesh.node_count())).dump(2) + "\n");
+    if (!o.json.empty()) {
+      pam::refine::RefineReportInput ri{o.input(), o.output, o.model, exit_code, &mesh, &result, &ro};
+      pam::write_file_atomically(o.json, pam::refine::refine_report(ri).dump(2) + "\n");
+    }
+    log.info(o.input() + ": " + std::to_string(s.bad_before) + " tets over radius-edge " + fmt(ro.radius_edge) +
+             ", " + std::to_string(s.insertions()) + " insertions (" + std::to_string(s.insertions_interior) +
+             " interior, " + std::to_string(s.insertions_face) + " boundary face, " +
+             std::to_string(s.insertions_edge) + " boundary edge), " + std::to_string(s.bad_after) + " over after; " +
+             std::to_string(s.kept) + " of " + std::to_string(mesh.block(pam::ElementType::Tetrahedron).size()) +
+             " tets kept");
+    if (!s.target_met)
+      log.warn("target not met: " + std::to_string(s.bad_after) + " tets over radius-edge " + fmt(ro.radius_edge) +
+               (ro.size > 0 ? ", " + std::to_string(s.oversized_after) + " over 1.5 H" : std::string()) +
+               (ro.sliver && ro.min_dihedral > 0
+                    ? ", " + std::to_string(s.slivers_after) + " slivers below " + fmt(ro.min_dihedral) + " deg"
+                    : std::string()));
+    return exit_code;
+  });
+}
