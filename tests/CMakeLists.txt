@@ -7,3 +7,8 @@ target_link_libraries(pam_unit_tests PRIVATE pam GTest::gtest GTest::gtest_main)
 target_compile_definitions(pam_unit_tests PRIVATE PAM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 include(GoogleTest)
 gtest_discover_tests(pam_unit_tests DISCOVERY_TIMEOUT 60)
+
+# Test support: the ARCHITECTURE §5 invariant checker the e2e tests run on
+# every tool's output (tests/e2e/invariants.bats, pipeline.bats).
+add_executable(pam_check_invariants ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_invariants.cpp)
+target_link_libraries(pam_check_invariants PRIVATE pam_cli pam CLI11::CLI11)
