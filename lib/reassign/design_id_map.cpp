@@ -53,8 +53,9 @@ void check_design_id_map(const DesignIdMap& map, const DesignModel& old_model, c
       if (!targets.insert(n).second)
         throw_bad_input(kWhat, map.path, 0, "maps two old entities onto new " + entity_name({dim, n}));
     }
-    for (int id : old_model.ids(dim)) map.to_new({dim, id});
   }
+  for (int dim = 0; dim < 4; ++dim)
+    for (int id : old_model.ids(dim)) map.to_new({dim, id});
 }
 
 VirtualTopology virtual_topology_on_old(const VirtualTopology& new_vt, const DesignIdMap& map) {

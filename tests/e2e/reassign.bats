@@ -1,0 +1,190 @@
+#!/usr/bin/env bats
+# reassign end to end on the example models: identity (a mesh onto its own
+# model moves nothing), the bracket change (valid copy, connectivity and
+# refs kept, boundary nodes on the new geometry), report schema, determinism,
+# the reusable background mesh, lineage, exit 1 for inverted copies, and bad
+# input (exit 3, one line, nothing written).
+
+bats_require_minimum_version 1.5.0
+
+setup_file() {
+  # Incremental: instant when the examples are already built.
+  make -s -C "$BATS_TEST_DIRNAME/../../examples" bracket lshape booster > "$BATS_FILE_TMPDIR/make.log" 2>&1 \
+    || { cat "$BATS_FILE_TMPDIR/make.log" >&3; return 1; }
+}
+
+setup() {
+  : "${PAM_BIN:?set PAM_BIN to the folder holding the pam executables}"
+  EX="$BATS_TEST_DIRNAME/../../examples"
+  BR="$EX/bracket/out"
+  SCHEMA="$BATS_TEST_DIRNAME/../../schemas/reassign-report.schema.json"
+  OUT="$BATS_TEST_TMPDIR/out"
+  mkdir -p "$OUT"
+  PY=/usr/bin/python3
+}
+
+json_value() {
+  "$PY" -c 'import json,sys; r=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))' "$1" "$2"
+}
+
+# same_connectivity A B: same cells, cell refs and point refs (meshio).
+same_connectivity() {
+  "$PY" - "$1" "$2" <<'PYEOF'
+import sys, meshio, numpy as np
+a, b = meshio.read(sys.argv[1]), meshio.read(sys.argv[2])
+assert len(a.points) == len(b.points)
+assert [c.type for c in a.cells] == [c.type for c in b.cells]
+for ca, cb in zip(a.cells, b.cells):
+    assert np.array_equal(ca.data, cb.data), ca.type
+for ra, rb in zip(a.cell_data["medit:ref"], b.cell_data["medit:ref"]):
+    assert np.array_equal(ra, rb)
+assert np.array_equal(a.point_data["medit:ref"], b.point_data["medit:ref"])
+PYEOF
+}
+
+@test "bracket onto its own model moves no node by more than 1e-12 of the model size" {
+  run -0 "$PAM_BIN/reassign" -q -i "$BR/mesh-old.mesh" --from "$BR/model-old.msh" --to "$BR/model-old.msh" \
+    -o "$OUT/id.mesh" --json "$OUT/id.json"
+  [ "$(json_value "$OUT/id.json" 'r["displacement"]["max_relative"] <= 1e-12')" = True ]
+  [ "$(json_value "$OUT/id.json" 'r["validity"]["inverted"]')" = 0 ]
+  same_connectivity "$BR/mesh-old.mesh" "$OUT/id.mesh"
+}
+
+@test "bracket onto the changed model: valid, same connectivity and refs, boundary nodes on the new geometry" {
+  run -0 "$PAM_BIN/reassign" -q -i "$BR/mesh-old.mesh" --from "$BR/model-old.msh" --to "$BR/model-new.msh" \
+    -o "$OUT/new.mesh" --json "$OUT/new.json"
+  [ "$(json_value "$OUT/new.json" 'r["status"]')" = ok ]
+  [ "$(json_value "$OUT/new.json" 'r["validity"]["inverted"]')" = 0 ]
+  [ "$(json_value "$OUT/new.json" 'r["nodes"]["by_entity_dimension"]["vertices"]')" = 20 ]
+  same_connectivity "$BR/mesh-old.mesh" "$OUT/new.mesh"
+  # Every node of a boundary triangle as close to the new geometry mesh's
+  # triangles as the old mesh's nodes are to the old one's: the geometry
+  # mesh is a chordal approximation of the CAD the analysis mesh was made
+  # on, and that chord error is the geometry's tolerance.
+  run -0 "$PY" - "$BR/mesh-old.mesh" "$BR/model-old.msh" "$OUT/new.mesh" "$BR/model-new.msh" "$EX/tools" <<'PYEOF'
+import sys, meshio, numpy as np, vtk
+from vtk.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
+sys.path.insert(0, sys.argv[5])
+import msh41
+
+def worst_distance(mesh_path, model_path):
+    m, g = meshio.read(mesh_path), msh41.read(model_path)
+    tags = sorted(g.nodes)
+    index = {t: i for i, t in enumerate(tags)}
+    gpoints = np.array([g.nodes[t] for t in tags], dtype=float)
+    tris = np.array([[index[t] for t in e] for dim, _, _, elems in g.blocks if dim == 2 for e in elems if len(e) == 3])
+    poly = vtk.vtkPolyData()
+    pts = vtk.vtkPoints(); pts.SetData(numpy_to_vtk(gpoints, deep=True)); poly.SetPoints(pts)
+    cells = vtk.vtkCellArray()
+    conn = np.hstack([np.full((len(tris), 1), 3), tris]).astype(np.int64).ravel()
+    cells.SetCells(len(tris), numpy_to_vtkIdTypeArray(conn, deep=True)); poly.SetPolys(cells)
+    loc = vtk.vtkCellLocator(); loc.SetDataSet(poly); loc.BuildLocator()
+    nodes = np.unique(np.vstack([c.data for c in m.cells if c.type == "triangle"]))
+    worst = 0.0
+    for n in nodes:
+        cp = [0.0, 0.0, 0.0]; cid = vtk.reference(0); sub = vtk.reference(0); d2 = vtk.reference(0.0)
+        loc.FindClosestPoint(m.points[n].tolist(), cp, cid, sub, d2)
+        worst = max(worst, float(d2) ** 0.5)
+    return worst, np.linalg.norm(gpoints.max(0) - gpoints.min(0))
+
+old, _ = worst_distance(sys.argv[1], sys.argv[2])
+new, size = worst_distance(sys.argv[3], sys.argv[4])
+print(old / size, new / size)
+assert new <= 1.5 * old + 1e-12 * size, (old, new)
+assert new <= 1e-3 * size, new
+PYEOF
+}
+
+@test "the report validates against its schema and reruns are byte-identical" {
+  run -0 "$PAM_BIN/reassign" -q -i "$BR/mesh-old.mesh" --from "$BR/model-old.msh" --to "$BR/model-new.msh" \
+    -o "$OUT/a.mesh" --json "$OUT/a.json" --lineage "$OUT/a.lineage.json"
+  run -0 "$PAM_BIN/reassign" -q -i "$BR/mesh-old.mesh" --from "$BR/model-old.msh" --to "$BR/model-new.msh" \
+    -o "$OUT/b.mesh" --json "$OUT/b.json" --lineage "$OUT/b.lineage.json"
+  cmp "$OUT/a.mesh" "$OUT/b.mesh"
+  cmp "$OUT/a.lineage.json" "$OUT/b.lineage.json"
+  diff <(sed 's/"[ab]\.mesh"//; s/[ab]\.mesh//' "$OUT/a.json") <(sed 's/"[ab]\.mesh"//; s/[ab]\.mesh//' "$OUT/b.json")
+  run -0 "$PY" "$BATS_TEST_DIRNAME/../tools/check_json_schema.py" "$SCHEMA" "$OUT/a.json"
+}
+
+@test "--background is built once, then reused with the same result" {
+  run -0 "$PAM_BIN/reassign" -q -i "$BR/mesh-old.mesh" --from "$BR/model-old.msh" --to "$BR/model-new.msh" \
+    -o "$OUT/first.mesh" --background "$OUT/bg.json" --json "$OUT/first.json"
+  [ -s "$OUT/bg.json" ]
+  [ "$(json_value "$OUT/first.json" 'r["background"]["reused"]')" = False ]
+  run -0 "$PAM_BIN/reassign" -q -i "$BR/mesh-old.mesh" --from "$BR/model-old.msh" --to "$BR/model-new.msh" \
+    -o "$OUT/second.mesh" --background "$OUT/bg.json" --json "$OUT/second.json"
+  [ "$(json_value "$OUT/second.json" 'r["background"]["reused"]')" = True ]
+  cmp "$OUT/first.mesh" "$OUT/second.mesh"
+  # A background of another mesh is refused.
+  run -3 --separate-stderr "$PAM_BIN/reassign" -q -i "$EX/lshape/out/mesh-old.mesh" --from "$EX/lshape/out/model-old.msh" \
+    --to "$EX/lshape/out/model-new.msh" --vt "$EX/lshape/lshape.vt.json" -o "$OUT/l.mesh" --background "$OUT/bg.json"
+  [[ "$stderr" == *"reassign: error: bad background mesh '$OUT/bg.json'"*"another mesh"* ]]
+  [ ! -e "$OUT/l.mesh" ]
+}
+
+@test "--lineage writes the displacement per node as JSON or as VTK point data" {
+  run -0 "$PAM_BIN/reassign" -q -i "$BR/mesh-old.mesh" --from "$BR/model-old.msh" --to "$BR/model-new.msh" \
+    -o "$OUT/n.mesh" --lineage "$OUT/lin.json"
+  run -0 "$PAM_BIN/reassign" -q -i "$BR/mesh-old.mesh" --from "$BR/model-old.msh" --to "$BR/model-new.msh" \
+    -o "$OUT/n.mesh" --lineage "$OUT/lin.vtk"
+  run -0 "$PY" - "$BR/mesh-old.mesh" "$OUT/n.mesh" "$OUT/lin.json" "$OUT/lin.vtk" <<'PYEOF'
+import sys, json, meshio, numpy as np
+old, new = meshio.read(sys.argv[1]), meshio.read(sys.argv[2])
+lin = json.load(open(sys.argv[3]))
+assert lin["schema"] == "pam.lineage/1" and lin["ids"] == "kept"
+d = np.array(lin["displacement"])
+assert np.allclose(old.points + d, new.points, atol=1e-12)
+v = meshio.read(sys.argv[4])
+assert np.allclose(v.point_data["reassign:displacement"], d, atol=1e-12)
+assert len(lin["method"]) == len(old.points)
+PYEOF
+}
+
+@test "lshape hex mesh with its mesh model (composite face and edges): valid copy" {
+  L="$EX/lshape/out"
+  run -0 "$PAM_BIN/reassign" -q -i "$L/mesh-old.mesh" --from "$L/model-old.msh" --to "$L/model-new.msh" \
+    --vt "$EX/lshape/lshape.vt.json" -o "$OUT/l.mesh" --json "$OUT/l.json"
+  [ "$(json_value "$OUT/l.json" 'r["validity"]["inverted"]')" = 0 ]
+  same_connectivity "$L/mesh-old.mesh" "$OUT/l.mesh"
+}
+
+@test "booster with interior nodes kept: inverted elements give exit 1 and the mesh is still written" {
+  B="$EX/booster/out"
+  run -1 --separate-stderr "$PAM_BIN/reassign" -i "$B/mesh-old.mesh" --from "$B/model-old.msh" --to "$B/model-new.msh" \
+    --interior keep -o "$OUT/k.mesh" --json "$OUT/k.json"
+  [ -s "$OUT/k.mesh" ]
+  [[ "$stderr" == *"smooth may untangle them"* ]]
+  [ "$(json_value "$OUT/k.json" 'r["status"]')" = inverted_elements ]
+  [ "$(json_value "$OUT/k.json" 'r["validity"]["inverted"] > 0')" = True ]
+}
+
+@test "bad input: a map naming a missing entity, a mesh on entities the model lacks, a model without them" {
+  cat > "$OUT/bad.map.json" <<'JSON'
+{"schema": "pam.map/1", "complete": true, "checks": {"passed": true},
+ "old_to_new": {"vertices": {}, "edges": {}, "faces": {"999": 1}, "volumes": {}}, "mesh_model": null}
+JSON
+  run -3 --separate-stderr "$PAM_BIN/reassign" -i "$BR/mesh-old.mesh" --from "$BR/model-old.msh" \
+    --to "$BR/model-new.msh" --map "$OUT/bad.map.json" -o "$OUT/x.mesh"
+  [[ "$stderr" == "reassign: error: bad entity map '$OUT/bad.map.json'"*"face 999"* ]]
+  [ "$(printf '%s\n' "$stderr" | wc -l)" = 1 ]
+  [ ! -e "$OUT/x.mesh" ]
+
+  # A boundary triangle on face 77, which the bracket does not have.
+  "$PY" - "$BR/mesh-old.mesh" "$OUT/bad.mesh" <<'PYEOF'
+import sys
+lines = open(sys.argv[1]).read().split("\n")
+i = lines.index("Triangles")
+f = lines[i + 2].split(); f[-1] = "77"; lines[i + 2] = " ".join(f)
+open(sys.argv[2], "w").write("\n".join(lines))
+PYEOF
+  run -3 --separate-stderr "$PAM_BIN/reassign" -i "$OUT/bad.mesh" --from "$BR/model-old.msh" \
+    --to "$BR/model-new.msh" -o "$OUT/x.mesh"
+  [[ "$stderr" == "reassign: error: mesh classified on entities the model does not have '$OUT/bad.mesh'"*"face 77"* ]]
+  [ ! -e "$OUT/x.mesh" ]
+
+  # The new model lacks the bracket's entities (another example's model).
+  run -3 --separate-stderr "$PAM_BIN/reassign" -i "$BR/mesh-old.mesh" --from "$BR/model-old.msh" \
+    --to "$EX/lshape/out/model-new.msh" -o "$OUT/x.mesh"
+  [[ "$stderr" == "reassign: error: the new model does not fit the mesh"*"no geometry in the new model"* ]]
+  [ ! -e "$OUT/x.mesh" ]
+}
