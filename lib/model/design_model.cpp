@@ -69,11 +69,11 @@ std::vector<Index> order_chain(const std::vector<NodePair>& segments, const std:
     cur = step;
     if (chain.size() > segments.size() + 1) break;
   }
-  std::size_t expected = closed ? segments.size() + 1 : segments.size() + 1;
-  // Duplicate segments collapse in `next`; count distinct ones.
+  // Duplicate segments collapse in `next`; a single chain visits every
+  // distinct segment once.
   std::set<NodePair> distinct;
   for (auto [a, b] : segments) distinct.insert(sorted_pair(a, b));
-  expected = distinct.size() + 1;
+  const std::size_t expected = distinct.size() + 1;
   if (chain.size() != expected)
     throw_bad_input(kWhat, source, 0, "edge " + std::to_string(edge) + " is not one connected chain of elements");
   // Orient along the first element.
@@ -212,9 +212,7 @@ DesignModel DesignModel::from_mesh(Mesh geometry, const std::string& source, std
     std::vector<Index> chain = order_chain(segs, vertex_nodes, id, source, closed);
     int a, b;
     if (closed) {
-      bool had = vertex_nodes.count(chain.front()) != 0;
       a = b = vertex_at(chain.front(), "the closed edge " + std::to_string(id) + " had no corner");
-      (void)had;
     } else {
       a = vertex_at(chain.front(), "end of edge " + std::to_string(id));
       b = vertex_at(chain.back(), "end of edge " + std::to_string(id));

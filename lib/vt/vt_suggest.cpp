@@ -45,14 +45,11 @@ std::vector<int> chain_order(const DesignModel& m, std::vector<int> pieces) {
   std::map<int, int> vertex_uses;
   for (int e : pieces)
     for (int v : m.boundary({1, e})) ++vertex_uses[v];
+  // Start at a piece with a vertex no other piece shares (an open chain's end).
   int start = *std::min_element(pieces.begin(), pieces.end());
-  for (int e : pieces)
-    for (int v : m.boundary({1, e}))
-      if (vertex_uses[v] == 1) {
-        start = e;
-        goto found;
-      }
-found:
+  for (auto it = pieces.rbegin(); it != pieces.rend(); ++it)
+    for (int v : m.boundary({1, *it}))
+      if (vertex_uses[v] == 1) start = *it;
   std::vector<int> order{start};
   std::set<int> left(pieces.begin(), pieces.end());
   left.erase(start);

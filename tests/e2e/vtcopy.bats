@@ -7,8 +7,8 @@ bats_require_minimum_version 1.5.0
 
 setup_file() {
   ROOT="$BATS_TEST_DIRNAME/../.."
-  # The notch and lshape examples' design models (fast: a few seconds).
-  for e in notch lshape; do
+  # The notch, lshape and tube examples' design models (fast: a few seconds each).
+  for e in notch lshape tube; do
     [ -f "$ROOT/examples/$e/out/model-new.msh" ] || make -s -C "$ROOT/examples" "$e" >&2
   done
 }
@@ -71,6 +71,20 @@ assert comp["of"] == [perm["2"]["1"], perm["2"]["3"]], comp
 # every renamed design face keeps its old id as a one-member composite
 aliases = {e["id"]: e["of"] for e in vt["entities"] if e["dim"] == 2 and e["id"] != 100}
 assert aliases == {int(o): [n] for o, n in perm["2"].items() if o not in ("1", "3") and int(o) != n}, aliases
+PY
+}
+
+@test "renumbered tags on tube (three volumes, a split and composites): the right map, exit 0" {
+  "$DATA/permute_msh_tags.py" "$EX/tube/out/model-new.msh" "$OUT/tube.msh" > "$OUT/perm.json"
+  run -0 "$PAM_BIN/vtcopy" -q --from "$EX/tube/out/model-old.msh" --vt "$EX/tube/tube.vt.json" --to "$OUT/tube.msh" \
+    -o "$OUT/t.vt.json" --map "$OUT/t.map.json"
+  /usr/bin/python3 - "$OUT/perm.json" "$OUT/t.map.json" <<'PY'
+import json, sys
+perm = json.load(open(sys.argv[1]))
+m = json.load(open(sys.argv[2]))
+for d, name in enumerate(["vertices", "edges", "faces", "volumes"]):
+    assert m["old_to_new"][name] == perm[str(d)], name
+assert m["checks"]["passed"]
 PY
 }
 
