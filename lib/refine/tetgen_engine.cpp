@@ -1,0 +1,214 @@
+#include "refine/tetgen_engine.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <vector>
+
+#include <tetgen.h>
+
+#include "core/error.h"
+#include "geom/predicates.h"
+#include "quality/simplex_metrics.h"
+
+namespace pam::refine {
+
+namespace {
+
+// tetgenio frees its arrays with delete[], so they are allocated with new[].
+template <class T>
+T* copy_array(const std::vector<T>& v) {
+  if (v.empty()) return nullptr;
+  T* p = new T[v.size()];
+  std::copy(v.begin(), v.end(), p);
+  return p;
+}
+
+std::string format_switches(const TetgenOptions& o) {
+  // r: refine the given tets; q: quality bound; Q: quiet (the library never
+  // prints); A: carry region attributes; Y on request: keep boundary faces.
+  char q[64];
+  if (o.min_dihedral > 0)
+    std::snprintf(q, sizeof q, "q%.17g/%.17g", o.radius_edge, o.min_dihedral);
+  else
+    std::snprintf(q, sizeof q, "q%.17g", o.radius_edge);
+  std::string s = std::string("r") + q + "AQ";
+  if (o.keep_boundary) s += "Y";
+  s += o.extra_switches;
+  return s;
+}
+
+const char* tetgen_failure(int code) {
+  switch (code) {
+    case 1: return "out of memory";
+    case 2: return "internal error";
+    case 3: return "the boundary intersects itself";
+    case 4: return "a feature is too small for the given tolerance";
+    case 5: return "two boundary segments or faces are too close";
+    case 10: return "the input mesh is not valid for -r";
+    default: return "failed";
+  }
+}
+
+struct TetQuality {
+  std::int64_t bad = 0;
+  double worst_radius_edge = 0;
+  double min_dihedral = 180;
+  std::int64_t not_positive = 0;
+};
+
+TetQuality tet_quality(const Mesh& m, double bound) {
+  TetQuality q;
+  const ElementBlock& t = m.block(ElementType::Tetrahedron);
+  for (std::size_t e = 0; e < t.size(); ++e) {
+    const Index* v = t.element(e);
+    const TetMetrics metrics = tet_metrics(m.point(v[0]), m.point(v[1]), m.point(v[2]), m.point(v[3]));
+    if (metrics.radius_edge > bound) ++q.bad;
+    q.worst_radius_edge = std::max(q.worst_radius_edge, metrics.radius_edge);
+    q.min_dihedral = std::min(q.min_dihedral, metrics.min_dihedral);
+    if (orient3d(m.point(v[0]), m.point(v[1]), m.point(v[2]), m.point(v[3])) != Sign::Positive) ++q.not_positive;
+  }
+  return q;
+}
+
+}  // namespace
+
+TetgenResult refine_with_tetgen(const Mesh& mesh, const TetgenOptions& o) {
+  const char* what = "cannot refine with tetgen";
+  const ElementBlock& tets = mesh.block(ElementType::Tetrahedron);
+  if (tets.empty()) throw_bad_input(what, "", 0, "the mesh has no tetrahedra (tetgen refines tet meshes only)");
+  if (!mesh.block(ElementType::Hexahedron).empty() || !mesh.block(ElementType::Quadrilateral).empty())
+    throw_bad_input(what, "", 0, "the mesh has hexahedra or quadrilaterals; tetgen takes tets and triangles only");
+
+  TetgenResult result;
+  TetgenStats& st = result.stats;
+  st.switches = format_switches(o);
+  st.nodes_before = static_cast<std::int64_t>(mesh.node_count());
+  st.tets_before = static_cast<std::int64_t>(tets.size());
+  st.triangles_before = static_cast<std::int64_t>(mesh.block(ElementType::Triangle).size());
+  const TetQuality q0 = tet_quality(mesh, o.radius_edge);
+  st.bad_before = q0.bad;
+  st.worst_radius_edge_before = q0.worst_radius_edge;
+  st.min_dihedral_before = q0.min_dihedral;
+
+  tetgenio in, out;
+  in.firstnumber = 0;
+  in.numberofpoints = static_cast<int>(mesh.node_count());
+  in.pointlist = copy_array(mesh.coords);
+  in.numberofcorners = 4;
+  in.numberoftetrahedra = static_cast<int>(tets.size());
+  // TetGen's positive tet is VTK/MEDIT's (orient3d > 0): no reordering.
+  in.tetrahedronlist = copy_array(std::vector<int>(tets.nodes.begin(), tets.nodes.end()));
+  in.numberoftetrahedronattributes = 1;
+  in.tetrahedronattributelist = copy_array(std::vector<double>(tets.refs.begin(), tets.refs.end()));
+  const ElementBlock& tris = mesh.block(ElementType::Triangle);
+  if (!tris.empty()) {
+    in.numberoftrifaces = static_cast<int>(tris.size());
+    in.trifacelist = copy_array(std::vector<int>(tris.nodes.begin(), tris.nodes.end()));
+    in.trifacemarkerlist = copy_array(std::vector<int>(tris.refs.begin(), tris.refs.end()));
+  }
+  const ElementBlock& edges = mesh.block(ElementType::Edge);
+  if (!edges.empty()) {
+    in.numberofedges = static_cast<int>(edges.size());
+    in.edgelist = copy_array(std::vector<int>(edges.nodes.begin(), edges.nodes.end()));
+    in.edgemarkerlist = copy_array(std::vector<int>(edges.refs.begin(), edges.refs.end()));
+  }
+
+  std::vector<char> switches(st.switches.begin(), st.switches.end());
+  switches.push_back('\0');
+  try {
+    tetrahedralize(switches.data(), &in, &out);
+  } catch (int code) {
+    if (code == 1 || code == 2) throw_internal(std::string("tetgen: ") + tetgen_failure(code));
+    throw_bad_input(what, "", 0, std::string("tetgen ") + tetgen_failure(code) + " (code " + std::to_string(code) + ")");
+  }
+  if (out.numberofpoints < in.numberofpoints)
+    throw_internal("tetgen returned fewer points than it was given");
+
+  Mesh& m = result.mesh;
+  m = mesh;
+  for (auto& b : m.blocks) b.clear();
+  m.cell_data.clear();
+  m.coords.assign(out.pointlist, out.pointlist + 3 * static_cast<std::size_t>(out.numberofpoints));
+  m.node_refs.resize(out.numberofpoints, 0);
+  for (DataArray& a : m.point_data) a.values.resize(static_cast<std::size_t>(out.numberofpoints) * a.components, 0.0);
+  ElementBlock& tb = m.block(ElementType::Tetrahedron);
+  for (int e = 0; e < out.numberoftetrahedra; ++e) {
+    const int* v = out.tetrahedronlist + static_cast<std::size_t>(out.numberofcorners) * e;
+    const Index t[4] = {v[0], v[1], v[2], v[3]};
+    const Ref ref = out.numberoftetrahedronattributes > 0
+                        ? static_cast<Ref>(std::lround(out.tetrahedronattributelist[out.numberoftetrahedronattributes * e]))
+                        : 0;
+    tb.add(t, ref);
+  }
+  ElementBlock& fb = m.block(ElementType::Triangle);
+  for (int f = 0; f < out.numberoftrifaces; ++f) {
+    const int* v = out.trifacelist + 3 * static_cast<std::size_t>(f);
+    const Index t[3] = {v[0], v[1], v[2]};
+    const Ref ref = out.trifacemarkerlist ? out.trifacemarkerlist[f] : 0;
+    // Faces TetGen marks 0 are interior faces it lists with -f; not ours.
+    if (ref == 0 && !tris.empty()) continue;
+    fb.add(t, ref);
+  }
+  ElementBlock& eb = m.block(ElementType::Edge);
+  if (!edges.empty()) {
+    // TetGen marks every boundary edge, not only the segments it was given
+    // (plain boundary edges get 1), so an output edge is kept only when it
+    // lies on an input edge element of its marker.
+    std::map<Ref, std::vector<std::size_t>> input_edges_of;
+    for (std::size_t e = 0; e < edges.size(); ++e) input_edges_of[edges.refs[e]].push_back(e);
+    auto on_segment = [&](const double* p, const double* a, const double* b) {
+      if (!collinear3d(a, b, p)) return false;
+      double t = 0, len2 = 0;
+      for (int k = 0; k < 3; ++k) {
+        t += (p[k] - a[k]) * (b[k] - a[k]);
+        len2 += (b[k] - a[k]) * (b[k] - a[k]);
+      }
+      return t >= 0 && t <= len2;
+    };
+    for (int e = 0; e < out.numberofedges; ++e) {
+      const Ref ref = out.edgemarkerlist ? out.edgemarkerlist[e] : 0;
+      const auto it = input_edges_of.find(ref);
+      if (it == input_edges_of.end()) continue;
+      const Index v[2] = {out.edgelist[2 * e], out.edgelist[2 * e + 1]};
+      for (std::size_t i : it->second) {
+        const double* a = mesh.point(edges.element(i)[0]);
+        const double* b = mesh.point(edges.element(i)[1]);
+        if (on_segment(m.point(v[0]), a, b) && on_segment(m.point(v[1]), a, b)) {
+          eb.add(v, ref);
+          break;
+        }
+      }
+    }
+  }
+  m.ridges.clear();
+
+  std::set<std::array<Index, 4>> input_tets;
+  for (std::size_t e = 0; e < tets.size(); ++e) {
+    std::array<Index, 4> k;
+    std::copy(tets.element(e), tets.element(e) + 4, k.begin());
+    std::sort(k.begin(), k.end());
+    input_tets.insert(k);
+  }
+  for (std::size_t e = 0; e < tb.size(); ++e) {
+    std::array<Index, 4> k;
+    std::copy(tb.element(e), tb.element(e) + 4, k.begin());
+    std::sort(k.begin(), k.end());
+    if (input_tets.count(k)) ++st.kept;
+  }
+  st.nodes_after = out.numberofpoints;
+  st.inserted = st.nodes_after - st.nodes_before;
+  st.tets_after = static_cast<std::int64_t>(tb.size());
+  st.triangles_after = static_cast<std::int64_t>(fb.size());
+  const TetQuality q1 = tet_quality(m, o.radius_edge);
+  st.bad_after = q1.bad;
+  st.worst_radius_edge_after = q1.worst_radius_edge;
+  st.min_dihedral_after = q1.min_dihedral;
+  st.inverted_after = q1.not_positive;
+  st.target_met = q1.bad == 0 && q1.not_positive == 0;
+  return result;
+}
+
+}  // namespace pam::refine

@@ -1,0 +1,50 @@
+#pragma once
+// `refine --engine tetgen`: TetGen 1.5's own refinement of an existing tet
+// mesh (`-r -q`), as a comparison with and a fallback for refine_tets. The
+// mesh goes to TetGen as it is (points, tets with their region refs as tet
+// attributes, boundary and interface triangles with their refs as face
+// markers, edge elements with their refs as edge markers) and comes back
+// with TetGen's Steiner points appended after the input nodes, which TetGen
+// keeps in order with -r. TetGen may split boundary faces (its -q does) and
+// then projects nothing onto the model: new boundary nodes lie on the
+// discrete boundary, exact for polyhedral models only.
+
+#include <cstdint>
+#include <string>
+
+#include "mesh/mesh.h"
+
+namespace pam::refine {
+
+struct TetgenOptions {
+  double radius_edge = 2.0;  // -q B
+  double min_dihedral = 0;   // -q B/D when > 0 (TetGen's minimum dihedral bound)
+  bool keep_boundary = false;  // -Y: no Steiner points on boundary faces
+  std::string extra_switches;  // appended verbatim (advanced; e.g. "V" for TetGen's own log)
+};
+
+struct TetgenStats {
+  std::string switches;  // as passed to tetrahedralize()
+  std::int64_t nodes_before = 0, nodes_after = 0;
+  std::int64_t inserted = 0;  // TetGen's Steiner points
+  std::int64_t tets_before = 0, tets_after = 0;
+  std::int64_t triangles_before = 0, triangles_after = 0;
+  std::int64_t kept = 0;  // output tets with the node ids of an input tet
+  std::int64_t bad_before = 0, bad_after = 0;  // radius-edge over the bound
+  double worst_radius_edge_before = 0, worst_radius_edge_after = 0;
+  double min_dihedral_before = 0, min_dihedral_after = 0;  // degrees
+  std::int64_t inverted_after = 0;  // exact orient3d <= 0
+  bool target_met = true;
+};
+
+struct TetgenResult {
+  Mesh mesh;
+  TetgenStats stats;
+};
+
+// Throws BadInput for a mesh without tets or with hexes, and when TetGen
+// rejects the input (its error code in the message); Internal when TetGen
+// reports an internal error.
+TetgenResult refine_with_tetgen(const Mesh& mesh, const TetgenOptions& options);
+
+}  // namespace pam::refine
