@@ -74,7 +74,7 @@ assert aliases == {int(o): [n] for o, n in perm["2"].items() if o not in ("1", "
 PY
 }
 
-@test "renumbered tags on tube (three volumes, a split and composites): the right map, exit 0" {
+@test "renumbered tags on tube (three volumes, composite volume and face): the right map, exit 0" {
   "$DATA/permute_msh_tags.py" "$EX/tube/out/model-new.msh" "$OUT/tube.msh" > "$OUT/perm.json"
   run -0 "$PAM_BIN/vtcopy" -q --from "$EX/tube/out/model-old.msh" --vt "$EX/tube/tube.vt.json" --to "$OUT/tube.msh" \
     -o "$OUT/t.vt.json" --map "$OUT/t.map.json"
