@@ -66,10 +66,12 @@ $(OUT)/new.vt.json $(OUT)/map.json &: $(OLD_MODEL) $(NEW_MODEL) $(OLD_VT) | $(OU
 	  -o $(OUT)/new.vt.json --map $(OUT)/map.json --json $(OUT)/vtcopy.json
 
 # ---- §4.1: mesh reassignment ----
+# reassign exits 1 when the copy has inverted elements: the mesh is written
+# and smoothing untangles them, so that is not a failure here.
 $(OUT)/copied.mesh: $(OLD_MESH) $(OUT)/map.json $(OUT)/new.vt.json
 	$(BIN)/reassign $(QUIET) -i $(OLD_MESH) --from $(OLD_MODEL) --to $(NEW_MODEL) \
 	  --map $(OUT)/map.json --vt $(OUT)/new.vt.json -o $@ --json $(OUT)/reassign.json \
-	  || [ $$? -eq 1 ]   # 1: the copy has inverted elements; smoothing untangles them
+	  || [ $$? -eq 1 ]
 
 # ---- §4.2: smoothing ----
 $(OUT)/smoothed.mesh: $(OUT)/copied.mesh
