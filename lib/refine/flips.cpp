@@ -157,7 +157,8 @@ bool try_flips_of(TetComplex& c, Index t, FlipContext& ctx) {
   return false;
 }
 
-std::int64_t flip_until_stable(TetComplex& c, std::vector<Index> start, FlipContext& ctx, std::int64_t max_flips) {
+std::int64_t flip_until_stable(TetComplex& c, std::vector<Index> start, FlipContext& ctx, std::int64_t max_flips,
+                               bool cascade) {
   std::deque<Index> work;
   if (start.empty()) {
     for (Index t = 0; t < c.tet_slots(); ++t)
@@ -172,7 +173,8 @@ std::int64_t flip_until_stable(TetComplex& c, std::vector<Index> start, FlipCont
     if (!c.alive(t)) continue;
     if (try_flips_of(c, t, ctx)) {
       ++done;
-      for (Index n : ctx.created) work.push_back(n);
+      if (cascade)
+        for (Index n : ctx.created) work.push_back(n);
     }
   }
   return done;

@@ -51,8 +51,10 @@ bool try_flip32(TetComplex& c, Index t, int i, int j, FlipContext& ctx);
 bool try_flips_of(TetComplex& c, Index t, FlipContext& ctx);
 
 // Work-list pass from the given tets (all live tets when empty): flips until
-// none applies or max_flips is reached. Deterministic (first-in first-out,
-// new tets appended). Returns the number of flips done.
-std::int64_t flip_until_stable(TetComplex& c, std::vector<Index> start, FlipContext& ctx, std::int64_t max_flips);
+// none applies or max_flips is reached. With cascade, the tets a flip makes
+// join the list (flipping spreads until stable); without, only the listed
+// tets are tried. Deterministic (first-in first-out). Returns the flips done.
+std::int64_t flip_until_stable(TetComplex& c, std::vector<Index> start, FlipContext& ctx, std::int64_t max_flips,
+                               bool cascade = true);
 
 }  // namespace pam::refine
