@@ -287,6 +287,16 @@ bool identity_verifies(const DesignModel& a, const DesignModel& b) {
   return true;
 }
 
+EntityCorrespondence identity_map(const EntityGraph& a) {
+  EntityCorrespondence out;
+  out.complete = out.by_ids = true;
+  for (const EntityKey& k : a.keys) {
+    out.matches.push_back({k, k.id, MatchHow::Id});
+    out.old_to_new[k.dim][k.id] = k.id;
+  }
+  return out;
+}
+
 }  // namespace
 
 EntityCorrespondence match_entities(const DesignModel& old_model, const DesignModel& new_model) {
@@ -300,14 +310,7 @@ EntityCorrespondence match_entities(const DesignModel& old_model, const DesignMo
     double worst = 0;
     for (std::size_t k = 0; k < a.keys.size(); ++k)
       worst = std::max(worst, position_cost(a.position[k], b.position[b.index.at(a.keys[k])]));
-    if (worst <= 0.25) {
-      out.complete = out.by_ids = true;
-      for (const EntityKey& k : a.keys) {
-        out.matches.push_back({k, k.id, MatchHow::Id});
-        out.old_to_new[k.dim][k.id] = k.id;
-      }
-      return out;
-    }
+    if (worst <= 0.25) return identity_map(a);
   }
   std::vector<int> ca, cb;
   refine_colors(a, b, ca, cb, old_model, new_model);
@@ -338,6 +341,8 @@ EntityCorrespondence match_entities(const DesignModel& old_model, const DesignMo
       return out;
     }
   }
+  // The identity is an isomorphism: if the search gave up, fall back to it.
+  if (ids_agree) return identity_map(a);
   pair_nearest(a, b, old_model, new_model, out);
   if (out.new_entities.empty() && out.missing_entities.empty() && out.differences.empty())
     out.differences.push_back("the entity graphs have the same counts but no incidence-preserving map exists");

@@ -88,6 +88,35 @@ assert m["checks"]["passed"]
 PY
 }
 
+@test "renumbered refs in MEDIT geometry meshes (no hierarchy in the file): the right map" {
+  gmsh "$DATA/plate.geo" -2 -format mesh -o "$OUT/plate.mesh" > /dev/null
+  gmsh "$DATA/plate.geo" -2 -format mesh -setnumber width 6 -o "$OUT/wide.mesh" > /dev/null
+  # Reverse the edge refs (1..12) and face refs (1..6) of the wide plate.
+  /usr/bin/python3 - "$OUT/wide.mesh" "$OUT/renumbered.mesh" <<'PY'
+import sys
+top = {"Edges": 12, "Triangles": 6}
+lines = open(sys.argv[1]).read().split("\n")
+out, i = [], 0
+while i < len(lines):
+    word = lines[i].strip()
+    out.append(lines[i])
+    i += 1
+    if word in top:
+        n = int(lines[i].split()[0])
+        out.append(lines[i])
+        i += 1
+        for _ in range(n):
+            f = lines[i].split()
+            f[-1] = str(top[word] + 1 - int(f[-1]))
+            out.append(" ".join(f))
+            i += 1
+open(sys.argv[2], "w").write("\n".join(out))
+PY
+  run -0 --separate-stderr "$PAM_BIN/vtcopy" --from "$OUT/plate.mesh" --to "$OUT/renumbered.mesh" -o "$OUT/r.vt.json" --map "$OUT/r.map.json"
+  [ "$(json "$OUT/r.map.json" "j['matched_by'], [j['old_to_new']['faces'][str(f)] for f in range(1, 7)]")" = "graph [6, 5, 4, 3, 2, 1]" ]
+  [ "$(json "$OUT/r.map.json" "all(j['old_to_new']['edges'][str(e)] == 13 - e for e in range(1, 13))")" = "True" ]
+}
+
 @test "a hole added: connectivity changed (exit 1), naming the new entities; no .vt.json written" {
   run -1 --separate-stderr "$PAM_BIN/vtcopy" --from "$DATA/plate.msh" --to "$DATA/plate-hole.msh" \
     -o "$OUT/h.vt.json" --map "$OUT/h.map.json" --json "$OUT/r.json"
