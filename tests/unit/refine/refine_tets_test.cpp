@@ -2,6 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "core/error.h"
+#include "io/mesh_io.h"
+#include "model/design_model.h"
+#include "model/mesh_model.h"
 #include "refine/refine_test_support.h"
 
 namespace pam::refine {
@@ -11,37 +17,174 @@ using test::count_not_positive;
 using test::count_over;
 using test::region_volumes;
 
-void expect_invariants(const Mesh& in, const Mesh& out) {
+void expect_invariants(const Mesh& in, const Mesh& out, double volume_tolerance = 1e-12) {
   EXPECT_EQ(count_not_positive(out), 0u);
   test::expect_conforming_with_boundary(out);
   EXPECT_EQ(test::count_inward_triangles(out), 0u);
   const auto before = region_volumes(in), after = region_volumes(out);
   ASSERT_EQ(before.size(), after.size());
-  for (const auto& [ref, v] : before) EXPECT_NEAR(static_cast<double>(after.at(ref) / v), 1.0, 1e-12) << ref;
-  // Existing nodes keep index and position unless they are free to move (sliver perturbation).
+  for (const auto& [ref, v] : before)
+    EXPECT_NEAR(static_cast<double>(after.at(ref) / v), 1.0, volume_tolerance) << "region " << ref;
   ASSERT_GE(out.node_count(), in.node_count());
+}
+
+// The output's first `kept` tets are input tets with the same four node ids,
+// in their input order (survivors first, new tets appended).
+void expect_survivors_in_order(const Mesh& in, const Mesh& out, std::int64_t kept) {
+  const ElementBlock& a = in.block(ElementType::Tetrahedron);
+  const ElementBlock& b = out.block(ElementType::Tetrahedron);
+  std::size_t i = 0;
+  for (std::int64_t k = 0; k < kept; ++k) {
+    const Index* t = b.element(static_cast<std::size_t>(k));
+    while (i < a.size() && !std::equal(t, t + 4, a.element(i))) ++i;
+    ASSERT_LT(i, a.size()) << "output tet " << k << " is not an input tet in input order";
+    EXPECT_EQ(b.refs[k], a.refs[i]);
+    ++i;
+  }
+}
+
+// Input triangles keep their refs: every output triangle's ref is one the
+// input had on the same plane (box faces).
+void expect_box_boundary_on_planes(const Mesh& out, const std::array<double, 3>& size) {
+  const ElementBlock& tb = out.block(ElementType::Triangle);
+  for (std::size_t e = 0; e < tb.size(); ++e) {
+    const int axis = (tb.refs[e] - 1) / 2, side = (tb.refs[e] - 1) % 2;
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(out.point(tb.element(e)[k])[axis], side ? size[axis] : 0.0, 1e-12)
+          << "triangle " << e << " ref " << tb.refs[e];
+  }
 }
 
 TEST(RefineTets, StretchedBoxReachesTheBound) {
   Mesh m = test::tet_grid(6, 6, 6);
   test::scale_x(m, 4.0);
-  const std::size_t bad = count_over(m, 2.0);
-  ASSERT_GT(bad, 0u);
+  ASSERT_GT(count_over(m, 2.0), 0u);
   RefineOptions o;
+  o.sliver = false;
   const RefineResult r = refine_tets(m, nullptr, o);
-  EXPECT_TRUE(r.stats.target_met) << "bad after " << r.stats.bad_after << " slivers " << r.stats.slivers_after;
+  EXPECT_TRUE(r.stats.target_met);
   EXPECT_EQ(count_over(r.mesh, 2.0), 0u);
   EXPECT_GT(r.stats.insertions(), 0);
   expect_invariants(m, r.mesh);
+  expect_box_boundary_on_planes(r.mesh, {24, 6, 6});
+  EXPECT_EQ(r.lineage.size(), r.mesh.node_count() - m.node_count());
 }
 
-TEST(RefineTets, DisplacedBoxReachesTheBound) {
+TEST(RefineTets, BoundarySplitsLieOnTheirModelFace) {
+  Mesh m = test::tet_grid(6, 6, 6);
+  test::scale_x(m, 4.0);
+  RefineOptions o;
+  o.sliver = false;
+  const RefineResult r = refine_tets(m, nullptr, o);
+  ASSERT_GT(r.stats.insertions_face + r.stats.insertions_edge, 0);
+  const std::array<double, 3> size{24, 6, 6};
+  for (const NodeLineage& l : r.lineage) {
+    const double* p = r.mesh.point(l.node);
+    if (l.kind == InsertionKind::BoundaryFace) {
+      const int axis = (l.entity - 1) / 2, side = (l.entity - 1) % 2;
+      EXPECT_NEAR(p[axis], side ? size[axis] : 0.0, 1e-12) << "node " << l.node;
+      EXPECT_GE(l.triangle, 0);
+    }
+    if (l.kind == InsertionKind::BoundaryEdge) {
+      EXPECT_GE(l.edge[0], 0);
+      EXPECT_GE(l.edge_parameter, -1e-12);
+      EXPECT_LE(l.edge_parameter, 1 + 1e-12);
+      // On a box edge two coordinates sit on the box's bounds.
+      int on_bounds = 0;
+      for (int k = 0; k < 3; ++k) on_bounds += std::abs(p[k]) < 1e-12 || std::abs(p[k] - size[k]) < 1e-12;
+      EXPECT_GE(on_bounds, 2) << "node " << l.node;
+    }
+  }
+}
+
+TEST(RefineTets, DisplacedBoxKeepsGoodTets) {
   const Mesh m = test::displaced_box(8, 0.25, 11);
   ASSERT_GT(count_over(m, 2.0), 0u);
   const RefineResult r = refine_tets(m, nullptr, RefineOptions{});
-  EXPECT_TRUE(r.stats.target_met) << "bad after " << r.stats.bad_after << " slivers " << r.stats.slivers_after;
+  EXPECT_EQ(r.stats.bad_after, 0);
   EXPECT_EQ(count_over(r.mesh, 2.0), 0u);
   expect_invariants(m, r.mesh);
+  expect_survivors_in_order(m, r.mesh, r.stats.kept);
+  EXPECT_GT(r.stats.kept, static_cast<std::int64_t>(m.block(ElementType::Tetrahedron).size() * 3 / 4));
+  // Nodes of the input keep their index; boundary nodes keep their place.
+  for (Index v = 0; v < static_cast<Index>(m.node_count()); ++v) {
+    bool boundary = false;
+    for (int k = 0; k < 3; ++k) boundary = boundary || m.point(v)[k] == 0.0 || m.point(v)[k] == 8.0;
+    if (boundary)
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(r.mesh.point(v)[k], m.point(v)[k]);
+  }
+}
+
+TEST(RefineTets, RerunsAreIdentical) {
+  const Mesh m = test::displaced_box(6, 0.25, 5);
+  const RefineResult a = refine_tets(m, nullptr, RefineOptions{});
+  const RefineResult b = refine_tets(m, nullptr, RefineOptions{});
+  EXPECT_EQ(a.mesh.coords, b.mesh.coords);
+  EXPECT_EQ(a.mesh.block(ElementType::Tetrahedron).nodes, b.mesh.block(ElementType::Tetrahedron).nodes);
+  EXPECT_EQ(a.mesh.block(ElementType::Triangle).nodes, b.mesh.block(ElementType::Triangle).nodes);
+  EXPECT_EQ(medit_ascii_bytes(a.mesh, {}), medit_ascii_bytes(b.mesh, {}));
+}
+
+TEST(RefineTets, NoInsertOnlyFlips) {
+  const Mesh m = test::displaced_box(6, 0.25, 5);
+  RefineOptions o;
+  o.insert = false;
+  o.sliver = false;
+  const RefineResult r = refine_tets(m, nullptr, o);
+  EXPECT_EQ(r.stats.insertions(), 0);
+  EXPECT_EQ(r.mesh.node_count(), m.node_count());
+  EXPECT_EQ(r.mesh.coords, m.coords);
+  EXPECT_GT(r.stats.swap_flips.total(), 0);
+  expect_invariants(m, r.mesh);
+}
+
+TEST(RefineTets, GoodMeshIsUntouched) {
+  const Mesh m = test::tet_grid(4, 4, 4);
+  const RefineResult r = refine_tets(m, nullptr, RefineOptions{});
+  EXPECT_TRUE(r.stats.target_met);
+  EXPECT_EQ(r.stats.kept, static_cast<std::int64_t>(m.block(ElementType::Tetrahedron).size()));
+  EXPECT_EQ(r.mesh.block(ElementType::Tetrahedron).nodes, m.block(ElementType::Tetrahedron).nodes);
+  EXPECT_EQ(r.mesh.block(ElementType::Triangle).nodes, m.block(ElementType::Triangle).nodes);
+  EXPECT_EQ(r.mesh.block(ElementType::Edge).nodes, m.block(ElementType::Edge).nodes);
+}
+
+TEST(RefineTets, InvertedInputIsRejected) {
+  Mesh m = test::tet_grid(2, 2, 2);
+  std::swap(m.block(ElementType::Tetrahedron).nodes[0], m.block(ElementType::Tetrahedron).nodes[1]);
+  EXPECT_THROW(refine_tets(m, nullptr, RefineOptions{}), Error);
+}
+
+TEST(RefineTets, CylinderBoundaryStaysOnTheModel) {
+  Mesh m = read_mesh(std::string(PAM_TEST_DATA) + "/refine/cylinder-mesh.msh");
+  for (std::size_t v = 0; v < m.node_count(); ++v) m.coords[3 * v + 2] *= 2.0;  // the model is 2 high
+  const DesignModel design = DesignModel::load(std::string(PAM_TEST_DATA) + "/refine/cylinder-model.msh");
+  const MeshModel model(design);
+  RefineOptions o;
+  o.radius_edge = 1.4;
+  o.sliver = false;
+  const RefineResult r = refine_tets(m, &model, o);
+  ASSERT_GT(r.stats.insertions_face + r.stats.insertions_edge, 0);
+  EXPECT_EQ(count_not_positive(r.mesh), 0u);
+  test::expect_conforming_with_boundary(r.mesh);
+  // The model's triangles (size 0.08 on radius 1) are within h^2 / (8 R) of
+  // the true cylinder; projected nodes are on them.
+  const double chordal = 0.08 * 0.08 / 8.0 * 1.5;
+  int on_side = 0;
+  for (const NodeLineage& l : r.lineage) {
+    if (l.kind == InsertionKind::Interior) continue;
+    const double* p = r.mesh.point(l.node);
+    const double radius = std::hypot(p[0], p[1]);
+    const bool cap = std::abs(p[2]) < 1e-9 || std::abs(p[2] - 2.0) < 1e-9;
+    if (!cap) {
+      ++on_side;
+      EXPECT_NEAR(radius, 1.0, chordal) << "node " << l.node;
+      EXPECT_TRUE(l.projected);
+    }
+  }
+  EXPECT_GT(on_side, 0);
+  // The curved side moves the volume by at most the projection (well under 1%).
+  const auto before = region_volumes(m), after = region_volumes(r.mesh);
+  for (const auto& [ref, v] : before) EXPECT_NEAR(static_cast<double>(after.at(ref) / v), 1.0, 1e-2);
 }
 
 }  // namespace
