@@ -120,6 +120,9 @@ for n in ("inverted", "conformity", "boundary-faces-referenced", "boundary-ref-s
           "volumes-preserved", "kept-fraction", "nodes-on-model"):
     assert n in names, n
 assert all(c["passed"] for c in r["checks"])
+values = {c["check"]: c["value"] for c in r["checks"]}
+assert values["nodes-on-model"] == 0 and values["volumes-preserved"] == 0 and values["kept-fraction"] == 1, values
+assert values["inverted"] is None
 print(names)' "$OUT/report.json"
 }
 

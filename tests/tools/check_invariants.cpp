@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -46,15 +47,21 @@ struct CheckResult {
   std::string name;
   bool passed = true;
   std::string detail;  // why it failed, or what was measured
+  // The measured figure a tolerance applies to (largest relative volume
+  // change, kept fraction, largest node distance / model diagonal), NaN
+  // when the check has none. Tests derive tolerances from it.
+  double value = std::numeric_limits<double>::quiet_NaN();
 };
 
 class Checks {
  public:
   void pass(const std::string& name, const std::string& detail = "") { results_.push_back({name, true, detail}); }
   void fail(const std::string& name, const std::string& detail) { results_.push_back({name, false, detail}); }
-  void expect(bool ok, const std::string& name, const std::string& detail) {
-    results_.push_back({name, ok, detail});
+  // `why` is kept only when the check fails.
+  void expect(bool ok, const std::string& name, const std::string& why) {
+    results_.push_back({name, ok, ok ? std::string() : why});
   }
+  void set_value(double v) { results_.back().value = v; }
   const std::vector<CheckResult>& results() const { return results_; }
   std::size_t failures() const {
     return static_cast<std::size_t>(
@@ -337,6 +344,7 @@ void check_volumes(Checks& checks, const Mesh& out, const Mesh& ref, double rel_
     checks.pass("volumes-preserved", "largest relative change " + fmt(worst));
   else
     checks.fail("volumes-preserved", why + " (tolerance " + fmt(rel_tol) + ")");
+  checks.set_value(worst);
 }
 
 void check_kept_fraction(Checks& checks, const Mesh& out, const Mesh& ref, double minimum) {
@@ -359,7 +367,11 @@ void check_kept_fraction(Checks& checks, const Mesh& out, const Mesh& ref, doubl
   const double fraction = total ? static_cast<double>(kept) / static_cast<double>(total) : 1.0;
   const std::string detail = std::to_string(kept) + " of " + std::to_string(total) +
                              " reference elements kept (" + fmt(fraction) + ", minimum " + fmt(minimum) + ")";
-  checks.expect(fraction >= minimum, "kept-fraction", detail);
+  if (fraction >= minimum)
+    checks.pass("kept-fraction", detail);
+  else
+    checks.fail("kept-fraction", detail);
+  checks.set_value(fraction);
 }
 
 // Every node must lie on each model entity its mesh pieces name: a corner
@@ -412,6 +424,7 @@ void check_on_model(Checks& checks, const Mesh& out, const pam::MeshModel& model
   else
     checks.fail("nodes-on-model", std::to_string(off_nodes) + " nodes off their entities; first: " + first_off + "; " +
                                       measured);
+  checks.set_value(model.design().diagonal() > 0 ? worst / model.design().diagonal() : worst);
 }
 
 }  // namespace
@@ -489,7 +502,10 @@ int main(int argc, char** argv) {
       j["failures"] = checks.failures();
       nlohmann::ordered_json list = nlohmann::ordered_json::array();
       for (const CheckResult& r : checks.results())
-        list.push_back({{"check", r.name}, {"passed", r.passed}, {"detail", r.detail}});
+        list.push_back({{"check", r.name},
+                        {"passed", r.passed},
+                        {"detail", r.detail},
+                        {"value", std::isnan(r.value) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.value)}});
       j["checks"] = list;
       j["exit_code"] = exit_code;
       std::cout << j.dump(2) << "\n";
