@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <set>
+#include <tuple>
 
 #include "core/error.h"
 #include "io/mesh_io.h"
@@ -249,12 +250,14 @@ DesignModel DesignModel::from_mesh(Mesh geometry, const std::string& source, std
   }
 
   // ---- volumes ----
+  // Only a geometry mesh with volume elements needs the triangle lookup.
   std::map<std::array<Index, 3>, int> triangle_face;
-  for (auto& [id, tris] : m.face_triangles)
-    for (auto tri : tris) {
-      std::sort(tri.begin(), tri.end());
-      triangle_face[tri] = id;
-    }
+  if (!mesh.block(ElementType::Tetrahedron).empty() || !mesh.block(ElementType::Hexahedron).empty())
+    for (auto& [id, tris] : m.face_triangles)
+      for (auto tri : tris) {
+        std::sort(tri.begin(), tri.end());
+        triangle_face[tri] = id;
+      }
   static constexpr int kTetFaces[4][3] = {{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3}};
   static constexpr int kHexFaces[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4},
                                           {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
@@ -351,28 +354,39 @@ DesignModel DesignModel::from_mesh(Mesh geometry, const std::string& source, std
   // ---- orientation of each volume's boundary ----
   for (int v : m.ids[3]) {
     const std::vector<int>& faces = m.boundary[{3, v}];
-    std::map<std::pair<Index, Index>, std::vector<std::pair<int, int>>> directed;  // side -> (face pos, +1/-1)
+    // Every triangle side as (side, face position, direction), sorted so
+    // that the uses of one side are adjacent.
+    struct SideUse {
+      NodePair side;
+      int face;
+      int direction;
+      bool operator<(const SideUse& o) const { return std::tie(side, face, direction) < std::tie(o.side, o.face, o.direction); }
+    };
+    std::vector<SideUse> uses;
     for (std::size_t i = 0; i < faces.size(); ++i)
       for (auto& tri : m.face_triangles[faces[i]])
         for (int k = 0; k < 3; ++k) {
           Index a = tri[k], b = tri[(k + 1) % 3];
-          directed[sorted_pair(a, b)].push_back({static_cast<int>(i), a < b ? 1 : -1});
+          uses.push_back({sorted_pair(a, b), static_cast<int>(i), a < b ? 1 : -1});
         }
+    std::sort(uses.begin(), uses.end());
     // Two faces across a side are consistently oriented when they run the
     // side in opposite directions; propagate a sign from the first face.
     std::vector<std::vector<std::pair<int, int>>> links(faces.size());  // (other face, relation)
     std::set<std::pair<int, int>> linked;
-    for (auto& [side, uses] : directed)
-      for (std::size_t x = 0; x < uses.size(); ++x)
-        for (std::size_t y = x + 1; y < uses.size(); ++y) {
-          int fa = uses[x].first, fb = uses[y].first;
+    for (std::size_t lo = 0, hi = 0; lo < uses.size(); lo = hi) {
+      while (hi < uses.size() && uses[hi].side == uses[lo].side) ++hi;
+      for (std::size_t x = lo; x < hi; ++x)
+        for (std::size_t y = x + 1; y < hi; ++y) {
+          int fa = uses[x].face, fb = uses[y].face;
           if (fa == fb || linked.count({fa, fb})) continue;
           linked.insert({fa, fb});
           linked.insert({fb, fa});
-          int rel = uses[x].second == uses[y].second ? -1 : 1;
+          int rel = uses[x].direction == uses[y].direction ? -1 : 1;
           links[fa].push_back({fb, rel});
           links[fb].push_back({fa, rel});
         }
+    }
     std::vector<int> sign(faces.size(), 0);
     for (std::size_t s = 0; s < faces.size(); ++s) {
       if (sign[s]) continue;
