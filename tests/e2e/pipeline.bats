@@ -1,0 +1,222 @@
+#!/usr/bin/env bats
+# The whole pipeline (scripts/adapt over scripts/adapt.mk) on the paper's
+# examples: the exit status each one really gives, every stage's output held
+# to the invariants of ARCHITECTURE §5 by pam_check_invariants, the summary,
+# byte-identical reruns, and a parallel parameter sweep with make -j2.
+# Needs the example models: `make -C examples plate2d bracket lshape booster`.
+
+bats_require_minimum_version 1.5.0
+
+setup() {
+  : "${PAM_BIN:?set PAM_BIN to the folder holding the pam executables}"
+  TOP=$(cd "$BATS_TEST_DIRNAME/../.." && pwd)
+  CHECK="$PAM_BIN/pam_check_invariants"
+  PY=/usr/bin/python3
+}
+
+example_dir() { echo "$TOP/examples/$1/out"; }
+
+need_example() {
+  local ex
+  ex=$(example_dir "$1")
+  for f in mesh-old.mesh model-old.msh model-new.msh; do
+    [ -f "$ex/$f" ] || { echo "missing $ex/$f: run make -C examples $1" >&2; return 1; }
+  done
+}
+
+# adapt NAME OUT [MAKE_ARGS...]: the pipeline on example NAME into OUT, with
+# the example's .vt.json when it has one. Sets $status/$output as `run` does.
+adapt() {
+  local name=$1 out=$2 ex vt=()
+  shift 2
+  ex=$(example_dir "$name")
+  [ -f "$TOP/examples/$name/$name.vt.json" ] && vt=(--vt "$TOP/examples/$name/$name.vt.json")
+  run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$ex/mesh-old.mesh" \
+    --from "$ex/model-old.msh" --to "$ex/model-new.msh" "${vt[@]}" -o "$out" -- "$@"
+}
+
+json_value() {
+  "$PY" -c 'import json,sys; r=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))' "$1" "$2"
+}
+
+# geometry_tol NAME: the distance a node may be from its entity, relative
+# to the model's diagonal. The design model is a geometry mesh, a chordal
+# approximation of the CAD surfaces; reassign places nodes with the MSH
+# parametric coordinates, on the true surfaces, up to the chord's sag
+# (HGEO^2 / 8R) off the geometry mesh. The original mesh has the same offset
+# from its own model, so three times what it shows (and at least 1e-6)
+# separates that sag from a node really off its entity.
+geometry_tol() {
+  local ex vt=() own
+  ex=$(example_dir "$1")
+  [ -f "$TOP/examples/$1/$1.vt.json" ] && vt=(--vt "$TOP/examples/$1/$1.vt.json")
+  own=$("$CHECK" "$ex/mesh-old.mesh" --model "$ex/model-old.msh" "${vt[@]}" --json - 2>/dev/null |
+        "$PY" -c 'import json,sys; r=json.load(sys.stdin); print(max(3 * next(c["value"] for c in r["checks"] if c["check"] == "nodes-on-model"), 1e-6))')
+  echo "$own"
+}
+
+# check_stages NAME OUT: every stage output in OUT against §5.
+#   copied, smoothed: same connectivity as the old mesh, nodes on the new model;
+#   refined: refs kept, region volumes preserved, most elements kept, nodes on
+#   the model; its smoothed repair: same connectivity as the refined mesh;
+#   without refine the repair is the smoothed mesh itself; final = repaired.
+check_stages() {
+  local name=$1 out=$2 ex tol model
+  ex=$(example_dir "$name")
+  tol=$(geometry_tol "$name")
+  model=(--model "$ex/model-new.msh" --vt "$out/new.vt.json" --geometry-tol "$tol")
+  for stage in copied smoothed; do
+    run -0 "$CHECK" "$out/$stage.mesh" --reference "$ex/mesh-old.mesh" --same-connectivity "${model[@]}"
+  done
+  if [ -f "$out/refined.mesh" ]; then
+    # Boundary points inserted on curved faces are projected onto the
+    # geometry mesh, not onto the old chords: the volume moves by the sag
+    # over the split triangles, far below 1e-5 of a region.
+    run -0 "$CHECK" "$out/refined.mesh" --reference "$out/smoothed.mesh" --volumes-preserved 1e-5 \
+      --kept-fraction-min 0.5 "${model[@]}"
+    run -0 "$CHECK" "$out/repaired.mesh" --reference "$out/refined.mesh" --same-connectivity "${model[@]}"
+  else
+    cmp "$out/smoothed.mesh" "$out/repaired.mesh"
+  fi
+  cmp "$out/repaired.mesh" "$out/final.mesh"
+  run -0 "$CHECK" "$out/final.mesh" --reference "$ex/mesh-old.mesh" "${model[@]}"
+}
+
+# check_summary OUT STAGES...: summary.json lists exactly these stages, in order.
+check_summary() {
+  local out=$1
+  shift
+  run -0 "$PY" -c '
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["schema"] == "pam.adapt-summary/1", s["schema"]
+got = [x["stage"] for x in s["stages"]]
+assert got == sys.argv[2:], (got, sys.argv[2:])
+for x in s["stages"]:
+    assert x["report"]["schema"] == "pam.report/1", x["stage"]
+' "$out/summary.json" "$@"
+}
+
+# rerun_identical NAME OUT [MAKE_ARGS...]: a second run into the same folder
+# (the reports name their paths) gives byte-identical final.mesh and summary.json.
+rerun_identical() {
+  local name=$1 out=$2
+  shift 2
+  mkdir -p "$BATS_TEST_TMPDIR/first"
+  cp "$out/final.mesh" "$out/summary.json" "$BATS_TEST_TMPDIR/first/"
+  rm -rf "$out"
+  adapt "$name" "$out" "$@"
+  cmp "$BATS_TEST_TMPDIR/first/final.mesh" "$out/final.mesh"
+  cmp "$BATS_TEST_TMPDIR/first/summary.json" "$out/summary.json"
+}
+
+@test "plate2d: the smoothed copy meets the gate, every stage keeps the invariants, reruns are identical" {
+  need_example plate2d
+  out="$BATS_TEST_TMPDIR/plate2d"
+  adapt plate2d "$out"
+  [ "$status" -eq 0 ]
+  [ "$(cat "$out/gate.status")" = 0 ]
+  [ "$(json_value "$out/summary.json" 'r["final_gate_passed"]')" = True ]
+  check_stages plate2d "$out"
+  check_summary "$out" vtcopy reassign smooth gate final-gate
+  rerun_identical plate2d "$out"
+  [ "$status" -eq 0 ]
+}
+
+@test "bracket: the smoothed copy meets the gate, every stage keeps the invariants, reruns are identical" {
+  need_example bracket
+  out="$BATS_TEST_TMPDIR/bracket"
+  adapt bracket "$out"
+  [ "$status" -eq 0 ]
+  [ "$(cat "$out/gate.status")" = 0 ]
+  [ "$(json_value "$out/summary.json" 'r["final_gate_passed"]')" = True ]
+  check_stages bracket "$out"
+  check_summary "$out" vtcopy reassign smooth gate final-gate
+  rerun_identical bracket "$out"
+  [ "$status" -eq 0 ]
+}
+
+@test "lshape: the smoothed hexes meet the hex gate (no hexsheet needed), invariants, identical reruns" {
+  # The stretched leg's hexes, once smoothed, keep a scaled Jacobian above the
+  # 0.2 floor, so the pipeline never reaches the missing hexsheet stage.
+  need_example lshape
+  out="$BATS_TEST_TMPDIR/lshape"
+  adapt lshape "$out"
+  [ "$status" -eq 0 ]
+  [ "$(cat "$out/gate.status")" = 0 ]
+  [ "$(json_value "$out/gate.json" '[q["expr"] for q in r["requirements"]]')" = "['inverted==0', 'scaled_jacobian>=0.2']" ]
+  [ ! -e "$out/refined.mesh" ]
+  check_stages lshape "$out"
+  check_summary "$out" vtcopy reassign smooth gate final-gate
+  rerun_identical lshape "$out"
+  [ "$status" -eq 0 ]
+}
+
+@test "lshape with a hex gate it cannot meet stops at the missing hexsheet stage, leaving no final mesh" {
+  # A scaled-Jacobian floor of 0.99 fails the gate on purpose. The recipe for
+  # repaired.mesh exits 1 naming hexsheet; make reports that as its own
+  # status 2, which scripts/adapt passes on (it execs make).
+  need_example lshape
+  out="$BATS_TEST_TMPDIR/lshape-strict"
+  adapt lshape "$out" SCALED_JACOBIAN=0.99
+  [ "$status" -eq 2 ]
+  [[ "$stderr" == *"adapt: the hexahedral mesh fails the gate"*"needs the whisker-sheet stage (hexsheet, paper §5.2), which pam does not have yet"* ]]
+  [ "$(cat "$out/gate.status")" = 1 ]
+  [ ! -e "$out/repaired.mesh" ]
+  [ ! -e "$out/final.mesh" ]
+  [ ! -e "$out/summary.json" ]
+  # What it did write still keeps the invariants.
+  ex=$(example_dir lshape)
+  run -0 "$CHECK" "$out/smoothed.mesh" --reference "$ex/mesh-old.mesh" --same-connectivity \
+    --model "$ex/model-new.msh" --vt "$out/new.vt.json" --geometry-tol "$(geometry_tol lshape)"
+}
+
+@test "booster: refine repairs the stretched slab to the gate, every stage keeps the invariants, reruns are identical" {
+  # About 25 s per run on this machine (2 cores).
+  need_example booster
+  out="$BATS_TEST_TMPDIR/booster"
+  adapt booster "$out"
+  # The smoothed copy fails the radius-edge bound, so refine runs.
+  [ "$(cat "$out/gate.status")" = 1 ]
+  [ -f "$out/refined.mesh" ]
+  check_stages booster "$out"
+  check_summary "$out" vtcopy reassign smooth gate refine smooth-after-refine final-gate
+  [ "$(json_value "$out/final-gate.json" 'r["status"]')" = ok ] || {
+    echo "final gate: $(json_value "$out/final-gate.json" '[(q["expr"], q["failing"], q["worst"]) for q in r["requirements"]]')" >&2
+    false
+  }
+  [ "$status" -eq 0 ]
+  rerun_identical booster "$out"
+  [ "$status" -eq 0 ]
+}
+
+@test "a make -j2 sweep over booster's s125 and s200 models gives each run's own results" {
+  need_example booster
+  ex=$(example_dir booster)
+  for s in s125 s200; do [ -f "$ex/model-$s.msh" ]; done
+  sweep="$BATS_TEST_TMPDIR/sweep"
+  mkdir -p "$sweep"
+  # One adapt.mk run per parameter set, as ARCHITECTURE §6 describes; the
+  # targets are the summaries, so a set whose final gate fails still
+  # completes and says so in its final.status.
+  cat > "$sweep/Makefile" <<EOF
+SETS := s125 s200
+all: \$(foreach s,\$(SETS),$sweep/\$(s)/summary.json)
+$sweep/%/summary.json:
+	\$(MAKE) --no-print-directory -f $TOP/scripts/adapt.mk BIN=$PAM_BIN OUT=$sweep/\$* \\
+	  OLD_MESH=$ex/mesh-old.mesh OLD_MODEL=$ex/model-old.msh NEW_MODEL=$ex/model-\$*.msh \$@
+EOF
+  run -0 make --no-print-directory -j2 -C "$sweep"
+  for s in s125 s200; do
+    [ -f "$sweep/$s/final.mesh" ]
+    [[ "$(cat "$sweep/$s/final.status")" =~ ^[01]$ ]]
+    run -0 "$CHECK" "$sweep/$s/final.mesh" --reference "$ex/mesh-old.mesh" \
+      --model "$ex/model-$s.msh" --vt "$sweep/$s/new.vt.json" --geometry-tol "$(geometry_tol booster)"
+  done
+  # The parallel run is the sequential one: s125 alone gives the same mesh.
+  run -0 make --no-print-directory -f "$TOP/scripts/adapt.mk" BIN="$PAM_BIN" OUT="$BATS_TEST_TMPDIR/alone" \
+    OLD_MESH="$ex/mesh-old.mesh" OLD_MODEL="$ex/model-old.msh" NEW_MODEL="$ex/model-s125.msh" \
+    "$BATS_TEST_TMPDIR/alone/summary.json"
+  cmp "$sweep/s125/final.mesh" "$BATS_TEST_TMPDIR/alone/final.mesh"
+  run -1 cmp -s "$sweep/s125/final.mesh" "$sweep/s200/final.mesh"
+}
