@@ -321,7 +321,6 @@ TriangleRefineResult refine_triangles(const Mesh& mesh, const MeshModel* model, 
   const std::map<Ref, double> area0 = face_areas(c);
 
   TriangleRefiner refiner(c, original, model, o, out);
-  if (o.swap) st.swap_flips = refiner.swap_all();
   auto count = [&](std::int64_t* bad, std::int64_t* oversized) {
     *bad = 0;
     *oversized = 0;
@@ -334,6 +333,12 @@ TriangleRefineResult refine_triangles(const Mesh& mesh, const MeshModel* model, 
     }
   };
   count(&st.bad_before, &st.oversized_before);
+  // A mesh that already meets the target is left exactly as it is: the
+  // flips of step 1 serve the refinement, not a mesh with nothing to repair.
+  if (o.swap && (st.bad_before > 0 || st.oversized_before > 0)) {
+    st.swap_flips = refiner.swap_all();
+    count(&st.bad_before, &st.oversized_before);
+  }
   if (o.insert) refiner.run();
   count(&st.bad_after, &st.oversized_after);
 

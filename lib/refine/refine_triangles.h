@@ -12,7 +12,8 @@
 //      followed by flips; Ruppert's rule: a circumcentre that falls beyond a
 //      constrained edge or inside one's diametral circle splits that edge at
 //      its midpoint instead, the new node placed on the model edge.
-// Triangles are taken worst first, ties by lower index. Untouched triangles
+// A mesh with no triangle over the bound (or the size) is returned as it
+// is, without flips. Triangles are taken worst first, ties by lower index. Untouched triangles
 // keep their node ids and come out first in their input order; new nodes
 // are appended.
 

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "geom/predicates.h"
 #include "quality/simplex_metrics.h"
+#include "refine/refine_report.h"
 
 namespace pam::refine {
 
@@ -209,6 +210,43 @@ TetgenResult refine_with_tetgen(const Mesh& mesh, const TetgenOptions& o) {
   st.inverted_after = q1.not_positive;
   st.target_met = q1.bad == 0 && q1.not_positive == 0;
   return result;
+}
+
+nlohmann::ordered_json tetgen_report(const std::string& input, const std::string& output, int exit_code,
+                                     const Mesh& before, const TetgenResult& result, const TetgenOptions& options) {
+  using Json = nlohmann::ordered_json;
+  const TetgenStats& s = result.stats;
+  Json j;
+  j["schema"] = "pam.report/1";
+  j["tool"] = "refine";
+  j["input"] = input;
+  j["output"] = output;
+  j["status"] = s.target_met ? "target met" : "target not met";
+  j["exit_code"] = exit_code;
+  j["engine"] = "tetgen";
+  j["options"] = Json{{"radius_edge", options.radius_edge}, {"min_dihedral", options.min_dihedral},
+                      {"keep_boundary", options.keep_boundary}, {"switches", s.switches}};
+  j["tets"] = Json{{"before", s.tets_before},
+                   {"after", s.tets_after},
+                   {"kept", s.kept},
+                   {"kept_fraction", s.tets_before ? static_cast<double>(s.kept) / static_cast<double>(s.tets_before) : 1.0}};
+  j["triangles"] = Json{{"before", s.triangles_before}, {"after", s.triangles_after}};
+  j["nodes"] = Json{{"before", s.nodes_before}, {"after", s.nodes_after}, {"inserted", s.inserted}};
+  j["bad"] = Json{{"radius_edge_before", s.bad_before}, {"radius_edge_after", s.bad_after}};
+  j["quality"] = Json{{"before", Json{{"worst_radius_edge", s.worst_radius_edge_before}, {"min_dihedral", s.min_dihedral_before}}},
+                      {"after", Json{{"worst_radius_edge", s.worst_radius_edge_after},
+                                     {"min_dihedral", s.min_dihedral_after},
+                                     {"inverted", s.inverted_after}}}};
+  Json vols = Json::array();
+  double worst = 0;
+  for (const RegionVolume& v : region_volumes(before, result.mesh)) {
+    vols.push_back(Json{{"ref", v.ref}, {"before", v.before}, {"after", v.after}, {"relative_change", v.relative_change()}});
+    worst = std::max(worst, std::abs(v.relative_change()));
+  }
+  j["volumes"] = vols;
+  j["max_relative_volume_change"] = worst;
+  j["target_met"] = s.target_met;
+  return j;
 }
 
 }  // namespace pam::refine

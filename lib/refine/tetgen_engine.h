@@ -10,6 +10,7 @@
 // discrete boundary, exact for polyhedral models only.
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "mesh/mesh.h"
@@ -46,5 +47,11 @@ struct TetgenResult {
 // rejects the input (its error code in the message); Internal when TetGen
 // reports an internal error.
 TetgenResult refine_with_tetgen(const Mesh& mesh, const TetgenOptions& options);
+
+// The refine tool's report ("pam.report/1", engine "tetgen") for a run:
+// TetGen's switches, the points it inserted, tets kept, the quality before
+// and after, and the volume of each region before and after.
+nlohmann::ordered_json tetgen_report(const std::string& input, const std::string& output, int exit_code,
+                                     const Mesh& before, const TetgenResult& result, const TetgenOptions& options);
 
 }  // namespace pam::refine

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/tool.h"
+#include "engines.h"
 #include "core/error.h"
 #include "core/file_bytes.h"
 #include "io/mesh_io.h"
@@ -34,7 +35,8 @@ int main(int argc, char** argv) {
                "split instead when encroached, new boundary nodes projected onto the model), sliver removal.\n"
                "  refine -i MESH [--model MODEL [--vt VT.json]] -o OUT [--radius-edge B] [--min-dihedral D]\n"
                "         [--size H] [--no-swap] [--no-insert] [--no-sliver] [--max-insertions N]\n"
-               "         [--lineage FILE] [--json REPORT|-]\n"
+               "         [--lineage FILE] [--json REPORT|-] [--engine pam|tetgen]\n"
+               "Triangle meshes (2D, or surfaces: each face in its own geometry) go to the triangle engine.\n"
                "Exit 0: target met; 1: not met (output written and valid); 3: bad input."};
   pam::cli::CommonOptions o;
   pam::cli::add_common_flags(app, o, {.output = true, .model = true, .many_inputs = false, .input_required = true});
@@ -55,6 +57,10 @@ int main(int argc, char** argv) {
   app.add_flag("--no-sliver", no_sliver, "skip sliver removal (step 4)");
   app.add_option("--max-insertions", ro.max_insertions,
                  "insertion budget (default: 10 x the bad tets after step 1 + 1000)");
+  std::string engine = "pam";
+  app.add_option("--engine", engine, "pam, or tetgen: TetGen 1.5's -r -q on the same tet mesh, for comparison")
+      ->check(CLI::IsMember({"pam", "tetgen"}))
+      ->capture_default_str();
   app.add_option("--lineage", lineage_path, "write, per new node, the input tet/face/edge and barycentrics (JSON)");
 
   return pam::cli::run("refine", app, argc, argv, o, [&]() -> int {
@@ -90,10 +96,14 @@ int main(int argc, char** argv) {
         model = std::make_unique<pam::MeshModel>(*design, pam::read_virtual_topology(vt_path), vt_path);
     }
 
-    // Dispatch on what the mesh holds: tetrahedra go to the tet engine.
+    // Dispatch on what the mesh holds: tetrahedra go to the tet engine,
+    // triangle-only meshes to the triangle engine.
+    const pam::refine::EngineRun run{o, log, mesh, model.get(), lineage_path};
+    if (engine == "tetgen") return pam::refine::run_tetgen_engine(run, ro);
+    if (mesh.block(pam::ElementType::Tetrahedron).empty() && !mesh.block(pam::ElementType::Triangle).empty())
+      return pam::refine::run_triangle_engine(run, ro);
     if (mesh.block(pam::ElementType::Tetrahedron).empty())
-      pam::throw_bad_input("cannot refine", o.input(), 0,
-                           "no tetrahedra; this build refines tetrahedral meshes (triangle meshes are not handled)");
+      pam::throw_bad_input("cannot refine", o.input(), 0, "no tetrahedra or triangles to refine");
     pam::refine::RefineResult result;
     try {
       log.progress("refining " + o.input());

@@ -200,6 +200,17 @@ TEST(RefineTriangles, NoInsertOnlyFlipsAndNoSwapLeavesAGoodMeshAlone) {
   EXPECT_EQ(g.stats.bad_input, 0);
   EXPECT_EQ(g.stats.kept, static_cast<std::int64_t>(good.block(ElementType::Triangle).size()));
   EXPECT_EQ(g.mesh.block(ElementType::Triangle).nodes, good.block(ElementType::Triangle).nodes);
+
+  // With flips on, a mesh with nothing over the bound is not flipped either,
+  // even where a flip would be Delaunay (the sheared grid under a loose bound).
+  Mesh sheared = triangle_grid(4, 4);
+  for (std::size_t v = 0; v < sheared.node_count(); ++v) sheared.coords[3 * v] += 0.3 * sheared.coords[3 * v + 1];
+  RefineTriangleOptions loose_swap;
+  loose_swap.radius_edge = 3.0;
+  const TriangleRefineResult k = refine_triangles(sheared, nullptr, loose_swap);
+  EXPECT_EQ(k.stats.bad_input, 0);
+  EXPECT_EQ(k.stats.swap_flips, 0);
+  EXPECT_EQ(k.mesh.block(ElementType::Triangle).nodes, sheared.block(ElementType::Triangle).nodes);
 }
 
 TEST(RefineTriangles, SizingSplitsLongTriangles) {

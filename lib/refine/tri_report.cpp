@@ -1,0 +1,102 @@
+#include "refine/tri_report.h"
+
+#include <cmath>
+
+#include "quality/mesh_quality.h"
+
+namespace pam::refine {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json triangle_quality_summary(const Mesh& m) {
+  QualityOptions qo;
+  qo.metrics = {Metric::RadiusEdge, Metric::MinAngle, Metric::MaxAngle};
+  const MeshQuality q = mesh_quality(m, qo);
+  const TypeQuality& tq = q.of(ElementType::Triangle);
+  Json j;
+  j["count"] = tq.count;
+  j["inverted"] = tq.inverted;
+  j["degenerate"] = tq.degenerate;
+  for (Metric metric : qo.metrics) {
+    const std::vector<double>* v = tq.find(metric);
+    if (!v) continue;
+    const Stats s = stats(*v);
+    j[metric_name(metric)] = Json{{"min", s.min}, {"max", s.max}, {"mean", s.mean}, {"median", s.median}};
+  }
+  return j;
+}
+
+}  // namespace
+
+Json triangle_refine_report(const TriangleReportInput& in) {
+  const TriangleRefineStats& s = in.result->stats;
+  const RefineTriangleOptions& o = *in.options;
+  const Mesh& after = in.result->mesh;
+  Json j;
+  j["schema"] = "pam.report/1";
+  j["tool"] = "refine";
+  j["input"] = in.input;
+  j["output"] = in.output;
+  j["model"] = in.model;
+  j["status"] = s.target_met ? "target met" : "target not met";
+  j["exit_code"] = in.exit_code;
+  j["engine"] = "pam";
+  j["mesh"] = s.planar ? "planar" : "surface";
+  j["options"] = Json{{"radius_edge", o.radius_edge}, {"size", o.size},     {"swap", o.swap},
+                      {"insert", o.insert},           {"max_insertions", s.max_insertions},
+                      {"fold_angle", o.fold_angle}};
+  j["triangles"] = Json{{"before", s.triangles_before},
+                        {"after", s.triangles_after},
+                        {"kept", s.kept},
+                        {"created", s.created},
+                        {"removed", s.removed},
+                        {"kept_fraction", s.triangles_before ? static_cast<double>(s.kept) / static_cast<double>(s.triangles_before) : 1.0}};
+  j["nodes"] = Json{{"before", s.nodes_before}, {"after", s.nodes_after}, {"inserted", s.nodes_after - s.nodes_before}};
+  j["insertions"] = Json{{"interior", s.insertions_interior},
+                         {"boundary_edge", s.insertions_edge},
+                         {"total", s.insertions()},
+                         {"rejected", s.rejected},
+                         {"skipped_short_edges", s.skipped_short_edges}};
+  j["flips"] = Json{{"swap", s.swap_flips}, {"repair", s.repair_flips}};
+  j["bad"] = Json{{"radius_edge_input", s.bad_input},
+                  {"radius_edge_before", s.bad_before},
+                  {"radius_edge_after", s.bad_after},
+                  {"oversized_before", s.oversized_before},
+                  {"oversized_after", s.oversized_after}};
+  j["quality"] = Json{{"before", triangle_quality_summary(*in.before)}, {"after", triangle_quality_summary(after)}};
+  Json areas = Json::array();
+  for (const FaceAreaChange& f : s.faces)
+    areas.push_back(Json{{"ref", f.ref}, {"before", f.before}, {"after", f.after}, {"relative_change", f.relative_change()}});
+  j["areas"] = areas;
+  j["max_relative_area_change"] = s.max_relative_area_change;
+  j["max_projection_distance"] = s.max_projection;
+  j["target_met"] = s.target_met;
+  return j;
+}
+
+Json triangle_lineage_json(const TriangleRefineResult& r, Index input_nodes) {
+  Json j;
+  j["schema"] = "pam.refine-lineage/1";
+  j["input_nodes"] = input_nodes;
+  Json nodes = Json::array();
+  for (const NodeLineage& l : r.lineage) {
+    Json n;
+    n["node"] = l.node;
+    n["kind"] = insertion_kind_name(l.kind);
+    n["entity"] = l.entity;
+    n["triangle"] = l.triangle;
+    n["triangle_barycentric"] = l.triangle_barycentric;
+    if (l.kind == InsertionKind::BoundaryEdge) {
+      n["edge"] = l.edge;
+      n["edge_parameter"] = l.edge_parameter;
+    }
+    n["projected"] = l.projected;
+    nodes.push_back(n);
+  }
+  j["nodes"] = nodes;
+  return j;
+}
+
+}  // namespace pam::refine

@@ -1,0 +1,102 @@
+#include "engines.h"
+
+#include <cstdio>
+
+#include "core/error.h"
+#include "core/file_bytes.h"
+#include "io/mesh_io.h"
+#include "refine/refine_triangles.h"
+#include "refine/tetgen_engine.h"
+#include "refine/tri_report.h"
+
+namespace pam::refine {
+
+namespace {
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+// Library errors name no file; the input is the file they are about.
+template <class F>
+auto naming_input(const std::string& input, F&& f) {
+  try {
+    return f();
+  } catch (const Error& e) {
+    if (e.path().empty() && e.kind() == ErrorKind::BadInput) throw Error(e.kind(), "cannot refine", input, 0, e.why());
+    throw;
+  }
+}
+
+void write_output(const EngineRun& run, const Mesh& mesh) {
+  WriteOptions w;
+  w.format = run.options.format;
+  write_mesh(mesh, run.options.output, w);
+}
+
+}  // namespace
+
+int run_triangle_engine(const EngineRun& run, const RefineOptions& ro) {
+  RefineTriangleOptions to;
+  to.radius_edge = ro.radius_edge;
+  to.size = ro.size;
+  to.swap = ro.swap;
+  to.insert = ro.insert;
+  to.max_insertions = ro.max_insertions;
+  to.min_split_fraction = ro.min_split_fraction;
+  const std::string& input = run.options.input();
+  run.log.progress("refining the triangles of " + input);
+  const TriangleRefineResult r = naming_input(input, [&] { return refine_triangles(run.mesh, run.model, to); });
+  const TriangleRefineStats& s = r.stats;
+  const int exit_code = s.target_met ? cli::kDone : cli::kCheckFailed;
+  write_output(run, r.mesh);
+  if (!run.lineage_path.empty())
+    write_file_atomically(run.lineage_path,
+                          triangle_lineage_json(r, static_cast<Index>(run.mesh.node_count())).dump(2) + "\n");
+  if (!run.options.json.empty()) {
+    TriangleReportInput ri{input, run.options.output, run.options.model, exit_code, &run.mesh, &r, &to};
+    write_file_atomically(run.options.json, triangle_refine_report(ri).dump(2) + "\n");
+  }
+  run.log.info(input + ": " + (s.planar ? "planar" : "surface") + " triangles: " + std::to_string(s.bad_input) +
+               " over radius-edge " + fmt(to.radius_edge) + " (" + std::to_string(s.bad_before) + " after flips), " +
+               std::to_string(s.insertions()) + " insertions (" + std::to_string(s.insertions_interior) +
+               " interior, " + std::to_string(s.insertions_edge) + " boundary edge), " +
+               std::to_string(s.bad_after) + " over after; " + std::to_string(s.kept) + " of " +
+               std::to_string(s.triangles_before) + " triangles kept");
+  if (!s.target_met)
+    run.log.warn("target not met: " + std::to_string(s.bad_after) + " triangles over radius-edge " +
+                 fmt(to.radius_edge) +
+                 (to.size > 0 ? ", " + std::to_string(s.oversized_after) + " over 1.5 H" : std::string()));
+  return exit_code;
+}
+
+int run_tetgen_engine(const EngineRun& run, const RefineOptions& ro) {
+  TetgenOptions tg;
+  tg.radius_edge = ro.radius_edge;
+  tg.min_dihedral = ro.sliver ? ro.min_dihedral : 0;
+  const std::string& input = run.options.input();
+  if (!run.lineage_path.empty()) run.log.warn("--lineage is not written by --engine tetgen (TetGen gives no lineage)");
+  if (run.model) run.log.warn("--engine tetgen ignores --model: its boundary points stay on the discrete boundary");
+  if (ro.size > 0 || !ro.insert || !ro.swap)
+    run.log.warn("--engine tetgen ignores --size, --no-insert and --no-swap");
+  run.log.progress("running tetgen -" + std::string("r") + " on " + input);
+  const TetgenResult r = naming_input(input, [&] { return refine_with_tetgen(run.mesh, tg); });
+  const TetgenStats& s = r.stats;
+  const int exit_code = s.target_met ? cli::kDone : cli::kCheckFailed;
+  write_output(run, r.mesh);
+  if (!run.options.json.empty())
+    write_file_atomically(run.options.json,
+                          tetgen_report(input, run.options.output, exit_code, run.mesh, r, tg).dump(2) + "\n");
+  run.log.info(input + ": tetgen -" + s.switches + ": " + std::to_string(s.bad_before) + " tets over radius-edge " +
+               fmt(tg.radius_edge) + ", " + std::to_string(s.inserted) + " points inserted, " +
+               std::to_string(s.bad_after) + " over after; " + std::to_string(s.kept) + " of " +
+               std::to_string(s.tets_before) + " tets kept");
+  if (!s.target_met)
+    run.log.warn("target not met: " + std::to_string(s.bad_after) + " tets over radius-edge " + fmt(tg.radius_edge) +
+                 (s.inverted_after ? ", " + std::to_string(s.inverted_after) + " inverted" : std::string()));
+  return exit_code;
+}
+
+}  // namespace pam::refine
