@@ -88,6 +88,10 @@ $(OUT)/gate.status: $(OUT)/smoothed.mesh
 # ---- §5: connectivity repair, only where the gate failed ----
 # Later stages slot in here: coarsening (§5.1.3) where elements shrank, and
 # whisker-sheet removal/split (§5.2.2) for hexahedral meshes.
+# After refine the mesh is smoothed again; smoothing optimises the mean ratio
+# and may push a refined tet back over the radius-edge bound, so its result
+# is kept only when it still passes the gate (refined-smoothed.status);
+# otherwise the refined mesh goes on as it is.
 $(OUT)/repaired.mesh: $(OUT)/smoothed.mesh $(OUT)/gate.status
 	@if [ "$$(cat $(OUT)/gate.status)" = 0 ]; then \
 	   cp $< $@; \
@@ -99,9 +103,14 @@ $(OUT)/repaired.mesh: $(OUT)/smoothed.mesh $(OUT)/gate.status
 	   $(BIN)/refine $(QUIET) -i $< --model $(NEW_MODEL) --vt $(OUT)/new.vt.json \
 	     --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REFINE_FLAGS) \
 	     -o $(OUT)/refined.mesh --json $(OUT)/refine.json --lineage $(OUT)/refine-lineage.json \
-	     || [ $$? -eq 1 ]; \
+	     || { rc=$$?; [ $$rc -eq 1 ] || exit $$rc; }; \
 	   $(BIN)/smooth $(QUIET) -i $(OUT)/refined.mesh --model $(NEW_MODEL) --vt $(OUT)/new.vt.json \
-	     $(SMOOTH_FLAGS) -o $@ --json $(OUT)/smooth-after-refine.json; \
+	     $(SMOOTH_FLAGS) -o $(OUT)/refined-smoothed.mesh --json $(OUT)/smooth-after-refine.json || exit $$?; \
+	   gate='$(SIMPLEX_GATE)'; \
+	   eval $(BIN)/quality $(QUIET) -i $(OUT)/refined-smoothed.mesh --json $(OUT)/refined-smoothed-gate.json $$gate; rc=$$?; \
+	   if [ $$rc -gt 1 ]; then exit $$rc; fi; echo $$rc > $(OUT)/refined-smoothed.status; \
+	   if [ $$rc = 0 ]; then cp $(OUT)/refined-smoothed.mesh $@; \
+	   else echo "adapt: smoothing after refine broke the gate; keeping the refined mesh" >&2; cp $(OUT)/refined.mesh $@; fi; \
 	 fi
 
 # ---- the final gate; the mesh is kept whatever it says ----
