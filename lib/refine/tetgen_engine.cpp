@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <vector>
@@ -27,15 +28,23 @@ T* copy_array(const std::vector<T>& v) {
   return p;
 }
 
+// The shortest decimal that reads back as v (1.6, not 1.6000000000000001).
+std::string shortest(double v) {
+  char buf[40];
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
 std::string format_switches(const TetgenOptions& o) {
-  // r: refine the given tets; q: quality bound; Q: quiet (the library never
-  // prints); A: carry region attributes; Y on request: keep boundary faces.
-  char q[64];
-  if (o.min_dihedral > 0)
-    std::snprintf(q, sizeof q, "q%.17g/%.17g", o.radius_edge, o.min_dihedral);
-  else
-    std::snprintf(q, sizeof q, "q%.17g", o.radius_edge);
-  std::string s = std::string("r") + q + "AQ";
+  // r: refine the given tets; q: quality bound (radius-edge, and minimum
+  // dihedral angle when given); A: carry region attributes; Q: quiet (the
+  // library never prints); Y on request: keep boundary faces.
+  std::string s = "rq" + shortest(o.radius_edge);
+  if (o.min_dihedral > 0) s += "/" + shortest(o.min_dihedral);
+  s += "AQ";
   if (o.keep_boundary) s += "Y";
   s += o.extra_switches;
   return s;
