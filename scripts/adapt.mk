@@ -71,7 +71,7 @@ $(OUT)/new.vt.json $(OUT)/map.json &: $(OLD_MODEL) $(NEW_MODEL) $(OLD_VT) | $(OU
 $(OUT)/copied.mesh: $(OLD_MESH) $(OUT)/map.json $(OUT)/new.vt.json
 	$(BIN)/reassign $(QUIET) -i $(OLD_MESH) --from $(OLD_MODEL) --to $(NEW_MODEL) \
 	  --map $(OUT)/map.json --vt $(OUT)/new.vt.json -o $@ --json $(OUT)/reassign.json \
-	  || [ $$? -eq 1 ]
+	  || { rc=$$?; [ $$rc -eq 1 ] || exit $$rc; }
 
 # ---- §4.2: smoothing ----
 $(OUT)/smoothed.mesh: $(OUT)/copied.mesh
