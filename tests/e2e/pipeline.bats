@@ -58,7 +58,8 @@ geometry_tol() {
 # check_stages NAME OUT: every stage output in OUT against §5.
 #   copied, smoothed: same connectivity as the old mesh, nodes on the new model;
 #   refined: refs kept, region volumes preserved, most elements kept, nodes on
-#   the model; its smoothed repair: same connectivity as the refined mesh;
+#   the model; refined-smoothed: same connectivity as the refined mesh, and
+#   the repair is whichever of the two the pipeline kept;
 #   without refine the repair is the smoothed mesh itself; final = repaired.
 check_stages() {
   local name=$1 out=$2 ex tol model
@@ -74,7 +75,13 @@ check_stages() {
     # over the split triangles, far below 1e-5 of a region.
     run -0 "$CHECK" "$out/refined.mesh" --reference "$out/smoothed.mesh" --volumes-preserved 1e-5 \
       --kept-fraction-min 0.5 "${model[@]}"
-    run -0 "$CHECK" "$out/repaired.mesh" --reference "$out/refined.mesh" --same-connectivity "${model[@]}"
+    # Smoothing after refine is kept only while the gate holds.
+    run -0 "$CHECK" "$out/refined-smoothed.mesh" --reference "$out/refined.mesh" --same-connectivity "${model[@]}"
+    if [ "$(cat "$out/refined-smoothed.status")" = 0 ]; then
+      cmp "$out/refined-smoothed.mesh" "$out/repaired.mesh"
+    else
+      cmp "$out/refined.mesh" "$out/repaired.mesh"
+    fi
   else
     cmp "$out/smoothed.mesh" "$out/repaired.mesh"
   fi
@@ -176,18 +183,23 @@ rerun_identical() {
   need_example booster
   out="$BATS_TEST_TMPDIR/booster"
   adapt booster "$out"
+  first_status=$status
   # The smoothed copy fails the radius-edge bound, so refine runs.
   [ "$(cat "$out/gate.status")" = 1 ]
   [ -f "$out/refined.mesh" ]
   check_stages booster "$out"
-  check_summary "$out" vtcopy reassign smooth gate refine smooth-after-refine final-gate
+  check_summary "$out" vtcopy reassign smooth gate refine smooth-after-refine refined-smoothed-gate final-gate
+  # refine itself meets the pipeline's simplex gate (same metric definitions).
+  run -0 "$PAM_BIN/quality" -q -i "$out/refined.mesh" --require "inverted==0" --require "radius_edge<=2.5" \
+    --require "min_dihedral>=5"
+  rerun_identical booster "$out"
+  [ "$status" -eq "$first_status" ]
+  # The contract: the repaired mesh (refined, then smoothed) meets the gate.
   [ "$(json_value "$out/final-gate.json" 'r["status"]')" = ok ] || {
     echo "final gate: $(json_value "$out/final-gate.json" '[(q["expr"], q["failing"], q["worst"]) for q in r["requirements"]]')" >&2
     false
   }
-  [ "$status" -eq 0 ]
-  rerun_identical booster "$out"
-  [ "$status" -eq 0 ]
+  [ "$first_status" -eq 0 ]
 }
 
 @test "a make -j2 sweep over booster's s125 and s200 models gives each run's own results" {
