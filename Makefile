@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS  ?= 2
 BIN   := $(abspath $(BUILD))/bin
 
-.PHONY: all setup build test unit e2e demo bench clean
+.PHONY: all setup build test unit e2e examples demo bench clean
 
 all: build
 
@@ -18,7 +18,12 @@ build: setup
 unit: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
-e2e: build
+# The end-to-end tests run the tools on the example models; build them first
+# (with PAM_BIN set, each example also gets its original mesh's quality report).
+examples: build
+	@PAM_BIN=$(BIN) $(MAKE) --no-print-directory -C examples all
+
+e2e: build examples
 	PAM_BIN=$(BIN) bats --jobs 1 tests/e2e
 
 test: unit e2e

@@ -50,11 +50,20 @@ HEX_GATE     := --require "inverted==0" --require "scaled_jacobian>=$(SCALED_JAC
 
 VT_FLAG := $(if $(OLD_VT),--vt $(OLD_VT))
 
+# Make exits 2 whenever a recipe fails, whatever the tool said. The stage that
+# fails records the status it means (ARCHITECTURE §4: 1 a check failed, 3 bad
+# input, 4 internal) in OUT/exit.status; scripts/adapt exits with it.
+OR_FAIL        = || { rc=$$?; echo $$rc > $(OUT)/exit.status; exit $$rc; }
+# reassign's 1 (the copy has inverted elements) is not a failure: smoothing
+# untangles them.
+OR_FAIL_OVER_1 = || { rc=$$?; [ $$rc -eq 1 ] || { echo $$rc > $(OUT)/exit.status; exit $$rc; }; }
+
 .DELETE_ON_ERROR:
 .PHONY: all
 all: $(OUT)/summary.json
 	@status=$$(cat $(OUT)/final.status); \
-	 if [ "$$status" != 0 ]; then echo "adapt: final gate failed: see $(OUT)/final-gate.json" >&2; fi; \
+	 if [ "$$status" != 0 ]; then echo "adapt: final gate failed: see $(OUT)/final-gate.json" >&2; \
+	   echo $$status > $(OUT)/exit.status; fi; \
 	 exit $$status
 
 $(OUT)/.dir:
@@ -63,27 +72,25 @@ $(OUT)/.dir:
 # ---- §3: virtual topology copy and parameter check ----
 $(OUT)/new.vt.json $(OUT)/map.json &: $(OLD_MODEL) $(NEW_MODEL) $(OLD_VT) | $(OUT)/.dir
 	$(BIN)/vtcopy $(QUIET) --from $(OLD_MODEL) $(VT_FLAG) --to $(NEW_MODEL) \
-	  -o $(OUT)/new.vt.json --map $(OUT)/map.json --json $(OUT)/vtcopy.json
+	  -o $(OUT)/new.vt.json --map $(OUT)/map.json --json $(OUT)/vtcopy.json $(OR_FAIL)
 
 # ---- §4.1: mesh reassignment ----
-# reassign exits 1 when the copy has inverted elements: the mesh is written
-# and smoothing untangles them, so that is not a failure here.
 $(OUT)/copied.mesh: $(OLD_MESH) $(OUT)/map.json $(OUT)/new.vt.json
 	$(BIN)/reassign $(QUIET) -i $(OLD_MESH) --from $(OLD_MODEL) --to $(NEW_MODEL) \
 	  --map $(OUT)/map.json --vt $(OUT)/new.vt.json -o $@ --json $(OUT)/reassign.json \
-	  || { rc=$$?; [ $$rc -eq 1 ] || exit $$rc; }
+	  $(OR_FAIL_OVER_1)
 
 # ---- §4.2: smoothing ----
 $(OUT)/smoothed.mesh: $(OUT)/copied.mesh
 	$(BIN)/smooth $(QUIET) -i $< --model $(NEW_MODEL) --vt $(OUT)/new.vt.json $(SMOOTH_FLAGS) \
-	  -o $@ --json $(OUT)/smooth.json
+	  -o $@ --json $(OUT)/smooth.json $(OR_FAIL)
 
 # ---- the quality gate: its exit status decides which repairs run ----
 $(OUT)/gate.status: $(OUT)/smoothed.mesh
 	@gate='$(SIMPLEX_GATE)'; \
 	 if $(PYTHON) $(TOP)/scripts/mesh_kind.py $< | grep -q hex; then gate='$(HEX_GATE)'; fi; \
 	 eval $(BIN)/quality $(QUIET) -i $< --json $(OUT)/gate.json $$gate; rc=$$?; \
-	 if [ $$rc -gt 1 ]; then exit $$rc; fi; echo $$rc > $@
+	 if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; exit $$rc; fi; echo $$rc > $@
 
 # ---- §5: connectivity repair, only where the gate failed ----
 # Later stages slot in here: coarsening (§5.1.3) where elements shrank, and
@@ -98,17 +105,17 @@ $(OUT)/repaired.mesh: $(OUT)/smoothed.mesh $(OUT)/gate.status
 	 elif $(PYTHON) $(TOP)/scripts/mesh_kind.py $< | grep -q hex; then \
 	   echo "adapt: the hexahedral mesh fails the gate (see $(OUT)/gate.json) and needs the" \
 	        "whisker-sheet stage (hexsheet, paper §5.2), which pam does not have yet" >&2; \
-	   exit 1; \
+	   echo 1 > $(OUT)/exit.status; exit 1; \
 	 else \
 	   $(BIN)/refine $(QUIET) -i $< --model $(NEW_MODEL) --vt $(OUT)/new.vt.json \
 	     --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REFINE_FLAGS) \
 	     -o $(OUT)/refined.mesh --json $(OUT)/refine.json --lineage $(OUT)/refine-lineage.json \
-	     || { rc=$$?; [ $$rc -eq 1 ] || exit $$rc; }; \
+	     $(OR_FAIL_OVER_1); \
 	   $(BIN)/smooth $(QUIET) -i $(OUT)/refined.mesh --model $(NEW_MODEL) --vt $(OUT)/new.vt.json \
-	     $(SMOOTH_FLAGS) -o $(OUT)/refined-smoothed.mesh --json $(OUT)/smooth-after-refine.json || exit $$?; \
+	     $(SMOOTH_FLAGS) -o $(OUT)/refined-smoothed.mesh --json $(OUT)/smooth-after-refine.json $(OR_FAIL); \
 	   gate='$(SIMPLEX_GATE)'; \
 	   eval $(BIN)/quality $(QUIET) -i $(OUT)/refined-smoothed.mesh --json $(OUT)/refined-smoothed-gate.json $$gate; rc=$$?; \
-	   if [ $$rc -gt 1 ]; then exit $$rc; fi; echo $$rc > $(OUT)/refined-smoothed.status; \
+	   if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; exit $$rc; fi; echo $$rc > $(OUT)/refined-smoothed.status; \
 	   if [ $$rc = 0 ]; then cp $(OUT)/refined-smoothed.mesh $@; \
 	   else echo "adapt: smoothing after refine broke the gate; keeping the refined mesh" >&2; cp $(OUT)/refined.mesh $@; fi; \
 	 fi
@@ -121,7 +128,7 @@ $(OUT)/final.status: $(OUT)/final.mesh
 	@gate='$(SIMPLEX_GATE)'; \
 	 if $(PYTHON) $(TOP)/scripts/mesh_kind.py $< | grep -q hex; then gate='$(HEX_GATE)'; fi; \
 	 eval $(BIN)/quality $(QUIET) -i $< --json $(OUT)/final-gate.json --plot $(OUT)/final-quality.svg $$gate; rc=$$?; \
-	 if [ $$rc -gt 1 ]; then exit $$rc; fi; echo $$rc > $@
+	 if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; exit $$rc; fi; echo $$rc > $@
 
 $(OUT)/summary.json: $(OUT)/final.status
 	$(PYTHON) $(TOP)/scripts/collect_reports.py $(OUT) > $@.tmp && mv $@.tmp $@

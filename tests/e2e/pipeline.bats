@@ -161,12 +161,13 @@ rerun_identical() {
 
 @test "lshape with a hex gate it cannot meet stops at the missing hexsheet stage, leaving no final mesh" {
   # A scaled-Jacobian floor of 0.99 fails the gate on purpose. The recipe for
-  # repaired.mesh exits 1 naming hexsheet; make reports that as its own
-  # status 2, which scripts/adapt passes on (it execs make).
+  # repaired.mesh exits 1 naming hexsheet and records it in exit.status;
+  # make reports any failed recipe as 2, and scripts/adapt exits with the
+  # recorded 1 (a check failed, ARCHITECTURE §4).
   need_example lshape
   out="$BATS_TEST_TMPDIR/lshape-strict"
   adapt lshape "$out" SCALED_JACOBIAN=0.99
-  [ "$status" -eq 2 ]
+  [ "$status" -eq 1 ]
   [[ "$stderr" == *"adapt: the hexahedral mesh fails the gate"*"needs the whisker-sheet stage (hexsheet, paper §5.2), which pam does not have yet"* ]]
   [ "$(cat "$out/gate.status")" = 1 ]
   [ ! -e "$out/repaired.mesh" ]
