@@ -232,21 +232,54 @@ DesignModel DesignModel::from_mesh(Mesh geometry, const std::string& source, std
   // ---- faces ----
   for (ElementType t : {ElementType::Triangle, ElementType::Quadrilateral}) {
     const ElementBlock& blk = mesh.block(t);
+    // Elements come in runs of one ref (an MSH entity block): look the face
+    // up once per run, not once per element.
+    std::vector<std::array<Index, 3>>* tris = nullptr;
+    Ref run_ref = 0;
     for (std::size_t e = 0; e < blk.size(); ++e) {
       const Index* n = blk.element(e);
-      auto& tris = m.face_triangles[blk.refs[e]];
-      tris.push_back({n[0], n[1], n[2]});
-      if (t == ElementType::Quadrilateral) tris.push_back({n[0], n[2], n[3]});
+      if (!tris || blk.refs[e] != run_ref) {
+        run_ref = blk.refs[e];
+        tris = &m.face_triangles[run_ref];
+      }
+      tris->push_back({n[0], n[1], n[2]});
+      if (t == ElementType::Quadrilateral) tris->push_back({n[0], n[2], n[3]});
     }
+  }
+  // A triangle side can only be an edge element when both its nodes are on
+  // edge elements: that test spares the segment lookup for interior sides.
+  std::vector<char> node_on_edge(mesh.node_count(), 0);
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    const Index* en = edges.element(e);
+    node_on_edge[en[0]] = node_on_edge[en[1]] = 1;
   }
   for (auto& [id, tris] : m.face_triangles) {
     m.ids[2].push_back(id);
     std::vector<int>& bnd = m.boundary[{2, id}];
     for (auto& tri : tris)
       for (int k = 0; k < 3; ++k) {
-        auto it = segment_edge.find(sorted_pair(tri[k], tri[(k + 1) % 3]));
+        const Index a = tri[k], b = tri[(k + 1) % 3];
+        if (!node_on_edge[a] || !node_on_edge[b]) continue;
+        auto it = segment_edge.find(sorted_pair(a, b));
         if (it != segment_edge.end()) add_unique(bnd, it->second);
       }
+  }
+  // Nodes on the triangles of two or more faces. A side two faces share has
+  // both ends among them, so the orientation below looks at those sides only.
+  std::vector<char> node_on_faces(mesh.node_count(), 0);
+  {
+    std::vector<int> node_face(mesh.node_count(), 0);
+    std::vector<char> node_seen(mesh.node_count(), 0);
+    for (auto& [id, tris] : m.face_triangles)
+      for (auto& tri : tris)
+        for (Index n : tri) {
+          if (!node_seen[n]) {
+            node_seen[n] = 1;
+            node_face[n] = id;
+          } else if (node_face[n] != id) {
+            node_on_faces[n] = 1;
+          }
+        }
   }
 
   // ---- volumes ----
@@ -313,14 +346,18 @@ DesignModel DesignModel::from_mesh(Mesh geometry, const std::string& source, std
     std::map<int, int> parent;
     std::function<int(int)> root = [&](int f) { return parent[f] == f ? f : parent[f] = root(parent[f]); };
     for (int f : m.ids[2]) parent[f] = f;
-    std::map<NodePair, std::vector<int>> side_faces;
+    // Every side with the face using it, sorted so that the uses of one side
+    // are adjacent (the partition into shells does not depend on the order).
+    std::vector<std::pair<NodePair, int>> side_faces;
     for (auto& [id, tris] : m.face_triangles)
       for (auto& tri : tris)
-        for (int k = 0; k < 3; ++k) side_faces[sorted_pair(tri[k], tri[(k + 1) % 3])].push_back(id);
+        for (int k = 0; k < 3; ++k) side_faces.push_back({sorted_pair(tri[k], tri[(k + 1) % 3]), id});
+    std::sort(side_faces.begin(), side_faces.end());
     bool all_closed = true;
-    for (auto& [side, faces] : side_faces) {
-      if (faces.size() % 2) all_closed = false;
-      for (int f : faces) parent[root(f)] = root(faces[0]);
+    for (std::size_t lo = 0, hi = 0; lo < side_faces.size(); lo = hi) {
+      while (hi < side_faces.size() && side_faces[hi].first == side_faces[lo].first) ++hi;
+      if ((hi - lo) % 2) all_closed = false;
+      for (std::size_t x = lo; x < hi; ++x) parent[root(side_faces[x].second)] = root(side_faces[lo].second);
     }
     if (all_closed) {
       std::map<int, std::vector<int>> shells;
@@ -354,8 +391,8 @@ DesignModel DesignModel::from_mesh(Mesh geometry, const std::string& source, std
   // ---- orientation of each volume's boundary ----
   for (int v : m.ids[3]) {
     const std::vector<int>& faces = m.boundary[{3, v}];
-    // Every triangle side as (side, face position, direction), sorted so
-    // that the uses of one side are adjacent.
+    // Every triangle side that may lie on two faces as (side, face
+    // position, direction), sorted so that the uses of one side are adjacent.
     struct SideUse {
       NodePair side;
       int face;
@@ -367,6 +404,7 @@ DesignModel DesignModel::from_mesh(Mesh geometry, const std::string& source, std
       for (auto& tri : m.face_triangles[faces[i]])
         for (int k = 0; k < 3; ++k) {
           Index a = tri[k], b = tri[(k + 1) % 3];
+          if (!node_on_faces[a] || !node_on_faces[b]) continue;  // inside one face: links nothing
           uses.push_back({sorted_pair(a, b), static_cast<int>(i), a < b ? 1 : -1});
         }
     std::sort(uses.begin(), uses.end());

@@ -178,10 +178,25 @@ double across_distance(const DesignModel& model, const DesignModel::Impl& impl, 
     }
     spans.push_back({d, cp, cq});
   };
+  // Segment pairs whose boxes are farther apart than the bound cannot give
+  // a span under it; the slack keeps every pair whose rounded distance
+  // might still fall below, so the spans found are those of a full scan.
+  const double reach = bound * (1 + 1e-9) + 1e-300;
+  auto gap = [](const Vec3& a0, const Vec3& a1, const Vec3& b0, const Vec3& b1) {
+    double g2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      double d = std::max(std::min(b0[k], b1[k]) - std::max(a0[k], a1[k]), std::min(a0[k], a1[k]) - std::max(b0[k], b1[k]));
+      if (d > 0) g2 += d * d;
+    }
+    return std::sqrt(g2);
+  };
   for (std::size_t i = 0; i < std::max<std::size_t>(pa.size() - 1, 1); ++i) {
     Vec3 p0 = impl.point(pa[i]), p1 = impl.point(pa[std::min(i + 1, pa.size() - 1)]);
-    for (std::size_t j = 0; j < std::max<std::size_t>(pb.size() - 1, 1); ++j)
-      add(p0, p1, impl.point(pb[j]), impl.point(pb[std::min(j + 1, pb.size() - 1)]));
+    for (std::size_t j = 0; j < std::max<std::size_t>(pb.size() - 1, 1); ++j) {
+      Vec3 q0 = impl.point(pb[j]), q1 = impl.point(pb[std::min(j + 1, pb.size() - 1)]);
+      if (std::isfinite(bound) && gap(p0, p1, q0, q1) > reach) continue;
+      add(p0, p1, q0, q1);
+    }
   }
   std::sort(spans.begin(), spans.end(), [](const Span& x, const Span& y) { return x.length < y.length; });
   const double floor = 1e-9 * impl.bbox.diagonal();
