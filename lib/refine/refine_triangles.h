@@ -2,9 +2,10 @@
 // Delaunay refinement of a triangle mesh after its model changed (paper
 // §5.1.1, Figures 7 and 8), for planar 2D meshes and for surface meshes,
 // each face (triangle ref) in its own geometry:
-//  (1) Lawson edge flips toward the constrained Delaunay triangulation,
-//      never across a constrained edge (boundary, edge elements, curves
-//      between faces of different refs) and never folding a surface;
+//  (1) Lawson edge flips toward the constrained Delaunay triangulation on
+//      the sides of triangles over the bound, never across a constrained
+//      edge (boundary, edge elements, curves between faces of different
+//      refs) and never folding a surface;
 //  (2) the radius-edge ratio of every triangle;
 //  (3) while a triangle's radius-edge ratio exceeds B (or, with a target
 //      size H, its longest edge exceeds 1.5 H), insertion of its

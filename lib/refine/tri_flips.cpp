@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "geom/predicates.h"
+#include "quality/simplex_metrics.h"
 #include "refine/tri_geometry.h"
 
 namespace pam::refine {
@@ -85,6 +86,14 @@ bool try_flip(TriComplex& c, Index t, int k, TriFlipContext& ctx) {
   if (!violates_delaunay(c, t, k)) return false;
   const TriFace& f = c.tri(t);
   const Index u = f.neighbours[k];
+  if (ctx.only_over_radius_edge > 0) {
+    auto over = [&](Index s) {
+      const auto& v = c.tri(s).nodes;
+      return triangle_metrics(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.planar()).radius_edge >
+             ctx.only_over_radius_edge;
+    };
+    if (!over(t) && !over(u)) return false;
+  }
   const auto [p, q] = c.side(t, k);
   const Index a = f.nodes[k];
   const Index d = c.tri(u).nodes[c.side_of(u, p, q)];

@@ -25,6 +25,9 @@ struct TriFlipContext {
   // replaces already did. Without face geometry: away from the normal of
   // each triangle it replaces, so creases of the mesh are kept.
   double fold_angle = 30.0;
+  // When > 0, only sides of a triangle whose radius-edge ratio exceeds this
+  // are flipped (step 1 touching only what needs repair); 0: every side.
+  double only_over_radius_edge = 0;
   std::int64_t flips = 0;
 };
 
