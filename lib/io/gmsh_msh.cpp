@@ -132,17 +132,134 @@ class MshReader {
   void start_block() {
     if (binary_) c_.skip_line_ending();
   }
+  // ASCII numbers inside the node and element loops (most of a file) are
+  // parsed straight from the buffer at run_pos_, ahead of the cursor, which
+  // catches up once per loop (end_run) instead of once per token. Anything
+  // unusual (a '+', a malformed or out-of-range token, the end of the file)
+  // goes to the cursor, which parses the same token the same way or reports
+  // it at the right line.
+  void begin_run() {
+    if (!binary_) {
+      in_run_ = true;
+      run_pos_ = c_.offset();
+    }
+  }
+  void end_run() {
+    if (in_run_) c_.skip_to(run_pos_);
+    in_run_ = false;
+  }
+  [[noreturn]] void fail_in_run(const std::string& why) {
+    end_run();
+    c_.fail(why);
+  }
+  static bool is_space(char c) { return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+  // Start of the next token in the run, or nullptr at the end of the buffer.
+  const char* run_token() {
+    std::string_view b = c_.bytes();
+    while (run_pos_ < b.size() && is_space(b[run_pos_])) ++run_pos_;
+    return run_pos_ < b.size() ? b.data() + run_pos_ : nullptr;
+  }
+  bool ends_token(const char* p) const { return p == c_.bytes().data() + c_.bytes().size() || is_space(*p); }
+  // A run integer of at most 18 digits, optionally negative.
+  bool run_int(std::int64_t& v) {
+    const char* p = run_token();
+    if (!p) return false;
+    const char* end = c_.bytes().data() + c_.bytes().size();
+    bool negative = *p == '-';
+    const char* d = p + negative;
+    std::int64_t x = 0;
+    const char* q = d;
+    while (q < end && *q >= '0' && *q <= '9' && q - d < 18) x = 10 * x + (*q++ - '0');
+    if (q == d || !ends_token(q)) return false;
+    v = negative ? -x : x;
+    run_pos_ = static_cast<std::size_t>(q - c_.bytes().data());
+    return true;
+  }
+  // A run double on the exact fast path: an integer mantissa below 2^53
+  // times a power of ten up to 10^22 is one correctly rounded multiply or
+  // divide of two exact doubles, the value from_chars gives too. Longer
+  // mantissas and larger exponents are left to the cursor.
+  bool run_double(double& v) {
+    static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                        1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    const char* p = run_token();
+    if (!p) return false;
+    const char* end = c_.bytes().data() + c_.bytes().size();
+    bool negative = *p == '-';
+    const char* q = p + negative;
+    std::uint64_t mantissa = 0;
+    int digits = 0, exponent = 0;
+    bool any = false;
+    for (; q < end && *q >= '0' && *q <= '9'; ++q, any = true)
+      if (digits < 19) mantissa = 10 * mantissa + static_cast<std::uint64_t>(*q - '0'), digits += mantissa > 0;
+      else return false;
+    if (q < end && *q == '.')
+      for (++q; q < end && *q >= '0' && *q <= '9'; ++q, any = true) {
+        if (digits >= 19) return false;
+        mantissa = 10 * mantissa + static_cast<std::uint64_t>(*q - '0');
+        digits += mantissa > 0;
+        --exponent;
+      }
+    if (!any) return false;
+    if (q < end && (*q == 'e' || *q == 'E')) {
+      ++q;
+      bool negative_exponent = q < end && *q == '-';
+      if (q < end && (*q == '-' || *q == '+')) ++q;
+      int e = 0;
+      const char* digits_start = q;
+      while (q < end && *q >= '0' && *q <= '9' && q - digits_start < 4) e = 10 * e + (*q++ - '0');
+      if (q == digits_start) return false;
+      exponent += negative_exponent ? -e : e;
+    }
+    if (!ends_token(q) || mantissa > (std::uint64_t{1} << 53) || exponent < -22 || exponent > 22) return false;
+    double x = static_cast<double>(mantissa);
+    x = exponent < 0 ? x / kPow10[-exponent] : x * kPow10[exponent];
+    v = negative ? -x : x;
+    run_pos_ = static_cast<std::size_t>(q - c_.bytes().data());
+    return true;
+  }
+  // The cursor takes over for one token: it parses it or throws.
+  template <class Parse>
+  auto through_cursor(Parse parse) {
+    const bool was_in_run = in_run_;
+    end_run();
+    auto v = parse();
+    if (was_in_run) begin_run();
+    return v;
+  }
+
   std::uint64_t size_value(const char* what) {
-    if (!binary_) return static_cast<std::uint64_t>(c_.next_int_in(0, std::numeric_limits<std::int64_t>::max(), what));
+    if (!binary_) {
+      std::int64_t v;
+      const std::size_t at = run_pos_;
+      if (in_run_ && run_int(v)) {
+        if (v >= 0) return static_cast<std::uint64_t>(v);
+        run_pos_ = at;
+      }
+      return static_cast<std::uint64_t>(
+          through_cursor([&] { return c_.next_int_in(0, std::numeric_limits<std::int64_t>::max(), what); }));
+    }
     return load<std::uint64_t>(c_.take_bytes(8, what), order_);
   }
   int int_value(const char* what) {
-    if (!binary_)
-      return static_cast<int>(c_.next_int_in(std::numeric_limits<int>::min(), std::numeric_limits<int>::max(), what));
+    if (!binary_) {
+      std::int64_t v;
+      const std::size_t at = run_pos_;
+      if (in_run_ && run_int(v)) {
+        if (v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max()) return static_cast<int>(v);
+        run_pos_ = at;
+      }
+      return static_cast<int>(through_cursor(
+          [&] { return c_.next_int_in(std::numeric_limits<int>::min(), std::numeric_limits<int>::max(), what); }));
+    }
     return load<std::int32_t>(c_.take_bytes(4, what), order_);
   }
   double double_value(const char* what) {
-    if (!binary_) return c_.next_finite(what);
+    if (!binary_) {
+      double v;
+      if (in_run_ && run_double(v)) return v;
+      return through_cursor([&] { return c_.next_finite(what); });
+    }
     double v = load<double>(c_.take_bytes(8, what), order_);
     if (!std::isfinite(v)) c_.fail(std::string("non-finite ") + what + " at byte offset " + std::to_string(c_.offset() - 8));
     return v;
@@ -226,11 +343,12 @@ class MshReader {
         c_.fail("node entity blocks hold more nodes than the " + std::to_string(total) + " announced");
       const int params = parametric ? dim : 0;
       check_fits(count, 2 * (4 + params), 8 * (4 + params), "node");
+      begin_run();
       for (std::size_t i = 0; i < count; ++i) {
         std::uint64_t t = size_value("a node tag");
-        if (t == 0) c_.fail("node tag 0; tags start at 1");
+        if (t == 0) fail_in_run("node tag 0; tags start at 1");
         if (!tags_.insert(t, static_cast<Index>(mesh_.node_refs.size() + i)))
-          c_.fail("node tag " + std::to_string(t) + " is defined twice");
+          fail_in_run("node tag " + std::to_string(t) + " is defined twice");
       }
       for (std::uint64_t i = 0; i < count; ++i) {
         double xyz[3];
@@ -246,6 +364,7 @@ class MshReader {
         model_.node_param.push_back(dim == 2 ? uv[1] : std::nan(""));
         if (params && on_curve_or_surface) model_.has_parametric = true;
       }
+      end_run();
     }
     if (mesh_.node_refs.size() != n)
       c_.fail("$Nodes announces " + std::to_string(total) + " nodes but its blocks hold " +
@@ -286,13 +405,14 @@ class MshReader {
         mesh_.block(*et).nodes.reserve(mesh_.block(*et).nodes.size() + count * per);
         mesh_.block(*et).refs.reserve(mesh_.block(*et).refs.size() + count);
       }
+      begin_run();
       for (std::uint64_t e = 0; e < count; ++e) {
         std::uint64_t element_tag = size_value("an element tag");
         for (Index& node : nodes) {
           std::uint64_t t = size_value("a node tag");
           node = tags_.find(t);
           if (node == kNoIndex)
-            c_.fail("element " + std::to_string(element_tag) + " refers to node tag " + std::to_string(t) +
+            fail_in_run("element " + std::to_string(element_tag) + " refers to node tag " + std::to_string(t) +
                     ", which $Nodes does not define");
         }
         if (et) {
@@ -302,6 +422,7 @@ class MshReader {
           mesh_.node_refs[nodes[0]] = entity;
         }
       }
+      end_run();
     }
     if (seen != total)
       c_.fail_at_line(start_line, "$Elements announces " + std::to_string(total) + " elements but its blocks hold " +
@@ -325,6 +446,8 @@ class MshReader {
   MshModel model_;
   MshNodeTags tags_{0};
   bool have_nodes_ = false;
+  bool in_run_ = false;
+  std::size_t run_pos_ = 0;
 };
 
 }  // namespace

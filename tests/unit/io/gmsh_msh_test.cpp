@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <set>
 
@@ -218,6 +220,40 @@ TEST(GmshMsh, RejectsBadInputNamingWhatIsWrong) {
   msg = bad_input_message("$MeshFormat\n4 0 8\n$EndMeshFormat\n");
   EXPECT_NE(msg.find("MSH 4 is not supported; re-save with gmsh -format msh41"), std::string::npos) << msg;
   EXPECT_NE(bad_input_message("garbage").find("not a gmsh MSH file"), std::string::npos);
+}
+
+// The ASCII reader parses most numbers on a fast path of its own; every
+// spelling must give the double std::from_chars gives for the same token.
+TEST(GmshMsh, AsciiCoordinatesAreTheCorrectlyRoundedValues) {
+  std::vector<std::string> tokens = {"-0", "0.000", "1e22", "1e23", "-2.5E+3", "+1.5", "9007199254740993",
+                                     "9007199254740992", "123456789012345678901", "4.35", "0.1", "1e-22", "3e-23",
+                                     "1.7976931348623157e308", "4.9e-324", "2.949152420611752", "-0.5499999999999285"};
+  std::uint64_t state = 7;
+  const char* formats[] = {"%.17g", "%.16g", "%.15g", "%.6g", "%.10e", "%.3f"};
+  for (int k = 0; k < 3000; ++k) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    double mantissa = static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5;
+    double x = std::ldexp(mantissa, static_cast<int>(state % 160) - 80);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, formats[k % 6], x);
+    tokens.push_back(buf);
+  }
+  while (tokens.size() % 3) tokens.push_back("1");
+  const std::size_t n = tokens.size() / 3;
+  std::string text = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 " + std::to_string(n) + " 1 " +
+                     std::to_string(n) + "\n3 1 0 " + std::to_string(n) + "\n";
+  for (std::size_t i = 1; i <= n; ++i) text += std::to_string(i) + "\n";
+  for (std::size_t i = 0; i < n; ++i) text += tokens[3 * i] + " " + tokens[3 * i + 1] + "\t" + tokens[3 * i + 2] + "\r\n";
+  text += "$EndNodes\n$Elements\n1 1 1 1\n2 1 2 1\n1 1 2 3\n$EndElements\n";
+  Mesh m = read_gmsh_msh(text, "numbers.msh", nullptr);
+  ASSERT_EQ(m.node_count(), n);
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    std::string_view t = tokens[i];
+    if (t[0] == '+') t.remove_prefix(1);
+    double expected = 0;
+    std::from_chars(t.data(), t.data() + t.size(), expected);
+    EXPECT_EQ(std::memcmp(&m.coords[i], &expected, sizeof expected), 0) << tokens[i];
+  }
 }
 
 TEST(GmshMsh, RejectsTruncatedBinary) {
