@@ -120,6 +120,113 @@ double inverse_mean_ratio(const Mesh& mesh, OrientationFrame frame, const Elemen
   return n > 0 ? sum / n : kInfinity;
 }
 
+namespace {
+
+// One corner's determinant d and squared norm f, and their gradients with
+// respect to the node at local index `local`: the corner is its origin o
+// and the ends of its edges e_i = p[a_i] - o (two in a plane, three in a
+// volume). A node that is not in the corner contributes nothing.
+struct CornerGradient {
+  double d = 0, f = 0;
+  Vec3 dd{0, 0, 0}, df{0, 0, 0};
+};
+
+Vec3 flat(OrientationFrame frame, const Vec3& v) {
+  return frame == OrientationFrame::Plane ? Vec3{v[0], v[1], 0} : v;
+}
+
+CornerGradient corner_gradient(OrientationFrame frame, const Vec3* p, int o, const int* a, int edges, int local,
+                               const Vec3& normal) {
+  CornerGradient g;
+  Vec3 e[3];
+  for (int i = 0; i < edges; ++i) e[i] = flat(frame, p[a[i]] - p[o]);
+  Vec3 dd_end[3];
+  if (edges == 3) {
+    g.d = det3(e[0], e[1], e[2]);
+    dd_end[0] = cross(e[1], e[2]);
+    dd_end[1] = cross(e[2], e[0]);
+    dd_end[2] = cross(e[0], e[1]);
+  } else {
+    const Vec3 n = frame == OrientationFrame::Plane ? Vec3{0, 0, 1} : normal;
+    g.d = planar_det(frame, e[0], e[1], normal);
+    dd_end[0] = cross(e[1], n);
+    dd_end[1] = cross(n, e[0]);
+  }
+  for (int i = 0; i < edges; ++i) {
+    g.f += squared_norm(e[i]);
+    if (a[i] == local) {
+      g.dd = g.dd + dd_end[i];
+      g.df = g.df + 2.0 * e[i];
+    }
+    if (o == local) {
+      g.dd = g.dd - dd_end[i];
+      g.df = g.df - 2.0 * e[i];
+    }
+  }
+  return g;
+}
+
+}  // namespace
+
+bool inverse_mean_ratio_gradient(const Mesh& mesh, OrientationFrame frame, const ElementView& e, int local,
+                                 double* value, Vec3* gradient) {
+  Vec3 p[kMaxCorners];
+  const int n = nodes_per_element(e.type);
+  for (int i = 0; i < n; ++i) p[i] = at(mesh, e.nodes[i]);
+  switch (e.type) {
+    case ElementType::Tetrahedron:
+    case ElementType::Triangle: {
+      // The whole simplex is one corner at node 0; its "norm" is the sum of
+      // all squared edge lengths, not only those at the corner.
+      static constexpr int kEnds[3] = {1, 2, 3};
+      const bool tet = e.type == ElementType::Tetrahedron;
+      const CornerGradient c = corner_gradient(frame, p, 0, kEnds, tet ? 3 : 2, local, e.normal);
+      if (!(c.d > 0)) return false;
+      const OrientationFrame edge_frame = tet ? OrientationFrame::Volume : frame;
+      const double f = sum_squared_edges(edge_frame, p, n);
+      Vec3 df{0, 0, 0};
+      for (int j = 0; j < n; ++j)
+        if (j != local) df = df + 2.0 * flat(edge_frame, p[local] - p[j]);
+      // eta = f / (12 (d^2/4)^(1/3)) for a tet, f / (2 sqrt(3) d) for a triangle.
+      const double eta = tet ? f / (12.0 * std::cbrt(0.25 * c.d * c.d)) : f / (2.0 * std::sqrt(3.0) * c.d);
+      const double d_power = tet ? 2.0 / 3.0 : 1.0;
+      *value = eta;
+      *gradient = eta * ((1.0 / f) * df - (d_power / c.d) * c.dd);
+      return true;
+    }
+    case ElementType::Quadrilateral:
+    case ElementType::Hexahedron: {
+      const bool hex = e.type == ElementType::Hexahedron;
+      const int corners = hex ? 8 : 4;
+      double sum = 0;
+      Vec3 grad{0, 0, 0};
+      for (int k = 0; k < corners; ++k) {
+        int o = 0, a[3] = {0, 0, 0};
+        if (hex) {
+          o = kHexCorners[k][0];
+          for (int i = 0; i < 3; ++i) a[i] = kHexCorners[k][i + 1];
+        } else {
+          o = k;
+          a[0] = (k + 1) % 4;
+          a[1] = (k + 3) % 4;
+        }
+        const CornerGradient c = corner_gradient(frame, p, o, a, hex ? 3 : 2, local, e.normal);
+        if (!(c.d > 0)) return false;
+        // eta_c = f / (3 d^(2/3)) at a hex corner, f / (2 d) at a quad corner.
+        const double eta = hex ? c.f / (3.0 * std::cbrt(c.d * c.d)) : c.f / (2.0 * c.d);
+        const double d_power = hex ? 2.0 / 3.0 : 1.0;
+        sum += eta;
+        if (c.f > 0) grad = grad + eta * ((1.0 / c.f) * c.df - (d_power / c.d) * c.dd);
+      }
+      *value = sum / corners;
+      *gradient = (1.0 / corners) * grad;
+      return true;
+    }
+    case ElementType::Edge: break;
+  }
+  return false;
+}
+
 bool is_valid(const Mesh& mesh, OrientationFrame frame, const ElementView& e) {
   const Index* v = e.nodes;
   auto surface_corner = [&](Index o, Index a, Index b) {

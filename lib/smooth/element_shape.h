@@ -50,6 +50,13 @@ double mean_ratio(const Mesh& mesh, OrientationFrame frame, const ElementView& e
 // corner determinant is <= 0. Averaged over the corners of quads and hexes.
 double inverse_mean_ratio(const Mesh& mesh, OrientationFrame frame, const ElementView& element);
 
+// inverse_mean_ratio() and its gradient with respect to the position of the
+// element's node `local` (0 .. corners-1), analytically. In the Plane frame
+// the gradient has no z part. Returns false (and leaves the outputs alone)
+// where the barrier is infinite.
+bool inverse_mean_ratio_gradient(const Mesh& mesh, OrientationFrame frame, const ElementView& element, int local,
+                                 double* value, Vec3* gradient);
+
 // Exact orientation (lib/geom/predicates.h): true when every corner of the
 // element is strictly positively oriented in its frame.
 bool is_valid(const Mesh& mesh, OrientationFrame frame, const ElementView& element);

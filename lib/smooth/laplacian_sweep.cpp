@@ -1,5 +1,9 @@
 #include "smooth/laplacian_sweep.h"
 
+#include <limits>
+
+#include "smooth/element_shape_cache.h"
+
 namespace pam::smooth {
 namespace {
 
@@ -21,6 +25,7 @@ SweepResult laplacian_sweep(Mesh& mesh, const SmoothingDomain& domain, const Nod
                             ActiveNodes& active, double relaxation,
                             LaplacianAcceptance acceptance) {
   SweepResult result;
+  ElementShapeCache shapes(domain);
   for (std::size_t i = 0; i < active.size(); ++i) {
     const Index node = static_cast<Index>(i);
     if (!active.is_active(node)) continue;
@@ -46,16 +51,18 @@ SweepResult laplacian_sweep(Mesh& mesh, const SmoothingDomain& domain, const Nod
     const Vec3 target = constrained_position(mesh, domain, constraints, node, old + relaxation * (centroid - old));
     if (target == old) continue;
 
-    const PatchShape before = patch_shape(mesh, domain, node);
+    const PatchShape before = shapes.patch_shape(mesh, domain, node);
     place(mesh, node, target);
-    const PatchShape after = patch_shape(mesh, domain, node);
-    bool keep = after.invalid <= before.invalid;
-    if (keep && acceptance == LaplacianAcceptance::ImproveWorst)
-      keep = after.worst_mean_ratio > before.worst_mean_ratio;
-    if (!keep) {
+    // Kept when no more elements are invalid than before and, for the smart
+    // Laplacian, every element beats the old worst (so the worst rises);
+    // the measurement stops at the first element that breaks this.
+    const double floor = acceptance == LaplacianAcceptance::ImproveWorst ? before.worst_mean_ratio
+                                                                          : -std::numeric_limits<double>::infinity();
+    if (!shapes.measure_trial(mesh, domain, node, before.invalid, floor, nullptr)) {
       place(mesh, node, old);
       continue;
     }
+    shapes.store_trial(domain, node);
     result.record(norm(target - old));
     active.wake_patch(mesh, domain, node);
   }

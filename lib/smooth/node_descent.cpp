@@ -9,6 +9,12 @@ namespace pam::smooth {
 
 DescentResult descend(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints, Index node,
                       const std::function<double()>& objective, const DescentOptions& options) {
+  return descend_with_gradient(mesh, domain, constraints, node, objective, std::function<Vec3()>(), options);
+}
+
+DescentResult descend_with_gradient(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
+                                    Index node, const std::function<double()>& objective,
+                                    const std::function<Vec3()>& analytic_gradient, const DescentOptions& options) {
   const Vec3 start = to_vec3(mesh.point(node));
   DescentResult best{start, objective(), false};
   const double length = patch_length(mesh, domain, node);
@@ -26,7 +32,14 @@ DescentResult descend(Mesh& mesh, const SmoothingDomain& domain, const NodeConst
     const double h = options.difference_step * length;
     double gradient[3] = {0, 0, 0};
     double gradient_norm2 = 0;
-    for (int i = 0; i < basis.size; ++i) {
+    if (analytic_gradient) {
+      const Vec3 g = analytic_gradient();
+      for (int i = 0; i < basis.size; ++i) {
+        gradient[i] = dot(g, basis.axes[i]);
+        gradient_norm2 += gradient[i] * gradient[i];
+      }
+    }
+    for (int i = 0; i < basis.size && !analytic_gradient; ++i) {
       const Vec3 plus = constrained_position(mesh, domain, constraints, node, best.position + h * basis.axes[i]);
       const Vec3 minus = constrained_position(mesh, domain, constraints, node, best.position - h * basis.axes[i]);
       const double fp = value_at(plus), fm = value_at(minus);

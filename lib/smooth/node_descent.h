@@ -32,4 +32,14 @@ struct DescentResult {
 DescentResult descend(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints, Index node,
                       const std::function<double()>& objective, const DescentOptions& options = {});
 
+// descend() with the objective's gradient given (an empty one: descend()): `gradient` returns the
+// derivative with respect to the node's position (world axes), evaluated
+// with the node placed at the current best point, and the descent takes its
+// components along the move basis instead of central differences (which
+// cost two objective evaluations, and for a boundary node two projections,
+// per basis direction). A gradient that is not finite stops the descent.
+DescentResult descend_with_gradient(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
+                                    Index node, const std::function<double()>& objective,
+                                    const std::function<Vec3()>& gradient, const DescentOptions& options = {});
+
 }  // namespace pam::smooth

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "smooth/element_shape_cache.h"
+
 namespace pam::smooth {
 namespace {
 
@@ -23,29 +25,52 @@ double patch_distortion(const Mesh& mesh, const SmoothingDomain& domain, Index n
   return sum;
 }
 
+Vec3 patch_distortion_gradient(const Mesh& mesh, const SmoothingDomain& domain, Index node) {
+  std::size_t count = 0;
+  const Index* elems = domain.elements_of(node, &count);
+  Vec3 sum{0, 0, 0};
+  for (std::size_t i = 0; i < count; ++i) {
+    const ElementView v = domain.view(mesh, elems[i]);
+    int local = 0;
+    while (v.nodes[local] != node) ++local;
+    double eta = 0;
+    Vec3 g{0, 0, 0};
+    if (!inverse_mean_ratio_gradient(mesh, domain.frame(), v, local, &eta, &g)) {
+      const double inf = std::numeric_limits<double>::infinity();
+      return {inf, inf, inf};
+    }
+    sum = sum + (2.0 * eta) * g;
+  }
+  return sum;
+}
+
 SweepResult optimization_sweep(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
                                ActiveNodes& active, const DescentOptions& options) {
   SweepResult result;
+  ElementShapeCache shapes(domain);
   for (std::size_t i = 0; i < active.size(); ++i) {
     const Index node = static_cast<Index>(i);
     if (!active.is_active(node)) continue;
     active.settle(node);
     if (constraints.motion(node) == NodeMotion::Fixed) continue;
-    const PatchShape before = patch_shape(mesh, domain, node);
+    const PatchShape before = shapes.patch_shape(mesh, domain, node);
     if (before.invalid > 0) continue;
     const DescentResult best =
-        descend(mesh, domain, constraints, node, [&] { return patch_distortion(mesh, domain, node); }, options);
+        descend_with_gradient(mesh, domain, constraints, node, [&] { return patch_distortion(mesh, domain, node); },
+                              [&] { return patch_distortion_gradient(mesh, domain, node); }, options);
     // A gain this small is not worth a move: it would keep the node's
     // neighbours awake for nothing (active_nodes.h).
     const double start = patch_distortion(mesh, domain, node);
     if (!best.improved || !(best.value < start * (1 - kMinRelativeGain))) continue;
     const Vec3 old = to_vec3(mesh.point(node));
     place(mesh, node, best.position);
-    const PatchShape after = patch_shape(mesh, domain, node);
-    if (after.invalid > 0 || after.worst_mean_ratio < before.worst_mean_ratio) {
+    PatchShape after;
+    if (!shapes.measure_trial(mesh, domain, node, 0, -std::numeric_limits<double>::infinity(), &after) ||
+        after.worst_mean_ratio < before.worst_mean_ratio) {
       place(mesh, node, old);
       continue;
     }
+    shapes.store_trial(domain, node);
     result.record(norm(best.position - old));
     active.wake_patch(mesh, domain, node);
   }

@@ -21,6 +21,10 @@ namespace pam::smooth {
 // The objective the sweep minimises for `node` at its current position.
 double patch_distortion(const Mesh& mesh, const SmoothingDomain& domain, Index node);
 
+// Its gradient with respect to the node's position (analytic); not finite
+// where the objective is infinite.
+Vec3 patch_distortion_gradient(const Mesh& mesh, const SmoothingDomain& domain, Index node);
+
 // Visits the active nodes in index order; nodes whose patch holds an
 // inverted element are left to untangling_sweep.
 SweepResult optimization_sweep(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,

@@ -97,3 +97,83 @@ TEST(SmoothElementShape, ClockwiseQuadIsInvalidInThePlane) {
 
 }  // namespace
 }  // namespace pam::smooth
+
+namespace pam::smooth {
+namespace {
+
+// Central differences of inverse_mean_ratio at node `local`, along the
+// axes the frame lets it move in.
+Vec3 numerical_gradient(Mesh& m, OrientationFrame frame, const ElementView& e, int local) {
+  const double h = 1e-6;
+  Vec3 g{0, 0, 0};
+  double* x = m.point(e.nodes[local]);
+  for (int k = 0; k < (frame == OrientationFrame::Plane ? 2 : 3); ++k) {
+    const double keep = x[k];
+    x[k] = keep + h;
+    const double fp = inverse_mean_ratio(m, frame, e);
+    x[k] = keep - h;
+    const double fm = inverse_mean_ratio(m, frame, e);
+    x[k] = keep;
+    g[k] = (fp - fm) / (2 * h);
+  }
+  return g;
+}
+
+void expect_gradient_matches(Mesh& m, OrientationFrame frame, const ElementView& e) {
+  for (int local = 0; local < nodes_per_element(e.type); ++local) {
+    double value = 0;
+    Vec3 analytic{0, 0, 0};
+    ASSERT_TRUE(inverse_mean_ratio_gradient(m, frame, e, local, &value, &analytic));
+    EXPECT_NEAR(value, inverse_mean_ratio(m, frame, e), 1e-12);
+    const Vec3 numeric = numerical_gradient(m, frame, e, local);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(analytic[k], numeric[k], 1e-6 * (1 + std::abs(numeric[k])))
+          << element_type_name(e.type) << " node " << local << " axis " << k;
+  }
+}
+
+TEST(SmoothElementShapeGradient, MatchesCentralDifferencesOnEveryType) {
+  Mesh tet = with_nodes({{0.1, 0, 0}, {1.2, 0.1, 0}, {0.4, 0.9, 0.1}, {0.3, 0.2, 0.8}});
+  const Index t[4] = {0, 1, 2, 3};
+  expect_gradient_matches(tet, OrientationFrame::Volume, {ElementType::Tetrahedron, t});
+
+  Mesh tri = with_nodes({{0, 0, 0}, {2, 0.3, 0}, {0.7, 1.1, 0}}, 2);
+  expect_gradient_matches(tri, OrientationFrame::Plane, {ElementType::Triangle, t});
+
+  // A triangle tilted out of the xy plane, measured against a tilted normal.
+  Mesh tilted = with_nodes({{0, 0, 0}, {2, 0.3, 0.5}, {0.7, 1.1, 0.2}});
+  expect_gradient_matches(tilted, OrientationFrame::Surface,
+                          {ElementType::Triangle, t, normalized(Vec3{-0.2, -0.1, 1.0})});
+
+  Mesh quad = with_nodes({{0, 0, 0}, {3, 0.2, 0}, {3.3, 2.5, 0}, {-0.2, 3, 0}}, 2);
+  expect_gradient_matches(quad, OrientationFrame::Plane, {ElementType::Quadrilateral, t});
+
+  Mesh hex = with_nodes({{0, 0, 0}, {1.1, 0, 0.1}, {1, 1.2, 0}, {0, 0.9, -0.1},
+                         {0.1, 0, 1}, {1, 0.1, 1.2}, {1.2, 1, 0.9}, {0, 1, 1.1}});
+  const Index h[8] = {0, 1, 2, 3, 4, 5, 6, 7};
+  expect_gradient_matches(hex, OrientationFrame::Volume, {ElementType::Hexahedron, h});
+}
+
+TEST(SmoothElementShapeGradient, IsRefusedWhereTheBarrierIsInfinite) {
+  Mesh tet = with_nodes({{0, 0, 0}, {0, 1, 0}, {1, 0, 0}, {0, 0, 1}});  // inverted
+  const Index t[4] = {0, 1, 2, 3};
+  double value = -1;
+  Vec3 g{7, 7, 7};
+  EXPECT_FALSE(inverse_mean_ratio_gradient(tet, OrientationFrame::Volume, {ElementType::Tetrahedron, t}, 0, &value, &g));
+  EXPECT_EQ(value, -1);
+  EXPECT_EQ(g[0], 7);
+}
+
+TEST(SmoothElementShapeGradient, VanishesAtTheIdealTet) {
+  const double s3 = std::sqrt(3.0), s6 = std::sqrt(6.0);
+  Mesh tet = with_nodes({{0, 0, 0}, {1, 0, 0}, {0.5, s3 / 2, 0}, {0.5, s3 / 6, s6 / 3}});
+  const Index t[4] = {0, 1, 2, 3};
+  double value = 0;
+  Vec3 g{1, 1, 1};
+  ASSERT_TRUE(inverse_mean_ratio_gradient(tet, OrientationFrame::Volume, {ElementType::Tetrahedron, t}, 3, &value, &g));
+  EXPECT_NEAR(value, 1.0, 1e-12);
+  EXPECT_LT(norm(g), 1e-12);
+}
+
+}  // namespace
+}  // namespace pam::smooth

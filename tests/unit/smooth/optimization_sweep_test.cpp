@@ -76,3 +76,31 @@ TEST(SmoothOptimizationSweepSphere, DistortionIsInfiniteForAnInvertedPatch) {
 
 }  // namespace
 }  // namespace pam::smooth
+
+namespace pam::smooth {
+namespace {
+
+TEST(SmoothOptimizationSweepGradient, MatchesCentralDifferencesOfThePatch) {
+  for (ElementType type : {ElementType::Tetrahedron, ElementType::Hexahedron}) {
+    Mesh m = testing::cube_grid(2, type);
+    const testing::BoxConstraints box(m);
+    testing::perturb(m, box, 0.5, 0.25, 11);
+    const SmoothingDomain d(m, box);
+    const Index centre = testing::grid_node(2, 1, 1, 1);
+    const Vec3 g = patch_distortion_gradient(m, d, centre);
+    const double h = 1e-6;
+    for (int k = 0; k < 3; ++k) {
+      const double keep = m.point(centre)[k];
+      m.point(centre)[k] = keep + h;
+      const double fp = patch_distortion(m, d, centre);
+      m.point(centre)[k] = keep - h;
+      const double fm = patch_distortion(m, d, centre);
+      m.point(centre)[k] = keep;
+      const double numeric = (fp - fm) / (2 * h);
+      EXPECT_NEAR(g[k], numeric, 1e-5 * (1 + std::abs(numeric))) << element_type_name(type) << " axis " << k;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pam::smooth
