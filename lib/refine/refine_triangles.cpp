@@ -96,6 +96,10 @@ class TriangleRefiner {
       if (!c_.alive(t)) continue;
       if (attempts_.size() <= static_cast<std::size_t>(t)) attempts_.resize(c_.slots() + 1024, 0);
       if (attempts_[t] >= kMaxAttempts) continue;
+      if (at_input_angle(t)) {
+        ++st.skipped_input_angles;
+        continue;
+      }
       ++attempts_[t];
       c_.created().clear();
       if (!refine_triangle(t)) {
@@ -119,6 +123,28 @@ class TriangleRefiner {
   }
 
  private:
+  // True when t is bad for its angles only (not for its size) and its
+  // smallest angle lies between two constrained sides.
+  bool at_input_angle(Index t) const {
+    const auto& v = c_.tri(t).nodes;
+    const Vec3 p[3] = {c_.vec(v[0]), c_.vec(v[1]), c_.vec(v[2])};
+    if (o_.size > 0) {
+      const double longest = std::max({distance(p[0], p[1]), distance(p[1], p[2]), distance(p[2], p[0])});
+      if (longest > 1.5 * o_.size) return false;
+    }
+    int corner = 0;
+    double smallest = INFINITY;
+    for (int k = 0; k < 3; ++k) {
+      const double a = corner_angle(p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
+      if (a < smallest) {
+        smallest = a;
+        corner = k;
+      }
+    }
+    // The two sides at node `corner` are sides corner+1 and corner+2.
+    return c_.constrained(t, (corner + 1) % 3) && c_.constrained(t, (corner + 2) % 3);
+  }
+
   void push(Index t) {
     const double s = score(t);
     if (s > 1) queue_.push({s, t});
@@ -195,14 +221,14 @@ class TriangleRefiner {
       const std::array<Index, 3> after[3] = {{p, w[1], w[2]}, {w[0], p, w[2]}, {w[0], w[1], p}};
       if (!keeps_orientation(c_, before, after, c_.tri(host).ref, flips_)) {
         c_.pop_node();
-        return false;
+        return split_longest_side(t);
       }
       record_lineage(p, InsertionKind::Interior, ref, host, nullptr, 0, moved);
       c_.split_triangle(host, p);
     } else {
       if (!side_split_is_valid(host, at.side, p)) {
         c_.pop_node();
-        return false;
+        return split_longest_side(t);
       }
       record_lineage(p, InsertionKind::Interior, ref, host, nullptr, 0, moved);
       c_.split_side(host, at.side, p, 0);
@@ -212,26 +238,56 @@ class TriangleRefiner {
     return true;
   }
 
-  // Would splitting side k of t (and its neighbour's) at node p give valid triangles?
+  // Would splitting side k of t (and of every other triangle on it) at node p give valid triangles?
   bool side_split_is_valid(Index t, int k, Index p) const {
     const auto [a, b] = c_.side(t, k);
-    auto halves_ok = [&](Index s) {
+    for (Index s : c_.triangles_on(a, b)) {
       const int j = c_.side_of(s, a, b);
       const Index z = c_.tri(s).nodes[j];
       const auto [x, y] = c_.side(s, j);
       const std::array<Index, 3> before[1] = {c_.tri(s).nodes};
       const std::array<Index, 3> after[2] = {{z, x, p}, {z, p, y}};
-      return keeps_orientation(c_, before, after, c_.tri(s).ref, flips_);
-    };
-    if (!halves_ok(t)) return false;
-    const Index u = c_.tri(t).neighbours[k];
-    return u == kNoIndex || halves_ok(u);
+      if (!keeps_orientation(c_, before, after, c_.tri(s).ref, flips_)) return false;
+    }
+    return true;
+  }
+
+  // The fallback when the circumcentre cannot go in (on a curved face its
+  // projection would tilt a new triangle too far): the midpoint of t's
+  // longest side, on the model, as in longest-edge refinement (§5.1.1).
+  bool split_longest_side(Index t) {
+    int k = 0;
+    double longest = -1;
+    for (int i = 0; i < 3; ++i) {
+      const auto s = c_.side(t, i);
+      const double l = distance(c_.vec(s[0]), c_.vec(s[1]));
+      if (l > longest) {
+        longest = l;
+        k = i;
+      }
+    }
+    if (c_.constrained(t, k)) return split_segment(t, k);
+    const auto [a, b] = c_.side(t, k);
+    const Ref ref = c_.tri(t).ref;
+    double moved = 0;
+    Vec3 m = 0.5 * (c_.vec(a) + c_.vec(b));
+    if (!c_.planar()) m = geometry_.project_to_face(ref, m, &moved);
+    const Index p = c_.add_node(m);
+    if (!side_split_is_valid(t, k, p)) {
+      c_.pop_node();
+      return false;
+    }
+    record_lineage(p, InsertionKind::Interior, ref, t, nullptr, 0, moved);
+    c_.split_side(t, k, p, 0);
+    out_.stats.max_projection = std::max(out_.stats.max_projection, moved);
+    ++out_.stats.insertions_interior;
+    return true;
   }
 
   bool split_segment(Index t, int k) {
     const auto [a, b] = c_.side(t, k);
     const Index seg = c_.segment(a, b);
-    if (seg == kNoIndex || !c_.segments()[seg].splittable) return false;
+    if (seg == kNoIndex) return false;
     const Vec3 pa = c_.vec(a), pb = c_.vec(b);
     if (distance(pa, pb) < min_split_length_) {
       ++out_.stats.skipped_short_edges;

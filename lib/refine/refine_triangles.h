@@ -64,6 +64,10 @@ struct TriangleRefineStats {
   std::int64_t insertions_edge = 0;      // constrained-edge midpoints
   std::int64_t rejected = 0;             // attempts that inserted nothing
   std::int64_t skipped_short_edges = 0;
+  // Bad triangles left alone because their smallest angle lies between two
+  // constrained edges: it is an angle of the input domain, which no
+  // insertion can widen (splitting there only cascades toward the corner).
+  std::int64_t skipped_input_angles = 0;
   std::int64_t max_insertions = 0;
   std::int64_t swap_flips = 0;    // step 1
   std::int64_t repair_flips = 0;  // after insertions

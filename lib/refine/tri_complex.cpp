@@ -100,7 +100,7 @@ TriComplex TriComplex::from_mesh(const Mesh& mesh, bool planar) {
       c.segment_of_[uses[i].key] = static_cast<Index>(c.segments_.size());
       c.segments_.push_back(s);
     }
-    if (count > 2) c.segments_[c.segment_of_[uses[i].key]].splittable = false;
+    if (count > 2) c.segments_[c.segment_of_[uses[i].key]].manifold = false;
     i = j;
   }
   return c;
@@ -149,6 +149,20 @@ std::vector<Index> TriComplex::triangles_around(Index n) const {
     }
   }
   std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<Index> TriComplex::triangles_on(Index a, Index b) const {
+  std::vector<Index> out;
+  const Index s = segment(a, b);
+  if (s != kNoIndex && !segments_[s].manifold) {
+    // No neighbour links across a non-manifold side: search (such sides are few).
+    for (Index t = 0; t < slots(); ++t)
+      if (tris_[t].alive && side_of(t, a, b) >= 0) out.push_back(t);
+    return out;
+  }
+  for (Index t : triangles_around(a))
+    if (side_of(t, a, b) >= 0) out.push_back(t);
   return out;
 }
 
@@ -253,10 +267,22 @@ std::vector<Index> TriComplex::split_side(Index t, int k, Index p, double parame
   };
 
   std::vector<Index> out;
+  const bool manifold = seg == kNoIndex || segments_[seg].manifold;
+  std::vector<Index> others;
+  if (!manifold)
+    for (Index s : triangles_on(a, b))
+      if (s != t) others.push_back(s);
   const auto mine = halve(t, k);
   out.push_back(mine[0]);
   out.push_back(mine[1]);
-  if (u != kNoIndex) {
+  if (!manifold) {
+    // Sides across a non-manifold segment have no neighbour links to keep.
+    for (Index s : others) {
+      const auto theirs = halve(s, side_of(s, a, b));
+      out.push_back(theirs[0]);
+      out.push_back(theirs[1]);
+    }
+  } else if (u != kNoIndex) {
     const int j = side_of(u, a, b);
     const auto theirs = halve(u, j);
     out.push_back(theirs[0]);

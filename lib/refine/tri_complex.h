@@ -42,7 +42,7 @@ struct TriSegment {
   bool alive = true;
   bool emitted = false;          // written to the output's edge block
   bool ridge = false;            // listed in MEDIT Ridges (pieces of a ridge stay ridges)
-  bool splittable = true;        // false for non-manifold edges
+  bool manifold = true;          // false where three or more triangles meet (no neighbour links)
   Index input_index = kNoIndex;  // position in the input edge block
   // The input edge this segment is a piece of, and the chord parameters of
   // this segment's two nodes along it (0 at origin[0], 1 at origin[1]).
@@ -90,6 +90,8 @@ class TriComplex {
   // Live triangles having node n, in increasing index (by a walk around n
   // where the mesh is manifold; exhaustive search otherwise).
   std::vector<Index> triangles_around(Index n) const;
+  // Live triangles having side (a, b), in increasing index.
+  std::vector<Index> triangles_on(Index a, Index b) const;
 
   // ---- constrained segments ----
   // Index into segments() of the constrained segment (a, b), or kNoIndex.
@@ -103,10 +105,11 @@ class TriComplex {
   std::array<Index, 2> flip(Index t, int k);
   // Splits t at a new node p strictly inside it: three new triangles.
   std::array<Index, 3> split_triangle(Index t, Index p);
-  // Splits side k of t at a new node p: t and its neighbour (when any) are
-  // replaced by two triangles each, listed first for t's side. A
-  // constrained segment becomes two segments with its ref and origin; the
-  // parameter of p along the origin goes to `parameter`.
+  // Splits side k of t at a new node p: t and its neighbour (when any; every
+  // triangle on a non-manifold segment) are replaced by two triangles each,
+  // listed first for t's side. A constrained segment becomes two segments
+  // with its ref and origin; the parameter of p along the origin goes to
+  // `parameter`.
   std::vector<Index> split_side(Index t, int k, Index p, double parameter);
 
   // Triangles each change made, for the caller to score (cleared on request).

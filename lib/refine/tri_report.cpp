@@ -58,7 +58,8 @@ Json triangle_refine_report(const TriangleReportInput& in) {
                          {"boundary_edge", s.insertions_edge},
                          {"total", s.insertions()},
                          {"rejected", s.rejected},
-                         {"skipped_short_edges", s.skipped_short_edges}};
+                         {"skipped_short_edges", s.skipped_short_edges},
+                         {"skipped_input_angles", s.skipped_input_angles}};
   j["flips"] = Json{{"swap", s.swap_flips}, {"repair", s.repair_flips}};
   j["bad"] = Json{{"radius_edge_input", s.bad_input},
                   {"radius_edge_before", s.bad_before},

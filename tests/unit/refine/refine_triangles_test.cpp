@@ -399,5 +399,40 @@ TEST(RefineTriangles, BoundarySplitsAreProjectedOntoTheModelEdge) {
   EXPECT_LT(r.stats.faces[0].after, 2 * std::numbers::pi);
 }
 
+// Three faces meeting on one edge (a T-junction of a multi-region surface):
+// splitting that non-manifold edge splits the triangles of all three.
+TEST(RefineTriangles, SplitsANonManifoldEdgeInEveryFaceOnIt) {
+  Mesh m;
+  m.dimension = 3;
+  m.add_node(0, 0, 0);
+  m.add_node(1, 0, 0);
+  m.add_node(0.5, 0.1, 0);    // face 1: flat, its circumcentre far beyond the edge
+  m.add_node(0.5, 0, 0.8);    // face 2
+  m.add_node(0.5, -0.6, -0.6);  // face 3
+  const Index t1[3] = {0, 1, 2}, t2[3] = {1, 0, 3}, t3[3] = {0, 1, 4};
+  m.block(ElementType::Triangle).add(t1, 1);
+  m.block(ElementType::Triangle).add(t2, 2);
+  m.block(ElementType::Triangle).add(t3, 3);
+  // Face 1's 11 degree corners lie between constrained edges: no insertion
+  // can widen them, so they are reported, not refined; the size makes the edge split.
+  RefineTriangleOptions o;
+  o.size = 0.2;
+  const TriangleRefineResult r = refine_triangles(m, nullptr, o);
+  EXPECT_GT(r.stats.bad_input, 0);
+  EXPECT_EQ(r.stats.oversized_after, 0);
+  EXPECT_GT(r.stats.skipped_input_angles, 0);
+  EXPECT_GT(r.stats.bad_after, 0);
+  EXPECT_FALSE(r.stats.target_met);
+  EXPECT_GT(r.stats.insertions_edge, 0);
+  EXPECT_LT(r.stats.insertions(), 100) << "refinement cascaded toward a small input angle";
+  std::map<Ref, int> per_face;
+  const ElementBlock& t = r.mesh.block(ElementType::Triangle);
+  for (std::size_t e = 0; e < t.size(); ++e) ++per_face[t.refs[e]];
+  for (Ref f : {1, 2, 3}) EXPECT_GE(per_face[f], 2) << "face " << f << " was not split with the edge";
+  const auto a0 = areas(m), a1 = areas(r.mesh);
+  for (const auto& [ref, area] : a0) EXPECT_NEAR(a1.at(ref), area, 1e-12 * area);
+  EXPECT_EQ(validate(r.mesh).degenerate.count, 0u);
+}
+
 }  // namespace
 }  // namespace pam::refine
