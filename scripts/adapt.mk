@@ -39,7 +39,9 @@ PYTHON       ?= /usr/bin/python3
 RADIUS_EDGE  ?= 2.5
 MIN_DIHEDRAL ?= 5
 SCALED_JACOBIAN ?= 0.2
-SMOOTH_FLAGS ?= --method smart --iterations 5
+# Mean-ratio optimisation, two sweeps: on booster it leaves 27 tets over
+# radius-edge 2.5 (smart Laplacian: 235) for about 1 s of CPU.
+SMOOTH_FLAGS ?= --method optimize --iterations 2
 REFINE_FLAGS ?=
 QUIET        ?= -q
 
