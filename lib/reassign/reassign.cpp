@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "reassign/node_classification.h"
+#include "reassign/place_face_nodes_uv.h"
 #include "reassign/placement_context.h"
 
 namespace pam {
@@ -98,6 +99,7 @@ const char* placement_method_name(PlacementMethod m) {
     case PlacementMethod::VolumeBackground: return "background";
     case PlacementMethod::VolumeHarmonic: return "harmonic";
     case PlacementMethod::Kept: return "keep";
+    case PlacementMethod::FaceUV: return "face_uv";
   }
   return "?";
 }
@@ -157,6 +159,7 @@ Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshM
                                       new_vertex_ids, copy.coords, placed,    r.methods};
   reassign_detail::place_vertices(c);
   reassign_detail::place_edge_nodes(c);
+  if (options.faces == FaceMethod::Uv) reassign_detail::place_face_nodes_uv(c, &r.faces_uv);
   reassign_detail::place_face_nodes(c, &r.faces_background, &r.faces_harmonic);
   r.built_background = reassign_detail::place_interior_nodes(c, options);
 

@@ -26,6 +26,14 @@ enum class InteriorMethod { Background, Harmonic, Keep };
 const char* interior_method_name(InteriorMethod m);
 std::optional<InteriorMethod> interior_method_from_name(const std::string& name);
 
+// Face nodes: Uv: the same normalised (u, v) where the old mesh and both
+// models carry them (place_face_nodes_uv.h), the background method for the
+// rest; Background: the background method for every face.
+enum class FaceMethod { Uv, Background };
+// "uv", "background".
+const char* face_method_name(FaceMethod m);
+std::optional<FaceMethod> face_method_from_name(const std::string& name);
+
 // How one node was placed.
 enum class PlacementMethod : std::int8_t {
   Vertex,            // at its new model vertex
@@ -35,13 +43,15 @@ enum class PlacementMethod : std::int8_t {
   VolumeBackground,  // barycentric in the tetrahedral background mesh
   VolumeHarmonic,    // harmonic extension of the boundary displacement
   Kept,              // old position (--interior keep, or a node of no element)
+  FaceUV,            // same normalised (u, v) on the new face, projected
 };
-constexpr int kPlacementMethodCount = 7;
-// "vertex", "arc_length", "face_background", "face_harmonic", "background", "harmonic", "keep".
+constexpr int kPlacementMethodCount = 8;
+// "vertex", "arc_length", "face_background", "face_harmonic", "background", "harmonic", "keep", "face_uv".
 const char* placement_method_name(PlacementMethod m);
 
 struct ReassignOptions {
   InteriorMethod interior = InteriorMethod::Background;
+  FaceMethod faces = FaceMethod::Uv;
   // A volume background built before for this old mesh (background_file.h);
   // nullptr: build it (when the interior method needs one).
   const VolumeBackground* background = nullptr;
@@ -58,6 +68,7 @@ struct ReassignReport {
   std::array<std::size_t, kPlacementMethodCount> nodes_by_method{};
   std::size_t faces_background = 0;        // faces placed by their background triangulation
   std::size_t faces_harmonic = 0;          // faces without a planar parameterisation
+  std::size_t faces_uv = 0;                // faces with nodes placed by (u, v)
   double max_displacement = 0;
   double mean_displacement = 0;
   Index max_displacement_node = kNoIndex;

@@ -79,7 +79,7 @@ ordered_json reassign_report(const ReassignReport& r, const Mesh& copy, const Me
     by_method[placement_method_name(static_cast<PlacementMethod>(m))] = r.nodes_by_method[static_cast<std::size_t>(m)];
   nodes["by_method"] = by_method;
   j["nodes"] = nodes;
-  j["faces"] = {{"background", r.faces_background}, {"harmonic", r.faces_harmonic}};
+  j["faces"] = {{"uv", r.faces_uv}, {"background", r.faces_background}, {"harmonic", r.faces_harmonic}};
 
   ordered_json disp;
   disp["max"] = r.max_displacement;

@@ -36,14 +36,14 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 int main(int argc, char** argv) {
   CLI::App app{"reassign: place an old mesh on a changed model (same connectivity, new node positions).\n"
                "  reassign -i OLD_MESH --from OLD_MODEL --to NEW_MODEL [--map MAP.json] [--vt NEW.vt.json]\n"
-               "           -o NEW_MESH [--interior background|harmonic|keep] [--background FILE]\n"
+               "           -o NEW_MESH [--interior background|harmonic|keep] [--faces uv|background] [--background FILE]\n"
                "           [--lineage FILE.json|FILE.vtk] [--json REPORT|-]\n"
                "Exit 0: done; 1: the copy has inverted elements (it is still written, for smooth to untangle);\n"
                "3: bad input (a map naming missing entities, an entity without geometry, a mesh on entities\n"
                "the model lacks)."};
   pam::cli::CommonOptions o;
   pam::cli::add_common_flags(app, o, {.output = true, .model = false});
-  std::string from, to, map_path, vt_path, from_vt_path, interior_name = "background", background_path, lineage_path;
+  std::string from, to, map_path, vt_path, from_vt_path, interior_name = "background", faces_name = "uv", background_path, lineage_path;
   double radius_edge_bound = 2.5;
   app.add_option("--from", from, "old design model (geometry mesh the old mesh was made on)")->required();
   app.add_option("--to", to, "new design model (geometry mesh of the changed parameters)")->required();
@@ -54,6 +54,9 @@ int main(int argc, char** argv) {
   app.add_option("--interior", interior_name, "interior nodes: background (tet background mesh, §4.1.1), harmonic "
                                               "(Laplace extension of the boundary displacement), keep (old positions)")
       ->check(CLI::IsMember({"background", "harmonic", "keep"}));
+  app.add_option("--faces", faces_name, "face nodes: uv (same normalised (u, v) where the old mesh and both models "
+                                        "carry them, background elsewhere), background (§4.1.1 for every face)")
+      ->check(CLI::IsMember({"uv", "background"}));
   app.add_option("--background", background_path,
                  "volume background mesh file (JSON): read when it exists, else built and written, so it is built "
                  "once for many variants");
@@ -100,6 +103,7 @@ int main(int argc, char** argv) {
 
     pam::ReassignOptions options;
     options.interior = *pam::interior_method_from_name(interior_name);
+    options.faces = *pam::face_method_from_name(faces_name);
     options.mesh_path = o.input();
     std::optional<pam::VolumeBackground> stored;
     const bool reuse_background = !background_path.empty() && std::filesystem::exists(background_path) &&

@@ -42,7 +42,8 @@ TEST(ReassignFaceUv, ParameterisationInterpolatesItsOwnNodes) {
   EXPECT_GT(checked, 0u);
   // Outside the unit square of the range nothing is found.
   const auto p = reassign_detail::FaceParameterisation::of(model, model.ids(2).front());
-  if (p) EXPECT_FALSE(p->point_at({1.5, 0.5}).has_value());
+  ASSERT_TRUE(p.has_value());
+  EXPECT_FALSE(p->point_at({1.5, 0.5}).has_value());
 }
 
 TEST(ReassignFaceUv, NoParameterisationWithoutParametricCoordinates) {
@@ -80,7 +81,7 @@ TEST(ReassignFaceUv, BracketOntoItsChangedModel) {
   const MeshModel old_model(old_design), new_model(new_design);
   ReassignReport uv, background;
   const Mesh copy = reassign_mesh(old_mesh, old_model, new_model, DesignIdMap{}, {}, &uv);
-  reassign_mesh(old_mesh, old_model, new_model, DesignIdMap{}, {.faces = FaceMethod::Background}, &background);
+  reassign_mesh(old_mesh, old_model, new_model, DesignIdMap{}, {.faces = FaceMethod::Background, .mesh_path = kOldMesh}, &background);
   const std::size_t placed = uv.nodes_by_method[static_cast<std::size_t>(PlacementMethod::FaceUV)];
   EXPECT_GT(placed, 0u);
   EXPECT_EQ(background.nodes_by_method[static_cast<std::size_t>(PlacementMethod::FaceUV)], 0u);
