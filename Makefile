@@ -15,11 +15,12 @@ build: setup
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
 	@cmake --build $(BUILD) -j$(JOBS)
 
-unit: build
+unit: build examples
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
-# The end-to-end tests run the tools on the example models; build them first
-# (with PAM_BIN set, each example also gets its original mesh's quality report).
+# Unit and end-to-end tests use the example models (booster's cylinder, the
+# bracket's parametric mesh, the pipeline runs); build them first. With
+# PAM_BIN set, each example also gets its original mesh's quality report.
 examples: build
 	@PAM_BIN=$(BIN) $(MAKE) --no-print-directory -C examples all
 
