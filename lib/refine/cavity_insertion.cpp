@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "geom/predicates.h"
+#include "quality/simplex_metrics.h"
 
 namespace pam::refine {
 
@@ -119,6 +120,7 @@ bool insert_point(TetComplex& c, const CavityRequest& rq, CavityWorkspace& ws, C
 
   for (int guard = 0; guard < 1000; ++guard) {
     ws.new_tets.clear();
+    ws.new_source.clear();
     Index bad_tet = kNoIndex;
     int bad_face = -1;
     for (Index t : cavity) {
@@ -140,6 +142,7 @@ bool insert_point(TetComplex& c, const CavityRequest& rq, CavityWorkspace& ws, C
           break;
         }
         ws.new_tets.push_back(nt);
+        ws.new_source.push_back(t);
       }
       if (bad_tet != kNoIndex) break;
     }
@@ -178,6 +181,30 @@ bool insert_point(TetComplex& c, const CavityRequest& rq, CavityWorkspace& ws, C
         }
       if (!dropped) return fail();
       continue;
+    }
+    // The floor: a new tet that would fall below it comes from a cavity tet
+    // that is better left in place.
+    result.worst_min_dihedral = 180;
+    result.worst_radius_edge = 0;
+    Index below = kNoIndex;
+    for (std::size_t i = 0; i < ws.new_tets.size(); ++i) {
+      const auto& v = ws.new_tets[i].nodes;
+      const TetMetrics m = tet_metrics(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]));
+      result.worst_min_dihedral = std::min(result.worst_min_dihedral, m.min_dihedral);
+      result.worst_radius_edge = std::max(result.worst_radius_edge, m.radius_edge);
+      if (rq.floor && !rq.floor->admits(m)) {
+        below = ws.new_source[i];
+        break;
+      }
+    }
+    if (below != kNoIndex) {
+      if (drop(below)) continue;
+      return fail();
+    }
+    if (rq.dry_run) {
+      fail();
+      result.node = kNoIndex;
+      return true;
     }
     std::vector<Index> created;
     if (!c.replace(cavity, ws.new_tets, ws.new_triangles, rq.surface_cavity, &created)) return fail();

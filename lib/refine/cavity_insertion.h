@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "refine/quality_floor.h"
 #include "refine/simplex_geometry.h"
 #include "refine/tet_complex.h"
 
@@ -25,12 +26,22 @@ struct CavityRequest {
   std::vector<Index> surface_cavity;
   // The constrained edge being split at the point, or kNoIndex.
   Index split_edge = kNoIndex;
+  // When set, every new tet must be admitted by the floor: a cavity tet
+  // whose new tet fails is dropped from the cavity (the cavity shrinks
+  // around the point), and the insertion fails when a forced one would have
+  // to go.
+  const QualityFloor* floor = nullptr;
+  // Compute the cavity and its new tets' quality without changing the complex.
+  bool dry_run = false;
 };
 
 struct CavityResult {
   Index node = kNoIndex;         // the new node
   std::vector<Index> removed;    // tets replaced
   std::vector<Index> created;    // tets appended
+  // Worst figures of the new tets (also filled by a dry run).
+  double worst_min_dihedral = 180;
+  double worst_radius_edge = 0;
 };
 
 // Scratch arrays reused between insertions (no allocation per insertion once warm).
@@ -39,6 +50,7 @@ struct CavityWorkspace {
   std::uint32_t stamp = 0;
   std::vector<Index> cavity;
   std::vector<NewTet> new_tets;
+  std::vector<Index> new_source;  // the cavity tet each new tet replaces a face of
   std::vector<SurfaceTriangle> new_triangles;
 };
 
@@ -49,6 +61,8 @@ void grow_cavity(const TetComplex& c, const double* p, std::span<const Index> se
                  std::span<const Index> passable, CavityWorkspace& ws);
 
 // Inserts the point; false (complex unchanged) when no valid cavity exists.
+// A dry run returns what a real one would (except a failure of
+// TetComplex::replace) and always leaves the complex unchanged.
 bool insert_point(TetComplex& c, const CavityRequest& request, CavityWorkspace& ws, CavityResult& result);
 
 // Smallest |6 V| / L^3 a new tet may have (L its longest edge): below it the

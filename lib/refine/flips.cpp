@@ -39,8 +39,12 @@ bool positive(const TetComplex& c, const std::array<Index, 4>& v) {
 
 bool accept(const TetComplex& c, const std::vector<std::array<Index, 4>>& before,
             const std::vector<std::array<Index, 4>>& after, bool not_delaunay, const FlipContext& ctx) {
+  if (ctx.floor)
+    for (const auto& v : after)
+      if (!ctx.floor->admits(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]))) return false;
   if (ctx.rule == FlipRule::Delaunay) return not_delaunay;
   const Shape b = shape_of(c, before), a = shape_of(c, after);
+  if (ctx.rule == FlipRule::Quality) return a.worst_radius_edge < b.worst_radius_edge * (1 - 1e-9);
   return a.min_dihedral > b.min_dihedral + 1e-9 &&
          a.worst_radius_edge <= std::max(ctx.radius_edge_bound, b.worst_radius_edge);
 }

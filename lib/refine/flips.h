@@ -5,13 +5,14 @@
 // never crosses a constrained face and never removes a constrained edge, so
 // region refs and boundary faces stay as they were; every new tet is checked
 // positive with exact orient3d, and a flip is applied only when the rule
-// accepts the would-be tets. Edge removal on edges of degree 4 and more (the
+// accepts the would-be tets and the quality floor admits them. Edge removal on edges of degree 4 and more (the
 // 4-4 flip and beyond) is not done; refinement and perturbation cover what
 // it would.
 
 #include <cstdint>
 #include <vector>
 
+#include "refine/quality_floor.h"
 #include "refine/tet_complex.h"
 
 namespace pam::refine {
@@ -23,6 +24,10 @@ enum class FlipRule : std::uint8_t {
   // insertion afterwards behaves as the theory says. Ends because every
   // such flip lowers the lifted triangulation.
   Delaunay,
+  // Step 1: flip only when the worst radius-edge of the touched tets drops
+  // (by 1e-9 relative), so good tets away from the bad ones stay as they
+  // are; ends because each flip lowers a finite lexicographic measure.
+  Quality,
   // Sliver removal: raise the smallest dihedral angle of the touched tets
   // while their worst radius-edge stays at most max(bound, its old value).
   Dihedral,
@@ -38,6 +43,9 @@ struct FlipContext {
   FlipRule rule = FlipRule::Delaunay;
   double radius_edge_bound = 2.0;
   double min_dihedral_bound = 0.0;  // degrees; tets below it are slivers (Dihedral rule)
+  // Under every rule, a flip is applied only when all its new tets pass this
+  // floor (null: no floor).
+  const QualityFloor* floor = nullptr;
   FlipCounts counts;
   std::vector<Index> created;  // tets made by the last successful flip
 };

@@ -23,7 +23,8 @@ std::map<Ref, long double> volumes_by_ref(const Mesh& m) {
 
 Json tet_quality_summary(const Mesh& m) {
   QualityOptions qo;
-  qo.metrics = {Metric::RadiusEdge, Metric::MinDihedral, Metric::MeanRatio};
+  qo.metrics = {Metric::RadiusEdge, Metric::MinDihedral, Metric::MaxDihedral, Metric::MeanRatio,
+                Metric::ScaledJacobian};
   const MeshQuality q = mesh_quality(m, qo);
   const TypeQuality& tq = q.of(ElementType::Tetrahedron);
   Json j;
@@ -85,13 +86,25 @@ Json refine_report(const RefineReportInput& in) {
                          {"boundary_edge", s.insertions_edge},
                          {"total", s.insertions()},
                          {"rejected", s.rejected},
+                         {"alternatives", s.alternatives},
+                         {"relaxed_floor", s.relaxed},
+                         {"no_floor", s.unfloored},
                          {"skipped_short_edges", s.skipped_short_edges}};
   j["flips"] = Json{{"swap", Json{{"2-3", s.swap_flips.flip23}, {"3-2", s.swap_flips.flip32}}},
                     {"sliver", Json{{"2-3", s.sliver_flips.flip23}, {"3-2", s.sliver_flips.flip32}}}};
   j["perturbations"] = s.perturbations;
   j["bad"] = Json{{"radius_edge_before", s.bad_before}, {"radius_edge_after", s.bad_after},
                   {"oversized_before", s.oversized_before}, {"oversized_after", s.oversized_after},
-                  {"slivers_before", s.slivers_before}, {"slivers_after", s.slivers_after}};
+                  {"slivers_before", s.slivers_before}, {"slivers_after", s.slivers_after},
+                  {"slivers_below_bound_after", s.slivers_below_bound}};
+  const QualityFloor& f = in.result->floor;
+  j["quality_floor"] = Json{{"enabled", o.quality_floor},
+                            {"sliver_bound", s.sliver_bound},
+                            {"max_radius_edge", f.max_radius_edge},
+                            {"min_dihedral", f.min_dihedral},
+                            {"max_dihedral", f.max_dihedral},
+                            {"min_mean_ratio", f.min_mean_ratio},
+                            {"min_scaled_jacobian", f.min_scaled_jacobian}};
   j["quality"] = Json{{"before", tet_quality_summary(*in.before)}, {"after", tet_quality_summary(after)}};
   Json vols = Json::array();
   double worst = 0;

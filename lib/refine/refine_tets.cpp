@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
+#include <random>
 
 #include "core/error.h"
 #include "refine/cavity_insertion.h"
@@ -26,6 +27,8 @@ const char* insertion_kind_name(InsertionKind k) {
 namespace {
 
 // Worst first; equal scores by lower tet index.
+constexpr int kBallCandidates = 8;
+
 struct Candidate {
   double score;
   Index tet;
@@ -35,8 +38,9 @@ struct Candidate {
 class Refiner {
  public:
   Refiner(TetComplex& c, const TetComplex& original, const MeshModel* model, const RefineOptions& o,
-          RefineResult& out)
-      : c_(c), original_(original), model_(model), o_(o), out_(out) {
+          const QualityFloor* floor, RefineResult& out)
+      : c_(c), original_(original), model_(model), o_(o), strict_(floor), floor_(floor), out_(out) {
+    if (floor) relaxed_ = floor->relaxed(o.sliver ? o.min_dihedral : 0);
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (Index n = 0; n < c.node_count(); ++n)
       for (int k = 0; k < 3; ++k) {
@@ -84,18 +88,33 @@ class Refiner {
   }
 
  private:
-  bool refine_tet(Index t, bool last_try) {
+  // The circumcentre (or the boundary piece it encroaches) first; when that
+  // fails the floor or finds no valid cavity, the best of the alternatives.
+  // Strict floor first; the relaxed one only when nothing passes it.
+  // A tet that outlived two operations (a boundary split whose cavity
+  // left it in place) goes to the alternatives, which always remove it.
+  bool refine_tet(Index t, bool alternatives_only) {
+    floor_ = strict_;
+    if ((!alternatives_only && circumcentre_insertion(t)) || best_alternative(t)) return true;
+    if (!strict_) return false;
+    floor_ = &relaxed_;
+    const std::int64_t before = out_.stats.insertions();
+    bool done = (!alternatives_only && circumcentre_insertion(t)) || best_alternative(t);
+    out_.stats.relaxed += out_.stats.insertions() - before;
+    if (!done) {
+      // Last resort, so that the radius-edge target is still reached: no
+      // floor, only validity (positive, not flat). Counted in the report.
+      floor_ = nullptr;
+      const std::int64_t n = out_.stats.insertions();
+      done = (!alternatives_only && circumcentre_insertion(t)) || best_alternative(t);
+      out_.stats.unfloored += out_.stats.insertions() - n;
+    }
+    floor_ = strict_;
+    return done;
+  }
+
+  bool circumcentre_insertion(Index t) {
     const Index* v = c_.tet(t);
-    Point g{0, 0, 0};
-    for (int k = 0; k < 4; ++k)
-      for (int i = 0; i < 3; ++i) g[i] += 0.25 * c_.point(v[k])[i];
-    CavityRequest inside;
-    inside.point = g;
-    inside.forced = {t};
-    // A tet that outlived its circumcentre's insertion twice (the mesh
-    // around it is far from Delaunay) gets a point inside itself, its
-    // centroid, which always has a valid cavity holding the tet.
-    if (last_try) return insert(inside, InsertionKind::Interior, c_.tet_refs[t], g, kNoIndex);
     const Point cc = tet_circumcenter(c_.point(v[0]), c_.point(v[1]), c_.point(v[2]), c_.point(v[3]));
     if (!std::isfinite(cc[0]) || !std::isfinite(cc[1]) || !std::isfinite(cc[2])) return false;
     const WalkResult w = walk_to(c_, t, cc.data());
@@ -113,8 +132,137 @@ class Refiner {
     rq.forced = w.path;
     if (insert(rq, InsertionKind::Interior, c_.tet_refs[w.tet], cc, kNoIndex)) return true;
     rq.forced = {w.tet};
-    if (insert(rq, InsertionKind::Interior, c_.tet_refs[w.tet], cc, kNoIndex)) return true;
-    return insert(inside, InsertionKind::Interior, c_.tet_refs[t], g, kNoIndex);
+    return insert(rq, InsertionKind::Interior, c_.tet_refs[w.tet], cc, kNoIndex);
+  }
+
+  // Candidate interior points for a tet whose circumcentre did not do:
+  // Üngör's off-centre, points drawn in the circumball (fixed seed), the
+  // centroid, and the midpoint of its longest edge when that edge is free.
+  // Each is tried dry; the one whose worst new tet has the largest min
+  // dihedral is inserted. Candidates outside the region, or encroaching a
+  // boundary piece, are skipped (the circumcentre route has split those).
+  bool best_alternative(Index t) {
+    const Index* v = c_.tet(t);
+    const double* x[4] = {c_.point(v[0]), c_.point(v[1]), c_.point(v[2]), c_.point(v[3])};
+    const Point cc = tet_circumcenter(x[0], x[1], x[2], x[3]);
+    std::vector<Point> points;
+    if (std::isfinite(cc[0]) && std::isfinite(cc[1]) && std::isfinite(cc[2])) {
+      points.push_back(off_centre(x, cc));
+      const double r = std::sqrt(dist2(cc.data(), x[0]));
+      std::mt19937 rng(o_.seed * 2246822519u + static_cast<std::uint32_t>(t));
+      for (int i = 0; i < kBallCandidates; ++i) {
+        double d[3];
+        do {
+          for (double& di : d) di = static_cast<double>(rng()) / 2147483648.0 - 1.0;
+        } while (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] > 1.0);
+        points.push_back({cc[0] + r * d[0], cc[1] + r * d[1], cc[2] + r * d[2]});
+      }
+    }
+    Point g{0, 0, 0};
+    for (int k = 0; k < 4; ++k)
+      for (int i = 0; i < 3; ++i) g[i] += 0.25 * x[k][i];
+    points.push_back(g);
+
+    double best_score = -1;
+    CavityRequest best;
+    for (const Point& p : points) {
+      const WalkResult w = walk_to(c_, t, p.data());
+      if (w.tet == kNoIndex) continue;
+      CavityRequest rq;
+      rq.point = p;
+      rq.forced = w.path;
+      // Under the relaxed floor a point near the boundary may stay interior
+      // even when it encroaches: the floor, not Shewchuk's rule, guards it.
+      const double s = try_dry(rq, floor_ == strict_);
+      if (s > best_score) {
+        best_score = s;
+        best = rq;
+      }
+    }
+    {
+      // The longest edge's midpoint, when the edge is on no constrained
+      // face (its star closes inside the region).
+      static constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+      int longest = 0;
+      for (int i = 1; i < 6; ++i)
+        if (dist2(x[kEdges[i][0]], x[kEdges[i][1]]) > dist2(x[kEdges[longest][0]], x[kEdges[longest][1]])) longest = i;
+      const Index a = v[kEdges[longest][0]], b = v[kEdges[longest][1]];
+      if (!c_.edge_constrained(a, b)) {
+        std::vector<Index> star;
+        c_.edge_star(a, b, t, false, star);
+        bool closed = true;
+        for (Index s : star)
+          for (int k = 0; k < 4; ++k) {
+            const Index n = c_.tet(s)[k];
+            if (n != a && n != b && c_.face_constrained(s, k)) closed = false;
+          }
+        if (closed) {
+          CavityRequest rq;
+          const double *pa = c_.point(a), *pb = c_.point(b);
+          rq.point = {0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]), 0.5 * (pa[2] + pb[2])};
+          rq.forced = star;
+          const double s = try_dry(rq, false);
+          if (s > best_score) {
+            best_score = s;
+            best = rq;
+          }
+        }
+      }
+    }
+    if (best_score < 0) return false;
+    best.floor = nullptr;
+    ++out_.stats.alternatives;
+    return insert(best, InsertionKind::Interior, c_.tet_refs[best.forced.front()], best.point, kNoIndex);
+  }
+
+  // The worst new tet's min dihedral when the request passes (dry), -1 when not.
+  double try_dry(CavityRequest& rq, bool check_encroachment) {
+    if (check_encroachment) {
+      grow_cavity(c_, rq.point.data(), rq.forced, {}, ws_);
+      const std::vector<Index> tris = cavity_triangles(c_, ws_.cavity);
+      if (encroached_edge(c_, tris, rq.point.data()) != kNoIndex) return -1;
+      if (encroached_triangle(c_, tris, rq.point.data()) != kNoIndex) return -1;
+    }
+    rq.floor = floor_;
+    rq.dry_run = true;
+    CavityResult r;
+    const bool ok = insert_point(c_, rq, ws_, r);
+    rq.dry_run = false;
+    return ok ? r.worst_min_dihedral : -1;
+  }
+
+  // Üngör's off-centre: on the way from the circumcentre of the tet's face
+  // with the shortest edge toward the tet's circumcentre, at the distance
+  // from that face's corners that gives the tet (face, point) a radius-edge
+  // of about B; the circumcentre itself when that is nearer.
+  Point off_centre(const double* const x[4], const Point& cc) const {
+    static constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    int e = 0;
+    for (int i = 1; i < 6; ++i)
+      if (dist2(x[kEdges[i][0]], x[kEdges[i][1]]) < dist2(x[kEdges[e][0]], x[kEdges[e][1]])) e = i;
+    const int i = kEdges[e][0], j = kEdges[e][1];
+    // Of the two faces holding the edge, the one with the smaller circumradius.
+    Point best_fc{};
+    double best_r2 = INFINITY;
+    for (int k = 0; k < 4; ++k) {
+      if (k == i || k == j) continue;
+      const Point fc = triangle_circumcenter(x[i], x[j], x[k]);
+      const double r2 = dist2(fc.data(), x[i]);
+      if (r2 < best_r2) {
+        best_r2 = r2;
+        best_fc = fc;
+      }
+    }
+    const double target = o_.radius_edge * std::sqrt(dist2(x[i], x[j]));
+    const double rc = std::sqrt(dist2(cc.data(), x[i]));
+    if (!(target < rc) || !std::isfinite(best_r2)) return cc;
+    // Distance to the corners grows from sqrt(best_r2) at fc to rc at cc
+    // along the segment; take the fraction where it reaches target.
+    const double r0 = std::sqrt(best_r2);
+    double f = (target - r0) / std::max(rc - r0, 1e-300);
+    f = std::clamp(f, 0.0, 1.0);
+    return {best_fc[0] + f * (cc[0] - best_fc[0]), best_fc[1] + f * (cc[1] - best_fc[1]),
+            best_fc[2] + f * (cc[2] - best_fc[2])};
   }
 
   bool split_triangle(Index tri) {
@@ -219,7 +367,10 @@ class Refiner {
     }
     const Index hint = c_.tet_origin[rq.forced.front()];
     CavityResult r;
-    if (!insert_point(c_, rq, ws_, r)) return false;
+    CavityRequest floored = rq;
+    floored.floor = floor_;
+    floored.dry_run = false;
+    if (!insert_point(c_, floored, ws_, r)) return false;
     RefineStats& st = out_.stats;
     if (kind == InsertionKind::Interior) ++st.insertions_interior;
     if (kind == InsertionKind::BoundaryFace) ++st.insertions_face;
@@ -271,6 +422,9 @@ class Refiner {
   const TetComplex& original_;
   const MeshModel* model_;
   const RefineOptions& o_;
+  const QualityFloor* strict_;
+  const QualityFloor* floor_;  // the one in force: strict_ or &relaxed_
+  QualityFloor relaxed_;
   RefineResult& out_;
   CavityWorkspace ws_;
   std::priority_queue<Candidate> queue_;
@@ -305,13 +459,16 @@ RefineResult refine_tets(const Mesh& mesh, const MeshModel* model, const RefineO
   RefineStats& st = out.stats;
   TetComplex c = TetComplex::from_mesh(mesh);
   const TetComplex original = c;
+  out.floor = o.quality_floor ? QualityFloor::of(c, o.radius_edge) : QualityFloor::none();
+  const QualityFloor* floor = o.quality_floor ? &out.floor : nullptr;
 
   if (o.swap) {
     FlipContext ctx;
-    ctx.rule = FlipRule::Delaunay;
+    ctx.rule = FlipRule::Quality;
     ctx.radius_edge_bound = o.radius_edge;
-    // Only around the bad tets: flipping the whole mesh to Delaunay would
-    // rewrite good tets that refinement has no reason to touch.
+    ctx.floor = floor;
+    // Only the bad tets, and only flips that lower their worst radius-edge:
+    // a Delaunay pass would rewrite good tets refinement has no reason to touch.
     std::vector<Index> start;
     for (Index t = 0; t < c.tet_slots(); ++t) {
       const Index* v = c.tet(t);
@@ -319,15 +476,13 @@ RefineResult refine_tets(const Mesh& mesh, const MeshModel* model, const RefineO
       const bool big = o.size > 0 && tet_longest_edge(a, b, d, e) > 1.5 * o.size;
       if (!big && tet_radius_edge(a, b, d, e) <= o.radius_edge) continue;
       start.push_back(t);
-      for (int k = 0; k < 4; ++k)
-        if (c.neighbor(t, k) != kNoIndex) start.push_back(c.neighbor(t, k));
     }
     if (!start.empty()) flip_until_stable(c, start, ctx, 20 * static_cast<std::int64_t>(c.live_tet_count()) + 100);
     st.swap_flips = ctx.counts;
   }
   st.bad_before = count_over(c, o.radius_edge, o.size, &st.oversized_before);
   if (o.insert) {
-    Refiner r(c, original, model, o, out);
+    Refiner r(c, original, model, o, floor, out);
     r.run();
   }
   const bool slivers_on = o.sliver && o.min_dihedral > 0;
@@ -336,6 +491,7 @@ RefineResult refine_tets(const Mesh& mesh, const MeshModel* model, const RefineO
     so.min_dihedral = o.min_dihedral;
     so.radius_edge_bound = o.radius_edge;
     so.seed = o.seed;
+    so.floor = floor;
     const SliverStats ss = remove_slivers(c, so);
     st.slivers_before = ss.slivers_before;
     st.slivers_after = ss.slivers_after;
@@ -343,7 +499,11 @@ RefineResult refine_tets(const Mesh& mesh, const MeshModel* model, const RefineO
     st.perturbations = ss.perturbations;
   }
   st.bad_after = count_over(c, o.radius_edge, o.size, &st.oversized_after);
-  st.target_met = st.bad_after == 0 && st.oversized_after == 0 && (!slivers_on || st.slivers_after == 0);
+  // The sliver target is min(D, the input's worst min dihedral): a sliver the
+  // input already had and nothing could lift is not counted against refine.
+  st.sliver_bound = o.quality_floor ? std::min(o.min_dihedral, out.floor.min_dihedral) : o.min_dihedral;
+  st.slivers_below_bound = slivers_on ? count_slivers(c, st.sliver_bound) : 0;
+  st.target_met = st.bad_after == 0 && st.oversized_after == 0 && st.slivers_below_bound == 0;
 
   for (Index t = 0; t < c.input_tets; ++t)
     if (c.alive(t)) ++st.kept;

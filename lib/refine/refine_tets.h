@@ -16,6 +16,7 @@
 #include "mesh/mesh.h"
 #include "model/mesh_model.h"
 #include "refine/flips.h"
+#include "refine/quality_floor.h"
 
 namespace pam::refine {
 
@@ -32,7 +33,10 @@ struct RefineOptions {
   // Shewchuk's guard: a constrained edge shorter than this fraction of the
   // mesh's bounding-box diagonal is never split.
   double min_split_fraction = 1e-4;
-  std::uint32_t seed = 1;  // perturbation's random sequence
+  std::uint32_t seed = 1;  // perturbation's and candidate points' random sequence
+  // Every operation must keep its new tets above the input's worst figures
+  // (refine/quality_floor.h). Off only to compare with plain refinement.
+  bool quality_floor = true;
 };
 
 enum class InsertionKind : std::uint8_t { Interior, BoundaryFace, BoundaryEdge };
@@ -58,11 +62,16 @@ struct RefineStats {
   std::int64_t oversized_before = 0;  // tets over 1.5 H (with --size)
   std::int64_t oversized_after = 0;
   std::int64_t slivers_before = 0;
-  std::int64_t slivers_after = 0;
+  std::int64_t slivers_after = 0;      // below D
+  double sliver_bound = 0;             // min(D, the input's worst min dihedral)
+  std::int64_t slivers_below_bound = 0;
   std::int64_t insertions_interior = 0;
   std::int64_t insertions_face = 0;
   std::int64_t insertions_edge = 0;
-  std::int64_t rejected = 0;          // insertions that found no valid cavity
+  std::int64_t rejected = 0;          // bad tets for which no candidate passed
+  std::int64_t relaxed = 0;           // insertions under the relaxed floor (none passed the strict one)
+  std::int64_t unfloored = 0;         // insertions no floor admitted (validity only), to reach B
+  std::int64_t alternatives = 0;      // insertions of an alternative point (circumcentre failed)
   std::int64_t skipped_short_edges = 0;
   std::int64_t max_insertions = 0;
   FlipCounts swap_flips;              // step 1
@@ -78,6 +87,7 @@ struct RefineResult {
   Mesh mesh;
   RefineStats stats;
   std::vector<NodeLineage> lineage;  // one per new node, in node order
+  QualityFloor floor;                // the floor applied (none() when off)
 };
 
 // model may be null: boundary splits then stay on the discrete boundary,

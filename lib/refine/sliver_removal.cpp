@@ -19,7 +19,7 @@ struct StarShape {
   double worst_radius_edge = 0;
 };
 
-StarShape star_shape(const TetComplex& c, const std::vector<Index>& star) {
+StarShape star_shape(const TetComplex& c, const std::vector<Index>& star, const QualityFloor* floor) {
   StarShape s;
   for (Index t : star) {
     const Index* v = c.tet(t);
@@ -29,6 +29,10 @@ StarShape star_shape(const TetComplex& c, const std::vector<Index>& star) {
       return s;
     }
     const TetMetrics m = tet_metrics(a, b, d, e);
+    if (floor && !floor->admits(m)) {
+      s.valid = false;
+      return s;
+    }
     s.min_dihedral = std::min(s.min_dihedral, m.min_dihedral);
     s.worst_radius_edge = std::max(s.worst_radius_edge, m.radius_edge);
   }
@@ -55,7 +59,7 @@ double symmetric_unit(std::mt19937& rng) { return static_cast<double>(rng()) / 2
 
 bool perturb(TetComplex& c, Index v, const SliverOptions& o, std::vector<Index>& star) {
   node_star(c, v, star);
-  const StarShape old = star_shape(c, star);
+  const StarShape old = star_shape(c, star, nullptr);
   double shortest2 = INFINITY;
   for (Index t : star)
     for (int k = 0; k < 4; ++k)
@@ -73,7 +77,7 @@ bool perturb(TetComplex& c, Index v, const SliverOptions& o, std::vector<Index>&
       for (double& di : d) di = symmetric_unit(rng);
     } while (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] > 1.0);
     for (int k = 0; k < 3; ++k) x[k] = home[k] + radius * d[k];
-    const StarShape s = star_shape(c, star);
+    const StarShape s = star_shape(c, star, o.floor);
     if (s.valid && s.min_dihedral > best_min + 1e-9 && s.worst_radius_edge <= re_cap) {
       best_min = s.min_dihedral;
       best = {x[0], x[1], x[2]};
@@ -117,6 +121,7 @@ SliverStats remove_slivers(TetComplex& c, const SliverOptions& o) {
   ctx.rule = FlipRule::Dihedral;
   ctx.radius_edge_bound = o.radius_edge_bound;
   ctx.min_dihedral_bound = o.min_dihedral;
+  ctx.floor = o.floor;
   std::vector<Index> list = slivers(c, o.min_dihedral);
   st.slivers_before = static_cast<std::int64_t>(list.size());
   std::vector<Index> star;

@@ -6,11 +6,12 @@
 // node's shortest edge, from a fixed-seed generator, the best one kept when
 // every tet around the node stays positive (exact orient3d), the smallest
 // dihedral there rises, and the worst radius-edge there stays at most
-// max(B, its old value).
+// max(B, its old value); with a floor, every tet made or moved must pass it.
 
 #include <cstdint>
 
 #include "refine/flips.h"
+#include "refine/quality_floor.h"
 #include "refine/tet_complex.h"
 
 namespace pam::refine {
@@ -20,6 +21,8 @@ struct SliverOptions {
   double radius_edge_bound = 2.0;
   std::uint32_t seed = 1;
   int candidates = 24;  // positions tried per node
+  // Flips and perturbations must keep every tet they make or move above it.
+  const QualityFloor* floor = nullptr;
 };
 
 struct SliverStats {

@@ -126,7 +126,8 @@ TEST(RefineTets, RerunsAreIdentical) {
 }
 
 TEST(RefineTets, NoInsertOnlyFlips) {
-  const Mesh m = test::displaced_box(6, 0.25, 5);
+  // Step 1 flips only where a bad tet's radius-edge drops; this box has such flips.
+  const Mesh m = test::displaced_box(8, 0.25, 11);
   RefineOptions o;
   o.insert = false;
   o.sliver = false;
