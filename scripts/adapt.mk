@@ -39,6 +39,7 @@ PYTHON       ?= /usr/bin/python3
 RADIUS_EDGE  ?= 2.5
 MIN_DIHEDRAL ?= 5
 SCALED_JACOBIAN ?= 0.2
+HEX_EDGE_RATIO ?= 4
 # Mean-ratio optimisation, two sweeps: on booster it leaves 27 tets over
 # radius-edge 2.5 (smart Laplacian: 235) for about 1 s of CPU.
 SMOOTH_FLAGS ?= --method optimize --iterations 2
@@ -46,9 +47,12 @@ REFINE_FLAGS ?=
 QUIET        ?= -q
 
 # The gate on simplices is the paper's radius-edge bound plus no slivers and
-# no inverted element; on hexahedra a scaled-Jacobian floor.
+# no inverted element; on hexahedra a scaled-Jacobian floor and an edge-ratio
+# ceiling: a copied hex mesh stays valid where the model stretched, but its
+# elements there get long (the paper's Figures 2 and 11), which smoothing
+# cannot undo and whisker-sheet splitting is for.
 SIMPLEX_GATE := --require "inverted==0" --require "radius_edge<=$(RADIUS_EDGE)" --require "min_dihedral>=$(MIN_DIHEDRAL)"
-HEX_GATE     := --require "inverted==0" --require "scaled_jacobian>=$(SCALED_JACOBIAN)"
+HEX_GATE     := --require "inverted==0" --require "scaled_jacobian>=$(SCALED_JACOBIAN)" --require "edge_ratio<=$(HEX_EDGE_RATIO)"
 
 VT_FLAG := $(if $(OLD_VT),--vt $(OLD_VT))
 

@@ -143,20 +143,28 @@ rerun_identical() {
   [ "$status" -eq 0 ]
 }
 
-@test "lshape: the smoothed hexes meet the hex gate (no hexsheet needed), invariants, identical reruns" {
-  # The stretched leg's hexes, once smoothed, keep a scaled Jacobian above the
-  # 0.2 floor, so the pipeline never reaches the missing hexsheet stage.
+@test "lshape: the stretched leg's long hexes fail the hex gate and the pipeline stops at the missing hexsheet stage" {
+  # The leg made 2.5x longer (Figure 2): the copied and smoothed hexes stay
+  # valid (scaled Jacobian above the 0.2 floor) but their edge ratio passes
+  # the gate's ceiling of 4 (the original's worst is 2.85), which only
+  # whisker-sheet splitting (hexsheet, §5.2.2) can fix. adapt exits 1 and
+  # says which stage it lacks; what it wrote keeps the invariants.
   need_example lshape
   out="$BATS_TEST_TMPDIR/lshape"
   adapt lshape "$out"
-  [ "$status" -eq 0 ]
-  [ "$(cat "$out/gate.status")" = 0 ]
-  [ "$(json_value "$out/gate.json" '[q["expr"] for q in r["requirements"]]')" = "['inverted==0', 'scaled_jacobian>=0.2']" ]
+  [ "$status" -eq 1 ]
+  [[ "$stderr" == *"needs the whisker-sheet stage (hexsheet, paper §5.2), which pam does not have yet"* ]]
+  [ "$(cat "$out/gate.status")" = 1 ]
+  [ "$(json_value "$out/gate.json" '[q["expr"] for q in r["requirements"]]')" = "['inverted==0', 'scaled_jacobian>=0.2', 'edge_ratio<=4']" ]
+  [ "$(json_value "$out/gate.json" '[q["passed"] for q in r["requirements"]]')" = "[True, True, False]" ]
   [ ! -e "$out/refined.mesh" ]
-  check_stages lshape "$out"
-  check_summary "$out" vtcopy reassign smooth gate final-gate
-  rerun_identical lshape "$out"
-  [ "$status" -eq 0 ]
+  [ ! -e "$out/final.mesh" ]
+  ex=$(example_dir lshape)
+  tol=$(geometry_tol lshape)
+  for stage in copied smoothed; do
+    run -0 "$CHECK" "$out/$stage.mesh" --reference "$ex/mesh-old.mesh" --same-connectivity \
+      --model "$ex/model-new.msh" --vt "$out/new.vt.json" --geometry-tol "$tol"
+  done
 }
 
 @test "lshape with a hex gate it cannot meet stops at the missing hexsheet stage, leaving no final mesh" {
@@ -166,7 +174,7 @@ rerun_identical() {
   # recorded 1 (a check failed, ARCHITECTURE §4).
   need_example lshape
   out="$BATS_TEST_TMPDIR/lshape-strict"
-  adapt lshape "$out" SCALED_JACOBIAN=0.99
+  adapt lshape "$out" SCALED_JACOBIAN=0.99 HEX_EDGE_RATIO=100
   [ "$status" -eq 1 ]
   [[ "$stderr" == *"adapt: the hexahedral mesh fails the gate"*"needs the whisker-sheet stage (hexsheet, paper §5.2), which pam does not have yet"* ]]
   [ "$(cat "$out/gate.status")" = 1 ]
