@@ -19,7 +19,9 @@ endif()
 # Release builds keep assertions out; results must not depend on -ffast-math,
 # so it is never used (exact predicates and byte-identical reruns need IEEE).
 # -Wno-restrict: GCC 12 false positives inside libstdc++ string code.
-add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter -Wno-restrict)
+# -Wno-missing-field-initializers: designated initializers leave the rest
+# of an options struct at its defaults on purpose.
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter -Wno-restrict -Wno-missing-field-initializers)
 
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -66,9 +66,12 @@ TEST(GmshMsh, ReadsTheAsciiSampleWithEntityRefs) {
   }
   EXPECT_EQ(corner_refs, tags[0]);
   // A curve is bounded by signed point tags.
-  for (const MshEntity& e : model.entities)
-    if (e.dim == 1)
-      for (int b : e.bounding) EXPECT_TRUE(tags[0].count(std::abs(b))) << b;
+  for (const MshEntity& e : model.entities) {
+    if (e.dim != 1) continue;
+    for (int b : e.bounding) {
+      EXPECT_TRUE(tags[0].count(std::abs(b))) << b;
+    }
+  }
 }
 
 TEST(GmshMsh, ParametricCoordinatesFollowTheNodesEntity) {
@@ -83,7 +86,9 @@ TEST(GmshMsh, ParametricCoordinatesFollowTheNodesEntity) {
     bool has_u = !std::isnan(model.node_param[2 * i]), has_v = !std::isnan(model.node_param[2 * i + 1]);
     EXPECT_EQ(has_u, dim == 1 || dim == 2) << i;
     EXPECT_EQ(has_v, dim == 2) << i;
-    if (dim != 0) EXPECT_EQ(m.node_refs[i], 0);
+    if (dim != 0) {
+      EXPECT_EQ(m.node_refs[i], 0);
+    }
   }
   EXPECT_EQ(on[0], 10u);
   EXPECT_GT(on[1], 0u);

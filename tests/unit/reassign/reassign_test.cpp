@@ -100,7 +100,9 @@ TEST(ReassignMesh, KeepsConnectivityRefsAndPutsBoundaryNodesOnTheNewGeometry) {
       EXPECT_LE(new_model.project(e, {p[0], p[1], p[2]}).distance, 1e-12 * new_design.diagonal())
           << "node " << n << " on " << entity_name(e);
     }
-    if (m != InteriorMethod::Keep) EXPECT_EQ(report.validation.inverted.count, 0u) << interior_method_name(m);
+    if (m != InteriorMethod::Keep) {
+      EXPECT_EQ(report.validation.inverted.count, 0u) << interior_method_name(m);
+    }
   }
 }
 
