@@ -62,11 +62,13 @@ PY
   [[ "$stderr" == "refine: error:"*"nope.mesh"* ]]
 }
 
-@test "a mesh without tetrahedra exits 3" {
-  printf 'MeshVersionFormatted 2\nDimension 3\nVertices\n3\n0 0 0 0\n1 0 0 0\n0 1 0 0\nTriangles\n1\n1 2 3 1\nEnd\n' > tri.mesh
-  run -3 --separate-stderr "$BIN/refine" -i tri.mesh -o out.mesh
+@test "a mesh without tetrahedra or triangles exits 3" {
+  # Triangle-only meshes go to the triangle engine (refine_triangles.bats);
+  # quadrilaterals are not simplices and cannot be refined.
+  printf 'MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\nQuadrilaterals\n1\n1 2 3 4 1\nEnd\n' > quad.mesh
+  run -3 --separate-stderr "$BIN/refine" -i quad.mesh -o out.mesh
   [ ! -e out.mesh ]
-  [[ "$stderr" == *"no tetrahedra"* ]]
+  [[ "$stderr" == "refine: error:"*"no tetrahedra or triangles"* ]]
 }
 
 @test "no output is a usage error" {
