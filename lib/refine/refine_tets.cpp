@@ -40,7 +40,15 @@ class Refiner {
   Refiner(TetComplex& c, const TetComplex& original, const MeshModel* model, const RefineOptions& o,
           const QualityFloor* floor, RefineResult& out)
       : c_(c), original_(original), model_(model), o_(o), strict_(floor), floor_(floor), out_(out) {
-    if (floor) relaxed_ = floor->relaxed(o.sliver ? o.min_dihedral : 0);
+    if (floor) {
+      relaxed_ = floor->relaxed(o.sliver ? o.min_dihedral : 0);
+      // New tets may exceed the bound (they are queued and refined again),
+      // but not by orders of magnitude, and may not be nearly flat: that is
+      // what lets insertions feed on their own tets and never end.
+      last_resort_ = QualityFloor::none();
+      last_resort_.max_radius_edge = 4 * floor->max_radius_edge;
+      last_resort_.min_dihedral = std::min(0.5, floor->min_dihedral);
+    }
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (Index n = 0; n < c.node_count(); ++n)
       for (int k = 0; k < 3; ++k) {
@@ -102,9 +110,10 @@ class Refiner {
     bool done = (!alternatives_only && circumcentre_insertion(t)) || best_alternative(t);
     out_.stats.relaxed += out_.stats.insertions() - before;
     if (!done) {
-      // Last resort, so that the radius-edge target is still reached: no
-      // floor, only validity (positive, not flat). Counted in the report.
-      floor_ = nullptr;
+      // Last resort, so that the radius-edge target is still reached:
+      // validity and last_resort_'s loose sanity bounds only. Counted in
+      // the report.
+      floor_ = &last_resort_;
       const std::int64_t n = out_.stats.insertions();
       done = (!alternatives_only && circumcentre_insertion(t)) || best_alternative(t);
       out_.stats.unfloored += out_.stats.insertions() - n;
@@ -425,6 +434,7 @@ class Refiner {
   const QualityFloor* strict_;
   const QualityFloor* floor_;  // the one in force: strict_ or &relaxed_
   QualityFloor relaxed_;
+  QualityFloor last_resort_;  // validity + loose sanity bounds only
   RefineResult& out_;
   CavityWorkspace ws_;
   std::priority_queue<Candidate> queue_;

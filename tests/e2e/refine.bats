@@ -74,3 +74,18 @@ PY
 @test "no output is a usage error" {
   run -2 "$BIN/refine" -i stretched.mesh
 }
+
+@test "with sliver removal on, the cylinder reaches the bound without flat tets (the last-resort fallback is bounded)" {
+  # Regression: the validity-only fallback used to accept nearly flat tets
+  # whose own refinement never ended (radius-edge 2e8 after minutes).
+  run -0 "$BIN/refine" -q -i stretched.mesh --model "$DATA/cylinder-model.msh" -o out.mesh \
+    --radius-edge 1.4 --json report.json
+  /usr/bin/python3 - <<'PY'
+import json
+r = json.load(open("report.json"))
+assert r["bad"]["radius_edge_after"] == 0, r["bad"]
+after = r["quality"]["after"]
+assert after["radius_edge"]["max"] <= 1.4, after["radius_edge"]
+assert after["min_dihedral"]["min"] >= 5.0, after["min_dihedral"]
+PY
+}
