@@ -214,6 +214,13 @@ bool Validation::valid() const {
          nonmanifold_vertices.empty();
 }
 
+Validation validate_elements(const Mesh& mesh) {
+  Validation report;
+  report.planar = mesh.dimension == 2;
+  check_elements(mesh, report);
+  return report;
+}
+
 Validation validate(const Mesh& mesh) {
   Validation report;
   report.planar = mesh.dimension == 2;

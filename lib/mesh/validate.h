@@ -87,5 +87,9 @@ struct Validation {
 };
 
 Validation validate(const Mesh& mesh);
+// The element checks alone (index range, repeats, inversion, degeneracy),
+// for a mesh that only moved the nodes of another: conformity and the
+// boundary depend on the connectivity alone, so they are the other's.
+Validation validate_elements(const Mesh& mesh);
 
 }  // namespace pam

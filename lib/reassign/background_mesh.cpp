@@ -3,6 +3,9 @@
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/hilbert_sort.h>
+#include <CGAL/property_map.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
@@ -94,20 +97,61 @@ VolumeBackground volume_background(const std::vector<double>& coords, const std:
   for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c)
     out.tets.push_back({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()});
 
+  // Each node is located by a walk from the cell of the node before it in
+  // the given order, and where a node lies on a facet, edge or vertex of the
+  // triangulation (a structured mesh, interior nodes in the planes of
+  // boundary nodes), which of the cells around it the walk ends in, so its
+  // weights to the last bit, depend on where the walk began. In the given
+  // order (a mesher's insertion order) consecutive nodes lie far apart and
+  // every walk crosses the volume; so the nodes are first located along a
+  // Hilbert curve, which finds the one cell of every node strictly inside
+  // one, and only the others are walked to again in the given order, each
+  // from its predecessor's cell as before.
+  std::vector<K::Point_3> queries;
+  queries.reserve(interior_nodes.size());
+  for (Index n : interior_nodes) {
+    const P3 p = point_of(coords, n);
+    queries.emplace_back(p[0], p[1], p[2]);
+  }
+  std::vector<std::size_t> order(interior_nodes.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  using QueryMap = decltype(CGAL::make_property_map(queries));
+  CGAL::hilbert_sort(order.begin(), order.end(),
+                     CGAL::Spatial_sort_traits_adapter_3<K, QueryMap>(CGAL::make_property_map(queries)));
+  const auto strictly_inside = [&](Delaunay3::Cell_handle c, const K::Point_3& q) {
+    if (dt.is_infinite(c)) return false;
+    for (int i = 0; i < 4; ++i) {
+      std::array<const K::Point_3*, 4> corners;
+      for (int j = 0; j < 4; ++j) corners[static_cast<std::size_t>(j)] = j == i ? &q : &c->vertex(j)->point();
+      if (CGAL::orientation(*corners[0], *corners[1], *corners[2], *corners[3]) != CGAL::POSITIVE) return false;
+    }
+    return true;
+  };
+  std::vector<Delaunay3::Cell_handle> cells(interior_nodes.size());  // null: walk again
+  Delaunay3::Cell_handle walk;
+  for (std::size_t k : order) {
+    walk = dt.locate(queries[k], walk);
+    if (strictly_inside(walk, queries[k])) cells[k] = walk;
+  }
+
   const auto det = [](const P3& a, const P3& b, const P3& c, const P3& d) { return det3(a, b, c, d); };
   Delaunay3::Cell_handle hint;
   out.placements.reserve(interior_nodes.size());
-  for (Index n : interior_nodes) {
+  for (std::size_t k = 0; k < interior_nodes.size(); ++k) {
+    const Index n = interior_nodes[k];
     const P3 p = point_of(coords, n);
-    Delaunay3::Cell_handle c = dt.locate(K::Point_3(p[0], p[1], p[2]), hint);
-    if (dt.is_infinite(c)) c = c->neighbor(c->index(dt.infinite_vertex()));
+    Delaunay3::Cell_handle c = cells[k];
+    if (c == Delaunay3::Cell_handle()) {
+      c = dt.locate(queries[k], hint);
+      if (dt.is_infinite(c)) c = c->neighbor(c->index(dt.infinite_vertex()));
+    }
     hint = c;
     BarycentricPlacement placement;
     placement.node = n;
     std::array<P3, 4> corners;
-    for (int k = 0; k < 4; ++k) {
-      placement.of[static_cast<std::size_t>(k)] = c->vertex(k)->info();
-      corners[static_cast<std::size_t>(k)] = point_of(coords, c->vertex(k)->info());
+    for (int v = 0; v < 4; ++v) {
+      placement.of[static_cast<std::size_t>(v)] = c->vertex(v)->info();
+      corners[static_cast<std::size_t>(v)] = point_of(coords, c->vertex(v)->info());
     }
     placement.weights = weights_in(corners, 4, p, det);
     out.placements.push_back(placement);

@@ -182,7 +182,7 @@ Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshM
   }
   r.mean_displacement = node_count ? sum / static_cast<double>(node_count) : 0;
   r.model_size = new_model.design().diagonal();
-  r.validation = validate(copy);
+  r.validation = validate_elements(copy);
   return copy;
 }
 

@@ -75,7 +75,9 @@ struct ReassignReport {
   double model_size = 0;                   // bounding-box diagonal of the new design model
   // The volume background built in this run (to save with --background).
   std::optional<VolumeBackground> built_background;
-  Validation validation;                   // of the copy, exact predicates
+  // The copy's element checks (exact predicates); its conformity is the old
+  // mesh's, the connectivity being kept, and is not checked again.
+  Validation validation;
 };
 
 // old_model: the mesh model the old mesh's refs name (on the old design

@@ -1,6 +1,7 @@
 // reassign: copy an old mesh onto a changed model, same connectivity, nodes
 // placed entity by entity (paper §4.1; ARCHITECTURE §3).
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -12,6 +13,7 @@
 #include "model/design_model.h"
 #include "model/mesh_model.h"
 #include "quality/mesh_quality.h"
+#include "quality/metric_catalog.h"
 #include "reassign/background_file.h"
 #include "reassign/design_id_map.h"
 #include "vt/entity_map.h"
@@ -29,6 +31,18 @@ std::string fmt(double v) {
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// The metrics the report summarises (and radius-edge for the log): every
+// metric of a mesh this size takes a value array, most of them unread.
+pam::QualityOptions reported_metrics() {
+  pam::QualityOptions q;
+  for (const pam::MetricDefinition& d : pam::metric_definitions())
+    if (d.main && !pam::metric_info(d.metric).needs_size &&
+        std::find(q.metrics.begin(), q.metrics.end(), d.metric) == q.metrics.end())
+      q.metrics.push_back(d.metric);
+  q.required = {pam::Metric::RadiusEdge};
+  return q;
 }
 
 }  // namespace
@@ -125,7 +139,7 @@ int main(int argc, char** argv) {
       throw;
     }
     log.progress("measuring the copy");
-    const pam::MeshQuality quality = pam::mesh_quality(copy, {}, o.output);
+    const pam::MeshQuality quality = pam::mesh_quality(copy, reported_metrics(), o.output);
     const std::size_t inverted = report.validation.inverted.count;
     const int exit_code = inverted ? pam::cli::kCheckFailed : pam::cli::kDone;
 

@@ -30,6 +30,50 @@ TEST(ReassignBackgroundMesh, VolumeWeightsReproduceTheInteriorNodes) {
   }
 }
 
+TEST(ReassignBackgroundMesh, PlacementsKeepTheGivenOrderWhateverTheWalk) {
+  // A 3x3x3 grid of boundary corners and interior nodes in a scattered
+  // order: some on facets and edges of the triangulation (the grid's
+  // planes), some strictly inside a tet. Each placement is that of its node,
+  // in the order given, and reproduces it; a node strictly inside a tet
+  // gets the weights it gets when located alone.
+  std::vector<double> coords;
+  std::vector<Index> boundary;
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) {
+        boundary.push_back(static_cast<Index>(coords.size() / 3));
+        coords.insert(coords.end(), {double(i), double(j), double(k)});
+      }
+  const std::vector<std::array<double, 3>> inside = {{1.7, 0.2, 1.9}, {0.5, 0.5, 0.5}, {1.31, 1.77, 0.13},
+                                                     {0.2, 1.9, 1.6}, {1.5, 1.5, 1.5}, {0.5, 1.0, 1.0},
+                                                     {1.93, 0.61, 0.37}, {1.0, 1.5, 0.25}, {0.1, 0.11, 1.85}};
+  std::vector<Index> interior;
+  for (const auto& p : inside) {
+    interior.push_back(static_cast<Index>(coords.size() / 3));
+    coords.insert(coords.end(), p.begin(), p.end());
+  }
+  const VolumeBackground bg = volume_background(coords, boundary, interior);
+  ASSERT_EQ(bg.placements.size(), interior.size());
+  for (std::size_t k = 0; k < interior.size(); ++k) {
+    const BarycentricPlacement& p = bg.placements[k];
+    EXPECT_EQ(p.node, interior[k]);
+    double sum = 0;
+    bool on_boundary = false;
+    for (std::size_t c = 0; c < 4; ++c) {
+      EXPECT_GE(p.weights[c], -1e-12);
+      on_boundary = on_boundary || p.weights[c] == 0;
+      sum += p.weights[c];
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-14);
+    const auto x = placed_point(p, coords);
+    for (std::size_t d = 0; d < 3; ++d) EXPECT_NEAR(x[d], inside[k][d], 1e-14);
+    if (on_boundary) continue;
+    const BarycentricPlacement alone = volume_background(coords, boundary, {interior[k]}).placements.front();
+    EXPECT_EQ(alone.of, p.of) << "node " << k;
+    EXPECT_EQ(alone.weights, p.weights) << "node " << k;
+  }
+}
+
 TEST(ReassignBackgroundMesh, CoplanarBoundaryIsBadInput) {
   const std::vector<double> coords = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 0.5, 0.5, 0};
   EXPECT_THROW(volume_background(coords, {0, 1, 2, 3}, {4}), Error);
