@@ -10,6 +10,7 @@
 // by the harmonic map of its boundary displacement over its own mesh, then
 // projected likewise.
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <map>
 
 #include "geom/predicates.h"
@@ -47,13 +48,16 @@ std::array<Vec3, 2> best_fit_axes(const std::vector<Vec3>& points) {
 
 // True when the patch projected onto the plane keeps every element's
 // orientation the same (all counter-clockwise or all clockwise, none flat).
-bool projects_injectively(const FacePatch& patch, const std::map<Index, std::array<double, 3>>& plane) {
+// plane[local[n]]: node n in the plane.
+bool projects_injectively(const FacePatch& patch, const std::vector<Index>& local,
+                          const std::vector<std::array<double, 3>>& plane) {
+  const auto at = [&](Index n) { return plane[static_cast<std::size_t>(local[static_cast<std::size_t>(n)])].data(); };
   int sign = 0;
   for (std::size_t e = 0; e < patch.elements.size(); ++e) {
     const Index* v = patch.elements[e];
     const int corners = nodes_per_element(patch.types[e]);
     for (int k = 1; k + 1 < corners; ++k) {
-      const Sign s = orient2d(plane.at(v[0]).data(), plane.at(v[k]).data(), plane.at(v[k + 1]).data());
+      const Sign s = orient2d(at(v[0]), at(v[k]), at(v[k + 1]));
       if (s == Sign::Zero) return false;
       const int si = s == Sign::Positive ? 1 : -1;
       if (sign == 0) sign = si;
@@ -76,15 +80,28 @@ void place_face_nodes(PlacementContext& c, std::size_t* faces_background, std::s
     }
   }
 
-  const std::size_t node_count = c.old_mesh.node_count();
+  // Per face, its nodes in ascending order and each one's index among them
+  // (kNoIndex off the face): arrays the size of the face, not of the mesh.
+  std::vector<Index> local(c.old_mesh.node_count(), kNoIndex);
+  std::vector<Index> nodes;
   for (const auto& [face_id, patch] : patches) {
+    for (Index n : nodes) local[static_cast<std::size_t>(n)] = kNoIndex;
+    nodes.clear();
     const EntityKey old_face{2, face_id};
+    for (std::size_t e = 0; e < patch.elements.size(); ++e)
+      for (int k = 0; k < nodes_per_element(patch.types[e]); ++k) {
+        const Index n = patch.elements[e][k];
+        if (local[static_cast<std::size_t>(n)] != kNoIndex) continue;
+        local[static_cast<std::size_t>(n)] = 0;
+        nodes.push_back(n);
+      }
+    std::sort(nodes.begin(), nodes.end());
+    for (std::size_t k = 0; k < nodes.size(); ++k) local[static_cast<std::size_t>(nodes[k])] = static_cast<Index>(k);
+    const auto local_of = [&](Index n) { return static_cast<std::size_t>(local[static_cast<std::size_t>(n)]); };
+
     // Nodes of the face: to place (on this face, with geometry) or placed.
     std::vector<Index> boundary, inner;
-    std::map<Index, std::array<double, 3>> plane;  // node -> (x, y, 0) in the face's plane
-    for (std::size_t e = 0; e < patch.elements.size(); ++e)
-      for (int k = 0; k < nodes_per_element(patch.types[e]); ++k) plane.emplace(patch.elements[e][k], std::array<double, 3>{});
-    for (const auto& [n, unused] : plane) {
+    for (Index n : nodes) {
       const std::size_t i = static_cast<std::size_t>(n);
       if (c.placed[i])
         boundary.push_back(n);
@@ -95,17 +112,16 @@ void place_face_nodes(PlacementContext& c, std::size_t* faces_background, std::s
     const EntityKey new_face = c.new_entities[static_cast<std::size_t>(inner.front())];
 
     std::vector<Vec3> points;
-    for (const auto& [n, unused] : plane) points.push_back(c.old_point(n));
+    points.reserve(nodes.size());
+    for (Index n : nodes) points.push_back(c.old_point(n));
     const std::array<Vec3, 2> axes = best_fit_axes(points);
-    for (auto& [n, xy] : plane) {
-      const Vec3 p = c.old_point(n);
-      xy = {dot(p, axes[0]), dot(p, axes[1]), 0};
-    }
+    std::vector<std::array<double, 3>> plane(nodes.size());  // (x, y, 0) in the face's plane, by local index
+    for (std::size_t k = 0; k < nodes.size(); ++k) plane[k] = {dot(points[k], axes[0]), dot(points[k], axes[1]), 0};
 
-    if (boundary.size() >= 3 && projects_injectively(patch, plane)) {
+    if (boundary.size() >= 3 && projects_injectively(patch, local, plane)) {
       std::vector<std::array<double, 2>> bpts, ipts;
-      for (Index n : boundary) bpts.push_back({plane[n][0], plane[n][1]});
-      for (Index n : inner) ipts.push_back({plane[n][0], plane[n][1]});
+      for (Index n : boundary) bpts.push_back({plane[local_of(n)][0], plane[local_of(n)][1]});
+      for (Index n : inner) ipts.push_back({plane[local_of(n)][0], plane[local_of(n)][1]});
       for (const BarycentricPlacement& p : triangle_background(bpts, boundary, ipts, inner)) {
         const Vec3 x = c.displaced(p.node, p);
         c.set(p.node, c.on_new_geometry(p.node, c.new_model.project(new_face, x).point), PlacementMethod::FaceBackground);
@@ -114,24 +130,25 @@ void place_face_nodes(PlacementContext& c, std::size_t* faces_background, std::s
       continue;
     }
 
-    std::vector<NodeRole> roles(node_count, NodeRole::Ignored);
-    std::vector<double> displacement(3 * node_count, 0.0);
+    std::vector<NodeRole> roles(nodes.size(), NodeRole::Ignored);
+    std::vector<double> displacement(3 * nodes.size(), 0.0);
     for (Index n : boundary) {
-      roles[static_cast<std::size_t>(n)] = NodeRole::Known;
+      const std::size_t l = local_of(n);
+      roles[l] = NodeRole::Known;
       const Vec3 d = Vec3{c.coords[3 * n], c.coords[3 * n + 1], c.coords[3 * n + 2]} - c.old_point(n);
-      for (std::size_t k = 0; k < 3; ++k) displacement[3 * static_cast<std::size_t>(n) + k] = d[k];
+      for (std::size_t k = 0; k < 3; ++k) displacement[3 * l + k] = d[k];
     }
-    for (Index n : inner) roles[static_cast<std::size_t>(n)] = NodeRole::Free;
+    for (Index n : inner) roles[local_of(n)] = NodeRole::Free;
     std::vector<Index> edges;
     for (std::size_t e = 0; e < patch.elements.size(); ++e)
       for (int k = 0; k < local_edge_count(patch.types[e]); ++k) {
         const auto& le = local_edge(patch.types[e], k);
-        edges.push_back(patch.elements[e][le[0]]);
-        edges.push_back(patch.elements[e][le[1]]);
+        edges.push_back(static_cast<Index>(local_of(patch.elements[e][le[0]])));
+        edges.push_back(static_cast<Index>(local_of(patch.elements[e][le[1]])));
       }
     harmonic_displacement(roles, edges, displacement);
     for (Index n : inner) {
-      const std::size_t i = 3 * static_cast<std::size_t>(n);
+      const std::size_t i = 3 * local_of(n);
       const Vec3 x = c.old_point(n) + Vec3{displacement[i], displacement[i + 1], displacement[i + 2]};
       c.set(n, c.on_new_geometry(n, c.new_model.project(new_face, x).point), PlacementMethod::FaceHarmonic);
     }
