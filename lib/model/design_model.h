@@ -104,6 +104,18 @@ class DesignModel {
   Projection project(EntityKey e, const Vec3& p) const;
   // Closest point over a union of entities of any dimensions (ties: first in `entities`).
   Projection project(const std::vector<EntityKey>& entities, const Vec3& p) const;
+  // A closest point found faster from `near`, an earlier projection onto
+  // the entity close to p (where a node was before a small move). When
+  // near.on is one of the design entities searched and near.piece is set,
+  // it walks from that piece to a local minimum of the distance
+  // (local_projection.h): the global closest point for a tangent step that
+  // stays on its triangle, a nearby local one otherwise; when the walk
+  // reaches the entity's border it falls back to the tree, seeded with the
+  // piece. Otherwise the tree search stays inside the ball through
+  // near.point, so the kd-tree of first guesses is not needed; a near.point
+  // off the geometry costs one unbounded search more, never a wrong answer.
+  Projection project(EntityKey e, const Vec3& p, const Projection& near) const;
+  Projection project(const std::vector<EntityKey>& entities, const Vec3& p, const Projection& near) const;
 
   // ---- arc length along edges ----
   // Point at normalised arc length t in [0,1] from the start vertex (t is

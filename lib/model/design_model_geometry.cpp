@@ -49,25 +49,34 @@ double segment_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Ve
   return distance(cp, cq);
 }
 
-Projection DesignModel::project(EntityKey e, const Vec3& p) const {
-  impl_->require(e);
+namespace {
+
+// Closest point of e within `bound` of p (all of e for INFINITY); a result
+// with distance INFINITY when e has no point that close. `near`, when given,
+// is an earlier projection close to p: its piece starts the search on the
+// design entity it hit.
+Projection project_within(const DesignModel& model, const DesignModel::Impl& impl, EntityKey e, const Vec3& p,
+                          double bound, const Projection* near = nullptr) {
+  auto start_on = [&](EntityKey on) { return near && near->on == on ? near->piece : kNoIndex; };
+  impl.require(e);
   switch (e.dim) {
     case 0: {
       Projection r;
       r.on = e;
-      r.point = vertex_point(e.id);
+      r.point = model.vertex_point(e.id);
       r.distance = distance(r.point, p);
+      if (r.distance > bound) r.distance = INFINITY;
       return r;
     }
-    case 1: return project_on_edge(*impl_, e.id, p);
-    case 2: return project_on_face(*impl_, e.id, p);
+    case 1: return project_on_edge(impl, e.id, p, bound, start_on(e));
+    case 2: return project_on_face(impl, e.id, p, bound, start_on(e));
     default: {
       // A point of a volume is its own projection when inside; the model
       // keeps no solid test, so project onto the boundary instead.
       Projection best;
       best.distance = INFINITY;
-      for (int f : boundary(e)) {
-        Projection q = project_on_face(*impl_, f, p);
+      for (int f : model.boundary(e)) {
+        Projection q = project_on_face(impl, f, p, std::min(bound, best.distance), start_on({2, f}));
         if (q.distance < best.distance) best = q;
       }
       return best;
@@ -75,15 +84,55 @@ Projection DesignModel::project(EntityKey e, const Vec3& p) const {
   }
 }
 
-Projection DesignModel::project(const std::vector<EntityKey>& entities, const Vec3& p) const {
+Projection project_union_within(const DesignModel& model, const DesignModel::Impl& impl,
+                                const std::vector<EntityKey>& entities, const Vec3& p, double bound,
+                                const Projection* near = nullptr) {
   if (entities.empty()) throw_internal("projection onto an empty union of entities");
   Projection best;
   best.distance = INFINITY;
   for (EntityKey e : entities) {
-    Projection q = project(e, p);
+    // Each member only needs searching where it could beat the best so far.
+    Projection q = project_within(model, impl, e, p, std::min(bound, best.distance), near);
     if (q.distance < best.distance) best = q;
   }
   return best;
+}
+
+// The search radius a point `near` on the geometry guarantees: the closest
+// point is no farther than near itself. The slack covers a `near` that is
+// on the geometry only up to rounding.
+double bound_from(const Vec3& p, const Vec3& near, double diagonal) {
+  return distance(p, near) * (1 + 1e-9) + 1e-9 * diagonal;
+}
+
+}  // namespace
+
+Projection DesignModel::project(EntityKey e, const Vec3& p) const {
+  return project_within(*this, *impl_, e, p, INFINITY);
+}
+
+Projection DesignModel::project(EntityKey e, const Vec3& p, const Projection& near) const {
+  const double bound = bound_from(p, near.point, impl_->bbox.diagonal());
+  Projection r = project_within(*this, *impl_, e, p, bound, &near);
+  // A near.point a little off the geometry mesh (a node placed on the true
+  // curved surface, a chord's sag away) gets a wider ball before the
+  // unbounded search.
+  if (std::isinf(r.distance)) r = project_within(*this, *impl_, e, p, bound + 1e-4 * impl_->bbox.diagonal());
+  if (std::isinf(r.distance)) r = project(e, p);
+  return r;
+}
+
+Projection DesignModel::project(const std::vector<EntityKey>& entities, const Vec3& p) const {
+  return project_union_within(*this, *impl_, entities, p, INFINITY);
+}
+
+Projection DesignModel::project(const std::vector<EntityKey>& entities, const Vec3& p, const Projection& near) const {
+  const double bound = bound_from(p, near.point, impl_->bbox.diagonal());
+  Projection r = project_union_within(*this, *impl_, entities, p, bound, &near);
+  if (std::isinf(r.distance))
+    r = project_union_within(*this, *impl_, entities, p, bound + 1e-4 * impl_->bbox.diagonal());
+  if (std::isinf(r.distance)) r = project(entities, p);
+  return r;
 }
 
 Vec3 DesignModel::point_at(int edge, double t) const {

@@ -2,6 +2,7 @@
 // Private state of DesignModel, shared by its .cpp files (construction,
 // sizes, projection). Not part of the public API.
 
+#include <cmath>
 #include <map>
 #include <memory>
 
@@ -43,9 +44,16 @@ struct DesignModel::Impl {
   void require(EntityKey e) const;
 };
 
-// Closest point on one design edge / face (entity_projection.cpp).
-Projection project_on_edge(const DesignModel::Impl& impl, int edge, const Vec3& p);
-Projection project_on_face(const DesignModel::Impl& impl, int face, const Vec3& p);
+// Closest point on one design edge / face (entity_projection.cpp). With a
+// finite bound only points within it are sought: when there is none the
+// result has distance INFINITY and piece kNoIndex. start_piece, a segment
+// or triangle of the entity known to be close to p, starts a walk
+// (local_projection.h) and, when the walk gives up, seeds the tree search
+// (the bound is then moot: the answer is never farther than that piece).
+Projection project_on_edge(const DesignModel::Impl& impl, int edge, const Vec3& p, double bound = INFINITY,
+                           Index start_piece = kNoIndex);
+Projection project_on_face(const DesignModel::Impl& impl, int face, const Vec3& p, double bound = INFINITY,
+                           Index start_piece = kNoIndex);
 ProjectionCache* make_projection_cache();
 
 }  // namespace pam

@@ -7,10 +7,12 @@
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Simple_cartesian.h>
 
+#include <cmath>
 #include <map>
 #include <memory>
 
 #include "model/design_model_impl.h"
+#include "model/local_projection.h"
 #include "model/vec3.h"
 
 namespace pam {
@@ -36,9 +38,16 @@ struct EdgeTree {
 struct FaceTree {
   Triangles triangles;
   TriangleTree tree;
+  std::vector<std::array<Index, 3>> neighbours;  // for walks; built on the first one
 };
 
 Point to_point(const Vec3& p) { return {p[0], p[1], p[2]}; }
+
+Projection not_within_bound(Projection r) {
+  r.distance = INFINITY;
+  r.piece = kNoIndex;
+  return r;
+}
 Vec3 to_vec(const Point& p) { return {p.x(), p.y(), p.z()}; }
 
 }  // namespace
@@ -51,15 +60,42 @@ struct ProjectionCache {
 void ProjectionCacheDeleter::operator()(ProjectionCache* cache) const { delete cache; }
 ProjectionCache* make_projection_cache() { return new ProjectionCache; }
 
-Projection project_on_edge(const DesignModel::Impl& impl, int edge, const Vec3& p) {
+namespace {
+
+// Closest point of the primitives in `tree` to p, through CGAL's hinted
+// traversal, which prunes every box farther from p than the hint point and
+// replaces the hint only by a strictly better primitive:
+//  - start piece given (a primitive close to p: where the node was last
+//    projected): the hint is p's closest point on it, so the ball searched
+//    is as small as it gets and the answer is never worse than that piece;
+//  - else a finite bound: the hint is a point at that distance carrying the
+//    past-the-end id, a sentinel that comes back when nothing is closer;
+//  - else the unbounded query, whose first guess comes from CGAL's kd-tree
+//    (built lazily, on the first such query only).
+template <class Tree, class Pieces>
+std::pair<Point, typename Pieces::const_iterator> closest_in(const Tree& tree, const Pieces& pieces, const Vec3& p,
+                                                             double bound, Index start_piece) {
+  const Point q = to_point(p);
+  if (start_piece != kNoIndex && static_cast<std::size_t>(start_piece) < pieces.size()) {
+    const auto it = pieces.cbegin() + start_piece;
+    const Point on = Kernel().construct_projected_point_3_object()(*it, q);
+    return tree.closest_point_and_primitive(q, {on, it});
+  }
+  if (std::isfinite(bound)) return tree.closest_point_and_primitive(q, {Point(p[0] + bound, p[1], p[2]), pieces.cend()});
+  return tree.closest_point_and_primitive(q);
+}
+
+}  // namespace
+
+Projection project_on_edge(const DesignModel::Impl& impl, int edge, const Vec3& p, double bound, Index start_piece) {
   auto& slot = impl.cache->edges[edge];
   if (!slot) {
     slot = std::make_unique<EdgeTree>();
     const auto& poly = impl.edge_polyline.at(edge);
     for (std::size_t i = 0; i + 1 < poly.size(); ++i)
       slot->segments.emplace_back(to_point(impl.point(poly[i])), to_point(impl.point(poly[i + 1])));
+    // CGAL builds the tree on the first query.
     slot->tree.insert(slot->segments.begin(), slot->segments.end());
-    slot->tree.accelerate_distance_queries();
   }
   Projection r;
   r.on = {1, edge};
@@ -67,7 +103,17 @@ Projection project_on_edge(const DesignModel::Impl& impl, int edge, const Vec3& 
     r.point = impl.point(impl.edge_polyline.at(edge).front());
     r.piece = kNoIndex;
   } else {
-    auto [q, it] = slot->tree.closest_point_and_primitive(to_point(p));
+    if (start_piece != kNoIndex) {
+      const WalkResult w = walk_to_closest_on_polyline(impl.mesh, impl.edge_polyline.at(edge), start_piece, p);
+      if (w.found) {
+        r.point = w.point;
+        r.piece = w.piece;
+        r.distance = distance(r.point, p);
+        return r;
+      }
+    }
+    const auto [q, it] = closest_in(slot->tree, slot->segments, p, bound, start_piece);
+    if (it == slot->segments.cend()) return not_within_bound(r);
     r.point = to_vec(q);
     r.piece = static_cast<Index>(it - slot->segments.cbegin());
   }
@@ -75,18 +121,29 @@ Projection project_on_edge(const DesignModel::Impl& impl, int edge, const Vec3& 
   return r;
 }
 
-Projection project_on_face(const DesignModel::Impl& impl, int face, const Vec3& p) {
+Projection project_on_face(const DesignModel::Impl& impl, int face, const Vec3& p, double bound, Index start_piece) {
   auto& slot = impl.cache->faces[face];
   if (!slot) {
     slot = std::make_unique<FaceTree>();
     for (const auto& t : impl.face_triangles.at(face))
       slot->triangles.emplace_back(to_point(impl.point(t[0])), to_point(impl.point(t[1])), to_point(impl.point(t[2])));
     slot->tree.insert(slot->triangles.begin(), slot->triangles.end());
-    slot->tree.accelerate_distance_queries();
   }
-  auto [q, it] = slot->tree.closest_point_and_primitive(to_point(p));
   Projection r;
   r.on = {2, face};
+  if (start_piece != kNoIndex) {
+    const auto& triangles = impl.face_triangles.at(face);
+    if (slot->neighbours.size() != triangles.size()) slot->neighbours = triangle_neighbours(triangles);
+    const WalkResult w = walk_to_closest_on_triangles(impl.mesh, triangles, slot->neighbours, start_piece, p);
+    if (w.found) {
+      r.point = w.point;
+      r.piece = w.piece;
+      r.distance = distance(r.point, p);
+      return r;
+    }
+  }
+  const auto [q, it] = closest_in(slot->tree, slot->triangles, p, bound, start_piece);
+  if (it == slot->triangles.cend()) return not_within_bound(r);
   r.point = to_vec(q);
   r.piece = static_cast<Index>(it - slot->triangles.cbegin());
   r.distance = distance(r.point, p);

@@ -194,9 +194,24 @@ Projection MeshModel::project(EntityKey e, const Vec3& p) const {
   if (!has_geometry(e))
     throw_bad_input("cannot project", design_->source(), 0,
                     "split " + entity_name(e) + " has no design geometry to project onto");
-  std::vector<EntityKey> parts;
-  for (int m : members(e)) parts.push_back({e.dim, m});
-  return design_->project(parts, p);
+  const std::vector<int>& parts = members(e);
+  if (parts.size() == 1) return design_->project({e.dim, parts[0]}, p);
+  std::vector<EntityKey> keys;
+  for (int m : parts) keys.push_back({e.dim, m});
+  return design_->project(keys, p);
+}
+
+Projection MeshModel::project(EntityKey e, const Vec3& p, const Projection& near) const {
+  if (!has_geometry(e))
+    throw_bad_input("cannot project", design_->source(), 0,
+                    "split " + entity_name(e) + " has no design geometry to project onto");
+  // Smoothing projects every trial position of every boundary node: a
+  // single-member entity (most of them) must not allocate.
+  const std::vector<int>& parts = members(e);
+  if (parts.size() == 1) return design_->project({e.dim, parts[0]}, p, near);
+  std::vector<EntityKey> keys;
+  for (int m : parts) keys.push_back({e.dim, m});
+  return design_->project(keys, p, near);
 }
 
 const std::vector<MeshModel::EdgeChainPiece>& MeshModel::chain(int edge) const {

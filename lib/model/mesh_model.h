@@ -50,6 +50,8 @@ class MeshModel {
   // Closest point on the union of the members. Throws BadInput for an
   // unknown entity and for a split (no geometry).
   Projection project(EntityKey e, const Vec3& p) const;
+  // The same, from an earlier projection `near` close to p (DesignModel::project).
+  Projection project(EntityKey e, const Vec3& p, const Projection& near) const;
 
   // {start, end} mesh-model vertices of a mesh-model edge (equal when closed).
   std::array<int, 2> edge_vertices(int edge) const;

@@ -6,9 +6,18 @@
 
 namespace pam::smooth {
 
-ModelConstraints::ModelConstraints(const MeshModel& model, std::vector<EntityKey> node_entities, bool planar)
+ModelConstraints::ModelConstraints(const MeshModel& model, std::vector<EntityKey> node_entities, bool planar,
+                                   const Mesh* start)
     : model_(&model), entities_(std::move(node_entities)) {
   motions_.resize(entities_.size(), NodeMotion::Fixed);
+  feet_.resize(entities_.size());
+  has_foot_.assign(entities_.size(), 0);
+  if (start && start->node_count() == entities_.size())
+    for (std::size_t n = 0; n < entities_.size(); ++n) {
+      const double* x = start->point(static_cast<Index>(n));
+      feet_[n].point = {x[0], x[1], x[2]};  // on the entity; its piece is found on first use
+      has_foot_[n] = 1;
+    }
   for (std::size_t n = 0; n < entities_.size(); ++n) {
     const EntityKey e = entities_[n];
     if (e.dim < 0) continue;
@@ -25,12 +34,18 @@ ModelConstraints::ModelConstraints(const MeshModel& model, std::vector<EntityKey
   }
 }
 
-Vec3 ModelConstraints::project(Index node, const Vec3& p) const {
-  return model_->project(entities_[static_cast<std::size_t>(node)], p).point;
+Projection ModelConstraints::project_node(Index node, const Vec3& p) const {
+  const std::size_t n = static_cast<std::size_t>(node);
+  const Projection hit = has_foot_[n] ? model_->project(entities_[n], p, feet_[n]) : model_->project(entities_[n], p);
+  feet_[n] = hit;
+  has_foot_[n] = 1;
+  return hit;
 }
 
+Vec3 ModelConstraints::project(Index node, const Vec3& p) const { return project_node(node, p).point; }
+
 Vec3 ModelConstraints::direction(Index node, const Vec3& p) const {
-  const Projection hit = model_->project(entities_[static_cast<std::size_t>(node)], p);
+  const Projection hit = project_node(node, p);
   const DesignModel& design = model_->design();
   const Mesh& geometry = design.mesh();
   if (hit.piece == kNoIndex) return {0, 0, 0};

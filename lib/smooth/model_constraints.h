@@ -20,7 +20,11 @@ class ModelConstraints : public NodeConstraints {
   // planar: the mesh is a planar 2D mesh (its faces' nodes are free).
   // Throws BadInput naming the first node classified on an entity the model
   // does not have.
-  ModelConstraints(const MeshModel& model, std::vector<EntityKey> node_entities, bool planar);
+  // start: the mesh being smoothed, whose node positions (on their entities)
+  // bound the first projection of each node; without it the first one
+  // searches the whole entity.
+  ModelConstraints(const MeshModel& model, std::vector<EntityKey> node_entities, bool planar,
+                   const Mesh* start = nullptr);
 
   NodeMotion motion(Index node) const override { return motions_[static_cast<std::size_t>(node)]; }
   Vec3 project(Index node, const Vec3& p) const override;
@@ -32,6 +36,13 @@ class ModelConstraints : public NodeConstraints {
   const MeshModel* model_;
   std::vector<EntityKey> entities_;
   std::vector<NodeMotion> motions_;
+  // Per node, the last point it was projected to: a point on its entity
+  // near the next query (smoothing moves a node by small steps), which
+  // bounds that query's search (DesignModel::project with `near`).
+  mutable std::vector<Projection> feet_;
+  mutable std::vector<std::uint8_t> has_foot_;
+
+  Projection project_node(Index node, const Vec3& p) const;
 };
 
 }  // namespace pam::smooth
