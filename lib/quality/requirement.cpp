@@ -21,10 +21,42 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b);
 }
 
-std::string valid_names() { return "expected NAME OP NUMBER with OP one of < <= > >= == !=, NAME one of: " +
+std::string valid_names() { return "expected [TYPE:]NAME OP NUMBER with OP one of < <= > >= == !=, NAME one of: " +
                                    metric_names_list() + ", inverted, degenerate"; }
 
+std::string valid_types() {
+  std::string s;
+  for (ElementType t : kAllElementTypes) s += std::string(s.empty() ? "" : ", ") + element_type_qualifier(t);
+  return "expected TYPE one of: " + s + " (or the full name: triangle, tetrahedra, ...)";
+}
+
+std::optional<ElementType> type_from_qualifier(const std::string& name) {
+  for (ElementType t : kAllElementTypes)
+    if (name == element_type_qualifier(t)) return t;
+  return element_type_from_name(name);
+}
+
+// "tetrahedra, hexahedra": the types a metric is defined on, for the error
+// that a qualified metric does not apply to its type.
+std::string types_of(Metric m) {
+  std::string s;
+  for (ElementType t : kAllElementTypes)
+    if (find_definition(m, t)) s += std::string(s.empty() ? "" : ", ") + element_type_plural(t);
+  return s;
+}
+
 }  // namespace
+
+const char* element_type_qualifier(ElementType t) {
+  switch (t) {
+    case ElementType::Edge: return "edge";
+    case ElementType::Triangle: return "tri";
+    case ElementType::Quadrilateral: return "quad";
+    case ElementType::Tetrahedron: return "tet";
+    case ElementType::Hexahedron: return "hex";
+  }
+  return "?";
+}
 
 const char* compare_op_text(CompareOp op) {
   switch (op) {
@@ -55,7 +87,14 @@ Requirement parse_requirement(const std::string& expr) {
   r.expr = expr;
   const std::size_t at = expr.find_first_of("<>=!");
   if (at == std::string::npos) bad(expr, "no comparison; " + valid_names());
-  const std::string name = trim(expr.substr(0, at));
+  std::string name = trim(expr.substr(0, at));
+  if (const std::size_t colon = name.find(':'); colon != std::string::npos) {
+    const std::string qualifier = trim(name.substr(0, colon));
+    name = trim(name.substr(colon + 1));
+    if (qualifier.empty()) bad(expr, "no element type before ':'; " + valid_types());
+    r.type = type_from_qualifier(qualifier);
+    if (!r.type) bad(expr, "unknown element type '" + qualifier + "'; " + valid_types());
+  }
   std::size_t op_len = 1;
   const char c0 = expr[at];
   const char c1 = at + 1 < expr.size() ? expr[at + 1] : '\0';
@@ -70,6 +109,9 @@ Requirement parse_requirement(const std::string& expr) {
   else if (name == "degenerate") r.subject = RequirementSubject::DegenerateCount;
   else if (auto m = metric_from_name(name)) r.metric = *m;
   else bad(expr, "unknown metric '" + name + "'; " + valid_names());
+  if (r.type && r.subject == RequirementSubject::Metric && !find_definition(r.metric, *r.type))
+    bad(expr, "'" + name + "' does not apply to " + element_type_plural(*r.type) + "; it applies to: " +
+                  types_of(r.metric));
 
   const std::string number = trim(expr.substr(at + op_len));
   if (number.empty()) bad(expr, "no number after '" + std::string(compare_op_text(r.op)) + "'");
@@ -85,10 +127,19 @@ Requirement parse_requirement(const std::string& expr) {
 RequirementResult evaluate(const Requirement& requirement, const MeshQuality& quality) {
   RequirementResult out;
   out.requirement = requirement;
+  const auto counted = [&](ElementType t) { return !requirement.type || *requirement.type == t; };
   if (requirement.subject != RequirementSubject::Metric) {
-    const std::size_t count =
-        requirement.subject == RequirementSubject::InvertedCount ? quality.inverted : quality.degenerate;
-    for (const TypeQuality& tq : quality.types) out.evaluated += tq.count;
+    const bool inverted = requirement.subject == RequirementSubject::InvertedCount;
+    std::size_t count = 0;
+    for (ElementType t : kAllElementTypes) {
+      if (!counted(t)) continue;
+      const TypeQuality& tq = quality.of(t);
+      out.evaluated += tq.count;
+      count += inverted ? tq.inverted : tq.degenerate;
+    }
+    // Unqualified, the mesh's totals are the count (they are the sums of the
+    // per-type counts wherever mesh_quality filled both).
+    if (!requirement.type) count = inverted ? quality.inverted : quality.degenerate;
     out.worst = static_cast<double>(count);
     out.passed = compare(static_cast<double>(count), requirement.op, requirement.bound);
     out.failing = out.passed ? 0 : count;
@@ -97,8 +148,9 @@ RequirementResult evaluate(const Requirement& requirement, const MeshQuality& qu
   // "Worst" is the value furthest on the failing side of the bound.
   const bool want_low = requirement.op == CompareOp::Less || requirement.op == CompareOp::LessEqual;
   bool first = true;
-  for (const TypeQuality& tq : quality.types) {
-    const std::vector<double>* v = tq.find(requirement.metric);
+  for (ElementType t : kAllElementTypes) {
+    if (!counted(t)) continue;
+    const std::vector<double>* v = quality.of(t).find(requirement.metric);
     if (!v) continue;
     for (double x : *v) {
       ++out.evaluated;

@@ -199,3 +199,43 @@ PY
   run -2 --separate-stderr "$PAM_BIN/quality" -i "$DATA/unit_cube.mesh" -i "$DATA/unit_cube.mesh" -o "$OUT/m.vtk"
   [ ! -e "$OUT/m.vtk" ]
 }
+
+@test "element-type qualifiers: one gate list for tet and hex meshes, each gate measuring only its type" {
+  # The adapt pipeline's gate: simplex bounds on tri/tet, hex bounds on quad/hex.
+  gate=(--require "inverted==0" --require "tri:radius_edge<=2.5" --require "tet:radius_edge<=2.5"
+        --require "tet:min_dihedral>=10" --require "quad:scaled_jacobian>=0.2" --require "hex:scaled_jacobian>=0.2"
+        --require "hex:edge_ratio<=4")
+  # A gate on a type the mesh lacks passes quietly (no "measures no element" warning).
+  run -0 --separate-stderr "$PAM_BIN/quality" -i "$DATA/regular_tet.mesh" "${gate[@]}" --json "$OUT/tet.json"
+  [[ "$stderr" != *"measures no element"* ]]
+  [ "$(json_value "$OUT/tet.json" "[q['expr'] for q in r['requirements']][2]")" = "tet:radius_edge<=2.5" ]
+  [ "$(json_value "$OUT/tet.json" "[q['evaluated'] for q in r['requirements']]")" = "[1, 0, 1, 1, 0, 0, 0]" ]
+  run -0 "$PAM_BIN/quality" -q -i "$DATA/unit_cube.mesh" "${gate[@]}" --json "$OUT/hex.json"
+  [ "$(json_value "$OUT/hex.json" "[q['evaluated'] for q in r['requirements']]")" = "[1, 0, 0, 0, 0, 1, 1]" ]
+  "$PY" "$TOOLS/check_json_schema.py" "$SCHEMA" "$OUT/hex.json"
+  # The unit cube's scaled Jacobian is 1: a floor above it fails for hexes only.
+  run -1 "$PAM_BIN/quality" -q -i "$DATA/unit_cube.mesh" --require "hex:scaled_jacobian>1" --json "$OUT/f.json"
+  [ "$(json_value "$OUT/f.json" "r['requirements'][0]['failing']")" = 1 ]
+  run -0 "$PAM_BIN/quality" -q -i "$DATA/regular_tet.mesh" --require "hex:scaled_jacobian>1"
+  # On a mixed mesh a qualified gate sees its own block: the counts in the report.
+  mixed="$BATS_TEST_DIRNAME/../data/mixed_small.mesh"
+  run "$PAM_BIN/quality" -q -i "$mixed" --require "tri:min_angle>=0" --require "quad:edge_ratio>=1" \
+    --require "tet:volume>-1e30" --require "hex:inverted==0" --require "scaled_jacobian>=-2" --json "$OUT/m.json"
+  [ "$status" -eq 0 ]
+  [ "$(json_value "$OUT/m.json" "[q['evaluated'] for q in r['requirements']]")" = \
+    "$(json_value "$OUT/m.json" "[r['counts'][k] for k in ('triangles', 'quadrilaterals', 'tetrahedra', 'hexahedra')] + [sum(r['counts'][k] for k in ('triangles', 'quadrilaterals', 'tetrahedra', 'hexahedra'))]")" ]
+  # An unqualified gate that measures nothing still warns.
+  run -0 --separate-stderr "$PAM_BIN/quality" -i "$DATA/regular_tet.mesh" --require "min_angle>=30"
+  [[ "$stderr" == *"requirement 'min_angle>=30' measures no element"* ]]
+}
+
+@test "a bad element-type qualifier, or a metric its type does not have, is bad input with nothing written" {
+  run -3 --separate-stderr "$PAM_BIN/quality" -i "$DATA/regular_tet.mesh" --require "prism:radius_edge<=2" \
+    --json "$OUT/r.json"
+  [ "${#stderr_lines[@]}" -eq 1 ]
+  [[ "$stderr" == "quality: error: bad requirement 'prism:radius_edge<=2'"*"unknown element type 'prism'"*"tet"*"hex"* ]]
+  run -3 --separate-stderr "$PAM_BIN/quality" -i "$DATA/regular_tet.mesh" --require "tri:min_dihedral>=10" \
+    --json "$OUT/r.json"
+  [[ "$stderr" == *"'min_dihedral' does not apply to triangles; it applies to: tetrahedra"* ]]
+  [ ! -e "$OUT/r.json" ]
+}

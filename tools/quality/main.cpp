@@ -82,7 +82,8 @@ int main(int argc, char** argv) {
   app.add_option("--metrics", metric_names, "metrics to compute, comma separated (default: all that apply)")
       ->delimiter(',');
   app.add_option("--require", requirement_texts,
-                 "quality gate, e.g. \"radius_edge<=2.5\", \"min_dihedral>=10\", \"inverted==0\" (repeatable; "
+                 "quality gate, e.g. \"radius_edge<=2.5\", \"min_dihedral>=10\", \"inverted==0\"; an element-type "
+                 "qualifier (edge, tri, quad, tet, hex) narrows it: \"hex:scaled_jacobian>=0.2\" (repeatable; "
                  "exit 1 when one fails)");
   app.add_flag("--by-ref", by_ref, "add per-ref summaries to the report");
   app.add_option("--size", size, "target edge length H for size_max/size_min (edge length / H)")
@@ -137,7 +138,10 @@ int main(int argc, char** argv) {
       pam::MeasuredMesh m{o.inputs[k], &meshes[k], &qualities[k], {}};
       for (const pam::Requirement& r : requirements) {
         m.requirements.push_back(pam::evaluate(r, qualities[k]));
-        if (m.requirements.back().evaluated == 0)
+        // A qualified gate on a type the mesh lacks is meant to pass (one
+        // gate list for every kind of mesh); only an unqualified one that
+        // measures nothing suggests a mistake.
+        if (m.requirements.back().evaluated == 0 && !r.type)
           log.warn("requirement '" + r.expr + "' measures no element of " + o.inputs[k]);
         passed = passed && m.requirements.back().passed;
       }
