@@ -4,16 +4,20 @@
 #   make -f scripts/adapt.mk OUT=DIR OLD_MESH=old.mesh OLD_MODEL=old.msh \
 #        NEW_MODEL=new.msh [OLD_VT=old.vt.json] [RADIUS_EDGE=2.5] [MIN_DIHEDRAL=10]
 #
-# Stages, each a file target with its JSON report in a side file:
+# Stages, each a file target with its JSON report in a side file. The meshes
+# between stages are binary MEDIT (.meshb: read about 4x faster than ASCII
+# .mesh and written much faster); only the result is ASCII.
 #   vtcopy   -> DIR/new.vt.json, DIR/map.json          (§3)
-#   reassign -> DIR/copied.mesh                         (§4.1)
-#   smooth   -> DIR/smoothed.mesh                       (§4.2)
+#   reassign -> DIR/copied.meshb                        (§4.1)
+#   smooth   -> DIR/smoothed.meshb                      (§4.2)
 #   gate     -> DIR/gate.json, DIR/gate.status          (quality; 0 pass, 1 fail)
-#   repair   -> DIR/repaired.mesh: the gate passed: the smoothed mesh as is;
-#               failed: simplices -> refine (§5.1.1) then smooth again;
+#   repair   -> DIR/repaired.meshb: the gate passed: a hard link to the
+#               smoothed mesh; failed: simplices -> refine (§5.1.1,
+#               DIR/refined.meshb) then smooth again (DIR/refined-smoothed.meshb);
 #               hexahedra -> needs `hexsheet` (§5.2), which does not exist yet:
 #               the pipeline stops with exit 1 saying so.
-#   final    -> DIR/final.mesh, DIR/final-gate.json
+#   final    -> DIR/final.mesh (ASCII MEDIT, written by the final gate),
+#               DIR/final-gate.json, DIR/final.status
 #   summary  -> DIR/summary.json (every stage's report, in order)
 # The exit status is the final gate's: 0 the mesh meets the requirements,
 # 1 it does not (the mesh and reports are still written), 3 bad input.
@@ -46,13 +50,29 @@ SMOOTH_FLAGS ?= --method optimize --iterations 2
 REFINE_FLAGS ?=
 QUIET        ?= -q
 
-# The gate on simplices is the paper's radius-edge bound plus no slivers and
-# no inverted element; on hexahedra a scaled-Jacobian floor and an edge-ratio
-# ceiling: a copied hex mesh stays valid where the model stretched, but its
-# elements there get long (the paper's Figures 2 and 11), which smoothing
-# cannot undo and whisker-sheet splitting is for.
-SIMPLEX_GATE := --require "inverted==0" --require "radius_edge<=$(RADIUS_EDGE)" --require "min_dihedral>=$(MIN_DIHEDRAL)"
-HEX_GATE     := --require "inverted==0" --require "scaled_jacobian>=$(SCALED_JACOBIAN)" --require "edge_ratio<=$(HEX_EDGE_RATIO)"
+# One gate for every kind of mesh, by element type: on simplices the paper's
+# radius-edge bound (boundary triangles too) plus no slivers; on hexahedra
+# (and their boundary quadrilaterals) a scaled-Jacobian floor and an
+# edge-ratio ceiling: a copied hex mesh stays valid where the model
+# stretched, but its elements there get long (the paper's Figures 2 and 11),
+# which smoothing cannot undo and whisker-sheet splitting is for. A qualified
+# gate holds trivially on a mesh without its type, so on a tet or triangle
+# mesh this is exactly the simplex gate and on a hex or quad mesh the hex gate.
+GATE := --require "inverted==0" \
+        --require "tri:radius_edge<=$(RADIUS_EDGE)" --require "tet:radius_edge<=$(RADIUS_EDGE)" \
+        --require "tet:min_dihedral>=$(MIN_DIHEDRAL)" \
+        --require "quad:scaled_jacobian>=$(SCALED_JACOBIAN)" --require "quad:edge_ratio<=$(HEX_EDGE_RATIO)" \
+        --require "hex:scaled_jacobian>=$(SCALED_JACOBIAN)" --require "hex:edge_ratio<=$(HEX_EDGE_RATIO)"
+
+# is_sheet_mesh REPORT: true when the quality report's element counts say the
+# mesh is hexahedral (hexahedra and no tetrahedra, or quadrilaterals and no
+# triangles): a failed gate there needs the sheet stage, not refine. The
+# report's top-level "counts" object is the only place a type's plural key
+# is followed by a number, so no JSON parser (or Python) is needed.
+count_in   = $$(sed -n 's/^  *"$(1)": \([0-9][0-9]*\),\{0,1\}$$/\1/p' $(2) | head -n 1)
+IS_SHEET_MESH = { tets=$(call count_in,tetrahedra,$(1)); hexes=$(call count_in,hexahedra,$(1)); \
+                  quads=$(call count_in,quadrilaterals,$(1)); tris=$(call count_in,triangles,$(1)); \
+                  [ "$${tets:-0}" = 0 ] && { [ "$${hexes:-0}" != 0 ] || { [ "$${quads:-0}" != 0 ] && [ "$${tris:-0}" = 0 ]; }; }; }
 
 VT_FLAG := $(if $(OLD_VT),--vt $(OLD_VT))
 
@@ -81,21 +101,19 @@ $(OUT)/new.vt.json $(OUT)/map.json &: $(OLD_MODEL) $(NEW_MODEL) $(OLD_VT) | $(OU
 	  -o $(OUT)/new.vt.json --map $(OUT)/map.json --json $(OUT)/vtcopy.json $(OR_FAIL)
 
 # ---- §4.1: mesh reassignment ----
-$(OUT)/copied.mesh: $(OLD_MESH) $(OUT)/map.json $(OUT)/new.vt.json
+$(OUT)/copied.meshb: $(OLD_MESH) $(OUT)/map.json $(OUT)/new.vt.json
 	$(BIN)/reassign $(QUIET) -i $(OLD_MESH) --from $(OLD_MODEL) --to $(NEW_MODEL) \
 	  --map $(OUT)/map.json --vt $(OUT)/new.vt.json -o $@ --json $(OUT)/reassign.json \
 	  $(OR_FAIL_OVER_1)
 
 # ---- §4.2: smoothing ----
-$(OUT)/smoothed.mesh: $(OUT)/copied.mesh
+$(OUT)/smoothed.meshb: $(OUT)/copied.meshb
 	$(BIN)/smooth $(QUIET) -i $< --model $(NEW_MODEL) --vt $(OUT)/new.vt.json $(SMOOTH_FLAGS) \
 	  -o $@ --json $(OUT)/smooth.json $(OR_FAIL)
 
 # ---- the quality gate: its exit status decides which repairs run ----
-$(OUT)/gate.status: $(OUT)/smoothed.mesh
-	@gate='$(SIMPLEX_GATE)'; \
-	 if $(PYTHON) $(TOP)/scripts/mesh_kind.py $< | grep -q hex; then gate='$(HEX_GATE)'; fi; \
-	 eval $(BIN)/quality $(QUIET) -i $< --json $(OUT)/gate.json $$gate; rc=$$?; \
+$(OUT)/gate.status: $(OUT)/smoothed.meshb
+	@$(BIN)/quality $(QUIET) -i $< --json $(OUT)/gate.json $(GATE); rc=$$?; \
 	 if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; exit $$rc; fi; echo $$rc > $@
 
 # ---- §5: connectivity repair, only where the gate failed ----
@@ -105,36 +123,37 @@ $(OUT)/gate.status: $(OUT)/smoothed.mesh
 # and may push a refined tet back over the radius-edge bound, so its result
 # is kept only when it still passes the gate (refined-smoothed.status);
 # otherwise the refined mesh goes on as it is.
-$(OUT)/repaired.mesh: $(OUT)/smoothed.mesh $(OUT)/gate.status
+# The repaired mesh is a hard link to the mesh kept, not a copy. gate.status
+# is order-only: it changes only with smoothed.meshb, and a link to that
+# mesh has its time stamp, older than gate.status, which would otherwise
+# redo the repair on every run.
+$(OUT)/repaired.meshb: $(OUT)/smoothed.meshb | $(OUT)/gate.status
 	@if [ "$$(cat $(OUT)/gate.status)" = 0 ]; then \
-	   cp $< $@; \
-	 elif $(PYTHON) $(TOP)/scripts/mesh_kind.py $< | grep -q hex; then \
+	   ln -f $< $@; \
+	 elif $(call IS_SHEET_MESH,$(OUT)/gate.json); then \
 	   echo "adapt: the hexahedral mesh fails the gate (see $(OUT)/gate.json) and needs the" \
 	        "whisker-sheet stage (hexsheet, paper §5.2), which pam does not have yet" >&2; \
 	   echo 1 > $(OUT)/exit.status; exit 1; \
 	 else \
 	   $(BIN)/refine $(QUIET) -i $< --model $(NEW_MODEL) --vt $(OUT)/new.vt.json \
 	     --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REFINE_FLAGS) \
-	     -o $(OUT)/refined.mesh --json $(OUT)/refine.json --lineage $(OUT)/refine-lineage.json \
+	     -o $(OUT)/refined.meshb --json $(OUT)/refine.json --lineage $(OUT)/refine-lineage.json \
 	     $(OR_FAIL_OVER_1); \
-	   $(BIN)/smooth $(QUIET) -i $(OUT)/refined.mesh --model $(NEW_MODEL) --vt $(OUT)/new.vt.json \
-	     $(SMOOTH_FLAGS) -o $(OUT)/refined-smoothed.mesh --json $(OUT)/smooth-after-refine.json $(OR_FAIL); \
-	   gate='$(SIMPLEX_GATE)'; \
-	   eval $(BIN)/quality $(QUIET) -i $(OUT)/refined-smoothed.mesh --json $(OUT)/refined-smoothed-gate.json $$gate; rc=$$?; \
+	   $(BIN)/smooth $(QUIET) -i $(OUT)/refined.meshb --model $(NEW_MODEL) --vt $(OUT)/new.vt.json \
+	     $(SMOOTH_FLAGS) -o $(OUT)/refined-smoothed.meshb --json $(OUT)/smooth-after-refine.json $(OR_FAIL); \
+	   $(BIN)/quality $(QUIET) -i $(OUT)/refined-smoothed.meshb --json $(OUT)/refined-smoothed-gate.json $(GATE); rc=$$?; \
 	   if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; exit $$rc; fi; echo $$rc > $(OUT)/refined-smoothed.status; \
-	   if [ $$rc = 0 ]; then cp $(OUT)/refined-smoothed.mesh $@; \
-	   else echo "adapt: smoothing after refine broke the gate; keeping the refined mesh" >&2; cp $(OUT)/refined.mesh $@; fi; \
+	   if [ $$rc = 0 ]; then ln -f $(OUT)/refined-smoothed.meshb $@; \
+	   else echo "adapt: smoothing after refine broke the gate; keeping the refined mesh" >&2; ln -f $(OUT)/refined.meshb $@; fi; \
 	 fi
 
-# ---- the final gate; the mesh is kept whatever it says ----
-$(OUT)/final.mesh: $(OUT)/repaired.mesh
-	cp $< $@
-
-$(OUT)/final.status: $(OUT)/final.mesh
-	@gate='$(SIMPLEX_GATE)'; \
-	 if $(PYTHON) $(TOP)/scripts/mesh_kind.py $< | grep -q hex; then gate='$(HEX_GATE)'; fi; \
-	 eval $(BIN)/quality $(QUIET) -i $< --json $(OUT)/final-gate.json --plot $(OUT)/final-quality.svg $$gate; rc=$$?; \
-	 if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; exit $$rc; fi; echo $$rc > $@
+# ---- the final gate; it writes the result, which is kept whatever it says ----
+# quality -o writes the mesh it measured; MEDIT carries no cell data, so
+# final.mesh is the repaired mesh in ASCII, converted once.
+$(OUT)/final.mesh $(OUT)/final.status &: $(OUT)/repaired.meshb
+	@$(BIN)/quality $(QUIET) -i $< -o $(OUT)/final.mesh --json $(OUT)/final-gate.json \
+	   --plot $(OUT)/final-quality.svg $(GATE); rc=$$?; \
+	 if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; exit $$rc; fi; echo $$rc > $(OUT)/final.status
 
 $(OUT)/summary.json: $(OUT)/final.status
 	$(PYTHON) $(TOP)/scripts/collect_reports.py $(OUT) > $@.tmp && mv $@.tmp $@

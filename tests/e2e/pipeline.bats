@@ -59,34 +59,50 @@ geometry_tol() {
 #   copied, smoothed: same connectivity as the old mesh, nodes on the new model;
 #   refined: refs kept, region volumes preserved, most elements kept, nodes on
 #   the model; refined-smoothed: same connectivity as the refined mesh, and
-#   the repair is whichever of the two the pipeline kept;
-#   without refine the repair is the smoothed mesh itself; final = repaired.
+#   the repair is whichever of the two the pipeline kept (a hard link to it);
+#   without refine the repair is the smoothed mesh itself; final.mesh is the
+#   repaired mesh in ASCII MEDIT.
 check_stages() {
   local name=$1 out=$2 ex tol model
   ex=$(example_dir "$name")
   tol=$(geometry_tol "$name")
   model=(--model "$ex/model-new.msh" --vt "$out/new.vt.json" --geometry-tol "$tol")
   for stage in copied smoothed; do
-    run -0 "$CHECK" "$out/$stage.mesh" --reference "$ex/mesh-old.mesh" --same-connectivity "${model[@]}"
+    run -0 "$CHECK" "$out/$stage.meshb" --reference "$ex/mesh-old.mesh" --same-connectivity "${model[@]}"
   done
-  if [ -f "$out/refined.mesh" ]; then
+  if [ -f "$out/refined.meshb" ]; then
     # Boundary points inserted on curved faces are projected onto the
     # geometry mesh, not onto the old chords: the volume moves by the sag
     # over the split triangles, far below 1e-5 of a region.
-    run -0 "$CHECK" "$out/refined.mesh" --reference "$out/smoothed.mesh" --volumes-preserved 1e-5 \
+    run -0 "$CHECK" "$out/refined.meshb" --reference "$out/smoothed.meshb" --volumes-preserved 1e-5 \
       --kept-fraction-min 0.5 "${model[@]}"
     # Smoothing after refine is kept only while the gate holds.
-    run -0 "$CHECK" "$out/refined-smoothed.mesh" --reference "$out/refined.mesh" --same-connectivity "${model[@]}"
+    run -0 "$CHECK" "$out/refined-smoothed.meshb" --reference "$out/refined.meshb" --same-connectivity "${model[@]}"
     if [ "$(cat "$out/refined-smoothed.status")" = 0 ]; then
-      cmp "$out/refined-smoothed.mesh" "$out/repaired.mesh"
+      [ "$out/refined-smoothed.meshb" -ef "$out/repaired.meshb" ]
     else
-      cmp "$out/refined.mesh" "$out/repaired.mesh"
+      [ "$out/refined.meshb" -ef "$out/repaired.meshb" ]
     fi
   else
-    cmp "$out/smoothed.mesh" "$out/repaired.mesh"
+    [ "$out/smoothed.meshb" -ef "$out/repaired.meshb" ]
   fi
-  cmp "$out/repaired.mesh" "$out/final.mesh"
+  # No ASCII intermediates: the result is the only .mesh.
+  [ "$(cd "$out" && ls -- *.mesh)" = final.mesh ]
+  grep -q '^MeshVersionFormatted' "$out/final.mesh"
+  run -0 "$PAM_BIN/quality" -q -i "$out/repaired.meshb" -o "$BATS_TEST_TMPDIR/repaired-ascii.mesh"
+  cmp "$BATS_TEST_TMPDIR/repaired-ascii.mesh" "$out/final.mesh"
   run -0 "$CHECK" "$out/final.mesh" --reference "$ex/mesh-old.mesh" "${model[@]}"
+}
+
+# up_to_date OUT NAME: a second make over a finished run has nothing to do
+# (the repaired mesh's hard link does not look out of date).
+up_to_date() {
+  local out=$1 name=$2 ex
+  ex=$(example_dir "$name")
+  run -0 make -q --no-print-directory -f "$TOP/scripts/adapt.mk" BIN="$PAM_BIN" OUT="$out" \
+    OLD_MESH="$ex/mesh-old.mesh" OLD_MODEL="$ex/model-old.msh" NEW_MODEL="$ex/model-new.msh" \
+    $([ -f "$TOP/examples/$name/$name.vt.json" ] && echo OLD_VT="$TOP/examples/$name/$name.vt.json") \
+    "$out/summary.json"
 }
 
 # check_summary OUT STAGES...: summary.json lists exactly these stages, in order.
@@ -126,6 +142,7 @@ rerun_identical() {
   [ "$(json_value "$out/summary.json" 'r["final_gate_passed"]')" = True ]
   check_stages plate2d "$out"
   check_summary "$out" vtcopy reassign smooth gate final-gate
+  up_to_date "$out" plate2d
   rerun_identical plate2d "$out"
   [ "$status" -eq 0 ]
 }
@@ -155,21 +172,24 @@ rerun_identical() {
   [ "$status" -eq 1 ]
   [[ "$stderr" == *"needs the whisker-sheet stage (hexsheet, paper §5.2), which pam does not have yet"* ]]
   [ "$(cat "$out/gate.status")" = 1 ]
-  [ "$(json_value "$out/gate.json" '[q["expr"] for q in r["requirements"]]')" = "['inverted==0', 'scaled_jacobian>=0.2', 'edge_ratio<=4']" ]
-  [ "$(json_value "$out/gate.json" '[q["passed"] for q in r["requirements"]]')" = "[True, True, False]" ]
-  [ ! -e "$out/refined.mesh" ]
+  # One gate for every mesh, qualified by element type: the simplex entries
+  # measure nothing here; quads (the boundary) and hexes both break the ceiling.
+  [ "$(json_value "$out/gate.json" '[q["expr"] for q in r["requirements"]]')" = "['inverted==0', 'tri:radius_edge<=2.5', 'tet:radius_edge<=2.5', 'tet:min_dihedral>=5', 'quad:scaled_jacobian>=0.2', 'quad:edge_ratio<=4', 'hex:scaled_jacobian>=0.2', 'hex:edge_ratio<=4']" ]
+  [ "$(json_value "$out/gate.json" '[q["passed"] for q in r["requirements"]]')" = "[True, True, True, True, True, False, True, False]" ]
+  [ "$(json_value "$out/gate.json" '[q["evaluated"] for q in r["requirements"]][1:4]')" = "[0, 0, 0]" ]
+  [ ! -e "$out/refined.meshb" ]
   [ ! -e "$out/final.mesh" ]
   ex=$(example_dir lshape)
   tol=$(geometry_tol lshape)
   for stage in copied smoothed; do
-    run -0 "$CHECK" "$out/$stage.mesh" --reference "$ex/mesh-old.mesh" --same-connectivity \
+    run -0 "$CHECK" "$out/$stage.meshb" --reference "$ex/mesh-old.mesh" --same-connectivity \
       --model "$ex/model-new.msh" --vt "$out/new.vt.json" --geometry-tol "$tol"
   done
 }
 
 @test "lshape with a hex gate it cannot meet stops at the missing hexsheet stage, leaving no final mesh" {
   # A scaled-Jacobian floor of 0.99 fails the gate on purpose. The recipe for
-  # repaired.mesh exits 1 naming hexsheet and records it in exit.status;
+  # repaired.meshb exits 1 naming hexsheet and records it in exit.status;
   # make reports any failed recipe as 2, and scripts/adapt exits with the
   # recorded 1 (a check failed, ARCHITECTURE §4).
   need_example lshape
@@ -178,12 +198,12 @@ rerun_identical() {
   [ "$status" -eq 1 ]
   [[ "$stderr" == *"adapt: the hexahedral mesh fails the gate"*"needs the whisker-sheet stage (hexsheet, paper §5.2), which pam does not have yet"* ]]
   [ "$(cat "$out/gate.status")" = 1 ]
-  [ ! -e "$out/repaired.mesh" ]
+  [ ! -e "$out/repaired.meshb" ]
   [ ! -e "$out/final.mesh" ]
   [ ! -e "$out/summary.json" ]
   # What it did write still keeps the invariants.
   ex=$(example_dir lshape)
-  run -0 "$CHECK" "$out/smoothed.mesh" --reference "$ex/mesh-old.mesh" --same-connectivity \
+  run -0 "$CHECK" "$out/smoothed.meshb" --reference "$ex/mesh-old.mesh" --same-connectivity \
     --model "$ex/model-new.msh" --vt "$out/new.vt.json" --geometry-tol "$(geometry_tol lshape)"
 }
 
@@ -195,11 +215,11 @@ rerun_identical() {
   first_status=$status
   # The smoothed copy fails the radius-edge bound, so refine runs.
   [ "$(cat "$out/gate.status")" = 1 ]
-  [ -f "$out/refined.mesh" ]
+  [ -f "$out/refined.meshb" ]
   check_stages booster "$out"
   check_summary "$out" vtcopy reassign smooth gate refine smooth-after-refine refined-smoothed-gate final-gate
   # refine itself meets the pipeline's simplex gate (same metric definitions).
-  run -0 "$PAM_BIN/quality" -q -i "$out/refined.mesh" --require "inverted==0" --require "radius_edge<=2.5" \
+  run -0 "$PAM_BIN/quality" -q -i "$out/refined.meshb" --require "inverted==0" --require "radius_edge<=2.5" \
     --require "min_dihedral>=5"
   rerun_identical booster "$out"
   [ "$status" -eq "$first_status" ]
