@@ -187,6 +187,25 @@ MeshQuality mesh_quality(const Mesh& mesh, const QualityOptions& options, const 
   return result;
 }
 
+void element_metrics(const Mesh& mesh, ElementType t, std::size_t e, const Metric* metrics, std::size_t count,
+                     double* values) {
+  const Index* nodes = mesh.block(t).element(e);
+  const double* p[8];
+  for (int k = 0; k < nodes_per_element(t); ++k) p[k] = mesh.point(nodes[k]);
+  auto store = [&](auto const& q) {
+    for (std::size_t k = 0; k < count; ++k) values[k] = pick(metrics[k], q);
+  };
+  switch (t) {
+    case ElementType::Edge:  // edges have sizing metrics only
+      if (count) throw_internal(std::string("metric ") + metric_name(metrics[0]) + " cannot be measured per edge");
+      break;
+    case ElementType::Triangle: store(triangle_metrics(p[0], p[1], p[2], is_planar(mesh))); break;
+    case ElementType::Quadrilateral: store(quad_metrics(p, is_planar(mesh))); break;
+    case ElementType::Tetrahedron: store(tet_metrics(p[0], p[1], p[2], p[3])); break;
+    case ElementType::Hexahedron: store(hex_metrics(p)); break;
+  }
+}
+
 Stats stats(const std::vector<double>& values) {
   std::vector<std::size_t> all(values.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;

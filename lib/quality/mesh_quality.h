@@ -57,6 +57,15 @@ MeshQuality mesh_quality(const Mesh& mesh, const QualityOptions& options, const 
 // the xy plane and carry an orientation.
 bool is_planar(const Mesh& mesh);
 
+// The metrics of one element (element `e` of the block of type `t`) with the
+// same definitions and the same numbers mesh_quality() gives, for callers
+// that measure a few elements many times (smoothing's move guard):
+// values[k] is metrics[k]. Every metric must apply to `t` (find_definition)
+// and not be a sizing metric; throws Internal otherwise (from the same
+// field mapping mesh_quality() uses).
+void element_metrics(const Mesh& mesh, ElementType t, std::size_t e, const Metric* metrics, std::size_t count,
+                     double* values);
+
 struct Stats {
   std::size_t count = 0;
   double min = 0, max = 0, mean = 0, median = 0;

@@ -23,7 +23,7 @@ bool pulls(NodeMotion node, NodeMotion neighbour) {
 
 SweepResult laplacian_sweep(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
                             ActiveNodes& active, double relaxation,
-                            LaplacianAcceptance acceptance) {
+                            LaplacianAcceptance acceptance, MoveGuard* guard) {
   SweepResult result;
   ElementShapeCache shapes(domain);
   for (std::size_t i = 0; i < active.size(); ++i) {
@@ -58,7 +58,10 @@ SweepResult laplacian_sweep(Mesh& mesh, const SmoothingDomain& domain, const Nod
     // the measurement stops at the first element that breaks this.
     const double floor = acceptance == LaplacianAcceptance::ImproveWorst ? before.worst_mean_ratio
                                                                           : -std::numeric_limits<double>::infinity();
-    if (!shapes.measure_trial(mesh, domain, node, before.invalid, floor, nullptr)) {
+    // The guard measures the most (every guarded metric at both positions),
+    // so it goes last, on moves that pass everything else.
+    if (!shapes.measure_trial(mesh, domain, node, before.invalid, floor, nullptr) ||
+        (guard && !guard->allows(mesh, node, old))) {
       place(mesh, node, old);
       continue;
     }

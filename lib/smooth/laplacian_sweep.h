@@ -10,6 +10,7 @@
 
 #include "mesh/mesh.h"
 #include "smooth/active_nodes.h"
+#include "smooth/move_guard.h"
 #include "smooth/node_constraints.h"
 #include "smooth/node_patch.h"
 #include "smooth/smoothing_domain.h"
@@ -23,8 +24,9 @@ enum class LaplacianAcceptance {
 
 // Visits the active nodes in index order (active_nodes.h).
 // relaxation: fraction of the way to the centroid, in (0, 1].
+// guard: when given, a move it refuses is not made (move_guard.h).
 SweepResult laplacian_sweep(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
                             ActiveNodes& active, double relaxation,
-                            LaplacianAcceptance acceptance);
+                            LaplacianAcceptance acceptance, MoveGuard* guard = nullptr);
 
 }  // namespace pam::smooth

@@ -45,7 +45,7 @@ Vec3 patch_distortion_gradient(const Mesh& mesh, const SmoothingDomain& domain, 
 }
 
 SweepResult optimization_sweep(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
-                               ActiveNodes& active, const DescentOptions& options) {
+                               ActiveNodes& active, const DescentOptions& options, MoveGuard* guard) {
   SweepResult result;
   ElementShapeCache shapes(domain);
   for (std::size_t i = 0; i < active.size(); ++i) {
@@ -66,7 +66,7 @@ SweepResult optimization_sweep(Mesh& mesh, const SmoothingDomain& domain, const 
     place(mesh, node, best.position);
     PatchShape after;
     if (!shapes.measure_trial(mesh, domain, node, 0, -std::numeric_limits<double>::infinity(), &after) ||
-        after.worst_mean_ratio < before.worst_mean_ratio) {
+        after.worst_mean_ratio < before.worst_mean_ratio || (guard && !guard->allows(mesh, node, old))) {
       place(mesh, node, old);
       continue;
     }

@@ -11,6 +11,7 @@
 
 #include "mesh/mesh.h"
 #include "smooth/active_nodes.h"
+#include "smooth/move_guard.h"
 #include "smooth/node_constraints.h"
 #include "smooth/node_descent.h"
 #include "smooth/node_patch.h"
@@ -26,8 +27,10 @@ double patch_distortion(const Mesh& mesh, const SmoothingDomain& domain, Index n
 Vec3 patch_distortion_gradient(const Mesh& mesh, const SmoothingDomain& domain, Index node);
 
 // Visits the active nodes in index order; nodes whose patch holds an
-// inverted element are left to untangling_sweep.
+// inverted element are left to untangling_sweep. guard: when given, a move
+// it refuses is not made (move_guard.h).
 SweepResult optimization_sweep(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
-                               ActiveNodes& active, const DescentOptions& options = {});
+                               ActiveNodes& active, const DescentOptions& options = {},
+                               MoveGuard* guard = nullptr);
 
 }  // namespace pam::smooth

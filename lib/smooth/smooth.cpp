@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "smooth/active_nodes.h"
 #include "smooth/laplacian_sweep.h"
+#include "smooth/move_guard.h"
 #include "smooth/optimization_sweep.h"
 #include "smooth/smoothing_region.h"
 #include "smooth/untangling_sweep.h"
@@ -67,13 +68,22 @@ SmoothReport smooth_mesh(Mesh& mesh, const NodeConstraints& constraints, const S
   report.frame = domain.frame();
   report.before = quality_summary(mesh, domain);
 
+  MoveGuard guard(mesh, options.keep);
+
   std::vector<std::uint8_t> selected(domain.element_count(), 1);
-  if (!options.poor_cells.empty()) {
-    selected = grow_by_layers(mesh, domain, domain_elements_from_cells(mesh, domain, options.poor_cells),
-                              options.layers);
-  } else if (options.only_below_mean_ratio) {
-    selected = grow_by_layers(mesh, domain, elements_below_mean_ratio(mesh, domain, *options.only_below_mean_ratio),
-                              options.layers);
+  const bool poor_region = !options.poor_cells.empty() || options.only_below_mean_ratio;
+  const bool changed_region = !options.changed_cells.empty();
+  if (poor_region || changed_region) {
+    std::vector<std::uint8_t> seed(domain.element_count(), 0);
+    if (!options.poor_cells.empty()) seed = domain_elements_from_cells(mesh, domain, options.poor_cells);
+    else if (options.only_below_mean_ratio)
+      seed = elements_below_mean_ratio(mesh, domain, *options.only_below_mean_ratio);
+    if (changed_region) {
+      const std::vector<std::uint8_t> changed = domain_elements_from_cells(mesh, domain, options.changed_cells);
+      report.changed_elements = static_cast<std::size_t>(std::count(changed.begin(), changed.end(), 1));
+      for (std::size_t e = 0; e < seed.size(); ++e) seed[e] = seed[e] || changed[e];
+    }
+    selected = grow_by_layers(mesh, domain, std::move(seed), options.layers);
   }
   report.elements_selected = static_cast<std::size_t>(std::count(selected.begin(), selected.end(), 1));
 
@@ -98,16 +108,19 @@ SmoothReport smooth_mesh(Mesh& mesh, const NodeConstraints& constraints, const S
   }
 
   active.wake_all();
+  MoveGuard* keep = guard.empty() ? nullptr : &guard;
   for (int sweep = 0; sweep < options.iterations; ++sweep) {
     SweepResult r;
     switch (options.method) {
       case SmoothMethod::Laplace:
-        r = laplacian_sweep(mesh, domain, constraints, active, options.relaxation, LaplacianAcceptance::KeepValid);
+        r = laplacian_sweep(mesh, domain, constraints, active, options.relaxation, LaplacianAcceptance::KeepValid,
+                            keep);
         break;
       case SmoothMethod::Smart:
-        r = laplacian_sweep(mesh, domain, constraints, active, options.relaxation, LaplacianAcceptance::ImproveWorst);
+        r = laplacian_sweep(mesh, domain, constraints, active, options.relaxation, LaplacianAcceptance::ImproveWorst,
+                            keep);
         break;
-      case SmoothMethod::Optimize: r = optimization_sweep(mesh, domain, constraints, active); break;
+      case SmoothMethod::Optimize: r = optimization_sweep(mesh, domain, constraints, active, {}, keep); break;
     }
     ++report.sweeps;
     if (r.nodes_moved == 0) break;
@@ -119,6 +132,7 @@ SmoothReport smooth_mesh(Mesh& mesh, const NodeConstraints& constraints, const S
         ++report.nodes_moved;
         break;
       }
+  report.moves_refused_by_keep = guard.refused();
   report.after = quality_summary(mesh, domain);
   if (options.measure_time)
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

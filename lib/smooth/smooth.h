@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "mesh/mesh.h"
+#include "quality/requirement.h"
 #include "smooth/node_constraints.h"
 #include "smooth/smoothing_domain.h"
 
@@ -41,7 +42,13 @@ struct SmoothOptions {
   std::optional<double> only_below_mean_ratio;
   // ...or, for other metrics, one flag per mesh element in cell-data order.
   std::vector<std::uint8_t> poor_cells;
-  int layers = 0;                // rings of elements added around the poor region
+  // ...and/or the elements a repair changed: one flag per mesh element in
+  // cell-data order (changed_elements.h); the region is the union of both.
+  std::vector<std::uint8_t> changed_cells;
+  int layers = 0;                // rings of elements added around the region
+  // Requirements no move may break (move_guard.h); count subjects need
+  // nothing. Untangling is exempt.
+  std::vector<Requirement> keep;
   bool measure_time = false;     // timings only on request (deterministic reports)
 };
 
@@ -60,6 +67,8 @@ struct SmoothReport {
   std::size_t nodes_moved = 0;        // nodes whose final position differs from the input
   std::size_t nodes_movable = 0;      // nodes that were allowed to move
   std::size_t elements_selected = 0;  // elements of the region (all, without a region)
+  std::size_t changed_elements = 0;   // domain elements flagged by changed_cells
+  std::size_t moves_refused_by_keep = 0;
   std::array<std::size_t, 4> nodes_by_motion{};  // fixed, curve, surface, free (nodes of elements)
   QualitySummary before, after;
   std::optional<double> seconds;  // only with SmoothOptions::measure_time
@@ -69,7 +78,8 @@ QualitySummary quality_summary(const Mesh& mesh, const SmoothingDomain& domain);
 
 // Smooths mesh in place. Throws BadInput for a mesh without elements of
 // dimension 2 or 3, a bad option (iterations < 0, relaxation outside (0, 1],
-// layers < 0) or poor_cells of the wrong length.
+// layers < 0), poor_cells or changed_cells of the wrong length, or a keep
+// requirement on a sizing metric.
 SmoothReport smooth_mesh(Mesh& mesh, const NodeConstraints& constraints, const SmoothOptions& options);
 
 }  // namespace pam::smooth

@@ -2,7 +2,9 @@
 # The smooth tool end to end on small models generated here: a square (2D,
 # quads and triangles) and a cube (hexes with boundary quads and edges).
 # Checks the report, that vertices stay, that boundary nodes stay on their
-# sides, that nothing is inverted, determinism, exit codes and messages.
+# sides, that nothing is inverted, determinism, exit codes and messages;
+# --keep and --changed-from also on the mesh booster's pipeline refines
+# (needs `make -C examples booster`, run here incrementally).
 
 bats_require_minimum_version 1.5.0
 
@@ -283,4 +285,103 @@ EOF
   run -3 --separate-stderr "$PAM_BIN/smooth" -i "$OUT/mesh.mesh" --model "$OUT/missing.mesh" -o "$OUT/s.mesh"
   [[ "$stderr" == "smooth: error: "*"missing.mesh"* ]]
   [ ! -e "$OUT/s.mesh" ]
+}
+
+# need_booster: the booster cases smooth the mesh the pipeline's refine
+# made, against the mesh refine started from. The pipeline runs once per
+# file, at the first case that needs it; the example is built by an
+# incremental make (instant when it is already built).
+need_booster() {
+  [ -f "$BATS_FILE_TMPDIR/booster/summary.json" ] && return 0
+  local top ex
+  top=$(cd "$BATS_TEST_DIRNAME/../.." && pwd)
+  ex="$top/examples/booster/out"
+  make -s -C "$top/examples" booster > "$BATS_FILE_TMPDIR/make.log" 2>&1 || { cat "$BATS_FILE_TMPDIR/make.log"; return 1; }
+  env BIN="$PAM_BIN" "$top/scripts/adapt" --mesh "$ex/mesh-old.mesh" --from "$ex/model-old.msh" \
+    --to "$ex/model-new.msh" -o "$BATS_FILE_TMPDIR/booster" -- BIN="$PAM_BIN" > "$BATS_FILE_TMPDIR/adapt.log" 2>&1 || true
+  [ -f "$BATS_FILE_TMPDIR/booster/summary.json" ] || { cat "$BATS_FILE_TMPDIR/adapt.log"; return 1; }
+}
+
+# booster_stage STAGE KEY: a field of a stage's report in the pipeline's summary.
+booster_stage() {
+  "$PY" -c 'import json,sys
+s = json.load(open(sys.argv[1]))
+print(next(x["report"][sys.argv[3]] for x in s["stages"] if x["stage"] == sys.argv[2]))' \
+    "$BATS_FILE_TMPDIR/booster/summary.json" "$1" "$2"
+}
+
+# booster_smooth ARGS...: smooth refine's output on the new booster model.
+booster_smooth() {
+  run --separate-stderr "$PAM_BIN/smooth" -q -i "$(booster_stage refine output)" --model "$(booster_stage smooth model)" \
+    --vt "$(booster_stage smooth vt)" --method optimize --iterations 2 "$@"
+}
+
+GATE=(--require "inverted==0" --require "radius_edge<=2.5" --require "min_dihedral>=5")
+
+@test "booster: --keep holds the gate a refined mesh passes, whole or only where refine changed it" {
+  need_booster
+  refined=$(booster_stage refine output)
+  run -0 "$PAM_BIN/quality" -q -i "$refined" "${GATE[@]}"
+  booster_smooth --keep "radius_edge<=2.5" --keep "min_dihedral>=5" -o "$OUT/whole.mesh" --json "$OUT/whole.json"
+  [ "$status" -eq 0 ]
+  run -0 "$PAM_BIN/quality" -q -i "$OUT/whole.mesh" "${GATE[@]}"
+  [ "$(json_value "$OUT/whole.json" "r['keep']")" = "['radius_edge<=2.5', 'min_dihedral>=5']" ]
+  [ "$(json_value "$OUT/whole.json" "r['changed_from'], r['changed_elements']")" = "(None, None)" ]
+  [ "$(json_value "$OUT/whole.json" "r['moves_refused_by_keep'] >= 0 and r['nodes']['moved'] > 0")" = True ]
+
+  booster_smooth --changed-from "$(booster_stage refine input)" --layers 2 \
+    --keep "radius_edge<=2.5" --keep "min_dihedral>=5" -o "$OUT/local.mesh" --json "$OUT/local.json"
+  [ "$status" -eq 0 ]
+  run -0 "$PAM_BIN/quality" -q -i "$OUT/local.mesh" "${GATE[@]}"
+  # refine changed some elements, the region is them and two rings, smaller than the mesh
+  [ "$(json_value "$OUT/local.json" "0 < r['changed_elements'] < r['elements_selected'] < r['before']['elements']")" = True ]
+  [ "$(json_value "$OUT/local.json" "0 < r['nodes']['moved'] <= r['nodes']['movable'] < r['nodes']['total']")" = True ]
+  [ "$(json_value "$OUT/local.json" "r['after']['inverted']")" = 0 ]
+  for j in whole local; do
+    run -0 "$PY" "$BATS_TEST_DIRNAME/../tools/check_json_schema.py" "$BATS_TEST_DIRNAME/../../schemas/smooth-report.schema.json" "$OUT/$j.json"
+  done
+}
+
+@test "booster: --changed-from the mesh itself selects no element and moves nothing" {
+  need_booster
+  refined=$(booster_stage refine output)
+  booster_smooth --changed-from "$refined" --layers 2 -o "$OUT/same.mesh" --json "$OUT/same.json"
+  [ "$status" -eq 0 ]
+  [ "$(json_value "$OUT/same.json" "r['changed_from'] == '$refined'")" = True ]
+  [ "$(json_value "$OUT/same.json" "(r['changed_elements'], r['elements_selected'], r['nodes']['movable'], r['nodes']['moved'])")" = "(0, 0, 0, 0)" ]
+  [ "$(json_value "$OUT/same.json" "r['moves_refused_by_keep'], r['keep']")" = "(0, [])" ]
+}
+
+@test "--changed-from unions with --only-below; --keep on a square holds a shape floor" {
+  gen quads 8
+  run -0 "$PAM_BIN/smooth" -q -i "$OUT/mesh.mesh" --model "$OUT/model.mesh" -o "$OUT/poor.mesh" \
+    --only-below "shape<0.7" --json "$OUT/poor.json"
+  run -0 "$PAM_BIN/smooth" -q -i "$OUT/mesh.mesh" --model "$OUT/model.mesh" -o "$OUT/both.mesh" \
+    --only-below "shape<0.7" --changed-from "$OUT/mesh.mesh" --json "$OUT/both.json"
+  [ "$(json_value "$OUT/both.json" "r['changed_elements']")" = 0 ]
+  [ "$(json_value "$OUT/both.json" "r['elements_selected']")" = "$(json_value "$OUT/poor.json" "r['elements_selected']")" ]
+  cmp "$OUT/poor.mesh" "$OUT/both.mesh"
+  # a floor on the input's worst shape: held by every method
+  "$PAM_BIN/quality" -q -i "$OUT/mesh.mesh" --require "shape>=0" --json "$OUT/q.json"
+  worst=$(json_value "$OUT/q.json" "repr(r['requirements'][0]['worst'])")
+  for m in laplace smart optimize; do
+    run -0 "$PAM_BIN/smooth" -q -i "$OUT/mesh.mesh" --model "$OUT/model.mesh" -o "$OUT/$m.mesh" --method "$m" \
+      --keep "shape>=$worst" --json "$OUT/$m.json"
+    run -0 "$PAM_BIN/quality" -q -i "$OUT/$m.mesh" --require "shape>=$worst"
+  done
+}
+
+@test "--keep and --changed-from: bad expressions and files exit 3 and say why, counts are accepted" {
+  gen quads 3
+  run -3 --separate-stderr "$PAM_BIN/smooth" -i "$OUT/mesh.mesh" --model "$OUT/model.mesh" -o "$OUT/s.mesh" --keep "wobble<2"
+  [[ "$stderr" == "smooth: error: bad requirement 'wobble<2'"* ]]
+  run -3 --separate-stderr "$PAM_BIN/smooth" -i "$OUT/mesh.mesh" --model "$OUT/model.mesh" -o "$OUT/s.mesh" --keep "size_max<=1.4"
+  [[ "$stderr" == "smooth: error: bad requirement 'size_max<=1.4'"*"target size"* ]]
+  run -3 --separate-stderr "$PAM_BIN/smooth" -i "$OUT/mesh.mesh" --model "$OUT/model.mesh" -o "$OUT/s.mesh" \
+    --changed-from "$OUT/missing.mesh"
+  [[ "$stderr" == "smooth: error: "*"missing.mesh"* ]]
+  [ ! -e "$OUT/s.mesh" ]
+  run -0 "$PAM_BIN/smooth" -q -i "$OUT/mesh.mesh" --model "$OUT/model.mesh" -o "$OUT/s.mesh" --keep "inverted==0" \
+    --json "$OUT/r.json"
+  [ "$(json_value "$OUT/r.json" "r['keep'], r['moves_refused_by_keep']")" = "(['inverted==0'], 0)" ]
 }

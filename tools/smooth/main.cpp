@@ -18,6 +18,7 @@
 #include "model/mesh_model.h"
 #include "quality/mesh_quality.h"
 #include "quality/requirement.h"
+#include "smooth/changed_elements.h"
 #include "smooth/model_constraints.h"
 #include "smooth/node_entities.h"
 #include "smooth/smooth.h"
@@ -64,13 +65,15 @@ ordered_json summary_json(const pam::smooth::QualitySummary& s) {
 int main(int argc, char** argv) {
   CLI::App app{"smooth: move the nodes of a mesh to better positions, keeping its connectivity (paper §4.2).\n"
                "  smooth -i MESH --model MODEL [--vt VT.json] -o OUT [--method laplace|smart|optimize]\n"
-               "         [--iterations N] [--only-below EXPR] [--layers K] [--json REPORT]\n"
+               "         [--iterations N] [--only-below EXPR] [--changed-from REF] [--layers K]\n"
+               "         [--keep EXPR]... [--json REPORT]\n"
                "Boundary nodes slide on the model entity they are classified on and are projected onto its\n"
                "geometry; model vertices never move; a move that would invert an element is refused.\n"
                "Exit 1 when inverted elements remain (the mesh is written so it can be inspected)."};
   pam::cli::CommonOptions o;
   pam::cli::add_common_flags(app, o);
-  std::string vt_path, method_name = "optimize", only_below;
+  std::string vt_path, method_name = "optimize", only_below, changed_from;
+  std::vector<std::string> keep_exprs;
   int iterations = 10, layers = 0;
   double relaxation = 0.5;
   bool timing = false;
@@ -89,9 +92,19 @@ int main(int argc, char** argv) {
   app.add_option("--only-below", only_below,
                  "smooth only the elements this holds for, e.g. \"mean_ratio<0.3\" (tets) or \"shape<0.3\" "
                  "(any type; names as `quality --list-metrics`), plus inverted ones");
-  app.add_option("--layers", layers, "with --only-below: rings of neighbouring elements added to the region")
+  app.add_option("--changed-from", changed_from,
+                 "smooth only the elements that are not elements of REF, a mesh with the same node numbering "
+                 "(refine's input: refine keeps the old node ids and appends new ones), or whose nodes moved; "
+                 "with --only-below, the union of both regions");
+  app.add_option("--layers", layers,
+                 "with --only-below or --changed-from: rings of neighbouring elements added to the region")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--keep", keep_exprs,
+                 "refuse every move (untangling aside) that makes an element around the moved node break EXPR, "
+                 "or, where some already break it, makes the worst of them worse; repeatable; syntax of "
+                 "`quality --require`, e.g. \"radius_edge<=2.5\"")
+      ->allow_extra_args(false);
   app.add_flag("--timing", timing, "add the run time to the report (off: reports are byte-identical)");
 
   return pam::cli::run("smooth", app, argc, argv, o, [&]() -> int {
@@ -116,6 +129,8 @@ int main(int argc, char** argv) {
         return pam::cli::kUsage;
       }
     }
+    std::vector<pam::Requirement> keep;
+    for (const std::string& e : keep_exprs) keep.push_back(pam::parse_requirement(e));
     pam::format_for_path(o.output, o.format);  // fail before any work
 
     std::vector<std::string> warnings;
@@ -140,7 +155,7 @@ int main(int argc, char** argv) {
     if (entities.matched_derived)
       log.verbose(std::to_string(entities.matched_derived) +
                   " nodes of derived model edges were matched to the nearest edge of the model");
-    const pam::smooth::ModelConstraints constraints(model, entities.entities, mesh.dimension == 2);
+    const pam::smooth::ModelConstraints constraints(model, entities.entities, mesh.dimension == 2, &mesh);
 
     pam::smooth::SmoothOptions sopt;
     sopt.method = *pam::smooth::smooth_method_from_name(method_name);
@@ -149,6 +164,13 @@ int main(int argc, char** argv) {
     sopt.layers = layers;
     sopt.measure_time = timing;
     if (region) sopt.poor_cells = cells_matching(mesh, *region);
+    if (!changed_from.empty()) {
+      std::vector<std::string> reference_warnings;
+      const pam::Mesh reference = pam::read_mesh(changed_from, pam::ReadOptions{}, &reference_warnings);
+      for (const std::string& w : reference_warnings) log.warn(w);
+      sopt.changed_cells = pam::smooth::changed_cells(mesh, reference);
+    }
+    sopt.keep = keep;
     log.progress("smoothing " + o.input() + " (" + method_name + ")");
     const pam::smooth::SmoothReport r = pam::smooth::smooth_mesh(mesh, constraints, sopt);
 
@@ -168,7 +190,9 @@ int main(int argc, char** argv) {
       j["method"] = method_name;
       j["iterations"] = iterations;
       j["only_below"] = only_below.empty() ? ordered_json(nullptr) : ordered_json(only_below);
+      j["changed_from"] = changed_from.empty() ? ordered_json(nullptr) : ordered_json(changed_from);
       j["layers"] = layers;
+      j["keep"] = keep_exprs;
       j["sweeps"] = r.sweeps;
       j["untangling_sweeps"] = r.untangling_sweeps;
       ordered_json nodes;
@@ -181,6 +205,8 @@ int main(int argc, char** argv) {
       nodes["pinned_conflicts"] = entities.pinned_conflicts;
       j["nodes"] = nodes;
       j["elements_selected"] = r.elements_selected;
+      j["changed_elements"] = changed_from.empty() ? ordered_json(nullptr) : ordered_json(r.changed_elements);
+      j["moves_refused_by_keep"] = r.moves_refused_by_keep;
       j["before"] = summary_json(r.before);
       j["after"] = summary_json(r.after);
       if (r.seconds) j["seconds"] = *r.seconds;

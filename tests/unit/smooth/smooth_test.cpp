@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <utility>
+
 #include "core/error.h"
+#include "quality/mesh_quality.h"
 #include "smooth/smoothing_fixtures.h"
 
 namespace pam::smooth {
@@ -52,6 +57,99 @@ TEST(SmoothSmooth, NeverInvertsAValidInput) {
         }
       }
     }
+}
+
+// The largest radius-edge and smallest dihedral angle over the tets.
+std::pair<double, double> tet_extremes(const Mesh& m) {
+  double worst_re = 0, worst_dihedral = 180;
+  const Metric metrics[2] = {Metric::RadiusEdge, Metric::MinDihedral};
+  for (std::size_t e = 0; e < m.block(ElementType::Tetrahedron).size(); ++e) {
+    double v[2];
+    element_metrics(m, ElementType::Tetrahedron, e, metrics, 2, v);
+    worst_re = std::max(worst_re, v[0]);
+    worst_dihedral = std::min(worst_dihedral, v[1]);
+  }
+  return {worst_re, worst_dihedral};
+}
+
+// Property: with a guard, bounds the input meets (its own worst radius-edge
+// and smallest dihedral angle) still hold after every method, where the
+// Laplacians alone break them: the input is an optimised mesh, as after
+// refine, whose worst elements a mean-ratio-driven move can trade away.
+TEST(SmoothSmooth, KeepHoldsBoundsTheInputMeets) {
+  Mesh input = testing::cube_grid(4, ElementType::Tetrahedron);
+  const BoxConstraints box(input);
+  testing::perturb(input, box, 0.25, 0.3, 5);
+  SmoothOptions first;
+  first.iterations = 3;
+  smooth_mesh(input, box, first);
+  const auto [input_re, input_dihedral] = tet_extremes(input);
+  int broken_without_guard = 0;
+  char re_bound[64], dihedral_bound[64];
+  std::snprintf(re_bound, sizeof re_bound, "radius_edge<=%.17g", input_re);
+  std::snprintf(dihedral_bound, sizeof dihedral_bound, "min_dihedral>=%.17g", input_dihedral);
+  for (SmoothMethod method : kMethods) {
+    SmoothOptions o;
+    o.method = method;
+    Mesh free_mesh = input;
+    smooth_mesh(free_mesh, box, o);
+    const auto [free_re, free_dihedral] = tet_extremes(free_mesh);
+    broken_without_guard += free_re > input_re || free_dihedral < input_dihedral;
+    Mesh kept = input;
+    o.keep = {parse_requirement(re_bound), parse_requirement(dihedral_bound), parse_requirement("inverted==0")};
+    const SmoothReport r = smooth_mesh(kept, box, o);
+    const auto [kept_re, kept_dihedral] = tet_extremes(kept);
+    EXPECT_LE(kept_re, input_re) << smooth_method_name(method);
+    EXPECT_GE(kept_dihedral, input_dihedral) << smooth_method_name(method);
+    EXPECT_GT(r.nodes_moved, 0u);
+    if (free_re > input_re || free_dihedral < input_dihedral) EXPECT_GT(r.moves_refused_by_keep, 0u);
+  }
+  EXPECT_GE(broken_without_guard, 2);  // laplace and smart
+}
+
+TEST(SmoothSmooth, ChangedCellsSelectTheRegion) {
+  Mesh input = testing::cube_grid(3, ElementType::Tetrahedron);
+  const BoxConstraints box(input);
+  testing::perturb(input, box, 1.0 / 3, 0.3, 3);
+
+  Mesh m = input;
+  SmoothOptions o;
+  o.changed_cells.assign(m.element_count(), 0);
+  o.layers = 2;
+  SmoothReport r = smooth_mesh(m, box, o);
+  EXPECT_EQ(r.changed_elements, 0u);
+  EXPECT_EQ(r.elements_selected, 0u);
+  EXPECT_EQ(r.nodes_moved, 0u);
+  EXPECT_EQ(m.coords, input.coords);
+
+  // One changed tet, one ring: the tets sharing a node with it.
+  const std::size_t changed = 40;
+  o.changed_cells[m.cell_offset(ElementType::Tetrahedron) + changed] = 1;
+  o.layers = 1;
+  const Index* t = input.block(ElementType::Tetrahedron).element(changed);
+  std::size_t ring = 0;
+  for (std::size_t e = 0; e < input.block(ElementType::Tetrahedron).size(); ++e) {
+    const Index* u = input.block(ElementType::Tetrahedron).element(e);
+    ring += std::any_of(u, u + 4, [&](Index n) { return std::count(t, t + 4, n) > 0; });
+  }
+  r = smooth_mesh(m, box, o);
+  EXPECT_EQ(r.changed_elements, 1u);
+  EXPECT_EQ(r.elements_selected, ring);
+  EXPECT_GT(r.nodes_moved, 0u);
+
+  // With a poor region as well: their union.
+  Mesh u = input;
+  SmoothOptions both = o;
+  both.poor_cells.assign(u.element_count(), 0);
+  both.poor_cells[u.cell_offset(ElementType::Tetrahedron)] = 1;
+  both.layers = 0;
+  const SmoothReport ru = smooth_mesh(u, box, both);
+  EXPECT_EQ(ru.elements_selected, 2u);
+  EXPECT_EQ(ru.changed_elements, 1u);
+
+  SmoothOptions wrong;
+  wrong.changed_cells.assign(3, 1);
+  EXPECT_THROW(smooth_mesh(u, box, wrong), pam::Error);
 }
 
 TEST(SmoothSmooth, OptimizeImprovesEveryElementType) {

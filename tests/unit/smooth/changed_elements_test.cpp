@@ -1,0 +1,104 @@
+#include "smooth/changed_elements.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "smooth/smoothing_fixtures.h"
+
+namespace pam::smooth {
+namespace {
+
+std::size_t count(const std::vector<std::uint8_t>& flags) {
+  return static_cast<std::size_t>(std::count(flags.begin(), flags.end(), 1));
+}
+
+// Splits tet `e` at its centroid into four, as a refinement insertion does:
+// the new node is appended, tet e becomes the first part, the other three
+// are appended to the block. Returns the new tets' positions.
+std::vector<std::size_t> split_tet(Mesh& m, std::size_t e) {
+  ElementBlock& tets = m.block(ElementType::Tetrahedron);
+  const std::array<Index, 4> t = {tets.element(e)[0], tets.element(e)[1], tets.element(e)[2], tets.element(e)[3]};
+  double c[3] = {0, 0, 0};
+  for (Index n : t)
+    for (int k = 0; k < 3; ++k) c[k] += 0.25 * m.point(n)[k];
+  const Index mid = m.add_node(c[0], c[1], c[2]);
+  // Replacing one corner at a time by the centroid keeps the orientation.
+  std::vector<std::size_t> made = {e};
+  for (int k = 0; k < 4; ++k) {
+    std::array<Index, 4> part = t;
+    part[k] = mid;
+    if (k == 0) {
+      std::copy(part.begin(), part.end(), tets.element(e));
+    } else {
+      made.push_back(tets.size());
+      tets.add(part.data(), tets.refs[e]);
+    }
+  }
+  return made;
+}
+
+TEST(SmoothChangedElements, AMeshAgainstItselfHasNoneChanged) {
+  const Mesh m = testing::cube_grid(3, ElementType::Tetrahedron);
+  const std::vector<std::uint8_t> changed = changed_cells(m, m);
+  EXPECT_EQ(changed.size(), m.element_count());
+  EXPECT_EQ(count(changed), 0u);
+}
+
+TEST(SmoothChangedElements, ASplitTetGivesExactlyItsParts) {
+  const Mesh reference = testing::cube_grid(3, ElementType::Tetrahedron);
+  Mesh m = reference;
+  const std::vector<std::size_t> made = split_tet(m, 17);
+  ASSERT_EQ(m.block(ElementType::Tetrahedron).size(), reference.block(ElementType::Tetrahedron).size() + 3);
+  const std::vector<std::uint8_t> changed = changed_cells(m, reference);
+  ASSERT_EQ(changed.size(), m.element_count());
+  EXPECT_EQ(count(changed), 4u);
+  const std::size_t offset = m.cell_offset(ElementType::Tetrahedron);
+  for (std::size_t e : made) EXPECT_EQ(changed[offset + e], 1) << "tet " << e;
+}
+
+TEST(SmoothChangedElements, NodeOrderAndElementOrderDoNotMatter) {
+  const Mesh reference = testing::cube_grid(2, ElementType::Hexahedron);
+  Mesh m = reference;
+  ElementBlock& hexes = m.block(ElementType::Hexahedron);
+  std::reverse(hexes.element(0), hexes.element(0) + 8);  // same node set, other order
+  std::vector<Index> swapped(hexes.nodes);
+  std::rotate(swapped.begin(), swapped.begin() + 8, swapped.end());  // element order rotated
+  hexes.nodes = swapped;
+  EXPECT_EQ(count(changed_cells(m, reference)), 0u);
+}
+
+TEST(SmoothChangedElements, AMovedNodeChangesTheElementsAroundIt) {
+  const Mesh reference = testing::cube_grid(2, ElementType::Tetrahedron);
+  Mesh m = reference;
+  const Index centre = testing::grid_node(2, 1, 1, 1);
+  m.point(centre)[0] += 0.01;
+  const std::vector<std::uint8_t> changed = changed_cells(m, reference);
+  const ElementBlock& tets = m.block(ElementType::Tetrahedron);
+  std::size_t around = 0;
+  for (std::size_t e = 0; e < tets.size(); ++e) {
+    const bool has = std::count(tets.element(e), tets.element(e) + 4, centre) == 1;
+    around += has;
+    EXPECT_EQ(changed[m.cell_offset(ElementType::Tetrahedron) + e], has ? 1 : 0) << "tet " << e;
+  }
+  EXPECT_EQ(around, 24u);  // Kuhn's split: 6 tets in each cube where it is corner 0 or 7, 2 in the six others
+  EXPECT_EQ(count(changed), around);
+}
+
+TEST(SmoothChangedElements, TypesAreComparedApart) {
+  // A triangle over three nodes of a tet is not that tet's face "kept":
+  // only a triangle of the reference can match a triangle.
+  Mesh reference = testing::cube_grid(1, ElementType::Tetrahedron);
+  Mesh m = reference;
+  const Index* t = m.block(ElementType::Tetrahedron).element(0);
+  const Index tri[3] = {t[0], t[1], t[2]};
+  m.block(ElementType::Triangle).add(tri, 1);
+  std::vector<std::uint8_t> changed = changed_cells(m, reference);
+  EXPECT_EQ(count(changed), 1u);
+  EXPECT_EQ(changed[m.cell_offset(ElementType::Triangle)], 1);
+  reference.block(ElementType::Triangle).add(tri, 1);
+  EXPECT_EQ(count(changed_cells(m, reference)), 0u);
+}
+
+}  // namespace
+}  // namespace pam::smooth
