@@ -6,8 +6,10 @@ import json, sys
 
 
 def requirement_line(report):
+    # The pipeline's one gate list has entries for element types a mesh does
+    # not have (hex: on a tet mesh); they measured nothing and are left out.
     return ", ".join(f"{r['expr']}: {'ok' if r['passed'] else str(r['failing']) + ' failing'}"
-                     for r in report.get("requirements", []))
+                     for r in report.get("requirements", []) if r.get("evaluated", 1) > 0)
 
 
 def main():
