@@ -7,7 +7,9 @@
 // Guarantees (each checked per move with exact orientation predicates):
 // a valid input never gains an inverted element; the count of inverted
 // elements never rises; Fixed nodes never move; Curve and Surface nodes
-// that move land on their entity's projection. Same input, same output:
+// that move land on their entity's projection; with keep requirements, a
+// requirement the input meets still holds after the method sweeps, and one
+// it fails is failed no worse (move_guard.h). Same input, same output:
 // nodes are visited in index order and nothing is random.
 
 #include <array>
