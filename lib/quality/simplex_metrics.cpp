@@ -23,48 +23,126 @@ double ratio_or_max(double num, double den) {
 
 }  // namespace
 
-TetMetrics tet_metrics(const double* pa, const double* pb, const double* pc, const double* pd) {
-  TetMetrics m;
-  const Vec3 a = vec(pa), b = vec(pb), c = vec(pc), d = vec(pd);
-  const Vec3 u = b - a, v = c - a, w = d - a;            // edges from a
-  const Vec3 bc = c - b, bd = d - b, cd = d - c;          // the other three
-  const double l2[6] = {norm2(u), norm2(v), norm2(w), norm2(bc), norm2(bd), norm2(cd)};
-  double l[6];
-  for (int i = 0; i < 6; ++i) l[i] = std::sqrt(l2[i]);
-  const double lmin = *std::min_element(l, l + 6);
-  const double lmax = *std::max_element(l, l + 6);
+namespace {
 
-  const double det = triple(u, v, w);
+// The quantities of a tet every metric starts from; tet_metrics and the
+// single-metric functions below share them, so a metric has one definition.
+struct TetCore {
+  Vec3 pts[4];
+  Vec3 u, v, w, bc, bd, cd;  // edges from a; the other three
+  double l2[6], l[6];
+  double lmin, lmax;
+  double det;      // triple(u, v, w), as rounded
+  double abs_det;  // |det|, 0 when the exact predicate says degenerate
+  double sign;     // -1 for an inverted tet
+  Validity validity;
+};
+
+TetCore tet_core(const double* pa, const double* pb, const double* pc, const double* pd) {
+  TetCore k;
+  const Vec3 a = vec(pa), b = vec(pb), c = vec(pc), d = vec(pd);
+  k.pts[0] = a, k.pts[1] = b, k.pts[2] = c, k.pts[3] = d;
+  k.u = b - a, k.v = c - a, k.w = d - a;
+  k.bc = c - b, k.bd = d - b, k.cd = d - c;
+  const double l2[6] = {norm2(k.u), norm2(k.v), norm2(k.w), norm2(k.bc), norm2(k.bd), norm2(k.cd)};
+  for (int i = 0; i < 6; ++i) {
+    k.l2[i] = l2[i];
+    k.l[i] = std::sqrt(l2[i]);
+  }
+  k.lmin = *std::min_element(k.l, k.l + 6);
+  k.lmax = *std::max_element(k.l, k.l + 6);
+  k.det = triple(k.u, k.v, k.w);
   const Sign orientation = orient3d(pa, pb, pc, pd);
-  m.validity = orientation == Sign::Negative ? Validity::Inverted
+  k.validity = orientation == Sign::Negative ? Validity::Inverted
                : orientation == Sign::Zero   ? Validity::Degenerate
                                              : Validity::Valid;
   // The sign comes from the exact predicate; the magnitude from floating
   // point. A rounded det of the wrong sign (a near-flat tet) must not let an
   // inverted element look valid.
-  double abs_det = std::fabs(det);
-  if (m.validity == Validity::Degenerate) abs_det = 0;
-  const double sign = m.validity == Validity::Inverted ? -1.0 : 1.0;
+  k.abs_det = k.validity == Validity::Degenerate ? 0 : std::fabs(k.det);
+  k.sign = k.validity == Validity::Inverted ? -1.0 : 1.0;
+  return k;
+}
+
+double circumradius_of(const TetCore& k) {
+  // Circumcentre offset from a: (|u|^2 v x w + |v|^2 w x u + |w|^2 u x v) / (2 det).
+  const Vec3 num = k.l2[0] * cross(k.v, k.w) + k.l2[1] * cross(k.w, k.u) + k.l2[2] * cross(k.u, k.v);
+  return norm(num) / (2.0 * k.abs_det);
+}
+
+double radius_edge_of(const TetCore& k) {
+  return k.abs_det > 0 ? ratio_or_max(circumradius_of(k), k.lmin) : kMetricMax;
+}
+
+// Smallest and largest dihedral angles, in degrees. The angle at edge
+// (p, q) between the faces through r and s is the angle between the normals
+// e x (r - p) and e x (s - p), atan2(|n1 x n2|, n1 . n2); it falls as its
+// cosine rises, so the extremes are picked by cosine and only those two go
+// through atan2 (refine measures every tet it touches).
+void dihedral_extremes(const TetCore& k, double* dmin, double* dmax) {
+  static constexpr int kEdges[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
+                                       {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
+  const Vec3* pts = k.pts;
+  Vec3 n1s[6], n2s[6];
+  int smallest = 0, largest = 0;
+  double cos_max = -2, cos_min = 2;
+  bool degenerate = false;
+  for (int i = 0; i < 6; ++i) {
+    const auto& e = kEdges[i];
+    const Vec3 dir = pts[e[1]] - pts[e[0]];
+    n1s[i] = cross(dir, pts[e[2]] - pts[e[0]]);
+    n2s[i] = cross(dir, pts[e[3]] - pts[e[0]]);
+    const double s = norm(cross(n1s[i], n2s[i])), c = dot(n1s[i], n2s[i]);
+    const double h = std::sqrt(s * s + c * c);
+    degenerate = degenerate || !(h > 0);
+    const double cosine = h > 0 ? c / h : 1.0;
+    if (cosine > cos_max) cos_max = cosine, smallest = i;
+    if (cosine < cos_min) cos_min = cosine, largest = i;
+  }
+  double lo = 180.0, hi = 0.0;
+  if (degenerate) {
+    // A vanishing normal: atan2(0, +-0) is 0 or 180 by the sign of a zero,
+    // which no cosine orders; measure all six as they are.
+    for (int i = 0; i < 6; ++i) {
+      const double angle = angle_between(n1s[i], n2s[i]) * kDegreesPerRadian;
+      lo = std::min(lo, angle);
+      hi = std::max(hi, angle);
+    }
+  } else {
+    lo = std::min(lo, angle_between(n1s[smallest], n2s[smallest]) * kDegreesPerRadian);
+    hi = std::max(hi, angle_between(n1s[largest], n2s[largest]) * kDegreesPerRadian);
+  }
+  if (dmin) *dmin = lo;
+  if (dmax) *dmax = hi;
+}
+
+}  // namespace
+
+TetMetrics tet_metrics(const double* pa, const double* pb, const double* pc, const double* pd) {
+  TetMetrics m;
+  const TetCore k = tet_core(pa, pb, pc, pd);
+  const double* l2 = k.l2;
+  const double* l = k.l;
+  m.validity = k.validity;
+  const double abs_det = k.abs_det;
+  const double sign = k.sign;
   const double abs_volume = abs_det / 6.0;
 
   m.jacobian = sign * abs_det;
   m.volume = sign * abs_volume;
-  m.edge_ratio = ratio_or_max(lmax, lmin);
+  m.edge_ratio = ratio_or_max(k.lmax, k.lmin);
 
   // Face areas (|cross| = twice the area) for the inradius r = 3V / A.
-  const double twice_area_sum = norm(cross(u, v)) + norm(cross(u, w)) + norm(cross(v, w)) + norm(cross(bc, bd));
+  const double twice_area_sum =
+      norm(cross(k.u, k.v)) + norm(cross(k.u, k.w)) + norm(cross(k.v, k.w)) + norm(cross(k.bc, k.bd));
   const double area_sum = 0.5 * twice_area_sum;
 
-  // Circumcentre offset from a: (|u|^2 v x w + |v|^2 w x u + |w|^2 u x v) / (2 det).
-  const Vec3 num = l2[0] * cross(v, w) + l2[1] * cross(w, u) + l2[2] * cross(u, v);
-  const double num_len = norm(num);
-
   if (abs_det > 0) {
-    const double circumradius = num_len / (2.0 * abs_det);
+    const double circumradius = circumradius_of(k);
     const double inradius = 3.0 * abs_volume / area_sum;
-    m.radius_edge = ratio_or_max(circumradius, lmin);
+    m.radius_edge = radius_edge_of(k);
     m.radius_ratio = ratio_or_max(circumradius, 3.0 * inradius);
-    m.aspect_ratio = ratio_or_max(lmax, 2.0 * std::sqrt(6.0) * inradius);
+    m.aspect_ratio = ratio_or_max(k.lmax, 2.0 * std::sqrt(6.0) * inradius);
     const double sum_l2 = l2[0] + l2[1] + l2[2] + l2[3] + l2[4] + l2[5];
     m.mean_ratio = sign * 12.0 * std::cbrt(3.0 * abs_volume * 3.0 * abs_volume) / sum_l2;
     // Edge-length products at each corner (Verdict's scaled Jacobian).
@@ -86,25 +164,18 @@ TetMetrics tet_metrics(const double* pa, const double* pb, const double* pc, con
     for (double* v : {&m.jacobian, &m.volume, &m.mean_ratio, &m.scaled_jacobian})
       if (!(*v < 0)) *v = -std::numeric_limits<double>::min();
   }
-
-  // Dihedral angle at edge (p, q) between the faces through r and s: the
-  // angle between the normals e x (r - p) and e x (s - p), both perpendicular
-  // to the edge.
-  const Vec3 pts[4] = {a, b, c, d};
-  static constexpr int kEdges[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
-                                       {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
-  double dmin = 180.0, dmax = 0.0;
-  for (const auto& e : kEdges) {
-    const Vec3 dir = pts[e[1]] - pts[e[0]];
-    const Vec3 n1 = cross(dir, pts[e[2]] - pts[e[0]]);
-    const Vec3 n2 = cross(dir, pts[e[3]] - pts[e[0]]);
-    const double angle = angle_between(n1, n2) * kDegreesPerRadian;
-    dmin = std::min(dmin, angle);
-    dmax = std::max(dmax, angle);
-  }
-  m.min_dihedral = dmin;
-  m.max_dihedral = dmax;
+  dihedral_extremes(k, &m.min_dihedral, &m.max_dihedral);
   return m;
+}
+
+double tet_radius_edge_only(const double* a, const double* b, const double* c, const double* d) {
+  return radius_edge_of(tet_core(a, b, c, d));
+}
+
+double tet_min_dihedral_only(const double* a, const double* b, const double* c, const double* d) {
+  double dmin = 0;
+  dihedral_extremes(tet_core(a, b, c, d), &dmin, nullptr);
+  return dmin;
 }
 
 TriangleMetrics triangle_metrics(const double* pa, const double* pb, const double* pc, bool planar) {

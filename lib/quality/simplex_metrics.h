@@ -31,6 +31,10 @@ struct TetMetrics {
 };
 
 TetMetrics tet_metrics(const double* a, const double* b, const double* c, const double* d);
+// One metric of tet_metrics, the same value, for loops over whole meshes
+// that need only it (refine's scans for bad tets and slivers).
+double tet_radius_edge_only(const double* a, const double* b, const double* c, const double* d);
+double tet_min_dihedral_only(const double* a, const double* b, const double* c, const double* d);
 
 // planar: the triangle lies in the xy plane of a 2D mesh and has an orientation
 // (counter-clockwise positive, decided by exact orient2d); a triangle on a 3D

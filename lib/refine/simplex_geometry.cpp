@@ -38,11 +38,11 @@ Point triangle_circumcenter(const double* a, const double* b, const double* c) {
 }
 
 double tet_radius_edge(const double* a, const double* b, const double* c, const double* d) {
-  return tet_metrics(a, b, c, d).radius_edge;
+  return tet_radius_edge_only(a, b, c, d);
 }
 
 double tet_min_dihedral(const double* a, const double* b, const double* c, const double* d) {
-  return tet_metrics(a, b, c, d).min_dihedral;
+  return tet_min_dihedral_only(a, b, c, d);
 }
 
 double tet_longest_edge(const double* a, const double* b, const double* c, const double* d) {

@@ -132,5 +132,51 @@ TEST(QualitySimplexMetrics, MetricsAreInvariantUnderScalingAndTranslation) {
   EXPECT_LE(m1.mean_ratio, 1 + 1e-12);
 }
 
+// The single-metric functions refine scans meshes with give tet_metrics'
+// values bit for bit, on ordinary, flat, inverted and sliver tets, and the
+// dihedral extremes picked by cosine are those of all six angles.
+TEST(TetMetrics, SingleMetricFunctionsAgreeBitForBit) {
+  const double base[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  int checked = 0;
+  for (int k = 0; k < 500; ++k) {
+    double p[4][3];
+    for (int v = 0; v < 4; ++v)
+      for (int i = 0; i < 3; ++i) p[v][i] = base[v][i] + 0.9 * std::sin(1.3 * k + 2.1 * v + 0.7 * i) * ((k % 4) ? 1 : 0.01);
+    if (k % 50 == 0) std::copy(p[0], p[0] + 3, p[3]);  // a repeated corner: degenerate
+    if (k % 50 == 1) for (int i = 0; i < 3; ++i) p[3][i] = (p[0][i] + p[1][i] + p[2][i]) / 3;  // flat
+    const TetMetrics m = tet_metrics(p[0], p[1], p[2], p[3]);
+    EXPECT_EQ(tet_radius_edge_only(p[0], p[1], p[2], p[3]), m.radius_edge) << k;
+    EXPECT_EQ(tet_min_dihedral_only(p[0], p[1], p[2], p[3]), m.min_dihedral) << k;
+    // Against all six angles measured one by one.
+    static constexpr int kEdges[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}, {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
+    double lo = 180, hi = 0;
+    for (const auto& e : kEdges) {
+      double dir[3], r[3], s[3];
+      for (int i = 0; i < 3; ++i) {
+        dir[i] = p[e[1]][i] - p[e[0]][i];
+        r[i] = p[e[2]][i] - p[e[0]][i];
+        s[i] = p[e[3]][i] - p[e[0]][i];
+      }
+      auto cross = [](const double* a, const double* b, double* c) {
+        c[0] = a[1] * b[2] - a[2] * b[1];
+        c[1] = a[2] * b[0] - a[0] * b[2];
+        c[2] = a[0] * b[1] - a[1] * b[0];
+      };
+      double n1[3], n2[3], x[3];
+      cross(dir, r, n1);
+      cross(dir, s, n2);
+      cross(n1, n2, x);
+      const double angle = std::atan2(std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]),
+                                      n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2]) * 180 / M_PI;
+      lo = std::min(lo, angle);
+      hi = std::max(hi, angle);
+    }
+    EXPECT_NEAR(m.min_dihedral, lo, 1e-9) << k;
+    EXPECT_NEAR(m.max_dihedral, hi, 1e-9) << k;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 500);
+}
+
 }  // namespace
 }  // namespace pam
