@@ -13,7 +13,8 @@
 #   gate     -> DIR/gate.json, DIR/gate.status          (quality; 0 pass, 1 fail)
 #   repair   -> DIR/repaired.meshb: the gate passed: a hard link to the
 #               smoothed mesh; failed: simplices -> refine (§5.1.1,
-#               DIR/refined.meshb) then smooth again (DIR/refined-smoothed.meshb);
+#               DIR/refined.meshb) then smooth again where refine changed
+#               the mesh, guarded by the gate (DIR/refined-smoothed.meshb);
 #               hexahedra -> needs `hexsheet` (§5.2), which does not exist yet:
 #               the pipeline stops with exit 1 saying so.
 #   final    -> DIR/final.mesh (ASCII MEDIT, written by the final gate),
@@ -48,6 +49,9 @@ HEX_EDGE_RATIO ?= 4
 # radius-edge 2.5 (smart Laplacian: 235) for about 1 s of CPU.
 SMOOTH_FLAGS ?= --method optimize --iterations 2
 REFINE_FLAGS ?=
+# Rings of elements around refine's changes that the second smoothing may
+# move: on booster one ring is 5.6k of 31.9k tets, two rings 16.6k.
+REFINED_LAYERS ?= 1
 QUIET        ?= -q
 
 # One gate for every kind of mesh, by element type: on simplices the paper's
@@ -63,6 +67,10 @@ GATE := --require "inverted==0" \
         --require "tet:min_dihedral>=$(MIN_DIHEDRAL)" \
         --require "quad:scaled_jacobian>=$(SCALED_JACOBIAN)" --require "quad:edge_ratio<=$(HEX_EDGE_RATIO)" \
         --require "hex:scaled_jacobian>=$(SCALED_JACOBIAN)" --require "hex:edge_ratio<=$(HEX_EDGE_RATIO)"
+
+# The simplex part of the gate, as smoothing's guard after refine.
+KEEP := --keep "tri:radius_edge<=$(RADIUS_EDGE)" --keep "tet:radius_edge<=$(RADIUS_EDGE)" \
+        --keep "tet:min_dihedral>=$(MIN_DIHEDRAL)"
 
 # is_sheet_mesh REPORT: true when the quality report's element counts say the
 # mesh is hexahedral (hexahedra and no tetrahedra, or quadrilaterals and no
@@ -119,10 +127,11 @@ $(OUT)/gate.status: $(OUT)/smoothed.meshb
 # ---- §5: connectivity repair, only where the gate failed ----
 # Later stages slot in here: coarsening (§5.1.3) where elements shrank, and
 # whisker-sheet removal/split (§5.2.2) for hexahedral meshes.
-# After refine the mesh is smoothed again; smoothing optimises the mean ratio
-# and may push a refined tet back over the radius-edge bound, so its result
-# is kept only when it still passes the gate (refined-smoothed.status);
-# otherwise the refined mesh goes on as it is.
+# After refine the mesh is smoothed again, only where refine changed it
+# (--changed-from: the elements not in its input, or on a node it moved,
+# plus one ring) and with the simplex gate as a guard (--keep): a move that
+# would break it, or worsen a tet already over it, is refused, so this pass
+# can only improve on what refine left.
 # The repaired mesh is a hard link to the mesh kept, not a copy. gate.status
 # is order-only: it changes only with smoothed.meshb, and a link to that
 # mesh has its time stamp, older than gate.status, which would otherwise
@@ -140,11 +149,9 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb | $(OUT)/gate.status
 	     -o $(OUT)/refined.meshb --json $(OUT)/refine.json --lineage $(OUT)/refine-lineage.json \
 	     $(OR_FAIL_OVER_1); \
 	   $(BIN)/smooth $(QUIET) -i $(OUT)/refined.meshb --model $(NEW_MODEL) --vt $(OUT)/new.vt.json \
-	     $(SMOOTH_FLAGS) -o $(OUT)/refined-smoothed.meshb --json $(OUT)/smooth-after-refine.json $(OR_FAIL); \
-	   $(BIN)/quality $(QUIET) -i $(OUT)/refined-smoothed.meshb --json $(OUT)/refined-smoothed-gate.json $(GATE); rc=$$?; \
-	   if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; exit $$rc; fi; echo $$rc > $(OUT)/refined-smoothed.status; \
-	   if [ $$rc = 0 ]; then ln -f $(OUT)/refined-smoothed.meshb $@; \
-	   else echo "adapt: smoothing after refine broke the gate; keeping the refined mesh" >&2; ln -f $(OUT)/refined.meshb $@; fi; \
+	     $(SMOOTH_FLAGS) --changed-from $< --layers $(REFINED_LAYERS) $(KEEP) \
+	     -o $(OUT)/refined-smoothed.meshb --json $(OUT)/smooth-after-refine.json $(OR_FAIL); \
+	   ln -f $(OUT)/refined-smoothed.meshb $@; \
 	 fi
 
 # ---- the final gate; it writes the result, which is kept whatever it says ----

@@ -3,7 +3,7 @@
 in pipeline order, with the final gate's verdict on top."""
 import json, os, sys
 
-STAGES = ["vtcopy", "reassign", "smooth", "gate", "refine", "smooth-after-refine", "refined-smoothed-gate", "final-gate"]
+STAGES = ["vtcopy", "reassign", "smooth", "gate", "refine", "smooth-after-refine", "final-gate"]
 
 
 def main():

@@ -18,7 +18,7 @@ def main():
     for entry in summary["stages"]:
         stage, r = entry["stage"], entry["report"]
         line = f"{stage:22s} {r.get('status', '')}"
-        if stage in ("gate", "refined-smoothed-gate", "final-gate"):
+        if stage in ("gate", "final-gate"):
             line += "  " + requirement_line(r)
         elif stage == "refine":
             t, ins, bad = r.get("tets", {}), r.get("insertions", {}), r.get("bad", {})

@@ -59,7 +59,7 @@ geometry_tol() {
 #   copied, smoothed: same connectivity as the old mesh, nodes on the new model;
 #   refined: refs kept, region volumes preserved, most elements kept, nodes on
 #   the model; refined-smoothed: same connectivity as the refined mesh, and
-#   the repair is whichever of the two the pipeline kept (a hard link to it);
+#   the repair (a hard link to it);
 #   without refine the repair is the smoothed mesh itself; final.mesh is the
 #   repaired mesh in ASCII MEDIT.
 check_stages() {
@@ -76,13 +76,10 @@ check_stages() {
     # over the split triangles, far below 1e-5 of a region.
     run -0 "$CHECK" "$out/refined.meshb" --reference "$out/smoothed.meshb" --volumes-preserved 1e-5 \
       --kept-fraction-min 0.5 "${model[@]}"
-    # Smoothing after refine is kept only while the gate holds.
+    # Smoothing after refine (guarded by the gate) is the repair; it moves
+    # nodes only around refine's changes.
     run -0 "$CHECK" "$out/refined-smoothed.meshb" --reference "$out/refined.meshb" --same-connectivity "${model[@]}"
-    if [ "$(cat "$out/refined-smoothed.status")" = 0 ]; then
-      [ "$out/refined-smoothed.meshb" -ef "$out/repaired.meshb" ]
-    else
-      [ "$out/refined.meshb" -ef "$out/repaired.meshb" ]
-    fi
+    [ "$out/refined-smoothed.meshb" -ef "$out/repaired.meshb" ]
   else
     [ "$out/smoothed.meshb" -ef "$out/repaired.meshb" ]
   fi
@@ -217,7 +214,7 @@ rerun_identical() {
   [ "$(cat "$out/gate.status")" = 1 ]
   [ -f "$out/refined.meshb" ]
   check_stages booster "$out"
-  check_summary "$out" vtcopy reassign smooth gate refine smooth-after-refine refined-smoothed-gate final-gate
+  check_summary "$out" vtcopy reassign smooth gate refine smooth-after-refine final-gate
   # refine itself meets the pipeline's simplex gate (same metric definitions).
   run -0 "$PAM_BIN/quality" -q -i "$out/refined.meshb" --require "inverted==0" --require "radius_edge<=2.5" \
     --require "min_dihedral>=5"
