@@ -48,6 +48,8 @@ HEX_EDGE_RATIO ?= 4
 # Mean-ratio optimisation, two sweeps: on booster it leaves 27 tets over
 # radius-edge 2.5 (smart Laplacian: 235) for about 1 s of CPU.
 SMOOTH_FLAGS ?= --method optimize --iterations 2
+# Where the first smoothing works (smooth's region flags); empty: the whole mesh.
+FIRST_SMOOTH_REGION ?=
 REFINE_FLAGS ?=
 # Rings of elements around refine's changes that the second smoothing may
 # move: on booster one ring is 5.6k of 31.9k tets, two rings 16.6k.
@@ -117,7 +119,7 @@ $(OUT)/copied.meshb: $(OLD_MESH) $(OUT)/map.json $(OUT)/new.vt.json
 # ---- §4.2: smoothing ----
 $(OUT)/smoothed.meshb: $(OUT)/copied.meshb
 	$(BIN)/smooth $(QUIET) -i $< --model $(NEW_MODEL) --vt $(OUT)/new.vt.json $(SMOOTH_FLAGS) \
-	  -o $@ --json $(OUT)/smooth.json $(OR_FAIL)
+	  $(FIRST_SMOOTH_REGION) -o $@ --json $(OUT)/smooth.json $(OR_FAIL)
 
 # ---- the quality gate: its exit status decides which repairs run ----
 $(OUT)/gate.status: $(OUT)/smoothed.meshb

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "smooth/element_shape_cache.h"
+#include "smooth/tet_patch.h"
 
 namespace pam::smooth {
 namespace {
@@ -48,6 +49,7 @@ SweepResult optimization_sweep(Mesh& mesh, const SmoothingDomain& domain, const 
                                ActiveNodes& active, const DescentOptions& options, MoveGuard* guard) {
   SweepResult result;
   ElementShapeCache shapes(domain);
+  TetPatch patch;
   for (std::size_t i = 0; i < active.size(); ++i) {
     const Index node = static_cast<Index>(i);
     if (!active.is_active(node)) continue;
@@ -55,12 +57,19 @@ SweepResult optimization_sweep(Mesh& mesh, const SmoothingDomain& domain, const 
     if (constraints.motion(node) == NodeMotion::Fixed) continue;
     const PatchShape before = shapes.patch_shape(mesh, domain, node);
     if (before.invalid > 0) continue;
-    const DescentResult best =
-        descend_with_gradient(mesh, domain, constraints, node, [&] { return patch_distortion(mesh, domain, node); },
-                              [&] { return patch_distortion_gradient(mesh, domain, node); }, options);
+    // All-tet patches go through TetPatch (the same objective with the other
+    // corners gathered once); other patches measure element by element.
+    const bool tets = patch.build(mesh, domain, node);
+    auto objective = [&] {
+      return tets ? patch.distortion(to_vec3(mesh.point(node))) : patch_distortion(mesh, domain, node);
+    };
+    auto gradient = [&] {
+      return tets ? patch.distortion_gradient(to_vec3(mesh.point(node))) : patch_distortion_gradient(mesh, domain, node);
+    };
+    const DescentResult best = descend_with_gradient(mesh, domain, constraints, node, objective, gradient, options);
     // A gain this small is not worth a move: it would keep the node's
     // neighbours awake for nothing (active_nodes.h).
-    const double start = patch_distortion(mesh, domain, node);
+    const double start = objective();
     if (!best.improved || !(best.value < start * (1 - kMinRelativeGain))) continue;
     const Vec3 old = to_vec3(mesh.point(node));
     place(mesh, node, best.position);

@@ -1,0 +1,85 @@
+#include "smooth/tet_patch.h"
+
+#include <cmath>
+#include <limits>
+
+namespace pam::smooth {
+
+bool TetPatch::build(const Mesh& mesh, const SmoothingDomain& domain, Index node) {
+  tets_.clear();
+  if (domain.frame() != OrientationFrame::Volume) return false;
+  std::size_t count = 0;
+  const Index* elems = domain.elements_of(node, &count);
+  x0_ = to_vec3(mesh.point(node));
+  tets_.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const ElementView v = domain.view(mesh, elems[i]);
+    if (v.type != ElementType::Tetrahedron) {
+      tets_.clear();
+      return false;
+    }
+    Vec3 p[4];
+    int local = -1;
+    for (int k = 0; k < 4; ++k) {
+      p[k] = to_vec3(mesh.point(v.nodes[k]));
+      if (v.nodes[k] == node) local = k;
+    }
+    if (local < 0) {
+      tets_.clear();
+      return false;
+    }
+    // det = (p1 - p0) . ((p2 - p0) x (p3 - p0)), as corner_jacobians forms it.
+    const Vec3 e1 = p[1] - p[0], e2 = p[2] - p[0], e3 = p[3] - p[0];
+    Tet t;
+    t.det0 = det3(e1, e2, e3);
+    const Vec3 g1 = cross(e2, e3), g2 = cross(e3, e1), g3 = cross(e1, e2);
+    switch (local) {
+      case 0: t.g = -1.0 * (g1 + g2 + g3); break;
+      case 1: t.g = g1; break;
+      case 2: t.g = g2; break;
+      default: t.g = g3; break;
+    }
+    int j = 0;
+    for (int k = 0; k < 4; ++k)
+      if (k != local) t.q[j++] = p[k];
+    t.fixed = squared_norm(t.q[1] - t.q[0]) + squared_norm(t.q[2] - t.q[0]) + squared_norm(t.q[2] - t.q[1]);
+    tets_.push_back(t);
+  }
+  return true;
+}
+
+double TetPatch::distortion(const Vec3& x) const {
+  const Vec3 dx = x - x0_;
+  double sum = 0;
+  for (const Tet& t : tets_) {
+    const double d = t.det0 + dot(t.g, dx);
+    if (!(d > 0)) return std::numeric_limits<double>::infinity();
+    const double f = t.fixed + squared_norm(x - t.q[0]) + squared_norm(x - t.q[1]) + squared_norm(x - t.q[2]);
+    // eta = f / (12 (3V)^(2/3)) with 3V = d / 2, as inverse_mean_ratio.
+    const double eta = f / (12.0 * std::cbrt(0.25 * d * d));
+    sum += eta * eta;
+  }
+  return sum;
+}
+
+Vec3 TetPatch::distortion_gradient(const Vec3& x) const {
+  const Vec3 dx = x - x0_;
+  Vec3 sum{0, 0, 0};
+  for (const Tet& t : tets_) {
+    const double d = t.det0 + dot(t.g, dx);
+    if (!(d > 0)) {
+      const double inf = std::numeric_limits<double>::infinity();
+      return {inf, inf, inf};
+    }
+    const Vec3 a = x - t.q[0], b = x - t.q[1], c = x - t.q[2];
+    const double f = t.fixed + squared_norm(a) + squared_norm(b) + squared_norm(c);
+    const double eta = f / (12.0 * std::cbrt(0.25 * d * d));
+    const Vec3 df = 2.0 * (a + b + c);
+    // d eta = eta (df / f - (2/3) dd / d); the patch sums d(eta^2) = 2 eta d eta.
+    const Vec3 deta = eta * ((1.0 / f) * df - (2.0 / 3.0 / d) * t.g);
+    sum = sum + (2.0 * eta) * deta;
+  }
+  return sum;
+}
+
+}  // namespace pam::smooth

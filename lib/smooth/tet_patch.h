@@ -1,0 +1,46 @@
+#pragma once
+// The mean-ratio objective of the optimisation sweep (optimization_sweep.h)
+// for a node whose patch is all tetrahedra, with everything that does not
+// depend on the node's position worked out once per node: a tet's
+// determinant is affine in any one of its corners, det(x) = det0 + g.(x - x0),
+// and its sum of squared edge lengths is a constant plus the three edges at
+// the node. The line search evaluates the patch a dozen times or more per
+// node; reading the other corners and forming all six edges each time was
+// most of smoothing's cost on large tet meshes.
+//
+// Same values as patch_distortion / patch_distortion_gradient up to rounding.
+
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "smooth/smoothing_domain.h"
+#include "smooth/vec3.h"
+
+namespace pam::smooth {
+
+class TetPatch {
+ public:
+  // Gathers node's patch at its current position. False (and the patch is
+  // not usable) unless the domain is a volume one and every element around
+  // the node is a tetrahedron.
+  bool build(const Mesh& mesh, const SmoothingDomain& domain, Index node);
+
+  // Sum over the patch of the squared inverse mean ratio with the node at x;
+  // infinity when a tet is not positively oriented (in floating point).
+  double distortion(const Vec3& x) const;
+  // Its gradient with respect to x; infinite components when a tet is not
+  // positively oriented.
+  Vec3 distortion_gradient(const Vec3& x) const;
+
+ private:
+  struct Tet {
+    Vec3 g;            // d det / d x
+    double det0 = 0;   // det at x0
+    Vec3 q[3];         // the other three corners
+    double fixed = 0;  // sum of the squared lengths of the edges among q
+  };
+  Vec3 x0_{0, 0, 0};
+  std::vector<Tet> tets_;
+};
+
+}  // namespace pam::smooth
