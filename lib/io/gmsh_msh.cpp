@@ -18,6 +18,9 @@ namespace pam {
 
 namespace {
 
+// std::nan("") parses its argument on every call; this is a constant.
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
 constexpr int kMshPoint = 15;
 
 // pam's element type for an MSH element type; nullopt for points (15) and
@@ -353,15 +356,15 @@ class MshReader {
       for (std::uint64_t i = 0; i < count; ++i) {
         double xyz[3];
         for (double& x : xyz) x = double_value("a node coordinate");
-        double uv[3] = {std::nan(""), std::nan(""), std::nan("")};
+        double uv[3] = {kNaN, kNaN, kNaN};
         for (int j = 0; j < params; ++j) uv[j] = double_value("a parametric coordinate");
         mesh_.add_node(xyz[0], xyz[1], xyz[2], dim == 0 ? entity : 0);
         model_.node_entity_dim.push_back(static_cast<std::int8_t>(dim));
         model_.node_entity_tag.push_back(entity);
         // Volume nodes' u v w are not kept: a volume has no parameterization to project on.
         bool on_curve_or_surface = dim == 1 || dim == 2;
-        model_.node_param.push_back(on_curve_or_surface ? uv[0] : std::nan(""));
-        model_.node_param.push_back(dim == 2 ? uv[1] : std::nan(""));
+        model_.node_param.push_back(on_curve_or_surface ? uv[0] : kNaN);
+        model_.node_param.push_back(dim == 2 ? uv[1] : kNaN);
         if (params && on_curve_or_surface) model_.has_parametric = true;
       }
       end_run();
