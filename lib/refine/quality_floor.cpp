@@ -5,6 +5,11 @@
 namespace pam::refine {
 
 QualityFloor QualityFloor::of(const TetComplex& c, double radius_edge_bound) {
+  TetQualityCache quality(c);
+  return of(c, quality, radius_edge_bound);
+}
+
+QualityFloor QualityFloor::of(const TetComplex& c, TetQualityCache& quality, double radius_edge_bound) {
   QualityFloor f;
   f.max_radius_edge = 0;
   f.min_dihedral = 180;
@@ -13,8 +18,7 @@ QualityFloor QualityFloor::of(const TetComplex& c, double radius_edge_bound) {
   f.min_scaled_jacobian = 1;
   for (Index t = 0; t < c.tet_slots(); ++t) {
     if (!c.alive(t)) continue;
-    const Index* v = c.tet(t);
-    const TetMetrics m = tet_metrics(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]));
+    const TetFigures& m = quality.at(t);
     f.max_radius_edge = std::max(f.max_radius_edge, m.radius_edge);
     f.min_dihedral = std::min(f.min_dihedral, m.min_dihedral);
     f.max_dihedral = std::max(f.max_dihedral, m.max_dihedral);

@@ -22,6 +22,7 @@
 
 #include "quality/simplex_metrics.h"
 #include "refine/tet_complex.h"
+#include "refine/tet_quality_cache.h"
 
 namespace pam::refine {
 
@@ -45,6 +46,8 @@ struct QualityFloor {
   // The worst of every metric over the complex's live tets; radius-edge
   // relaxed up to radius_edge_bound.
   static QualityFloor of(const TetComplex& c, double radius_edge_bound);
+  // The same from figures already measured.
+  static QualityFloor of(const TetComplex& c, TetQualityCache& quality, double radius_edge_bound);
   // The fallback: min dihedral >= min(D, strict), max dihedral <=
   // max(strict, 180 - 3 D), radius-edge as strict, no other limit.
   QualityFloor relaxed(double min_dihedral_bound) const;

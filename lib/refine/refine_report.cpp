@@ -21,6 +21,24 @@ std::map<Ref, long double> volumes_by_ref(const Mesh& m) {
   return out;
 }
 
+// The same summary from figures refine already measured.
+Json tet_quality_summary(const TetBlockQuality& q) {
+  Json j;
+  j["count"] = q.radius_edge.size();
+  j["inverted"] = q.inverted;
+  j["degenerate"] = q.degenerate;
+  const std::pair<Metric, const std::vector<double>*> columns[] = {{Metric::RadiusEdge, &q.radius_edge},
+                                                                   {Metric::MinDihedral, &q.min_dihedral},
+                                                                   {Metric::MaxDihedral, &q.max_dihedral},
+                                                                   {Metric::MeanRatio, &q.mean_ratio},
+                                                                   {Metric::ScaledJacobian, &q.scaled_jacobian}};
+  for (const auto& [metric, v] : columns) {
+    const Stats s = stats(*v);
+    j[metric_name(metric)] = Json{{"min", s.min}, {"max", s.max}, {"mean", s.mean}, {"median", s.median}};
+  }
+  return j;
+}
+
 Json tet_quality_summary(const Mesh& m) {
   QualityOptions qo;
   qo.metrics = {Metric::RadiusEdge, Metric::MinDihedral, Metric::MaxDihedral, Metric::MeanRatio,
@@ -43,7 +61,10 @@ Json tet_quality_summary(const Mesh& m) {
 }  // namespace
 
 std::vector<RegionVolume> region_volumes(const Mesh& before, const Mesh& after) {
-  const auto b = volumes_by_ref(before), a = volumes_by_ref(after);
+  return region_volumes(volumes_by_ref(before), volumes_by_ref(after));
+}
+
+std::vector<RegionVolume> region_volumes(const std::map<Ref, long double>& b, const std::map<Ref, long double>& a) {
   std::map<Ref, RegionVolume> all;
   for (const auto& [ref, v] : b) all[ref] = {ref, static_cast<double>(v), 0.0};
   for (const auto& [ref, v] : a) {
@@ -105,10 +126,14 @@ Json refine_report(const RefineReportInput& in) {
                             {"max_dihedral", f.max_dihedral},
                             {"min_mean_ratio", f.min_mean_ratio},
                             {"min_scaled_jacobian", f.min_scaled_jacobian}};
-  j["quality"] = Json{{"before", tet_quality_summary(*in.before)}, {"after", tet_quality_summary(after)}};
+  const TetBlockQuality &qb = in.result->quality_before, &qa = in.result->quality_after;
+  const bool measured = qb.known && qa.known;
+  j["quality"] = Json{{"before", measured ? tet_quality_summary(qb) : tet_quality_summary(*in.before)},
+                      {"after", measured ? tet_quality_summary(qa) : tet_quality_summary(after)}};
   Json vols = Json::array();
   double worst = 0;
-  for (const RegionVolume& v : region_volumes(*in.before, after)) {
+  for (const RegionVolume& v : measured ? region_volumes(qb.volume_by_ref, qa.volume_by_ref)
+                                        : region_volumes(*in.before, after)) {
     vols.push_back(Json{{"ref", v.ref}, {"before", v.before}, {"after", v.after}, {"relative_change", v.relative_change()}});
     worst = std::max(worst, std::abs(v.relative_change()));
   }

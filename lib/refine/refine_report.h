@@ -3,6 +3,7 @@
 // schemas/refine-report.schema.json) and the lineage sidecar (--lineage).
 // ordered_json keeps key order stable so reruns are byte-identical.
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -37,5 +38,8 @@ struct RegionVolume {
   double relative_change() const { return before != 0 ? (after - before) / before : after; }
 };
 std::vector<RegionVolume> region_volumes(const Mesh& before, const Mesh& after);
+// The same from each ref's summed volume.
+std::vector<RegionVolume> region_volumes(const std::map<Ref, long double>& before,
+                                         const std::map<Ref, long double>& after);
 
 }  // namespace pam::refine

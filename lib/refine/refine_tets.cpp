@@ -37,9 +37,9 @@ struct Candidate {
 
 class Refiner {
  public:
-  Refiner(TetComplex& c, const TetComplex& original, const MeshModel* model, const RefineOptions& o,
-          const QualityFloor* floor, RefineResult& out)
-      : c_(c), original_(original), model_(model), o_(o), strict_(floor), floor_(floor), out_(out) {
+  Refiner(TetComplex& c, const TetComplex& original, TetQualityCache& quality, const MeshModel* model,
+          const RefineOptions& o, const QualityFloor* floor, RefineResult& out)
+      : c_(c), original_(original), quality_(quality), model_(model), o_(o), strict_(floor), floor_(floor), out_(out) {
     if (floor) {
       relaxed_ = floor->relaxed(o.sliver ? o.min_dihedral : 0);
       // New tets may exceed the bound (they are queued and refined again),
@@ -61,11 +61,12 @@ class Refiner {
   }
 
   // > 1 for a tet refinement must treat.
-  double score(Index t) const {
-    const Index* v = c_.tet(t);
-    const double *a = c_.point(v[0]), *b = c_.point(v[1]), *d = c_.point(v[2]), *e = c_.point(v[3]);
-    double s = tet_radius_edge(a, b, d, e) / o_.radius_edge;
-    if (o_.size > 0) s = std::max(s, tet_longest_edge(a, b, d, e) / (1.5 * o_.size));
+  double score(Index t) {
+    double s = quality_.at(t).radius_edge / o_.radius_edge;
+    if (o_.size > 0) {
+      const Index* v = c_.tet(t);
+      s = std::max(s, tet_longest_edge(c_.point(v[0]), c_.point(v[1]), c_.point(v[2]), c_.point(v[3])) / (1.5 * o_.size));
+    }
     return s;
   }
 
@@ -429,6 +430,7 @@ class Refiner {
 
   TetComplex& c_;
   const TetComplex& original_;
+  TetQualityCache& quality_;
   const MeshModel* model_;
   const RefineOptions& o_;
   const QualityFloor* strict_;
@@ -443,14 +445,14 @@ class Refiner {
   bool projected_ = false;
 };
 
-std::int64_t count_over(const TetComplex& c, double radius_edge, double size, std::int64_t* oversized) {
+std::int64_t count_over(const TetComplex& c, TetQualityCache& quality, double radius_edge, double size,
+                        std::int64_t* oversized) {
   std::int64_t bad = 0, big = 0;
   for (Index t = 0; t < c.tet_slots(); ++t) {
     if (!c.alive(t)) continue;
+    if (quality.at(t).radius_edge > radius_edge) ++bad;
     const Index* v = c.tet(t);
-    const double *a = c.point(v[0]), *b = c.point(v[1]), *d = c.point(v[2]), *e = c.point(v[3]);
-    if (tet_radius_edge(a, b, d, e) > radius_edge) ++bad;
-    if (size > 0 && tet_longest_edge(a, b, d, e) > 1.5 * size) ++big;
+    if (size > 0 && tet_longest_edge(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3])) > 1.5 * size) ++big;
   }
   if (oversized) *oversized = big;
   return bad;
@@ -469,7 +471,8 @@ RefineResult refine_tets(const Mesh& mesh, const MeshModel* model, const RefineO
   RefineStats& st = out.stats;
   TetComplex c = TetComplex::from_mesh(mesh);
   const TetComplex original = c;
-  out.floor = o.quality_floor ? QualityFloor::of(c, o.radius_edge) : QualityFloor::none();
+  TetQualityCache quality(c);
+  out.floor = o.quality_floor ? QualityFloor::of(c, quality, o.radius_edge) : QualityFloor::none();
   const QualityFloor* floor = o.quality_floor ? &out.floor : nullptr;
 
   if (o.swap) {
@@ -482,17 +485,16 @@ RefineResult refine_tets(const Mesh& mesh, const MeshModel* model, const RefineO
     std::vector<Index> start;
     for (Index t = 0; t < c.tet_slots(); ++t) {
       const Index* v = c.tet(t);
-      const double *a = c.point(v[0]), *b = c.point(v[1]), *d = c.point(v[2]), *e = c.point(v[3]);
-      const bool big = o.size > 0 && tet_longest_edge(a, b, d, e) > 1.5 * o.size;
-      if (!big && tet_radius_edge(a, b, d, e) <= o.radius_edge) continue;
+      const bool big = o.size > 0 && tet_longest_edge(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3])) > 1.5 * o.size;
+      if (!big && quality.at(t).radius_edge <= o.radius_edge) continue;
       start.push_back(t);
     }
     if (!start.empty()) flip_until_stable(c, start, ctx, 20 * static_cast<std::int64_t>(c.live_tet_count()) + 100);
     st.swap_flips = ctx.counts;
   }
-  st.bad_before = count_over(c, o.radius_edge, o.size, &st.oversized_before);
+  st.bad_before = count_over(c, quality, o.radius_edge, o.size, &st.oversized_before);
   if (o.insert) {
-    Refiner r(c, original, model, o, floor, out);
+    Refiner r(c, original, quality, model, o, floor, out);
     r.run();
   }
   const bool slivers_on = o.sliver && o.min_dihedral > 0;
@@ -502,17 +504,18 @@ RefineResult refine_tets(const Mesh& mesh, const MeshModel* model, const RefineO
     so.radius_edge_bound = o.radius_edge;
     so.seed = o.seed;
     so.floor = floor;
+    so.quality = &quality;
     const SliverStats ss = remove_slivers(c, so);
     st.slivers_before = ss.slivers_before;
     st.slivers_after = ss.slivers_after;
     st.sliver_flips = ss.flips;
     st.perturbations = ss.perturbations;
   }
-  st.bad_after = count_over(c, o.radius_edge, o.size, &st.oversized_after);
+  st.bad_after = count_over(c, quality, o.radius_edge, o.size, &st.oversized_after);
   // The sliver target is min(D, the input's worst min dihedral): a sliver the
   // input already had and nothing could lift is not counted against refine.
   st.sliver_bound = o.quality_floor ? std::min(o.min_dihedral, out.floor.min_dihedral) : o.min_dihedral;
-  st.slivers_below_bound = slivers_on ? count_slivers(c, st.sliver_bound) : 0;
+  st.slivers_below_bound = slivers_on ? count_slivers(c, quality, st.sliver_bound) : 0;
   st.target_met = st.bad_after == 0 && st.oversized_after == 0 && st.slivers_below_bound == 0;
 
   for (Index t = 0; t < c.input_tets; ++t)
@@ -520,6 +523,17 @@ RefineResult refine_tets(const Mesh& mesh, const MeshModel* model, const RefineO
   st.removed = c.input_tets - st.kept;
   st.created = c.live_tet_count() - st.kept;
   out.mesh = c.to_mesh(mesh);
+
+  // The report's figures, in the blocks' element order: input tets as they
+  // were, output tets as they are now (survivors first, then new ones).
+  const std::size_t n_in = static_cast<std::size_t>(c.input_tets), n_out = static_cast<std::size_t>(c.live_tet_count());
+  for (auto [b, n] : {std::pair{&out.quality_before, n_in}, std::pair{&out.quality_after, n_out}})
+    for (std::vector<double>* v : {&b->radius_edge, &b->min_dihedral, &b->max_dihedral, &b->mean_ratio, &b->scaled_jacobian})
+      v->reserve(n);
+  const std::vector<Ref>& input_refs = mesh.block(ElementType::Tetrahedron).refs;
+  for (Index t = 0; t < c.input_tets; ++t) out.quality_before.add(quality.input(t), input_refs[t]);
+  for (Index t = 0; t < c.tet_slots(); ++t)
+    if (c.alive(t)) out.quality_after.add(quality.at(t), c.tet_refs[t]);
   return out;
 }
 

@@ -17,6 +17,7 @@
 #include "model/mesh_model.h"
 #include "refine/flips.h"
 #include "refine/quality_floor.h"
+#include "refine/tet_quality_cache.h"
 
 namespace pam::refine {
 
@@ -88,6 +89,9 @@ struct RefineResult {
   RefineStats stats;
   std::vector<NodeLineage> lineage;  // one per new node, in node order
   QualityFloor floor;                // the floor applied (none() when off)
+  // The input's and the output's tets measured (output tets in mesh order),
+  // for the report; taken from the figures refine already had.
+  TetBlockQuality quality_before, quality_after;
 };
 
 // model may be null: boundary splits then stay on the discrete boundary,

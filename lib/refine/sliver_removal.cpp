@@ -84,15 +84,19 @@ bool perturb(TetComplex& c, Index v, const SliverOptions& o, std::vector<Index>&
     }
   }
   for (int k = 0; k < 3; ++k) x[k] = best[k];
-  return best != home;
+  if (best == home) return false;
+  if (o.quality)
+    for (Index t : star) o.quality->forget(t);
+  return true;
 }
 
-std::vector<Index> slivers(const TetComplex& c, double min_dihedral) {
+std::vector<Index> slivers(const TetComplex& c, double min_dihedral, TetQualityCache* quality) {
   std::vector<std::pair<double, Index>> found;
   for (Index t = 0; t < c.tet_slots(); ++t) {
     if (!c.alive(t)) continue;
     const Index* v = c.tet(t);
-    const double d = tet_min_dihedral(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]));
+    const double d = quality ? quality->at(t).min_dihedral
+                             : tet_min_dihedral(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]));
     if (d < min_dihedral) found.push_back({d, t});
   }
   std::sort(found.begin(), found.end());
@@ -104,7 +108,11 @@ std::vector<Index> slivers(const TetComplex& c, double min_dihedral) {
 }  // namespace
 
 std::int64_t count_slivers(const TetComplex& c, double min_dihedral) {
-  return static_cast<std::int64_t>(slivers(c, min_dihedral).size());
+  return static_cast<std::int64_t>(slivers(c, min_dihedral, nullptr).size());
+}
+
+std::int64_t count_slivers(const TetComplex& c, TetQualityCache& quality, double min_dihedral) {
+  return static_cast<std::int64_t>(slivers(c, min_dihedral, &quality).size());
 }
 
 SliverStats remove_slivers(TetComplex& c, const SliverOptions& o) {
@@ -122,7 +130,7 @@ SliverStats remove_slivers(TetComplex& c, const SliverOptions& o) {
   ctx.radius_edge_bound = o.radius_edge_bound;
   ctx.min_dihedral_bound = o.min_dihedral;
   ctx.floor = o.floor;
-  std::vector<Index> list = slivers(c, o.min_dihedral);
+  std::vector<Index> list = slivers(c, o.min_dihedral, o.quality);
   st.slivers_before = static_cast<std::int64_t>(list.size());
   std::vector<Index> star;
   for (int pass = 0; pass < 6 && !list.empty(); ++pass) {
@@ -143,7 +151,7 @@ SliverStats remove_slivers(TetComplex& c, const SliverOptions& o) {
         }
       }
     }
-    list = slivers(c, o.min_dihedral);
+    list = slivers(c, o.min_dihedral, o.quality);
     if (!changed) break;
   }
   st.flips = ctx.counts;

@@ -13,6 +13,7 @@
 #include "refine/flips.h"
 #include "refine/quality_floor.h"
 #include "refine/tet_complex.h"
+#include "refine/tet_quality_cache.h"
 
 namespace pam::refine {
 
@@ -23,6 +24,9 @@ struct SliverOptions {
   int candidates = 24;  // positions tried per node
   // Flips and perturbations must keep every tet they make or move above it.
   const QualityFloor* floor = nullptr;
+  // Figures already measured, read by the sliver scans and kept up to date
+  // as nodes move; nullptr: measure every tet per scan.
+  TetQualityCache* quality = nullptr;
 };
 
 struct SliverStats {
@@ -36,5 +40,6 @@ SliverStats remove_slivers(TetComplex& c, const SliverOptions& options);
 
 // Tets with a dihedral angle below min_dihedral (degrees).
 std::int64_t count_slivers(const TetComplex& c, double min_dihedral);
+std::int64_t count_slivers(const TetComplex& c, TetQualityCache& quality, double min_dihedral);
 
 }  // namespace pam::refine
