@@ -6,15 +6,63 @@
 namespace pam::smooth {
 namespace {
 
-using NodeTuple = std::array<Index, 8>;  // sorted node ids, unused slots kNoIndex
+using NodeTuple = std::array<Index, 8>;  // sorted node ids, the first `count` used
 
+// Insertion sort: elements have at most eight nodes.
 NodeTuple sorted_tuple(const Index* nodes, int count) {
   NodeTuple t;
-  t.fill(kNoIndex);
-  std::copy(nodes, nodes + count, t.begin());
-  std::sort(t.begin(), t.begin() + count);
+  for (int i = 0; i < count; ++i) {
+    int j = i;
+    for (; j > 0 && t[j - 1] > nodes[i]; --j) t[j] = t[j - 1];
+    t[j] = nodes[i];
+  }
   return t;
 }
+
+// The elements of one block of the reference as sorted node tuples, filed
+// under their lowest node by a counting sort: an element of the mesh is
+// looked up in the few tuples of its own lowest node, with no sort of the
+// whole block and no hashing.
+class TuplesByLowestNode {
+ public:
+  TuplesByLowestNode(const ElementBlock& block, std::size_t node_count)
+      : stride_(block.stride()), offsets_(node_count + 1, 0) {
+    // An element with a node outside [0, node_count) is filed nowhere: no
+    // element of the mesh whose nodes all stand where they stood in the
+    // reference can have that node.
+    auto lowest = [&](const Index* v) {
+      const auto [lo, hi] = std::minmax_element(v, v + stride_);
+      return *lo >= 0 && static_cast<std::size_t>(*hi) < node_count ? *lo : kNoIndex;
+    };
+    for (std::size_t e = 0; e < block.size(); ++e) {
+      const Index low = lowest(block.element(e));
+      if (low != kNoIndex) ++offsets_[static_cast<std::size_t>(low) + 1];
+    }
+    for (std::size_t n = 0; n < node_count; ++n) offsets_[n + 1] += offsets_[n];
+    tuples_.resize(offsets_.back() * static_cast<std::size_t>(stride_));
+    std::vector<std::size_t> fill(offsets_.begin(), offsets_.end() - 1);
+    for (std::size_t e = 0; e < block.size(); ++e) {
+      const Index* v = block.element(e);
+      const Index low = lowest(v);
+      if (low == kNoIndex) continue;
+      const NodeTuple t = sorted_tuple(v, stride_);
+      std::copy_n(t.begin(), stride_, tuples_.begin() + fill[static_cast<std::size_t>(low)]++ * stride_);
+    }
+  }
+
+  // `t` is sorted and its nodes are in [0, node_count).
+  bool contains(const NodeTuple& t) const {
+    const std::size_t low = static_cast<std::size_t>(t[0]);
+    for (std::size_t i = offsets_[low]; i < offsets_[low + 1]; ++i)
+      if (std::equal(t.begin(), t.begin() + stride_, tuples_.begin() + i * stride_)) return true;
+    return false;
+  }
+
+ private:
+  int stride_;
+  std::vector<std::size_t> offsets_;
+  std::vector<Index> tuples_;
+};
 
 }  // namespace
 
@@ -33,15 +81,18 @@ std::vector<std::uint8_t> changed_cells(const Mesh& mesh, const Mesh& reference)
     if (block.empty()) continue;
     const ElementBlock& old_block = reference.block(t);
     const int stride = block.stride();
-    std::vector<NodeTuple> old_tuples(old_block.size());
-    for (std::size_t e = 0; e < old_block.size(); ++e) old_tuples[e] = sorted_tuple(old_block.element(e), stride);
-    std::sort(old_tuples.begin(), old_tuples.end());
     const std::size_t offset = mesh.cell_offset(t);
+    if (old_block.empty()) {
+      std::fill_n(changed.begin() + offset, block.size(), 1);
+      continue;
+    }
+    // Kept nodes are below `shared`, so every tuple looked up is in range.
+    const TuplesByLowestNode old_tuples(old_block, shared);
     for (std::size_t e = 0; e < block.size(); ++e) {
       const Index* nodes = block.element(e);
       bool kept = true;
       for (int k = 0; k < stride && kept; ++k) kept = node_kept[static_cast<std::size_t>(nodes[k])] != 0;
-      kept = kept && std::binary_search(old_tuples.begin(), old_tuples.end(), sorted_tuple(nodes, stride));
+      kept = kept && old_tuples.contains(sorted_tuple(nodes, stride));
       changed[offset + e] = kept ? 0 : 1;
     }
   }

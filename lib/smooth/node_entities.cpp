@@ -1,27 +1,91 @@
 #include "smooth/node_entities.h"
 
 #include <algorithm>
+#include <array>
 #include <limits>
+#include <string>
 
+#include "core/error.h"
 #include "mesh/topology.h"
 
 namespace pam::smooth {
 namespace {
 
 // Nodes of the sides of the top-dimensional elements that lie on the mesh's
-// boundary (one element) or between elements of different refs.
+// boundary (one element) or between elements of different refs, or that
+// three or more elements share.
+//
+// Only a flag per node is wanted, so the side uses are not numbered as
+// unique_faces() numbers them: each use is filed under its lowest node by a
+// counting sort, and the uses of one side meet in that node's small bucket.
+// That costs two passes over the elements instead of node-to-element
+// adjacency, and the result does not depend on any order.
 std::vector<std::uint8_t> boundary_nodes(const Mesh& mesh) {
-  std::vector<std::uint8_t> on(mesh.node_count(), 0);
+  const std::size_t node_count = mesh.node_count();
+  std::vector<std::uint8_t> on(node_count, 0);
   const ElementSet top = top_elements(mesh);
   if (top.empty() || top.dimension() < 2) return on;
-  const Faces faces = unique_faces(top, static_cast<Index>(mesh.node_count()));
-  for (Index f = 0; f < faces.size(); ++f) {
-    const auto row = faces.faces2elems.row(f);
-    bool boundary = row.size() != 2;
-    if (!boundary) boundary = top.ref(row[0]) != top.ref(row[1]);
-    if (!boundary) continue;
-    const Index* v = faces.nodes(f);
-    for (int k = 0; k < faces.node_count(f); ++k) on[v[k]] = 1;
+
+  // A side's nodes after its lowest one, sorted and padded with kNoIndex,
+  // and the ref of the element it is a side of.
+  struct SideUse {
+    std::array<Index, 3> rest;
+    Ref ref;
+  };
+  // Calls visit(lowest node, use) for every side of every element.
+  auto for_each_side = [&](auto&& visit) {
+    for (const ElementSpan& s : top.spans()) {
+      const int m = nodes_per_element(s.type);
+      const int sides = local_side_count(s.type);
+      for (Index i = 0; i < s.count; ++i) {
+        const Index* v = s.nodes + static_cast<std::size_t>(i) * m;
+        const Ref ref = s.refs ? s.refs[i] : 0;
+        for (int k = 0; k < sides; ++k) {
+          const auto& side = local_side(s.type, k);
+          const int sn = nodes_per_element(local_side_type(s.type, k));
+          Index key[4] = {kNoIndex, kNoIndex, kNoIndex, kNoIndex};
+          for (int j = 0; j < sn; ++j) key[j] = v[side[j]];
+          for (int a = 1; a < sn; ++a)
+            for (int b = a; b > 0 && key[b - 1] > key[b]; --b) std::swap(key[b - 1], key[b]);
+          visit(key[0], SideUse{{key[1], key[2], key[3]}, ref});
+        }
+      }
+    }
+  };
+
+  for (const ElementSpan& s : top.spans()) {
+    const std::size_t n = static_cast<std::size_t>(s.count) * nodes_per_element(s.type);
+    for (std::size_t i = 0; i < n; ++i)
+      if (s.nodes[i] < 0 || static_cast<std::size_t>(s.nodes[i]) >= node_count)
+        throw_bad_input("bad mesh", "", 0,
+                        std::string(element_type_name(s.type)) + " " +
+                            std::to_string(i / nodes_per_element(s.type)) + " has node index " +
+                            std::to_string(s.nodes[i]) + " outside [0, " + std::to_string(node_count) + ")");
+  }
+  std::vector<Index> offsets(node_count + 1, 0);
+  for_each_side([&](Index low, const SideUse&) { ++offsets[static_cast<std::size_t>(low) + 1]; });
+  for (std::size_t n = 0; n < node_count; ++n) offsets[n + 1] += offsets[n];
+  std::vector<SideUse> uses(static_cast<std::size_t>(offsets.back()));
+  {
+    std::vector<Index> fill(offsets.begin(), offsets.end() - 1);
+    for_each_side([&](Index low, const SideUse& u) { uses[static_cast<std::size_t>(fill[low]++)] = u; });
+  }
+
+  for (std::size_t low = 0; low < node_count; ++low) {
+    SideUse* const begin = uses.data() + offsets[low];
+    SideUse* const end = uses.data() + offsets[low + 1];
+    std::sort(begin, end, [](const SideUse& a, const SideUse& b) { return a.rest < b.rest; });
+    for (SideUse* it = begin; it != end;) {
+      SideUse* next = it + 1;
+      while (next != end && next->rest == it->rest) ++next;
+      const bool boundary = next - it != 2 || it->ref != (it + 1)->ref;
+      if (boundary) {
+        on[low] = 1;
+        for (Index r : it->rest)
+          if (r != kNoIndex) on[static_cast<std::size_t>(r)] = 1;
+      }
+      it = next;
+    }
   }
   return on;
 }

@@ -46,6 +46,10 @@ SmoothingDomain::SmoothingDomain(const Mesh& mesh, const NodeConstraints& constr
                     "it has no triangles, quadrilaterals, tetrahedra or hexahedra");
   frame_ = top == 3 ? OrientationFrame::Volume
                     : (mesh.dimension == 2 ? OrientationFrame::Plane : OrientationFrame::Surface);
+  std::size_t element_total = 0;
+  for (ElementType t : kAllElementTypes)
+    if (element_dimension(t) == top) element_total += mesh.block(t).size();
+  elements_.reserve(element_total);
   for (ElementType t : kAllElementTypes) {
     if (element_dimension(t) != top) continue;
     const ElementBlock& b = mesh.block(t);
@@ -54,38 +58,49 @@ SmoothingDomain::SmoothingDomain(const Mesh& mesh, const NodeConstraints& constr
 
   const std::size_t nodes = mesh.node_count();
   node2elems_offsets_.assign(nodes + 1, 0);
-  for (const DomainElement& de : elements_) {
-    const ElementBlock& b = mesh.block(de.type);
-    const Index* v = b.element(de.index);
-    for (int k = 0; k < b.stride(); ++k) ++node2elems_offsets_[v[k] + 1];
+  for (ElementType t : kAllElementTypes) {
+    if (element_dimension(t) != top) continue;
+    const ElementBlock& b = mesh.block(t);
+    const std::size_t n = b.size() * static_cast<std::size_t>(b.stride());
+    for (std::size_t i = 0; i < n; ++i) ++node2elems_offsets_[static_cast<std::size_t>(b.nodes[i]) + 1];
   }
   for (std::size_t n = 0; n < nodes; ++n) node2elems_offsets_[n + 1] += node2elems_offsets_[n];
   node2elems_.resize(node2elems_offsets_.back());
-  std::vector<Index> fill(node2elems_offsets_.begin(), node2elems_offsets_.end() - 1);
-  for (std::size_t e = 0; e < elements_.size(); ++e) {
-    const ElementBlock& b = mesh.block(elements_[e].type);
-    const Index* v = b.element(elements_[e].index);
-    for (int k = 0; k < b.stride(); ++k) node2elems_[fill[v[k]]++] = static_cast<Index>(e);
+  {
+    std::vector<Index> fill(node2elems_offsets_.begin(), node2elems_offsets_.end() - 1);
+    Index e = 0;
+    for (ElementType t : kAllElementTypes) {
+      if (element_dimension(t) != top) continue;
+      const ElementBlock& b = mesh.block(t);
+      const int stride = b.stride();
+      for (std::size_t i = 0; i < b.size(); ++i, ++e) {
+        const Index* v = b.element(i);
+        for (int k = 0; k < stride; ++k) node2elems_[fill[v[k]]++] = e;
+      }
+    }
   }
 
   // Edge neighbours, sorted and unique per node, so that every sweep visits
-  // them in the same order.
-  std::vector<std::vector<Index>> neighbours(nodes);
-  for (const DomainElement& de : elements_) {
-    const ElementBlock& b = mesh.block(de.type);
-    const Index* v = b.element(de.index);
-    for (const auto& [i, j] : local_edges(de.type)) {
-      neighbours[v[i]].push_back(v[j]);
-      neighbours[v[j]].push_back(v[i]);
-    }
-  }
+  // them in the same order. Gathered node by node from the elements around
+  // it into one scratch list: one CSR, no list per node.
   node2neighbours_offsets_.assign(nodes + 1, 0);
+  node2neighbours_.reserve(node2elems_.size() * 2);  // an upper bound for tets; untouched pages cost nothing
+  std::vector<Index> list;
   for (std::size_t n = 0; n < nodes; ++n) {
-    auto& list = neighbours[n];
+    list.clear();
+    const Index node = static_cast<Index>(n);
+    for (Index k = node2elems_offsets_[n]; k < node2elems_offsets_[n + 1]; ++k) {
+      const DomainElement& de = elements_[static_cast<std::size_t>(node2elems_[k])];
+      const Index* v = mesh.block(de.type).element(de.index);
+      for (const auto& [i, j] : local_edges(de.type)) {
+        if (v[i] == node) list.push_back(v[j]);
+        if (v[j] == node) list.push_back(v[i]);
+      }
+    }
     std::sort(list.begin(), list.end());
     list.erase(std::unique(list.begin(), list.end()), list.end());
-    node2neighbours_offsets_[n + 1] = node2neighbours_offsets_[n] + static_cast<Index>(list.size());
     node2neighbours_.insert(node2neighbours_.end(), list.begin(), list.end());
+    node2neighbours_offsets_[n + 1] = static_cast<Index>(node2neighbours_.size());
   }
 
   if (frame_ != OrientationFrame::Surface) return;

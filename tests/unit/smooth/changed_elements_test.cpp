@@ -100,5 +100,45 @@ TEST(SmoothChangedElements, TypesAreComparedApart) {
   EXPECT_EQ(count(changed_cells(m, reference)), 0u);
 }
 
+TEST(SmoothChangedElements, DegenerateElementsCompareAsNodeMultisets) {
+  // (a, a, b, c) is neither (a, b, c, c) nor (a, b, c, d), but it is
+  // (b, a, c, a): a repeated node counts as often as it appears.
+  Mesh reference = testing::cube_grid(1, ElementType::Tetrahedron);
+  reference.block(ElementType::Tetrahedron).clear();
+  const Index twice_c[4] = {0, 1, 2, 2}, all_four[4] = {0, 1, 2, 3}, twice_a_shuffled[4] = {1, 0, 2, 0};
+  reference.block(ElementType::Tetrahedron).add(twice_c, 1);
+  reference.block(ElementType::Tetrahedron).add(all_four, 1);
+  Mesh m = reference;
+  m.block(ElementType::Tetrahedron).clear();
+  const Index twice_a[4] = {0, 0, 1, 2};
+  m.block(ElementType::Tetrahedron).add(twice_a, 1);
+  EXPECT_EQ(changed_cells(m, reference), std::vector<std::uint8_t>{1});
+  reference.block(ElementType::Tetrahedron).add(twice_a_shuffled, 1);
+  EXPECT_EQ(changed_cells(m, reference), std::vector<std::uint8_t>{0});
+}
+
+TEST(SmoothChangedElements, ReferenceNodesBeyondTheMeshMatchNothing) {
+  // The reference has a node the mesh lacks; its elements over that node
+  // match none of the mesh's, and an element of the mesh that lost a node
+  // of the reference is changed whatever its other nodes.
+  const Mesh m = testing::cube_grid(1, ElementType::Tetrahedron);
+  Mesh reference = m;
+  const Index extra = reference.add_node(2, 2, 2);
+  const Index* t0 = m.block(ElementType::Tetrahedron).element(0);
+  const Index over_extra[4] = {t0[0], t0[1], t0[2], extra};
+  reference.block(ElementType::Tetrahedron).add(over_extra, 1);
+  EXPECT_EQ(count(changed_cells(m, reference)), 0u);
+
+  Mesh grown = m;
+  const Index added = grown.add_node(2, 2, 2);
+  ASSERT_EQ(added, extra);
+  grown.block(ElementType::Tetrahedron).add(over_extra, 1);
+  std::vector<std::uint8_t> changed = changed_cells(grown, m);
+  EXPECT_EQ(count(changed), 1u);
+  EXPECT_EQ(changed.back(), 1);
+  // Standing where the reference had it, the new node keeps the element.
+  EXPECT_EQ(count(changed_cells(grown, reference)), 0u);
+}
+
 }  // namespace
 }  // namespace pam::smooth

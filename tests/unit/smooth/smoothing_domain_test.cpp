@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "mesh/topology.h"
 #include "smooth/smoothing_fixtures.h"
 
 namespace pam::smooth {
@@ -28,6 +29,26 @@ TEST(SmoothSmoothingDomain, HexGridAdjacency) {
   for (std::size_t i = 1; i < count; ++i) EXPECT_LT(nbrs[i - 1], nbrs[i]);
   d.elements_of(grid_node(2, 0, 0, 0), &count);
   EXPECT_EQ(count, 1u);
+}
+
+TEST(SmoothSmoothingDomain, NeighboursAreTheEdgeNeighboursOfTheTopology) {
+  // Every node of a mixed-valence tet grid against lib/mesh's independent
+  // count of unique edges, also where the boundary cuts the rings short.
+  const Mesh m = cube_grid(3, ElementType::Tetrahedron);
+  const FreeExceptListed all_free({});
+  const SmoothingDomain d(m, all_free);
+  const ElementSet tets = volume_elements(m);
+  const Csr expected = nodes2nodes(unique_edges(tets, static_cast<Index>(m.node_count())), static_cast<Index>(m.node_count()));
+  const Csr elements = nodes2elements(tets, static_cast<Index>(m.node_count()));
+  for (Index n = 0; n < static_cast<Index>(m.node_count()); ++n) {
+    std::size_t count = 0;
+    const Index* nbrs = d.neighbours_of(n, &count);
+    EXPECT_EQ(std::vector<Index>(nbrs, nbrs + count),
+              std::vector<Index>(expected.row(n).begin(), expected.row(n).end())) << "node " << n;
+    const Index* around = d.elements_of(n, &count);
+    EXPECT_EQ(std::vector<Index>(around, around + count),
+              std::vector<Index>(elements.row(n).begin(), elements.row(n).end())) << "node " << n;
+  }
 }
 
 TEST(SmoothSmoothingDomain, FramesFollowTheMesh) {
