@@ -53,8 +53,12 @@ class TuplesByLowestNode {
   // `t` is sorted and its nodes are in [0, node_count).
   bool contains(const NodeTuple& t) const {
     const std::size_t low = static_cast<std::size_t>(t[0]);
-    for (std::size_t i = offsets_[low]; i < offsets_[low + 1]; ++i)
-      if (std::equal(t.begin(), t.begin() + stride_, tuples_.begin() + i * stride_)) return true;
+    for (std::size_t i = offsets_[low]; i < offsets_[low + 1]; ++i) {
+      const Index* u = tuples_.data() + i * stride_;
+      int k = 1;  // u[0] == t[0]: both are in the bucket of that node
+      while (k < stride_ && u[k] == t[k]) ++k;
+      if (k == stride_) return true;
+    }
     return false;
   }
 

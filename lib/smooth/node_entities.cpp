@@ -74,10 +74,17 @@ std::vector<std::uint8_t> boundary_nodes(const Mesh& mesh) {
   for (std::size_t low = 0; low < node_count; ++low) {
     SideUse* const begin = uses.data() + offsets[low];
     SideUse* const end = uses.data() + offsets[low + 1];
-    std::sort(begin, end, [](const SideUse& a, const SideUse& b) { return a.rest < b.rest; });
+    std::sort(begin, end, [](const SideUse& a, const SideUse& b) {
+      if (a.rest[0] != b.rest[0]) return a.rest[0] < b.rest[0];
+      if (a.rest[1] != b.rest[1]) return a.rest[1] < b.rest[1];
+      return a.rest[2] < b.rest[2];
+    });
+    auto same_side = [](const SideUse& a, const SideUse& b) {
+      return a.rest[0] == b.rest[0] && a.rest[1] == b.rest[1] && a.rest[2] == b.rest[2];
+    };
     for (SideUse* it = begin; it != end;) {
       SideUse* next = it + 1;
-      while (next != end && next->rest == it->rest) ++next;
+      while (next != end && same_side(*next, *it)) ++next;
       const bool boundary = next - it != 2 || it->ref != (it + 1)->ref;
       if (boundary) {
         on[low] = 1;

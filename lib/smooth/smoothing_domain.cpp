@@ -85,20 +85,74 @@ SmoothingDomain::SmoothingDomain(const Mesh& mesh, const NodeConstraints& constr
   // it into one scratch list: one CSR, no list per node.
   node2neighbours_offsets_.assign(nodes + 1, 0);
   node2neighbours_.reserve(node2elems_.size() * 2);  // an upper bound for tets; untouched pages cost nothing
-  std::vector<Index> list;
+  // listed_by[m] == n: m is in n's list already (a tet's neighbour is met
+  // again in most of the node's other tets), so only distinct ones are sorted.
+  std::vector<Index> list, listed_by(nodes, kNoIndex);
+  // The top-dimensional blocks in domain order: an element id is found in
+  // them by arithmetic rather than a read of elements_, one cache miss less
+  // per visit on a mesh whose elements are not ordered like its nodes.
+  struct TopBlock {
+    ElementType type;
+    const Index* nodes;
+    int stride;
+    Index first, end;
+  };
+  std::vector<TopBlock> blocks;
+  {
+    Index first = 0;
+    for (ElementType t : kAllElementTypes) {
+      const ElementBlock& b = mesh.block(t);
+      if (element_dimension(t) != top || b.empty()) continue;
+      blocks.push_back({t, b.nodes.data(), b.stride(), first, first + static_cast<Index>(b.size())});
+      first = blocks.back().end;
+    }
+  }
+  auto block_of = [&](Index e) -> const TopBlock& {
+    std::size_t i = 0;
+    while (e >= blocks[i].end) ++i;
+    return blocks[i];
+  };
+  auto element_nodes = [&](const TopBlock& b, Index e) {
+    return b.nodes + static_cast<std::size_t>(e - b.first) * b.stride;
+  };
+  // Fetches the nodes of the elements of node n + kAhead while node n is
+  // gathered: the visits are random reads, and independent.
+  constexpr std::size_t kAhead = 2;
   for (std::size_t n = 0; n < nodes; ++n) {
+    if (n + kAhead < nodes)
+      for (Index k = node2elems_offsets_[n + kAhead]; k < node2elems_offsets_[n + kAhead + 1]; ++k) {
+        const Index e = node2elems_[k];
+        __builtin_prefetch(element_nodes(block_of(e), e));
+      }
     list.clear();
     const Index node = static_cast<Index>(n);
+    auto add = [&](Index m) {
+      if (listed_by[static_cast<std::size_t>(m)] == node) return;
+      listed_by[static_cast<std::size_t>(m)] = node;
+      list.push_back(m);
+    };
     for (Index k = node2elems_offsets_[n]; k < node2elems_offsets_[n + 1]; ++k) {
-      const DomainElement& de = elements_[static_cast<std::size_t>(node2elems_[k])];
-      const Index* v = mesh.block(de.type).element(de.index);
-      for (const auto& [i, j] : local_edges(de.type)) {
-        if (v[i] == node) list.push_back(v[j]);
-        if (v[j] == node) list.push_back(v[i]);
+      const Index e = node2elems_[k];
+      const TopBlock& b = block_of(e);
+      const Index* v = element_nodes(b, e);
+      if (b.type == ElementType::Triangle || b.type == ElementType::Tetrahedron) {
+        // Every pair of a simplex's nodes is an edge: all its other nodes
+        // are neighbours, and the node itself is when it appears twice.
+        int seen = 0;
+        for (int i = 0; i < b.stride; ++i) {
+          if (v[i] != node)
+            add(v[i]);
+          else if (++seen == 2)
+            add(node);
+        }
+        continue;
+      }
+      for (const auto& [i, j] : local_edges(b.type)) {
+        if (v[i] == node) add(v[j]);
+        if (v[j] == node) add(v[i]);
       }
     }
     std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
     node2neighbours_.insert(node2neighbours_.end(), list.begin(), list.end());
     node2neighbours_offsets_[n + 1] = static_cast<Index>(node2neighbours_.size());
   }
