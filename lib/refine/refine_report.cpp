@@ -24,18 +24,16 @@ std::map<Ref, long double> volumes_by_ref(const Mesh& m) {
 // The same summary from figures refine already measured.
 Json tet_quality_summary(const TetBlockQuality& q) {
   Json j;
-  j["count"] = q.radius_edge.size();
+  j["count"] = q.count;
   j["inverted"] = q.inverted;
   j["degenerate"] = q.degenerate;
-  const std::pair<Metric, const std::vector<double>*> columns[] = {{Metric::RadiusEdge, &q.radius_edge},
-                                                                   {Metric::MinDihedral, &q.min_dihedral},
-                                                                   {Metric::MaxDihedral, &q.max_dihedral},
-                                                                   {Metric::MeanRatio, &q.mean_ratio},
-                                                                   {Metric::ScaledJacobian, &q.scaled_jacobian}};
-  for (const auto& [metric, v] : columns) {
-    const Stats s = stats(*v);
-    j[metric_name(metric)] = Json{{"min", s.min}, {"max", s.max}, {"mean", s.mean}, {"median", s.median}};
-  }
+  const std::pair<Metric, const Stats*> columns[] = {{Metric::RadiusEdge, &q.radius_edge},
+                                                     {Metric::MinDihedral, &q.min_dihedral},
+                                                     {Metric::MaxDihedral, &q.max_dihedral},
+                                                     {Metric::MeanRatio, &q.mean_ratio},
+                                                     {Metric::ScaledJacobian, &q.scaled_jacobian}};
+  for (const auto& [metric, s] : columns)
+    j[metric_name(metric)] = Json{{"min", s->min}, {"max", s->max}, {"mean", s->mean}, {"median", s->median}};
   return j;
 }
 

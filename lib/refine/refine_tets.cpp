@@ -524,16 +524,20 @@ RefineResult refine_tets(const Mesh& mesh, const MeshModel* model, const RefineO
   st.created = c.live_tet_count() - st.kept;
   out.mesh = c.to_mesh(mesh);
 
-  // The report's figures, in the blocks' element order: input tets as they
-  // were, output tets as they are now (survivors first, then new ones).
-  const std::size_t n_in = static_cast<std::size_t>(c.input_tets), n_out = static_cast<std::size_t>(c.live_tet_count());
-  for (auto [b, n] : {std::pair{&out.quality_before, n_in}, std::pair{&out.quality_after, n_out}})
-    for (std::vector<double>* v : {&b->radius_edge, &b->min_dihedral, &b->max_dihedral, &b->mean_ratio, &b->scaled_jacobian})
-      v->reserve(n);
-  const std::vector<Ref>& input_refs = mesh.block(ElementType::Tetrahedron).refs;
-  for (Index t = 0; t < c.input_tets; ++t) out.quality_before.add(quality.input(t), input_refs[t]);
-  for (Index t = 0; t < c.tet_slots(); ++t)
-    if (c.alive(t)) out.quality_after.add(quality.at(t), c.tet_refs[t]);
+  if (o.report_quality) {
+    // The report's figures, in the blocks' element order: input tets as they
+    // were, output tets as they are now (survivors first, then new ones).
+    const std::vector<Ref>& input_refs = mesh.block(ElementType::Tetrahedron).refs;
+    {
+      TetBlockQualityBuilder before(static_cast<std::size_t>(c.input_tets));
+      for (Index t = 0; t < c.input_tets; ++t) before.add(quality.input(t), input_refs[t]);
+      out.quality_before = before.finish();
+    }
+    TetBlockQualityBuilder after(static_cast<std::size_t>(c.live_tet_count()));
+    for (Index t = 0; t < c.tet_slots(); ++t)
+      if (c.alive(t)) after.add(quality.at(t), c.tet_refs[t]);
+    out.quality_after = after.finish();
+  }
   return out;
 }
 

@@ -38,6 +38,10 @@ struct RefineOptions {
   // Every operation must keep its new tets above the input's worst figures
   // (refine/quality_floor.h). Off only to compare with plain refinement.
   bool quality_floor = true;
+  // Also summarise the input's and the output's tet quality and region
+  // volumes for the report (RefineResult::quality_before/after) from the
+  // figures refine measured anyway; off: the report measures both meshes.
+  bool report_quality = false;
 };
 
 enum class InsertionKind : std::uint8_t { Interior, BoundaryFace, BoundaryEdge };
@@ -89,8 +93,8 @@ struct RefineResult {
   RefineStats stats;
   std::vector<NodeLineage> lineage;  // one per new node, in node order
   QualityFloor floor;                // the floor applied (none() when off)
-  // The input's and the output's tets measured (output tets in mesh order),
-  // for the report; taken from the figures refine already had.
+  // With RefineOptions::report_quality: the input's and the output's tets
+  // summarised for the report.
   TetBlockQuality quality_before, quality_after;
 };
 

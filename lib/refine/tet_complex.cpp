@@ -215,14 +215,26 @@ bool TetComplex::replace(std::span<const Index> old_tets, std::span<const NewTet
 
 TetComplex TetComplex::from_mesh(const Mesh& mesh) {
   TetComplex c;
-  c.coords = mesh.coords;
-  c.input_nodes = static_cast<Index>(mesh.node_count());
-  c.node_tet.assign(mesh.node_count(), kNoIndex);
   const ElementBlock& tets = mesh.block(ElementType::Tetrahedron);
   const Index nt = static_cast<Index>(tets.size());
+  // Room for the nodes and tets refinement appends, so that the first ones
+  // do not copy the whole arrays (capacity only: untouched pages cost nothing).
+  const std::size_t node_room = mesh.node_count() + mesh.node_count() / 16 + 1024;
+  const std::size_t slot_room = static_cast<std::size_t>(nt) + static_cast<std::size_t>(nt) / 8 + 1024;
+  c.coords.reserve(3 * node_room);
+  c.node_tet.reserve(node_room);
+  c.tet_nodes.reserve(4 * slot_room);
+  c.tet_refs.reserve(slot_room);
+  c.tet_adj.reserve(4 * slot_room);
+  c.tet_face_tri.reserve(4 * slot_room);
+  c.tet_alive.reserve(slot_room);
+  c.tet_origin.reserve(slot_room);
+  c.coords.assign(mesh.coords.begin(), mesh.coords.end());
+  c.input_nodes = static_cast<Index>(mesh.node_count());
+  c.node_tet.assign(mesh.node_count(), kNoIndex);
   c.input_tets = nt;
-  c.tet_nodes = tets.nodes;
-  c.tet_refs = tets.refs;
+  c.tet_nodes.assign(tets.nodes.begin(), tets.nodes.end());
+  c.tet_refs.assign(tets.refs.begin(), tets.refs.end());
   c.tet_adj.assign(4 * static_cast<std::size_t>(nt), kNoIndex);
   c.tet_face_tri.assign(4 * static_cast<std::size_t>(nt), kNoIndex);
   c.tet_alive.assign(nt, 1);
@@ -239,20 +251,46 @@ TetComplex TetComplex::from_mesh(const Mesh& mesh) {
     for (int k = 0; k < 4; ++k) c.node_tet[v[k]] = t;
   }
 
-  // Faces by sorted node triple; equal triples are neighbours.
+  // Faces by sorted node triple; equal triples are neighbours. Ordered by
+  // (key, code): bucketed by the smallest node first (counting sort), then
+  // each small bucket sorted, which is much cheaper than one sort of all
+  // 4 #tets faces.
   struct Slot {
     Key3 key;
     Index code;  // 4 * tet + face
-    bool operator<(const Slot& o) const { return key != o.key ? key < o.key : code < o.code; }
-  };
-  std::vector<Slot> slots;
-  slots.reserve(4 * static_cast<std::size_t>(nt));
-  for (Index t = 0; t < nt; ++t)
-    for (int k = 0; k < 4; ++k) {
-      const auto f = c.face_nodes(t, k);
-      slots.push_back({sorted3(f[0], f[1], f[2]), 4 * t + k});
+    bool operator<(const Slot& o) const {
+      if (key[0] != o.key[0]) return key[0] < o.key[0];
+      if (key[1] != o.key[1]) return key[1] < o.key[1];
+      if (key[2] != o.key[2]) return key[2] < o.key[2];
+      return code < o.code;
     }
-  std::sort(slots.begin(), slots.end());
+  };
+  const std::size_t n_nodes = mesh.node_count();
+  std::vector<std::size_t> bucket(n_nodes + 1, 0);
+  for (Index t = 0; t < nt; ++t) {
+    const Index* v = c.tet(t);
+    // Face k is opposite node k: its smallest node is the smallest of the others.
+    for (int k = 0; k < 4; ++k) {
+      Index lo = kNoIndex;
+      for (int j = 0; j < 4; ++j)
+        if (j != k && (lo == kNoIndex || v[j] < lo)) lo = v[j];
+      ++bucket[static_cast<std::size_t>(lo) + 1];
+    }
+  }
+  for (std::size_t n = 0; n < n_nodes; ++n) bucket[n + 1] += bucket[n];
+  std::vector<Slot> slots(4 * static_cast<std::size_t>(nt));
+  {
+    std::vector<std::size_t> fill(bucket.begin(), bucket.end() - 1);
+    for (Index t = 0; t < nt; ++t)
+      for (int k = 0; k < 4; ++k) {
+        const auto f = c.face_nodes(t, k);
+        const Key3 key = sorted3(f[0], f[1], f[2]);
+        slots[fill[static_cast<std::size_t>(key[0])]++] = {key, 4 * t + k};
+      }
+  }
+  for (std::size_t n = 0; n < n_nodes; ++n)
+    std::sort(slots.begin() + static_cast<std::ptrdiff_t>(bucket[n]),
+              slots.begin() + static_cast<std::ptrdiff_t>(bucket[n + 1]));
   for (std::size_t i = 0; i < slots.size();) {
     std::size_t j = i + 1;
     while (j < slots.size() && slots[j].key == slots[i].key) ++j;

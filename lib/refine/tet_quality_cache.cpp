@@ -1,5 +1,8 @@
 #include "refine/tet_quality_cache.h"
 
+#include <algorithm>
+#include <utility>
+
 namespace pam::refine {
 
 namespace {
@@ -12,13 +15,14 @@ TetFigures measure(const TetComplex& c, Index t) {
 }  // namespace
 
 TetQualityCache::TetQualityCache(const TetComplex& c) : c_(c), input_tets_(c.input_tets) {
-  const Index n = c.tet_slots();
-  q_.resize(static_cast<std::size_t>(n));
-  known_.resize(static_cast<std::size_t>(n));
-  for (Index t = 0; t < n; ++t) {
-    if (!c.alive(t)) continue;
-    q_[t] = measure(c, t);
-    known_[t] = 1;
+  const std::size_t n = static_cast<std::size_t>(c.tet_slots());
+  // Room for the tets refinement adds, without a copy of the whole array.
+  q_.reserve(n + n / 8 + 1024);
+  known_.reserve(n + n / 8 + 1024);
+  for (Index t = 0; t < c.tet_slots(); ++t) {
+    const bool live = c.alive(t);
+    q_.push_back(live ? measure(c, t) : TetFigures{});
+    known_.push_back(live ? 1 : 0);
   }
 }
 
@@ -47,16 +51,60 @@ const TetFigures& TetQualityCache::input(Index t) const {
   return it != input_before_move_.end() ? it->second : q_[t];
 }
 
-void TetBlockQuality::add(const TetFigures& q, Ref ref) {
-  known = true;
-  if (q.validity == Validity::Inverted) ++inverted;
-  if (q.validity == Validity::Degenerate) ++degenerate;
-  radius_edge.push_back(q.radius_edge);
-  min_dihedral.push_back(q.min_dihedral);
-  max_dihedral.push_back(q.max_dihedral);
-  mean_ratio.push_back(q.mean_ratio);
-  scaled_jacobian.push_back(q.scaled_jacobian);
-  volume_by_ref[ref] += q.volume;
+TetBlockQualityBuilder::TetBlockQualityBuilder(std::size_t count) {
+  for (std::vector<double>& c : columns_) c.reserve(count);
+}
+
+void TetBlockQualityBuilder::add(const TetFigures& q, Ref ref) {
+  ++out_.count;
+  if (q.validity == Validity::Inverted) ++out_.inverted;
+  if (q.validity == Validity::Degenerate) ++out_.degenerate;
+  columns_[0].push_back(q.radius_edge);
+  columns_[1].push_back(q.min_dihedral);
+  columns_[2].push_back(q.max_dihedral);
+  columns_[3].push_back(q.mean_ratio);
+  columns_[4].push_back(q.scaled_jacobian);
+  out_.volume_by_ref[ref] += q.volume;
+}
+
+namespace {
+
+// stats() of lib/quality, the same numbers (min/max first found, the sum in
+// element order, the same nth_element on the same sequence for the median),
+// reordering the column in place instead of copying it.
+Stats summarise(std::vector<double>& v) {
+  Stats s;
+  s.count = v.size();
+  if (v.empty()) return s;
+  s.min = s.max = v[0];
+  double sum = 0;
+  for (double x : v) {
+    if (x < s.min) s.min = x;
+    if (x > s.max) s.max = x;
+    sum += x;
+  }
+  s.mean = sum / static_cast<double>(v.size());
+  const std::size_t mid = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid), v.end());
+  s.median = v[mid];
+  if (v.size() % 2 == 0) {
+    const double lower = *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid));
+    s.median = 0.5 * (lower + s.median);
+  }
+  return s;
+}
+
+}  // namespace
+
+TetBlockQuality TetBlockQualityBuilder::finish() {
+  Stats* targets[5] = {&out_.radius_edge, &out_.min_dihedral, &out_.max_dihedral, &out_.mean_ratio,
+                       &out_.scaled_jacobian};
+  for (int k = 0; k < 5; ++k) {
+    *targets[k] = summarise(columns_[k]);
+    columns_[k] = {};
+  }
+  out_.known = true;
+  return std::move(out_);
 }
 
 }  // namespace pam::refine

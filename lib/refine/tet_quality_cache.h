@@ -14,6 +14,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "quality/mesh_quality.h"
 #include "quality/simplex_metrics.h"
 #include "refine/tet_complex.h"
 
@@ -55,16 +56,27 @@ class TetQualityCache {
   Index input_tets_ = 0;
 };
 
-// Per-tet figures of a tet block laid out as lib/quality's mesh_quality()
-// gives them, and each ref's summed volume as the report sums it, so the
-// report need not measure the block again.
+// The report's figures of a tet block: what lib/quality's mesh_quality()
+// and stats() give for radius-edge, min/max dihedral, mean ratio and scaled
+// Jacobian, and each ref's volume summed in element order in long double,
+// so the report need not measure the block again.
 struct TetBlockQuality {
   bool known = false;
-  std::size_t inverted = 0, degenerate = 0;
-  std::vector<double> radius_edge, min_dihedral, max_dihedral, mean_ratio, scaled_jacobian;
+  std::size_t count = 0, inverted = 0, degenerate = 0;
+  Stats radius_edge, min_dihedral, max_dihedral, mean_ratio, scaled_jacobian;  // argmin/argmax unset
   std::map<Ref, long double> volume_by_ref;
+};
 
+// Collects a block's tets in element order, then summarises them.
+class TetBlockQualityBuilder {
+ public:
+  explicit TetBlockQualityBuilder(std::size_t count);
   void add(const TetFigures& q, Ref ref);
+  TetBlockQuality finish();
+
+ private:
+  TetBlockQuality out_;
+  std::vector<double> columns_[5];
 };
 
 }  // namespace pam::refine

@@ -68,6 +68,7 @@ int main(int argc, char** argv) {
     ro.swap = !no_swap;
     ro.insert = !no_insert;
     ro.sliver = !no_sliver;
+    ro.report_quality = !o.json.empty();
     if (o.output.empty()) {
       log.error("no output mesh; give -o OUT (run 'refine --help' for usage)");
       return pam::cli::kUsage;

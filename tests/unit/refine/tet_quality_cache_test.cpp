@@ -57,6 +57,7 @@ TEST(TetQualityCache, ReportFromKeptFiguresMatchesRemeasuredReport) {
   RefineOptions o;
   o.radius_edge = 1.5;
   o.min_dihedral = 15;
+  o.report_quality = true;
   RefineResult r = refine_tets(m, nullptr, o);
   ASSERT_TRUE(r.quality_before.known);
   ASSERT_GT(r.stats.perturbations, 0);
