@@ -37,9 +37,10 @@ struct Candidate {
 
 class Refiner {
  public:
-  Refiner(TetComplex& c, const TetComplex& original, TetQualityCache& quality, const MeshModel* model,
-          const RefineOptions& o, const QualityFloor* floor, RefineResult& out)
-      : c_(c), original_(original), quality_(quality), model_(model), o_(o), strict_(floor), floor_(floor), out_(out) {
+  // c must remember its input adjacency (lineage walks the input mesh).
+  Refiner(TetComplex& c, TetQualityCache& quality, const MeshModel* model, const RefineOptions& o,
+          const QualityFloor* floor, RefineResult& out)
+      : c_(c), quality_(quality), model_(model), o_(o), strict_(floor), floor_(floor), out_(out) {
     if (floor) {
       relaxed_ = floor->relaxed(o.sliver ? o.min_dihedral : 0);
       // New tets may exceed the bound (they are queued and refined again),
@@ -392,24 +393,26 @@ class Refiner {
     l.kind = kind;
     l.entity = entity;
     l.projected = projected && kind != InsertionKind::Interior;
-    const WalkResult w = walk_to(original_, hint, flat.data());
+    // In the input mesh: its tets and nodes are still in c_ as they were
+    // (input nodes move only in sliver removal, after refinement).
+    const WalkResult w = walk_input(c_, hint, flat.data());
     l.tet = w.tet != kNoIndex ? w.tet : w.blocked_tet != kNoIndex ? w.blocked_tet : hint;
-    const Index* v = original_.tet(l.tet);
-    l.tet_barycentric = tet_barycentric(original_.point(v[0]), original_.point(v[1]), original_.point(v[2]),
-                                        original_.point(v[3]), flat.data());
+    const Index* v = c_.tet(l.tet);
+    l.tet_barycentric = tet_barycentric(c_.point(v[0]), c_.point(v[1]), c_.point(v[2]),
+                                        c_.point(v[3]), flat.data());
     if (kind == InsertionKind::BoundaryFace) {
       // The input triangle of that tet nearest the point, when it has one.
       double best = INFINITY;
       for (int k = 0; k < 4; ++k) {
-        const Index tri = original_.face_triangle(l.tet, k);
-        if (tri == kNoIndex || original_.triangles[tri].input_index == kNoIndex) continue;
+        const Index tri = c_.face_triangle(l.tet, k);
+        if (tri == kNoIndex || c_.triangles[tri].input_index == kNoIndex) continue;
         const double off = std::abs(l.tet_barycentric[k]);
         if (off < best) {
           best = off;
-          const SurfaceTriangle& s = original_.triangles[tri];
+          const SurfaceTriangle& s = c_.triangles[tri];
           l.triangle = s.input_index;
-          l.triangle_barycentric = triangle_barycentric(original_.point(s.nodes[0]), original_.point(s.nodes[1]),
-                                                        original_.point(s.nodes[2]), flat.data());
+          l.triangle_barycentric = triangle_barycentric(c_.point(s.nodes[0]), c_.point(s.nodes[1]),
+                                                        c_.point(s.nodes[2]), flat.data());
         }
       }
     }
@@ -429,7 +432,6 @@ class Refiner {
   }
 
   TetComplex& c_;
-  const TetComplex& original_;
   TetQualityCache& quality_;
   const MeshModel* model_;
   const RefineOptions& o_;
@@ -470,7 +472,7 @@ RefineResult refine_tets(const Mesh& mesh, const MeshModel* model, const RefineO
   RefineResult out;
   RefineStats& st = out.stats;
   TetComplex c = TetComplex::from_mesh(mesh);
-  const TetComplex original = c;
+  c.remember_input_adjacency();
   TetQualityCache quality(c);
   out.floor = o.quality_floor ? QualityFloor::of(c, quality, o.radius_edge) : QualityFloor::none();
   const QualityFloor* floor = o.quality_floor ? &out.floor : nullptr;
@@ -494,7 +496,7 @@ RefineResult refine_tets(const Mesh& mesh, const MeshModel* model, const RefineO
   }
   st.bad_before = count_over(c, quality, o.radius_edge, o.size, &st.oversized_before);
   if (o.insert) {
-    Refiner r(c, original, quality, model, o, floor, out);
+    Refiner r(c, quality, model, o, floor, out);
     r.run();
   }
   const bool slivers_on = o.sliver && o.min_dihedral > 0;

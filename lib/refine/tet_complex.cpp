@@ -198,7 +198,14 @@ bool TetComplex::replace(std::span<const Index> old_tets, std::span<const NewTet
           const auto fk = face_nodes(l.across_old, k);
           const auto& v = new_tets[l.new_tet].nodes;
           const auto& s = kTetFaceSlots[l.side];
-          if (sorted3(fk[0], fk[1], fk[2]) == sorted3(v[s[0]], v[s[1]], v[s[2]])) back = first + l.new_tet;
+          if (sorted3(fk[0], fk[1], fk[2]) == sorted3(v[s[0]], v[s[1]], v[s[2]])) {
+            if (remember_input_adjacency_ && l.across_old < input_tets) {
+              const std::size_t at_old = 4 * static_cast<std::size_t>(l.across_old);
+              input_adjacency_.try_emplace(l.across_old, std::array<Index, 4>{tet_adj[at_old], tet_adj[at_old + 1],
+                                                                             tet_adj[at_old + 2], tet_adj[at_old + 3]});
+            }
+            back = first + l.new_tet;
+          }
         }
       }
     }

@@ -114,6 +114,18 @@ class TetComplex {
                std::span<const SurfaceTriangle> new_triangles, std::span<const Index> dead_triangles,
                std::vector<Index>* created = nullptr);
 
+  // The input's adjacency, for lineage without a copy of the complex. Once
+  // asked for, replace() saves an input tet's neighbours before it first
+  // changes them; input tets' nodes and constrained faces never change, and
+  // neither do input nodes until something moves them (sliver removal), so
+  // with input_neighbor the complex still holds the input mesh.
+  void remember_input_adjacency() { remember_input_adjacency_ = true; }
+  // Tet across face k of input tet t in the input (since remember_input_adjacency).
+  Index input_neighbor(Index t, int k) const {
+    const auto it = input_adjacency_.find(t);
+    return it != input_adjacency_.end() ? it->second[k] : neighbor(t, k);
+  }
+
   Index add_edge(const ConstrainedEdge& e);
   void kill_edge(Index e);
 
@@ -134,6 +146,8 @@ class TetComplex {
 
  private:
   Index live_tets_ = 0;
+  bool remember_input_adjacency_ = false;
+  std::unordered_map<Index, std::array<Index, 4>> input_adjacency_;  // lookups only, never iterated
 };
 
 // Local face k of a tet as slots, ordered so that (face..., k) is positive.

@@ -4,7 +4,10 @@
 
 namespace pam::refine {
 
-WalkResult walk_to(const TetComplex& c, Index start, const double* p, int max_steps) {
+namespace {
+
+template <class Neighbor>
+WalkResult walk(const TetComplex& c, Index start, const double* p, int max_steps, Neighbor neighbor) {
   WalkResult r;
   Index cur = start;
   r.path.push_back(cur);
@@ -22,7 +25,7 @@ WalkResult walk_to(const TetComplex& c, Index start, const double* p, int max_st
       r.tet = cur;
       return r;
     }
-    const Index n = c.neighbor(cur, exit_face);
+    const Index n = neighbor(cur, exit_face);
     if (n == kNoIndex || c.face_constrained(cur, exit_face)) {
       r.blocked_tet = cur;
       r.blocked_face = exit_face;
@@ -32,6 +35,16 @@ WalkResult walk_to(const TetComplex& c, Index start, const double* p, int max_st
     r.path.push_back(cur);
   }
   return r;
+}
+
+}  // namespace
+
+WalkResult walk_to(const TetComplex& c, Index start, const double* p, int max_steps) {
+  return walk(c, start, p, max_steps, [&c](Index t, int k) { return c.neighbor(t, k); });
+}
+
+WalkResult walk_input(const TetComplex& c, Index start, const double* p, int max_steps) {
+  return walk(c, start, p, max_steps, [&c](Index t, int k) { return c.input_neighbor(t, k); });
 }
 
 }  // namespace pam::refine

@@ -25,5 +25,9 @@ struct WalkResult {
 // non-Delaunay mesh. Gives up (tet and blocked_tet both kNoIndex) after
 // max_steps.
 WalkResult walk_to(const TetComplex& c, Index start, const double* p, int max_steps = 100000);
+// The same walk through the input mesh the complex started from
+// (TetComplex::remember_input_adjacency): start must be an input tet, and no
+// input node may have moved.
+WalkResult walk_input(const TetComplex& c, Index start, const double* p, int max_steps = 100000);
 
 }  // namespace pam::refine
