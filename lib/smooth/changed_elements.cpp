@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <memory>
 
 namespace pam::smooth {
 namespace {
@@ -39,22 +40,30 @@ class TuplesByLowestNode {
       if (low != kNoIndex) ++offsets_[static_cast<std::size_t>(low) + 1];
     }
     for (std::size_t n = 0; n < node_count; ++n) offsets_[n + 1] += offsets_[n];
-    tuples_.resize(offsets_.back() * static_cast<std::size_t>(stride_));
+    // Default-initialised: the fill below writes every slot.
+    tuples_.reset(new Index[offsets_.back() * static_cast<std::size_t>(stride_)]);
     std::vector<std::size_t> fill(offsets_.begin(), offsets_.end() - 1);
     for (std::size_t e = 0; e < block.size(); ++e) {
       const Index* v = block.element(e);
       const Index low = lowest(v);
       if (low == kNoIndex) continue;
       const NodeTuple t = sorted_tuple(v, stride_);
-      std::copy_n(t.begin(), stride_, tuples_.begin() + fill[static_cast<std::size_t>(low)]++ * stride_);
+      std::copy_n(t.begin(), stride_, tuples_.get() + fill[static_cast<std::size_t>(low)]++ * stride_);
     }
+  }
+
+  // Starts fetching the tuples of node `low`, a lookup soon to come
+  // (kNoIndex: none).
+  void prefetch(Index low) const {
+    if (low == kNoIndex) return;
+    __builtin_prefetch(tuples_.get() + offsets_[static_cast<std::size_t>(low)] * stride_);
   }
 
   // `t` is sorted and its nodes are in [0, node_count).
   bool contains(const NodeTuple& t) const {
     const std::size_t low = static_cast<std::size_t>(t[0]);
     for (std::size_t i = offsets_[low]; i < offsets_[low + 1]; ++i) {
-      const Index* u = tuples_.data() + i * stride_;
+      const Index* u = tuples_.get() + i * stride_;
       int k = 1;  // u[0] == t[0]: both are in the bucket of that node
       while (k < stride_ && u[k] == t[k]) ++k;
       if (k == stride_) return true;
@@ -65,7 +74,7 @@ class TuplesByLowestNode {
  private:
   int stride_;
   std::vector<std::size_t> offsets_;
-  std::vector<Index> tuples_;
+  std::unique_ptr<Index[]> tuples_;
 };
 
 }  // namespace
@@ -92,7 +101,20 @@ std::vector<std::uint8_t> changed_cells(const Mesh& mesh, const Mesh& reference)
     }
     // Kept nodes are below `shared`, so every tuple looked up is in range.
     const TuplesByLowestNode old_tuples(old_block, shared);
+    // Lookups land in random buckets: each is prefetched a few elements
+    // ahead (only where all its nodes are kept, the only lookups made).
+    constexpr std::size_t kAhead = 8;
+    auto lookup_node = [&](std::size_t e) {
+      const Index* nodes = block.element(e);
+      Index low = nodes[0];
+      for (int k = 0; k < stride; ++k) {
+        if (!node_kept[static_cast<std::size_t>(nodes[k])]) return kNoIndex;
+        low = std::min(low, nodes[k]);
+      }
+      return low;
+    };
     for (std::size_t e = 0; e < block.size(); ++e) {
+      if (e + kAhead < block.size()) old_tuples.prefetch(lookup_node(e + kAhead));
       const Index* nodes = block.element(e);
       bool kept = true;
       for (int k = 0; k < stride && kept; ++k) kept = node_kept[static_cast<std::size_t>(nodes[k])] != 0;

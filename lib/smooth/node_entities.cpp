@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "core/error.h"
@@ -65,15 +66,17 @@ std::vector<std::uint8_t> boundary_nodes(const Mesh& mesh) {
   std::vector<Index> offsets(node_count + 1, 0);
   for_each_side([&](Index low, const SideUse&) { ++offsets[static_cast<std::size_t>(low) + 1]; });
   for (std::size_t n = 0; n < node_count; ++n) offsets[n + 1] += offsets[n];
-  std::vector<SideUse> uses(static_cast<std::size_t>(offsets.back()));
+  // Default-initialised: every slot is written by the fill below, and
+  // zeroing tens of megabytes first would cost as much as the fill.
+  const std::unique_ptr<SideUse[]> uses(new SideUse[static_cast<std::size_t>(offsets.back())]);
   {
     std::vector<Index> fill(offsets.begin(), offsets.end() - 1);
     for_each_side([&](Index low, const SideUse& u) { uses[static_cast<std::size_t>(fill[low]++)] = u; });
   }
 
   for (std::size_t low = 0; low < node_count; ++low) {
-    SideUse* const begin = uses.data() + offsets[low];
-    SideUse* const end = uses.data() + offsets[low + 1];
+    SideUse* const begin = uses.get() + offsets[low];
+    SideUse* const end = uses.get() + offsets[low + 1];
     std::sort(begin, end, [](const SideUse& a, const SideUse& b) {
       if (a.rest[0] != b.rest[0]) return a.rest[0] < b.rest[0];
       if (a.rest[1] != b.rest[1]) return a.rest[1] < b.rest[1];

@@ -92,5 +92,25 @@ TEST(SmoothNodeEntities, InterfaceBetweenVolumesIsPinnedWithoutTriangles) {
   EXPECT_EQ(n.pinned_boundary, 98u - 16u);
 }
 
+TEST(SmoothNodeEntities, InterfaceBetweenTetVolumesIsPinnedLikeTheHexOne) {
+  // The same split as above in Kuhn tets: the interface and the boundary
+  // are made of triangle sides, met under their lowest node.
+  const DesignModel design = unit_square_model();
+  const MeshModel model(design);
+  Mesh m = testing::cube_grid(4, ElementType::Tetrahedron);
+  ElementBlock& tets = m.block(ElementType::Tetrahedron);
+  for (std::size_t e = 0; e < tets.size(); ++e) {
+    double z = 0;
+    for (int k = 0; k < 4; ++k) z += 0.25 * m.point(tets.element(e)[k])[2];
+    if (z >= 0.5) tets.refs[e] = 2;
+  }
+  const NodeEntities n = node_entities(m, node_classification(m), model);
+  EXPECT_EQ(n.entities[grid_node(4, 2, 2, 2)].dim, -1);
+  EXPECT_EQ(n.entities[grid_node(4, 2, 2, 1)].dim, 3);
+  EXPECT_EQ(n.entities[grid_node(4, 2, 2, 3)].dim, 3);
+  EXPECT_EQ(n.pinned_conflicts, 25u);
+  EXPECT_EQ(n.pinned_boundary, 98u - 16u);
+}
+
 }  // namespace
 }  // namespace pam::smooth
