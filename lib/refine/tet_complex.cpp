@@ -1,6 +1,8 @@
 #include "refine/tet_complex.h"
 
 #include <algorithm>
+#include <memory>
+#include <span>
 #include <string>
 
 #include "core/error.h"
@@ -285,7 +287,10 @@ TetComplex TetComplex::from_mesh(const Mesh& mesh) {
     }
   }
   for (std::size_t n = 0; n < n_nodes; ++n) bucket[n + 1] += bucket[n];
-  std::vector<Slot> slots(4 * static_cast<std::size_t>(nt));
+  // Every entry is written below: no zero fill of the 4 #tets slots first.
+  const std::size_t n_slots = 4 * static_cast<std::size_t>(nt);
+  const std::unique_ptr<Slot[]> slot_array(new Slot[n_slots]);
+  const std::span<Slot> slots(slot_array.get(), n_slots);
   {
     std::vector<std::size_t> fill(bucket.begin(), bucket.end() - 1);
     for (Index t = 0; t < nt; ++t)
@@ -316,13 +321,18 @@ TetComplex TetComplex::from_mesh(const Mesh& mesh) {
   for (std::size_t e = 0; e < tris.size(); ++e) {
     const Index* v = tris.element(e);
     const Key3 key = sorted3(v[0], v[1], v[2]);
-    auto it = std::lower_bound(slots.begin(), slots.end(), Slot{key, -1});
-    if (it == slots.end() || it->key != key)
+    if (key[0] < 0 || static_cast<std::size_t>(key[2]) >= n_nodes)
+      throw_bad_input("cannot refine", "", 0, "triangle " + std::to_string(e) + " is not a face of any tetrahedron");
+    // Within the bucket of its smallest node.
+    const auto bucket_end = slots.begin() + static_cast<std::ptrdiff_t>(bucket[static_cast<std::size_t>(key[0]) + 1]);
+    auto it = std::lower_bound(slots.begin() + static_cast<std::ptrdiff_t>(bucket[static_cast<std::size_t>(key[0])]),
+                               bucket_end, Slot{key, -1});
+    if (it == bucket_end || it->key != key)
       throw_bad_input("cannot refine", "", 0,
                       "triangle " + std::to_string(e) + " is not a face of any tetrahedron");
     const Index id = static_cast<Index>(c.triangles.size());
     c.triangles.push_back({{v[0], v[1], v[2]}, tris.refs[e], true, true, static_cast<Index>(e)});
-    for (; it != slots.end() && it->key == key; ++it) {
+    for (; it != bucket_end && it->key == key; ++it) {
       if (c.tet_face_tri[it->code] != kNoIndex)
         throw_bad_input("cannot refine", "", 0, "triangle " + std::to_string(e) + " repeats another triangle");
       c.tet_face_tri[it->code] = id;

@@ -64,7 +64,12 @@ void TetBlockQualityBuilder::add(const TetFigures& q, Ref ref) {
   columns_[2].push_back(q.max_dihedral);
   columns_[3].push_back(q.mean_ratio);
   columns_[4].push_back(q.scaled_jacobian);
-  out_.volume_by_ref[ref] += q.volume;
+  // Runs of one ref are the rule: look the ref up only when it changes.
+  if (!last_volume_ || ref != last_ref_) {
+    last_volume_ = &out_.volume_by_ref[ref];
+    last_ref_ = ref;
+  }
+  *last_volume_ += q.volume;
 }
 
 namespace {

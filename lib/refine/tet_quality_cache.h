@@ -77,6 +77,8 @@ class TetBlockQualityBuilder {
  private:
   TetBlockQuality out_;
   std::vector<double> columns_[5];
+  Ref last_ref_ = 0;
+  long double* last_volume_ = nullptr;  // out_.volume_by_ref[last_ref_] (map nodes do not move)
 };
 
 }  // namespace pam::refine
