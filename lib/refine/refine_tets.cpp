@@ -530,15 +530,12 @@ RefineResult refine_tets(const Mesh& mesh, const MeshModel* model, const RefineO
     // The report's figures, in the blocks' element order: input tets as they
     // were, output tets as they are now (survivors first, then new ones).
     const std::vector<Ref>& input_refs = mesh.block(ElementType::Tetrahedron).refs;
-    {
-      TetBlockQualityBuilder before(static_cast<std::size_t>(c.input_tets));
-      for (Index t = 0; t < c.input_tets; ++t) before.add(quality.input(t), input_refs[t]);
-      out.quality_before = before.finish();
-    }
-    TetBlockQualityBuilder after(static_cast<std::size_t>(c.live_tet_count()));
+    TetBlockQualityBuilder block(static_cast<std::size_t>(std::max(c.input_tets, c.live_tet_count())));
+    for (Index t = 0; t < c.input_tets; ++t) block.add(quality.input(t), input_refs[t]);
+    out.quality_before = block.finish();
     for (Index t = 0; t < c.tet_slots(); ++t)
-      if (c.alive(t)) after.add(quality.at(t), c.tet_refs[t]);
-    out.quality_after = after.finish();
+      if (c.alive(t)) block.add(quality.at(t), c.tet_refs[t]);
+    out.quality_after = block.finish();
   }
   return out;
 }

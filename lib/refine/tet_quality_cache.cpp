@@ -51,7 +51,9 @@ const TetFigures& TetQualityCache::input(Index t) const {
   return it != input_before_move_.end() ? it->second : q_[t];
 }
 
-TetBlockQualityBuilder::TetBlockQualityBuilder(std::size_t count) {
+TetBlockQualityBuilder::TetBlockQualityBuilder(std::size_t count) { reserve(count); }
+
+void TetBlockQualityBuilder::reserve(std::size_t count) {
   for (std::vector<double>& c : columns_) c.reserve(count);
 }
 
@@ -106,10 +108,13 @@ TetBlockQuality TetBlockQualityBuilder::finish() {
                        &out_.scaled_jacobian};
   for (int k = 0; k < 5; ++k) {
     *targets[k] = summarise(columns_[k]);
-    columns_[k] = {};
+    columns_[k].clear();  // the memory serves the next block
   }
   out_.known = true;
-  return std::move(out_);
+  TetBlockQuality done = std::move(out_);
+  out_ = TetBlockQuality{};
+  last_volume_ = nullptr;
+  return done;
 }
 
 }  // namespace pam::refine

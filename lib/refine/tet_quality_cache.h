@@ -67,10 +67,12 @@ struct TetBlockQuality {
   std::map<Ref, long double> volume_by_ref;
 };
 
-// Collects a block's tets in element order, then summarises them.
+// Collects a block's tets in element order, then summarises them; after
+// finish() it starts over for another block, reusing its memory.
 class TetBlockQualityBuilder {
  public:
   explicit TetBlockQualityBuilder(std::size_t count);
+  void reserve(std::size_t count);
   void add(const TetFigures& q, Ref ref);
   TetBlockQuality finish();
 
