@@ -43,6 +43,16 @@ struct FaceTree {
 
 Point to_point(const Vec3& p) { return {p[0], p[1], p[2]}; }
 
+// The projection of p that landed at `point` on `piece` of entity `on`.
+Projection landed(EntityKey on, const Vec3& point, Index piece, const Vec3& p) {
+  Projection r;
+  r.on = on;
+  r.point = point;
+  r.piece = piece;
+  r.distance = distance(point, p);
+  return r;
+}
+
 Projection not_within_bound(Projection r) {
   r.distance = INFINITY;
   r.piece = kNoIndex;
@@ -97,28 +107,15 @@ Projection project_on_edge(const DesignModel::Impl& impl, int edge, const Vec3& 
     // CGAL builds the tree on the first query.
     slot->tree.insert(slot->segments.begin(), slot->segments.end());
   }
-  Projection r;
-  r.on = {1, edge};
-  if (slot->segments.empty()) {
-    r.point = impl.point(impl.edge_polyline.at(edge).front());
-    r.piece = kNoIndex;
-  } else {
-    if (start_piece != kNoIndex) {
-      const WalkResult w = walk_to_closest_on_polyline(impl.mesh, impl.edge_polyline.at(edge), start_piece, p);
-      if (w.found) {
-        r.point = w.point;
-        r.piece = w.piece;
-        r.distance = distance(r.point, p);
-        return r;
-      }
-    }
-    const auto [q, it] = closest_in(slot->tree, slot->segments, p, bound, start_piece);
-    if (it == slot->segments.cend()) return not_within_bound(r);
-    r.point = to_vec(q);
-    r.piece = static_cast<Index>(it - slot->segments.cbegin());
+  const EntityKey on{1, edge};
+  if (slot->segments.empty()) return landed(on, impl.point(impl.edge_polyline.at(edge).front()), kNoIndex, p);
+  if (start_piece != kNoIndex) {
+    const WalkResult w = walk_to_closest_on_polyline(impl.mesh, impl.edge_polyline.at(edge), start_piece, p);
+    if (w.found) return landed(on, w.point, w.piece, p);
   }
-  r.distance = distance(r.point, p);
-  return r;
+  const auto [q, it] = closest_in(slot->tree, slot->segments, p, bound, start_piece);
+  if (it == slot->segments.cend()) return not_within_bound(landed(on, p, kNoIndex, p));
+  return landed(on, to_vec(q), static_cast<Index>(it - slot->segments.cbegin()), p);
 }
 
 Projection project_on_face(const DesignModel::Impl& impl, int face, const Vec3& p, double bound, Index start_piece) {
@@ -129,25 +126,16 @@ Projection project_on_face(const DesignModel::Impl& impl, int face, const Vec3& 
       slot->triangles.emplace_back(to_point(impl.point(t[0])), to_point(impl.point(t[1])), to_point(impl.point(t[2])));
     slot->tree.insert(slot->triangles.begin(), slot->triangles.end());
   }
-  Projection r;
-  r.on = {2, face};
+  const EntityKey on{2, face};
   if (start_piece != kNoIndex) {
     const auto& triangles = impl.face_triangles.at(face);
     if (slot->neighbours.size() != triangles.size()) slot->neighbours = triangle_neighbours(triangles);
     const WalkResult w = walk_to_closest_on_triangles(impl.mesh, triangles, slot->neighbours, start_piece, p);
-    if (w.found) {
-      r.point = w.point;
-      r.piece = w.piece;
-      r.distance = distance(r.point, p);
-      return r;
-    }
+    if (w.found) return landed(on, w.point, w.piece, p);
   }
   const auto [q, it] = closest_in(slot->tree, slot->triangles, p, bound, start_piece);
-  if (it == slot->triangles.cend()) return not_within_bound(r);
-  r.point = to_vec(q);
-  r.piece = static_cast<Index>(it - slot->triangles.cbegin());
-  r.distance = distance(r.point, p);
-  return r;
+  if (it == slot->triangles.cend()) return not_within_bound(landed(on, p, kNoIndex, p));
+  return landed(on, to_vec(q), static_cast<Index>(it - slot->triangles.cbegin()), p);
 }
 
 }  // namespace pam
