@@ -138,10 +138,10 @@ void check_conformity(const Mesh& mesh, const ElementSet& top, const Faces& face
     for (Index f = 0; f < faces.size(); ++f) {
       if (!faces.is_boundary(f) || faces.node_count(f) != 4) continue;
       const Index* q = faces.nodes(f);
-      for (int skip = 0; skip < 4; ++skip) {
+      for (int left_out = 0; left_out < 4; ++left_out) {
         Index corner[3];
         for (int j = 0, c = 0; j < 4; ++j)
-          if (j != skip) corner[c++] = q[j];
+          if (j != left_out) corner[c++] = q[j];
         if (std::binary_search(boundary_triangles.begin(), boundary_triangles.end(), sorted_key(corner, 3))) {
           report.nonconforming_faces.add(face_nodes(faces, f));
           break;

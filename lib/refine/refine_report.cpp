@@ -5,6 +5,8 @@
 #include "quality/mesh_quality.h"
 #include "quality/simplex_metrics.h"
 
+#include "refine/lineage_json.h"
+
 namespace pam::refine {
 
 namespace {
@@ -143,30 +145,7 @@ Json refine_report(const RefineReportInput& in) {
 }
 
 Json lineage_json(const RefineResult& r, Index input_nodes) {
-  Json j;
-  j["schema"] = "pam.refine-lineage/1";
-  j["input_nodes"] = input_nodes;
-  Json nodes = Json::array();
-  for (const NodeLineage& l : r.lineage) {
-    Json n;
-    n["node"] = l.node;
-    n["kind"] = insertion_kind_name(l.kind);
-    n["entity"] = l.entity;
-    n["tet"] = l.tet;
-    n["tet_barycentric"] = l.tet_barycentric;
-    if (l.kind == InsertionKind::BoundaryFace) {
-      n["triangle"] = l.triangle;
-      n["triangle_barycentric"] = l.triangle_barycentric;
-    }
-    if (l.kind == InsertionKind::BoundaryEdge) {
-      n["edge"] = l.edge;
-      n["edge_parameter"] = l.edge_parameter;
-    }
-    n["projected"] = l.projected;
-    nodes.push_back(n);
-  }
-  j["nodes"] = nodes;
-  return j;
+  return lineage_json(r.lineage, input_nodes, LineageCells::Tets);
 }
 
 }  // namespace pam::refine

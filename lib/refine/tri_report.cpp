@@ -4,6 +4,8 @@
 
 #include "quality/mesh_quality.h"
 
+#include "refine/lineage_json.h"
+
 namespace pam::refine {
 
 namespace {
@@ -78,26 +80,7 @@ Json triangle_refine_report(const TriangleReportInput& in) {
 }
 
 Json triangle_lineage_json(const TriangleRefineResult& r, Index input_nodes) {
-  Json j;
-  j["schema"] = "pam.refine-lineage/1";
-  j["input_nodes"] = input_nodes;
-  Json nodes = Json::array();
-  for (const NodeLineage& l : r.lineage) {
-    Json n;
-    n["node"] = l.node;
-    n["kind"] = insertion_kind_name(l.kind);
-    n["entity"] = l.entity;
-    n["triangle"] = l.triangle;
-    n["triangle_barycentric"] = l.triangle_barycentric;
-    if (l.kind == InsertionKind::BoundaryEdge) {
-      n["edge"] = l.edge;
-      n["edge_parameter"] = l.edge_parameter;
-    }
-    n["projected"] = l.projected;
-    nodes.push_back(n);
-  }
-  j["nodes"] = nodes;
-  return j;
+  return lineage_json(r.lineage, input_nodes, LineageCells::Triangles);
 }
 
 }  // namespace pam::refine
