@@ -31,7 +31,7 @@ class VtkValues {
       : c_(c), binary_(binary), type_(type), keyword_line_(keyword_line), what_(what) {
     if (binary) {
       check_count_fits(count, type.bytes, c.remaining_bytes(), c.path(), keyword_line, what + " value");
-      data_ = c.take_bytes(static_cast<std::size_t>(count) * type.bytes, what + " data");
+      data_ = c.take_bytes(static_cast<std::size_t>(count) * type.bytes, (what + " data").c_str());
     } else {
       // Each ASCII value is at least one character and one separator.
       check_count_fits(count, 2, c.remaining_bytes() + 1, c.path(), keyword_line, what + " value");

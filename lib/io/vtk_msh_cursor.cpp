@@ -21,17 +21,24 @@ std::string printable_token(std::string_view t) {
 
 MixedCursor::MixedCursor(std::string_view bytes, std::string path) : bytes_(bytes), path_(std::move(path)) {}
 
-void MixedCursor::fail(const std::string& why) const { throw_bad_input("cannot read mesh", path_, line_, why); }
+void MixedCursor::sync_lines() const {
+  if (counted_ < pos_) line_ += std::count(bytes_.data() + counted_, bytes_.data() + pos_, '\n');
+  counted_ = std::max(counted_, pos_);
+}
+
+void MixedCursor::fail(const std::string& why) const { throw_bad_input("cannot read mesh", path_, line(), why); }
 
 void MixedCursor::fail_at_line(std::int64_t line, const std::string& why) const {
   throw_bad_input("cannot read mesh", path_, line, why);
 }
 
 void MixedCursor::skip_space() {
+  sync_lines();
   while (pos_ < bytes_.size() && is_space(bytes_[pos_])) {
     if (bytes_[pos_] == '\n') ++line_;
     ++pos_;
   }
+  counted_ = pos_;
 }
 
 bool MixedCursor::at_end() {
@@ -54,6 +61,7 @@ std::string_view MixedCursor::next_token() {
 }
 
 std::string_view MixedCursor::rest_of_line() {
+  sync_lines();
   std::size_t start = pos_;
   while (pos_ < bytes_.size() && bytes_[pos_] != '\n') ++pos_;
   std::string_view s = bytes_.substr(start, pos_ - start);
@@ -61,6 +69,7 @@ std::string_view MixedCursor::rest_of_line() {
     ++pos_;
     ++line_;
   }
+  counted_ = pos_;
   if (!s.empty() && s.back() == '\r') s.remove_suffix(1);
   return s;
 }
@@ -110,29 +119,30 @@ double MixedCursor::next_finite(const char* what_is_expected) {
   return v;
 }
 
-const char* MixedCursor::take_bytes(std::size_t n, const std::string& what_is_read) {
+const char* MixedCursor::take_bytes(std::size_t n, const char* what_is_read) {
   if (n > remaining_bytes())
-    fail("truncated " + what_is_read + ": needs " + std::to_string(n) + " bytes at byte offset " +
+    fail(std::string("truncated ") + what_is_read + ": needs " + std::to_string(n) + " bytes at byte offset " +
          std::to_string(pos_) + ", only " + std::to_string(remaining_bytes()) + " left");
   const char* p = bytes_.data() + pos_;
-  line_ += std::count(p, p + n, '\n');
   pos_ += n;
   return p;
 }
 
 void MixedCursor::skip_line_ending() {
+  sync_lines();
   if (pos_ < bytes_.size() && bytes_[pos_] == '\r') ++pos_;
   if (pos_ < bytes_.size() && bytes_[pos_] == '\n') {
     ++pos_;
     ++line_;
   }
+  counted_ = pos_;
 }
 
 void MixedCursor::skip_to(std::size_t offset) {
   if (offset <= pos_) return;
   offset = std::min(offset, bytes_.size());
-  line_ += std::count(bytes_.data() + pos_, bytes_.data() + offset, '\n');
   pos_ = offset;
+  sync_lines();
 }
 
 }  // namespace pam

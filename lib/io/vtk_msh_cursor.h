@@ -3,8 +3,9 @@
 // BINARY (text keywords, big-endian arrays) and MSH binary (text section
 // names, native-order arrays) do. TextScanner cannot switch to raw bytes, so
 // the VTK and MSH readers share this one. It tracks the line number through
-// binary blocks too (counting their newline bytes), so an error after a block
-// still names the line a text editor shows. Every failure throws
+// binary blocks too (counting their newline bytes when a line number is next
+// needed), so an error after a block still names the line a text editor
+// shows. Every failure throws
 // pam::Error(BadInput) naming the file and line.
 
 #include <cstdint>
@@ -30,15 +31,20 @@ class MixedCursor {
   // Any double, NaN and Inf included (data arrays may hold them).
   double next_number(const char* what_is_expected);
 
-  // The next `n` raw bytes; throws "truncated" when fewer remain.
-  const char* take_bytes(std::size_t n, const std::string& what_is_read);
+  // The next `n` raw bytes; throws "truncated" when fewer remain. A C string
+  // for the name: binary MSH reads every value through here, and building a
+  // std::string per value was a quarter of loading a binary model.
+  const char* take_bytes(std::size_t n, const char* what_is_read);
   // Consumes one line ending ("\n" or "\r\n") if the cursor is at one: a
   // binary block starts right after the newline that ends its keyword line.
   void skip_line_ending();
 
   std::size_t offset() const { return pos_; }
   std::size_t remaining_bytes() const { return bytes_.size() - pos_; }
-  std::int64_t line() const { return line_; }
+  std::int64_t line() const {
+    sync_lines();
+    return line_;
+  }
   const std::string& path() const { return path_; }
   std::string_view bytes() const { return bytes_; }
   // Moves to `offset` (forward only), counting the lines skipped.
@@ -49,10 +55,16 @@ class MixedCursor {
 
  private:
   void skip_space();
+  // Counts the newlines of the binary bytes taken since the last count.
+  void sync_lines() const;
   std::string_view bytes_;
   std::string path_;
   std::size_t pos_ = 0;
-  std::int64_t line_ = 1;
+  // line_ is the line at byte counted_; take_bytes leaves the newlines of a
+  // binary block uncounted until a line number is needed or text resumes
+  // (counting them value by value was most of reading a binary MSH file).
+  mutable std::int64_t line_ = 1;
+  mutable std::size_t counted_ = 0;
 };
 
 // A token shown in an error message: at most 40 printable characters.
