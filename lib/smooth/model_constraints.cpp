@@ -45,7 +45,14 @@ Projection ModelConstraints::project_node(Index node, const Vec3& p) const {
 Vec3 ModelConstraints::project(Index node, const Vec3& p) const { return project_node(node, p).point; }
 
 Vec3 ModelConstraints::direction(Index node, const Vec3& p) const {
-  const Projection hit = project_node(node, p);
+  // The kernels ask for the direction at a position they got from project():
+  // where p is the last foot itself, its piece is the answer, and projecting
+  // p again (a third of a Newton step's cost on a boundary node) would only
+  // find it once more.
+  const std::size_t n = static_cast<std::size_t>(node);
+  const bool at_foot = has_foot_[n] && feet_[n].piece != kNoIndex && feet_[n].point[0] == p[0] &&
+                       feet_[n].point[1] == p[1] && feet_[n].point[2] == p[2];
+  const Projection hit = at_foot ? feet_[n] : project_node(node, p);
   const DesignModel& design = model_->design();
   const Mesh& geometry = design.mesh();
   if (hit.piece == kNoIndex) return {0, 0, 0};

@@ -6,6 +6,41 @@
 #include "smooth/node_patch.h"
 
 namespace pam::smooth {
+namespace {
+
+// Solves a x = b for the symmetric n x n (n <= 3) matrix a by Cholesky;
+// false when a is not positive definite (to a relative tolerance).
+bool solve_positive_definite(int n, double a[3][3], const double b[3], double x[3]) {
+  double l[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  double scale = 0;
+  for (int i = 0; i < n; ++i) scale = std::max(scale, std::abs(a[i][i]));
+  if (!(scale > 0) || !std::isfinite(scale)) return false;
+  for (int j = 0; j < n; ++j) {
+    double d = a[j][j];
+    for (int k = 0; k < j; ++k) d -= l[j][k] * l[j][k];
+    if (!(d > 1e-12 * scale)) return false;
+    l[j][j] = std::sqrt(d);
+    for (int i = j + 1; i < n; ++i) {
+      double v = a[i][j];
+      for (int k = 0; k < j; ++k) v -= l[i][k] * l[j][k];
+      l[i][j] = v / l[j][j];
+    }
+  }
+  double y[3];
+  for (int i = 0; i < n; ++i) {
+    double v = b[i];
+    for (int k = 0; k < i; ++k) v -= l[i][k] * y[k];
+    y[i] = v / l[i][i];
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    double v = y[i];
+    for (int k = i + 1; k < n; ++k) v -= l[k][i] * x[k];
+    x[i] = v / l[i][i];
+  }
+  return true;
+}
+
+}  // namespace
 
 DescentResult descend(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints, Index node,
                       const std::function<double()>& objective, const DescentOptions& options) {
@@ -70,6 +105,82 @@ DescentResult descend_with_gradient(Mesh& mesh, const SmoothingDomain& domain, c
         // accepted steps shrink, and restarting from first_step would spend
         // most evaluations on halving.
         trial_step = std::min(2 * s, options.first_step * length);
+        break;
+      }
+    }
+    if (!found) break;
+  }
+  place(mesh, node, start);
+  return best;
+}
+
+DescentResult descend_newton(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
+                             Index node, const std::function<double()>& objective,
+                             const std::function<bool(NodeDerivatives*)>& derivatives,
+                             const DescentOptions& options) {
+  const Vec3 start = to_vec3(mesh.point(node));
+  DescentResult best{start, objective(), false};
+  const double length = patch_length(mesh, domain, node);
+  if (!(length > 0) || !std::isfinite(best.value)) return best;
+
+  const double max_step = options.first_step * length;
+  double trial_step = max_step;  // the steepest-descent fallback's, as descend_with_gradient
+  for (int step = 0; step < options.max_steps; ++step) {
+    place(mesh, node, best.position);
+    const MoveBasis basis = move_basis(mesh, domain, constraints, node);
+    if (basis.size == 0) break;
+    NodeDerivatives at;
+    if (!derivatives(&at) || !std::isfinite(at.value)) break;
+    const int n = basis.size;
+    double g[3] = {0, 0, 0}, h[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    double gradient_norm2 = 0;
+    for (int i = 0; i < n; ++i) {
+      g[i] = dot(at.gradient, basis.axes[i]);
+      gradient_norm2 += g[i] * g[i];
+      Vec3 hv{0, 0, 0};
+      for (int r = 0; r < 3; ++r)
+        hv[r] = at.hessian[r][0] * basis.axes[i][0] + at.hessian[r][1] * basis.axes[i][1] +
+                at.hessian[r][2] * basis.axes[i][2];
+      for (int j = 0; j < n; ++j) h[j][i] = dot(basis.axes[j], hv);
+    }
+    const double gradient_norm = std::sqrt(gradient_norm2);
+    if (!(gradient_norm > 0) || !std::isfinite(gradient_norm)) break;
+
+    double minus_g[3] = {-g[0], -g[1], -g[2]}, p[3] = {0, 0, 0};
+    Vec3 direction{0, 0, 0};
+    double slope = 0;  // directional derivative along `direction`
+    const bool newton = solve_positive_definite(n, h, minus_g, p);
+    if (newton) {
+      for (int i = 0; i < n; ++i) {
+        direction = direction + p[i] * basis.axes[i];
+        slope += g[i] * p[i];
+      }
+      // The decrement -slope is twice the decrease the quadratic model
+      // promises: below the threshold the node has converged.
+      if (0.5 * -slope <= options.min_decrease * std::abs(best.value)) break;
+      const double length_of_step = norm(direction);
+      if (length_of_step > max_step) {
+        direction = (max_step / length_of_step) * direction;
+        slope *= max_step / length_of_step;
+      }
+    } else {
+      for (int i = 0; i < n; ++i) direction = direction + (-trial_step * g[i] / gradient_norm) * basis.axes[i];
+      slope = -trial_step * gradient_norm;
+    }
+
+    bool found = false;
+    double s = 1;
+    for (int k = 0; k < options.max_halvings; ++k, s *= 0.5) {
+      const Vec3 trial = constrained_position(mesh, domain, constraints, node, best.position + s * direction);
+      place(mesh, node, trial);
+      const double f = objective();
+      if (std::isfinite(f) && f < best.value + 1e-4 * s * slope) {
+        const double decrease = best.value - f;
+        best.position = trial;
+        best.value = f;
+        best.improved = true;
+        found = decrease > options.min_decrease * std::abs(f);
+        if (!newton) trial_step = std::min(2 * s * trial_step, max_step);
         break;
       }
     }

@@ -46,4 +46,26 @@ DescentResult descend_with_gradient(Mesh& mesh, const SmoothingDomain& domain, c
                                     Index node, const std::function<double()>& objective,
                                     const std::function<Vec3()>& gradient, const DescentOptions& options = {});
 
+// The objective's value, gradient and Hessian (world axes) with the node
+// placed where it is; false when the objective is not finite there.
+struct NodeDerivatives {
+  double value = 0;
+  Vec3 gradient{0, 0, 0};
+  double hessian[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+};
+
+// descend() with Newton steps: the Hessian restricted to the move basis gives
+// the step, the line search starts from the full step (capped at first_step
+// patch lengths), and the descent stops once the Newton decrement promises a
+// relative decrease under min_decrease. A mean-ratio patch is smooth and,
+// near its minimum, convex, so a node converges in two or three steps of one
+// or two evaluations each, where steepest descent needs about a dozen; and
+// no evaluations are spent failing a line search at a converged node. Where
+// the restricted Hessian is not positive definite the step is the steepest
+// descent one of descend_with_gradient.
+DescentResult descend_newton(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
+                             Index node, const std::function<double()>& objective,
+                             const std::function<bool(NodeDerivatives*)>& derivatives,
+                             const DescentOptions& options = {});
+
 }  // namespace pam::smooth

@@ -66,7 +66,11 @@ SweepResult optimization_sweep(Mesh& mesh, const SmoothingDomain& domain, const 
     auto gradient = [&] {
       return tets ? patch.distortion_gradient(to_vec3(mesh.point(node))) : patch_distortion_gradient(mesh, domain, node);
     };
-    const DescentResult best = descend_with_gradient(mesh, domain, constraints, node, objective, gradient, options);
+    auto derivatives = [&](NodeDerivatives* d) {
+      return patch.distortion_derivatives(to_vec3(mesh.point(node)), &d->value, &d->gradient, d->hessian);
+    };
+    const DescentResult best = tets ? descend_newton(mesh, domain, constraints, node, objective, derivatives, options)
+                                    : descend_with_gradient(mesh, domain, constraints, node, objective, gradient, options);
     // A gain this small is not worth a move: it would keep the node's
     // neighbours awake for nothing (active_nodes.h).
     const double start = objective();

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "smooth/cube_root.h"
+
 namespace pam::smooth {
 
 bool TetPatch::build(const Mesh& mesh, const SmoothingDomain& domain, Index node) {
@@ -56,7 +58,7 @@ double TetPatch::distortion(const Vec3& x) const {
     if (!(d > 0)) return std::numeric_limits<double>::infinity();
     const double f = t.fixed + squared_norm(x - t.q[0]) + squared_norm(x - t.q[1]) + squared_norm(x - t.q[2]);
     // eta = f / (12 (3V)^(2/3)) with 3V = d / 2, as inverse_mean_ratio.
-    const double eta = f / (12.0 * std::cbrt(0.25 * d * d));
+    const double eta = f / (12.0 * cube_root(0.25 * d * d));
     sum += eta * eta;
   }
   return sum;
@@ -73,13 +75,47 @@ Vec3 TetPatch::distortion_gradient(const Vec3& x) const {
     }
     const Vec3 a = x - t.q[0], b = x - t.q[1], c = x - t.q[2];
     const double f = t.fixed + squared_norm(a) + squared_norm(b) + squared_norm(c);
-    const double eta = f / (12.0 * std::cbrt(0.25 * d * d));
+    const double eta = f / (12.0 * cube_root(0.25 * d * d));
     const Vec3 df = 2.0 * (a + b + c);
     // d eta = eta (df / f - (2/3) dd / d); the patch sums d(eta^2) = 2 eta d eta.
     const Vec3 deta = eta * ((1.0 / f) * df - (2.0 / 3.0 / d) * t.g);
     sum = sum + (2.0 * eta) * deta;
   }
   return sum;
+}
+
+bool TetPatch::distortion_derivatives(const Vec3& x, double* value, Vec3* gradient, double hessian[3][3]) const {
+  const Vec3 dx = x - x0_;
+  double sum = 0;
+  Vec3 grad{0, 0, 0};
+  double h[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  for (const Tet& t : tets_) {
+    const double d = t.det0 + dot(t.g, dx);
+    if (!(d > 0)) return false;
+    const Vec3 a = x - t.q[0], b = x - t.q[1], c = x - t.q[2];
+    const double f = t.fixed + squared_norm(a) + squared_norm(b) + squared_norm(c);
+    const double eta = f / (12.0 * cube_root(0.25 * d * d));
+    const double phi = eta * eta;
+    // With u = grad ln eta = df / f - (2/3) g / d and
+    // L = hess ln eta = 6 I / f - df df^T / f^2 + (2/3) g g^T / d^2,
+    // phi = eta^2 has gradient 2 phi u and Hessian 2 phi (2 u u^T + L).
+    const Vec3 df = 2.0 * (a + b + c);
+    const Vec3 u = (1.0 / f) * df - (2.0 / 3.0 / d) * t.g;
+    sum += phi;
+    grad = grad + (2.0 * phi) * u;
+    const double inv_f2 = 1.0 / (f * f), gd = 2.0 / 3.0 / (d * d);
+    for (int i = 0; i < 3; ++i)
+      for (int j = i; j < 3; ++j) {
+        const double l = (i == j ? 6.0 / f : 0.0) - df[i] * df[j] * inv_f2 + gd * t.g[i] * t.g[j];
+        h[i][j] += 2.0 * phi * (2.0 * u[i] * u[j] + l);
+      }
+  }
+  *value = sum;
+  *gradient = grad;
+  // The upper triangle, mirrored: symmetric to the last bit.
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) hessian[i][j] = i <= j ? h[i][j] : h[j][i];
+  return true;
 }
 
 }  // namespace pam::smooth

@@ -31,6 +31,10 @@ class TetPatch {
   // Its gradient with respect to x; infinite components when a tet is not
   // positively oriented.
   Vec3 distortion_gradient(const Vec3& x) const;
+  // Value, gradient and Hessian with respect to x in one pass over the patch
+  // (for the Newton step of node_descent.h); false when a tet is not
+  // positively oriented at x.
+  bool distortion_derivatives(const Vec3& x, double* value, Vec3* gradient, double hessian[3][3]) const;
 
  private:
   struct Tet {
