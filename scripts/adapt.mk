@@ -55,6 +55,14 @@ REFINE_FLAGS ?=
 # move: on booster one ring is 5.6k of 31.9k tets, two rings 16.6k.
 REFINED_LAYERS ?= 1
 QUIET        ?= -q
+# glibc's malloc backs its heap with transparent huge pages under this
+# tunable (the kernel's default policy here is madvise, so it does not
+# otherwise). Each tool touches hundreds of MB of fresh memory once; with
+# 4 kB pages that was a quarter of the pipeline's time in page faults
+# (booster: 26k faults in reassign, 2.5k with it; the pipeline 2.2 -> 1.8 s).
+# The results do not change. A tunable set by the caller is left as it is.
+GLIBC_TUNABLES ?= glibc.malloc.hugetlb=1
+export GLIBC_TUNABLES
 
 # One gate for every kind of mesh, by element type: on simplices the paper's
 # radius-edge bound (boundary triangles too) plus no slivers; on hexahedra
