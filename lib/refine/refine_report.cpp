@@ -125,7 +125,10 @@ Json refine_report(const RefineReportInput& in) {
                             {"min_dihedral", f.min_dihedral},
                             {"max_dihedral", f.max_dihedral},
                             {"min_mean_ratio", f.min_mean_ratio},
-                            {"min_scaled_jacobian", f.min_scaled_jacobian}};
+                            {"min_scaled_jacobian", f.min_scaled_jacobian},
+                            {"failing_before_repair", s.floor_failing_before_repair},
+                            {"failing_after", s.floor_failing_after},
+                            {"repair_moves", s.floor_repair_moves}};
   const TetBlockQuality &qb = in.result->quality_before, &qa = in.result->quality_after;
   const bool measured = qb.known && qa.known;
   j["quality"] = Json{{"before", measured ? tet_quality_summary(qb) : tet_quality_summary(*in.before)},

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "refine/cavity_insertion.h"
 #include "refine/encroachment.h"
+#include "refine/floor_repair.h"
 #include "refine/simplex_geometry.h"
 #include "refine/sliver_removal.h"
 #include "refine/tet_complex.h"
@@ -512,6 +513,17 @@ RefineResult refine_tets(const Mesh& mesh, const MeshModel* model, const RefineO
     st.slivers_after = ss.slivers_after;
     st.sliver_flips = ss.flips;
     st.perturbations = ss.perturbations;
+  }
+  if (floor) {
+    // Insertions under the relaxed floor, or none, may have left tets below
+    // the input's worst figures; move their free nodes back above them.
+    FloorRepairOptions fo;
+    fo.radius_edge_bound = o.radius_edge;
+    fo.seed = o.seed;
+    const FloorRepairStats fs = repair_floor(c, quality, *floor, fo);
+    st.floor_failing_before_repair = fs.failing_before;
+    st.floor_failing_after = fs.failing_after;
+    st.floor_repair_moves = fs.moves;
   }
   st.bad_after = count_over(c, quality, o.radius_edge, o.size, &st.oversized_after);
   // The sliver target is min(D, the input's worst min dihedral): a sliver the

@@ -82,6 +82,9 @@ struct RefineStats {
   FlipCounts swap_flips;              // step 1
   FlipCounts sliver_flips;            // step 4
   std::int64_t perturbations = 0;
+  std::int64_t floor_failing_before_repair = 0;  // tets under the strict floor after refinement (floor_repair.h)
+  std::int64_t floor_failing_after = 0;           // ... after the repair moves
+  std::int64_t floor_repair_moves = 0;
   std::int64_t kept = 0, created = 0, removed = 0;
   double max_projection = 0;          // largest distance a boundary node moved onto the model
   bool target_met = true;

@@ -39,26 +39,12 @@ StarShape star_shape(const TetComplex& c, const std::vector<Index>& star, const 
   return s;
 }
 
-void node_star(const TetComplex& c, Index v, std::vector<Index>& star) {
-  star.clear();
-  star.push_back(c.node_tet[v]);
-  for (std::size_t q = 0; q < star.size(); ++q) {
-    const Index t = star[q];
-    const int sv = c.slot_of(t, v);
-    for (int k = 0; k < 4; ++k) {
-      if (k == sv) continue;
-      const Index n = c.neighbor(t, k);
-      if (n != kNoIndex && std::find(star.begin(), star.end(), n) == star.end()) star.push_back(n);
-    }
-  }
-}
-
 // Uniform in [-1, 1) from the generator's raw output, so the sequence does
 // not depend on the standard library's distributions.
 double symmetric_unit(std::mt19937& rng) { return static_cast<double>(rng()) / 2147483648.0 - 1.0; }
 
 bool perturb(TetComplex& c, Index v, const SliverOptions& o, std::vector<Index>& star) {
-  node_star(c, v, star);
+  c.node_star(v, star);
   const StarShape old = star_shape(c, star, nullptr);
   double shortest2 = INFINITY;
   for (Index t : star)
@@ -117,13 +103,7 @@ std::int64_t count_slivers(const TetComplex& c, TetQualityCache& quality, double
 
 SliverStats remove_slivers(TetComplex& c, const SliverOptions& o) {
   SliverStats st;
-  std::vector<std::uint8_t> node_free(static_cast<std::size_t>(c.node_count()), 1);
-  for (const SurfaceTriangle& s : c.triangles)
-    if (s.alive)
-      for (Index v : s.nodes) node_free[v] = 0;
-  for (const ConstrainedEdge& e : c.edges)
-    if (e.alive)
-      for (Index v : e.nodes) node_free[v] = 0;
+  const std::vector<std::uint8_t> node_free = c.free_nodes();
 
   FlipContext ctx;
   ctx.rule = FlipRule::Dihedral;

@@ -59,6 +59,31 @@ std::array<Index, 3> TetComplex::face_nodes(Index t, int k) const {
   return {v[s[0]], v[s[1]], v[s[2]]};
 }
 
+void TetComplex::node_star(Index v, std::vector<Index>& out) const {
+  out.clear();
+  out.push_back(node_tet[v]);
+  for (std::size_t q = 0; q < out.size(); ++q) {
+    const Index t = out[q];
+    const int sv = slot_of(t, v);
+    for (int k = 0; k < 4; ++k) {
+      if (k == sv) continue;
+      const Index n = neighbor(t, k);
+      if (n != kNoIndex && std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+    }
+  }
+}
+
+std::vector<std::uint8_t> TetComplex::free_nodes() const {
+  std::vector<std::uint8_t> free(static_cast<std::size_t>(node_count()), 1);
+  for (const SurfaceTriangle& s : triangles)
+    if (s.alive)
+      for (Index v : s.nodes) free[v] = 0;
+  for (const ConstrainedEdge& e : edges)
+    if (e.alive)
+      for (Index v : e.nodes) free[v] = 0;
+  return free;
+}
+
 void TetComplex::edge_star(Index a, Index b, Index start, bool cross_constrained, std::vector<Index>& out) const {
   out.clear();
   out.push_back(start);

@@ -103,6 +103,13 @@ class TetComplex {
 
   bool edge_constrained(Index a, Index b) const { return edge_index.count(edge_key(a, b)) != 0; }
 
+  // The live tets around node v (v must be in a live tet, node_tet[v]),
+  // found through their faces at v; constrained faces are crossed too.
+  void node_star(Index v, std::vector<Index>& out) const;
+  // Per node, 1 when it is on no live constrained triangle or edge: moving
+  // it changes neither the boundary nor a region's volume.
+  std::vector<std::uint8_t> free_nodes() const;
+
   // Replaces the live tets `old_tets` by `new_tets` (which must fill the same
   // region), linking the new tets to each other and to the tets around, and
   // carrying every surviving constrained face over. Faces of new tets that
