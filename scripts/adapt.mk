@@ -42,7 +42,13 @@ TOP          := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/..)
 BIN          ?= $(TOP)/build/bin
 PYTHON       ?= /usr/bin/python3
 RADIUS_EDGE  ?= 2.5
-MIN_DIHEDRAL ?= 5
+# The gate's sliver bound, and refine's --min-dihedral. refine's own default
+# is 5 degrees; here 10: refine's sliver flips and perturbations with the
+# guarded second smoothing reach it on booster at both sizes (worst min
+# dihedral 7.49 -> 10.02 degrees at paper size, 6.13 -> 10.00 at 1M tets)
+# for no measurable time and 0.2% fewer old tets kept. 12 is not reached
+# (3 tets left at paper size).
+MIN_DIHEDRAL ?= 10
 SCALED_JACOBIAN ?= 0.2
 HEX_EDGE_RATIO ?= 4
 # Mean-ratio optimisation, two sweeps: on booster it leaves 27 tets over

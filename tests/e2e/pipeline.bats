@@ -171,7 +171,7 @@ rerun_identical() {
   [ "$(cat "$out/gate.status")" = 1 ]
   # One gate for every mesh, qualified by element type: the simplex entries
   # measure nothing here; quads (the boundary) and hexes both break the ceiling.
-  [ "$(json_value "$out/gate.json" '[q["expr"] for q in r["requirements"]]')" = "['inverted==0', 'tri:radius_edge<=2.5', 'tet:radius_edge<=2.5', 'tet:min_dihedral>=5', 'quad:scaled_jacobian>=0.2', 'quad:edge_ratio<=4', 'hex:scaled_jacobian>=0.2', 'hex:edge_ratio<=4']" ]
+  [ "$(json_value "$out/gate.json" '[q["expr"] for q in r["requirements"]]')" = "['inverted==0', 'tri:radius_edge<=2.5', 'tet:radius_edge<=2.5', 'tet:min_dihedral>=10', 'quad:scaled_jacobian>=0.2', 'quad:edge_ratio<=4', 'hex:scaled_jacobian>=0.2', 'hex:edge_ratio<=4']" ]
   [ "$(json_value "$out/gate.json" '[q["passed"] for q in r["requirements"]]')" = "[True, True, True, True, True, False, True, False]" ]
   [ "$(json_value "$out/gate.json" '[q["evaluated"] for q in r["requirements"]][1:4]')" = "[0, 0, 0]" ]
   [ ! -e "$out/refined.meshb" ]
@@ -215,7 +215,9 @@ rerun_identical() {
   [ -f "$out/refined.meshb" ]
   check_stages booster "$out"
   check_summary "$out" vtcopy reassign smooth gate refine smooth-after-refine final-gate
-  # refine itself meets the pipeline's simplex gate (same metric definitions).
+  # refine itself meets the radius-edge bound and leaves no tet under 5
+  # degrees (its sliver target is min(D, the input's worst)); the guarded
+  # second smoothing lifts the rest to the gate's 10.
   run -0 "$PAM_BIN/quality" -q -i "$out/refined.meshb" --require "inverted==0" --require "radius_edge<=2.5" \
     --require "min_dihedral>=5"
   rerun_identical booster "$out"
