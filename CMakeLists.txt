@@ -28,6 +28,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
 find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
 
 add_subdirectory(lib)

@@ -4,4 +4,4 @@ file(GLOB_RECURSE PAM_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(pam STATIC ${PAM_LIB_SOURCES})
 target_include_directories(pam PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(pam PUBLIC TETLIBRARY CGAL_DISABLE_ROUNDING_MATH_CHECK)
-target_link_libraries(pam PUBLIC CGAL::CGAL Eigen3::Eigen nlohmann_json::nlohmann_json ${TETGEN_LIBRARY})
+target_link_libraries(pam PUBLIC CGAL::CGAL Eigen3::Eigen nlohmann_json::nlohmann_json ${TETGEN_LIBRARY} Threads::Threads)

@@ -7,9 +7,16 @@
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Simple_cartesian.h>
 
+// Projections run on several threads at once (ProjectionCache below); CGAL
+// then guards the lazy builds of its trees.
+#ifndef CGAL_HAS_THREADS
+#error "pam needs CGAL built with CGAL_HAS_THREADS"
+#endif
+
 #include <cmath>
 #include <map>
 #include <memory>
+#include <mutex>
 
 #include "model/design_model_impl.h"
 #include "model/local_projection.h"
@@ -62,7 +69,13 @@ Vec3 to_vec(const Point& p) { return {p.x(), p.y(), p.z()}; }
 
 }  // namespace
 
+// Trees and walk adjacency per entity, made on first use. Projection is a
+// const operation that may run on several threads at once (smoothing's
+// coloured sweeps, node_colouring.h), so making an entry holds the mutex;
+// CGAL guards its own lazy builds (CGAL_HAS_THREADS), and a made entry is
+// only read.
 struct ProjectionCache {
+  std::mutex mutex;
   std::map<int, std::unique_ptr<EdgeTree>> edges;
   std::map<int, std::unique_ptr<FaceTree>> faces;
 };
@@ -95,9 +108,8 @@ std::pair<Point, typename Pieces::const_iterator> closest_in(const Tree& tree, c
   return tree.closest_point_and_primitive(q);
 }
 
-}  // namespace
-
-Projection project_on_edge(const DesignModel::Impl& impl, int edge, const Vec3& p, double bound, Index start_piece) {
+const EdgeTree* edge_tree(const DesignModel::Impl& impl, int edge) {
+  std::lock_guard<std::mutex> lock(impl.cache->mutex);
   auto& slot = impl.cache->edges[edge];
   if (!slot) {
     slot = std::make_unique<EdgeTree>();
@@ -107,6 +119,30 @@ Projection project_on_edge(const DesignModel::Impl& impl, int edge, const Vec3& 
     // CGAL builds the tree on the first query.
     slot->tree.insert(slot->segments.begin(), slot->segments.end());
   }
+  return slot.get();
+}
+
+// with_neighbours: also the triangle adjacency of the face, for walks.
+const FaceTree* face_tree(const DesignModel::Impl& impl, int face, bool with_neighbours) {
+  std::lock_guard<std::mutex> lock(impl.cache->mutex);
+  auto& slot = impl.cache->faces[face];
+  if (!slot) {
+    slot = std::make_unique<FaceTree>();
+    for (const auto& t : impl.face_triangles.at(face))
+      slot->triangles.emplace_back(to_point(impl.point(t[0])), to_point(impl.point(t[1])), to_point(impl.point(t[2])));
+    slot->tree.insert(slot->triangles.begin(), slot->triangles.end());
+  }
+  if (with_neighbours) {
+    const auto& triangles = impl.face_triangles.at(face);
+    if (slot->neighbours.size() != triangles.size()) slot->neighbours = triangle_neighbours(triangles);
+  }
+  return slot.get();
+}
+
+}  // namespace
+
+Projection project_on_edge(const DesignModel::Impl& impl, int edge, const Vec3& p, double bound, Index start_piece) {
+  const EdgeTree* slot = edge_tree(impl, edge);
   const EntityKey on{1, edge};
   if (slot->segments.empty()) return landed(on, impl.point(impl.edge_polyline.at(edge).front()), kNoIndex, p);
   if (start_piece != kNoIndex) {
@@ -119,17 +155,10 @@ Projection project_on_edge(const DesignModel::Impl& impl, int edge, const Vec3& 
 }
 
 Projection project_on_face(const DesignModel::Impl& impl, int face, const Vec3& p, double bound, Index start_piece) {
-  auto& slot = impl.cache->faces[face];
-  if (!slot) {
-    slot = std::make_unique<FaceTree>();
-    for (const auto& t : impl.face_triangles.at(face))
-      slot->triangles.emplace_back(to_point(impl.point(t[0])), to_point(impl.point(t[1])), to_point(impl.point(t[2])));
-    slot->tree.insert(slot->triangles.begin(), slot->triangles.end());
-  }
+  const FaceTree* slot = face_tree(impl, face, start_piece != kNoIndex);
   const EntityKey on{2, face};
   if (start_piece != kNoIndex) {
     const auto& triangles = impl.face_triangles.at(face);
-    if (slot->neighbours.size() != triangles.size()) slot->neighbours = triangle_neighbours(triangles);
     const WalkResult w = walk_to_closest_on_triangles(impl.mesh, triangles, slot->neighbours, start_piece, p);
     if (w.found) return landed(on, w.point, w.piece, p);
   }

@@ -38,11 +38,21 @@ class ElementShapeCache {
   // unmeasured are measured again when asked).
   void store_trial(const SmoothingDomain& domain, Index node);
 
+  // The same with the pending values in `trial`, so that threads measuring
+  // nodes whose patches share no element (node_colouring.h) can use one
+  // cache at once, each with its own Trial.
+  struct Trial {
+    std::vector<double> mean_ratio;
+    std::vector<std::int8_t> valid;
+  };
+  bool measure_trial(const Mesh& mesh, const SmoothingDomain& domain, Index node, std::size_t max_invalid,
+                     double must_exceed, PatchShape* shape, Trial& trial);
+  void store_trial(const SmoothingDomain& domain, Index node, const Trial& trial);
+
  private:
   std::vector<double> mean_ratio_;   // per domain element
   std::vector<std::int8_t> valid_;   // -1 unknown, 0 invalid, 1 valid
-  std::vector<double> trial_mean_ratio_;
-  std::vector<std::int8_t> trial_valid_;
+  Trial trial_;                      // the single-threaded calls' pending values
 };
 
 }  // namespace pam::smooth

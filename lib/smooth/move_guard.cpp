@@ -110,8 +110,9 @@ bool MoveGuard::allows(Mesh& mesh, Index node, const Vec3& from) {
     }
     place(mesh, node, to);
   }
-  after_.resize(cells * per_cell);
-  for (std::size_t i = 0; i < cells; ++i) measure(mesh, patch[i], &after_[i * per_cell]);
+  thread_local std::vector<double> after;  // the patch at the trial position
+  after.resize(cells * per_cell);
+  for (std::size_t i = 0; i < cells; ++i) measure(mesh, patch[i], &after[i * per_cell]);
 
   for (std::size_t r = 0; r < per_cell; ++r) {
     const Requirement& req = requirements_[r];
@@ -120,11 +121,11 @@ bool MoveGuard::allows(Mesh& mesh, Index node, const Vec3& from) {
     double worst_before = 0, worst_after = 0;
     for (std::size_t i = 0; i < cells; ++i) {
       const double b = known_[cell_id(patch[i]) * per_cell + r];
-      const double a = after_[i * per_cell + r];
+      const double a = after[i * per_cell + r];
       if (std::isnan(b) && std::isnan(a)) continue;  // the metric does not apply here
       const bool passed_before = compare(b, req.op, req.bound);
       if (passed_before && !compare(a, req.op, req.bound)) {
-        ++refused_;
+        refused_.fetch_add(1, std::memory_order_relaxed);
         return false;
       }
       failing_before = failing_before || !passed_before;
@@ -133,13 +134,13 @@ bool MoveGuard::allows(Mesh& mesh, Index node, const Vec3& from) {
       any = true;
     }
     if (failing_before && is_worse(req, worst_after, worst_before)) {
-      ++refused_;
+      refused_.fetch_add(1, std::memory_order_relaxed);
       return false;
     }
   }
   // The move will be made: the trial values become the known ones.
   for (std::size_t i = 0; i < cells; ++i)
-    std::copy_n(&after_[i * per_cell], per_cell, &known_[cell_id(patch[i]) * per_cell]);
+    std::copy_n(&after[i * per_cell], per_cell, &known_[cell_id(patch[i]) * per_cell]);
   return true;
 }
 

@@ -19,6 +19,7 @@
 // guarded: it must be free to fix inverted elements.
 
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -51,7 +52,7 @@ class MoveGuard {
   bool allows(Mesh& mesh, Index node, const Vec3& from);
 
   // Moves allows() refused so far.
-  std::size_t refused() const { return refused_; }
+  std::size_t refused() const { return refused_.load(); }
 
  private:
   struct Cell {
@@ -74,8 +75,10 @@ class MoveGuard {
   std::array<std::size_t, kElementTypeCount> cell_offsets_{};  // cell ids: blocks one after the other
   std::vector<double> known_;             // #cells * #requirements values at the current coordinates
   std::vector<std::uint8_t> is_known_;    // #cells
-  std::vector<double> after_;             // scratch: the patch at the trial position
-  std::size_t refused_ = 0;
+  // Refusals, counted from any thread: allows() may run on nodes whose
+  // patches share no element at once (node_colouring.h); its scratch is
+  // per thread, and the values it writes are those of the node's patch.
+  std::atomic<std::size_t> refused_{0};
 };
 
 }  // namespace pam::smooth

@@ -1,8 +1,10 @@
 #include "smooth/optimization_sweep.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "core/parallel_chunks.h"
 #include "smooth/element_shape_cache.h"
 #include "smooth/tet_patch.h"
 
@@ -10,6 +12,59 @@ namespace pam::smooth {
 namespace {
 
 constexpr double kMinRelativeGain = 1e-5;
+// Below this many active nodes a colour is done on one thread: starting
+// threads would cost more than the work.
+constexpr std::size_t kMinNodesPerThread = 64;
+
+// What one thread keeps while it moves the nodes of its chunk of a colour.
+struct Worker {
+  TetPatch patch;
+  ElementShapeCache::Trial trial;
+  SweepResult result;
+  std::vector<Index> moved;
+};
+
+// One node's optimisation step: descend, then keep the move only if the
+// patch stays valid, its worst mean ratio does not drop and the guard allows
+// it. Touches only the node's coordinates, its patch's cache entries and
+// the worker.
+void optimise_node(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
+                   ElementShapeCache& shapes, const DescentOptions& options, MoveGuard* guard, Index node,
+                   Worker& w) {
+  if (constraints.motion(node) == NodeMotion::Fixed) return;
+  const PatchShape before = shapes.patch_shape(mesh, domain, node);
+  if (before.invalid > 0) return;
+  // All-tet patches go through TetPatch (the same objective with the other
+  // corners gathered once) and Newton steps; other patches measure element
+  // by element and take steepest-descent steps.
+  const bool tets = w.patch.build(mesh, domain, node);
+  auto objective = [&] {
+    return tets ? w.patch.distortion(to_vec3(mesh.point(node))) : patch_distortion(mesh, domain, node);
+  };
+  auto gradient = [&] {
+    return tets ? w.patch.distortion_gradient(to_vec3(mesh.point(node))) : patch_distortion_gradient(mesh, domain, node);
+  };
+  auto derivatives = [&](NodeDerivatives* d) {
+    return w.patch.distortion_derivatives(to_vec3(mesh.point(node)), &d->value, &d->gradient, d->hessian);
+  };
+  const DescentResult best = tets ? descend_newton(mesh, domain, constraints, node, objective, derivatives, options)
+                                  : descend_with_gradient(mesh, domain, constraints, node, objective, gradient, options);
+  // A gain this small is not worth a move: it would keep the node's
+  // neighbours awake for nothing (active_nodes.h).
+  const double start = objective();
+  if (!best.improved || !(best.value < start * (1 - kMinRelativeGain))) return;
+  const Vec3 old = to_vec3(mesh.point(node));
+  place(mesh, node, best.position);
+  PatchShape after;
+  if (!shapes.measure_trial(mesh, domain, node, 0, -std::numeric_limits<double>::infinity(), &after, w.trial) ||
+      after.worst_mean_ratio < before.worst_mean_ratio || (guard && !guard->allows(mesh, node, old))) {
+    place(mesh, node, old);
+    return;
+  }
+  shapes.store_trial(domain, node, w.trial);
+  w.result.record(norm(best.position - old));
+  w.moved.push_back(node);
+}
 
 }  // namespace
 
@@ -46,46 +101,34 @@ Vec3 patch_distortion_gradient(const Mesh& mesh, const SmoothingDomain& domain, 
 }
 
 SweepResult optimization_sweep(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
-                               ActiveNodes& active, const DescentOptions& options, MoveGuard* guard) {
-  SweepResult result;
+                               ActiveNodes& active, const NodeColouring& colouring, int threads,
+                               const DescentOptions& options, MoveGuard* guard) {
   ElementShapeCache shapes(domain);
-  TetPatch patch;
-  for (std::size_t i = 0; i < active.size(); ++i) {
-    const Index node = static_cast<Index>(i);
-    if (!active.is_active(node)) continue;
-    active.settle(node);
-    if (constraints.motion(node) == NodeMotion::Fixed) continue;
-    const PatchShape before = shapes.patch_shape(mesh, domain, node);
-    if (before.invalid > 0) continue;
-    // All-tet patches go through TetPatch (the same objective with the other
-    // corners gathered once); other patches measure element by element.
-    const bool tets = patch.build(mesh, domain, node);
-    auto objective = [&] {
-      return tets ? patch.distortion(to_vec3(mesh.point(node))) : patch_distortion(mesh, domain, node);
-    };
-    auto gradient = [&] {
-      return tets ? patch.distortion_gradient(to_vec3(mesh.point(node))) : patch_distortion_gradient(mesh, domain, node);
-    };
-    auto derivatives = [&](NodeDerivatives* d) {
-      return patch.distortion_derivatives(to_vec3(mesh.point(node)), &d->value, &d->gradient, d->hessian);
-    };
-    const DescentResult best = tets ? descend_newton(mesh, domain, constraints, node, objective, derivatives, options)
-                                    : descend_with_gradient(mesh, domain, constraints, node, objective, gradient, options);
-    // A gain this small is not worth a move: it would keep the node's
-    // neighbours awake for nothing (active_nodes.h).
-    const double start = objective();
-    if (!best.improved || !(best.value < start * (1 - kMinRelativeGain))) continue;
-    const Vec3 old = to_vec3(mesh.point(node));
-    place(mesh, node, best.position);
-    PatchShape after;
-    if (!shapes.measure_trial(mesh, domain, node, 0, -std::numeric_limits<double>::infinity(), &after) ||
-        after.worst_mean_ratio < before.worst_mean_ratio || (guard && !guard->allows(mesh, node, old))) {
-      place(mesh, node, old);
-      continue;
+  std::vector<Worker> workers(static_cast<std::size_t>(std::max(threads, 1)));
+  std::vector<Index> nodes;
+  for (const std::vector<Index>& colour : colouring.classes) {
+    // No element holds two nodes of a colour: none of them can wake another,
+    // so they are all settled first, then moved in any order, on any thread.
+    nodes.clear();
+    for (Index n : colour)
+      if (active.is_active(n)) {
+        active.settle(n);
+        nodes.push_back(n);
+      }
+    const int t = static_cast<int>(std::min<std::size_t>(workers.size(), std::max<std::size_t>(1, nodes.size() / kMinNodesPerThread)));
+    parallel_chunks(nodes.size(), t, [&](std::size_t begin, std::size_t end, int w) {
+      for (std::size_t i = begin; i < end; ++i)
+        optimise_node(mesh, domain, constraints, shapes, options, guard, nodes[i], workers[static_cast<std::size_t>(w)]);
+    });
+    for (Worker& w : workers) {
+      for (Index n : w.moved) active.wake_patch(mesh, domain, n);
+      w.moved.clear();
     }
-    shapes.store_trial(domain, node);
-    result.record(norm(best.position - old));
-    active.wake_patch(mesh, domain, node);
+  }
+  SweepResult result;
+  for (const Worker& w : workers) {
+    result.nodes_moved += w.result.nodes_moved;
+    result.max_displacement = std::max(result.max_displacement, w.result.max_displacement);
   }
   return result;
 }

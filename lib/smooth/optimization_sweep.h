@@ -1,8 +1,9 @@
 #pragma once
 // Optimisation-based local smoothing (Knupp; Freitag & Plassmann): each node
 // in turn moves to lower the sum of squared inverse mean ratios of its
-// patch, a barrier that is infinite once a corner flattens, by line-searched
-// steepest descent in its tangent space (node_descent.h). A move is kept
+// patch, a barrier that is infinite once a corner flattens, by Newton or
+// line-searched steepest descent in its tangent space (node_descent.h),
+// colour by colour, on several threads. A move is kept
 // only if the exact orientation test passes and the patch's worst mean
 // ratio does not drop, so the mesh's worst element never gets worse.
 
@@ -13,6 +14,7 @@
 #include "smooth/active_nodes.h"
 #include "smooth/move_guard.h"
 #include "smooth/node_constraints.h"
+#include "smooth/node_colouring.h"
 #include "smooth/node_descent.h"
 #include "smooth/node_patch.h"
 #include "smooth/smoothing_domain.h"
@@ -26,11 +28,13 @@ double patch_distortion(const Mesh& mesh, const SmoothingDomain& domain, Index n
 // where the objective is infinite.
 Vec3 patch_distortion_gradient(const Mesh& mesh, const SmoothingDomain& domain, Index node);
 
-// Visits the active nodes in index order; nodes whose patch holds an
-// inverted element are left to untangling_sweep. guard: when given, a move
-// it refuses is not made (move_guard.h).
+// Visits the active nodes colour by colour (node_colouring.h: the nodes the
+// colouring leaves out are not visited), the nodes of a colour on up to
+// `threads` threads; the result does not depend on the thread count. Nodes
+// whose patch holds an inverted element are left to untangling_sweep.
+// guard: when given, a move it refuses is not made (move_guard.h).
 SweepResult optimization_sweep(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
-                               ActiveNodes& active, const DescentOptions& options = {},
-                               MoveGuard* guard = nullptr);
+                               ActiveNodes& active, const NodeColouring& colouring, int threads = 1,
+                               const DescentOptions& options = {}, MoveGuard* guard = nullptr);
 
 }  // namespace pam::smooth

@@ -23,6 +23,7 @@ void check_options(const SmoothOptions& o) {
     bad("untangling iterations must be >= 0, got " + std::to_string(o.untangling_iterations));
   if (!(o.relaxation > 0 && o.relaxation <= 1)) bad("relaxation must be in (0, 1], got " + std::to_string(o.relaxation));
   if (o.layers < 0) bad("layers must be >= 0, got " + std::to_string(o.layers));
+  if (o.threads < 1) bad("threads must be >= 1, got " + std::to_string(o.threads));
 }
 
 }  // namespace
@@ -109,6 +110,8 @@ SmoothReport smooth_mesh(Mesh& mesh, const NodeConstraints& constraints, const S
 
   active.wake_all();
   MoveGuard* keep = guard.empty() ? nullptr : &guard;
+  NodeColouring colouring;
+  if (options.method == SmoothMethod::Optimize) colouring = colour_nodes(mesh, domain, movable);
   for (int sweep = 0; sweep < options.iterations; ++sweep) {
     SweepResult r;
     switch (options.method) {
@@ -120,7 +123,9 @@ SmoothReport smooth_mesh(Mesh& mesh, const NodeConstraints& constraints, const S
         r = laplacian_sweep(mesh, domain, constraints, active, options.relaxation, LaplacianAcceptance::ImproveWorst,
                             keep);
         break;
-      case SmoothMethod::Optimize: r = optimization_sweep(mesh, domain, constraints, active, {}, keep); break;
+      case SmoothMethod::Optimize:
+        r = optimization_sweep(mesh, domain, constraints, active, colouring, options.threads, {}, keep);
+        break;
     }
     ++report.sweeps;
     if (r.nodes_moved == 0) break;

@@ -52,6 +52,8 @@ struct SmoothOptions {
   // nothing. Untangling is exempt.
   std::vector<Requirement> keep;
   bool measure_time = false;     // timings only on request (deterministic reports)
+  // Threads for the optimisation sweeps; the result is the same for any count.
+  int threads = 1;
 };
 
 struct QualitySummary {

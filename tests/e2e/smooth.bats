@@ -342,6 +342,27 @@ GATE=(--require "inverted==0" --require "radius_edge<=2.5" --require "min_dihedr
   done
 }
 
+@test "booster: one thread, two or three give byte-identical meshes and reports" {
+  # The optimisation sweeps move the nodes of one colour at once
+  # (node_colouring.h); no element holds two of them, so the thread count
+  # cannot change the result.
+  need_booster
+  for t in 1 2 3; do
+    booster_smooth --threads "$t" -o "$OUT/t$t.meshb" --json "$OUT/t$t.json"
+    [ "$status" -eq 0 ]
+    sed "s|t$t\\.meshb|tN.meshb|" "$OUT/t$t.json" > "$OUT/t$t.norm.json"
+  done
+  [ "$(json_value "$OUT/t1.json" "r['nodes']['moved'] > 1000")" = True ]
+  cmp "$OUT/t1.meshb" "$OUT/t2.meshb"
+  cmp "$OUT/t1.meshb" "$OUT/t3.meshb"
+  cmp "$OUT/t1.norm.json" "$OUT/t2.norm.json"
+  cmp "$OUT/t1.norm.json" "$OUT/t3.norm.json"
+  run -2 --separate-stderr "$PAM_BIN/smooth" -i "$OUT/t1.meshb" --model "$(booster_stage smooth model)" \
+    --threads 0 -o "$OUT/t0.meshb"
+  [[ "$stderr" == *"--threads"* ]]
+  [ ! -e "$OUT/t0.meshb" ]
+}
+
 @test "booster: --changed-from the mesh itself selects no element and moves nothing" {
   need_booster
   refined=$(booster_stage refine output)

@@ -1,8 +1,10 @@
 #include "common/tool.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <new>
+#include <thread>
 
 #include "core/error.h"
 
@@ -11,6 +13,14 @@
 #endif
 
 namespace pam::cli {
+
+void add_threads_flag(CLI::App& app, int& threads, const std::string& what) {
+  threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  app.add_option("--threads", threads,
+                 "threads for " + what + " (default: the machine's cores); the result is the same for any count")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+}
 
 void add_common_flags(CLI::App& app, CommonOptions& o, CommonFlags which) {
   auto* in = app.add_option("-i,--input", o.inputs, which.many_inputs ? "input mesh (repeat to compare)" : "input mesh");

@@ -37,6 +37,10 @@ struct CommonFlags {
 
 void add_common_flags(CLI::App& app, CommonOptions& options, CommonFlags which = {});
 
+// --threads N (default: the machine's cores) for a tool whose result does
+// not depend on N; `what` says which part runs on them.
+void add_threads_flag(CLI::App& app, int& threads, const std::string& what);
+
 // Messages on stderr, prefixed with the tool's name.
 class Log {
  public:

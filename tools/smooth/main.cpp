@@ -75,6 +75,7 @@ int main(int argc, char** argv) {
   std::string vt_path, method_name = "optimize", only_below, changed_from;
   std::vector<std::string> keep_exprs;
   int iterations = 10, layers = 0;
+  int threads = 1;
   double relaxation = 0.5;
   bool timing = false;
   app.add_option("--vt", vt_path, "mesh model (.vt.json) over the design model; default: the design model itself");
@@ -106,6 +107,7 @@ int main(int argc, char** argv) {
                  "`quality --require`, e.g. \"radius_edge<=2.5\"")
       ->allow_extra_args(false);
   app.add_flag("--timing", timing, "add the run time to the report (off: reports are byte-identical)");
+  pam::cli::add_threads_flag(app, threads, "--method optimize");
 
   return pam::cli::run("smooth", app, argc, argv, o, [&]() -> int {
     const pam::cli::Log log("smooth", o);
@@ -163,6 +165,7 @@ int main(int argc, char** argv) {
     sopt.relaxation = relaxation;
     sopt.layers = layers;
     sopt.measure_time = timing;
+    sopt.threads = threads;
     if (region) sopt.poor_cells = cells_matching(mesh, *region);
     if (!changed_from.empty()) {
       std::vector<std::string> reference_warnings;

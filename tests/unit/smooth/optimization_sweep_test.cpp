@@ -28,9 +28,10 @@ TEST_P(SmoothOptimizationSweep, ImprovesTheWorstMeanRatioOfAPerturbedGrid) {
   const std::vector<double> start = m.coords;
   const double before = testing::worst_mean_ratio(m, d);
   ActiveNodes movable(std::vector<std::uint8_t>(m.node_count(), 1));
+  const NodeColouring colouring = colour_nodes(m, d, std::vector<std::uint8_t>(m.node_count(), 1));
   for (int i = 0; i < 6; ++i) {
     const double worst = testing::worst_mean_ratio(m, d);
-    optimization_sweep(m, d, box, movable);
+    optimization_sweep(m, d, box, movable, colouring);
     EXPECT_GE(testing::worst_mean_ratio(m, d), worst);  // monotone
   }
   const double after = testing::worst_mean_ratio(m, d);
@@ -57,7 +58,8 @@ TEST(SmoothOptimizationSweepSphere, SurfaceNodesStayOnTheSphere) {
   const double before = testing::worst_mean_ratio(m, d);
   const Vec3 pinned = to_vec3(m.point(0));
   ActiveNodes movable(std::vector<std::uint8_t>(m.node_count(), 1));
-  for (int i = 0; i < 5; ++i) optimization_sweep(m, d, sphere, movable);
+  const NodeColouring colouring = colour_nodes(m, d, std::vector<std::uint8_t>(m.node_count(), 1));
+  for (int i = 0; i < 5; ++i) optimization_sweep(m, d, sphere, movable, colouring);
   EXPECT_GT(testing::worst_mean_ratio(m, d), before);
   EXPECT_EQ(testing::inverted_count(m, d), 0u);
   EXPECT_EQ(to_vec3(m.point(0)), pinned);
@@ -100,6 +102,27 @@ TEST(SmoothOptimizationSweepGradient, MatchesCentralDifferencesOfThePatch) {
       EXPECT_NEAR(g[k], numeric, 1e-5 * (1 + std::abs(numeric))) << element_type_name(type) << " axis " << k;
     }
   }
+}
+
+// The coloured sweep gives the same mesh on one thread and on four: the
+// nodes of a colour share no element, so the order they move in, and the
+// thread that moves them, cannot matter.
+TEST(SmoothOptimizationSweepThreads, OneThreadOrFourGiveTheSameMesh) {
+  Mesh a = testing::cube_grid(8, ElementType::Tetrahedron);
+  const BoxConstraints box(a);
+  testing::perturb(a, box, 1.0 / 8, 0.35, 77);
+  Mesh b = a;
+  const SmoothingDomain da(a, box), db(b, box);
+  const std::vector<std::uint8_t> all(a.node_count(), 1);
+  const NodeColouring colouring = colour_nodes(a, da, all);
+  ActiveNodes active_a(all), active_b(all);
+  std::size_t moved = 0;
+  for (int i = 0; i < 3; ++i) {
+    moved += optimization_sweep(a, da, box, active_a, colouring, 1).nodes_moved;
+    optimization_sweep(b, db, box, active_b, colouring, 4);
+  }
+  EXPECT_GT(moved, 100u);
+  EXPECT_EQ(a.coords, b.coords);
 }
 
 }  // namespace

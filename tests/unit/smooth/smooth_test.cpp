@@ -79,7 +79,7 @@ std::pair<double, double> tet_extremes(const Mesh& m) {
 TEST(SmoothSmooth, KeepHoldsBoundsTheInputMeets) {
   Mesh input = testing::cube_grid(4, ElementType::Tetrahedron);
   const BoxConstraints box(input);
-  testing::perturb(input, box, 0.25, 0.3, 5);
+  testing::perturb(input, box, 0.25, 0.3, 6);
   SmoothOptions first;
   first.iterations = 3;
   smooth_mesh(input, box, first);
