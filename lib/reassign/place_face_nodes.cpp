@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <map>
 
+#include "core/parallel_chunks.h"
 #include "geom/predicates.h"
 #include "mesh/topology.h"
 #include "model/vec3.h"
@@ -67,9 +68,16 @@ bool projects_injectively(const FacePatch& patch, const std::vector<Index>& loca
   return true;
 }
 
+// One thread per this many nodes at most: a face with a few nodes is not
+// worth starting threads for.
+int threads_for(std::size_t nodes, int threads) {
+  return static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)),
+                                                std::max<std::size_t>(1, nodes / 256)));
+}
+
 }  // namespace
 
-void place_face_nodes(PlacementContext& c, std::size_t* faces_background, std::size_t* faces_harmonic) {
+void place_face_nodes(PlacementContext& c, int threads, std::size_t* faces_background, std::size_t* faces_harmonic) {
   std::map<int, FacePatch> patches;  // by old face id
   for (ElementType t : {ElementType::Triangle, ElementType::Quadrilateral}) {
     const ElementBlock& block = c.old_mesh.block(t);
@@ -122,10 +130,17 @@ void place_face_nodes(PlacementContext& c, std::size_t* faces_background, std::s
       std::vector<std::array<double, 2>> bpts, ipts;
       for (Index n : boundary) bpts.push_back({plane[local_of(n)][0], plane[local_of(n)][1]});
       for (Index n : inner) ipts.push_back({plane[local_of(n)][0], plane[local_of(n)][1]});
-      for (const BarycentricPlacement& p : triangle_background(bpts, boundary, ipts, inner)) {
-        const Vec3 x = c.displaced(p.node, p);
-        c.set(p.node, c.on_new_geometry(p.node, c.new_model.project(new_face, x).point), PlacementMethod::FaceBackground);
-      }
+      // Each node is placed from placed nodes only, and projection is
+      // thread-safe: the nodes go in chunks on `threads` threads.
+      const std::vector<BarycentricPlacement> placements = triangle_background(bpts, boundary, ipts, inner);
+      parallel_chunks(placements.size(), threads_for(placements.size(), threads), [&](std::size_t b, std::size_t e, int) {
+        for (std::size_t i = b; i < e; ++i) {
+          const BarycentricPlacement& p = placements[i];
+          const Vec3 x = c.displaced(p.node, p);
+          c.set(p.node, c.on_new_geometry(p.node, c.new_model.project(new_face, x).point),
+                PlacementMethod::FaceBackground);
+        }
+      });
       ++*faces_background;
       continue;
     }
@@ -147,11 +162,14 @@ void place_face_nodes(PlacementContext& c, std::size_t* faces_background, std::s
         edges.push_back(static_cast<Index>(local_of(patch.elements[e][le[1]])));
       }
     harmonic_displacement(roles, edges, displacement);
-    for (Index n : inner) {
-      const std::size_t i = 3 * local_of(n);
-      const Vec3 x = c.old_point(n) + Vec3{displacement[i], displacement[i + 1], displacement[i + 2]};
-      c.set(n, c.on_new_geometry(n, c.new_model.project(new_face, x).point), PlacementMethod::FaceHarmonic);
-    }
+    parallel_chunks(inner.size(), threads_for(inner.size(), threads), [&](std::size_t b, std::size_t e, int) {
+      for (std::size_t k = b; k < e; ++k) {
+        const Index n = inner[k];
+        const std::size_t i = 3 * local_of(n);
+        const Vec3 x = c.old_point(n) + Vec3{displacement[i], displacement[i + 1], displacement[i + 2]};
+        c.set(n, c.on_new_geometry(n, c.new_model.project(new_face, x).point), PlacementMethod::FaceHarmonic);
+      }
+    });
     ++*faces_harmonic;
   }
 }

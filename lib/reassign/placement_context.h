@@ -42,7 +42,9 @@ struct PlacementContext {
 void place_vertices(PlacementContext& c);
 void place_edge_nodes(PlacementContext& c);
 // Adds the faces placed by each method to the counts.
-void place_face_nodes(PlacementContext& c, std::size_t* faces_background, std::size_t* faces_harmonic);
+// threads: the nodes of a face are placed on up to that many threads (each
+// from placed nodes only, so the result does not depend on the count).
+void place_face_nodes(PlacementContext& c, int threads, std::size_t* faces_background, std::size_t* faces_harmonic);
 // Places every node not yet placed that lies on an element. Returns the
 // volume background when it built one.
 std::optional<VolumeBackground> place_interior_nodes(PlacementContext& c, const ReassignOptions& options);

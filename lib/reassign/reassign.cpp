@@ -160,7 +160,7 @@ Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshM
   reassign_detail::place_vertices(c);
   reassign_detail::place_edge_nodes(c);
   if (options.faces == FaceMethod::Uv) reassign_detail::place_face_nodes_uv(c, &r.faces_uv);
-  reassign_detail::place_face_nodes(c, &r.faces_background, &r.faces_harmonic);
+  reassign_detail::place_face_nodes(c, options.threads, &r.faces_background, &r.faces_harmonic);
   r.built_background = reassign_detail::place_interior_nodes(c, options);
 
   r.displacement.assign(3 * node_count, 0.0);

@@ -56,6 +56,8 @@ struct ReassignOptions {
   // nullptr: build it (when the interior method needs one).
   const VolumeBackground* background = nullptr;
   std::string mesh_path;  // names the old mesh in errors
+  // Threads for placing face nodes (projections); the copy is the same for any count.
+  int threads = 1;
 };
 
 struct ReassignReport {

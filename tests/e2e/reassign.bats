@@ -148,6 +148,19 @@ PYEOF
   same_connectivity "$L/mesh-old.mesh" "$OUT/l.mesh"
 }
 
+@test "booster: one thread or three give the same copy, report and lineage" {
+  # Face nodes are placed from placed nodes only, each on its own, so the
+  # thread count (--threads) cannot change them.
+  B="$EX/booster/out"
+  for t in 1 3; do
+    run -0 "$PAM_BIN/reassign" -q -i "$B/mesh-old.mesh" --from "$B/model-old.msh" --to "$B/model-new.msh" \
+      --threads "$t" -o "$OUT/t$t.meshb" --json "$OUT/t$t.json" --lineage "$OUT/t$t.lineage.json"
+  done
+  cmp "$OUT/t1.meshb" "$OUT/t3.meshb"
+  cmp "$OUT/t1.lineage.json" "$OUT/t3.lineage.json"
+  diff <(sed 's/t[13]\.meshb//' "$OUT/t1.json") <(sed 's/t[13]\.meshb//' "$OUT/t3.json")
+}
+
 @test "booster with interior nodes kept: inverted elements give exit 1 and the mesh is still written" {
   B="$EX/booster/out"
   run -1 --separate-stderr "$PAM_BIN/reassign" -i "$B/mesh-old.mesh" --from "$B/model-old.msh" --to "$B/model-new.msh" \

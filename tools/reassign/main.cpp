@@ -78,6 +78,8 @@ int main(int argc, char** argv) {
                  "write each node's displacement and placement method: JSON, or VTK point data when FILE ends in .vtk");
   app.add_option("--radius-edge-bound", radius_edge_bound, "report the tets above this radius-edge ratio")
       ->check(CLI::PositiveNumber);
+  int threads = 1;
+  pam::cli::add_threads_flag(app, threads, "placing face nodes");
 
   return pam::cli::run("reassign", app, argc, argv, o, [&]() -> int {
     const pam::cli::Log log("reassign", o);
@@ -119,6 +121,7 @@ int main(int argc, char** argv) {
     options.interior = *pam::interior_method_from_name(interior_name);
     options.faces = *pam::face_method_from_name(faces_name);
     options.mesh_path = o.input();
+    options.threads = threads;
     std::optional<pam::VolumeBackground> stored;
     const bool reuse_background = !background_path.empty() && std::filesystem::exists(background_path) &&
                                   options.interior == pam::InteriorMethod::Background;
@@ -139,7 +142,9 @@ int main(int argc, char** argv) {
       throw;
     }
     log.progress("measuring the copy");
-    const pam::MeshQuality quality = pam::mesh_quality(copy, reported_metrics(), o.output);
+    pam::QualityOptions reported = reported_metrics();
+    reported.threads = threads;
+    const pam::MeshQuality quality = pam::mesh_quality(copy, reported, o.output);
     const std::size_t inverted = report.validation.inverted.count;
     const int exit_code = inverted ? pam::cli::kCheckFailed : pam::cli::kDone;
 
