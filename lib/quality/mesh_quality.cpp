@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/error.h"
+#include "core/parallel_chunks.h"
 #include "quality/hex_quad_metrics.h"
 #include "quality/simplex_metrics.h"
 #include "quality/vec3.h"
@@ -140,46 +141,53 @@ MeshQuality mesh_quality(const Mesh& mesh, const QualityOptions& options, const 
 
     const int stride = block.stride();
     const auto& edges = local_edges(t);
-    for (std::size_t e = 0; e < block.size(); ++e) {
-      const Index* nodes = block.element(e);
-      const double* p[8];
-      for (int k = 0; k < stride; ++k) p[k] = mesh.point(nodes[k]);
-      Validity validity = Validity::Valid;
-      auto store = [&](auto const& q) {
-        validity = q.validity;
-        for (std::size_t k = 0; k < tq.metrics.size(); ++k)
-          if (!is_sizing(tq.metrics[k])) tq.values[k][e] = pick(tq.metrics[k], q);
-      };
-      switch (t) {
-        case ElementType::Edge: break;
-        case ElementType::Triangle: store(triangle_metrics(p[0], p[1], p[2], result.planar)); break;
-        case ElementType::Quadrilateral: store(quad_metrics(p, result.planar)); break;
-        case ElementType::Tetrahedron: store(tet_metrics(p[0], p[1], p[2], p[3])); break;
-        case ElementType::Hexahedron: store(hex_metrics(p)); break;
-      }
-      if (t == ElementType::Edge && p[0][0] == p[1][0] && p[0][1] == p[1][1] && p[0][2] == p[1][2])
-        validity = Validity::Degenerate;
-      tq.validity[e] = validity;
-      if (validity == Validity::Inverted) ++tq.inverted;
-      if (validity == Validity::Degenerate) ++tq.degenerate;
+    // Each element writes only its own slots: the blocks go in chunks on
+    // options.threads threads, and the counts are taken afterwards.
+    auto measure = [&](std::size_t begin, std::size_t end, int) {
+      for (std::size_t e = begin; e < end; ++e) {
+        const Index* nodes = block.element(e);
+        const double* p[8];
+        for (int k = 0; k < stride; ++k) p[k] = mesh.point(nodes[k]);
+        Validity validity = Validity::Valid;
+        auto store = [&](auto const& q) {
+          validity = q.validity;
+          for (std::size_t k = 0; k < tq.metrics.size(); ++k)
+            if (!is_sizing(tq.metrics[k])) tq.values[k][e] = pick(tq.metrics[k], q);
+        };
+        switch (t) {
+          case ElementType::Edge: break;
+          case ElementType::Triangle: store(triangle_metrics(p[0], p[1], p[2], result.planar)); break;
+          case ElementType::Quadrilateral: store(quad_metrics(p, result.planar)); break;
+          case ElementType::Tetrahedron: store(tet_metrics(p[0], p[1], p[2], p[3])); break;
+          case ElementType::Hexahedron: store(hex_metrics(p)); break;
+        }
+        if (t == ElementType::Edge && p[0][0] == p[1][0] && p[0][1] == p[1][1] && p[0][2] == p[1][2])
+          validity = Validity::Degenerate;
+        tq.validity[e] = validity;
 
-      if (have_size) {
-        double smax = 0, smin = kMetricMax;
-        for (const auto& ed : edges) {
-          const double* a = p[ed[0]];
-          const double* b = p[ed[1]];
-          const double len = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-                                       (a[2] - b[2]) * (a[2] - b[2]));
-          const double target = size_array ? 0.5 * (size_array->values[nodes[ed[0]]] + size_array->values[nodes[ed[1]]])
-                                           : options.size;
-          smax = std::max(smax, len / target);
-          smin = std::min(smin, len / target);
-        }
-        for (std::size_t k = 0; k < tq.metrics.size(); ++k) {
-          if (tq.metrics[k] == Metric::SizeMax) tq.values[k][e] = smax;
-          if (tq.metrics[k] == Metric::SizeMin) tq.values[k][e] = smin;
+        if (have_size) {
+          double smax = 0, smin = kMetricMax;
+          for (const auto& ed : edges) {
+            const double* a = p[ed[0]];
+            const double* b = p[ed[1]];
+            const double len = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                                         (a[2] - b[2]) * (a[2] - b[2]));
+            const double target = size_array ? 0.5 * (size_array->values[nodes[ed[0]]] + size_array->values[nodes[ed[1]]])
+                                             : options.size;
+            smax = std::max(smax, len / target);
+            smin = std::min(smin, len / target);
+          }
+          for (std::size_t k = 0; k < tq.metrics.size(); ++k) {
+            if (tq.metrics[k] == Metric::SizeMax) tq.values[k][e] = smax;
+            if (tq.metrics[k] == Metric::SizeMin) tq.values[k][e] = smin;
+          }
         }
       }
+    };
+    parallel_chunks(block.size(), block.size() >= 4096 ? options.threads : 1, measure);
+    for (Validity v : tq.validity) {
+      if (v == Validity::Inverted) ++tq.inverted;
+      if (v == Validity::Degenerate) ++tq.degenerate;
     }
     result.inverted += tq.inverted;
     result.degenerate += tq.degenerate;
@@ -206,29 +214,28 @@ void element_metrics(const Mesh& mesh, ElementType t, std::size_t e, const Metri
   }
 }
 
-Stats stats(const std::vector<double>& values) {
-  std::vector<std::size_t> all(values.size());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
-  return stats(values, all);
-}
+namespace {
 
-Stats stats(const std::vector<double>& values, const std::vector<std::size_t>& subset) {
+// The figures of `count` values, value(j) for j < count standing for
+// element index(j): one pass for the extremes and the sum, a selection for
+// the median.
+template <class Value, class IndexOf>
+Stats stats_of(std::size_t count, Value value, IndexOf index) {
   Stats s;
-  s.count = subset.size();
-  if (subset.empty()) return s;
-  s.min = s.max = values[subset[0]];
-  s.argmin = s.argmax = subset[0];
+  s.count = count;
+  if (count == 0) return s;
+  s.min = s.max = value(0);
+  s.argmin = s.argmax = index(0);
   double sum = 0;
-  std::vector<double> sorted;
-  sorted.reserve(subset.size());
-  for (std::size_t i : subset) {
-    const double v = values[i];
-    if (v < s.min) { s.min = v; s.argmin = i; }
-    if (v > s.max) { s.max = v; s.argmax = i; }
+  std::vector<double> sorted(count);
+  for (std::size_t j = 0; j < count; ++j) {
+    const double v = value(j);
+    if (v < s.min) { s.min = v; s.argmin = index(j); }
+    if (v > s.max) { s.max = v; s.argmax = index(j); }
     sum += v;
-    sorted.push_back(v);
+    sorted[j] = v;
   }
-  s.mean = sum / static_cast<double>(subset.size());
+  s.mean = sum / static_cast<double>(count);
   const std::size_t mid = sorted.size() / 2;
   std::nth_element(sorted.begin(), sorted.begin() + mid, sorted.end());
   s.median = sorted[mid];
@@ -237,6 +244,19 @@ Stats stats(const std::vector<double>& values, const std::vector<std::size_t>& s
     s.median = 0.5 * (lower + s.median);
   }
   return s;
+}
+
+}  // namespace
+
+// The whole array without an index list of the same length (booster's
+// gate: stats 27 M -> 16 M instructions).
+Stats stats(const std::vector<double>& values) {
+  return stats_of(values.size(), [&](std::size_t j) { return values[j]; }, [](std::size_t j) { return j; });
+}
+
+Stats stats(const std::vector<double>& values, const std::vector<std::size_t>& subset) {
+  return stats_of(subset.size(), [&](std::size_t j) { return values[subset[j]]; },
+                  [&](std::size_t j) { return subset[j]; });
 }
 
 std::vector<RefSummary> by_ref(const ElementBlock& block, const TypeQuality& quality) {

@@ -23,6 +23,8 @@ struct QualityOptions {
   std::vector<Metric> required;
   // Target edge length; 0: use the point array "size" when the mesh has one.
   double size = 0;
+  // Threads measuring the elements; the figures are the same for any count.
+  int threads = 1;
 };
 
 struct TypeQuality {

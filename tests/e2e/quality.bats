@@ -81,6 +81,16 @@ near() {
   [[ "$stderr" == *"requirement inverted==0: FAILED"* ]]
 }
 
+@test "one thread or three give the same report" {
+  # Each element's figures are its own; --threads only splits the blocks
+  # (booster's 31.7k tets: several chunks). make e2e builds the example.
+  mesh="$BATS_TEST_DIRNAME/../../examples/booster/out/mesh-old.mesh"
+  [ -f "$mesh" ]
+  run -0 "$PAM_BIN/quality" -q -i "$mesh" --threads 1 --json "$OUT/t1.json"
+  run -0 "$PAM_BIN/quality" -q -i "$mesh" --threads 3 --json "$OUT/t3.json"
+  cmp "$OUT/t1.json" "$OUT/t3.json"
+}
+
 @test "passing requirements exit 0" {
   run -0 "$PAM_BIN/quality" -q -i "$DATA/regular_tet.mesh" --require "radius_edge<=2.5" --require "min_dihedral>=10" \
     --require "inverted==0" --require "scaled_jacobian>=0.3" --json "$OUT/r.json"

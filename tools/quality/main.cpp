@@ -89,6 +89,8 @@ int main(int argc, char** argv) {
   app.add_option("--size", size, "target edge length H for size_max/size_min (edge length / H)")
       ->check(CLI::PositiveNumber);
   app.add_flag("--list-metrics", list_metrics, "print every metric with its formula, range and ideal value, and exit");
+  int threads = 1;
+  pam::cli::add_threads_flag(app, threads, "measuring the elements");
 
   return pam::cli::run("quality", app, argc, argv, o, [&]() -> int {
     const pam::cli::Log log("quality", o);
@@ -115,6 +117,7 @@ int main(int argc, char** argv) {
     pam::QualityOptions qopt;
     qopt.metrics = parse_metric_names(metric_names);
     qopt.size = size;
+    qopt.threads = threads;
     for (const pam::Requirement& r : requirements)
       if (r.subject == pam::RequirementSubject::Metric) add_unique(qopt.required, r.metric);
 
