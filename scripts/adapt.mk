@@ -178,5 +178,7 @@ $(OUT)/final.mesh $(OUT)/final.status &: $(OUT)/repaired.meshb
 	   --plot $(OUT)/final-quality.svg $(GATE); rc=$$?; \
 	 if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; exit $$rc; fi; echo $$rc > $(OUT)/final.status
 
+# -I -S: no site packages or user environment to import (the script needs
+# only the standard library), a third of Python's start-up.
 $(OUT)/summary.json: $(OUT)/final.status
-	$(PYTHON) $(TOP)/scripts/collect_reports.py $(OUT) > $@.tmp && mv $@.tmp $@
+	$(PYTHON) -I -S $(TOP)/scripts/collect_reports.py $(OUT) > $@.tmp && mv $@.tmp $@
