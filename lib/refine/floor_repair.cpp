@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "geom/predicates.h"
+#include "refine/node_candidates.h"
 #include "refine/simplex_geometry.h"
 
 namespace pam::refine {
@@ -41,8 +42,6 @@ StarFigures measure_star(const TetComplex& c, const std::vector<Index>& star, co
   return s;
 }
 
-double symmetric_unit(std::mt19937& rng) { return static_cast<double>(rng()) / 2147483648.0 - 1.0; }
-
 // One improving move of node v, or none: the best candidate of the balls,
 // smallest first only when the larger ones found nothing.
 bool improve_node(TetComplex& c, TetQualityCache& quality, Index v, const QualityFloor& floor,
@@ -50,10 +49,7 @@ bool improve_node(TetComplex& c, TetQualityCache& quality, Index v, const Qualit
   c.node_star(v, star);
   const StarFigures old = measure_star(c, star, floor);
   if (!old.valid || old.failing == 0) return false;
-  double shortest2 = INFINITY;
-  for (Index t : star)
-    for (int k = 0; k < 4; ++k)
-      if (c.tet(t)[k] != v) shortest2 = std::min(shortest2, dist2(c.point(v), c.point(c.tet(t)[k])));
+  const double shortest = shortest_star_edge(c, v, star);
   const double re_cap = std::max(o.radius_edge_bound, old.worst_radius_edge);
   std::mt19937 rng(o.seed * 2246822519u + static_cast<std::uint32_t>(v) * 3266489917u);
   double* x = c.coords.data() + 3 * static_cast<std::size_t>(v);
@@ -61,13 +57,10 @@ bool improve_node(TetComplex& c, TetQualityCache& quality, Index v, const Qualit
   Point best = home;
   StarFigures best_figures = old;
   for (double fraction : {0.3, 0.15, 0.05}) {
-    const double radius = fraction * std::sqrt(shortest2);
+    const double radius = fraction * shortest;
     for (int i = 0; i < o.candidates; ++i) {
-      double d[3];
-      do {
-        for (double& di : d) di = symmetric_unit(rng);
-      } while (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] > 1.0);
-      for (int k = 0; k < 3; ++k) x[k] = home[k] + radius * d[k];
+      const Point p = point_in_ball(rng, home, radius);
+      for (int k = 0; k < 3; ++k) x[k] = p[k];
       const StarFigures s = measure_star(c, star, floor);
       if (!s.valid || s.worst_radius_edge > re_cap || s.failing > best_figures.failing) continue;
       if (s.failing < best_figures.failing || s.shortfall < best_figures.shortfall * (1 - 1e-9)) {

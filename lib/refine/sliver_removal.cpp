@@ -7,6 +7,7 @@
 
 #include "geom/predicates.h"
 #include "quality/simplex_metrics.h"
+#include "refine/node_candidates.h"
 #include "refine/simplex_geometry.h"
 
 namespace pam::refine {
@@ -39,18 +40,10 @@ StarShape star_shape(const TetComplex& c, const std::vector<Index>& star, const 
   return s;
 }
 
-// Uniform in [-1, 1) from the generator's raw output, so the sequence does
-// not depend on the standard library's distributions.
-double symmetric_unit(std::mt19937& rng) { return static_cast<double>(rng()) / 2147483648.0 - 1.0; }
-
 bool perturb(TetComplex& c, Index v, const SliverOptions& o, std::vector<Index>& star) {
   c.node_star(v, star);
   const StarShape old = star_shape(c, star, nullptr);
-  double shortest2 = INFINITY;
-  for (Index t : star)
-    for (int k = 0; k < 4; ++k)
-      if (c.tet(t)[k] != v) shortest2 = std::min(shortest2, dist2(c.point(v), c.point(c.tet(t)[k])));
-  const double radius = 0.15 * std::sqrt(shortest2);
+  const double radius = 0.15 * shortest_star_edge(c, v, star);
   std::mt19937 rng(o.seed * 2654435761u + static_cast<std::uint32_t>(v));
   double* x = c.coords.data() + 3 * static_cast<std::size_t>(v);
   const Point home{x[0], x[1], x[2]};
@@ -58,11 +51,8 @@ bool perturb(TetComplex& c, Index v, const SliverOptions& o, std::vector<Index>&
   double best_min = old.min_dihedral;
   const double re_cap = std::max(o.radius_edge_bound, old.worst_radius_edge);
   for (int i = 0; i < o.candidates; ++i) {
-    double d[3];
-    do {
-      for (double& di : d) di = symmetric_unit(rng);
-    } while (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] > 1.0);
-    for (int k = 0; k < 3; ++k) x[k] = home[k] + radius * d[k];
+    const Point p = point_in_ball(rng, home, radius);
+    for (int k = 0; k < 3; ++k) x[k] = p[k];
     const StarShape s = star_shape(c, star, o.floor);
     if (s.valid && s.min_dihedral > best_min + 1e-9 && s.worst_radius_edge <= re_cap) {
       best_min = s.min_dihedral;
