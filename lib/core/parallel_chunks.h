@@ -1,10 +1,12 @@
 #pragma once
-// Runs fn(begin, end, worker) on `threads` contiguous chunks of [0, count)
-// at once: worker 0 on the calling thread, the others on std::threads, all
-// joined before returning. The partition depends only on count and threads,
-// so a caller whose chunks do not touch each other's data gets the same
-// result for any thread count. An exception thrown by a chunk is rethrown
-// here (the first one, by worker order) after every thread has finished.
+// Runs fn(begin, end, worker) on up to `threads` contiguous chunks of
+// [0, count) at once: worker 0 on the calling thread, the others on
+// std::threads, all joined before returning. Each worker gets at least
+// `min_per_worker` items (a short range is not worth starting threads for).
+// The partition depends only on the arguments, so a caller whose chunks do
+// not touch each other's data gets the same result for any thread count. An
+// exception thrown by a chunk is rethrown here (the first one, by worker
+// order) after every thread has finished.
 
 #include <algorithm>
 #include <cstddef>
@@ -15,8 +17,9 @@
 namespace pam {
 
 template <class Fn>
-void parallel_chunks(std::size_t count, int threads, Fn&& fn) {
-  const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), count));
+void parallel_chunks(std::size_t count, int threads, std::size_t min_per_worker, Fn&& fn) {
+  const std::size_t most = count / std::max<std::size_t>(min_per_worker, 1);
+  const std::size_t workers = std::max<std::size_t>(1, std::min(static_cast<std::size_t>(std::max(threads, 1)), most));
   if (workers <= 1) {
     if (count > 0) fn(std::size_t{0}, count, 0);
     return;

@@ -184,7 +184,7 @@ MeshQuality mesh_quality(const Mesh& mesh, const QualityOptions& options, const 
         }
       }
     };
-    parallel_chunks(block.size(), block.size() >= 4096 ? options.threads : 1, measure);
+    parallel_chunks(block.size(), options.threads, 2048, measure);  // a small block is not worth a thread
     for (Validity v : tq.validity) {
       if (v == Validity::Inverted) ++tq.inverted;
       if (v == Validity::Degenerate) ++tq.degenerate;

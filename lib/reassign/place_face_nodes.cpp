@@ -68,12 +68,8 @@ bool projects_injectively(const FacePatch& patch, const std::vector<Index>& loca
   return true;
 }
 
-// One thread per this many nodes at most: a face with a few nodes is not
-// worth starting threads for.
-int threads_for(std::size_t nodes, int threads) {
-  return static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)),
-                                                std::max<std::size_t>(1, nodes / 256)));
-}
+// Fewer face nodes than this per thread are not worth starting a thread for.
+constexpr std::size_t kMinNodesPerThread = 256;
 
 }  // namespace
 
@@ -133,7 +129,7 @@ void place_face_nodes(PlacementContext& c, int threads, std::size_t* faces_backg
       // Each node is placed from placed nodes only, and projection is
       // thread-safe: the nodes go in chunks on `threads` threads.
       const std::vector<BarycentricPlacement> placements = triangle_background(bpts, boundary, ipts, inner);
-      parallel_chunks(placements.size(), threads_for(placements.size(), threads), [&](std::size_t b, std::size_t e, int) {
+      parallel_chunks(placements.size(), threads, kMinNodesPerThread, [&](std::size_t b, std::size_t e, int) {
         for (std::size_t i = b; i < e; ++i) {
           const BarycentricPlacement& p = placements[i];
           const Vec3 x = c.displaced(p.node, p);
@@ -162,7 +158,7 @@ void place_face_nodes(PlacementContext& c, int threads, std::size_t* faces_backg
         edges.push_back(static_cast<Index>(local_of(patch.elements[e][le[1]])));
       }
     harmonic_displacement(roles, edges, displacement);
-    parallel_chunks(inner.size(), threads_for(inner.size(), threads), [&](std::size_t b, std::size_t e, int) {
+    parallel_chunks(inner.size(), threads, kMinNodesPerThread, [&](std::size_t b, std::size_t e, int) {
       for (std::size_t k = b; k < e; ++k) {
         const Index n = inner[k];
         const std::size_t i = 3 * local_of(n);

@@ -12,8 +12,6 @@
 namespace pam::refine {
 namespace {
 
-bool admits(const QualityFloor& f, const TetFigures& m) { return floor_shortfall(f, m) == 0; }
-
 // The star of a node measured at the node's current position.
 struct StarFigures {
   bool valid = true;            // every tet positive (exact)
@@ -79,7 +77,7 @@ bool improve_node(TetComplex& c, TetQualityCache& quality, Index v, const Qualit
 std::vector<Index> failing_tets(const TetComplex& c, TetQualityCache& quality, const QualityFloor& floor) {
   std::vector<Index> out;
   for (Index t = 0; t < c.tet_slots(); ++t)
-    if (c.alive(t) && !admits(floor, quality.at(t))) out.push_back(t);
+    if (c.alive(t) && !floor.admits(quality.at(t))) out.push_back(t);
   return out;
 }
 
@@ -113,7 +111,7 @@ FloorRepairStats repair_floor(TetComplex& c, TetQualityCache& quality, const Qua
       // Each free corner in turn, as long as it helps: a move lifts the tet
       // part of the way, the next from the new position further.
       for (int k = 0; k < 4; ++k) {
-        if (!c.alive(t) || admits(floor, quality.at(t))) break;
+        if (!c.alive(t) || floor.admits(quality.at(t))) break;
         const Index v = c.tet(t)[k];
         if (!node_free[v]) continue;
         for (int step = 0; step < o.moves_per_node && improve_node(c, quality, v, floor, o, star); ++step) {

@@ -33,7 +33,9 @@ struct QualityFloor {
   double min_mean_ratio = 0;
   double min_scaled_jacobian = -1;
 
-  bool admits(const TetMetrics& m) const {
+  // Figures: TetMetrics, or the TetFigures a TetQualityCache keeps.
+  template <class Figures>
+  bool admits(const Figures& m) const {
     return m.radius_edge <= max_radius_edge && m.min_dihedral >= min_dihedral && m.max_dihedral <= max_dihedral &&
            m.mean_ratio >= min_mean_ratio && m.scaled_jacobian >= min_scaled_jacobian;
   }

@@ -40,6 +40,34 @@ bool solve_positive_definite(int n, double a[3][3], const double b[3], double x[
   return true;
 }
 
+// The line search of both descents: trial points best.position + s *
+// direction for s = first, first / 2, ... (options.max_halvings of them),
+// each put on the node's constraint; the first whose objective is under the
+// Armijo line best.value + 1e-4 s slope (slope: the objective's derivative
+// along direction, negative) becomes `best`. Returns the accepted s, 0 when
+// none was accepted; *found: the decrease was worth another step.
+double backtrack(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints, Index node,
+                 const std::function<double()>& objective, const DescentOptions& options, const Vec3& direction,
+                 double first, double slope, DescentResult& best, bool* found) {
+  *found = false;
+  double s = first;
+  for (int k = 0; k < options.max_halvings; ++k, s *= 0.5) {
+    const Vec3 trial = constrained_position(mesh, domain, constraints, node, best.position + s * direction);
+    place(mesh, node, trial);
+    const double f = objective();
+    // Armijo: at least a small fraction of the decrease the slope promises.
+    if (std::isfinite(f) && f < best.value + 1e-4 * s * slope) {
+      const double decrease = best.value - f;
+      best.position = trial;
+      best.value = f;
+      best.improved = true;
+      *found = decrease > options.min_decrease * std::abs(f);
+      return s;
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 DescentResult descend(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints, Index node,
@@ -51,7 +79,8 @@ DescentResult descend_with_gradient(Mesh& mesh, const SmoothingDomain& domain, c
                                     Index node, const std::function<double()>& objective,
                                     const std::function<Vec3()>& analytic_gradient, const DescentOptions& options) {
   const Vec3 start = to_vec3(mesh.point(node));
-  DescentResult best{start, objective(), false};
+  const double start_value = objective();
+  DescentResult best{start, start_value, false, start_value};
   const double length = patch_length(mesh, domain, node);
   if (!(length > 0) || !std::isfinite(best.value)) return best;
 
@@ -90,24 +119,12 @@ DescentResult descend_with_gradient(Mesh& mesh, const SmoothingDomain& domain, c
     for (int i = 0; i < basis.size; ++i) direction = direction + (-gradient[i] / gradient_norm) * basis.axes[i];
 
     bool found = false;
-    double s = trial_step;
-    for (int k = 0; k < options.max_halvings; ++k, s *= 0.5) {
-      const Vec3 trial = constrained_position(mesh, domain, constraints, node, best.position + s * direction);
-      const double f = value_at(trial);
-      // Armijo: at least a small fraction of the decrease the slope promises.
-      if (std::isfinite(f) && f < best.value - 1e-4 * s * gradient_norm) {
-        const double decrease = best.value - f;
-        best.position = trial;
-        best.value = f;
-        best.improved = true;
-        found = decrease > options.min_decrease * std::abs(f);
-        // The next step starts from twice this one: near a minimum the
-        // accepted steps shrink, and restarting from first_step would spend
-        // most evaluations on halving.
-        trial_step = std::min(2 * s, options.first_step * length);
-        break;
-      }
-    }
+    const double s = backtrack(mesh, domain, constraints, node, objective, options, direction, trial_step,
+                               -gradient_norm, best, &found);
+    // The next step starts from twice this one: near a minimum the accepted
+    // steps shrink, and restarting from first_step would spend most
+    // evaluations on halving.
+    if (s > 0) trial_step = std::min(2 * s, options.first_step * length);
     if (!found) break;
   }
   place(mesh, node, start);
@@ -119,7 +136,8 @@ DescentResult descend_newton(Mesh& mesh, const SmoothingDomain& domain, const No
                              const std::function<bool(NodeDerivatives*)>& derivatives,
                              const DescentOptions& options) {
   const Vec3 start = to_vec3(mesh.point(node));
-  DescentResult best{start, objective(), false};
+  const double start_value = objective();
+  DescentResult best{start, start_value, false, start_value};
   const double length = patch_length(mesh, domain, node);
   if (!(length > 0) || !std::isfinite(best.value)) return best;
 
@@ -169,21 +187,8 @@ DescentResult descend_newton(Mesh& mesh, const SmoothingDomain& domain, const No
     }
 
     bool found = false;
-    double s = 1;
-    for (int k = 0; k < options.max_halvings; ++k, s *= 0.5) {
-      const Vec3 trial = constrained_position(mesh, domain, constraints, node, best.position + s * direction);
-      place(mesh, node, trial);
-      const double f = objective();
-      if (std::isfinite(f) && f < best.value + 1e-4 * s * slope) {
-        const double decrease = best.value - f;
-        best.position = trial;
-        best.value = f;
-        best.improved = true;
-        found = decrease > options.min_decrease * std::abs(f);
-        if (!newton) trial_step = std::min(2 * s * trial_step, max_step);
-        break;
-      }
-    }
+    const double s = backtrack(mesh, domain, constraints, node, objective, options, direction, 1, slope, best, &found);
+    if (s > 0 && !newton) trial_step = std::min(2 * s * trial_step, max_step);
     if (!found) break;
   }
   place(mesh, node, start);

@@ -29,6 +29,7 @@ struct DescentResult {
   Vec3 position{0, 0, 0};  // best constrained position found
   double value = 0;        // objective there
   bool improved = false;   // strictly better than the start
+  double start_value = 0;  // objective at the start (so the caller need not evaluate it again)
 };
 
 // objective: evaluated with the node placed at the trial position (the mesh

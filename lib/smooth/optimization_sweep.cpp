@@ -12,8 +12,7 @@ namespace pam::smooth {
 namespace {
 
 constexpr double kMinRelativeGain = 1e-5;
-// Below this many active nodes a colour is done on one thread: starting
-// threads would cost more than the work.
+// Fewer active nodes than this per thread are not worth starting a thread for.
 constexpr std::size_t kMinNodesPerThread = 64;
 
 // What one thread keeps while it moves the nodes of its chunk of a colour.
@@ -51,8 +50,7 @@ void optimise_node(Mesh& mesh, const SmoothingDomain& domain, const NodeConstrai
                                   : descend_with_gradient(mesh, domain, constraints, node, objective, gradient, options);
   // A gain this small is not worth a move: it would keep the node's
   // neighbours awake for nothing (active_nodes.h).
-  const double start = objective();
-  if (!best.improved || !(best.value < start * (1 - kMinRelativeGain))) return;
+  if (!best.improved || !(best.value < best.start_value * (1 - kMinRelativeGain))) return;
   const Vec3 old = to_vec3(mesh.point(node));
   place(mesh, node, best.position);
   PatchShape after;
@@ -115,11 +113,12 @@ SweepResult optimization_sweep(Mesh& mesh, const SmoothingDomain& domain, const 
         active.settle(n);
         nodes.push_back(n);
       }
-    const int t = static_cast<int>(std::min<std::size_t>(workers.size(), std::max<std::size_t>(1, nodes.size() / kMinNodesPerThread)));
-    parallel_chunks(nodes.size(), t, [&](std::size_t begin, std::size_t end, int w) {
-      for (std::size_t i = begin; i < end; ++i)
-        optimise_node(mesh, domain, constraints, shapes, options, guard, nodes[i], workers[static_cast<std::size_t>(w)]);
-    });
+    parallel_chunks(nodes.size(), static_cast<int>(workers.size()), kMinNodesPerThread,
+                    [&](std::size_t begin, std::size_t end, int w) {
+                      for (std::size_t i = begin; i < end; ++i)
+                        optimise_node(mesh, domain, constraints, shapes, options, guard, nodes[i],
+                                      workers[static_cast<std::size_t>(w)]);
+                    });
     for (Worker& w : workers) {
       for (Index n : w.moved) active.wake_patch(mesh, domain, n);
       w.moved.clear();

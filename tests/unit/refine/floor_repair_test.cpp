@@ -93,9 +93,10 @@ TEST(FloorRepair, MovesAFreeNodeBackAboveTheFloor) {
     ASSERT_EQ(orient3d(a, b, e, g), Sign::Positive) << t;
     EXPECT_EQ(floor_shortfall(d.floor, TetFigures::of(tet_metrics(a, b, e, g))), 0) << t;
   }
-  for (Index v = 0; v < d.c.node_count(); ++v)
-    if (!free[v])
-      for (int k = 0; k < 3; ++k) EXPECT_EQ(d.c.point(v)[k], d.input_coords[3 * v + k]) << v;
+  for (Index v = 0; v < d.c.node_count(); ++v) {
+    if (free[v]) continue;
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(d.c.point(v)[k], d.input_coords[3 * v + k]) << v;
+  }
 }
 
 // Over max_failing failing tets the floor is out of reach broadly: nothing

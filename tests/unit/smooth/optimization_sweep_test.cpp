@@ -108,9 +108,11 @@ TEST(SmoothOptimizationSweepGradient, MatchesCentralDifferencesOfThePatch) {
 // nodes of a colour share no element, so the order they move in, and the
 // thread that moves them, cannot matter.
 TEST(SmoothOptimizationSweepThreads, OneThreadOrFourGiveTheSameMesh) {
-  Mesh a = testing::cube_grid(8, ElementType::Tetrahedron);
+  // 17^3 nodes: the colours hold over a hundred active nodes each, enough
+  // for the sweep to split them between threads (64 per thread at least).
+  Mesh a = testing::cube_grid(16, ElementType::Tetrahedron);
   const BoxConstraints box(a);
-  testing::perturb(a, box, 1.0 / 8, 0.35, 77);
+  testing::perturb(a, box, 1.0 / 16, 0.35, 77);
   Mesh b = a;
   const SmoothingDomain da(a, box), db(b, box);
   const std::vector<std::uint8_t> all(a.node_count(), 1);
