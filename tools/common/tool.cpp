@@ -1,8 +1,13 @@
 #include "common/tool.h"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <iostream>
+#include <limits>
 #include <new>
 #include <thread>
 
@@ -54,8 +59,28 @@ void Log::progress(const std::string& msg) const {
 }
 void Log::error(const std::string& msg) const { std::fprintf(stderr, "%s: error: %s\n", tool_.c_str(), msg.c_str()); }
 
+namespace {
+
+// A tool builds and drops arrays of a few to a few hundred MB (meshes, trees,
+// per-element metrics). glibc gives any block over its mmap threshold (128 kB
+// at first) fresh pages from the kernel and returns them on free, so every
+// such array, and every growth of a vector, is paid again in page faults and
+// zeroing: a fifth of reassign's time at 1M tets. With the threshold at its
+// ceiling (32 MB) and no trimming, freed memory stays in the heap for the
+// next array. The tool's results do not depend on it. Settings the caller
+// made through GLIBC_TUNABLES are left as they are.
+void keep_freed_memory() {
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  const auto set_by_caller = [&](const char* name) { return tunables && std::strstr(tunables, name); };
+  if (!set_by_caller("glibc.malloc.mmap_threshold")) mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  if (!set_by_caller("glibc.malloc.trim_threshold")) mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+}
+
+}  // namespace
+
 int run(const std::string& tool, CLI::App& app, int argc, char** argv, const CommonOptions& options,
         const std::function<int()>& body) {
+  keep_freed_memory();
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
