@@ -10,8 +10,9 @@
 // mesh pieces (corners at edge ends, edge elements on triangle sides,
 // triangles on tet sides or closed shells of triangles).
 //
-// Geometry queries are const and safe to call from one thread at a time; the
-// AABB trees behind projection are built lazily on first use and cached.
+// Geometry queries are const; projections may run on several threads at
+// once. The trees behind projection (closest_point_tree.h) are built lazily
+// on first use and cached.
 
 #include <array>
 #include <cstdint>
@@ -99,7 +100,7 @@ class DesignModel {
   // #T triangles of a face, node indices into mesh() (quads split in two).
   const std::vector<std::array<Index, 3>>& face_triangles(int face) const;
 
-  // ---- projection (closest point; AABB tree per entity, built once) ----
+  // ---- projection (closest point; a tree per entity, built once) ----
   // Throws BadInput for an unknown entity; a vertex projects to its point.
   Projection project(EntityKey e, const Vec3& p) const;
   // Closest point over a union of entities of any dimensions (ties: first in `entities`).
@@ -112,8 +113,8 @@ class DesignModel {
   // stays on its triangle, a nearby local one otherwise; when the walk
   // reaches the entity's border it falls back to the tree, seeded with the
   // piece. Otherwise the tree search stays inside the ball through
-  // near.point, so the kd-tree of first guesses is not needed; a near.point
-  // off the geometry costs one unbounded search more, never a wrong answer.
+  // near.point; a near.point off the geometry costs one unbounded search
+  // more, never a wrong answer.
   Projection project(EntityKey e, const Vec3& p, const Projection& near) const;
   Projection project(const std::vector<EntityKey>& entities, const Vec3& p, const Projection& near) const;
 

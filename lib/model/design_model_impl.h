@@ -10,7 +10,7 @@
 
 namespace pam {
 
-// AABB trees per entity; defined where CGAL is included (entity_projection.cpp).
+// Closest-point trees per entity (entity_projection.cpp).
 struct ProjectionCache;
 struct ProjectionCacheDeleter {
   void operator()(ProjectionCache* cache) const;

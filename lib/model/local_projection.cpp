@@ -61,40 +61,92 @@ Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3
     const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
     return b + w * (c - b);
   }
+  if (!(va + vb + vc > 0)) {
+    // A degenerate (collinear) triangle, which the tests above need not
+    // have caught: its closest point is on one of its sides.
+    int end;
+    const Vec3 on_ab = closest_on_segment(p, a, b, &end), on_bc = closest_on_segment(p, b, c, &end),
+               on_ca = closest_on_segment(p, c, a, &end);
+    const double dab = dot(p - on_ab, p - on_ab), dbc = dot(p - on_bc, p - on_bc), dca = dot(p - on_ca, p - on_ca);
+    if (dab <= dbc && dab <= dca) {
+      *region = TriangleRegion::EdgeOpposite2;
+      return on_ab;
+    }
+    if (dbc <= dca) {
+      *region = TriangleRegion::EdgeOpposite0;
+      return on_bc;
+    }
+    *region = TriangleRegion::EdgeOpposite1;
+    return on_ca;
+  }
   *region = TriangleRegion::Inside;
   const double denom = 1 / (va + vb + vc);
   const double v = vb * denom, w = vc * denom;
   return a + v * ab + w * ac;
 }
 
+Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b, int* end) {
+  const Vec3 ab = b - a;
+  const double len2 = dot(ab, ab);
+  const double u = len2 > 0 ? dot(p - a, ab) / len2 : 0;
+  if (u <= 0) {
+    *end = -1;
+    return a;
+  }
+  if (u >= 1) {
+    *end = 1;
+    return b;
+  }
+  *end = 0;
+  return a + u * ab;
+}
+
 std::vector<std::array<Index, 3>> triangle_neighbours(const std::vector<std::array<Index, 3>>& triangles) {
   std::vector<std::array<Index, 3>> nbrs(triangles.size(), {kNoIndex, kNoIndex, kNoIndex});
-  // One 64-bit key per side, (edge as a sorted node pair) << 2 | corner
-  // opposite, next to its triangle: sorted, the two sides of an edge are
-  // next to each other. Plain integer keys sort several times faster than
-  // nested pairs (this was 7% of booster's smoothing).
-  std::vector<std::pair<std::uint64_t, Index>> sides;
-  sides.reserve(3 * triangles.size());
-  for (std::size_t t = 0; t < triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) {
-      Index u = triangles[t][(k + 1) % 3], v = triangles[t][(k + 2) % 3];
-      if (u > v) std::swap(u, v);
-      const std::uint64_t edge = static_cast<std::uint64_t>(static_cast<std::uint32_t>(u)) << 31 |
-                                 static_cast<std::uint32_t>(v);
-      sides.push_back({edge << 2 | static_cast<std::uint64_t>(k), static_cast<Index>(t)});
+  if (triangles.empty()) return nbrs;
+  // Each side filed under its smaller node, by a counting sort over the
+  // range of node indices the face uses: linear time, where sorting the
+  // sides was a tenth of smoothing's set-up at 1M tets. The sides of an
+  // edge then sit in one short bucket (a node's fan), matched by their
+  // other node.
+  Index lo = triangles[0][0], hi = lo;
+  for (const auto& t : triangles)
+    for (Index n : t) {
+      lo = std::min(lo, n);
+      hi = std::max(hi, n);
     }
-  std::sort(sides.begin(), sides.end());
-  for (std::size_t i = 0; i < sides.size();) {
-    std::size_t j = i;
-    while (j < sides.size() && sides[j].first >> 2 == sides[i].first >> 2) ++j;
-    if (j - i == 2) {
-      const Index t0 = sides[i].second, t1 = sides[i + 1].second;
-      const int k0 = static_cast<int>(sides[i].first & 3), k1 = static_cast<int>(sides[i + 1].first & 3);
-      nbrs[t0][k0] = t1;
-      nbrs[t1][k1] = t0;
-    }
-    i = j;
+  struct Side {
+    Index other;     // the larger node of the side
+    Index triangle;
+    int corner;      // the corner opposite the side
+  };
+  std::vector<std::uint32_t> start(static_cast<std::size_t>(hi - lo) + 2, 0);
+  const auto smaller = [&](const std::array<Index, 3>& t, int k) {
+    return std::min(t[(k + 1) % 3], t[(k + 2) % 3]);
+  };
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k) ++start[static_cast<std::size_t>(smaller(t, k) - lo) + 1];
+  for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+  std::vector<Side> sides(3 * triangles.size());
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        const Index u = triangles[t][(k + 1) % 3], v = triangles[t][(k + 2) % 3];
+        sides[fill[static_cast<std::size_t>(std::min(u, v) - lo)]++] = {std::max(u, v), static_cast<Index>(t), k};
+      }
   }
+  for (std::size_t node = 0; node + 1 < start.size(); ++node)
+    for (std::uint32_t i = start[node]; i < start[node + 1]; ++i) {
+      // Neighbours only across an edge of exactly two sides.
+      std::uint32_t match = 0, matches = 0;
+      for (std::uint32_t j = start[node]; j < start[node + 1]; ++j)
+        if (j != i && sides[j].other == sides[i].other) {
+          match = j;
+          ++matches;
+        }
+      if (matches == 1) nbrs[static_cast<std::size_t>(sides[i].triangle)][sides[i].corner] = sides[match].triangle;
+    }
   return nbrs;
 }
 
@@ -175,21 +227,8 @@ WalkResult walk_to_closest_on_polyline(const Mesh& mesh, const std::vector<Index
   const bool closed = polyline.front() == polyline.back();
   // Closest point of segment s and where on it: -1 its start, +1 its end, 0 between.
   auto closest = [&](Index s, int* end) {
-    const Vec3 a = at(mesh, polyline[static_cast<std::size_t>(s)]);
-    const Vec3 b = at(mesh, polyline[static_cast<std::size_t>(s) + 1]);
-    const Vec3 ab = b - a;
-    const double len2 = dot(ab, ab);
-    const double u = len2 > 0 ? dot(p - a, ab) / len2 : 0;
-    if (u <= 0) {
-      *end = -1;
-      return a;
-    }
-    if (u >= 1) {
-      *end = 1;
-      return b;
-    }
-    *end = 0;
-    return a + u * ab;
+    return closest_on_segment(p, at(mesh, polyline[static_cast<std::size_t>(s)]),
+                              at(mesh, polyline[static_cast<std::size_t>(s) + 1]), end);
   };
   Index s = start;
   int end = 0;

@@ -27,6 +27,10 @@ enum class TriangleRegion { Inside, EdgeOpposite0, EdgeOpposite1, EdgeOpposite2,
 // Closest point of triangle (a, b, c) to p, and the region it falls in.
 Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, TriangleRegion* region);
 
+// Closest point of segment (a, b) to p; *end is -1 when it is a, +1 when
+// it is b, 0 between (a degenerate segment gives a).
+Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b, int* end);
+
 // For each triangle, the triangle across the edge opposite each corner
 // (kNoIndex on the border, or where an edge is shared by more than two).
 std::vector<std::array<Index, 3>> triangle_neighbours(const std::vector<std::array<Index, 3>>& triangles);

@@ -1,0 +1,111 @@
+#pragma once
+// A bounding-box hierarchy over the pieces (triangles or segments) of one
+// design entity, for closest-point queries.
+//
+// It replaces CGAL's AABB tree here for its cost of construction: every tool
+// of the pipeline loads the design model afresh and projects onto all of its
+// faces, so each builds a tree over every face triangle (175k on booster at
+// paper size, 950k at 1M tets). CGAL's build recomputes the box of each
+// node's primitive range from the triangles at every level and adds a
+// kd-tree of first guesses for unbounded queries; this one sorts piece
+// indices by box centre once per level over precomputed boxes and needs no
+// first guess, since it descends nearer child first (bench_model, booster's
+// model: building every tree 0.137 -> 0.038 s, queries 2.3x faster).
+//
+// Pieces are numbered 0..n-1 by the caller, who also measures them: the
+// tree knows only their boxes.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "model/design_model.h"
+
+namespace pam {
+
+struct PieceBox {
+  Vec3 lo{0, 0, 0}, hi{0, 0, 0};
+};
+
+class ClosestPointTree {
+ public:
+  ClosestPointTree() = default;
+  explicit ClosestPointTree(const std::vector<PieceBox>& boxes);
+
+  bool empty() const { return nodes_.empty(); }
+  std::size_t node_count() const { return nodes_.size(); }
+
+  // The piece closest to p by `squared_distance(piece)` among those strictly
+  // closer than *best_d2 (INFINITY: any). Returns kNoIndex when none is, and
+  // otherwise lowers *best_d2 to its squared distance. A piece replaces the
+  // best so far only when strictly closer, and the visiting order is fixed,
+  // so ties go the same way on every run.
+  template <class SquaredDistance>
+  Index closest(const Vec3& p, double* best_d2, SquaredDistance&& squared_distance) const;
+
+ private:
+  // count > 0: a leaf holding order_[first, first + count); count == 0: an
+  // inner node whose children are this node + 1 and nodes_[first].
+  struct Node {
+    double lo[3], hi[3];
+    std::int32_t first = 0;
+    std::int32_t count = 0;
+  };
+  static double box_distance2(const Node& n, const Vec3& p) {
+    double d2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double below = n.lo[k] - p[k], above = p[k] - n.hi[k];
+      const double d = below > 0 ? below : (above > 0 ? above : 0);
+      d2 += d * d;
+    }
+    return d2;
+  }
+
+  std::vector<Node> nodes_;
+  std::vector<Index> order_;  // piece indices, leaf by leaf
+};
+
+template <class SquaredDistance>
+Index ClosestPointTree::closest(const Vec3& p, double* best_d2, SquaredDistance&& squared_distance) const {
+  Index best = kNoIndex;
+  if (nodes_.empty()) return best;
+  // Depth is about log2(n / leaf size) + a few: 64 covers any 32-bit count.
+  struct Pending {
+    std::int32_t node;
+    double d2;
+  };
+  Pending stack[64];
+  int top = 0;
+  stack[top++] = {0, box_distance2(nodes_[0], p)};
+  while (top > 0) {
+    const Pending at = stack[--top];
+    if (!(at.d2 < *best_d2)) continue;
+    const Node& n = nodes_[static_cast<std::size_t>(at.node)];
+    if (n.count > 0) {
+      for (std::int32_t i = n.first; i < n.first + n.count; ++i) {
+        const Index piece = order_[static_cast<std::size_t>(i)];
+        const double d2 = squared_distance(piece);
+        if (d2 < *best_d2) {
+          *best_d2 = d2;
+          best = piece;
+        }
+      }
+      continue;
+    }
+    const std::int32_t left = at.node + 1, right = n.first;
+    const double dl = box_distance2(nodes_[static_cast<std::size_t>(left)], p);
+    const double dr = box_distance2(nodes_[static_cast<std::size_t>(right)], p);
+    // The nearer child on top, so it is searched first; ties go left.
+    if (dl <= dr) {
+      stack[top++] = {right, dr};
+      stack[top++] = {left, dl};
+    } else {
+      stack[top++] = {left, dl};
+      stack[top++] = {right, dr};
+    }
+  }
+  return best;
+}
+
+}  // namespace pam
