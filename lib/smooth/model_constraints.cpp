@@ -3,11 +3,17 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/parallel_chunks.h"
 
 namespace pam::smooth {
 
+namespace {
+// Below this many nodes per thread, starting one costs more than it saves.
+constexpr std::size_t kMinNodesPerThread = 4096;
+}  // namespace
+
 ModelConstraints::ModelConstraints(const MeshModel& model, std::vector<EntityKey> node_entities, bool planar,
-                                   const Mesh* start)
+                                   const Mesh* start, int threads)
     : model_(&model), entities_(std::move(node_entities)) {
   motions_.resize(entities_.size(), NodeMotion::Fixed);
   feet_.resize(entities_.size());
@@ -32,6 +38,13 @@ ModelConstraints::ModelConstraints(const MeshModel& model, std::vector<EntityKey
       default: motions_[n] = NodeMotion::Free; break;
     }
   }
+  if (!start || start->node_count() != entities_.size()) return;
+  // Each node's foot is its own (feet_[n] only), so the chunks do not touch.
+  parallel_chunks(entities_.size(), threads, kMinNodesPerThread, [&](std::size_t begin, std::size_t end, int) {
+    for (std::size_t n = begin; n < end; ++n)
+      if (motions_[n] == NodeMotion::Curve || motions_[n] == NodeMotion::Surface)
+        project_node(static_cast<Index>(n), feet_[n].point);
+  });
 }
 
 Projection ModelConstraints::project_node(Index node, const Vec3& p) const {

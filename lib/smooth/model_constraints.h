@@ -22,9 +22,13 @@ class ModelConstraints : public NodeConstraints {
   // does not have.
   // start: the mesh being smoothed, whose node positions (on their entities)
   // bound the first projection of each node; without it the first one
-  // searches the whole entity.
+  // searches the whole entity. With a start, every moving node's foot there
+  // is found up front on `threads` threads (the result does not depend on
+  // the count): one bounded tree search per node, in node order, where the
+  // sweeps would otherwise make them one at a time in colour order, a cache
+  // miss per tree level on a large model.
   ModelConstraints(const MeshModel& model, std::vector<EntityKey> node_entities, bool planar,
-                   const Mesh* start = nullptr);
+                   const Mesh* start = nullptr, int threads = 1);
 
   NodeMotion motion(Index node) const override { return motions_[static_cast<std::size_t>(node)]; }
   Vec3 project(Index node, const Vec3& p) const override;
