@@ -7,10 +7,10 @@
 // faces, so each builds a tree over every face triangle (175k on booster at
 // paper size, 950k at 1M tets). CGAL's build recomputes the box of each
 // node's primitive range from the triangles at every level and adds a
-// kd-tree of first guesses for unbounded queries; this one sorts piece
-// indices by box centre once per level over precomputed boxes and needs no
-// first guess, since it descends nearer child first (bench_model, booster's
-// model: building every tree 0.137 -> 0.038 s, queries 2.3x faster).
+// kd-tree of first guesses for unbounded queries; this one sorts the pieces
+// once along a Z-order curve of their box centres and needs no first guess,
+// since it descends nearer child first (bench_model, booster's model:
+// building every tree 0.137 -> 0.038 s, queries 2.3x faster).
 //
 // Pieces are numbered 0..n-1 by the caller, who also measures them: the
 // tree knows only their boxes.
@@ -70,12 +70,14 @@ template <class SquaredDistance>
 Index ClosestPointTree::closest(const Vec3& p, double* best_d2, SquaredDistance&& squared_distance) const {
   Index best = kNoIndex;
   if (nodes_.empty()) return best;
-  // Depth is about log2(n / leaf size) + a few: 64 covers any 32-bit count.
+  // A child holds at most 3/4 of its parent's pieces, so the depth is at
+  // most log base 4/3 of the count: 68 for the 2^30 pieces allowed; each
+  // level leaves at most one entry behind.
   struct Pending {
     std::int32_t node;
     double d2;
   };
-  Pending stack[64];
+  Pending stack[96];
   int top = 0;
   stack[top++] = {0, box_distance2(nodes_[0], p)};
   while (top > 0) {
