@@ -13,7 +13,7 @@ constexpr std::size_t kMinNodesPerThread = 4096;
 }  // namespace
 
 ModelConstraints::ModelConstraints(const MeshModel& model, std::vector<EntityKey> node_entities, bool planar,
-                                   const Mesh* start, int threads)
+                                   const Mesh* start)
     : model_(&model), entities_(std::move(node_entities)) {
   motions_.resize(entities_.size(), NodeMotion::Fixed);
   feet_.resize(entities_.size());
@@ -38,11 +38,15 @@ ModelConstraints::ModelConstraints(const MeshModel& model, std::vector<EntityKey
       default: motions_[n] = NodeMotion::Free; break;
     }
   }
-  if (!start || start->node_count() != entities_.size()) return;
+}
+
+void ModelConstraints::prepare(const std::vector<std::uint8_t>& movable, int threads) const {
+  if (movable.size() != entities_.size()) return;
   // Each node's foot is its own (feet_[n] only), so the chunks do not touch.
   parallel_chunks(entities_.size(), threads, kMinNodesPerThread, [&](std::size_t begin, std::size_t end, int) {
     for (std::size_t n = begin; n < end; ++n)
-      if (motions_[n] == NodeMotion::Curve || motions_[n] == NodeMotion::Surface)
+      if (movable[n] && has_foot_[n] && feet_[n].piece == kNoIndex &&
+          (motions_[n] == NodeMotion::Curve || motions_[n] == NodeMotion::Surface))
         project_node(static_cast<Index>(n), feet_[n].point);
   });
 }

@@ -22,17 +22,20 @@ class ModelConstraints : public NodeConstraints {
   // does not have.
   // start: the mesh being smoothed, whose node positions (on their entities)
   // bound the first projection of each node; without it the first one
-  // searches the whole entity. With a start, every moving node's foot there
-  // is found up front on `threads` threads (the result does not depend on
-  // the count): one bounded tree search per node, in node order, where the
-  // sweeps would otherwise make them one at a time in colour order, a cache
-  // miss per tree level on a large model.
+  // searches the whole entity.
   ModelConstraints(const MeshModel& model, std::vector<EntityKey> node_entities, bool planar,
-                   const Mesh* start = nullptr, int threads = 1);
+                   const Mesh* start = nullptr);
 
   NodeMotion motion(Index node) const override { return motions_[static_cast<std::size_t>(node)]; }
   Vec3 project(Index node, const Vec3& p) const override;
   Vec3 direction(Index node, const Vec3& p) const override;
+  // Finds the foot at its start position of every movable node that slides
+  // on a curve or surface and has none yet: one bounded tree search each,
+  // in node order on `threads` threads, where the sweeps would make them
+  // one at a time in colour order, a cache miss per tree level on a large
+  // model. Only the movable ones: after refine, smoothing moves a third of
+  // the nodes.
+  void prepare(const std::vector<std::uint8_t>& movable, int threads) const override;
 
   const EntityKey& entity(Index node) const { return entities_[static_cast<std::size_t>(node)]; }
 

@@ -37,6 +37,11 @@ class NodeConstraints {
   // node, the unit tangent of the curve for a Curve node. The sign of the
   // normal does not matter; the kernels orient it against the mesh.
   virtual Vec3 direction(Index node, const Vec3& p) const = 0;
+
+  // Called once before the sweeps with the nodes that may move (#nodes
+  // flags): set-up each of them needs, done for all at once on up to
+  // `threads` threads, with a result that does not depend on the count.
+  virtual void prepare(const std::vector<std::uint8_t>& movable, int threads) const {}
 };
 
 // Every node Free: for meshes whose boundary the caller does not constrain

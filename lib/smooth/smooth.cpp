@@ -98,6 +98,7 @@ SmoothReport smooth_mesh(Mesh& mesh, const NodeConstraints& constraints, const S
     if (movable[n]) ++report.nodes_movable;
   }
   const std::vector<double> input_coords = mesh.coords;
+  constraints.prepare(movable, options.threads);
 
   std::size_t inverted = report.before.inverted;
   ActiveNodes active(movable);

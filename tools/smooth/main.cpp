@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
     if (entities.matched_derived)
       log.verbose(std::to_string(entities.matched_derived) +
                   " nodes of derived model edges were matched to the nearest edge of the model");
-    const pam::smooth::ModelConstraints constraints(model, entities.entities, mesh.dimension == 2, &mesh, threads);
+    const pam::smooth::ModelConstraints constraints(model, entities.entities, mesh.dimension == 2, &mesh);
 
     pam::smooth::SmoothOptions sopt;
     sopt.method = *pam::smooth::smooth_method_from_name(method_name);
