@@ -1,5 +1,7 @@
 #include "core/file_bytes.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -30,6 +32,41 @@ std::string read_file_bytes(const std::string& path) {
   std::fclose(f);
   if (failed) throw_io("cannot read", path, "read error");
   return bytes;
+}
+
+FileView::FileView(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) throw_io("cannot read", path, std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) throw_io("cannot read", path, "is a directory");
+  if (S_ISREG(st.st_mode) && st.st_size > 0) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw_io("cannot read", path, std::strerror(errno));
+    struct stat opened {};
+    const bool regular = ::fstat(fd, &opened) == 0 && S_ISREG(opened.st_mode) && opened.st_size > 0;
+    // MAP_POPULATE: the pages are mapped now, in one pass, rather than a
+    // fault at a time as the reader goes.
+    void* p = regular ? ::mmap(nullptr, static_cast<std::size_t>(opened.st_size), PROT_READ,
+                               MAP_PRIVATE | MAP_POPULATE, fd, 0)
+                      : MAP_FAILED;
+    const int mmap_errno = errno;
+    ::close(fd);
+    if (p != MAP_FAILED) {
+      mapped_ = p;
+      data_ = static_cast<const char*>(p);
+      size_ = static_cast<std::size_t>(opened.st_size);
+      return;
+    }
+    if (regular && mmap_errno != ENODEV && mmap_errno != EINVAL)
+      throw_io("cannot read", path, std::strerror(mmap_errno));
+    // A file system that cannot map files: read it instead.
+  }
+  buffer_ = read_file_bytes(path);
+  data_ = buffer_.data();
+  size_ = buffer_.size();
+}
+
+FileView::~FileView() {
+  if (mapped_) ::munmap(mapped_, size_);
 }
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {

@@ -15,6 +15,30 @@ namespace pam {
 // directory, or a read failure.
 std::string read_file_bytes(const std::string& path);
 
+// A whole file's bytes for a reader to parse, without a copy: a regular file
+// is mapped read-only (its pages are the kernel's page cache), anything else
+// (a pipe, a device) is read into a buffer. Reading a mesh or model into a
+// fresh string cost its size three times over: zeroed pages from the kernel,
+// zeroing again by the string, then the copy (about 0.1 s per tool at 1M
+// tets, whose design model is 66 MB of text). The bytes stay valid while
+// this object lives. Errors as read_file_bytes. A file truncated by another
+// program while mapped ends the process (SIGBUS), as for any mapped file;
+// pam's own writers replace files by rename (AtomicFile), never in place.
+class FileView {
+ public:
+  explicit FileView(const std::string& path);
+  FileView(const FileView&) = delete;
+  FileView& operator=(const FileView&) = delete;
+  ~FileView();
+  std::string_view bytes() const { return {data_, size_}; }
+
+ private:
+  const char* data_ = nullptr;
+  std::size_t size_ = 0;
+  void* mapped_ = nullptr;  // the mapping, or nullptr when buffer_ holds the bytes
+  std::string buffer_;
+};
+
 class AtomicFile {
  public:
   // Opens "<dir>/.<name>.tmp.<pid>" for writing; throws Io when it cannot.

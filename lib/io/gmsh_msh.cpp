@@ -55,7 +55,7 @@ std::string msh_element_type_name(int t) {
 
 class MshReader {
  public:
-  MshReader(const std::string& bytes, const std::string& path, std::vector<std::string>* warnings)
+  MshReader(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings)
       : c_(bytes, path), warnings_(warnings) {}
 
   Mesh read() {
@@ -455,7 +455,7 @@ class MshReader {
 
 }  // namespace
 
-Mesh read_gmsh_msh(const std::string& bytes, const std::string& path, std::vector<std::string>* warnings) {
+Mesh read_gmsh_msh(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings) {
   if (bytes.empty()) throw_bad_input("cannot read mesh", path, 0, "empty file");
   Mesh mesh = MshReader(bytes, path, warnings).read();
   check_read_mesh(mesh, path);

@@ -35,7 +35,7 @@ bool is_known_keyword(std::string_view t) {
 
 class AsciiReader {
  public:
-  AsciiReader(const std::string& bytes, const std::string& path, std::vector<std::string>* warnings)
+  AsciiReader(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings)
       : s_(bytes, path), path_(path), warnings_(warnings) {
     s_.set_comment_char('#');
   }
@@ -216,7 +216,7 @@ constexpr std::size_t kKeywordLine = 48;
 
 }  // namespace
 
-Mesh read_medit_ascii(const std::string& bytes, const std::string& path, std::vector<std::string>* warnings) {
+Mesh read_medit_ascii(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings) {
   return AsciiReader(bytes, path, warnings).read();
 }
 

@@ -61,7 +61,7 @@ constexpr std::int64_t kMaxCount = std::numeric_limits<Index>::max();
 template <class L>
 class BinaryReader {
  public:
-  BinaryReader(const std::string& bytes, const std::string& path, std::vector<std::string>* warnings)
+  BinaryReader(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings)
       : data_(bytes.data()), size_(bytes.size()), path_(path), warnings_(warnings) {}
 
   Mesh read() {
@@ -268,7 +268,7 @@ class BinaryReader {
 };
 
 template <bool Swap>
-Mesh read_version(int version, const std::string& bytes, const std::string& path, std::vector<std::string>* w) {
+Mesh read_version(int version, std::string_view bytes, const std::string& path, std::vector<std::string>* w) {
   switch (version) {
     case 1: return BinaryReader<Layout<float, std::int32_t, std::int32_t, std::int32_t, Swap>>(bytes, path, w).read();
     case 2: return BinaryReader<Layout<double, std::int32_t, std::int32_t, std::int32_t, Swap>>(bytes, path, w).read();
@@ -362,7 +362,7 @@ std::size_t binary_size(const Mesh& mesh, int version) {
 
 }  // namespace
 
-Mesh read_medit_binary(const std::string& bytes, const std::string& path, std::vector<std::string>* warnings) {
+Mesh read_medit_binary(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings) {
   if (bytes.size() < 8) fail_at(path, 0, "file too short for a .meshb header (" + std::to_string(bytes.size()) + " bytes)");
   const std::int32_t code = load<std::int32_t, false>(bytes.data());
   bool swap = false;

@@ -39,7 +39,8 @@ MeshFormat format_for_path(const std::string& path, const std::string& override_
 
 Mesh read_mesh(const std::string& path, const ReadOptions& options, std::vector<std::string>* warnings) {
   MeshFormat f = format_for_path(path, options.format);
-  std::string bytes = read_file_bytes(path);
+  const FileView file(path);
+  const std::string_view bytes = file.bytes();
   if (bytes.empty()) throw_bad_input("cannot read mesh", path, 0, "empty file");
   Mesh m;
   switch (f) {

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mesh/mesh.h"
@@ -42,10 +43,10 @@ Mesh read_mesh(const std::string& path, const ReadOptions& options = {},
 void write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& options = {});
 
 // Per-format entry points (used by read_mesh/write_mesh and by tests).
-Mesh read_medit_ascii(const std::string& bytes, const std::string& path, std::vector<std::string>* warnings);
-Mesh read_medit_binary(const std::string& bytes, const std::string& path, std::vector<std::string>* warnings);
-Mesh read_vtk_legacy(const std::string& bytes, const std::string& path, std::vector<std::string>* warnings);
-Mesh read_gmsh_msh(const std::string& bytes, const std::string& path, std::vector<std::string>* warnings);
+Mesh read_medit_ascii(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings);
+Mesh read_medit_binary(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings);
+Mesh read_vtk_legacy(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings);
+Mesh read_gmsh_msh(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings);
 
 // Each returns the file's content; write_mesh writes it atomically.
 std::string medit_ascii_bytes(const Mesh& mesh, const WriteOptions& options);

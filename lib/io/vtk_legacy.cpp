@@ -128,7 +128,7 @@ bool equals_nocase(std::string_view a, std::string_view b) {
 
 class VtkReader {
  public:
-  VtkReader(const std::string& bytes, const std::string& path, std::vector<std::string>* warnings)
+  VtkReader(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings)
       : c_(bytes, path), warnings_(warnings) {}
 
   Mesh read() {
@@ -579,7 +579,7 @@ class VtkReader {
 }  // namespace
 
 // Reads a VTK legacy unstructured grid (see the top of this file).
-Mesh read_vtk_legacy(const std::string& bytes, const std::string& path, std::vector<std::string>* warnings) {
+Mesh read_vtk_legacy(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings) {
   if (bytes.empty()) throw_bad_input("cannot read mesh", path, 0, "empty file");
   Mesh mesh = VtkReader(bytes, path, warnings).read();
   check_read_mesh(mesh, path);

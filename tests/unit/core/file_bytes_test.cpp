@@ -1,0 +1,84 @@
+#include "core/file_bytes.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/error.h"
+#include "io/mesh_io.h"
+
+namespace pam {
+namespace {
+
+namespace fs = std::filesystem;
+
+class FileViewTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::path(::testing::TempDir()) / ("pam_file_view_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& content) const {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path, std::ios::binary) << content;
+    return path;
+  }
+  fs::path dir_;
+};
+
+TEST_F(FileViewTest, SameBytesAsReadingTheFile) {
+  std::string content;
+  for (int i = 0; i < 100000; ++i) content += static_cast<char>('a' + i % 26);
+  content += '\0';  // binary data is kept as it is
+  content += "end";
+  const std::string path = write("f.bin", content);
+  const FileView view(path);
+  EXPECT_EQ(view.bytes(), content);
+  EXPECT_EQ(view.bytes(), read_file_bytes(path));
+}
+
+TEST_F(FileViewTest, EmptyFileGivesNoBytes) {
+  const FileView view(write("empty", ""));
+  EXPECT_TRUE(view.bytes().empty());
+}
+
+TEST_F(FileViewTest, MissingFileAndDirectoryAreErrors) {
+  EXPECT_THROW(FileView((dir_ / "missing").string()), Error);
+  EXPECT_THROW(FileView(dir_.string()), Error);
+}
+
+TEST_F(FileViewTest, AFileEndingAtAPageBoundaryMidNumberIsBadInputNotACrash) {
+  // A mapped file has no terminating NUL after its last byte; when it ends
+  // exactly at a page boundary nothing readable follows, so a reader that
+  // looked past the end would fault. Each reader must stop at the end and
+  // report the truncation.
+  const long page = ::sysconf(_SC_PAGESIZE);
+  ASSERT_GT(page, 256);
+  const auto padded = [&](std::string head, const std::string& tail) {
+    head += '\n';
+    while (head.size() + tail.size() < static_cast<std::size_t>(page)) head += ' ';
+    return head + tail;
+  };
+  const std::string medit = padded("MeshVersionFormatted 2\nDimension 3\nVertices\n2", "0 0 0 1\n1 1 1.2345");
+  ASSERT_EQ(medit.size(), static_cast<std::size_t>(page));
+  EXPECT_THROW(read_mesh(write("cut.mesh", medit)), Error);
+  const std::string msh = padded("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 2 1 2\n0 1 0 2\n1\n2",
+                                 "0 0 0\n1 1 1.2345");
+  ASSERT_EQ(msh.size(), static_cast<std::size_t>(page));
+  EXPECT_THROW(read_mesh(write("cut.msh", msh)), Error);
+  const std::string vtk = padded("# vtk DataFile Version 3.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 3 double",
+                                 "0 0 0 1 1 1.2345");
+  ASSERT_EQ(vtk.size(), static_cast<std::size_t>(page));
+  EXPECT_THROW(read_mesh(write("cut.vtk", vtk)), Error);
+  const std::string medit_binary = padded(std::string("\x01\x00\x00\x00\x02\x00\x00\x00\x03", 9), "\x04");
+  EXPECT_THROW(read_mesh(write("cut.meshb", medit_binary)), Error);
+}
+
+}  // namespace
+}  // namespace pam
