@@ -474,7 +474,7 @@ RefineResult refine_tets(const Mesh& mesh, const MeshModel* model, const RefineO
   RefineStats& st = out.stats;
   TetComplex c = TetComplex::from_mesh(mesh);
   c.remember_input_adjacency();
-  TetQualityCache quality(c);
+  TetQualityCache quality(c, o.threads);
   out.floor = o.quality_floor ? QualityFloor::of(c, quality, o.radius_edge) : QualityFloor::none();
   const QualityFloor* floor = o.quality_floor ? &out.floor : nullptr;
 

@@ -42,6 +42,9 @@ struct RefineOptions {
   // volumes for the report (RefineResult::quality_before/after) from the
   // figures refine measured anyway; off: the report measures both meshes.
   bool report_quality = false;
+  // Threads for measuring every input tet once at the start (the result is
+  // the same for any count); the refinement itself runs on one.
+  int threads = 1;
 };
 
 enum class InsertionKind : std::uint8_t { Interior, BoundaryFace, BoundaryEdge };

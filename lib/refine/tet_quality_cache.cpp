@@ -3,9 +3,14 @@
 #include <algorithm>
 #include <utility>
 
+#include "core/parallel_chunks.h"
+
 namespace pam::refine {
 
 namespace {
+
+// Fewer tets than this per thread are not worth starting one for.
+constexpr std::size_t kMinTetsPerThread = 4096;
 
 TetFigures measure(const TetComplex& c, Index t) {
   const Index* v = c.tet(t);
@@ -14,16 +19,21 @@ TetFigures measure(const TetComplex& c, Index t) {
 
 }  // namespace
 
-TetQualityCache::TetQualityCache(const TetComplex& c) : c_(c), input_tets_(c.input_tets) {
+TetQualityCache::TetQualityCache(const TetComplex& c, int threads) : c_(c), input_tets_(c.input_tets) {
   const std::size_t n = static_cast<std::size_t>(c.tet_slots());
   // Room for the tets refinement adds, without a copy of the whole array.
   q_.reserve(n + n / 8 + 1024);
   known_.reserve(n + n / 8 + 1024);
-  for (Index t = 0; t < c.tet_slots(); ++t) {
-    const bool live = c.alive(t);
-    q_.push_back(live ? measure(c, t) : TetFigures{});
-    known_.push_back(live ? 1 : 0);
-  }
+  q_.resize(n);
+  known_.resize(n);
+  // A sixth of refine's time at 1M tets; each tet's figures go to its own slot.
+  parallel_chunks(n, threads, kMinTetsPerThread, [&](std::size_t begin, std::size_t end, int) {
+    for (std::size_t t = begin; t < end; ++t) {
+      const bool live = c.alive(static_cast<Index>(t));
+      q_[t] = live ? measure(c, static_cast<Index>(t)) : TetFigures{};
+      known_[t] = live ? 1 : 0;
+    }
+  });
 }
 
 const TetFigures& TetQualityCache::at(Index t) {

@@ -38,7 +38,9 @@ struct TetFigures {
 class TetQualityCache {
  public:
   // Measures every live tet of c now.
-  explicit TetQualityCache(const TetComplex& c);
+  // Measures every live tet of c, on up to `threads` threads (the figures do
+  // not depend on the count).
+  explicit TetQualityCache(const TetComplex& c, int threads = 1);
 
   // The current figures of live slot t (measured now when not known).
   const TetFigures& at(Index t);

@@ -222,6 +222,15 @@ rerun_identical() {
     --require "min_dihedral>=5"
   rerun_identical booster "$out"
   [ "$status" -eq "$first_status" ]
+  # refine measures its input on threads: the same mesh and lineage for any count.
+  for t in 1 3; do
+    run -0 "$PAM_BIN/refine" -q --threads "$t" -i "$out/smoothed.meshb" --model "$(example_dir booster)/model-new.msh" \
+      --vt "$out/new.vt.json" --radius-edge 2.5 --min-dihedral 10 -o "$BATS_TEST_TMPDIR/r$t.meshb" \
+      --lineage "$BATS_TEST_TMPDIR/l$t.json"
+  done
+  cmp "$BATS_TEST_TMPDIR/r1.meshb" "$BATS_TEST_TMPDIR/r3.meshb"
+  cmp "$BATS_TEST_TMPDIR/r1.meshb" "$out/refined.meshb"
+  cmp "$BATS_TEST_TMPDIR/l1.json" "$BATS_TEST_TMPDIR/l3.json"
   # The contract: the repaired mesh (refined, then smoothed) meets the gate.
   [ "$(json_value "$out/final-gate.json" 'r["status"]')" = ok ] || {
     echo "final gate: $(json_value "$out/final-gate.json" '[(q["expr"], q["failing"], q["worst"]) for q in r["requirements"]]')" >&2

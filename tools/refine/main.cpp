@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
   app.add_option("--engine", engine, "pam, or tetgen: TetGen 1.5's -r -q on the same tet mesh, for comparison")
       ->check(CLI::IsMember({"pam", "tetgen"}))
       ->capture_default_str();
+  pam::cli::add_threads_flag(app, ro.threads, "measuring the input's tets");
   app.add_option("--lineage", lineage_path, "write, per new node, the input tet/face/edge and barycentrics (JSON)");
 
   return pam::cli::run("refine", app, argc, argv, o, [&]() -> int {
