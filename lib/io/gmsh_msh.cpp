@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "io/byte_order.h"
+#include "io/decimal_digits.h"
 #include "io/mesh_io.h"
 #include "io/msh_node_tags.h"
 #include "io/msh_v2.h"
@@ -170,11 +171,11 @@ class MshReader {
     const char* end = c_.bytes().data() + c_.bytes().size();
     bool negative = *p == '-';
     const char* d = p + negative;
-    std::int64_t x = 0;
+    std::uint64_t x = 0;
+    int digits = 0;
     const char* q = d;
-    while (q < end && *q >= '0' && *q <= '9' && q - d < 18) x = 10 * x + (*q++ - '0');
-    if (q == d || !ends_token(q)) return false;
-    v = negative ? -x : x;
+    if (!append_digit_run(&q, end, &x, &digits, 18) || digits == 0 || !ends_token(q)) return false;
+    v = negative ? -static_cast<std::int64_t>(x) : static_cast<std::int64_t>(x);
     run_pos_ = static_cast<std::size_t>(q - c_.bytes().data());
     return true;
   }
@@ -190,20 +191,19 @@ class MshReader {
     const char* end = c_.bytes().data() + c_.bytes().size();
     bool negative = *p == '-';
     const char* q = p + negative;
+    // At most 19 digits, leading zeros included, so the mantissa fits in 64
+    // bits; a longer one (rare: a long run of leading zeros) goes to the
+    // cursor like any other number off this path.
     std::uint64_t mantissa = 0;
     int digits = 0, exponent = 0;
-    bool any = false;
-    for (; q < end && *q >= '0' && *q <= '9'; ++q, any = true)
-      if (digits < 19) mantissa = 10 * mantissa + static_cast<std::uint64_t>(*q - '0'), digits += mantissa > 0;
-      else return false;
-    if (q < end && *q == '.')
-      for (++q; q < end && *q >= '0' && *q <= '9'; ++q, any = true) {
-        if (digits >= 19) return false;
-        mantissa = 10 * mantissa + static_cast<std::uint64_t>(*q - '0');
-        digits += mantissa > 0;
-        --exponent;
-      }
-    if (!any) return false;
+    if (!append_digit_run(&q, end, &mantissa, &digits, 19)) return false;
+    if (q < end && *q == '.') {
+      ++q;
+      const int integer_digits = digits;
+      if (!append_digit_run(&q, end, &mantissa, &digits, 19)) return false;
+      exponent = integer_digits - digits;
+    }
+    if (digits == 0) return false;
     if (q < end && (*q == 'e' || *q == 'E')) {
       ++q;
       bool negative_exponent = q < end && *q == '-';
