@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/parallel_chunks.h"
 #include "smooth/element_shape_cache.h"
@@ -100,8 +101,10 @@ Vec3 patch_distortion_gradient(const Mesh& mesh, const SmoothingDomain& domain, 
 
 SweepResult optimization_sweep(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
                                ActiveNodes& active, const NodeColouring& colouring, int threads,
-                               const DescentOptions& options, MoveGuard* guard) {
-  ElementShapeCache shapes(domain);
+                               const DescentOptions& options, MoveGuard* guard, ElementShapeCache* remembered) {
+  std::optional<ElementShapeCache> own;
+  if (!remembered) own.emplace(domain);
+  ElementShapeCache& shapes = remembered ? *remembered : *own;
   std::vector<Worker> workers(static_cast<std::size_t>(std::max(threads, 1)));
   std::vector<Index> nodes;
   for (const std::vector<Index>& colour : colouring.classes) {

@@ -12,6 +12,7 @@
 
 #include "mesh/mesh.h"
 #include "smooth/active_nodes.h"
+#include "smooth/element_shape_cache.h"
 #include "smooth/move_guard.h"
 #include "smooth/node_constraints.h"
 #include "smooth/node_colouring.h"
@@ -33,8 +34,13 @@ Vec3 patch_distortion_gradient(const Mesh& mesh, const SmoothingDomain& domain, 
 // `threads` threads; the result does not depend on the thread count. Nodes
 // whose patch holds an inverted element are left to untangling_sweep.
 // guard: when given, a move it refuses is not made (move_guard.h).
+// shapes: when given, the element shapes remembered from earlier sweeps
+// (valid while only these sweeps move the nodes; the sweep keeps it so),
+// else the sweep measures afresh: the same decisions either way, since the
+// cache holds exactly the values a fresh measure gives.
 SweepResult optimization_sweep(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
                                ActiveNodes& active, const NodeColouring& colouring, int threads = 1,
-                               const DescentOptions& options = {}, MoveGuard* guard = nullptr);
+                               const DescentOptions& options = {}, MoveGuard* guard = nullptr,
+                               ElementShapeCache* shapes = nullptr);
 
 }  // namespace pam::smooth

@@ -4,9 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/error.h"
 #include "smooth/active_nodes.h"
+#include "smooth/element_shape_cache.h"
 #include "smooth/laplacian_sweep.h"
 #include "smooth/move_guard.h"
 #include "smooth/optimization_sweep.h"
@@ -112,7 +114,11 @@ SmoothReport smooth_mesh(Mesh& mesh, const NodeConstraints& constraints, const S
   active.wake_all();
   MoveGuard* keep = guard.empty() ? nullptr : &guard;
   NodeColouring colouring;
-  if (options.method == SmoothMethod::Optimize) colouring = colour_nodes(mesh, domain, movable);
+  std::optional<ElementShapeCache> shapes;  // across the optimisation sweeps: their moves are its only changes
+  if (options.method == SmoothMethod::Optimize) {
+    colouring = colour_nodes(mesh, domain, movable);
+    shapes.emplace(domain);
+  }
   for (int sweep = 0; sweep < options.iterations; ++sweep) {
     SweepResult r;
     switch (options.method) {
@@ -125,7 +131,7 @@ SmoothReport smooth_mesh(Mesh& mesh, const NodeConstraints& constraints, const S
                             keep);
         break;
       case SmoothMethod::Optimize:
-        r = optimization_sweep(mesh, domain, constraints, active, colouring, options.threads, {}, keep);
+        r = optimization_sweep(mesh, domain, constraints, active, colouring, options.threads, {}, keep, &*shapes);
         break;
     }
     ++report.sweeps;
