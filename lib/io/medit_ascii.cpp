@@ -6,11 +6,13 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 
 #include "core/error.h"
+#include "core/file_bytes.h"
 #include "io/medit_keywords.h"
 #include "io/mesh_io.h"
 #include "io/text_scanner.h"
@@ -184,35 +186,49 @@ class AsciiReader {
   bool edges_read_ = false;
 };
 
-// Appends numbers into a buffer sized once for the worst case, so the writer
-// never reallocates and never goes through a stream.
+// Appends text into a fixed buffer that goes to `sink` whenever a line
+// might not fit: the writer never reallocates, never goes through a stream,
+// and never holds the whole file (a 1M-tet mesh is 60 MB of text, which a
+// buffer for all of it made the kernel zero and fault in first).
+template <class Sink>
 class TextBuffer {
  public:
-  explicit TextBuffer(std::size_t capacity) { out_.resize(capacity); p_ = out_.data(); }
+  explicit TextBuffer(Sink& sink) : sink_(sink), out_(new char[kSize]), p_(out_.get()) {}
+  // Room for `bytes` more without a flush; a line of numbers asks first.
+  void room(std::size_t bytes) {
+    if (static_cast<std::size_t>(out_.get() + kSize - p_) < bytes) flush();
+  }
+  // A keyword line and the count that follows it.
   void text(std::string_view s) {
+    room(s.size() + 64);
+    if (s.size() > kSize) {
+      sink_(s);
+      return;
+    }
     std::memcpy(p_, s.data(), s.size());
     p_ += s.size();
   }
   void ch(char c) { *p_++ = c; }
   template <class T>
   void number(T v) {
-    auto r = std::to_chars(p_, out_.data() + out_.size(), v);
+    auto r = std::to_chars(p_, out_.get() + kSize, v);
     p_ = r.ptr;
   }
-  std::string finish() {
-    out_.resize(static_cast<std::size_t>(p_ - out_.data()));
-    return std::move(out_);
+  void flush() {
+    if (p_ != out_.get()) sink_(std::string_view(out_.get(), static_cast<std::size_t>(p_ - out_.get())));
+    p_ = out_.get();
   }
 
  private:
-  std::string out_;
-  char* p_ = nullptr;
+  static constexpr std::size_t kSize = 1 << 20;
+  Sink& sink_;
+  std::unique_ptr<char[]> out_;
+  char* p_;
 };
 
 // Worst-case text widths: "-2.2250738585072014e-308" and "-2147483648".
 constexpr std::size_t kDoubleWidth = 24;
 constexpr std::size_t kIntWidth = 11;
-constexpr std::size_t kKeywordLine = 48;
 
 }  // namespace
 
@@ -220,22 +236,22 @@ Mesh read_medit_ascii(std::string_view bytes, const std::string& path, std::vect
   return AsciiReader(bytes, path, warnings).read();
 }
 
-std::string medit_ascii_bytes(const Mesh& mesh, const WriteOptions& options) {
+namespace {
+
+template <class Sink>
+void write_medit_ascii_to(const Mesh& mesh, const WriteOptions& options, Sink& sink) {
   const int dim = mesh.dimension == 2 ? 2 : 3;
   const std::size_t n = mesh.node_count();
-  std::size_t capacity = 4 * kKeywordLine + n * (dim * (kDoubleWidth + 1) + kIntWidth + 1);
-  for (const auto& b : mesh.blocks)
-    capacity += kKeywordLine + b.size() * (static_cast<std::size_t>(b.stride()) + 1) * (kIntWidth + 1);
-  capacity += 3 * kKeywordLine +
-              (mesh.corners.size() + mesh.required_vertices.size() + mesh.ridges.size()) * (kIntWidth + 1);
-
-  TextBuffer out(capacity);
+  // The longest line: an element of 8 nodes and its ref, or a vertex.
+  constexpr std::size_t kLine = 9 * (kIntWidth + 1) + 3 * (kDoubleWidth + 1);
+  TextBuffer<Sink> out(sink);
   out.text(options.medit_version == 1 ? "MeshVersionFormatted 1\n\nDimension " : "MeshVersionFormatted 2\n\nDimension ");
   out.number(dim);
   out.text("\n\nVertices\n");
   out.number(n);
   out.ch('\n');
   for (std::size_t i = 0; i < n; ++i) {
+    out.room(kLine);
     const double* p = mesh.coords.data() + 3 * i;
     for (int k = 0; k < dim; ++k) {
       out.number(p[k]);  // shortest representation that reads back bit-exactly
@@ -254,6 +270,7 @@ std::string medit_ascii_bytes(const Mesh& mesh, const WriteOptions& options) {
     const int stride = b.stride();
     const Index* e = b.nodes.data();
     for (std::size_t i = 0; i < b.size(); ++i) {
+      out.room(kLine);
       for (int k = 0; k < stride; ++k) {
         out.number(static_cast<std::int64_t>(*e++) + 1);
         out.ch(' ');
@@ -271,6 +288,7 @@ std::string medit_ascii_bytes(const Mesh& mesh, const WriteOptions& options) {
     out.number(list.size());
     out.ch('\n');
     for (Index v : list) {
+      out.room(kLine);
       out.number(static_cast<std::int64_t>(v) + 1);
       out.ch('\n');
     }
@@ -279,7 +297,21 @@ std::string medit_ascii_bytes(const Mesh& mesh, const WriteOptions& options) {
   index_list("RequiredVertices", mesh.required_vertices);
   index_list("Ridges", mesh.ridges);
   out.text("\nEnd\n");
-  return out.finish();
+  out.flush();
+}
+
+}  // namespace
+
+std::string medit_ascii_bytes(const Mesh& mesh, const WriteOptions& options) {
+  std::string bytes;
+  auto append = [&](std::string_view s) { bytes.append(s); };
+  write_medit_ascii_to(mesh, options, append);
+  return bytes;
+}
+
+void write_medit_ascii(const Mesh& mesh, const WriteOptions& options, AtomicFile& file) {
+  auto to_file = [&](std::string_view s) { file.write(s); };
+  write_medit_ascii_to(mesh, options, to_file);
 }
 
 }  // namespace pam

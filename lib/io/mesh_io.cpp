@@ -55,6 +55,12 @@ Mesh read_mesh(const std::string& path, const ReadOptions& options, std::vector<
 
 void write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& options) {
   MeshFormat f = format_for_path(path, options.format);
+  if (f == MeshFormat::MeditAscii && path != "-") {
+    AtomicFile file(path);
+    write_medit_ascii(mesh, options, file);
+    file.commit();
+    return;
+  }
   std::string bytes;
   switch (f) {
     case MeshFormat::MeditAscii: bytes = medit_ascii_bytes(mesh, options); break;

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/file_bytes.h"
 #include "mesh/mesh.h"
 
 namespace pam {
@@ -50,6 +51,8 @@ Mesh read_gmsh_msh(std::string_view bytes, const std::string& path, std::vector<
 
 // Each returns the file's content; write_mesh writes it atomically.
 std::string medit_ascii_bytes(const Mesh& mesh, const WriteOptions& options);
+// The same text, written to `file` a megabyte at a time.
+void write_medit_ascii(const Mesh& mesh, const WriteOptions& options, AtomicFile& file);
 std::string medit_binary_bytes(const Mesh& mesh, const WriteOptions& options);
 std::string vtk_legacy_bytes(const Mesh& mesh, const WriteOptions& options);
 
