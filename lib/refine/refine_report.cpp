@@ -114,6 +114,7 @@ Json refine_report(const RefineReportInput& in) {
   j["flips"] = Json{{"swap", Json{{"2-3", s.swap_flips.flip23}, {"3-2", s.swap_flips.flip32}}},
                     {"sliver", Json{{"2-3", s.sliver_flips.flip23}, {"3-2", s.sliver_flips.flip32}}}};
   j["perturbations"] = s.perturbations;
+  j["boundary_perturbations"] = s.boundary_perturbations;
   j["bad"] = Json{{"radius_edge_before", s.bad_before}, {"radius_edge_after", s.bad_after},
                   {"oversized_before", s.oversized_before}, {"oversized_after", s.oversized_after},
                   {"slivers_before", s.slivers_before}, {"slivers_after", s.slivers_after},

@@ -508,11 +508,13 @@ RefineResult refine_tets(const Mesh& mesh, const MeshModel* model, const RefineO
     so.seed = o.seed;
     so.floor = floor;
     so.quality = &quality;
+    so.model = model;
     const SliverStats ss = remove_slivers(c, so);
     st.slivers_before = ss.slivers_before;
     st.slivers_after = ss.slivers_after;
     st.sliver_flips = ss.flips;
     st.perturbations = ss.perturbations;
+    st.boundary_perturbations = ss.boundary_perturbations;
   }
   if (floor) {
     // Insertions under the relaxed floor, or none, may have left tets below

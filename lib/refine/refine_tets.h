@@ -85,6 +85,7 @@ struct RefineStats {
   FlipCounts swap_flips;              // step 1
   FlipCounts sliver_flips;            // step 4
   std::int64_t perturbations = 0;
+  std::int64_t boundary_perturbations = 0;  // of which a boundary node slid on its model entity
   std::int64_t floor_failing_before_repair = 0;  // tets under the strict floor after refinement (floor_repair.h)
   std::int64_t floor_failing_after = 0;           // ... after the repair moves
   std::int64_t floor_repair_moves = 0;

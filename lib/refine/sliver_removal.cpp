@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "geom/predicates.h"
+#include "model/design_model.h"
 #include "quality/simplex_metrics.h"
 #include "refine/node_candidates.h"
 #include "refine/simplex_geometry.h"
@@ -40,7 +41,48 @@ StarShape star_shape(const TetComplex& c, const std::vector<Index>& star, const 
   return s;
 }
 
-bool perturb(TetComplex& c, Index v, const SliverOptions& o, std::vector<Index>& star) {
+// Where each boundary node may slide: {2, ref} on one face, {1, ref} inside
+// one edge (two of its segments meet there); dim -1 for a node that must
+// stay (free nodes too, which perturb() handles without a model).
+std::vector<EntityKey> sliding_entities(const TetComplex& c, const MeshModel& model) {
+  const std::size_t n = static_cast<std::size_t>(c.node_count());
+  std::vector<EntityKey> face(n, EntityKey{-1, 0});
+  std::vector<std::uint8_t> faces_differ(n, 0), segments(n, 0), edges_differ(n, 0);
+  std::vector<Ref> edge(n, 0);
+  for (const SurfaceTriangle& t : c.triangles)
+    if (t.alive)
+      for (Index v : t.nodes) {
+        const std::size_t i = static_cast<std::size_t>(v);
+        if (face[i].dim < 0) face[i] = {2, t.ref};
+        else if (face[i].id != t.ref) faces_differ[i] = 1;
+      }
+  for (const ConstrainedEdge& e : c.edges)
+    if (e.alive)
+      for (Index v : e.nodes) {
+        const std::size_t i = static_cast<std::size_t>(v);
+        if (segments[i] && edge[i] != e.ref) edges_differ[i] = 1;
+        edge[i] = e.ref;
+        segments[i] = static_cast<std::uint8_t>(std::min(segments[i] + 1, 3));
+      }
+  std::vector<EntityKey> on(n, EntityKey{-1, 0});
+  for (std::size_t i = 0; i < n; ++i) {
+    // Inside an edge: exactly two segments of one ref (an end, or edges
+    // meeting, is a model vertex). On a face: triangles of one ref only.
+    if (segments[i]) {
+      if (segments[i] == 2 && !edges_differ[i]) on[i] = {1, edge[i]};
+    } else if (face[i].dim == 2 && !faces_differ[i]) {
+      on[i] = face[i];
+    }
+    if (on[i].dim > 0 && (on[i].id == 0 || !model.has(on[i]) || !model.has_geometry(on[i]))) on[i] = {-1, 0};
+  }
+  return on;
+}
+
+// The perturbation search for node v: candidates in a ball around it, each
+// passed through `place` (identity for a free node, the slide onto its
+// entity for a boundary one).
+template <class Place>
+bool perturb(TetComplex& c, Index v, const SliverOptions& o, std::vector<Index>& star, Place&& place) {
   c.node_star(v, star);
   const StarShape old = star_shape(c, star, nullptr);
   const double radius = 0.15 * shortest_star_edge(c, v, star);
@@ -51,7 +93,7 @@ bool perturb(TetComplex& c, Index v, const SliverOptions& o, std::vector<Index>&
   double best_min = old.min_dihedral;
   const double re_cap = std::max(o.radius_edge_bound, old.worst_radius_edge);
   for (int i = 0; i < o.candidates; ++i) {
-    const Point p = point_in_ball(rng, home, radius);
+    const Point p = place(point_in_ball(rng, home, radius));
     for (int k = 0; k < 3; ++k) x[k] = p[k];
     const StarShape s = star_shape(c, star, o.floor);
     if (s.valid && s.min_dihedral > best_min + 1e-9 && s.worst_radius_edge <= re_cap) {
@@ -94,6 +136,8 @@ std::int64_t count_slivers(const TetComplex& c, TetQualityCache& quality, double
 SliverStats remove_slivers(TetComplex& c, const SliverOptions& o) {
   SliverStats st;
   const std::vector<std::uint8_t> node_free = c.free_nodes();
+  const std::vector<EntityKey> slide_on = o.model ? sliding_entities(c, *o.model) : std::vector<EntityKey>{};
+  const auto stay = [](const Point& p) { return p; };
 
   FlipContext ctx;
   ctx.rule = FlipRule::Dihedral;
@@ -111,14 +155,27 @@ SliverStats remove_slivers(TetComplex& c, const SliverOptions& o) {
         changed = true;
         continue;
       }
-      for (int k = 0; k < 4; ++k) {
+      bool moved = false;
+      for (int k = 0; k < 4 && !moved; ++k) {
         const Index v = c.tet(t)[k];
         if (!node_free[v]) continue;
-        if (perturb(c, v, o, star)) {
-          ++st.perturbations;
-          changed = true;
-          break;
-        }
+        moved = perturb(c, v, o, star, stay);
+      }
+      // Only then its boundary nodes, sliding on their entities.
+      for (int k = 0; k < 4 && !moved && !slide_on.empty(); ++k) {
+        const Index v = c.tet(t)[k];
+        const EntityKey e = slide_on[static_cast<std::size_t>(v)];
+        if (e.dim < 1) continue;
+        const auto slide = [&](const Point& p) {
+          const Projection pr = o.model->project(e, Vec3{p[0], p[1], p[2]});
+          return Point{pr.point[0], pr.point[1], pr.point[2]};
+        };
+        moved = perturb(c, v, o, star, slide);
+        if (moved) ++st.boundary_perturbations;
+      }
+      if (moved) {
+        ++st.perturbations;
+        changed = true;
       }
     }
     list = slivers(c, o.min_dihedral, o.quality);

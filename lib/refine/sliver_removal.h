@@ -7,9 +7,18 @@
 // every tet around the node stays positive (exact orient3d), the smallest
 // dihedral there rises, and the worst radius-edge there stays at most
 // max(B, its old value); with a floor, every tet made or moved must pass it.
+// With a model, a sliver none of whose free nodes could be moved (on
+// booster, the last ones: all four nodes on the boundary) gets the same
+// search for its boundary nodes, each candidate slid onto the node's model
+// face or edge (projected onto its design geometry): the boundary stays on
+// the model, but on a curved face the region's volume moves by the sag of
+// the moved triangles (ARCHITECTURE departures, docs/refine.md). Model
+// vertices, nodes where faces or edges of different refs meet, and
+// entities without design geometry do not move.
 
 #include <cstdint>
 
+#include "model/mesh_model.h"
 #include "refine/flips.h"
 #include "refine/quality_floor.h"
 #include "refine/tet_complex.h"
@@ -27,6 +36,9 @@ struct SliverOptions {
   // Figures already measured, read by the sliver scans and kept up to date
   // as nodes move; nullptr: measure every tet per scan.
   TetQualityCache* quality = nullptr;
+  // The mesh model whose geometry boundary nodes may slide on; nullptr:
+  // only free nodes move.
+  const MeshModel* model = nullptr;
 };
 
 struct SliverStats {
@@ -34,6 +46,7 @@ struct SliverStats {
   std::int64_t slivers_after = 0;
   FlipCounts flips;
   std::int64_t perturbations = 0;
+  std::int64_t boundary_perturbations = 0;  // of which nodes slid on the boundary
 };
 
 SliverStats remove_slivers(TetComplex& c, const SliverOptions& options);

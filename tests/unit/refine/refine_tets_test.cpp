@@ -110,8 +110,9 @@ TEST(RefineTets, DisplacedBoxKeepsGoodTets) {
   for (Index v = 0; v < static_cast<Index>(m.node_count()); ++v) {
     bool boundary = false;
     for (int k = 0; k < 3; ++k) boundary = boundary || m.point(v)[k] == 0.0 || m.point(v)[k] == 8.0;
-    if (boundary)
+    if (boundary) {
       for (int k = 0; k < 3; ++k) EXPECT_EQ(r.mesh.point(v)[k], m.point(v)[k]);
+    }
   }
 }
 
@@ -186,6 +187,57 @@ TEST(RefineTets, CylinderBoundaryStaysOnTheModel) {
   // The curved side moves the volume by at most the projection (well under 1%).
   const auto before = region_volumes(m), after = region_volumes(r.mesh);
   for (const auto& [ref, v] : before) EXPECT_NEAR(static_cast<double>(after.at(ref) / v), 1.0, 1e-2);
+}
+
+
+TEST(RefineTets, SliversWithOnlyBoundaryNodesSlideOnTheModel) {
+  // A bound the cylinder's free nodes cannot reach: the slivers left get
+  // their boundary nodes moved, each kept on its model face or edge.
+  Mesh m = read_mesh(std::string(PAM_TEST_DATA) + "/refine/cylinder-mesh.msh");
+  for (std::size_t v = 0; v < m.node_count(); ++v) m.coords[3 * v + 2] *= 2.0;
+  const DesignModel design = DesignModel::load(std::string(PAM_TEST_DATA) + "/refine/cylinder-model.msh");
+  const MeshModel model(design);
+  RefineOptions o;
+  o.radius_edge = 2.0;
+  o.min_dihedral = 25;
+  o.insert = false;
+  o.swap = false;
+  const RefineResult with_model = refine_tets(m, &model, o);
+  const RefineResult without = refine_tets(m, nullptr, o);
+  EXPECT_GT(with_model.stats.boundary_perturbations, 0);
+  EXPECT_EQ(without.stats.boundary_perturbations, 0);
+  EXPECT_GT(with_model.stats.perturbations, without.stats.perturbations);
+  EXPECT_LT(with_model.stats.slivers_after, without.stats.slivers_after);
+  EXPECT_EQ(count_not_positive(with_model.mesh), 0u);
+  test::expect_conforming_with_boundary(with_model.mesh);
+  // No insertion: the same nodes. Boundary nodes that moved are still on
+  // the cylinder (within the model's chordal error) or on their cap.
+  ASSERT_EQ(with_model.mesh.node_count(), m.node_count());
+  const double chordal = 0.08 * 0.08 / 8.0 * 1.5;
+  int moved = 0;
+  const ElementBlock& tris = m.block(ElementType::Triangle);
+  std::vector<std::uint8_t> on_boundary(m.node_count(), 0);
+  for (std::size_t e = 0; e < tris.size(); ++e)
+    for (int k = 0; k < 3; ++k) on_boundary[static_cast<std::size_t>(tris.element(e)[k])] = 1;
+  for (Index v = 0; v < static_cast<Index>(m.node_count()); ++v) {
+    if (!on_boundary[static_cast<std::size_t>(v)]) continue;
+    const double *a = m.point(v), *b = with_model.mesh.point(v);
+    if (a[0] == b[0] && a[1] == b[1] && a[2] == b[2]) {
+      EXPECT_EQ(without.mesh.point(v)[0], a[0]);  // without a model no boundary node moves
+      continue;
+    }
+    ++moved;
+    const bool cap = std::abs(a[2]) < 1e-9 || std::abs(a[2] - 2.0) < 1e-9;
+    if (cap) {
+      EXPECT_EQ(b[2], a[2]) << "node " << v << " left its cap";
+    } else {
+      EXPECT_NEAR(std::hypot(b[0], b[1]), 1.0, chordal) << "node " << v << " left the cylinder";
+    }
+  }
+  EXPECT_GT(moved, 0);
+  // Volumes move only by the sag on the curved side.
+  const auto before = region_volumes(m), after = region_volumes(with_model.mesh);
+  for (const auto& [ref, vol] : before) EXPECT_NEAR(static_cast<double>(after.at(ref) / vol), 1.0, 1e-3);
 }
 
 }  // namespace
