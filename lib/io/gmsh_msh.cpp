@@ -3,6 +3,7 @@
 // Mesh.SaveParametric=1, its u or u v on that entity) and $Elements, whose
 // refs are the tags of the entities they lie on (ARCHITECTURE §2.2). Point
 // elements become corners. Other sections are skipped with a warning.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -405,8 +406,14 @@ class MshReader {
       check_fits(count, 2 * (per + 1), 8 * (per + 1), "element");
       nodes.resize(static_cast<std::size_t>(per));
       if (et) {
-        mesh_.block(*et).nodes.reserve(mesh_.block(*et).nodes.size() + count * per);
-        mesh_.block(*et).refs.reserve(mesh_.block(*et).refs.size() + count);
+        // Room for the block, growing at least twofold: a model has a block
+        // per entity (booster's: 29 of triangles), and an exact reserve per
+        // block copied the whole array again for each one.
+        const auto grow = [](auto& v, std::size_t more) {
+          if (v.size() + more > v.capacity()) v.reserve(std::max(v.size() + more, 2 * v.capacity()));
+        };
+        grow(mesh_.block(*et).nodes, static_cast<std::size_t>(count) * static_cast<std::size_t>(per));
+        grow(mesh_.block(*et).refs, static_cast<std::size_t>(count));
       }
       begin_run();
       for (std::uint64_t e = 0; e < count; ++e) {

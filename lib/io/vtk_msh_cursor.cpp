@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "core/error.h"
 
@@ -21,8 +23,34 @@ std::string printable_token(std::string_view t) {
 
 MixedCursor::MixedCursor(std::string_view bytes, std::string path) : bytes_(bytes), path_(std::move(path)) {}
 
+namespace {
+
+// Newlines in [b, e), eight bytes at a time: the number loops skip whole
+// node and element blocks ahead of the line count, which then catches up
+// over megabytes at once (a byte at a time it was an eighth of reading a
+// design model). In x = word ^ "\n\n..", a newline is a zero byte; adding
+// 0x7F to each byte's low 7 bits sets its top bit unless they are all zero
+// (no carry leaves the byte), and or-ing x keeps bytes of 0x80 and above
+// out: the top bits left clear are exactly the newlines.
+std::int64_t count_newlines(const char* b, const char* e) {
+  std::int64_t n = 0;
+  for (; e - b >= 8; b += 8) {
+    std::uint64_t w;
+    std::memcpy(&w, b, 8);
+    const std::uint64_t x = w ^ 0x0A0A0A0A0A0A0A0AULL;
+    const std::uint64_t t = ((x & 0x7F7F7F7F7F7F7F7FULL) + 0x7F7F7F7F7F7F7F7FULL) | x;
+    // One bit per newline byte, summed into the top byte by a multiply (no
+    // popcount instruction in the baseline x86-64 the build targets).
+    n += static_cast<std::int64_t>((((~t & 0x8080808080808080ULL) >> 7) * 0x0101010101010101ULL) >> 56);
+  }
+  for (; b < e; ++b) n += *b == '\n';
+  return n;
+}
+
+}  // namespace
+
 void MixedCursor::sync_lines() const {
-  if (counted_ < pos_) line_ += std::count(bytes_.data() + counted_, bytes_.data() + pos_, '\n');
+  if (counted_ < pos_) line_ += count_newlines(bytes_.data() + counted_, bytes_.data() + pos_);
   counted_ = std::max(counted_, pos_);
 }
 

@@ -205,6 +205,21 @@ std::string with(std::string text, const std::string& from, const std::string& t
   return text.replace(at, from.size(), to);
 }
 
+TEST(GmshMsh, LineNumbersCountEveryNewlineOfALongBlock) {
+  // 1000 nodes, a tag and a coordinate line each, then an element naming a
+  // node no block defines: its line is found by counting the newlines the
+  // number loops skipped over in bulk (with lines of every length, so that
+  // newlines fall at every offset of an 8-byte word).
+  std::string text = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 1000 1 1000\n3 1 0 1000\n";
+  for (int i = 1; i <= 1000; ++i) text += std::to_string(i) + "\n";
+  for (int i = 1; i <= 1000; ++i) text += std::to_string(i) + std::string(static_cast<std::size_t>(i % 7), ' ') + " 0.5 0.25\n";
+  text += "$EndNodes\n$Elements\n1 2 1 2\n3 1 4 2\n1 1 2 3 4\n2 1 2 3 5000\n$EndElements\n";
+  // Line 6 + 2000 + 1 ($EndNodes) + 1 ($Elements) + 2 + 1: the bad element.
+  const std::string msg = bad_input_message(text);
+  EXPECT_NE(msg.find("node tag 5000"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'bad.msh':2012:"), std::string::npos) << msg;
+}
+
 TEST(GmshMsh, RejectsBadInputNamingWhatIsWrong) {
   std::string msg = bad_input_message(with(kSparse, "2 6 2 2\n", "2 6 8 2\n"));
   EXPECT_NE(msg.find("element type 8"), std::string::npos) << msg;
