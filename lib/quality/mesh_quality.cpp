@@ -32,6 +32,15 @@ const std::vector<std::array<int, 2>>& local_edges(ElementType t) {
   return edge;
 }
 
+// True when every metric asked of a tet is one tet_radius_and_angles gives
+// (sizing metrics are measured apart): the lighter kernel then serves.
+bool radius_and_angles_suffice(const Metric* metrics, std::size_t count) {
+  return std::all_of(metrics, metrics + count, [](Metric m) {
+    return metric_info(m).needs_size || m == Metric::RadiusEdge || m == Metric::EdgeRatio || m == Metric::MinDihedral ||
+           m == Metric::MaxDihedral;
+  });
+}
+
 // The value of metric `m` from the per-type metric structs; the switch is the
 // one place that maps catalog names to kernel fields.
 double pick(Metric m, const TetMetrics& q) {
@@ -141,6 +150,7 @@ MeshQuality mesh_quality(const Mesh& mesh, const QualityOptions& options, const 
 
     const int stride = block.stride();
     const auto& edges = local_edges(t);
+    const bool angles_only = radius_and_angles_suffice(tq.metrics.data(), tq.metrics.size());
     // Each element writes only its own slots: the blocks go in chunks on
     // options.threads threads, and the counts are taken afterwards.
     auto measure = [&](std::size_t begin, std::size_t end, int) {
@@ -158,7 +168,9 @@ MeshQuality mesh_quality(const Mesh& mesh, const QualityOptions& options, const 
           case ElementType::Edge: break;
           case ElementType::Triangle: store(triangle_metrics(p[0], p[1], p[2], result.planar)); break;
           case ElementType::Quadrilateral: store(quad_metrics(p, result.planar)); break;
-          case ElementType::Tetrahedron: store(tet_metrics(p[0], p[1], p[2], p[3])); break;
+          case ElementType::Tetrahedron:
+            store(angles_only ? tet_radius_and_angles(p[0], p[1], p[2], p[3]) : tet_metrics(p[0], p[1], p[2], p[3]));
+            break;
           case ElementType::Hexahedron: store(hex_metrics(p)); break;
         }
         if (t == ElementType::Edge && p[0][0] == p[1][0] && p[0][1] == p[1][1] && p[0][2] == p[1][2])
@@ -209,7 +221,10 @@ void element_metrics(const Mesh& mesh, ElementType t, std::size_t e, const Metri
       break;
     case ElementType::Triangle: store(triangle_metrics(p[0], p[1], p[2], is_planar(mesh))); break;
     case ElementType::Quadrilateral: store(quad_metrics(p, is_planar(mesh))); break;
-    case ElementType::Tetrahedron: store(tet_metrics(p[0], p[1], p[2], p[3])); break;
+    case ElementType::Tetrahedron:
+      store(radius_and_angles_suffice(metrics, count) ? tet_radius_and_angles(p[0], p[1], p[2], p[3])
+                                                      : tet_metrics(p[0], p[1], p[2], p[3]));
+      break;
     case ElementType::Hexahedron: store(hex_metrics(p)); break;
   }
 }

@@ -172,6 +172,16 @@ double tet_radius_edge_only(const double* a, const double* b, const double* c, c
   return radius_edge_of(tet_core(a, b, c, d));
 }
 
+TetMetrics tet_radius_and_angles(const double* a, const double* b, const double* c, const double* d) {
+  const TetCore k = tet_core(a, b, c, d);
+  TetMetrics m;
+  m.validity = k.validity;
+  m.edge_ratio = ratio_or_max(k.lmax, k.lmin);
+  m.radius_edge = k.abs_det > 0 ? radius_edge_of(k) : kMetricMax;
+  dihedral_extremes(k, &m.min_dihedral, &m.max_dihedral);
+  return m;
+}
+
 double tet_min_dihedral_only(const double* a, const double* b, const double* c, const double* d) {
   double dmin = 0;
   dihedral_extremes(tet_core(a, b, c, d), &dmin, nullptr);

@@ -35,6 +35,11 @@ TetMetrics tet_metrics(const double* a, const double* b, const double* c, const 
 // that need only it (refine's scans for bad tets and slivers).
 double tet_radius_edge_only(const double* a, const double* b, const double* c, const double* d);
 double tet_min_dihedral_only(const double* a, const double* b, const double* c, const double* d);
+// validity, radius_edge, edge_ratio and the dihedral extremes of tet_metrics,
+// the same values, and nothing else (the other fields stay 0): for callers
+// that ask only for these, such as smoothing's guard, which checks the gate's
+// radius-edge and dihedral bounds on every move.
+TetMetrics tet_radius_and_angles(const double* a, const double* b, const double* c, const double* d);
 
 // planar: the triangle lies in the xy plane of a 2D mesh and has an orientation
 // (counter-clockwise positive, decided by exact orient2d); a triangle on a 3D
