@@ -83,6 +83,12 @@ CurveOrder morton_order(const std::vector<PieceBox>& boxes) {
 
 }  // namespace
 
+std::vector<Index> curve_order(const std::vector<Vec3>& points) {
+  std::vector<PieceBox> boxes(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) boxes[i] = {points[i], points[i]};
+  return morton_order(boxes).order;
+}
+
 ClosestPointTree::ClosestPointTree(const std::vector<PieceBox>& boxes) {
   if (boxes.empty()) return;
   if (boxes.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max() / 2))

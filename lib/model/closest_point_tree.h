@@ -28,6 +28,14 @@ struct PieceBox {
   Vec3 lo{0, 0, 0}, hi{0, 0, 0};
 };
 
+// The indices of `points` in order along the Z-order curve of their bounding
+// box (ties by index), the curve the trees are cut along: queries made in
+// this order walk nearby tree nodes one after another, where in an arbitrary
+// order each one waits on memory at every level of a tree too large for the
+// cache (a 950k-triangle face). For callers whose results do not depend on
+// the order of their queries.
+std::vector<Index> curve_order(const std::vector<Vec3>& points);
+
 class ClosestPointTree {
  public:
   ClosestPointTree() = default;

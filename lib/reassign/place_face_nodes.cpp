@@ -16,6 +16,7 @@
 #include "core/parallel_chunks.h"
 #include "geom/predicates.h"
 #include "mesh/topology.h"
+#include "model/closest_point_tree.h"
 #include "model/vec3.h"
 #include "reassign/background_mesh.h"
 #include "reassign/harmonic_interior.h"
@@ -70,6 +71,19 @@ bool projects_injectively(const FacePatch& patch, const std::vector<Index>& loca
 
 // Fewer face nodes than this per thread are not worth starting a thread for.
 constexpr std::size_t kMinNodesPerThread = 256;
+
+// The order to place `count` nodes (node_of(i)) in: along the Z-order curve
+// of their old positions, so that their projections onto the old and new
+// faces, each a search of a tree over the face's triangles, follow each
+// other through the trees (reassign at 1M tets spent a fifth of its time
+// waiting on those trees' memory). Each node is placed from already placed
+// nodes only, so the order does not change the result.
+template <class NodeOf>
+std::vector<Index> in_curve_order(const PlacementContext& c, std::size_t count, NodeOf node_of) {
+  std::vector<Vec3> at(count);
+  for (std::size_t i = 0; i < count; ++i) at[i] = c.old_point(node_of(i));
+  return curve_order(at);
+}
 
 }  // namespace
 
@@ -129,9 +143,10 @@ void place_face_nodes(PlacementContext& c, int threads, std::size_t* faces_backg
       // Each node is placed from placed nodes only, and projection is
       // thread-safe: the nodes go in chunks on `threads` threads.
       const std::vector<BarycentricPlacement> placements = triangle_background(bpts, boundary, ipts, inner);
+      const std::vector<Index> order = in_curve_order(c, placements.size(), [&](std::size_t i) { return placements[i].node; });
       parallel_chunks(placements.size(), threads, kMinNodesPerThread, [&](std::size_t b, std::size_t e, int) {
-        for (std::size_t i = b; i < e; ++i) {
-          const BarycentricPlacement& p = placements[i];
+        for (std::size_t k = b; k < e; ++k) {
+          const BarycentricPlacement& p = placements[static_cast<std::size_t>(order[k])];
           const Vec3 x = c.displaced(p.node, p);
           c.set(p.node, c.on_new_geometry(p.node, c.new_model.project(new_face, x).point),
                 PlacementMethod::FaceBackground);
@@ -158,9 +173,10 @@ void place_face_nodes(PlacementContext& c, int threads, std::size_t* faces_backg
         edges.push_back(static_cast<Index>(local_of(patch.elements[e][le[1]])));
       }
     harmonic_displacement(roles, edges, displacement);
+    const std::vector<Index> order = in_curve_order(c, inner.size(), [&](std::size_t i) { return inner[i]; });
     parallel_chunks(inner.size(), threads, kMinNodesPerThread, [&](std::size_t b, std::size_t e, int) {
       for (std::size_t k = b; k < e; ++k) {
-        const Index n = inner[k];
+        const Index n = inner[static_cast<std::size_t>(order[k])];
         const std::size_t i = 3 * local_of(n);
         const Vec3 x = c.old_point(n) + Vec3{displacement[i], displacement[i + 1], displacement[i + 2]};
         c.set(n, c.on_new_geometry(n, c.new_model.project(new_face, x).point), PlacementMethod::FaceHarmonic);

@@ -135,5 +135,29 @@ TEST(ClosestPointTree, ClosestOnADegenerateTriangleIsOnItsSides) {
   EXPECT_NE(region, TriangleRegion::Inside);
 }
 
+TEST(ClosestPointTree, CurveOrderIsAPermutationThatKeepsNeighboursTogether) {
+  // A 4x4x4 grid in scrambled order: along the Z-order curve each run of 8
+  // is one 2x2x2 cell of the grid.
+  std::vector<Vec3> points;
+  for (int i = 0; i < 64; ++i) {
+    const int j = (i * 37) % 64;  // 37 is prime to 64: a scrambled permutation
+    points.push_back({static_cast<double>(j % 4), static_cast<double>(j / 4 % 4), static_cast<double>(j / 16)});
+  }
+  const std::vector<Index> order = curve_order(points);
+  ASSERT_EQ(order.size(), points.size());
+  std::vector<int> seen(points.size(), 0);
+  for (Index i : order) ++seen[static_cast<std::size_t>(i)];
+  for (int n : seen) EXPECT_EQ(n, 1);
+  for (std::size_t run = 0; run < 8; ++run) {
+    const Vec3& first = points[static_cast<std::size_t>(order[8 * run])];
+    for (std::size_t k = 1; k < 8; ++k) {
+      const Vec3& p = points[static_cast<std::size_t>(order[8 * run + k])];
+      for (int d = 0; d < 3; ++d) EXPECT_EQ(std::floor(p[d] / 2), std::floor(first[d] / 2)) << "run " << run;
+    }
+  }
+  EXPECT_EQ(curve_order(points), order);
+  EXPECT_TRUE(curve_order({}).empty());
+}
+
 }  // namespace
 }  // namespace pam
