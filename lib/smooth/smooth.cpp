@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "core/error.h"
+#include "core/parallel_chunks.h"
 #include "smooth/active_nodes.h"
 #include "smooth/element_shape_cache.h"
 #include "smooth/laplacian_sweep.h"
@@ -17,6 +18,9 @@
 
 namespace pam::smooth {
 namespace {
+
+// Fewer elements than this per thread are not worth starting one for.
+constexpr std::size_t kMinElementsPerThread = 8192;
 
 void check_options(const SmoothOptions& o) {
   auto bad = [](const std::string& why) { throw_bad_input("bad smoothing option", "", 0, why); };
@@ -45,17 +49,26 @@ std::optional<SmoothMethod> smooth_method_from_name(const std::string& name) {
   return std::nullopt;
 }
 
-QualitySummary quality_summary(const Mesh& mesh, const SmoothingDomain& domain) {
+QualitySummary quality_summary(const Mesh& mesh, const SmoothingDomain& domain, int threads) {
   QualitySummary s;
   s.elements = domain.element_count();
+  // Measured on the threads, each element into its own slot; summed in
+  // element order afterwards, so the figures are the same for any count.
+  std::vector<double> ratio(s.elements);
+  std::vector<std::uint8_t> valid(s.elements);
+  parallel_chunks(s.elements, threads, kMinElementsPerThread, [&](std::size_t begin, std::size_t end, int) {
+    for (std::size_t e = begin; e < end; ++e) {
+      const ElementView v = domain.view(mesh, e);
+      ratio[e] = mean_ratio(mesh, domain.frame(), v);
+      valid[e] = is_valid(mesh, domain.frame(), v) ? 1 : 0;
+    }
+  });
   double sum = 0;
   double worst = std::numeric_limits<double>::infinity();
   for (std::size_t e = 0; e < s.elements; ++e) {
-    const ElementView v = domain.view(mesh, e);
-    const double q = mean_ratio(mesh, domain.frame(), v);
-    worst = std::min(worst, q);
-    sum += q;
-    if (!is_valid(mesh, domain.frame(), v)) ++s.inverted;
+    worst = std::min(worst, ratio[e]);
+    sum += ratio[e];
+    if (!valid[e]) ++s.inverted;
   }
   s.worst_mean_ratio = s.elements ? worst : 0;
   s.mean_mean_ratio = s.elements ? sum / static_cast<double>(s.elements) : 0;
@@ -69,7 +82,7 @@ SmoothReport smooth_mesh(Mesh& mesh, const NodeConstraints& constraints, const S
   SmoothReport report;
   report.method = options.method;
   report.frame = domain.frame();
-  report.before = quality_summary(mesh, domain);
+  report.before = quality_summary(mesh, domain, options.threads);
 
   MoveGuard guard(mesh, options.keep);
 
@@ -108,7 +121,7 @@ SmoothReport smooth_mesh(Mesh& mesh, const NodeConstraints& constraints, const S
     const SweepResult r = untangling_sweep(mesh, domain, constraints, active);
     ++report.untangling_sweeps;
     if (r.nodes_moved == 0) break;
-    inverted = quality_summary(mesh, domain).inverted;
+    inverted = quality_summary(mesh, domain, options.threads).inverted;
   }
 
   active.wake_all();
@@ -145,7 +158,7 @@ SmoothReport smooth_mesh(Mesh& mesh, const NodeConstraints& constraints, const S
         break;
       }
   report.moves_refused_by_keep = guard.refused();
-  report.after = quality_summary(mesh, domain);
+  report.after = quality_summary(mesh, domain, options.threads);
   if (options.measure_time)
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return report;

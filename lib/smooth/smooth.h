@@ -78,7 +78,7 @@ struct SmoothReport {
   std::optional<double> seconds;  // only with SmoothOptions::measure_time
 };
 
-QualitySummary quality_summary(const Mesh& mesh, const SmoothingDomain& domain);
+QualitySummary quality_summary(const Mesh& mesh, const SmoothingDomain& domain, int threads = 1);
 
 // Smooths mesh in place. Throws BadInput for a mesh without elements of
 // dimension 2 or 3, a bad option (iterations < 0, relaxation outside (0, 1],

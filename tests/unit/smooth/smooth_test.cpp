@@ -102,7 +102,9 @@ TEST(SmoothSmooth, KeepHoldsBoundsTheInputMeets) {
     EXPECT_LE(kept_re, input_re) << smooth_method_name(method);
     EXPECT_GE(kept_dihedral, input_dihedral) << smooth_method_name(method);
     EXPECT_GT(r.nodes_moved, 0u);
-    if (free_re > input_re || free_dihedral < input_dihedral) EXPECT_GT(r.moves_refused_by_keep, 0u);
+    if (free_re > input_re || free_dihedral < input_dihedral) {
+      EXPECT_GT(r.moves_refused_by_keep, 0u);
+    }
   }
   EXPECT_GE(broken_without_guard, 2);  // laplace and smart
 }
