@@ -1,5 +1,7 @@
 #include "quality/quality_report.h"
 
+#include "core/parallel_chunks.h"
+
 namespace pam {
 
 namespace {
@@ -30,8 +32,48 @@ ordered_json requirement_json(const RequirementResult& r, const std::string& inp
   return j;
 }
 
-ordered_json mesh_json(const MeasuredMesh& m, const std::vector<const MeshQuality*>& all, bool by_ref_wanted) {
+// Each metric's statistics and histogram, one metric per task on `threads`
+// threads (a median is a selection over a copy of a million values); the
+// figures do not depend on the count.
+struct MetricFigures {
+  std::vector<std::vector<Stats>> stats;           // by element type, then metric
+  std::vector<std::vector<Histogram>> histograms;
+};
+
+MetricFigures metric_figures(const MeshQuality& q, const std::vector<const MeshQuality*>& all, int threads) {
+  MetricFigures f;
+  f.stats.resize(kAllElementTypes.size());
+  f.histograms.resize(kAllElementTypes.size());
+  std::vector<std::pair<std::size_t, std::size_t>> tasks;  // (type slot, metric)
+  for (std::size_t i = 0; i < kAllElementTypes.size(); ++i) {
+    const TypeQuality& tq = q.of(kAllElementTypes[i]);
+    if (tq.count == 0) continue;
+    f.stats[i].resize(tq.metrics.size());
+    f.histograms[i].resize(tq.metrics.size());
+    for (std::size_t k = 0; k < tq.metrics.size(); ++k) tasks.push_back({i, k});
+  }
+  parallel_chunks(tasks.size(), threads, 1, [&](std::size_t begin, std::size_t end, int) {
+    for (std::size_t j = begin; j < end; ++j) {
+      const auto [i, k] = tasks[j];
+      const ElementType t = kAllElementTypes[i];
+      const TypeQuality& tq = q.of(t);
+      f.stats[i][k] = stats(tq.values[k]);
+      f.histograms[i][k] = histogram(tq.values[k], histogram_edges(tq.metrics[k], t, all));
+    }
+  });
+  return f;
+}
+
+std::size_t type_slot(ElementType t) {
+  for (std::size_t i = 0; i < kAllElementTypes.size(); ++i)
+    if (kAllElementTypes[i] == t) return i;
+  return 0;
+}
+
+ordered_json mesh_json(const MeasuredMesh& m, const std::vector<const MeshQuality*>& all, bool by_ref_wanted,
+                       int threads) {
   const MeshQuality& q = *m.quality;
+  const MetricFigures figures = metric_figures(q, all, threads);
   ordered_json j;
   j["nodes"] = m.mesh->node_count();
   ordered_json counts = ordered_json::object();
@@ -58,7 +100,8 @@ ordered_json mesh_json(const MeasuredMesh& m, const std::vector<const MeshQualit
     const TypeQuality& tq = q.of(t);
     if (tq.count == 0 || tq.metrics.empty()) continue;
     ordered_json per = ordered_json::object();
-    for (std::size_t k = 0; k < tq.metrics.size(); ++k) per[metric_name(tq.metrics[k])] = stats_json(stats(tq.values[k]));
+    for (std::size_t k = 0; k < tq.metrics.size(); ++k)
+      per[metric_name(tq.metrics[k])] = stats_json(figures.stats[type_slot(t)][k]);
     metrics[element_type_plural(t)] = per;
   }
   j["metrics"] = metrics;
@@ -91,7 +134,7 @@ ordered_json mesh_json(const MeasuredMesh& m, const std::vector<const MeshQualit
     if (tq.count == 0 || tq.metrics.empty()) continue;
     ordered_json per = ordered_json::object();
     for (std::size_t k = 0; k < tq.metrics.size(); ++k) {
-      const Histogram h = histogram(tq.values[k], histogram_edges(tq.metrics[k], t, all));
+      const Histogram& h = figures.histograms[type_slot(t)][k];
       per[metric_name(tq.metrics[k])] = {{"edges", h.edges}, {"counts", h.counts}, {"below", h.below}, {"above", h.above}};
     }
     hists[element_type_plural(t)] = per;
@@ -117,7 +160,7 @@ nlohmann::ordered_json quality_report(const std::vector<MeasuredMesh>& measured,
   j["status"] = passed ? "ok" : "requirements_failed";
   j["exit_code"] = options.exit_code;
   if (!measured.empty()) {
-    const ordered_json body = mesh_json(measured.front(), all, options.by_ref);
+    const ordered_json body = mesh_json(measured.front(), all, options.by_ref, options.threads);
     for (auto it = body.begin(); it != body.end(); ++it) j[it.key()] = *it;
   }
   ordered_json reqs = ordered_json::array();
@@ -127,7 +170,7 @@ nlohmann::ordered_json quality_report(const std::vector<MeasuredMesh>& measured,
   if (measured.size() > 1) {
     ordered_json after;
     after["input"] = measured[1].path;
-    const ordered_json body = mesh_json(measured[1], all, options.by_ref);
+    const ordered_json body = mesh_json(measured[1], all, options.by_ref, options.threads);
     for (auto it = body.begin(); it != body.end(); ++it) after[it.key()] = *it;
     j["after"] = after;
   }

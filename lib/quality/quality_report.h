@@ -24,6 +24,9 @@ struct QualityReportOptions {
   std::string output;  // "" when no mesh was written
   int exit_code = 0;
   bool by_ref = false;
+  // Threads for the per-metric figures (statistics, histograms); the report
+  // is the same for any count.
+  int threads = 1;
 };
 
 // measured: one or two meshes; the first is described at the top level, the

@@ -160,6 +160,7 @@ int main(int argc, char** argv) {
       ropt.output = o.output;
       ropt.exit_code = exit_code;
       ropt.by_ref = by_ref;
+      ropt.threads = threads;
       json_text = pam::quality_report(measured, ropt).dump(2) + "\n";
     }
     std::string svg_text;
