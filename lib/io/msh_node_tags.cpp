@@ -14,8 +14,8 @@ bool MshNodeTags::insert(std::uint64_t tag, Index index) {
   return sparse_.emplace(tag, index).second;
 }
 
-Index MshNodeTags::find(std::uint64_t tag) const {
-  if (tag < dense_limit_) return tag < dense_.size() ? dense_[tag] : kNoIndex;
+Index MshNodeTags::find_beyond_dense(std::uint64_t tag) const {
+  if (tag < dense_limit_) return kNoIndex;  // in the dense range, past every tag given
   auto it = sparse_.find(tag);
   return it == sparse_.end() ? kNoIndex : it->second;
 }

@@ -19,10 +19,13 @@ class MshNodeTags {
 
   // False when `tag` already has an index.
   bool insert(std::uint64_t tag, Index index);
-  // kNoIndex for a tag no node has.
-  Index find(std::uint64_t tag) const;
+  // kNoIndex for a tag no node has. The dense case inline: it runs once per
+  // node of every element of a model.
+  Index find(std::uint64_t tag) const { return tag < dense_.size() ? dense_[tag] : find_beyond_dense(tag); }
 
  private:
+  Index find_beyond_dense(std::uint64_t tag) const;
+
   std::uint64_t dense_limit_;
   std::vector<Index> dense_;
   std::unordered_map<std::uint64_t, Index> sparse_;
