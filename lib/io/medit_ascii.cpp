@@ -198,13 +198,14 @@ class TextBuffer {
   void room(std::size_t bytes) {
     if (static_cast<std::size_t>(out_.get() + kSize - p_) < bytes) flush();
   }
-  // A keyword line and the count that follows it.
+  // A keyword line, with room for the count that follows it.
   void text(std::string_view s) {
-    room(s.size() + 64);
-    if (s.size() > kSize) {
+    if (s.size() + 64 > kSize) {
+      flush();
       sink_(s);
       return;
     }
+    room(s.size() + 64);
     std::memcpy(p_, s.data(), s.size());
     p_ += s.size();
   }

@@ -93,10 +93,9 @@ ClosestPointTree::ClosestPointTree(const std::vector<PieceBox>& boxes) {
   if (boxes.empty()) return;
   if (boxes.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max() / 2))
     throw std::length_error("closest-point tree: too many pieces");
-  // Sorted once along a Z-order curve, then halved: each node holds a
-  // contiguous run of the curve, a compact cluster, and the tree is
-  // balanced. One linear sort where a median split per level cost a pass
-  // over the pieces at every level.
+  // Sorted once along a Z-order curve, then cut (below): each node holds a
+  // contiguous run of the curve, a compact cluster. One linear sort where a
+  // median split per level cost a pass over the pieces at every level.
   CurveOrder curve = morton_order(boxes);
   order_ = std::move(curve.order);
   const std::vector<std::uint64_t>& code = curve.code;

@@ -1,5 +1,7 @@
 #include "quality/quality_report.h"
 
+#include <array>
+
 #include "core/parallel_chunks.h"
 
 namespace pam {
@@ -36,38 +38,30 @@ ordered_json requirement_json(const RequirementResult& r, const std::string& inp
 // threads (a median is a selection over a copy of a million values); the
 // figures do not depend on the count.
 struct MetricFigures {
-  std::vector<std::vector<Stats>> stats;           // by element type, then metric
-  std::vector<std::vector<Histogram>> histograms;
+  // By element type (its enum value), then metric.
+  std::array<std::vector<Stats>, kElementTypeCount> stats;
+  std::array<std::vector<Histogram>, kElementTypeCount> histograms;
 };
 
 MetricFigures metric_figures(const MeshQuality& q, const std::vector<const MeshQuality*>& all, int threads) {
   MetricFigures f;
-  f.stats.resize(kAllElementTypes.size());
-  f.histograms.resize(kAllElementTypes.size());
-  std::vector<std::pair<std::size_t, std::size_t>> tasks;  // (type slot, metric)
-  for (std::size_t i = 0; i < kAllElementTypes.size(); ++i) {
-    const TypeQuality& tq = q.of(kAllElementTypes[i]);
+  std::vector<std::pair<ElementType, std::size_t>> tasks;  // (type, metric)
+  for (ElementType t : kAllElementTypes) {
+    const TypeQuality& tq = q.of(t);
     if (tq.count == 0) continue;
-    f.stats[i].resize(tq.metrics.size());
-    f.histograms[i].resize(tq.metrics.size());
-    for (std::size_t k = 0; k < tq.metrics.size(); ++k) tasks.push_back({i, k});
+    f.stats[static_cast<std::size_t>(t)].resize(tq.metrics.size());
+    f.histograms[static_cast<std::size_t>(t)].resize(tq.metrics.size());
+    for (std::size_t k = 0; k < tq.metrics.size(); ++k) tasks.push_back({t, k});
   }
   parallel_chunks(tasks.size(), threads, 1, [&](std::size_t begin, std::size_t end, int) {
     for (std::size_t j = begin; j < end; ++j) {
-      const auto [i, k] = tasks[j];
-      const ElementType t = kAllElementTypes[i];
+      const auto [t, k] = tasks[j];
       const TypeQuality& tq = q.of(t);
-      f.stats[i][k] = stats(tq.values[k]);
-      f.histograms[i][k] = histogram(tq.values[k], histogram_edges(tq.metrics[k], t, all));
+      f.stats[static_cast<std::size_t>(t)][k] = stats(tq.values[k]);
+      f.histograms[static_cast<std::size_t>(t)][k] = histogram(tq.values[k], histogram_edges(tq.metrics[k], t, all));
     }
   });
   return f;
-}
-
-std::size_t type_slot(ElementType t) {
-  for (std::size_t i = 0; i < kAllElementTypes.size(); ++i)
-    if (kAllElementTypes[i] == t) return i;
-  return 0;
 }
 
 ordered_json mesh_json(const MeasuredMesh& m, const std::vector<const MeshQuality*>& all, bool by_ref_wanted,
@@ -101,7 +95,7 @@ ordered_json mesh_json(const MeasuredMesh& m, const std::vector<const MeshQualit
     if (tq.count == 0 || tq.metrics.empty()) continue;
     ordered_json per = ordered_json::object();
     for (std::size_t k = 0; k < tq.metrics.size(); ++k)
-      per[metric_name(tq.metrics[k])] = stats_json(figures.stats[type_slot(t)][k]);
+      per[metric_name(tq.metrics[k])] = stats_json(figures.stats[static_cast<std::size_t>(t)][k]);
     metrics[element_type_plural(t)] = per;
   }
   j["metrics"] = metrics;
@@ -134,7 +128,7 @@ ordered_json mesh_json(const MeasuredMesh& m, const std::vector<const MeshQualit
     if (tq.count == 0 || tq.metrics.empty()) continue;
     ordered_json per = ordered_json::object();
     for (std::size_t k = 0; k < tq.metrics.size(); ++k) {
-      const Histogram& h = figures.histograms[type_slot(t)][k];
+      const Histogram& h = figures.histograms[static_cast<std::size_t>(t)][k];
       per[metric_name(tq.metrics[k])] = {{"edges", h.edges}, {"counts", h.counts}, {"below", h.below}, {"above", h.above}};
     }
     hists[element_type_plural(t)] = per;
