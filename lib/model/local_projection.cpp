@@ -25,6 +25,19 @@ double squared_distance(const Vec3& a, const Vec3& b) {
 // The region tests of Ericson, Real-Time Collision Detection §5.1.5: the
 // barycentric signs tell which Voronoi region of the triangle p is in.
 Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, TriangleRegion* region) {
+  // Two corners at one point: the region tests below would pick the side of
+  // length zero (and divide by its length), so the triangle is taken as the
+  // segment it is. Collinear corners apart are caught at the end.
+  if (a == b || a == c || b == c) {
+    const bool ab_is_point = a == b;
+    const Vec3& far = ab_is_point ? c : b;  // a's other end (a == c or b == c: b)
+    int end;
+    const Vec3 q = closest_on_segment(p, a, far, &end);
+    if (end < 0) *region = TriangleRegion::Corner0;
+    else if (end > 0) *region = ab_is_point ? TriangleRegion::Corner2 : TriangleRegion::Corner1;
+    else *region = ab_is_point ? TriangleRegion::EdgeOpposite1 : TriangleRegion::EdgeOpposite2;
+    return q;
+  }
   const Vec3 ab = b - a, ac = c - a, ap = p - a;
   const double d1 = dot(ab, ap), d2 = dot(ac, ap);
   if (d1 <= 0 && d2 <= 0) {

@@ -133,6 +133,14 @@ TEST(ClosestPointTree, ClosestOnADegenerateTriangleIsOnItsSides) {
   EXPECT_NEAR(q[0], 0.5, 1e-15);
   EXPECT_EQ(q[1], 0);
   EXPECT_NE(region, TriangleRegion::Inside);
+  // Two corners at one point: the triangle is the segment to the third.
+  const Vec3 r = closest_on_triangle({0.5, 1, 0}, {0, 0, 0}, {0, 0, 0}, {1, 0, 0}, &region);
+  EXPECT_EQ(r[0], 0.5);
+  EXPECT_EQ(r[1], 0);
+  EXPECT_EQ(r[2], 0);
+  // All three at one point.
+  const Vec3 s = closest_on_triangle({3, 4, 5}, {1, 1, 1}, {1, 1, 1}, {1, 1, 1}, &region);
+  EXPECT_EQ(s, (Vec3{1, 1, 1}));
 }
 
 TEST(ClosestPointTree, CurveOrderIsAPermutationThatKeepsNeighboursTogether) {
