@@ -4,6 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "geom/curve_order.h"
+
 namespace pam {
 
 namespace {
@@ -13,80 +15,21 @@ namespace {
 // for no slower queries.
 constexpr std::int32_t kLeafSize = 4;
 
-// The low 21 bits of v spread to every third bit (bit i to bit 3i).
-std::uint64_t spread_bits(std::uint64_t v) {
-  v &= 0x1fffff;
-  v = (v | v << 32) & 0x1f00000000ffffULL;
-  v = (v | v << 16) & 0x1f0000ff0000ffULL;
-  v = (v | v << 8) & 0x100f00f00f00f00fULL;
-  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-  v = (v | v << 2) & 0x1249249249249249ULL;
-  return v;
-}
-
-// 21 bits of each coordinate of p (scaled to [0, 1] in the box) interleaved:
-// pieces sorted by this code lie along a Z-order curve, so any run of them
-// is a compact cluster.
-std::uint64_t morton_code(const double p[3], const double lo[3], const double scale[3]) {
-  std::uint64_t q[3];
-  for (int k = 0; k < 3; ++k) q[k] = static_cast<std::uint64_t>(std::clamp((p[k] - lo[k]) * scale[k], 0.0, 2097151.0));
-  return spread_bits(q[0]) << 2 | spread_bits(q[1]) << 1 | spread_bits(q[2]);
-}
-
-// Piece indices in the order of their box centres' Morton codes, ties by
-// index: a stable least-significant-digit radix sort (6 passes of 11 bits),
-// linear in the count.
-struct CurveOrder {
-  std::vector<Index> order;          // piece indices along the curve
-  std::vector<std::uint64_t> code;   // their codes, ascending
-};
-
+// Piece indices in the order of their box centres along the Z-order curve
+// (geom/curve_order.h), with their codes.
 CurveOrder morton_order(const std::vector<PieceBox>& boxes) {
-  const std::size_t n = boxes.size();
-  std::vector<std::array<double, 3>> centre(n);
-  double lo[3], hi[3], scale[3];
-  for (int k = 0; k < 3; ++k) {
-    lo[k] = std::numeric_limits<double>::infinity();
-    hi[k] = -lo[k];
-  }
-  for (std::size_t i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) {
-      centre[i][k] = 0.5 * (boxes[i].lo[k] + boxes[i].hi[k]);
-      lo[k] = std::min(lo[k], centre[i][k]);
-      hi[k] = std::max(hi[k], centre[i][k]);
-    }
-  for (int k = 0; k < 3; ++k) scale[k] = hi[k] > lo[k] ? 2097151.0 / (hi[k] - lo[k]) : 0.0;
-  struct Keyed {
-    std::uint64_t code;
-    Index index;
-  };
-  std::vector<Keyed> keys(n), spare(n);
-  for (std::size_t i = 0; i < n; ++i) keys[i] = {morton_code(centre[i].data(), lo, scale), static_cast<Index>(i)};
-  constexpr int kDigitBits = 11;
-  constexpr std::size_t kBuckets = std::size_t{1} << kDigitBits;
-  for (int shift = 0; shift < 63; shift += kDigitBits) {
-    std::vector<std::size_t> start(kBuckets + 1, 0);
-    for (const Keyed& k : keys) ++start[(k.code >> shift & (kBuckets - 1)) + 1];
-    for (std::size_t b = 1; b <= kBuckets; ++b) start[b] += start[b - 1];
-    for (const Keyed& k : keys) spare[start[k.code >> shift & (kBuckets - 1)]++] = k;
-    keys.swap(spare);
-  }
-  CurveOrder sorted;
-  sorted.order.resize(n);
-  sorted.code.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    sorted.order[i] = keys[i].index;
-    sorted.code[i] = keys[i].code;
-  }
-  return sorted;
+  std::vector<Vec3> centre(boxes.size());
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    for (int k = 0; k < 3; ++k) centre[i][k] = 0.5 * (boxes[i].lo[k] + boxes[i].hi[k]);
+  return curve_order(centre.data()->data(), centre.size());
 }
 
 }  // namespace
 
 std::vector<Index> curve_order(const std::vector<Vec3>& points) {
-  std::vector<PieceBox> boxes(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) boxes[i] = {points[i], points[i]};
-  return morton_order(boxes).order;
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "points are read as one array of coordinates");
+  if (points.empty()) return {};
+  return curve_order(points.data()->data(), points.size()).order;
 }
 
 ClosestPointTree::ClosestPointTree(const std::vector<PieceBox>& boxes) {

@@ -14,6 +14,7 @@
 #include "core/file_bytes.h"
 #include "io/mesh_io.h"
 #include "mesh/classification.h"
+#include "mesh/working_order.h"
 #include "model/design_model.h"
 #include "model/mesh_model.h"
 #include "quality/mesh_quality.h"
@@ -138,8 +139,12 @@ int main(int argc, char** argv) {
     std::vector<std::string> warnings;
     pam::ReadOptions ropt;
     ropt.format = o.input_format;
-    pam::Mesh mesh = pam::read_mesh(o.input(), ropt, &warnings);
+    pam::Mesh input = pam::read_mesh(o.input(), ropt, &warnings);
     for (const std::string& w : warnings) log.warn(w);
+    // The smoothing runs on a copy in a numbering of its own, for memory
+    // locality (mesh/working_order.h); the output keeps the input's.
+    const pam::WorkingOrder order(input);
+    pam::Mesh mesh = order.renumbered(input);
     std::vector<std::string> notes;
     const pam::DesignModel design = pam::DesignModel::load(o.model, &notes);
     for (const std::string& n : notes) log.verbose(n);
@@ -171,7 +176,7 @@ int main(int argc, char** argv) {
       std::vector<std::string> reference_warnings;
       const pam::Mesh reference = pam::read_mesh(changed_from, pam::ReadOptions{}, &reference_warnings);
       for (const std::string& w : reference_warnings) log.warn(w);
-      sopt.changed_cells = pam::smooth::changed_cells(mesh, reference);
+      sopt.changed_cells = order.cells_to_working(pam::smooth::changed_cells(input, reference));
     }
     sopt.keep = keep;
     log.progress("smoothing " + o.input() + " (" + method_name + ")");
@@ -218,7 +223,8 @@ int main(int argc, char** argv) {
 
     pam::WriteOptions wopt;
     wopt.format = o.format;
-    pam::write_mesh(mesh, o.output, wopt);
+    order.copy_positions_back(mesh, &input);
+    pam::write_mesh(input, o.output, wopt);
     if (!o.json.empty()) pam::write_file_atomically(o.json, json_text);
 
     log.info(o.input() + ": " + std::to_string(r.nodes_moved) + " of " + std::to_string(mesh.node_count()) +
