@@ -58,8 +58,12 @@ SMOOTH_FLAGS ?= --method optimize --iterations 2
 FIRST_SMOOTH_REGION ?=
 REFINE_FLAGS ?=
 # Rings of elements around refine's changes that the second smoothing may
-# move: on booster one ring is 5.6k of 31.9k tets, two rings 16.6k.
-REFINED_LAYERS ?= 1
+# move: on booster one ring is 5.6k of 31.9k tets, two rings 16.6k. None:
+# the nodes of the changed elements only (at 1M tets 20.9k movable nodes
+# instead of 81.9k; that smoothing 3.0 -> 1.7-2.0 s), and the final gate
+# passes with the same worst radius-edge and dihedral at both sizes
+# (docs/smooth.md); fewer moved nodes also keep the mesh closer to the old one.
+REFINED_LAYERS ?= 0
 QUIET        ?= -q
 # glibc's malloc backs its heap with transparent huge pages under this
 # tunable (the kernel's default policy here is madvise, so it does not
@@ -145,7 +149,7 @@ $(OUT)/gate.status: $(OUT)/smoothed.meshb
 # whisker-sheet removal/split (§5.2.2) for hexahedral meshes.
 # After refine the mesh is smoothed again, only where refine changed it
 # (--changed-from: the elements not in its input, or on a node it moved,
-# plus one ring) and with the simplex gate as a guard (--keep): a move that
+# plus REFINED_LAYERS rings) and with the simplex gate as a guard (--keep): a move that
 # would break it, or worsen a tet already over it, is refused, so this pass
 # can only improve on what refine left.
 # The repaired mesh is a hard link to the mesh kept, not a copy. gate.status
