@@ -458,7 +458,7 @@ DesignModel DesignModel::from_mesh(Mesh geometry, const std::string& source, std
       m.bbox.max[k] = std::max(m.bbox.max[k], p[k]);
     }
   }
-  m.cache.reset(make_projection_cache());
+  m.cache.reset(make_projection_cache(m));
   return DesignModel(std::move(impl));
 }
 

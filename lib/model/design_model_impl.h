@@ -54,6 +54,7 @@ Projection project_on_edge(const DesignModel::Impl& impl, int edge, const Vec3& 
                            Index start_piece = kNoIndex);
 Projection project_on_face(const DesignModel::Impl& impl, int face, const Vec3& p, double bound = INFINITY,
                            Index start_piece = kNoIndex);
-ProjectionCache* make_projection_cache();
+// A slot for every edge and face of `impl` (entity_projection.cpp).
+ProjectionCache* make_projection_cache(const DesignModel::Impl& impl);
 
 }  // namespace pam

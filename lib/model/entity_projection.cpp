@@ -16,10 +16,13 @@ namespace pam {
 
 namespace {
 
+// Each built once, on first use, by whichever thread needs it first.
 struct EdgeTree {
+  std::once_flag built;
   ClosestPointTree tree;  // over the polyline's segments
 };
 struct FaceTree {
+  std::once_flag built, walkable;
   ClosestPointTree tree;  // over the face's triangles
   std::vector<std::array<Index, 3>> neighbours;  // for walks; built on the first one
 };
@@ -56,46 +59,54 @@ double squared_distance(const Vec3& a, const Vec3& b) { return dot(a - b, a - b)
 
 // Trees and walk adjacency per entity, made on first use. Projection is a
 // const operation that may run on several threads at once (smoothing's
-// coloured sweeps, node_colouring.h), so making an entry holds the mutex;
-// a made entry is only read.
+// coloured sweeps, node_colouring.h). The cache has a slot for every entity
+// from the start, so finding a slot only reads; each slot's tree is built
+// under its own once-flag. Threads needing different entities build their
+// trees at the same time, and a built tree costs a projection no lock (one
+// mutex for the whole cache had every projection take it).
 struct ProjectionCache {
-  std::mutex mutex;
   std::map<int, std::unique_ptr<EdgeTree>> edges;
   std::map<int, std::unique_ptr<FaceTree>> faces;
 };
 
 void ProjectionCacheDeleter::operator()(ProjectionCache* cache) const { delete cache; }
-ProjectionCache* make_projection_cache() { return new ProjectionCache; }
+
+ProjectionCache* make_projection_cache(const DesignModel::Impl& impl) {
+  auto cache = std::make_unique<ProjectionCache>();
+  for (const auto& [edge, poly] : impl.edge_polyline) cache->edges[edge] = std::make_unique<EdgeTree>();
+  for (const auto& [face, triangles] : impl.face_triangles) cache->faces[face] = std::make_unique<FaceTree>();
+  return cache.release();
+}
 
 namespace {
 
 const EdgeTree* edge_tree(const DesignModel::Impl& impl, int edge) {
-  std::lock_guard<std::mutex> lock(impl.cache->mutex);
-  auto& slot = impl.cache->edges[edge];
-  if (!slot) {
-    slot = std::make_unique<EdgeTree>();
+  const auto it = impl.cache->edges.find(edge);
+  if (it == impl.cache->edges.end()) impl.unknown({1, edge});
+  EdgeTree& slot = *it->second;
+  std::call_once(slot.built, [&] {
     const auto& poly = impl.edge_polyline.at(edge);
     std::vector<PieceBox> boxes;
     for (std::size_t i = 0; i + 1 < poly.size(); ++i) boxes.push_back(box_of({impl.point(poly[i]), impl.point(poly[i + 1])}));
-    slot->tree = ClosestPointTree(boxes);
-  }
-  return slot.get();
+    slot.tree = ClosestPointTree(boxes);
+  });
+  return &slot;
 }
 
 // with_neighbours: also the triangle adjacency of the face, for walks.
 const FaceTree* face_tree(const DesignModel::Impl& impl, int face, bool with_neighbours) {
-  std::lock_guard<std::mutex> lock(impl.cache->mutex);
-  auto& slot = impl.cache->faces[face];
+  const auto it = impl.cache->faces.find(face);
+  if (it == impl.cache->faces.end()) impl.unknown({2, face});
+  FaceTree& slot = *it->second;
   const auto& triangles = impl.face_triangles.at(face);
-  if (!slot) {
-    slot = std::make_unique<FaceTree>();
+  std::call_once(slot.built, [&] {
     std::vector<PieceBox> boxes;
     boxes.reserve(triangles.size());
     for (const auto& t : triangles) boxes.push_back(box_of({impl.point(t[0]), impl.point(t[1]), impl.point(t[2])}));
-    slot->tree = ClosestPointTree(boxes);
-  }
-  if (with_neighbours && slot->neighbours.size() != triangles.size()) slot->neighbours = triangle_neighbours(triangles);
-  return slot.get();
+    slot.tree = ClosestPointTree(boxes);
+  });
+  if (with_neighbours) std::call_once(slot.walkable, [&] { slot.neighbours = triangle_neighbours(triangles); });
+  return &slot;
 }
 
 // The search's starting ball (ClosestPointTree::closest): the start piece's
