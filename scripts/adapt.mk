@@ -96,11 +96,11 @@ KEEP := --keep "tri:radius_edge<=$(RADIUS_EDGE)" --keep "tet:radius_edge<=$(RADI
 # mesh is hexahedral (hexahedra and no tetrahedra, or quadrilaterals and no
 # triangles): a failed gate there needs the sheet stage, not refine. The
 # report's top-level "counts" object is the only place a type's plural key
-# is followed by a number, so no JSON parser (or Python) is needed.
-count_in   = $$(sed -n 's/^  *"$(1)": \([0-9][0-9]*\),\{0,1\}$$/\1/p' $(2) | head -n 1)
-IS_SHEET_MESH = { tets=$(call count_in,tetrahedra,$(1)); hexes=$(call count_in,hexahedra,$(1)); \
-                  quads=$(call count_in,quadrilaterals,$(1)); tris=$(call count_in,triangles,$(1)); \
-                  [ "$${tets:-0}" = 0 ] && { [ "$${hexes:-0}" != 0 ] || { [ "$${quads:-0}" != 0 ] && [ "$${tris:-0}" = 0 ]; }; }; }
+# is followed by a number, so no JSON parser (or Python) is needed: one sed
+# turns those lines into shell assignments (tetrahedra=N, ...).
+IS_SHEET_MESH = { eval "$$(sed -n 's/^  *"\(tetrahedra\|hexahedra\|quadrilaterals\|triangles\)": \([0-9][0-9]*\),\{0,1\}$$/\1=\2/p' $(1))"; \
+                  [ "$${tetrahedra:-0}" = 0 ] && { [ "$${hexahedra:-0}" != 0 ] || \
+                  { [ "$${quadrilaterals:-0}" != 0 ] && [ "$${triangles:-0}" = 0 ]; }; }; }
 
 VT_FLAG := $(if $(OLD_VT),--vt $(OLD_VT))
 
@@ -115,13 +115,13 @@ OR_FAIL_OVER_1 = || { rc=$$?; [ $$rc -eq 1 ] || { echo $$rc > $(OUT)/exit.status
 .DELETE_ON_ERROR:
 .PHONY: all
 all: $(OUT)/summary.json
-	@status=$$(cat $(OUT)/final.status); \
+	@read -r status < $(OUT)/final.status; \
 	 if [ "$$status" != 0 ]; then echo "adapt: final gate failed: see $(OUT)/final-gate.json" >&2; \
 	   echo $$status > $(OUT)/exit.status; fi; \
 	 exit $$status
 
 $(OUT)/.dir:
-	@mkdir -p $(OUT) && touch $@
+	@mkdir -p $(OUT) && : > $@
 
 # ---- §3: virtual topology copy and parameter check ----
 $(OUT)/new.vt.json $(OUT)/map.json &: $(OLD_MODEL) $(NEW_MODEL) $(OLD_VT) | $(OUT)/.dir
@@ -157,7 +157,7 @@ $(OUT)/gate.status: $(OUT)/smoothed.meshb
 # mesh has its time stamp, older than gate.status, which would otherwise
 # redo the repair on every run.
 $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb | $(OUT)/gate.status
-	@if [ "$$(cat $(OUT)/gate.status)" = 0 ]; then \
+	@read -r gate < $(OUT)/gate.status; if [ "$$gate" = 0 ]; then \
 	   ln -f $< $@; \
 	 elif $(call IS_SHEET_MESH,$(OUT)/gate.json); then \
 	   echo "adapt: the hexahedral mesh fails the gate (see $(OUT)/gate.json) and needs the" \
@@ -185,4 +185,4 @@ $(OUT)/final.mesh $(OUT)/final.status &: $(OUT)/repaired.meshb
 # -I -S: no site packages or user environment to import (the script needs
 # only the standard library), a third of Python's start-up.
 $(OUT)/summary.json: $(OUT)/final.status
-	$(PYTHON) -I -S $(TOP)/scripts/collect_reports.py $(OUT) > $@.tmp && mv $@.tmp $@
+	$(PYTHON) -I -S $(TOP)/scripts/collect_reports.py $(OUT) $@

@@ -1,6 +1,11 @@
 #!/usr/bin/python3
 """Collects every stage's JSON report in a pipeline folder into one summary,
-in pipeline order, with the final gate's verdict on top."""
+in pipeline order, with the final gate's verdict.
+
+    collect_reports.py FOLDER [SUMMARY]
+
+writes the summary to SUMMARY (through a temporary file renamed into place,
+so a failed run leaves none behind for Make) or, without it, to stdout."""
 import json, os, sys
 
 STAGES = ["vtcopy", "reassign", "smooth", "gate", "refine", "smooth-after-refine", "final-gate"]
@@ -18,8 +23,14 @@ def main():
     if os.path.exists(status_path):
         with open(status_path) as f:
             summary["final_gate_passed"] = f.read().strip() == "0"
-    json.dump(summary, sys.stdout, indent=2)
-    sys.stdout.write("\n")
+    text = json.dumps(summary, indent=2) + "\n"
+    if len(sys.argv) > 2:
+        target = sys.argv[2]
+        with open(target + ".tmp", "w") as f:
+            f.write(text)
+        os.replace(target + ".tmp", target)
+    else:
+        sys.stdout.write(text)
 
 
 if __name__ == "__main__":
