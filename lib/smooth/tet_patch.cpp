@@ -41,10 +41,14 @@ bool TetPatch::build(const Mesh& mesh, const SmoothingDomain& domain, Index node
       case 2: t.g = g2; break;
       default: t.g = g3; break;
     }
+    Vec3 q[3];
     int j = 0;
     for (int k = 0; k < 4; ++k)
-      if (k != local) t.q[j++] = p[k];
-    t.fixed = squared_norm(t.q[1] - t.q[0]) + squared_norm(t.q[2] - t.q[0]) + squared_norm(t.q[2] - t.q[1]);
+      if (k != local) q[j++] = p[k];
+    const Vec3 r0 = x0_ - q[0], r1 = x0_ - q[1], r2 = x0_ - q[2];
+    t.r = r0 + r1 + r2;
+    t.f0 = squared_norm(q[1] - q[0]) + squared_norm(q[2] - q[0]) + squared_norm(q[2] - q[1]) + squared_norm(r0) +
+           squared_norm(r1) + squared_norm(r2);
     tets_.push_back(t);
   }
   return true;
@@ -52,11 +56,12 @@ bool TetPatch::build(const Mesh& mesh, const SmoothingDomain& domain, Index node
 
 double TetPatch::distortion(const Vec3& x) const {
   const Vec3 dx = x - x0_;
+  const double dx3 = 3.0 * squared_norm(dx);
   double sum = 0;
   for (const Tet& t : tets_) {
     const double d = t.det0 + dot(t.g, dx);
     if (!(d > 0)) return std::numeric_limits<double>::infinity();
-    const double f = t.fixed + squared_norm(x - t.q[0]) + squared_norm(x - t.q[1]) + squared_norm(x - t.q[2]);
+    const double f = t.f0 + 2.0 * dot(t.r, dx) + dx3;
     // eta = f / (12 (3V)^(2/3)) with 3V = d / 2, as inverse_mean_ratio.
     const double eta = f / (12.0 * cube_root(0.25 * d * d));
     sum += eta * eta;
@@ -66,6 +71,7 @@ double TetPatch::distortion(const Vec3& x) const {
 
 Vec3 TetPatch::distortion_gradient(const Vec3& x) const {
   const Vec3 dx = x - x0_;
+  const double dx3 = 3.0 * squared_norm(dx);
   Vec3 sum{0, 0, 0};
   for (const Tet& t : tets_) {
     const double d = t.det0 + dot(t.g, dx);
@@ -73,10 +79,9 @@ Vec3 TetPatch::distortion_gradient(const Vec3& x) const {
       const double inf = std::numeric_limits<double>::infinity();
       return {inf, inf, inf};
     }
-    const Vec3 a = x - t.q[0], b = x - t.q[1], c = x - t.q[2];
-    const double f = t.fixed + squared_norm(a) + squared_norm(b) + squared_norm(c);
+    const double f = t.f0 + 2.0 * dot(t.r, dx) + dx3;
     const double eta = f / (12.0 * cube_root(0.25 * d * d));
-    const Vec3 df = 2.0 * (a + b + c);
+    const Vec3 df = 2.0 * (3.0 * dx + t.r);
     // d eta = eta (df / f - (2/3) dd / d); the patch sums d(eta^2) = 2 eta d eta.
     const Vec3 deta = eta * ((1.0 / f) * df - (2.0 / 3.0 / d) * t.g);
     sum = sum + (2.0 * eta) * deta;
@@ -86,20 +91,21 @@ Vec3 TetPatch::distortion_gradient(const Vec3& x) const {
 
 bool TetPatch::distortion_derivatives(const Vec3& x, double* value, Vec3* gradient, double hessian[3][3]) const {
   const Vec3 dx = x - x0_;
+  const double dx3 = 3.0 * squared_norm(dx);
+  const Vec3 dx_3 = 3.0 * dx;
   double sum = 0;
   Vec3 grad{0, 0, 0};
   double h[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
   for (const Tet& t : tets_) {
     const double d = t.det0 + dot(t.g, dx);
     if (!(d > 0)) return false;
-    const Vec3 a = x - t.q[0], b = x - t.q[1], c = x - t.q[2];
-    const double f = t.fixed + squared_norm(a) + squared_norm(b) + squared_norm(c);
+    const double f = t.f0 + 2.0 * dot(t.r, dx) + dx3;
     const double eta = f / (12.0 * cube_root(0.25 * d * d));
     const double phi = eta * eta;
     // With u = grad ln eta = df / f - (2/3) g / d and
     // L = hess ln eta = 6 I / f - df df^T / f^2 + (2/3) g g^T / d^2,
     // phi = eta^2 has gradient 2 phi u and Hessian 2 phi (2 u u^T + L).
-    const Vec3 df = 2.0 * (a + b + c);
+    const Vec3 df = 2.0 * (dx_3 + t.r);
     const Vec3 u = (1.0 / f) * df - (2.0 / 3.0 / d) * t.g;
     sum += phi;
     grad = grad + (2.0 * phi) * u;
