@@ -10,7 +10,8 @@
 #   vtcopy   -> DIR/new.vt.json, DIR/map.json          (§3)
 #   reassign -> DIR/copied.meshb                        (§4.1)
 #   smooth   -> DIR/smoothed.meshb                      (§4.2)
-#   gate     -> DIR/gate.json, DIR/gate.status          (quality; 0 pass, 1 fail)
+#   gate     -> DIR/gate.json, DIR/gate.status          (quality on the gate's
+#               metrics; 0 pass, 1 fail)
 #   repair   -> DIR/repaired.meshb: the gate passed: a hard link to the
 #               smoothed mesh; failed: simplices -> refine (§5.1.1,
 #               DIR/refined.meshb) then smooth again where refine changed
@@ -88,6 +89,11 @@ GATE := --require "inverted==0" \
         --require "quad:scaled_jacobian>=$(SCALED_JACOBIAN)" --require "quad:edge_ratio<=$(HEX_EDGE_RATIO)" \
         --require "hex:scaled_jacobian>=$(SCALED_JACOBIAN)" --require "hex:edge_ratio<=$(HEX_EDGE_RATIO)"
 
+# The metrics the gate names: the first gate's report measures only these
+# (the final gate's has every metric). At 1M tets the first gate 0.61 ->
+# 0.47-0.52 s, with the same requirement figures.
+GATE_METRICS := radius_edge,min_dihedral,scaled_jacobian,edge_ratio
+
 # The simplex part of the gate, as smoothing's guard after refine.
 KEEP := --keep "tri:radius_edge<=$(RADIUS_EDGE)" --keep "tet:radius_edge<=$(RADIUS_EDGE)" \
         --keep "tet:min_dihedral>=$(MIN_DIHEDRAL)"
@@ -141,7 +147,7 @@ $(OUT)/smoothed.meshb: $(OUT)/copied.meshb
 
 # ---- the quality gate: its exit status decides which repairs run ----
 $(OUT)/gate.status: $(OUT)/smoothed.meshb
-	@$(BIN)/quality $(QUIET) -i $< --json $(OUT)/gate.json $(GATE); rc=$$?; \
+	@$(BIN)/quality $(QUIET) -i $< --json $(OUT)/gate.json --metrics $(GATE_METRICS) $(GATE); rc=$$?; \
 	 if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; exit $$rc; fi; echo $$rc > $@
 
 # ---- §5: connectivity repair, only where the gate failed ----
