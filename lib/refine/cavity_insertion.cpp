@@ -67,10 +67,14 @@ bool insert_point(TetComplex& c, const CavityRequest& rq, CavityWorkspace& ws, C
     c.node_tet.pop_back();
     return false;
   };
-  auto in_cavity = [&](Index t) { return contains(cavity, t); };
+  // Cavity membership is the tet's mark (grow_cavity set it for every tet
+  // of the cavity): a lookup per face instead of a scan of the cavity,
+  // which cost most of the insertion on cavities of a few dozen tets.
+  auto in_cavity = [&](Index t) { return ws.mark[t] == ws.stamp; };
   auto drop = [&](Index t) {
     if (contains(rq.forced, t)) return false;
     cavity.erase(std::find(cavity.begin(), cavity.end(), t));
+    ws.mark[t] = 0;  // stamps start at 1
     return true;
   };
 
@@ -155,21 +159,23 @@ bool insert_point(TetComplex& c, const CavityRequest& rq, CavityWorkspace& ws, C
       const Index tri = c.face_triangle(bad_tet, bad_face);
       if (n == kNoIndex || in_cavity(n) || (tri != kNoIndex && !contains(rq.surface_cavity, tri))) return fail();
       cavity.push_back(n);
+      ws.mark[n] = ws.stamp;
       continue;
     }
-    // Every node of the removed tets must remain in a new tet.
+    // Every node of the removed tets must remain in a new tet: the new
+    // tets' nodes are marked, then the first unmarked node of the cavity
+    // (in cavity order) is the one lost.
+    if (ws.node_mark.size() < c.coords.size() / 3) ws.node_mark.resize(c.coords.size() / 3 + c.coords.size() / 6 + 64, 0);
+    if (++ws.node_stamp == 0) {
+      std::fill(ws.node_mark.begin(), ws.node_mark.end(), 0);
+      ws.node_stamp = 1;
+    }
+    for (const NewTet& nt : ws.new_tets)
+      for (Index v : nt.nodes) ws.node_mark[v] = ws.node_stamp;
     Index lost = kNoIndex;
     for (Index t : cavity) {
-      for (int k = 0; k < 4 && lost == kNoIndex; ++k) {
-        const Index v = c.tet(t)[k];
-        bool kept = false;
-        for (const NewTet& nt : ws.new_tets)
-          if (std::find(nt.nodes.begin(), nt.nodes.end(), v) != nt.nodes.end()) {
-            kept = true;
-            break;
-          }
-        if (!kept) lost = v;
-      }
+      for (int k = 0; k < 4 && lost == kNoIndex; ++k)
+        if (ws.node_mark[c.tet(t)[k]] != ws.node_stamp) lost = c.tet(t)[k];
       if (lost != kNoIndex) break;
     }
     if (lost != kNoIndex) {

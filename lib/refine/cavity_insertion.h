@@ -46,8 +46,10 @@ struct CavityResult {
 
 // Scratch arrays reused between insertions (no allocation per insertion once warm).
 struct CavityWorkspace {
-  std::vector<std::uint32_t> mark;
+  std::vector<std::uint32_t> mark;  // per tet slot: == stamp while in the current cavity
   std::uint32_t stamp = 0;
+  std::vector<std::uint32_t> node_mark;  // per node: == node_stamp when a new tet holds it
+  std::uint32_t node_stamp = 0;
   std::vector<Index> cavity;
   std::vector<NewTet> new_tets;
   std::vector<Index> new_source;  // the cavity tet each new tet replaces a face of
