@@ -546,10 +546,10 @@ RefineResult refine_tets(const Mesh& mesh, const MeshModel* model, const RefineO
     const std::vector<Ref>& input_refs = mesh.block(ElementType::Tetrahedron).refs;
     TetBlockQualityBuilder block(static_cast<std::size_t>(std::max(c.input_tets, c.live_tet_count())));
     for (Index t = 0; t < c.input_tets; ++t) block.add(quality.input(t), input_refs[t]);
-    out.quality_before = block.finish();
+    out.quality_before = block.finish(o.threads);
     for (Index t = 0; t < c.tet_slots(); ++t)
       if (c.alive(t)) block.add(quality.at(t), c.tet_refs[t]);
-    out.quality_after = block.finish();
+    out.quality_after = block.finish(o.threads);
   }
   return out;
 }

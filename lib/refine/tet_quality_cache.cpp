@@ -113,13 +113,16 @@ Stats summarise(std::vector<double>& v) {
 
 }  // namespace
 
-TetBlockQuality TetBlockQualityBuilder::finish() {
+TetBlockQuality TetBlockQualityBuilder::finish(int threads) {
   Stats* targets[5] = {&out_.radius_edge, &out_.min_dihedral, &out_.max_dihedral, &out_.mean_ratio,
                        &out_.scaled_jacobian};
-  for (int k = 0; k < 5; ++k) {
-    *targets[k] = summarise(columns_[k]);
-    columns_[k].clear();  // the memory serves the next block
-  }
+  // A median is a selection over a million values at 1M tets: one metric per task.
+  parallel_chunks(5, threads, 1, [&](std::size_t begin, std::size_t end, int) {
+    for (std::size_t k = begin; k < end; ++k) {
+      *targets[k] = summarise(columns_[k]);
+      columns_[k].clear();  // the memory serves the next block
+    }
+  });
   out_.known = true;
   TetBlockQuality done = std::move(out_);
   out_ = TetBlockQuality{};

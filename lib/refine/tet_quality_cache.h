@@ -76,7 +76,9 @@ class TetBlockQualityBuilder {
   explicit TetBlockQualityBuilder(std::size_t count);
   void reserve(std::size_t count);
   void add(const TetFigures& q, Ref ref);
-  TetBlockQuality finish();
+  // The five metrics are summarised on up to `threads` threads, each on its
+  // own column: the figures are the same for any count.
+  TetBlockQuality finish(int threads = 1);
 
  private:
   TetBlockQuality out_;
