@@ -396,13 +396,24 @@ TetComplex TetComplex::from_mesh(const Mesh& mesh) {
     Index a, b;
     bool operator<(const SideUse& o) const { return key != o.key ? key < o.key : ref < o.ref; }
   };
-  std::vector<SideUse> uses;
+  // Ordered by (key, ref) as the faces above: bucketed by the lower node
+  // (the key's high half), then each small bucket sorted.
+  std::vector<std::size_t> side_bucket(n_nodes + 1, 0);
   for (const SurfaceTriangle& s : c.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const Index a = s.nodes[k], b = s.nodes[(k + 1) % 3];
-      uses.push_back({edge_key(a, b), s.ref, std::min(a, b), std::max(a, b)});
-    }
-  std::sort(uses.begin(), uses.end());
+    for (int k = 0; k < 3; ++k) ++side_bucket[static_cast<std::size_t>(std::min(s.nodes[k], s.nodes[(k + 1) % 3])) + 1];
+  for (std::size_t n = 0; n < n_nodes; ++n) side_bucket[n + 1] += side_bucket[n];
+  std::vector<SideUse> uses(side_bucket[n_nodes]);
+  {
+    std::vector<std::size_t> fill(side_bucket.begin(), side_bucket.end() - 1);
+    for (const SurfaceTriangle& s : c.triangles)
+      for (int k = 0; k < 3; ++k) {
+        const Index a = s.nodes[k], b = s.nodes[(k + 1) % 3];
+        uses[fill[static_cast<std::size_t>(std::min(a, b))]++] = {edge_key(a, b), s.ref, std::min(a, b), std::max(a, b)};
+      }
+  }
+  for (std::size_t n = 0; n < n_nodes; ++n)
+    std::sort(uses.begin() + static_cast<std::ptrdiff_t>(side_bucket[n]),
+              uses.begin() + static_cast<std::ptrdiff_t>(side_bucket[n + 1]));
   for (std::size_t i = 0; i < uses.size();) {
     std::size_t j = i + 1;
     bool mixed = false;
