@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <future>
+#include <utility>
 #include <string>
 
 #include "common/tool.h"
@@ -90,15 +92,21 @@ int main(int argc, char** argv) {
     pam::format_for_path(o.output, o.format);  // fail before any work
     if (!lineage_path.empty() && ends_with(lineage_path, ".vtk")) pam::format_for_path(lineage_path);
 
+    // The two design models load on a second thread (old, then new) while
+    // the old mesh is read: none needs another. An error in the mesh is
+    // still the one reported first (the models' wait in their future).
+    log.progress("reading the mesh and the models");
+    std::vector<std::string> notes;
+    std::future<std::pair<pam::DesignModel, pam::DesignModel>> loading = std::async(std::launch::async, [&] {
+      pam::DesignModel old_one = pam::DesignModel::load(from, &notes);
+      return std::pair<pam::DesignModel, pam::DesignModel>(std::move(old_one), pam::DesignModel::load(to, &notes));
+    });
     std::vector<std::string> warnings;
     pam::ReadOptions ropt;
     ropt.format = o.input_format;
     const pam::Mesh old_mesh = pam::read_mesh(o.input(), ropt, &warnings);
     for (const std::string& w : warnings) log.warn(w);
-    log.progress("reading models");
-    std::vector<std::string> notes;
-    const pam::DesignModel old_design = pam::DesignModel::load(from, &notes);
-    const pam::DesignModel new_design = pam::DesignModel::load(to, &notes);
+    auto [old_design, new_design] = loading.get();
     for (const std::string& n : notes) log.verbose(n);
 
     pam::DesignIdMap map;

@@ -4,7 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <cstdio>
+#include <exception>
+#include <future>
 #include <optional>
 #include <string>
 #include <vector>
@@ -136,6 +139,12 @@ int main(int argc, char** argv) {
     for (const std::string& e : keep_exprs) keep.push_back(pam::parse_requirement(e));
     pam::format_for_path(o.output, o.format);  // fail before any work
 
+    // The design model loads on a second thread while the mesh is read and
+    // renumbered: neither needs the other. An error in the mesh is still
+    // the one reported first (the model's waits in its future).
+    std::vector<std::string> notes;
+    std::future<pam::DesignModel> loading =
+        std::async(std::launch::async, [&] { return pam::DesignModel::load(o.model, &notes); });
     std::vector<std::string> warnings;
     pam::ReadOptions ropt;
     ropt.format = o.input_format;
@@ -145,14 +154,29 @@ int main(int argc, char** argv) {
     // locality (mesh/working_order.h); the output keeps the input's.
     const pam::WorkingOrder order(input);
     pam::Mesh mesh = order.renumbered(input);
-    std::vector<std::string> notes;
-    const pam::DesignModel design = pam::DesignModel::load(o.model, &notes);
+    const pam::Classification classification = pam::node_classification(mesh);
+    // The changed elements need only the meshes: found while the model
+    // loads. An error here is reported after the model's and the mesh
+    // model's, in the order the inputs are named.
+    std::vector<std::uint8_t> changed;
+    std::vector<std::string> reference_warnings;
+    std::exception_ptr reference_error;
+    if (!changed_from.empty()) {
+      try {
+        const pam::Mesh reference = pam::read_mesh(changed_from, pam::ReadOptions{}, &reference_warnings);
+        changed = order.cells_to_working(pam::smooth::changed_cells(input, reference));
+      } catch (...) {
+        reference_error = std::current_exception();
+      }
+    }
+    const pam::DesignModel design = loading.get();
     for (const std::string& n : notes) log.verbose(n);
     const pam::MeshModel model = vt_path.empty()
                                      ? pam::MeshModel(design)
                                      : pam::MeshModel(design, pam::read_virtual_topology(vt_path), vt_path);
+    if (reference_error) std::rethrow_exception(reference_error);
+    for (const std::string& w : reference_warnings) log.warn(w);
 
-    const pam::Classification classification = pam::node_classification(mesh);
     const pam::smooth::NodeEntities entities = pam::smooth::node_entities(mesh, classification, model);
     if (entities.pinned_boundary)
       log.warn(std::to_string(entities.pinned_boundary) +
@@ -172,12 +196,7 @@ int main(int argc, char** argv) {
     sopt.measure_time = timing;
     sopt.threads = threads;
     if (region) sopt.poor_cells = cells_matching(mesh, *region);
-    if (!changed_from.empty()) {
-      std::vector<std::string> reference_warnings;
-      const pam::Mesh reference = pam::read_mesh(changed_from, pam::ReadOptions{}, &reference_warnings);
-      for (const std::string& w : reference_warnings) log.warn(w);
-      sopt.changed_cells = order.cells_to_working(pam::smooth::changed_cells(input, reference));
-    }
+    if (!changed_from.empty()) sopt.changed_cells = std::move(changed);
     sopt.keep = keep;
     log.progress("smoothing " + o.input() + " (" + method_name + ")");
     const pam::smooth::SmoothReport r = pam::smooth::smooth_mesh(mesh, constraints, sopt);
