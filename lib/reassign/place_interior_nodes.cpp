@@ -5,6 +5,7 @@
 // mesh edges, or left where they were for the smoother (the paper's second
 // alternative).
 #include <algorithm>
+#include <future>
 
 #include "core/error.h"
 #include "mesh/topology.h"
@@ -36,22 +37,57 @@ void place_harmonic(PlacementContext& c, const std::vector<Index>& boundary, con
   }
 }
 
+std::vector<std::uint8_t> on_element_flags(const Mesh& mesh) {
+  std::vector<std::uint8_t> on_element(mesh.node_count(), 0);
+  for (const ElementBlock& b : mesh.blocks)
+    for (Index n : b.nodes) on_element[static_cast<std::size_t>(n)] = 1;
+  return on_element;
+}
+
+// The split for a `placed` flag per node; a node neither placed nor on an
+// element goes to neither list.
+template <class IsPlaced>
+InteriorSplit split_nodes(std::size_t node_count, const std::vector<std::uint8_t>& on_element, IsPlaced is_placed) {
+  InteriorSplit split;
+  for (std::size_t i = 0; i < node_count; ++i) {
+    if (is_placed(i))
+      split.boundary.push_back(static_cast<Index>(i));
+    else if (on_element[i])
+      split.interior.push_back(static_cast<Index>(i));
+  }
+  return split;
+}
+
+bool needs_built_background(const PlacementContext& c, const ReassignOptions& options) {
+  return options.interior == InteriorMethod::Background && c.old_mesh.top_dimension() >= 3 && !options.background;
+}
+
 }  // namespace
 
-std::optional<VolumeBackground> place_interior_nodes(PlacementContext& c, const ReassignOptions& options) {
+std::optional<BackgroundAhead> start_background_ahead(const PlacementContext& c, const ReassignOptions& options) {
+  if (options.threads < 2 || !needs_built_background(c, options)) return std::nullopt;
+  BackgroundAhead ahead;
+  ahead.split = split_nodes(c.old_mesh.node_count(), on_element_flags(c.old_mesh), [&](std::size_t i) {
+    const EntityKey& e = c.new_entities[i];
+    return e.dim >= 0 && e.dim <= 2 && c.new_model.has_geometry(e);
+  });
+  if (ahead.split.interior.empty()) return std::nullopt;
+  // The thread reads the old coordinates and its own copy of the split only.
+  ahead.built = std::async(std::launch::async, [&coords = c.old_mesh.coords, split = ahead.split] {
+    return volume_background(coords, split.boundary, split.interior);
+  });
+  return ahead;
+}
+
+std::optional<VolumeBackground> place_interior_nodes(PlacementContext& c, const ReassignOptions& options,
+                                                     std::optional<BackgroundAhead> ahead) {
   const std::size_t node_count = c.old_mesh.node_count();
-  std::vector<std::uint8_t> on_element(node_count, 0);
-  for (const ElementBlock& b : c.old_mesh.blocks)
-    for (Index n : b.nodes) on_element[static_cast<std::size_t>(n)] = 1;
-  std::vector<Index> boundary, interior;
-  for (std::size_t i = 0; i < node_count; ++i) {
-    if (c.placed[i])
-      boundary.push_back(static_cast<Index>(i));
-    else if (on_element[i])
-      interior.push_back(static_cast<Index>(i));
-    else
-      c.set(static_cast<Index>(i), c.old_point(static_cast<Index>(i)), PlacementMethod::Kept);
-  }
+  const std::vector<std::uint8_t> on_element = on_element_flags(c.old_mesh);
+  InteriorSplit split = split_nodes(node_count, on_element, [&](std::size_t i) { return c.placed[i] != 0; });
+  for (std::size_t i = 0; i < node_count; ++i)
+    if (!c.placed[i] && !on_element[i]) c.set(static_cast<Index>(i), c.old_point(static_cast<Index>(i)), PlacementMethod::Kept);
+  const std::vector<Index>& boundary = split.boundary;
+  const std::vector<Index>& interior = split.interior;
   if (interior.empty()) return std::nullopt;
 
   switch (options.interior) {
@@ -84,7 +120,12 @@ std::optional<VolumeBackground> place_interior_nodes(PlacementContext& c, const 
                       "it places other interior nodes than this mesh has (built with another mesh model?); delete "
                       "it to rebuild it");
   } else {
-    built = volume_background(c.old_mesh.coords, boundary, interior);
+    // A background built ahead for another split (a prediction that missed)
+    // is dropped; its error, if any, with it: the split found now decides.
+    if (ahead && ahead->split == split)
+      built = ahead->built.get();
+    else
+      built = volume_background(c.old_mesh.coords, boundary, interior);
     background = &*built;
   }
   for (const BarycentricPlacement& p : background->placements)

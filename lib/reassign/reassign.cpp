@@ -1,5 +1,6 @@
 #include "reassign/reassign.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "model/vec3.h"
@@ -157,11 +158,14 @@ Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshM
   r.methods.assign(node_count, PlacementMethod::Kept);
   reassign_detail::PlacementContext c{old_mesh,     old_model,  new_model, r.node_entities, new_entities,
                                       new_vertex_ids, copy.coords, placed,    r.methods};
+  std::optional<reassign_detail::BackgroundAhead> ahead = reassign_detail::start_background_ahead(c, options);
   reassign_detail::place_vertices(c);
   reassign_detail::place_edge_nodes(c);
   if (options.faces == FaceMethod::Uv) reassign_detail::place_face_nodes_uv(c, &r.faces_uv);
-  reassign_detail::place_face_nodes(c, options.threads, &r.faces_background, &r.faces_harmonic);
-  r.built_background = reassign_detail::place_interior_nodes(c, options);
+  // While the background is built ahead it holds one of the threads.
+  const int face_threads = ahead ? std::max(1, options.threads - 1) : options.threads;
+  reassign_detail::place_face_nodes(c, face_threads, &r.faces_background, &r.faces_harmonic);
+  r.built_background = reassign_detail::place_interior_nodes(c, options, std::move(ahead));
 
   r.displacement.assign(3 * node_count, 0.0);
   double sum = 0;

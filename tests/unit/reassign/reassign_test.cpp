@@ -125,6 +125,34 @@ TEST(ReassignMesh, AGivenBackgroundGivesTheSameCopy) {
   EXPECT_THROW(reassign_mesh(old_mesh, old_model, new_model, DesignIdMap{}, {.background = &wrong}, nullptr), Error);
 }
 
+// With more than one thread the volume background is built on its own
+// thread while the boundary is placed, from the nodes the classification
+// says will be placed (placement_context.h); with one, in turn. Same copy,
+// same background.
+TEST(ReassignMesh, TheBackgroundBuiltAheadIsTheOneBuiltInTurn) {
+  Mesh g = test::tet_grid(2, 2, 2, {.h = 1.5});
+  for (std::size_t n = 0; n < g.node_count(); ++n) g.coords[3 * n] *= 1.0 + 0.2 * g.coords[3 * n + 2];
+  const DesignModel new_design = DesignModel::from_mesh(std::move(g), "warped.mesh");
+  const DesignModel old_design = box_model(1.0, "old.mesh");
+  const MeshModel old_model(old_design), new_model(new_design);
+  const Mesh old_mesh = analysis_mesh();
+  ReassignReport in_turn;
+  const Mesh serial = reassign_mesh(old_mesh, old_model, new_model, DesignIdMap{}, {.threads = 1}, &in_turn);
+  ASSERT_TRUE(in_turn.built_background);
+  for (int threads : {2, 3}) {
+    ReassignReport ahead;
+    const Mesh copy = reassign_mesh(old_mesh, old_model, new_model, DesignIdMap{}, {.threads = threads}, &ahead);
+    EXPECT_EQ(copy.coords, serial.coords) << threads << " threads";
+    ASSERT_TRUE(ahead.built_background);
+    EXPECT_EQ(ahead.built_background->tets, in_turn.built_background->tets);
+    ASSERT_EQ(ahead.built_background->placements.size(), in_turn.built_background->placements.size());
+    for (std::size_t k = 0; k < ahead.built_background->placements.size(); ++k) {
+      EXPECT_EQ(ahead.built_background->placements[k].of, in_turn.built_background->placements[k].of);
+      EXPECT_EQ(ahead.built_background->placements[k].weights, in_turn.built_background->placements[k].weights);
+    }
+  }
+}
+
 TEST(ReassignMesh, AMeshOnEntitiesTheModelLacksIsBadInput) {
   const DesignModel design = box_model(1.0, "box.mesh");
   const MeshModel model(design);
