@@ -53,23 +53,36 @@ Mesh read_mesh(const std::string& path, const ReadOptions& options, std::vector<
   return m;
 }
 
+void write_mesh_to(const Mesh& mesh, MeshFormat f, const WriteOptions& options, AtomicFile& file) {
+  switch (f) {
+    case MeshFormat::MeditAscii: write_medit_ascii(mesh, options, file); return;
+    case MeshFormat::MeditBinary: file.write(medit_binary_bytes(mesh, options)); return;
+    case MeshFormat::Vtk: file.write(vtk_legacy_bytes(mesh, options)); return;
+    case MeshFormat::Msh:
+      throw_bad_input("cannot write mesh", file.path(), 0, "writing MSH is not supported; write .mesh, .meshb or .vtk");
+  }
+}
+
+bool stores_cell_data(MeshFormat f) { return f == MeshFormat::Vtk; }
+
 void write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& options) {
   MeshFormat f = format_for_path(path, options.format);
-  if (f == MeshFormat::MeditAscii && path != "-") {
-    AtomicFile file(path);
-    write_medit_ascii(mesh, options, file);
-    file.commit();
+  if (f == MeshFormat::Msh)
+    throw_bad_input("cannot write mesh", path, 0, "writing MSH is not supported; write .mesh, .meshb or .vtk");
+  if (path == "-") {
+    std::string bytes;
+    switch (f) {
+      case MeshFormat::MeditAscii: bytes = medit_ascii_bytes(mesh, options); break;
+      case MeshFormat::MeditBinary: bytes = medit_binary_bytes(mesh, options); break;
+      case MeshFormat::Vtk: bytes = vtk_legacy_bytes(mesh, options); break;
+      case MeshFormat::Msh: break;
+    }
+    write_file_atomically(path, bytes);
     return;
   }
-  std::string bytes;
-  switch (f) {
-    case MeshFormat::MeditAscii: bytes = medit_ascii_bytes(mesh, options); break;
-    case MeshFormat::MeditBinary: bytes = medit_binary_bytes(mesh, options); break;
-    case MeshFormat::Vtk: bytes = vtk_legacy_bytes(mesh, options); break;
-    case MeshFormat::Msh:
-      throw_bad_input("cannot write mesh", path, 0, "writing MSH is not supported; write .mesh, .meshb or .vtk");
-  }
-  write_file_atomically(path, bytes);
+  AtomicFile file(path);
+  write_mesh_to(mesh, f, options, file);
+  file.commit();
 }
 
 void check_read_mesh(const Mesh& mesh, const std::string& path) {

@@ -43,6 +43,15 @@ Mesh read_mesh(const std::string& path, const ReadOptions& options = {},
 // Writes atomically (temporary file + rename).
 void write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& options = {});
 
+// Writes the mesh in format f into `file`, leaving the commit to the caller
+// (write_mesh is this and commit()), so a caller can write while it
+// computes what decides whether the file is kept. Throws BadInput for MSH.
+void write_mesh_to(const Mesh& mesh, MeshFormat f, const WriteOptions& options, AtomicFile& file);
+
+// Whether the format stores per-element data arrays (VTK's CELL_DATA):
+// MEDIT does not, so what is written there does not depend on them.
+bool stores_cell_data(MeshFormat f);
+
 // Per-format entry points (used by read_mesh/write_mesh and by tests).
 Mesh read_medit_ascii(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings);
 Mesh read_medit_binary(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings);

@@ -2,6 +2,8 @@
 // per-element metric arrays and an SVG histogram (ARCHITECTURE §3, §4).
 
 #include <cstdio>
+#include <future>
+#include <optional>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -121,16 +123,36 @@ int main(int argc, char** argv) {
     for (const pam::Requirement& r : requirements)
       if (r.subject == pam::RequirementSubject::Metric) add_unique(qopt.required, r.metric);
 
+    pam::WriteOptions wopt;
+    wopt.format = o.format;
+    wopt.vtk_binary = o.vtk_binary;
     std::vector<pam::Mesh> meshes;
     std::vector<pam::MeshQuality> qualities;
     meshes.reserve(o.inputs.size());
     qualities.reserve(o.inputs.size());
+    // A format without cell data (MEDIT) gets the mesh as read, so it is
+    // written on a second thread while the elements are measured, into a
+    // temporary file committed only at the end (at 1M tets the ASCII text
+    // is a third of the final gate). Declared after `meshes`, which the
+    // writer reads: on an error the writer is waited for, then the
+    // temporary file removed.
+    std::optional<pam::AtomicFile> early_file;
+    std::future<void> early_writing;
     for (const std::string& path : o.inputs) {
       std::vector<std::string> warnings;
       pam::ReadOptions ropt;
       ropt.format = o.input_format;
       meshes.push_back(pam::read_mesh(path, ropt, &warnings));
       for (const std::string& w : warnings) log.warn(w);
+      if (!o.output.empty() && o.output != "-" && threads > 1) {
+        const pam::MeshFormat format = pam::format_for_path(o.output, o.format);
+        if (!pam::stores_cell_data(format)) {
+          early_file.emplace(o.output);
+          early_writing = std::async(std::launch::async, [&mesh = meshes.back(), format, &wopt, &file = *early_file] {
+            pam::write_mesh_to(mesh, format, wopt, file);
+          });
+        }
+      }
       log.progress("measuring " + path);
       qualities.push_back(pam::mesh_quality(meshes.back(), qopt, path));
     }
@@ -152,8 +174,8 @@ int main(int argc, char** argv) {
     }
     const int exit_code = passed ? pam::cli::kDone : pam::cli::kCheckFailed;
 
-    // Everything is computed before anything is written, so a failure leaves
-    // no fresh-looking output behind.
+    // Everything is computed before anything is committed, so a failure
+    // leaves no fresh-looking output behind.
     std::string json_text;
     if (!o.json.empty()) {
       pam::QualityReportOptions ropt;
@@ -173,12 +195,12 @@ int main(int argc, char** argv) {
       for (std::size_t k = 0; k < meshes.size(); ++k) series.push_back({o.inputs[k], &qualities[k]});
       svg_text = pam::histogram_svg(series, plotted);
     }
-    if (!o.output.empty()) {
+    if (early_writing.valid()) {
+      early_writing.get();
+      early_file->commit();
+    } else if (!o.output.empty()) {
       pam::Mesh with_metrics = meshes.front();
       pam::add_quality_arrays(with_metrics, qualities.front());
-      pam::WriteOptions wopt;
-      wopt.format = o.format;
-      wopt.vtk_binary = o.vtk_binary;
       pam::write_mesh(with_metrics, o.output, wopt);
     }
     if (!o.json.empty()) pam::write_file_atomically(o.json, json_text);

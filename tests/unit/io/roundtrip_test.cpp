@@ -11,6 +11,7 @@
 #include <limits>
 #include <string>
 
+#include "core/error.h"
 #include "core/file_bytes.h"
 #include "io/mesh_io.h"
 
@@ -141,6 +142,31 @@ TEST_F(RoundTrip, WritingTwiceGivesIdenticalBytes) {
     write_mesh(m, file(std::string("x2") + ext));
     EXPECT_EQ(read_file_bytes(file(std::string("x1") + ext)), read_file_bytes(file(std::string("x2") + ext))) << ext;
   }
+}
+
+// write_mesh_to writes what write_mesh writes, and nothing is left behind
+// until the caller commits (quality writes its output while it measures).
+TEST_F(RoundTrip, WriteMeshToGivesWriteMeshsBytesOnlyOnCommit) {
+  const Mesh m = mixed_mesh();
+  for (MeshFormat f : {MeshFormat::MeditAscii, MeshFormat::MeditBinary, MeshFormat::Vtk}) {
+    const std::string ext = std::string(".") + format_name(f);
+    write_mesh(m, file("whole" + ext));
+    {
+      AtomicFile dropped(file("dropped" + ext));
+      write_mesh_to(m, f, {}, dropped);
+    }
+    EXPECT_FALSE(fs::exists(file("dropped" + ext))) << ext;
+    AtomicFile kept(file("kept" + ext));
+    write_mesh_to(m, f, {}, kept);
+    kept.commit();
+    EXPECT_EQ(read_file_bytes(file("kept" + ext)), read_file_bytes(file("whole" + ext))) << ext;
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 6);
+  AtomicFile msh(file("x.msh"));
+  EXPECT_THROW(write_mesh_to(m, MeshFormat::Msh, {}, msh), Error);
+  EXPECT_TRUE(stores_cell_data(MeshFormat::Vtk));
+  EXPECT_FALSE(stores_cell_data(MeshFormat::MeditAscii));
+  EXPECT_FALSE(stores_cell_data(MeshFormat::MeditBinary));
 }
 
 }  // namespace
