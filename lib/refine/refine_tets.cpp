@@ -464,6 +464,11 @@ std::int64_t count_over(const TetComplex& c, TetQualityCache& quality, double ra
 }  // namespace
 
 RefineResult refine_tets(const Mesh& mesh, const MeshModel* model, const RefineOptions& o) {
+  return refine_tets(mesh, [model] { return model; }, o);
+}
+
+RefineResult refine_tets(const Mesh& mesh, const std::function<const MeshModel*()>& model_when_needed,
+                         const RefineOptions& o) {
   if (mesh.block(ElementType::Tetrahedron).empty())
     throw_bad_input("cannot refine", "", 0, "the mesh has no tetrahedra");
   if (!mesh.block(ElementType::Hexahedron).empty() || !mesh.block(ElementType::Quadrilateral).empty())
@@ -496,6 +501,7 @@ RefineResult refine_tets(const Mesh& mesh, const MeshModel* model, const RefineO
     st.swap_flips = ctx.counts;
   }
   st.bad_before = count_over(c, quality, o.radius_edge, o.size, &st.oversized_before);
+  const MeshModel* model = model_when_needed();
   if (o.insert) {
     Refiner r(c, quality, model, o, floor, out);
     r.run();

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -109,5 +110,12 @@ struct RefineResult {
 // which is exact for polyhedral models. Throws BadInput for a mesh refine
 // cannot work on (no tets, hexes, an inverted tet, non-manifold faces).
 RefineResult refine_tets(const Mesh& mesh, const MeshModel* model, const RefineOptions& options);
+
+// The same, with the model asked for once, only when the first step that
+// may use it (insertion) begins: the mesh's adjacency, its quality and the
+// swaps come first and need none, so a caller can load the model meanwhile
+// (at 1M tets those steps take longer than loading the design model).
+RefineResult refine_tets(const Mesh& mesh, const std::function<const MeshModel*()>& model,
+                         const RefineOptions& options);
 
 }  // namespace pam::refine

@@ -2,6 +2,7 @@
 // after its model changed (paper §5.1.1; ARCHITECTURE §3, §4).
 
 #include <cstdio>
+#include <future>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -80,41 +81,63 @@ int main(int argc, char** argv) {
     }
     pam::format_for_path(o.output, o.format);  // fail before any work
 
+    // The design model (and its mesh model) loads on a second thread while
+    // the mesh is read and, on the tet engine, while refine builds the
+    // mesh's adjacency and quality, which need no model (refine_tets asks
+    // for it when insertion begins). Heap-held: the mesh model refers to
+    // the design model by address.
+    struct LoadedModel {
+      std::optional<pam::DesignModel> design;
+      std::unique_ptr<pam::MeshModel> model;
+      std::vector<std::string> notes;
+    };
+    std::future<std::unique_ptr<LoadedModel>> loading;
+    if (!o.model.empty())
+      loading = std::async(std::launch::async, [&] {
+        auto m = std::make_unique<LoadedModel>();
+        m->design.emplace(pam::DesignModel::load(o.model, &m->notes));
+        if (vt_path.empty())
+          m->model = std::make_unique<pam::MeshModel>(*m->design);
+        else
+          m->model = std::make_unique<pam::MeshModel>(*m->design, pam::read_virtual_topology(vt_path), vt_path);
+        return m;
+      });
+    std::unique_ptr<LoadedModel> loaded;
+    const auto model_when_needed = [&]() -> const pam::MeshModel* {
+      if (loading.valid()) {
+        loaded = loading.get();
+        for (const std::string& n : loaded->notes) log.verbose(n);
+      }
+      return loaded ? loaded->model.get() : nullptr;
+    };
+
     std::vector<std::string> warnings;
     pam::ReadOptions ropt;
     ropt.format = o.input_format;
     const pam::Mesh mesh = pam::read_mesh(o.input(), ropt, &warnings);
     for (const std::string& w : warnings) log.warn(w);
 
-    std::optional<pam::DesignModel> design;
-    std::unique_ptr<pam::MeshModel> model;
-    if (!o.model.empty()) {
-      std::vector<std::string> notes;
-      design.emplace(pam::DesignModel::load(o.model, &notes));
-      for (const std::string& n : notes) log.verbose(n);
-      if (vt_path.empty())
-        model = std::make_unique<pam::MeshModel>(*design);
-      else
-        model = std::make_unique<pam::MeshModel>(*design, pam::read_virtual_topology(vt_path), vt_path);
-    }
-
     // Dispatch on what the mesh holds: tetrahedra go to the tet engine,
     // triangle-only meshes to the triangle engine.
-    const pam::refine::EngineRun run{o, log, mesh, model.get(), lineage_path};
-    if (engine == "tetgen") return pam::refine::run_tetgen_engine(run, ro);
-    if (mesh.block(pam::ElementType::Tetrahedron).empty() && !mesh.block(pam::ElementType::Triangle).empty())
-      return pam::refine::run_triangle_engine(run, ro);
-    if (mesh.block(pam::ElementType::Tetrahedron).empty())
+    const bool tets = !mesh.block(pam::ElementType::Tetrahedron).empty();
+    if (engine == "tetgen" || !tets) {
+      const pam::refine::EngineRun run{o, log, mesh, model_when_needed(), lineage_path};
+      if (engine == "tetgen") return pam::refine::run_tetgen_engine(run, ro);
+      if (!mesh.block(pam::ElementType::Triangle).empty()) return pam::refine::run_triangle_engine(run, ro);
       pam::throw_bad_input("cannot refine", o.input(), 0, "no tetrahedra or triangles to refine");
+    }
     pam::refine::RefineResult result;
     try {
       log.progress("refining " + o.input());
-      result = pam::refine::refine_tets(mesh, model.get(), ro);
+      result = pam::refine::refine_tets(mesh, model_when_needed, ro);
     } catch (const pam::Error& e) {
       if (e.path().empty() && e.kind() == pam::ErrorKind::BadInput)
         throw pam::Error(e.kind(), "cannot refine", o.input(), 0, e.why());
       throw;
     }
+    // A model refine had no use for is still read to the end: a bad one is
+    // bad input whatever the mesh needed.
+    model_when_needed();
     const pam::refine::RefineStats& s = result.stats;
     const int exit_code = s.target_met ? pam::cli::kDone : pam::cli::kCheckFailed;
 

@@ -126,6 +126,38 @@ TEST(RefineTets, RerunsAreIdentical) {
   EXPECT_EQ(medit_ascii_bytes(a.mesh, {}), medit_ascii_bytes(b.mesh, {}));
 }
 
+// The model asked for when insertion begins (refine loads it meanwhile):
+// asked once, after the swaps, and the result is the pointer overload's.
+TEST(RefineTets, TheModelIsAskedForOnceWhenInsertionBegins) {
+  const Mesh m = test::displaced_box(6, 0.25, 5);
+  const RefineResult direct = refine_tets(m, static_cast<const MeshModel*>(nullptr), RefineOptions{});
+  int asked = 0;
+  const RefineResult lazy = refine_tets(
+      m,
+      [&]() -> const MeshModel* {
+        ++asked;
+        return nullptr;
+      },
+      RefineOptions{});
+  EXPECT_EQ(asked, 1);
+  EXPECT_EQ(medit_ascii_bytes(lazy.mesh, {}), medit_ascii_bytes(direct.mesh, {}));
+  EXPECT_EQ(lazy.stats.insertions(), direct.stats.insertions());
+  // A mesh refine cannot work on fails before the model is asked for.
+  Mesh inverted = m;
+  std::vector<Index>& corners = inverted.block(ElementType::Tetrahedron).nodes;
+  std::swap(corners[0], corners[1]);
+  asked = 0;
+  EXPECT_THROW(refine_tets(
+                   inverted,
+                   [&]() -> const MeshModel* {
+                     ++asked;
+                     return nullptr;
+                   },
+                   RefineOptions{}),
+               Error);
+  EXPECT_EQ(asked, 0);
+}
+
 TEST(RefineTets, NoInsertOnlyFlips) {
   // Step 1 flips only where a bad tet's radius-edge drops; this box has such flips.
   const Mesh m = test::displaced_box(8, 0.25, 11);
