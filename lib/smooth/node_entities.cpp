@@ -10,12 +10,7 @@
 #include "mesh/topology.h"
 
 namespace pam::smooth {
-namespace {
 
-// Nodes of the sides of the top-dimensional elements that lie on the mesh's
-// boundary (one element) or between elements of different refs, or that
-// three or more elements share.
-//
 // Only a flag per node is wanted, so the side uses are not numbered as
 // unique_faces() numbers them: each use is filed under its lowest node by a
 // counting sort, and the uses of one side meet in that node's small bucket.
@@ -100,6 +95,8 @@ std::vector<std::uint8_t> boundary_nodes(const Mesh& mesh) {
   return on;
 }
 
+namespace {
+
 EntityKey nearest(const MeshModel& model, int dim, const Vec3& p) {
   EntityKey best{-1, 0};
   double best_distance = std::numeric_limits<double>::infinity();
@@ -118,11 +115,16 @@ EntityKey nearest(const MeshModel& model, int dim, const Vec3& p) {
 }  // namespace
 
 NodeEntities node_entities(const Mesh& mesh, const Classification& c, const MeshModel& model) {
+  return node_entities(mesh, c, model, boundary_nodes(mesh));
+}
+
+NodeEntities node_entities(const Mesh& mesh, const Classification& c, const MeshModel& model,
+                           const std::vector<std::uint8_t>& on_boundary) {
+  if (on_boundary.size() != mesh.node_count()) throw_internal("boundary node flags do not match the mesh");
   NodeEntities out;
   const std::size_t nodes = mesh.node_count();
   out.entities.resize(nodes, EntityKey{-1, 0});
   const int top = mesh.top_dimension();
-  const std::vector<std::uint8_t> on_boundary = boundary_nodes(mesh);
   std::vector<std::uint8_t> conflicted(nodes, 0);
   for (const NodeConflict& k : c.conflicts) conflicted[k.node] = 1;
 

@@ -14,6 +14,7 @@
 // Nodes on two entities at once (classification conflicts) are pinned.
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "mesh/classification.h"
@@ -29,6 +30,15 @@ struct NodeEntities {
   std::size_t matched_derived = 0;   // nodes of derived edges matched to the nearest model edge
 };
 
+// Flags (one per node) of the nodes on the sides of the top-dimensional
+// elements that lie on the mesh's boundary (one element), between elements
+// of different refs, or that three or more elements share. It needs the
+// mesh only: smooth finds them while the model loads.
+std::vector<std::uint8_t> boundary_nodes(const Mesh& mesh);
+
+// on_boundary: boundary_nodes(mesh).
+NodeEntities node_entities(const Mesh& mesh, const Classification& classification, const MeshModel& model,
+                           const std::vector<std::uint8_t>& on_boundary);
 NodeEntities node_entities(const Mesh& mesh, const Classification& classification, const MeshModel& model);
 
 }  // namespace pam::smooth

@@ -155,8 +155,9 @@ int main(int argc, char** argv) {
     const pam::WorkingOrder order(input);
     pam::Mesh mesh = order.renumbered(input);
     const pam::Classification classification = pam::node_classification(mesh);
-    // The changed elements need only the meshes: found while the model
-    // loads. An error here is reported after the model's and the mesh
+    const std::vector<std::uint8_t> on_boundary = pam::smooth::boundary_nodes(mesh);
+    // The boundary nodes and the changed elements need only the meshes:
+    // found while the model loads. An error here is reported after the model's and the mesh
     // model's, in the order the inputs are named.
     std::vector<std::uint8_t> changed;
     std::vector<std::string> reference_warnings;
@@ -177,7 +178,7 @@ int main(int argc, char** argv) {
     if (reference_error) std::rethrow_exception(reference_error);
     for (const std::string& w : reference_warnings) log.warn(w);
 
-    const pam::smooth::NodeEntities entities = pam::smooth::node_entities(mesh, classification, model);
+    const pam::smooth::NodeEntities entities = pam::smooth::node_entities(mesh, classification, model, on_boundary);
     if (entities.pinned_boundary)
       log.warn(std::to_string(entities.pinned_boundary) +
                " boundary or interface nodes have no boundary element to classify them; they are kept fixed");

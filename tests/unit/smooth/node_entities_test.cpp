@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "core/error.h"
+
 #include "smooth/smoothing_fixtures.h"
 
 namespace pam::smooth {
@@ -110,6 +114,30 @@ TEST(SmoothNodeEntities, InterfaceBetweenTetVolumesIsPinnedLikeTheHexOne) {
   EXPECT_EQ(n.entities[grid_node(4, 2, 2, 3)].dim, 3);
   EXPECT_EQ(n.pinned_conflicts, 25u);
   EXPECT_EQ(n.pinned_boundary, 98u - 16u);
+}
+
+// The boundary flags on their own (smooth finds them before the model is
+// loaded): the 98 outer nodes of a 4^3 cube and the 25 of its interface.
+TEST(SmoothNodeEntities, BoundaryNodesNeedOnlyTheMesh) {
+  Mesh m = testing::cube_grid(4, ElementType::Tetrahedron);
+  const std::vector<std::uint8_t> outer = boundary_nodes(m);
+  ASSERT_EQ(outer.size(), m.node_count());
+  EXPECT_EQ(std::count(outer.begin(), outer.end(), 1), 98);
+  EXPECT_EQ(outer[grid_node(4, 2, 2, 2)], 0);
+  ElementBlock& tets = m.block(ElementType::Tetrahedron);
+  for (std::size_t e = 0; e < tets.size(); ++e) {
+    double z = 0;
+    for (int k = 0; k < 4; ++k) z += 0.25 * m.point(tets.element(e)[k])[2];
+    if (z >= 0.5) tets.refs[e] = 2;
+  }
+  const std::vector<std::uint8_t> split = boundary_nodes(m);
+  EXPECT_EQ(std::count(split.begin(), split.end(), 1), 98 + 9);
+  EXPECT_EQ(split[grid_node(4, 2, 2, 2)], 1);
+  const DesignModel design = unit_square_model();
+  const MeshModel model(design);
+  const Classification c = node_classification(m);
+  EXPECT_EQ(node_entities(m, c, model, split).entities, node_entities(m, c, model).entities);
+  EXPECT_THROW(node_entities(m, c, model, std::vector<std::uint8_t>(3, 0)), Error);
 }
 
 }  // namespace
