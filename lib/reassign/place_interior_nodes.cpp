@@ -58,26 +58,51 @@ InteriorSplit split_nodes(std::size_t node_count, const std::vector<std::uint8_t
   return split;
 }
 
-bool needs_built_background(const PlacementContext& c, const ReassignOptions& options) {
-  return options.interior == InteriorMethod::Background && c.old_mesh.top_dimension() >= 3 && !options.background;
+bool needs_built_background(const Mesh& old_mesh, const ReassignOptions& options) {
+  return options.interior == InteriorMethod::Background && old_mesh.top_dimension() >= 3 && !options.background;
+}
+
+// The thread reads the old coordinates and its own copy of the split only.
+std::optional<BackgroundAhead> build_ahead(const Mesh& old_mesh, InteriorSplit split) {
+  if (split.interior.empty()) return std::nullopt;
+  BackgroundAhead ahead;
+  ahead.split = std::move(split);
+  ahead.built = std::async(std::launch::async, [&coords = old_mesh.coords, split = ahead.split] {
+    return volume_background(coords, split.boundary, split.interior);
+  });
+  return ahead;
 }
 
 }  // namespace
 
 std::optional<BackgroundAhead> start_background_ahead(const PlacementContext& c, const ReassignOptions& options) {
-  if (options.threads < 2 || !needs_built_background(c, options)) return std::nullopt;
-  BackgroundAhead ahead;
-  ahead.split = split_nodes(c.old_mesh.node_count(), on_element_flags(c.old_mesh), [&](std::size_t i) {
-    const EntityKey& e = c.new_entities[i];
-    return e.dim >= 0 && e.dim <= 2 && c.new_model.has_geometry(e);
-  });
-  if (ahead.split.interior.empty()) return std::nullopt;
-  // The thread reads the old coordinates and its own copy of the split only.
-  ahead.built = std::async(std::launch::async, [&coords = c.old_mesh.coords, split = ahead.split] {
-    return volume_background(coords, split.boundary, split.interior);
-  });
-  return ahead;
+  if (options.threads < 2 || !needs_built_background(c.old_mesh, options)) return std::nullopt;
+  return build_ahead(c.old_mesh, split_nodes(c.old_mesh.node_count(), on_element_flags(c.old_mesh), [&](std::size_t i) {
+                       const EntityKey& e = c.new_entities[i];
+                       return e.dim >= 0 && e.dim <= 2 && c.new_model.has_geometry(e);
+                     }));
 }
+
+}  // namespace pam::reassign_detail
+
+namespace pam {
+
+std::optional<BackgroundAhead> start_background_ahead(const Mesh& old_mesh, const ReassignOptions& options) {
+  if (options.threads < 2 || !reassign_detail::needs_built_background(old_mesh, options)) return std::nullopt;
+  std::vector<std::uint8_t> on_boundary_element(old_mesh.node_count(), 0);
+  const int top = old_mesh.top_dimension();
+  for (const ElementBlock& b : old_mesh.blocks)
+    if (element_dimension(b.type) < top)
+      for (Index n : b.nodes) on_boundary_element[static_cast<std::size_t>(n)] = 1;
+  for (Index n : old_mesh.corners) on_boundary_element[static_cast<std::size_t>(n)] = 1;
+  return reassign_detail::build_ahead(
+      old_mesh, reassign_detail::split_nodes(old_mesh.node_count(), reassign_detail::on_element_flags(old_mesh),
+                                             [&](std::size_t i) { return on_boundary_element[i] != 0; }));
+}
+
+}  // namespace pam
+
+namespace pam::reassign_detail {
 
 std::optional<VolumeBackground> place_interior_nodes(PlacementContext& c, const ReassignOptions& options,
                                                      std::optional<BackgroundAhead> ahead) {

@@ -3,7 +3,6 @@
 // models, each node's entity in both, and the copy's coordinates and
 // methods being filled in. Internal to lib/reassign.
 
-#include <future>
 #include <map>
 #include <optional>
 #include <vector>
@@ -46,25 +45,11 @@ void place_edge_nodes(PlacementContext& c);
 // threads: the nodes of a face are placed on up to that many threads (each
 // from placed nodes only, so the result does not depend on the count).
 void place_face_nodes(PlacementContext& c, int threads, std::size_t* faces_background, std::size_t* faces_harmonic);
-// The nodes the interior step triangulates (placed) and places (not placed,
-// on an element), both ascending.
-struct InteriorSplit {
-  std::vector<Index> boundary, interior;
-  bool operator==(const InteriorSplit&) const = default;
-};
-
-// The volume background built ahead, on its own thread, while the vertices,
-// edges and faces are placed: it depends only on the old coordinates and on
-// which nodes those steps place, and the classification already says which
-// (a node on a vertex, edge or face with geometry in the new model). About
-// a third of reassign at 1M tets, serial in CGAL.
-struct BackgroundAhead {
-  InteriorSplit split;  // the split it was built for
-  std::future<VolumeBackground> built;
-};
-
-// Starts it when the interior step will need it (the background method on a
-// volume mesh with no stored background) and threads > 1; else nullopt.
+// The background built ahead (reassign.h) from the classification, which
+// says exactly which nodes the vertex, edge and face steps place (a node on
+// a vertex, edge or face with geometry in the new model), for a caller that
+// did not start one from the mesh alone. nullopt when the interior step
+// needs none or threads < 2.
 std::optional<BackgroundAhead> start_background_ahead(const PlacementContext& c, const ReassignOptions& options);
 
 // Places every node not yet placed that lies on an element. Returns the

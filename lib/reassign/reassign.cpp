@@ -158,7 +158,11 @@ Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshM
   r.methods.assign(node_count, PlacementMethod::Kept);
   reassign_detail::PlacementContext c{old_mesh,     old_model,  new_model, r.node_entities, new_entities,
                                       new_vertex_ids, copy.coords, placed,    r.methods};
-  std::optional<reassign_detail::BackgroundAhead> ahead = reassign_detail::start_background_ahead(c, options);
+  std::optional<BackgroundAhead> ahead;
+  if (options.ahead && options.ahead->built.valid())
+    ahead = std::move(*options.ahead);
+  else
+    ahead = reassign_detail::start_background_ahead(c, options);
   reassign_detail::place_vertices(c);
   reassign_detail::place_edge_nodes(c);
   if (options.faces == FaceMethod::Uv) reassign_detail::place_face_nodes_uv(c, &r.faces_uv);

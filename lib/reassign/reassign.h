@@ -9,6 +9,7 @@
 // Every node and element keeps its index and ref.
 
 #include <array>
+#include <future>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,6 +50,31 @@ constexpr int kPlacementMethodCount = 8;
 // "vertex", "arc_length", "face_background", "face_harmonic", "background", "harmonic", "keep", "face_uv".
 const char* placement_method_name(PlacementMethod m);
 
+// The nodes the interior step triangulates (placed by the vertex, edge and
+// face steps) and places (not placed, on an element), both ascending.
+struct InteriorSplit {
+  std::vector<Index> boundary, interior;
+  bool operator==(const InteriorSplit&) const = default;
+};
+
+// The volume background (§4.1.1) being built on its own thread. It depends
+// only on the old coordinates and on the split, so it can be built while the
+// boundary is placed, or, from the old mesh alone, while the models load; a
+// third of reassign at 1M tets, serial in CGAL.
+struct BackgroundAhead {
+  InteriorSplit split;  // the split it is built for
+  std::future<VolumeBackground> built;
+};
+
+struct ReassignOptions;
+// Starts the volume background from the old mesh alone, predicting that the
+// boundary steps place exactly the nodes of its boundary elements
+// (triangles, quads, edges) and corners: true unless an entity lacks
+// geometry in the new model (a split face), whose nodes are placed as
+// interior ones. nullopt when reassign will not build one (another interior
+// method, a stored background, no volume) or options.threads < 2.
+std::optional<BackgroundAhead> start_background_ahead(const Mesh& old_mesh, const ReassignOptions& options);
+
 struct ReassignOptions {
   InteriorMethod interior = InteriorMethod::Background;
   FaceMethod faces = FaceMethod::Uv;
@@ -58,6 +84,12 @@ struct ReassignOptions {
   std::string mesh_path;  // names the old mesh in errors
   // Threads for placing face nodes (projections); the copy is the same for any count.
   int threads = 1;
+  // A background started by start_background_ahead for this old mesh and
+  // these options: reassign_mesh takes it (moves from it) when the split it
+  // finds is the predicted one, and builds the background in turn when not,
+  // so the copy does not depend on it. nullptr: with threads > 1 reassign
+  // starts one itself once the models have classified the nodes.
+  BackgroundAhead* ahead = nullptr;
 };
 
 struct ReassignReport {

@@ -106,6 +106,20 @@ int main(int argc, char** argv) {
     ropt.format = o.input_format;
     const pam::Mesh old_mesh = pam::read_mesh(o.input(), ropt, &warnings);
     for (const std::string& w : warnings) log.warn(w);
+
+    pam::ReassignOptions options;
+    options.interior = *pam::interior_method_from_name(interior_name);
+    options.faces = *pam::face_method_from_name(faces_name);
+    options.mesh_path = o.input();
+    options.threads = threads;
+    const bool reuse_background = !background_path.empty() && std::filesystem::exists(background_path) &&
+                                  options.interior == pam::InteriorMethod::Background;
+    // The volume background needs the old mesh only: built while the
+    // models finish loading and the boundary is placed.
+    std::optional<pam::BackgroundAhead> ahead;
+    if (!reuse_background) ahead = pam::start_background_ahead(old_mesh, options);
+    if (ahead) options.ahead = &*ahead;
+
     auto [old_design, new_design] = loading.get();
     for (const std::string& n : notes) log.verbose(n);
 
@@ -125,14 +139,7 @@ int main(int argc, char** argv) {
     const pam::MeshModel old_model(old_design, old_vt, !from_vt_path.empty() ? from_vt_path : !vt_path.empty() ? vt_path : map_path);
     const pam::MeshModel new_model(new_design, new_vt, vt_path.empty() ? map_path : vt_path);
 
-    pam::ReassignOptions options;
-    options.interior = *pam::interior_method_from_name(interior_name);
-    options.faces = *pam::face_method_from_name(faces_name);
-    options.mesh_path = o.input();
-    options.threads = threads;
     std::optional<pam::VolumeBackground> stored;
-    const bool reuse_background = !background_path.empty() && std::filesystem::exists(background_path) &&
-                                  options.interior == pam::InteriorMethod::Background;
     if (reuse_background) {
       stored = pam::parse_background(pam::read_file_bytes(background_path), background_path, old_mesh);
       options.background = &*stored;

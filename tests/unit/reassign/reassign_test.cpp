@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <future>
+#include <optional>
 
 #include "core/error.h"
 #include "mesh/generated_meshes_test_support.h"
@@ -151,6 +154,46 @@ TEST(ReassignMesh, TheBackgroundBuiltAheadIsTheOneBuiltInTurn) {
       EXPECT_EQ(ahead.built_background->placements[k].weights, in_turn.built_background->placements[k].weights);
     }
   }
+}
+
+// Started from the old mesh alone (the tool does it while the models load),
+// the background is taken when its predicted split holds; a background built
+// for another split is ignored and the right one built in turn.
+TEST(ReassignMesh, ABackgroundStartedFromTheMeshAloneIsTakenOnlyWhenItFits) {
+  const DesignModel old_design = box_model(1.0, "old.mesh");
+  const DesignModel new_design = box_model(1.7, "new.mesh");
+  const MeshModel old_model(old_design), new_model(new_design);
+  const Mesh old_mesh = analysis_mesh();
+  ReassignReport in_turn;
+  const Mesh serial = reassign_mesh(old_mesh, old_model, new_model, DesignIdMap{}, {.threads = 1}, &in_turn);
+
+  ReassignOptions options{.threads = 2};
+  EXPECT_FALSE(start_background_ahead(old_mesh, {.threads = 1}));
+  EXPECT_FALSE(start_background_ahead(old_mesh, {.interior = InteriorMethod::Harmonic, .threads = 2}));
+  std::optional<BackgroundAhead> ahead = start_background_ahead(old_mesh, options);
+  ASSERT_TRUE(ahead);
+  EXPECT_EQ(ahead->split.interior.size(), 8u);
+  options.ahead = &*ahead;
+  ReassignReport taken;
+  EXPECT_EQ(reassign_mesh(old_mesh, old_model, new_model, DesignIdMap{}, options, &taken).coords, serial.coords);
+  EXPECT_FALSE(ahead->built.valid());  // moved from
+  ASSERT_TRUE(taken.built_background);
+  EXPECT_EQ(taken.built_background->tets, in_turn.built_background->tets);
+
+  // A wrong prediction: one interior node counted as boundary.
+  BackgroundAhead wrong;
+  wrong.split = start_background_ahead(old_mesh, {.threads = 2})->split;
+  wrong.split.boundary.push_back(wrong.split.interior.back());
+  wrong.split.interior.pop_back();
+  std::sort(wrong.split.boundary.begin(), wrong.split.boundary.end());
+  wrong.built = std::async(std::launch::deferred, [&] {
+    return volume_background(old_mesh.coords, wrong.split.boundary, wrong.split.interior);
+  });
+  ReassignReport rebuilt;
+  const Mesh copy = reassign_mesh(old_mesh, old_model, new_model, DesignIdMap{}, {.threads = 2, .ahead = &wrong}, &rebuilt);
+  EXPECT_EQ(copy.coords, serial.coords);
+  ASSERT_TRUE(rebuilt.built_background);
+  EXPECT_EQ(rebuilt.built_background->placements.size(), 8u);
 }
 
 TEST(ReassignMesh, AMeshOnEntitiesTheModelLacksIsBadInput) {
