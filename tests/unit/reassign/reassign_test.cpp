@@ -22,6 +22,14 @@ DesignModel box_model(double stretch_x, const std::string& name) {
   return DesignModel::from_mesh(std::move(g), name);
 }
 
+// The box stretched and its x+ side pushed out further at the top: a
+// non-affine change.
+DesignModel warped_box_model() {
+  Mesh g = test::tet_grid(2, 2, 2, {.h = 1.5});
+  for (std::size_t n = 0; n < g.node_count(); ++n) g.coords[3 * n] *= 1.0 + 0.2 * g.coords[3 * n + 2];
+  return DesignModel::from_mesh(std::move(g), "warped.mesh");
+}
+
 // The analysis mesh: finer, the same refs, slightly shaken inside so that
 // the interior is not a lattice the placement could get right by accident.
 Mesh analysis_mesh() {
@@ -82,9 +90,7 @@ TEST(ReassignMesh, KeepsConnectivityRefsAndPutsBoundaryNodesOnTheNewGeometry) {
   // A non-affine change: the new box is stretched and its x+ side pushed out
   // further at the top, so nodes must land on the new faces, not on an
   // affine image.
-  Mesh g = test::tet_grid(2, 2, 2, {.h = 1.5});
-  for (std::size_t n = 0; n < g.node_count(); ++n) g.coords[3 * n] *= 1.0 + 0.2 * g.coords[3 * n + 2];
-  const DesignModel new_design = DesignModel::from_mesh(std::move(g), "warped.mesh");
+  const DesignModel new_design = warped_box_model();
   const DesignModel old_design = box_model(1.0, "old.mesh");
   const MeshModel old_model(old_design), new_model(new_design);
   const Mesh old_mesh = analysis_mesh();
@@ -133,9 +139,7 @@ TEST(ReassignMesh, AGivenBackgroundGivesTheSameCopy) {
 // says will be placed (placement_context.h); with one, in turn. Same copy,
 // same background.
 TEST(ReassignMesh, TheBackgroundBuiltAheadIsTheOneBuiltInTurn) {
-  Mesh g = test::tet_grid(2, 2, 2, {.h = 1.5});
-  for (std::size_t n = 0; n < g.node_count(); ++n) g.coords[3 * n] *= 1.0 + 0.2 * g.coords[3 * n + 2];
-  const DesignModel new_design = DesignModel::from_mesh(std::move(g), "warped.mesh");
+  const DesignModel new_design = warped_box_model();
   const DesignModel old_design = box_model(1.0, "old.mesh");
   const MeshModel old_model(old_design), new_model(new_design);
   const Mesh old_mesh = analysis_mesh();
