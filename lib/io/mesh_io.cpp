@@ -53,31 +53,38 @@ Mesh read_mesh(const std::string& path, const ReadOptions& options, std::vector<
   return m;
 }
 
-void write_mesh_to(const Mesh& mesh, MeshFormat f, const WriteOptions& options, AtomicFile& file) {
-  switch (f) {
-    case MeshFormat::MeditAscii: write_medit_ascii(mesh, options, file); return;
-    case MeshFormat::MeditBinary: file.write(medit_binary_bytes(mesh, options)); return;
-    case MeshFormat::Vtk: file.write(vtk_legacy_bytes(mesh, options)); return;
-    case MeshFormat::Msh:
-      throw_bad_input("cannot write mesh", file.path(), 0, "writing MSH is not supported; write .mesh, .meshb or .vtk");
-  }
-}
+namespace {
 
-bool stores_cell_data(MeshFormat f) { return f == MeshFormat::Vtk; }
-
-void write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& options) {
-  MeshFormat f = format_for_path(path, options.format);
+void check_writable(MeshFormat f, const std::string& path) {
   if (f == MeshFormat::Msh)
     throw_bad_input("cannot write mesh", path, 0, "writing MSH is not supported; write .mesh, .meshb or .vtk");
+}
+
+// The whole file in memory, for the formats written in one piece and for
+// standard output; `path` names the file in the error for MSH.
+std::string mesh_bytes(const Mesh& mesh, MeshFormat f, const WriteOptions& options, const std::string& path) {
+  check_writable(f, path);
+  if (f == MeshFormat::MeditBinary) return medit_binary_bytes(mesh, options);
+  if (f == MeshFormat::Vtk) return vtk_legacy_bytes(mesh, options);
+  return medit_ascii_bytes(mesh, options);
+}
+
+}  // namespace
+
+void write_mesh_to(const Mesh& mesh, MeshFormat f, const WriteOptions& options, AtomicFile& file) {
+  if (f == MeshFormat::MeditAscii)
+    write_medit_ascii(mesh, options, file);  // streamed: no copy of the whole text
+  else
+    file.write(mesh_bytes(mesh, f, options, file.path()));
+}
+
+bool stores_cell_data(MeshFormat f) { return f == MeshFormat::Vtk || f == MeshFormat::Msh; }
+
+void write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& options) {
+  const MeshFormat f = format_for_path(path, options.format);
+  check_writable(f, path);  // before any temporary file is made
   if (path == "-") {
-    std::string bytes;
-    switch (f) {
-      case MeshFormat::MeditAscii: bytes = medit_ascii_bytes(mesh, options); break;
-      case MeshFormat::MeditBinary: bytes = medit_binary_bytes(mesh, options); break;
-      case MeshFormat::Vtk: bytes = vtk_legacy_bytes(mesh, options); break;
-      case MeshFormat::Msh: break;
-    }
-    write_file_atomically(path, bytes);
+    write_file_atomically(path, mesh_bytes(mesh, f, options, path));
     return;
   }
   AtomicFile file(path);

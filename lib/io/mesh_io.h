@@ -48,8 +48,9 @@ void write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& o
 // computes what decides whether the file is kept. Throws BadInput for MSH.
 void write_mesh_to(const Mesh& mesh, MeshFormat f, const WriteOptions& options, AtomicFile& file);
 
-// Whether the format stores per-element data arrays (VTK's CELL_DATA):
-// MEDIT does not, so what is written there does not depend on them.
+// Whether the format stores per-element data arrays (VTK's CELL_DATA, MSH's
+// $ElementData): MEDIT does not, so what is written there does not depend
+// on them.
 bool stores_cell_data(MeshFormat f);
 
 // Per-format entry points (used by read_mesh/write_mesh and by tests).
