@@ -6,8 +6,9 @@
 // triangles), first_projection (the first query onto every edge and face,
 // which builds their AABB trees), projections (PROJECTIONS queries onto
 // entities picked in turn, at points scattered around the geometry), and the
-// sizes vtcopy measures (edge length, face area, face width). read_mesh and
-// from_mesh are best of REPEAT runs; the query phases run once on a fresh
+// sizes vtcopy measures (edge length, face area, face width), then the
+// compiled form: its bytes (compiled) and a model from them (from_compiled).
+// read_mesh, from_mesh, load and from_compiled are best of REPEAT runs; the query phases run once on a fresh
 // model, because their first run is the one a tool pays for.
 // The command that produced the figures is in bench/model/README.md.
 
@@ -115,6 +116,14 @@ int main(int argc, char** argv) {
 
     Timing load = best_of(repeat, [&] { pam::DesignModel m = pam::DesignModel::load(path); });
     print("load", load, "");
+
+    // The compiled form (compile-model): writing its bytes (the trees are
+    // built by now, the walk adjacency is not), and a model from them.
+    std::string bytes;
+    Timing compile = best_of(1, [&] { bytes = model.compiled(); });
+    print("compiled", compile, "\"bytes\":" + std::to_string(bytes.size()));
+    Timing from_compiled = best_of(repeat, [&] { pam::DesignModel m = pam::DesignModel::from_compiled(bytes, path); });
+    print("from_compiled", from_compiled, "");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_model: %s\n", e.what());
     return 3;

@@ -101,3 +101,48 @@ ClosestPointTree::ClosestPointTree(const std::vector<PieceBox>& boxes) {
 }
 
 }  // namespace pam
+
+namespace pam {
+
+bool ClosestPointTree::from_parts(std::vector<Node> nodes, std::vector<Index> order, std::size_t pieces,
+                                  ClosestPointTree* tree, std::string* why) {
+  const auto fail = [&](const std::string& reason) {
+    *why = reason;
+    return false;
+  };
+  if (order.size() != pieces) return fail("tree holds " + std::to_string(order.size()) + " pieces, not " + std::to_string(pieces));
+  if (nodes.empty() != order.empty()) return fail("tree nodes without pieces, or pieces without nodes");
+  if (nodes.size() > order.size() * 2) return fail("tree has more nodes than its pieces need");
+  for (Index piece : order)
+    if (piece < 0 || static_cast<std::size_t>(piece) >= pieces) return fail("tree piece " + std::to_string(piece) + " out of range");
+  const auto n = static_cast<std::int64_t>(nodes.size());
+  std::vector<std::int32_t> depth(nodes.size(), 0);
+  // One parent per node: a node shared by two parents is a DAG, where a
+  // query can take every path, exponentially many in the depth.
+  std::vector<std::uint8_t> has_parent(nodes.size(), 0);
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Node& node = nodes[static_cast<std::size_t>(i)];
+    for (int k = 0; k < 3; ++k)
+      if (!(node.lo[k] <= node.hi[k])) return fail("tree node " + std::to_string(i) + " has no box");
+    if (node.count > 0) {
+      if (node.first < 0 || static_cast<std::int64_t>(node.first) + node.count > static_cast<std::int64_t>(order.size()))
+        return fail("tree leaf " + std::to_string(i) + " runs outside its pieces");
+      continue;
+    }
+    // Children come after their parent, so each node's depth is set by the
+    // time it is reached, and every descent ends.
+    if (node.count < 0 || i + 1 >= n || node.first <= i + 1 || node.first >= n)
+      return fail("tree node " + std::to_string(i) + " has children out of order");
+    const std::int32_t below = depth[static_cast<std::size_t>(i)] + 1;
+    if (below > kMaxDepth) return fail("tree deeper than " + std::to_string(kMaxDepth));
+    for (const std::int64_t child : {i + 1, static_cast<std::int64_t>(node.first)}) {
+      if (has_parent[static_cast<std::size_t>(child)]++) return fail("tree node " + std::to_string(child) + " has two parents");
+      depth[static_cast<std::size_t>(child)] = below;
+    }
+  }
+  tree->nodes_ = std::move(nodes);
+  tree->order_ = std::move(order);
+  return true;
+}
+
+}  // namespace pam

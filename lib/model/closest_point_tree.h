@@ -17,6 +17,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "mesh/mesh.h"
@@ -44,6 +45,24 @@ class ClosestPointTree {
   bool empty() const { return nodes_.empty(); }
   std::size_t node_count() const { return nodes_.size(); }
 
+  // count > 0: a leaf holding order()[first, first + count); count == 0: an
+  // inner node whose children are this node + 1 and nodes()[first].
+  struct Node {
+    double lo[3], hi[3];
+    std::int32_t first = 0;
+    std::int32_t count = 0;
+  };
+  // The parts a compiled model stores (compiled_model.cpp), and the tree
+  // made from them again. from_parts checks what a query relies on, so a
+  // crafted file cannot send one outside its arrays: the piece indices, the
+  // leaf ranges, children after their parent, the depth within the query's
+  // stack, boxes that are boxes. It returns false, with the reason in *why,
+  // and leaves *tree alone when the parts are not such a tree over `pieces`.
+  const std::vector<Node>& nodes() const { return nodes_; }
+  const std::vector<Index>& order() const { return order_; }
+  static bool from_parts(std::vector<Node> nodes, std::vector<Index> order, std::size_t pieces,
+                         ClosestPointTree* tree, std::string* why);
+
   // The piece closest to p by `squared_distance(piece)` among those strictly
   // closer than *best_d2 (INFINITY: any). Returns kNoIndex when none is, and
   // otherwise lowers *best_d2 to its squared distance. A piece replaces the
@@ -53,13 +72,12 @@ class ClosestPointTree {
   Index closest(const Vec3& p, double* best_d2, SquaredDistance&& squared_distance) const;
 
  private:
-  // count > 0: a leaf holding order_[first, first + count); count == 0: an
-  // inner node whose children are this node + 1 and nodes_[first].
-  struct Node {
-    double lo[3], hi[3];
-    std::int32_t first = 0;
-    std::int32_t count = 0;
-  };
+  // The deepest a tree may be: a child holds at most 3/4 of its parent's
+  // pieces, so a built tree is at most log base 4/3 of its count deep (68
+  // for the 2^30 pieces allowed); each level leaves at most one entry
+  // behind on the query's stack of kStackSize.
+  static constexpr int kStackSize = 96;
+  static constexpr int kMaxDepth = kStackSize - 2;
   static double box_distance2(const Node& n, const Vec3& p) {
     double d2 = 0;
     for (int k = 0; k < 3; ++k) {
@@ -78,14 +96,11 @@ template <class SquaredDistance>
 Index ClosestPointTree::closest(const Vec3& p, double* best_d2, SquaredDistance&& squared_distance) const {
   Index best = kNoIndex;
   if (nodes_.empty()) return best;
-  // A child holds at most 3/4 of its parent's pieces, so the depth is at
-  // most log base 4/3 of the count: 68 for the 2^30 pieces allowed; each
-  // level leaves at most one entry behind.
   struct Pending {
     std::int32_t node;
     double d2;
   };
-  Pending stack[96];
+  Pending stack[kStackSize];
   int top = 0;
   stack[top++] = {0, box_distance2(nodes_[0], p)};
   while (top > 0) {

@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "core/error.h"
+#include "core/file_bytes.h"
 #include "io/mesh_io.h"
 #include "model/design_model_impl.h"
 #include "model/vec3.h"
@@ -131,7 +132,18 @@ DesignModel::DesignModel(DesignModel&&) noexcept = default;
 DesignModel& DesignModel::operator=(DesignModel&&) noexcept = default;
 DesignModel::~DesignModel() = default;
 
+bool is_compiled_model_path(std::string_view path) {
+  // A name, not only the extension: "dir/.pamodel" is not one.
+  const std::size_t slash = path.find_last_of('/');
+  const std::string_view name = slash == std::string_view::npos ? path : path.substr(slash + 1);
+  return name.size() > kCompiledModelExtension.size() && name.ends_with(kCompiledModelExtension);
+}
+
 DesignModel DesignModel::load(const std::string& path, std::vector<std::string>* notes) {
+  if (is_compiled_model_path(path)) {
+    const FileView file(path);
+    return from_compiled(file.bytes(), path, notes);
+  }
   return from_mesh(read_mesh(path), path, notes);
 }
 

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mesh/mesh.h"
@@ -55,6 +56,10 @@ struct Projection {
   Index piece = kNoIndex;  // segment (edges) or triangle (faces) index inside that entity
 };
 
+// Paths ending in this are compiled design models (DesignModel::compiled).
+inline constexpr std::string_view kCompiledModelExtension = ".pamodel";
+bool is_compiled_model_path(std::string_view path);
+
 class DesignModel {
  public:
   // Builds the model from a geometry mesh. `source` names the file in errors.
@@ -64,8 +69,32 @@ class DesignModel {
   // appended to *notes when given.
   static DesignModel from_mesh(Mesh geometry, const std::string& source = "",
                                std::vector<std::string>* notes = nullptr);
-  // read_mesh + from_mesh.
+  // read_mesh + from_mesh; a compiled model (a path ending in
+  // kCompiledModelExtension) by from_compiled.
   static DesignModel load(const std::string& path, std::vector<std::string>* notes = nullptr);
+
+  // ---- the compiled form (compiled_model.cpp, docs/model.md) ----
+  // Every tool of a pipeline loads the same design model: parsing its text,
+  // deriving its hierarchy and building the trees it projects with take
+  // most of a small run. A compiled model holds all of that, built once, in
+  // one binary file read with no parsing.
+  //
+  // Builds every edge's and face's tree and every face's walk adjacency now
+  // (on up to `threads` threads, largest first), which projection would
+  // otherwise build on first use.
+  void prepare_projections(int threads = 1) const;
+  // The bytes of the compiled model file: the geometry mesh, the hierarchy,
+  // every tree and adjacency (built here where they are not yet), and the
+  // notes from_mesh gave, which loading gives again. Deterministic.
+  std::string compiled(const std::vector<std::string>& notes = {}) const;
+  // The model a compiled file holds; `source` names the file. Throws
+  // BadInput (with the byte offset) for a file that is not one, was cut
+  // short, was changed after it was written (a checksum), is of another
+  // format version, or whose contents do not fit together (indices out of
+  // range, trees that are not trees); anything a projection relies on is
+  // checked, so no file can send one outside its arrays.
+  static DesignModel from_compiled(std::string_view bytes, const std::string& source,
+                                   std::vector<std::string>* notes = nullptr);
 
   DesignModel(DesignModel&&) noexcept;
   DesignModel& operator=(DesignModel&&) noexcept;

@@ -2,30 +2,19 @@
 // per entity (closest_point_tree.h), built on first use.
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
-#include <map>
-#include <memory>
-#include <mutex>
 
+#include "core/parallel_chunks.h"
 #include "model/closest_point_tree.h"
 #include "model/design_model_impl.h"
 #include "model/local_projection.h"
+#include "model/projection_cache.h"
 #include "model/vec3.h"
 
 namespace pam {
 
 namespace {
-
-// Each built once, on first use, by whichever thread needs it first.
-struct EdgeTree {
-  std::once_flag built;
-  ClosestPointTree tree;  // over the polyline's segments
-};
-struct FaceTree {
-  std::once_flag built, walkable;
-  ClosestPointTree tree;  // over the face's triangles
-  std::vector<std::array<Index, 3>> neighbours;  // for walks; built on the first one
-};
 
 // The projection of p that landed at `point` on `piece` of entity `on`.
 Projection landed(EntityKey on, const Vec3& point, Index piece, const Vec3& p) {
@@ -56,18 +45,6 @@ PieceBox box_of(std::initializer_list<Vec3> corners) {
 double squared_distance(const Vec3& a, const Vec3& b) { return dot(a - b, a - b); }
 
 }  // namespace
-
-// Trees and walk adjacency per entity, made on first use. Projection is a
-// const operation that may run on several threads at once (smoothing's
-// coloured sweeps, node_colouring.h). The cache has a slot for every entity
-// from the start, so finding a slot only reads; each slot's tree is built
-// under its own once-flag. Threads needing different entities build their
-// trees at the same time, and a built tree costs a projection no lock (one
-// mutex for the whole cache had every projection take it).
-struct ProjectionCache {
-  std::map<int, std::unique_ptr<EdgeTree>> edges;
-  std::map<int, std::unique_ptr<FaceTree>> faces;
-};
 
 void ProjectionCacheDeleter::operator()(ProjectionCache* cache) const { delete cache; }
 
@@ -108,6 +85,13 @@ const FaceTree* face_tree(const DesignModel::Impl& impl, int face, bool with_nei
   if (with_neighbours) std::call_once(slot.walkable, [&] { slot.neighbours = triangle_neighbours(triangles); });
   return &slot;
 }
+
+}  // namespace
+
+const EdgeTree& built_edge_tree(const DesignModel::Impl& impl, int edge) { return *edge_tree(impl, edge); }
+const FaceTree& built_face_tree(const DesignModel::Impl& impl, int face) { return *face_tree(impl, face, true); }
+
+namespace {
 
 // The search's starting ball (ClosestPointTree::closest): the start piece's
 // distance when one is given (the answer is never worse than that piece),
@@ -164,6 +148,32 @@ Projection project_on_face(const DesignModel::Impl& impl, int face, const Vec3& 
   const auto [piece, q] = search(slot->tree, p, bound, start_piece, triangles.size(), closest);
   if (piece == kNoIndex) return not_within_bound(landed(on, p, kNoIndex, p));
   return landed(on, q, piece, p);
+}
+
+}  // namespace pam
+
+namespace pam {
+
+void DesignModel::prepare_projections(int threads) const {
+  // One entity per task, largest first, so the big faces start at once and
+  // the small ones fill in around them; trees do not depend on who builds.
+  struct Task {
+    std::size_t pieces;
+    int dim, id;
+  };
+  std::vector<Task> tasks;
+  for (const auto& [edge, poly] : impl_->edge_polyline) tasks.push_back({poly.size(), 1, edge});
+  for (const auto& [face, triangles] : impl_->face_triangles) tasks.push_back({triangles.size(), 2, face});
+  std::stable_sort(tasks.begin(), tasks.end(), [](const Task& a, const Task& b) { return a.pieces > b.pieces; });
+  std::atomic<std::size_t> next{0};
+  parallel_chunks(static_cast<std::size_t>(std::max(threads, 1)), threads, 1, [&](std::size_t, std::size_t, int) {
+    for (std::size_t t = next++; t < tasks.size(); t = next++) {
+      if (tasks[t].dim == 1)
+        built_edge_tree(*impl_, tasks[t].id);
+      else
+        built_face_tree(*impl_, tasks[t].id);
+    }
+  });
 }
 
 }  // namespace pam

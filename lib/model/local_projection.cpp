@@ -236,7 +236,7 @@ WalkResult walk_to_closest_on_polyline(const Mesh& mesh, const std::vector<Index
   WalkResult r;
   if (polyline.size() < 2) return r;
   const Index segments = static_cast<Index>(polyline.size() - 1);
-  if (start == kNoIndex || start >= segments) return r;
+  if (start < 0 || start >= segments) return r;  // kNoIndex, or any piece not of this polyline
   const bool closed = polyline.front() == polyline.back();
   // Closest point of segment s and where on it: -1 its start, +1 its end, 0 between.
   auto closest = [&](Index s, int* end) {

@@ -1,0 +1,507 @@
+// The compiled design model (design_model.h, docs/model.md): DesignModel's
+// state written out as it is held in memory, so loading is copying arrays.
+//
+// Layout, little-endian (the byte-order mark says so; a file written on a
+// big-endian machine is refused, not swapped):
+//   "PAMMODEL"  u32 format version  u32 byte-order mark 0x01020304
+//   u64 payload bytes  u64 checksum of the payload
+//   payload: the geometry mesh, the hierarchy, the discrete geometry, the
+//   trees and walk adjacency of every edge and face, the notes.
+// A vector is a u64 count and its elements; a string is a vector of chars;
+// a map is a u64 count and its (key, value) pairs in key order.
+//
+// The checksum finds a file changed or cut after it was written; the checks
+// on reading (read_and_check below) make sure that no file, however made,
+// can send a query outside its arrays.
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <type_traits>
+
+#include "core/error.h"
+#include "model/compiled_model.h"
+#include "model/design_model_impl.h"
+#include "model/projection_cache.h"
+
+namespace pam {
+
+namespace {
+
+constexpr char kMagic[8] = {'P', 'A', 'M', 'M', 'O', 'D', 'E', 'L'};
+constexpr std::uint32_t kFormatVersion = 1;
+constexpr std::uint32_t kByteOrderMark = 0x01020304;
+constexpr std::size_t kHeaderBytes = kCompiledModelHeaderBytes;
+static_assert(kHeaderBytes == sizeof kMagic + 4 + 4 + 8 + 8);
+constexpr const char* kWhat = "cannot read compiled model";
+
+static_assert(std::endian::native == std::endian::little, "the compiled model is written in host order");
+static_assert(sizeof(ClosestPointTree::Node) == 56 && std::is_trivially_copyable_v<ClosestPointTree::Node>,
+              "tree nodes are written as they are held, without padding");
+
+// Serialises into one buffer of the final size: a first pass over the
+// model only counts (counting == true), the second copies. Growing a string
+// by doubling instead cost the copy and the fresh pages of every step, more
+// than half of compiling booster's model.
+class Writer {
+ public:
+  explicit Writer(bool counting) : counting_(counting) {}
+  void reserve(std::size_t bytes) { bytes_.reserve(bytes); }
+  template <class T>
+  void pod(const T& value) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    raw(&value, sizeof(T));
+  }
+  template <class T>
+  void vec(const std::vector<T>& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    pod<std::uint64_t>(v.size());
+    raw(v.data(), v.size() * sizeof(T));
+  }
+  void str(const std::string& s) {
+    pod<std::uint64_t>(s.size());
+    raw(s.data(), s.size());
+  }
+  void flag(bool b) { pod<std::uint8_t>(b ? 1 : 0); }
+  std::size_t size() const { return counting_ ? counted_ : bytes_.size(); }
+  std::string& bytes() { return bytes_; }
+
+ private:
+  void raw(const void* data, std::size_t size) {
+    if (counting_)
+      counted_ += size;
+    else
+      bytes_.append(static_cast<const char*>(data), size);
+  }
+  bool counting_;
+  std::size_t counted_ = 0;
+  std::string bytes_;
+};
+
+class Reader {
+ public:
+  Reader(std::string_view bytes, std::size_t offset, const std::string& source)
+      : bytes_(bytes), at_(offset), source_(source) {}
+
+  [[noreturn]] void fail(const std::string& why) const {
+    throw_bad_input(kWhat, source_, 0, "byte " + std::to_string(at_) + ": " + why);
+  }
+  template <class T>
+  T pod() {
+    static_assert(std::is_trivially_copyable_v<T>);
+    if (bytes_.size() - at_ < sizeof(T)) fail("the file ends early");
+    T value;
+    std::memcpy(&value, bytes_.data() + at_, sizeof(T));
+    at_ += sizeof(T);
+    return value;
+  }
+  // The count is checked against the bytes left before anything is
+  // allocated: a count of 10^12 in a small file is refused, not tried.
+  template <class T>
+  std::vector<T> vec() {
+    const auto count = pod<std::uint64_t>();
+    if (count > (bytes_.size() - at_) / sizeof(T))
+      fail("a count of " + std::to_string(count) + " runs past the end of the file");
+    std::vector<T> v(static_cast<std::size_t>(count));
+    if (count > 0) std::memcpy(v.data(), bytes_.data() + at_, v.size() * sizeof(T));
+    at_ += v.size() * sizeof(T);
+    return v;
+  }
+  std::string str() {
+    const std::vector<char> chars = vec<char>();
+    return {chars.begin(), chars.end()};
+  }
+  bool flag() {
+    const auto b = pod<std::uint8_t>();
+    if (b > 1) fail("a flag is neither 0 nor 1");
+    return b == 1;
+  }
+  std::uint64_t count() {
+    const auto n = pod<std::uint64_t>();
+    if (n > bytes_.size() - at_) fail("a count of " + std::to_string(n) + " runs past the end of the file");
+    return n;
+  }
+  bool at_end() const { return at_ == bytes_.size(); }
+
+ private:
+  std::string_view bytes_;
+  std::size_t at_;
+  const std::string& source_;
+};
+
+// ---- the geometry mesh ----
+
+void write_mesh_arrays(Writer& w, const Mesh& m) {
+  w.pod<std::int32_t>(m.dimension);
+  w.vec(m.coords);
+  w.vec(m.node_refs);
+  for (const ElementBlock& b : m.blocks) {
+    w.vec(b.nodes);
+    w.vec(b.refs);
+  }
+  w.vec(m.corners);
+  w.vec(m.required_vertices);
+  w.vec(m.ridges);
+  for (const std::vector<DataArray>* arrays : {&m.point_data, &m.cell_data}) {
+    w.pod<std::uint64_t>(arrays->size());
+    for (const DataArray& a : *arrays) {
+      w.str(a.name);
+      w.pod<std::int32_t>(a.components);
+      w.flag(a.integer);
+      w.vec(a.values);
+    }
+  }
+  w.flag(m.msh.has_value());
+  if (!m.msh) return;
+  w.pod<std::uint64_t>(m.msh->entities.size());
+  for (const MshEntity& e : m.msh->entities) {
+    w.pod<std::int32_t>(e.dim);
+    w.pod<std::int32_t>(e.tag);
+    w.pod(e.bbox);
+    w.vec(e.physical_tags);
+    w.vec(e.bounding);
+  }
+  w.vec(m.msh->node_entity_dim);
+  w.vec(m.msh->node_entity_tag);
+  w.vec(m.msh->node_param);
+  w.flag(m.msh->has_parametric);
+}
+
+void check_indices(Reader& r, const std::vector<Index>& indices, std::size_t bound, const char* what) {
+  for (Index i : indices)
+    if (i < 0 || static_cast<std::size_t>(i) >= bound)
+      r.fail(std::string(what) + " " + std::to_string(i) + " out of range 0.." + std::to_string(bound));
+}
+
+Mesh read_mesh_arrays(Reader& r) {
+  Mesh m;
+  m.dimension = r.pod<std::int32_t>();
+  if (m.dimension != 2 && m.dimension != 3) r.fail("dimension " + std::to_string(m.dimension));
+  m.coords = r.vec<double>();
+  m.node_refs = r.vec<Ref>();
+  const std::size_t n = m.node_refs.size();
+  if (m.coords.size() != 3 * n) r.fail("coordinates for " + std::to_string(m.coords.size()) + " values, not 3 per node");
+  if (n == 0 || n > static_cast<std::size_t>(std::numeric_limits<Index>::max())) r.fail("node count " + std::to_string(n));
+  for (double c : m.coords)
+    if (!std::isfinite(c)) r.fail("a node coordinate is not finite");
+  for (ElementBlock& b : m.blocks) {
+    b.nodes = r.vec<Index>();
+    b.refs = r.vec<Ref>();
+    if (b.nodes.size() != b.refs.size() * static_cast<std::size_t>(b.stride()))
+      r.fail(std::string("the ") + element_type_plural(b.type) + " have " + std::to_string(b.nodes.size()) +
+             " node indices for " + std::to_string(b.refs.size()) + " elements");
+    check_indices(r, b.nodes, n, "node index");
+  }
+  m.corners = r.vec<Index>();
+  check_indices(r, m.corners, n, "corner");
+  m.required_vertices = r.vec<Index>();
+  check_indices(r, m.required_vertices, n, "required vertex");
+  m.ridges = r.vec<Index>();
+  check_indices(r, m.ridges, m.block(ElementType::Edge).size(), "ridge");
+  for (auto [arrays, per] : {std::pair{&m.point_data, n}, std::pair{&m.cell_data, m.element_count()}}) {
+    const std::uint64_t count = r.count();
+    for (std::uint64_t i = 0; i < count; ++i) {
+      DataArray a;
+      a.name = r.str();
+      a.components = r.pod<std::int32_t>();
+      a.integer = r.flag();
+      a.values = r.vec<double>();
+      if (a.components < 1 || a.values.size() != per * static_cast<std::size_t>(a.components))
+        r.fail("array '" + a.name + "' has " + std::to_string(a.values.size()) + " values for " + std::to_string(per) +
+               " items");
+      arrays->push_back(std::move(a));
+    }
+  }
+  if (!r.flag()) return m;
+  MshModel& msh = m.msh.emplace();
+  const std::uint64_t entities = r.count();
+  for (std::uint64_t i = 0; i < entities; ++i) {
+    MshEntity e;
+    e.dim = r.pod<std::int32_t>();
+    e.tag = r.pod<std::int32_t>();
+    e.bbox = r.pod<std::array<double, 6>>();
+    e.physical_tags = r.vec<int>();
+    e.bounding = r.vec<int>();
+    msh.entities.push_back(std::move(e));
+  }
+  msh.node_entity_dim = r.vec<std::int8_t>();
+  msh.node_entity_tag = r.vec<std::int32_t>();
+  msh.node_param = r.vec<double>();
+  msh.has_parametric = r.flag();
+  if ((!msh.node_entity_dim.empty() && msh.node_entity_dim.size() != n) ||
+      msh.node_entity_tag.size() != msh.node_entity_dim.size() ||
+      (!msh.node_param.empty() && msh.node_param.size() != 2 * n))
+    r.fail("node classification arrays do not match the node count");
+  for (std::int8_t d : msh.node_entity_dim)
+    if (d < -1 || d > 3) r.fail("a node classified on dimension " + std::to_string(d));
+  return m;
+}
+
+// ---- maps ----
+
+template <class Value, class WriteValue>
+void write_map(Writer& w, const std::map<int, Value>& map, WriteValue&& write_value) {
+  w.pod<std::uint64_t>(map.size());
+  for (const auto& [key, value] : map) {
+    w.pod<std::int32_t>(key);
+    write_value(value);
+  }
+}
+
+// Keys strictly increasing and each an entity of dimension `dim`.
+template <class Value, class ReadValue>
+std::map<int, Value> read_map(Reader& r, const std::vector<int>& ids, int dim, ReadValue&& read_value) {
+  std::map<int, Value> map;
+  const std::uint64_t count = r.count();
+  for (std::uint64_t i = 0; i < count; ++i) {
+    const auto key = r.pod<std::int32_t>();
+    if (!std::binary_search(ids.begin(), ids.end(), key))
+      r.fail(entity_name({dim, key}) + " is not an entity of the model");
+    if (!map.empty() && key <= map.rbegin()->first) r.fail("entities out of order");
+    map.emplace_hint(map.end(), key, read_value());
+  }
+  return map;
+}
+
+void write_hierarchy(Writer& w, const std::map<EntityKey, std::vector<int>>& map) {
+  w.pod<std::uint64_t>(map.size());
+  for (const auto& [key, related] : map) {
+    w.pod<std::int32_t>(key.dim);
+    w.pod<std::int32_t>(key.id);
+    w.vec(related);
+  }
+}
+
+// `step` -1: each key's boundary (dim - 1); +1: what each key bounds (dim + 1).
+std::map<EntityKey, std::vector<int>> read_hierarchy(Reader& r, const std::array<std::vector<int>, 4>& ids, int step) {
+  std::map<EntityKey, std::vector<int>> map;
+  const std::uint64_t count = r.count();
+  for (std::uint64_t i = 0; i < count; ++i) {
+    EntityKey key;
+    key.dim = r.pod<std::int32_t>();
+    key.id = r.pod<std::int32_t>();
+    const int other = key.dim + step;
+    if (key.dim < 0 || key.dim > 3 || other < 0 || other > 3 ||
+        !std::binary_search(ids[key.dim].begin(), ids[key.dim].end(), key.id))
+      r.fail(entity_name(key) + " is not an entity of the model");
+    if (!map.empty() && !(map.rbegin()->first < key)) r.fail("entities out of order");
+    std::vector<int> related = r.vec<int>();
+    for (int id : related)
+      if (!std::binary_search(ids[other].begin(), ids[other].end(), id))
+        r.fail(entity_name({other, id}) + ", next to " + entity_name(key) + ", is not an entity of the model");
+    map.emplace_hint(map.end(), key, std::move(related));
+  }
+  return map;
+}
+
+// ---- trees ----
+
+void write_tree(Writer& w, const ClosestPointTree& tree) {
+  w.vec(tree.nodes());
+  w.vec(tree.order());
+}
+
+ClosestPointTree read_tree(Reader& r, std::size_t pieces, EntityKey of) {
+  std::vector<ClosestPointTree::Node> nodes = r.vec<ClosestPointTree::Node>();
+  std::vector<Index> order = r.vec<Index>();
+  ClosestPointTree tree;
+  std::string why;
+  if (!ClosestPointTree::from_parts(std::move(nodes), std::move(order), pieces, &tree, &why))
+    r.fail(entity_name(of) + ": " + why);
+  return tree;
+}
+
+std::size_t segment_count(const std::vector<Index>& polyline) {
+  return polyline.size() < 2 ? 0 : polyline.size() - 1;
+}
+
+}  // namespace
+
+std::uint64_t compiled_model_checksum(std::string_view bytes) {
+  constexpr std::uint64_t kMul = 0xff51afd7ed558ccdULL;
+  std::uint64_t lane[4] = {0x9e3779b97f4a7c15ULL, 0xc2b2ae3d27d4eb4fULL, 0x165667b19e3779f9ULL,
+                           0x27d4eb2f165667c5ULL};
+  std::size_t i = 0;
+  for (; i + 32 <= bytes.size(); i += 32)
+    for (int k = 0; k < 4; ++k) {
+      std::uint64_t w;
+      std::memcpy(&w, bytes.data() + i + 8 * k, 8);
+      lane[k] = (lane[k] ^ w) * kMul;
+      lane[k] ^= lane[k] >> 29;
+    }
+  std::uint64_t h = bytes.size();
+  for (; i < bytes.size(); ++i) h = (h ^ static_cast<unsigned char>(bytes[i])) * kMul;
+  for (std::uint64_t l : lane) {
+    h = (h ^ l) * kMul;
+    h ^= h >> 32;
+  }
+  return h;
+}
+
+std::string DesignModel::compiled(const std::vector<std::string>& notes) const {
+  prepare_projections();
+  const Impl& m = *impl_;
+  const auto write = [&](Writer& w) {
+    for (std::size_t i = 0; i < kHeaderBytes; ++i) w.pod<char>(0);  // filled in below
+    write_mesh_arrays(w, m.mesh);
+    w.pod<std::int32_t>(m.top_dim);
+    for (const std::vector<int>& ids : m.ids) w.vec(ids);
+    write_hierarchy(w, m.boundary);
+    write_hierarchy(w, m.cobounding);
+    write_map(w, m.vertex_node, [&](Index n) { w.pod(n); });
+    write_map(w, m.edge_polyline, [&](const std::vector<Index>& p) { w.vec(p); });
+    write_map(w, m.edge_arc, [&](const std::vector<double>& a) { w.vec(a); });
+    write_map(w, m.edge_vertices, [&](const std::array<int, 2>& v) { w.pod(v); });
+    write_map(w, m.face_triangles, [&](const std::vector<std::array<Index, 3>>& t) { w.vec(t); });
+    write_map(w, m.volume_face_sign, [&](const std::vector<int>& s) { w.vec(s); });
+    w.pod(m.bbox.min);
+    w.pod(m.bbox.max);
+    for (const auto& [edge, slot] : m.cache->edges) write_tree(w, built_edge_tree(m, edge).tree);
+    for (const auto& [face, slot] : m.cache->faces) {
+      const FaceTree& built = built_face_tree(m, face);
+      write_tree(w, built.tree);
+      w.vec(built.neighbours);
+    }
+    w.pod<std::uint64_t>(notes.size());
+    for (const std::string& note : notes) w.str(note);
+  };
+  Writer count(true);
+  write(count);
+  Writer w(false);
+  w.reserve(count.size());
+  write(w);
+  std::string& file = w.bytes();
+
+  const std::string_view payload = std::string_view(file).substr(kHeaderBytes);
+  const std::uint64_t payload_bytes = payload.size(), sum = compiled_model_checksum(payload);
+  std::size_t at = 0;
+  const auto put = [&](const void* value, std::size_t size) {
+    std::memcpy(file.data() + at, value, size);
+    at += size;
+  };
+  put(kMagic, sizeof kMagic);
+  put(&kFormatVersion, sizeof kFormatVersion);
+  put(&kByteOrderMark, sizeof kByteOrderMark);
+  put(&payload_bytes, sizeof payload_bytes);
+  put(&sum, sizeof sum);
+  return std::move(file);
+}
+
+DesignModel DesignModel::from_compiled(std::string_view bytes, const std::string& source,
+                                       std::vector<std::string>* notes) {
+  // ---- header ----
+  Reader header(bytes, 0, source);
+  if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+    header.fail("not a compiled pam model (no PAMMODEL signature); compile one with compile-model");
+  for (std::size_t i = 0; i < sizeof kMagic; ++i) header.pod<char>();
+  const auto version = header.pod<std::uint32_t>();
+  const auto order_mark = header.pod<std::uint32_t>();
+  if (order_mark != kByteOrderMark) header.fail("written on a machine of the other byte order; compile it again here");
+  if (version != kFormatVersion)
+    header.fail("format version " + std::to_string(version) + ", this build reads version " +
+                std::to_string(kFormatVersion) + "; compile it again with compile-model");
+  const auto payload_bytes = header.pod<std::uint64_t>();
+  const auto sum = header.pod<std::uint64_t>();
+  if (payload_bytes != bytes.size() - kHeaderBytes)
+    header.fail("the header gives " + std::to_string(payload_bytes) + " bytes of contents, the file has " +
+                std::to_string(bytes.size() - kHeaderBytes) + " (cut short or appended to)");
+  if (compiled_model_checksum(bytes.substr(kHeaderBytes)) != sum) header.fail("checksum mismatch: the file changed after it was written");
+
+  // ---- contents, each checked against what it points into ----
+  Reader r(bytes, kHeaderBytes, source);
+  auto impl = std::make_unique<Impl>();
+  Impl& m = *impl;
+  m.source = source;
+  m.mesh = read_mesh_arrays(r);
+  const std::size_t nodes = m.mesh.node_count();
+  m.top_dim = r.pod<std::int32_t>();
+  if (m.top_dim < 0 || m.top_dim > 3) r.fail("top dimension " + std::to_string(m.top_dim));
+  for (std::vector<int>& ids : m.ids) {
+    ids = r.vec<int>();
+    if (std::adjacent_find(ids.begin(), ids.end(), [](int a, int b) { return a >= b; }) != ids.end())
+      r.fail("entity ids not strictly increasing");
+  }
+  m.boundary = read_hierarchy(r, m.ids, -1);
+  m.cobounding = read_hierarchy(r, m.ids, +1);
+  m.vertex_node = read_map<Index>(r, m.ids[0], 0, [&] {
+    const auto n = r.pod<Index>();
+    if (n < 0 || static_cast<std::size_t>(n) >= nodes) r.fail("vertex node " + std::to_string(n) + " out of range");
+    return n;
+  });
+  m.edge_polyline = read_map<std::vector<Index>>(r, m.ids[1], 1, [&] {
+    std::vector<Index> p = r.vec<Index>();
+    if (p.empty()) r.fail("an edge polyline without nodes");
+    check_indices(r, p, nodes, "polyline node");
+    return p;
+  });
+  m.edge_arc = read_map<std::vector<double>>(r, m.ids[1], 1, [&] { return r.vec<double>(); });
+  for (const auto& [edge, poly] : m.edge_polyline) {
+    const auto arc = m.edge_arc.find(edge);
+    if (arc == m.edge_arc.end() || arc->second.size() != poly.size())
+      r.fail("edge " + std::to_string(edge) + " has no arc length for each polyline node");
+  }
+  if (m.edge_arc.size() != m.edge_polyline.size()) r.fail("arc lengths for edges without a polyline");
+  m.edge_vertices = read_map<std::array<int, 2>>(r, m.ids[1], 1, [&] {
+    const auto ends = r.pod<std::array<int, 2>>();
+    for (int v : ends)
+      if (!std::binary_search(m.ids[0].begin(), m.ids[0].end(), v))
+        r.fail("an edge ends at vertex " + std::to_string(v) + ", which is not a vertex of the model");
+    return ends;
+  });
+  m.face_triangles = read_map<std::vector<std::array<Index, 3>>>(r, m.ids[2], 2, [&] {
+    std::vector<std::array<Index, 3>> t = r.vec<std::array<Index, 3>>();
+    for (const auto& tri : t)
+      for (Index n : tri)
+        if (n < 0 || static_cast<std::size_t>(n) >= nodes) r.fail("triangle node " + std::to_string(n) + " out of range");
+    return t;
+  });
+  m.volume_face_sign = read_map<std::vector<int>>(r, m.ids[3], 3, [&] { return r.vec<int>(); });
+  for (const auto& [volume, signs] : m.volume_face_sign) {
+    const auto faces = m.boundary.find({3, volume});
+    if (faces == m.boundary.end() || faces->second.size() != signs.size())
+      r.fail("volume " + std::to_string(volume) + " has no sign for each bounding face");
+  }
+  // Every entity has its geometry, as from_mesh leaves it: the keys read
+  // are entities of the model (read_map), so equal counts mean equal sets.
+  const auto every = [&](std::size_t have, int dim, const char* what) {
+    if (have != m.ids[dim].size())
+      r.fail(std::to_string(m.ids[dim].size() - std::min(have, m.ids[dim].size())) + " " + entity_dim_name(dim) +
+             " entities without " + what);
+  };
+  every(m.vertex_node.size(), 0, "a node");
+  every(m.edge_polyline.size(), 1, "a polyline");
+  every(m.edge_vertices.size(), 1, "end vertices");
+  every(m.face_triangles.size(), 2, "triangles");
+  every(m.volume_face_sign.size(), 3, "face orientations");
+  m.bbox.min = r.pod<Vec3>();
+  m.bbox.max = r.pod<Vec3>();
+
+  m.cache.reset(make_projection_cache(m));
+  for (auto& [edge, slot] : m.cache->edges) {
+    ClosestPointTree tree = read_tree(r, segment_count(m.edge_polyline.at(edge)), {1, edge});
+    std::call_once(slot->built, [&] { slot->tree = std::move(tree); });
+  }
+  for (auto& [face, slot] : m.cache->faces) {
+    const std::size_t triangles = m.face_triangles.at(face).size();
+    ClosestPointTree tree = read_tree(r, triangles, {2, face});
+    std::vector<std::array<Index, 3>> neighbours = r.vec<std::array<Index, 3>>();
+    if (neighbours.size() != triangles) r.fail("face " + std::to_string(face) + " has no neighbours for each triangle");
+    for (const auto& across : neighbours)
+      for (Index t : across)
+        if (t < kNoIndex || (t != kNoIndex && static_cast<std::size_t>(t) >= triangles))
+          r.fail("face " + std::to_string(face) + ": neighbour " + std::to_string(t) + " out of range");
+    std::call_once(slot->built, [&] { slot->tree = std::move(tree); });
+    std::call_once(slot->walkable, [&] { slot->neighbours = std::move(neighbours); });
+  }
+  const std::uint64_t note_count = r.count();
+  for (std::uint64_t i = 0; i < note_count; ++i) {
+    std::string note = r.str();
+    if (notes) notes->push_back(std::move(note));
+  }
+  if (!r.at_end()) r.fail("bytes left over after the model");
+  return DesignModel(std::move(impl));
+}
+
+}  // namespace pam
