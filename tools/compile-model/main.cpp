@@ -1,0 +1,84 @@
+// compile-model: a design model compiled once for the tools that read it
+// after (docs/model.md). Every stage of a pipeline loads the same design
+// model; parsing its text, deriving its hierarchy and building the trees it
+// projects with take most of a small run. The compiled model holds all of
+// that and loads by copying arrays; every tool's --model, --from and --to
+// take it wherever they take a geometry mesh, with the same results.
+//
+//   compile-model -i MODEL -o MODEL.pamodel [--threads N] [--json REPORT]
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+#include "common/tool.h"
+#include "core/file_bytes.h"
+#include "model/design_model.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"compile-model: derive a design model's hierarchy and build every tree it is projected with, once, "
+               "into one binary file (.pamodel) that vtcopy, reassign, smooth and refine load without parsing, "
+               "with the same results as from the geometry mesh.\n"
+               "  compile-model -i MODEL -o MODEL.pamodel [--threads N] [--json REPORT]",
+               "compile-model"};
+  pam::cli::CommonOptions o;
+  pam::cli::add_common_flags(app, o, {.output = true, .model = false, .many_inputs = false});
+  app.get_option("--input")->description("design model: a geometry mesh (.msh, .mesh, .meshb, .vtk)");
+  app.get_option("--output")->description(std::string("the compiled model (its name ends in ") +
+                                          std::string(pam::kCompiledModelExtension) + ")");
+  int threads = 1;
+  pam::cli::add_threads_flag(app, threads, "building the trees");
+
+  return pam::cli::run("compile-model", app, argc, argv, o, [&]() -> int {
+    const pam::cli::Log log("compile-model", o);
+    if (o.output.empty()) {
+      log.error("no output; give -o MODEL.pamodel (run 'compile-model --help' for usage)");
+      return pam::cli::kUsage;
+    }
+    if (!pam::is_compiled_model_path(o.output)) {
+      log.error("the output '" + o.output + "' must end in " + std::string(pam::kCompiledModelExtension) +
+                ", the name the tools know a compiled model by");
+      return pam::cli::kUsage;
+    }
+    if (pam::is_compiled_model_path(o.input())) {
+      log.error("'" + o.input() + "' is compiled already; give the geometry mesh it was compiled from");
+      return pam::cli::kUsage;
+    }
+    log.progress("reading " + o.input());
+    std::vector<std::string> notes;
+    const pam::DesignModel model = pam::DesignModel::load(o.input(), &notes);
+    for (const std::string& n : notes) log.verbose(o.input() + ": " + n);
+    log.progress("building the trees");
+    model.prepare_projections(threads);
+    const std::string bytes = model.compiled(notes);
+
+    std::string json_text;
+    if (!o.json.empty()) {
+      nlohmann::ordered_json j;
+      j["schema"] = "pam.report/1";
+      j["tool"] = "compile-model";
+      j["input"] = o.input();
+      j["output"] = o.output;
+      j["status"] = "done";
+      j["exit_code"] = 0;
+      constexpr const char* kDimPlural[4] = {"vertices", "edges", "faces", "volumes"};
+      nlohmann::ordered_json counts;
+      for (int dim = 0; dim <= 3; ++dim) counts[kDimPlural[dim]] = model.ids(dim).size();
+      j["counts"] = counts;
+      std::size_t segments = 0, triangles = 0;
+      for (int e : model.ids(1)) segments += model.edge_polyline(e).size() > 1 ? model.edge_polyline(e).size() - 1 : 0;
+      for (int f : model.ids(2)) triangles += model.face_triangles(f).size();
+      j["nodes"] = model.mesh().node_count();
+      j["segments"] = segments;
+      j["triangles"] = triangles;
+      j["bytes"] = bytes.size();
+      j["notes"] = notes;
+      json_text = j.dump(2) + "\n";
+    }
+    pam::write_file_atomically(o.output, bytes);
+    if (!o.json.empty()) pam::write_file_atomically(o.json, json_text);
+    log.info(o.input() + " -> " + o.output + " (" + std::to_string(bytes.size() >> 20) + " MiB)");
+    return pam::cli::kDone;
+  });
+}
