@@ -7,6 +7,10 @@
 # Stages, each a file target with its JSON report in a side file. The meshes
 # between stages are binary MEDIT (.meshb: read about 4x faster than ASCII
 # .mesh and written much faster); only the result is ASCII.
+#   compile  -> DIR/old.pamodel, DIR/new.pamodel: each design model compiled
+#               once (compile-model, docs/model.md) for the stages after,
+#               which read it instead of the geometry mesh with the same
+#               results; a model given compiled is used as it is
 #   vtcopy   -> DIR/new.vt.json, DIR/map.json          (§3)
 #   reassign -> DIR/copied.meshb                        (§4.1)
 #   smooth   -> DIR/smoothed.meshb                      (§4.2)
@@ -41,7 +45,6 @@ endif
 
 TOP          := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/..)
 BIN          ?= $(TOP)/build/bin
-PYTHON       ?= /usr/bin/python3
 RADIUS_EDGE  ?= 2.5
 # The gate's sliver bound, and refine's --min-dihedral. refine's own default
 # is 5 degrees; here 10: refine's sliver flips and perturbations with the
@@ -110,6 +113,11 @@ IS_SHEET_MESH = { eval "$$(sed -n 's/^  *"\(tetrahedra\|hexahedra\|quadrilateral
 
 VT_FLAG := $(if $(OLD_VT),--vt $(OLD_VT))
 
+# The models the stages read: compiled here unless given compiled.
+compiled_or = $(if $(filter %.pamodel,$(1)),$(1),$(OUT)/$(2).pamodel)
+OLD_COMPILED := $(call compiled_or,$(OLD_MODEL),old)
+NEW_COMPILED := $(call compiled_or,$(NEW_MODEL),new)
+
 # Make exits 2 whenever a recipe fails, whatever the tool said. The stage that
 # fails records the status it means (ARCHITECTURE §4: 1 a check failed, 3 bad
 # input, 4 internal) in OUT/exit.status; scripts/adapt exits with it.
@@ -129,20 +137,30 @@ all: $(OUT)/summary.json
 $(OUT)/.dir:
 	@mkdir -p $(OUT) && : > $@
 
+# ---- the design models, each compiled once for every stage that reads it ----
+# Every stage loads the new model and two load the old one; from the
+# geometry mesh each load parses its text, derives its hierarchy and builds
+# its trees again (on booster at paper size about 0.09 s of each stage's
+# 0.1-0.2 s). scripts/adapt runs make with -j2, so the two compile at once.
+$(OUT)/old.pamodel: $(OLD_MODEL) | $(OUT)/.dir
+	$(BIN)/compile-model $(QUIET) -i $< -o $@ --json $(OUT)/compile-old.json $(OR_FAIL)
+$(OUT)/new.pamodel: $(NEW_MODEL) | $(OUT)/.dir
+	$(BIN)/compile-model $(QUIET) -i $< -o $@ --json $(OUT)/compile-new.json $(OR_FAIL)
+
 # ---- §3: virtual topology copy and parameter check ----
-$(OUT)/new.vt.json $(OUT)/map.json &: $(OLD_MODEL) $(NEW_MODEL) $(OLD_VT) | $(OUT)/.dir
-	$(BIN)/vtcopy $(QUIET) --from $(OLD_MODEL) $(VT_FLAG) --to $(NEW_MODEL) \
+$(OUT)/new.vt.json $(OUT)/map.json &: $(OLD_COMPILED) $(NEW_COMPILED) $(OLD_VT) | $(OUT)/.dir
+	$(BIN)/vtcopy $(QUIET) --from $(OLD_COMPILED) $(VT_FLAG) --to $(NEW_COMPILED) \
 	  -o $(OUT)/new.vt.json --map $(OUT)/map.json --json $(OUT)/vtcopy.json $(OR_FAIL)
 
 # ---- §4.1: mesh reassignment ----
 $(OUT)/copied.meshb: $(OLD_MESH) $(OUT)/map.json $(OUT)/new.vt.json
-	$(BIN)/reassign $(QUIET) -i $(OLD_MESH) --from $(OLD_MODEL) --to $(NEW_MODEL) \
+	$(BIN)/reassign $(QUIET) -i $(OLD_MESH) --from $(OLD_COMPILED) --to $(NEW_COMPILED) \
 	  --map $(OUT)/map.json --vt $(OUT)/new.vt.json -o $@ --json $(OUT)/reassign.json \
 	  $(OR_FAIL_OVER_1)
 
 # ---- §4.2: smoothing ----
 $(OUT)/smoothed.meshb: $(OUT)/copied.meshb
-	$(BIN)/smooth $(QUIET) -i $< --model $(NEW_MODEL) --vt $(OUT)/new.vt.json $(SMOOTH_FLAGS) \
+	$(BIN)/smooth $(QUIET) -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json $(SMOOTH_FLAGS) \
 	  $(FIRST_SMOOTH_REGION) -o $@ --json $(OUT)/smooth.json $(OR_FAIL)
 
 # ---- the quality gate: its exit status decides which repairs run ----
@@ -170,11 +188,11 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb | $(OUT)/gate.status
 	        "whisker-sheet stage (hexsheet, paper §5.2), which pam does not have yet" >&2; \
 	   echo 1 > $(OUT)/exit.status; exit 1; \
 	 else \
-	   $(BIN)/refine $(QUIET) -i $< --model $(NEW_MODEL) --vt $(OUT)/new.vt.json \
+	   $(BIN)/refine $(QUIET) -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
 	     --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REFINE_FLAGS) \
 	     -o $(OUT)/refined.meshb --json $(OUT)/refine.json --lineage $(OUT)/refine-lineage.json \
 	     $(OR_FAIL_OVER_1); \
-	   $(BIN)/smooth $(QUIET) -i $(OUT)/refined.meshb --model $(NEW_MODEL) --vt $(OUT)/new.vt.json \
+	   $(BIN)/smooth $(QUIET) -i $(OUT)/refined.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
 	     $(SMOOTH_FLAGS) --changed-from $< --layers $(REFINED_LAYERS) $(KEEP) \
 	     -o $(OUT)/refined-smoothed.meshb --json $(OUT)/smooth-after-refine.json $(OR_FAIL); \
 	   ln -f $(OUT)/refined-smoothed.meshb $@; \
@@ -188,7 +206,20 @@ $(OUT)/final.mesh $(OUT)/final.status &: $(OUT)/repaired.meshb
 	   --plot $(OUT)/final-quality.svg $(GATE); rc=$$?; \
 	 if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; exit $$rc; fi; echo $$rc > $(OUT)/final.status
 
-# -I -S: no site packages or user environment to import (the script needs
-# only the standard library), a third of Python's start-up.
+# ---- the summary: every stage's report that exists, in pipeline order ----
+# Written by Make itself ($(file)): the Python helper that did this, and a
+# shell loop of cat, each cost 0.03 s, 4% of the pipeline at paper size.
+# Every report is a tool's JSON, embedded as it is.
+SUMMARY_STAGES := compile-old compile-new vtcopy reassign smooth gate refine smooth-after-refine final-gate
+define newline
+
+
+endef
+json_string = "$(subst $(newline),\n,$(subst ",\",$(subst \,\\,$(1))))"
+summary_entry = {"stage": "$(1)", "report": $(file <$(OUT)/$(1).json)}
+summary_stages = $(foreach s,$(SUMMARY_STAGES),$(if $(wildcard $(OUT)/$(s).json),$(s)))
+summary_json = {$(newline)  "schema": "pam.adapt-summary/1",$(newline)  "folder": $(call json_string,$(OUT)),$(newline)  "stages": [$(newline)$(call summary_entry,$(firstword $(summary_stages)))$(foreach s,$(wordlist 2,99,$(summary_stages)),,$(newline)$(call summary_entry,$(s)))$(newline)  ],$(newline)  "final_gate_passed": $(if $(filter 0,$(file <$(OUT)/final.status)),true,false)$(newline)}
+
 $(OUT)/summary.json: $(OUT)/final.status
-	$(PYTHON) -I -S $(TOP)/scripts/collect_reports.py $(OUT) $@
+	$(file >$@.tmp,$(summary_json))
+	@mv -f $@.tmp $@

@@ -138,7 +138,7 @@ rerun_identical() {
   [ "$(cat "$out/gate.status")" = 0 ]
   [ "$(json_value "$out/summary.json" 'r["final_gate_passed"]')" = True ]
   check_stages plate2d "$out"
-  check_summary "$out" vtcopy reassign smooth gate final-gate
+  check_summary "$out" compile-old compile-new vtcopy reassign smooth gate final-gate
   up_to_date "$out" plate2d
   rerun_identical plate2d "$out"
   [ "$status" -eq 0 ]
@@ -152,7 +152,7 @@ rerun_identical() {
   [ "$(cat "$out/gate.status")" = 0 ]
   [ "$(json_value "$out/summary.json" 'r["final_gate_passed"]')" = True ]
   check_stages bracket "$out"
-  check_summary "$out" vtcopy reassign smooth gate final-gate
+  check_summary "$out" compile-old compile-new vtcopy reassign smooth gate final-gate
   rerun_identical bracket "$out"
   [ "$status" -eq 0 ]
 }
@@ -214,7 +214,7 @@ rerun_identical() {
   [ "$(cat "$out/gate.status")" = 1 ]
   [ -f "$out/refined.meshb" ]
   check_stages booster "$out"
-  check_summary "$out" vtcopy reassign smooth gate refine smooth-after-refine final-gate
+  check_summary "$out" compile-old compile-new vtcopy reassign smooth gate refine smooth-after-refine final-gate
   # refine itself meets the radius-edge bound and leaves no tet under 5
   # degrees (its sliver target is min(D, the input's worst)); the guarded
   # second smoothing lifts the rest to the gate's 10.
