@@ -27,8 +27,13 @@
 #   summary  -> DIR/summary.json (every stage's report, in order)
 # The exit status is the final gate's: 0 the mesh meets the requirements,
 # 1 it does not (the mesh and reports are still written), 3 bad input.
-# A sweep is this file run once per new model, in parallel with `make -j`
-# (see examples/Makefile's `sweep-<name>` targets).
+# A sweep (a design study) is this file run once per new model, in parallel
+# with `make -j`, the old model compiled once for all of them:
+#   old.pamodel: old.msh ; compile-model -i $< -o $@
+#   %/summary.json: old.pamodel
+#   	$(MAKE) -f scripts/adapt.mk OUT=$* OLD_MESH=old.mesh OLD_MODEL=old.pamodel \
+#   	  NEW_MODEL=new-$*.msh $@
+# (tests/e2e/pipeline.bats runs one over booster's s125 and s200 models).
 
 ifndef OUT
 $(error OUT is not set: make -f scripts/adapt.mk OUT=DIR OLD_MESH=... OLD_MODEL=... NEW_MODEL=...)

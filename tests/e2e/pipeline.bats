@@ -245,15 +245,18 @@ rerun_identical() {
   for s in s125 s200; do [ -f "$ex/model-$s.msh" ]; done
   sweep="$BATS_TEST_TMPDIR/sweep"
   mkdir -p "$sweep"
-  # One adapt.mk run per parameter set, as ARCHITECTURE §6 describes; the
-  # targets are the summaries, so a set whose final gate fails still
-  # completes and says so in its final.status.
+  # One adapt.mk run per parameter set, as ARCHITECTURE §6 describes, the
+  # old model compiled once for both (adapt.mk uses a compiled model as it
+  # is); the targets are the summaries, so a set whose final gate fails
+  # still completes and says so in its final.status.
   cat > "$sweep/Makefile" <<EOF
 SETS := s125 s200
 all: \$(foreach s,\$(SETS),$sweep/\$(s)/summary.json)
-$sweep/%/summary.json:
+$sweep/old.pamodel: $ex/model-old.msh
+	$PAM_BIN/compile-model -q -i \$< -o \$@
+$sweep/%/summary.json: $sweep/old.pamodel
 	\$(MAKE) --no-print-directory -f $TOP/scripts/adapt.mk BIN=$PAM_BIN OUT=$sweep/\$* \\
-	  OLD_MESH=$ex/mesh-old.mesh OLD_MODEL=$ex/model-old.msh NEW_MODEL=$ex/model-\$*.msh \$@
+	  OLD_MESH=$ex/mesh-old.mesh OLD_MODEL=$sweep/old.pamodel NEW_MODEL=$ex/model-\$*.msh \$@
 EOF
   run -0 make --no-print-directory -j2 -C "$sweep"
   for s in s125 s200; do
@@ -262,7 +265,10 @@ EOF
     run -0 "$CHECK" "$sweep/$s/final.mesh" --reference "$ex/mesh-old.mesh" \
       --model "$ex/model-$s.msh" --vt "$sweep/$s/new.vt.json" --geometry-tol "$(geometry_tol booster)"
   done
-  # The parallel run is the sequential one: s125 alone gives the same mesh.
+  # The old model was compiled once, not once per run.
+  for s in s125 s200; do [ ! -e "$sweep/$s/old.pamodel" ]; [ -f "$sweep/$s/new.pamodel" ]; done
+  # The parallel run is the sequential one: s125 alone, from the geometry
+  # meshes, gives the same mesh.
   run -0 make --no-print-directory -f "$TOP/scripts/adapt.mk" BIN="$PAM_BIN" OUT="$BATS_TEST_TMPDIR/alone" \
     OLD_MESH="$ex/mesh-old.mesh" OLD_MODEL="$ex/model-old.msh" NEW_MODEL="$ex/model-s125.msh" \
     "$BATS_TEST_TMPDIR/alone/summary.json"
