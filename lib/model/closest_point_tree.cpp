@@ -113,8 +113,12 @@ bool ClosestPointTree::from_parts(std::vector<Node> nodes, std::vector<Index> or
   if (order.size() != pieces) return fail("tree holds " + std::to_string(order.size()) + " pieces, not " + std::to_string(pieces));
   if (nodes.empty() != order.empty()) return fail("tree nodes without pieces, or pieces without nodes");
   if (nodes.size() > order.size() * 2) return fail("tree has more nodes than its pieces need");
-  for (Index piece : order)
+  // Each piece once: a piece left out could never be found.
+  std::vector<std::uint8_t> seen(pieces, 0);
+  for (Index piece : order) {
     if (piece < 0 || static_cast<std::size_t>(piece) >= pieces) return fail("tree piece " + std::to_string(piece) + " out of range");
+    if (seen[static_cast<std::size_t>(piece)]++) return fail("tree piece " + std::to_string(piece) + " listed twice");
+  }
   const auto n = static_cast<std::int64_t>(nodes.size());
   std::vector<std::int32_t> depth(nodes.size(), 0);
   // One parent per node: a node shared by two parents is a DAG, where a

@@ -54,9 +54,9 @@ class ClosestPointTree {
   };
   // The parts a compiled model stores (compiled_model.cpp), and the tree
   // made from them again. from_parts checks what a query relies on, so a
-  // crafted file cannot send one outside its arrays: the piece indices, the
-  // leaf ranges, children after their parent, the depth within the query's
-  // stack, boxes that are boxes. It returns false, with the reason in *why,
+  // crafted file cannot send one outside its arrays: the piece indices
+  // (each piece once), the leaf ranges, children after their parent and one
+  // parent per node, the depth within the query's stack, boxes that are boxes. It returns false, with the reason in *why,
   // and leaves *tree alone when the parts are not such a tree over `pieces`.
   const std::vector<Node>& nodes() const { return nodes_; }
   const std::vector<Index>& order() const { return order_; }

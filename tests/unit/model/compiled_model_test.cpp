@@ -1108,6 +1108,10 @@ TEST(FromParts, RefusesAPieceIndexOutOfRange) {
   p = two_leaves(4);
   p.order[0] = -1;
   expect_parts_refused(p, "tree piece -1 out of range");
+  // Each piece once: a piece listed twice leaves another out of every search.
+  p = two_leaves(4);
+  p.order[3] = p.order[0];
+  expect_parts_refused(p, "listed twice");
 }
 
 TEST(FromParts, RefusesALeafRangeOutsideTheOrder) {
