@@ -33,8 +33,9 @@ struct NodeEntities {
 // Flags (one per node) of the nodes on the sides of the top-dimensional
 // elements that lie on the mesh's boundary (one element), between elements
 // of different refs, or that three or more elements share. It needs the
-// mesh only: smooth finds them while the model loads.
-std::vector<std::uint8_t> boundary_nodes(const Mesh& mesh);
+// mesh only: smooth finds them while the model loads. On up to `threads`
+// threads; the flags do not depend on how many.
+std::vector<std::uint8_t> boundary_nodes(const Mesh& mesh, int threads = 1);
 
 // on_boundary: boundary_nodes(mesh).
 NodeEntities node_entities(const Mesh& mesh, const Classification& classification, const MeshModel& model,

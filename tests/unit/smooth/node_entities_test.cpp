@@ -140,5 +140,22 @@ TEST(SmoothNodeEntities, BoundaryNodesNeedOnlyTheMesh) {
   EXPECT_THROW(node_entities(m, c, model, std::vector<std::uint8_t>(3, 0)), Error);
 }
 
+// The flags do not depend on the thread count: a grid big enough for two
+// and three workers (48k tets), with an interface.
+TEST(SmoothNodeEntities, BoundaryNodesAreTheSameOnAnyThreadCount) {
+  Mesh m = testing::cube_grid(20, ElementType::Tetrahedron);
+  ElementBlock& tets = m.block(ElementType::Tetrahedron);
+  for (std::size_t e = 0; e < tets.size(); ++e) {
+    double z = 0;
+    for (int k = 0; k < 4; ++k) z += 0.25 * m.point(tets.element(e)[k])[2];
+    if (z >= 0.5) tets.refs[e] = 2;
+  }
+  const std::vector<std::uint8_t> one = boundary_nodes(m, 1);
+  // The 21^3 - 19^3 outer nodes and the 19^2 inner ones of the interface.
+  EXPECT_EQ(std::count(one.begin(), one.end(), 1), 21 * 21 * 21 - 19 * 19 * 19 + 19 * 19);
+  EXPECT_EQ(boundary_nodes(m, 2), one);
+  EXPECT_EQ(boundary_nodes(m, 3), one);
+}
+
 }  // namespace
 }  // namespace pam::smooth
