@@ -31,7 +31,8 @@ bool is_worse(const Requirement& r, double x, double y) {
 
 }  // namespace
 
-MoveGuard::MoveGuard(const Mesh& mesh, const std::vector<Requirement>& requirements) {
+MoveGuard::MoveGuard(const Mesh& mesh, const std::vector<Requirement>& requirements,
+                     const std::vector<std::uint8_t>& movable) {
   for (const Requirement& r : requirements) {
     if (r.subject != RequirementSubject::Metric) continue;
     if (metric_info(r.metric).needs_size)
@@ -55,30 +56,34 @@ MoveGuard::MoveGuard(const Mesh& mesh, const std::vector<Requirement>& requireme
   }
 
   if (requirements_.empty()) return;
+  guarded_ = movable.size() == mesh.node_count() ? movable : std::vector<std::uint8_t>(mesh.node_count(), 1);
+  // Two passes over the guarded blocks: count each movable node's elements,
+  // then file them, giving every element with a movable node the next slot.
+  const auto for_each_cell = [&](auto&& visit) {
+    Index slot = 0;
+    for (ElementType t : kAllElementTypes) {
+      if (metrics_of_type_[static_cast<int>(t)].empty()) continue;
+      const ElementBlock& block = mesh.block(t);
+      for (std::size_t e = 0; e < block.size(); ++e) {
+        const Index* v = block.element(e);
+        bool any = false;
+        for (int k = 0; k < block.stride() && !any; ++k) any = guarded_[static_cast<std::size_t>(v[k])] != 0;
+        if (!any) continue;
+        const Cell c{t, static_cast<Index>(e), slot++};
+        for (int k = 0; k < block.stride(); ++k)
+          if (guarded_[static_cast<std::size_t>(v[k])]) visit(static_cast<std::size_t>(v[k]), c);
+      }
+    }
+    return static_cast<std::size_t>(slot);
+  };
   node2cells_offsets_.assign(mesh.node_count() + 1, 0);
-  for (ElementType t : kAllElementTypes) {
-    if (metrics_of_type_[static_cast<int>(t)].empty()) continue;
-    const ElementBlock& block = mesh.block(t);
-    for (std::size_t e = 0; e < block.size(); ++e)
-      for (int k = 0; k < block.stride(); ++k) ++node2cells_offsets_[static_cast<std::size_t>(block.element(e)[k]) + 1];
-  }
+  const std::size_t slots = for_each_cell([&](std::size_t n, const Cell&) { ++node2cells_offsets_[n + 1]; });
   for (std::size_t n = 0; n < mesh.node_count(); ++n) node2cells_offsets_[n + 1] += node2cells_offsets_[n];
-  std::size_t cells = 0;
-  for (ElementType t : kAllElementTypes) {
-    cell_offsets_[static_cast<int>(t)] = cells;
-    cells += mesh.block(t).size();
-  }
-  known_.assign(cells * requirements_.size(), kNotApplicable);
-  is_known_.assign(cells, 0);
+  known_.assign(slots * requirements_.size(), kNotApplicable);
+  is_known_.assign(slots, 0);
   node2cells_.resize(node2cells_offsets_.back());
   std::vector<std::size_t> fill(node2cells_offsets_.begin(), node2cells_offsets_.end() - 1);
-  for (ElementType t : kAllElementTypes) {
-    if (metrics_of_type_[static_cast<int>(t)].empty()) continue;
-    const ElementBlock& block = mesh.block(t);
-    for (std::size_t e = 0; e < block.size(); ++e)
-      for (int k = 0; k < block.stride(); ++k)
-        node2cells_[fill[static_cast<std::size_t>(block.element(e)[k])]++] = {t, static_cast<Index>(e)};
-  }
+  for_each_cell([&](std::size_t n, const Cell& c) { node2cells_[fill[n]++] = c; });
 }
 
 void MoveGuard::measure(const Mesh& mesh, const Cell& c, double* out) const {
@@ -91,6 +96,8 @@ void MoveGuard::measure(const Mesh& mesh, const Cell& c, double* out) const {
 
 bool MoveGuard::allows(Mesh& mesh, Index node, const Vec3& from) {
   if (requirements_.empty()) return true;
+  if (!guarded_[static_cast<std::size_t>(node)])
+    throw_internal("move guard asked about node " + std::to_string(node) + ", which it was not given as movable");
   const std::size_t begin = node2cells_offsets_[static_cast<std::size_t>(node)];
   const std::size_t end = node2cells_offsets_[static_cast<std::size_t>(node) + 1];
   const std::size_t per_cell = requirements_.size();

@@ -35,7 +35,13 @@ class MoveGuard {
   // Throws BadInput for a sizing metric (size_max, size_min: smoothing has
   // no target size). A metric that applies to no element of the mesh
   // (min_dihedral on a triangle mesh) guards nothing, as it gates nothing.
-  MoveGuard(const Mesh& mesh, const std::vector<Requirement>& requirements);
+  //
+  // `movable` (one flag per node, or empty: every node) names the nodes
+  // allows() will be asked about; only their elements are looked after. A
+  // smoothing after refine moves 21k of 244k nodes at 1M tets, and a map
+  // and a value store over every element cost more than the guarding.
+  MoveGuard(const Mesh& mesh, const std::vector<Requirement>& requirements,
+            const std::vector<std::uint8_t>& movable = {});
 
   // No metric requirement: every move is allowed.
   bool empty() const { return requirements_.empty(); }
@@ -48,7 +54,8 @@ class MoveGuard {
   // Values are remembered between calls (a kernel's "before" is mostly an
   // earlier "after"), so the caller must keep every move allowed, and no
   // node of a measured element may move otherwise (untangling runs before
-  // the first call).
+  // the first call). A node not among the movable ones is an internal
+  // error (its elements are not looked after).
   bool allows(Mesh& mesh, Index node, const Vec3& from);
 
   // Moves allows() refused so far.
@@ -58,11 +65,12 @@ class MoveGuard {
   struct Cell {
     ElementType type;
     Index index;  // position in mesh.block(type)
+    Index slot;   // its place in known_ / is_known_: the elements with a movable node, in block order
   };
   // The guarded metrics' values of element c at the current coordinates:
   // out[r] for requirement r, NaN where its metric does not apply to c's type.
   void measure(const Mesh& mesh, const Cell& c, double* out) const;
-  std::size_t cell_id(const Cell& c) const { return cell_offsets_[static_cast<int>(c.type)] + c.index; }
+  std::size_t cell_id(const Cell& c) const { return static_cast<std::size_t>(c.slot); }
 
   std::vector<Requirement> requirements_;  // metric requirements only
   // Per element type: the distinct metrics measured on it, and for each
@@ -72,9 +80,9 @@ class MoveGuard {
   // Node -> guarded elements containing it (CSR).
   std::vector<std::size_t> node2cells_offsets_;
   std::vector<Cell> node2cells_;
-  std::array<std::size_t, kElementTypeCount> cell_offsets_{};  // cell ids: blocks one after the other
-  std::vector<double> known_;             // #cells * #requirements values at the current coordinates
-  std::vector<std::uint8_t> is_known_;    // #cells
+  std::vector<std::uint8_t> guarded_;     // per node: its elements are looked after
+  std::vector<double> known_;             // #slots * #requirements values at the current coordinates
+  std::vector<std::uint8_t> is_known_;    // #slots
   // Refusals, counted from any thread: allows() may run on nodes whose
   // patches share no element at once (node_colouring.h); its scratch is
   // per thread, and the values it writes are those of the node's patch.

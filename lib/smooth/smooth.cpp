@@ -84,8 +84,6 @@ SmoothReport smooth_mesh(Mesh& mesh, const NodeConstraints& constraints, const S
   report.frame = domain.frame();
   report.before = quality_summary(mesh, domain, options.threads);
 
-  MoveGuard guard(mesh, options.keep);
-
   std::vector<std::uint8_t> selected(domain.element_count(), 1);
   const bool poor_region = !options.poor_cells.empty() || options.only_below_mean_ratio;
   const bool changed_region = !options.changed_cells.empty();
@@ -114,6 +112,7 @@ SmoothReport smooth_mesh(Mesh& mesh, const NodeConstraints& constraints, const S
   }
   const std::vector<double> input_coords = mesh.coords;
   constraints.prepare(movable, options.threads);
+  MoveGuard guard(mesh, options.keep, movable);
 
   std::size_t inverted = report.before.inverted;
   ActiveNodes active(movable);

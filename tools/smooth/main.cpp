@@ -153,23 +153,28 @@ int main(int argc, char** argv) {
     // The smoothing runs on a copy in a numbering of its own, for memory
     // locality (mesh/working_order.h); the output keeps the input's.
     const pam::WorkingOrder order(input);
-    pam::Mesh mesh = order.renumbered(input);
-    const pam::Classification classification = pam::node_classification(mesh);
-    const std::vector<std::uint8_t> on_boundary = pam::smooth::boundary_nodes(mesh);
     // The boundary nodes and the changed elements need only the meshes:
-    // found while the model loads. An error here is reported after the model's and the mesh
-    // model's, in the order the inputs are named.
+    // found while the model loads, the changed elements (a read of the
+    // reference and a serial pass) beside the classification and the
+    // boundary flags. An error here is reported after the model's and the
+    // mesh model's, in the order the inputs are named.
     std::vector<std::uint8_t> changed;
     std::vector<std::string> reference_warnings;
     std::exception_ptr reference_error;
-    if (!changed_from.empty()) {
-      try {
-        const pam::Mesh reference = pam::read_mesh(changed_from, pam::ReadOptions{}, &reference_warnings);
-        changed = order.cells_to_working(pam::smooth::changed_cells(input, reference));
-      } catch (...) {
-        reference_error = std::current_exception();
-      }
-    }
+    std::future<void> comparing;
+    if (!changed_from.empty())
+      comparing = std::async(std::launch::async, [&] {
+        try {
+          const pam::Mesh reference = pam::read_mesh(changed_from, pam::ReadOptions{}, &reference_warnings);
+          changed = order.cells_to_working(pam::smooth::changed_cells(input, reference));
+        } catch (...) {
+          reference_error = std::current_exception();
+        }
+      });
+    pam::Mesh mesh = order.renumbered(input);
+    const pam::Classification classification = pam::node_classification(mesh);
+    const std::vector<std::uint8_t> on_boundary = pam::smooth::boundary_nodes(mesh, threads);
+    if (comparing.valid()) comparing.get();
     const pam::DesignModel design = loading.get();
     for (const std::string& n : notes) log.verbose(n);
     const pam::MeshModel model = vt_path.empty()

@@ -62,6 +62,32 @@ TEST(SmoothMoveGuard, RefusesAMoveThatBreaksARadiusEdgeBound) {
   EXPECT_EQ(guard.refused(), 1u);
 }
 
+// Given the movable nodes, the guard looks after their elements only and
+// decides as a guard of the whole mesh does; a node it was not given is an
+// internal error, not a move allowed unguarded.
+TEST(SmoothMoveGuard, LooksAfterTheMovableNodesOnly) {
+  Mesh m = octahedron_star();
+  std::vector<std::uint8_t> movable(m.node_count(), 0);
+  movable[0] = 1;
+  MoveGuard whole(m, {parse_requirement("radius_edge<=2")});
+  MoveGuard part(m, {parse_requirement("radius_edge<=2")}, movable);
+  for (const Vec3& to : {Vec3{0.05, 0.02, 0.01}, Vec3{0.9, 0, 0}, Vec3{0.1, -0.1, 0.2}}) {
+    const Vec3 from = to_vec3(m.point(0));
+    const bool a = try_move(whole, m, from, to);
+    const bool b = try_move(part, m, from, to);
+    EXPECT_EQ(a, b) << "to " << to[0] << " " << to[1] << " " << to[2];
+    if (!a) place(m, 0, from);
+  }
+  EXPECT_EQ(whole.refused(), part.refused());
+  EXPECT_GT(part.refused(), 0u);
+  try {
+    part.allows(m, 1, to_vec3(m.point(1)));
+    ADD_FAILURE() << "node 1 is not movable";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Internal);
+  }
+}
+
 TEST(SmoothMoveGuard, AcceptsAMoveThatKeepsTheBound) {
   Mesh m = octahedron_star();
   MoveGuard guard(m, {parse_requirement("radius_edge <= 2")});
