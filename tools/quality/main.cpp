@@ -206,7 +206,10 @@ int main(int argc, char** argv) {
     if (!o.json.empty()) pam::write_file_atomically(o.json, json_text);
     if (!plot.empty()) pam::write_file_atomically(plot, svg_text);
 
-    for (const pam::MeasuredMesh& m : measured) print_summary(log, m);
+    // Its lines are all info, hidden by -q; its medians are selections over
+    // a copy of each metric (at 1M tets about 0.1 s), not worth making then.
+    if (!o.quiet)
+      for (const pam::MeasuredMesh& m : measured) print_summary(log, m);
     return exit_code;
   });
 }
