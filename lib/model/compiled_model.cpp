@@ -1,8 +1,9 @@
 // The compiled design model (design_model.h, docs/model.md): DesignModel's
 // state written out as it is held in memory, so loading is copying arrays.
 //
-// Layout, little-endian (the byte-order mark says so; a file written on a
-// big-endian machine is refused, not swapped):
+// Layout, little-endian, the host's order (pam builds only on little-endian
+// hosts, see the static_assert; the byte-order mark refuses a file whose
+// words were swapped rather than misreading it):
 //   "PAMMODEL"  u32 format version  u32 byte-order mark 0x01020304
 //   u64 payload bytes  u64 checksum of the payload
 //   payload: the geometry mesh, the hierarchy, the discrete geometry, the
@@ -11,8 +12,8 @@
 // a map is a u64 count and its (key, value) pairs in key order.
 //
 // The checksum finds a file changed or cut after it was written; the checks
-// on reading (read_and_check below) make sure that no file, however made,
-// can send a query outside its arrays.
+// of from_compiled (below) make sure that no file, however made, can send a
+// query outside its arrays.
 
 #include <algorithm>
 #include <bit>
