@@ -342,7 +342,8 @@ std::uint64_t compiled_model_checksum(std::string_view bytes) {
 }
 
 std::string DesignModel::compiled(const std::vector<std::string>& notes) const {
-  prepare_projections();
+  // The trees and adjacency not built yet are built by the first (counting)
+  // pass, through built_edge_tree / built_face_tree.
   const Impl& m = *impl_;
   const auto write = [&](Writer& w) {
     for (std::size_t i = 0; i < kHeaderBytes; ++i) w.pod<char>(0);  // filled in below
