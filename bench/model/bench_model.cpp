@@ -1,5 +1,8 @@
 // Times loading and querying a design model, phase by phase:
 //   bench_model MODEL [PROJECTIONS=100000] [REPEAT=3]
+// A compiled MODEL (.pamodel) is timed as a tool loads it: the first load
+// in the process (load_compiled_first), then best of REPEAT (load_compiled),
+// then the first projection onto every edge and face.
 // Prints one JSON object per line on stdout:
 //   {"phase":"read_mesh", "wall_s":..., "cpu_s":..., ...}
 // Phases: read_mesh (MSH reader), from_mesh (hierarchy, polylines, face
@@ -74,6 +77,23 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    if (pam::is_compiled_model_path(path)) {
+      // A compiled model: its load as a tool pays it (the first in a fresh
+      // process: fresh pages, the file's pages mapped), then warm, and the
+      // first projection onto every entity (its trees come built).
+      Timing cold = best_of(1, [&] { pam::DesignModel m = pam::DesignModel::load(path); });
+      print("load_compiled_first", cold, "");
+      Timing warm = best_of(repeat, [&] { pam::DesignModel m = pam::DesignModel::load(path); });
+      print("load_compiled", warm, "");
+      const pam::DesignModel model = pam::DesignModel::load(path);
+      double checksum = 0;
+      Timing first = best_of(1, [&] {
+        for (int d = 1; d <= 2; ++d)
+          for (int id : model.ids(d)) checksum += model.project({d, id}, model.bounding_box().min).distance;
+      });
+      print("first_projection", first, "\"checksum\":" + std::to_string(checksum));
+      return 0;
+    }
     pam::Mesh mesh;
     Timing read = best_of(repeat, [&] { mesh = pam::read_mesh(path); });
     print("read_mesh", read,

@@ -40,7 +40,7 @@ ClosestPointTree::ClosestPointTree(const std::vector<PieceBox>& boxes) {
   // contiguous run of the curve, a compact cluster. One linear sort where a
   // median split per level cost a pass over the pieces at every level.
   CurveOrder curve = morton_order(boxes);
-  order_ = std::move(curve.order);
+  std::vector<Index> order = std::move(curve.order);
   const std::vector<std::uint64_t>& code = curve.code;
   // Where to cut a run: where its codes' highest differing bit turns from 0
   // to 1, the boundary between two halves of a Z-order cell, so the two
@@ -59,15 +59,16 @@ ClosestPointTree::ClosestPointTree(const std::vector<PieceBox>& boxes) {
     }
     return begin + (end - begin) / 2;
   };
-  nodes_.reserve(boxes.size());  // leaves hold 2 to 4 pieces: at most n nodes
+  std::vector<Node> nodes;
+  nodes.reserve(boxes.size());  // leaves hold 2 to 4 pieces: at most n nodes
 
   // Depth first, left subtree right after its parent. A node's box is the
   // union of its children's, set on the way back up.
   const auto build = [&](auto&& self, std::size_t begin, std::size_t end) -> std::int32_t {
-    const auto at = static_cast<std::int32_t>(nodes_.size());
-    nodes_.emplace_back();
+    const auto at = static_cast<std::int32_t>(nodes.size());
+    nodes.emplace_back();
     if (end - begin <= static_cast<std::size_t>(kLeafSize)) {
-      Node& leaf = nodes_.back();
+      Node& leaf = nodes.back();
       leaf.first = static_cast<std::int32_t>(begin);
       leaf.count = static_cast<std::int32_t>(end - begin);
       for (int k = 0; k < 3; ++k) {
@@ -75,7 +76,7 @@ ClosestPointTree::ClosestPointTree(const std::vector<PieceBox>& boxes) {
         leaf.hi[k] = -leaf.lo[k];
       }
       for (std::size_t i = begin; i < end; ++i) {
-        const PieceBox& box = boxes[static_cast<std::size_t>(order_[i])];
+        const PieceBox& box = boxes[static_cast<std::size_t>(order[i])];
         for (int k = 0; k < 3; ++k) {
           leaf.lo[k] = std::min(leaf.lo[k], box.lo[k]);
           leaf.hi[k] = std::max(leaf.hi[k], box.hi[k]);
@@ -86,9 +87,9 @@ ClosestPointTree::ClosestPointTree(const std::vector<PieceBox>& boxes) {
     const std::size_t mid = cut(begin, end);
     const std::int32_t left = self(self, begin, mid);
     const std::int32_t right = self(self, mid, end);
-    Node& inner = nodes_[static_cast<std::size_t>(at)];
-    const Node& l = nodes_[static_cast<std::size_t>(left)];
-    const Node& r = nodes_[static_cast<std::size_t>(right)];
+    Node& inner = nodes[static_cast<std::size_t>(at)];
+    const Node& l = nodes[static_cast<std::size_t>(left)];
+    const Node& r = nodes[static_cast<std::size_t>(right)];
     inner.first = right;
     inner.count = 0;
     for (int k = 0; k < 3; ++k) {
@@ -98,13 +99,15 @@ ClosestPointTree::ClosestPointTree(const std::vector<PieceBox>& boxes) {
     return at;
   };
   build(build, 0, boxes.size());
+  nodes_ = std::move(nodes);
+  order_ = std::move(order);
 }
 
 }  // namespace pam
 
 namespace pam {
 
-bool ClosestPointTree::from_parts(std::vector<Node> nodes, std::vector<Index> order, std::size_t pieces,
+bool ClosestPointTree::from_parts(MappedArray<Node> nodes, MappedArray<Index> order, std::size_t pieces,
                                   ClosestPointTree* tree, std::string* why) {
   const auto fail = [&](const std::string& reason) {
     *why = reason;

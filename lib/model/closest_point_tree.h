@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "core/mapped_array.h"
 #include "mesh/mesh.h"
 #include "model/design_model.h"
 
@@ -58,9 +59,11 @@ class ClosestPointTree {
   // (each piece once), the leaf ranges, children after their parent and one
   // parent per node, the depth within the query's stack, boxes that are boxes. It returns false, with the reason in *why,
   // and leaves *tree alone when the parts are not such a tree over `pieces`.
-  const std::vector<Node>& nodes() const { return nodes_; }
-  const std::vector<Index>& order() const { return order_; }
-  static bool from_parts(std::vector<Node> nodes, std::vector<Index> order, std::size_t pieces,
+  // The parts may borrow memory (a mapped compiled model): the tree then
+  // lives no longer than it.
+  const MappedArray<Node>& nodes() const { return nodes_; }
+  const MappedArray<Index>& order() const { return order_; }
+  static bool from_parts(MappedArray<Node> nodes, MappedArray<Index> order, std::size_t pieces,
                          ClosestPointTree* tree, std::string* why);
 
   // The piece closest to p by `squared_distance(piece)` among those strictly
@@ -88,8 +91,8 @@ class ClosestPointTree {
     return d2;
   }
 
-  std::vector<Node> nodes_;
-  std::vector<Index> order_;  // piece indices, leaf by leaf
+  MappedArray<Node> nodes_;
+  MappedArray<Index> order_;  // piece indices, leaf by leaf
 };
 
 template <class SquaredDistance>

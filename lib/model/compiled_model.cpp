@@ -1,5 +1,7 @@
 // The compiled design model (design_model.h, docs/model.md): DesignModel's
-// state written out as it is held in memory, so loading is copying arrays.
+// state written out as it is held in memory, so loading is copying arrays,
+// or, for the largest ones (trees, triangles, walk adjacency), reading them
+// in place from the mapped file (DesignModel::load).
 //
 // Layout, little-endian, the host's order (pam builds only on little-endian
 // hosts, see the static_assert; the byte-order mark refuses a file whose
@@ -8,7 +10,9 @@
 //   u64 payload bytes  u64 checksum of the payload
 //   payload: the geometry mesh, the hierarchy, the discrete geometry, the
 //   trees and walk adjacency of every edge and face, the notes.
-// A vector is a u64 count and its elements; a string is a vector of chars;
+// A vector is zero bytes up to a multiple of 8, a u64 count and its
+// elements (so they are aligned where the file is mapped, and the trees and
+// triangles are read in place); a string is a vector of chars;
 // a map is a u64 count and its (key, value) pairs in key order.
 //
 // The checksum finds a file changed or cut after it was written; the checks
@@ -20,9 +24,11 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <span>
 #include <type_traits>
 
 #include "core/error.h"
+#include "core/mapped_array.h"
 #include "model/compiled_model.h"
 #include "model/design_model_impl.h"
 #include "model/projection_cache.h"
@@ -32,7 +38,9 @@ namespace pam {
 namespace {
 
 constexpr char kMagic[8] = {'P', 'A', 'M', 'M', 'O', 'D', 'E', 'L'};
-constexpr std::uint32_t kFormatVersion = 1;
+// 2: vectors start 8-aligned (read in place from the mapped file).
+constexpr std::uint32_t kFormatVersion = 2;
+constexpr std::size_t kArrayAlignment = 8;
 constexpr std::uint32_t kByteOrderMark = 0x01020304;
 constexpr std::size_t kHeaderBytes = kCompiledModelHeaderBytes;
 static_assert(kHeaderBytes == sizeof kMagic + 4 + 4 + 8 + 8);
@@ -55,21 +63,32 @@ class Writer {
     static_assert(std::is_trivially_copyable_v<T>);
     raw(&value, sizeof(T));
   }
+  // A vector starts at a multiple of 8 bytes (zero bytes pad up to it), so
+  // its elements can be read in place from the mapped file (Reader::array).
   template <class T>
-  void vec(const std::vector<T>& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
+  void vec(std::span<const T> v) {
+    static_assert(std::is_trivially_copyable_v<T> && alignof(T) <= kArrayAlignment);
+    pad();
     pod<std::uint64_t>(v.size());
     raw(v.data(), v.size() * sizeof(T));
   }
-  void str(const std::string& s) {
-    pod<std::uint64_t>(s.size());
-    raw(s.data(), s.size());
+  template <class T>
+  void vec(const std::vector<T>& v) {
+    vec(std::span<const T>(v));
   }
+  template <class T>
+  void vec(const MappedArray<T>& v) {
+    vec(v.span());
+  }
+  void str(const std::string& s) { vec(std::span<const char>(s.data(), s.size())); }
   void flag(bool b) { pod<std::uint8_t>(b ? 1 : 0); }
   std::size_t size() const { return counting_ ? counted_ : bytes_.size(); }
   std::string& bytes() { return bytes_; }
 
  private:
+  void pad() {
+    while (size() % kArrayAlignment != 0) pod<char>(0);
+  }
   void raw(const void* data, std::size_t size) {
     if (counting_)
       counted_ += size;
@@ -83,8 +102,10 @@ class Writer {
 
 class Reader {
  public:
-  Reader(std::string_view bytes, std::size_t offset, const std::string& source)
-      : bytes_(bytes), at_(offset), source_(source) {}
+  // borrow: array() may return views into `bytes`, which the caller keeps
+  // alive for as long as they are used.
+  Reader(std::string_view bytes, std::size_t offset, const std::string& source, bool borrow = false)
+      : bytes_(bytes), at_(offset), source_(source), borrow_(borrow) {}
 
   [[noreturn]] void fail(const std::string& why) const {
     throw_bad_input(kWhat, source_, 0, "byte " + std::to_string(at_) + ": " + why);
@@ -98,17 +119,20 @@ class Reader {
     at_ += sizeof(T);
     return value;
   }
-  // The count is checked against the bytes left before anything is
-  // allocated: a count of 10^12 in a small file is refused, not tried.
   template <class T>
   std::vector<T> vec() {
-    const auto count = pod<std::uint64_t>();
-    if (count > (bytes_.size() - at_) / sizeof(T))
-      fail("a count of " + std::to_string(count) + " runs past the end of the file");
-    std::vector<T> v(static_cast<std::size_t>(count));
-    if (count > 0) std::memcpy(v.data(), bytes_.data() + at_, v.size() * sizeof(T));
-    at_ += v.size() * sizeof(T);
-    return v;
+    return copied<T>(elements<T>());
+  }
+  // A vector read in place when borrowing and its elements are aligned in
+  // memory (they are 8-aligned in the file, and a mapping starts on a page),
+  // else copied.
+  template <class T>
+  MappedArray<T> array() {
+    const std::size_t count = elements<T>();
+    const char* first = bytes_.data() + at_;
+    if (!borrow_ || reinterpret_cast<std::uintptr_t>(first) % alignof(T) != 0) return MappedArray<T>(copied<T>(count));
+    at_ += count * sizeof(T);
+    return MappedArray<T>::borrowed(reinterpret_cast<const T*>(first), count);
   }
   std::string str() {
     const std::vector<char> chars = vec<char>();
@@ -127,9 +151,39 @@ class Reader {
   bool at_end() const { return at_ == bytes_.size(); }
 
  private:
+  // Skips the zero padding up to a vector and reads its count, checked
+  // against the bytes left before anything is allocated: a count of 10^12
+  // in a small file is refused, not tried.
+  template <class T>
+  std::size_t elements() {
+    static_assert(std::is_trivially_copyable_v<T> && alignof(T) <= kArrayAlignment);
+    while (at_ % kArrayAlignment != 0)
+      if (pod<char>() != 0) fail("padding before an array is not zero");
+    const auto count = pod<std::uint64_t>();
+    if (count > (bytes_.size() - at_) / sizeof(T))
+      fail("a count of " + std::to_string(count) + " runs past the end of the file");
+    return static_cast<std::size_t>(count);
+  }
+  // The `count` elements at the read position, copied.
+  template <class T>
+  std::vector<T> copied(std::size_t count) {
+    const char* first = bytes_.data() + at_;
+    at_ += count * sizeof(T);
+    // Aligned (as in a mapped file): copied straight in; a vector of `count`
+    // zeros first cost as much as the copy.
+    if (reinterpret_cast<std::uintptr_t>(first) % alignof(T) == 0) {
+      const T* elements = reinterpret_cast<const T*>(first);
+      return std::vector<T>(elements, elements + count);
+    }
+    std::vector<T> v(count);
+    if (count > 0) std::memcpy(v.data(), first, count * sizeof(T));
+    return v;
+  }
+
   std::string_view bytes_;
   std::size_t at_;
   const std::string& source_;
+  bool borrow_;
 };
 
 // ---- the geometry mesh ----
@@ -305,8 +359,8 @@ void write_tree(Writer& w, const ClosestPointTree& tree) {
 }
 
 ClosestPointTree read_tree(Reader& r, std::size_t pieces, EntityKey of) {
-  std::vector<ClosestPointTree::Node> nodes = r.vec<ClosestPointTree::Node>();
-  std::vector<Index> order = r.vec<Index>();
+  MappedArray<ClosestPointTree::Node> nodes = r.array<ClosestPointTree::Node>();
+  MappedArray<Index> order = r.array<Index>();
   ClosestPointTree tree;
   std::string why;
   if (!ClosestPointTree::from_parts(std::move(nodes), std::move(order), pieces, &tree, &why))
@@ -356,7 +410,7 @@ std::string DesignModel::compiled(const std::vector<std::string>& notes) const {
     write_map(w, m.edge_polyline, [&](const std::vector<Index>& p) { w.vec(p); });
     write_map(w, m.edge_arc, [&](const std::vector<double>& a) { w.vec(a); });
     write_map(w, m.edge_vertices, [&](const std::array<int, 2>& v) { w.pod(v); });
-    write_map(w, m.face_triangles, [&](const std::vector<std::array<Index, 3>>& t) { w.vec(t); });
+    write_map(w, m.face_triangles, [&](const MappedArray<std::array<Index, 3>>& t) { w.vec(t); });
     write_map(w, m.volume_face_sign, [&](const std::vector<int>& s) { w.vec(s); });
     w.pod(m.bbox.min);
     w.pod(m.bbox.max);
@@ -393,6 +447,11 @@ std::string DesignModel::compiled(const std::vector<std::string>& notes) const {
 
 DesignModel DesignModel::from_compiled(std::string_view bytes, const std::string& source,
                                        std::vector<std::string>* notes) {
+  return from_compiled(bytes, nullptr, source, notes);
+}
+
+DesignModel DesignModel::from_compiled(std::string_view bytes, std::shared_ptr<const void> backing,
+                                       const std::string& source, std::vector<std::string>* notes) {
   // ---- header ----
   Reader header(bytes, 0, source);
   if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
@@ -412,9 +471,10 @@ DesignModel DesignModel::from_compiled(std::string_view bytes, const std::string
   if (compiled_model_checksum(bytes.substr(kHeaderBytes)) != sum) header.fail("checksum mismatch: the file changed after it was written");
 
   // ---- contents, each checked against what it points into ----
-  Reader r(bytes, kHeaderBytes, source);
+  Reader r(bytes, kHeaderBytes, source, backing != nullptr);
   auto impl = std::make_unique<Impl>();
   Impl& m = *impl;
+  m.backing = std::move(backing);
   m.source = source;
   m.mesh = read_mesh_arrays(r);
   const std::size_t nodes = m.mesh.node_count();
@@ -452,8 +512,8 @@ DesignModel DesignModel::from_compiled(std::string_view bytes, const std::string
         r.fail("an edge ends at vertex " + std::to_string(v) + ", which is not a vertex of the model");
     return ends;
   });
-  m.face_triangles = read_map<std::vector<std::array<Index, 3>>>(r, m.ids[2], 2, [&] {
-    std::vector<std::array<Index, 3>> t = r.vec<std::array<Index, 3>>();
+  m.face_triangles = read_map<MappedArray<std::array<Index, 3>>>(r, m.ids[2], 2, [&] {
+    MappedArray<std::array<Index, 3>> t = r.array<std::array<Index, 3>>();
     for (const auto& tri : t)
       for (Index n : tri)
         if (n < 0 || static_cast<std::size_t>(n) >= nodes) r.fail("triangle node " + std::to_string(n) + " out of range");
@@ -488,7 +548,7 @@ DesignModel DesignModel::from_compiled(std::string_view bytes, const std::string
   for (auto& [face, slot] : m.cache->faces) {
     const std::size_t triangles = m.face_triangles.at(face).size();
     ClosestPointTree tree = read_tree(r, triangles, {2, face});
-    std::vector<std::array<Index, 3>> neighbours = r.vec<std::array<Index, 3>>();
+    MappedArray<std::array<Index, 3>> neighbours = r.array<std::array<Index, 3>>();
     if (neighbours.size() != triangles) r.fail("face " + std::to_string(face) + " has no neighbours for each triangle");
     for (const auto& across : neighbours)
       for (Index t : across)

@@ -141,8 +141,9 @@ bool is_compiled_model_path(std::string_view path) {
 
 DesignModel DesignModel::load(const std::string& path, std::vector<std::string>* notes) {
   if (is_compiled_model_path(path)) {
-    const FileView file(path);
-    return from_compiled(file.bytes(), path, notes);
+    auto file = std::make_shared<const FileView>(path);
+    const std::string_view bytes = file->bytes();
+    return from_compiled(bytes, std::move(file), path, notes);
   }
   return from_mesh(read_mesh(path), path, notes);
 }
@@ -242,6 +243,7 @@ DesignModel DesignModel::from_mesh(Mesh geometry, const std::string& source, std
   }
 
   // ---- faces ----
+  std::map<int, std::vector<std::array<Index, 3>>> face_triangles;
   for (ElementType t : {ElementType::Triangle, ElementType::Quadrilateral}) {
     const ElementBlock& blk = mesh.block(t);
     // Elements come in runs of one ref (an MSH entity block): look the face
@@ -252,12 +254,13 @@ DesignModel DesignModel::from_mesh(Mesh geometry, const std::string& source, std
       const Index* n = blk.element(e);
       if (!tris || blk.refs[e] != run_ref) {
         run_ref = blk.refs[e];
-        tris = &m.face_triangles[run_ref];
+        tris = &face_triangles[run_ref];
       }
       tris->push_back({n[0], n[1], n[2]});
       if (t == ElementType::Quadrilateral) tris->push_back({n[0], n[2], n[3]});
     }
   }
+  for (auto& [id, tris] : face_triangles) m.face_triangles.emplace_hint(m.face_triangles.end(), id, std::move(tris));
   // A triangle side can only be an edge element when both its nodes are on
   // edge elements: that test spares the segment lookup for interior sides.
   std::vector<char> node_on_edge(mesh.node_count(), 0);
@@ -530,7 +533,7 @@ const std::vector<Index>& DesignModel::edge_polyline(int edge) const {
   return impl_->edge_polyline.at(edge);
 }
 
-const std::vector<std::array<Index, 3>>& DesignModel::face_triangles(int face) const {
+std::span<const std::array<Index, 3>> DesignModel::face_triangles(int face) const {
   impl_->require({2, face});
   return impl_->face_triangles.at(face);
 }

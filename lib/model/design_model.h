@@ -17,6 +17,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -95,6 +96,12 @@ class DesignModel {
   // checked, so no file can send one outside its arrays.
   static DesignModel from_compiled(std::string_view bytes, const std::string& source,
                                    std::vector<std::string>* notes = nullptr);
+  // The same, reading the largest arrays (trees, triangles, walk adjacency)
+  // in place from `bytes` rather than copying them, when `backing` (which
+  // keeps `bytes` alive; the model holds it) is given. load() does this with
+  // the mapped file: copying into fresh pages was most of a load.
+  static DesignModel from_compiled(std::string_view bytes, std::shared_ptr<const void> backing,
+                                   const std::string& source, std::vector<std::string>* notes = nullptr);
 
   DesignModel(DesignModel&&) noexcept;
   DesignModel& operator=(DesignModel&&) noexcept;
@@ -127,7 +134,8 @@ class DesignModel {
   // vertex; a closed edge starts at its corner and repeats it at the end.
   const std::vector<Index>& edge_polyline(int edge) const;
   // #T triangles of a face, node indices into mesh() (quads split in two).
-  const std::vector<std::array<Index, 3>>& face_triangles(int face) const;
+  // A view into the model, valid while it lives.
+  std::span<const std::array<Index, 3>> face_triangles(int face) const;
 
   // ---- projection (closest point; a tree per entity, built once) ----
   // Throws BadInput for an unknown entity; a vertex projects to its point.

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 
+#include "core/mapped_array.h"
 #include "model/design_model.h"
 
 namespace pam {
@@ -17,6 +18,9 @@ struct ProjectionCacheDeleter {
 };
 
 struct DesignModel::Impl {
+  // What the arrays read in place from a compiled model borrow (its mapped
+  // file), or null. Declared first, so released last.
+  std::shared_ptr<const void> backing;
   std::string source;
   Mesh mesh;
   int top_dim = 0;
@@ -28,7 +32,7 @@ struct DesignModel::Impl {
   std::map<int, std::vector<Index>> edge_polyline;           // edge id -> ordered nodes
   std::map<int, std::vector<double>> edge_arc;               // cumulative length per polyline node
   std::map<int, std::array<int, 2>> edge_vertices;           // {start, end}
-  std::map<int, std::vector<std::array<Index, 3>>> face_triangles;
+  std::map<int, MappedArray<std::array<Index, 3>>> face_triangles;
   // Per volume, per bounding face (in boundary order): +1 when the face's
   // triangles point out of the volume, -1 when they point in.
   std::map<int, std::vector<int>> volume_face_sign;

@@ -114,7 +114,7 @@ Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b, int* end) {
   return a + u * ab;
 }
 
-std::vector<std::array<Index, 3>> triangle_neighbours(const std::vector<std::array<Index, 3>>& triangles) {
+std::vector<std::array<Index, 3>> triangle_neighbours(std::span<const std::array<Index, 3>> triangles) {
   std::vector<std::array<Index, 3>> nbrs(triangles.size(), {kNoIndex, kNoIndex, kNoIndex});
   if (triangles.empty()) return nbrs;
   // Each side filed under its smaller node, by a counting sort over the
@@ -163,8 +163,8 @@ std::vector<std::array<Index, 3>> triangle_neighbours(const std::vector<std::arr
   return nbrs;
 }
 
-WalkResult walk_to_closest_on_triangles(const Mesh& mesh, const std::vector<std::array<Index, 3>>& triangles,
-                                        const std::vector<std::array<Index, 3>>& neighbours, Index start,
+WalkResult walk_to_closest_on_triangles(const Mesh& mesh, std::span<const std::array<Index, 3>> triangles,
+                                        std::span<const std::array<Index, 3>> neighbours, Index start,
                                         const Vec3& p, int max_steps) {
   WalkResult r;
   if (start == kNoIndex || static_cast<std::size_t>(start) >= triangles.size()) return r;

@@ -13,6 +13,7 @@
 // accept a local answer use the tree (DesignModel::project without `near`).
 
 #include <array>
+#include <span>
 #include <vector>
 
 #include "mesh/mesh.h"
@@ -33,7 +34,7 @@ Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b, int* end);
 
 // For each triangle, the triangle across the edge opposite each corner
 // (kNoIndex on the border, or where an edge is shared by more than two).
-std::vector<std::array<Index, 3>> triangle_neighbours(const std::vector<std::array<Index, 3>>& triangles);
+std::vector<std::array<Index, 3>> triangle_neighbours(std::span<const std::array<Index, 3>> triangles);
 
 struct WalkResult {
   bool found = false;  // false: the walk gave up (it reached the border or ran out of steps)
@@ -45,8 +46,8 @@ struct WalkResult {
 // to a local minimum of the distance to p, at most max_steps triangles.
 // When the walk reaches the border, it gives up: the closest point may be
 // on another part of the border, which only a global search can tell.
-WalkResult walk_to_closest_on_triangles(const Mesh& mesh, const std::vector<std::array<Index, 3>>& triangles,
-                                        const std::vector<std::array<Index, 3>>& neighbours, Index start,
+WalkResult walk_to_closest_on_triangles(const Mesh& mesh, std::span<const std::array<Index, 3>> triangles,
+                                        std::span<const std::array<Index, 3>> neighbours, Index start,
                                         const Vec3& p, int max_steps = 8);
 
 // The same along a polyline (node indices into `mesh`, segment i joining

@@ -22,7 +22,7 @@ struct EdgeTree {
 struct FaceTree {
   std::once_flag built, walkable;
   ClosestPointTree tree;  // over the face's triangles
-  std::vector<std::array<Index, 3>> neighbours;  // for walks; built on the first one
+  MappedArray<std::array<Index, 3>> neighbours;  // for walks; built on the first one
 };
 
 // Projection is a const operation that may run on several threads at once

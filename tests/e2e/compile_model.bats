@@ -225,13 +225,18 @@ PY
 }
 
 # broken KIND FILE: a copy of the compiled old model, broken as KIND says.
+# The format version a compiled model's header gives (u32 at byte 8).
+format_version() {
+  od -An -tu4 -j8 -N4 "$1" | tr -d ' '
+}
+
 broken() {
   case "$1" in
     cut) head -c $(($(stat -c %s "$OLD") - 100)) "$OLD" > "$2" ;;
     header) head -c 20 "$OLD" > "$2" ;;
     appended) { cat "$OLD"; printf 'x'; } > "$2" ;;
     flipped) cp "$OLD" "$2" && flip "$2" 5000 ;;
-    version) cp "$OLD" "$2" && printf '\002' | dd of="$2" bs=1 seek=8 conv=notrunc status=none ;;
+    version) cp "$OLD" "$2" && printf '\377' | dd of="$2" bs=1 seek=8 conv=notrunc status=none ;;
     text) printf 'hello, I am not a model\n' > "$2" ;;
     empty) : > "$2" ;;
     msh) cp "$EX/model-old.msh" "$2" ;;
@@ -249,7 +254,7 @@ broken() {
     case "$kind" in
       cut|header|appended) [[ "$stderr" == *"cut short or appended to"* || "$stderr" == *"ends early"* ]] ;;
       flipped) [[ "$stderr" == *"checksum mismatch"* ]] ;;
-      version) [[ "$stderr" == *"format version 2, this build reads version 1; compile it again"* ]] ;;
+      version) [[ "$stderr" == *"format version 255, this build reads version $(format_version "$OLD"); compile it again"* ]] ;;
       text|empty|msh) [[ "$stderr" == *"not a compiled pam model"* ]] ;;
     esac || { echo "$kind: $stderr"; false; }
   done
@@ -267,10 +272,10 @@ broken() {
   cmp "$model" "$OUT/same.pamodel"
   # The node coordinates' count (after the header and the mesh dimension) set to 10^12.
   cp "$model" "$OUT/count.pamodel"
-  "$PY" -c 'import struct,sys; f=open(sys.argv[1],"r+b"); f.seek(36); f.write(struct.pack("<Q", 10**12))' "$OUT/count.pamodel"
+  "$PY" -c 'import struct,sys; f=open(sys.argv[1],"r+b"); f.seek(40); f.write(struct.pack("<Q", 10**12))' "$OUT/count.pamodel"
   rechecksum "$OUT/count.pamodel"
   run -3 --separate-stderr "$PAM_BIN/refine" -i "$data/cylinder-mesh.msh" --model "$OUT/count.pamodel" --size 0.3 -o "$OUT/f.mesh"
-  [[ "$stderr" == "refine: error: cannot read compiled model '$OUT/count.pamodel': byte 44: a count of 1000000000000 runs past the end of the file" ]] || { echo "$stderr"; false; }
+  [[ "$stderr" == "refine: error: cannot read compiled model '$OUT/count.pamodel': byte 48: a count of 1000000000000 runs past the end of the file" ]] || { echo "$stderr"; false; }
   one_line
   [ ! -e "$OUT/f.mesh" ]
   # Bytes appended behind a good header: left over after the model.
@@ -294,7 +299,7 @@ broken() {
   broken version "$OUT/v2.pamodel"
   run -3 --separate-stderr "$PAM_BIN/refine" -i "$BATS_TEST_DIRNAME/../data/refine/cylinder-mesh.msh" --model "$OUT/v2.pamodel" \
     --size 0.3 -o "$OUT/f.mesh" --json "$OUT/f.json"
-  [[ "$stderr" == "refine: error: cannot read compiled model '$OUT/v2.pamodel': byte 16: format version 2"* ]] || { echo "$stderr"; false; }
+  [[ "$stderr" == "refine: error: cannot read compiled model '$OUT/v2.pamodel': byte 16: format version 255"* ]] || { echo "$stderr"; false; }
   one_line
   [ ! -e "$OUT/f.mesh" ] && [ ! -e "$OUT/f.json" ]
 }

@@ -22,6 +22,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <random>
 #include <string>
 #include <typeinfo>
@@ -57,9 +58,11 @@ std::string data_path(const std::string& name) { return std::string(PAM_TEST_DAT
 
 // ------------------------------------------------------------ comparison
 
-template <class T>
-bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+// Any two contiguous arrays (vectors, spans, MappedArrays) of one type.
+template <class A, class B>
+bool same_bytes(const A& a, const B& b) {
+  static_assert(sizeof(*a.data()) == sizeof(*b.data()));
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(*a.data())) == 0);
 }
 
 bool same_double(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
@@ -283,8 +286,15 @@ class Walk {
     at += sizeof(T);
     return v;
   }
+  // Where the next vector's count is: past the zero padding that starts
+  // every vector on a multiple of 8 bytes.
+  std::size_t vec_at() {
+    while (at % 8 != 0) ++at;
+    return at;
+  }
   // Skips a vector of `element`-byte items; returns its count.
   std::uint64_t vec(std::size_t element) {
+    vec_at();
     const auto n = pod<std::uint64_t>();
     if (n > (b_.size() - at) / element) throw std::runtime_error("walk: bad count at " + std::to_string(at - 8));
     at += n * element;
@@ -299,12 +309,12 @@ Layout walk(const std::string& b) {
   Layout l;
   Walk w(b);
   w.pod<std::int32_t>();  // dimension
-  l.coords = w.at;
+  l.coords = w.vec_at();
   w.vec(8);
-  l.node_refs = w.at;
+  l.node_refs = w.vec_at();
   w.vec(4);
   for (int t = 0; t < kElementTypeCount; ++t) {
-    l.block_nodes[t] = w.at;
+    l.block_nodes[t] = w.vec_at();
     w.vec(4);  // nodes
     w.vec(4);  // refs
   }
@@ -336,7 +346,7 @@ Layout walk(const std::string& b) {
   l.top_dim = w.at;
   w.pod<std::int32_t>();
   for (int d = 0; d < 4; ++d) {
-    l.ids[d] = w.at;
+    l.ids[d] = w.vec_at();
     w.vec(4);
   }
   for (int k = 0; k < 2; ++k) {  // boundary, cobounding
@@ -351,7 +361,7 @@ Layout walk(const std::string& b) {
   for (auto n = w.pod<std::uint64_t>(); n > 0; --n) w.at += 8;
   for (auto n = w.pod<std::uint64_t>(); n > 0; --n) {
     const int edge = w.pod<std::int32_t>();
-    l.polylines.push_back({edge, w.at});
+    l.polylines.push_back({edge, w.vec_at()});
     w.vec(4);
   }
   for (auto n = w.pod<std::uint64_t>(); n > 0; --n) {  // arc lengths
@@ -365,7 +375,7 @@ Layout walk(const std::string& b) {
   }
   for (auto n = w.pod<std::uint64_t>(); n > 0; --n) {
     const int face = w.pod<std::int32_t>();
-    l.triangles.push_back({face, w.at});
+    l.triangles.push_back({face, w.vec_at()});
     w.vec(12);
   }
   for (auto n = w.pod<std::uint64_t>(); n > 0; --n) {  // volume face signs
@@ -375,18 +385,18 @@ Layout walk(const std::string& b) {
   l.bbox = w.at;
   w.at += 6 * 8;
   for (const auto& [edge, at] : l.polylines) {
-    Layout::Tree t{edge, w.at, 0, 0};
+    Layout::Tree t{edge, w.vec_at(), 0, 0};
     w.vec(sizeof(ClosestPointTree::Node));
-    t.order = w.at;
+    t.order = w.vec_at();
     w.vec(4);
     l.edge_trees.push_back(t);
   }
   for (const auto& [face, at] : l.triangles) {
-    Layout::Tree t{face, w.at, 0, 0};
+    Layout::Tree t{face, w.vec_at(), 0, 0};
     w.vec(sizeof(ClosestPointTree::Node));
-    t.order = w.at;
+    t.order = w.vec_at();
     w.vec(4);
-    t.neighbours = w.at;
+    t.neighbours = w.vec_at();
     w.vec(12);
     l.face_trees.push_back(t);
   }
@@ -589,6 +599,58 @@ TEST(CompiledModel, LoadOfAWrittenFileEqualsFromCompiled) {
   std::filesystem::remove(broken);
 }
 
+// ---- read in place (the largest arrays borrowed from the bytes) ----
+
+TEST(CompiledModel, ReadInPlaceAnswersLikeACopyAndHoldsItsBytes) {
+  std::vector<std::string> notes;
+  const DesignModel a = DesignModel::load(data_path("cylinder.msh"), &notes);
+  const std::string bytes = a.compiled(notes);
+  auto held = std::make_shared<const std::string>(bytes);
+  const DesignModel copied = DesignModel::from_compiled(*held, "copied.pamodel");
+  const DesignModel borrowed = DesignModel::from_compiled(*held, held, "borrowed.pamodel");
+  held.reset();  // the model keeps the bytes it reads in place alive (ASan would see a use after free)
+  expect_same_model(copied, borrowed, 60);
+  expect_same_model(a, borrowed, 60);
+  EXPECT_EQ(borrowed.compiled(notes), bytes);
+}
+
+TEST(CompiledModel, ReadInPlaceFromAnAddressNotAlignedForTheArraysCopiesThem) {
+  const DesignModel a = split_box(nullptr, 3);
+  const std::string bytes = a.compiled();
+  auto held = std::make_shared<std::string>(" " + bytes);
+  const std::string_view odd = std::string_view(*held).substr(1);
+  ASSERT_NE(reinterpret_cast<std::uintptr_t>(odd.data()) % 8, 0u);
+  const DesignModel b = DesignModel::from_compiled(odd, held, "odd.pamodel");
+  expect_same_model(a, b, 40);
+  EXPECT_EQ(b.compiled(), bytes);
+}
+
+TEST(CompiledModel, ALoadedModelOutlivesItsFileAndMovesWithItsMapping) {
+  const DesignModel a = DesignModel::load(data_path("cylinder.msh"));
+  const std::string bytes = a.compiled();
+  const std::string path = testing::TempDir() + "/compiled_model_test_removed.pamodel";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  }
+  DesignModel loaded = DesignModel::load(path);
+  std::filesystem::remove(path);  // the mapping stays until the model goes
+  const DesignModel moved = std::move(loaded);
+  expect_same_model(a, moved, 60);
+}
+
+TEST(CompiledModel, RefusesPaddingThatIsNotZero) {
+  const std::string good = split_box(nullptr, 2).compiled();
+  // The dimension (4 bytes at kHeader) is followed by 4 bytes of padding up
+  // to the coordinates' count, at kHeader + 8.
+  ASSERT_EQ(walk(good).coords, kHeader + 8);
+  for (std::size_t at : {kHeader + 4, kHeader + 7}) {
+    std::string bytes = good;
+    bytes[at] = 1;
+    expect_refused(reheadered(bytes), "padding before an array is not zero");
+  }
+}
+
 TEST(CompiledModel, LoadOfAMissingFileIsAnError) {
   EXPECT_THROW(DesignModel::load(testing::TempDir() + "/no_such_compiled_model.pamodel"), Error);
 }
@@ -599,7 +661,7 @@ TEST(CompiledModel, ChecksumAndHeaderAreReproduced) {
   const std::string bytes = split_box(nullptr, 3).compiled({"a note"});
   ASSERT_GT(bytes.size(), kHeader);
   EXPECT_EQ(bytes.substr(0, 8), "PAMMODEL");
-  EXPECT_EQ(get<std::uint32_t>(bytes, 8), 1u);
+  EXPECT_EQ(get<std::uint32_t>(bytes, 8), 2u);  // 2: vectors start 8-aligned
   EXPECT_EQ(get<std::uint32_t>(bytes, 12), 0x01020304u);
   EXPECT_EQ(get<std::uint64_t>(bytes, 16), bytes.size() - kHeader);
   EXPECT_EQ(get<std::uint64_t>(bytes, 24), compiled_model_checksum(std::string_view(bytes).substr(kHeader)));
@@ -664,11 +726,12 @@ TEST(CompiledModel, RefusesWrongMagic) {
 
 TEST(CompiledModel, RefusesAnotherFormatVersion) {
   const std::string good = split_box(nullptr, 2).compiled();
-  for (std::uint32_t v : {0u, 2u, 0x01000000u, 0xffffffffu}) {
+  const auto current = get<std::uint32_t>(good, 8);
+  for (std::uint32_t v : {0u, current - 1, current + 1, 0x01000000u, 0xffffffffu}) {
     std::string bytes = good;
     put<std::uint32_t>(bytes, 8, v);
     SCOPED_TRACE("version " + std::to_string(v));
-    expect_refused(bytes, "format version " + std::to_string(v) + ", this build reads version 1");
+    expect_refused(bytes, "format version " + std::to_string(v) + ", this build reads version " + std::to_string(current));
     expect_refused(reheadered(bytes), "compile it again");  // the checksum does not cover the header
   }
 }
@@ -932,7 +995,10 @@ TEST(CompiledModel, RandomlyChangedContentsAreRefusedOrHarmless) {
       bytes[at] = static_cast<char>(std::uniform_int_distribution<int>(0, 255)(rng));
     }
     try {
-      const DesignModel r = DesignModel::from_compiled(reheadered(bytes), "fuzz.pamodel");
+      // Every other one read in place, as load() reads a mapped file.
+      auto held = std::make_shared<const std::string>(reheadered(bytes));
+      const DesignModel r = k % 2 ? DesignModel::from_compiled(*held, held, "fuzz.pamodel")
+                                  : DesignModel::from_compiled(*held, "fuzz.pamodel");
       ++read;
       for (int dim = 1; dim <= 2; ++dim)
         for (int id : r.ids(dim)) {
@@ -1017,7 +1083,7 @@ void expect_parts_refused(Parts p, const std::string& reason) {
   }
   EXPECT_NE(why.find(reason), std::string::npos) << "expected '" << reason << "' in: " << why;
   EXPECT_EQ(tree.node_count(), witness.nodes.size()) << "a refused from_parts changed the tree";
-  EXPECT_EQ(tree.order(), witness.order);
+  EXPECT_TRUE(same_bytes(tree.order(), witness.order));
 }
 
 TEST(FromParts, AcceptsTheTreesItsOwnConstructorBuildsAndAnswersTheSame) {
@@ -1038,7 +1104,7 @@ TEST(FromParts, AcceptsTheTreesItsOwnConstructorBuildsAndAnswersTheSame) {
     ASSERT_TRUE(ClosestPointTree::from_parts(built.nodes(), built.order(), boxes.size(), &again, &why))
         << "n " << n << ": " << why;
     EXPECT_EQ(again.node_count(), built.node_count());
-    EXPECT_EQ(again.order(), built.order());
+    EXPECT_TRUE(same_bytes(again.order(), built.order()));
     ASSERT_EQ(again.nodes().size(), built.nodes().size());
     EXPECT_EQ(std::memcmp(again.nodes().data(), built.nodes().data(), built.nodes().size() * sizeof(Node)), 0);
     std::uniform_real_distribution<double> query(-0.5, 1.5);
