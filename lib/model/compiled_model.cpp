@@ -23,11 +23,13 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <span>
 #include <type_traits>
 
 #include "core/error.h"
+#include "core/file_bytes.h"
 #include "core/mapped_array.h"
 #include "model/compiled_model.h"
 #include "model/design_model_impl.h"
@@ -50,14 +52,14 @@ static_assert(std::endian::native == std::endian::little, "the compiled model is
 static_assert(sizeof(ClosestPointTree::Node) == 56 && std::is_trivially_copyable_v<ClosestPointTree::Node>,
               "tree nodes are written as they are held, without padding");
 
-// Serialises into one buffer of the final size: a first pass over the
-// model only counts (counting == true), the second copies. Growing a string
-// by doubling instead cost the copy and the fresh pages of every step, more
-// than half of compiling booster's model.
+// Hands the serialised bytes, in order, to a sink: twice per file, once to
+// sum and count them for the header, once to write them (DesignModel::
+// compiled, write_compiled). Positions are absolute in the file, which
+// starts with the header, so padding is the same in both passes.
 class Writer {
  public:
-  explicit Writer(bool counting) : counting_(counting) {}
-  void reserve(std::size_t bytes) { bytes_.reserve(bytes); }
+  using Sink = std::function<void(std::string_view)>;
+  Writer(std::size_t start, Sink sink) : size_(start), sink_(std::move(sink)) {}
   template <class T>
   void pod(const T& value) {
     static_assert(std::is_trivially_copyable_v<T>);
@@ -82,22 +84,19 @@ class Writer {
   }
   void str(const std::string& s) { vec(std::span<const char>(s.data(), s.size())); }
   void flag(bool b) { pod<std::uint8_t>(b ? 1 : 0); }
-  std::size_t size() const { return counting_ ? counted_ : bytes_.size(); }
-  std::string& bytes() { return bytes_; }
+  std::size_t size() const { return size_; }
 
  private:
   void pad() {
-    while (size() % kArrayAlignment != 0) pod<char>(0);
+    static constexpr char kZeros[kArrayAlignment] = {};
+    if (size_ % kArrayAlignment != 0) raw(kZeros, kArrayAlignment - size_ % kArrayAlignment);
   }
   void raw(const void* data, std::size_t size) {
-    if (counting_)
-      counted_ += size;
-    else
-      bytes_.append(static_cast<const char*>(data), size);
+    size_ += size;
+    if (size > 0) sink_(std::string_view(static_cast<const char*>(data), size));
   }
-  bool counting_;
-  std::size_t counted_ = 0;
-  std::string bytes_;
+  std::size_t size_;
+  Sink sink_;
 };
 
 class Reader {
@@ -374,33 +373,60 @@ std::size_t segment_count(const std::vector<Index>& polyline) {
 
 }  // namespace
 
-std::uint64_t compiled_model_checksum(std::string_view bytes) {
-  constexpr std::uint64_t kMul = 0xff51afd7ed558ccdULL;
-  std::uint64_t lane[4] = {0x9e3779b97f4a7c15ULL, 0xc2b2ae3d27d4eb4fULL, 0x165667b19e3779f9ULL,
-                           0x27d4eb2f165667c5ULL};
+namespace {
+constexpr std::uint64_t kChecksumMul = 0xff51afd7ed558ccdULL;
+}  // namespace
+
+void CompiledModelChecksum::block(const char* at) {
+  for (int k = 0; k < 4; ++k) {
+    std::uint64_t w;
+    std::memcpy(&w, at + 8 * k, 8);
+    lane_[k] = (lane_[k] ^ w) * kChecksumMul;
+    lane_[k] ^= lane_[k] >> 29;
+  }
+}
+
+void CompiledModelChecksum::add(std::string_view bytes) {
+  total_ += bytes.size();
   std::size_t i = 0;
-  for (; i + 32 <= bytes.size(); i += 32)
-    for (int k = 0; k < 4; ++k) {
-      std::uint64_t w;
-      std::memcpy(&w, bytes.data() + i + 8 * k, 8);
-      lane[k] = (lane[k] ^ w) * kMul;
-      lane[k] ^= lane[k] >> 29;
-    }
-  std::uint64_t h = bytes.size();
-  for (; i < bytes.size(); ++i) h = (h ^ static_cast<unsigned char>(bytes[i])) * kMul;
-  for (std::uint64_t l : lane) {
-    h = (h ^ l) * kMul;
+  if (pending_size_ > 0) {
+    const std::size_t take = std::min(bytes.size(), sizeof pending_ - pending_size_);
+    std::memcpy(pending_ + pending_size_, bytes.data(), take);
+    pending_size_ += take;
+    i = take;
+    if (pending_size_ < sizeof pending_) return;
+    block(pending_);
+    pending_size_ = 0;
+  }
+  for (; i + 32 <= bytes.size(); i += 32) block(bytes.data() + i);
+  std::memcpy(pending_, bytes.data() + i, bytes.size() - i);
+  pending_size_ = bytes.size() - i;
+}
+
+std::uint64_t CompiledModelChecksum::finish() const {
+  // The bytes after the last whole block, then the lanes.
+  std::uint64_t h = total_;
+  for (std::size_t i = 0; i < pending_size_; ++i) h = (h ^ static_cast<unsigned char>(pending_[i])) * kChecksumMul;
+  for (std::uint64_t l : lane_) {
+    h = (h ^ l) * kChecksumMul;
     h ^= h >> 32;
   }
   return h;
 }
 
-std::string DesignModel::compiled(const std::vector<std::string>& notes) const {
-  // The trees and adjacency not built yet are built by the first (counting)
-  // pass, through built_edge_tree / built_face_tree.
+std::uint64_t compiled_model_checksum(std::string_view bytes) {
+  CompiledModelChecksum sum;
+  sum.add(bytes);
+  return sum.finish();
+}
+
+std::uint64_t DesignModel::write_compiled_to(const std::function<void(std::uint64_t)>& reserve,
+                                             const std::function<void(std::string_view)>& out,
+                                             const std::vector<std::string>& notes) const {
+  // The trees and adjacency not built yet are built by the first pass,
+  // through built_edge_tree / built_face_tree.
   const Impl& m = *impl_;
-  const auto write = [&](Writer& w) {
-    for (std::size_t i = 0; i < kHeaderBytes; ++i) w.pod<char>(0);  // filled in below
+  const auto payload = [&](Writer& w) {
     write_mesh_arrays(w, m.mesh);
     w.pod<std::int32_t>(m.top_dim);
     for (const std::vector<int>& ids : m.ids) w.vec(ids);
@@ -423,26 +449,41 @@ std::string DesignModel::compiled(const std::vector<std::string>& notes) const {
     w.pod<std::uint64_t>(notes.size());
     for (const std::string& note : notes) w.str(note);
   };
-  Writer count(true);
-  write(count);
-  Writer w(false);
-  w.reserve(count.size());
-  write(w);
-  std::string& file = w.bytes();
-
-  const std::string_view payload = std::string_view(file).substr(kHeaderBytes);
-  const std::uint64_t payload_bytes = payload.size(), sum = compiled_model_checksum(payload);
+  CompiledModelChecksum sum;
+  Writer measure(kHeaderBytes, [&](std::string_view bytes) { sum.add(bytes); });
+  payload(measure);
+  const std::uint64_t payload_bytes = measure.size() - kHeaderBytes, checksum = sum.finish();
+  char header[kHeaderBytes];
   std::size_t at = 0;
   const auto put = [&](const void* value, std::size_t size) {
-    std::memcpy(file.data() + at, value, size);
+    std::memcpy(header + at, value, size);
     at += size;
   };
   put(kMagic, sizeof kMagic);
   put(&kFormatVersion, sizeof kFormatVersion);
   put(&kByteOrderMark, sizeof kByteOrderMark);
   put(&payload_bytes, sizeof payload_bytes);
-  put(&sum, sizeof sum);
-  return std::move(file);
+  put(&checksum, sizeof checksum);
+  reserve(kHeaderBytes + payload_bytes);
+  out(std::string_view(header, kHeaderBytes));
+  Writer write(kHeaderBytes, out);
+  payload(write);
+  return kHeaderBytes + payload_bytes;
+}
+
+std::string DesignModel::compiled(const std::vector<std::string>& notes) const {
+  std::string file;
+  write_compiled_to([&](std::uint64_t bytes) { file.reserve(bytes); },
+                    [&](std::string_view bytes) { file.append(bytes); }, notes);
+  return file;
+}
+
+std::uint64_t DesignModel::write_compiled(const std::string& path, const std::vector<std::string>& notes) const {
+  AtomicFile file(path);
+  const std::uint64_t bytes =
+      write_compiled_to([](std::uint64_t) {}, [&](std::string_view b) { file.write(b); }, notes);
+  file.commit();
+  return bytes;
 }
 
 DesignModel DesignModel::from_compiled(std::string_view bytes, const std::string& source,

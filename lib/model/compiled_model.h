@@ -16,4 +16,19 @@ inline constexpr std::size_t kCompiledModelHeaderBytes = 32;
 // milliseconds for a 100 MB model, and any changed or lost byte changes it.
 std::uint64_t compiled_model_checksum(std::string_view payload);
 
+// The same checksum over a payload given in pieces, as it is written.
+class CompiledModelChecksum {
+ public:
+  void add(std::string_view bytes);
+  std::uint64_t finish() const;
+
+ private:
+  void block(const char* at);
+  std::uint64_t lane_[4] = {0x9e3779b97f4a7c15ULL, 0xc2b2ae3d27d4eb4fULL, 0x165667b19e3779f9ULL,
+                            0x27d4eb2f165667c5ULL};
+  char pending_[32] = {};
+  std::size_t pending_size_ = 0;
+  std::uint64_t total_ = 0;
+};
+
 }  // namespace pam

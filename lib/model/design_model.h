@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -88,6 +89,10 @@ class DesignModel {
   // every tree and adjacency (built here where they are not yet), and the
   // notes from_mesh gave, which loading gives again. Deterministic.
   std::string compiled(const std::vector<std::string>& notes = {}) const;
+  // The same bytes written to `path` (atomically, as every pam output) as
+  // they are made, without holding the file in memory (94 MB for booster's
+  // model at 1M tets). Returns the file's size. Throws Io.
+  std::uint64_t write_compiled(const std::string& path, const std::vector<std::string>& notes = {}) const;
   // The model a compiled file holds; `source` names the file. Throws
   // BadInput (with the byte offset) for a file that is not one, was cut
   // short, was changed after it was written (a checksum), is of another
@@ -196,6 +201,11 @@ class DesignModel {
 
  private:
   explicit DesignModel(std::unique_ptr<Impl> impl);
+  // compiled() and write_compiled(): reserve(the file's size), then the
+  // file's bytes in order to `out`.
+  std::uint64_t write_compiled_to(const std::function<void(std::uint64_t)>& reserve,
+                                  const std::function<void(std::string_view)>& out,
+                                  const std::vector<std::string>& notes) const;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
     for (const std::string& n : notes) log.verbose(o.input() + ": " + n);
     log.progress("building the trees");
     model.prepare_projections(threads);
-    const std::string bytes = model.compiled(notes);
+    log.progress("writing " + o.output);
+    const std::uint64_t bytes = model.write_compiled(o.output, notes);
 
     std::string json_text;
     if (!o.json.empty()) {
@@ -72,13 +73,12 @@ int main(int argc, char** argv) {
       j["nodes"] = model.mesh().node_count();
       j["segments"] = segments;
       j["triangles"] = triangles;
-      j["bytes"] = bytes.size();
+      j["bytes"] = bytes;
       j["notes"] = notes;
       json_text = j.dump(2) + "\n";
     }
-    pam::write_file_atomically(o.output, bytes);
     if (!o.json.empty()) pam::write_file_atomically(o.json, json_text);
-    log.info(o.input() + " -> " + o.output + " (" + std::to_string(bytes.size() >> 20) + " MiB)");
+    log.info(o.input() + " -> " + o.output + " (" + std::to_string(bytes >> 20) + " MiB)");
     return pam::cli::kDone;
   });
 }

@@ -13,6 +13,7 @@
 #include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -21,6 +22,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <random>
@@ -648,6 +650,39 @@ TEST(CompiledModel, RefusesPaddingThatIsNotZero) {
     std::string bytes = good;
     bytes[at] = 1;
     expect_refused(reheadered(bytes), "padding before an array is not zero");
+  }
+}
+
+TEST(CompiledModel, WriteCompiledWritesTheBytesCompiledGives) {
+  std::vector<std::string> notes{"a note"};
+  const DesignModel a = DesignModel::load(data_path("cylinder.msh"));
+  const std::string path = testing::TempDir() + "/compiled_model_test_written.pamodel";
+  const std::uint64_t size = a.write_compiled(path, notes);
+  std::ifstream in(path, std::ios::binary);
+  const std::string written((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(size, written.size());
+  EXPECT_TRUE(written == a.compiled(notes));
+  std::filesystem::remove(path);
+  // A folder that does not exist: Io, and nothing written.
+  EXPECT_THROW(a.write_compiled(testing::TempDir() + "/no/such/folder/m.pamodel"), Error);
+}
+
+TEST(CompiledModelChecksum, PiecesOfAnySizeSumAsTheWhole) {
+  std::mt19937 rng(3);
+  std::string bytes(1000, '\0');
+  for (char& c : bytes) c = static_cast<char>(std::uniform_int_distribution<int>(0, 255)(rng));
+  for (std::size_t size : {0, 1, 31, 32, 33, 64, 95, 1000}) {
+    const std::string_view whole = std::string_view(bytes).substr(0, size);
+    for (int trial = 0; trial < 20; ++trial) {
+      CompiledModelChecksum sum;
+      std::size_t at = 0;
+      while (at < size) {
+        const std::size_t piece = std::min<std::size_t>(size - at, std::uniform_int_distribution<int>(0, 40)(rng));
+        sum.add(whole.substr(at, piece));
+        at += piece;
+      }
+      EXPECT_EQ(sum.finish(), compiled_model_checksum(whole)) << "size " << size;
+    }
   }
 }
 
