@@ -92,15 +92,16 @@ int main(int argc, char** argv) {
     pam::format_for_path(o.output, o.format);  // fail before any work
     if (!lineage_path.empty() && ends_with(lineage_path, ".vtk")) pam::format_for_path(lineage_path);
 
-    // The two design models load on a second thread (old, then new) while
-    // the old mesh is read: none needs another. An error in the mesh is
-    // still the one reported first (the models' wait in their future).
+    // The two design models load on threads of their own while the old
+    // mesh is read: none needs another. An error in the mesh is still the
+    // one reported first, then the old model's (the models wait in their
+    // futures).
     log.progress("reading the mesh and the models");
-    std::vector<std::string> notes;
-    std::future<std::pair<pam::DesignModel, pam::DesignModel>> loading = std::async(std::launch::async, [&] {
-      pam::DesignModel old_one = pam::DesignModel::load(from, &notes);
-      return std::pair<pam::DesignModel, pam::DesignModel>(std::move(old_one), pam::DesignModel::load(to, &notes));
-    });
+    std::vector<std::string> notes, notes_new;
+    std::future<pam::DesignModel> loading_old =
+        std::async(std::launch::async, [&] { return pam::DesignModel::load(from, &notes); });
+    std::future<pam::DesignModel> loading_new =
+        std::async(std::launch::async, [&] { return pam::DesignModel::load(to, &notes_new); });
     std::vector<std::string> warnings;
     pam::ReadOptions ropt;
     ropt.format = o.input_format;
@@ -120,7 +121,9 @@ int main(int argc, char** argv) {
     if (!reuse_background) ahead = pam::start_background_ahead(old_mesh, options);
     if (ahead) options.ahead = &*ahead;
 
-    auto [old_design, new_design] = loading.get();
+    pam::DesignModel old_design = loading_old.get();
+    pam::DesignModel new_design = loading_new.get();
+    notes.insert(notes.end(), notes_new.begin(), notes_new.end());
     for (const std::string& n : notes) log.verbose(n);
 
     pam::DesignIdMap map;
