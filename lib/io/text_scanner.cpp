@@ -71,7 +71,29 @@ static std::string printable(std::string_view t) {
   return s;
 }
 
+namespace {
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+}  // namespace
+
+// next_int and next_double first try the common token in one pass: plain
+// digits (a number) ending at whitespace or the end. Anything else (a sign,
+// a long or bad token, NaN, an underflow) takes the checked path below,
+// which gives the same value or the same error. Finding the token and then
+// parsing it was two passes over every byte of a 50 MB mesh.
 std::int64_t TextScanner::next_int(const char* what_is_expected) {
+  skip_space();
+  {
+    const char* const first = text_.data() + pos_;
+    const char* const end = text_.data() + text_.size();
+    std::int64_t quick = 0;
+    const char* at = first;
+    // At most 18 digits: no overflow.
+    while (at < end && at - first < 18 && static_cast<unsigned char>(*at - '0') < 10) quick = 10 * quick + (*at++ - '0');
+    if (at > first && (at == end || is_space(*at))) {
+      pos_ += static_cast<std::size_t>(at - first);
+      return quick;
+    }
+  }
   std::string_view t = next_token();
   std::int64_t v = 0;
   const char* b = t.data();
@@ -84,6 +106,19 @@ std::int64_t TextScanner::next_int(const char* what_is_expected) {
 }
 
 double TextScanner::next_double(const char* what_is_expected) {
+  skip_space();
+  {
+    const char* const first = text_.data() + pos_;
+    const char* const end = text_.data() + text_.size();
+    double quick = 0;
+    if (first < end && *first != '+') {
+      const auto [at, ec] = std::from_chars(first, end, quick);
+      if (ec == std::errc() && at > first && (at == end || is_space(*at)) && std::isfinite(quick)) {
+        pos_ += static_cast<std::size_t>(at - first);
+        return quick;
+      }
+    }
+  }
   std::string_view t = next_token();
   double v = 0;
   const char* b = t.data();

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <initializer_list>
+#include <string>
+
 #include "core/error.h"
 
 namespace pam {
@@ -35,6 +39,59 @@ TEST(TextScanner, RejectsNonFiniteAndGarbageWithTheLine) {
   EXPECT_THROW(h.next_int(), Error);
   TextScanner e("", "f");
   EXPECT_THROW(e.next_token(), Error);
+}
+
+// The one-pass reading of plain numbers and the checked reading of every
+// other token agree: the same value, or an error, for each.
+TEST(TextScanner, PlainAndOtherTokensReadAsTheirValuesOrErrors) {
+  struct IntCase {
+    const char* text;
+    bool ok;
+    std::int64_t value;
+  };
+  for (const IntCase& c : std::initializer_list<IntCase>{
+           {"0", true, 0}, {"7", true, 7}, {"007", true, 7}, {"+7", true, 7}, {"-7", true, -7},
+           {"123456789012345678", true, 123456789012345678}, {"1234567890123456789", true, 1234567890123456789},
+           {"9223372036854775807", true, 9223372036854775807}, {"9223372036854775808", false, 0},
+           {"12x", false, 0}, {"1.5", false, 0}, {"12#", false, 0}, {"x", false, 0}}) {
+    for (const char* after : {"", " ", "\n", "\t9"}) {
+      const std::string text = std::string(c.text) + after;  // the scanner views it
+      TextScanner s(text, "f");
+      if (c.ok) {
+        EXPECT_EQ(s.next_int(), c.value) << c.text;
+      } else {
+        EXPECT_THROW(s.next_int(), Error) << c.text;
+      }
+    }
+  }
+  struct DoubleCase {
+    const char* text;
+    bool ok;
+    double value;
+  };
+  for (const DoubleCase& c : std::initializer_list<DoubleCase>{
+           {"0", true, 0.0}, {"1.5", true, 1.5}, {"-1.5e-3", true, -1.5e-3}, {"+2.25", true, 2.25},
+           {".5", true, 0.5}, {"1e-400", true, 0.0}, {"1e400", false, 0}, {"nan", false, 0}, {"inf", false, 0},
+           {"-inf", false, 0}, {"1.5x", false, 0}, {"1.5#", false, 0}, {"e5", false, 0}}) {
+    for (const char* after : {"", " ", "\n"}) {
+      const std::string text = std::string(c.text) + after;  // the scanner views it
+      TextScanner s(text, "f");
+      if (c.ok) {
+        EXPECT_EQ(s.next_double(), c.value) << c.text;
+        EXPECT_TRUE(s.at_end()) << c.text;
+      } else {
+        EXPECT_THROW(s.next_double(), Error) << c.text;
+      }
+    }
+  }
+  // Lines are still counted across numbers read in one pass.
+  TextScanner lines("1\n2\n\n3.5\n4", "f");
+  EXPECT_EQ(lines.next_int(), 1);
+  EXPECT_EQ(lines.next_int(), 2);
+  EXPECT_EQ(lines.next_double(), 3.5);
+  EXPECT_EQ(lines.line(), 4);
+  EXPECT_EQ(lines.next_int(), 4);
+  EXPECT_EQ(lines.line(), 5);
 }
 
 TEST(TextScanner, CountMustFitInTheRemainingBytes) {
