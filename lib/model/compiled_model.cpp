@@ -187,13 +187,13 @@ class Reader {
 
 // ---- the geometry mesh ----
 
-void write_mesh_arrays(Writer& w, const Mesh& m) {
+void write_mesh_arrays(Writer& w, const GeometryView& m) {
   w.pod<std::int32_t>(m.dimension);
   w.vec(m.coords);
   w.vec(m.node_refs);
-  for (const ElementBlock& b : m.blocks) {
-    w.vec(b.nodes);
-    w.vec(b.refs);
+  for (int t = 0; t < kElementTypeCount; ++t) {
+    w.vec(m.block_nodes[t]);
+    w.vec(m.block_refs[t]);
   }
   w.vec(m.corners);
   w.vec(m.required_vertices);
@@ -207,54 +207,57 @@ void write_mesh_arrays(Writer& w, const Mesh& m) {
       w.vec(a.values);
     }
   }
-  w.flag(m.msh.has_value());
-  if (!m.msh) return;
-  w.pod<std::uint64_t>(m.msh->entities.size());
-  for (const MshEntity& e : m.msh->entities) {
+  w.flag(m.has_msh);
+  if (!m.has_msh) return;
+  w.pod<std::uint64_t>(m.msh_entities.size());
+  for (const MshEntity& e : m.msh_entities) {
     w.pod<std::int32_t>(e.dim);
     w.pod<std::int32_t>(e.tag);
     w.pod(e.bbox);
     w.vec(e.physical_tags);
     w.vec(e.bounding);
   }
-  w.vec(m.msh->node_entity_dim);
-  w.vec(m.msh->node_entity_tag);
-  w.vec(m.msh->node_param);
-  w.flag(m.msh->has_parametric);
+  w.vec(m.node_entity_dim);
+  w.vec(m.node_entity_tag);
+  w.vec(m.node_param);
+  w.flag(m.has_parametric);
 }
 
-void check_indices(Reader& r, const std::vector<Index>& indices, std::size_t bound, const char* what) {
+void check_indices(Reader& r, std::span<const Index> indices, std::size_t bound, const char* what) {
   for (Index i : indices)
     if (i < 0 || static_cast<std::size_t>(i) >= bound)
       r.fail(std::string(what) + " " + std::to_string(i) + " out of range 0.." + std::to_string(bound));
 }
 
-Mesh read_mesh_arrays(Reader& r) {
-  Mesh m;
+GeometryView read_mesh_arrays(Reader& r) {
+  GeometryView m;
   m.dimension = r.pod<std::int32_t>();
   if (m.dimension != 2 && m.dimension != 3) r.fail("dimension " + std::to_string(m.dimension));
-  m.coords = r.vec<double>();
-  m.node_refs = r.vec<Ref>();
+  m.coords = r.array<double>();
+  m.node_refs = r.array<Ref>();
   const std::size_t n = m.node_refs.size();
   if (m.coords.size() != 3 * n) r.fail("coordinates for " + std::to_string(m.coords.size()) + " values, not 3 per node");
   if (n == 0 || n > static_cast<std::size_t>(std::numeric_limits<Index>::max())) r.fail("node count " + std::to_string(n));
   for (double c : m.coords)
     if (!std::isfinite(c)) r.fail("a node coordinate is not finite");
-  for (ElementBlock& b : m.blocks) {
-    b.nodes = r.vec<Index>();
-    b.refs = r.vec<Ref>();
-    if (b.nodes.size() != b.refs.size() * static_cast<std::size_t>(b.stride()))
-      r.fail(std::string("the ") + element_type_plural(b.type) + " have " + std::to_string(b.nodes.size()) +
-             " node indices for " + std::to_string(b.refs.size()) + " elements");
-    check_indices(r, b.nodes, n, "node index");
+  std::size_t elements = 0;
+  for (int t = 0; t < kElementTypeCount; ++t) {
+    const auto type = static_cast<ElementType>(t);
+    m.block_nodes[t] = r.array<Index>();
+    m.block_refs[t] = r.array<Ref>();
+    if (m.block_nodes[t].size() != m.block_refs[t].size() * static_cast<std::size_t>(nodes_per_element(type)))
+      r.fail(std::string("the ") + element_type_plural(type) + " have " + std::to_string(m.block_nodes[t].size()) +
+             " node indices for " + std::to_string(m.block_refs[t].size()) + " elements");
+    check_indices(r, m.block_nodes[t], n, "node index");
+    elements += m.block_refs[t].size();
   }
-  m.corners = r.vec<Index>();
+  m.corners = r.array<Index>();
   check_indices(r, m.corners, n, "corner");
-  m.required_vertices = r.vec<Index>();
+  m.required_vertices = r.array<Index>();
   check_indices(r, m.required_vertices, n, "required vertex");
-  m.ridges = r.vec<Index>();
-  check_indices(r, m.ridges, m.block(ElementType::Edge).size(), "ridge");
-  for (auto [arrays, per] : {std::pair{&m.point_data, n}, std::pair{&m.cell_data, m.element_count()}}) {
+  m.ridges = r.array<Index>();
+  check_indices(r, m.ridges, m.block_refs[static_cast<int>(ElementType::Edge)].size(), "ridge");
+  for (auto [arrays, per] : {std::pair{&m.point_data, n}, std::pair{&m.cell_data, elements}}) {
     const std::uint64_t count = r.count();
     for (std::uint64_t i = 0; i < count; ++i) {
       DataArray a;
@@ -268,8 +271,8 @@ Mesh read_mesh_arrays(Reader& r) {
       arrays->push_back(std::move(a));
     }
   }
-  if (!r.flag()) return m;
-  MshModel& msh = m.msh.emplace();
+  m.has_msh = r.flag();
+  if (!m.has_msh) return m;
   const std::uint64_t entities = r.count();
   for (std::uint64_t i = 0; i < entities; ++i) {
     MshEntity e;
@@ -278,17 +281,16 @@ Mesh read_mesh_arrays(Reader& r) {
     e.bbox = r.pod<std::array<double, 6>>();
     e.physical_tags = r.vec<int>();
     e.bounding = r.vec<int>();
-    msh.entities.push_back(std::move(e));
+    m.msh_entities.push_back(std::move(e));
   }
-  msh.node_entity_dim = r.vec<std::int8_t>();
-  msh.node_entity_tag = r.vec<std::int32_t>();
-  msh.node_param = r.vec<double>();
-  msh.has_parametric = r.flag();
-  if ((!msh.node_entity_dim.empty() && msh.node_entity_dim.size() != n) ||
-      msh.node_entity_tag.size() != msh.node_entity_dim.size() ||
-      (!msh.node_param.empty() && msh.node_param.size() != 2 * n))
+  m.node_entity_dim = r.array<std::int8_t>();
+  m.node_entity_tag = r.array<std::int32_t>();
+  m.node_param = r.array<double>();
+  m.has_parametric = r.flag();
+  if ((!m.node_entity_dim.empty() && m.node_entity_dim.size() != n) ||
+      m.node_entity_tag.size() != m.node_entity_dim.size() || (!m.node_param.empty() && m.node_param.size() != 2 * n))
     r.fail("node classification arrays do not match the node count");
-  for (std::int8_t d : msh.node_entity_dim)
+  for (std::int8_t d : m.node_entity_dim)
     if (d < -1 || d > 3) r.fail("a node classified on dimension " + std::to_string(d));
   return m;
 }
@@ -427,7 +429,7 @@ std::uint64_t DesignModel::write_compiled_to(const std::function<void(std::uint6
   // through built_edge_tree / built_face_tree.
   const Impl& m = *impl_;
   const auto payload = [&](Writer& w) {
-    write_mesh_arrays(w, m.mesh);
+    write_mesh_arrays(w, m.geometry);
     w.pod<std::int32_t>(m.top_dim);
     for (const std::vector<int>& ids : m.ids) w.vec(ids);
     write_hierarchy(w, m.boundary);
@@ -517,8 +519,8 @@ DesignModel DesignModel::from_compiled(std::string_view bytes, std::shared_ptr<c
   Impl& m = *impl;
   m.backing = std::move(backing);
   m.source = source;
-  m.mesh = read_mesh_arrays(r);
-  const std::size_t nodes = m.mesh.node_count();
+  m.geometry = read_mesh_arrays(r);
+  const std::size_t nodes = m.geometry.node_count();
   m.top_dim = r.pod<std::int32_t>();
   if (m.top_dim < 0 || m.top_dim > 3) r.fail("top dimension " + std::to_string(m.top_dim));
   for (std::vector<int>& ids : m.ids) {

@@ -153,6 +153,8 @@ DesignModel DesignModel::from_mesh(Mesh geometry, const std::string& source, std
   Impl& m = *impl;
   m.source = source;
   m.mesh = std::move(geometry);
+  m.geometry = view_of(m.mesh);  // the mesh is not changed from here on
+  std::call_once(m.mesh_made, [] {});
   const Mesh& mesh = m.mesh;
   auto note = [&](const std::string& s) {
     if (notes) notes->push_back(s);
@@ -478,7 +480,27 @@ DesignModel DesignModel::from_mesh(Mesh geometry, const std::string& source, std
 }
 
 const std::string& DesignModel::source() const { return impl_->source; }
-const Mesh& DesignModel::mesh() const { return impl_->mesh; }
+const Mesh& DesignModel::mesh() const {
+  const Impl& m = *impl_;
+  std::call_once(m.mesh_made, [&] { m.mesh = mesh_of(m.geometry); });
+  return m.mesh;
+}
+
+std::size_t DesignModel::node_count() const { return impl_->geometry.node_count(); }
+
+Vec3 DesignModel::node_point(Index n) const { return impl_->point(n); }
+
+bool DesignModel::has_face_parameters() const { return impl_->geometry.has_parametric; }
+
+std::optional<std::array<double, 2>> DesignModel::face_parameter(Index n, int face) const {
+  const GeometryView& g = impl_->geometry;
+  const auto i = static_cast<std::size_t>(n);
+  if (n < 0 || i >= g.node_entity_dim.size() || 2 * i + 1 >= g.node_param.size()) return std::nullopt;
+  if (g.node_entity_dim[i] != 2 || g.node_entity_tag[i] != face) return std::nullopt;
+  const double u = g.node_param[2 * i], v = g.node_param[2 * i + 1];
+  if (!std::isfinite(u) || !std::isfinite(v)) return std::nullopt;
+  return std::array<double, 2>{u, v};
+}
 int DesignModel::top_dimension() const { return impl_->top_dim; }
 
 const std::vector<int>& DesignModel::ids(int dim) const {

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -114,7 +115,16 @@ class DesignModel {
 
   const std::string& source() const;
   // The geometry mesh the model was built from; index lists below point into it.
+  // A compiled model makes it on the first call (a copy of its arrays): the
+  // queries below do not need it.
   const Mesh& mesh() const;
+  // The geometry mesh's node count and node n's point.
+  std::size_t node_count() const;
+  Vec3 node_point(Index n) const;
+  // Whether the geometry mesh gave (u, v) parameters (MSH, saved parametric),
+  // and node n's on `face` when it gave them for that face.
+  bool has_face_parameters() const;
+  std::optional<std::array<double, 2>> face_parameter(Index n, int face) const;
   // Highest entity dimension present (2 for a 2D or surface model, 3 with volumes).
   int top_dimension() const;
 

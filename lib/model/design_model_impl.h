@@ -5,9 +5,11 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <mutex>
 
 #include "core/mapped_array.h"
 #include "model/design_model.h"
+#include "model/geometry_view.h"
 
 namespace pam {
 
@@ -22,7 +24,13 @@ struct DesignModel::Impl {
   // file), or null. Declared first, so released last.
   std::shared_ptr<const void> backing;
   std::string source;
-  Mesh mesh;
+  // The geometry mesh's arrays, which the model's queries read: views into
+  // `mesh` (from_mesh), or into the compiled file (backing).
+  GeometryView geometry;
+  // The geometry mesh itself: from_mesh's, or, for a compiled model, made
+  // from `geometry` the first time mesh() is asked for.
+  mutable Mesh mesh;
+  mutable std::once_flag mesh_made;
   int top_dim = 0;
   std::array<std::vector<int>, 4> ids;
   std::map<EntityKey, std::vector<int>> boundary;
@@ -41,7 +49,7 @@ struct DesignModel::Impl {
   std::unique_ptr<ProjectionCache, ProjectionCacheDeleter> cache;
 
   Vec3 point(Index n) const {
-    const double* p = mesh.point(n);
+    const double* p = geometry.point(n);
     return {p[0], p[1], p[2]};
   }
   [[noreturn]] void unknown(EntityKey e) const;

@@ -119,7 +119,7 @@ Projection project_on_edge(const DesignModel::Impl& impl, int edge, const Vec3& 
   const auto& poly = impl.edge_polyline.at(edge);
   if (slot->tree.empty()) return landed(on, impl.point(poly.front()), kNoIndex, p);
   if (start_piece != kNoIndex) {
-    const WalkResult w = walk_to_closest_on_polyline(impl.mesh, poly, start_piece, p);
+    const WalkResult w = walk_to_closest_on_polyline(impl.geometry.coords, poly, start_piece, p);
     if (w.found) return landed(on, w.point, w.piece, p);
   }
   const auto closest = [&](Index s) {
@@ -137,7 +137,7 @@ Projection project_on_face(const DesignModel::Impl& impl, int face, const Vec3& 
   const EntityKey on{2, face};
   const auto& triangles = impl.face_triangles.at(face);
   if (start_piece != kNoIndex) {
-    const WalkResult w = walk_to_closest_on_triangles(impl.mesh, triangles, slot->neighbours, start_piece, p);
+    const WalkResult w = walk_to_closest_on_triangles(impl.geometry.coords, triangles, slot->neighbours, start_piece, p);
     if (w.found) return landed(on, w.point, w.piece, p);
   }
   const auto closest = [&](Index t) {

@@ -10,8 +10,8 @@
 namespace pam {
 namespace {
 
-Vec3 at(const Mesh& mesh, Index n) {
-  const double* x = mesh.point(n);
+Vec3 at(std::span<const double> coords, Index n) {
+  const double* x = coords.data() + 3 * static_cast<std::size_t>(n);
   return {x[0], x[1], x[2]};
 }
 
@@ -163,14 +163,14 @@ std::vector<std::array<Index, 3>> triangle_neighbours(std::span<const std::array
   return nbrs;
 }
 
-WalkResult walk_to_closest_on_triangles(const Mesh& mesh, std::span<const std::array<Index, 3>> triangles,
+WalkResult walk_to_closest_on_triangles(std::span<const double> coords, std::span<const std::array<Index, 3>> triangles,
                                         std::span<const std::array<Index, 3>> neighbours, Index start,
                                         const Vec3& p, int max_steps) {
   WalkResult r;
   if (start == kNoIndex || static_cast<std::size_t>(start) >= triangles.size()) return r;
   auto closest = [&](Index t, TriangleRegion* region) {
     const auto& n = triangles[static_cast<std::size_t>(t)];
-    return closest_on_triangle(p, at(mesh, n[0]), at(mesh, n[1]), at(mesh, n[2]), region);
+    return closest_on_triangle(p, at(coords, n[0]), at(coords, n[1]), at(coords, n[2]), region);
   };
   Index t = start;
   TriangleRegion region;
@@ -231,7 +231,7 @@ WalkResult walk_to_closest_on_triangles(const Mesh& mesh, std::span<const std::a
   return r;
 }
 
-WalkResult walk_to_closest_on_polyline(const Mesh& mesh, const std::vector<Index>& polyline, Index start,
+WalkResult walk_to_closest_on_polyline(std::span<const double> coords, const std::vector<Index>& polyline, Index start,
                                        const Vec3& p, int max_steps) {
   WalkResult r;
   if (polyline.size() < 2) return r;
@@ -240,8 +240,8 @@ WalkResult walk_to_closest_on_polyline(const Mesh& mesh, const std::vector<Index
   const bool closed = polyline.front() == polyline.back();
   // Closest point of segment s and where on it: -1 its start, +1 its end, 0 between.
   auto closest = [&](Index s, int* end) {
-    return closest_on_segment(p, at(mesh, polyline[static_cast<std::size_t>(s)]),
-                              at(mesh, polyline[static_cast<std::size_t>(s) + 1]), end);
+    return closest_on_segment(p, at(coords, polyline[static_cast<std::size_t>(s)]),
+                              at(coords, polyline[static_cast<std::size_t>(s) + 1]), end);
   };
   Index s = start;
   int end = 0;

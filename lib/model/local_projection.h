@@ -42,18 +42,18 @@ struct WalkResult {
   Index piece = kNoIndex;  // the triangle or segment the point is on
 };
 
-// Walks from triangle `start` over `triangles` (node indices into `mesh`)
+// Walks from triangle `start` over `triangles` (node indices into `coords`, three per node)
 // to a local minimum of the distance to p, at most max_steps triangles.
 // When the walk reaches the border, it gives up: the closest point may be
 // on another part of the border, which only a global search can tell.
-WalkResult walk_to_closest_on_triangles(const Mesh& mesh, std::span<const std::array<Index, 3>> triangles,
+WalkResult walk_to_closest_on_triangles(std::span<const double> coords, std::span<const std::array<Index, 3>> triangles,
                                         std::span<const std::array<Index, 3>> neighbours, Index start,
                                         const Vec3& p, int max_steps = 8);
 
-// The same along a polyline (node indices into `mesh`, segment i joining
+// The same along a polyline (node indices into `coords`, segment i joining
 // polyline[i] and polyline[i + 1]); a closed polyline repeats its first node
 // at the end and wraps around.
-WalkResult walk_to_closest_on_polyline(const Mesh& mesh, const std::vector<Index>& polyline, Index start,
+WalkResult walk_to_closest_on_polyline(std::span<const double> coords, const std::vector<Index>& polyline, Index start,
                                        const Vec3& p, int max_steps = 8);
 
 }  // namespace pam

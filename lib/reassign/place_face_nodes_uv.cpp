@@ -26,7 +26,8 @@ double signed_area(const std::array<double, 2>& a, const std::array<double, 2>& 
   return 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
 }
 
-// (u, v) of geometry-mesh node n on `face`, when the file gave them.
+// (u, v) of old-mesh node n on `face`, when the file gave them (as
+// DesignModel::face_parameter for the geometry mesh).
 std::optional<std::array<double, 2>> face_uv(const MshModel& msh, std::size_t n, int face) {
   if (n >= msh.node_entity_dim.size() || 2 * n + 1 >= msh.node_param.size()) return std::nullopt;
   if (msh.node_entity_dim[n] != 2 || msh.node_entity_tag[n] != face) return std::nullopt;
@@ -47,9 +48,7 @@ std::optional<int> single_design_face(const MeshModel& model, EntityKey face) {
 }  // namespace
 
 std::optional<FaceParameterisation> FaceParameterisation::of(const DesignModel& model, int face) {
-  const Mesh& g = model.mesh();
-  if (!g.msh || !g.msh->has_parametric) return std::nullopt;
-  const MshModel& msh = *g.msh;
+  if (!model.has_face_parameters()) return std::nullopt;
 
   struct Raw {
     std::array<std::array<double, 2>, 3> uv;
@@ -61,7 +60,7 @@ std::optional<FaceParameterisation> FaceParameterisation::of(const DesignModel& 
     Raw r{{}, t};
     bool all = true;
     for (std::size_t k = 0; k < 3 && all; ++k) {
-      const auto uv = face_uv(msh, static_cast<std::size_t>(t[k]), face);
+      const auto uv = model.face_parameter(t[k], face);
       if (!uv) all = false;
       else r.uv[k] = *uv;
     }
@@ -97,10 +96,7 @@ std::optional<FaceParameterisation> FaceParameterisation::of(const DesignModel& 
     if (!(areas[i] * majority > 0)) continue;
     Triangle t;
     t.uv = raw[i].uv;
-    for (std::size_t k = 0; k < 3; ++k) {
-      const double* x = g.point(raw[i].nodes[k]);
-      t.xyz[k] = {x[0], x[1], x[2]};
-    }
+    for (std::size_t k = 0; k < 3; ++k) t.xyz[k] = model.node_point(raw[i].nodes[k]);
     p.triangles_.push_back(t);
   }
   if (p.triangles_.empty()) return std::nullopt;

@@ -20,8 +20,7 @@ Vec3 TriFaceGeometry::normal(Ref face, const Vec3& p) const {
   if (pr.on.dim != 2 || pr.piece == kNoIndex) return {0, 0, 0};
   const DesignModel& d = model_->design();
   const auto& tri = d.face_triangles(pr.on.id)[pr.piece];
-  const Mesh& g = d.mesh();
-  return unit(triangle_normal(to_vec(g.point(tri[0])), to_vec(g.point(tri[1])), to_vec(g.point(tri[2]))));
+  return unit(triangle_normal(d.node_point(tri[0]), d.node_point(tri[1]), d.node_point(tri[2])));
 }
 
 Vec3 TriFaceGeometry::project_to_face(Ref face, const Vec3& p, double* moved) const {

@@ -71,9 +71,8 @@ Vec3 ModelConstraints::direction(Index node, const Vec3& p) const {
                        feet_[n].point[1] == p[1] && feet_[n].point[2] == p[2];
   const Projection hit = at_foot ? feet_[n] : project_node(node, p);
   const DesignModel& design = model_->design();
-  const Mesh& geometry = design.mesh();
   if (hit.piece == kNoIndex) return {0, 0, 0};
-  auto at = [&](Index i) { return to_vec3(geometry.point(i)); };
+  auto at = [&](Index i) { return design.node_point(i); };
   if (hit.on.dim == 1) {
     const auto& polyline = design.edge_polyline(hit.on.id);
     return normalized(at(polyline[hit.piece + 1]) - at(polyline[hit.piece]));

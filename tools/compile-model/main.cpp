@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
       std::size_t segments = 0, triangles = 0;
       for (int e : model.ids(1)) segments += model.edge_polyline(e).size() > 1 ? model.edge_polyline(e).size() - 1 : 0;
       for (int f : model.ids(2)) triangles += model.face_triangles(f).size();
-      j["nodes"] = model.mesh().node_count();
+      j["nodes"] = model.node_count();
       j["segments"] = segments;
       j["triangles"] = triangles;
       j["bytes"] = bytes;

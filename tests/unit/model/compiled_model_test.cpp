@@ -616,6 +616,37 @@ TEST(CompiledModel, ReadInPlaceAnswersLikeACopyAndHoldsItsBytes) {
   EXPECT_EQ(borrowed.compiled(notes), bytes);
 }
 
+TEST(CompiledModel, NodeQueriesAgreeWithTheGeometryMeshWithoutMakingIt) {
+  const DesignModel a = DesignModel::load(data_path("cylinder.msh"));
+  const std::string bytes = a.compiled();
+  auto held = std::make_shared<const std::string>(bytes);
+  const DesignModel b = DesignModel::from_compiled(*held, held, "in-place.pamodel");
+  ASSERT_TRUE(a.mesh().msh.has_value());
+  const MshModel& msh = *a.mesh().msh;
+  ASSERT_TRUE(msh.has_parametric);
+  EXPECT_TRUE(b.has_face_parameters());
+  ASSERT_EQ(b.node_count(), a.mesh().node_count());
+  std::size_t with_uv = 0;
+  for (std::size_t n = 0; n < b.node_count(); ++n) {
+    const Index i = static_cast<Index>(n);
+    EXPECT_TRUE(same_vec3(b.node_point(i), {a.mesh().point(i)[0], a.mesh().point(i)[1], a.mesh().point(i)[2]}));
+    for (int face : a.ids(2)) {
+      const auto uv = b.face_parameter(i, face);
+      const bool on = msh.node_entity_dim[n] == 2 && msh.node_entity_tag[n] == face &&
+                      std::isfinite(msh.node_param[2 * n]) && std::isfinite(msh.node_param[2 * n + 1]);
+      ASSERT_EQ(uv.has_value(), on) << "node " << n << " face " << face;
+      if (!uv) continue;
+      ++with_uv;
+      EXPECT_TRUE(same_double((*uv)[0], msh.node_param[2 * n]) && same_double((*uv)[1], msh.node_param[2 * n + 1]));
+    }
+  }
+  EXPECT_GT(with_uv, 0u);
+  EXPECT_FALSE(b.face_parameter(-1, a.ids(2).front()));
+  EXPECT_FALSE(b.face_parameter(static_cast<Index>(b.node_count()), a.ids(2).front()));
+  // A model from a mesh without MSH data has no parameters.
+  EXPECT_FALSE(split_box(nullptr, 2).has_face_parameters());
+}
+
 TEST(CompiledModel, ReadInPlaceFromAnAddressNotAlignedForTheArraysCopiesThem) {
   const DesignModel a = split_box(nullptr, 3);
   const std::string bytes = a.compiled();

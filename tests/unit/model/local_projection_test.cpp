@@ -110,7 +110,7 @@ TEST(LocalProjection, WalkAgreesWithBruteForceNearTheSurface) {
     const Vec3 truth = brute_force(g, p, &truth_piece);
     const int si = std::clamp(int(x) + (k % 3) - 1, 0, 7), sj = std::clamp(int(y) + ((k / 3) % 3) - 1, 0, 7);
     const Index start = static_cast<Index>(2 * (sj * 8 + si));
-    const WalkResult w = walk_to_closest_on_triangles(g.mesh, g.triangles, nbrs, start, p);
+    const WalkResult w = walk_to_closest_on_triangles(g.mesh.coords, g.triangles, nbrs, start, p);
     if (!w.found) {
       ++gave_up;
       continue;
@@ -126,7 +126,7 @@ TEST(LocalProjection, WalkGivesUpAtTheBorder) {
   const Grid g = roof(2);
   const auto nbrs = triangle_neighbours(g.triangles);
   // Beyond the grid's edge y = 0: the closest point is on the border.
-  const WalkResult w = walk_to_closest_on_triangles(g.mesh, g.triangles, nbrs, 0, {0.5, -1, 0});
+  const WalkResult w = walk_to_closest_on_triangles(g.mesh.coords, g.triangles, nbrs, 0, {0.5, -1, 0});
   EXPECT_FALSE(w.found);
 }
 
@@ -137,15 +137,15 @@ TEST(LocalProjection, PolylineWalkOpenAndClosed) {
   std::vector<Index> open{0, 1, 2, 3, 4};
   std::vector<Index> closed{0, 1, 2, 3, 4, 5, 6, 7, 0};
   // From segment 0 to a point near node 3: walks two segments along.
-  WalkResult w = walk_to_closest_on_polyline(m, open, 0, {1.1 * std::cos(2.9 * M_PI / 4), 1.1 * std::sin(2.9 * M_PI / 4), 0});
+  WalkResult w = walk_to_closest_on_polyline(m.coords, open, 0, {1.1 * std::cos(2.9 * M_PI / 4), 1.1 * std::sin(2.9 * M_PI / 4), 0});
   ASSERT_TRUE(w.found);
   EXPECT_EQ(w.piece, 2);
   // Past the open end: the end node.
-  w = walk_to_closest_on_polyline(m, open, 3, {-2, -0.1, 0});
+  w = walk_to_closest_on_polyline(m.coords, open, 3, {-2, -0.1, 0});
   ASSERT_TRUE(w.found);
   EXPECT_NEAR(dist(w.point, {-1, 0, 0}), 0, 1e-12);
   // A closed polyline wraps from its last segment to its first.
-  w = walk_to_closest_on_polyline(m, closed, 7, {1.2 * std::cos(0.5 * M_PI / 4), 1.2 * std::sin(0.5 * M_PI / 4), 0});
+  w = walk_to_closest_on_polyline(m.coords, closed, 7, {1.2 * std::cos(0.5 * M_PI / 4), 1.2 * std::sin(0.5 * M_PI / 4), 0});
   ASSERT_TRUE(w.found);
   EXPECT_EQ(w.piece, 0);
 }
