@@ -154,7 +154,7 @@ DesignModel DesignModel::from_mesh(Mesh geometry, const std::string& source, std
   m.source = source;
   m.mesh = std::move(geometry);
   m.geometry = view_of(m.mesh);  // the mesh is not changed from here on
-  std::call_once(m.mesh_made, [] {});
+  std::call_once(m.mesh_made, [] {});  // mesh() returns it as it is: nothing to make
   const Mesh& mesh = m.mesh;
   auto note = [&](const std::string& s) {
     if (notes) notes->push_back(s);
