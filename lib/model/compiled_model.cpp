@@ -1,7 +1,8 @@
 // The compiled design model (design_model.h, docs/model.md): DesignModel's
-// state written out as it is held in memory, so loading is copying arrays,
-// or, for the largest ones (trees, triangles, walk adjacency), reading them
-// in place from the mapped file (DesignModel::load).
+// state written out as it is held in memory, so loading is reading the
+// large arrays (the geometry mesh's, the trees, triangles and walk
+// adjacency) in place from the mapped file (DesignModel::load) and copying
+// the small ones.
 //
 // Layout, little-endian, the host's order (pam builds only on little-endian
 // hosts, see the static_assert; the byte-order mark refuses a file whose
@@ -47,6 +48,7 @@ constexpr std::uint32_t kByteOrderMark = 0x01020304;
 constexpr std::size_t kHeaderBytes = kCompiledModelHeaderBytes;
 static_assert(kHeaderBytes == sizeof kMagic + 4 + 4 + 8 + 8);
 constexpr const char* kWhat = "cannot read compiled model";
+constexpr std::uint64_t kChecksumMul = 0xff51afd7ed558ccdULL;
 
 static_assert(std::endian::native == std::endian::little, "the compiled model is written in host order");
 static_assert(sizeof(ClosestPointTree::Node) == 56 && std::is_trivially_copyable_v<ClosestPointTree::Node>,
@@ -134,8 +136,10 @@ class Reader {
     return MappedArray<T>::borrowed(reinterpret_cast<const T*>(first), count);
   }
   std::string str() {
-    const std::vector<char> chars = vec<char>();
-    return {chars.begin(), chars.end()};
+    const std::size_t count = elements<char>();
+    std::string s(bytes_.data() + at_, count);
+    at_ += count;
+    return s;
   }
   bool flag() {
     const auto b = pod<std::uint8_t>();
@@ -373,10 +377,6 @@ std::size_t segment_count(const std::vector<Index>& polyline) {
   return polyline.size() < 2 ? 0 : polyline.size() - 1;
 }
 
-}  // namespace
-
-namespace {
-constexpr std::uint64_t kChecksumMul = 0xff51afd7ed558ccdULL;
 }  // namespace
 
 void CompiledModelChecksum::block(const char* at) {

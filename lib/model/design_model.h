@@ -102,10 +102,11 @@ class DesignModel {
   // checked, so no file can send one outside its arrays.
   static DesignModel from_compiled(std::string_view bytes, const std::string& source,
                                    std::vector<std::string>* notes = nullptr);
-  // The same, reading the largest arrays (trees, triangles, walk adjacency)
-  // in place from `bytes` rather than copying them, when `backing` (which
-  // keeps `bytes` alive; the model holds it) is given. load() does this with
-  // the mapped file: copying into fresh pages was most of a load.
+  // The same, reading the large arrays (the geometry mesh's, the trees,
+  // triangles and walk adjacency) in place from `bytes` rather than copying
+  // them, when `backing` (which keeps `bytes` alive; the model holds it) is
+  // given. load() does this with the mapped file: copying into fresh pages
+  // was most of a load.
   static DesignModel from_compiled(std::string_view bytes, std::shared_ptr<const void> backing,
                                    const std::string& source, std::vector<std::string>* notes = nullptr);
 

@@ -265,6 +265,7 @@ struct Layout {
   std::array<std::size_t, 4> ids{};
   std::size_t vertex_node = 0;  // the map's count
   std::vector<std::pair<int, std::size_t>> polylines;      // edge, its vector
+  std::vector<std::size_t> polyline_keys;                  // where each polyline's edge id is
   std::vector<std::pair<int, std::size_t>> edge_vertices;  // edge, its {start, end}
   std::vector<std::pair<int, std::size_t>> triangles;      // face, its vector
   std::size_t bbox = 0;
@@ -362,6 +363,7 @@ Layout walk(const std::string& b) {
   l.vertex_node = w.at;
   for (auto n = w.pod<std::uint64_t>(); n > 0; --n) w.at += 8;
   for (auto n = w.pod<std::uint64_t>(); n > 0; --n) {
+    l.polyline_keys.push_back(w.at);
     const int edge = w.pod<std::int32_t>();
     l.polylines.push_back({edge, w.vec_at()});
     w.vec(4);
@@ -933,7 +935,7 @@ TEST(CompiledModel, RefusesEntityIdsOutOfOrderOrUnknown) {
   expect_refused(reheadered(bytes), "entity ids not strictly increasing");
   // A polyline for an edge the model does not list.
   bytes = good;
-  put<std::int32_t>(bytes, l.polylines.back().second - 4, 9999);
+  put<std::int32_t>(bytes, l.polyline_keys.back(), 9999);
   expect_refused(reheadered(bytes), "edge 9999 is not an entity of the model");
 }
 
