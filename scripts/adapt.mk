@@ -79,8 +79,16 @@ QUIET        ?= -q
 # otherwise). Each tool touches hundreds of MB of fresh memory once; with
 # 4 kB pages that was a quarter of the pipeline's time in page faults
 # (booster: 26k faults in reassign, 2.5k with it; the pipeline 2.2 -> 1.8 s).
-# The results do not change. A tunable set by the caller is left as it is.
-GLIBC_TUNABLES ?= glibc.malloc.hugetlb=1
+# top_pad grows each heap 64 MB at a time from its first allocation: the
+# kernel puts a huge page only where a whole aligned 2 MB lies inside the
+# heap, and a heap grown by each request's size had its first 2 MB, where a
+# tool's small objects live, and every new edge on 4 kB pages. The tools set
+# it themselves too (tools/common/tool.cpp), but only once main has run,
+# after the C++ runtime made the heap; from here it also covers make and
+# its shells (the pipeline at paper size 9.2k -> 5.5k page faults, 0.52 ->
+# 0.47 s). The results do not change. A tunable set by the caller is left
+# as it is.
+GLIBC_TUNABLES ?= glibc.malloc.hugetlb=1:glibc.malloc.top_pad=67108864
 export GLIBC_TUNABLES
 
 # One gate for every kind of mesh, by element type: on simplices the paper's

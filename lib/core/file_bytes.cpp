@@ -82,7 +82,7 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   tmp_path_ = dir + "/." + name + ".tmp." + std::to_string(::getpid());
   file_ = std::fopen(tmp_path_.c_str(), "wb");
   if (!file_) throw_io("cannot write", path_, std::strerror(errno));
-  buffer_ = std::make_unique<char[]>(kBufferSize);
+  buffer_ = std::make_unique_for_overwrite<char[]>(kBufferSize);
   std::setvbuf(file_, buffer_.get(), _IOFBF, kBufferSize);
 }
 

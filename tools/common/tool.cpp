@@ -67,13 +67,20 @@ namespace {
 // such array, and every growth of a vector, is paid again in page faults and
 // zeroing: a fifth of reassign's time at 1M tets. With the threshold at its
 // ceiling (32 MB) and no trimming, freed memory stays in the heap for the
-// next array. The tool's results do not depend on it. Settings the caller
-// made through GLIBC_TUNABLES are left as they are.
+// next array. The heap also grows 64 MB at a time instead of by what each
+// request needs: under transparent huge pages (glibc.malloc.hugetlb=1, as
+// scripts/adapt.mk runs the tools) the kernel backs only a 2 MB range lying
+// wholly inside the heap with a huge page, so a heap grown in small steps
+// had its every new edge on 4 kB pages (booster's pipeline 13.9k -> 5.5k
+// page faults at paper size, 78k -> 10k at 1M tets). Untouched padding
+// costs address space only. The tool's results do not depend on any of
+// it. Settings the caller made through GLIBC_TUNABLES are left as they are.
 void keep_freed_memory() {
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   const auto set_by_caller = [&](const char* name) { return tunables && std::strstr(tunables, name); };
   if (!set_by_caller("glibc.malloc.mmap_threshold")) mallopt(M_MMAP_THRESHOLD, 32 << 20);
   if (!set_by_caller("glibc.malloc.trim_threshold")) mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+  if (!set_by_caller("glibc.malloc.top_pad")) mallopt(M_TOP_PAD, 64 << 20);
 }
 
 }  // namespace
