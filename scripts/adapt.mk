@@ -114,15 +114,20 @@ GATE_METRICS := radius_edge,min_dihedral,scaled_jacobian,edge_ratio
 KEEP := --keep "tri:radius_edge<=$(RADIUS_EDGE)" --keep "tet:radius_edge<=$(RADIUS_EDGE)" \
         --keep "tet:min_dihedral>=$(MIN_DIHEDRAL)"
 
-# is_sheet_mesh REPORT: true when the quality report's element counts say the
-# mesh is hexahedral (hexahedra and no tetrahedra, or quadrilaterals and no
-# triangles): a failed gate there needs the sheet stage, not refine. The
-# report's top-level "counts" object is the only place a type's plural key
-# is followed by a number, so no JSON parser (or Python) is needed: one sed
-# turns those lines into shell assignments (tetrahedra=N, ...).
-IS_SHEET_MESH = { eval "$$(sed -n 's/^  *"\(tetrahedra\|hexahedra\|quadrilaterals\|triangles\)": \([0-9][0-9]*\),\{0,1\}$$/\1=\2/p' $(1))"; \
-                  [ "$${tetrahedra:-0}" = 0 ] && { [ "$${hexahedra:-0}" != 0 ] || \
-                  { [ "$${quadrilaterals:-0}" != 0 ] && [ "$${triangles:-0}" = 0 ]; }; }; }
+# is_sheet_mesh REPORT-TEXT: non-empty when the quality report's element
+# counts say the mesh is hexahedral (hexahedra and no tetrahedra, or
+# quadrilaterals and no triangles): a failed gate there needs the sheet
+# stage, not refine. The report's top-level "counts" object is the only
+# place a type's plural key is followed by a number (the metrics objects
+# have "TYPE": {), so make's own functions read it, as the repair recipe is
+# expanded, after the gate wrote it: no JSON parser, and no sed process.
+# report_count TEXT,TYPE: the number after "TYPE": (empty if none).
+comma := ,
+report_count = $(filter-out {,$(patsubst "$(2)":%,%,$(filter "$(2)":%,$(subst $(comma),,$(subst ": ,":,$(1))))))
+nonzero = $(filter-out 0,$(1))
+is_sheet_mesh = $(if $(call nonzero,$(call report_count,$(1),tetrahedra)),,$(or \
+                  $(call nonzero,$(call report_count,$(1),hexahedra)),$(if \
+                  $(call nonzero,$(call report_count,$(1),triangles)),,$(call nonzero,$(call report_count,$(1),quadrilaterals)))))
 
 VT_FLAG := $(if $(OLD_VT),--vt $(OLD_VT))
 
@@ -147,21 +152,24 @@ all: $(OUT)/summary.json
 	   echo $$status > $(OUT)/exit.status; fi; \
 	 exit $$status
 
-$(OUT)/.dir:
-	@mkdir -p $(OUT) && : > $@
+# The folder itself is the target, made only when missing; the recipe has
+# no shell syntax, so make runs mkdir without a shell (each process costs
+# about 3 ms here).
+$(OUT):
+	@mkdir -p $@
 
 # ---- the design models, each compiled once for every stage that reads it ----
 # Every stage loads the new model and two load the old one; from the
 # geometry mesh each load parses its text, derives its hierarchy and builds
 # its trees again (on booster at paper size about 0.09 s of each stage's
 # 0.1-0.2 s). scripts/adapt runs make with -j2, so the two compile at once.
-$(OUT)/old.pamodel: $(OLD_MODEL) | $(OUT)/.dir
+$(OUT)/old.pamodel: $(OLD_MODEL) | $(OUT)
 	$(BIN)/compile-model $(QUIET) -i $< -o $@ --json $(OUT)/compile-old.json $(OR_FAIL)
-$(OUT)/new.pamodel: $(NEW_MODEL) | $(OUT)/.dir
+$(OUT)/new.pamodel: $(NEW_MODEL) | $(OUT)
 	$(BIN)/compile-model $(QUIET) -i $< -o $@ --json $(OUT)/compile-new.json $(OR_FAIL)
 
 # ---- §3: virtual topology copy and parameter check ----
-$(OUT)/new.vt.json $(OUT)/map.json &: $(OLD_COMPILED) $(NEW_COMPILED) $(OLD_VT) | $(OUT)/.dir
+$(OUT)/new.vt.json $(OUT)/map.json &: $(OLD_COMPILED) $(NEW_COMPILED) $(OLD_VT) | $(OUT)
 	$(BIN)/vtcopy $(QUIET) --from $(OLD_COMPILED) $(VT_FLAG) --to $(NEW_COMPILED) \
 	  -o $(OUT)/new.vt.json --map $(OUT)/map.json --json $(OUT)/vtcopy.json $(OR_FAIL)
 
@@ -196,7 +204,7 @@ $(OUT)/gate.status: $(OUT)/smoothed.meshb
 $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb | $(OUT)/gate.status
 	@read -r gate < $(OUT)/gate.status; if [ "$$gate" = 0 ]; then \
 	   ln -f $< $@; \
-	 elif $(call IS_SHEET_MESH,$(OUT)/gate.json); then \
+	 elif [ -n "$(call is_sheet_mesh,$(file <$(OUT)/gate.json))" ]; then \
 	   echo "adapt: the hexahedral mesh fails the gate (see $(OUT)/gate.json) and needs the" \
 	        "whisker-sheet stage (hexsheet, paper §5.2), which pam does not have yet" >&2; \
 	   echo 1 > $(OUT)/exit.status; exit 1; \
