@@ -57,11 +57,12 @@ class AtomicFile {
  private:
   std::string path_;
   std::string tmp_path_;
-  // Whole 2 MB writes at 2 MB offsets: the page cache then holds the file
-  // in 2 MB folios, which the next tool maps with one huge page each
-  // instead of 512 small ones (a compiled model of 18 MB: its first read
-  // 12-15 -> 5-6 ms). stdio writes whole buffers at multiples of the
-  // buffer size, so the offsets stay aligned.
+  // Whole 2 MB writes at 2 MB offsets: a file system that caches files in
+  // large folios (ext4 on Linux 6.18 here) then holds the file in 2 MB
+  // folios, which the next tool maps with one huge page each instead of 512
+  // small ones (a compiled model of 18 MB: its first read 12-15 -> 5-6 ms).
+  // stdio writes whole buffers at multiples of the buffer size, so the
+  // offsets stay aligned.
   static constexpr std::size_t kBufferSize = 2 << 20;
   std::unique_ptr<char[]> buffer_;  // stdio buffer; must outlive file_
   std::FILE* file_ = nullptr;
