@@ -230,7 +230,9 @@ $(OUT)/final.mesh $(OUT)/final.status &: $(OUT)/repaired.meshb
 # ---- the summary: every stage's report that exists, in pipeline order ----
 # Written by Make itself ($(file)): the Python helper that did this, and a
 # shell loop of cat, each cost 0.03 s, 4% of the pipeline at paper size.
-# Every report is a tool's JSON, embedded as it is.
+# Every report is a tool's JSON, embedded as it is. A report is there when
+# reading it gives text: $(wildcard) answers from make's cache of the
+# folder, which can predate the reports the tools wrote after make looked.
 SUMMARY_STAGES := compile-old compile-new vtcopy reassign smooth gate refine smooth-after-refine final-gate
 define newline
 
@@ -238,7 +240,7 @@ define newline
 endef
 json_string = "$(subst $(newline),\n,$(subst ",\",$(subst \,\\,$(1))))"
 summary_entry = {"stage": "$(1)", "report": $(file <$(OUT)/$(1).json)}
-summary_stages = $(foreach s,$(SUMMARY_STAGES),$(if $(wildcard $(OUT)/$(s).json),$(s)))
+summary_stages = $(foreach s,$(SUMMARY_STAGES),$(if $(file <$(OUT)/$(s).json),$(s)))
 summary_json = {$(newline)  "schema": "pam.adapt-summary/1",$(newline)  "folder": $(call json_string,$(OUT)),$(newline)  "stages": [$(newline)$(call summary_entry,$(firstword $(summary_stages)))$(foreach s,$(wordlist 2,99,$(summary_stages)),,$(newline)$(call summary_entry,$(s)))$(newline)  ],$(newline)  "final_gate_passed": $(if $(filter 0,$(file <$(OUT)/final.status)),true,false)$(newline)}
 
 $(OUT)/summary.json: $(OUT)/final.status
