@@ -152,24 +152,25 @@ all: $(OUT)/summary.json
 	   echo $$status > $(OUT)/exit.status; fi; \
 	 exit $$status
 
-# The folder itself is the target, made only when missing; the recipe has
-# no shell syntax, so make runs mkdir without a shell (each process costs
-# about 3 ms here).
-$(OUT):
-	@mkdir -p $@
+# A stamp file in the folder, not the folder itself as the target: with
+# the folder as a target (mkdir without a shell, 3 ms less), the plate2d
+# rerun test in the full e2e run gave a summary holding only the first
+# stage's report in 2 of 3 fresh-clone CI runs (not reproduced alone).
+$(OUT)/.dir:
+	@mkdir -p $(OUT) && : > $@
 
 # ---- the design models, each compiled once for every stage that reads it ----
 # Every stage loads the new model and two load the old one; from the
 # geometry mesh each load parses its text, derives its hierarchy and builds
 # its trees again (on booster at paper size about 0.09 s of each stage's
 # 0.1-0.2 s). scripts/adapt runs make with -j2, so the two compile at once.
-$(OUT)/old.pamodel: $(OLD_MODEL) | $(OUT)
+$(OUT)/old.pamodel: $(OLD_MODEL) | $(OUT)/.dir
 	$(BIN)/compile-model $(QUIET) -i $< -o $@ --json $(OUT)/compile-old.json $(OR_FAIL)
-$(OUT)/new.pamodel: $(NEW_MODEL) | $(OUT)
+$(OUT)/new.pamodel: $(NEW_MODEL) | $(OUT)/.dir
 	$(BIN)/compile-model $(QUIET) -i $< -o $@ --json $(OUT)/compile-new.json $(OR_FAIL)
 
 # ---- §3: virtual topology copy and parameter check ----
-$(OUT)/new.vt.json $(OUT)/map.json &: $(OLD_COMPILED) $(NEW_COMPILED) $(OLD_VT) | $(OUT)
+$(OUT)/new.vt.json $(OUT)/map.json &: $(OLD_COMPILED) $(NEW_COMPILED) $(OLD_VT) | $(OUT)/.dir
 	$(BIN)/vtcopy $(QUIET) --from $(OLD_COMPILED) $(VT_FLAG) --to $(NEW_COMPILED) \
 	  -o $(OUT)/new.vt.json --map $(OUT)/map.json --json $(OUT)/vtcopy.json $(OR_FAIL)
 

@@ -127,7 +127,9 @@ rerun_identical() {
   rm -rf "$out"
   adapt "$name" "$out" "$@"
   cmp "$BATS_TEST_TMPDIR/first/final.mesh" "$out/final.mesh"
-  cmp "$BATS_TEST_TMPDIR/first/summary.json" "$out/summary.json"
+  # On a difference, the differing lines (bats shows a failed test's output).
+  cmp "$BATS_TEST_TMPDIR/first/summary.json" "$out/summary.json" ||
+    { diff "$BATS_TEST_TMPDIR/first/summary.json" "$out/summary.json" | head -40; false; }
 }
 
 @test "plate2d: the smoothed copy meets the gate, every stage keeps the invariants, reruns are identical" {
