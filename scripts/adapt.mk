@@ -152,10 +152,6 @@ all: $(OUT)/summary.json
 	   echo $$status > $(OUT)/exit.status; fi; \
 	 exit $$status
 
-# A stamp file in the folder, not the folder itself as the target: with
-# the folder as a target (mkdir without a shell, 3 ms less), the plate2d
-# rerun test in the full e2e run gave a summary holding only the first
-# stage's report in 2 of 3 fresh-clone CI runs (not reproduced alone).
 $(OUT)/.dir:
 	@mkdir -p $(OUT) && : > $@
 
@@ -234,13 +230,22 @@ $(OUT)/final.mesh $(OUT)/final.status &: $(OUT)/repaired.meshb
 # Every report is a tool's JSON, embedded as it is. A report is there when
 # reading it gives text: $(wildcard) answers from make's cache of the
 # folder, which can predate the reports the tools wrote after make looked.
+# report_text FILE drops the file's final newline itself: GNU make 4.3's
+# $(file <) fails to when the read moves its output buffer to a lower
+# address (it compares the end with a pointer into the old buffer), which
+# depends on the heap, so a rerun's summary kept a report's newline now
+# and then. The tab marks the end; the tools' JSON has none (indents are
+# spaces, and a tab in a string is written \t).
 SUMMARY_STAGES := compile-old compile-new vtcopy reassign smooth gate refine smooth-after-refine final-gate
 define newline
 
 
 endef
+empty :=
+tab := $(empty)	$(empty)
 json_string = "$(subst $(newline),\n,$(subst ",\",$(subst \,\\,$(1))))"
-summary_entry = {"stage": "$(1)", "report": $(file <$(OUT)/$(1).json)}
+report_text = $(subst $(tab),,$(subst $(newline)$(tab),,$(file <$(1))$(tab)))
+summary_entry = {"stage": "$(1)", "report": $(call report_text,$(OUT)/$(1).json)}
 summary_stages = $(foreach s,$(SUMMARY_STAGES),$(if $(file <$(OUT)/$(s).json),$(s)))
 summary_json = {$(newline)  "schema": "pam.adapt-summary/1",$(newline)  "folder": $(call json_string,$(OUT)),$(newline)  "stages": [$(newline)$(call summary_entry,$(firstword $(summary_stages)))$(foreach s,$(wordlist 2,99,$(summary_stages)),,$(newline)$(call summary_entry,$(s)))$(newline)  ],$(newline)  "final_gate_passed": $(if $(filter 0,$(file <$(OUT)/final.status)),true,false)$(newline)}
 
