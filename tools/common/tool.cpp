@@ -71,9 +71,10 @@ namespace {
 // request needs: under transparent huge pages (glibc.malloc.hugetlb=1, as
 // scripts/adapt.mk runs the tools) the kernel backs only a 2 MB range lying
 // wholly inside the heap with a huge page, so a heap grown in small steps
-// had its every new edge on 4 kB pages (booster's pipeline 13.9k -> 5.5k
-// page faults at paper size, 78k -> 10k at 1M tets). Untouched padding
-// costs address space only. The tool's results do not depend on any of
+// had its every new edge on 4 kB pages. Set here, once main runs, it takes
+// booster's pipeline at paper size from 13.9k to 9.0k page faults; the heap
+// the C++ runtime made before main stays on small pages, which adapt.mk's
+// tunable also covers (5.5k). Untouched padding costs address space only. The tool's results do not depend on any of
 // it. Settings the caller made through GLIBC_TUNABLES are left as they are.
 void keep_freed_memory() {
   const char* tunables = std::getenv("GLIBC_TUNABLES");
