@@ -146,6 +146,25 @@ rerun_identical() {
   [ "$status" -eq 0 ]
 }
 
+@test "the summary embeds each report without its final newline, however make's \$(file <) reads it" {
+  need_example plate2d
+  local ex out="$BATS_TEST_TMPDIR/plate2d"
+  ex=$(example_dir plate2d)
+  adapt plate2d "$out"
+  [ "$status" -eq 0 ]
+  cp "$out/summary.json" "$BATS_TEST_TMPDIR/summary.json"
+  # GNU make 4.3's $(file <) leaves a file's final newline when the read
+  # moves make's buffer to a lower address; a report with one newline more
+  # reads as such a read would. Only the summary is made again.
+  printf '\n' >> "$out/vtcopy.json"
+  rm "$out/summary.json"
+  run -0 make --no-print-directory -f "$TOP/scripts/adapt.mk" BIN="$PAM_BIN" OUT="$out" \
+    OLD_MESH="$ex/mesh-old.mesh" OLD_MODEL="$ex/model-old.msh" NEW_MODEL="$ex/model-new.msh" \
+    $([ -f "$TOP/examples/plate2d/plate2d.vt.json" ] && echo OLD_VT="$TOP/examples/plate2d/plate2d.vt.json") \
+    "$out/summary.json"
+  cmp "$BATS_TEST_TMPDIR/summary.json" "$out/summary.json"
+}
+
 @test "bracket: the smoothed copy meets the gate, every stage keeps the invariants, reruns are identical" {
   need_example bracket
   out="$BATS_TEST_TMPDIR/bracket"
