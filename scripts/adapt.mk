@@ -247,7 +247,10 @@ json_string = "$(subst $(newline),\n,$(subst ",\",$(subst \,\\,$(1))))"
 report_text = $(subst $(tab),,$(subst $(newline)$(tab),,$(file <$(1))$(tab)))
 summary_entry = {"stage": "$(1)", "report": $(call report_text,$(OUT)/$(1).json)}
 summary_stages = $(foreach s,$(SUMMARY_STAGES),$(if $(file <$(OUT)/$(s).json),$(s)))
-summary_json = {$(newline)  "schema": "pam.adapt-summary/1",$(newline)  "folder": $(call json_string,$(OUT)),$(newline)  "stages": [$(newline)$(call summary_entry,$(firstword $(summary_stages)))$(foreach s,$(wordlist 2,99,$(summary_stages)),,$(newline)$(call summary_entry,$(s)))$(newline)  ],$(newline)  "final_gate_passed": $(if $(filter 0,$(file <$(OUT)/final.status)),true,false)$(newline)}
+# summary_entries STAGES: their entries, comma-separated (STAGES is
+# expanded once, so each report is checked once).
+summary_entries = $(call summary_entry,$(firstword $(1)))$(foreach s,$(wordlist 2,99,$(1)),,$(newline)$(call summary_entry,$(s)))
+summary_json = {$(newline)  "schema": "pam.adapt-summary/1",$(newline)  "folder": $(call json_string,$(OUT)),$(newline)  "stages": [$(newline)$(call summary_entries,$(summary_stages))$(newline)  ],$(newline)  "final_gate_passed": $(if $(filter 0,$(file <$(OUT)/final.status)),true,false)$(newline)}
 
 $(OUT)/summary.json: $(OUT)/final.status
 	$(file >$@.tmp,$(summary_json))

@@ -11,13 +11,17 @@ TextScanner::TextScanner(std::string_view text, std::string path, std::string wh
 
 void TextScanner::fail(const std::string& why) const { throw_bad_input(what_, path_, line_, why); }
 
+namespace {
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+}  // namespace
+
 void TextScanner::skip_space() {
   while (pos_ < text_.size()) {
     char c = text_[pos_];
     if (c == '\n') {
       ++line_;
       ++pos_;
-    } else if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
+    } else if (is_space(c)) {
       ++pos_;
     } else if (comment_ && c == comment_) {
       while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
@@ -36,8 +40,7 @@ std::string_view TextScanner::peek_token() {
   skip_space();
   std::size_t end = pos_;
   while (end < text_.size()) {
-    char c = text_[end];
-    if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v') break;
+    if (is_space(text_[end])) break;
     ++end;
   }
   return text_.substr(pos_, end - pos_);
@@ -70,10 +73,6 @@ static std::string printable(std::string_view t) {
   if (t.size() > 40) s += "...";
   return s;
 }
-
-namespace {
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
-}  // namespace
 
 // next_int and next_double first try the common token in one pass: plain
 // digits (a number) ending at whitespace or the end. Anything else (a sign,

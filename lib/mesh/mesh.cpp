@@ -1,6 +1,7 @@
 #include "mesh/mesh.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace pam {
 
@@ -90,5 +91,17 @@ static void set_array(std::vector<DataArray>& arrays, DataArray a) {
 
 void Mesh::set_point_data(DataArray a) { set_array(point_data, std::move(a)); }
 void Mesh::set_cell_data(DataArray a) { set_array(cell_data, std::move(a)); }
+
+std::optional<std::array<double, 2>> msh_face_parameter(std::span<const std::int8_t> node_entity_dim,
+                                                        std::span<const std::int32_t> node_entity_tag,
+                                                        std::span<const double> node_param, Index n, int face) {
+  const auto i = static_cast<std::size_t>(n);
+  if (n < 0 || i >= node_entity_dim.size() || i >= node_entity_tag.size() || 2 * i + 1 >= node_param.size())
+    return std::nullopt;
+  if (node_entity_dim[i] != 2 || node_entity_tag[i] != face) return std::nullopt;
+  const double u = node_param[2 * i], v = node_param[2 * i + 1];
+  if (!std::isfinite(u) || !std::isfinite(v)) return std::nullopt;
+  return std::array<double, 2>{u, v};
+}
 
 }  // namespace pam

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -101,6 +102,12 @@ struct MshModel {
   std::vector<double> node_param;
   bool has_parametric = false;
 };
+
+// Node n's (u, v) on MSH entity `face` from an MshModel's node arrays (or
+// views of them): when the file put n on that face and gave both values.
+std::optional<std::array<double, 2>> msh_face_parameter(std::span<const std::int8_t> node_entity_dim,
+                                                        std::span<const std::int32_t> node_entity_tag,
+                                                        std::span<const double> node_param, Index n, int face);
 
 struct Mesh {
   // Spatial dimension as the file stated it (2 or 3). Coordinates are always

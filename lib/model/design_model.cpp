@@ -494,12 +494,7 @@ bool DesignModel::has_face_parameters() const { return impl_->geometry.has_param
 
 std::optional<std::array<double, 2>> DesignModel::face_parameter(Index n, int face) const {
   const GeometryView& g = impl_->geometry;
-  const auto i = static_cast<std::size_t>(n);
-  if (n < 0 || i >= g.node_entity_dim.size() || 2 * i + 1 >= g.node_param.size()) return std::nullopt;
-  if (g.node_entity_dim[i] != 2 || g.node_entity_tag[i] != face) return std::nullopt;
-  const double u = g.node_param[2 * i], v = g.node_param[2 * i + 1];
-  if (!std::isfinite(u) || !std::isfinite(v)) return std::nullopt;
-  return std::array<double, 2>{u, v};
+  return msh_face_parameter(g.node_entity_dim, g.node_entity_tag, g.node_param, n, face);
 }
 int DesignModel::top_dimension() const { return impl_->top_dim; }
 

@@ -26,16 +26,6 @@ double signed_area(const std::array<double, 2>& a, const std::array<double, 2>& 
   return 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
 }
 
-// (u, v) of old-mesh node n on `face`, when the file gave them (as
-// DesignModel::face_parameter for the geometry mesh).
-std::optional<std::array<double, 2>> face_uv(const MshModel& msh, std::size_t n, int face) {
-  if (n >= msh.node_entity_dim.size() || 2 * n + 1 >= msh.node_param.size()) return std::nullopt;
-  if (msh.node_entity_dim[n] != 2 || msh.node_entity_tag[n] != face) return std::nullopt;
-  const double u = msh.node_param[2 * n], v = msh.node_param[2 * n + 1];
-  if (!std::isfinite(u) || !std::isfinite(v)) return std::nullopt;
-  return std::array<double, 2>{u, v};
-}
-
 // The one design face a mesh-model face is made of (composites and splits
 // have no single parameterisation).
 std::optional<int> single_design_face(const MeshModel& model, EntityKey face) {
@@ -170,7 +160,7 @@ void place_face_nodes_uv(PlacementContext& c, std::size_t* faces_uv) {
 
     bool any = false;
     for (Index n : nodes) {
-      const auto uv = face_uv(msh, static_cast<std::size_t>(n), *old_design);
+      const auto uv = msh_face_parameter(msh.node_entity_dim, msh.node_entity_tag, msh.node_param, n, *old_design);
       if (!uv) continue;
       const std::array<double, 2> s = old_param->normalised((*uv)[0], (*uv)[1]);
       const auto before = old_param->point_at(s);

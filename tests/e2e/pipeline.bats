@@ -91,15 +91,21 @@ check_stages() {
   run -0 "$CHECK" "$out/final.mesh" --reference "$ex/mesh-old.mesh" "${model[@]}"
 }
 
+# adapt_make NAME OUT MAKE_ARGS...: scripts/adapt.mk itself over example
+# NAME into OUT, as scripts/adapt runs it.
+adapt_make() {
+  local name=$1 out=$2 ex
+  shift 2
+  ex=$(example_dir "$name")
+  make --no-print-directory -f "$TOP/scripts/adapt.mk" BIN="$PAM_BIN" OUT="$out" \
+    OLD_MESH="$ex/mesh-old.mesh" OLD_MODEL="$ex/model-old.msh" NEW_MODEL="$ex/model-new.msh" \
+    $([ -f "$TOP/examples/$name/$name.vt.json" ] && echo OLD_VT="$TOP/examples/$name/$name.vt.json") "$@"
+}
+
 # up_to_date OUT NAME: a second make over a finished run has nothing to do
 # (the repaired mesh's hard link does not look out of date).
 up_to_date() {
-  local out=$1 name=$2 ex
-  ex=$(example_dir "$name")
-  run -0 make -q --no-print-directory -f "$TOP/scripts/adapt.mk" BIN="$PAM_BIN" OUT="$out" \
-    OLD_MESH="$ex/mesh-old.mesh" OLD_MODEL="$ex/model-old.msh" NEW_MODEL="$ex/model-new.msh" \
-    $([ -f "$TOP/examples/$name/$name.vt.json" ] && echo OLD_VT="$TOP/examples/$name/$name.vt.json") \
-    "$out/summary.json"
+  run -0 adapt_make "$2" "$1" -q "$1/summary.json"
 }
 
 # check_summary OUT STAGES...: summary.json lists exactly these stages, in order.
@@ -148,8 +154,7 @@ rerun_identical() {
 
 @test "the summary embeds each report without its final newline, however make's \$(file <) reads it" {
   need_example plate2d
-  local ex out="$BATS_TEST_TMPDIR/plate2d"
-  ex=$(example_dir plate2d)
+  local out="$BATS_TEST_TMPDIR/plate2d"
   adapt plate2d "$out"
   [ "$status" -eq 0 ]
   cp "$out/summary.json" "$BATS_TEST_TMPDIR/summary.json"
@@ -158,10 +163,7 @@ rerun_identical() {
   # reads as such a read would. Only the summary is made again.
   printf '\n' >> "$out/vtcopy.json"
   rm "$out/summary.json"
-  run -0 make --no-print-directory -f "$TOP/scripts/adapt.mk" BIN="$PAM_BIN" OUT="$out" \
-    OLD_MESH="$ex/mesh-old.mesh" OLD_MODEL="$ex/model-old.msh" NEW_MODEL="$ex/model-new.msh" \
-    $([ -f "$TOP/examples/plate2d/plate2d.vt.json" ] && echo OLD_VT="$TOP/examples/plate2d/plate2d.vt.json") \
-    "$out/summary.json"
+  run -0 adapt_make plate2d "$out" "$out/summary.json"
   cmp "$BATS_TEST_TMPDIR/summary.json" "$out/summary.json"
 }
 

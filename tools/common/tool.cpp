@@ -74,8 +74,9 @@ namespace {
 // had its every new edge on 4 kB pages. Set here, once main runs, it takes
 // booster's pipeline at paper size from 13.9k to 9.0k page faults; the heap
 // the C++ runtime made before main stays on small pages, which adapt.mk's
-// tunable also covers (5.5k). Untouched padding costs address space only. The tool's results do not depend on any of
-// it. Settings the caller made through GLIBC_TUNABLES are left as they are.
+// tunable also covers (5.5k). Untouched padding costs address space only.
+// The tool's results do not depend on any of it. Settings the caller made
+// through GLIBC_TUNABLES are left as they are.
 void keep_freed_memory() {
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   const auto set_by_caller = [&](const char* name) { return tunables && std::strstr(tunables, name); };
