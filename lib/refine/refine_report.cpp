@@ -1,5 +1,6 @@
 #include "refine/refine_report.h"
 
+#include <algorithm>
 #include <map>
 
 #include "quality/mesh_quality.h"
@@ -76,6 +77,11 @@ std::vector<RegionVolume> region_volumes(const std::map<Ref, long double>& b, co
   return out;
 }
 
+Json size_map_json(std::span<const double> sizes, const std::string& source) {
+  const auto [lo, hi] = std::minmax_element(sizes.begin(), sizes.end());
+  return Json{{"source", source}, {"nodes", sizes.size()}, {"min", *lo}, {"max", *hi}};
+}
+
 Json refine_report(const RefineReportInput& in) {
   const RefineStats& s = in.result->stats;
   const RefineOptions& o = *in.options;
@@ -92,6 +98,7 @@ Json refine_report(const RefineReportInput& in) {
   j["options"] = Json{{"radius_edge", o.radius_edge}, {"min_dihedral", o.min_dihedral}, {"size", o.size},
                       {"swap", o.swap},           {"insert", o.insert},             {"sliver", o.sliver},
                       {"max_insertions", s.max_insertions}};
+  if (!o.node_size.empty()) j["options"]["size_map"] = size_map_json(o.node_size, o.node_size_source);
   const std::size_t tets_before = in.before->block(ElementType::Tetrahedron).size();
   j["tets"] = Json{{"before", tets_before},
                    {"after", after.block(ElementType::Tetrahedron).size()},

@@ -4,6 +4,7 @@
 // ordered_json keeps key order stable so reruns are byte-identical.
 
 #include <map>
+#include <span>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -23,6 +24,10 @@ struct RefineReportInput {
 };
 
 nlohmann::ordered_json refine_report(const RefineReportInput& in);
+
+// The report's options.size_map: {"source": where the sizes came from,
+// "nodes": their count, "min", "max"}.
+nlohmann::ordered_json size_map_json(std::span<const double> sizes, const std::string& source);
 
 // {"schema": "pam.refine-lineage/1", "input_nodes": N, "nodes": [...]}: one
 // record per new node (its id, kind, entity, the input tet and barycentric

@@ -9,7 +9,9 @@
 #include "refine/cavity_insertion.h"
 #include "refine/encroachment.h"
 #include "refine/floor_repair.h"
+#include "refine/lineage_weights.h"
 #include "refine/simplex_geometry.h"
+#include "refine/size_field.h"
 #include "refine/sliver_removal.h"
 #include "refine/tet_complex.h"
 #include "refine/tet_walk.h"
@@ -27,6 +29,28 @@ const char* insertion_kind_name(InsertionKind k) {
 
 namespace {
 
+constexpr int kTetEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+
+// The largest ratio of a tet's edges to their targets (> 1: oversized).
+// With one H, its longest edge / (1.5 H), as before size maps.
+double tet_size_ratio(const TetComplex& c, const SizeField& f, const Index* v) {
+  if (!f.per_node())
+    return f.ratio(tet_longest_edge(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3])), v[0], v[1]);
+  double r = 0;
+  for (const auto& e : kTetEdges)
+    r = std::max(r, f.ratio(std::sqrt(dist2(c.point(v[e[0]]), c.point(v[e[1]]))), v[e[0]], v[e[1]]));
+  return r;
+}
+
+bool tet_oversized(const TetComplex& c, const SizeField& f, const Index* v) {
+  if (!f.active()) return false;
+  if (!f.per_node())
+    return f.too_long(tet_longest_edge(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3])), v[0], v[1]);
+  for (const auto& e : kTetEdges)
+    if (f.too_long(std::sqrt(dist2(c.point(v[e[0]]), c.point(v[e[1]]))), v[e[0]], v[e[1]])) return true;
+  return false;
+}
+
 // Worst first; equal scores by lower tet index.
 constexpr int kBallCandidates = 8;
 
@@ -40,8 +64,9 @@ class Refiner {
  public:
   // c must remember its input adjacency (lineage walks the input mesh).
   Refiner(TetComplex& c, TetQualityCache& quality, const MeshModel* model, const RefineOptions& o,
-          const QualityFloor* floor, RefineResult& out)
-      : c_(c), quality_(quality), model_(model), o_(o), strict_(floor), floor_(floor), out_(out) {
+          const QualityFloor* floor, const Mesh& input, SizeField& size, RefineResult& out)
+      : c_(c), quality_(quality), model_(model), o_(o), strict_(floor), floor_(floor), input_(input), size_(size),
+        out_(out) {
     if (floor) {
       relaxed_ = floor->relaxed(o.sliver ? o.min_dihedral : 0);
       // New tets may exceed the bound (they are queued and refined again),
@@ -65,11 +90,22 @@ class Refiner {
   // > 1 for a tet refinement must treat.
   double score(Index t) {
     double s = quality_.at(t).radius_edge / o_.radius_edge;
-    if (o_.size > 0) {
-      const Index* v = c_.tet(t);
-      s = std::max(s, tet_longest_edge(c_.point(v[0]), c_.point(v[1]), c_.point(v[2]), c_.point(v[3])) / (1.5 * o_.size));
-    }
+    if (size_.active()) s = std::max(s, tet_size_ratio(c_, size_, c_.tet(t)));
     return s;
+  }
+
+  // Insertions a size map or H asks for on top: splitting a tet whose edges
+  // are r times their target makes about r^3 tets of it, a node for every
+  // five or six; four nodes per r^3 is a margin. Without sizing, 0.
+  std::int64_t sizing_budget() const {
+    if (!size_.active()) return 0;
+    double nodes = 0;
+    for (Index t = 0; t < c_.tet_slots(); ++t) {
+      if (!c_.alive(t)) continue;
+      const double r = 1.5 * tet_size_ratio(c_, size_, c_.tet(t));
+      if (r > 1.5) nodes += 4 * r * r * r;
+    }
+    return static_cast<std::int64_t>(std::min(nodes, 1e12));
   }
 
   void run() {
@@ -80,7 +116,7 @@ class Refiner {
       if (s > 1) queue_.push({s, t});
     }
     std::int64_t budget = o_.max_insertions;
-    if (budget < 0) budget = 10 * static_cast<std::int64_t>(queue_.size()) + 1000;
+    if (budget < 0) budget = 10 * static_cast<std::int64_t>(queue_.size()) + 1000 + sizing_budget();
     st.max_insertions = budget;
     while (!queue_.empty() && st.insertions() < budget) {
       const Candidate top = queue_.top();
@@ -422,6 +458,8 @@ class Refiner {
       l.edge_parameter = edge_t;
     }
     out_.lineage.push_back(l);
+    // Sized before its tets are scored.
+    size_.add_node(input_weights(l, input_));
 
     const Index first_new = r.created.empty() ? c_.tet_slots() : r.created.front();
     for (Index t = first_new; t < c_.tet_slots(); ++t) {
@@ -440,6 +478,8 @@ class Refiner {
   const QualityFloor* floor_;  // the one in force: strict_ or &relaxed_
   QualityFloor relaxed_;
   QualityFloor last_resort_;  // validity + loose sanity bounds only
+  const Mesh& input_;
+  SizeField& size_;
   RefineResult& out_;
   CavityWorkspace ws_;
   std::priority_queue<Candidate> queue_;
@@ -448,14 +488,13 @@ class Refiner {
   bool projected_ = false;
 };
 
-std::int64_t count_over(const TetComplex& c, TetQualityCache& quality, double radius_edge, double size,
+std::int64_t count_over(const TetComplex& c, TetQualityCache& quality, double radius_edge, const SizeField& size,
                         std::int64_t* oversized) {
   std::int64_t bad = 0, big = 0;
   for (Index t = 0; t < c.tet_slots(); ++t) {
     if (!c.alive(t)) continue;
     if (quality.at(t).radius_edge > radius_edge) ++bad;
-    const Index* v = c.tet(t);
-    if (size > 0 && tet_longest_edge(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3])) > 1.5 * size) ++big;
+    if (tet_oversized(c, size, c.tet(t))) ++big;
   }
   if (oversized) *oversized = big;
   return bad;
@@ -474,6 +513,8 @@ RefineResult refine_tets(const Mesh& mesh, const std::function<const MeshModel*(
   if (!mesh.block(ElementType::Hexahedron).empty() || !mesh.block(ElementType::Quadrilateral).empty())
     throw_bad_input("cannot refine", "", 0, "the mesh has hexahedra or quadrilaterals; refine works on simplices");
   if (!(o.radius_edge > 0)) throw_bad_input("cannot refine", "", 0, "--radius-edge must be positive");
+  check_node_sizes(mesh, o.node_size);
+  SizeField size = o.node_size.empty() ? SizeField(o.size) : SizeField(o.node_size);
 
   RefineResult out;
   RefineStats& st = out.stats;
@@ -492,18 +533,16 @@ RefineResult refine_tets(const Mesh& mesh, const std::function<const MeshModel*(
     // a Delaunay pass would rewrite good tets refinement has no reason to touch.
     std::vector<Index> start;
     for (Index t = 0; t < c.tet_slots(); ++t) {
-      const Index* v = c.tet(t);
-      const bool big = o.size > 0 && tet_longest_edge(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3])) > 1.5 * o.size;
-      if (!big && quality.at(t).radius_edge <= o.radius_edge) continue;
+      if (!tet_oversized(c, size, c.tet(t)) && quality.at(t).radius_edge <= o.radius_edge) continue;
       start.push_back(t);
     }
     if (!start.empty()) flip_until_stable(c, start, ctx, 20 * static_cast<std::int64_t>(c.live_tet_count()) + 100);
     st.swap_flips = ctx.counts;
   }
-  st.bad_before = count_over(c, quality, o.radius_edge, o.size, &st.oversized_before);
+  st.bad_before = count_over(c, quality, o.radius_edge, size, &st.oversized_before);
   const MeshModel* model = model_when_needed();
   if (o.insert) {
-    Refiner r(c, quality, model, o, floor, out);
+    Refiner r(c, quality, model, o, floor, mesh, size, out);
     r.run();
   }
   const bool slivers_on = o.sliver && o.min_dihedral > 0;
@@ -533,7 +572,7 @@ RefineResult refine_tets(const Mesh& mesh, const std::function<const MeshModel*(
     st.floor_failing_after = fs.failing_after;
     st.floor_repair_moves = fs.moves;
   }
-  st.bad_after = count_over(c, quality, o.radius_edge, o.size, &st.oversized_after);
+  st.bad_after = count_over(c, quality, o.radius_edge, size, &st.oversized_after);
   // The sliver target is min(D, the input's worst min dihedral): a sliver the
   // input already had and nothing could lift is not counted against refine.
   st.sliver_bound = o.quality_floor ? std::min(o.min_dihedral, out.floor.min_dihedral) : o.min_dihedral;
@@ -545,6 +584,7 @@ RefineResult refine_tets(const Mesh& mesh, const std::function<const MeshModel*(
   st.removed = c.input_tets - st.kept;
   st.created = c.live_tet_count() - st.kept;
   out.mesh = c.to_mesh(mesh);
+  interpolate_point_data(out.mesh, mesh, out.lineage);
 
   if (o.report_quality) {
     // The report's figures, in the blocks' element order: input tets as they

@@ -2,7 +2,8 @@
 // Delaunay refinement of a tetrahedral mesh after its model changed (paper
 // §5.1.1, the four steps): (1) flips toward Delaunay and better quality,
 // (2) the quality of every tet, (3) while a tet's radius-edge ratio exceeds
-// the bound (or its longest edge exceeds 1.5 H with a target size H),
+// the bound (or an edge exceeds 1.5 times its target size: one H, or the
+// mean of its nodes' sizes in a size map),
 // insertion of its circumcentre, or of the midpoint / circumcentre of the
 // boundary edge / face the circumcentre encroaches, the new boundary node
 // projected onto its model entity, (4) sliver removal by flips and vertex
@@ -27,6 +28,10 @@ struct RefineOptions {
   // D in degrees: tets with a smaller dihedral angle are slivers to remove.
   double min_dihedral = 5.0;
   double size = 0;           // H; 0: no sizing
+  // One target size per input node (an isotropic size map, refine/size_field.h),
+  // instead of one H; empty: none. Positive and finite, one per node.
+  std::vector<double> node_size;
+  std::string node_size_source;  // where node_size came from, for the report
   bool swap = true;
   bool insert = true;
   bool sliver = true;
@@ -68,7 +73,7 @@ struct NodeLineage {
 struct RefineStats {
   std::int64_t bad_before = 0;        // tets over the bound after step 1
   std::int64_t bad_after = 0;
-  std::int64_t oversized_before = 0;  // tets over 1.5 H (with --size)
+  std::int64_t oversized_before = 0;  // tets with an edge over 1.5 x its target (with a size)
   std::int64_t oversized_after = 0;
   std::int64_t slivers_before = 0;
   std::int64_t slivers_after = 0;      // below D

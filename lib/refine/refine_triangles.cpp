@@ -9,6 +9,8 @@
 #include "core/error.h"
 #include "geom/predicates.h"
 #include "quality/simplex_metrics.h"
+#include "refine/lineage_weights.h"
+#include "refine/size_field.h"
 #include "refine/tri_complex.h"
 #include "refine/tri_face_geometry.h"
 #include "refine/tri_flips.h"
@@ -30,6 +32,23 @@ struct Candidate {
 // a segment instead leaves the triangle alive and queued again).
 constexpr int kMaxAttempts = 6;
 
+// The largest ratio of a triangle's sides to their targets (> 1: oversized);
+// with one H, its longest side / (1.5 H).
+double tri_size_ratio(const TriComplex& c, const SizeField& f, const std::array<Index, 3>& v) {
+  const Vec3 a = c.vec(v[0]), b = c.vec(v[1]), d = c.vec(v[2]);
+  if (!f.per_node()) return f.ratio(std::max({distance(a, b), distance(b, d), distance(d, a)}), v[0], v[1]);
+  return std::max({f.ratio(distance(a, b), v[0], v[1]), f.ratio(distance(b, d), v[1], v[2]),
+                   f.ratio(distance(d, a), v[2], v[0])});
+}
+
+bool tri_oversized(const TriComplex& c, const SizeField& f, const std::array<Index, 3>& v) {
+  if (!f.active()) return false;
+  const Vec3 a = c.vec(v[0]), b = c.vec(v[1]), d = c.vec(v[2]);
+  if (!f.per_node()) return f.too_long(std::max({distance(a, b), distance(b, d), distance(d, a)}), v[0], v[1]);
+  return f.too_long(distance(a, b), v[0], v[1]) || f.too_long(distance(b, d), v[1], v[2]) ||
+         f.too_long(distance(d, a), v[2], v[0]);
+}
+
 std::map<Ref, double> face_areas(const TriComplex& c) {
   std::map<Ref, double> area;
   for (Index t = 0; t < c.slots(); ++t) {
@@ -44,8 +63,8 @@ std::map<Ref, double> face_areas(const TriComplex& c) {
 class TriangleRefiner {
  public:
   TriangleRefiner(TriComplex& c, const TriComplex& original, const MeshModel* model,
-                  const RefineTriangleOptions& o, TriangleRefineResult& out)
-      : c_(c), original_(original), geometry_(model), o_(o), out_(out) {
+                  const RefineTriangleOptions& o, const Mesh& input, SizeField& size, TriangleRefineResult& out)
+      : c_(c), original_(original), geometry_(model), o_(o), input_(input), size_(size), out_(out) {
     flips_.geometry = &geometry_;
     flips_.fold_angle = o.fold_angle;
     Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
@@ -61,11 +80,7 @@ class TriangleRefiner {
     const auto& v = c_.tri(t).nodes;
     const TriangleMetrics m = triangle_metrics(c_.point(v[0]), c_.point(v[1]), c_.point(v[2]), c_.planar());
     double s = m.radius_edge / o_.radius_edge;
-    if (o_.size > 0) {
-      const Vec3 a = c_.vec(v[0]), b = c_.vec(v[1]), d = c_.vec(v[2]);
-      const double longest = std::max({distance(a, b), distance(b, d), distance(d, a)});
-      s = std::max(s, longest / (1.5 * o_.size));
-    }
+    if (size_.active()) s = std::max(s, tri_size_ratio(c_, size_, v));
     return s;
   }
 
@@ -82,12 +97,26 @@ class TriangleRefiner {
     return n;
   }
 
+  // Insertions a size asks for on top: a triangle whose sides are r times
+  // their target becomes about r^2 triangles, a node for every two; two
+  // nodes per r^2 is a margin. Without sizing, 0.
+  std::int64_t sizing_budget() const {
+    if (!size_.active()) return 0;
+    double nodes = 0;
+    for (Index t = 0; t < c_.slots(); ++t) {
+      if (!c_.alive(t)) continue;
+      const double r = 1.5 * tri_size_ratio(c_, size_, c_.tri(t).nodes);
+      if (r > 1.5) nodes += 2 * r * r;
+    }
+    return static_cast<std::int64_t>(std::min(nodes, 1e12));
+  }
+
   void run() {
     TriangleRefineStats& st = out_.stats;
     for (Index t = 0; t < c_.slots(); ++t)
       if (c_.alive(t)) push(t);
     std::int64_t budget = o_.max_insertions;
-    if (budget < 0) budget = 10 * static_cast<std::int64_t>(queue_.size()) + 1000;
+    if (budget < 0) budget = 10 * static_cast<std::int64_t>(queue_.size()) + 1000 + sizing_budget();
     st.max_insertions = budget;
     while (!queue_.empty() && st.insertions() < budget) {
       const Candidate top = queue_.top();
@@ -128,10 +157,7 @@ class TriangleRefiner {
   bool at_input_angle(Index t) const {
     const auto& v = c_.tri(t).nodes;
     const Vec3 p[3] = {c_.vec(v[0]), c_.vec(v[1]), c_.vec(v[2])};
-    if (o_.size > 0) {
-      const double longest = std::max({distance(p[0], p[1]), distance(p[1], p[2]), distance(p[2], p[0])});
-      if (longest > 1.5 * o_.size) return false;
-    }
+    if (tri_oversized(c_, size_, v)) return false;
     int corner = 0;
     double smallest = INFINITY;
     for (int k = 0; k < 3; ++k) {
@@ -328,21 +354,31 @@ class TriangleRefiner {
     l.node = p;
     l.kind = kind;
     l.entity = entity;
-    const TriLocated at = locate(original_, c_.tri(host).origin, c_.vec(p));
+    const Index origin = c_.tri(host).origin;
+    const TriLocated at = locate(original_, origin, c_.vec(p));
     l.triangle = at.tri;
     l.triangle_barycentric = at.barycentric;
+    if (l.triangle == kNoIndex) {
+      // The walk ended nowhere: the input triangle the host descends from.
+      const auto& w = original_.tri(origin).nodes;
+      l.triangle = origin;
+      l.triangle_barycentric = barycentric(original_.vec(w[0]), original_.vec(w[1]), original_.vec(w[2]), c_.vec(p));
+    }
     if (seg) {
       l.edge = seg->origin;
       l.edge_parameter = parameter;
     }
     l.projected = moved > 0;
     out_.lineage.push_back(l);
+    size_.add_node(input_weights(l, input_));
   }
 
   TriComplex& c_;
   const TriComplex& original_;
   TriFaceGeometry geometry_;
   const RefineTriangleOptions& o_;
+  const Mesh& input_;
+  SizeField& size_;
   TriangleRefineResult& out_;
   TriFlipContext flips_;
   std::priority_queue<Candidate> queue_;
@@ -382,16 +418,17 @@ TriangleRefineResult refine_triangles(const Mesh& mesh, const MeshModel* model, 
   st.min_angle_before = q0.min_angle;
   const std::map<Ref, double> area0 = face_areas(c);
 
-  TriangleRefiner refiner(c, original, model, o, out);
+  check_node_sizes(mesh, o.node_size);
+  SizeField size = o.node_size.empty() ? SizeField(o.size) : SizeField(o.node_size);
+  TriangleRefiner refiner(c, original, model, o, mesh, size, out);
   auto count = [&](std::int64_t* bad, std::int64_t* oversized) {
     *bad = 0;
     *oversized = 0;
     for (Index t = 0; t < c.slots(); ++t) {
       if (!c.alive(t)) continue;
       const auto& v = c.tri(t).nodes;
-      const Vec3 a = c.vec(v[0]), b = c.vec(v[1]), d = c.vec(v[2]);
       if (triangle_metrics(c.point(v[0]), c.point(v[1]), c.point(v[2]), planar).radius_edge > o.radius_edge) ++*bad;
-      if (o.size > 0 && std::max({distance(a, b), distance(b, d), distance(d, a)}) > 1.5 * o.size) ++*oversized;
+      if (tri_oversized(c, size, v)) ++*oversized;
     }
   };
   count(&st.bad_before, &st.oversized_before);
@@ -405,6 +442,7 @@ TriangleRefineResult refine_triangles(const Mesh& mesh, const MeshModel* model, 
   count(&st.bad_after, &st.oversized_after);
 
   out.mesh = c.to_mesh(mesh);
+  interpolate_point_data(out.mesh, mesh, out.lineage);
   const TriangleQualityCount q1 = triangle_quality(out.mesh, o.radius_edge);
   st.worst_radius_edge_after = q1.worst_radius_edge;
   st.min_angle_after = q1.min_angle;

@@ -8,7 +8,8 @@
 //      refs) and never folding a surface;
 //  (2) the radius-edge ratio of every triangle;
 //  (3) while a triangle's radius-edge ratio exceeds B (or, with a target
-//      size H, its longest edge exceeds 1.5 H), insertion of its
+//      size, a side exceeds 1.5 times its target: one H, or the mean of
+//      its nodes' sizes in a size map), insertion of its
 //      circumcentre (on a surface projected onto the triangle's model face)
 //      followed by flips; Ruppert's rule: a circumcentre that falls beyond a
 //      constrained edge or inside one's diametral circle splits that edge at
@@ -30,6 +31,10 @@ namespace pam::refine {
 struct RefineTriangleOptions {
   double radius_edge = 2.0;  // B; radius-edge 2 is a smallest angle of 14.48 degrees
   double size = 0;           // H; 0: no sizing
+  // One target size per input node (refine/size_field.h) instead of one H;
+  // empty: none.
+  std::vector<double> node_size;
+  std::string node_size_source;  // where node_size came from, for the report
   bool swap = true;
   bool insert = true;
   // Insertions allowed; negative: 10 * (bad triangles after step 1) + 1000.
@@ -58,7 +63,7 @@ struct TriangleRefineStats {
   std::int64_t bad_input = 0;         // triangles over the bound as given (the paper's count)
   std::int64_t bad_before = 0;        // after step 1 (flips)
   std::int64_t bad_after = 0;
-  std::int64_t oversized_before = 0;  // longest edge over 1.5 H (with a size), after step 1
+  std::int64_t oversized_before = 0;  // a side over 1.5 x its target (with a size), after step 1
   std::int64_t oversized_after = 0;
   std::int64_t insertions_interior = 0;  // circumcentres
   std::int64_t insertions_edge = 0;      // constrained-edge midpoints

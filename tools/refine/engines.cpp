@@ -42,6 +42,8 @@ int run_triangle_engine(const EngineRun& run, const RefineOptions& ro) {
   RefineTriangleOptions to;
   to.radius_edge = ro.radius_edge;
   to.size = ro.size;
+  to.node_size = ro.node_size;
+  to.node_size_source = ro.node_size_source;
   to.swap = ro.swap;
   to.insert = ro.insert;
   to.max_insertions = ro.max_insertions;
@@ -68,7 +70,9 @@ int run_triangle_engine(const EngineRun& run, const RefineOptions& ro) {
   if (!s.target_met)
     run.log.warn("target not met: " + std::to_string(s.bad_after) + " triangles over radius-edge " +
                  fmt(to.radius_edge) +
-                 (to.size > 0 ? ", " + std::to_string(s.oversized_after) + " over 1.5 H" : std::string()));
+                 (to.size > 0 || !to.node_size.empty()
+                      ? ", " + std::to_string(s.oversized_after) + " with a side over 1.5 x its size"
+                      : std::string()));
   return exit_code;
 }
 
@@ -79,8 +83,8 @@ int run_tetgen_engine(const EngineRun& run, const RefineOptions& ro) {
   const std::string& input = run.options.input();
   if (!run.lineage_path.empty()) run.log.warn("--lineage is not written by --engine tetgen (TetGen gives no lineage)");
   if (run.model) run.log.warn("--engine tetgen ignores --model: its boundary points stay on the discrete boundary");
-  if (ro.size > 0 || !ro.insert || !ro.swap)
-    run.log.warn("--engine tetgen ignores --size, --no-insert and --no-swap");
+  if (ro.size > 0 || !ro.node_size.empty() || !ro.insert || !ro.swap)
+    run.log.warn("--engine tetgen ignores --size, --size-field, --size-array, --no-insert and --no-swap");
   run.log.progress("running tetgen -" + std::string("r") + " on " + input);
   const TetgenResult r = naming_input(input, [&] { return refine_with_tetgen(run.mesh, tg); });
   const TetgenStats& s = r.stats;

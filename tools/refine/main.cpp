@@ -13,11 +13,13 @@
 #include "engines.h"
 #include "core/error.h"
 #include "core/file_bytes.h"
+#include "io/medit_sol.h"
 #include "io/mesh_io.h"
 #include "model/design_model.h"
 #include "model/mesh_model.h"
 #include "refine/refine_report.h"
 #include "refine/refine_tets.h"
+#include "refine/size_field.h"
 #include "vt/virtual_topology.h"
 
 namespace {
@@ -28,6 +30,19 @@ std::string fmt(double v) {
   return buf;
 }
 
+// The per-node sizes of --size-field (a .sol) or --size-array (point data).
+void read_size_map(const pam::Mesh& mesh, const std::string& input, const std::string& sol_path,
+                   const std::string& array, pam::refine::RefineOptions& ro) {
+  if (!sol_path.empty()) {
+    ro.node_size = pam::read_medit_sol_scalars(
+        sol_path, {.expected_count = static_cast<std::int64_t>(mesh.node_count()), .positive = true});
+    ro.node_size_source = sol_path;
+  } else if (!array.empty()) {
+    ro.node_size = pam::refine::size_map_from_point_data(mesh, array, input);
+    ro.node_size_source = "point data " + array;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -35,7 +50,7 @@ int main(int argc, char** argv) {
                "circumcentre insertion while a tet's radius-edge ratio exceeds B (boundary edges and faces\n"
                "split instead when encroached, new boundary nodes projected onto the model), sliver removal.\n"
                "  refine -i MESH [--model MODEL [--vt VT.json]] -o OUT [--radius-edge B] [--min-dihedral D]\n"
-               "         [--size H] [--no-swap] [--no-insert] [--no-sliver] [--max-insertions N]\n"
+               "         [--size H | --size-field SIZES.sol | --size-array NAME] [--no-swap] [--no-insert] [--no-sliver] [--max-insertions N]\n"
                "         [--lineage FILE] [--json REPORT|-] [--engine pam|tetgen]\n"
                "Triangle meshes (2D, or surfaces: each face in its own geometry) go to the triangle engine.\n"
                "Exit 0: target met; 1: not met (output written and valid); 3: bad input."};
@@ -52,7 +67,17 @@ int main(int argc, char** argv) {
                  "D in degrees: remove tets with a dihedral angle < D by flips and node perturbation (0: off)")
       ->check(CLI::Range(0.0, 60.0))
       ->capture_default_str();
-  app.add_option("--size", ro.size, "H: also split tets whose longest edge exceeds 1.5 H")->check(CLI::PositiveNumber);
+  auto* size_opt =
+      app.add_option("--size", ro.size, "H: also split simplices with an edge longer than 1.5 H")->check(CLI::PositiveNumber);
+  std::string size_field_path, size_array;
+  auto* field_opt = app.add_option("--size-field", size_field_path,
+                                   "a size per node, as MMG takes it: a MEDIT .sol (SolAtVertices, one scalar); "
+                                   "an edge is split past 1.5 x the mean of its nodes' sizes")
+                        ->excludes(size_opt);
+  app.add_option("--size-array", size_array,
+                 "the same from the input mesh's point data array NAME (one component; VTK input)")
+      ->excludes(size_opt)
+      ->excludes(field_opt);
   app.add_flag("--no-swap", no_swap, "skip the Delaunay flips (step 1)");
   app.add_flag("--no-insert", no_insert, "no point insertion (flips and sliver removal only)");
   app.add_flag("--no-sliver", no_sliver, "skip sliver removal (step 4)");
@@ -116,6 +141,7 @@ int main(int argc, char** argv) {
     ropt.format = o.input_format;
     const pam::Mesh mesh = pam::read_mesh(o.input(), ropt, &warnings);
     for (const std::string& w : warnings) log.warn(w);
+    read_size_map(mesh, o.input(), size_field_path, size_array, ro);
 
     // Dispatch on what the mesh holds: tetrahedra go to the tet engine,
     // triangle-only meshes to the triangle engine.
@@ -159,7 +185,9 @@ int main(int argc, char** argv) {
              " tets kept");
     if (!s.target_met)
       log.warn("target not met: " + std::to_string(s.bad_after) + " tets over radius-edge " + fmt(ro.radius_edge) +
-               (ro.size > 0 ? ", " + std::to_string(s.oversized_after) + " over 1.5 H" : std::string()) +
+               (ro.size > 0 || !ro.node_size.empty()
+                    ? ", " + std::to_string(s.oversized_after) + " with an edge over 1.5 x its size"
+                    : std::string()) +
                (ro.sliver && ro.min_dihedral > 0
                     ? ", " + std::to_string(s.slivers_after) + " slivers below " + fmt(ro.min_dihedral) + " deg"
                     : std::string()));

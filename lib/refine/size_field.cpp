@@ -1,0 +1,47 @@
+#include "refine/size_field.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "core/error.h"
+
+namespace pam::refine {
+
+std::vector<double> size_map_from_point_data(const Mesh& mesh, const std::string& name, const std::string& path) {
+  const DataArray* a = mesh.find_point_data(name);
+  if (!a) {
+    std::string have;
+    for (const DataArray& d : mesh.point_data) have += (have.empty() ? "" : ", ") + d.name;
+    throw_bad_input("cannot read the size map", path, 0,
+                    "no point data array '" + name + "' (" + (have.empty() ? "the mesh has none" : "it has: " + have) +
+                        ")");
+  }
+  if (a->components != 1)
+    throw_bad_input("cannot read the size map", path, 0,
+                    "point data '" + name + "' has " + std::to_string(a->components) +
+                        " components; a size map has one (an isotropic size per node)");
+  try {
+    check_node_sizes(mesh, a->values);
+  } catch (const Error& e) {
+    throw_bad_input("cannot read the size map", path, 0, "point data '" + name + "': " + e.why());
+  }
+  return a->values;
+}
+
+void check_node_sizes(const Mesh& mesh, std::span<const double> sizes) {
+  if (sizes.empty()) return;
+  if (sizes.size() != mesh.node_count())
+    throw_bad_input("cannot refine", "", 0,
+                    "the size map has " + std::to_string(sizes.size()) + " values; the mesh has " +
+                        std::to_string(mesh.node_count()) + " nodes");
+  for (std::size_t n = 0; n < sizes.size(); ++n)
+    if (!(sizes[n] > 0) || !std::isfinite(sizes[n])) {
+      char shown[32];
+      std::snprintf(shown, sizeof shown, "%g", sizes[n]);
+      throw_bad_input("cannot refine", "", 0,
+                      "the size at node " + std::to_string(n + 1) + " is " + shown + "; sizes must be positive");
+    }
+}
+
+}  // namespace pam::refine

@@ -1,0 +1,58 @@
+#pragma once
+// The edge length refinement sizes toward (paper §5.1.1's optional sizing):
+// none, one H for the whole mesh (refine --size), or one size per node
+// (--size-field FILE.sol, --size-array NAME: MMG's isotropic size map),
+// taken as linear along each edge, so an edge's target is the mean of its
+// end nodes' sizes. An edge is too long past 1.5 times its target, so that
+// an edge already near it is not split into pieces well under it. A node
+// refinement adds gets its size by interpolation in the input mesh
+// (lineage_weights.h): the map is the input's, whatever was inserted.
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "refine/lineage_weights.h"
+
+namespace pam::refine {
+
+class SizeField {
+ public:
+  SizeField() = default;                           // no sizing
+  explicit SizeField(double uniform) : uniform_(uniform) {}
+  explicit SizeField(std::vector<double> per_node) : node_(std::move(per_node)) {}
+
+  bool active() const { return uniform_ > 0 || !node_.empty(); }
+  bool per_node() const { return !node_.empty(); }
+
+  // The target length of edge (a, b).
+  double target(Index a, Index b) const {
+    return node_.empty() ? uniform_ : 0.5 * (node_[static_cast<std::size_t>(a)] + node_[static_cast<std::size_t>(b)]);
+  }
+  // > 1: the edge is too long. With one H this is length / (1.5 H), so the
+  // largest over a simplex's edges is its longest edge / (1.5 H) exactly.
+  double ratio(double length, Index a, Index b) const { return length / (1.5 * target(a, b)); }
+  bool too_long(double length, Index a, Index b) const { return length > 1.5 * target(a, b); }
+
+  // Sizes a node just appended (node ids in order); nothing to do for one H.
+  void add_node(const NodeWeights& w) {
+    if (!node_.empty()) node_.push_back(interpolate(w, node_));
+  }
+  std::span<const double> node_sizes() const { return node_; }
+
+ private:
+  double uniform_ = 0;
+  std::vector<double> node_;
+};
+
+// The size map in `mesh`'s point data array `name` (one component), as the
+// mesh file at `path` gave it. Throws BadInput (naming the file) when there
+// is no such array, it has several components, or a size is not positive.
+std::vector<double> size_map_from_point_data(const Mesh& mesh, const std::string& name, const std::string& path);
+
+// A size map for `mesh`: empty, or one positive finite size per node.
+// Throws BadInput naming the first node that is not.
+void check_node_sizes(const Mesh& mesh, std::span<const double> sizes);
+
+}  // namespace pam::refine
