@@ -287,13 +287,17 @@ std::vector<Index> TriComplex::split_side(Index t, int k, Index p, double parame
     const auto theirs = halve(u, j);
     out.push_back(theirs[0]);
     out.push_back(theirs[1]);
-    // t's halves run a->p->b; u's run b->p->a (u has the side reversed).
-    // Link the halves that share x-p / p-y sides (side 0 of each).
+    // Link the halves that share x-p / p-y sides (side 0 of each). u has
+    // the side reversed when both face the same way, but across a model
+    // edge two faces' triangles need not (gmsh orients each surface on its
+    // own): matched in one direction only, the dodecahedron's refinement
+    // left half of every split face edge without its neighbour, a hanging
+    // node (288 sides used once at --size 0.1).
     for (int i = 0; i < 2; ++i)
       for (int m = 0; m < 2; ++m) {
         const auto si = side(mine[i], 0);
         const auto sm = side(theirs[m], 0);
-        if ((si[0] == sm[1] && si[1] == sm[0])) {
+        if ((si[0] == sm[1] && si[1] == sm[0]) || (si[0] == sm[0] && si[1] == sm[1])) {
           tris_[mine[i]].neighbours[0] = theirs[m];
           tris_[theirs[m]].neighbours[0] = mine[i];
         }

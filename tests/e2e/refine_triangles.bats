@@ -71,6 +71,22 @@ PY
     --volumes-preserved 1e-12
 }
 
+@test "dodecahedron with a size: split face edges keep the surface conforming, every face in its plane" {
+  # gmsh orients each face on its own; a face-edge split between faces of
+  # opposite orientation used to leave a hanging node (96 non-manifold vertices).
+  ex="$TOP/examples/dodecahedron/out"
+  run -0 "$PAM_BIN/refine" -i "$ex/mesh-old.mesh" --model "$ex/model-old.msh" --size 0.1 -o out.mesh --json r.json
+  "$PY" - <<'PY'
+import json
+r = json.load(open("r.json"))
+assert r["target_met"] and r["bad"]["oversized_before"] > 0 and r["bad"]["oversized_after"] == 0, r["bad"]
+assert r["bad"]["radius_edge_after"] == 0 and r["insertions"]["boundary_edge"] > 0, r
+assert r["max_relative_area_change"] <= 1e-12, r["areas"]
+PY
+  run -0 "$PAM_BIN/pam_check_invariants" out.mesh --model "$ex/model-old.msh" --reference "$ex/mesh-old.mesh" \
+    --volumes-preserved 1e-12
+}
+
 @test "two runs give byte-identical meshes and reports" {
   copy plate2d
   model="$TOP/examples/plate2d/out/model-new.msh"

@@ -229,6 +229,39 @@ TEST(RefineTriangles, SizingSplitsLongTriangles) {
     }
 }
 
+// A closed surface whose faces are not oriented alike (gmsh orients each
+// surface on its own): a split of a model edge between two faces must halve
+// the triangles on both sides and link the halves, whichever way each runs
+// along the edge. Matched in one direction only, every split edge between
+// faces of opposite orientation left a hanging node.
+TEST(RefineTriangles, SplitsBetweenFacesOfEitherOrientationStayConforming) {
+  const Mesh cube = tet_grid(1, 1, 1);
+  Mesh m;
+  m.dimension = 3;
+  m.coords = cube.coords;
+  m.node_refs.assign(cube.node_count(), 0);
+  const ElementBlock& b = cube.block(ElementType::Triangle);
+  ASSERT_EQ(b.size(), 12u);
+  for (std::size_t e = 0; e < b.size(); ++e) {
+    Index v[3] = {b.element(e)[0], b.element(e)[1], b.element(e)[2]};
+    if (b.refs[e] % 2 == 0) std::swap(v[1], v[2]);  // every other face turned over
+    m.block(ElementType::Triangle).add(v, b.refs[e]);
+  }
+  RefineTriangleOptions o;
+  o.size = 0.2;
+  const TriangleRefineResult r = refine_triangles(m, nullptr, o);
+  EXPECT_TRUE(r.stats.target_met);
+  EXPECT_GT(r.stats.insertions_edge, 0);
+  std::map<std::pair<Index, Index>, int> uses;
+  const ElementBlock& t = r.mesh.block(ElementType::Triangle);
+  for (std::size_t e = 0; e < t.size(); ++e)
+    for (int k = 0; k < 3; ++k) {
+      const Index a = t.element(e)[k], c = t.element(e)[(k + 1) % 3];
+      ++uses[{std::min(a, c), std::max(a, c)}];
+    }
+  for (const auto& [side, n] : uses) EXPECT_EQ(n, 2) << "side " << side.first << "-" << side.second;
+}
+
 TEST(RefineTriangles, RejectsVolumeMeshesQuadsAndInvertedTriangles) {
   EXPECT_THROW(refine_triangles(tet_grid(1, 1, 1), nullptr, {}), Error);
   EXPECT_THROW(refine_triangles(quad_grid(2, 2), nullptr, {}), Error);
