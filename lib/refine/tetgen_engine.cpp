@@ -41,10 +41,12 @@ std::string shortest(double v) {
 std::string format_switches(const TetgenOptions& o) {
   // r: refine the given tets; q: quality bound (radius-edge, and minimum
   // dihedral angle when given); A: carry region attributes; Q: quiet (the
-  // library never prints); Y on request: keep boundary faces.
+  // library never prints); Y on request: keep boundary faces; m with sizes:
+  // TetGen's sizing by point metrics.
   std::string s = "rq" + shortest(o.radius_edge);
   if (o.min_dihedral > 0) s += "/" + shortest(o.min_dihedral);
   s += "AQ";
+  if (!o.node_size.empty()) s += "m";
   if (o.keep_boundary) s += "Y";
   s += o.extra_switches;
   return s;
@@ -126,6 +128,12 @@ TetgenResult refine_with_tetgen(const Mesh& mesh, const TetgenOptions& o) {
     in.edgemarkerlist = copy_array(std::vector<int>(edges.refs.begin(), edges.refs.end()));
   }
 
+  if (!o.node_size.empty()) {
+    // -m's isotropic form: one size per point, the edge length wanted there.
+    if (o.node_size.size() != mesh.node_count()) throw_internal("tetgen: one size per node expected");
+    in.numberofpointmtrs = 1;
+    in.pointmtrlist = copy_array(o.node_size);
+  }
   std::vector<char> switches(st.switches.begin(), st.switches.end());
   switches.push_back('\0');
   try {

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "mesh/mesh.h"
 
@@ -21,6 +22,9 @@ struct TetgenOptions {
   double radius_edge = 2.0;  // -q B
   double min_dihedral = 0;   // -q B/D when > 0 (TetGen's minimum dihedral bound)
   bool keep_boundary = false;  // -Y: no Steiner points on boundary faces
+  // A target edge length per input node (refine's --size H for every node,
+  // or a size map), given to TetGen as its point metrics with -m; empty: none.
+  std::vector<double> node_size;
   std::string extra_switches;  // appended verbatim (advanced; e.g. "V" for TetGen's own log)
 };
 

@@ -122,3 +122,19 @@ PY
   run -2 "$BIN/refine" -i cyl.vtk --size-field sizes.sol --size-array size -o out.mesh
   [ ! -e out.mesh ]
 }
+
+@test "--engine tetgen gets the size map as TetGen's point metrics (-m)" {
+  # Exit 1 when TetGen leaves tets over the radius-edge bound (it may here).
+  run "$BIN/refine" -i cyl.mesh --size-field sizes.sol --engine tetgen -o tg.mesh --json tg.json
+  [ "$status" -le 1 ]
+  before=$(check_sizes cyl.mesh)
+  after=$(check_sizes tg.mesh)
+  /usr/bin/python3 - "$before" "$after" <<'PY'
+import sys, json
+r = json.load(open("tg.json"))
+assert r["engine"] == "tetgen" and r["options"]["switches"].endswith("m"), r["options"]
+assert r["nodes"]["inserted"] > 0
+# TetGen sizes by its own rule; the edges come nearer their sizes than before.
+assert float(sys.argv[2]) < float(sys.argv[1]), sys.argv
+PY
+}

@@ -83,8 +83,10 @@ int run_tetgen_engine(const EngineRun& run, const RefineOptions& ro) {
   const std::string& input = run.options.input();
   if (!run.lineage_path.empty()) run.log.warn("--lineage is not written by --engine tetgen (TetGen gives no lineage)");
   if (run.model) run.log.warn("--engine tetgen ignores --model: its boundary points stay on the discrete boundary");
-  if (ro.size > 0 || !ro.node_size.empty() || !ro.insert || !ro.swap)
-    run.log.warn("--engine tetgen ignores --size, --size-field, --size-array, --no-insert and --no-swap");
+  // A size goes to TetGen's -m as one metric per point: H everywhere, or the map.
+  if (!ro.node_size.empty()) tg.node_size = ro.node_size;
+  else if (ro.size > 0) tg.node_size.assign(run.mesh.node_count(), ro.size);
+  if (!ro.insert || !ro.swap) run.log.warn("--engine tetgen ignores --no-insert and --no-swap");
   run.log.progress("running tetgen -" + std::string("r") + " on " + input);
   const TetgenResult r = naming_input(input, [&] { return refine_with_tetgen(run.mesh, tg); });
   const TetgenStats& s = r.stats;
