@@ -31,9 +31,11 @@ NodeWeights input_weights(const NodeLineage& l, const Mesh& input) {
     const double t = std::clamp(std::isfinite(l.edge_parameter) ? l.edge_parameter : 0.5, 0.0, 1.0);
     return clamped<2>(l.edge.data(), std::array<double, 2>{1 - t, t});
   }
-  // A tet mesh's boundary-face node by its tet too: the walk that finds the
-  // tet lands on the face the node is on, while the lineage's triangle is
-  // only the input triangle of that tet nearest the node (refine_tets.cpp).
+  // A tet mesh's boundary-face node by its tet too: a split face piece can
+  // span several input triangles (their chord, on a curved face), so the
+  // node may lie on none of them, and the tet the walk found holds it more
+  // often (booster, a size map, no sliver moves: a linear field missed at
+  // 115 of 600 face nodes by tet weights, at 322 by triangle weights).
   const ElementBlock& tets = input.block(ElementType::Tetrahedron);
   if (l.tet != kNoIndex && static_cast<std::size_t>(l.tet) < tets.size())
     return clamped<4>(tets.element(static_cast<std::size_t>(l.tet)), l.tet_barycentric);
