@@ -20,9 +20,10 @@ struct NodeWeights {
 };
 
 // A boundary edge's end nodes (by its parameter), else the input tet, else
-// (the triangle engine) the input triangle, by barycentric coordinates. A node just outside its simplex (a boundary node projected
-// outward, a tet only nearest to it) has its coordinates clamped to the
-// simplex, so a value never leaves the range of the nodes it comes from.
+// (the triangle engine) the input triangle, by barycentric coordinates. A
+// node just outside its simplex (a boundary node projected outward, a tet
+// only nearest to it) has its coordinates clamped to the simplex, so a
+// value never leaves the range of the nodes it comes from.
 // Throws Internal when the lineage names no input piece.
 NodeWeights input_weights(const NodeLineage& lineage, const Mesh& input);
 

@@ -230,11 +230,11 @@ class Refiner {
     {
       // The longest edge's midpoint, when the edge is on no constrained
       // face (its star closes inside the region).
-      static constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
       int longest = 0;
       for (int i = 1; i < 6; ++i)
-        if (dist2(x[kEdges[i][0]], x[kEdges[i][1]]) > dist2(x[kEdges[longest][0]], x[kEdges[longest][1]])) longest = i;
-      const Index a = v[kEdges[longest][0]], b = v[kEdges[longest][1]];
+        if (dist2(x[kTetEdges[i][0]], x[kTetEdges[i][1]]) > dist2(x[kTetEdges[longest][0]], x[kTetEdges[longest][1]]))
+          longest = i;
+      const Index a = v[kTetEdges[longest][0]], b = v[kTetEdges[longest][1]];
       if (!c_.edge_constrained(a, b)) {
         std::vector<Index> star;
         c_.edge_star(a, b, t, false, star);
@@ -284,11 +284,10 @@ class Refiner {
   // from that face's corners that gives the tet (face, point) a radius-edge
   // of about B; the circumcentre itself when that is nearer.
   Point off_centre(const double* const x[4], const Point& cc) const {
-    static constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
     int e = 0;
     for (int i = 1; i < 6; ++i)
-      if (dist2(x[kEdges[i][0]], x[kEdges[i][1]]) < dist2(x[kEdges[e][0]], x[kEdges[e][1]])) e = i;
-    const int i = kEdges[e][0], j = kEdges[e][1];
+      if (dist2(x[kTetEdges[i][0]], x[kTetEdges[i][1]]) < dist2(x[kTetEdges[e][0]], x[kTetEdges[e][1]])) e = i;
+    const int i = kTetEdges[e][0], j = kTetEdges[e][1];
     // Of the two faces holding the edge, the one with the smaller circumradius.
     Point best_fc{};
     double best_r2 = INFINITY;
@@ -585,6 +584,10 @@ RefineResult refine_tets(const Mesh& mesh, const std::function<const MeshModel*(
   st.created = c.live_tet_count() - st.kept;
   out.mesh = c.to_mesh(mesh);
   interpolate_point_data(out.mesh, mesh, out.lineage);
+  if (size.per_node()) {
+    if (size.node_sizes().size() != out.mesh.node_count()) throw_internal("refine: a new node without a size");
+    out.node_size.assign(size.node_sizes().begin(), size.node_sizes().end());
+  }
 
   if (o.report_quality) {
     // The report's figures, in the blocks' element order: input tets as they

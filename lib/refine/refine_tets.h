@@ -105,6 +105,8 @@ struct RefineResult {
   Mesh mesh;
   RefineStats stats;
   std::vector<NodeLineage> lineage;  // one per new node, in node order
+  // With a size map: the map at every output node (new nodes interpolated).
+  std::vector<double> node_size;
   QualityFloor floor;                // the floor applied (none() when off)
   // With RefineOptions::report_quality: the input's and the output's tets
   // summarised for the report.

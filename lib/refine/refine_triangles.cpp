@@ -443,6 +443,10 @@ TriangleRefineResult refine_triangles(const Mesh& mesh, const MeshModel* model, 
 
   out.mesh = c.to_mesh(mesh);
   interpolate_point_data(out.mesh, mesh, out.lineage);
+  if (size.per_node()) {
+    if (size.node_sizes().size() != out.mesh.node_count()) throw_internal("refine: a new node without a size");
+    out.node_size.assign(size.node_sizes().begin(), size.node_sizes().end());
+  }
   const TriangleQualityCount q1 = triangle_quality(out.mesh, o.radius_edge);
   st.worst_radius_edge_after = q1.worst_radius_edge;
   st.min_angle_after = q1.min_angle;

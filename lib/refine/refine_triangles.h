@@ -92,6 +92,8 @@ struct TriangleRefineResult {
   // One per new node, in node order; kind Interior (entity: the face ref) or
   // BoundaryEdge (entity: the edge ref), tet fields unused.
   std::vector<NodeLineage> lineage;
+  // With a size map: the map at every output node (new nodes interpolated).
+  std::vector<double> node_size;
 };
 
 // A 2D mesh (dimension 2) is refined in the plane; otherwise the triangles

@@ -138,3 +138,31 @@ assert r["nodes"]["inserted"] > 0
 assert float(sys.argv[2]) < float(sys.argv[1]), sys.argv
 PY
 }
+
+@test "--size-field-out writes the map at every output node, and refining again to it changes nothing" {
+  run -0 "$BIN/refine" -i cyl.mesh --size-field sizes.sol -o out.mesh --size-field-out out.sol
+  /usr/bin/python3 - <<'PY'
+import meshio
+m = meshio.read("out.mesh")
+def sol(path):
+    lines = [l.split("#")[0].strip() for l in open(path)]
+    lines = [l for l in lines if l]
+    k = lines.index("SolAtVertices")
+    n = int(lines[k + 1])
+    assert lines[k + 2].split() == ["1", "1"]
+    return [float(v) for v in lines[k + 3:k + 3 + n]]
+before, after = sol("sizes.sol"), sol("out.sol")
+assert len(after) == len(m.points) > len(before), (len(after), len(m.points), len(before))
+assert after[:len(before)] == before
+# Interpolated: within the input's range (to the rounding of the weights' sum).
+assert min(after) >= min(before) * (1 - 1e-12) and max(after) <= max(before) * (1 + 1e-12), (min(after), max(after))
+PY
+  run -0 "$BIN/refine" -i out.mesh --size-field out.sol -o again.mesh --json again.json
+  /usr/bin/python3 -c 'import json; r = json.load(open("again.json")); assert r["nodes"]["inserted"] == 0 and r["bad"]["oversized_before"] == 0, r["bad"]'
+  cmp <(sed -n '/^Vertices/,$p' out.mesh) <(sed -n '/^Vertices/,$p' again.mesh)
+}
+
+@test "--size-field-out without a size map is a usage error" {
+  run -2 "$BIN/refine" -i cyl.mesh --size 0.5 -o out.mesh --size-field-out out.sol
+  [ ! -e out.mesh ]
+}

@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "core/file_bytes.h"
+#include "io/medit_sol.h"
 #include "io/mesh_io.h"
 #include "refine/refine_triangles.h"
 #include "refine/tetgen_engine.h"
@@ -54,6 +55,7 @@ int run_triangle_engine(const EngineRun& run, const RefineOptions& ro) {
   const TriangleRefineStats& s = r.stats;
   const int exit_code = s.target_met ? cli::kDone : cli::kCheckFailed;
   write_output(run, r.mesh);
+  if (!run.size_field_out.empty()) write_medit_sol_scalars(run.size_field_out, r.mesh.dimension, r.node_size);
   if (!run.lineage_path.empty())
     write_file_atomically(run.lineage_path,
                           triangle_lineage_json(r, static_cast<Index>(run.mesh.node_count())).dump(2) + "\n");
@@ -82,6 +84,8 @@ int run_tetgen_engine(const EngineRun& run, const RefineOptions& ro) {
   tg.min_dihedral = ro.sliver ? ro.min_dihedral : 0;
   const std::string& input = run.options.input();
   if (!run.lineage_path.empty()) run.log.warn("--lineage is not written by --engine tetgen (TetGen gives no lineage)");
+  if (!run.size_field_out.empty())
+    run.log.warn("--size-field-out is not written by --engine tetgen (its new nodes have no lineage to size them by)");
   if (run.model) run.log.warn("--engine tetgen ignores --model: its boundary points stay on the discrete boundary");
   // A size goes to TetGen's -m as one metric per point: H everywhere, or the map.
   if (!ro.node_size.empty()) tg.node_size = ro.node_size;

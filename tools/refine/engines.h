@@ -20,6 +20,7 @@ struct EngineRun {
   const Mesh& mesh;
   const MeshModel* model = nullptr;
   std::string lineage_path;
+  std::string size_field_out;  // --size-field-out: the size map at the output's nodes (.sol)
 };
 
 // The tet engine's options carry over: radius-edge, size, swap, insert,

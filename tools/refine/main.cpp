@@ -50,7 +50,8 @@ int main(int argc, char** argv) {
                "circumcentre insertion while a tet's radius-edge ratio exceeds B (boundary edges and faces\n"
                "split instead when encroached, new boundary nodes projected onto the model), sliver removal.\n"
                "  refine -i MESH [--model MODEL [--vt VT.json]] -o OUT [--radius-edge B] [--min-dihedral D]\n"
-               "         [--size H | --size-field SIZES.sol | --size-array NAME] [--no-swap] [--no-insert] [--no-sliver] [--max-insertions N]\n"
+               "         [--size H | --size-field SIZES.sol | --size-array NAME] [--size-field-out OUT.sol]\n"
+               "         [--no-swap] [--no-insert] [--no-sliver] [--max-insertions N]\n"
                "         [--lineage FILE] [--json REPORT|-] [--engine pam|tetgen]\n"
                "Triangle meshes (2D, or surfaces: each face in its own geometry) go to the triangle engine.\n"
                "Exit 0: target met; 1: not met (output written and valid); 3: bad input."};
@@ -78,6 +79,9 @@ int main(int argc, char** argv) {
                  "the same from the input mesh's point data array NAME (one component; VTK input)")
       ->excludes(size_opt)
       ->excludes(field_opt);
+  std::string size_field_out;
+  app.add_option("--size-field-out", size_field_out,
+                 "write the size map at every output node (new nodes interpolated) as a MEDIT .sol");
   app.add_flag("--no-swap", no_swap, "skip the Delaunay flips (step 1)");
   app.add_flag("--no-insert", no_insert, "no point insertion (flips and sliver removal only)");
   app.add_flag("--no-sliver", no_sliver, "skip sliver removal (step 4)");
@@ -102,6 +106,10 @@ int main(int argc, char** argv) {
     }
     if (!vt_path.empty() && o.model.empty()) {
       log.error("--vt needs --model (the design model it is built on)");
+      return pam::cli::kUsage;
+    }
+    if (!size_field_out.empty() && size_field_path.empty() && size_array.empty()) {
+      log.error("--size-field-out needs a size map (--size-field or --size-array)");
       return pam::cli::kUsage;
     }
     pam::format_for_path(o.output, o.format);  // fail before any work
@@ -147,7 +155,7 @@ int main(int argc, char** argv) {
     // triangle-only meshes to the triangle engine.
     const bool tets = !mesh.block(pam::ElementType::Tetrahedron).empty();
     if (engine == "tetgen" || !tets) {
-      const pam::refine::EngineRun run{o, log, mesh, model_when_needed(), lineage_path};
+      const pam::refine::EngineRun run{o, log, mesh, model_when_needed(), lineage_path, size_field_out};
       if (engine == "tetgen") return pam::refine::run_tetgen_engine(run, ro);
       if (!mesh.block(pam::ElementType::Triangle).empty()) return pam::refine::run_triangle_engine(run, ro);
       pam::throw_bad_input("cannot refine", o.input(), 0, "no tetrahedra or triangles to refine");
@@ -170,6 +178,7 @@ int main(int argc, char** argv) {
     pam::WriteOptions wopt;
     wopt.format = o.format;
     pam::write_mesh(result.mesh, o.output, wopt);
+    if (!size_field_out.empty()) pam::write_medit_sol_scalars(size_field_out, result.mesh.dimension, result.node_size);
     if (!lineage_path.empty())
       pam::write_file_atomically(lineage_path,
                                  pam::refine::lineage_json(result, static_cast<pam::Index>(mesh.node_count())).dump(2) + "\n");
