@@ -12,6 +12,7 @@
 #include "refine/lineage_weights.h"
 #include "refine/simplex_geometry.h"
 #include "refine/size_field.h"
+#include "refine/size_gradation.h"
 #include "refine/sliver_removal.h"
 #include "refine/tet_complex.h"
 #include "refine/tet_walk.h"
@@ -513,10 +514,13 @@ RefineResult refine_tets(const Mesh& mesh, const std::function<const MeshModel*(
     throw_bad_input("cannot refine", "", 0, "the mesh has hexahedra or quadrilaterals; refine works on simplices");
   if (!(o.radius_edge > 0)) throw_bad_input("cannot refine", "", 0, "--radius-edge must be positive");
   check_node_sizes(mesh, o.node_size);
-  SizeField size = o.node_size.empty() ? SizeField(o.size) : SizeField(o.node_size);
 
   RefineResult out;
   RefineStats& st = out.stats;
+  std::vector<double> node_size = o.node_size;
+  if (!node_size.empty() && o.size_gradation > 0)
+    st.sizes_graded = limit_size_gradation(mesh, o.size_gradation, node_size);
+  SizeField size = node_size.empty() ? SizeField(o.size) : SizeField(std::move(node_size));
   TetComplex c = TetComplex::from_mesh(mesh);
   c.remember_input_adjacency();
   TetQualityCache quality(c, o.threads);

@@ -32,6 +32,9 @@ struct RefineOptions {
   // instead of one H; empty: none. Positive and finite, one per node.
   std::vector<double> node_size;
   std::string node_size_source;  // where node_size came from, for the report
+  // G > 1: node_size limited to grow by at most (G - 1) per unit length
+  // first (refine/size_gradation.h, MMG's -hgrad); 0: the map as given.
+  double size_gradation = 0;
   bool swap = true;
   bool insert = true;
   bool sliver = true;
@@ -75,6 +78,7 @@ struct RefineStats {
   std::int64_t bad_after = 0;
   std::int64_t oversized_before = 0;  // tets with an edge over 1.5 x its target (with a size)
   std::int64_t oversized_after = 0;
+  std::int64_t sizes_graded = 0;       // map sizes lowered by the gradation limit
   std::int64_t slivers_before = 0;
   std::int64_t slivers_after = 0;      // below D
   double sliver_bound = 0;             // min(D, the input's worst min dihedral)

@@ -11,6 +11,7 @@
 #include "quality/simplex_metrics.h"
 #include "refine/lineage_weights.h"
 #include "refine/size_field.h"
+#include "refine/size_gradation.h"
 #include "refine/tri_complex.h"
 #include "refine/tri_face_geometry.h"
 #include "refine/tri_flips.h"
@@ -419,7 +420,10 @@ TriangleRefineResult refine_triangles(const Mesh& mesh, const MeshModel* model, 
   const std::map<Ref, double> area0 = face_areas(c);
 
   check_node_sizes(mesh, o.node_size);
-  SizeField size = o.node_size.empty() ? SizeField(o.size) : SizeField(o.node_size);
+  std::vector<double> node_size = o.node_size;
+  if (!node_size.empty() && o.size_gradation > 0)
+    st.sizes_graded = limit_size_gradation(mesh, o.size_gradation, node_size);
+  SizeField size = node_size.empty() ? SizeField(o.size) : SizeField(std::move(node_size));
   TriangleRefiner refiner(c, original, model, o, mesh, size, out);
   auto count = [&](std::int64_t* bad, std::int64_t* oversized) {
     *bad = 0;

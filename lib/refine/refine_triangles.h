@@ -35,6 +35,9 @@ struct RefineTriangleOptions {
   // empty: none.
   std::vector<double> node_size;
   std::string node_size_source;  // where node_size came from, for the report
+  // G > 1: node_size limited to grow by at most (G - 1) per unit length
+  // first (refine/size_gradation.h, MMG's -hgrad); 0: the map as given.
+  double size_gradation = 0;
   bool swap = true;
   bool insert = true;
   // Insertions allowed; negative: 10 * (bad triangles after step 1) + 1000.
@@ -65,6 +68,7 @@ struct TriangleRefineStats {
   std::int64_t bad_after = 0;
   std::int64_t oversized_before = 0;  // a side over 1.5 x its target (with a size), after step 1
   std::int64_t oversized_after = 0;
+  std::int64_t sizes_graded = 0;       // map sizes lowered by the gradation limit
   std::int64_t insertions_interior = 0;  // circumcentres
   std::int64_t insertions_edge = 0;      // constrained-edge midpoints
   std::int64_t rejected = 0;             // attempts that inserted nothing

@@ -65,6 +65,9 @@ s = r["options"]["size_map"]
 assert s["source"] == "sizes.sol" and abs(s["min"] - 0.15) < 1e-12 and abs(s["max"] - 0.6) < 1e-12, s
 assert r["quality"]["after"]["inverted"] == 0
 PY
+  # Valid, conforming, refs kept. (The volume moves by the sag of the
+  # curved wall's re-triangulated face pieces, 0.13% here: docs/departures.md.)
+  run -0 "$BIN/pam_check_invariants" out.mesh --reference cyl.mesh
 }
 
 @test "--size-array reads the map from VTK point data and carries every array to the new nodes" {
@@ -165,4 +168,33 @@ PY
 @test "--size-field-out without a size map is a usage error" {
   run -2 "$BIN/refine" -i cyl.mesh --size 0.5 -o out.mesh --size-field-out out.sol
   [ ! -e out.mesh ]
+}
+
+@test "--size-gradation lowers a map that grows too fast, which then is met" {
+  # 0.15 to 1.5 over the cylinder's unit height: sizes grow 1.35 per unit
+  # length, faster than elements of good shape can follow.
+  /usr/bin/python3 - <<'PY'
+import meshio
+zmin, zmax = map(float, open("zrange").read().split())
+p = meshio.read("cyl.mesh").points
+h = 0.15 + 1.35 * (p[:, 2] - zmin) / (zmax - zmin)
+with open("steep.sol", "w") as f:
+    f.write("MeshVersionFormatted 2\nDimension 3\nSolAtVertices\n%d\n1 1\n" % len(h))
+    f.writelines(repr(float(v)) + "\n" for v in h)
+    f.write("End\n")
+PY
+  run -1 "$BIN/refine" -i cyl.mesh --size-field steep.sol -o as-given.mesh --json as-given.json
+  run -0 "$BIN/refine" -i cyl.mesh --size-field steep.sol --size-gradation 1.3 -o graded.mesh --json graded.json \
+    --size-field-out graded.sol
+  /usr/bin/python3 - <<'PY'
+import json
+a, g = json.load(open("as-given.json")), json.load(open("graded.json"))
+assert a["bad"]["oversized_after"] > 0 and a["options"]["size_map"]["sizes_graded"] == 0, a["bad"]
+s = g["options"]["size_map"]
+assert s["gradation"] == 1.3 and s["sizes_graded"] > 0 and g["target_met"], (s, g["bad"])
+PY
+  run -0 "$BIN/pam_check_invariants" graded.mesh --reference cyl.mesh
+  run -2 "$BIN/refine" -i cyl.mesh --size-field steep.sol --size-gradation 1 -o x.mesh
+  run -2 "$BIN/refine" -i cyl.mesh --size 0.5 --size-gradation 1.3 -o x.mesh
+  [ ! -e x.mesh ]
 }

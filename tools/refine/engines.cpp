@@ -7,6 +7,7 @@
 #include "io/medit_sol.h"
 #include "io/mesh_io.h"
 #include "refine/refine_triangles.h"
+#include "refine/size_gradation.h"
 #include "refine/tetgen_engine.h"
 #include "refine/tri_report.h"
 
@@ -45,6 +46,7 @@ int run_triangle_engine(const EngineRun& run, const RefineOptions& ro) {
   to.size = ro.size;
   to.node_size = ro.node_size;
   to.node_size_source = ro.node_size_source;
+  to.size_gradation = ro.size_gradation;
   to.swap = ro.swap;
   to.insert = ro.insert;
   to.max_insertions = ro.max_insertions;
@@ -88,8 +90,12 @@ int run_tetgen_engine(const EngineRun& run, const RefineOptions& ro) {
     run.log.warn("--size-field-out is not written by --engine tetgen (its new nodes have no lineage to size them by)");
   if (run.model) run.log.warn("--engine tetgen ignores --model: its boundary points stay on the discrete boundary");
   // A size goes to TetGen's -m as one metric per point: H everywhere, or the map.
-  if (!ro.node_size.empty()) tg.node_size = ro.node_size;
-  else if (ro.size > 0) tg.node_size.assign(run.mesh.node_count(), ro.size);
+  if (!ro.node_size.empty()) {
+    tg.node_size = ro.node_size;
+    if (ro.size_gradation > 0) limit_size_gradation(run.mesh, ro.size_gradation, tg.node_size);
+  } else if (ro.size > 0) {
+    tg.node_size.assign(run.mesh.node_count(), ro.size);
+  }
   if (!ro.insert || !ro.swap) run.log.warn("--engine tetgen ignores --no-insert and --no-swap");
   run.log.progress("running tetgen -" + std::string("r") + " on " + input);
   const TetgenResult r = naming_input(input, [&] { return refine_with_tetgen(run.mesh, tg); });

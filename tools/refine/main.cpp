@@ -50,8 +50,8 @@ int main(int argc, char** argv) {
                "circumcentre insertion while a tet's radius-edge ratio exceeds B (boundary edges and faces\n"
                "split instead when encroached, new boundary nodes projected onto the model), sliver removal.\n"
                "  refine -i MESH [--model MODEL [--vt VT.json]] -o OUT [--radius-edge B] [--min-dihedral D]\n"
-               "         [--size H | --size-field SIZES.sol | --size-array NAME] [--size-field-out OUT.sol]\n"
-               "         [--no-swap] [--no-insert] [--no-sliver] [--max-insertions N]\n"
+               "         [--size H | --size-field SIZES.sol | --size-array NAME] [--size-gradation G]\n"
+               "         [--size-field-out OUT.sol] [--no-swap] [--no-insert] [--no-sliver] [--max-insertions N]\n"
                "         [--lineage FILE] [--json REPORT|-] [--engine pam|tetgen]\n"
                "Triangle meshes (2D, or surfaces: each face in its own geometry) go to the triangle engine.\n"
                "Exit 0: target met; 1: not met (output written and valid); 3: bad input."};
@@ -79,6 +79,10 @@ int main(int argc, char** argv) {
                  "the same from the input mesh's point data array NAME (one component; VTK input)")
       ->excludes(size_opt)
       ->excludes(field_opt);
+  app.add_option("--size-gradation", ro.size_gradation,
+                 "G > 1: first lower the map's sizes so that they grow by at most (G - 1) x the edge length "
+                 "from node to node (MMG's -hgrad; a map that grows faster has no good elements to meet it)")
+      ->check(CLI::Range(1.0, 1e6));
   std::string size_field_out;
   app.add_option("--size-field-out", size_field_out,
                  "write the size map at every output node (new nodes interpolated) as a MEDIT .sol");
@@ -106,6 +110,14 @@ int main(int argc, char** argv) {
     }
     if (!vt_path.empty() && o.model.empty()) {
       log.error("--vt needs --model (the design model it is built on)");
+      return pam::cli::kUsage;
+    }
+    if (ro.size_gradation > 0 && size_field_path.empty() && size_array.empty()) {
+      log.error("--size-gradation needs a size map (--size-field or --size-array)");
+      return pam::cli::kUsage;
+    }
+    if (ro.size_gradation != 0 && !(ro.size_gradation > 1)) {
+      log.error("--size-gradation must be above 1");
       return pam::cli::kUsage;
     }
     if (!size_field_out.empty() && size_field_path.empty() && size_array.empty()) {
