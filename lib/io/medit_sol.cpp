@@ -32,6 +32,8 @@ bool is_solution_keyword(std::string_view kw) {
 }  // namespace
 
 std::vector<double> read_medit_sol_scalars(const std::string& path, const SolReadOptions& options) {
+  if (path.ends_with(".solb"))
+    throw_bad_input(kWhat, path, 0, "binary .solb files are not read; give the ASCII .sol (MMG and medit write both)");
   const FileView file(path);
   TextScanner s(file.bytes(), path, kWhat);
   s.set_comment_char('#');

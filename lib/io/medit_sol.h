@@ -5,7 +5,7 @@
 // (an anisotropic metric), values on elements, or several fields are
 // refused with a message saying which, since what a tool would do with
 // them is not what the user meant. Version 1 and 2 files read the same
-// (they differ only in the binary layout).
+// (they differ only in the binary layout); binary .solb is not read.
 
 #include <cstdint>
 #include <span>

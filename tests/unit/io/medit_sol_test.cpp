@@ -81,6 +81,18 @@ TEST_F(MeditSol, MalformedFilesAreBadInputAtTheirLine) {
   expect_bad(kHead + "2\n1 1\n1\n-2\n", "must be positive, found -2", 7, {.positive = true});
 }
 
+TEST_F(MeditSol, BinarySolbIsRefusedByName) {
+  const std::string path = (dir_ / "s.solb").string();
+  std::ofstream(path, std::ios::binary) << "\x01\x00\x00\x00";
+  try {
+    read_medit_sol_scalars(path);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BadInput);
+    EXPECT_NE(std::string(e.what()).find("binary .solb"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(MeditSol, AMissingFileIsAnIoError) {
   try {
     read_medit_sol_scalars((dir_ / "none.sol").string());
