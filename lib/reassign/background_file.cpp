@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/json_text.h"
 
 namespace pam {
 
@@ -70,12 +71,7 @@ std::string background_json(const VolumeBackground& background, const Mesh& old_
 }
 
 VolumeBackground parse_background(const std::string& text, const std::string& path, const Mesh& old_mesh) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw_bad_input(kWhat, path, 0, std::string("not JSON: ") + e.what());
-  }
+  nlohmann::json j = parse_json_text(text, kWhat, path);
   if (!j.is_object() || j.value("schema", "") != "pam.background/1")
     throw_bad_input(kWhat, path, 0, "not a \"pam.background/1\" file");
   const Index node_count = static_cast<Index>(old_mesh.node_count());

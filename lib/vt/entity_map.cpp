@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/file_bytes.h"
+#include "core/json_text.h"
 
 namespace pam {
 
@@ -86,12 +87,7 @@ std::string entity_map_json(const EntityMapContent& m) {
 
 EntityMap parse_entity_map(const std::string& text, const std::string& path) {
   const char* what = "bad entity map";
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw_bad_input(what, path, 0, std::string("not JSON (") + e.what() + ")");
-  }
+  const nlohmann::json doc = parse_json_text(text, what, path);
   if (!doc.is_object() || doc.value("schema", "") != kSchema)
     throw_bad_input(what, path, 0, std::string("\"schema\" must be \"") + kSchema + "\"");
   EntityMap map;

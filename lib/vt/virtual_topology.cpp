@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/file_bytes.h"
+#include "core/json_text.h"
 
 namespace pam {
 
@@ -14,11 +15,6 @@ namespace {
 
 constexpr const char* kWhat = "bad virtual topology";
 constexpr const char* kSchema = "pam.vt/1";
-
-std::int64_t line_of_byte(const std::string& text, std::size_t byte) {
-  byte = std::min(byte, text.size());
-  return 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(byte), '\n');
-}
 
 int int_field(const nlohmann::json& obj, const char* key, const std::string& where, const std::string& path) {
   auto it = obj.find(key);
@@ -51,15 +47,7 @@ std::string ids_text(const std::vector<int>& ids) {
 }  // namespace
 
 VirtualTopology parse_virtual_topology(const std::string& text, const std::string& path) {
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    std::string why = e.what();
-    auto colon = why.find("syntax error");
-    throw_bad_input(kWhat, path, line_of_byte(text, e.byte > 0 ? e.byte - 1 : 0),
-                    "not JSON (" + (colon == std::string::npos ? why : why.substr(colon)) + ")");
-  }
+  const nlohmann::json doc = parse_json_text(text, kWhat, path);
   if (!doc.is_object()) throw_bad_input(kWhat, path, 0, "the file must hold a JSON object");
   auto schema = doc.find("schema");
   if (schema == doc.end() || !schema->is_string() || schema->get<std::string>() != kSchema)

@@ -182,6 +182,14 @@ JSON
   [ "$(printf '%s\n' "$stderr" | wc -l)" = 1 ]
   [ ! -e "$OUT/x.mesh" ]
 
+  # A number no double holds: bad input too (it was an internal error, exit 4).
+  sed 's/"complete": true/"complete": true, "scale": 31e400/' "$OUT/bad.map.json" > "$OUT/overflow.map.json"
+  run -3 --separate-stderr "$PAM_BIN/reassign" -i "$BR/mesh-old.mesh" --from "$BR/model-old.msh" \
+    --to "$BR/model-new.msh" --map "$OUT/overflow.map.json" -o "$OUT/x.mesh"
+  [[ "$stderr" == "reassign: error: bad entity map '$OUT/overflow.map.json': not JSON (number overflow"* ]]
+  [ "$(printf '%s\n' "$stderr" | wc -l)" = 1 ]
+  [ ! -e "$OUT/x.mesh" ]
+
   # A boundary triangle on face 77, which the bracket does not have.
   "$PY" - "$BR/mesh-old.mesh" "$OUT/bad.mesh" <<'PYEOF'
 import sys
