@@ -3,6 +3,7 @@
 #include <malloc.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -19,12 +20,65 @@
 
 namespace pam::cli {
 
+namespace {
+
+// The value of an option as a finite double, or an error message.
+std::string finite_number(const std::string& text, double& value) {
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size()) return "must be a number, got '" + text + "'";
+  if (!std::isfinite(value)) return "must be a finite number, got " + text;
+  return "";
+}
+
+std::string shortest(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+}  // namespace
+
+CLI::Validator positive_number() {
+  return CLI::Validator(
+      [](std::string& text) {
+        double v = 0;
+        const std::string bad = finite_number(text, v);
+        if (!bad.empty()) return bad;
+        return v > 0 ? std::string() : "must be a positive number, got " + text;
+      },
+      "POSITIVE");
+}
+
+CLI::Validator non_negative_number() {
+  return CLI::Validator(
+      [](std::string& text) {
+        double v = 0;
+        const std::string bad = finite_number(text, v);
+        if (!bad.empty()) return bad;
+        return v >= 0 ? std::string() : "must be zero or more, got " + text;
+      },
+      "NONNEGATIVE");
+}
+
+CLI::Validator number_in(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) {
+        double v = 0;
+        const std::string bad = finite_number(text, v);
+        if (!bad.empty()) return bad;
+        return v >= lo && v <= hi ? std::string()
+                                  : "must be in [" + shortest(lo) + ", " + shortest(hi) + "], got " + text;
+      },
+      "[" + shortest(lo) + " - " + shortest(hi) + "]");
+}
+
 void add_threads_flag(CLI::App& app, int& threads, const std::string& what) {
   threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   app.add_option("--threads", threads,
                  "threads for " + what + " (default: the machine's cores); the result is the same for any count")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
 }
 
 void add_common_flags(CLI::App& app, CommonOptions& o, CommonFlags which) {

@@ -37,6 +37,15 @@ struct CommonFlags {
 
 void add_common_flags(CLI::App& app, CommonOptions& options, CommonFlags which = {});
 
+// Checks for numeric options that refuse NaN and infinity: CLI11's
+// PositiveNumber and Range let NaN through (every comparison with it is
+// false), so `--size nan` ran as if no size was given. Their messages name
+// the bound ("must be a positive number, got nan") instead of CLI11's
+// "not in range 0.000000 to 1797693...".
+CLI::Validator positive_number();
+CLI::Validator non_negative_number();
+CLI::Validator number_in(double lo, double hi);
+
 // --threads N (default: the machine's cores) for a tool whose result does
 // not depend on N; `what` says which part runs on them.
 void add_threads_flag(CLI::App& app, int& threads, const std::string& what);

@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
                  "exit 1 when one fails)");
   app.add_flag("--by-ref", by_ref, "add per-ref summaries to the report");
   app.add_option("--size", size, "target edge length H for size_max/size_min (edge length / H)")
-      ->check(CLI::PositiveNumber);
+      ->check(pam::cli::positive_number());
   app.add_flag("--list-metrics", list_metrics, "print every metric with its formula, range and ideal value, and exit");
   int threads = 1;
   pam::cli::add_threads_flag(app, threads, "measuring the elements");

@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
   app.add_option("--lineage", lineage_path,
                  "write each node's displacement and placement method: JSON, or VTK point data when FILE ends in .vtk");
   app.add_option("--radius-edge-bound", radius_edge_bound, "report the tets above this radius-edge ratio")
-      ->check(CLI::PositiveNumber);
+      ->check(pam::cli::positive_number());
   int threads = 1;
   pam::cli::add_threads_flag(app, threads, "placing face nodes");
 

@@ -62,14 +62,14 @@ int main(int argc, char** argv) {
   bool no_swap = false, no_insert = false, no_sliver = false;
   app.add_option("--vt", vt_path, "mesh model (virtual topology) over --model, a .vt.json");
   app.add_option("--radius-edge", ro.radius_edge, "B: refine while a tet's circumradius / shortest edge > B")
-      ->check(CLI::PositiveNumber)
+      ->check(pam::cli::positive_number())
       ->capture_default_str();
   app.add_option("--min-dihedral", ro.min_dihedral,
                  "D in degrees: remove tets with a dihedral angle < D by flips and node perturbation (0: off)")
-      ->check(CLI::Range(0.0, 60.0))
+      ->check(pam::cli::number_in(0.0, 60.0))
       ->capture_default_str();
-  auto* size_opt =
-      app.add_option("--size", ro.size, "H: also split simplices with an edge longer than 1.5 H")->check(CLI::PositiveNumber);
+  auto* size_opt = app.add_option("--size", ro.size, "H: also split simplices with an edge longer than 1.5 H")
+                        ->check(pam::cli::positive_number());
   std::string size_field_path, size_array;
   auto* field_opt = app.add_option("--size-field", size_field_path,
                                    "a size per node, as MMG takes it: a MEDIT .sol (SolAtVertices, one scalar); "
@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
   app.add_option("--size-gradation", ro.size_gradation,
                  "G > 1: first lower the map's sizes so that they grow by at most (G - 1) x the edge length "
                  "from node to node (MMG's -hgrad; a map that grows faster has no good elements to meet it)")
-      ->check(CLI::Range(1.0, 1e6));
+      ->check(pam::cli::number_in(1.0, 1e6));
   std::string size_field_out;
   app.add_option("--size-field-out", size_field_out,
                  "write the size map at every output node (new nodes interpolated) as a MEDIT .sol");

@@ -90,10 +90,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"laplace", "smart", "optimize"}));
   app.add_option("--iterations", iterations, "sweeps over the nodes (each stops early when nothing moves)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(pam::cli::non_negative_number());
   app.add_option("--relaxation", relaxation, "laplace/smart: fraction of the way to the neighbours' centroid")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(pam::cli::number_in(0.0, 1.0));
   app.add_option("--only-below", only_below,
                  "smooth only the elements this holds for, e.g. \"mean_ratio<0.3\" (tets) or \"shape<0.3\" "
                  "(any type; names as `quality --list-metrics`), plus inverted ones");
@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
   app.add_option("--layers", layers,
                  "with --only-below or --changed-from: rings of neighbouring elements added to the region")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(pam::cli::non_negative_number());
   app.add_option("--keep", keep_exprs,
                  "refuse every move (untangling aside) that makes an element around the moved node break EXPR, "
                  "or, where some already break it, makes the worst of them worse; repeatable; syntax of "

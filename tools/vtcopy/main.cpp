@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
   app.add_option("--map", map_path, "write the entity map (.map.json, schema pam.map/1)");
   app.add_option("--mesh-size", mesh_size, "mesh size H the suppressed features are checked against "
                                            "(default: mesh_size of the .vt.json)")
-      ->check(CLI::PositiveNumber);
+      ->check(pam::cli::positive_number());
   app.add_flag("--suggest", suggest, "suggest a starting .vt.json for --from at --mesh-size");
 
   return cli::run("vtcopy", app, argc, argv, common, [&]() -> int {
