@@ -107,6 +107,16 @@ const char* entity_dim_name(int dim) {
   return "entity";
 }
 
+const char* entity_dim_plural(int dim) {
+  switch (dim) {
+    case 0: return "vertices";
+    case 1: return "edges";
+    case 2: return "faces";
+    case 3: return "volumes";
+  }
+  return "entities";
+}
+
 double BoundingBox::diagonal() const { return distance(min, max); }
 
 Vec3 BoundingBox::relative(const Vec3& p) const {

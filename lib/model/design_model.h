@@ -42,6 +42,8 @@ struct EntityKey {
 std::string entity_name(EntityKey e);
 // "vertex", "edge", "face", "volume"; dim outside 0..3 gives "entity".
 const char* entity_dim_name(int dim);
+// Their plurals: "vertices", "edges", "faces", "volumes" ("entities").
+const char* entity_dim_plural(int dim);
 
 struct BoundingBox {
   Vec3 min{0, 0, 0};

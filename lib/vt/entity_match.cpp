@@ -270,7 +270,7 @@ void pair_nearest(const EntityGraph& a, const EntityGraph& b, const DesignModel&
     if (mapped != actual) {
       std::set<int> old_ids(ma.boundary(key).begin(), ma.boundary(key).end());
       out.differences.push_back("old " + entity_name(key) + " (new " + std::to_string(it->second) + ") is bounded by " +
-                                entity_dim_name(key.dim - 1) + "s " + list_ids(old_ids) + " in the old model and " +
+                                entity_dim_plural(key.dim - 1) + " " + list_ids(old_ids) + " in the old model and " +
                                 list_ids(actual) + " in the new one");
     }
   }

@@ -161,7 +161,8 @@ void check_virtual_topology(const VirtualTopology& vt, const DesignModel& design
         if (!done[j]) apart.push_back(ve.of[j]);
       if (!apart.empty())
         throw_bad_input(kWhat, path, 0,
-                        name + ": " + entity_dim_name(ve.dim) + (apart.size() > 1 ? "s " : " ") + ids_text(apart) +
+                        name + ": " + (apart.size() > 1 ? entity_dim_plural(ve.dim) : entity_dim_name(ve.dim)) + " " +
+                            ids_text(apart) +
                             " not adjacent to " + entity_dim_name(ve.dim) + " " + std::to_string(ve.of[0]) +
                             " (members of a composite must be connected)");
     }

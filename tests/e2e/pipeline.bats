@@ -298,3 +298,16 @@ EOF
   cmp "$sweep/s125/final.mesh" "$BATS_TEST_TMPDIR/alone/final.mesh"
   run -1 cmp -s "$sweep/s125/final.mesh" "$sweep/s200/final.mesh"
 }
+
+@test "a missing or unreadable input is bad input (exit 3), named on one line, and nothing is made" {
+  local ex out="$BATS_TEST_TMPDIR/missing"
+  ex=$(example_dir plate2d)
+  run -3 --separate-stderr "$TOP/scripts/adapt" --mesh "$ex/mesh-old.mesh" --from "$ex/model-old.msh" \
+    --to "$BATS_TEST_TMPDIR/nope.msh" -o "$out"
+  [ "$stderr" = "adapt: error: cannot read '$BATS_TEST_TMPDIR/nope.msh': no such file" ]
+  [ ! -e "$out" ]
+  run -3 --separate-stderr "$TOP/scripts/adapt" --mesh "$BATS_TEST_TMPDIR" --from "$ex/model-old.msh" \
+    --to "$ex/model-new.msh" -o "$out"
+  [[ "$stderr" == "adapt: error: cannot read '$BATS_TEST_TMPDIR': not a readable file" ]]
+  [ ! -e "$out" ]
+}

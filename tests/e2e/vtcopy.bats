@@ -127,6 +127,14 @@ PY
   [ "$(json "$OUT/r.json" "j['status'], j['exit_code']")" = "connectivity changed 1" ]
 }
 
+@test "another model altogether: the changed boundaries are named in plain words" {
+  run -1 --separate-stderr "$PAM_BIN/vtcopy" --from "$DATA/plate.msh" --to "$DATA/cylinder.msh" \
+    -o "$OUT/c.vt.json" --map "$OUT/c.map.json"
+  [[ "$stderr" == *"is bounded by vertices {"* ]] || { echo "$stderr" | head -5; false; }
+  [[ "$stderr" != *"vertexs"* ]]
+  [ ! -e "$OUT/c.vt.json" ]
+}
+
 # bad_vt CONTENT TEXT: vtcopy with this .vt.json exits 3, one error line naming the file and TEXT, nothing written.
 bad_vt() {
   printf '%s\n' "$1" > "$OUT/bad.vt.json"
