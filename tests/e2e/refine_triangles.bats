@@ -87,6 +87,27 @@ PY
     --volumes-preserved 1e-12
 }
 
+@test "each engine's report, with and without a size map, matches its schema" {
+  local schemas="$TOP/schemas" check="$TOP/tests/tools/check_json_schema.py" ex="$TOP/examples"
+  "$PY" - "$ex/plate2d/out/mesh-old.mesh" <<'PY'
+import sys, meshio
+n = len(meshio.read(sys.argv[1]).points)
+with open("plate.sol", "w") as f:
+    f.write("MeshVersionFormatted 2\nDimension 2\nSolAtVertices\n%d\n1 1\n" % n)
+    f.writelines("%r\n" % (0.3 + 0.001 * i) for i in range(n))
+    f.write("End\n")
+PY
+  run "$PAM_BIN/refine" -i "$ex/plate2d/out/mesh-old.mesh" --size-field plate.sol --size-gradation 1.3 -o p.mesh --json planar.json
+  run "$PAM_BIN/refine" -i "$ex/dodecahedron/out/mesh-old.mesh" --size 0.3 -o d.mesh --json surface.json
+  run "$PAM_BIN/refine" -i "$DATA/cylinder-mesh.msh" --radius-edge 1.2 -o b.mesh --json tets.json
+  run "$PAM_BIN/refine" -i "$DATA/cylinder-mesh.msh" --engine tetgen --size 0.5 -o g.mesh --json tetgen.json
+  run -0 "$PY" "$check" "$schemas/refine-triangles-report.schema.json" planar.json
+  run -0 "$PY" "$check" "$schemas/refine-triangles-report.schema.json" surface.json
+  run -0 "$PY" "$check" "$schemas/refine-report.schema.json" tets.json
+  run -0 "$PY" "$check" "$schemas/refine-tetgen-report.schema.json" tetgen.json
+  "$PY" -c 'import json; assert json.load(open("planar.json"))["options"]["size_map"]["gradation"] == 1.3'
+}
+
 @test "two runs give byte-identical meshes and reports" {
   copy plate2d
   model="$TOP/examples/plate2d/out/model-new.msh"

@@ -2,7 +2,7 @@
 """Validates a JSON document against a JSON Schema (draft 2020-12), for the
 subset of keywords the project's schemas use: type, const, enum, required,
 properties, additionalProperties, propertyNames, items, minItems, minimum,
-exclusiveMinimum, and local $ref ("#/$defs/..."). Debian's python3 has no
+exclusiveMinimum, maximum, and local $ref ("#/$defs/..."). Debian's python3 has no
 jsonschema package installed here; an unknown keyword is an error, so a
 schema cannot silently use something this checker ignores.
 
@@ -13,7 +13,7 @@ import sys
 
 KNOWN = {"$schema", "$id", "$defs", "$ref", "title", "description", "type", "const", "enum", "required",
          "properties", "additionalProperties", "propertyNames", "items", "minItems", "minimum",
-         "exclusiveMinimum"}
+         "exclusiveMinimum", "maximum"}
 TYPES = {
     "object": lambda v: isinstance(v, dict),
     "array": lambda v: isinstance(v, list),
@@ -49,6 +49,8 @@ def check(schema, value, root, path, errors):
         errors.append(f"{path}: {value} < {schema['minimum']}")
     if "exclusiveMinimum" in schema and isinstance(value, (int, float)) and value <= schema["exclusiveMinimum"]:
         errors.append(f"{path}: {value} <= {schema['exclusiveMinimum']}")
+    if "maximum" in schema and isinstance(value, (int, float)) and value > schema["maximum"]:
+        errors.append(f"{path}: {value} > {schema['maximum']}")
     if isinstance(value, dict):
         for key in schema.get("required", []):
             if key not in value:
