@@ -151,6 +151,7 @@ TetgenResult refine_with_tetgen(const Mesh& mesh, const TetgenOptions& o) {
   m.cell_data.clear();
   m.coords.assign(out.pointlist, out.pointlist + 3 * static_cast<std::size_t>(out.numberofpoints));
   m.node_refs.resize(out.numberofpoints, 0);
+  // 0 at TetGen's new points: it gives no lineage to interpolate by (the tool warns).
   for (DataArray& a : m.point_data) a.values.resize(static_cast<std::size_t>(out.numberofpoints) * a.components, 0.0);
   ElementBlock& tb = m.block(ElementType::Tetrahedron);
   for (int e = 0; e < out.numberoftetrahedra; ++e) {

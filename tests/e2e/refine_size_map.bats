@@ -126,6 +126,14 @@ PY
   [ ! -e out.mesh ]
 }
 
+@test "--engine tetgen says that its new nodes' point data is 0" {
+  run --separate-stderr "$BIN/refine" -i cyl.vtk --engine tetgen -o tg.vtk
+  [ "$status" -le 1 ]
+  [[ "$stderr" == *"the point data arrays are 0 at TetGen's new nodes"* ]]
+  run --separate-stderr "$BIN/refine" -i cyl.mesh --engine tetgen -o tg.mesh
+  [[ "$stderr" != *"point data"* ]]
+}
+
 @test "--engine tetgen gets the size map as TetGen's point metrics (-m)" {
   # Exit 1 when TetGen leaves tets over the radius-edge bound (it may here).
   run "$BIN/refine" -i cyl.mesh --size-field sizes.sol --engine tetgen -o tg.mesh --json tg.json

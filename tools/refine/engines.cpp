@@ -89,6 +89,9 @@ int run_tetgen_engine(const EngineRun& run, const RefineOptions& ro) {
   if (!run.size_field_out.empty())
     run.log.warn("--size-field-out is not written by --engine tetgen (its new nodes have no lineage to size them by)");
   if (run.model) run.log.warn("--engine tetgen ignores --model: its boundary points stay on the discrete boundary");
+  if (!run.mesh.point_data.empty())
+    run.log.warn("--engine tetgen: the point data arrays are 0 at TetGen's new nodes (it gives no lineage to "
+                 "interpolate by; the pam engine interpolates them)");
   // A size goes to TetGen's -m as one metric per point: H everywhere, or the map.
   if (!ro.node_size.empty()) {
     tg.node_size = ro.node_size;
