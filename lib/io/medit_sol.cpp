@@ -70,10 +70,7 @@ std::vector<double> read_medit_sol_scalars(const std::string& path, const SolRea
       if (type != 1) s.fail("the field is " + type_name(type) + "; one scalar per vertex (type 1) is what is read");
       // Each value takes at least two bytes ("1\n"): a huge count in a small
       // file is refused before anything is allocated.
-      if (static_cast<std::uint64_t>(count) > s.remaining_bytes() / 2)
-        throw_bad_input(kWhat, path, count_line,
-                        "vertex count " + std::to_string(count) + " does not fit in the " +
-                            std::to_string(s.remaining_bytes()) + " bytes left in the file (truncated or wrong count)");
+      check_count_fits(count, 2, s.remaining_bytes(), path, count_line, "vertex", kWhat);
       values.resize(static_cast<std::size_t>(count));
       for (double& v : values) {
         v = s.next_double("a vertex value");

@@ -147,12 +147,13 @@ std::int64_t TextScanner::next_int_in(std::int64_t lo, std::int64_t hi, const ch
 }
 
 void check_count_fits(std::int64_t count, std::size_t min_bytes_each, std::size_t remaining_bytes,
-                      const std::string& path, std::int64_t line, const std::string& what_counted) {
+                      const std::string& path, std::int64_t line, const std::string& what_counted,
+                      const std::string& what) {
   if (count < 0)
-    throw_bad_input("cannot read mesh", path, line, "negative " + what_counted + " count " + std::to_string(count));
+    throw_bad_input(what, path, line, "negative " + what_counted + " count " + std::to_string(count));
   if (min_bytes_each == 0) min_bytes_each = 1;
   if (static_cast<std::uint64_t>(count) > remaining_bytes / min_bytes_each)
-    throw_bad_input("cannot read mesh", path, line,
+    throw_bad_input(what, path, line,
                     what_counted + " count " + std::to_string(count) + " does not fit in the " +
                         std::to_string(remaining_bytes) + " bytes left in the file (truncated or wrong count)");
 }

@@ -51,6 +51,7 @@ class TextScanner {
 // must come from the rest of the input, checks that they can fit: a 10^12
 // count in a 1 kB file is rejected before any allocation.
 void check_count_fits(std::int64_t count, std::size_t min_bytes_each, std::size_t remaining_bytes,
-                      const std::string& path, std::int64_t line, const std::string& what_counted);
+                      const std::string& path, std::int64_t line, const std::string& what_counted,
+                      const std::string& what = "cannot read mesh");
 
 }  // namespace pam

@@ -6,7 +6,6 @@
 
 #include <array>
 #include <span>
-#include <vector>
 
 #include "mesh/mesh.h"
 #include "refine/refine_tets.h"

@@ -77,11 +77,10 @@ std::vector<RegionVolume> region_volumes(const std::map<Ref, long double>& b, co
   return out;
 }
 
-Json size_map_json(std::span<const double> sizes, const std::string& source, double gradation,
-                   std::int64_t sizes_graded) {
-  const auto [lo, hi] = std::minmax_element(sizes.begin(), sizes.end());
-  return Json{{"source", source}, {"nodes", sizes.size()},  {"min", *lo},
-              {"max", *hi},       {"gradation", gradation}, {"sizes_graded", sizes_graded}};
+Json size_map_json(const SizeMap& map, std::int64_t sizes_graded) {
+  const auto [lo, hi] = std::minmax_element(map.sizes.begin(), map.sizes.end());
+  return Json{{"source", map.source}, {"nodes", map.sizes.size()},  {"min", *lo},
+              {"max", *hi},           {"gradation", map.gradation}, {"sizes_graded", sizes_graded}};
 }
 
 Json refine_report(const RefineReportInput& in) {
@@ -100,7 +99,7 @@ Json refine_report(const RefineReportInput& in) {
   j["options"] = Json{{"radius_edge", o.radius_edge}, {"min_dihedral", o.min_dihedral}, {"size", o.size},
                       {"swap", o.swap},           {"insert", o.insert},             {"sliver", o.sliver},
                       {"max_insertions", s.max_insertions}};
-  if (!o.node_size.empty()) j["options"]["size_map"] = size_map_json(o.node_size, o.node_size_source, o.size_gradation, s.sizes_graded);
+  if (!o.size_map.empty()) j["options"]["size_map"] = size_map_json(o.size_map, s.sizes_graded);
   const std::size_t tets_before = in.before->block(ElementType::Tetrahedron).size();
   j["tets"] = Json{{"before", tets_before},
                    {"after", after.block(ElementType::Tetrahedron).size()},

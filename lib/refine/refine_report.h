@@ -4,7 +4,6 @@
 // ordered_json keeps key order stable so reruns are byte-identical.
 
 #include <map>
-#include <span>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -28,8 +27,7 @@ nlohmann::ordered_json refine_report(const RefineReportInput& in);
 // The report's options.size_map: {"source": where the sizes came from,
 // "nodes": their count, "min", "max" (as given), "gradation" (0: none),
 // "sizes_graded": how many the gradation limit lowered}.
-nlohmann::ordered_json size_map_json(std::span<const double> sizes, const std::string& source, double gradation,
-                                     std::int64_t sizes_graded);
+nlohmann::ordered_json size_map_json(const SizeMap& map, std::int64_t sizes_graded);
 
 // {"schema": "pam.refine-lineage/1", "input_nodes": N, "nodes": [...]}: one
 // record per new node (its id, kind, entity, the input tet and barycentric

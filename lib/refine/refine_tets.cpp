@@ -12,7 +12,6 @@
 #include "refine/lineage_weights.h"
 #include "refine/simplex_geometry.h"
 #include "refine/size_field.h"
-#include "refine/size_gradation.h"
 #include "refine/sliver_removal.h"
 #include "refine/tet_complex.h"
 #include "refine/tet_walk.h"
@@ -513,14 +512,10 @@ RefineResult refine_tets(const Mesh& mesh, const std::function<const MeshModel*(
   if (!mesh.block(ElementType::Hexahedron).empty() || !mesh.block(ElementType::Quadrilateral).empty())
     throw_bad_input("cannot refine", "", 0, "the mesh has hexahedra or quadrilaterals; refine works on simplices");
   if (!(o.radius_edge > 0)) throw_bad_input("cannot refine", "", 0, "--radius-edge must be positive");
-  check_node_sizes(mesh, o.node_size);
 
   RefineResult out;
   RefineStats& st = out.stats;
-  std::vector<double> node_size = o.node_size;
-  if (!node_size.empty() && o.size_gradation > 0)
-    st.sizes_graded = limit_size_gradation(mesh, o.size_gradation, node_size);
-  SizeField size = node_size.empty() ? SizeField(o.size) : SizeField(std::move(node_size));
+  SizeField size = SizeField::of(mesh, o.size, o.size_map, &st.sizes_graded);
   TetComplex c = TetComplex::from_mesh(mesh);
   c.remember_input_adjacency();
   TetQualityCache quality(c, o.threads);
@@ -588,10 +583,7 @@ RefineResult refine_tets(const Mesh& mesh, const std::function<const MeshModel*(
   st.created = c.live_tet_count() - st.kept;
   out.mesh = c.to_mesh(mesh);
   interpolate_point_data(out.mesh, mesh, out.lineage);
-  if (size.per_node()) {
-    if (size.node_sizes().size() != out.mesh.node_count()) throw_internal("refine: a new node without a size");
-    out.node_size.assign(size.node_sizes().begin(), size.node_sizes().end());
-  }
+  out.node_size = size.output_sizes(out.mesh.node_count());
 
   if (o.report_quality) {
     // The report's figures, in the blocks' element order: input tets as they

@@ -19,6 +19,7 @@
 #include "model/mesh_model.h"
 #include "refine/flips.h"
 #include "refine/quality_floor.h"
+#include "refine/size_map.h"
 #include "refine/tet_quality_cache.h"
 
 namespace pam::refine {
@@ -28,13 +29,7 @@ struct RefineOptions {
   // D in degrees: tets with a smaller dihedral angle are slivers to remove.
   double min_dihedral = 5.0;
   double size = 0;           // H; 0: no sizing
-  // One target size per input node (an isotropic size map, refine/size_field.h),
-  // instead of one H; empty: none. Positive and finite, one per node.
-  std::vector<double> node_size;
-  std::string node_size_source;  // where node_size came from, for the report
-  // G > 1: node_size limited to grow by at most (G - 1) per unit length
-  // first (refine/size_gradation.h, MMG's -hgrad); 0: the map as given.
-  double size_gradation = 0;
+  SizeMap size_map;          // one target size per input node instead of one H
   bool swap = true;
   bool insert = true;
   bool sliver = true;

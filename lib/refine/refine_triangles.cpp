@@ -11,7 +11,6 @@
 #include "quality/simplex_metrics.h"
 #include "refine/lineage_weights.h"
 #include "refine/size_field.h"
-#include "refine/size_gradation.h"
 #include "refine/tri_complex.h"
 #include "refine/tri_face_geometry.h"
 #include "refine/tri_flips.h"
@@ -419,11 +418,7 @@ TriangleRefineResult refine_triangles(const Mesh& mesh, const MeshModel* model, 
   st.min_angle_before = q0.min_angle;
   const std::map<Ref, double> area0 = face_areas(c);
 
-  check_node_sizes(mesh, o.node_size);
-  std::vector<double> node_size = o.node_size;
-  if (!node_size.empty() && o.size_gradation > 0)
-    st.sizes_graded = limit_size_gradation(mesh, o.size_gradation, node_size);
-  SizeField size = node_size.empty() ? SizeField(o.size) : SizeField(std::move(node_size));
+  SizeField size = SizeField::of(mesh, o.size, o.size_map, &st.sizes_graded);
   TriangleRefiner refiner(c, original, model, o, mesh, size, out);
   auto count = [&](std::int64_t* bad, std::int64_t* oversized) {
     *bad = 0;
@@ -447,10 +442,7 @@ TriangleRefineResult refine_triangles(const Mesh& mesh, const MeshModel* model, 
 
   out.mesh = c.to_mesh(mesh);
   interpolate_point_data(out.mesh, mesh, out.lineage);
-  if (size.per_node()) {
-    if (size.node_sizes().size() != out.mesh.node_count()) throw_internal("refine: a new node without a size");
-    out.node_size.assign(size.node_sizes().begin(), size.node_sizes().end());
-  }
+  out.node_size = size.output_sizes(out.mesh.node_count());
   const TriangleQualityCount q1 = triangle_quality(out.mesh, o.radius_edge);
   st.worst_radius_edge_after = q1.worst_radius_edge;
   st.min_angle_after = q1.min_angle;

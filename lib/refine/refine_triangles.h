@@ -25,19 +25,14 @@
 #include "mesh/mesh.h"
 #include "model/mesh_model.h"
 #include "refine/refine_tets.h"
+#include "refine/size_map.h"
 
 namespace pam::refine {
 
 struct RefineTriangleOptions {
   double radius_edge = 2.0;  // B; radius-edge 2 is a smallest angle of 14.48 degrees
   double size = 0;           // H; 0: no sizing
-  // One target size per input node (refine/size_field.h) instead of one H;
-  // empty: none.
-  std::vector<double> node_size;
-  std::string node_size_source;  // where node_size came from, for the report
-  // G > 1: node_size limited to grow by at most (G - 1) per unit length
-  // first (refine/size_gradation.h, MMG's -hgrad); 0: the map as given.
-  double size_gradation = 0;
+  SizeMap size_map;          // one target size per input node instead of one H
   bool swap = true;
   bool insert = true;
   // Insertions allowed; negative: 10 * (bad triangles after step 1) + 1000.

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "refine/size_gradation.h"
 
 namespace pam::refine {
 
@@ -42,6 +43,25 @@ void check_node_sizes(const Mesh& mesh, std::span<const double> sizes) {
       throw_bad_input("cannot refine", "", 0,
                       "the size at node " + std::to_string(n + 1) + " is " + shown + "; sizes must be positive");
     }
+}
+
+std::vector<double> sizes_to_meet(const Mesh& mesh, const SizeMap& map, std::int64_t* graded) {
+  check_node_sizes(mesh, map.sizes);
+  std::vector<double> sizes = map.sizes;
+  const std::int64_t lowered = !sizes.empty() && map.gradation > 0 ? limit_size_gradation(mesh, map.gradation, sizes) : 0;
+  if (graded) *graded = lowered;
+  return sizes;
+}
+
+SizeField SizeField::of(const Mesh& mesh, double uniform, const SizeMap& map, std::int64_t* graded) {
+  std::vector<double> sizes = sizes_to_meet(mesh, map, graded);
+  return sizes.empty() ? SizeField(uniform) : SizeField(std::move(sizes));
+}
+
+std::vector<double> SizeField::output_sizes(std::size_t node_count) const {
+  if (node_.empty()) return {};
+  if (node_.size() != node_count) throw_internal("refine: a new node without a size");
+  return node_;
 }
 
 }  // namespace pam::refine

@@ -8,12 +8,14 @@
 // refinement adds gets its size by interpolation in the input mesh
 // (lineage_weights.h): the map is the input's, whatever was inserted.
 
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "mesh/mesh.h"
 #include "refine/lineage_weights.h"
+#include "refine/size_map.h"
 
 namespace pam::refine {
 
@@ -22,6 +24,10 @@ class SizeField {
   SizeField() = default;                           // no sizing
   explicit SizeField(double uniform) : uniform_(uniform) {}
   explicit SizeField(std::vector<double> per_node) : node_(std::move(per_node)) {}
+  // What refine_tets and refine_triangles aim at: the map when there is one
+  // (checked, and graded when it asks; *graded counts the sizes the
+  // gradation lowered), else H (0: no sizing). Throws BadInput for a bad map.
+  static SizeField of(const Mesh& mesh, double uniform, const SizeMap& map, std::int64_t* graded);
 
   bool active() const { return uniform_ > 0 || !node_.empty(); }
   bool per_node() const { return !node_.empty(); }
@@ -40,6 +46,9 @@ class SizeField {
     if (!node_.empty()) node_.push_back(interpolate(w, node_));
   }
   std::span<const double> node_sizes() const { return node_; }
+  // The map at every node of an output of `node_count` nodes (empty
+  // without a map); Internal when a new node was not sized.
+  std::vector<double> output_sizes(std::size_t node_count) const;
 
  private:
   double uniform_ = 0;
@@ -54,5 +63,10 @@ std::vector<double> size_map_from_point_data(const Mesh& mesh, const std::string
 // A size map for `mesh`: empty, or one positive finite size per node.
 // Throws BadInput naming the first node that is not.
 void check_node_sizes(const Mesh& mesh, std::span<const double> sizes);
+
+// The sizes to refine `mesh` toward: map.sizes checked, then graded when
+// map.gradation > 0 (*graded, when given, counts the sizes it lowered).
+// TetGen's engine takes these too.
+std::vector<double> sizes_to_meet(const Mesh& mesh, const SizeMap& map, std::int64_t* graded = nullptr);
 
 }  // namespace pam::refine

@@ -50,7 +50,7 @@ Json triangle_refine_report(const TriangleReportInput& in) {
   j["options"] = Json{{"radius_edge", o.radius_edge}, {"size", o.size},     {"swap", o.swap},
                       {"insert", o.insert},           {"max_insertions", s.max_insertions},
                       {"fold_angle", o.fold_angle}};
-  if (!o.node_size.empty()) j["options"]["size_map"] = size_map_json(o.node_size, o.node_size_source, o.size_gradation, s.sizes_graded);
+  if (!o.size_map.empty()) j["options"]["size_map"] = size_map_json(o.size_map, s.sizes_graded);
   j["triangles"] = Json{{"before", s.triangles_before},
                         {"after", s.triangles_after},
                         {"kept", s.kept},

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <new>
@@ -37,40 +38,37 @@ std::string shortest(double v) {
   return buf;
 }
 
+// A check named `name` that takes finite numbers for which `ok` holds;
+// `bound` completes "must be ..." for the others.
+CLI::Validator finite_number_that(std::function<bool(double)> ok, const std::string& bound, const std::string& name) {
+  return CLI::Validator(
+      [ok = std::move(ok), bound](std::string& text) {
+        double v = 0;
+        const std::string bad = finite_number(text, v);
+        if (!bad.empty()) return bad;
+        return ok(v) ? std::string() : "must be " + bound + ", got " + text;
+      },
+      name);
+}
+
 }  // namespace
 
 CLI::Validator positive_number() {
-  return CLI::Validator(
-      [](std::string& text) {
-        double v = 0;
-        const std::string bad = finite_number(text, v);
-        if (!bad.empty()) return bad;
-        return v > 0 ? std::string() : "must be a positive number, got " + text;
-      },
-      "POSITIVE");
+  return finite_number_that([](double v) { return v > 0; }, "a positive number", "POSITIVE");
 }
 
 CLI::Validator non_negative_number() {
-  return CLI::Validator(
-      [](std::string& text) {
-        double v = 0;
-        const std::string bad = finite_number(text, v);
-        if (!bad.empty()) return bad;
-        return v >= 0 ? std::string() : "must be zero or more, got " + text;
-      },
-      "NONNEGATIVE");
+  return finite_number_that([](double v) { return v >= 0; }, "zero or more", "NONNEGATIVE");
 }
 
 CLI::Validator number_in(double lo, double hi) {
-  return CLI::Validator(
-      [lo, hi](std::string& text) {
-        double v = 0;
-        const std::string bad = finite_number(text, v);
-        if (!bad.empty()) return bad;
-        return v >= lo && v <= hi ? std::string()
-                                  : "must be in [" + shortest(lo) + ", " + shortest(hi) + "], got " + text;
-      },
-      "[" + shortest(lo) + " - " + shortest(hi) + "]");
+  return finite_number_that([lo, hi](double v) { return v >= lo && v <= hi; },
+                            "in [" + shortest(lo) + ", " + shortest(hi) + "]",
+                            "[" + shortest(lo) + " - " + shortest(hi) + "]");
+}
+
+CLI::Validator number_above(double lo) {
+  return finite_number_that([lo](double v) { return v > lo; }, "above " + shortest(lo), "> " + shortest(lo));
 }
 
 void add_threads_flag(CLI::App& app, int& threads, const std::string& what) {

@@ -45,6 +45,7 @@ void add_common_flags(CLI::App& app, CommonOptions& options, CommonFlags which =
 CLI::Validator positive_number();
 CLI::Validator non_negative_number();
 CLI::Validator number_in(double lo, double hi);
+CLI::Validator number_above(double lo);
 
 // --threads N (default: the machine's cores) for a tool whose result does
 // not depend on N; `what` says which part runs on them.

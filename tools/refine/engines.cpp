@@ -7,7 +7,7 @@
 #include "io/medit_sol.h"
 #include "io/mesh_io.h"
 #include "refine/refine_triangles.h"
-#include "refine/size_gradation.h"
+#include "refine/size_field.h"
 #include "refine/tetgen_engine.h"
 #include "refine/tri_report.h"
 
@@ -44,9 +44,7 @@ int run_triangle_engine(const EngineRun& run, const RefineOptions& ro) {
   RefineTriangleOptions to;
   to.radius_edge = ro.radius_edge;
   to.size = ro.size;
-  to.node_size = ro.node_size;
-  to.node_size_source = ro.node_size_source;
-  to.size_gradation = ro.size_gradation;
+  to.size_map = ro.size_map;
   to.swap = ro.swap;
   to.insert = ro.insert;
   to.max_insertions = ro.max_insertions;
@@ -74,7 +72,7 @@ int run_triangle_engine(const EngineRun& run, const RefineOptions& ro) {
   if (!s.target_met)
     run.log.warn("target not met: " + std::to_string(s.bad_after) + " triangles over radius-edge " +
                  fmt(to.radius_edge) +
-                 (to.size > 0 || !to.node_size.empty()
+                 (to.size > 0 || !to.size_map.empty()
                       ? ", " + std::to_string(s.oversized_after) + " with a side over 1.5 x its size"
                       : std::string()));
   return exit_code;
@@ -93,12 +91,8 @@ int run_tetgen_engine(const EngineRun& run, const RefineOptions& ro) {
     run.log.warn("--engine tetgen: the point data arrays are 0 at TetGen's new nodes (it gives no lineage to "
                  "interpolate by; the pam engine interpolates them)");
   // A size goes to TetGen's -m as one metric per point: H everywhere, or the map.
-  if (!ro.node_size.empty()) {
-    tg.node_size = ro.node_size;
-    if (ro.size_gradation > 0) limit_size_gradation(run.mesh, ro.size_gradation, tg.node_size);
-  } else if (ro.size > 0) {
-    tg.node_size.assign(run.mesh.node_count(), ro.size);
-  }
+  if (!ro.size_map.empty()) tg.node_size = sizes_to_meet(run.mesh, ro.size_map);
+  else if (ro.size > 0) tg.node_size.assign(run.mesh.node_count(), ro.size);
   if (!ro.insert || !ro.swap) run.log.warn("--engine tetgen ignores --no-insert and --no-swap");
   run.log.progress("running tetgen -" + std::string("r") + " on " + input);
   const TetgenResult r = naming_input(input, [&] { return refine_with_tetgen(run.mesh, tg); });

@@ -34,12 +34,12 @@ std::string fmt(double v) {
 void read_size_map(const pam::Mesh& mesh, const std::string& input, const std::string& sol_path,
                    const std::string& array, pam::refine::RefineOptions& ro) {
   if (!sol_path.empty()) {
-    ro.node_size = pam::read_medit_sol_scalars(
+    ro.size_map.sizes = pam::read_medit_sol_scalars(
         sol_path, {.expected_count = static_cast<std::int64_t>(mesh.node_count()), .positive = true});
-    ro.node_size_source = sol_path;
+    ro.size_map.source = sol_path;
   } else if (!array.empty()) {
-    ro.node_size = pam::refine::size_map_from_point_data(mesh, array, input);
-    ro.node_size_source = "point data " + array;
+    ro.size_map.sizes = pam::refine::size_map_from_point_data(mesh, array, input);
+    ro.size_map.source = "point data " + array;
   }
 }
 
@@ -79,10 +79,10 @@ int main(int argc, char** argv) {
                  "the same from the input mesh's point data array NAME (one component; VTK input)")
       ->excludes(size_opt)
       ->excludes(field_opt);
-  app.add_option("--size-gradation", ro.size_gradation,
+  app.add_option("--size-gradation", ro.size_map.gradation,
                  "G > 1: first lower the map's sizes so that they grow by at most (G - 1) x the edge length "
                  "from node to node (MMG's -hgrad; a map that grows faster has no good elements to meet it)")
-      ->check(pam::cli::number_in(1.0, 1e6));
+      ->check(pam::cli::number_above(1.0));
   std::string size_field_out;
   app.add_option("--size-field-out", size_field_out,
                  "write the size map at every output node (new nodes interpolated) as a MEDIT .sol");
@@ -112,12 +112,8 @@ int main(int argc, char** argv) {
       log.error("--vt needs --model (the design model it is built on)");
       return pam::cli::kUsage;
     }
-    if (ro.size_gradation > 0 && size_field_path.empty() && size_array.empty()) {
+    if (ro.size_map.gradation > 0 && size_field_path.empty() && size_array.empty()) {
       log.error("--size-gradation needs a size map (--size-field or --size-array)");
-      return pam::cli::kUsage;
-    }
-    if (ro.size_gradation != 0 && !(ro.size_gradation > 1)) {
-      log.error("--size-gradation must be above 1");
       return pam::cli::kUsage;
     }
     if (!size_field_out.empty() && size_field_path.empty() && size_array.empty()) {
@@ -206,7 +202,7 @@ int main(int argc, char** argv) {
              " tets kept");
     if (!s.target_met)
       log.warn("target not met: " + std::to_string(s.bad_after) + " tets over radius-edge " + fmt(ro.radius_edge) +
-               (ro.size > 0 || !ro.node_size.empty()
+               (ro.size > 0 || !ro.size_map.empty()
                     ? ", " + std::to_string(s.oversized_after) + " with an edge over 1.5 x its size"
                     : std::string()) +
                (ro.sliver && ro.min_dihedral > 0

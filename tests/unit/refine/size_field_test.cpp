@@ -56,7 +56,7 @@ TEST(SizeField, OneHAndAnEqualSizePerNodeGiveTheSameTets) {
   RefineOptions uniform;
   uniform.size = 0.5;
   RefineOptions per_node;
-  per_node.node_size.assign(m.node_count(), 0.5);
+  per_node.size_map.sizes.assign(m.node_count(), 0.5);
   const RefineResult a = refine_tets(m, nullptr, uniform);
   const RefineResult b = refine_tets(m, nullptr, per_node);
   EXPECT_GT(a.stats.insertions(), 0);
@@ -70,7 +70,7 @@ TEST(SizeField, OneHAndAnEqualSizePerNodeGiveTheSameTriangles) {
   RefineTriangleOptions uniform;
   uniform.size = 0.3;
   RefineTriangleOptions per_node;
-  per_node.node_size.assign(m.node_count(), 0.3);
+  per_node.size_map.sizes.assign(m.node_count(), 0.3);
   const TriangleRefineResult a = refine_triangles(m, nullptr, uniform);
   const TriangleRefineResult b = refine_triangles(m, nullptr, per_node);
   EXPECT_GT(a.stats.insertions(), 0);
@@ -86,7 +86,7 @@ TEST(SizeField, AGradedMapRefinesWhereItIsSmallOnly) {
   const std::vector<double> h = graded_in_x(m, 0.25, 2.0, 4.0);
   m.set_point_data({"size", 1, false, h});
   RefineOptions o;
-  o.node_size = h;
+  o.size_map.sizes = h;
   const RefineResult r = refine_tets(m, nullptr, o);
   EXPECT_GT(r.stats.oversized_before, 0);
   EXPECT_EQ(r.stats.oversized_after, 0);
@@ -125,7 +125,7 @@ TEST(SizeField, AGradedMapOnAPlanarTriangleMesh) {
   const std::vector<double> h = graded_in_x(m, 0.2, 2.0, 4.0);
   m.set_point_data({"size", 1, false, h});
   RefineTriangleOptions o;
-  o.node_size = h;
+  o.size_map.sizes = h;
   const TriangleRefineResult r = refine_triangles(m, nullptr, o);
   EXPECT_GT(r.stats.oversized_before, 0);
   EXPECT_EQ(r.stats.oversized_after, 0);
@@ -139,7 +139,7 @@ TEST(SizeField, ABadMapIsBadInput) {
   const Mesh m = test::tet_grid(1, 1, 1);
   auto refuse = [&](std::vector<double> h, const std::string& why) {
     RefineOptions o;
-    o.node_size = std::move(h);
+    o.size_map.sizes = std::move(h);
     try {
       refine_tets(m, nullptr, o);
       FAIL() << "no error; expected: " << why;
