@@ -207,6 +207,12 @@ bool insert_point(TetComplex& c, const CavityRequest& rq, CavityWorkspace& ws, C
       if (drop(below)) continue;
       return fail();
     }
+    if (rq.min_edge > 0) {
+      const double least = rq.min_edge * rq.min_edge;
+      for (const NewTet& nt : ws.new_tets)
+        for (Index v : nt.nodes)
+          if (v != p && dist2(c.point(v), rq.point.data()) < least) return fail();
+    }
     if (rq.dry_run) {
       fail();
       result.node = kNoIndex;

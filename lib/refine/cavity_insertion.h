@@ -31,6 +31,9 @@ struct CavityRequest {
   // around the point), and the insertion fails when a forced one would have
   // to go.
   const QualityFloor* floor = nullptr;
+  // The shortest edge the new node may have: the insertion fails when a
+  // node of its new tets lies nearer (0: no limit).
+  double min_edge = 0;
   // Compute the cavity and its new tets' quality without changing the complex.
   bool dry_run = false;
 };

@@ -70,10 +70,12 @@ class Refiner {
     if (floor) {
       relaxed_ = floor->relaxed(o.sliver ? o.min_dihedral : 0);
       // New tets may exceed the bound (they are queued and refined again),
-      // but not by orders of magnitude, and may not be nearly flat: that is
-      // what lets insertions feed on their own tets and never end.
+      // but not by much, and may not be nearly flat: that is what lets
+      // insertions feed on their own tets and never end. 4x the bound was
+      // not enough (see loose_depth_); 2x reaches B on the tests' cylinder,
+      // displaced box and graded map as 4x did.
       last_resort_ = QualityFloor::none();
-      last_resort_.max_radius_edge = 4 * floor->max_radius_edge;
+      last_resort_.max_radius_edge = 2 * floor->max_radius_edge;
       last_resort_.min_dihedral = std::min(0.5, floor->min_dihedral);
     }
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
@@ -150,15 +152,62 @@ class Refiner {
     out_.stats.relaxed += out_.stats.insertions() - before;
     if (!done) {
       // Last resort, so that the radius-edge target is still reached:
-      // validity and last_resort_'s loose sanity bounds only. Counted in
-      // the report.
-      floor_ = &last_resort_;
+      // first without making anything worse than t (last_resort_for), then
+      // with last_resort_'s loose bounds only, unless t itself comes of a
+      // chain of such loose insertions. Counted in the report.
       const std::int64_t n = out_.stats.insertions();
+      const QualityFloor tied = last_resort_for(t);
+      floor_ = &tied;
       done = (!alternatives_only && circumcentre_insertion(t)) || best_alternative(t);
+      if (!done && loose_depth(t) < kMaxLooseDepth) {
+        floor_ = &last_resort_;
+        done = (!alternatives_only && circumcentre_insertion(t)) || best_alternative(t);
+      }
       out_.stats.unfloored += out_.stats.insertions() - n;
     }
     floor_ = strict_;
     return done;
+  }
+
+  // Loose last-resort insertions among the insertions that made tet t.
+  int loose_depth(Index t) const {
+    return static_cast<std::size_t>(t) < loose_depth_.size() ? loose_depth_[static_cast<std::size_t>(t)] : 0;
+  }
+
+  // The first last resort for tet t: validity, last_resort_'s loose
+  // bounds, and no new tet worse than t itself: radius-edge at most max(B,
+  // t's) and min dihedral at least min(the relaxed bound, t's).
+  QualityFloor last_resort_for(Index t) {
+    QualityFloor f = last_resort_;
+    const TetFigures& q = quality_.at(t);
+    f.max_radius_edge = std::min(f.max_radius_edge, std::max(o_.radius_edge, q.radius_edge));
+    f.min_dihedral = std::max(f.min_dihedral, std::min(relaxed_.min_dihedral, q.min_dihedral));
+    return f;
+  }
+
+  // The shortest edge an interior insertion refining t may make:
+  // kMinEdgeFraction of the shortest edge of the input tet t comes from
+  // (input nodes stay put while refinement runs), or of the size asked for
+  // on t's edges when that is smaller. A circumcentre of a Delaunay cavity
+  // is at least its circumradius from every node, but the input is not
+  // Delaunay and the alternatives are not circumcentres: on booster
+  // stretched 3x along X only, with no limit, interior points piled up
+  // 0.06 below the end face (531 nodes within 1e-3 of one point), each
+  // making worse tets to refine: 20,000 insertions took 417 s and left
+  // 17,219 tets over B. With 0.2 of the input's edge: 4,548 insertions in
+  // 3.0 s, 271 tets over B. booster's pipeline at both sizes never comes
+  // this near (the same bytes).
+  static constexpr double kMinEdgeFraction = 0.2;
+  double interior_min_edge(Index t) const {
+    const Index* v = c_.tet(c_.tet_origin[static_cast<std::size_t>(t)]);
+    double least = INFINITY;
+    for (const auto& e : kTetEdges) least = std::min(least, dist2(c_.point(v[e[0]]), c_.point(v[e[1]])));
+    double h = std::sqrt(least);
+    if (size_.active()) {
+      const Index* u = c_.tet(t);
+      for (const auto& e : kTetEdges) h = std::min(h, size_.target(u[e[0]], u[e[1]]));
+    }
+    return kMinEdgeFraction * h;
   }
 
   bool circumcentre_insertion(Index t) {
@@ -178,6 +227,7 @@ class Refiner {
     CavityRequest rq;
     rq.point = cc;
     rq.forced = w.path;
+    rq.min_edge = interior_min_edge(t);
     if (insert(rq, InsertionKind::Interior, c_.tet_refs[w.tet], cc, kNoIndex)) return true;
     rq.forced = {w.tet};
     return insert(rq, InsertionKind::Interior, c_.tet_refs[w.tet], cc, kNoIndex);
@@ -211,6 +261,7 @@ class Refiner {
       for (int i = 0; i < 3; ++i) g[i] += 0.25 * x[k][i];
     points.push_back(g);
 
+    const double min_edge = interior_min_edge(t);
     double best_score = -1;
     CavityRequest best;
     for (const Point& p : points) {
@@ -219,6 +270,7 @@ class Refiner {
       CavityRequest rq;
       rq.point = p;
       rq.forced = w.path;
+      rq.min_edge = min_edge;
       // Under the relaxed floor a point near the boundary may stay interior
       // even when it encroaches: the floor, not Shewchuk's rule, guards it.
       const double s = try_dry(rq, floor_ == strict_);
@@ -249,6 +301,7 @@ class Refiner {
           const double *pa = c_.point(a), *pb = c_.point(b);
           rq.point = {0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]), 0.5 * (pa[2] + pb[2])};
           rq.forced = star;
+          rq.min_edge = min_edge;
           const double s = try_dry(rq, false);
           if (s > best_score) {
             best_score = s;
@@ -419,6 +472,14 @@ class Refiner {
     floored.dry_run = false;
     if (!insert_point(c_, floored, ws_, r)) return false;
     RefineStats& st = out_.stats;
+    int depth = floor_ == &last_resort_ ? 1 : 0;
+    int inherited = 0;
+    for (Index t : r.removed) inherited = std::max(inherited, loose_depth(t));
+    depth = std::min(depth + inherited, 255);
+    if (depth > 0 || !loose_depth_.empty()) {
+      loose_depth_.resize(static_cast<std::size_t>(c_.tet_slots()), 0);
+      for (Index t : r.created) loose_depth_[static_cast<std::size_t>(t)] = static_cast<std::uint8_t>(depth);
+    }
     if (kind == InsertionKind::Interior) ++st.insertions_interior;
     if (kind == InsertionKind::BoundaryFace) ++st.insertions_face;
     if (kind == InsertionKind::BoundaryEdge) ++st.insertions_edge;
@@ -474,15 +535,24 @@ class Refiner {
   const MeshModel* model_;
   const RefineOptions& o_;
   const QualityFloor* strict_;
-  const QualityFloor* floor_;  // the one in force: strict_ or &relaxed_
+  const QualityFloor* floor_;  // the one in force: strict_, &relaxed_ or a last resort
   QualityFloor relaxed_;
-  QualityFloor last_resort_;  // validity + loose sanity bounds only
+  QualityFloor last_resort_;  // validity + loose sanity bounds; last_resort_for(t) adds t's figures
   const Mesh& input_;
   SizeField& size_;
   RefineResult& out_;
   CavityWorkspace ws_;
   std::priority_queue<Candidate> queue_;
   std::vector<std::uint8_t> attempts_;
+  // Per tet slot: loose last-resort insertions in the making of the tet
+  // (the most along any chain of cavities it descends from). A chain may
+  // hold kMaxLooseDepth of them. Unlimited, with radius-edge up to 4x the
+  // bound, the last resort fed on its own tets: on booster stretched 3x
+  // each new tet was worse than the one it replaced (radius-edge up to 25,
+  // dihedrals of 1-2 degrees), 1,439 nodes piled up within 1e-3 of one
+  // point, and refine ran for minutes toward its budget of 47k insertions.
+  static constexpr int kMaxLooseDepth = 2;
+  std::vector<std::uint8_t> loose_depth_;
   double min_split_length_ = 0;
   bool projected_ = false;
 };

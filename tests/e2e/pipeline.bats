@@ -311,3 +311,51 @@ EOF
   [[ "$stderr" == "adapt: error: cannot read '$BATS_TEST_TMPDIR': not a readable file" ]]
   [ ! -e "$out" ]
 }
+
+@test "booster stretched 3x along X only: refine ends by itself, far under its budget, and the result keeps the invariants" {
+  # The copied mesh cannot follow this stretch well (7,224 tets over 2.5
+  # after smoothing). refine's interior points once piled up 0.06 below an
+  # end face (531 nodes within 1e-3 of one point), each insertion making
+  # worse tets to refine: 20,000 insertions in 417 s, 17,219 tets over 2.5.
+  # Now it stops after about 4,500 insertions; the budget here is 12,000,
+  # which the old behaviour reaches (and this test then fails on the count).
+  need_example booster
+  ex=$(example_dir booster)
+  [ -f "$ex/model-x3.msh" ]
+  out="$BATS_TEST_TMPDIR/x3"
+  run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$ex/mesh-old.mesh" \
+    --from "$ex/model-old.msh" --to "$ex/model-x3.msh" -o "$out" -- REFINE_FLAGS="--max-insertions 12000"
+  # The final gate decides (it fails here: some tets stay over the bound).
+  [[ "$status" =~ ^[01]$ ]]
+  [ -f "$out/final.mesh" ]
+  [ "$(json_value "$out/refine.json" 'r["options"]["max_insertions"]')" = 12000 ]
+  total=$(json_value "$out/refine.json" 'r["insertions"]["total"]')
+  [ "$total" -gt 1000 ]
+  [ "$total" -lt 8000 ]
+  # Boundary splits projected onto the stretched bore and shell change the
+  # region volumes by about 3e-4 here (docs/departures.md), not 1e-5 as at 1.5x.
+  run -0 "$CHECK" "$out/refined.meshb" --reference "$out/smoothed.meshb" --volumes-preserved 1e-3 \
+    --model "$ex/model-x3.msh" --vt "$out/new.vt.json" --geometry-tol "$(geometry_tol booster)"
+  run -0 "$CHECK" "$out/final.mesh" --reference "$ex/mesh-old.mesh" \
+    --model "$ex/model-x3.msh" --vt "$out/new.vt.json" --geometry-tol "$(geometry_tol booster)"
+}
+
+@test "bracket with thin-walled holes: refine leaves the few tets it cannot fix instead of feeding on its own" {
+  # The smoothed copy has 2 tets over 2.5 next to the thin walls. refine
+  # once answered them with 1,020 insertions (its whole budget), 683 of them
+  # under no floor, and left 1,338 tets over 2.5 and 802 slivers below 10
+  # degrees; now about 20 insertions, and a few tets stay over the bound.
+  need_example bracket
+  ex=$(example_dir bracket)
+  [ -f "$ex/model-hole15.msh" ]
+  out="$BATS_TEST_TMPDIR/hole15"
+  run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$ex/mesh-old.mesh" \
+    --from "$ex/model-old.msh" --to "$ex/model-hole15.msh" -o "$out"
+  [[ "$status" =~ ^[01]$ ]]
+  [ "$(cat "$out/gate.status")" = 1 ]
+  [ "$(json_value "$out/refine.json" 'r["insertions"]["total"] < 200')" = True ]
+  [ "$(json_value "$out/refine.json" 'r["bad"]["radius_edge_after"] < 20')" = True ]
+  [ "$(json_value "$out/refine.json" 'r["bad"]["slivers_below_bound_after"] < 10')" = True ]
+  run -0 "$CHECK" "$out/final.mesh" --reference "$ex/mesh-old.mesh" \
+    --model "$ex/model-hole15.msh" --vt "$out/new.vt.json" --geometry-tol "$(geometry_tol bracket)"
+}
