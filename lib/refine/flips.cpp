@@ -137,10 +137,17 @@ bool try_flip32(TetComplex& c, Index t, int i, int j, FlipContext& ctx) {
     }
   }
   if (r != 3) return false;
+  // The two new tets share the ring's triangle, with a and b on either
+  // side of it. With both on one side (a ring that does not go round the
+  // segment ab, which positive star tets allow) each new tet can still be
+  // turned positive, but they overlap: the mesh folds, and later flips
+  // there made duplicate tets (booster stretched 3x, in sliver removal).
   std::array<Index, 4> ta{ring[0], ring[1], ring[2], a}, tb{ring[0], ring[1], ring[2], b};
-  if (!positive(c, ta)) std::swap(ta[0], ta[1]);
-  if (!positive(c, tb)) std::swap(tb[0], tb[1]);
-  if (!positive(c, ta) || !positive(c, tb)) return false;
+  const Sign sa = orient3d(c.point(ring[0]), c.point(ring[1]), c.point(ring[2]), c.point(a));
+  const Sign sb = orient3d(c.point(ring[0]), c.point(ring[1]), c.point(ring[2]), c.point(b));
+  if (sa == Sign::Zero || sb == Sign::Zero || sa == sb) return false;
+  if (sa != Sign::Positive) std::swap(ta[0], ta[1]);
+  if (sb != Sign::Positive) std::swap(tb[0], tb[1]);
   std::vector<std::array<Index, 4>> before;
   for (Index s : star) before.push_back(nodes_of(c, s));
   const std::vector<std::array<Index, 4>> after{ta, tb};

@@ -70,12 +70,12 @@ class Refiner {
     if (floor) {
       relaxed_ = floor->relaxed(o.sliver ? o.min_dihedral : 0);
       // New tets may exceed the bound (they are queued and refined again),
-      // but not by much, and may not be nearly flat: that is what lets
-      // insertions feed on their own tets and never end. 4x the bound was
-      // not enough (see loose_depth_); 2x reaches B on the tests' cylinder,
-      // displaced box and graded map as 4x did.
+      // but not by orders of magnitude, and may not be nearly flat: that is
+      // what lets insertions feed on their own tets and never end (with
+      // the limit on chains of them, loose_depth_). 2x instead of 4x left
+      // a graded size map on the tests' cylinder unmet.
       last_resort_ = QualityFloor::none();
-      last_resort_.max_radius_edge = 2 * floor->max_radius_edge;
+      last_resort_.max_radius_edge = 4 * floor->max_radius_edge;
       last_resort_.min_dihedral = std::min(0.5, floor->min_dihedral);
     }
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
@@ -193,10 +193,10 @@ class Refiner {
   // Delaunay and the alternatives are not circumcentres: on booster
   // stretched 3x along X only, with no limit, interior points piled up
   // 0.06 below the end face (531 nodes within 1e-3 of one point), each
-  // making worse tets to refine: 20,000 insertions took 417 s and left
-  // 17,219 tets over B. With 0.2 of the input's edge: 4,548 insertions in
-  // 3.0 s, 271 tets over B. booster's pipeline at both sizes never comes
-  // this near (the same bytes).
+  // making worse tets to refine, nearly all under the strict floor: 20,000
+  // insertions took 417 s and left 17,219 tets over B. With 0.2 of the
+  // input's edge: 4,796 insertions in 3.5 s, 377 tets over B. booster's
+  // pipeline at both sizes never comes this near (the same bytes).
   static constexpr double kMinEdgeFraction = 0.2;
   double interior_min_edge(Index t) const {
     const Index* v = c_.tet(c_.tet_origin[static_cast<std::size_t>(t)]);
@@ -546,8 +546,7 @@ class Refiner {
   std::vector<std::uint8_t> attempts_;
   // Per tet slot: loose last-resort insertions in the making of the tet
   // (the most along any chain of cavities it descends from). A chain may
-  // hold kMaxLooseDepth of them. Unlimited, with radius-edge up to 4x the
-  // bound, the last resort fed on its own tets: on booster stretched 3x
+  // hold kMaxLooseDepth of them. Unlimited, the last resort fed on its own tets: on booster stretched 3x
   // each new tet was worse than the one it replaced (radius-edge up to 25,
   // dihedrals of 1-2 degrees), 1,439 nodes piled up within 1e-3 of one
   // point, and refine ran for minutes toward its budget of 47k insertions.

@@ -14,6 +14,7 @@
 #include "geom/predicates.h"
 #include "quality/simplex_metrics.h"
 #include "refine/refine_report.h"
+#include "refine/tetgen_child.h"
 
 namespace pam::refine {
 
@@ -28,11 +29,14 @@ T* copy_array(const std::vector<T>& v) {
   return p;
 }
 
-// The shortest decimal that reads back as v (1.6, not 1.6000000000000001).
+// The shortest decimal that reads back as v (1.6, not 1.6000000000000001),
+// in fixed notation: TetGen reads a switch's number as digits and a point
+// only, so "%g"'s "1e+01" for 10 gave it "-q2.5/1" (a 1 degree bound) and
+// then "-e" and three unknown switches.
 std::string shortest(double v) {
-  char buf[40];
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+  char buf[400];  // DBL_MAX has 309 digits before the point
+  for (int decimals = 0; decimals <= 17; ++decimals) {
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
     if (std::strtod(buf, nullptr) == v) break;
   }
   return buf;
@@ -105,7 +109,7 @@ TetgenResult refine_with_tetgen(const Mesh& mesh, const TetgenOptions& o) {
   st.worst_radius_edge_before = q0.worst_radius_edge;
   st.min_dihedral_before = q0.min_dihedral;
 
-  tetgenio in, out;
+  tetgenio in;
   in.firstnumber = 0;
   in.numberofpoints = static_cast<int>(mesh.node_count());
   in.pointlist = copy_array(mesh.coords);
@@ -134,39 +138,36 @@ TetgenResult refine_with_tetgen(const Mesh& mesh, const TetgenOptions& o) {
     in.numberofpointmtrs = 1;
     in.pointmtrlist = copy_array(o.node_size);
   }
-  std::vector<char> switches(st.switches.begin(), st.switches.end());
-  switches.push_back('\0');
-  try {
-    tetrahedralize(switches.data(), &in, &out);
-  } catch (int code) {
+  TetgenOutput out;
+  if (const int code = tetrahedralize_in_child(st.switches, in, out); code != 0) {
     if (code == 1 || code == 2) throw_internal(std::string("tetgen: ") + tetgen_failure(code));
     throw_bad_input(what, "", 0, std::string("tetgen ") + tetgen_failure(code) + " (code " + std::to_string(code) + ")");
   }
-  if (out.numberofpoints < in.numberofpoints)
+  if (out.point_count() < in.numberofpoints)
     throw_internal("tetgen returned fewer points than it was given");
 
   Mesh& m = result.mesh;
   m = mesh;
   for (auto& b : m.blocks) b.clear();
   m.cell_data.clear();
-  m.coords.assign(out.pointlist, out.pointlist + 3 * static_cast<std::size_t>(out.numberofpoints));
-  m.node_refs.resize(out.numberofpoints, 0);
+  m.coords = out.points;
+  m.node_refs.resize(static_cast<std::size_t>(out.point_count()), 0);
   // 0 at TetGen's new points: it gives no lineage to interpolate by (the tool warns).
-  for (DataArray& a : m.point_data) a.values.resize(static_cast<std::size_t>(out.numberofpoints) * a.components, 0.0);
+  for (DataArray& a : m.point_data) a.values.resize(static_cast<std::size_t>(out.point_count()) * a.components, 0.0);
   ElementBlock& tb = m.block(ElementType::Tetrahedron);
-  for (int e = 0; e < out.numberoftetrahedra; ++e) {
-    const int* v = out.tetrahedronlist + static_cast<std::size_t>(out.numberofcorners) * e;
+  const std::size_t tet_count = out.corners > 0 ? out.tets.size() / static_cast<std::size_t>(out.corners) : 0;
+  for (std::size_t e = 0; e < tet_count; ++e) {
+    const int* v = out.tets.data() + static_cast<std::size_t>(out.corners) * e;
     const Index t[4] = {v[0], v[1], v[2], v[3]};
-    const Ref ref = out.numberoftetrahedronattributes > 0
-                        ? static_cast<Ref>(std::lround(out.tetrahedronattributelist[out.numberoftetrahedronattributes * e]))
-                        : 0;
+    const std::size_t a = static_cast<std::size_t>(std::max(out.tet_attributes, 0)) * e;
+    const Ref ref = out.tet_attributes > 0 && a < out.attributes.size() ? static_cast<Ref>(std::lround(out.attributes[a])) : 0;
     tb.add(t, ref);
   }
   ElementBlock& fb = m.block(ElementType::Triangle);
-  for (int f = 0; f < out.numberoftrifaces; ++f) {
-    const int* v = out.trifacelist + 3 * static_cast<std::size_t>(f);
+  for (std::size_t f = 0; f < out.trifaces.size() / 3; ++f) {
+    const int* v = out.trifaces.data() + 3 * f;
     const Index t[3] = {v[0], v[1], v[2]};
-    const Ref ref = out.trifacemarkerlist ? out.trifacemarkerlist[f] : 0;
+    const Ref ref = f < out.triface_markers.size() ? out.triface_markers[f] : 0;
     // Faces TetGen marks 0 are interior faces it lists with -f; not ours.
     if (ref == 0 && !tris.empty()) continue;
     fb.add(t, ref);
@@ -187,11 +188,11 @@ TetgenResult refine_with_tetgen(const Mesh& mesh, const TetgenOptions& o) {
       }
       return t >= 0 && t <= len2;
     };
-    for (int e = 0; e < out.numberofedges; ++e) {
-      const Ref ref = out.edgemarkerlist ? out.edgemarkerlist[e] : 0;
+    for (std::size_t e = 0; e < out.edges.size() / 2; ++e) {
+      const Ref ref = e < out.edge_markers.size() ? out.edge_markers[e] : 0;
       const auto it = input_edges_of.find(ref);
       if (it == input_edges_of.end()) continue;
-      const Index v[2] = {out.edgelist[2 * e], out.edgelist[2 * e + 1]};
+      const Index v[2] = {out.edges[2 * e], out.edges[2 * e + 1]};
       for (std::size_t i : it->second) {
         const double* a = mesh.point(edges.element(i)[0]);
         const double* b = mesh.point(edges.element(i)[1]);
@@ -217,7 +218,7 @@ TetgenResult refine_with_tetgen(const Mesh& mesh, const TetgenOptions& o) {
     std::sort(k.begin(), k.end());
     if (input_tets.count(k)) ++st.kept;
   }
-  st.nodes_after = out.numberofpoints;
+  st.nodes_after = out.point_count();
   st.inserted = st.nodes_after - st.nodes_before;
   st.tets_after = static_cast<std::int64_t>(tb.size());
   st.triangles_after = static_cast<std::int64_t>(fb.size());

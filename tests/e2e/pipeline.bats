@@ -317,7 +317,7 @@ EOF
   # after smoothing). refine's interior points once piled up 0.06 below an
   # end face (531 nodes within 1e-3 of one point), each insertion making
   # worse tets to refine: 20,000 insertions in 417 s, 17,219 tets over 2.5.
-  # Now it stops after about 4,500 insertions; the budget here is 12,000,
+  # Now it stops after about 4,800 insertions; the budget here is 12,000,
   # which the old behaviour reaches (and this test then fails on the count).
   need_example booster
   ex=$(example_dir booster)
@@ -338,6 +338,18 @@ EOF
     --model "$ex/model-x3.msh" --vt "$out/new.vt.json" --geometry-tol "$(geometry_tol booster)"
   run -0 "$CHECK" "$out/final.mesh" --reference "$ex/mesh-old.mesh" \
     --model "$ex/model-x3.msh" --vt "$out/new.vt.json" --geometry-tol "$(geometry_tol booster)"
+  # TetGen 1.5 itself fails on this smoothed copy (the tetgen program stops
+  # on a failed assertion; the library dies of SIGSEGV). refine runs it in a
+  # child process: an internal error (exit 4) in one line, no output, not a
+  # crash of refine.
+  run --separate-stderr "$PAM_BIN/refine" -q --engine tetgen -i "$out/smoothed.meshb" --model "$ex/model-x3.msh" \
+    --vt "$out/new.vt.json" --radius-edge 2.5 --min-dihedral 10 -o "$BATS_TEST_TMPDIR/x3-tetgen.meshb"
+  if [ "$status" -ne 0 ]; then
+    [ "$status" -eq 4 ]
+    [ "${#stderr_lines[@]}" -eq 1 ]
+    [[ "$stderr" == "refine: error: internal error: tetgen died of signal"* ]]
+    [ ! -e "$BATS_TEST_TMPDIR/x3-tetgen.meshb" ]
+  fi
 }
 
 @test "bracket with thin-walled holes: refine leaves the few tets it cannot fix instead of feeding on its own" {

@@ -106,6 +106,13 @@ TEST(TetgenEngine, MinDihedralGoesIntoTheQualitySwitch) {
   o.min_dihedral = 12;
   const TetgenResult r = refine_with_tetgen(test::tet_grid(2, 2, 2), o);
   EXPECT_EQ(r.stats.switches, "rq1.5/12AQ");
+  // In fixed notation: TetGen reads "1e+01" as 1 and then other switches.
+  o.radius_edge = 2;
+  o.min_dihedral = 10;
+  EXPECT_EQ(refine_with_tetgen(test::tet_grid(2, 2, 2), o).stats.switches, "rq2/10AQ");
+  o.radius_edge = 1.6;
+  o.min_dihedral = 20;
+  EXPECT_EQ(refine_with_tetgen(test::tet_grid(2, 2, 2), o).stats.switches, "rq1.6/20AQ");
 }
 
 TEST(TetgenEngine, RejectsMeshesWithoutTets) {
