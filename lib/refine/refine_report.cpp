@@ -137,7 +137,9 @@ Json refine_report(const RefineReportInput& in) {
                             {"min_scaled_jacobian", f.min_scaled_jacobian},
                             {"failing_before_repair", s.floor_failing_before_repair},
                             {"failing_after", s.floor_failing_after},
-                            {"repair_moves", s.floor_repair_moves}};
+                            {"repair_moves", s.floor_repair_moves},
+                            {"rerun_without_loose_last_resort", s.loose_rerun},
+                            {"kept_rerun", s.loose_rerun_kept}};
   const TetBlockQuality &qb = in.result->quality_before, &qa = in.result->quality_after;
   const bool measured = qb.known && qa.known;
   j["quality"] = Json{{"before", measured ? tet_quality_summary(qb) : tet_quality_summary(*in.before)},

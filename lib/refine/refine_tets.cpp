@@ -4,6 +4,7 @@
 #include <cmath>
 #include <queue>
 #include <random>
+#include <tuple>
 
 #include "core/error.h"
 #include "refine/cavity_insertion.h"
@@ -64,9 +65,9 @@ class Refiner {
  public:
   // c must remember its input adjacency (lineage walks the input mesh).
   Refiner(TetComplex& c, TetQualityCache& quality, const MeshModel* model, const RefineOptions& o,
-          const QualityFloor* floor, const Mesh& input, SizeField& size, RefineResult& out)
+          const QualityFloor* floor, const Mesh& input, SizeField& size, RefineResult& out, bool allow_loose)
       : c_(c), quality_(quality), model_(model), o_(o), strict_(floor), floor_(floor), input_(input), size_(size),
-        out_(out) {
+        out_(out), allow_loose_(allow_loose) {
     if (floor) {
       relaxed_ = floor->relaxed(o.sliver ? o.min_dihedral : 0);
       // New tets may exceed the bound (they are queued and refined again),
@@ -159,7 +160,7 @@ class Refiner {
       const QualityFloor tied = last_resort_for(t);
       floor_ = &tied;
       done = (!alternatives_only && circumcentre_insertion(t)) || best_alternative(t);
-      if (!done && loose_depth(t) < kMaxLooseDepth) {
+      if (!done && allow_loose_ && loose_depth(t) < kMaxLooseDepth) {
         floor_ = &last_resort_;
         done = (!alternatives_only && circumcentre_insertion(t)) || best_alternative(t);
       }
@@ -195,7 +196,7 @@ class Refiner {
   // 0.06 below the end face (531 nodes within 1e-3 of one point), each
   // making worse tets to refine, nearly all under the strict floor: 20,000
   // insertions took 417 s and left 17,219 tets over B. With 0.2 of the
-  // input's edge: 4,796 insertions in 3.5 s, 377 tets over B. booster's
+  // input's edge the run ends after 4,796 insertions in 3.5 s. booster's
   // pipeline at both sizes never comes this near (the same bytes).
   static constexpr double kMinEdgeFraction = 0.2;
   double interior_min_edge(Index t) const {
@@ -541,6 +542,7 @@ class Refiner {
   const Mesh& input_;
   SizeField& size_;
   RefineResult& out_;
+  const bool allow_loose_;  // the loose step of the last resort (refine_tets runs without it on a miss)
   CavityWorkspace ws_;
   std::priority_queue<Candidate> queue_;
   std::vector<std::uint8_t> attempts_;
@@ -574,8 +576,11 @@ RefineResult refine_tets(const Mesh& mesh, const MeshModel* model, const RefineO
   return refine_tets(mesh, [model] { return model; }, o);
 }
 
-RefineResult refine_tets(const Mesh& mesh, const std::function<const MeshModel*()>& model_when_needed,
-                         const RefineOptions& o) {
+namespace {
+
+// One run of the four steps; allow_loose: the last resort's loose step.
+RefineResult refine_run(const Mesh& mesh, const std::function<const MeshModel*()>& model_when_needed,
+                        const RefineOptions& o, bool allow_loose) {
   if (mesh.block(ElementType::Tetrahedron).empty())
     throw_bad_input("cannot refine", "", 0, "the mesh has no tetrahedra");
   if (!mesh.block(ElementType::Hexahedron).empty() || !mesh.block(ElementType::Quadrilateral).empty())
@@ -609,7 +614,7 @@ RefineResult refine_tets(const Mesh& mesh, const std::function<const MeshModel*(
   st.bad_before = count_over(c, quality, o.radius_edge, size, &st.oversized_before);
   const MeshModel* model = model_when_needed();
   if (o.insert) {
-    Refiner r(c, quality, model, o, floor, mesh, size, out);
+    Refiner r(c, quality, model, o, floor, mesh, size, out, allow_loose);
     r.run();
   }
   const bool slivers_on = o.sliver && o.min_dihedral > 0;
@@ -666,6 +671,39 @@ RefineResult refine_tets(const Mesh& mesh, const std::function<const MeshModel*(
     out.quality_after = block.finish(o.threads);
   }
   return out;
+}
+
+// Lexicographic, smaller is better: tets left under the input's worst
+// figures at all, then tets over B or their size, then slivers under D.
+std::tuple<bool, std::int64_t, std::int64_t> shortfall(const RefineStats& s) {
+  return {s.floor_failing_after > 0, s.bad_after + s.oversized_after, s.slivers_below_bound};
+}
+
+}  // namespace
+
+RefineResult refine_tets(const Mesh& mesh, const std::function<const MeshModel*()>& model_when_needed,
+                         const RefineOptions& o) {
+  RefineResult first = refine_run(mesh, model_when_needed, o, true);
+  // The loose last resort is there to reach B; when it did not, and left
+  // tets under the floor that the repair could not lift, refine runs again
+  // without it and keeps the better result. On the pipeline's smoothed
+  // copies (tets over B, worst radius-edge and min dihedral in -> out):
+  // booster stretched 3x along X only, with it 379, 12.2 -> 48.1, 4.42 ->
+  // 0.54 degrees; without 97, 11.9, 5.62; 4x along X and Z 460 and 34.9,
+  // 1.06 against 188 and 8.4, 4.89; bracket hole15 6 against 1. Where it
+  // reaches B (the tests' cylinder, displaced box and graded size map,
+  // booster at 0.5x) the first run stands.
+  const RefineStats& s = first.stats;
+  if (s.target_met || s.floor_failing_after == 0 || s.unfloored == 0) return first;
+  RefineResult second = refine_run(mesh, model_when_needed, o, false);
+  if (shortfall(second.stats) >= shortfall(first.stats)) {
+    first.stats.loose_rerun_kept = false;
+    first.stats.loose_rerun = true;
+    return first;
+  }
+  second.stats.loose_rerun = true;
+  second.stats.loose_rerun_kept = true;
+  return second;
 }
 
 }  // namespace pam::refine

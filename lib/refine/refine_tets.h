@@ -97,6 +97,11 @@ struct RefineStats {
   std::int64_t kept = 0, created = 0, removed = 0;
   double max_projection = 0;          // largest distance a boundary node moved onto the model
   bool target_met = true;
+  // The first run missed its target after loose last-resort insertions and
+  // left tets under the floor: it ran again without them (loose_rerun), and
+  // this is that run's result when it did better (loose_rerun_kept).
+  bool loose_rerun = false;
+  bool loose_rerun_kept = false;
   std::int64_t insertions() const { return insertions_interior + insertions_face + insertions_edge; }
 };
 

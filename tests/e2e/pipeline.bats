@@ -39,6 +39,19 @@ json_value() {
   "$PY" -c 'import json,sys; r=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))' "$1" "$2"
 }
 
+# no_worse_than_input REFINE_REPORT: no tet left under the floor, and the
+# worst radius-edge and smallest dihedral no worse than the input's.
+no_worse_than_input() {
+  "$PY" - "$1" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+q = r["quality"]
+assert r["quality_floor"]["failing_after"] == 0, r["quality_floor"]
+assert q["after"]["radius_edge"]["max"] <= q["before"]["radius_edge"]["max"], q
+assert q["after"]["min_dihedral"]["min"] >= q["before"]["min_dihedral"]["min"], q
+PY
+}
+
 # geometry_tol NAME: the distance a node may be from its entity, relative
 # to the model's diagonal. The design model is a geometry mesh, a chordal
 # approximation of the CAD surfaces; reassign places nodes with the MSH
@@ -332,6 +345,9 @@ EOF
   total=$(json_value "$out/refine.json" 'r["insertions"]["total"]')
   [ "$total" -gt 1000 ]
   [ "$total" -lt 8000 ]
+  # B is out of reach here; refine keeps every figure at least its input's
+  # (the run without the loose last resort, docs/refine.md).
+  no_worse_than_input "$out/refine.json"
   # Boundary splits projected onto the stretched bore and shell change the
   # region volumes by about 3e-4 here (docs/departures.md), not 1e-5 as at 1.5x.
   run -0 "$CHECK" "$out/refined.meshb" --reference "$out/smoothed.meshb" --volumes-preserved 1e-3 \
@@ -356,7 +372,8 @@ EOF
   # The smoothed copy has 2 tets over 2.5 next to the thin walls. refine
   # once answered them with 1,020 insertions (its whole budget), 683 of them
   # under no floor, and left 1,338 tets over 2.5 and 802 slivers below 10
-  # degrees; now about 20 insertions, and a few tets stay over the bound.
+  # degrees; now 9 insertions (refine's run without the loose last resort,
+  # kept as the better), 1 tet stays over the bound and none under the floor.
   need_example bracket
   ex=$(example_dir bracket)
   [ -f "$ex/model-hole15.msh" ]
@@ -368,6 +385,7 @@ EOF
   [ "$(json_value "$out/refine.json" 'r["insertions"]["total"] < 200')" = True ]
   [ "$(json_value "$out/refine.json" 'r["bad"]["radius_edge_after"] < 20')" = True ]
   [ "$(json_value "$out/refine.json" 'r["bad"]["slivers_below_bound_after"] < 10')" = True ]
+  no_worse_than_input "$out/refine.json"
   run -0 "$CHECK" "$out/final.mesh" --reference "$ex/mesh-old.mesh" \
     --model "$ex/model-hole15.msh" --vt "$out/new.vt.json" --geometry-tol "$(geometry_tol bracket)"
 }
