@@ -548,10 +548,11 @@ class Refiner {
   std::vector<std::uint8_t> attempts_;
   // Per tet slot: loose last-resort insertions in the making of the tet
   // (the most along any chain of cavities it descends from). A chain may
-  // hold kMaxLooseDepth of them. Unlimited, the last resort fed on its own tets: on booster stretched 3x
-  // each new tet was worse than the one it replaced (radius-edge up to 25,
-  // dihedrals of 1-2 degrees), 1,439 nodes piled up within 1e-3 of one
-  // point, and refine ran for minutes toward its budget of 47k insertions.
+  // hold kMaxLooseDepth of them. Unlimited, the last resort fed on its own
+  // tets: on booster stretched 3x each new tet was worse than the one it
+  // replaced (radius-edge up to 25, dihedrals of 1-2 degrees), 1,439 nodes
+  // piled up within 1e-3 of one point, and refine ran for minutes toward
+  // its budget of 47k insertions.
   static constexpr int kMaxLooseDepth = 2;
   std::vector<std::uint8_t> loose_depth_;
   double min_split_length_ = 0;

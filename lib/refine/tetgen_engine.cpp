@@ -145,6 +145,7 @@ TetgenResult refine_with_tetgen(const Mesh& mesh, const TetgenOptions& o) {
   }
   if (out.point_count() < in.numberofpoints)
     throw_internal("tetgen returned fewer points than it was given");
+  if (out.corners < 4) throw_internal("tetgen returned tets of " + std::to_string(out.corners) + " corners");
 
   Mesh& m = result.mesh;
   m = mesh;
