@@ -195,15 +195,13 @@ class Refiner {
   // stretched 3x along X only, with no limit, interior points piled up
   // 0.06 below the end face (531 nodes within 1e-3 of one point), each
   // making worse tets to refine, nearly all under the strict floor: 20,000
-  // insertions took 417 s and left 17,219 tets over B. With 0.2 of the
-  // input's edge the run ends after 4,796 insertions in 3.5 s. booster's
+  // insertions had not been made after 25 minutes. With 0.2 of the input's
+  // edge the run ends after 4,796 insertions in 3.5 s. booster's
   // pipeline at both sizes never comes this near (the same bytes).
   static constexpr double kMinEdgeFraction = 0.2;
   double interior_min_edge(Index t) const {
     const Index* v = c_.tet(c_.tet_origin[static_cast<std::size_t>(t)]);
-    double least = INFINITY;
-    for (const auto& e : kTetEdges) least = std::min(least, dist2(c_.point(v[e[0]]), c_.point(v[e[1]])));
-    double h = std::sqrt(least);
+    double h = tet_shortest_edge(c_.point(v[0]), c_.point(v[1]), c_.point(v[2]), c_.point(v[3]));
     if (size_.active()) {
       const Index* u = c_.tet(t);
       for (const auto& e : kTetEdges) h = std::min(h, size_.target(u[e[0]], u[e[1]]));
@@ -698,7 +696,6 @@ RefineResult refine_tets(const Mesh& mesh, const std::function<const MeshModel*(
   if (s.target_met || s.floor_failing_after == 0 || s.unfloored == 0) return first;
   RefineResult second = refine_run(mesh, model_when_needed, o, false);
   if (shortfall(second.stats) >= shortfall(first.stats)) {
-    first.stats.loose_rerun_kept = false;
     first.stats.loose_rerun = true;
     return first;
   }

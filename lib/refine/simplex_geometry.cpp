@@ -50,6 +50,11 @@ double tet_longest_edge(const double* a, const double* b, const double* c, const
   return std::sqrt(m);
 }
 
+double tet_shortest_edge(const double* a, const double* b, const double* c, const double* d) {
+  const double m = std::min({dist2(a, b), dist2(a, c), dist2(a, d), dist2(b, c), dist2(b, d), dist2(c, d)});
+  return std::sqrt(m);
+}
+
 std::array<double, 4> tet_barycentric(const double* a, const double* b, const double* c, const double* d,
                                       const double* p) {
   auto vol = [](const double* x, const double* y, const double* z, const double* q) {

@@ -27,8 +27,9 @@ Point triangle_circumcenter(const double* a, const double* b, const double* c);
 double tet_radius_edge(const double* a, const double* b, const double* c, const double* d);
 // Smallest dihedral angle of a tet in degrees, from the quality library.
 double tet_min_dihedral(const double* a, const double* b, const double* c, const double* d);
-// Longest edge length.
+// Longest and shortest edge lengths.
 double tet_longest_edge(const double* a, const double* b, const double* c, const double* d);
+double tet_shortest_edge(const double* a, const double* b, const double* c, const double* d);
 
 // Barycentric coordinates of p in the tet (sum 1; negative outside).
 std::array<double, 4> tet_barycentric(const double* a, const double* b, const double* c, const double* d,

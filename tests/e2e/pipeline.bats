@@ -24,15 +24,23 @@ need_example() {
   done
 }
 
-# adapt NAME OUT [MAKE_ARGS...]: the pipeline on example NAME into OUT, with
-# the example's .vt.json when it has one. Sets $status/$output as `run` does.
-adapt() {
-  local name=$1 out=$2 ex vt=()
-  shift 2
+# adapt_to NAME SET OUT [MAKE_ARGS...]: the pipeline on example NAME, from
+# its original mesh to its model-SET.msh, into OUT, with the example's
+# .vt.json when it has one. Sets $status/$output as `run` does.
+adapt_to() {
+  local name=$1 set=$2 out=$3 ex vt=()
+  shift 3
   ex=$(example_dir "$name")
   [ -f "$TOP/examples/$name/$name.vt.json" ] && vt=(--vt "$TOP/examples/$name/$name.vt.json")
   run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$ex/mesh-old.mesh" \
-    --from "$ex/model-old.msh" --to "$ex/model-new.msh" "${vt[@]}" -o "$out" -- "$@"
+    --from "$ex/model-old.msh" --to "$ex/model-$set.msh" "${vt[@]}" -o "$out" -- "$@"
+}
+
+# adapt NAME OUT [MAKE_ARGS...]: adapt_to the example's changed model (new).
+adapt() {
+  local name=$1 out=$2
+  shift 2
+  adapt_to "$name" new "$out" "$@"
 }
 
 json_value() {
@@ -329,15 +337,14 @@ EOF
   # The copied mesh cannot follow this stretch well (7,224 tets over 2.5
   # after smoothing). refine's interior points once piled up 0.06 below an
   # end face (531 nodes within 1e-3 of one point), each insertion making
-  # worse tets to refine: 20,000 insertions in 417 s, 17,219 tets over 2.5.
+  # worse tets to refine: 20,000 insertions were not done after 25 minutes.
   # Now it stops after about 4,800 insertions; the budget here is 12,000,
   # which the old behaviour reaches (and this test then fails on the count).
   need_example booster
   ex=$(example_dir booster)
   [ -f "$ex/model-x3.msh" ]
   out="$BATS_TEST_TMPDIR/x3"
-  run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$ex/mesh-old.mesh" \
-    --from "$ex/model-old.msh" --to "$ex/model-x3.msh" -o "$out" -- REFINE_FLAGS="--max-insertions 12000"
+  adapt_to booster x3 "$out" REFINE_FLAGS="--max-insertions 12000"
   # The final gate decides (it fails here: some tets stay over the bound).
   [[ "$status" =~ ^[01]$ ]]
   [ -f "$out/final.mesh" ]
@@ -378,8 +385,7 @@ EOF
   ex=$(example_dir bracket)
   [ -f "$ex/model-hole15.msh" ]
   out="$BATS_TEST_TMPDIR/hole15"
-  run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$ex/mesh-old.mesh" \
-    --from "$ex/model-old.msh" --to "$ex/model-hole15.msh" -o "$out"
+  adapt_to bracket hole15 "$out"
   [[ "$status" =~ ^[01]$ ]]
   [ "$(cat "$out/gate.status")" = 1 ]
   [ "$(json_value "$out/refine.json" 'r["insertions"]["total"] < 200')" = True ]
