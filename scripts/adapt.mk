@@ -5,8 +5,8 @@
 #        NEW_MODEL=new.msh [OLD_VT=old.vt.json] [RADIUS_EDGE=2.5] [MIN_DIHEDRAL=10]
 #
 # Stages, each a file target with its JSON report in a side file. The meshes
-# between stages are binary MEDIT (.meshb: read about 4x faster than ASCII
-# .mesh and written much faster); only the result is ASCII.
+# between stages are binary MEDIT (.meshb: read and written several times
+# faster than ASCII .mesh, docs/pipeline.md); only the result is ASCII.
 #   compile  -> DIR/old.pamodel, DIR/new.pamodel: each design model compiled
 #               once (compile-model, docs/model.md) for the stages after,
 #               which read it instead of the geometry mesh with the same
@@ -53,41 +53,39 @@ BIN          ?= $(TOP)/build/bin
 RADIUS_EDGE  ?= 2.5
 # The gate's sliver bound, and refine's --min-dihedral. refine's own default
 # is 5 degrees; here 10: refine's sliver flips and perturbations with the
-# guarded second smoothing reach it on booster at both sizes (worst min
-# dihedral 7.49 -> 10.02 degrees at paper size, 6.13 -> 10.00 at 1M tets)
-# for no measurable time and 0.2% fewer old tets kept. 12 is not reached
-# (3 tets left at paper size).
+# guarded second smoothing reach it on booster at both sizes for no
+# measurable time and slightly fewer old tets kept; 12 is reached too but
+# costs seconds more at 1M tets (docs/pipeline.md, docs/refine.md).
 MIN_DIHEDRAL ?= 10
 SCALED_JACOBIAN ?= 0.2
 HEX_EDGE_RATIO ?= 4
-# Mean-ratio optimisation, two sweeps: on booster it leaves 27 tets over
-# radius-edge 2.5 (smart Laplacian: 235) for about 1 s of CPU.
+# Mean-ratio optimisation, two sweeps: on booster it leaves far fewer tets
+# over radius-edge 2.5 than the smart Laplacian, for little CPU
+# (docs/pipeline.md).
 SMOOTH_FLAGS ?= --method optimize --iterations 2
 # Where the first smoothing works (smooth's region flags); empty: the whole mesh.
 FIRST_SMOOTH_REGION ?=
 REFINE_FLAGS ?=
 # Rings of elements around refine's changes that the second smoothing may
-# move: on booster one ring is 5.6k of 31.9k tets, two rings 16.6k. None:
-# the nodes of the changed elements only (at 1M tets 20.9k movable nodes
-# instead of 81.9k; that smoothing 3.0 -> 1.7-2.0 s), and the final gate
-# passes with the same worst radius-edge and dihedral at both sizes
-# (docs/smooth.md); fewer moved nodes also keep the mesh closer to the old one.
+# move: each ring takes in many times the changed elements. None: the
+# nodes of the changed elements only, a fraction of the movable nodes and
+# of that smoothing's time, and the final gate passes with the same worst
+# radius-edge and dihedral at both sizes (docs/smooth.md, docs/pipeline.md);
+# fewer moved nodes also keep the mesh closer to the old one.
 REFINED_LAYERS ?= 0
 QUIET        ?= -q
 # glibc's malloc backs its heap with transparent huge pages under this
 # tunable (the kernel's default policy here is madvise, so it does not
-# otherwise). Each tool touches hundreds of MB of fresh memory once; with
-# 4 kB pages that was a quarter of the pipeline's time in page faults
-# (booster: 26k faults in reassign, 2.5k with it; the pipeline 2.2 -> 1.8 s).
+# otherwise). Most of each tool's fresh memory is touched once; huge pages
+# cut the page faults that dominated small runs (docs/pipeline.md).
 # top_pad grows each heap 64 MB at a time from its first allocation: the
 # kernel puts a huge page only where a whole aligned 2 MB lies inside the
 # heap, and a heap grown by each request's size had its first 2 MB, where a
 # tool's small objects live, and every new edge on 4 kB pages. The tools set
 # it themselves too (tools/common/tool.cpp), but only once main has run,
-# after the C++ runtime made the heap; from here it also covers make and
-# its shells (the pipeline at paper size 9.2k -> 5.5k page faults, 0.52 ->
-# 0.47 s). The results do not change. A tunable set by the caller is left
-# as it is.
+# after the C++ runtime made the heap; from here it also covers that heap,
+# make and its shells, with fewer page faults again (docs/pipeline.md). The
+# results do not change. A tunable set by the caller is left as it is.
 GLIBC_TUNABLES ?= glibc.malloc.hugetlb=1:glibc.malloc.top_pad=67108864
 export GLIBC_TUNABLES
 
@@ -106,8 +104,8 @@ GATE := --require "inverted==0" \
         --require "hex:scaled_jacobian>=$(SCALED_JACOBIAN)" --require "hex:edge_ratio<=$(HEX_EDGE_RATIO)"
 
 # The metrics the gate names: the first gate's report measures only these
-# (the final gate's has every metric). At 1M tets the first gate 0.61 ->
-# 0.47-0.52 s, with the same requirement figures.
+# (the final gate's has every metric), which makes the first gate faster
+# with the same requirement figures (docs/pipeline.md).
 GATE_METRICS := radius_edge,min_dihedral,scaled_jacobian,edge_ratio
 
 # The simplex part of the gate, as smoothing's guard after refine.
@@ -158,8 +156,8 @@ $(OUT)/.dir:
 # ---- the design models, each compiled once for every stage that reads it ----
 # Every stage loads the new model and two load the old one; from the
 # geometry mesh each load parses its text, derives its hierarchy and builds
-# its trees again (on booster at paper size about 0.09 s of each stage's
-# 0.1-0.2 s). scripts/adapt runs make with -j2, so the two compile at once.
+# its trees again, most of a stage's time at paper size (docs/pipeline.md).
+# scripts/adapt runs make with -j2, so the two compile at once.
 $(OUT)/old.pamodel: $(OLD_MODEL) | $(OUT)/.dir
 	$(BIN)/compile-model $(QUIET) -i $< -o $@ --json $(OUT)/compile-old.json $(OR_FAIL)
 $(OUT)/new.pamodel: $(NEW_MODEL) | $(OUT)/.dir
@@ -226,7 +224,8 @@ $(OUT)/final.mesh $(OUT)/final.status &: $(OUT)/repaired.meshb
 
 # ---- the summary: every stage's report that exists, in pipeline order ----
 # Written by Make itself ($(file)): the Python helper that did this, and a
-# shell loop of cat, each cost 0.03 s, 4% of the pipeline at paper size.
+# shell loop of cat, each cost a noticeable share of the pipeline at paper
+# size (docs/pipeline.md).
 # Every report is a tool's JSON, embedded as it is. A report is there when
 # reading it gives text: $(wildcard) answers from make's cache of the
 # folder, which can predate the reports the tools wrote after make looked.

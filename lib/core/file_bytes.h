@@ -19,8 +19,8 @@ std::string read_file_bytes(const std::string& path);
 // is mapped read-only (its pages are the kernel's page cache), anything else
 // (a pipe, a device) is read into a buffer. Reading a mesh or model into a
 // fresh string cost its size three times over: zeroed pages from the kernel,
-// zeroing again by the string, then the copy (about 0.1 s per tool at 1M
-// tets, whose design model is 66 MB of text). The bytes stay valid while
+// zeroing again by the string, then the copy, a cost each tool paid on
+// large models (docs/pipeline.md). The bytes stay valid while
 // this object lives. Errors as read_file_bytes. A file truncated by another
 // program while mapped ends the process (SIGBUS), as for any mapped file;
 // pam's own writers replace files by rename (AtomicFile), never in place.
@@ -60,7 +60,8 @@ class AtomicFile {
   // Whole 2 MB writes at 2 MB offsets: a file system that caches files in
   // large folios (ext4 on Linux 6.18 here) then holds the file in 2 MB
   // folios, which the next tool maps with one huge page each instead of 512
-  // small ones (a compiled model of 18 MB: its first read 12-15 -> 5-6 ms).
+  // small ones, which makes the first read of a compiled model several
+  // times faster (docs/pipeline.md).
   // stdio writes whole buffers at multiples of the buffer size, so the
   // offsets stay aligned.
   static constexpr std::size_t kBufferSize = 2 << 20;

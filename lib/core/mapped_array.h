@@ -4,9 +4,9 @@
 // its mapped file (design_model.h) lends its trees and triangles this way.
 // Copying its bytes was most of a load: the copy lands in fresh pages, which
 // the kernel zeroes and faults in one at a time, where the mapped file's
-// pages are already in the page cache (booster at 1M tets: 94 MB, 0.12-0.2 s
-// a tool). Read-only: what is built at run time is built as a vector and
-// handed over.
+// pages are already in the page cache (docs/model.md, docs/pipeline.md).
+// Read-only: what is built at run time is built as a vector and handed
+// over.
 //
 // Copies and moves keep the meaning: an owning array copies its vector and
 // views the copy, a borrowing one copies the view. Whoever makes a borrowing

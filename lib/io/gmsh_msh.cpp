@@ -407,8 +407,8 @@ class MshReader {
       nodes.resize(static_cast<std::size_t>(per));
       if (et) {
         // Room for the block, growing at least twofold: a model has a block
-        // per entity (booster's: 29 of triangles), and an exact reserve per
-        // block copied the whole array again for each one.
+        // per entity (one per face for its triangles), and an exact reserve
+        // per block copied the whole array again for each one.
         const auto grow = [](auto& v, std::size_t more) {
           if (v.size() + more > v.capacity()) v.reserve(std::max(v.size() + more, 2 * v.capacity()));
         };

@@ -188,8 +188,8 @@ class AsciiReader {
 
 // Appends text into a fixed buffer that goes to `sink` whenever a line
 // might not fit: the writer never reallocates, never goes through a stream,
-// and never holds the whole file (a 1M-tet mesh is 60 MB of text, which a
-// buffer for all of it made the kernel zero and fault in first).
+// and never holds the whole file (a large mesh's text, which a buffer for
+// all of it made the kernel zero and fault in first; BENCHMARKS.md).
 template <class Sink>
 class TextBuffer {
  public:

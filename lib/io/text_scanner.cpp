@@ -78,7 +78,8 @@ static std::string printable(std::string_view t) {
 // digits (a number) ending at whitespace or the end. Anything else (a sign,
 // a long or bad token, NaN, an underflow) takes the checked path below,
 // which gives the same value or the same error. Finding the token and then
-// parsing it was two passes over every byte of a 50 MB mesh.
+// parsing it was two passes over every byte of a large mesh's text
+// (BENCHMARKS.md).
 std::int64_t TextScanner::next_int(const char* what_is_expected) {
   skip_space();
   {

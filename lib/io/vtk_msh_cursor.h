@@ -33,8 +33,8 @@ class MixedCursor {
 
   // The next `n` raw bytes; throws "truncated" when fewer remain. A C string
   // for the name: binary MSH reads every value through here, and building a
-  // std::string per value was a fifth of loading a binary model (vtcopy on
-  // booster's model, binary: 796 M -> 633 M instructions).
+  // std::string per value was a large part of loading a binary model
+  // (docs/pipeline.md).
   const char* take_bytes(std::size_t n, const char* what_is_read);
   // Consumes one line ending ("\n" or "\r\n") if the cursor is at one: a
   // binary block starts right after the newline that ends its keyword line.
@@ -63,7 +63,8 @@ class MixedCursor {
   std::size_t pos_ = 0;
   // line_ is the line at byte counted_; take_bytes leaves the newlines of a
   // binary block uncounted until a line number is needed or text resumes
-  // (counting them value by value: 633 M -> 567 M instructions, as above).
+  // (counting them value by value cost a measurable part of the load, as
+  // above).
   mutable std::int64_t line_ = 1;
   mutable std::size_t counted_ = 0;
 };

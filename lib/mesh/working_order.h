@@ -8,9 +8,8 @@
 // keeps its index): a tool renumbers a working copy, works on it, and maps
 // what it found back onto the mesh it read. Files with no spatial order
 // are common: TetGen numbers its points in insertion order and its tets in
-// the order of its memory pool. On booster at 1M tets, smoothing such a
-// mesh in file order spent most of its time waiting on memory (its first
-// smoothing: 5.5 s in file order, 3.3 s renumbered).
+// the order of its memory pool. Smoothing such a mesh in file order spent
+// most of its time waiting on memory (docs/smooth.md gives the figures).
 //
 // Deterministic: ties go by index, so the same mesh gets the same numbering.
 

@@ -4,13 +4,13 @@
 //
 // It replaces CGAL's AABB tree here for its cost of construction: every tool
 // of the pipeline loads the design model afresh and projects onto all of its
-// faces, so each builds a tree over every face triangle (175k on booster at
-// paper size, 950k at 1M tets). CGAL's build recomputes the box of each
+// faces, so each builds a tree over every face triangle of the model, and a
+// fine model has many. CGAL's build recomputes the box of each
 // node's primitive range from the triangles at every level and adds a
 // kd-tree of first guesses for unbounded queries; this one sorts the pieces
 // once along a Z-order curve of their box centres and needs no first guess,
-// since it descends nearer child first (bench_model, booster's model:
-// building every tree 0.137 -> 0.038 s, queries 2.3x faster).
+// since it descends nearer child first: it builds faster, and its queries
+// are faster too (docs/model.md gives the figures).
 //
 // Pieces are numbered 0..n-1 by the caller, who also measures them: the
 // tree knows only their boxes.
@@ -34,8 +34,8 @@ struct PieceBox {
 // box (ties by index), the curve the trees are cut along: queries made in
 // this order walk nearby tree nodes one after another, where in an arbitrary
 // order each one waits on memory at every level of a tree too large for the
-// cache (a 950k-triangle face). For callers whose results do not depend on
-// the order of their queries.
+// cache (a large face of a fine model; docs/reassign.md). For callers whose
+// results do not depend on the order of their queries.
 std::vector<Index> curve_order(const std::vector<Vec3>& points);
 
 class ClosestPointTree {

@@ -12,8 +12,8 @@ namespace pam {
 // "PAMMODEL", u32 version, u32 byte-order mark, u64 payload bytes, u64 checksum.
 inline constexpr std::size_t kCompiledModelHeaderBytes = 32;
 
-// Four interleaved lanes of 64-bit multiply-xorshift mixing: a few
-// milliseconds for a 100 MB model, and any changed or lost byte changes it.
+// Four interleaved lanes of 64-bit multiply-xorshift mixing: fast enough to
+// check on every load (docs/model.md), and any changed or lost byte changes it.
 std::uint64_t compiled_model_checksum(std::string_view payload);
 
 // The same checksum over a payload given in pieces, as it is written.

@@ -93,8 +93,8 @@ class DesignModel {
   // notes from_mesh gave, which loading gives again. Deterministic.
   std::string compiled(const std::vector<std::string>& notes = {}) const;
   // The same bytes written to `path` (atomically, as every pam output) as
-  // they are made, without holding the file in memory (94 MB for booster's
-  // model at 1M tets). Returns the file's size. Throws Io.
+  // they are made, without holding the file in memory (a large one for a
+  // fine model; docs/model.md). Returns the file's size. Throws Io.
   std::uint64_t write_compiled(const std::string& path, const std::vector<std::string>& notes = {}) const;
   // The model a compiled file holds; `source` names the file. Throws
   // BadInput (with the byte offset) for a file that is not one, was cut

@@ -2,9 +2,10 @@
 // A design model's geometry mesh as the model reads it: views of the mesh's
 // arrays, into the Mesh it was built from (DesignModel::from_mesh) or into
 // the compiled file it was read from (from_compiled), where they are read
-// in place rather than copied into fresh pages (a third of a load). The
-// model's own queries use the view; DesignModel::mesh() makes a Mesh of it
-// for a compiled model on first use only.
+// in place rather than copied into fresh pages (the copy, and the kernel
+// zeroing and faulting in those pages, was a large part of a load;
+// docs/model.md). The model's own queries use the view; DesignModel::mesh()
+// makes a Mesh of it for a compiled model on first use only.
 
 #include <array>
 #include <cstdint>

@@ -119,7 +119,8 @@ std::vector<std::array<Index, 3>> triangle_neighbours(std::span<const std::array
   if (triangles.empty()) return nbrs;
   // Each side filed under its smaller node, by a counting sort over the
   // range of node indices the face uses: linear time, where sorting the
-  // sides was a tenth of smoothing's set-up at 1M tets. The sides of an
+  // sides was a sizeable part of smoothing's set-up on a fine model
+  // (docs/model.md). The sides of an
   // edge then sit in one short bucket (a node's fan), matched by their
   // other node.
   Index lo = triangles[0][0], hi = lo;

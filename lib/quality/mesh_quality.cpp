@@ -263,8 +263,8 @@ Stats stats_of(std::size_t count, Value value, IndexOf index) {
 
 }  // namespace
 
-// The whole array without an index list of the same length (booster's
-// gate: stats 27 M -> 16 M instructions).
+// The whole array without an index list of the same length, which the gate's
+// statistics of every metric would otherwise fill and read (docs/pipeline.md).
 Stats stats(const std::vector<double>& values) {
   return stats_of(values.size(), [&](std::size_t j) { return values[j]; }, [](std::size_t j) { return j; });
 }

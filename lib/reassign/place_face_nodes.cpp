@@ -75,9 +75,9 @@ constexpr std::size_t kMinNodesPerThread = 256;
 // The order to place `count` nodes (node_of(i)) in: along the Z-order curve
 // of their old positions, so that their projections onto the old and new
 // faces, each a search of a tree over the face's triangles, follow each
-// other through the trees (reassign at 1M tets spent a fifth of its time
-// waiting on those trees' memory). Each node is placed from already placed
-// nodes only, so the order does not change the result.
+// other through the trees (on large meshes reassign spent much of its time
+// waiting on those trees' memory: docs/reassign.md). Each node is placed
+// from already placed nodes only, so the order does not change the result.
 template <class NodeOf>
 std::vector<Index> in_curve_order(const PlacementContext& c, std::size_t count, NodeOf node_of) {
   std::vector<Vec3> at(count);

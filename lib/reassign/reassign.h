@@ -59,8 +59,8 @@ struct InteriorSplit {
 
 // The volume background (§4.1.1) being built on its own thread. It depends
 // only on the old coordinates and on the split, so it can be built while the
-// boundary is placed, or, from the old mesh alone, while the models load; a
-// third of reassign at 1M tets, serial in CGAL.
+// boundary is placed, or, from the old mesh alone, while the models load;
+// a large, serial part of reassign on big meshes (CGAL; docs/reassign.md).
 struct BackgroundAhead {
   InteriorSplit split;  // the split it is built for
   std::future<VolumeBackground> built;

@@ -27,10 +27,10 @@ struct FloorRepairOptions {
   int candidates = 16;      // positions tried per ball
   int moves_per_node = 3;   // improving moves of one node per visit
   int passes = 2;           // rounds over the failing tets
-  // The repair is for the few tets a handful of floorless insertions leave
-  // (booster at 1M tets: 1). Where more fail, the floor is out of reach
-  // broadly (a uniformly stretched grid, where every tet is the input's
-  // worst: 1,068 failing, 991 after 1.8 s of moves), and nothing is tried.
+  // The repair is for the few tets a handful of floorless insertions leave.
+  // Where more fail, the floor is out of reach broadly (a uniformly
+  // stretched grid, where every tet is the input's worst: moves lift almost
+  // none of them, slowly; docs/refine.md), and nothing is tried.
   std::int64_t max_failing = 64;
 };
 

@@ -193,11 +193,11 @@ class Refiner {
   // is at least its circumradius from every node, but the input is not
   // Delaunay and the alternatives are not circumcentres: on booster
   // stretched 3x along X only, with no limit, interior points piled up
-  // 0.06 below the end face (531 nodes within 1e-3 of one point), each
-  // making worse tets to refine, nearly all under the strict floor: 20,000
-  // insertions had not been made after 25 minutes. With 0.2 of the input's
-  // edge the run ends after 4,796 insertions in 3.5 s. booster's
-  // pipeline at both sizes never comes this near (the same bytes).
+  // just below the end face, each making worse tets to refine, nearly all
+  // under the strict floor, and the run did not end. With 0.2 of the
+  // input's edge it ends by itself, in seconds (docs/refine.md gives both
+  // runs). booster's pipeline at both sizes never comes this near (the
+  // same bytes).
   static constexpr double kMinEdgeFraction = 0.2;
   double interior_min_edge(Index t) const {
     const Index* v = c_.tet(c_.tet_origin[static_cast<std::size_t>(t)]);
@@ -548,9 +548,8 @@ class Refiner {
   // (the most along any chain of cavities it descends from). A chain may
   // hold kMaxLooseDepth of them. Unlimited, the last resort fed on its own
   // tets: on booster stretched 3x each new tet was worse than the one it
-  // replaced (radius-edge up to 25, dihedrals of 1-2 degrees), 1,439 nodes
-  // piled up within 1e-3 of one point, and refine ran for minutes toward
-  // its budget of 47k insertions.
+  // replaced, nodes piled up around one point, and refine ran for minutes
+  // toward its insertion budget (docs/refine.md).
   static constexpr int kMaxLooseDepth = 2;
   std::vector<std::uint8_t> loose_depth_;
   double min_split_length_ = 0;
@@ -685,11 +684,10 @@ RefineResult refine_tets(const Mesh& mesh, const std::function<const MeshModel*(
   RefineResult first = refine_run(mesh, model_when_needed, o, true);
   // The loose last resort is there to reach B; when it did not, and left
   // tets under the floor that the repair could not lift, refine runs again
-  // without it and keeps the better result. On the pipeline's smoothed
-  // copies (tets over B, worst radius-edge and min dihedral in -> out):
-  // booster stretched 3x along X only, with it 379, 12.2 -> 48.1, 4.42 ->
-  // 0.54 degrees; without 97, 11.9, 5.62; 4x along X and Z 460 and 34.9,
-  // 1.06 against 188 and 8.4, 4.89; bracket hole15 6 against 1. Where it
+  // without it and keeps the better result: on the pipeline's smoothed
+  // copies far from their new model (booster stretched 3x along X, 4x
+  // along X and Z; bracket hole15) the run without it leaves fewer tets
+  // over B and better worst figures (docs/refine.md's table). Where it
   // reaches B (the tests' cylinder, displaced box and graded size map,
   // booster at 0.5x) the first run stands.
   const RefineStats& s = first.stats;

@@ -85,9 +85,9 @@ class TriangleRefiner {
   }
 
   // Step 1, restricted to sides of triangles over the bound: flipping
-  // between two good triangles changes the mesh and repairs nothing (it made
-  // no difference to the insertions on Figures 7 and 8, and kept 15-25% more
-  // of the input triangles).
+  // between two good triangles changes the mesh and repairs nothing: on
+  // Figures 7 and 8 the restriction changed no insertion count and kept
+  // more of the input triangles (docs/refine_triangles.md).
   std::int64_t swap_all() {
     flips_.only_over_radius_edge = o_.radius_edge;
     c_.created().clear();

@@ -1,10 +1,11 @@
 #pragma once
 // A cube root for the smoothing objective's inner loop. The mean ratio of a
 // tet needs (det^2 / 4)^(1/3) for every tet of a patch at every trial point;
-// glibc's cbrt, with its frexp/ldexp calls, was 15% of booster's smoothing
-// instructions. This one takes the exponent divided by three as its first
-// guess and refines it by two steps of Halley's iteration, which triple the
-// correct bits (5 -> 15 -> 45), and one of Newton's, which doubles them. It
+// glibc's cbrt, with its frexp/ldexp calls, was a large share of smoothing's
+// instructions (docs/smooth.md). This one takes the exponent divided by
+// three as its first guess and refines it by two steps of Halley's
+// iteration, which triple the correct bits (5 -> 15 -> 45), and one of
+// Newton's, which doubles them. It
 // agrees with std::cbrt to a few units in the last place
 // (tests/unit/smooth/cube_root_test.cpp), which the objective does not
 // notice; quality figures keep using std::cbrt.

@@ -64,8 +64,8 @@ Vec3 ModelConstraints::project(Index node, const Vec3& p) const { return project
 Vec3 ModelConstraints::direction(Index node, const Vec3& p) const {
   // The kernels ask for the direction at a position they got from project():
   // where p is the last foot itself, its piece is the answer, and projecting
-  // p again (a third of a Newton step's cost on a boundary node) would only
-  // find it once more.
+  // p again (a large part of a Newton step's cost on a boundary node;
+  // docs/smooth.md) would only find it once more.
   const std::size_t n = static_cast<std::size_t>(node);
   const bool at_foot = has_foot_[n] && feet_[n].piece != kNoIndex && feet_[n].point[0] == p[0] &&
                        feet_[n].point[1] == p[1] && feet_[n].point[2] == p[2];

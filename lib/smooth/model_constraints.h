@@ -33,8 +33,8 @@ class ModelConstraints : public NodeConstraints {
   // on a curve or surface and has none yet: one bounded tree search each,
   // in node order on `threads` threads, where the sweeps would make them
   // one at a time in colour order, a cache miss per tree level on a large
-  // model. Only the movable ones: after refine, smoothing moves a third of
-  // the nodes.
+  // model. Only the movable ones: after refine, smoothing moves only the
+  // nodes around refine's changes (docs/smooth.md).
   void prepare(const std::vector<std::uint8_t>& movable, int threads) const override;
 
   const EntityKey& entity(Index node) const { return entities_[static_cast<std::size_t>(node)]; }

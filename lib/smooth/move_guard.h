@@ -38,8 +38,9 @@ class MoveGuard {
   //
   // `movable` (one flag per node, or empty: every node) names the nodes
   // allows() will be asked about; only their elements are looked after. A
-  // smoothing after refine moves 21k of 244k nodes at 1M tets, and a map
-  // and a value store over every element cost more than the guarding.
+  // smoothing after refine moves a small part of the nodes (docs/smooth.md),
+  // and a map and a value store over every element cost more than the
+  // guarding.
   MoveGuard(const Mesh& mesh, const std::vector<Requirement>& requirements,
             const std::vector<std::uint8_t>& movable = {});
 

@@ -18,8 +18,9 @@ struct DescentOptions {
   double first_step = 0.25;      // first trial step, times the patch length
   // 12 halvings reach a step 4096 times shorter than the trial one. At a
   // converged node every line search ends with all of them failing; the
-  // 18 more halvings of the old limit of 30 cost booster's smoothing a
-  // fifth of its time, for gains in the eighth digit of the mean ratio.
+  // 18 more halvings of the old limit of 30 cost a large part of
+  // smoothing's time, for negligible gains in the mean ratio
+  // (docs/smooth.md).
   int max_halvings = 12;         // backtracking limit per step
   double difference_step = 1e-6; // central-difference step, times the patch length
   double min_decrease = 1e-6;    // relative decrease below which a step stops the descent

@@ -117,16 +117,16 @@ namespace {
 // per-element metrics). glibc gives any block over its mmap threshold (128 kB
 // at first) fresh pages from the kernel and returns them on free, so every
 // such array, and every growth of a vector, is paid again in page faults and
-// zeroing: a fifth of reassign's time at 1M tets. With the threshold at its
-// ceiling (32 MB) and no trimming, freed memory stays in the heap for the
-// next array. The heap also grows 64 MB at a time instead of by what each
+// zeroing, a large share of a big run (docs/pipeline.md). With the threshold
+// at its ceiling (32 MB) and no trimming, freed memory stays in the heap for
+// the next array. The heap also grows 64 MB at a time instead of by what each
 // request needs: under transparent huge pages (glibc.malloc.hugetlb=1, as
 // scripts/adapt.mk runs the tools) the kernel backs only a 2 MB range lying
 // wholly inside the heap with a huge page, so a heap grown in small steps
-// had its every new edge on 4 kB pages. Set here, once main runs, it takes
-// booster's pipeline at paper size from 13.9k to 9.0k page faults; the heap
-// the C++ runtime made before main stays on small pages, which adapt.mk's
-// tunable also covers (5.5k). Untouched padding costs address space only.
+// had its every new edge on 4 kB pages. Set here, once main runs, it cuts
+// the pipeline's page faults; the heap the C++ runtime made before main
+// stays on small pages, which adapt.mk's tunable also covers, cutting them
+// further (docs/pipeline.md). Untouched padding costs address space only.
 // The tool's results do not depend on any of it. Settings the caller made
 // through GLIBC_TUNABLES are left as they are.
 void keep_freed_memory() {

@@ -132,10 +132,10 @@ int main(int argc, char** argv) {
     qualities.reserve(o.inputs.size());
     // A format without cell data (MEDIT) gets the mesh as read, so it is
     // written on a second thread while the elements are measured, into a
-    // temporary file committed only at the end (at 1M tets the ASCII text
-    // is a third of the final gate). Declared after `meshes`, which the
-    // writer reads: on an error the writer is waited for, then the
-    // temporary file removed.
+    // temporary file committed only at the end (writing the ASCII text is a
+    // large part of the final gate: docs/pipeline.md). Declared after
+    // `meshes`, which the writer reads: on an error the writer is waited
+    // for, then the temporary file removed.
     std::optional<pam::AtomicFile> early_file;
     std::future<void> early_writing;
     for (const std::string& path : o.inputs) {
@@ -207,7 +207,8 @@ int main(int argc, char** argv) {
     if (!plot.empty()) pam::write_file_atomically(plot, svg_text);
 
     // Its lines are all info, hidden by -q; its medians are selections over
-    // a copy of each metric (at 1M tets about 0.1 s), not worth making then.
+    // a copy of each metric, measurable at large sizes (docs/pipeline.md),
+    // not worth making then.
     if (!o.quiet)
       for (const pam::MeasuredMesh& m : measured) print_summary(log, m);
     return exit_code;
