@@ -24,6 +24,10 @@
 #               the pipeline stops with exit 1 saying so.
 #   final    -> DIR/final.mesh (ASCII MEDIT, written by the final gate),
 #               DIR/final-gate.json, DIR/final.status
+#   lineage  -> DIR/lineage.json: where every node and element of the
+#               repaired mesh came from in OLD_MESH (pam.lineage/1), the
+#               stages' lineages (DIR/<stage>-lineage.json) composed by
+#               compose-lineage and checked against both meshes
 #   summary  -> DIR/summary.json (every stage's report, in order)
 # The exit status is the final gate's: 0 the mesh meets the requirements,
 # 1 it does not (the mesh and reports are still written), 3 bad input.
@@ -172,12 +176,12 @@ $(OUT)/new.vt.json $(OUT)/map.json &: $(OLD_COMPILED) $(NEW_COMPILED) $(OLD_VT) 
 $(OUT)/copied.meshb: $(OLD_MESH) $(OUT)/map.json $(OUT)/new.vt.json
 	$(BIN)/reassign $(QUIET) -i $(OLD_MESH) --from $(OLD_COMPILED) --to $(NEW_COMPILED) \
 	  --map $(OUT)/map.json --vt $(OUT)/new.vt.json -o $@ --json $(OUT)/reassign.json \
-	  $(OR_FAIL_OVER_1)
+	  --lineage $(OUT)/reassign-lineage.json $(OR_FAIL_OVER_1)
 
 # ---- §4.2: smoothing ----
 $(OUT)/smoothed.meshb: $(OUT)/copied.meshb
 	$(BIN)/smooth $(QUIET) -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json $(SMOOTH_FLAGS) \
-	  $(FIRST_SMOOTH_REGION) -o $@ --json $(OUT)/smooth.json $(OR_FAIL)
+	  $(FIRST_SMOOTH_REGION) -o $@ --json $(OUT)/smooth.json --lineage $(OUT)/smooth-lineage.json $(OR_FAIL)
 
 # ---- the quality gate: its exit status decides which repairs run ----
 $(OUT)/gate.status: $(OUT)/smoothed.meshb
@@ -198,6 +202,7 @@ $(OUT)/gate.status: $(OUT)/smoothed.meshb
 # redo the repair on every run.
 $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb | $(OUT)/gate.status
 	@read -r gate < $(OUT)/gate.status; if [ "$$gate" = 0 ]; then \
+	   $(call compose_lineage,$<,reassign smooth) \
 	   ln -f $< $@; \
 	 elif [ -n "$(call is_sheet_mesh,$(file <$(OUT)/gate.json))" ]; then \
 	   echo "adapt: the hexahedral mesh fails the gate (see $(OUT)/gate.json) and needs the" \
@@ -210,9 +215,17 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb | $(OUT)/gate.status
 	     $(OR_FAIL_OVER_1); \
 	   $(BIN)/smooth $(QUIET) -i $(OUT)/refined.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
 	     $(SMOOTH_FLAGS) --changed-from $< --layers $(REFINED_LAYERS) $(KEEP) \
-	     -o $(OUT)/refined-smoothed.meshb --json $(OUT)/smooth-after-refine.json $(OR_FAIL); \
+	     -o $(OUT)/refined-smoothed.meshb --json $(OUT)/smooth-after-refine.json \
+	     --lineage $(OUT)/smooth-after-refine-lineage.json $(OR_FAIL); \
+	   $(call compose_lineage,$(OUT)/refined-smoothed.meshb,reassign smooth refine smooth-after-refine) \
 	   ln -f $(OUT)/refined-smoothed.meshb $@; \
 	 fi
+
+# compose_lineage MESH,STAGES: OUT/lineage.json from the stages' lineages,
+# checked against the old mesh and MESH (the repaired mesh), with its report
+# OUT/lineage-report.json; a shell command ending in ';' for the repair recipe.
+compose_lineage = $(BIN)/compose-lineage $(QUIET) $(foreach s,$(2),-i $(OUT)/$(s)-lineage.json) \
+	     --check-meshes $(OLD_MESH) $(1) -o $(OUT)/lineage.json --json $(OUT)/lineage-report.json $(OR_FAIL);
 
 # ---- the final gate; it writes the result, which is kept whatever it says ----
 # quality -o writes the mesh it measured; MEDIT carries no cell data, so
@@ -235,7 +248,7 @@ $(OUT)/final.mesh $(OUT)/final.status &: $(OUT)/repaired.meshb
 # depends on the heap, so a rerun's summary kept a report's newline now
 # and then. The tab marks the end; the tools' JSON has none (indents are
 # spaces, and a tab in a string is written \t).
-SUMMARY_STAGES := compile-old compile-new vtcopy reassign smooth gate refine smooth-after-refine final-gate
+SUMMARY_STAGES := compile-old compile-new vtcopy reassign smooth gate refine smooth-after-refine lineage-report final-gate
 define newline
 
 

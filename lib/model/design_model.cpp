@@ -7,9 +7,9 @@
 
 #include "core/error.h"
 #include "core/file_bytes.h"
+#include "geom/vec3.h"
 #include "io/mesh_io.h"
 #include "model/design_model_impl.h"
-#include "model/vec3.h"
 
 namespace pam {
 
@@ -89,9 +89,6 @@ std::vector<Index> order_chain(const std::vector<NodePair>& segments, const std:
   }
   return chain;
 }
-
-// Signed volume of the tetrahedron (origin, a, b, c) times 6.
-double triple(const Vec3& a, const Vec3& b, const Vec3& c) { return dot(a, cross(b, c)); }
 
 }  // namespace
 
@@ -470,7 +467,7 @@ DesignModel DesignModel::from_mesh(Mesh geometry, const std::string& source, std
     double total = 0;
     for (std::size_t i = 0; i < faces.size(); ++i)
       for (auto& tri : m.face_triangles[faces[i]])
-        total += sign[i] * triple(m.point(tri[0]), m.point(tri[1]), m.point(tri[2]));
+        total += sign[i] * det3(m.point(tri[0]), m.point(tri[1]), m.point(tri[2]));
     if (total < 0)
       for (int& s : sign) s = -s;
     m.volume_face_sign[v] = sign;

@@ -24,11 +24,10 @@
 #include <string_view>
 #include <vector>
 
+#include "geom/vec3.h"
 #include "mesh/mesh.h"
 
 namespace pam {
-
-using Vec3 = std::array<double, 3>;
 
 // A model entity: dimension 0..3 and id (the ref). Ordered by (dim, id) so
 // that containers of keys iterate deterministically.

@@ -6,11 +6,11 @@
 #include <cmath>
 
 #include "core/parallel_chunks.h"
+#include "geom/vec3.h"
 #include "model/closest_point_tree.h"
 #include "model/design_model_impl.h"
 #include "model/local_projection.h"
 #include "model/projection_cache.h"
-#include "model/vec3.h"
 
 namespace pam {
 

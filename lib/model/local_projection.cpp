@@ -5,7 +5,7 @@
 #include <map>
 #include <utility>
 
-#include "model/vec3.h"
+#include "geom/vec3.h"
 
 namespace pam {
 namespace {

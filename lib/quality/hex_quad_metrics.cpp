@@ -5,12 +5,10 @@
 #include <limits>
 
 #include "geom/predicates.h"
+#include "geom/vec3.h"
 #include "quality/simplex_metrics.h"
-#include "quality/vec3.h"
 
 namespace pam {
-
-using namespace quality_detail;
 
 const int kHexCornerFrames[8][4] = {{0, 1, 3, 4}, {1, 2, 0, 5}, {2, 3, 1, 6}, {3, 0, 2, 7},
                                     {4, 7, 5, 0}, {5, 4, 6, 1}, {6, 5, 7, 2}, {7, 6, 4, 3}};
@@ -36,11 +34,11 @@ void match_sign(Validity validity, double& value) {
 QuadMetrics quad_metrics(const double* const p[4], bool planar) {
   QuadMetrics m;
   Vec3 x[4];
-  for (int i = 0; i < 4; ++i) x[i] = vec(p[i]);
+  for (int i = 0; i < 4; ++i) x[i] = to_vec3(p[i]);
   const Vec3 e[4] = {x[1] - x[0], x[2] - x[1], x[3] - x[2], x[0] - x[3]};
   double l2[4], l[4];
   for (int i = 0; i < 4; ++i) {
-    l2[i] = norm2(e[i]);
+    l2[i] = squared_norm(e[i]);
     l[i] = std::sqrt(l2[i]);
   }
   const double lmin = std::min({l[0], l[1], l[2], l[3]});
@@ -117,7 +115,7 @@ QuadMetrics quad_metrics(const double* const p[4], bool planar) {
 HexMetrics hex_metrics(const double* const p[8]) {
   HexMetrics m;
   Vec3 x[8];
-  for (int i = 0; i < 8; ++i) x[i] = vec(p[i]);
+  for (int i = 0; i < 8; ++i) x[i] = to_vec3(p[i]);
 
   bool inverted = false, degenerate = false;
   for (const auto& f : kHexCornerFrames) {
@@ -159,7 +157,7 @@ HexMetrics hex_metrics(const double* const p[8]) {
 
   // Jacobians at the centre (axes are twice the derivative, hence / 64 for a
   // determinant comparable with the corners') and at the eight corners.
-  const double centre_det = triple(axis1, axis2, axis3);
+  const double centre_det = det3(axis1, axis2, axis3);
   double jacobian = centre_det / 64.0;
   double scaled = (a1 > 0 && a2 > 0 && a3 > 0) ? centre_det / (a1 * a2 * a3) : 0;
   double shape = kMetricMax;
@@ -167,8 +165,8 @@ HexMetrics hex_metrics(const double* const p[8]) {
   bool zero_edge = !(a1 > 0 && a2 > 0 && a3 > 0);
   for (const auto& f : kHexCornerFrames) {
     const Vec3 u = x[f[1]] - x[f[0]], v = x[f[2]] - x[f[0]], w = x[f[3]] - x[f[0]];
-    const double det = triple(u, v, w);
-    const double lu2 = norm2(u), lv2 = norm2(v), lw2 = norm2(w);
+    const double det = det3(u, v, w);
+    const double lu2 = squared_norm(u), lv2 = squared_norm(v), lw2 = squared_norm(w);
     jacobian = std::min(jacobian, det);
     if (lu2 > 0 && lv2 > 0 && lw2 > 0) {
       scaled = std::min(scaled, det / std::sqrt(lu2 * lv2 * lw2));
@@ -178,7 +176,7 @@ HexMetrics hex_metrics(const double* const p[8]) {
     const double frob2 = lu2 + lv2 + lw2;
     shape = std::min(shape, det > 0 ? 3.0 * std::cbrt(det * det) / frob2 : 0.0);
     if (det > 0) {
-      const double cof2 = norm2(cross(u, v)) + norm2(cross(v, w)) + norm2(cross(w, u));
+      const double cof2 = squared_norm(cross(u, v)) + squared_norm(cross(v, w)) + squared_norm(cross(w, u));
       condition = std::max(condition, std::sqrt(frob2 * cof2) / det / 3.0);
     } else {
       condition = kMetricMax;
@@ -200,7 +198,7 @@ HexMetrics hex_metrics(const double* const p[8]) {
   for (const auto& f : kFaces) {
     const Vec3 fc = 0.25 * (x[f[0]] + x[f[1]] + x[f[2]] + x[f[3]]);
     for (int s = 0; s < 4; ++s)
-      six_volume += triple(x[f[s]] - centre, x[f[(s + 1) % 4]] - centre, fc - centre);
+      six_volume += det3(x[f[s]] - centre, x[f[(s + 1) % 4]] - centre, fc - centre);
   }
   m.volume = six_volume / 6.0;
 

@@ -8,7 +8,6 @@
 #include "core/parallel_chunks.h"
 #include "quality/hex_quad_metrics.h"
 #include "quality/simplex_metrics.h"
-#include "quality/vec3.h"
 
 namespace pam {
 

@@ -5,11 +5,9 @@
 #include <limits>
 
 #include "geom/predicates.h"
-#include "quality/vec3.h"
+#include "geom/vec3.h"
 
 namespace pam {
-
-using namespace quality_detail;
 
 namespace {
 
@@ -32,7 +30,7 @@ struct TetCore {
   Vec3 u, v, w, bc, bd, cd;  // edges from a; the other three
   double l2[6], l[6];
   double lmin, lmax;
-  double det;      // triple(u, v, w), as rounded
+  double det;      // det3(u, v, w), as rounded
   double abs_det;  // |det|, 0 when the exact predicate says degenerate
   double sign;     // -1 for an inverted tet
   Validity validity;
@@ -40,18 +38,19 @@ struct TetCore {
 
 TetCore tet_core(const double* pa, const double* pb, const double* pc, const double* pd) {
   TetCore k;
-  const Vec3 a = vec(pa), b = vec(pb), c = vec(pc), d = vec(pd);
+  const Vec3 a = to_vec3(pa), b = to_vec3(pb), c = to_vec3(pc), d = to_vec3(pd);
   k.pts[0] = a, k.pts[1] = b, k.pts[2] = c, k.pts[3] = d;
   k.u = b - a, k.v = c - a, k.w = d - a;
   k.bc = c - b, k.bd = d - b, k.cd = d - c;
-  const double l2[6] = {norm2(k.u), norm2(k.v), norm2(k.w), norm2(k.bc), norm2(k.bd), norm2(k.cd)};
+  const double l2[6] = {squared_norm(k.u),  squared_norm(k.v),  squared_norm(k.w),
+                        squared_norm(k.bc), squared_norm(k.bd), squared_norm(k.cd)};
   for (int i = 0; i < 6; ++i) {
     k.l2[i] = l2[i];
     k.l[i] = std::sqrt(l2[i]);
   }
   k.lmin = *std::min_element(k.l, k.l + 6);
   k.lmax = *std::max_element(k.l, k.l + 6);
-  k.det = triple(k.u, k.v, k.w);
+  k.det = det3(k.u, k.v, k.w);
   const Sign orientation = orient3d(pa, pb, pc, pd);
   k.validity = orientation == Sign::Negative ? Validity::Inverted
                : orientation == Sign::Zero   ? Validity::Degenerate
@@ -190,7 +189,7 @@ double tet_min_dihedral_only(const double* a, const double* b, const double* c, 
 
 TriangleMetrics triangle_metrics(const double* pa, const double* pb, const double* pc, bool planar) {
   TriangleMetrics m;
-  const Vec3 a = vec(pa), b = vec(pb), c = vec(pc);
+  const Vec3 a = to_vec3(pa), b = to_vec3(pb), c = to_vec3(pc);
   const Vec3 ab = b - a, ac = c - a, bc = c - b;
   const double lab = norm(ab), lac = norm(ac), lbc = norm(bc);
   const double lmin = std::min({lab, lac, lbc});
@@ -201,7 +200,7 @@ TriangleMetrics triangle_metrics(const double* pa, const double* pb, const doubl
   if (planar) {
     const Sign s = orient2d(pa, pb, pc);
     m.validity = s == Sign::Negative ? Validity::Inverted : s == Sign::Zero ? Validity::Degenerate : Validity::Valid;
-    twice_area = std::fabs(ab.x * ac.y - ab.y * ac.x);
+    twice_area = std::fabs(ab[0] * ac[1] - ab[1] * ac[0]);
     if (m.validity == Validity::Inverted) sign = -1.0;
   } else {
     m.validity = collinear3d(pa, pb, pc) ? Validity::Degenerate : Validity::Valid;

@@ -15,9 +15,9 @@
 
 #include "core/parallel_chunks.h"
 #include "geom/predicates.h"
+#include "geom/vec3.h"
 #include "mesh/topology.h"
 #include "model/closest_point_tree.h"
-#include "model/vec3.h"
 #include "reassign/background_mesh.h"
 #include "reassign/harmonic_interior.h"
 #include "reassign/placement_context.h"

@@ -12,7 +12,7 @@
 #include <cmath>
 #include <map>
 
-#include "model/vec3.h"
+#include "geom/vec3.h"
 
 namespace pam::reassign_detail {
 

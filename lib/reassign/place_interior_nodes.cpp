@@ -8,8 +8,8 @@
 #include <future>
 
 #include "core/error.h"
+#include "geom/vec3.h"
 #include "mesh/topology.h"
-#include "model/vec3.h"
 #include "reassign/harmonic_interior.h"
 #include "reassign/placement_context.h"
 

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "mesh/mesh.h"
-#include "model/mesh_model.h"
 #include "reassign/reassign.h"
+#include "vt/mesh_model.h"
 
 namespace pam::reassign_detail {
 

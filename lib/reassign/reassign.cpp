@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "model/vec3.h"
+#include "geom/vec3.h"
 
 #include "core/error.h"
 #include "reassign/node_classification.h"

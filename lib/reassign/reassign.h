@@ -16,9 +16,9 @@
 
 #include "mesh/mesh.h"
 #include "mesh/validate.h"
-#include "model/mesh_model.h"
 #include "reassign/background_mesh.h"
 #include "reassign/design_id_map.h"
+#include "vt/mesh_model.h"
 
 namespace pam {
 

@@ -1,5 +1,7 @@
 #include "reassign/reassign_report.h"
 
+#include <algorithm>
+
 #include "quality/metric_catalog.h"
 
 namespace pam {
@@ -37,6 +39,16 @@ ordered_json quality_summary_json(const MeshQuality& q) {
 }
 
 }  // namespace
+
+QualityOptions reported_metrics() {
+  QualityOptions q;
+  for (const MetricDefinition& d : metric_definitions())
+    if (d.main && !metric_info(d.metric).needs_size &&
+        std::find(q.metrics.begin(), q.metrics.end(), d.metric) == q.metrics.end())
+      q.metrics.push_back(d.metric);
+  q.required = {Metric::RadiusEdge};
+  return q;
+}
 
 std::size_t tets_above_radius_edge(const MeshQuality& quality, double bound) {
   const std::vector<double>* v = quality.of(ElementType::Tetrahedron).find(Metric::RadiusEdge);
@@ -107,31 +119,22 @@ ordered_json reassign_report(const ReassignReport& r, const Mesh& copy, const Me
   return j;
 }
 
-std::string lineage_json(const ReassignReport& r, const Mesh& copy) {
-  ordered_json j;
-  j["schema"] = "pam.lineage/1";
-  j["tool"] = "reassign";
-  j["nodes"] = copy.node_count();
-  j["elements"] = copy.element_count();
-  j["ids"] = "kept";
+lineage::ToolData lineage_tool_data(const ReassignReport& r) {
+  lineage::ToolData d;
+  d.key = "reassign";
   ordered_json disp = ordered_json::array();
   ordered_json method = ordered_json::array();
-  for (std::size_t i = 0; i < copy.node_count(); ++i) {
+  for (std::size_t i = 0; i < r.methods.size(); ++i) {
     disp.push_back({r.displacement[3 * i], r.displacement[3 * i + 1], r.displacement[3 * i + 2]});
     method.push_back(placement_method_name(r.methods[i]));
   }
-  j["displacement"] = std::move(disp);
-  j["method"] = std::move(method);
-  return j.dump() + "\n";
-}
-
-Mesh lineage_mesh(const ReassignReport& r, const Mesh& copy) {
-  Mesh out = copy;
-  out.set_point_data({"reassign:displacement", 3, false, r.displacement});
-  DataArray method{"reassign:method", 1, true, {}};
-  for (PlacementMethod m : r.methods) method.values.push_back(static_cast<double>(m));
-  out.set_point_data(std::move(method));
-  return out;
+  d.json["displacement"] = std::move(disp);
+  d.json["method"] = std::move(method);
+  d.point_data.push_back({"reassign:displacement", 3, false, r.displacement});
+  DataArray codes{"reassign:method", 1, true, {}};
+  for (PlacementMethod m : r.methods) codes.values.push_back(static_cast<double>(m));
+  d.point_data.push_back(std::move(codes));
+  return d;
 }
 
 }  // namespace pam

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "lineage/lineage_file.h"
 #include "mesh/mesh.h"
 #include "quality/mesh_quality.h"
 #include "reassign/reassign.h"
@@ -20,21 +21,23 @@ struct ReassignReportInputs {
   double radius_edge_bound = 2.5;  // tets counted above this radius-edge ratio
 };
 
+// The metrics the report summarises (and radius-edge, which the tool logs):
+// the main metrics that need no target size. Measuring only these spares a
+// value array per metric nobody reads.
+QualityOptions reported_metrics();
+
 // Tets of `quality` whose radius-edge ratio exceeds `bound`.
 std::size_t tets_above_radius_edge(const MeshQuality& quality, double bound);
 
 nlohmann::ordered_json reassign_report(const ReassignReport& report, const Mesh& copy, const MeshQuality& quality,
                                        const ReassignReportInputs& inputs);
 
-// The lineage as JSON, schema "pam.lineage/1": every node and element keeps
-// its index, so the file lists per node its displacement and how it was
-// placed: {"schema", "tool", "nodes", "elements", "ids": "kept",
-// "displacement": [[dx, dy, dz], ...], "method": ["vertex", ...]}.
-std::string lineage_json(const ReassignReport& report, const Mesh& copy);
-
-// The copy with the lineage as VTK point data: "reassign:displacement" (3
-// components) and "reassign:method" (the PlacementMethod codes, in the
-// order of placement_method_name).
-Mesh lineage_mesh(const ReassignReport& report, const Mesh& copy);
+// What reassign adds to its lineage (lineage/lineage_file.h): per node its
+// displacement and how it was placed, as JSON under "reassign"
+// ({"displacement": [[dx, dy, dz], ...], "method": ["vertex", ...]}) and as
+// VTK point data "reassign:displacement" (3 components) and
+// "reassign:method" (the PlacementMethod codes, in the order of
+// placement_method_name).
+lineage::ToolData lineage_tool_data(const ReassignReport& report);
 
 }  // namespace pam

@@ -4,6 +4,16 @@
 
 namespace pam::refine {
 
+using simplex::Point;
+using simplex::SurfaceTriangle;
+using simplex::TetComplex;
+using simplex::dist2;
+using simplex::edge_key;
+using simplex::inside_diametral_ball;
+using simplex::inside_equatorial_sphere;
+using simplex::triangle_barycentric;
+using simplex::triangle_circumcenter;
+
 namespace {
 
 bool contains(std::span<const Index> list, Index x) { return std::find(list.begin(), list.end(), x) != list.end(); }

@@ -9,10 +9,12 @@
 #include <span>
 #include <vector>
 
-#include "refine/simplex_geometry.h"
-#include "refine/tet_complex.h"
+#include "simplex/simplex_geometry.h"
+#include "simplex/tet_complex.h"
 
 namespace pam::refine {
+
+using simplex::TetComplex;
 
 // The triangle of the same surface sheet across side k (nodes k, k+1) of
 // triangle tri, found by turning around that side inside tri's tet's

@@ -15,11 +15,16 @@
 
 #include <cstdint>
 
-#include "refine/quality_floor.h"
-#include "refine/tet_complex.h"
-#include "refine/tet_quality_cache.h"
+#include "simplex/quality_floor.h"
+#include "simplex/tet_complex.h"
+#include "simplex/tet_quality_cache.h"
 
 namespace pam::refine {
+
+using simplex::QualityFloor;
+using simplex::TetComplex;
+using simplex::TetFigures;
+using simplex::TetQualityCache;
 
 struct FloorRepairOptions {
   double radius_edge_bound = 2.0;
@@ -39,11 +44,6 @@ struct FloorRepairStats {
   std::int64_t failing_after = 0;   // = failing_before when over max_failing (not tried)
   std::int64_t moves = 0;           // node moves kept
 };
-
-// How far a tet's figures are below the floor: the sum over the floor's
-// metrics of the shortfall, each relative to its bound's scale; 0 when the
-// floor admits the tet.
-double floor_shortfall(const QualityFloor& floor, const TetFigures& m);
 
 FloorRepairStats repair_floor(TetComplex& c, TetQualityCache& quality, const QualityFloor& floor,
                               const FloorRepairOptions& options);

@@ -6,9 +6,11 @@
 #include "quality/mesh_quality.h"
 #include "quality/simplex_metrics.h"
 
-#include "refine/lineage_json.h"
-
 namespace pam::refine {
+
+using simplex::QualityFloor;
+using simplex::TetBlockQuality;
+using sizing::SizeMap;
 
 namespace {
 
@@ -35,17 +37,25 @@ Json tet_quality_summary(const TetBlockQuality& q) {
                                                      {Metric::MaxDihedral, &q.max_dihedral},
                                                      {Metric::MeanRatio, &q.mean_ratio},
                                                      {Metric::ScaledJacobian, &q.scaled_jacobian}};
-  for (const auto& [metric, s] : columns)
-    j[metric_name(metric)] = Json{{"min", s->min}, {"max", s->max}, {"mean", s->mean}, {"median", s->median}};
+  for (const auto& [metric, s] : columns) j[metric_name(metric)] = stats_json(*s);
   return j;
 }
 
 Json tet_quality_summary(const Mesh& m) {
+  return element_quality_summary(m, ElementType::Tetrahedron,
+                                 {Metric::RadiusEdge, Metric::MinDihedral, Metric::MaxDihedral, Metric::MeanRatio,
+                                  Metric::ScaledJacobian});
+}
+
+}  // namespace
+
+Json stats_json(const Stats& s) { return Json{{"min", s.min}, {"max", s.max}, {"mean", s.mean}, {"median", s.median}}; }
+
+Json element_quality_summary(const Mesh& m, ElementType type, const std::vector<Metric>& metrics) {
   QualityOptions qo;
-  qo.metrics = {Metric::RadiusEdge, Metric::MinDihedral, Metric::MaxDihedral, Metric::MeanRatio,
-                Metric::ScaledJacobian};
+  qo.metrics = metrics;
   const MeshQuality q = mesh_quality(m, qo);
-  const TypeQuality& tq = q.of(ElementType::Tetrahedron);
+  const TypeQuality& tq = q.of(type);
   Json j;
   j["count"] = tq.count;
   j["inverted"] = tq.inverted;
@@ -53,13 +63,10 @@ Json tet_quality_summary(const Mesh& m) {
   for (Metric metric : qo.metrics) {
     const std::vector<double>* v = tq.find(metric);
     if (!v) continue;
-    const Stats s = stats(*v);
-    j[metric_name(metric)] = Json{{"min", s.min}, {"max", s.max}, {"mean", s.mean}, {"median", s.median}};
+    j[metric_name(metric)] = stats_json(stats(*v));
   }
   return j;
 }
-
-}  // namespace
 
 std::vector<RegionVolume> region_volumes(const Mesh& before, const Mesh& after) {
   return region_volumes(volumes_by_ref(before), volumes_by_ref(after));
@@ -83,19 +90,25 @@ Json size_map_json(const SizeMap& map, std::int64_t sizes_graded) {
               {"max", *hi},           {"gradation", map.gradation}, {"sizes_graded", sizes_graded}};
 }
 
+Json refine_report_head(const std::string& input, const std::string& output, const std::string& model,
+                        bool target_met, int exit_code) {
+  Json j;
+  j["schema"] = "pam.report/1";
+  j["tool"] = "refine";
+  j["input"] = input;
+  j["output"] = output;
+  j["model"] = model;
+  j["status"] = target_met ? "target met" : "target not met";
+  j["exit_code"] = exit_code;
+  j["engine"] = "pam";
+  return j;
+}
+
 Json refine_report(const RefineReportInput& in) {
   const RefineStats& s = in.result->stats;
   const RefineOptions& o = *in.options;
   const Mesh& after = in.result->mesh;
-  Json j;
-  j["schema"] = "pam.report/1";
-  j["tool"] = "refine";
-  j["input"] = in.input;
-  j["output"] = in.output;
-  j["model"] = in.model;
-  j["status"] = s.target_met ? "target met" : "target not met";
-  j["exit_code"] = in.exit_code;
-  j["engine"] = "pam";
+  Json j = refine_report_head(in.input, in.output, in.model, s.target_met, in.exit_code);
   j["options"] = Json{{"radius_edge", o.radius_edge}, {"min_dihedral", o.min_dihedral}, {"size", o.size},
                       {"swap", o.swap},           {"insert", o.insert},             {"sliver", o.sliver},
                       {"max_insertions", s.max_insertions}};
@@ -156,10 +169,6 @@ Json refine_report(const RefineReportInput& in) {
   j["max_projection_distance"] = s.max_projection;
   j["target_met"] = s.target_met;
   return j;
-}
-
-Json lineage_json(const RefineResult& r, Index input_nodes) {
-  return lineage_json(r.lineage, input_nodes, LineageCells::Tets);
 }
 
 }  // namespace pam::refine

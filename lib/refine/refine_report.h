@@ -1,6 +1,6 @@
 #pragma once
 // The JSON report of the refine tool (schema "pam.report/1", laid out as
-// schemas/refine-report.schema.json) and the lineage sidecar (--lineage).
+// schemas/refine-report.schema.json).
 // ordered_json keeps key order stable so reruns are byte-identical.
 
 #include <map>
@@ -11,6 +11,8 @@
 #include "refine/refine_tets.h"
 
 namespace pam::refine {
+
+using sizing::SizeMap;
 
 struct RefineReportInput {
   std::string input;
@@ -24,16 +26,22 @@ struct RefineReportInput {
 
 nlohmann::ordered_json refine_report(const RefineReportInput& in);
 
+// The keys both engines' reports begin with: schema, tool, input, output,
+// model, status ("target met" or not), exit_code, engine ("pam").
+nlohmann::ordered_json refine_report_head(const std::string& input, const std::string& output,
+                                          const std::string& model, bool target_met, int exit_code);
+
+// {"min", "max", "mean", "median"} of one metric's values.
+nlohmann::ordered_json stats_json(const Stats& s);
+
+// The report's quality summary of one element type: "count", "inverted",
+// "degenerate", then each metric's stats_json, measured on `m`.
+nlohmann::ordered_json element_quality_summary(const Mesh& m, ElementType type, const std::vector<Metric>& metrics);
+
 // The report's options.size_map: {"source": where the sizes came from,
 // "nodes": their count, "min", "max" (as given), "gradation" (0: none),
 // "sizes_graded": how many the gradation limit lowered}.
 nlohmann::ordered_json size_map_json(const SizeMap& map, std::int64_t sizes_graded);
-
-// {"schema": "pam.refine-lineage/1", "input_nodes": N, "nodes": [...]}: one
-// record per new node (its id, kind, entity, the input tet and barycentric
-// coordinates it was inserted in, and for boundary splits the input
-// triangle or edge with its coordinates).
-nlohmann::ordered_json lineage_json(const RefineResult& result, Index input_nodes);
 
 // Volume of each tet ref, summed in long double; ascending by ref.
 struct RegionVolume {

@@ -7,26 +7,47 @@
 #include <tuple>
 
 #include "core/error.h"
-#include "refine/cavity_insertion.h"
+#include "geom/bounding_box.h"
+#include "lineage/insertion_weights.h"
 #include "refine/encroachment.h"
 #include "refine/floor_repair.h"
-#include "refine/lineage_weights.h"
-#include "refine/simplex_geometry.h"
-#include "refine/size_field.h"
 #include "refine/sliver_removal.h"
-#include "refine/tet_complex.h"
-#include "refine/tet_walk.h"
+#include "simplex/cavity_insertion.h"
+#include "simplex/simplex_geometry.h"
+#include "simplex/tet_complex.h"
+#include "simplex/tet_walk.h"
+#include "size/size_field.h"
 
 namespace pam::refine {
 
-const char* insertion_kind_name(InsertionKind k) {
-  switch (k) {
-    case InsertionKind::Interior: return "interior";
-    case InsertionKind::BoundaryFace: return "boundary_face";
-    case InsertionKind::BoundaryEdge: return "boundary_edge";
-  }
-  return "interior";
-}
+using sizing::SizeField;
+
+using simplex::CavityRequest;
+using simplex::CavityResult;
+using simplex::CavityWorkspace;
+using simplex::ConstrainedEdge;
+using simplex::FlipContext;
+using simplex::FlipRule;
+using simplex::Point;
+using simplex::QualityFloor;
+using simplex::SurfaceTriangle;
+using simplex::TetBlockQualityBuilder;
+using simplex::TetComplex;
+using simplex::TetFigures;
+using simplex::TetQualityCache;
+using simplex::WalkResult;
+using simplex::dist2;
+using simplex::flip_until_stable;
+using simplex::grow_cavity;
+using simplex::insert_point;
+using simplex::tet_barycentric;
+using simplex::tet_circumcenter;
+using simplex::tet_longest_edge;
+using simplex::tet_shortest_edge;
+using simplex::triangle_barycentric;
+using simplex::triangle_circumcenter;
+using simplex::walk_input;
+using simplex::walk_to;
 
 namespace {
 
@@ -79,15 +100,7 @@ class Refiner {
       last_resort_.max_radius_edge = 4 * floor->max_radius_edge;
       last_resort_.min_dihedral = std::min(0.5, floor->min_dihedral);
     }
-    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (Index n = 0; n < c.node_count(); ++n)
-      for (int k = 0; k < 3; ++k) {
-        lo[k] = std::min(lo[k], c.point(n)[k]);
-        hi[k] = std::max(hi[k], c.point(n)[k]);
-      }
-    const double diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                                  (hi[2] - lo[2]) * (hi[2] - lo[2]));
-    min_split_length_ = o.min_split_fraction * diag;
+    min_split_length_ = o.min_split_fraction * bounding_box_diagonal(c.coords);
   }
 
   // > 1 for a tet refinement must treat.
@@ -227,9 +240,9 @@ class Refiner {
     rq.point = cc;
     rq.forced = w.path;
     rq.min_edge = interior_min_edge(t);
-    if (insert(rq, InsertionKind::Interior, c_.tet_refs[w.tet], cc, kNoIndex)) return true;
+    if (insert(rq, lineage::InsertionKind::Interior, c_.tet_refs[w.tet], cc, kNoIndex)) return true;
     rq.forced = {w.tet};
-    return insert(rq, InsertionKind::Interior, c_.tet_refs[w.tet], cc, kNoIndex);
+    return insert(rq, lineage::InsertionKind::Interior, c_.tet_refs[w.tet], cc, kNoIndex);
   }
 
   // Candidate interior points for a tet whose circumcentre did not do:
@@ -312,7 +325,7 @@ class Refiner {
     if (best_score < 0) return false;
     best.floor = nullptr;
     ++out_.stats.alternatives;
-    return insert(best, InsertionKind::Interior, c_.tet_refs[best.forced.front()], best.point, kNoIndex);
+    return insert(best, lineage::InsertionKind::Interior, c_.tet_refs[best.forced.front()], best.point, kNoIndex);
   }
 
   // The worst new tet's min dihedral when the request passes (dry), -1 when not.
@@ -382,7 +395,7 @@ class Refiner {
       rq.point = p;
       rq.surface_cavity = attempt == 0 ? sc : std::vector<Index>{loc.triangle};
       rq.forced = tets_on(rq.surface_cavity);
-      if (insert(rq, InsertionKind::BoundaryFace, ref, cf, kNoIndex)) return true;
+      if (insert(rq, lineage::InsertionKind::BoundaryFace, ref, cf, kNoIndex)) return true;
     }
     return false;
   }
@@ -418,7 +431,7 @@ class Refiner {
       for (Index t : star)
         if (std::find(rq.forced.begin(), rq.forced.end(), t) == rq.forced.end()) rq.forced.push_back(t);
       rq.split_edge = e;
-      if (insert(rq, InsertionKind::BoundaryEdge, edge.ref, mid, e)) return true;
+      if (insert(rq, lineage::InsertionKind::BoundaryEdge, edge.ref, mid, e)) return true;
     }
     return false;
   }
@@ -448,7 +461,7 @@ class Refiner {
     return {pr.point[0], pr.point[1], pr.point[2]};
   }
 
-  bool insert(const CavityRequest& rq, InsertionKind kind, Ref entity, const Point& flat, Index split_edge) {
+  bool insert(const CavityRequest& rq, lineage::InsertionKind kind, Ref entity, const Point& flat, Index split_edge) {
     const bool projected = projected_;
     // Lineage needs the edge before the split replaces it.
     std::array<Index, 2> origin{kNoIndex, kNoIndex};
@@ -479,16 +492,16 @@ class Refiner {
       loose_depth_.resize(static_cast<std::size_t>(c_.tet_slots()), 0);
       for (Index t : r.created) loose_depth_[static_cast<std::size_t>(t)] = static_cast<std::uint8_t>(depth);
     }
-    if (kind == InsertionKind::Interior) ++st.insertions_interior;
-    if (kind == InsertionKind::BoundaryFace) ++st.insertions_face;
-    if (kind == InsertionKind::BoundaryEdge) ++st.insertions_edge;
+    if (kind == lineage::InsertionKind::Interior) ++st.insertions_interior;
+    if (kind == lineage::InsertionKind::BoundaryFace) ++st.insertions_face;
+    if (kind == lineage::InsertionKind::BoundaryEdge) ++st.insertions_edge;
     st.max_projection = std::max(st.max_projection, std::sqrt(dist2(flat.data(), rq.point.data())));
 
-    NodeLineage l;
+    lineage::Insertion l;
     l.node = r.node;
     l.kind = kind;
     l.entity = entity;
-    l.projected = projected && kind != InsertionKind::Interior;
+    l.projected = projected && kind != lineage::InsertionKind::Interior;
     // In the input mesh: its tets and nodes are still in c_ as they were
     // (input nodes move only in sliver removal, after refinement).
     const WalkResult w = walk_input(c_, hint, flat.data());
@@ -496,7 +509,7 @@ class Refiner {
     const Index* v = c_.tet(l.tet);
     l.tet_barycentric = tet_barycentric(c_.point(v[0]), c_.point(v[1]), c_.point(v[2]),
                                         c_.point(v[3]), flat.data());
-    if (kind == InsertionKind::BoundaryFace) {
+    if (kind == lineage::InsertionKind::BoundaryFace) {
       // The input triangle of that tet nearest the point, when it has one.
       double best = INFINITY;
       for (int k = 0; k < 4; ++k) {
@@ -512,11 +525,11 @@ class Refiner {
         }
       }
     }
-    if (kind == InsertionKind::BoundaryEdge) {
+    if (kind == lineage::InsertionKind::BoundaryEdge) {
       l.edge = origin;
       l.edge_parameter = edge_t;
     }
-    out_.lineage.push_back(l);
+    out_.insertions.push_back(l);
     // Sized before its tets are scored.
     size_.add_node(input_weights(l, input_));
 
@@ -653,8 +666,8 @@ RefineResult refine_run(const Mesh& mesh, const std::function<const MeshModel*()
     if (c.alive(t)) ++st.kept;
   st.removed = c.input_tets - st.kept;
   st.created = c.live_tet_count() - st.kept;
-  out.mesh = c.to_mesh(mesh);
-  interpolate_point_data(out.mesh, mesh, out.lineage);
+  out.mesh = c.to_mesh(mesh, &out.element_source);
+  interpolate_point_data(out.mesh, mesh, out.insertions);
   out.node_size = size.output_sizes(out.mesh.node_count());
 
   if (o.report_quality) {

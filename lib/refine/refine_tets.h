@@ -15,14 +15,21 @@
 #include <string>
 #include <vector>
 
+#include "lineage/insertion.h"
 #include "mesh/mesh.h"
-#include "model/mesh_model.h"
-#include "refine/flips.h"
-#include "refine/quality_floor.h"
-#include "refine/size_map.h"
-#include "refine/tet_quality_cache.h"
+#include "simplex/flips.h"
+#include "simplex/quality_floor.h"
+#include "simplex/tet_quality_cache.h"
+#include "size/size_map.h"
+#include "vt/mesh_model.h"
 
 namespace pam::refine {
+
+using sizing::SizeMap;
+
+using simplex::FlipCounts;
+using simplex::QualityFloor;
+using simplex::TetBlockQuality;
 
 struct RefineOptions {
   double radius_edge = 2.0;  // B: the target worst radius-edge ratio
@@ -49,23 +56,6 @@ struct RefineOptions {
   // Threads for measuring every input tet once at the start (the result is
   // the same for any count); the refinement itself runs on one.
   int threads = 1;
-};
-
-enum class InsertionKind : std::uint8_t { Interior, BoundaryFace, BoundaryEdge };
-const char* insertion_kind_name(InsertionKind k);
-
-// Where a new node came from, in the input mesh's terms.
-struct NodeLineage {
-  Index node = kNoIndex;
-  InsertionKind kind = InsertionKind::Interior;
-  Ref entity = 0;                    // volume, face or edge ref it lies on
-  Index tet = kNoIndex;              // input tet holding (or nearest to) it
-  std::array<double, 4> tet_barycentric{};
-  Index triangle = kNoIndex;         // BoundaryFace: input triangle under it (-1 when none)
-  std::array<double, 3> triangle_barycentric{};
-  std::array<Index, 2> edge{kNoIndex, kNoIndex};  // BoundaryEdge: input edge's end nodes
-  double edge_parameter = 0;         // 0 at edge[0], 1 at edge[1]
-  bool projected = false;            // moved onto design geometry
 };
 
 struct RefineStats {
@@ -108,7 +98,9 @@ struct RefineStats {
 struct RefineResult {
   Mesh mesh;
   RefineStats stats;
-  std::vector<NodeLineage> lineage;  // one per new node, in node order
+  std::vector<lineage::Insertion> insertions;  // one per new node, in node order
+  // Per output element, the input element it is (cell order), kNoIndex when created.
+  std::vector<Index> element_source;
   // With a size map: the map at every output node (new nodes interpolated).
   std::vector<double> node_size;
   QualityFloor floor;                // the floor applied (none() when off)

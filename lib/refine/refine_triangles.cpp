@@ -7,17 +7,35 @@
 #include <queue>
 
 #include "core/error.h"
+#include "geom/bounding_box.h"
 #include "geom/predicates.h"
+#include "lineage/insertion_weights.h"
 #include "quality/simplex_metrics.h"
-#include "refine/lineage_weights.h"
-#include "refine/size_field.h"
-#include "refine/tri_complex.h"
-#include "refine/tri_face_geometry.h"
-#include "refine/tri_flips.h"
-#include "refine/tri_geometry.h"
-#include "refine/tri_locate.h"
+#include "simplex/simplex_geometry.h"
+#include "simplex/tri_complex.h"
+#include "simplex/tri_face_geometry.h"
+#include "simplex/tri_flips.h"
+#include "simplex/tri_locate.h"
+#include "size/size_field.h"
 
 namespace pam::refine {
+
+using sizing::SizeField;
+
+using simplex::TriComplex;
+using simplex::TriFaceGeometry;
+using simplex::TriFlipContext;
+using simplex::TriLocated;
+using simplex::TriLocation;
+using simplex::TriSegment;
+using simplex::corner_angle;
+using simplex::flip_to_delaunay;
+using simplex::inside_diametral_ball;
+using simplex::keeps_orientation;
+using simplex::locate;
+using simplex::triangle_barycentric;
+using simplex::triangle_circumcenter;
+using simplex::triangle_normal;
 
 namespace {
 
@@ -67,13 +85,7 @@ class TriangleRefiner {
       : c_(c), original_(original), geometry_(model), o_(o), input_(input), size_(size), out_(out) {
     flips_.geometry = &geometry_;
     flips_.fold_angle = o.fold_angle;
-    Vec3 lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
-    for (Index n = 0; n < c.node_count(); ++n)
-      for (int k = 0; k < 3; ++k) {
-        lo[k] = std::min(lo[k], c.point(n)[k]);
-        hi[k] = std::max(hi[k], c.point(n)[k]);
-      }
-    min_split_length_ = o.min_split_fraction * distance(lo, hi);
+    min_split_length_ = o.min_split_fraction * bounding_box_diagonal(c.coords());
   }
 
   double score(Index t) const {
@@ -182,7 +194,7 @@ class TriangleRefiner {
       const double q[3] = {p[0], p[1], p[2]};
       return incircle(c_.point(v[0]), c_.point(v[1]), c_.point(v[2]), q) == Sign::Positive;
     }
-    const Vec3 centre = triangle_circumcentre(c_.vec(v[0]), c_.vec(v[1]), c_.vec(v[2]));
+    const Vec3 centre = triangle_circumcenter(c_.vec(v[0]), c_.vec(v[1]), c_.vec(v[2]));
     return distance(centre, p) < distance(centre, c_.vec(v[0])) * (1 - 1e-12);
   }
 
@@ -203,7 +215,7 @@ class TriangleRefiner {
       for (int k = 0; k < 3; ++k) {
         const auto s = c_.side(t, k);
         if (c_.constrained(t, k)) {
-          if (inside_diametral_circle(c_.vec(s[0]), c_.vec(s[1]), p)) return {t, k};
+          if (inside_diametral_ball(c_.vec(s[0]), c_.vec(s[1]), p)) return {t, k};
           continue;
         }
         const Index u = c_.tri(t).neighbours[k];
@@ -219,7 +231,7 @@ class TriangleRefiner {
   bool refine_triangle(Index t) {
     const auto v = c_.tri(t).nodes;
     const Ref ref = c_.tri(t).ref;
-    Vec3 centre = triangle_circumcentre(c_.vec(v[0]), c_.vec(v[1]), c_.vec(v[2]));
+    Vec3 centre = triangle_circumcenter(c_.vec(v[0]), c_.vec(v[1]), c_.vec(v[2]));
     if (!std::isfinite(centre[0]) || !std::isfinite(centre[1]) || !std::isfinite(centre[2])) return false;
     double moved = 0;
     if (!c_.planar()) centre = geometry_.project_to_face(ref, centre, &moved);
@@ -249,14 +261,14 @@ class TriangleRefiner {
         c_.pop_node();
         return split_longest_side(t);
       }
-      record_lineage(p, InsertionKind::Interior, ref, host, nullptr, 0, moved);
+      record_lineage(p, lineage::InsertionKind::Interior, ref, host, nullptr, 0, moved);
       c_.split_triangle(host, p);
     } else {
       if (!side_split_is_valid(host, at.side, p)) {
         c_.pop_node();
         return split_longest_side(t);
       }
-      record_lineage(p, InsertionKind::Interior, ref, host, nullptr, 0, moved);
+      record_lineage(p, lineage::InsertionKind::Interior, ref, host, nullptr, 0, moved);
       c_.split_side(host, at.side, p, 0);
     }
     out_.stats.max_projection = std::max(out_.stats.max_projection, moved);
@@ -303,7 +315,7 @@ class TriangleRefiner {
       c_.pop_node();
       return false;
     }
-    record_lineage(p, InsertionKind::Interior, ref, t, nullptr, 0, moved);
+    record_lineage(p, lineage::InsertionKind::Interior, ref, t, nullptr, 0, moved);
     c_.split_side(t, k, p, 0);
     out_.stats.max_projection = std::max(out_.stats.max_projection, moved);
     ++out_.stats.insertions_interior;
@@ -339,7 +351,7 @@ class TriangleRefiner {
     const double ta = s.nodes[0] == a ? s.origin_parameter[0] : s.origin_parameter[1];
     const double tb = s.nodes[0] == a ? s.origin_parameter[1] : s.origin_parameter[0];
     const double parameter = 0.5 * (ta + tb);
-    record_lineage(p, InsertionKind::BoundaryEdge, s.ref, t, &s, parameter, moved);
+    record_lineage(p, lineage::InsertionKind::BoundaryEdge, s.ref, t, &s, parameter, moved);
     c_.split_side(t, k, p, parameter);
     out_.stats.max_projection = std::max(out_.stats.max_projection, moved);
     ++out_.stats.insertions_edge;
@@ -348,9 +360,9 @@ class TriangleRefiner {
 
   // Where node p (already added) sits in the input: the input triangle the
   // walk from the host's origin ends in, and its barycentric coordinates.
-  void record_lineage(Index p, InsertionKind kind, Ref entity, Index host, const TriSegment* seg, double parameter,
+  void record_lineage(Index p, lineage::InsertionKind kind, Ref entity, Index host, const TriSegment* seg, double parameter,
                       double moved) {
-    NodeLineage l;
+    lineage::Insertion l;
     l.node = p;
     l.kind = kind;
     l.entity = entity;
@@ -362,14 +374,14 @@ class TriangleRefiner {
       // The walk ended nowhere: the input triangle the host descends from.
       const auto& w = original_.tri(origin).nodes;
       l.triangle = origin;
-      l.triangle_barycentric = barycentric(original_.vec(w[0]), original_.vec(w[1]), original_.vec(w[2]), c_.vec(p));
+      l.triangle_barycentric = triangle_barycentric(original_.vec(w[0]), original_.vec(w[1]), original_.vec(w[2]), c_.vec(p));
     }
     if (seg) {
       l.edge = seg->origin;
       l.edge_parameter = parameter;
     }
     l.projected = moved > 0;
-    out_.lineage.push_back(l);
+    out_.insertions.push_back(l);
     size_.add_node(input_weights(l, input_));
   }
 
@@ -440,8 +452,8 @@ TriangleRefineResult refine_triangles(const Mesh& mesh, const MeshModel* model, 
   if (o.insert) refiner.run();
   count(&st.bad_after, &st.oversized_after);
 
-  out.mesh = c.to_mesh(mesh);
-  interpolate_point_data(out.mesh, mesh, out.lineage);
+  out.mesh = c.to_mesh(mesh, &out.element_source);
+  interpolate_point_data(out.mesh, mesh, out.insertions);
   out.node_size = size.output_sizes(out.mesh.node_count());
   const TriangleQualityCount q1 = triangle_quality(out.mesh, o.radius_edge);
   st.worst_radius_edge_after = q1.worst_radius_edge;

@@ -23,11 +23,13 @@
 #include <vector>
 
 #include "mesh/mesh.h"
-#include "model/mesh_model.h"
 #include "refine/refine_tets.h"
-#include "refine/size_map.h"
+#include "size/size_map.h"
+#include "vt/mesh_model.h"
 
 namespace pam::refine {
+
+using sizing::SizeMap;
 
 struct RefineTriangleOptions {
   double radius_edge = 2.0;  // B; radius-edge 2 is a smallest angle of 14.48 degrees
@@ -90,7 +92,9 @@ struct TriangleRefineResult {
   TriangleRefineStats stats;
   // One per new node, in node order; kind Interior (entity: the face ref) or
   // BoundaryEdge (entity: the edge ref), tet fields unused.
-  std::vector<NodeLineage> lineage;
+  std::vector<lineage::Insertion> insertions;
+  // Per output element, the input element it is (cell order), kNoIndex when created.
+  std::vector<Index> element_source;
   // With a size map: the map at every output node (new nodes interpolated).
   std::vector<double> node_size;
 };

@@ -8,73 +8,37 @@
 #include "geom/predicates.h"
 #include "model/design_model.h"
 #include "quality/simplex_metrics.h"
-#include "refine/node_candidates.h"
-#include "refine/simplex_geometry.h"
+#include "simplex/complex_classification.h"
+#include "simplex/node_candidates.h"
+#include "simplex/simplex_geometry.h"
+#include "simplex/star_figures.h"
 
 namespace pam::refine {
 
+using simplex::FlipContext;
+using simplex::FlipRule;
+using simplex::Point;
+using simplex::QualityFloor;
+using simplex::StarFigures;
+using simplex::classify_complex_nodes;
+using simplex::TetComplex;
+using simplex::TetQualityCache;
+using simplex::point_in_ball;
+using simplex::shortest_star_edge;
+using simplex::star_figures;
+using simplex::tet_min_dihedral;
+using simplex::try_flips_of;
+
 namespace {
 
-struct StarShape {
-  bool valid = true;
-  double min_dihedral = 180;
-  double worst_radius_edge = 0;
-};
-
-StarShape star_shape(const TetComplex& c, const std::vector<Index>& star, const QualityFloor* floor) {
-  StarShape s;
-  for (Index t : star) {
-    const Index* v = c.tet(t);
-    const double *a = c.point(v[0]), *b = c.point(v[1]), *d = c.point(v[2]), *e = c.point(v[3]);
-    if (orient3d(a, b, d, e) != Sign::Positive) {
-      s.valid = false;
-      return s;
-    }
-    const TetMetrics m = tet_metrics(a, b, d, e);
-    if (floor && !floor->admits(m)) {
-      s.valid = false;
-      return s;
-    }
-    s.min_dihedral = std::min(s.min_dihedral, m.min_dihedral);
-    s.worst_radius_edge = std::max(s.worst_radius_edge, m.radius_edge);
-  }
-  return s;
-}
-
 // Where each boundary node may slide: {2, ref} on one face, {1, ref} inside
-// one edge (two of its segments meet there); dim -1 for a node that must
-// stay (free nodes too, which perturb() handles without a model).
+// one edge, when the model has that entity's geometry; dim -1 for a node
+// that must stay (model vertices; free nodes too, which perturb() handles
+// without a model).
 std::vector<EntityKey> sliding_entities(const TetComplex& c, const MeshModel& model) {
-  const std::size_t n = static_cast<std::size_t>(c.node_count());
-  std::vector<EntityKey> face(n, EntityKey{-1, 0});
-  std::vector<std::uint8_t> faces_differ(n, 0), segments(n, 0), edges_differ(n, 0);
-  std::vector<Ref> edge(n, 0);
-  for (const SurfaceTriangle& t : c.triangles)
-    if (t.alive)
-      for (Index v : t.nodes) {
-        const std::size_t i = static_cast<std::size_t>(v);
-        if (face[i].dim < 0) face[i] = {2, t.ref};
-        else if (face[i].id != t.ref) faces_differ[i] = 1;
-      }
-  for (const ConstrainedEdge& e : c.edges)
-    if (e.alive)
-      for (Index v : e.nodes) {
-        const std::size_t i = static_cast<std::size_t>(v);
-        if (segments[i] && edge[i] != e.ref) edges_differ[i] = 1;
-        edge[i] = e.ref;
-        segments[i] = static_cast<std::uint8_t>(std::min(segments[i] + 1, 3));
-      }
-  std::vector<EntityKey> on(n, EntityKey{-1, 0});
-  for (std::size_t i = 0; i < n; ++i) {
-    // Inside an edge: exactly two segments of one ref (an end, or edges
-    // meeting, is a model vertex). On a face: triangles of one ref only.
-    if (segments[i]) {
-      if (segments[i] == 2 && !edges_differ[i]) on[i] = {1, edge[i]};
-    } else if (face[i].dim == 2 && !faces_differ[i]) {
-      on[i] = face[i];
-    }
-    if (on[i].dim > 0 && (on[i].id == 0 || !model.has(on[i]) || !model.has_geometry(on[i]))) on[i] = {-1, 0};
-  }
+  std::vector<EntityKey> on = classify_complex_nodes(c);
+  for (EntityKey& e : on)
+    if (e.dim < 1 || e.dim > 2 || e.id == 0 || !model.has(e) || !model.has_geometry(e)) e = {-1, 0};
   return on;
 }
 
@@ -84,7 +48,7 @@ std::vector<EntityKey> sliding_entities(const TetComplex& c, const MeshModel& mo
 template <class Place>
 bool perturb(TetComplex& c, Index v, const SliverOptions& o, std::vector<Index>& star, Place&& place) {
   c.node_star(v, star);
-  const StarShape old = star_shape(c, star, nullptr);
+  const StarFigures old = star_figures(c, star, nullptr);
   const double radius = 0.15 * shortest_star_edge(c, v, star);
   std::mt19937 rng(o.seed * 2654435761u + static_cast<std::uint32_t>(v));
   double* x = c.coords.data() + 3 * static_cast<std::size_t>(v);
@@ -95,8 +59,8 @@ bool perturb(TetComplex& c, Index v, const SliverOptions& o, std::vector<Index>&
   for (int i = 0; i < o.candidates; ++i) {
     const Point p = place(point_in_ball(rng, home, radius));
     for (int k = 0; k < 3; ++k) x[k] = p[k];
-    const StarShape s = star_shape(c, star, o.floor);
-    if (s.valid && s.min_dihedral > best_min + 1e-9 && s.worst_radius_edge <= re_cap) {
+    const StarFigures s = star_figures(c, star, o.floor);
+    if (s.positive && s.failing == 0 && s.min_dihedral > best_min + 1e-9 && s.worst_radius_edge <= re_cap) {
       best_min = s.min_dihedral;
       best = {x[0], x[1], x[2]};
     }

@@ -18,13 +18,18 @@
 
 #include <cstdint>
 
-#include "model/mesh_model.h"
-#include "refine/flips.h"
-#include "refine/quality_floor.h"
-#include "refine/tet_complex.h"
-#include "refine/tet_quality_cache.h"
+#include "simplex/flips.h"
+#include "simplex/quality_floor.h"
+#include "simplex/tet_complex.h"
+#include "simplex/tet_quality_cache.h"
+#include "vt/mesh_model.h"
 
 namespace pam::refine {
+
+using simplex::FlipCounts;
+using simplex::QualityFloor;
+using simplex::TetComplex;
+using simplex::TetQualityCache;
 
 struct SliverOptions {
   double min_dihedral = 5.0;  // degrees

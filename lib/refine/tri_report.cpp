@@ -4,7 +4,6 @@
 
 #include "quality/mesh_quality.h"
 
-#include "refine/lineage_json.h"
 #include "refine/refine_report.h"
 
 namespace pam::refine {
@@ -14,21 +13,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 Json triangle_quality_summary(const Mesh& m) {
-  QualityOptions qo;
-  qo.metrics = {Metric::RadiusEdge, Metric::MinAngle, Metric::MaxAngle};
-  const MeshQuality q = mesh_quality(m, qo);
-  const TypeQuality& tq = q.of(ElementType::Triangle);
-  Json j;
-  j["count"] = tq.count;
-  j["inverted"] = tq.inverted;
-  j["degenerate"] = tq.degenerate;
-  for (Metric metric : qo.metrics) {
-    const std::vector<double>* v = tq.find(metric);
-    if (!v) continue;
-    const Stats s = stats(*v);
-    j[metric_name(metric)] = Json{{"min", s.min}, {"max", s.max}, {"mean", s.mean}, {"median", s.median}};
-  }
-  return j;
+  return element_quality_summary(m, ElementType::Triangle, {Metric::RadiusEdge, Metric::MinAngle, Metric::MaxAngle});
 }
 
 }  // namespace
@@ -37,15 +22,7 @@ Json triangle_refine_report(const TriangleReportInput& in) {
   const TriangleRefineStats& s = in.result->stats;
   const RefineTriangleOptions& o = *in.options;
   const Mesh& after = in.result->mesh;
-  Json j;
-  j["schema"] = "pam.report/1";
-  j["tool"] = "refine";
-  j["input"] = in.input;
-  j["output"] = in.output;
-  j["model"] = in.model;
-  j["status"] = s.target_met ? "target met" : "target not met";
-  j["exit_code"] = in.exit_code;
-  j["engine"] = "pam";
+  Json j = refine_report_head(in.input, in.output, in.model, s.target_met, in.exit_code);
   j["mesh"] = s.planar ? "planar" : "surface";
   j["options"] = Json{{"radius_edge", o.radius_edge}, {"size", o.size},     {"swap", o.swap},
                       {"insert", o.insert},           {"max_insertions", s.max_insertions},
@@ -79,10 +56,6 @@ Json triangle_refine_report(const TriangleReportInput& in) {
   j["max_projection_distance"] = s.max_projection;
   j["target_met"] = s.target_met;
   return j;
-}
-
-Json triangle_lineage_json(const TriangleRefineResult& r, Index input_nodes) {
-  return lineage_json(r.lineage, input_nodes, LineageCells::Triangles);
 }
 
 }  // namespace pam::refine

@@ -1,5 +1,5 @@
 #pragma once
-// The JSON report and lineage sidecar of `refine` on a triangle mesh, laid
+// The JSON report of `refine` on a triangle mesh, laid
 // out as the tet engine's (refine_report.h): same schema names and keys,
 // with "triangles" in place of "tets" and face areas in place of region
 // volumes. ordered_json keeps key order stable so reruns are byte-identical.
@@ -23,11 +23,5 @@ struct TriangleReportInput {
 };
 
 nlohmann::ordered_json triangle_refine_report(const TriangleReportInput& in);
-
-// {"schema": "pam.refine-lineage/1", "input_nodes": N, "nodes": [...]}: per
-// new node its id, kind, entity, the input triangle and barycentric
-// coordinates it was inserted in, and for edge splits the input edge and
-// the parameter along it.
-nlohmann::ordered_json triangle_lineage_json(const TriangleRefineResult& result, Index input_nodes);
 
 }  // namespace pam::refine

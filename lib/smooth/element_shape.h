@@ -9,8 +9,8 @@
 // sign of their own and are measured against a reference normal (the
 // surface normal of their entity), which the caller supplies.
 
+#include "geom/vec3.h"
 #include "mesh/mesh.h"
-#include "smooth/vec3.h"
 
 namespace pam::smooth {
 

@@ -8,8 +8,8 @@
 
 #include <vector>
 
-#include "model/mesh_model.h"
 #include "smooth/node_constraints.h"
+#include "vt/mesh_model.h"
 
 namespace pam::smooth {
 

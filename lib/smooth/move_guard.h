@@ -24,9 +24,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "geom/vec3.h"
 #include "mesh/mesh.h"
 #include "quality/requirement.h"
-#include "smooth/vec3.h"
 
 namespace pam::smooth {
 

@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "geom/vec3.h"
 #include "mesh/mesh.h"
-#include "smooth/vec3.h"
 
 namespace pam::smooth {
 

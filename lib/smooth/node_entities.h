@@ -19,7 +19,7 @@
 
 #include "mesh/classification.h"
 #include "mesh/mesh.h"
-#include "model/mesh_model.h"
+#include "vt/mesh_model.h"
 
 namespace pam::smooth {
 

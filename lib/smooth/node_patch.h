@@ -10,10 +10,10 @@
 #include <cstddef>
 #include <vector>
 
+#include "geom/vec3.h"
 #include "mesh/mesh.h"
 #include "smooth/node_constraints.h"
 #include "smooth/smoothing_domain.h"
-#include "smooth/vec3.h"
 
 namespace pam::smooth {
 

@@ -12,9 +12,9 @@
 
 #include <vector>
 
+#include "geom/vec3.h"
 #include "mesh/mesh.h"
 #include "smooth/smoothing_domain.h"
-#include "smooth/vec3.h"
 
 namespace pam::smooth {
 

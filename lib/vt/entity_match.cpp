@@ -4,7 +4,7 @@
 #include <cmath>
 #include <set>
 
-#include "model/vec3.h"
+#include "geom/vec3.h"
 
 namespace pam {
 

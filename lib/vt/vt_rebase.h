@@ -2,8 +2,8 @@
 // Copying a mesh model onto a changed design model (paper §3: "the virtual
 // topology model can be simply copied on top of the new design model").
 
-#include "model/mesh_model.h"
 #include "vt/entity_match.h"
+#include "vt/mesh_model.h"
 
 namespace pam {
 

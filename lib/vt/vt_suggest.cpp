@@ -5,7 +5,7 @@
 #include <map>
 #include <set>
 
-#include "model/mesh_model.h"
+#include "vt/mesh_model.h"
 
 namespace pam {
 

@@ -84,7 +84,7 @@ geometry_tol() {
 #   without refine the repair is the smoothed mesh itself; final.mesh is the
 #   repaired mesh in ASCII MEDIT.
 check_stages() {
-  local name=$1 out=$2 ex tol model
+  local name=$1 out=$2 ex tol model stages
   ex=$(example_dir "$name")
   tol=$(geometry_tol "$name")
   model=(--model "$ex/model-new.msh" --vt "$out/new.vt.json" --geometry-tol "$tol")
@@ -101,9 +101,14 @@ check_stages() {
     # nodes only around refine's changes.
     run -0 "$CHECK" "$out/refined-smoothed.meshb" --reference "$out/refined.meshb" --same-connectivity "${model[@]}"
     [ "$out/refined-smoothed.meshb" -ef "$out/repaired.meshb" ]
+    stages=(reassign smooth refine smooth-after-refine)
   else
     [ "$out/smoothed.meshb" -ef "$out/repaired.meshb" ]
+    stages=(reassign smooth)
   fi
+  # OUT/lineage.json is the stages' lineages composed, and accounts for every
+  # node of final.mesh (checked by a second implementation of the rules).
+  run -0 "$PY" "$TOP/tests/tools/check_lineage.py" "$out" "$ex/mesh-old.mesh" "${stages[@]}"
   # No ASCII intermediates: the result is the only .mesh.
   [ "$(cd "$out" && ls -- *.mesh)" = final.mesh ]
   grep -q '^MeshVersionFormatted' "$out/final.mesh"
@@ -167,7 +172,7 @@ rerun_identical() {
   [ "$(cat "$out/gate.status")" = 0 ]
   [ "$(json_value "$out/summary.json" 'r["final_gate_passed"]')" = True ]
   check_stages plate2d "$out"
-  check_summary "$out" compile-old compile-new vtcopy reassign smooth gate final-gate
+  check_summary "$out" compile-old compile-new vtcopy reassign smooth gate lineage-report final-gate
   up_to_date "$out" plate2d
   rerun_identical plate2d "$out"
   [ "$status" -eq 0 ]
@@ -196,7 +201,7 @@ rerun_identical() {
   [ "$(cat "$out/gate.status")" = 0 ]
   [ "$(json_value "$out/summary.json" 'r["final_gate_passed"]')" = True ]
   check_stages bracket "$out"
-  check_summary "$out" compile-old compile-new vtcopy reassign smooth gate final-gate
+  check_summary "$out" compile-old compile-new vtcopy reassign smooth gate lineage-report final-gate
   rerun_identical bracket "$out"
   [ "$status" -eq 0 ]
 }
@@ -258,7 +263,7 @@ rerun_identical() {
   [ "$(cat "$out/gate.status")" = 1 ]
   [ -f "$out/refined.meshb" ]
   check_stages booster "$out"
-  check_summary "$out" compile-old compile-new vtcopy reassign smooth gate refine smooth-after-refine final-gate
+  check_summary "$out" compile-old compile-new vtcopy reassign smooth gate refine smooth-after-refine lineage-report final-gate
   # refine itself meets the radius-edge bound and leaves no tet under 5
   # degrees (its sliver target is min(D, the input's worst)); the guarded
   # second smoothing lifts the rest to the gate's 10.

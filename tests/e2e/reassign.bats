@@ -131,12 +131,18 @@ PYEOF
 import sys, json, meshio, numpy as np
 old, new = meshio.read(sys.argv[1]), meshio.read(sys.argv[2])
 lin = json.load(open(sys.argv[3]))
-assert lin["schema"] == "pam.lineage/1" and lin["ids"] == "kept"
-d = np.array(lin["displacement"])
+assert lin["schema"] == "pam.lineage/1" and lin["stages"] == ["reassign"]
+# Same connectivity: every node and element is itself, kept or moved.
+assert lin["node_source"] == list(range(len(old.points))) and lin["inserted"] == [] and lin["removed_nodes"] == []
+assert lin["element_source"] == list(range(lin["input"]["elements"]))
+d = np.array(lin["reassign"]["displacement"])
+moved = np.array(lin["node_fate"]) == 1
+assert (moved == np.any(d != 0, axis=1)).all()
 assert np.allclose(old.points + d, new.points, atol=1e-12)
 v = meshio.read(sys.argv[4])
 assert np.allclose(v.point_data["reassign:displacement"], d, atol=1e-12)
-assert len(lin["method"]) == len(old.points)
+assert len(lin["reassign"]["method"]) == len(old.points)
+assert (v.point_data["lineage:source"] == np.arange(len(old.points))).all()
 PYEOF
 }
 

@@ -31,7 +31,9 @@ assert r["bad"]["radius_edge_after"] == 0
 assert r["insertions"]["total"] > 0
 assert r["quality"]["after"]["inverted"] == 0
 l = json.load(open("lineage.json"))
-assert len(l["nodes"]) == r["nodes"]["inserted"]
+assert l["schema"] == "pam.lineage/1" and l["stages"] == ["refine"]
+assert len(l["inserted"]) == r["nodes"]["inserted"] == l["counts"]["nodes"]["inserted"]
+assert l["output"]["nodes"] == l["input"]["nodes"] + len(l["inserted"])
 PY
 }
 

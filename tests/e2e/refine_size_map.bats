@@ -78,7 +78,7 @@ m = meshio.read("out.vtk")
 l = json.load(open("l.json"))
 p = m.points
 f = m.point_data["f"]
-interior = [n["node"] for n in l["nodes"] if n["kind"] == "interior"]
+interior = [n["node"] for n in l["inserted"] if n["kind"] == "interior"]
 assert len(interior) > 0
 err = np.abs(f[interior] - (p[interior, 0] + 2 * p[interior, 1] + 3 * p[interior, 2]))
 assert err.max() < 1e-9, err.max()

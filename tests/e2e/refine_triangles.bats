@@ -43,9 +43,10 @@ assert r["quality"]["after"]["radius_edge"]["max"] <= 1.0
 # The hole is curved: its new nodes go onto the model, so the area moves (reported), a little.
 assert 0 < r["max_relative_area_change"] < 1e-3, r["areas"]
 l = json.load(open("l.json"))
-assert l["schema"] == "pam.refine-lineage/1" and len(l["nodes"]) == r["nodes"]["inserted"]
-for n in l["nodes"]:
-    assert n["triangle"] >= 0 and abs(sum(n["triangle_barycentric"]) - 1) < 1e-9, n
+assert l["schema"] == "pam.lineage/1" and len(l["inserted"]) == r["nodes"]["inserted"]
+for n in l["inserted"]:
+    # A planar mesh's new node lies in an input triangle (cell order: after the edges).
+    assert n["element"] >= 0 and len(n["from"]) in (2, 3) and abs(sum(n["weights"]) - 1) < 1e-9, n
 PY
   # Nodes on their entities as closely as reassign's copy is (the geometry
   # mesh is chordal; the copy's nodes sit on the true ellipse, 2e-3 off it).

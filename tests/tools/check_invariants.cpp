@@ -33,7 +33,7 @@
 #include "mesh/topology.h"
 #include "mesh/validate.h"
 #include "model/design_model.h"
-#include "model/mesh_model.h"
+#include "vt/mesh_model.h"
 #include "vt/virtual_topology.h"
 
 namespace {

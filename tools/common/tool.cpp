@@ -13,6 +13,7 @@
 #include <new>
 #include <thread>
 
+#include "common/number_text.h"
 #include "core/error.h"
 
 #ifndef PAM_VERSION
@@ -30,12 +31,6 @@ std::string finite_number(const std::string& text, double& value) {
   if (text.empty() || end != text.c_str() + text.size()) return "must be a number, got '" + text + "'";
   if (!std::isfinite(value)) return "must be a finite number, got " + text;
   return "";
-}
-
-std::string shortest(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
 }
 
 // A check named `name` that takes finite numbers for which `ok` holds;
@@ -63,12 +58,13 @@ CLI::Validator non_negative_number() {
 
 CLI::Validator number_in(double lo, double hi) {
   return finite_number_that([lo, hi](double v) { return v >= lo && v <= hi; },
-                            "in [" + shortest(lo) + ", " + shortest(hi) + "]",
-                            "[" + shortest(lo) + " - " + shortest(hi) + "]");
+                            "in [" + number_text(lo, 6) + ", " + number_text(hi, 6) + "]",
+                            "[" + number_text(lo, 6) + " - " + number_text(hi, 6) + "]");
 }
 
 CLI::Validator number_above(double lo) {
-  return finite_number_that([lo](double v) { return v > lo; }, "above " + shortest(lo), "> " + shortest(lo));
+  return finite_number_that([lo](double v) { return v > lo; }, "above " + number_text(lo, 6),
+                            "> " + number_text(lo, 6));
 }
 
 void add_threads_flag(CLI::App& app, int& threads, const std::string& what) {
@@ -95,6 +91,12 @@ void add_common_flags(CLI::App& app, CommonOptions& o, CommonFlags which) {
   app.add_flag("--progress", o.progress, "show progress on stderr");
   app.add_flag("--print-options", o.print_options, "print the options in effect (with defaults) and exit");
   app.set_version_flag("--version", std::string("pam ") + PAM_VERSION);
+}
+
+bool missing_output(const Log& log, const CommonOptions& options, const std::string& message) {
+  if (!options.output.empty()) return false;
+  log.error(message + " (run '" + log.tool() + " --help' for usage)");
+  return true;
 }
 
 void Log::info(const std::string& msg) const {

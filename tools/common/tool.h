@@ -67,6 +67,10 @@ class Log {
   const CommonOptions& options_;
 };
 
+// True, with "MESSAGE (run 'TOOL --help' for usage)" logged, when no -o was
+// given: the usage error (exit 2) of every tool that writes an output.
+bool missing_output(const Log& log, const CommonOptions& options, const std::string& message);
+
 // Parses argv into `app`, then runs `body`. CLI11 errors give exit 2 (help
 // and --version give 0); pam::Error gives "tool: error: ..." and 3 (bad input,
 // I/O) or 4 (internal); any other exception is an internal error (4).

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "common/model_loading.h"
+#include "common/report_envelope.h"
 #include "common/tool.h"
 #include "core/file_bytes.h"
 #include "model/design_model.h"
@@ -32,10 +34,7 @@ int main(int argc, char** argv) {
 
   return pam::cli::run("compile-model", app, argc, argv, o, [&]() -> int {
     const pam::cli::Log log("compile-model", o);
-    if (o.output.empty()) {
-      log.error("no output; give -o MODEL.pamodel (run 'compile-model --help' for usage)");
-      return pam::cli::kUsage;
-    }
+    if (pam::cli::missing_output(log, o, "no output; give -o MODEL.pamodel")) return pam::cli::kUsage;
     if (!pam::is_compiled_model_path(o.output)) {
       log.error("the output '" + o.output + "' must end in " + std::string(pam::kCompiledModelExtension) +
                 ", the name the tools know a compiled model by");
@@ -48,7 +47,7 @@ int main(int argc, char** argv) {
     log.progress("reading " + o.input());
     std::vector<std::string> notes;
     const pam::DesignModel model = pam::DesignModel::load(o.input(), &notes);
-    for (const std::string& n : notes) log.verbose(o.input() + ": " + n);
+    pam::cli::log_notes(log, notes, o.input() + ": ");
     log.progress("building the trees");
     model.prepare_projections(threads);
     log.progress("writing " + o.output);
@@ -56,13 +55,11 @@ int main(int argc, char** argv) {
 
     std::string json_text;
     if (!o.json.empty()) {
-      nlohmann::ordered_json j;
-      j["schema"] = "pam.report/1";
-      j["tool"] = "compile-model";
-      j["input"] = o.input();
-      j["output"] = o.output;
-      j["status"] = "done";
-      j["exit_code"] = 0;
+      nlohmann::ordered_json j = pam::cli::report_envelope({.tool = "compile-model",
+                                                            .input = o.input(),
+                                                            .output = o.output,
+                                                            .status = "done",
+                                                            .exit_code = pam::cli::kDone});
       constexpr const char* kDimPlural[4] = {"vertices", "edges", "faces", "volumes"};
       nlohmann::ordered_json counts;
       for (int dim = 0; dim <= 3; ++dim) counts[kDimPlural[dim]] = model.ids(dim).size();

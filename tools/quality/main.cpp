@@ -1,13 +1,13 @@
 // quality: measure a mesh, gate on requirements, write a report, the mesh with
 // per-element metric arrays and an SVG histogram (ARCHITECTURE §3, §4).
 
-#include <cstdio>
 #include <future>
 #include <optional>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include "common/number_text.h"
 #include "common/tool.h"
 #include "core/error.h"
 #include "core/file_bytes.h"
@@ -20,11 +20,7 @@
 
 namespace {
 
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
+using pam::cli::number_text;
 
 std::vector<pam::Metric> parse_metric_names(const std::vector<std::string>& names) {
   std::vector<pam::Metric> out;
@@ -54,7 +50,7 @@ void print_summary(const pam::cli::Log& log, const pam::MeasuredMesh& m) {
     if (!v || v->empty()) continue;
     const pam::Stats s = pam::stats(*v);
     log.info(std::string("  ") + pam::element_type_plural(d.type) + " " + pam::metric_name(d.metric) + ": min " +
-             fmt(s.min) + ", median " + fmt(s.median) + ", max " + fmt(s.max));
+             number_text(s.min) + ", median " + number_text(s.median) + ", max " + number_text(s.max));
   }
   log.info("  inverted " + std::to_string(q.inverted) + ", degenerate " + std::to_string(q.degenerate));
   for (const pam::RequirementResult& r : m.requirements) {
@@ -62,7 +58,7 @@ void print_summary(const pam::cli::Log& log, const pam::MeasuredMesh& m) {
       log.info("  requirement " + r.requirement.expr + ": passed");
     else
       log.info("  requirement " + r.requirement.expr + ": FAILED (" + std::to_string(r.failing) + " of " +
-               std::to_string(r.evaluated) + " elements, worst " + fmt(r.worst) + ")");
+               std::to_string(r.evaluated) + " elements, worst " + number_text(r.worst) + ")");
   }
 }
 

@@ -1,50 +1,34 @@
 // reassign: copy an old mesh onto a changed model, same connectivity, nodes
 // placed entity by entity (paper §4.1; ARCHITECTURE §3).
 
-#include <algorithm>
-#include <cstdio>
 #include <filesystem>
-#include <future>
 #include <utility>
 #include <string>
 
+#include "common/model_loading.h"
+#include "common/number_text.h"
 #include "common/tool.h"
 #include "core/error.h"
 #include "core/file_bytes.h"
 #include "io/mesh_io.h"
+#include "lineage/lineage.h"
+#include "lineage/lineage_file.h"
 #include "model/design_model.h"
-#include "model/mesh_model.h"
 #include "quality/mesh_quality.h"
-#include "quality/metric_catalog.h"
 #include "reassign/background_file.h"
 #include "reassign/design_id_map.h"
-#include "vt/entity_map.h"
 #include "reassign/reassign.h"
 #include "reassign/reassign_report.h"
+#include "vt/entity_map.h"
+#include "vt/mesh_model.h"
 #include "vt/virtual_topology.h"
 
 namespace {
 
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
+using pam::cli::number_text;
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-// The metrics the report summarises (and radius-edge for the log): every
-// metric of a mesh this size takes a value array, most of them unread.
-pam::QualityOptions reported_metrics() {
-  pam::QualityOptions q;
-  for (const pam::MetricDefinition& d : pam::metric_definitions())
-    if (d.main && !pam::metric_info(d.metric).needs_size &&
-        std::find(q.metrics.begin(), q.metrics.end(), d.metric) == q.metrics.end())
-      q.metrics.push_back(d.metric);
-  q.required = {pam::Metric::RadiusEdge};
-  return q;
 }
 
 }  // namespace
@@ -77,7 +61,7 @@ int main(int argc, char** argv) {
                  "volume background mesh file (JSON): read when it exists, else built and written, so it is built "
                  "once for many variants");
   app.add_option("--lineage", lineage_path,
-                 "write each node's displacement and placement method: JSON, or VTK point data when FILE ends in .vtk");
+                 "write where each node came from (pam.lineage/1, with each node's displacement and placement method): JSON, or VTK arrays on the copy when FILE ends in .vtk");
   app.add_option("--radius-edge-bound", radius_edge_bound, "report the tets above this radius-edge ratio")
       ->check(pam::cli::positive_number());
   int threads = 1;
@@ -85,10 +69,7 @@ int main(int argc, char** argv) {
 
   return pam::cli::run("reassign", app, argc, argv, o, [&]() -> int {
     const pam::cli::Log log("reassign", o);
-    if (o.output.empty()) {
-      log.error("no output mesh; give -o NEW_MESH (run 'reassign --help' for usage)");
-      return pam::cli::kUsage;
-    }
+    if (pam::cli::missing_output(log, o, "no output mesh; give -o NEW_MESH")) return pam::cli::kUsage;
     pam::format_for_path(o.output, o.format);  // fail before any work
     if (!lineage_path.empty() && ends_with(lineage_path, ".vtk")) pam::format_for_path(lineage_path);
 
@@ -97,11 +78,8 @@ int main(int argc, char** argv) {
     // one reported first, then the old model's (the models wait in their
     // futures).
     log.progress("reading the mesh and the models");
-    std::vector<std::string> notes, notes_new;
-    std::future<pam::DesignModel> loading_old =
-        std::async(std::launch::async, [&] { return pam::DesignModel::load(from, &notes); });
-    std::future<pam::DesignModel> loading_new =
-        std::async(std::launch::async, [&] { return pam::DesignModel::load(to, &notes_new); });
+    pam::cli::ModelLoading loading_old(from, pam::cli::ModelLoading::What::DesignModel);
+    pam::cli::ModelLoading loading_new(to, pam::cli::ModelLoading::What::DesignModel);
     std::vector<std::string> warnings;
     pam::ReadOptions ropt;
     ropt.format = o.input_format;
@@ -121,10 +99,10 @@ int main(int argc, char** argv) {
     if (!reuse_background) ahead = pam::start_background_ahead(old_mesh, options);
     if (ahead) options.ahead = &*ahead;
 
-    pam::DesignModel old_design = loading_old.get();
-    pam::DesignModel new_design = loading_new.get();
-    notes.insert(notes.end(), notes_new.begin(), notes_new.end());
-    for (const std::string& n : notes) log.verbose(n);
+    const pam::DesignModel& old_design = *loading_old.wait().design;
+    const pam::DesignModel& new_design = *loading_new.wait().design;
+    pam::cli::log_notes(log, loading_old.wait().notes);
+    pam::cli::log_notes(log, loading_new.wait().notes);
 
     pam::DesignIdMap map;
     pam::VirtualTopology new_vt, old_vt;
@@ -160,7 +138,7 @@ int main(int argc, char** argv) {
       throw;
     }
     log.progress("measuring the copy");
-    pam::QualityOptions reported = reported_metrics();
+    pam::QualityOptions reported = pam::reported_metrics();
     reported.threads = threads;
     const pam::MeshQuality quality = pam::mesh_quality(copy, reported, o.output);
     const std::size_t inverted = report.validation.inverted.count;
@@ -190,13 +168,11 @@ int main(int argc, char** argv) {
     if (!background_path.empty() && report.built_background)
       pam::write_file_atomically(background_path, pam::background_json(*report.built_background, old_mesh));
     if (!lineage_path.empty()) {
-      if (ends_with(lineage_path, ".vtk")) {
-        pam::WriteOptions lopt;
-        lopt.vtk_binary = o.vtk_binary;
-        pam::write_mesh(pam::lineage_mesh(report, copy), lineage_path, lopt);
-      } else {
-        pam::write_file_atomically(lineage_path, pam::lineage_json(report, copy));
-      }
+      pam::WriteOptions lopt;
+      lopt.vtk_binary = o.vtk_binary;
+      const pam::lineage::ToolData extra = pam::lineage_tool_data(report);
+      pam::lineage::write_lineage(lineage_path, pam::lineage::same_connectivity("reassign", old_mesh, copy), copy, lopt,
+                                  &extra);
     }
     if (!o.json.empty()) pam::write_file_atomically(o.json, json_text);
 
@@ -204,9 +180,10 @@ int main(int argc, char** argv) {
              std::to_string(report.nodes_by_dim[0]) + " on vertices, " + std::to_string(report.nodes_by_dim[1]) +
              " on edges, " + std::to_string(report.nodes_by_dim[2]) + " on faces, " +
              std::to_string(report.nodes_by_dim[3]) + " inside), interior by " + interior_name);
-    log.info("  displacement: max " + fmt(report.max_displacement) + ", mean " + fmt(report.mean_displacement));
+    log.info("  displacement: max " + number_text(report.max_displacement) + ", mean " +
+             number_text(report.mean_displacement));
     if (quality.of(pam::ElementType::Tetrahedron).count)
-      log.info("  tets with radius-edge > " + fmt(radius_edge_bound) + ": " +
+      log.info("  tets with radius-edge > " + number_text(radius_edge_bound) + ": " +
                std::to_string(pam::tets_above_radius_edge(quality, radius_edge_bound)) + " of " +
                std::to_string(quality.of(pam::ElementType::Tetrahedron).count));
     log.info("  inverted " + std::to_string(inverted) + ", degenerate " +

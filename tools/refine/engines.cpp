@@ -1,25 +1,23 @@
 #include "engines.h"
 
-#include <cstdio>
-
+#include "common/number_text.h"
 #include "core/error.h"
 #include "core/file_bytes.h"
 #include "io/medit_sol.h"
 #include "io/mesh_io.h"
+#include "lineage/lineage_file.h"
 #include "refine/refine_triangles.h"
-#include "refine/size_field.h"
 #include "refine/tetgen_engine.h"
 #include "refine/tri_report.h"
+#include "size/size_field.h"
 
 namespace pam::refine {
 
+using sizing::sizes_to_meet;
+
 namespace {
 
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
+using cli::number_text;
 
 // Library errors name no file; the input is the file they are about.
 template <class F>
@@ -56,22 +54,27 @@ int run_triangle_engine(const EngineRun& run, const RefineOptions& ro) {
   const int exit_code = s.target_met ? cli::kDone : cli::kCheckFailed;
   write_output(run, r.mesh);
   if (!run.size_field_out.empty()) write_medit_sol_scalars(run.size_field_out, r.mesh.dimension, r.node_size);
-  if (!run.lineage_path.empty())
-    write_file_atomically(run.lineage_path,
-                          triangle_lineage_json(r, static_cast<Index>(run.mesh.node_count())).dump(2) + "\n");
+  if (!run.lineage_path.empty()) {
+    WriteOptions lineage_write_options;
+    lineage_write_options.vtk_binary = run.options.vtk_binary;
+    lineage::write_lineage(run.lineage_path,
+                           lineage::with_insertions("refine", run.mesh, r.mesh, r.insertions, r.element_source), r.mesh,
+                           lineage_write_options);
+  }
   if (!run.options.json.empty()) {
     TriangleReportInput ri{input, run.options.output, run.options.model, exit_code, &run.mesh, &r, &to};
     write_file_atomically(run.options.json, triangle_refine_report(ri).dump(2) + "\n");
   }
   run.log.info(input + ": " + (s.planar ? "planar" : "surface") + " triangles: " + std::to_string(s.bad_input) +
-               " over radius-edge " + fmt(to.radius_edge) + " (" + std::to_string(s.bad_before) + " after flips), " +
+               " over radius-edge " + number_text(to.radius_edge) + " (" + std::to_string(s.bad_before) +
+               " after flips), " +
                std::to_string(s.insertions()) + " insertions (" + std::to_string(s.insertions_interior) +
                " interior, " + std::to_string(s.insertions_edge) + " boundary edge), " +
                std::to_string(s.bad_after) + " over after; " + std::to_string(s.kept) + " of " +
                std::to_string(s.triangles_before) + " triangles kept");
   if (!s.target_met)
     run.log.warn("target not met: " + std::to_string(s.bad_after) + " triangles over radius-edge " +
-                 fmt(to.radius_edge) +
+                 number_text(to.radius_edge) +
                  (to.size > 0 || !to.size_map.empty()
                       ? ", " + std::to_string(s.oversized_after) + " with a side over 1.5 x its size"
                       : std::string()));
@@ -103,11 +106,12 @@ int run_tetgen_engine(const EngineRun& run, const RefineOptions& ro) {
     write_file_atomically(run.options.json,
                           tetgen_report(input, run.options.output, exit_code, run.mesh, r, tg).dump(2) + "\n");
   run.log.info(input + ": tetgen -" + s.switches + ": " + std::to_string(s.bad_before) + " tets over radius-edge " +
-               fmt(tg.radius_edge) + ", " + std::to_string(s.inserted) + " points inserted, " +
+               number_text(tg.radius_edge) + ", " + std::to_string(s.inserted) + " points inserted, " +
                std::to_string(s.bad_after) + " over after; " + std::to_string(s.kept) + " of " +
                std::to_string(s.tets_before) + " tets kept");
   if (!s.target_met)
-    run.log.warn("target not met: " + std::to_string(s.bad_after) + " tets over radius-edge " + fmt(tg.radius_edge) +
+    run.log.warn("target not met: " + std::to_string(s.bad_after) + " tets over radius-edge " +
+                 number_text(tg.radius_edge) +
                  (s.inverted_after ? ", " + std::to_string(s.inverted_after) + " inverted" : std::string()));
   return exit_code;
 }

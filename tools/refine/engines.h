@@ -9,8 +9,8 @@
 
 #include "common/tool.h"
 #include "mesh/mesh.h"
-#include "model/mesh_model.h"
 #include "refine/refine_tets.h"
+#include "vt/mesh_model.h"
 
 namespace pam::refine {
 

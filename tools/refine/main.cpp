@@ -1,34 +1,27 @@
 // refine: flips, Delaunay refinement and sliver removal of a simplicial mesh
 // after its model changed (paper §5.1.1; ARCHITECTURE §3, §4).
 
-#include <cstdio>
-#include <future>
-#include <iostream>
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "common/model_loading.h"
+#include "common/number_text.h"
 #include "common/tool.h"
-#include "engines.h"
 #include "core/error.h"
 #include "core/file_bytes.h"
+#include "engines.h"
 #include "io/medit_sol.h"
 #include "io/mesh_io.h"
+#include "lineage/lineage_file.h"
 #include "model/design_model.h"
-#include "model/mesh_model.h"
 #include "refine/refine_report.h"
 #include "refine/refine_tets.h"
-#include "refine/size_field.h"
+#include "size/size_field.h"
+#include "vt/mesh_model.h"
 #include "vt/virtual_topology.h"
 
 namespace {
-
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
 
 // The per-node sizes of --size-field (a .sol) or --size-array (point data).
 void read_size_map(const pam::Mesh& mesh, const std::string& input, const std::string& sol_path,
@@ -38,7 +31,7 @@ void read_size_map(const pam::Mesh& mesh, const std::string& input, const std::s
         sol_path, {.expected_count = static_cast<std::int64_t>(mesh.node_count()), .positive = true});
     ro.size_map.source = sol_path;
   } else if (!array.empty()) {
-    ro.size_map.sizes = pam::refine::size_map_from_point_data(mesh, array, input);
+    ro.size_map.sizes = pam::sizing::size_map_from_point_data(mesh, array, input);
     ro.size_map.source = "point data " + array;
   }
 }
@@ -96,7 +89,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"pam", "tetgen"}))
       ->capture_default_str();
   pam::cli::add_threads_flag(app, ro.threads, "measuring the input's tets");
-  app.add_option("--lineage", lineage_path, "write, per new node, the input tet/face/edge and barycentrics (JSON)");
+  app.add_option("--lineage", lineage_path, "write where each node and element came from (pam.lineage/1: JSON, or VTK arrays on the output "
+                 "mesh when FILE ends in .vtk)");
 
   return pam::cli::run("refine", app, argc, argv, o, [&]() -> int {
     const pam::cli::Log log("refine", o);
@@ -104,10 +98,7 @@ int main(int argc, char** argv) {
     ro.insert = !no_insert;
     ro.sliver = !no_sliver;
     ro.report_quality = !o.json.empty();
-    if (o.output.empty()) {
-      log.error("no output mesh; give -o OUT (run 'refine --help' for usage)");
-      return pam::cli::kUsage;
-    }
+    if (pam::cli::missing_output(log, o, "no output mesh; give -o OUT")) return pam::cli::kUsage;
     if (!vt_path.empty() && o.model.empty()) {
       log.error("--vt needs --model (the design model it is built on)");
       return pam::cli::kUsage;
@@ -125,31 +116,15 @@ int main(int argc, char** argv) {
     // The design model (and its mesh model) loads on a second thread while
     // the mesh is read and, on the tet engine, while refine builds the
     // mesh's adjacency and quality, which need no model (refine_tets asks
-    // for it when insertion begins). Heap-held: the mesh model refers to
-    // the design model by address.
-    struct LoadedModel {
-      std::optional<pam::DesignModel> design;
-      std::unique_ptr<pam::MeshModel> model;
-      std::vector<std::string> notes;
-    };
-    std::future<std::unique_ptr<LoadedModel>> loading;
-    if (!o.model.empty())
-      loading = std::async(std::launch::async, [&] {
-        auto m = std::make_unique<LoadedModel>();
-        m->design.emplace(pam::DesignModel::load(o.model, &m->notes));
-        if (vt_path.empty())
-          m->model = std::make_unique<pam::MeshModel>(*m->design);
-        else
-          m->model = std::make_unique<pam::MeshModel>(*m->design, pam::read_virtual_topology(vt_path), vt_path);
-        return m;
-      });
-    std::unique_ptr<LoadedModel> loaded;
+    // for it when insertion begins).
+    std::optional<pam::cli::ModelLoading> loading;
+    if (!o.model.empty()) loading.emplace(o.model, pam::cli::ModelLoading::What::MeshModel, vt_path);
+    // wait() first: an error in the mesh model stops refine before the
+    // design model's notes are logged, as it always has (smooth logs them).
     const auto model_when_needed = [&]() -> const pam::MeshModel* {
-      if (loading.valid()) {
-        loaded = loading.get();
-        for (const std::string& n : loaded->notes) log.verbose(n);
-      }
-      return loaded ? loaded->model.get() : nullptr;
+      if (!loading) return nullptr;
+      loading->wait();
+      return loading->get(log).mesh_model.get();
     };
 
     std::vector<std::string> warnings;
@@ -187,26 +162,32 @@ int main(int argc, char** argv) {
     wopt.format = o.format;
     pam::write_mesh(result.mesh, o.output, wopt);
     if (!size_field_out.empty()) pam::write_medit_sol_scalars(size_field_out, result.mesh.dimension, result.node_size);
+    pam::WriteOptions lineage_write_options;
+    lineage_write_options.vtk_binary = o.vtk_binary;
     if (!lineage_path.empty())
-      pam::write_file_atomically(lineage_path,
-                                 pam::refine::lineage_json(result, static_cast<pam::Index>(mesh.node_count())).dump(2) + "\n");
+      pam::lineage::write_lineage(lineage_path,
+                                  pam::lineage::with_insertions("refine", mesh, result.mesh, result.insertions,
+                                                                result.element_source),
+                                  result.mesh, lineage_write_options);
     if (!o.json.empty()) {
       pam::refine::RefineReportInput ri{o.input(), o.output, o.model, exit_code, &mesh, &result, &ro};
       pam::write_file_atomically(o.json, pam::refine::refine_report(ri).dump(2) + "\n");
     }
-    log.info(o.input() + ": " + std::to_string(s.bad_before) + " tets over radius-edge " + fmt(ro.radius_edge) +
+    using pam::cli::number_text;
+    log.info(o.input() + ": " + std::to_string(s.bad_before) + " tets over radius-edge " + number_text(ro.radius_edge) +
              ", " + std::to_string(s.insertions()) + " insertions (" + std::to_string(s.insertions_interior) +
              " interior, " + std::to_string(s.insertions_face) + " boundary face, " +
              std::to_string(s.insertions_edge) + " boundary edge), " + std::to_string(s.bad_after) + " over after; " +
              std::to_string(s.kept) + " of " + std::to_string(mesh.block(pam::ElementType::Tetrahedron).size()) +
              " tets kept");
     if (!s.target_met)
-      log.warn("target not met: " + std::to_string(s.bad_after) + " tets over radius-edge " + fmt(ro.radius_edge) +
+      log.warn("target not met: " + std::to_string(s.bad_after) + " tets over radius-edge " +
+               number_text(ro.radius_edge) +
                (ro.size > 0 || !ro.size_map.empty()
                     ? ", " + std::to_string(s.oversized_after) + " with an edge over 1.5 x its size"
                     : std::string()) +
                (ro.sliver && ro.min_dihedral > 0
-                    ? ", " + std::to_string(s.slivers_after) + " slivers below " + fmt(ro.min_dihedral) + " deg"
+                    ? ", " + std::to_string(s.slivers_after) + " slivers below " + number_text(ro.min_dihedral) + " deg"
                     : std::string()));
     return exit_code;
   });

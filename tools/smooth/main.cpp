@@ -2,81 +2,34 @@
 // nodes move on their model entities and are projected back onto the design
 // geometry; vertices never move; no valid element is ever inverted.
 
-#include <nlohmann/json.hpp>
-
-#include <cstdint>
-#include <cstdio>
-#include <exception>
-#include <future>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "common/model_loading.h"
+#include "common/number_text.h"
 #include "common/tool.h"
-#include "core/error.h"
 #include "core/file_bytes.h"
 #include "io/mesh_io.h"
-#include "mesh/classification.h"
-#include "mesh/working_order.h"
-#include "model/design_model.h"
-#include "model/mesh_model.h"
-#include "quality/mesh_quality.h"
+#include "lineage/lineage.h"
+#include "lineage/lineage_file.h"
 #include "quality/requirement.h"
-#include "smooth/changed_elements.h"
-#include "smooth/model_constraints.h"
-#include "smooth/node_entities.h"
 #include "smooth/smooth.h"
-#include "vt/virtual_topology.h"
-
-namespace {
-
-using nlohmann::ordered_json;
-
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
-
-// The elements --only-below names, as one flag per mesh element in
-// cell-data order, measured with the quality library so that the metric
-// names and definitions are those of `quality --list-metrics`.
-std::vector<std::uint8_t> cells_matching(const pam::Mesh& mesh, const pam::Requirement& r) {
-  pam::QualityOptions q;
-  q.metrics = {r.metric};
-  const pam::MeshQuality quality = pam::mesh_quality(mesh, q);
-  std::vector<std::uint8_t> cells(mesh.element_count(), 0);
-  for (pam::ElementType t : pam::kAllElementTypes) {
-    const std::vector<double>* values = quality.of(t).find(r.metric);
-    if (!values) continue;
-    const std::size_t offset = mesh.cell_offset(t);
-    for (std::size_t e = 0; e < values->size(); ++e) cells[offset + e] = pam::compare((*values)[e], r.op, r.bound);
-  }
-  return cells;
-}
-
-ordered_json summary_json(const pam::smooth::QualitySummary& s) {
-  ordered_json j;
-  j["elements"] = s.elements;
-  j["inverted"] = s.inverted;
-  j["worst_mean_ratio"] = s.worst_mean_ratio;
-  j["mean_mean_ratio"] = s.mean_mean_ratio;
-  return j;
-}
-
-}  // namespace
+#include "smooth/smooth_report.h"
+#include "smooth/smooth_run.h"
+#include "vt/mesh_model.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"smooth: move the nodes of a mesh to better positions, keeping its connectivity (paper §4.2).\n"
                "  smooth -i MESH --model MODEL [--vt VT.json] -o OUT [--method laplace|smart|optimize]\n"
                "         [--iterations N] [--only-below EXPR] [--changed-from REF] [--layers K]\n"
-               "         [--keep EXPR]... [--json REPORT]\n"
+               "         [--keep EXPR]... [--lineage FILE] [--json REPORT]\n"
                "Boundary nodes slide on the model entity they are classified on and are projected onto its\n"
                "geometry; model vertices never move; a move that would invert an element is refused.\n"
                "Exit 1 when inverted elements remain (the mesh is written so it can be inspected)."};
   pam::cli::CommonOptions o;
   pam::cli::add_common_flags(app, o);
-  std::string vt_path, method_name = "optimize", only_below, changed_from;
+  std::string vt_path, method_name = "optimize", only_below, changed_from, lineage_path;
   std::vector<std::string> keep_exprs;
   int iterations = 10, layers = 0;
   int threads = 1;
@@ -110,21 +63,21 @@ int main(int argc, char** argv) {
                  "or, where some already break it, makes the worst of them worse; repeatable; syntax of "
                  "`quality --require`, e.g. \"radius_edge<=2.5\"")
       ->allow_extra_args(false);
+  app.add_option("--lineage", lineage_path,
+                 "write which nodes moved (pam.lineage/1: every node and element keeps its id): JSON, or VTK "
+                 "arrays on the output mesh when FILE ends in .vtk");
   app.add_flag("--timing", timing, "add the run time to the report (off: reports are byte-identical)");
   pam::cli::add_threads_flag(app, threads, "--method optimize");
 
   return pam::cli::run("smooth", app, argc, argv, o, [&]() -> int {
     const pam::cli::Log log("smooth", o);
-    if (o.output.empty()) {
-      log.error("no output mesh; give -o OUT (run 'smooth --help' for usage)");
-      return pam::cli::kUsage;
-    }
+    if (pam::cli::missing_output(log, o, "no output mesh; give -o OUT")) return pam::cli::kUsage;
     if (o.model.empty()) {
       log.error("no model; give --model MODEL, the design model's geometry mesh (run 'smooth --help' for usage)");
       return pam::cli::kUsage;
     }
     if (relaxation <= 0) {
-      log.error("--relaxation must be in (0, 1], got " + fmt(relaxation));
+      log.error("--relaxation must be in (0, 1], got " + pam::cli::number_text(relaxation));
       return pam::cli::kUsage;
     }
     std::optional<pam::Requirement> region;
@@ -138,52 +91,35 @@ int main(int argc, char** argv) {
     std::vector<pam::Requirement> keep;
     for (const std::string& e : keep_exprs) keep.push_back(pam::parse_requirement(e));
     pam::format_for_path(o.output, o.format);  // fail before any work
+    if (pam::lineage::lineage_path_is_vtk(lineage_path)) pam::format_for_path(lineage_path);
 
-    // The design model loads on a second thread while the mesh is read and
-    // renumbered: neither needs the other. An error in the mesh is still
-    // the one reported first (the model's waits in its future).
-    std::vector<std::string> notes;
-    std::future<pam::DesignModel> loading =
-        std::async(std::launch::async, [&] { return pam::DesignModel::load(o.model, &notes); });
+    // The model loads on a second thread while the mesh is read and while
+    // the run finds what needs the mesh only (smooth/smooth_run.h).
+    pam::cli::ModelLoading loading(o.model, pam::cli::ModelLoading::What::MeshModel, vt_path);
     std::vector<std::string> warnings;
     pam::ReadOptions ropt;
     ropt.format = o.input_format;
     pam::Mesh input = pam::read_mesh(o.input(), ropt, &warnings);
     for (const std::string& w : warnings) log.warn(w);
-    // The smoothing runs on a copy in a numbering of its own, for memory
-    // locality (mesh/working_order.h); the output keeps the input's.
-    const pam::WorkingOrder order(input);
-    // The boundary nodes and the changed elements need only the meshes:
-    // found while the model loads, the changed elements (a read of the
-    // reference and a serial pass) beside the classification and the
-    // boundary flags. An error here is reported after the model's and the
-    // mesh model's, in the order the inputs are named.
-    std::vector<std::uint8_t> changed;
-    std::vector<std::string> reference_warnings;
-    std::exception_ptr reference_error;
-    std::future<void> comparing;
-    if (!changed_from.empty())
-      comparing = std::async(std::launch::async, [&] {
-        try {
-          const pam::Mesh reference = pam::read_mesh(changed_from, pam::ReadOptions{}, &reference_warnings);
-          changed = order.cells_to_working(pam::smooth::changed_cells(input, reference));
-        } catch (...) {
-          reference_error = std::current_exception();
-        }
-      });
-    pam::Mesh mesh = order.renumbered(input);
-    const pam::Classification classification = pam::node_classification(mesh);
-    const std::vector<std::uint8_t> on_boundary = pam::smooth::boundary_nodes(mesh, threads);
-    if (comparing.valid()) comparing.get();
-    const pam::DesignModel design = loading.get();
-    for (const std::string& n : notes) log.verbose(n);
-    const pam::MeshModel model = vt_path.empty()
-                                     ? pam::MeshModel(design)
-                                     : pam::MeshModel(design, pam::read_virtual_topology(vt_path), vt_path);
-    if (reference_error) std::rethrow_exception(reference_error);
-    for (const std::string& w : reference_warnings) log.warn(w);
+    // The run smooths `input` in place; the lineage compares with what it was.
+    std::optional<pam::Mesh> original;
+    if (!lineage_path.empty()) original = input;
 
-    const pam::smooth::NodeEntities entities = pam::smooth::node_entities(mesh, classification, model, on_boundary);
+    pam::smooth::SmoothRunOptions run_options;
+    pam::smooth::SmoothOptions& sopt = run_options.smoothing;
+    sopt.method = *pam::smooth::smooth_method_from_name(method_name);
+    sopt.iterations = iterations;
+    sopt.relaxation = relaxation;
+    sopt.layers = layers;
+    sopt.measure_time = timing;
+    sopt.threads = threads;
+    sopt.keep = keep;
+    run_options.only_below = region;
+    run_options.changed_from = changed_from;
+    pam::smooth::SmoothRun run(
+        input, [&]() -> const pam::MeshModel& { return *loading.get(log).mesh_model; }, run_options);
+    for (const std::string& w : run.reference_warnings()) log.warn(w);
+    const pam::smooth::NodeEntities& entities = run.entities();
     if (entities.pinned_boundary)
       log.warn(std::to_string(entities.pinned_boundary) +
                " boundary or interface nodes have no boundary element to classify them; they are kept fixed");
@@ -192,70 +128,44 @@ int main(int argc, char** argv) {
     if (entities.matched_derived)
       log.verbose(std::to_string(entities.matched_derived) +
                   " nodes of derived model edges were matched to the nearest edge of the model");
-    const pam::smooth::ModelConstraints constraints(model, entities.entities, mesh.dimension == 2, &mesh);
-
-    pam::smooth::SmoothOptions sopt;
-    sopt.method = *pam::smooth::smooth_method_from_name(method_name);
-    sopt.iterations = iterations;
-    sopt.relaxation = relaxation;
-    sopt.layers = layers;
-    sopt.measure_time = timing;
-    sopt.threads = threads;
-    if (region) sopt.poor_cells = cells_matching(mesh, *region);
-    if (!changed_from.empty()) sopt.changed_cells = std::move(changed);
-    sopt.keep = keep;
+    run.constrain();
     log.progress("smoothing " + o.input() + " (" + method_name + ")");
-    const pam::smooth::SmoothReport r = pam::smooth::smooth_mesh(mesh, constraints, sopt);
+    const pam::smooth::SmoothReport r = run.smooth(input);
 
     const bool tangled = r.after.inverted > 0;
     const int exit_code = tangled ? pam::cli::kCheckFailed : pam::cli::kDone;
     std::string json_text;
     if (!o.json.empty()) {
-      ordered_json j;
-      j["schema"] = "pam.report/1";
-      j["tool"] = "smooth";
-      j["input"] = o.input();
-      j["output"] = o.output;
-      j["model"] = o.model;
-      j["vt"] = vt_path.empty() ? ordered_json(nullptr) : ordered_json(vt_path);
-      j["status"] = tangled ? "inverted elements remain" : "done";
-      j["exit_code"] = exit_code;
-      j["method"] = method_name;
-      j["iterations"] = iterations;
-      j["only_below"] = only_below.empty() ? ordered_json(nullptr) : ordered_json(only_below);
-      j["changed_from"] = changed_from.empty() ? ordered_json(nullptr) : ordered_json(changed_from);
-      j["layers"] = layers;
-      j["keep"] = keep_exprs;
-      j["sweeps"] = r.sweeps;
-      j["untangling_sweeps"] = r.untangling_sweeps;
-      ordered_json nodes;
-      nodes["total"] = mesh.node_count();
-      nodes["moved"] = r.nodes_moved;
-      nodes["movable"] = r.nodes_movable;
-      for (int m = 0; m < 4; ++m)
-        nodes[pam::smooth::node_motion_name(static_cast<pam::smooth::NodeMotion>(m))] = r.nodes_by_motion[m];
-      nodes["pinned_boundary"] = entities.pinned_boundary;
-      nodes["pinned_conflicts"] = entities.pinned_conflicts;
-      j["nodes"] = nodes;
-      j["elements_selected"] = r.elements_selected;
-      j["changed_elements"] = changed_from.empty() ? ordered_json(nullptr) : ordered_json(r.changed_elements);
-      j["moves_refused_by_keep"] = r.moves_refused_by_keep;
-      j["before"] = summary_json(r.before);
-      j["after"] = summary_json(r.after);
-      if (r.seconds) j["seconds"] = *r.seconds;
-      json_text = j.dump(2) + "\n";
+      const pam::smooth::SmoothReportInputs in{.input = o.input(),
+                                               .output = o.output,
+                                               .model = o.model,
+                                               .vt = vt_path,
+                                               .iterations = iterations,
+                                               .only_below = only_below,
+                                               .changed_from = changed_from,
+                                               .layers = layers,
+                                               .keep = keep_exprs,
+                                               .exit_code = exit_code};
+      json_text = pam::smooth::smooth_report(r, entities, input.node_count(), in).dump(2) + "\n";
     }
 
     pam::WriteOptions wopt;
     wopt.format = o.format;
-    order.copy_positions_back(mesh, &input);
     pam::write_mesh(input, o.output, wopt);
+    if (original) {
+      pam::WriteOptions lineage_write_options;
+      lineage_write_options.vtk_binary = o.vtk_binary;
+      pam::lineage::write_lineage(lineage_path, pam::lineage::same_connectivity("smooth", *original, input), input,
+                                  lineage_write_options);
+    }
     if (!o.json.empty()) pam::write_file_atomically(o.json, json_text);
 
-    log.info(o.input() + ": " + std::to_string(r.nodes_moved) + " of " + std::to_string(mesh.node_count()) +
+    using pam::cli::number_text;
+    log.info(o.input() + ": " + std::to_string(r.nodes_moved) + " of " + std::to_string(input.node_count()) +
              " nodes moved (" + method_name + ", " + std::to_string(r.sweeps) + " sweeps)");
-    log.info("  mean ratio: worst " + fmt(r.before.worst_mean_ratio) + " -> " + fmt(r.after.worst_mean_ratio) +
-             ", mean " + fmt(r.before.mean_mean_ratio) + " -> " + fmt(r.after.mean_mean_ratio));
+    log.info("  mean ratio: worst " + number_text(r.before.worst_mean_ratio) + " -> " +
+             number_text(r.after.worst_mean_ratio) + ", mean " + number_text(r.before.mean_mean_ratio) + " -> " +
+             number_text(r.after.mean_mean_ratio));
     log.info("  inverted: " + std::to_string(r.before.inverted) + " -> " + std::to_string(r.after.inverted));
     if (tangled) log.warn(std::to_string(r.after.inverted) + " inverted elements remain");
     return exit_code;

@@ -8,16 +8,18 @@
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "common/model_loading.h"
+#include "common/number_text.h"
+#include "common/report_envelope.h"
 #include "common/tool.h"
 #include "core/error.h"
 #include "core/file_bytes.h"
 #include "model/design_model.h"
-#include "model/mesh_model.h"
 #include "vt/entity_map.h"
 #include "vt/entity_match.h"
 #include "vt/feature_check.h"
+#include "vt/mesh_model.h"
 #include "vt/virtual_topology.h"
 #include "vt/vt_rebase.h"
 #include "vt/vt_suggest.h"
@@ -29,12 +31,9 @@ using Json = nlohmann::ordered_json;
 
 constexpr const char* kDimPlural[4] = {"vertices", "edges", "faces", "volumes"};
 
-std::string number(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
+// A size or bound as vtcopy has always printed it (a C++ stream's
+// default: 6 significant digits).
+std::string number(double x) { return cli::number_text(x, 6); }
 
 Json counts_json(const DesignModel& m) {
   Json j;
@@ -47,10 +46,6 @@ std::string names(const std::vector<EntityKey>& keys) {
   for (std::size_t i = 0; i < keys.size() && i < 12; ++i) s += (i ? ", " : "") + entity_name(keys[i]);
   if (keys.size() > 12) s += " and " + std::to_string(keys.size() - 12) + " more";
   return s;
-}
-
-void load_notes(const cli::Log& log, const std::string& path, const std::vector<std::string>& notes) {
-  for (const auto& n : notes) log.verbose(path + ": " + n);
 }
 
 }  // namespace
@@ -92,7 +87,7 @@ int main(int argc, char** argv) {
       if (mesh_size <= 0) return usage("--suggest needs --mesh-size H");
       std::vector<std::string> notes;
       DesignModel model = DesignModel::load(from, &notes);
-      load_notes(log, from, notes);
+      cli::log_notes(log, notes, from + ": ");
       Suggestion s = suggest_virtual_topology(model, mesh_size);
       for (const auto& sf : s.vt.suppressed)
         log.info("suppress " + entity_name({sf.dim, sf.id}) + " (" + sf.why + ": " + number(sf.size) + " < " +
@@ -103,14 +98,12 @@ int main(int argc, char** argv) {
       // The suggestion must itself be a valid mesh model.
       MeshModel check(model, s.vt, common.output);
       if (!common.json.empty()) {
-        Json r;
-        r["schema"] = "pam.report/1";
-        r["tool"] = "vtcopy";
-        r["mode"] = "suggest";
-        r["input"] = from;
-        r["output"] = common.output;
-        r["status"] = "done";
-        r["exit_code"] = 0;
+        Json r = cli::report_envelope({.tool = "vtcopy",
+                                       .mode = "suggest",
+                                       .input = from,
+                                       .output = common.output,
+                                       .status = "done",
+                                       .exit_code = cli::kDone});
         r["mesh_size"] = mesh_size;
         r["counts"] = counts_json(model);
         Json mmc;
@@ -130,11 +123,12 @@ int main(int argc, char** argv) {
 
     if (to.empty()) return usage("--to NEW_MODEL is required");
     if (map_path.empty()) return usage("--map MAP.json is required");
-    std::vector<std::string> notes_old, notes_new;
-    DesignModel old_model = DesignModel::load(from, &notes_old);
-    load_notes(log, from, notes_old);
-    DesignModel new_model = DesignModel::load(to, &notes_new);
-    load_notes(log, to, notes_new);
+    // The new model loads while the old one does; an error in the old one
+    // is still the one reported first.
+    cli::ModelLoading loading_old(from, cli::ModelLoading::What::DesignModel);
+    cli::ModelLoading loading_new(to, cli::ModelLoading::What::DesignModel);
+    const DesignModel& old_model = *loading_old.get(log, from + ": ").design;
+    const DesignModel& new_model = *loading_new.get(log, to + ": ").design;
     VirtualTopology old_vt;
     if (!vt_path.empty()) old_vt = read_virtual_topology(vt_path);
     MeshModel old_mm(old_model, old_vt, vt_path);
@@ -185,13 +179,12 @@ int main(int argc, char** argv) {
 
     Json report;
     if (!common.json.empty()) {
-      report["schema"] = "pam.report/1";
-      report["tool"] = "vtcopy";
-      report["mode"] = "copy";
-      report["input"] = from;
-      report["output"] = c.complete ? Json(common.output) : Json(nullptr);
-      report["status"] = status;
-      report["exit_code"] = exit_code;
+      report = cli::report_envelope({.tool = "vtcopy",
+                                     .mode = "copy",
+                                     .input = from,
+                                     .output = c.complete ? Json(common.output) : Json(nullptr),
+                                     .status = status,
+                                     .exit_code = exit_code});
       report["new_model"] = to;
       report["vt"] = vt_path.empty() ? Json(nullptr) : Json(vt_path);
       report["map"] = map_path;

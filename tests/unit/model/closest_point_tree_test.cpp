@@ -6,8 +6,8 @@
 #include <random>
 #include <vector>
 
+#include "geom/vec3.h"
 #include "model/local_projection.h"
-#include "model/vec3.h"
 
 namespace pam {
 namespace {

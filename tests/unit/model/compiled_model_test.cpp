@@ -31,13 +31,13 @@
 #include <vector>
 
 #include "core/error.h"
+#include "geom/vec3.h"
 #include "model/box_geometry.h"
 #include "model/closest_point_tree.h"
 #include "model/compiled_model.h"
 #include "model/design_model.h"
 #include "model/local_projection.h"
-#include "model/mesh_model.h"
-#include "model/vec3.h"
+#include "vt/mesh_model.h"
 
 namespace pam {
 namespace {

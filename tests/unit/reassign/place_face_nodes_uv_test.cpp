@@ -9,8 +9,8 @@
 
 #include <filesystem>
 
+#include "geom/vec3.h"
 #include "io/mesh_io.h"
-#include "model/vec3.h"
 #include "reassign/reassign.h"
 
 namespace pam {

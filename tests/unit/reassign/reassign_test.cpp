@@ -8,8 +8,8 @@
 #include <optional>
 
 #include "core/error.h"
+#include "geom/vec3.h"
 #include "mesh/generated_meshes_test_support.h"
-#include "model/vec3.h"
 
 namespace pam {
 namespace {

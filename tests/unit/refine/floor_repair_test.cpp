@@ -6,9 +6,17 @@
 #include <vector>
 
 #include "geom/predicates.h"
-#include "refine/refine_test_support.h"
+#include "simplex/simplex_test_support.h"
+#include "simplex/star_figures.h"
 
 namespace pam::refine {
+
+using simplex::QualityFloor;
+using simplex::TetComplex;
+using simplex::TetFigures;
+using simplex::TetQualityCache;
+using simplex::floor_shortfall;
+
 namespace {
 
 // The input's floor, then one interior node pushed most of the way toward a
@@ -54,24 +62,6 @@ DamagedBox damaged_box() {
       for (int k = 0; k < 3; ++k) x[k] = home[k];
   }
   return d;
-}
-
-TEST(FloorRepair, ShortfallIsZeroExactlyWhenTheFloorAdmits) {
-  QualityFloor f;
-  f.min_dihedral = 10;
-  f.min_mean_ratio = 0.3;
-  f.max_radius_edge = 2;
-  TetFigures m;
-  m.radius_edge = 1.5;
-  m.min_dihedral = 12;
-  m.max_dihedral = 100;
-  m.mean_ratio = 0.5;
-  m.scaled_jacobian = 0.5;
-  EXPECT_EQ(floor_shortfall(f, m), 0);
-  m.min_dihedral = 5;  // half the bound
-  EXPECT_NEAR(floor_shortfall(f, m), 0.5, 1e-12);
-  m.mean_ratio = 0.15;  // half again
-  EXPECT_NEAR(floor_shortfall(f, m), 1.0, 1e-12);
 }
 
 TEST(FloorRepair, MovesAFreeNodeBackAboveTheFloor) {

@@ -7,8 +7,8 @@
 #include "core/error.h"
 #include "io/mesh_io.h"
 #include "model/design_model.h"
-#include "model/mesh_model.h"
-#include "refine/refine_test_support.h"
+#include "simplex/simplex_test_support.h"
+#include "vt/mesh_model.h"
 
 namespace pam::refine {
 namespace {
@@ -67,7 +67,7 @@ TEST(RefineTets, StretchedBoxReachesTheBound) {
   EXPECT_GT(r.stats.insertions(), 0);
   expect_invariants(m, r.mesh);
   expect_box_boundary_on_planes(r.mesh, {24, 6, 6});
-  EXPECT_EQ(r.lineage.size(), r.mesh.node_count() - m.node_count());
+  EXPECT_EQ(r.insertions.size(), r.mesh.node_count() - m.node_count());
 }
 
 TEST(RefineTets, BoundarySplitsLieOnTheirModelFace) {
@@ -78,14 +78,14 @@ TEST(RefineTets, BoundarySplitsLieOnTheirModelFace) {
   const RefineResult r = refine_tets(m, nullptr, o);
   ASSERT_GT(r.stats.insertions_face + r.stats.insertions_edge, 0);
   const std::array<double, 3> size{24, 6, 6};
-  for (const NodeLineage& l : r.lineage) {
+  for (const lineage::Insertion& l : r.insertions) {
     const double* p = r.mesh.point(l.node);
-    if (l.kind == InsertionKind::BoundaryFace) {
+    if (l.kind == lineage::InsertionKind::BoundaryFace) {
       const int axis = (l.entity - 1) / 2, side = (l.entity - 1) % 2;
       EXPECT_NEAR(p[axis], side ? size[axis] : 0.0, 1e-12) << "node " << l.node;
       EXPECT_GE(l.triangle, 0);
     }
-    if (l.kind == InsertionKind::BoundaryEdge) {
+    if (l.kind == lineage::InsertionKind::BoundaryEdge) {
       EXPECT_GE(l.edge[0], 0);
       EXPECT_GE(l.edge_parameter, -1e-12);
       EXPECT_LE(l.edge_parameter, 1 + 1e-12);
@@ -204,8 +204,8 @@ TEST(RefineTets, CylinderBoundaryStaysOnTheModel) {
   // the true cylinder; projected nodes are on them.
   const double chordal = 0.08 * 0.08 / 8.0 * 1.5;
   int on_side = 0;
-  for (const NodeLineage& l : r.lineage) {
-    if (l.kind == InsertionKind::Interior) continue;
+  for (const lineage::Insertion& l : r.insertions) {
+    if (l.kind == lineage::InsertionKind::Interior) continue;
     const double* p = r.mesh.point(l.node);
     const double radius = std::hypot(p[0], p[1]);
     const bool cap = std::abs(p[2]) < 1e-9 || std::abs(p[2] - 2.0) < 1e-9;
@@ -220,7 +220,6 @@ TEST(RefineTets, CylinderBoundaryStaysOnTheModel) {
   const auto before = region_volumes(m), after = region_volumes(r.mesh);
   for (const auto& [ref, v] : before) EXPECT_NEAR(static_cast<double>(after.at(ref) / v), 1.0, 1e-2);
 }
-
 
 TEST(RefineTets, SliversWithOnlyBoundaryNodesSlideOnTheModel) {
   // A bound the cylinder's free nodes cannot reach: the slivers left get
@@ -270,6 +269,41 @@ TEST(RefineTets, SliversWithOnlyBoundaryNodesSlideOnTheModel) {
   // Volumes move only by the sag on the curved side.
   const auto before = region_volumes(m), after = region_volumes(with_model.mesh);
   for (const auto& [ref, vol] : before) EXPECT_NEAR(static_cast<double>(after.at(ref) / vol), 1.0, 1e-3);
+}
+
+TEST(RefineTets, FloorMakesNoSliverPlainCircumcentresWould) {
+  const Mesh m = test::stretched_displaced_box();
+  RefineOptions plain;
+  plain.sliver = false;
+  plain.quality_floor = false;
+  const RefineResult p = refine_tets(m, nullptr, plain);
+  ASSERT_EQ(p.stats.bad_after, 0);
+  // Without the floor the insertions leave tets well below the input's worst.
+  ASSERT_LT(test::worst_of(p.mesh).min_dihedral, test::worst_of(m).min_dihedral - 5.0);
+
+  RefineOptions floored = plain;
+  floored.quality_floor = true;
+  const RefineResult r = refine_tets(m, nullptr, floored);
+  EXPECT_TRUE(r.stats.target_met);
+  EXPECT_EQ(test::count_over(r.mesh, 2.0), 0u);
+  EXPECT_EQ(r.stats.unfloored, 0);
+  EXPECT_EQ(r.stats.relaxed, 0);
+  test::expect_no_figure_worse(m, r.mesh);
+}
+
+TEST(RefineTets, NoReportedFigureWorseOnTheCylinder) {
+  Mesh m = read_mesh(std::string(PAM_TEST_DATA) + "/refine/cylinder-mesh.msh");
+  for (std::size_t v = 0; v < m.node_count(); ++v) m.coords[3 * v + 2] *= 2.0;  // the model is 2 high
+  const DesignModel design = DesignModel::load(std::string(PAM_TEST_DATA) + "/refine/cylinder-model.msh");
+  const MeshModel model(design);
+  RefineOptions o;
+  o.radius_edge = 1.4;
+  o.sliver = false;
+  const RefineResult r = refine_tets(m, &model, o);
+  ASSERT_GT(r.stats.insertions(), 0);
+  EXPECT_EQ(r.stats.bad_after, 0);
+  EXPECT_EQ(test::count_not_positive(r.mesh), 0u);
+  test::expect_no_figure_worse(m, r.mesh);
 }
 
 }  // namespace

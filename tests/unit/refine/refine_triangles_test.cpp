@@ -13,12 +13,18 @@
 #include "mesh/validate.h"
 #include "model/box_geometry.h"
 #include "model/design_model.h"
-#include "model/mesh_model.h"
 #include "quality/simplex_metrics.h"
-#include "refine/tri_complex.h"
-#include "refine/tri_flips.h"
+#include "simplex/tri_complex.h"
+#include "simplex/tri_flips.h"
+#include "vt/mesh_model.h"
 
 namespace pam::refine {
+
+using simplex::TriComplex;
+using simplex::TriFlipContext;
+using simplex::flip_to_delaunay;
+using simplex::violates_delaunay;
+
 namespace {
 
 using test::quad_grid;
@@ -125,10 +131,10 @@ TEST(RefineTriangles, NewNodesAreAppendedWithLineage) {
   const std::size_t n0 = in.node_count();
   ASSERT_GT(r.mesh.node_count(), n0);
   for (std::size_t i = 0; i < 3 * n0; ++i) ASSERT_EQ(r.mesh.coords[i], in.coords[i]);
-  ASSERT_EQ(r.lineage.size(), r.mesh.node_count() - n0);
+  ASSERT_EQ(r.insertions.size(), r.mesh.node_count() - n0);
   const ElementBlock& t0 = in.block(ElementType::Triangle);
-  for (std::size_t i = 0; i < r.lineage.size(); ++i) {
-    const NodeLineage& l = r.lineage[i];
+  for (std::size_t i = 0; i < r.insertions.size(); ++i) {
+    const lineage::Insertion& l = r.insertions[i];
     EXPECT_EQ(l.node, static_cast<Index>(n0 + i));
     ASSERT_GE(l.triangle, 0);
     ASSERT_LT(static_cast<std::size_t>(l.triangle), t0.size());
@@ -140,12 +146,12 @@ TEST(RefineTriangles, NewNodesAreAppendedWithLineage) {
       EXPECT_NEAR(x, r.mesh.point(l.node)[k], 1e-9);
     }
     for (double w : b) EXPECT_GE(w, -1e-9) << "node " << l.node << " is not inside its input triangle";
-    if (l.kind == InsertionKind::BoundaryEdge) {
+    if (l.kind == lineage::InsertionKind::BoundaryEdge) {
       EXPECT_NE(l.edge[0], kNoIndex);
       EXPECT_GT(l.edge_parameter, 0);
       EXPECT_LT(l.edge_parameter, 1);
     } else {
-      EXPECT_EQ(l.kind, InsertionKind::Interior);
+      EXPECT_EQ(l.kind, lineage::InsertionKind::Interior);
       EXPECT_EQ(l.entity, 1);
     }
   }
@@ -417,8 +423,8 @@ TEST(RefineTriangles, BoundarySplitsAreProjectedOntoTheModelEdge) {
   EXPECT_GT(r.stats.insertions_edge, 0);
   EXPECT_GT(r.stats.max_projection, 0);
   std::size_t on_edge = 0;
-  for (const NodeLineage& l : r.lineage) {
-    if (l.kind != InsertionKind::BoundaryEdge) continue;
+  for (const lineage::Insertion& l : r.insertions) {
+    if (l.kind != lineage::InsertionKind::BoundaryEdge) continue;
     ++on_edge;
     const double* p = r.mesh.point(l.node);
     EXPECT_TRUE(l.projected);

@@ -11,11 +11,11 @@
 #include <random>
 #include <vector>
 
+#include "geom/vec3.h"
 #include "mesh/mesh.h"
 #include "smooth/element_shape.h"
 #include "smooth/node_constraints.h"
 #include "smooth/smoothing_domain.h"
-#include "smooth/vec3.h"
 
 namespace pam::smooth::testing {
 

@@ -4,7 +4,7 @@
 
 #include "core/error.h"
 #include "model/box_geometry.h"
-#include "model/mesh_model.h"
+#include "vt/mesh_model.h"
 #include "vt/vt_rebase.h"
 
 namespace pam {

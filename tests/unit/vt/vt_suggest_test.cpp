@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "model/box_geometry.h"
-#include "model/mesh_model.h"
+#include "vt/mesh_model.h"
 
 namespace pam {
 namespace {

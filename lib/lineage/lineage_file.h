@@ -1,0 +1,33 @@
+#pragma once
+// Writing and reading a lineage file: JSON (lineage_json.h), or for a path
+// ending in .vtk the output mesh with the lineage as data arrays
+// (lineage_arrays.h). The one writer every tool's --lineage uses.
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "io/mesh_io.h"
+#include "lineage/lineage.h"
+
+namespace pam::lineage {
+
+// What a tool adds of its own: an object under `key` in the JSON, arrays on
+// the mesh in the VTK file.
+struct ToolData {
+  std::string key;
+  nlohmann::ordered_json json;
+  std::vector<DataArray> point_data;
+};
+
+// Throws the errors of write_mesh and write_file_atomically.
+void write_lineage(const std::string& path, const Lineage& l, const Mesh& output, const WriteOptions& options,
+                   const ToolData* tool_data = nullptr);
+
+// A lineage JSON file; BadInput or Io naming `path`.
+Lineage read_lineage(const std::string& path);
+
+// True when `path` names a VTK file (the lineage goes on the mesh).
+bool lineage_path_is_vtk(const std::string& path);
+
+}  // namespace pam::lineage

@@ -1,0 +1,177 @@
+#include "lineage/lineage_json.h"
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+#include "core/json_text.h"
+
+namespace pam::lineage {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// The per-node and per-element arrays are as long as the mesh: written by
+// hand, one integer after another, rather than built as a JSON tree first.
+template <class T, class F>
+void append_int_array(std::string& out, const std::vector<T>& values, F to_int) {
+  out += '[';
+  char buf[24];
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i) out += ',';
+    const auto r = std::to_chars(buf, buf + sizeof buf, static_cast<long long>(to_int(values[i])));
+    out.append(buf, r.ptr);
+  }
+  out += ']';
+}
+
+[[noreturn]] void bad(const std::string& path, const std::string& why) {
+  throw_bad_input("bad lineage file", path, 0, why);
+}
+
+const nlohmann::json& member(const nlohmann::json& j, const char* key, const std::string& path) {
+  if (!j.is_object() || !j.contains(key)) bad(path, std::string("no \"") + key + "\"");
+  return j.at(key);
+}
+
+Index index_of(const nlohmann::json& j, Index lo, Index hi, const std::string& path, const char* what) {
+  if (!j.is_number_integer()) bad(path, std::string(what) + " is not an integer");
+  const std::int64_t v = j.get<std::int64_t>();
+  if (v < lo || v >= hi) bad(path, std::string(what) + " " + std::to_string(v) + " out of range");
+  return static_cast<Index>(v);
+}
+
+Index count_of(const nlohmann::json& j, const char* key, const std::string& path) {
+  const nlohmann::json& v = member(j, key, path);
+  if (!v.is_number_integer() || v.get<std::int64_t>() < 0 || v.get<std::int64_t>() > std::numeric_limits<Index>::max())
+    bad(path, std::string("\"") + key + "\" is not a count");
+  return static_cast<Index>(v.get<std::int64_t>());
+}
+
+}  // namespace
+
+std::string lineage_json_text(const Lineage& l, const char* tool_data_key, const Json* tool_data) {
+  const LineageCounts c = counts(l);
+  Json head;
+  head["schema"] = "pam.lineage/1";
+  head["stages"] = l.stages;
+  head["input"] = {{"nodes", l.input_nodes}, {"elements", l.input_elements}};
+  head["output"] = {{"nodes", l.output_nodes()}, {"elements", l.output_elements()}};
+  Json nodes;
+  for (int k = 0; k < kNodeFateCount; ++k) nodes[node_fate_name(static_cast<NodeFate>(k))] = c.nodes[k];
+  head["counts"] = {{"nodes", nodes},
+                    {"elements", {{"kept", c.elements_kept}, {"created", c.elements_created}, {"removed", c.elements_removed}}}};
+  head["node_fates"] = {"kept", "moved", "inserted"};
+  std::string out = head.dump();
+  out.pop_back();  // the closing brace: the long arrays follow
+  out += ",\"node_fate\":";
+  append_int_array(out, l.node_fate, [](NodeFate f) { return static_cast<int>(f); });
+  out += ",\"node_source\":";
+  append_int_array(out, l.node_source, [](Index n) { return n; });
+  Json inserted = Json::array();
+  for (const InsertedNode& n : l.inserted)
+    inserted.push_back({{"node", n.node},
+                        {"element", n.element},
+                        {"from", n.from},
+                        {"weights", n.weights},
+                        {"kind", insertion_kind_name(n.kind)},
+                        {"entity", n.entity},
+                        {"projected", n.projected}});
+  out += ",\"inserted\":" + inserted.dump();
+  Json removed = Json::array();
+  for (const RemovedNode& r : l.removed_nodes)
+    removed.push_back({{"node", r.node}, {"fate", node_fate_name(r.fate)}, {"into", r.into}});
+  out += ",\"removed_nodes\":" + removed.dump();
+  out += ",\"element_source\":";
+  append_int_array(out, l.element_source, [](Index e) { return e; });
+  if (tool_data_key && tool_data) out += ",\"" + std::string(tool_data_key) + "\":" + tool_data->dump();
+  out += "}\n";
+  return out;
+}
+
+Lineage lineage_from_json_text(const std::string& text, const std::string& path) {
+  const nlohmann::json j = parse_json_text(text, "bad lineage file", path);
+  const nlohmann::json& schema = member(j, "schema", path);
+  if (!schema.is_string() || schema.get<std::string>() != "pam.lineage/1")
+    bad(path, "not a pam.lineage/1 file (\"schema\" is " + schema.dump(-1, ' ', true) + ")");
+  Lineage l;
+  const nlohmann::json& stages = member(j, "stages", path);
+  if (!stages.is_array()) bad(path, "\"stages\" is not a list");
+  for (const auto& s : stages) {
+    if (!s.is_string()) bad(path, "a stage is not a name");
+    l.stages.push_back(s.get<std::string>());
+  }
+  const nlohmann::json& input = member(j, "input", path);
+  const nlohmann::json& output = member(j, "output", path);
+  l.input_nodes = count_of(input, "nodes", path);
+  l.input_elements = count_of(input, "elements", path);
+  const Index output_nodes = count_of(output, "nodes", path);
+  const Index output_elements = count_of(output, "elements", path);
+
+  const nlohmann::json& fates = member(j, "node_fate", path);
+  const nlohmann::json& sources = member(j, "node_source", path);
+  if (!fates.is_array() || fates.size() != static_cast<std::size_t>(output_nodes))
+    bad(path, "\"node_fate\" does not have one entry per output node");
+  if (!sources.is_array() || sources.size() != static_cast<std::size_t>(output_nodes))
+    bad(path, "\"node_source\" does not have one entry per output node");
+  for (std::size_t n = 0; n < fates.size(); ++n) {
+    const NodeFate f = static_cast<NodeFate>(index_of(fates[n], 0, 3, path, "a node fate"));
+    l.node_fate.push_back(f);
+    l.node_source.push_back(f == NodeFate::Inserted ? index_of(sources[n], -1, 0, path, "an inserted node's source")
+                                                    : index_of(sources[n], 0, l.input_nodes, path, "a node source"));
+  }
+  const nlohmann::json& inserted = member(j, "inserted", path);
+  if (!inserted.is_array()) bad(path, "\"inserted\" is not a list");
+  for (const auto& r : inserted) {
+    InsertedNode n;
+    n.node = index_of(member(r, "node", path), 0, output_nodes, path, "an inserted node");
+    n.element = index_of(member(r, "element", path), -1, l.input_elements, path, "an inserted node's element");
+    const nlohmann::json& from = member(r, "from", path);
+    const nlohmann::json& weights = member(r, "weights", path);
+    if (!from.is_array() || !weights.is_array() || from.size() != weights.size() || from.empty())
+      bad(path, "inserted node " + std::to_string(n.node) + ": \"from\" and \"weights\" are not lists of one length");
+    for (std::size_t k = 0; k < from.size(); ++k) {
+      n.from.push_back(index_of(from[k], 0, l.input_nodes, path, "an inserted node's input node"));
+      if (!weights[k].is_number() || !std::isfinite(weights[k].get<double>()))
+        bad(path, "inserted node " + std::to_string(n.node) + " has a weight that is not a number");
+      n.weights.push_back(weights[k].get<double>());
+    }
+    const nlohmann::json& kind = member(r, "kind", path);
+    bool known = false;
+    for (InsertionKind k : {InsertionKind::Interior, InsertionKind::BoundaryFace, InsertionKind::BoundaryEdge})
+      if (kind.is_string() && kind.get<std::string>() == insertion_kind_name(k)) {
+        n.kind = k;
+        known = true;
+      }
+    if (!known) bad(path, "inserted node " + std::to_string(n.node) + " has an unknown kind");
+    n.entity = index_of(member(r, "entity", path), std::numeric_limits<Ref>::min(), std::numeric_limits<Ref>::max(),
+                        path, "an entity");
+    const nlohmann::json& projected = member(r, "projected", path);
+    if (!projected.is_boolean()) bad(path, "\"projected\" is not true or false");
+    n.projected = projected.get<bool>();
+    l.inserted.push_back(std::move(n));
+  }
+  const nlohmann::json& removed = member(j, "removed_nodes", path);
+  if (!removed.is_array()) bad(path, "\"removed_nodes\" is not a list");
+  for (const auto& r : removed) {
+    RemovedNode n;
+    n.node = index_of(member(r, "node", path), 0, l.input_nodes, path, "a removed node");
+    const nlohmann::json& fate = member(r, "fate", path);
+    const std::optional<NodeFate> f = fate.is_string() ? node_fate_from_name(fate.get<std::string>()) : std::nullopt;
+    if (!f || (*f != NodeFate::Merged && *f != NodeFate::Deleted))
+      bad(path, "removed node " + std::to_string(n.node) + " is neither merged nor deleted");
+    n.fate = *f;
+    n.into = index_of(member(r, "into", path), -1, output_nodes, path, "a merged node's target");
+    l.removed_nodes.push_back(n);
+  }
+  const nlohmann::json& elements = member(j, "element_source", path);
+  if (!elements.is_array() || elements.size() != static_cast<std::size_t>(output_elements))
+    bad(path, "\"element_source\" does not have one entry per output element");
+  for (const auto& e : elements) l.element_source.push_back(index_of(e, -1, l.input_elements, path, "an element source"));
+  if (const std::string why = inconsistency(l); !why.empty()) bad(path, why);
+  return l;
+}
+
+}  // namespace pam::lineage

@@ -1,0 +1,194 @@
+#include "simplex/flips.h"
+
+#include <algorithm>
+#include <array>
+#include <deque>
+
+#include "geom/predicates.h"
+#include "quality/simplex_metrics.h"
+#include "simplex/simplex_geometry.h"
+
+namespace pam::simplex {
+
+namespace {
+
+struct Shape {
+  double worst_radius_edge = 0;
+  double min_dihedral = 180;
+};
+
+template <class Tets>
+Shape shape_of(const TetComplex& c, const Tets& tets) {
+  Shape s;
+  for (const auto& v : tets) {
+    const TetMetrics m = tet_metrics(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]));
+    s.worst_radius_edge = std::max(s.worst_radius_edge, m.radius_edge);
+    s.min_dihedral = std::min(s.min_dihedral, m.min_dihedral);
+  }
+  return s;
+}
+
+std::array<Index, 4> nodes_of(const TetComplex& c, Index t) {
+  const Index* v = c.tet(t);
+  return {v[0], v[1], v[2], v[3]};
+}
+
+bool positive(const TetComplex& c, const std::array<Index, 4>& v) {
+  return orient3d(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3])) == Sign::Positive;
+}
+
+bool accept(const TetComplex& c, const std::vector<std::array<Index, 4>>& before,
+            const std::vector<std::array<Index, 4>>& after, bool not_delaunay, const FlipContext& ctx) {
+  if (ctx.floor)
+    for (const auto& v : after)
+      if (!ctx.floor->admits(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]))) return false;
+  if (ctx.rule == FlipRule::Delaunay) return not_delaunay;
+  const Shape b = shape_of(c, before), a = shape_of(c, after);
+  if (ctx.rule == FlipRule::Quality) return a.worst_radius_edge < b.worst_radius_edge * (1 - 1e-9);
+  return a.min_dihedral > b.min_dihedral + 1e-9 &&
+         a.worst_radius_edge <= std::max(ctx.radius_edge_bound, b.worst_radius_edge);
+}
+
+bool apply(TetComplex& c, std::span<const Index> old_tets, const std::vector<std::array<Index, 4>>& after, Ref ref,
+           Index origin, FlipContext& ctx) {
+  std::vector<NewTet> nt;
+  for (const auto& v : after) nt.push_back({v, ref, origin});
+  ctx.created.clear();
+  return c.replace(old_tets, nt, {}, {}, &ctx.created);
+}
+
+}  // namespace
+
+bool try_flip32(TetComplex& c, Index t, int i, int j, FlipContext& ctx);
+
+bool try_flip23(TetComplex& c, Index t, int k, FlipContext& ctx) {
+  if (!c.alive(t) || c.face_constrained(t, k)) return false;
+  const Index n = c.neighbor(t, k);
+  if (n == kNoIndex || c.tet_refs[n] != c.tet_refs[t]) return false;
+  const auto tv = nodes_of(c, t);
+  const auto nv = nodes_of(c, n);
+  const Index d = tv[k];
+  Index e = kNoIndex;
+  for (Index x : nv)
+    if (std::find(tv.begin(), tv.end(), x) == tv.end()) e = x;
+  if (e == kNoIndex) return false;
+  const bool not_delaunay = insphere(c.point(tv[0]), c.point(tv[1]), c.point(tv[2]), c.point(tv[3]), c.point(e)) ==
+                            Sign::Positive;
+  // In step 1 a Delaunay face is left alone: only faces that are not locally
+  // Delaunay are flipped, which is what guarantees the flipping ends.
+  if (ctx.rule == FlipRule::Delaunay && !not_delaunay) return false;
+  std::vector<std::array<Index, 4>> after;
+  int reflex = -1;
+  for (int i = 0; i < 4; ++i) {
+    if (i == k) continue;
+    auto v = tv;
+    v[i] = e;
+    if (!positive(c, v)) {
+      if (reflex >= 0) return false;
+      reflex = i;
+      continue;
+    }
+    after.push_back(v);
+  }
+  if (reflex >= 0) {
+    // Segment de passes beside the face, across the edge of the face that
+    // misses tv[reflex]: with three tets around that edge, the 3-2 flip of
+    // it removes the face instead (Joe's flip algorithm).
+    if (ctx.rule != FlipRule::Delaunay) return false;
+    int i = -1, j = -1;
+    for (int s = 0; s < 4; ++s)
+      if (s != k && s != reflex) (i < 0 ? i : j) = s;
+    return try_flip32(c, t, i, j, ctx);
+  }
+  if (c.edge_constrained(d, e)) return false;
+  if (!accept(c, {tv, nv}, after, not_delaunay, ctx)) return false;
+  const Index olds[2] = {t, n};
+  if (!apply(c, olds, after, c.tet_refs[t], c.tet_origin[t], ctx)) return false;
+  ++ctx.counts.flip23;
+  return true;
+}
+
+bool try_flip32(TetComplex& c, Index t, int i, int j, FlipContext& ctx) {
+  if (!c.alive(t)) return false;
+  const Index a = c.tet(t)[i], b = c.tet(t)[j];
+  if (c.edge_constrained(a, b)) return false;
+  std::vector<Index> star;
+  c.edge_star(a, b, t, false, star);
+  if (star.size() != 3) return false;
+  // The ring must close inside the region: each star tet's two faces around
+  // the edge lead to other star tets through free faces.
+  std::array<Index, 3> ring{};
+  int r = 0;
+  for (Index s : star) {
+    if (c.tet_refs[s] != c.tet_refs[t]) return false;
+    const int sa = c.slot_of(s, a), sb = c.slot_of(s, b);
+    for (int k = 0; k < 4; ++k) {
+      if (k == sa || k == sb) continue;
+      const Index n = c.neighbor(s, k);
+      if (n == kNoIndex || c.face_constrained(s, k) || std::find(star.begin(), star.end(), n) == star.end())
+        return false;
+    }
+    for (int k = 0; k < 4; ++k) {
+      const Index x = c.tet(s)[k];
+      if (x != a && x != b && std::find(ring.begin(), ring.begin() + r, x) == ring.begin() + r) {
+        if (r == 3) return false;
+        ring[r++] = x;
+      }
+    }
+  }
+  if (r != 3) return false;
+  // The two new tets share the ring's triangle, with a and b on either
+  // side of it. With both on one side (a ring that does not go round the
+  // segment ab, which positive star tets allow) each new tet can still be
+  // turned positive, but they overlap: the mesh folds, and later flips
+  // there made duplicate tets (booster stretched 3x, in sliver removal).
+  std::array<Index, 4> ta{ring[0], ring[1], ring[2], a}, tb{ring[0], ring[1], ring[2], b};
+  const Sign sa = orient3d(c.point(ring[0]), c.point(ring[1]), c.point(ring[2]), c.point(a));
+  const Sign sb = orient3d(c.point(ring[0]), c.point(ring[1]), c.point(ring[2]), c.point(b));
+  if (sa == Sign::Zero || sb == Sign::Zero || sa == sb) return false;
+  if (sa != Sign::Positive) std::swap(ta[0], ta[1]);
+  if (sb != Sign::Positive) std::swap(tb[0], tb[1]);
+  std::vector<std::array<Index, 4>> before;
+  for (Index s : star) before.push_back(nodes_of(c, s));
+  const std::vector<std::array<Index, 4>> after{ta, tb};
+  if (!accept(c, before, after, true, ctx)) return false;
+  if (!apply(c, star, after, c.tet_refs[t], c.tet_origin[t], ctx)) return false;
+  ++ctx.counts.flip32;
+  return true;
+}
+
+bool try_flips_of(TetComplex& c, Index t, FlipContext& ctx) {
+  for (int k = 0; k < 4; ++k)
+    if (try_flip23(c, t, k, ctx)) return true;
+  // Delaunay flipping reaches its 3-2 flips through reflex faces (above).
+  if (ctx.rule == FlipRule::Delaunay) return false;
+  static constexpr int kEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  for (const auto& e : kEdges)
+    if (try_flip32(c, t, e[0], e[1], ctx)) return true;
+  return false;
+}
+
+std::int64_t flip_until_stable(TetComplex& c, std::vector<Index> start, FlipContext& ctx, std::int64_t max_flips,
+                               bool cascade) {
+  std::deque<Index> work;
+  if (start.empty()) {
+    for (Index t = 0; t < c.tet_slots(); ++t)
+      if (c.alive(t)) work.push_back(t);
+  } else {
+    work.assign(start.begin(), start.end());
+  }
+  std::int64_t done = 0;
+  while (!work.empty() && done < max_flips) {
+    const Index t = work.front();
+    work.pop_front();
+    if (!c.alive(t)) continue;
+    if (try_flips_of(c, t, ctx)) {
+      ++done;
+      if (cascade)
+        for (Index n : ctx.created) work.push_back(n);
+    }
+  }
+  return done;
+}
+
+}  // namespace pam::simplex

@@ -1,0 +1,19 @@
+#pragma once
+// The elements a metric requirement holds for, as the region of
+// `smooth --only-below`: measured with the quality library, so that the
+// metric names and definitions are those of `quality --list-metrics`.
+
+#include <cstdint>
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "quality/requirement.h"
+
+namespace pam::smooth {
+
+// One flag per element of `mesh` in cell-data order: 1 where `requirement`
+// (a metric subject) holds for the element, 0 where it does not or where
+// the metric has no value for the element's type.
+std::vector<std::uint8_t> cells_matching(const Mesh& mesh, const Requirement& requirement);
+
+}  // namespace pam::smooth

@@ -1,0 +1,59 @@
+#include "smooth/smooth_report.h"
+
+namespace pam::smooth {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// An option not given is null, not "".
+Json given_or_null(const std::string& value) { return value.empty() ? Json(nullptr) : Json(value); }
+
+}  // namespace
+
+Json quality_summary_json(const QualitySummary& s) {
+  Json j;
+  j["elements"] = s.elements;
+  j["inverted"] = s.inverted;
+  j["worst_mean_ratio"] = s.worst_mean_ratio;
+  j["mean_mean_ratio"] = s.mean_mean_ratio;
+  return j;
+}
+
+Json smooth_report(const SmoothReport& r, const NodeEntities& entities, std::size_t node_count,
+                   const SmoothReportInputs& in) {
+  Json j;
+  j["schema"] = "pam.report/1";
+  j["tool"] = "smooth";
+  j["input"] = in.input;
+  j["output"] = in.output;
+  j["model"] = in.model;
+  j["vt"] = given_or_null(in.vt);
+  j["status"] = r.after.inverted > 0 ? "inverted elements remain" : "done";
+  j["exit_code"] = in.exit_code;
+  j["method"] = smooth_method_name(r.method);
+  j["iterations"] = in.iterations;
+  j["only_below"] = given_or_null(in.only_below);
+  j["changed_from"] = given_or_null(in.changed_from);
+  j["layers"] = in.layers;
+  j["keep"] = in.keep;
+  j["sweeps"] = r.sweeps;
+  j["untangling_sweeps"] = r.untangling_sweeps;
+  Json nodes;
+  nodes["total"] = node_count;
+  nodes["moved"] = r.nodes_moved;
+  nodes["movable"] = r.nodes_movable;
+  for (int m = 0; m < 4; ++m) nodes[node_motion_name(static_cast<NodeMotion>(m))] = r.nodes_by_motion[m];
+  nodes["pinned_boundary"] = entities.pinned_boundary;
+  nodes["pinned_conflicts"] = entities.pinned_conflicts;
+  j["nodes"] = nodes;
+  j["elements_selected"] = r.elements_selected;
+  j["changed_elements"] = in.changed_from.empty() ? Json(nullptr) : Json(r.changed_elements);
+  j["moves_refused_by_keep"] = r.moves_refused_by_keep;
+  j["before"] = quality_summary_json(r.before);
+  j["after"] = quality_summary_json(r.after);
+  if (r.seconds) j["seconds"] = *r.seconds;
+  return j;
+}
+
+}  // namespace pam::smooth

@@ -1,0 +1,54 @@
+#include "smooth/smooth_run.h"
+
+#include <cstdint>
+#include <exception>
+#include <future>
+
+#include "io/mesh_io.h"
+#include "mesh/classification.h"
+#include "smooth/cells_matching.h"
+#include "smooth/changed_elements.h"
+
+namespace pam::smooth {
+
+SmoothRun::SmoothRun(const Mesh& input, const std::function<const MeshModel&()>& model,
+                     const SmoothRunOptions& options)
+    : order_(input), only_below_(options.only_below), options_(options.smoothing) {
+  // The changed elements (a read of the reference and a serial pass) are
+  // found beside the classification and the boundary flags. Their error
+  // waits until the model's is known, since the model is named first.
+  std::vector<std::uint8_t> changed;
+  std::exception_ptr reference_error;
+  std::future<void> comparing;
+  if (!options.changed_from.empty())
+    comparing = std::async(std::launch::async, [&] {
+      try {
+        const Mesh reference = read_mesh(options.changed_from, ReadOptions{}, &reference_warnings_);
+        changed = order_.cells_to_working(changed_cells(input, reference));
+      } catch (...) {
+        reference_error = std::current_exception();
+      }
+    });
+  mesh_ = order_.renumbered(input);
+  const Classification classification = node_classification(mesh_);
+  const std::vector<std::uint8_t> on_boundary = boundary_nodes(mesh_, options_.threads);
+  if (comparing.valid()) comparing.get();
+  model_ = &model();
+  if (reference_error) std::rethrow_exception(reference_error);
+  entities_ = node_entities(mesh_, classification, *model_, on_boundary);
+  if (!options.changed_from.empty()) options_.changed_cells = std::move(changed);
+}
+
+void SmoothRun::constrain() {
+  constraints_.emplace(*model_, entities_.entities, mesh_.dimension == 2, &mesh_);
+  if (only_below_) options_.poor_cells = cells_matching(mesh_, *only_below_);
+}
+
+SmoothReport SmoothRun::smooth(Mesh& input) {
+  if (!constraints_) constrain();
+  SmoothReport report = smooth_mesh(mesh_, *constraints_, options_);
+  order_.copy_positions_back(mesh_, &input);
+  return report;
+}
+
+}  // namespace pam::smooth

@@ -1,0 +1,84 @@
+#include "lineage/lineage_json.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+
+namespace pam::lineage {
+namespace {
+
+Lineage example() {
+  Lineage l;
+  l.stages = {"reassign", "refine"};
+  l.input_nodes = 3;
+  l.input_elements = 2;
+  l.node_fate = {NodeFate::Kept, NodeFate::Moved, NodeFate::Inserted};
+  l.node_source = {0, 2, kNoIndex};
+  InsertedNode n;
+  n.node = 2;
+  n.element = 1;
+  n.from = {0, 2};
+  n.weights = {0.25, 0.75};
+  n.kind = InsertionKind::BoundaryEdge;
+  n.entity = 7;
+  n.projected = true;
+  l.inserted = {n};
+  l.removed_nodes = {{1, NodeFate::Merged, 0}};
+  l.element_source = {1, kNoIndex};
+  return l;
+}
+
+TEST(LineageJson, ReadsBackWhatItWrites) {
+  const Lineage l = example();
+  const std::string text = lineage_json_text(l);
+  ASSERT_EQ(text.back(), '\n');
+  const Lineage back = lineage_from_json_text(text, "x.json");
+  EXPECT_EQ(back.stages, l.stages);
+  EXPECT_EQ(back.node_fate, l.node_fate);
+  EXPECT_EQ(back.node_source, l.node_source);
+  ASSERT_EQ(back.inserted.size(), 1u);
+  EXPECT_EQ(back.inserted[0].from, l.inserted[0].from);
+  EXPECT_EQ(back.inserted[0].weights, l.inserted[0].weights);
+  EXPECT_EQ(back.inserted[0].kind, InsertionKind::BoundaryEdge);
+  EXPECT_EQ(back.inserted[0].entity, 7);
+  EXPECT_TRUE(back.inserted[0].projected);
+  EXPECT_EQ(back.removed_nodes[0].fate, NodeFate::Merged);
+  EXPECT_EQ(back.element_source, l.element_source);
+  EXPECT_EQ(lineage_json_text(back), text);
+}
+
+TEST(LineageJson, ToolDataGoesUnderItsKey) {
+  const nlohmann::ordered_json extra = {{"displacement", {{0, 0, 0}}}};
+  const std::string text = lineage_json_text(example(), "reassign", &extra);
+  const auto j = nlohmann::json::parse(text);
+  EXPECT_EQ(j["reassign"]["displacement"][0][2], 0);
+  EXPECT_EQ(j["counts"]["nodes"]["merged"], 1);
+  EXPECT_EQ(j["counts"]["elements"]["removed"], 1);
+}
+
+void expect_bad(const std::string& text, const std::string& why) {
+  try {
+    lineage_from_json_text(text, "bad.json");
+    ADD_FAILURE() << "accepted: " << text;
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BadInput);
+    EXPECT_EQ(e.path(), "bad.json");
+    EXPECT_NE(e.why().find(why), std::string::npos) << e.why();
+  }
+}
+
+TEST(LineageJson, RefusesWhatIsNotALineage) {
+  std::string text = lineage_json_text(example());
+  expect_bad("{}", "no \"schema\"");
+  expect_bad("{\"schema\": \"pam.refine-lineage/1\"}", "not a pam.lineage/1 file");
+  expect_bad("[1]", "no \"schema\"");
+  std::string out_of_range = text;
+  out_of_range.replace(out_of_range.find("\"node_source\":[0,2,-1]"), 22, "\"node_source\":[0,9,-1]");
+  expect_bad(out_of_range, "a node source 9 out of range");
+  std::string unaccounted = text;
+  unaccounted.replace(unaccounted.find("\"removed_nodes\":["), 17, "\"removed_nodes\":[],\"x\":[");
+  expect_bad(unaccounted, "input node 1 is not accounted for");
+}
+
+}  // namespace
+}  // namespace pam::lineage

@@ -1,0 +1,61 @@
+#include "smooth/cells_matching.h"
+
+#include <gtest/gtest.h>
+
+#include <cstddef>
+
+#include "smooth/smoothing_fixtures.h"
+
+namespace pam::smooth {
+namespace {
+
+using testing::grid_node;
+
+Requirement metric_requirement(const std::string& expr) {
+  const Requirement r = parse_requirement(expr);
+  EXPECT_EQ(r.subject, RequirementSubject::Metric);
+  return r;
+}
+
+TEST(SmoothCellsMatching, FlagsTheElementsTheRequirementHoldsFor) {
+  Mesh m = testing::square_grid(3, ElementType::Quadrilateral);
+  // Pull one inner node toward a corner: its four quads lose shape, the
+  // others stay squares (shape 1).
+  double* p = m.point(grid_node(3, 1, 1));
+  p[0] -= 0.2;
+  p[1] -= 0.2;
+  const std::vector<std::uint8_t> cells = cells_matching(m, metric_requirement("shape<0.99"));
+  ASSERT_EQ(cells.size(), m.element_count());
+  const ElementBlock& quads = m.block(ElementType::Quadrilateral);
+  for (std::size_t e = 0; e < quads.size(); ++e) {
+    bool around = false;
+    for (int k = 0; k < 4; ++k) around = around || quads.element(e)[k] == grid_node(3, 1, 1);
+    EXPECT_EQ(cells[e], around ? 1 : 0) << "quad " << e;
+  }
+}
+
+TEST(SmoothCellsMatching, FlagsAreInCellDataOrderAndZeroWhereTheMetricHasNoValue) {
+  // Edges come first in cell-data order and have no shape: 0 there, and the
+  // quads' flags start after them.
+  Mesh m = testing::square_grid(2, ElementType::Quadrilateral);
+  const Index e[2] = {grid_node(2, 0, 0), grid_node(2, 1, 0)};
+  m.block(ElementType::Edge).add(e, 1);
+  const std::vector<std::uint8_t> cells = cells_matching(m, metric_requirement("shape>0.5"));
+  ASSERT_EQ(cells.size(), 5u);
+  EXPECT_EQ(cells[0], 0);
+  for (std::size_t c = 1; c < cells.size(); ++c) EXPECT_EQ(cells[c], 1) << "cell " << c;
+}
+
+TEST(SmoothCellsMatching, MeanRatioOfTets) {
+  const Mesh m = testing::cube_grid(2, ElementType::Tetrahedron);
+  const std::vector<std::uint8_t> all = cells_matching(m, metric_requirement("mean_ratio<=1"));
+  const std::vector<std::uint8_t> none = cells_matching(m, metric_requirement("mean_ratio<0"));
+  ASSERT_EQ(all.size(), m.block(ElementType::Tetrahedron).size());
+  for (std::size_t c = 0; c < all.size(); ++c) {
+    EXPECT_EQ(all[c], 1);
+    EXPECT_EQ(none[c], 0);
+  }
+}
+
+}  // namespace
+}  // namespace pam::smooth
