@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS  ?= 2
 BIN   := $(abspath $(BUILD))/bin
 
-.PHONY: all setup build test unit e2e examples demo bench clean
+.PHONY: all setup build layers test unit e2e examples demo bench clean
 
 all: build
 
@@ -27,7 +27,11 @@ examples: build
 e2e: build examples
 	PAM_BIN=$(BIN) bats --jobs 1 tests/e2e
 
-test: unit e2e
+# The include layers of docs/architecture.md; needs no build, so it goes first.
+layers:
+	@/usr/bin/python3 scripts/check_layers
+
+test: layers unit e2e
 
 demo: build
 	@PAM_BIN=$(BIN) bash scripts/demo
