@@ -139,18 +139,63 @@ OLD_COMPILED := $(call compiled_or,$(OLD_MODEL),old)
 NEW_COMPILED := $(call compiled_or,$(NEW_MODEL),new)
 
 # Make exits 2 whenever a recipe fails, whatever the tool said. The stage that
-# fails records the status it means (ARCHITECTURE §4: 1 a check failed, 3 bad
-# input, 4 internal) in OUT/exit.status; scripts/adapt exits with it.
-OR_FAIL        = || { rc=$$?; echo $$rc > $(OUT)/exit.status; exit $$rc; }
-# reassign's 1 (the copy has inverted elements) is not a failure: smoothing
-# untangles them.
-OR_FAIL_OVER_1 = || { rc=$$?; [ $$rc -eq 1 ] || { echo $$rc > $(OUT)/exit.status; exit $$rc; }; }
+# fails records the status it means (ARCHITECTURE §4: 1 a check failed, 2
+# usage, 3 bad input, 4 internal) in OUT/exit.status and its name in
+# OUT/failed.stage; scripts/adapt exits with the one and names the other
+# (and the stage's report) in one line.
+# or_fail STAGE: the shell tail of a stage's command.
+or_fail = || { rc=$$?; echo $$rc > $(OUT)/exit.status; echo $(1) > $(OUT)/failed.stage; exit $$rc; }
+# reassign's and refine's 1 (the copy has inverted elements; the target was
+# not met) is not a failure: smoothing untangles, the gate judges.
+or_fail_over_1 = || { rc=$$?; [ $$rc -eq 1 ] || { echo $$rc > $(OUT)/exit.status; echo $(1) > $(OUT)/failed.stage; \
+                      exit $$rc; }; }
+
+# report_text FILE: the text of FILE; it drops the final newline itself: GNU make 4.3's
+# $(file <) fails to when the read moves its output buffer to a lower
+# address (it compares the end with a pointer into the old buffer), which
+# depends on the heap, so a rerun's summary kept a report's newline now
+# and then. The tab marks the end; the tools' JSON has none (indents are
+# spaces, and a tab in a string is written \t).
+define newline
+
+
+endef
+empty :=
+tab := $(empty)	$(empty)
+json_string = "$(subst $(newline),\n,$(subst ",\",$(subst \,\\,$(1))))"
+report_text = $(subst $(tab),,$(subst $(newline)$(tab),,$(file <$(1))$(tab)))
+
+# ---- what each stage is made from, beyond its input files ----
+# A stage runs again when any of its inputs changes: content (make's time
+# stamps), but also a path (another --to whose file is older than the last
+# run's output), a tool binary (rebuilt) or a flag. Each stage's identity
+# (the inputs' paths, the binaries' sizes and times, the flags) is written to
+# OUT/.id-STAGE as make reads this file, and only when it differs from the
+# last run's, so the file's time stamp is that of the last change and the
+# stage depends on it like on any input.
+stat_of = $(shell stat -L -c '%n %s %Y' $(1) 2>/dev/null)
+ID_compile-old := $(abspath $(OLD_MODEL)) $(call stat_of,$(OLD_MODEL) $(BIN)/compile-model)
+ID_compile-new := $(abspath $(NEW_MODEL)) $(call stat_of,$(NEW_MODEL) $(BIN)/compile-model)
+ID_vtcopy      := $(abspath $(OLD_VT)) $(call stat_of,$(OLD_VT) $(BIN)/vtcopy)
+ID_reassign    := $(abspath $(OLD_MESH)) $(call stat_of,$(OLD_MESH) $(BIN)/reassign)
+ID_smooth      := $(call stat_of,$(BIN)/smooth) $(SMOOTH_FLAGS) $(FIRST_SMOOTH_REGION)
+ID_gate        := $(call stat_of,$(BIN)/quality) $(GATE)
+ID_repair      := $(call stat_of,$(BIN)/refine $(BIN)/smooth $(BIN)/compose-lineage) $(REFINE_FLAGS) \
+                  $(REFINED_LAYERS) $(SMOOTH_FLAGS) $(RADIUS_EDGE) $(MIN_DIHEDRAL)
+ID_final       := $(call stat_of,$(BIN)/quality) $(GATE)
+STAGE_IDS := compile-old compile-new vtcopy reassign smooth gate repair final
+stage_id = $(OUT)/.id-$(1)
+# same TEXT,FILE: non-empty when FILE holds exactly TEXT.
+same = $(and $(findstring x$(1)x,x$(call report_text,$(2))x),$(findstring x$(call report_text,$(2))x,x$(1)x))
+$(shell mkdir -p $(OUT))
+$(foreach s,$(STAGE_IDS),$(if $(call same,$(ID_$(s)),$(call stage_id,$(s))),,$(file >$(call stage_id,$(s)),$(ID_$(s)))))
 
 .DELETE_ON_ERROR:
 .PHONY: all
 all: $(OUT)/summary.json
 	@read -r status < $(OUT)/final.status; \
-	 if [ "$$status" != 0 ]; then echo "adapt: final gate failed: see $(OUT)/final-gate.json" >&2; \
+	 if [ "$$status" != 0 ]; then echo "adapt: the pipeline finished but the final gate failed" \
+	   "(the mesh is written: $(OUT)/final.mesh): see $(OUT)/final-gate.json" >&2; \
 	   echo $$status > $(OUT)/exit.status; fi; \
 	 exit $$status
 
@@ -162,31 +207,31 @@ $(OUT)/.dir:
 # geometry mesh each load parses its text, derives its hierarchy and builds
 # its trees again, most of a stage's time at paper size (docs/pipeline.md).
 # scripts/adapt runs make with -j2, so the two compile at once.
-$(OUT)/old.pamodel: $(OLD_MODEL) | $(OUT)/.dir
-	$(BIN)/compile-model $(QUIET) -i $< -o $@ --json $(OUT)/compile-old.json $(OR_FAIL)
-$(OUT)/new.pamodel: $(NEW_MODEL) | $(OUT)/.dir
-	$(BIN)/compile-model $(QUIET) -i $< -o $@ --json $(OUT)/compile-new.json $(OR_FAIL)
+$(OUT)/old.pamodel: $(OLD_MODEL) $(call stage_id,compile-old) | $(OUT)/.dir
+	$(BIN)/compile-model $(QUIET) -i $< -o $@ --json $(OUT)/compile-old.json $(call or_fail,compile-old)
+$(OUT)/new.pamodel: $(NEW_MODEL) $(call stage_id,compile-new) | $(OUT)/.dir
+	$(BIN)/compile-model $(QUIET) -i $< -o $@ --json $(OUT)/compile-new.json $(call or_fail,compile-new)
 
 # ---- §3: virtual topology copy and parameter check ----
-$(OUT)/new.vt.json $(OUT)/map.json &: $(OLD_COMPILED) $(NEW_COMPILED) $(OLD_VT) | $(OUT)/.dir
+$(OUT)/new.vt.json $(OUT)/map.json &: $(OLD_COMPILED) $(NEW_COMPILED) $(OLD_VT) $(call stage_id,vtcopy) | $(OUT)/.dir
 	$(BIN)/vtcopy $(QUIET) --from $(OLD_COMPILED) $(VT_FLAG) --to $(NEW_COMPILED) \
-	  -o $(OUT)/new.vt.json --map $(OUT)/map.json --json $(OUT)/vtcopy.json $(OR_FAIL)
+	  -o $(OUT)/new.vt.json --map $(OUT)/map.json --json $(OUT)/vtcopy.json $(call or_fail,vtcopy)
 
 # ---- §4.1: mesh reassignment ----
-$(OUT)/copied.meshb: $(OLD_MESH) $(OUT)/map.json $(OUT)/new.vt.json
+$(OUT)/copied.meshb: $(OLD_MESH) $(OUT)/map.json $(OUT)/new.vt.json $(call stage_id,reassign)
 	$(BIN)/reassign $(QUIET) -i $(OLD_MESH) --from $(OLD_COMPILED) --to $(NEW_COMPILED) \
 	  --map $(OUT)/map.json --vt $(OUT)/new.vt.json -o $@ --json $(OUT)/reassign.json \
-	  --lineage $(OUT)/reassign-lineage.json $(OR_FAIL_OVER_1)
+	  --lineage $(OUT)/reassign-lineage.json $(call or_fail_over_1,reassign)
 
 # ---- §4.2: smoothing ----
-$(OUT)/smoothed.meshb: $(OUT)/copied.meshb
+$(OUT)/smoothed.meshb: $(OUT)/copied.meshb $(call stage_id,smooth)
 	$(BIN)/smooth $(QUIET) -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json $(SMOOTH_FLAGS) \
-	  $(FIRST_SMOOTH_REGION) -o $@ --json $(OUT)/smooth.json --lineage $(OUT)/smooth-lineage.json $(OR_FAIL)
+	  $(FIRST_SMOOTH_REGION) -o $@ --json $(OUT)/smooth.json --lineage $(OUT)/smooth-lineage.json $(call or_fail,smooth)
 
 # ---- the quality gate: its exit status decides which repairs run ----
-$(OUT)/gate.status: $(OUT)/smoothed.meshb
+$(OUT)/gate.status: $(OUT)/smoothed.meshb $(call stage_id,gate)
 	@$(BIN)/quality $(QUIET) -i $< --json $(OUT)/gate.json --metrics $(GATE_METRICS) $(GATE); rc=$$?; \
-	 if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; exit $$rc; fi; echo $$rc > $@
+	 if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo gate > $(OUT)/failed.stage; exit $$rc; fi; echo $$rc > $@
 
 # ---- §5: connectivity repair, only where the gate failed ----
 # Later stages slot in here: coarsening (§5.1.3) where elements shrank, and
@@ -200,7 +245,7 @@ $(OUT)/gate.status: $(OUT)/smoothed.meshb
 # is order-only: it changes only with smoothed.meshb, and a link to that
 # mesh has its time stamp, older than gate.status, which would otherwise
 # redo the repair on every run.
-$(OUT)/repaired.meshb: $(OUT)/smoothed.meshb | $(OUT)/gate.status
+$(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/gate.status
 	@read -r gate < $(OUT)/gate.status; if [ "$$gate" = 0 ]; then \
 	   $(call compose_lineage,$<,reassign smooth) \
 	   ln -f $< $@; \
@@ -212,11 +257,11 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb | $(OUT)/gate.status
 	   $(BIN)/refine $(QUIET) -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
 	     --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REFINE_FLAGS) \
 	     -o $(OUT)/refined.meshb --json $(OUT)/refine.json --lineage $(OUT)/refine-lineage.json \
-	     $(OR_FAIL_OVER_1); \
+	     $(call or_fail_over_1,refine); \
 	   $(BIN)/smooth $(QUIET) -i $(OUT)/refined.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
 	     $(SMOOTH_FLAGS) --changed-from $< --layers $(REFINED_LAYERS) $(KEEP) \
 	     -o $(OUT)/refined-smoothed.meshb --json $(OUT)/smooth-after-refine.json \
-	     --lineage $(OUT)/smooth-after-refine-lineage.json $(OR_FAIL); \
+	     --lineage $(OUT)/smooth-after-refine-lineage.json $(call or_fail,smooth-after-refine); \
 	   $(call compose_lineage,$(OUT)/refined-smoothed.meshb,reassign smooth refine smooth-after-refine) \
 	   ln -f $(OUT)/refined-smoothed.meshb $@; \
 	 fi
@@ -225,15 +270,16 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb | $(OUT)/gate.status
 # checked against the old mesh and MESH (the repaired mesh), with its report
 # OUT/lineage-report.json; a shell command ending in ';' for the repair recipe.
 compose_lineage = $(BIN)/compose-lineage $(QUIET) $(foreach s,$(2),-i $(OUT)/$(s)-lineage.json) \
-	     --check-meshes $(OLD_MESH) $(1) -o $(OUT)/lineage.json --json $(OUT)/lineage-report.json $(OR_FAIL);
+	     --check-meshes $(OLD_MESH) $(1) -o $(OUT)/lineage.json --json $(OUT)/lineage-report.json $(call or_fail,lineage-report);
 
 # ---- the final gate; it writes the result, which is kept whatever it says ----
 # quality -o writes the mesh it measured; MEDIT carries no cell data, so
 # final.mesh is the repaired mesh in ASCII, converted once.
-$(OUT)/final.mesh $(OUT)/final.status &: $(OUT)/repaired.meshb
+$(OUT)/final.mesh $(OUT)/final.status &: $(OUT)/repaired.meshb $(call stage_id,final)
 	@$(BIN)/quality $(QUIET) -i $< -o $(OUT)/final.mesh --json $(OUT)/final-gate.json \
 	   --plot $(OUT)/final-quality.svg $(GATE); rc=$$?; \
-	 if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; exit $$rc; fi; echo $$rc > $(OUT)/final.status
+	 if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo final-gate > $(OUT)/failed.stage; exit $$rc; fi; \
+	 echo $$rc > $(OUT)/final.status
 
 # ---- the summary: every stage's report that exists, in pipeline order ----
 # Written by Make itself ($(file)): the Python helper that did this, and a
@@ -242,21 +288,8 @@ $(OUT)/final.mesh $(OUT)/final.status &: $(OUT)/repaired.meshb
 # Every report is a tool's JSON, embedded as it is. A report is there when
 # reading it gives text: $(wildcard) answers from make's cache of the
 # folder, which can predate the reports the tools wrote after make looked.
-# report_text FILE drops the file's final newline itself: GNU make 4.3's
-# $(file <) fails to when the read moves its output buffer to a lower
-# address (it compares the end with a pointer into the old buffer), which
-# depends on the heap, so a rerun's summary kept a report's newline now
-# and then. The tab marks the end; the tools' JSON has none (indents are
-# spaces, and a tab in a string is written \t).
+# report_text (above) reads each report.
 SUMMARY_STAGES := compile-old compile-new vtcopy reassign smooth gate refine smooth-after-refine lineage-report final-gate
-define newline
-
-
-endef
-empty :=
-tab := $(empty)	$(empty)
-json_string = "$(subst $(newline),\n,$(subst ",\",$(subst \,\\,$(1))))"
-report_text = $(subst $(tab),,$(subst $(newline)$(tab),,$(file <$(1))$(tab)))
 summary_entry = {"stage": "$(1)", "report": $(call report_text,$(OUT)/$(1).json)}
 summary_stages = $(foreach s,$(SUMMARY_STAGES),$(if $(file <$(OUT)/$(s).json),$(s)))
 # summary_entries STAGES: their entries, comma-separated (STAGES is

@@ -392,6 +392,10 @@ EOF
   out="$BATS_TEST_TMPDIR/hole15"
   adapt_to bracket hole15 "$out"
   [[ "$status" =~ ^[01]$ ]]
+  # A final gate that fails says so, apart from a stage that could not finish.
+  if [ "$status" -eq 1 ]; then
+    [ "${stderr_lines[-1]}" = "adapt: the pipeline finished but the final gate failed (the mesh is written: $out/final.mesh): see $out/final-gate.json" ]
+  fi
   [ "$(cat "$out/gate.status")" = 1 ]
   [ "$(json_value "$out/refine.json" 'r["insertions"]["total"] < 200')" = True ]
   [ "$(json_value "$out/refine.json" 'r["bad"]["radius_edge_after"] < 20')" = True ]
@@ -399,4 +403,55 @@ EOF
   no_worse_than_input "$out/refine.json"
   run -0 "$CHECK" "$out/final.mesh" --reference "$ex/mesh-old.mesh" \
     --model "$ex/model-hole15.msh" --vt "$out/new.vt.json" --geometry-tol "$(geometry_tol bracket)"
+}
+
+@test "a stage that cannot finish is named in one line with its status and report, without make's noise" {
+  need_example plate2d
+  out="$BATS_TEST_TMPDIR/plate2d-bad-smooth"
+  adapt plate2d "$out" SMOOTH_FLAGS="--method nope"
+  [ "$status" -eq 2 ]
+  [ "${stderr_lines[-1]}" = "adapt: stage smooth could not finish (exit 2, a usage error) and wrote no report; its message is above; the stages after it did not run" ]
+  [[ "$stderr" == *"smooth: error: --method: nope not in {laplace,smart,optimize}"* ]]
+  [[ "$stderr" != *"make: ***"* ]]
+  [ "$(cat "$out/failed.stage")" = smooth ]
+  [ ! -e "$out/smoothed.meshb" ] && [ ! -e "$out/final.mesh" ]
+  # The same folder, the stage fixed: it runs, and the failure is forgotten.
+  adapt plate2d "$out"
+  [ "$status" -eq 0 ]
+  [ ! -e "$out/failed.stage" ]
+}
+
+@test "a rerun into the same folder with another model (older than the last run's outputs) or other flags redoes what they change" {
+  need_example plate2d
+  ex=$(example_dir plate2d)
+  out="$BATS_TEST_TMPDIR/plate2d-reused"
+  adapt plate2d "$out"
+  [ "$status" -eq 0 ]
+  # The original model as the new one, with a time stamp older than every
+  # output of the first run: make's time stamps alone would keep them.
+  cp "$ex/model-old.msh" "$BATS_TEST_TMPDIR/unchanged.msh"
+  touch -d '2001-01-01' "$BATS_TEST_TMPDIR/unchanged.msh"
+  run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$ex/mesh-old.mesh" \
+    --from "$ex/model-old.msh" --to "$BATS_TEST_TMPDIR/unchanged.msh" -o "$out"
+  [ "$status" -eq 0 ]
+  fresh="$BATS_TEST_TMPDIR/plate2d-fresh"
+  run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$ex/mesh-old.mesh" \
+    --from "$ex/model-old.msh" --to "$BATS_TEST_TMPDIR/unchanged.msh" -o "$fresh"
+  [ "$status" -eq 0 ]
+  cmp "$out/final.mesh" "$fresh/final.mesh"
+  cmp "$out/new.pamodel" "$fresh/new.pamodel"
+  # Another flag of a stage redoes that stage and the ones after it, and
+  # nothing before it.
+  before=$(stat -c %Y.%N "$out/copied.meshb")
+  run -0 make --no-print-directory -f "$TOP/scripts/adapt.mk" BIN="$PAM_BIN" OUT="$out" OLD_MESH="$ex/mesh-old.mesh" \
+    OLD_MODEL="$ex/model-old.msh" NEW_MODEL="$BATS_TEST_TMPDIR/unchanged.msh" -q "$out/summary.json"
+  run make --no-print-directory -f "$TOP/scripts/adapt.mk" BIN="$PAM_BIN" OUT="$out" OLD_MESH="$ex/mesh-old.mesh" \
+    OLD_MODEL="$ex/model-old.msh" NEW_MODEL="$BATS_TEST_TMPDIR/unchanged.msh" SMOOTH_FLAGS="--method smart" \
+    -q "$out/summary.json"
+  [ "$status" -eq 1 ]  # not up to date
+  run -0 make --no-print-directory -f "$TOP/scripts/adapt.mk" BIN="$PAM_BIN" OUT="$out" OLD_MESH="$ex/mesh-old.mesh" \
+    OLD_MODEL="$ex/model-old.msh" NEW_MODEL="$BATS_TEST_TMPDIR/unchanged.msh" SMOOTH_FLAGS="--method smart" \
+    "$out/smoothed.meshb"
+  [ "$(stat -c %Y.%N "$out/copied.meshb")" = "$before" ]
+  [ "$(json_value "$out/smooth.json" 'r["method"]')" = smart ]
 }
