@@ -48,6 +48,12 @@ struct RefineTriangleOptions {
   double fold_angle = 30.0;
 };
 
+// The tet engine's options carried over to the triangle engine (refine
+// dispatches a triangle mesh to it with the tool's flags): radius-edge,
+// size and size map, swap, insert, max insertions and the short-edge guard;
+// the fold angle keeps its default.
+RefineTriangleOptions triangle_refine_options(const RefineOptions& tet_options);
+
 // Area of one face (triangle ref) before and after.
 struct FaceAreaChange {
   Ref ref = 0;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "mesh/mesh.h"
+#include "refine/refine_tets.h"
 
 namespace pam::refine {
 
@@ -27,6 +28,13 @@ struct TetgenOptions {
   std::vector<double> node_size;
   std::string extra_switches;  // appended verbatim (advanced; e.g. "V" for TetGen's own log)
 };
+
+// The tet engine's options for `mesh` carried over to TetGen's (refine
+// --engine tetgen): radius-edge, and min-dihedral unless slivers are left
+// alone (sliver off: 0); a size map becomes the sizes to meet at every node
+// (sizes_to_meet, which throws as it does), else a size H the size of every
+// node. Swap and insert have no TetGen counterpart.
+TetgenOptions tetgen_options(const RefineOptions& tet_options, const Mesh& mesh);
 
 struct TetgenStats {
   std::string switches;  // as passed to tetrahedralize()

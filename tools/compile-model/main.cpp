@@ -17,6 +17,7 @@
 #include "common/tool.h"
 #include "core/file_bytes.h"
 #include "model/design_model.h"
+#include "model/model_report.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"compile-model: derive a design model's hierarchy and build every tree it is projected with, once, "
@@ -60,18 +61,7 @@ int main(int argc, char** argv) {
                                                             .output = o.output,
                                                             .status = "done",
                                                             .exit_code = pam::cli::kDone});
-      constexpr const char* kDimPlural[4] = {"vertices", "edges", "faces", "volumes"};
-      nlohmann::ordered_json counts;
-      for (int dim = 0; dim <= 3; ++dim) counts[kDimPlural[dim]] = model.ids(dim).size();
-      j["counts"] = counts;
-      std::size_t segments = 0, triangles = 0;
-      for (int e : model.ids(1)) segments += model.edge_polyline(e).size() > 1 ? model.edge_polyline(e).size() - 1 : 0;
-      for (int f : model.ids(2)) triangles += model.face_triangles(f).size();
-      j["nodes"] = model.node_count();
-      j["segments"] = segments;
-      j["triangles"] = triangles;
-      j["bytes"] = bytes;
-      j["notes"] = notes;
+      j.update(pam::compile_report(model, bytes, notes));
       json_text = j.dump(2) + "\n";
     }
     if (!o.json.empty()) pam::write_file_atomically(o.json, json_text);

@@ -9,34 +9,19 @@
 
 #include "common/number_text.h"
 #include "common/tool.h"
-#include "core/error.h"
 #include "core/file_bytes.h"
 #include "io/mesh_io.h"
-#include "quality/histogram_svg.h"
 #include "quality/mesh_quality.h"
 #include "quality/metric_catalog.h"
+#include "quality/metric_selection.h"
+#include "quality/quality_gate.h"
+#include "quality/quality_plot.h"
 #include "quality/quality_report.h"
 #include "quality/requirement.h"
 
 namespace {
 
 using pam::cli::number_text;
-
-std::vector<pam::Metric> parse_metric_names(const std::vector<std::string>& names) {
-  std::vector<pam::Metric> out;
-  for (const std::string& n : names) {
-    auto m = pam::metric_from_name(n);
-    if (!m) pam::throw_bad_input("unknown metric '" + n + "'", "", 0, "expected one of: " + pam::metric_names_list());
-    out.push_back(*m);
-  }
-  return out;
-}
-
-void add_unique(std::vector<pam::Metric>& list, pam::Metric m) {
-  for (pam::Metric x : list)
-    if (x == m) return;
-  list.push_back(m);
-}
 
 void print_summary(const pam::cli::Log& log, const pam::MeasuredMesh& m) {
   const pam::MeshQuality& q = *m.quality;
@@ -113,11 +98,10 @@ int main(int argc, char** argv) {
     std::vector<pam::Requirement> requirements;
     for (const std::string& text : requirement_texts) requirements.push_back(pam::parse_requirement(text));
     pam::QualityOptions qopt;
-    qopt.metrics = parse_metric_names(metric_names);
+    qopt.metrics = pam::metrics_from_names(metric_names);
+    qopt.required = pam::gated_metrics(requirements);
     qopt.size = size;
     qopt.threads = threads;
-    for (const pam::Requirement& r : requirements)
-      if (r.subject == pam::RequirementSubject::Metric) add_unique(qopt.required, r.metric);
 
     pam::WriteOptions wopt;
     wopt.format = o.format;
@@ -156,17 +140,11 @@ int main(int argc, char** argv) {
     std::vector<pam::MeasuredMesh> measured;
     bool passed = true;
     for (std::size_t k = 0; k < meshes.size(); ++k) {
-      pam::MeasuredMesh m{o.inputs[k], &meshes[k], &qualities[k], {}};
-      for (const pam::Requirement& r : requirements) {
-        m.requirements.push_back(pam::evaluate(r, qualities[k]));
-        // A qualified gate on a type the mesh lacks is meant to pass (one
-        // gate list for every kind of mesh); only an unqualified one that
-        // measures nothing suggests a mistake.
-        if (m.requirements.back().evaluated == 0 && !r.type)
-          log.warn("requirement '" + r.expr + "' measures no element of " + o.inputs[k]);
-        passed = passed && m.requirements.back().passed;
-      }
-      measured.push_back(std::move(m));
+      measured.push_back(pam::gate_mesh(o.inputs[k], meshes[k], qualities[k], requirements));
+      for (const pam::RequirementResult& r : measured.back().requirements)
+        if (pam::measures_nothing(r))
+          log.warn("requirement '" + r.requirement.expr + "' measures no element of " + o.inputs[k]);
+      passed = passed && pam::gates_passed(measured.back());
     }
     const int exit_code = passed ? pam::cli::kDone : pam::cli::kCheckFailed;
 
@@ -182,15 +160,7 @@ int main(int argc, char** argv) {
       json_text = pam::quality_report(measured, ropt).dump(2) + "\n";
     }
     std::string svg_text;
-    if (!plot.empty()) {
-      std::vector<pam::Metric> plotted = qopt.metrics;
-      if (plotted.empty())
-        for (const pam::MetricDefinition& d : pam::metric_definitions())
-          if (d.main) add_unique(plotted, d.metric);
-      std::vector<pam::HistogramSeries> series;
-      for (std::size_t k = 0; k < meshes.size(); ++k) series.push_back({o.inputs[k], &qualities[k]});
-      svg_text = pam::histogram_svg(series, plotted);
-    }
+    if (!plot.empty()) svg_text = pam::quality_plot_svg(measured, qopt.metrics);
     if (early_writing.valid()) {
       early_writing.get();
       early_file->commit();

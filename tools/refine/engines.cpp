@@ -9,11 +9,8 @@
 #include "refine/refine_triangles.h"
 #include "refine/tetgen_engine.h"
 #include "refine/tri_report.h"
-#include "size/size_field.h"
 
 namespace pam::refine {
-
-using sizing::sizes_to_meet;
 
 namespace {
 
@@ -39,14 +36,7 @@ void write_output(const EngineRun& run, const Mesh& mesh) {
 }  // namespace
 
 int run_triangle_engine(const EngineRun& run, const RefineOptions& ro) {
-  RefineTriangleOptions to;
-  to.radius_edge = ro.radius_edge;
-  to.size = ro.size;
-  to.size_map = ro.size_map;
-  to.swap = ro.swap;
-  to.insert = ro.insert;
-  to.max_insertions = ro.max_insertions;
-  to.min_split_fraction = ro.min_split_fraction;
+  const RefineTriangleOptions to = triangle_refine_options(ro);
   const std::string& input = run.options.input();
   run.log.progress("refining the triangles of " + input);
   const TriangleRefineResult r = naming_input(input, [&] { return refine_triangles(run.mesh, run.model, to); });
@@ -82,9 +72,6 @@ int run_triangle_engine(const EngineRun& run, const RefineOptions& ro) {
 }
 
 int run_tetgen_engine(const EngineRun& run, const RefineOptions& ro) {
-  TetgenOptions tg;
-  tg.radius_edge = ro.radius_edge;
-  tg.min_dihedral = ro.sliver ? ro.min_dihedral : 0;
   const std::string& input = run.options.input();
   if (!run.lineage_path.empty()) run.log.warn("--lineage is not written by --engine tetgen (TetGen gives no lineage)");
   if (!run.size_field_out.empty())
@@ -93,9 +80,7 @@ int run_tetgen_engine(const EngineRun& run, const RefineOptions& ro) {
   if (!run.mesh.point_data.empty())
     run.log.warn("--engine tetgen: the point data arrays are 0 at TetGen's new nodes (it gives no lineage to "
                  "interpolate by; the pam engine interpolates them)");
-  // A size goes to TetGen's -m as one metric per point: H everywhere, or the map.
-  if (!ro.size_map.empty()) tg.node_size = sizes_to_meet(run.mesh, ro.size_map);
-  else if (ro.size > 0) tg.node_size.assign(run.mesh.node_count(), ro.size);
+  const TetgenOptions tg = tetgen_options(ro, run.mesh);
   if (!ro.insert || !ro.swap) run.log.warn("--engine tetgen ignores --no-insert and --no-swap");
   run.log.progress("running tetgen -" + std::string("r") + " on " + input);
   const TetgenResult r = naming_input(input, [&] { return refine_with_tetgen(run.mesh, tg); });

@@ -5,48 +5,31 @@
 //          [--json REPORT] [--mesh-size H]
 //   vtcopy --suggest --from MODEL --mesh-size H -o START.vt.json [--json REPORT]
 
-#include <cmath>
-#include <cstdio>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "common/model_loading.h"
 #include "common/number_text.h"
 #include "common/report_envelope.h"
 #include "common/tool.h"
-#include "core/error.h"
 #include "core/file_bytes.h"
 #include "model/design_model.h"
 #include "vt/entity_map.h"
-#include "vt/entity_match.h"
-#include "vt/feature_check.h"
 #include "vt/mesh_model.h"
 #include "vt/virtual_topology.h"
-#include "vt/vt_rebase.h"
 #include "vt/vt_suggest.h"
+#include "vt/vtcopy_report.h"
+#include "vt/vtcopy_run.h"
 
 namespace {
 
 using namespace pam;
 using Json = nlohmann::ordered_json;
 
-constexpr const char* kDimPlural[4] = {"vertices", "edges", "faces", "volumes"};
-
 // A size or bound as vtcopy has always printed it (a C++ stream's
 // default: 6 significant digits).
 std::string number(double x) { return cli::number_text(x, 6); }
-
-Json counts_json(const DesignModel& m) {
-  Json j;
-  for (int dim = 0; dim <= 3; ++dim) j[kDimPlural[dim]] = m.ids(dim).size();
-  return j;
-}
-
-std::string names(const std::vector<EntityKey>& keys) {
-  std::string s;
-  for (std::size_t i = 0; i < keys.size() && i < 12; ++i) s += (i ? ", " : "") + entity_name(keys[i]);
-  if (keys.size() > 12) s += " and " + std::to_string(keys.size() - 12) + " more";
-  return s;
-}
 
 }  // namespace
 
@@ -88,7 +71,7 @@ int main(int argc, char** argv) {
       std::vector<std::string> notes;
       DesignModel model = DesignModel::load(from, &notes);
       cli::log_notes(log, notes, from + ": ");
-      Suggestion s = suggest_virtual_topology(model, mesh_size);
+      const Suggestion s = suggest_virtual_topology(model, mesh_size);
       for (const auto& sf : s.vt.suppressed)
         log.info("suppress " + entity_name({sf.dim, sf.id}) + " (" + sf.why + ": " + number(sf.size) + " < " +
                  number(mesh_size) + ")");
@@ -96,7 +79,8 @@ int main(int argc, char** argv) {
         log.warn("edge " + std::to_string(e) + " is shorter than the mesh size (" + number(model.edge_length(e)) +
                  ") but meets three or more faces: no composite can take it in");
       // The suggestion must itself be a valid mesh model.
-      MeshModel check(model, s.vt, common.output);
+      const MeshModel check(model, s.vt, common.output);
+      write_file_atomically(common.output, virtual_topology_json(s.vt));
       if (!common.json.empty()) {
         Json r = cli::report_envelope({.tool = "vtcopy",
                                        .mode = "suggest",
@@ -104,19 +88,8 @@ int main(int argc, char** argv) {
                                        .output = common.output,
                                        .status = "done",
                                        .exit_code = cli::kDone});
-        r["mesh_size"] = mesh_size;
-        r["counts"] = counts_json(model);
-        Json mmc;
-        for (int dim = 0; dim <= 3; ++dim) mmc[kDimPlural[dim]] = check.ids(dim).size();
-        r["mesh_model_counts"] = mmc;
-        r["suppressed"] = Json::array();
-        for (const auto& sf : s.vt.suppressed)
-          r["suppressed"].push_back({{"dim", sf.dim}, {"id", sf.id}, {"why", sf.why}, {"size", sf.size}});
-        r["short_edges_left"] = s.short_edges_left;
-        write_file_atomically(common.output, virtual_topology_json(s.vt));
+        r.update(vtcopy_suggest_report(s, model, check, mesh_size));
         write_file_atomically(common.json, r.dump(2) + "\n");
-      } else {
-        write_file_atomically(common.output, virtual_topology_json(s.vt));
       }
       return cli::kDone;
     }
@@ -129,79 +102,46 @@ int main(int argc, char** argv) {
     cli::ModelLoading loading_new(to, cli::ModelLoading::What::DesignModel);
     const DesignModel& old_model = *loading_old.get(log, from + ": ").design;
     const DesignModel& new_model = *loading_new.get(log, to + ": ").design;
-    VirtualTopology old_vt;
-    if (!vt_path.empty()) old_vt = read_virtual_topology(vt_path);
-    MeshModel old_mm(old_model, old_vt, vt_path);
-    double h = mesh_size > 0 ? mesh_size : old_vt.has_mesh_size() ? old_vt.mesh_size : 0.0;
-    if (!old_vt.suppressed.empty() && h <= 0)
-      return usage("the .vt.json suppresses features but gives no mesh_size: pass --mesh-size H");
-
-    EntityMapContent content;
-    content.old_model = from;
-    content.new_model = to;
-    content.old_vt = vt_path;
-    content.mesh_size = h;
-    content.correspondence = match_entities(old_model, new_model);
-    const EntityCorrespondence& c = content.correspondence;
-    std::string status = "done";
-    int exit_code = cli::kDone;
-    if (c.complete) {
-      VirtualTopology new_vt = rebase_virtual_topology(old_mm, c);
-      // The copy must be a mesh model of the new design with the same entities.
-      MeshModel new_mm(new_model, new_vt, common.output);
-      for (int dim = 0; dim <= 3; ++dim)
-        if (new_mm.ids(dim) != old_mm.ids(dim))
-          throw_internal("the copied mesh model has other " + std::string(kDimPlural[dim]) + " than the old one");
-      content.mesh_model = new_vt;
-      content.feature_checks = check_suppressed_features(old_vt, old_model, new_model, c, h);
-      std::map<std::string, int> how;
-      for (const auto& m : c.matches) ++how[match_how_name(m.how)];
-      std::string summary;
-      for (auto& [k, n] : how) summary += (summary.empty() ? "" : ", ") + std::to_string(n) + " by " + k;
-      log.info("matched " + std::to_string(c.matches.size()) + " entities (" + summary + ")");
-      for (const FeatureCheck& fc : content.feature_checks) {
-        if (fc.passed) continue;
-        status = "suppressed feature grew";
-        exit_code = cli::kCheckFailed;
-        log.error("suppressed " + entity_name(fc.old_entity) +
-                  (fc.new_id != fc.old_entity.id ? " (new id " + std::to_string(fc.new_id) + ")" : "") + " is " +
-                  number(fc.new_size) + " in the new model, not below the mesh size " + number(fc.mesh_size) +
-                  " (it was " + number(fc.old_size) + "): re-edit the mesh model and remesh");
-      }
-    } else {
-      status = "connectivity changed";
-      exit_code = cli::kCheckFailed;
-      log.error("the new design model's connectivity differs from the old one; the mesh cannot be copied, remesh");
-      if (!c.new_entities.empty()) log.error("new in '" + to + "': " + names(c.new_entities));
-      if (!c.missing_entities.empty()) log.error("missing from '" + to + "': " + names(c.missing_entities));
-      for (std::size_t i = 0; i < c.differences.size() && i < 8; ++i) log.error(c.differences[i]);
+    const VtCopyResult run = copy_mesh_model(
+        old_model, new_model,
+        {.old_model = from, .new_model = to, .old_vt = vt_path, .output = common.output, .mesh_size = mesh_size});
+    const EntityCorrespondence& c = run.map.correspondence;
+    switch (run.outcome) {
+      case VtCopyOutcome::NoMeshSize:
+        return usage("the .vt.json suppresses features but gives no mesh_size: pass --mesh-size H");
+      case VtCopyOutcome::Copied:
+      case VtCopyOutcome::SuppressedFeatureGrew:
+        log.info("matched " + std::to_string(c.matches.size()) + " entities (" + match_summary(c) + ")");
+        for (const FeatureCheck& fc : run.map.feature_checks)
+          if (!fc.passed)
+            log.error("suppressed " + entity_name(fc.old_entity) +
+                      (fc.new_id != fc.old_entity.id ? " (new id " + std::to_string(fc.new_id) + ")" : "") +
+                      " is " + number(fc.new_size) + " in the new model, not below the mesh size " +
+                      number(fc.mesh_size) + " (it was " + number(fc.old_size) + "): re-edit the mesh model and remesh");
+        break;
+      case VtCopyOutcome::ConnectivityChanged:
+        log.error("the new design model's connectivity differs from the old one; the mesh cannot be copied, remesh");
+        if (!c.new_entities.empty()) log.error("new in '" + to + "': " + entity_names(c.new_entities));
+        if (!c.missing_entities.empty()) log.error("missing from '" + to + "': " + entity_names(c.missing_entities));
+        for (std::size_t i = 0; i < c.differences.size() && i < 8; ++i) log.error(c.differences[i]);
+        break;
     }
+    const int exit_code = run.outcome == VtCopyOutcome::Copied ? cli::kDone : cli::kCheckFailed;
 
-    Json report;
-    if (!common.json.empty()) {
-      report = cli::report_envelope({.tool = "vtcopy",
-                                     .mode = "copy",
-                                     .input = from,
-                                     .output = c.complete ? Json(common.output) : Json(nullptr),
-                                     .status = status,
-                                     .exit_code = exit_code});
-      report["new_model"] = to;
-      report["vt"] = vt_path.empty() ? Json(nullptr) : Json(vt_path);
-      report["map"] = map_path;
-      report["mesh_size"] = h > 0 ? Json(h) : Json(nullptr);
-      report["counts"] = {{"old", counts_json(old_model)}, {"new", counts_json(new_model)}};
-      report["matched_by"] = c.by_ids ? "ids" : c.complete ? "graph" : "nearest";
-      std::map<std::string, int> how;
-      for (const auto& m : c.matches) ++how[match_how_name(m.how)];
-      report["matched"] = Json::object();
-      for (auto& [k, n] : how) report["matched"][k] = n;
-      report["checks"] = entity_map_checks_json(content);
-    }
     // Connectivity changed: there is no mesh model to write, but the map
     // (with what differs) and the report are written for the user to look at.
-    if (content.mesh_model) write_file_atomically(common.output, virtual_topology_json(*content.mesh_model));
-    write_file_atomically(map_path, entity_map_json(content));
-    if (!common.json.empty()) write_file_atomically(common.json, report.dump(2) + "\n");
+    if (run.map.mesh_model) write_file_atomically(common.output, virtual_topology_json(*run.map.mesh_model));
+    write_file_atomically(map_path, entity_map_json(run.map));
+    if (!common.json.empty()) {
+      Json report = cli::report_envelope({.tool = "vtcopy",
+                                          .mode = "copy",
+                                          .input = from,
+                                          .output = c.complete ? Json(common.output) : Json(nullptr),
+                                          .status = vtcopy_status(run.outcome),
+                                          .exit_code = exit_code});
+      report.update(vtcopy_copy_report(run, old_model, new_model, map_path));
+      write_file_atomically(common.json, report.dump(2) + "\n");
+    }
     return exit_code;
   });
 }
