@@ -281,9 +281,9 @@ TetComplex TetComplex::from_mesh(const Mesh& mesh) {
     const Index* v = c.tet(t);
     const Sign s = orient3d(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]));
     if (s != Sign::Positive)
-      throw_bad_input("cannot refine", "", 0,
+      throw_bad_input("not a valid tetrahedral mesh", "", 0,
                       std::string(s == Sign::Zero ? "degenerate" : "inverted") + " tetrahedron " + std::to_string(t) +
-                          " (refine needs a valid mesh; run smooth or untangle first)");
+                          " (editing needs a valid mesh; smooth or untangle it first)");
     for (int k = 0; k < 4; ++k) c.node_tet[v[k]] = t;
   }
 
@@ -334,7 +334,7 @@ TetComplex TetComplex::from_mesh(const Mesh& mesh) {
     std::size_t j = i + 1;
     while (j < slots.size() && slots[j].key == slots[i].key) ++j;
     if (j - i > 2)
-      throw_bad_input("cannot refine", "", 0,
+      throw_bad_input("not a valid tetrahedral mesh", "", 0,
                       "non-manifold face of tetrahedron " + std::to_string(slots[i].code / 4) + " (shared by " +
                           std::to_string(j - i) + " tetrahedra)");
     if (j - i == 2) {
@@ -349,19 +349,19 @@ TetComplex TetComplex::from_mesh(const Mesh& mesh) {
     const Index* v = tris.element(e);
     const Key3 key = sorted3(v[0], v[1], v[2]);
     if (key[0] < 0 || static_cast<std::size_t>(key[2]) >= n_nodes)
-      throw_bad_input("cannot refine", "", 0, "triangle " + std::to_string(e) + " is not a face of any tetrahedron");
+      throw_bad_input("not a valid tetrahedral mesh", "", 0, "triangle " + std::to_string(e) + " is not a face of any tetrahedron");
     // Within the bucket of its smallest node.
     const auto bucket_end = slots.begin() + static_cast<std::ptrdiff_t>(bucket[static_cast<std::size_t>(key[0]) + 1]);
     auto it = std::lower_bound(slots.begin() + static_cast<std::ptrdiff_t>(bucket[static_cast<std::size_t>(key[0])]),
                                bucket_end, Slot{key, -1});
     if (it == bucket_end || it->key != key)
-      throw_bad_input("cannot refine", "", 0,
+      throw_bad_input("not a valid tetrahedral mesh", "", 0,
                       "triangle " + std::to_string(e) + " is not a face of any tetrahedron");
     const Index id = static_cast<Index>(c.triangles.size());
     c.triangles.push_back({{v[0], v[1], v[2]}, tris.refs[e], true, true, static_cast<Index>(e)});
     for (; it != bucket_end && it->key == key; ++it) {
       if (c.tet_face_tri[it->code] != kNoIndex)
-        throw_bad_input("cannot refine", "", 0, "triangle " + std::to_string(e) + " repeats another triangle");
+        throw_bad_input("not a valid tetrahedral mesh", "", 0, "triangle " + std::to_string(e) + " repeats another triangle");
       c.tet_face_tri[it->code] = id;
       c.triangles[id].tet = it->code / 4;
     }
@@ -386,7 +386,7 @@ TetComplex TetComplex::from_mesh(const Mesh& mesh) {
   const ElementBlock& edges = mesh.block(ElementType::Edge);
   for (std::size_t e = 0; e < edges.size(); ++e) {
     const Index* v = edges.element(e);
-    if (v[0] == v[1]) throw_bad_input("cannot refine", "", 0, "edge " + std::to_string(e) + " has one node twice");
+    if (v[0] == v[1]) throw_bad_input("not a valid tetrahedral mesh", "", 0, "edge " + std::to_string(e) + " has one node twice");
     if (c.edge_constrained(v[0], v[1])) continue;
     c.add_edge({{v[0], v[1]}, edges.refs[e], true, true, static_cast<Index>(e), {v[0], v[1]}});
   }

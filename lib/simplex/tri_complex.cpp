@@ -15,11 +15,11 @@ std::pair<Index, Index> key(Index a, Index b) { return a < b ? std::pair{a, b} :
 }  // namespace
 
 TriComplex TriComplex::from_mesh(const Mesh& mesh, bool planar) {
-  const char* what = "cannot refine triangles";
+  const char* what = "not a valid triangle mesh";
   if (!mesh.block(ElementType::Tetrahedron).empty() || !mesh.block(ElementType::Hexahedron).empty())
-    throw_bad_input(what, "", 0, "the mesh has volume elements; the triangle engine works on 2D and surface meshes");
+    throw_bad_input(what, "", 0, "the mesh has volume elements; a triangle complex is a 2D or surface mesh");
   if (!mesh.block(ElementType::Quadrilateral).empty())
-    throw_bad_input(what, "", 0, "the mesh has quadrilaterals; only triangle meshes can be refined");
+    throw_bad_input(what, "", 0, "the mesh has quadrilaterals; a triangle complex holds triangles only");
   const ElementBlock& tb = mesh.block(ElementType::Triangle);
   if (tb.empty()) throw_bad_input(what, "", 0, "the mesh has no triangles");
 
@@ -37,7 +37,7 @@ TriComplex TriComplex::from_mesh(const Mesh& mesh, bool planar) {
       throw_bad_input(what, "", 0, "triangle " + std::to_string(e + 1) + " repeats a node");
     if (planar && orient2d(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2])) != Sign::Positive)
       throw_bad_input(what, "", 0,
-                      "triangle " + std::to_string(e + 1) + " is inverted or flat (refine needs a valid mesh: smooth or untangle first)");
+                      "triangle " + std::to_string(e + 1) + " is inverted or flat (editing needs a valid mesh: smooth or untangle it first)");
     const Index t = c.append({v[0], v[1], v[2]}, tb.refs[e], static_cast<Index>(e));
     c.tris_[t].input_index = static_cast<Index>(e);
   }

@@ -33,14 +33,14 @@ std::vector<double> size_map_from_point_data(const Mesh& mesh, const std::string
 void check_node_sizes(const Mesh& mesh, std::span<const double> sizes) {
   if (sizes.empty()) return;
   if (sizes.size() != mesh.node_count())
-    throw_bad_input("cannot refine", "", 0,
+    throw_bad_input("bad size map", "", 0,
                     "the size map has " + std::to_string(sizes.size()) + " values; the mesh has " +
                         std::to_string(mesh.node_count()) + " nodes");
   for (std::size_t n = 0; n < sizes.size(); ++n)
     if (!(sizes[n] > 0) || !std::isfinite(sizes[n])) {
       char shown[32];
       std::snprintf(shown, sizeof shown, "%g", sizes[n]);
-      throw_bad_input("cannot refine", "", 0,
+      throw_bad_input("bad size map", "", 0,
                       "the size at node " + std::to_string(n + 1) + " is " + shown + "; sizes must be positive");
     }
 }
@@ -60,7 +60,7 @@ SizeField SizeField::of(const Mesh& mesh, double uniform, const SizeMap& map, st
 
 std::vector<double> SizeField::output_sizes(std::size_t node_count) const {
   if (node_.empty()) return {};
-  if (node_.size() != node_count) throw_internal("refine: a new node without a size");
+  if (node_.size() != node_count) throw_internal("size field: a new node without a size");
   return node_;
 }
 
