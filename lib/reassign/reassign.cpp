@@ -74,6 +74,24 @@ EntityKey counterpart(EntityKey old_entity, const MeshModel& old_model, const Me
   return e;
 }
 
+// A copy with most of its elements inverted is the mark of a map that pairs
+// entities that do not correspond (a symmetric pair swapped: the mesh comes
+// out mirrored), not of a change smoothing can untangle; handing it on
+// gives a mesh no stage can repair. Counted over the elements that can
+// invert: tets and hexes, or in the plane triangles and quads.
+void refuse_inside_out(const Mesh& copy, const Validation& v, const ReassignOptions& options) {
+  const bool planar = copy.dimension == 2;
+  const std::size_t orientable =
+      planar ? copy.block(ElementType::Triangle).size() + copy.block(ElementType::Quadrilateral).size()
+             : copy.block(ElementType::Tetrahedron).size() + copy.block(ElementType::Hexahedron).size();
+  if (orientable == 0 || 2 * v.inverted.count <= orientable) return;
+  throw_bad_input("the entity map turns the mesh inside out", options.map_path.empty() ? options.mesh_path : options.map_path,
+                  0,
+                  std::to_string(v.inverted.count) + " of " + std::to_string(orientable) +
+                      " elements of the copy are inverted: the map pairs entities that do not correspond (a "
+                      "symmetric pair swapped?); check how each was matched (matched_by) or give the map by hand");
+}
+
 }  // namespace
 
 const char* interior_method_name(InteriorMethod m) {
@@ -191,6 +209,7 @@ Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshM
   r.mean_displacement = node_count ? sum / static_cast<double>(node_count) : 0;
   r.model_size = new_model.design().diagonal();
   r.validation = validate_elements(copy);
+  refuse_inside_out(copy, r.validation, options);
   return copy;
 }
 

@@ -82,6 +82,7 @@ struct ReassignOptions {
   // nullptr: build it (when the interior method needs one).
   const VolumeBackground* background = nullptr;
   std::string mesh_path;  // names the old mesh in errors
+  std::string map_path;   // names the entity map in errors (empty: the ids were the map)
   // Threads for placing face nodes (projections); the copy is the same for any count.
   int threads = 1;
   // A background started by start_background_ahead for this old mesh and

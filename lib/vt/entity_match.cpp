@@ -302,16 +302,14 @@ EntityCorrespondence identity_map(const EntityGraph& a) {
 EntityCorrespondence match_entities(const DesignModel& old_model, const DesignModel& new_model) {
   EntityCorrespondence out;
   EntityGraph a(old_model), b(new_model);
-  bool ids_agree = identity_verifies(old_model, new_model);
-  if (ids_agree) {
-    // Ids that verify are trusted unless they also move an entity far across
-    // the model (tags swapped between symmetric entities): then the graph
-    // match with geometric hints decides.
-    double worst = 0;
-    for (std::size_t k = 0; k < a.keys.size(); ++k)
-      worst = std::max(worst, position_cost(a.position[k], b.position[b.index.at(a.keys[k])]));
-    if (worst <= 0.25) return identity_map(a);
-  }
+  // Ids, dimensions and incidences that all agree are the map, however far
+  // the change moves an entity: a large change (a revolve opened from 90 to
+  // 200 degrees) moves symmetric end caps past each other's old places, and
+  // the graph match below, guided by positions, then swapped them and every
+  // tet of the copy came out inverted. The graph match is for models whose
+  // ids differ.
+  const bool ids_agree = identity_verifies(old_model, new_model);
+  if (ids_agree) return identity_map(a);
   std::vector<int> ca, cb;
   refine_colors(a, b, ca, cb, old_model, new_model);
   std::map<int, int> count_a, count_b;
@@ -330,19 +328,9 @@ EntityCorrespondence match_entities(const DesignModel& old_model, const DesignMo
       }
       std::sort(out.matches.begin(), out.matches.end(),
                 [](const EntityMatch& p, const EntityMatch& q) { return p.old_entity < q.old_entity; });
-      // The graph and the geometry confirm the ids (they had moved across
-      // the model only because the shape changed a lot): say so.
-      bool identity = ids_agree;
-      for (const EntityMatch& m : out.matches) identity = identity && m.new_id == m.old_entity.id;
-      if (identity) {
-        out.by_ids = true;
-        for (EntityMatch& m : out.matches) m.how = MatchHow::Id;
-      }
       return out;
     }
   }
-  // The identity is an isomorphism: if the search gave up, fall back to it.
-  if (ids_agree) return identity_map(a);
   pair_nearest(a, b, old_model, new_model, out);
   if (out.new_entities.empty() && out.missing_entities.empty() && out.differences.empty())
     out.differences.push_back("the entity graphs have the same counts but no incidence-preserving map exists");

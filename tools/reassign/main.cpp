@@ -90,6 +90,7 @@ int main(int argc, char** argv) {
     options.interior = *pam::interior_method_from_name(interior_name);
     options.faces = *pam::face_method_from_name(faces_name);
     options.mesh_path = o.input();
+    options.map_path = map_path;
     options.threads = threads;
     const bool reuse_background = !background_path.empty() && std::filesystem::exists(background_path) &&
                                   options.interior == pam::InteriorMethod::Background;

@@ -57,6 +57,30 @@ double max_distance_to_stretch(const Mesh& old_mesh, const Mesh& copy, double st
   return worst;
 }
 
+TEST(ReassignMesh, AMapThatTurnsTheMeshInsideOutIsRefused) {
+  // The box mirrored in x under the same ids: face x- of the new model lies
+  // where x+ was, as when a map swaps a symmetric pair. Every tet of the copy
+  // would be inverted; reassign refuses, naming the map.
+  Mesh mirrored = test::tet_grid(2, 2, 2, {.h = 1.5});
+  for (std::size_t n = 0; n < mirrored.node_count(); ++n) mirrored.coords[3 * n] = 3.0 - mirrored.coords[3 * n];
+  mirrored.block(ElementType::Tetrahedron).clear();  // a geometry mesh: its surface is what counts
+  ElementBlock& tris = mirrored.block(ElementType::Triangle);
+  for (std::size_t e = 0; e < tris.size(); ++e) std::swap(tris.element(e)[1], tris.element(e)[2]);
+  const DesignModel old_design = box_model(1.0, "old.mesh");
+  const DesignModel new_design = DesignModel::from_mesh(std::move(mirrored), "mirrored.mesh");
+  const MeshModel old_model(old_design), new_model(new_design);
+  ReassignOptions options;
+  options.map_path = "swapped.map.json";
+  try {
+    reassign_mesh(analysis_mesh(), old_model, new_model, DesignIdMap{}, options, nullptr);
+    ADD_FAILURE() << "a mirrored copy was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BadInput);
+    EXPECT_EQ(e.path(), "swapped.map.json");
+    EXPECT_NE(e.why().find("162 of 162 elements of the copy are inverted"), std::string::npos) << e.why();
+  }
+}
+
 TEST(ReassignMesh, OntoItsOwnModelMovesNothing) {
   const DesignModel design = box_model(1.0, "box.mesh");
   const MeshModel model(design);

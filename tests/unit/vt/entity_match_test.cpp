@@ -61,6 +61,28 @@ TEST(EntityMatch, RenumberedTagsAreRecoveredByGraphAndGeometry) {
                           [](const EntityMatch& m) { return m.how == MatchHow::Geometry; }));
 }
 
+TEST(EntityMatch, AgreeingIdsWinHoweverFarTheChangeMovesTheEntities) {
+  // The same box turned half a turn about z: every id, dimension and
+  // incidence agrees, but face x- now lies where x+ was. Matched by graph and
+  // positions, the symmetric faces swapped and the copy came out mirrored
+  // (every tet inverted); agreeing ids are the map.
+  const std::array<double, 3> size{4, 2, 1};
+  Mesh turned = test::box_geometry(size, 4);
+  for (std::size_t n = 0; n < turned.node_count(); ++n) {
+    turned.coords[3 * n] = size[0] - turned.coords[3 * n];
+    turned.coords[3 * n + 1] = size[1] - turned.coords[3 * n + 1];
+  }
+  DesignModel a = DesignModel::from_mesh(test::box_geometry(size, 4), "a");
+  DesignModel b = DesignModel::from_mesh(turned, "b");
+  const EntityCorrespondence c = match_entities(a, b);
+  ASSERT_TRUE(c.complete);
+  EXPECT_TRUE(c.by_ids);
+  for (const auto& m : c.matches) {
+    EXPECT_EQ(m.new_id, m.old_entity.id) << entity_name(m.old_entity);
+    EXPECT_EQ(m.how, MatchHow::Id);
+  }
+}
+
 TEST(EntityMatch, AddedFaceIsNamedAsNew) {
   DesignModel a = DesignModel::from_mesh(test::box_geometry({4, 2, 1}, 8), "a");
   DesignModel b = DesignModel::from_mesh(
