@@ -13,6 +13,13 @@ std::string format_error(const std::string& what, const std::string& path, std::
   return s;
 }
 
+std::string printable(std::string_view text, std::size_t at_most) {
+  std::string s;
+  for (char c : text.substr(0, at_most)) s += (c >= 32 && c < 127) ? c : '?';
+  if (text.size() > at_most) s += "...";
+  return s;
+}
+
 Error::Error(ErrorKind kind, std::string what, std::string path, std::int64_t line, std::string why)
     : std::runtime_error(format_error(what, path, line, why)),
       kind_(kind),

@@ -3,9 +3,11 @@
 // never exits: it throws pam::Error, and a tool's main turns it into one line
 // on stderr and an exit code (ARCHITECTURE §4).
 
+#include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace pam {
 
@@ -38,6 +40,13 @@ class Error : public std::runtime_error {
 // "<what> '<path>':<line>: <why>" with the parts that are known.
 std::string format_error(const std::string& what, const std::string& path, std::int64_t line,
                          const std::string& why);
+
+// Text from a file as an error message shows it: at most `at_most` bytes,
+// each byte outside printable ASCII (a control byte, a terminal escape, a
+// newline, NUL, a byte of a multi-byte character) as '?', and "..." when
+// cut. Every message that quotes a file's bytes goes through it, so an
+// error stays one line and writes nothing but text to the terminal.
+std::string printable(std::string_view text, std::size_t at_most = 40);
 
 [[noreturn]] void throw_bad_input(const std::string& what, const std::string& path,
                                   std::int64_t line, const std::string& why);

@@ -12,10 +12,22 @@
 
 namespace pam {
 
-std::string read_file_bytes(const std::string& path) {
+namespace {
+
+// What can be read: a regular file, or a stream (a pipe, a socket) that
+// ends. A directory is an I/O error, a device bad input.
+void check_kind(const struct stat& st, const std::string& path) {
+  if (S_ISDIR(st.st_mode)) throw_io("cannot read", path, "is a directory");
+  if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode))
+    throw_bad_input("cannot read", path, 0, "is a device, not a file (give a regular file or a pipe)");
+}
+
+}  // namespace
+
+std::string read_file_bytes(const std::string& path, std::size_t stream_limit) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) throw_io("cannot read", path, std::strerror(errno));
-  if (S_ISDIR(st.st_mode)) throw_io("cannot read", path, "is a directory");
+  check_kind(st, path);
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throw_io("cannot read", path, std::strerror(errno));
   std::string bytes;
@@ -23,10 +35,18 @@ std::string read_file_bytes(const std::string& path) {
     bytes.resize(static_cast<std::size_t>(st.st_size));
     std::size_t got = bytes.empty() ? 0 : std::fread(bytes.data(), 1, bytes.size(), f);
     bytes.resize(got);
-  } else {  // a pipe or a device: read until EOF
+  } else {  // a pipe or a socket: read until EOF, up to the limit
     char buf[1 << 16];
     std::size_t got;
-    while ((got = std::fread(buf, 1, sizeof buf, f)) > 0) bytes.append(buf, got);
+    while ((got = std::fread(buf, 1, sizeof buf, f)) > 0) {
+      if (got > stream_limit - bytes.size()) {
+        std::fclose(f);
+        throw_bad_input("cannot read", path, 0,
+                        "a pipe or stream of more than " + std::to_string(stream_limit >> 20) +
+                            " MiB is not read; save it to a regular file");
+      }
+      bytes.append(buf, got);
+    }
   }
   bool failed = std::ferror(f) != 0;
   std::fclose(f);
@@ -37,7 +57,7 @@ std::string read_file_bytes(const std::string& path) {
 FileView::FileView(const std::string& path) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) throw_io("cannot read", path, std::strerror(errno));
-  if (S_ISDIR(st.st_mode)) throw_io("cannot read", path, "is a directory");
+  check_kind(st, path);
   if (S_ISREG(st.st_mode) && st.st_size > 0) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) throw_io("cannot read", path, std::strerror(errno));

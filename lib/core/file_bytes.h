@@ -11,9 +11,16 @@
 
 namespace pam {
 
+// The most read from a pipe or socket, whose size is not known before it
+// ends: past it the input is refused (BadInput) rather than read until
+// memory runs out. A regular file of any size is read.
+constexpr std::size_t kStreamLimit = std::size_t{4} << 30;  // 4 GiB
+
 // Reads the whole file. Throws pam::Error (Io) for a missing file, a
-// directory, or a read failure.
-std::string read_file_bytes(const std::string& path);
+// directory, or a read failure; BadInput for a device (/dev/zero, a disk:
+// no mesh is one, and /dev/zero never ends) and for a pipe or socket that
+// gives more than `stream_limit` bytes.
+std::string read_file_bytes(const std::string& path, std::size_t stream_limit = kStreamLimit);
 
 // A whole file's bytes for a reader to parse, without a copy: a regular file
 // is mapped read-only (its pages are the kernel's page cache), anything else
@@ -21,7 +28,7 @@ std::string read_file_bytes(const std::string& path);
 // fresh string cost its size three times over: zeroed pages from the kernel,
 // zeroing again by the string, then the copy, a cost each tool paid on
 // large models (docs/pipeline.md). The bytes stay valid while
-// this object lives. Errors as read_file_bytes. A file truncated by another
+// this object lives. Errors as read_file_bytes (with kStreamLimit). A file truncated by another
 // program while mapped ends the process (SIGBUS), as for any mapped file;
 // pam's own writers replace files by rename (AtomicFile), never in place.
 class FileView {

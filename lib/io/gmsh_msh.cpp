@@ -127,9 +127,11 @@ class MshReader {
   void skip_section(const std::string& section, std::int64_t start_line) {
     std::string end = "\n$End" + section;
     std::size_t at = c_.bytes().find(end, c_.offset());
-    if (at == std::string_view::npos) c_.fail_at_line(start_line, "$" + section + " has no $End" + section);
+    // The name is the file's: shown printable.
+    const std::string shown = printable_token(section);
+    if (at == std::string_view::npos) c_.fail_at_line(start_line, "$" + shown + " has no $End" + shown);
     c_.skip_to(at + end.size());
-    warn("skipped section $" + section + " (line " + std::to_string(start_line) + ")");
+    warn("skipped section $" + shown + " (line " + std::to_string(start_line) + ")");
   }
 
   // Numbers in the file's encoding. After a section name a binary block

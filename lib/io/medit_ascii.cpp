@@ -79,13 +79,6 @@ class AsciiReader {
   }
 
  private:
-  static std::string printable(std::string_view t) {
-    std::string s;
-    for (char c : t.substr(0, 40)) s += (c >= 32 && c < 127) ? c : '?';
-    if (t.size() > 40) s += "...";
-    return s;
-  }
-
   void warn(const std::string& msg) {
     if (warnings_) warnings_->push_back(path_ + ":" + std::to_string(s_.line()) + ": " + msg);
   }

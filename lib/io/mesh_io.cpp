@@ -1,6 +1,10 @@
 #include "io/mesh_io.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "core/error.h"
 #include "core/file_bytes.h"
@@ -49,7 +53,8 @@ Mesh read_mesh(const std::string& path, const ReadOptions& options, std::vector<
     case MeshFormat::Vtk: m = read_vtk_legacy(bytes, path, warnings); break;
     case MeshFormat::Msh: m = read_gmsh_msh(bytes, path, warnings); break;
   }
-  check_read_mesh(m, path);
+  // The VTK and MSH readers check what they read themselves.
+  if (f == MeshFormat::MeditAscii || f == MeshFormat::MeditBinary) check_read_mesh(m, path);
   return m;
 }
 
@@ -92,6 +97,82 @@ void write_mesh(const Mesh& mesh, const std::string& path, const WriteOptions& o
   file.commit();
 }
 
+namespace {
+
+// The first element of `b` (in file order) whose nodes, in any order, are
+// those of an earlier one: that earlier one and it, 0-based; nullopt when
+// no two elements have the same nodes. Node indices are in [0, node_count).
+// Two such elements have the same smallest node, so the elements are
+// bucketed by it (a counting sort, in file order within a bucket) and only
+// the few in a bucket are compared: linear, and cache-friendly where node
+// numbers follow the elements, as a hash table or a sort of all the keys is not.
+template <int N>
+std::optional<std::pair<std::size_t, std::size_t>> first_repeated_element(const ElementBlock& b,
+                                                                          std::size_t node_count) {
+  struct Keyed {
+    std::array<Index, N> nodes;  // sorted
+    Index element;
+  };
+  const std::size_t n = b.size();
+  std::vector<Index> start(node_count + 1, 0);
+  for (std::size_t e = 0; e < n; ++e) {
+    const Index* v = b.element(e);
+    ++start[static_cast<std::size_t>(*std::min_element(v, v + N)) + 1];
+  }
+  for (std::size_t i = 1; i <= node_count; ++i) start[i] += start[i - 1];
+  std::vector<Keyed> bucketed(n);
+  for (std::size_t e = 0; e < n; ++e) {
+    Keyed k;
+    std::copy(b.element(e), b.element(e) + N, k.nodes.begin());
+    for (int i = 1; i < N; ++i)
+      for (int j = i; j > 0 && k.nodes[j - 1] > k.nodes[j]; --j) std::swap(k.nodes[j - 1], k.nodes[j]);
+    k.element = static_cast<Index>(e);
+    bucketed[static_cast<std::size_t>(start[static_cast<std::size_t>(k.nodes[0])]++)] = k;
+  }
+  // start[v] is now the end of v's bucket, and the start of v + 1's.
+  std::optional<std::pair<std::size_t, std::size_t>> first;
+  auto found = [&](Index earlier, Index later) {
+    if (!first || static_cast<std::size_t>(later) < first->second)
+      first = std::pair<std::size_t, std::size_t>(static_cast<std::size_t>(earlier), static_cast<std::size_t>(later));
+  };
+  for (std::size_t v = 0, begin = 0; v < node_count; begin = static_cast<std::size_t>(start[v++])) {
+    const auto bucket_begin = bucketed.begin() + static_cast<std::ptrdiff_t>(begin);
+    const auto bucket_end = bucketed.begin() + start[v];
+    if (bucket_end - bucket_begin < 2) continue;
+    if (bucket_end - bucket_begin <= 16) {  // the usual few: each against those before it
+      bool repeat = false;  // the rest of the bucket comes later in the file
+      for (auto later = bucket_begin + 1; later != bucket_end && !repeat; ++later)
+        for (auto earlier = bucket_begin; earlier != later && !repeat; ++earlier)
+          if (earlier->nodes == later->nodes) {
+            found(earlier->element, later->element);
+            repeat = true;
+          }
+      continue;
+    }
+    // A node in many elements (a fan's centre): sorted, then neighbours.
+    std::sort(bucket_begin, bucket_end, [](const Keyed& x, const Keyed& y) {
+      return x.nodes != y.nodes ? x.nodes < y.nodes : x.element < y.element;
+    });
+    for (auto k = bucket_begin + 1; k != bucket_end; ++k)
+      if (k->nodes == (k - 1)->nodes) found((k - 1)->element, k->element);
+  }
+  return first;
+}
+
+std::optional<std::pair<std::size_t, std::size_t>> first_repeated_element(const ElementBlock& b,
+                                                                          std::size_t node_count) {
+  if (b.size() < 2) return std::nullopt;
+  switch (b.stride()) {
+    case 2: return first_repeated_element<2>(b, node_count);
+    case 3: return first_repeated_element<3>(b, node_count);
+    case 4: return first_repeated_element<4>(b, node_count);
+    case 8: return first_repeated_element<8>(b, node_count);
+  }
+  throw_internal("no duplicate check for elements of " + std::to_string(b.stride()) + " nodes");
+}
+
+}  // namespace
+
 void check_read_mesh(const Mesh& mesh, const std::string& path) {
   const std::size_t n = mesh.node_count();
   if (mesh.coords.size() != 3 * n) throw_internal("coordinate array does not match the node count");
@@ -109,6 +190,13 @@ void check_read_mesh(const Mesh& mesh, const std::string& path) {
                             " has node index " + std::to_string(static_cast<long long>(b.nodes[k]) + 1) +
                             " out of range [1, " + std::to_string(n) + "]");
   }
+  // An element listed twice (a section repeated) shares each of its faces
+  // with its copy, so no conformity check would see it.
+  for (const auto& b : mesh.blocks)
+    if (const auto twice = first_repeated_element(b, n))
+      throw_bad_input("cannot read mesh", path, 0,
+                      std::string(element_type_plural(b.type)) + " " + std::to_string(twice->first + 1) + " and " +
+                          std::to_string(twice->second + 1) + " have the same nodes (an element listed twice)");
   for (Index c : mesh.corners)
     if (c < 0 || static_cast<std::size_t>(c) >= n)
       throw_bad_input("cannot read mesh", path, 0, "corner index out of range");
@@ -120,10 +208,10 @@ void check_read_mesh(const Mesh& mesh, const std::string& path) {
       throw_bad_input("cannot read mesh", path, 0, "ridge index out of range");
   for (const auto& a : mesh.point_data)
     if (a.values.size() != n * static_cast<std::size_t>(a.components))
-      throw_bad_input("cannot read mesh", path, 0, "point data '" + a.name + "' has the wrong length");
+      throw_bad_input("cannot read mesh", path, 0, "point data '" + printable(a.name) + "' has the wrong length");
   for (const auto& a : mesh.cell_data)
     if (a.values.size() != mesh.element_count() * static_cast<std::size_t>(a.components))
-      throw_bad_input("cannot read mesh", path, 0, "cell data '" + a.name + "' has the wrong length");
+      throw_bad_input("cannot read mesh", path, 0, "cell data '" + printable(a.name) + "' has the wrong length");
 }
 
 }  // namespace pam

@@ -97,9 +97,11 @@ Mesh read_msh2_ascii_sections(MixedCursor& c, std::vector<std::string>* warnings
     } else if (name.size() > 1 && name[0] == '$') {
       std::string end = "\n$End" + std::string(name.substr(1));
       std::size_t at = c.bytes().find(end, c.offset());
-      if (at == std::string_view::npos) c.fail_at_line(start, std::string(name) + " has no $End" + std::string(name.substr(1)));
+      // The name is the file's: shown printable.
+      const std::string shown = printable_token(name.substr(1));
+      if (at == std::string_view::npos) c.fail_at_line(start, "$" + shown + " has no $End" + shown);
       c.skip_to(at + end.size());
-      if (name != "$PhysicalNames" && warnings) warnings->push_back("skipped section " + std::string(name) + " (line " + std::to_string(start) + ")");
+      if (name != "$PhysicalNames" && warnings) warnings->push_back("skipped section $" + shown + " (line " + std::to_string(start) + ")");
     } else {
       c.fail("expected a section such as $Nodes, found '" + printable_token(name) + "'");
     }

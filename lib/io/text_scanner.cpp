@@ -67,13 +67,6 @@ std::string_view TextScanner::rest_of_line() {
 
 void TextScanner::skip_line() { (void)rest_of_line(); }
 
-static std::string printable(std::string_view t) {
-  std::string s;
-  for (char c : t.substr(0, 40)) s += (c >= 32 && c < 127) ? c : '?';
-  if (t.size() > 40) s += "...";
-  return s;
-}
-
 // next_int and next_double first try the common token in one pass: plain
 // digits (a number) ending at whitespace or the end. Anything else (a sign,
 // a long or bad token, NaN, an underflow) takes the checked path below,

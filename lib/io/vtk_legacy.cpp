@@ -155,12 +155,12 @@ class VtkReader {
   }
 
   std::int64_t arg_int(const KeywordLine& k, std::size_t i, std::int64_t lo, std::int64_t hi, const char* what) {
-    if (i >= k.args.size()) c_.fail_at_line(k.line, std::string(k.keyword) + " needs " + what);
+    if (i >= k.args.size()) c_.fail_at_line(k.line, printable_token(k.keyword) + " needs " + what);
     std::int64_t v = 0;
     std::string_view t = k.args[i];
     auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
     if (ec != std::errc() || p != t.data() + t.size())
-      c_.fail_at_line(k.line, std::string("expected ") + what + " after " + std::string(k.keyword) + ", found '" +
+      c_.fail_at_line(k.line, std::string("expected ") + what + " after " + printable_token(k.keyword) + ", found '" +
                                   printable_token(t) + "'");
     if (v < lo || v > hi)
       c_.fail_at_line(k.line, std::string(what) + " " + std::to_string(v) + " out of range [" + std::to_string(lo) +
@@ -169,7 +169,7 @@ class VtkReader {
   }
 
   VtkValueType arg_type(const KeywordLine& k, std::size_t i) {
-    if (i >= k.args.size()) c_.fail_at_line(k.line, std::string(k.keyword) + " needs a value type");
+    if (i >= k.args.size()) c_.fail_at_line(k.line, printable_token(k.keyword) + " needs a value type");
     auto t = vtk_value_type(k.args[i]);
     if (!t)
       c_.fail_at_line(k.line, "unsupported value type '" + printable_token(k.args[i]) +
@@ -411,7 +411,9 @@ class VtkReader {
         components = k.args.size() > 2 ? static_cast<int>(arg_int(k, 2, 1, 4, "a component count")) : 1;
     }
     if (fixed_components == 0 && next_bytes_are("LOOKUP_TABLE")) next_keyword_line();
-    store(read_array(name, components, section_count_, type, k.line, std::string(k.keyword) + " " + name));
+    // The decoded name may hold any byte (%0A is a newline): shown printable.
+    store(read_array(name, components, section_count_, type, k.line,
+                     std::string(k.keyword) + " " + printable_token(name)));
   }
 
   void read_field(const KeywordLine& k) {
@@ -429,7 +431,7 @@ class VtkReader {
         c_.fail_at_line(line, "FIELD array '" + printable_token(name) + "' has " + std::to_string(tuples) + " tuples but " +
                                   (section_ == Section::Point ? "POINT_DATA" : "CELL_DATA") + " has " +
                                   std::to_string(section_count_));
-      RawArray arr = read_array(name, components, tuples, type, line, "FIELD array " + name);
+      RawArray arr = read_array(name, components, tuples, type, line, "FIELD array " + printable_token(name));
       if (section_ != Section::None) store(std::move(arr));
       // A dataset-level FIELD (before POINTS: TIME, CYCLE, ...) is not mesh data.
     }
@@ -553,7 +555,7 @@ class VtkReader {
         std::copy(src, src + k, d.values.data() + static_cast<std::size_t>(cells2elements[cell]) * k);
       }
       if (dropped)
-        warn("cell data '" + a.name + "' is not zero on " + std::to_string(dropped) +
+        warn("cell data '" + printable_token(a.name) + "' is not zero on " + std::to_string(dropped) +
              " VTK_VERTEX cells; corners carry no cell data, so those values are dropped");
       mesh.set_cell_data(std::move(d));
     }

@@ -14,12 +14,7 @@ namespace {
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
 }  // namespace
 
-std::string printable_token(std::string_view t) {
-  std::string s;
-  for (char c : t.substr(0, 40)) s += (c >= 32 && c < 127) ? c : '?';
-  if (t.size() > 40) s += "...";
-  return s;
-}
+std::string printable_token(std::string_view t) { return printable(t); }
 
 MixedCursor::MixedCursor(std::string_view bytes, std::string path) : bytes_(bytes), path_(std::move(path)) {}
 

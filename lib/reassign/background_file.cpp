@@ -72,11 +72,17 @@ std::string background_json(const VolumeBackground& background, const Mesh& old_
 
 VolumeBackground parse_background(const std::string& text, const std::string& path, const Mesh& old_mesh) {
   nlohmann::json j = parse_json_text(text, kWhat, path);
-  if (!j.is_object() || j.value("schema", "") != "pam.background/1")
+  // A string member, or "" when it is missing or not a string (json::value
+  // would throw for a "schema" of false or 0).
+  auto text_of = [&](const char* key) {
+    const auto it = j.find(key);
+    return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
+  };
+  if (!j.is_object() || text_of("schema") != "pam.background/1")
     throw_bad_input(kWhat, path, 0, "not a \"pam.background/1\" file");
   const Index node_count = static_cast<Index>(old_mesh.node_count());
   if (!j.contains("nodes") || !j["nodes"].is_number_unsigned() || j["nodes"].get<std::size_t>() != old_mesh.node_count() ||
-      j.value("fingerprint", "") != hex(mesh_fingerprint(old_mesh)))
+      text_of("fingerprint") != hex(mesh_fingerprint(old_mesh)))
     throw_bad_input(kWhat, path, 0,
                     "it was built for another mesh (node count or fingerprint differ); delete it to rebuild it");
   auto node_in_range = [&](const nlohmann::json& v) {

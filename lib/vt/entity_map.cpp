@@ -1,5 +1,8 @@
 #include "vt/entity_map.h"
 
+#include <charconv>
+#include <system_error>
+
 #include "core/error.h"
 #include "core/file_bytes.h"
 #include "core/json_text.h"
@@ -88,7 +91,11 @@ std::string entity_map_json(const EntityMapContent& m) {
 EntityMap parse_entity_map(const std::string& text, const std::string& path) {
   const char* what = "bad entity map";
   const nlohmann::json doc = parse_json_text(text, what, path);
-  if (!doc.is_object() || doc.value("schema", "") != kSchema)
+  if (!doc.is_object()) throw_bad_input(what, path, 0, "the file must hold a JSON object");
+  // As the .vt.json reader has it: a "schema" of another kind (false, 0,
+  // null, [], {}) is the wrong schema too.
+  const auto schema = doc.find("schema");
+  if (schema == doc.end() || !schema->is_string() || schema->get<std::string>() != kSchema)
     throw_bad_input(what, path, 0, std::string("\"schema\" must be \"") + kSchema + "\"");
   EntityMap map;
   try {
@@ -96,16 +103,13 @@ EntityMap parse_entity_map(const std::string& text, const std::string& path) {
     map.passed = doc.at("checks").at("passed").get<bool>();
     for (int dim = 0; dim <= 3; ++dim)
       for (const auto& [old_id, new_id] : doc.at("old_to_new").at(kDimKeys[dim]).items()) {
-        std::size_t used = 0;
+        const std::string where = "old_to_new." + std::string(kDimKeys[dim]);
         int o = 0;
-        try {
-          o = std::stoi(old_id, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != old_id.size() || old_id.empty())
-          throw_bad_input(what, path, 0, "old_to_new." + std::string(kDimKeys[dim]) + ": '" + old_id + "' is not an id");
-        map.old_to_new[dim][o] = new_id.get<int>();
+        const char* const end = old_id.data() + old_id.size();
+        const auto [stop, ec] = std::from_chars(old_id.data(), end, o);
+        if (old_id.empty() || ec != std::errc() || stop != end)
+          throw_bad_input(what, path, 0, where + ": '" + printable(old_id) + "' is not an id");
+        map.old_to_new[dim][o] = json_int(new_id, what, path, where + "." + old_id);
       }
   } catch (const nlohmann::json::exception& e) {
     throw_bad_input(what, path, 0, e.what());

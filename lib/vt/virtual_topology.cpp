@@ -19,9 +19,7 @@ constexpr const char* kSchema = "pam.vt/1";
 int int_field(const nlohmann::json& obj, const char* key, const std::string& where, const std::string& path) {
   auto it = obj.find(key);
   if (it == obj.end()) throw_bad_input(kWhat, path, 0, where + " has no \"" + key + "\"");
-  if (!it->is_number_integer())
-    throw_bad_input(kWhat, path, 0, where + ": \"" + key + "\" must be an integer");
-  return it->get<int>();
+  return json_int(*it, kWhat, path, where + "." + key);
 }
 
 int dim_field(const nlohmann::json& obj, const std::string& where, const std::string& path) {
@@ -76,10 +74,8 @@ VirtualTopology parse_virtual_topology(const std::string& text, const std::strin
         const auto& of = item["of"];
         if (!of.is_array() || of.empty())
           throw_bad_input(kWhat, path, 0, where + ": \"of\" must be a non-empty array of design ids");
-        for (const auto& m : of) {
-          if (!m.is_number_integer()) throw_bad_input(kWhat, path, 0, where + ": \"of\" must hold integers");
-          ve.of.push_back(m.get<int>());
-        }
+        for (std::size_t k = 0; k < of.size(); ++k)
+          ve.of.push_back(json_int(of[k], kWhat, path, where + ".of[" + std::to_string(k) + "]"));
       } else {
         ve.split_of = int_field(item, "split_of", where, path);
       }
@@ -108,6 +104,16 @@ VirtualTopology parse_virtual_topology(const std::string& text, const std::strin
 
 VirtualTopology read_virtual_topology(const std::string& path) {
   return parse_virtual_topology(read_file_bytes(path), path);
+}
+
+double suppression_mesh_size(const VirtualTopology& vt, double given, const std::string& path) {
+  if (given > 0) return given;
+  if (vt.has_mesh_size()) return vt.mesh_size;
+  if (!vt.suppressed.empty())
+    throw_bad_input(kWhat, path, 0,
+                    "it suppresses features but gives no \"mesh_size\" to check them against (add one, or pass "
+                    "--mesh-size H)");
+  return 0;
 }
 
 void check_virtual_topology(const VirtualTopology& vt, const DesignModel& design, const std::string& path) {

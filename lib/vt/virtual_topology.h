@@ -41,6 +41,13 @@ VirtualTopology parse_virtual_topology(const std::string& text, const std::strin
 // read_file_bytes + parse_virtual_topology.
 VirtualTopology read_virtual_topology(const std::string& path);
 
+// The mesh size H the suppressed features of `vt` are checked against:
+// `given` (a tool's --mesh-size) when positive, else the file's
+// "mesh_size", else 0 when nothing is suppressed. A file that suppresses
+// features and gives no mesh size, with none given, is bad input (what the
+// file holds, not how the tool was called): throws BadInput naming `path`.
+double suppression_mesh_size(const VirtualTopology& vt, double given, const std::string& path);
+
 // Checks `vt` against the design model it is built on; throws BadInput naming
 // `path` when an entity it names does not exist, a composite's members are
 // not connected (faces through shared edges, edges as a chain through shared

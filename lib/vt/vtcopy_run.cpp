@@ -13,7 +13,6 @@ const char* vtcopy_status(VtCopyOutcome outcome) {
     case VtCopyOutcome::Copied: return "done";
     case VtCopyOutcome::SuppressedFeatureGrew: return "suppressed feature grew";
     case VtCopyOutcome::ConnectivityChanged: return "connectivity changed";
-    case VtCopyOutcome::NoMeshSize: return "";
   }
   return "";
 }
@@ -27,11 +26,8 @@ VtCopyResult copy_mesh_model(const DesignModel& old_model, const DesignModel& ne
   VirtualTopology old_vt;
   if (!in.old_vt.empty()) old_vt = read_virtual_topology(in.old_vt);
   const MeshModel old_mm(old_model, old_vt, in.old_vt);
-  const double h = in.mesh_size > 0 ? in.mesh_size : old_vt.has_mesh_size() ? old_vt.mesh_size : 0.0;
-  if (!old_vt.suppressed.empty() && h <= 0) {
-    result.outcome = VtCopyOutcome::NoMeshSize;
-    return result;
-  }
+  // Suppressed features and no mesh size: bad input naming the .vt.json.
+  const double h = suppression_mesh_size(old_vt, in.mesh_size, in.old_vt);
 
   content.mesh_size = h;
   content.correspondence = match_entities(old_model, new_model);

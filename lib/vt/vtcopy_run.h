@@ -19,10 +19,9 @@ enum class VtCopyOutcome {
   Copied,                 // same connectivity, every suppressed feature still below the mesh size
   SuppressedFeatureGrew,  // copied, but a suppressed feature is no longer below the mesh size
   ConnectivityChanged,    // nothing copied; the map names what differs
-  NoMeshSize,             // the old mesh model suppresses features and no mesh size was given: nothing done
 };
 // What the report's status says: "done", "suppressed feature grew",
-// "connectivity changed"; "" for NoMeshSize (no report is written).
+// "connectivity changed".
 const char* vtcopy_status(VtCopyOutcome outcome);
 
 struct VtCopyInputs {
@@ -43,7 +42,8 @@ struct VtCopyResult {
 
 // Reads inputs.old_vt (when given) and copies it from old_model onto
 // new_model. Throws BadInput for a .vt.json that cannot be read or is not a
-// mesh model of old_model; Internal when the copy is not a mesh model of
+// mesh model of old_model, or one that suppresses features with no mesh
+// size in it or in inputs.mesh_size; Internal when the copy is not a mesh model of
 // new_model with the old one's entities.
 VtCopyResult copy_mesh_model(const DesignModel& old_model, const DesignModel& new_model, const VtCopyInputs& inputs);
 

@@ -103,3 +103,40 @@ rejects() {
   [[ "$stderr" == "quality: error: "*"'$BATS_TEST_TMPDIR/in.mesh'"*"directory"* ]]
   [ -z "$(ls -A "$OUT")" ]
 }
+
+# rejects_here NAME CONTENT TEXT: rejects on a file written here (printf's format CONTENT).
+rejects_here() {
+  BAD="$BATS_TEST_TMPDIR"
+  printf "$2" > "$BAD/$1"
+  rejects "$1" "" "$3"
+}
+
+@test "medit: a tet listed twice (a repeated Tetrahedra section) is bad input" {
+  # Every face is then shared by two tets, so no other check saw it, and
+  # refine spent seconds on two tets.
+  local head='MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n'
+  rejects_here twice.mesh "${head}Tetrahedra\n1\n1 2 3 4 1\nTetrahedra\n1\n1 2 3 4 1\nEnd\n" \
+    "tetrahedra 1 and 2 have the same nodes (an element listed twice)"
+  rejects_here turned.mesh "${head}Tetrahedra\n2\n1 2 3 4 1\n4 3 1 2 5\nEnd\n" \
+    "tetrahedra 1 and 2 have the same nodes"
+  rejects_here tris.mesh "${head}Triangles\n3\n1 2 3 1\n1 2 4 1\n3 1 2 1\nEnd\n" \
+    "triangles 1 and 3 have the same nodes"
+  for tool in refine smooth; do
+    run -3 --separate-stderr "$PAM_BIN/$tool" -i "$BAD/twice.mesh" -o "$OUT/o.mesh" \
+      $([ $tool = smooth ] && echo --model "$BAD/twice.mesh")
+    [[ "$stderr" == "$tool: error: cannot read mesh '$BAD/twice.mesh': tetrahedra 1 and 2 have the same nodes"* ]] || { echo "$stderr"; false; }
+    [ ! -e "$OUT/o.mesh" ]
+  done
+}
+
+@test "medit: a device as input (/dev/zero never ends) is refused, not read until memory runs out" {
+  ln -s /dev/zero "$BATS_TEST_TMPDIR/zero.mesh"
+  run -3 --separate-stderr "$PAM_BIN/quality" -i "$BATS_TEST_TMPDIR/zero.mesh" --json "$OUT/r.json" -o "$OUT/o.vtk"
+  [ "${#stderr_lines[@]}" -eq 1 ] || { echo "$stderr"; false; }
+  [[ "$stderr" == "quality: error: cannot read '$BATS_TEST_TMPDIR/zero.mesh': is a device, not a file"* ]] || { echo "$stderr"; false; }
+  [ -z "$(ls -A "$OUT")" ]
+  # A pipe is still read.
+  printf 'MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 0 0 0\nEnd\n' |
+    run -0 "$PAM_BIN/quality" -q -i /dev/stdin --input-format mesh -o "$OUT/p.mesh"
+  [ -s "$OUT/p.mesh" ]
+}

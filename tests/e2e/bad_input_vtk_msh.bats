@@ -100,3 +100,27 @@ expect_bad() {
 @test "msh: missing \$EndElements" {
   expect_bad msh-missing-end-elements.msh ":16: " "\$Elements has no \$EndElements"
 }
+
+# expect_bad_here NAME CONTENT WHERE PHRASE: expect_bad on a file written here
+# (printf's format CONTENT), its message free of control bytes too.
+expect_bad_here() {
+  BAD="$BATS_TEST_TMPDIR"
+  printf "$2" > "$BAD/$1"
+  expect_bad "$1" "$3" "$4" || return 1
+  ! LC_ALL=C grep -q '[^ -~]' <<< "$stderr" || { echo "control bytes: $(printf '%s' "$stderr" | od -c | head)"; return 1; }
+}
+
+vtk_triangle='# vtk DataFile Version 3.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 3 double\n0 0 0 1 0 0 0 1 0\nCELLS 1 4\n3 0 1 2\nCELL_TYPES 1\n5\nPOINT_DATA 3\n'
+
+@test "vtk: an array name with an encoded newline and escape stays on one printable line" {
+  # %0A decodes to a newline: the message was two lines, with the escape raw.
+  expect_bad_here name.vtk "${vtk_triangle}SCALARS a%%0Ab%%1B[2J double 1\nLOOKUP_TABLE default\n1 2 x\n" \
+    ":14: " "expected SCALARS a?b?[2J, found 'x'"
+  expect_bad_here field.vtk "${vtk_triangle}FIELD f 1\nn%%0Am\x1b 1 3 double\n1 2\n" ":13: " "FIELD array n?m? value count 3"
+  expect_bad_here raw.vtk "${vtk_triangle}FIELD f 1\nn\x1b[2J\n" ":13: " "n?[2J needs a component count"
+}
+
+@test "msh: a section name with control bytes is shown printable" {
+  expect_bad_here esc.msh '$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Foo\x1b[2J\x7f\n1\n' ":4: " '$Foo?[2J? has no $EndFoo?[2J?'
+  expect_bad_here esc2.msh '$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Foo\x1b[2J\n1\n' ":4: " '$Foo?[2J has no $EndFoo?[2J'
+}

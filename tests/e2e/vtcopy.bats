@@ -185,3 +185,11 @@ bad_vt() {
   cmp "$OUT/d1.vt.json" "$OUT/d2.vt.json"
   cmp "$OUT/d1.map.json" "$OUT/d2.map.json"
 }
+
+@test "bad .vt.json: suppressed features without a mesh_size are bad input (they were a usage error, exit 2)" {
+  bad_vt '{"schema": "pam.vt/1", "suppressed": [{"dim": 2, "id": 1, "why": "narrow"}]}' \
+    'it suppresses features but gives no "mesh_size" to check them against'
+  # --mesh-size gives the size the file does not.
+  run -0 "$PAM_BIN/vtcopy" -q --from "$DATA/plate.msh" --vt "$OUT/bad.vt.json" --to "$DATA/plate-wide.msh" \
+    --mesh-size 100 -o "$OUT/m.vt.json" --map "$OUT/m.map.json"
+}

@@ -107,8 +107,6 @@ int main(int argc, char** argv) {
         {.old_model = from, .new_model = to, .old_vt = vt_path, .output = common.output, .mesh_size = mesh_size});
     const EntityCorrespondence& c = run.map.correspondence;
     switch (run.outcome) {
-      case VtCopyOutcome::NoMeshSize:
-        return usage("the .vt.json suppresses features but gives no mesh_size: pass --mesh-size H");
       case VtCopyOutcome::Copied:
       case VtCopyOutcome::SuppressedFeatureGrew:
         log.info("matched " + std::to_string(c.matches.size()) + " entities (" + match_summary(c) + ")");

@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "core/error.h"
 #include "io/mesh_io.h"
@@ -78,6 +81,65 @@ TEST_F(FileViewTest, AFileEndingAtAPageBoundaryMidNumberIsBadInputNotACrash) {
   EXPECT_THROW(read_mesh(write("cut.vtk", vtk)), Error);
   const std::string medit_binary = padded(std::string("\x01\x00\x00\x00\x02\x00\x00\x00\x03", 9), "\x04");
   EXPECT_THROW(read_mesh(write("cut.meshb", medit_binary)), Error);
+}
+
+// /dev/zero never ends: it was read until memory ran out.
+TEST_F(FileViewTest, ADeviceIsBadInput) {
+  for (const char* device : {"/dev/zero", "/dev/null"}) {
+    if (!fs::exists(device)) continue;
+    for (int view = 0; view < 2; ++view) {
+      try {
+        if (view) FileView v(device);
+        else (void)read_file_bytes(device);
+        ADD_FAILURE() << device << " was read";
+      } catch (const Error& e) {
+        EXPECT_EQ(e.kind(), ErrorKind::BadInput);
+        EXPECT_EQ(std::string(e.what()), "cannot read '" + std::string(device) +
+                                             "': is a device, not a file (give a regular file or a pipe)");
+      }
+    }
+  }
+}
+
+// A pipe's bytes are read to its end, up to the limit; past it, refused.
+TEST_F(FileViewTest, APipeIsReadUpToTheLimit) {
+  // The reader stops early when it refuses: the writer's next write fails
+  // (EPIPE) instead of ending the test.
+  struct IgnoreSigpipe {
+    void (*before)(int) = std::signal(SIGPIPE, SIG_IGN);
+    ~IgnoreSigpipe() { std::signal(SIGPIPE, before); }
+  } ignore;
+  auto read_pipe = [](std::size_t bytes, std::size_t limit) {
+    int fds[2];
+    EXPECT_EQ(::pipe(fds), 0);
+    std::thread writer([&] {
+      const std::string chunk(4096, 'x');
+      for (std::size_t sent = 0; sent < bytes;) {
+        const ssize_t n = ::write(fds[1], chunk.data(), std::min(chunk.size(), bytes - sent));
+        if (n <= 0) break;
+        sent += static_cast<std::size_t>(n);
+      }
+      ::close(fds[1]);
+    });
+    std::string got;
+    std::string error;
+    try {
+      got = read_file_bytes("/proc/self/fd/" + std::to_string(fds[0]), limit);
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::BadInput);
+      error = e.why();
+    }
+    ::close(fds[0]);
+    writer.join();
+    return error.empty() ? std::to_string(got.size()) + " bytes" : error;
+  };
+  if (!fs::exists("/proc/self/fd")) GTEST_SKIP() << "no /proc/self/fd";
+  EXPECT_EQ(read_pipe(300000, 1 << 20), "300000 bytes");
+  EXPECT_EQ(read_pipe(1 << 20, 1 << 20), "1048576 bytes");
+  EXPECT_EQ(read_pipe((1 << 20) + 1, 1 << 20),
+            "a pipe or stream of more than 1 MiB is not read; save it to a regular file");
+  EXPECT_EQ(read_pipe(std::size_t{8} << 20, 1 << 20),
+            "a pipe or stream of more than 1 MiB is not read; save it to a regular file");
 }
 
 }  // namespace

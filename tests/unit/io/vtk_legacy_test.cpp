@@ -18,9 +18,11 @@ Mesh mixed_mesh() {
   for (int i = 0; i < 12; ++i) m.add_node(xs[i], xs[(i + 5) % 12], xs[(i + 7) % 12], i % 3);
   Index e[] = {0, 1};
   m.block(ElementType::Edge).add(e, 7);
-  Index t[] = {0, 1, 2};
+  // Two triangles with their own refs (on other nodes: one listed twice is
+  // bad input, check_read_mesh).
+  Index t[] = {0, 1, 2}, u[] = {1, 2, 3};
   m.block(ElementType::Triangle).add(t, 3);
-  m.block(ElementType::Triangle).add(t, 4);
+  m.block(ElementType::Triangle).add(u, 4);
   Index q[] = {0, 1, 2, 3};
   m.block(ElementType::Quadrilateral).add(q, 5);
   Index tet[] = {0, 1, 2, 4};

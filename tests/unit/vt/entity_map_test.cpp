@@ -45,5 +45,51 @@ TEST(EntityMap, RejectsOtherFiles) {
                Error);
 }
 
+std::string map_error(const std::string& text) {
+  try {
+    (void)parse_entity_map(text, "x.map.json");
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BadInput) << e.what();
+    return e.what();
+  }
+  ADD_FAILURE() << "read: " << text;
+  return "";
+}
+
+std::string map_with(const std::string& schema, const std::string& faces) {
+  return R"({"schema": )" + schema + R"(, "complete": true, "checks": {"passed": true},
+            "old_to_new": {"vertices": {}, "edges": {}, "faces": )" + faces + R"(, "volumes": {}}})";
+}
+
+// A "schema" of another kind was a JSON type error: an internal error (exit 4).
+TEST(EntityMap, ASchemaOfAnotherKindIsTheWrongSchema) {
+  for (const char* schema : {"false", "0", "null", "[]", "{}", R"("pam.map/2")"})
+    EXPECT_EQ(map_error(map_with(schema, "{}")), R"(bad entity map 'x.map.json': "schema" must be "pam.map/1")")
+        << schema;
+  EXPECT_EQ(map_error("[1]"), "bad entity map 'x.map.json': the file must hold a JSON object");
+}
+
+// New ids wrapped to 32 bits or were truncated: 2^40 was 0, 1.5 was 1,
+// false was 0, 1e308 was -2147483648.
+TEST(EntityMap, NewIdsOutsideTheIdTypeAreBadInputNamingTheKey) {
+  const std::string head = "bad entity map 'x.map.json': old_to_new.faces.7 must be an integer from -2147483648 to "
+                           "2147483647, not ";
+  EXPECT_EQ(map_error(map_with(R"("pam.map/1")", R"({"7": 1099511627776})")), head + "1099511627776");
+  EXPECT_EQ(map_error(map_with(R"("pam.map/1")", R"({"7": 1.5})")), head + "1.5");
+  EXPECT_EQ(map_error(map_with(R"("pam.map/1")", R"({"7": false})")), head + "false");
+  EXPECT_EQ(map_error(map_with(R"("pam.map/1")", R"({"7": 1e308})")), head + "1e+308");
+  const EntityMap map = parse_entity_map(map_with(R"("pam.map/1")", R"({"7": 2147483647, "-3": 4})"), "x.map.json");
+  EXPECT_EQ(map.old_to_new[2].at(7), 2147483647);
+  EXPECT_EQ(map.old_to_new[2].at(-3), 4);
+}
+
+// An old id is the key: only an integer's digits, shown printable when not.
+TEST(EntityMap, OldIdsAreIntegersAndShownPrintable) {
+  const std::string head = "bad entity map 'x.map.json': old_to_new.faces: '";
+  EXPECT_EQ(map_error(map_with(R"("pam.map/1")", R"({"4294967396": 1})")), head + "4294967396' is not an id");
+  EXPECT_EQ(map_error(map_with(R"("pam.map/1")", R"({" 5": 1})")), head + " 5' is not an id");
+  EXPECT_EQ(map_error(map_with(R"("pam.map/1")", R"({"5\u001b[2J\n": 1})")), head + "5?[2J?' is not an id");
+}
+
 }  // namespace
 }  // namespace pam

@@ -63,6 +63,44 @@ TEST(VirtualTopology, RejectsWhatIsNotAVirtualTopology) {
   EXPECT_NE(e.find("\"dim\""), std::string::npos) << e;
 }
 
+// Ids wrapped to 32 bits: 2^40 was id 0, 2^32 + 100 was 100.
+TEST(VirtualTopology, IdsOutsideTheIdTypeAreBadInputNamingTheKey) {
+  auto error = [](const std::string& entities, const std::string& suppressed = "[]") {
+    return error_of([&] {
+      parse_virtual_topology(R"({"schema": "pam.vt/1", "mesh_size": 1, "entities": )" + entities +
+                                 R"(, "suppressed": )" + suppressed + "}",
+                             "x.vt.json");
+    });
+  };
+  const std::string range = " must be an integer from -2147483648 to 2147483647, not ";
+  EXPECT_EQ(error(R"([{"dim": 2, "id": 1099511627776, "of": [1]}])"),
+            "bad virtual topology 'x.vt.json': entities[0].id" + range + "1099511627776");
+  EXPECT_EQ(error(R"([{"dim": 2, "id": 100, "of": [1, 4294967396]}])"),
+            "bad virtual topology 'x.vt.json': entities[0].of[1]" + range + "4294967396");
+  EXPECT_EQ(error(R"([{"dim": 2, "id": 100, "of": [1]}, {"dim": 2, "id": 101, "split_of": 1e308}])"),
+            "bad virtual topology 'x.vt.json': entities[1].split_of" + range + "1e+308");
+  EXPECT_EQ(error("[]", R"([{"dim": 2, "id": false}])"),
+            "bad virtual topology 'x.vt.json': suppressed[0].id" + range + "false");
+  EXPECT_EQ(error("[]", R"([{"dim": 2, "id": 1.5}])"),
+            "bad virtual topology 'x.vt.json': suppressed[0].id" + range + "1.5");
+  EXPECT_EQ(error(R"([{"dim": 4294967298, "id": 1, "of": [1]}])"),
+            "bad virtual topology 'x.vt.json': entities[0].dim" + range + "4294967298");
+}
+
+TEST(VirtualTopology, SuppressedFeaturesNeedAMeshSizeFromTheFileOrTheTool) {
+  const VirtualTopology none = parse_virtual_topology(R"({"schema": "pam.vt/1", "suppressed": [{"dim": 2, "id": 9}]})",
+                                                      "s.vt.json");
+  EXPECT_EQ(error_of([&] { suppression_mesh_size(none, 0, "s.vt.json"); }),
+            "bad virtual topology 's.vt.json': it suppresses features but gives no \"mesh_size\" to check them "
+            "against (add one, or pass --mesh-size H)");
+  EXPECT_EQ(suppression_mesh_size(none, 0.5, "s.vt.json"), 0.5);
+  VirtualTopology sized = none;
+  sized.mesh_size = 0.8;
+  EXPECT_EQ(suppression_mesh_size(sized, 0, "s.vt.json"), 0.8);
+  EXPECT_EQ(suppression_mesh_size(sized, 0.5, "s.vt.json"), 0.5);
+  EXPECT_EQ(suppression_mesh_size(VirtualTopology{}, 0, "e.vt.json"), 0);
+}
+
 TEST(VirtualTopology, CheckNamesEntitiesTheDesignDoesNotHave) {
   DesignModel box = DesignModel::from_mesh(test::box_geometry({1, 1, 1}, 2), "box.mesh");
   VirtualTopology vt;

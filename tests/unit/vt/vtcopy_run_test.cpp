@@ -77,13 +77,16 @@ TEST(VtCopyRun, AGivenMeshSizeOverridesTheFilesAndTheGrownStripFails) {
   EXPECT_DOUBLE_EQ(r.map.feature_checks[0].mesh_size, 0.25);
 }
 
-TEST(VtCopyRun, SuppressedFeaturesWithoutAMeshSizeStopBeforeMatching) {
+TEST(VtCopyRun, SuppressedFeaturesWithoutAMeshSizeAreBadInput) {
   const DesignModel old_model = DesignModel::from_mesh(strip_box(0.2), "old");
   const DesignModel new_model = DesignModel::from_mesh(strip_box(0.3), "new");
-  const VtCopyResult r = copy_mesh_model(old_model, new_model, inputs(strip_vt_file("no_size", false)));
-  EXPECT_EQ(r.outcome, VtCopyOutcome::NoMeshSize);
-  EXPECT_TRUE(r.map.correspondence.matches.empty());
-  EXPECT_FALSE(r.map.mesh_model);
+  try {
+    (void)copy_mesh_model(old_model, new_model, inputs(strip_vt_file("no_size", false)));
+    ADD_FAILURE() << "copied without a mesh size";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BadInput);
+    EXPECT_NE(std::string(e.what()).find("gives no \"mesh_size\""), std::string::npos) << e.what();
+  }
   // Given on the command line, it is enough.
   EXPECT_EQ(copy_mesh_model(old_model, new_model, inputs(strip_vt_file("no_size", false), 0.5)).outcome,
             VtCopyOutcome::Copied);

@@ -1,0 +1,135 @@
+// The checks every mesh read goes through (check_read_mesh, read_mesh):
+// here, an element listed twice.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "core/error.h"
+#include "core/file_bytes.h"
+#include "io/mesh_io.h"
+
+namespace pam {
+namespace {
+
+// The message check_read_mesh throws for `m`, or "" when it accepts it.
+std::string check_message(const Mesh& m) {
+  try {
+    check_read_mesh(m, "t.mesh");
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BadInput);
+    EXPECT_EQ(e.path(), "t.mesh");
+    return e.what();
+  }
+  return "";
+}
+
+// Five nodes: two tets on the face 0 1 2, one on each side.
+Mesh two_tets() {
+  Mesh m;
+  m.add_node(0, 0, 0, 0);
+  m.add_node(1, 0, 0, 0);
+  m.add_node(0, 1, 0, 0);
+  m.add_node(0, 0, 1, 0);
+  m.add_node(0, 0, -1, 0);
+  const Index a[] = {0, 1, 2, 3}, b[] = {0, 2, 1, 4};
+  m.block(ElementType::Tetrahedron).add(a, 1);
+  m.block(ElementType::Tetrahedron).add(b, 1);
+  return m;
+}
+
+TEST(CheckReadMesh, AcceptsElementsThatShareAFaceOrTheNodesOfAnotherType) {
+  Mesh m = two_tets();
+  const Index quad[] = {0, 1, 2, 3}, tri[] = {0, 1, 2}, edges[] = {0, 1, 1, 0};
+  m.block(ElementType::Quadrilateral).add(quad, 1);  // the nodes of tet 1, but a quad
+  m.block(ElementType::Triangle).add(tri, 1);
+  m.block(ElementType::Edge).add(edges, 1);
+  EXPECT_EQ(check_message(m), "");
+  m.block(ElementType::Edge).add(edges + 2, 2);  // the same edge the other way
+  EXPECT_EQ(check_message(m), "cannot read mesh 't.mesh': edges 1 and 2 have the same nodes (an element listed twice)");
+}
+
+TEST(CheckReadMesh, RejectsAnElementListedTwiceInAnyNodeOrder) {
+  Mesh m = two_tets();
+  const Index again[] = {3, 2, 0, 1};  // tet 1's nodes in another order
+  m.block(ElementType::Tetrahedron).add(again, 7);
+  EXPECT_EQ(check_message(m),
+            "cannot read mesh 't.mesh': tetrahedra 1 and 3 have the same nodes (an element listed twice)");
+}
+
+TEST(CheckReadMesh, NamesTheFirstElementThatRepeatsAnEarlierOne) {
+  // Tets a b b a: b's copy (element 3) comes before a's (element 4).
+  Mesh m = two_tets();
+  const Index a[] = {0, 1, 2, 3}, b[] = {4, 1, 2, 0};
+  m.block(ElementType::Tetrahedron).add(b, 1);
+  m.block(ElementType::Tetrahedron).add(a, 1);
+  EXPECT_NE(check_message(m).find("tetrahedra 2 and 3 have the same nodes"), std::string::npos) << check_message(m);
+
+  // Three copies: the first two are named.
+  Mesh tris;
+  for (int i = 0; i < 3; ++i) tris.add_node(i, i * i, 0, 0);
+  const Index t[] = {0, 1, 2}, u[] = {1, 2, 0}, w[] = {2, 0, 1};
+  tris.block(ElementType::Triangle).add(t, 1);
+  tris.block(ElementType::Triangle).add(u, 2);
+  tris.block(ElementType::Triangle).add(w, 3);
+  EXPECT_NE(check_message(tris).find("triangles 1 and 2 have"), std::string::npos) << check_message(tris);
+}
+
+// Elements are compared among those with the same smallest node; a node in
+// many of them (a fan's centre) takes another path, which must agree.
+TEST(CheckReadMesh, FindsTheFirstRepeatAroundANodeOfManyElements) {
+  for (const int fan : {5, 16, 17, 40}) {
+    Mesh m;
+    m.add_node(0, 0, 0, 0);
+    for (int i = 0; i <= fan; ++i) m.add_node(std::cos(i * 0.1), std::sin(i * 0.1), 0, 0);
+    auto& tris = m.block(ElementType::Triangle);
+    for (Index i = 1; i <= fan; ++i) {
+      const Index t[] = {0, i, static_cast<Index>(i + 1)};
+      tris.add(t, 1);
+    }
+    EXPECT_EQ(check_message(m), "") << fan;
+    const Index late[] = {4, 3, 0}, early[] = {2, 0, 1};  // triangles 3 and 1 again
+    tris.add(late, 1);
+    tris.add(early, 1);
+    tris.add(late, 1);
+    EXPECT_NE(check_message(m).find("triangles 3 and " + std::to_string(fan + 1) + " have the same nodes"),
+              std::string::npos)
+        << fan << ": " << check_message(m);
+  }
+}
+
+TEST(CheckReadMesh, RejectsARepeatedHexahedron) {
+  Mesh m;
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i) m.add_node(i, j, k, 0);
+  const Index hex[] = {0, 1, 3, 2, 4, 5, 7, 6}, turned[] = {4, 5, 7, 6, 0, 1, 3, 2};
+  m.block(ElementType::Hexahedron).add(hex, 1);
+  EXPECT_EQ(check_message(m), "");
+  m.block(ElementType::Hexahedron).add(turned, 1);
+  EXPECT_NE(check_message(m).find("hexahedra 1 and 2 have the same nodes"), std::string::npos) << check_message(m);
+}
+
+TEST(ReadMesh, RejectsARepeatedTetrahedraSectionNamingTheFile) {
+  const std::string path = (std::filesystem::path(::testing::TempDir()) /
+                            ("pam_mesh_io_" + std::to_string(::getpid()) + ".mesh"))
+                               .string();
+  const std::string tets = "Tetrahedra\n1\n1 2 3 4 1\n";
+  write_file_atomically(path, "MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n" +
+                                  tets + tets + "End\n");
+  try {
+    (void)read_mesh(path);
+    ADD_FAILURE() << "a tet listed twice was read";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BadInput);
+    EXPECT_EQ(std::string(e.what()),
+              "cannot read mesh '" + path + "': tetrahedra 1 and 2 have the same nodes (an element listed twice)");
+  }
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace pam
