@@ -133,7 +133,7 @@ TEST_F(FileViewTest, APipeIsReadUpToTheLimit) {
     writer.join();
     return error.empty() ? std::to_string(got.size()) + " bytes" : error;
   };
-  if (!fs::exists("/proc/self/fd")) GTEST_SKIP() << "no /proc/self/fd";
+  ASSERT_TRUE(fs::exists("/proc/self/fd")) << "the pipe is opened by its /proc/self/fd path, as a shell names it";
   EXPECT_EQ(read_pipe(300000, 1 << 20), "300000 bytes");
   EXPECT_EQ(read_pipe(1 << 20, 1 << 20), "1048576 bytes");
   EXPECT_EQ(read_pipe((1 << 20) + 1, 1 << 20),
