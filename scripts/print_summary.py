@@ -24,6 +24,10 @@ def main():
             t, ins, bad = r.get("tets", {}), r.get("insertions", {}), r.get("bad", {})
             line += (f"  bad tets {bad.get('radius_edge_before')} -> {bad.get('radius_edge_after')},"
                      f" {ins.get('total')} insertions, {100 * t.get('kept_fraction', 0):.1f}% of tets kept")
+        elif stage == "lineage-report":
+            n = r.get("nodes", {})
+            line += (f"  old mesh -> result: {n.get('kept')} nodes kept, {n.get('moved')} moved,"
+                     f" {n.get('inserted')} inserted, {n.get('merged', 0) + n.get('deleted', 0)} removed")
         print(line)
     print("final gate:", "passed" if summary.get("final_gate_passed") else "FAILED")
 
