@@ -394,7 +394,8 @@ EOF
   [[ "$status" =~ ^[01]$ ]]
   # A final gate that fails says so, apart from a stage that could not finish.
   if [ "$status" -eq 1 ]; then
-    [ "${stderr_lines[-1]}" = "adapt: the pipeline finished but the final gate failed (the mesh is written: $out/final.mesh): see $out/final-gate.json" ]
+    [ "$(printf '%s\n' "${stderr_lines[@]}" | grep '^adapt: ')" = "adapt: the pipeline finished but the final gate failed (the mesh is written: $out/final.mesh): see $out/final-gate.json" ]
+    [[ "$stderr" != *"*** ["*"] Error"* ]]
   fi
   [ "$(cat "$out/gate.status")" = 1 ]
   [ "$(json_value "$out/refine.json" 'r["insertions"]["total"] < 200')" = True ]
@@ -412,7 +413,7 @@ EOF
   [ "$status" -eq 2 ]
   [ "${stderr_lines[-1]}" = "adapt: stage smooth could not finish (exit 2, a usage error) and wrote no report; its message is above; the stages after it did not run" ]
   [[ "$stderr" == *"smooth: error: --method: nope not in {laplace,smart,optimize}"* ]]
-  [[ "$stderr" != *"make: ***"* ]]
+  [[ "$stderr" != *"*** ["*"] Error"* ]]
   [ "$(cat "$out/failed.stage")" = smooth ]
   [ ! -e "$out/smoothed.meshb" ] && [ ! -e "$out/final.mesh" ]
   # The same folder, the stage fixed: it runs, and the failure is forgotten.
