@@ -188,7 +188,7 @@ TEST(RefineTets, InvertedInputIsRejected) {
   EXPECT_THROW(refine_tets(m, nullptr, RefineOptions{}), Error);
 }
 
-TEST(RefineTets, CylinderBoundaryStaysOnTheModel) {
+TEST(RefineTets, CylinderBoundaryStaysOnTheModelAndNoFigureGetsWorse) {
   Mesh m = read_mesh(std::string(PAM_TEST_DATA) + "/refine/cylinder-mesh.msh");
   for (std::size_t v = 0; v < m.node_count(); ++v) m.coords[3 * v + 2] *= 2.0;  // the model is 2 high
   const DesignModel design = DesignModel::load(std::string(PAM_TEST_DATA) + "/refine/cylinder-model.msh");
@@ -219,6 +219,10 @@ TEST(RefineTets, CylinderBoundaryStaysOnTheModel) {
   // The curved side moves the volume by at most the projection (well under 1%).
   const auto before = region_volumes(m), after = region_volumes(r.mesh);
   for (const auto& [ref, v] : before) EXPECT_NEAR(static_cast<double>(after.at(ref) / v), 1.0, 1e-2);
+  // And no reported figure worse than the input's (the quality floor).
+  ASSERT_GT(r.stats.insertions(), 0);
+  EXPECT_EQ(r.stats.bad_after, 0);
+  test::expect_no_figure_worse(m, r.mesh);
 }
 
 TEST(RefineTets, SliversWithOnlyBoundaryNodesSlideOnTheModel) {
@@ -288,21 +292,6 @@ TEST(RefineTets, FloorMakesNoSliverPlainCircumcentresWould) {
   EXPECT_EQ(test::count_over(r.mesh, 2.0), 0u);
   EXPECT_EQ(r.stats.unfloored, 0);
   EXPECT_EQ(r.stats.relaxed, 0);
-  test::expect_no_figure_worse(m, r.mesh);
-}
-
-TEST(RefineTets, NoReportedFigureWorseOnTheCylinder) {
-  Mesh m = read_mesh(std::string(PAM_TEST_DATA) + "/refine/cylinder-mesh.msh");
-  for (std::size_t v = 0; v < m.node_count(); ++v) m.coords[3 * v + 2] *= 2.0;  // the model is 2 high
-  const DesignModel design = DesignModel::load(std::string(PAM_TEST_DATA) + "/refine/cylinder-model.msh");
-  const MeshModel model(design);
-  RefineOptions o;
-  o.radius_edge = 1.4;
-  o.sliver = false;
-  const RefineResult r = refine_tets(m, &model, o);
-  ASSERT_GT(r.stats.insertions(), 0);
-  EXPECT_EQ(r.stats.bad_after, 0);
-  EXPECT_EQ(test::count_not_positive(r.mesh), 0u);
   test::expect_no_figure_worse(m, r.mesh);
 }
 

@@ -12,26 +12,7 @@ namespace pam::smooth {
 namespace {
 
 using testing::grid_node;
-
-// The unit square z = 0 as a design model: corners 1..4, edges 1..4 (edge 1
-// along y = 0, edge 2 along x = 1, ...), face 1.
-DesignModel unit_square_model() {
-  Mesh g;
-  g.dimension = 2;
-  g.add_node(0, 0, 0, 1);
-  g.add_node(1, 0, 0, 2);
-  g.add_node(1, 1, 0, 3);
-  g.add_node(0, 1, 0, 4);
-  g.corners = {0, 1, 2, 3};
-  for (Index i = 0; i < 4; ++i) {
-    const Index e[2] = {i, static_cast<Index>((i + 1) % 4)};
-    g.block(ElementType::Edge).add(e, i + 1);
-  }
-  const Index t1[3] = {0, 1, 2}, t2[3] = {0, 2, 3};
-  g.block(ElementType::Triangle).add(t1, 1);
-  g.block(ElementType::Triangle).add(t2, 1);
-  return DesignModel::from_mesh(std::move(g), "square.mesh");
-}
+using testing::unit_square_model;
 
 TEST(SmoothNodeEntities, FileClassificationIsKept) {
   const DesignModel design = unit_square_model();
