@@ -378,7 +378,15 @@ bool TriComplex::remove_node(Index v, std::span<const NewTri> filling, std::span
       if (matches > 1) return false;
       if (matches == 1) continue;
       auto r = std::find_if(rim.begin(), rim.end(), [&](const RimSide& s) { return s.key == sk && !s.used; });
-      if (r == rim.end()) return false;
+      if (r == rim.end()) {
+        // A side of the border that moved (an edge collapse on it): one of
+        // the new segments, with nothing across.
+        const bool border = std::any_of(new_segments.begin(), new_segments.end(),
+                                        [&](const TriSegment& s) { return key(s.nodes[0], s.nodes[1]) == sk; });
+        if (!border) return false;
+        links.push_back({i, k, filling.size(), 0, kNoIndex});
+        continue;
+      }
       r->used = true;
       links.push_back({i, k, filling.size(), 0, r->across});
     }

@@ -15,6 +15,7 @@
 // running from node k+1 to node k+2 (mod 3), so the triangle lies on the
 // side's left. Planar triangles are counter-clockwise (exact orient2d > 0).
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <map>
@@ -77,6 +78,8 @@ class TriComplex {
   std::span<const double> coords() const { return coords_; }
   Vec3 vec(Index n) const { const double* p = point(n); return {p[0], p[1], p[2]}; }
   Index add_node(const Vec3& p);
+  // Moves node n to p (the caller checks the triangles around it first).
+  void set_point(Index n, const Vec3& p) { std::copy(p.begin(), p.end(), coords_.begin() + 3 * static_cast<std::ptrdiff_t>(n)); }
   // Removes the last node, which no triangle may use yet (an insertion that
   // turned out invalid before any triangle was changed).
   void pop_node();
@@ -94,9 +97,11 @@ class TriComplex {
   // triangles without v covering the same patch (an edge collapse's, a
   // retriangulated star), linked to each other and to the triangles around
   // across the patch's rim; the segments at v die and `new_segments` are
-  // added. False, changing nothing, when v is on no live triangle or on a
-  // non-manifold segment, a new triangle has v, or the filling does not
-  // match the rim side for side.
+  // added. A side of the filling that is neither shared with another new
+  // triangle nor a rim side is a new border side and must be one of
+  // `new_segments` (a collapse along the border). False, changing nothing,
+  // when v is on no live triangle or on a non-manifold segment, a new
+  // triangle has v, or the filling does not match the rim side for side.
   bool remove_node(Index v, std::span<const NewTri> filling, std::span<const TriSegment> new_segments);
 
   // ---- triangles ----

@@ -9,7 +9,9 @@
 // covered by boundary elements. Against --reference (the tool's input):
 // boundary refs kept, region volumes, identical connectivity, the fraction of
 // elements kept. Against --model (and --vt): every node lies on the geometry
-// of each entity its mesh pieces name.
+// of each entity its mesh pieces name. With --lineage (a tool that removes
+// nodes and renumbers the rest, coarsen), the reference checks see OUT_MESH
+// numbered as the reference through the lineage's node_source.
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -28,7 +30,9 @@
 #include <vector>
 
 #include "common/tool.h"
+#include "core/error.h"
 #include "io/mesh_io.h"
+#include "lineage/lineage_file.h"
 #include "mesh/mesh.h"
 #include "mesh/topology.h"
 #include "mesh/validate.h"
@@ -429,15 +433,48 @@ void check_on_model(Checks& checks, const Mesh& out, const pam::MeshModel& model
 
 }  // namespace
 
+// `out` with its nodes numbered as the reference's, through the lineage's
+// node_source (each output node is the input node it was); the reference's
+// nodes the output lost keep their reference positions, in no element.
+Mesh in_reference_ids(const Mesh& out, const Mesh& ref, const pam::lineage::Lineage& l) {
+  if (static_cast<std::size_t>(l.output_nodes()) != out.node_count() ||
+      static_cast<std::size_t>(l.input_nodes) != ref.node_count())
+    throw pam::Error(pam::ErrorKind::BadInput, "the lineage does not join the meshes", "", 0,
+                     "it goes from " + std::to_string(l.input_nodes) + " to " + std::to_string(l.output_nodes()) +
+                         " nodes; the reference has " + std::to_string(ref.node_count()) + ", the mesh " +
+                         std::to_string(out.node_count()));
+  Mesh m = out;
+  m.coords = ref.coords;
+  m.node_refs = ref.node_refs;
+  m.node_refs.resize(ref.node_count(), 0);
+  m.point_data.clear();
+  m.msh.reset();
+  std::vector<Index> to_ref(out.node_count());
+  for (std::size_t n = 0; n < out.node_count(); ++n) {
+    const Index s = l.node_source[n];
+    if (s < 0 || static_cast<std::size_t>(s) >= ref.node_count())
+      throw pam::Error(pam::ErrorKind::BadInput, "the lineage does not join the meshes", "", 0,
+                       "output node " + std::to_string(n) + " has no reference node");
+    to_ref[n] = s;
+    for (int k = 0; k < 3; ++k) m.coords[3 * static_cast<std::size_t>(s) + k] = out.coords[3 * n + k];
+    if (n < out.node_refs.size()) m.node_refs[static_cast<std::size_t>(s)] = out.node_refs[n];
+  }
+  for (pam::ElementBlock& b : m.blocks)
+    for (Index& v : b.nodes) v = to_ref[static_cast<std::size_t>(v)];
+  for (Index& v : m.corners) v = to_ref[static_cast<std::size_t>(v)];
+  for (Index& v : m.required_vertices) v = to_ref[static_cast<std::size_t>(v)];
+  return m;
+}
+
 int main(int argc, char** argv) {
   CLI::App app{
       "pam_check_invariants: check a tool's output against the invariants of ARCHITECTURE §5 (test support).\n"
-      "  pam_check_invariants OUT_MESH [--model MODEL.msh] [--vt VT.json] [--reference IN_MESH]\n"
+      "  pam_check_invariants OUT_MESH [--model MODEL.msh] [--vt VT.json] [--reference IN_MESH [--lineage L.json]]\n"
       "      [--same-connectivity] [--volumes-preserved REL_TOL] [--geometry-tol REL]\n"
       "      [--kept-fraction-min F] [--json -]\n"
       "Prints 'FAIL <check>: <detail>' per failed check; exit 0 all pass, 1 a check failed,\n"
       "2 usage error, 3 unreadable input."};
-  std::string out_path, model_path, vt_path, reference_path, json_path;
+  std::string out_path, model_path, vt_path, reference_path, json_path, lineage_path;
   bool same_connectivity = false;
   std::optional<double> volume_tol, kept_min;
   double geometry_tol = 1e-6;
@@ -445,6 +482,9 @@ int main(int argc, char** argv) {
   app.add_option("--model", model_path, "design model (geometry mesh): nodes must lie on their entities");
   app.add_option("--vt", vt_path, "mesh model (.vt.json) over --model; default: the design model itself");
   app.add_option("--reference", reference_path, "the mesh the tool read: refs, volumes and connectivity compare to it");
+  app.add_option("--lineage", lineage_path,
+                 "the tool's lineage (pam.lineage/1), for a mesh whose nodes it renumbered: the reference checks "
+                 "compare through its node_source");
   app.add_flag("--same-connectivity", same_connectivity, "element blocks must equal the reference's");
   app.add_option("--volumes-preserved", volume_tol, "each region's volume (area) within this relative change");
   app.add_option("--geometry-tol", geometry_tol,
@@ -460,6 +500,10 @@ int main(int argc, char** argv) {
       std::fprintf(stderr,
                    "pam_check_invariants: error: --same-connectivity, --volumes-preserved and --kept-fraction-min "
                    "need --reference IN_MESH\n");
+      return pam::cli::kUsage;
+    }
+    if (!lineage_path.empty() && reference_path.empty()) {
+      std::fprintf(stderr, "pam_check_invariants: error: --lineage needs --reference IN_MESH\n");
       return pam::cli::kUsage;
     }
     if (!vt_path.empty() && model_path.empty()) {
@@ -482,10 +526,13 @@ int main(int argc, char** argv) {
     Checks checks;
     check_validity(checks, out, reference);
     if (reference) {
-      check_boundary_refs(checks, out, *reference);
-      if (same_connectivity) check_same_connectivity(checks, out, *reference);
+      std::optional<Mesh> renumbered;
+      if (!lineage_path.empty()) renumbered = in_reference_ids(out, *reference, pam::lineage::read_lineage(lineage_path));
+      const Mesh& compared = renumbered ? *renumbered : out;
+      check_boundary_refs(checks, compared, *reference);
+      if (same_connectivity) check_same_connectivity(checks, compared, *reference);
       if (volume_tol) check_volumes(checks, out, *reference, *volume_tol);
-      if (kept_min) check_kept_fraction(checks, out, *reference, *kept_min);
+      if (kept_min) check_kept_fraction(checks, compared, *reference, *kept_min);
     }
     if (model) check_on_model(checks, out, *model, geometry_tol);
 

@@ -1,0 +1,63 @@
+#include "coarsen/coarsen.h"
+
+#include <string>
+
+#include "coarsen/coarsen_tets.h"
+#include "coarsen/coarsen_triangles.h"
+#include "core/error.h"
+#include "size/local_edge_length.h"
+
+namespace pam::coarsen {
+
+sizing::SizeField coarsen_size_field(const Mesh& mesh, const CoarsenOptions& o) {
+  if (!(o.min_length > 0) || !(o.min_length <= 1))
+    throw_bad_input("cannot coarsen", "", 0, "--min-length must be in (0, 1]");
+  if (o.size_from) {
+    if (o.size_from->node_count() != mesh.node_count())
+      throw_bad_input("cannot coarsen", "", 0,
+                      "the mesh to take the size from has " + std::to_string(o.size_from->node_count()) +
+                          " nodes and the mesh " + std::to_string(mesh.node_count()) +
+                          "; --size-from needs the mesh the input was copied from (the same node ids)");
+    return sizing::SizeField(sizing::local_edge_lengths(*o.size_from));
+  }
+  sizing::SizeField f = sizing::SizeField::of(mesh, o.size, o.size_map, nullptr);
+  if (!f.active())
+    throw_bad_input("cannot coarsen", "", 0, "no target size: give --size, --size-field, --size-array or --size-from");
+  return f;
+}
+
+void check_refs_in_model(const Mesh& mesh, const MeshModel& model) {
+  const bool has_volumes = !mesh.block(ElementType::Tetrahedron).empty();
+  auto check = [&](ElementType type, int dim, const char* what) {
+    const ElementBlock& b = mesh.block(type);
+    for (std::size_t e = 0; e < b.size(); ++e) {
+      const Ref r = b.refs[e];
+      if (r == 0 || model.has({dim, r})) continue;
+      throw_bad_input("cannot coarsen on the model", model.design().source(), 0,
+                      std::string(what) + " " + std::to_string(e + 1) + " of the mesh has ref " + std::to_string(r) +
+                          ", but the model has no " + entity_name({dim, r}) + " (is it the mesh's model?)");
+    }
+  };
+  check(ElementType::Edge, 1, "edge");
+  check(ElementType::Triangle, 2, "triangle");
+  if (has_volumes && !model.ids(3).empty()) check(ElementType::Tetrahedron, 3, "tetrahedron");
+  for (Index n : mesh.corners) {
+    const Ref r = n >= 0 && static_cast<std::size_t>(n) < mesh.node_refs.size() ? mesh.node_refs[static_cast<std::size_t>(n)] : 0;
+    if (r == 0 || model.has({0, r})) continue;
+    throw_bad_input("cannot coarsen on the model", model.design().source(), 0,
+                    "corner node " + std::to_string(n + 1) + " of the mesh has ref " + std::to_string(r) +
+                        ", but the model has no " + entity_name({0, r}));
+  }
+}
+
+CoarsenResult coarsen(const Mesh& mesh, const MeshModel* model, const CoarsenOptions& o) {
+  if (!mesh.block(ElementType::Hexahedron).empty() || !mesh.block(ElementType::Quadrilateral).empty())
+    throw_bad_input("cannot coarsen", "", 0, "the mesh has hexahedra or quadrilaterals; coarsen works on simplices");
+  if (!(o.radius_edge > 0)) throw_bad_input("cannot coarsen", "", 0, "--radius-edge must be positive");
+  if (model) check_refs_in_model(mesh, *model);
+  if (!mesh.block(ElementType::Tetrahedron).empty()) return coarsen_tets(mesh, model, o);
+  if (!mesh.block(ElementType::Triangle).empty()) return coarsen_triangles(mesh, model, o);
+  throw_bad_input("cannot coarsen", "", 0, "the mesh has no tetrahedra or triangles");
+}
+
+}  // namespace pam::coarsen

@@ -1,0 +1,84 @@
+#include "coarsen/coarsen_report.h"
+
+#include <algorithm>
+
+namespace pam::coarsen {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json quality_json(const CoarsenQuality& q, bool tets) {
+  Json j;
+  j["count"] = q.elements;
+  j["inverted"] = q.inverted;
+  j["worst_radius_edge"] = q.worst_radius_edge;
+  j["over_radius_edge"] = q.over_radius_edge;
+  if (tets) {
+    j["min_dihedral"] = q.min_dihedral;
+    j["under_min_dihedral"] = q.under_min_dihedral;
+    j["worst_triangle_radius_edge"] = q.worst_triangle_radius_edge;
+  } else {
+    j["min_angle"] = q.min_angle;
+  }
+  return j;
+}
+
+}  // namespace
+
+Json coarsen_report(const CoarsenReportInput& in) {
+  const CoarsenStats& s = in.result->stats;
+  const CoarsenOptions& o = *in.options;
+  Json j;
+  j["schema"] = "pam.report/1";
+  j["tool"] = "coarsen";
+  j["input"] = in.input;
+  j["output"] = in.output;
+  j["model"] = in.model;
+  j["status"] = s.target_met ? "target met" : "target not met";
+  j["exit_code"] = in.exit_code;
+  j["mesh"] = s.tets ? "tetrahedra" : s.planar ? "planar triangles" : "surface triangles";
+  Json opts;
+  opts["size"] = o.size;
+  if (!o.size_map.empty()) {
+    const auto [lo, hi] = std::minmax_element(o.size_map.sizes.begin(), o.size_map.sizes.end());
+    opts["size_map"] = Json{{"source", o.size_map.source}, {"nodes", o.size_map.sizes.size()}, {"min", *lo}, {"max", *hi}};
+  }
+  opts["size_from"] = in.size_from;
+  opts["min_length"] = o.min_length;
+  opts["radius_edge"] = o.radius_edge;
+  opts["min_dihedral"] = o.min_dihedral;
+  opts["swap"] = o.swap;
+  opts["smooth"] = o.smooth;
+  j["options"] = opts;
+  j["elements"] = Json{{"before", s.quality_before.elements},
+                       {"after", s.quality_after.elements},
+                       {"kept", s.kept},
+                       {"created", s.created},
+                       {"removed", s.removed},
+                       {"kept_fraction", s.quality_before.elements
+                                             ? static_cast<double>(s.kept) / static_cast<double>(s.quality_before.elements)
+                                             : 1.0}};
+  j["nodes"] = Json{{"before", s.nodes_before}, {"after", s.nodes_after}, {"merged", s.nodes_before - s.nodes_after}};
+  j["collapses"] = Json{{"total", s.collapses()},
+                        {"edge", s.collapses_by_dim[1]},
+                        {"face", s.collapses_by_dim[2]},
+                        {"volume", s.collapses_by_dim[3]}};
+  Json rejected;
+  for (int r = 1; r < kRejectionCount; ++r) rejected[rejection_name(static_cast<Rejection>(r))] = s.rejected[static_cast<std::size_t>(r)];
+  j["rejected"] = rejected;
+  j["short_edges"] = Json{{"before", s.short_before}, {"after", s.short_after}};
+  j["passes"] = s.passes;
+  j["flips"] = s.flips;
+  j["smoothing_moves"] = s.smoothing_moves;
+  j["quality"] = Json{{"before", quality_json(s.quality_before, s.tets)}, {"after", quality_json(s.quality_after, s.tets)}};
+  Json regions = Json::array();
+  for (const RegionMeasure& r : s.regions)
+    regions.push_back(Json{{"ref", r.ref}, {"before", r.before}, {"after", r.after}, {"relative_change", r.relative_change()}});
+  j[s.tets ? "volumes" : "areas"] = regions;
+  j["max_relative_change"] = s.max_relative_region_change;
+  j["target_met"] = s.target_met;
+  return j;
+}
+
+}  // namespace pam::coarsen

@@ -1,0 +1,279 @@
+#include "coarsen/coarsen_tets.h"
+
+#include <algorithm>
+#include <map>
+
+#include "coarsen/collapse_candidates.h"
+#include "coarsen/collapse_qualities.h"
+#include "coarsen/collapse_rules.h"
+#include "coarsen/collapse_topology.h"
+#include "geom/predicates.h"
+#include "quality/simplex_metrics.h"
+#include "simplex/flips.h"
+#include "simplex/quality_floor.h"
+#include "simplex/star_figures.h"
+#include "simplex/tet_complex.h"
+
+namespace pam::coarsen {
+
+using simplex::FlipContext;
+using simplex::FlipRule;
+using simplex::StarFigures;
+using simplex::TetComplex;
+using simplex::flip_until_stable;
+using simplex::star_figures;
+
+namespace {
+
+CoarsenQuality measure(const TetComplex& c, const QualityBounds& b, std::map<Ref, long double>* volumes) {
+  CoarsenQuality q;
+  for (Index t = 0; t < c.tet_slots(); ++t) {
+    if (!c.alive(t)) continue;
+    const Index* v = c.tet(t);
+    const double *p0 = c.point(v[0]), *p1 = c.point(v[1]), *p2 = c.point(v[2]), *p3 = c.point(v[3]);
+    ++q.elements;
+    if (orient3d(p0, p1, p2, p3) != Sign::Positive) ++q.inverted;
+    const TetMetrics m = tet_radius_and_angles(p0, p1, p2, p3);
+    q.worst_radius_edge = std::max(q.worst_radius_edge, m.radius_edge);
+    q.min_dihedral = std::min(q.min_dihedral, m.min_dihedral);
+    if (m.radius_edge > b.radius_edge) ++q.over_radius_edge;
+    if (m.min_dihedral < b.min_dihedral) ++q.under_min_dihedral;
+    if (volumes) (*volumes)[c.tet_refs[t]] += tet_metrics(p0, p1, p2, p3).volume;
+  }
+  for (const simplex::SurfaceTriangle& s : c.triangles)
+    if (s.alive)
+      q.worst_triangle_radius_edge =
+          std::max(q.worst_triangle_radius_edge,
+                   triangle_metrics(c.point(s.nodes[0]), c.point(s.nodes[1]), c.point(s.nodes[2]), false).radius_edge);
+  return q;
+}
+
+// One direction of a candidate, evaluated.
+struct Attempt {
+  bool edge = true;  // false: the two nodes are no longer joined (an earlier collapse); nothing is counted
+  Rejection why = Rejection::None;
+  TetCollapse col;
+  CavityFigures after;
+};
+
+class TetCoarsener {
+ public:
+  TetCoarsener(TetComplex& c, const NodeClasses& classes, const EdgeTargets& targets, const QualityBounds& bounds,
+               const CavityFigures& mesh, CoarsenStats& stats, std::vector<Index>& merged_into)
+      : c_(c), classes_(classes), targets_(targets), bounds_(bounds), mesh_(mesh), stats_(stats),
+        merged_into_(merged_into) {}
+
+  // Tries removed -> kept; the attempt says why not.
+  void evaluate(Index removed, Index kept, Attempt& at) {
+    at.why = Rejection::None;
+    at.edge = tet_collapse(c_, removed, kept, at.col);
+    if (!at.edge) return;
+    const EntityKey edge = edge_entity(c_, removed, kept, at.col.edge_tets);
+    at.why = check_collapse_class(classes_.entity[static_cast<std::size_t>(removed)],
+                                  classes_.entity[static_cast<std::size_t>(kept)], edge);
+    if (at.why != Rejection::None) return;
+    for (const simplex::NewTet& t : at.col.filling)
+      if (exposes_boundary_entity(classes_, t.nodes)) {
+        at.why = Rejection::Exposure;
+        return;
+      }
+    if (!tet_link_condition(c_, at.col, scratch_)) {
+      at.why = Rejection::Link;
+      return;
+    }
+    if (makes_long_edge(c_, at.col, targets_)) {
+      at.why = Rejection::LongEdge;
+      return;
+    }
+    at.after = figures_after(c_, at.col);
+    if (!at.after.valid) {
+      at.why = Rejection::Inverted;
+      return;
+    }
+    if (!admits(figures_before(c_, at.col), at.after, bounds_, mesh_)) at.why = Rejection::Quality;
+  }
+
+  // Collapses the edge in its better direction; false, counting why, when
+  // neither passes. touched gets the nodes whose star changed.
+  bool collapse(Index a, Index b, std::vector<Index>& touched, std::vector<Index>& created) {
+    evaluate(a, b, first_);
+    if (!first_.edge) return false;
+    evaluate(b, a, second_);
+    Attempt* best = nullptr;
+    if (first_.why == Rejection::None && second_.why == Rejection::None) {
+      const auto better = [](const CavityFigures& x, const CavityFigures& y) {
+        if (x.min_dihedral != y.min_dihedral) return x.min_dihedral > y.min_dihedral;
+        return x.worst_radius_edge < y.worst_radius_edge;
+      };
+      best = better(second_.after, first_.after) ? &second_ : &first_;
+    } else if (first_.why == Rejection::None) {
+      best = &first_;
+    } else if (second_.why == Rejection::None) {
+      best = &second_;
+    }
+    if (!best) {
+      ++stats_.rejected[static_cast<int>(std::max(first_.why, second_.why))];
+      return false;
+    }
+    const TetCollapse& col = best->col;
+    const std::size_t before = created.size();
+    if (!c_.remove_node(col.removed, col.filling, col.new_triangles, col.old_triangles, col.new_edges, &created)) {
+      created.resize(before);
+      ++stats_.rejected[static_cast<int>(Rejection::Link)];
+      return false;
+    }
+    ++stats_.collapses_by_dim[static_cast<std::size_t>(classes_.entity[static_cast<std::size_t>(col.removed)].dim)];
+    merged_into_[static_cast<std::size_t>(col.removed)] = col.kept;
+    for (Index t : col.star)
+      for (int k = 0; k < 4; ++k) {
+        const Index u = c_.tet(t)[k];
+        if (u != col.removed) touched.push_back(u);
+      }
+    return true;
+  }
+
+ private:
+  TetComplex& c_;
+  const NodeClasses& classes_;
+  const EdgeTargets& targets_;
+  const QualityBounds& bounds_;
+  const CavityFigures& mesh_;
+  CoarsenStats& stats_;
+  std::vector<Index>& merged_into_;
+  Attempt first_, second_;
+  std::vector<Index> scratch_;
+};
+
+// Moves each touched node that lies on no constrained piece to the mean of
+// its neighbours when its star's smallest dihedral rises and the worst
+// radius-edge stays within max(B, its old value). Returns the moves.
+std::int64_t smooth_touched(TetComplex& c, const std::vector<Index>& nodes, const QualityBounds& b) {
+  const std::vector<std::uint8_t> free = c.free_nodes();
+  std::vector<Index> star, neighbours;
+  std::int64_t moves = 0;
+  for (int sweep = 0; sweep < 2; ++sweep)
+    for (Index v : nodes) {
+      if (!c.node_alive(v) || !free[static_cast<std::size_t>(v)] || c.node_tet[v] == kNoIndex) continue;
+      c.node_star(v, star);
+      neighbours.clear();
+      for (Index t : star)
+        for (int k = 0; k < 4; ++k)
+          if (c.tet(t)[k] != v) neighbours.push_back(c.tet(t)[k]);
+      std::sort(neighbours.begin(), neighbours.end());
+      neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
+      double centre[3] = {0, 0, 0};
+      for (Index u : neighbours)
+        for (int k = 0; k < 3; ++k) centre[k] += c.point(u)[k] / static_cast<double>(neighbours.size());
+      const StarFigures old = star_figures(c, star, nullptr);
+      double* x = c.coords.data() + 3 * static_cast<std::size_t>(v);
+      const double home[3] = {x[0], x[1], x[2]};
+      for (int k = 0; k < 3; ++k) x[k] = centre[k];
+      const StarFigures now = star_figures(c, star, nullptr);
+      const bool better = now.positive && now.min_dihedral > old.min_dihedral + 1e-9 &&
+                          now.worst_radius_edge <= std::max(b.radius_edge, old.worst_radius_edge);
+      if (better) {
+        ++moves;
+      } else {
+        for (int k = 0; k < 3; ++k) x[k] = home[k];
+      }
+    }
+  return moves;
+}
+
+template <class T>
+void sort_unique(std::vector<T>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+}  // namespace
+
+CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* /*model*/, const CoarsenOptions& o) {
+  CoarsenResult out;
+  CoarsenStats& st = out.stats;
+  st.tets = true;
+  const sizing::SizeField size = coarsen_size_field(mesh, o);
+  const EdgeTargets targets = o.size_from ? EdgeTargets(size, o.min_length, *o.size_from) : EdgeTargets(size, o.min_length);
+  TetComplex c = TetComplex::from_mesh(mesh);
+  const NodeClasses classes = node_classes(c, mesh);
+  const QualityBounds bounds{o.radius_edge, o.min_dihedral};
+  std::map<Ref, long double> volume_before, volume_after;
+  st.quality_before = measure(c, bounds, &volume_before);
+  st.nodes_before = c.node_count();
+
+  std::vector<Index>& merged_into = out.merged_into;
+  merged_into.assign(static_cast<std::size_t>(c.node_count()), kNoIndex);
+  CavityFigures input_figures;
+  input_figures.worst_radius_edge = st.quality_before.worst_radius_edge;
+  input_figures.min_dihedral = st.quality_before.min_dihedral;
+  input_figures.worst_triangle_radius_edge = st.quality_before.worst_triangle_radius_edge;
+  TetCoarsener coarsener(c, classes, targets, bounds, input_figures, st, merged_into);
+  std::vector<Index> around, touched, created, all_touched;
+  FlipContext flips;
+  flips.rule = FlipRule::Quality;
+  flips.radius_edge_bound = o.radius_edge;
+  // A flip that lowers the worst radius-edge may still make a sliver: its
+  // new tets keep the input's smallest dihedral or D, whichever is lower.
+  simplex::QualityFloor flip_floor = simplex::QualityFloor::none();
+  flip_floor.min_dihedral = std::min(o.min_dihedral, st.quality_before.min_dihedral);
+  flips.floor = &flip_floor;
+  for (int pass = 0; pass < o.max_passes; ++pass) {
+    const std::vector<ShortEdge> candidates = short_edges(c, targets, around);
+    if (pass == 0) st.short_before = static_cast<std::int64_t>(candidates.size());
+    if (candidates.empty()) break;
+    ++st.passes;
+    touched.clear();
+    created.clear();
+    std::int64_t applied = 0;
+    for (const ShortEdge& e : candidates) {
+      if (!c.node_alive(e.a) || !c.node_alive(e.b)) continue;
+      if (coarsener.collapse(e.a, e.b, touched, created)) ++applied;
+    }
+    if (applied == 0) break;
+    // Flips of what the pass made where they lower the worst radius-edge:
+    // they also change which edges a refused collapse would make, so the
+    // next pass tries those again.
+    if (o.swap) {
+      std::vector<Index> start;
+      for (Index t : created)
+        if (c.alive(t)) start.push_back(t);
+      const Index first_new = c.tet_slots();
+      flip_until_stable(c, start, flips, 10 * static_cast<std::int64_t>(start.size()) + 100);
+      for (Index t = first_new; t < c.tet_slots(); ++t)
+        if (c.alive(t))
+          for (int k = 0; k < 4; ++k) touched.push_back(c.tet(t)[k]);
+    }
+    sort_unique(touched);
+    around.clear();
+    for (Index n : touched)
+      if (c.node_alive(n)) around.push_back(n);
+    all_touched.insert(all_touched.end(), around.begin(), around.end());
+  }
+  st.flips = flips.counts.total();
+  sort_unique(all_touched);
+
+  if (o.smooth) st.smoothing_moves = smooth_touched(c, all_touched, bounds);
+
+  st.short_after = static_cast<std::int64_t>(short_edges(c, targets).size());
+  st.target_met = st.short_after == 0;
+  st.quality_after = measure(c, bounds, &volume_after);
+  for (const auto& [ref, v] : volume_before) st.regions.push_back({ref, static_cast<double>(v), static_cast<double>(volume_after[ref])});
+  for (const RegionMeasure& r : st.regions)
+    st.max_relative_region_change = std::max(st.max_relative_region_change, std::abs(r.relative_change()));
+  for (Index t = 0; t < c.input_tets; ++t)
+    if (c.alive(t)) ++st.kept;
+  st.removed = c.input_tets - st.kept;
+  st.created = c.live_tet_count() - st.kept;
+
+  out.mesh = c.to_mesh(mesh, &out.element_source, &out.old_to_new);
+  st.nodes_after = static_cast<std::int64_t>(out.mesh.node_count());
+  // A node merged into one that merged later ends in the last survivor.
+  for (std::size_t n = 0; n < merged_into.size(); ++n) {
+    Index m = merged_into[n];
+    while (m != kNoIndex && merged_into[static_cast<std::size_t>(m)] != kNoIndex) m = merged_into[static_cast<std::size_t>(m)];
+    merged_into[n] = m;
+  }
+  return out;
+}
+
+}  // namespace pam::coarsen

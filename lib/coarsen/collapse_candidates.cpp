@@ -1,0 +1,134 @@
+#include "coarsen/collapse_candidates.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "simplex/simplex_geometry.h"
+
+namespace pam::coarsen {
+
+using simplex::TetComplex;
+using simplex::TriComplex;
+using simplex::dist2;
+
+EdgeTargets::EdgeTargets(sizing::SizeField size, double min_length, const Mesh& original)
+    : size_(std::move(size)), min_length_(min_length), max_ratio_(1.0 / min_length) {
+  original_ = unique_edges(top_elements(original), static_cast<Index>(original.node_count()));
+  original_length_.resize(static_cast<std::size_t>(original_.size()));
+  for (Index e = 0; e < original_.size(); ++e) {
+    const Index a = original_.ev2v[2 * static_cast<std::size_t>(e)], b = original_.ev2v[2 * static_cast<std::size_t>(e) + 1];
+    const double l = std::sqrt(dist2(original.point(a), original.point(b)));
+    original_length_[static_cast<std::size_t>(e)] = l;
+    max_ratio_ = std::max(max_ratio_, l / size_.target(a, b));
+  }
+}
+
+double EdgeTargets::ratio(double length, Index a, Index b) const {
+  double target = size_.target(a, b);
+  if (original_.size() > 0) {
+    const Index e = original_.find(a, b);
+    if (e != kNoIndex) target = std::min(target, original_length_[static_cast<std::size_t>(e)]);
+  }
+  return length / target;
+}
+
+namespace {
+
+void add(std::vector<ShortEdge>& out, const EdgeTargets& targets, const double* pa, const double* pb, Index a, Index b) {
+  if (a > b) std::swap(a, b), std::swap(pa, pb);
+  const double r = targets.ratio(std::sqrt(dist2(pa, pb)), a, b);
+  if (r < targets.min_length()) out.push_back({r, a, b});
+}
+
+void finish(std::vector<ShortEdge>& out) {
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end(), [](const ShortEdge& x, const ShortEdge& y) { return x.a == y.a && x.b == y.b; }),
+            out.end());
+}
+
+constexpr int kTetEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+
+}  // namespace
+
+std::vector<ShortEdge> short_edges(const TetComplex& c, const EdgeTargets& targets, std::span<const Index> around) {
+  std::vector<ShortEdge> out;
+  if (around.empty()) {
+    for (Index t = 0; t < c.tet_slots(); ++t) {
+      if (!c.alive(t)) continue;
+      const Index* v = c.tet(t);
+      for (const auto& e : kTetEdges) {
+        // Each edge once per tet; duplicates across tets go in finish().
+        add(out, targets, c.point(v[e[0]]), c.point(v[e[1]]), v[e[0]], v[e[1]]);
+      }
+    }
+  } else {
+    std::vector<Index> star;
+    for (Index n : around) {
+      if (!c.node_alive(n) || c.node_tet[n] == kNoIndex) continue;
+      c.node_star(n, star);
+      for (Index t : star)
+        for (int k = 0; k < 4; ++k) {
+          const Index u = c.tet(t)[k];
+          if (u != n) add(out, targets, c.point(n), c.point(u), n, u);
+        }
+    }
+  }
+  finish(out);
+  return out;
+}
+
+std::vector<ShortEdge> short_edges(const TriComplex& c, const EdgeTargets& targets, std::span<const Index> around) {
+  std::vector<ShortEdge> out;
+  if (around.empty()) {
+    for (Index t = 0; t < c.slots(); ++t) {
+      if (!c.alive(t)) continue;
+      const auto& v = c.tri(t).nodes;
+      for (int k = 0; k < 3; ++k) add(out, targets, c.point(v[k]), c.point(v[(k + 1) % 3]), v[k], v[(k + 1) % 3]);
+    }
+  } else {
+    for (Index n : around) {
+      if (!c.node_alive(n)) continue;
+      for (Index t : c.triangles_around(n))
+        for (Index u : c.tri(t).nodes)
+          if (u != n) add(out, targets, c.point(n), c.point(u), n, u);
+    }
+  }
+  finish(out);
+  return out;
+}
+
+namespace {
+
+bool too_long(const double* p, const double* q, Index a, Index b, const EdgeTargets& targets) {
+  return targets.ratio(std::sqrt(dist2(p, q)), a, b) > targets.max_ratio();
+}
+
+}  // namespace
+
+bool makes_long_edge(const TetComplex& c, const TetCollapse& col, const EdgeTargets& targets) {
+  std::vector<Index> ring;
+  for (Index t : col.edge_tets)
+    for (int k = 0; k < 4; ++k) ring.push_back(c.tet(t)[k]);
+  std::sort(ring.begin(), ring.end());
+  for (const simplex::NewTet& t : col.filling)
+    for (Index u : t.nodes)
+      if (u != col.kept && !std::binary_search(ring.begin(), ring.end(), u) &&
+          too_long(c.point(col.kept), c.point(u), col.kept, u, targets))
+        return true;
+  return false;
+}
+
+bool makes_long_edge(const TriComplex& c, const TriCollapse& col, const EdgeTargets& targets) {
+  std::vector<Index> ring;
+  for (const auto& v : col.old_triangles)
+    if (std::find(v.begin(), v.end(), col.kept) != v.end()) ring.insert(ring.end(), v.begin(), v.end());
+  std::sort(ring.begin(), ring.end());
+  for (const auto& t : col.filling)
+    for (Index u : t.nodes)
+      if (u != col.kept && !std::binary_search(ring.begin(), ring.end(), u) &&
+          too_long(c.point(col.kept), c.point(u), col.kept, u, targets))
+        return true;
+  return false;
+}
+
+}  // namespace pam::coarsen

@@ -1,0 +1,76 @@
+#pragma once
+// Which edges are candidates for contraction: those shorter than
+// `min_length` (default 1/sqrt(2), as Omega_h) times their target length.
+// The target of an edge is the size at its ends (size/size_field.h: one H,
+// or the mean of its nodes' sizes in a map). With the original mesh the
+// copy came from (--size-from), the sizes are the original's own
+// (size/local_edge_length.h), and an edge the original had is measured
+// against the shorter of that size and its own length there: an edge that
+// did not shrink is never short, so where the model did not change the
+// mesh is left exactly as it was, however short its edges are against the
+// mean. The same targets bound the edges a collapse makes
+// (makes_long_edge).
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "coarsen/collapse_topology.h"
+#include "mesh/mesh.h"
+#include "mesh/topology.h"
+#include "simplex/tet_complex.h"
+#include "simplex/tri_complex.h"
+#include "size/size_field.h"
+
+namespace pam::coarsen {
+
+class EdgeTargets {
+ public:
+  EdgeTargets(sizing::SizeField size, double min_length)
+      : size_(std::move(size)), min_length_(min_length), max_ratio_(1.0 / min_length) {}
+  // The same, with the edges of `original` (node ids as the copy's) and
+  // their lengths there.
+  EdgeTargets(sizing::SizeField size, double min_length, const Mesh& original);
+
+  // Length over target: the edge is short below min_length().
+  double ratio(double length, Index a, Index b) const;
+  bool is_short(double length, Index a, Index b) const { return ratio(length, a, b) < min_length_; }
+  double min_length() const { return min_length_; }
+  // The longest a new edge may be, over its target: 1 / min_length (a short
+  // edge contracted is not long), or with an original mesh the longest
+  // edge it had, over the size at its ends, when that is more (booster's
+  // original has edges up to 1.96 times its local mean: docs/coarsen.md).
+  double max_ratio() const { return max_ratio_; }
+  const sizing::SizeField& size() const { return size_; }
+
+ private:
+  sizing::SizeField size_;
+  double min_length_;
+  double max_ratio_;
+  Edges original_;                       // empty without an original
+  std::vector<double> original_length_;  // per edge of original_
+};
+
+struct ShortEdge {
+  double ratio = 0;
+  Index a = kNoIndex, b = kNoIndex;  // a < b
+  bool operator<(const ShortEdge& o) const {
+    if (ratio != o.ratio) return ratio < o.ratio;
+    return a != o.a ? a < o.a : b < o.b;
+  }
+};
+
+// The short edges of the live elements (around: only edges at those nodes;
+// empty: all), shortest relative to their target first, ties by nodes.
+std::vector<ShortEdge> short_edges(const simplex::TetComplex& c, const EdgeTargets& targets,
+                                   std::span<const Index> around = {});
+std::vector<ShortEdge> short_edges(const simplex::TriComplex& c, const EdgeTargets& targets,
+                                   std::span<const Index> around = {});
+
+// True when the collapse would join `kept` to a node it had no edge to by
+// an edge longer than max_ratio() times its target (Omega_h's overshoot
+// guard: a short edge contracted must not leave a long one).
+bool makes_long_edge(const simplex::TetComplex& c, const TetCollapse& col, const EdgeTargets& targets);
+bool makes_long_edge(const simplex::TriComplex& c, const TriCollapse& col, const EdgeTargets& targets);
+
+}  // namespace pam::coarsen

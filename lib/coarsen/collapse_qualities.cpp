@@ -1,0 +1,93 @@
+#include "coarsen/collapse_qualities.h"
+
+#include <algorithm>
+
+#include "geom/predicates.h"
+#include "quality/simplex_metrics.h"
+
+namespace pam::coarsen {
+
+using simplex::TetComplex;
+using simplex::TriComplex;
+
+namespace {
+
+void add_tet(CavityFigures& f, const double* a, const double* b, const double* c, const double* d) {
+  if (orient3d(a, b, c, d) != Sign::Positive) {
+    f.valid = false;
+    return;
+  }
+  const TetMetrics m = tet_radius_and_angles(a, b, c, d);
+  f.worst_radius_edge = std::max(f.worst_radius_edge, m.radius_edge);
+  f.min_dihedral = std::min(f.min_dihedral, m.min_dihedral);
+}
+
+void add_surface_triangle(CavityFigures& f, const double* a, const double* b, const double* c) {
+  f.worst_triangle_radius_edge = std::max(f.worst_triangle_radius_edge, triangle_metrics(a, b, c, false).radius_edge);
+}
+
+}  // namespace
+
+CavityFigures figures_before(const TetComplex& c, const TetCollapse& col) {
+  CavityFigures f;
+  for (Index t : col.star) {
+    const Index* v = c.tet(t);
+    add_tet(f, c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]));
+  }
+  for (Index tri : col.old_triangles) {
+    const auto& v = c.triangles[tri].nodes;
+    add_surface_triangle(f, c.point(v[0]), c.point(v[1]), c.point(v[2]));
+  }
+  return f;
+}
+
+CavityFigures figures_after(const TetComplex& c, const TetCollapse& col) {
+  CavityFigures f;
+  for (const simplex::NewTet& t : col.filling) {
+    add_tet(f, c.point(t.nodes[0]), c.point(t.nodes[1]), c.point(t.nodes[2]), c.point(t.nodes[3]));
+    if (!f.valid) return f;
+  }
+  for (const simplex::SurfaceTriangle& s : col.new_triangles)
+    add_surface_triangle(f, c.point(s.nodes[0]), c.point(s.nodes[1]), c.point(s.nodes[2]));
+  return f;
+}
+
+CavityFigures figures_before(const TriComplex& c, const TriCollapse& col) {
+  CavityFigures f;
+  for (const auto& v : col.old_triangles)
+    f.worst_radius_edge =
+        std::max(f.worst_radius_edge, triangle_metrics(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.planar()).radius_edge);
+  return f;
+}
+
+CavityFigures figures_after(const TriComplex& c, const TriCollapse& col) {
+  CavityFigures f;
+  for (const auto& t : col.filling) {
+    const double *a = c.point(t.nodes[0]), *b = c.point(t.nodes[1]), *d = c.point(t.nodes[2]);
+    if (c.planar() ? orient2d(a, b, d) != Sign::Positive : collinear3d(a, b, d)) {
+      f.valid = false;
+      return f;
+    }
+    f.worst_radius_edge = std::max(f.worst_radius_edge, triangle_metrics(a, b, d, c.planar()).radius_edge);
+  }
+  return f;
+}
+
+bool admits(const CavityFigures& before, const CavityFigures& after, const QualityBounds& b, const CavityFigures& mesh) {
+  if (!after.valid) return false;
+  // Upper limits (radius-edge): B for a cavity within it, else its own
+  // worst or the mesh's, whichever is worse.
+  const auto ceiling = [&](double old_worst, double mesh_worst) {
+    return old_worst <= b.radius_edge ? b.radius_edge : std::max(old_worst, mesh_worst);
+  };
+  const auto floor = [&](double old_min, double mesh_min) {
+    return old_min >= b.min_dihedral ? b.min_dihedral : std::min(old_min, mesh_min);
+  };
+  if (after.worst_radius_edge > ceiling(before.worst_radius_edge, mesh.worst_radius_edge)) return false;
+  if (after.min_dihedral < floor(before.min_dihedral, mesh.min_dihedral)) return false;
+  if (after.worst_triangle_radius_edge > ceiling(before.worst_triangle_radius_edge, mesh.worst_triangle_radius_edge))
+    return false;
+  return true;
+}
+
+}  // namespace pam::coarsen

@@ -1,0 +1,52 @@
+#pragma once
+// The would-be quality of a collapse, against what its cavity had: a
+// collapse is applied only when no new element is inverted (exact
+// orientation) and, figure by figure,
+//   - a cavity that meets the gate's bound stays within it: worst
+//     radius-edge <= B, smallest dihedral >= D (the margin good elements
+//     have under the bounds may be spent, nothing more);
+//   - a cavity already past the bound may get no worse than its own worst
+//     figure or, where that is better, the input mesh's worst: a flattened
+//     layer is coarsened through states as bad as the copy already was
+//     elsewhere, never worse (the elements past the bounds are refine's and
+//     smoothing's to repair afterwards; docs/coarsen.md has the runs that
+//     chose this over the cavity's own worst alone).
+// The figures: worst radius-edge of the tets (or of the triangles of a 2D
+// or surface mesh), smallest dihedral of the tets, worst radius-edge of a
+// tet mesh's constrained triangles.
+
+#include <span>
+
+#include "coarsen/collapse_topology.h"
+#include "simplex/tet_complex.h"
+#include "simplex/tri_complex.h"
+
+namespace pam::coarsen {
+
+struct QualityBounds {
+  double radius_edge = 2.0;  // B
+  double min_dihedral = 5.0;  // D, degrees (tets)
+};
+
+// The figures of a set of elements.
+struct CavityFigures {
+  bool valid = true;                     // every element positive (exact orientation)
+  double worst_radius_edge = 0;          // tets, or the triangles of a 2D or surface mesh
+  double min_dihedral = 180;             // tets
+  double worst_triangle_radius_edge = 0; // a tet mesh's constrained triangles
+};
+
+// The cavity before (removed's star and its constrained triangles) and after.
+CavityFigures figures_before(const simplex::TetComplex& c, const TetCollapse& col);
+CavityFigures figures_after(const simplex::TetComplex& c, const TetCollapse& col);
+CavityFigures figures_before(const simplex::TriComplex& c, const TriCollapse& col);
+// Planar meshes: every new triangle counter-clockwise (exact orient2d); on a
+// surface, none flat (the fold test is the caller's).
+CavityFigures figures_after(const simplex::TriComplex& c, const TriCollapse& col);
+
+// The rule above; `mesh` is the input's figures (the worst of the whole
+// mesh). False for an invalid `after`.
+bool admits(const CavityFigures& before, const CavityFigures& after, const QualityBounds& bounds,
+            const CavityFigures& mesh);
+
+}  // namespace pam::coarsen

@@ -1,0 +1,364 @@
+#include "coarsen/collapse_topology.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+
+namespace pam::coarsen {
+
+using simplex::ConstrainedEdge;
+using simplex::NewTet;
+using simplex::SurfaceTriangle;
+using simplex::TetComplex;
+using simplex::TriComplex;
+using simplex::TriSegment;
+using simplex::edge_key;
+
+namespace {
+
+using Triple = std::array<Index, 3>;
+
+Triple sorted3(Index a, Index b, Index c) {
+  Triple t{a, b, c};
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
+template <class T>
+void sort_unique(std::vector<T>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+// True when every element of sorted `a` that is in sorted `b` is in sorted `allowed`.
+template <class T>
+bool common_within(const std::vector<T>& a, const std::vector<T>& b, const std::vector<T>& allowed) {
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    if (a[i] < b[j]) {
+      ++i;
+    } else if (b[j] < a[i]) {
+      ++j;
+    } else {
+      if (!std::binary_search(allowed.begin(), allowed.end(), a[i])) return false;
+      ++i;
+      ++j;
+    }
+  }
+  return true;
+}
+
+// The link of node x in a tet complex closed by the ghost node g: its
+// vertices, edges (as edge keys) and triangles.
+struct Link {
+  std::vector<Index> vertices;
+  std::vector<std::uint64_t> edges;
+  std::vector<Triple> triangles;
+};
+
+void tet_link(const TetComplex& c, Index x, const std::vector<Index>& star, Index g, Link& l) {
+  l.vertices.clear();
+  l.edges.clear();
+  l.triangles.clear();
+  for (Index t : star) {
+    const int sx = c.slot_of(t, x);
+    const auto f = c.face_nodes(t, sx);
+    for (Index v : f) l.vertices.push_back(v);
+    l.edges.push_back(edge_key(f[0], f[1]));
+    l.edges.push_back(edge_key(f[1], f[2]));
+    l.edges.push_back(edge_key(f[0], f[2]));
+    l.triangles.push_back(sorted3(f[0], f[1], f[2]));
+    for (int k = 0; k < 4; ++k) {
+      if (k == sx || c.neighbor(t, k) != kNoIndex) continue;
+      // A boundary face (x, a, b): the ghost tet (x, a, b, g) adds g, (a, g),
+      // (b, g) and (a, b, g) to x's link.
+      const auto b = c.face_nodes(t, k);
+      Index other[2], n = 0;
+      for (Index v : b)
+        if (v != x) other[n++] = v;
+      l.vertices.push_back(g);
+      l.edges.push_back(edge_key(other[0], g));
+      l.edges.push_back(edge_key(other[1], g));
+      l.triangles.push_back(sorted3(other[0], other[1], g));
+    }
+  }
+  sort_unique(l.vertices);
+  sort_unique(l.edges);
+  sort_unique(l.triangles);
+}
+
+// Nodes sharing a constrained triangle of ref `ref` with x, and the
+// opposite sides of those triangles, from x's star.
+void surface_link(const TetComplex& c, Index x, const std::vector<Index>& star, Ref ref, std::vector<Index>& vertices,
+                  std::vector<std::uint64_t>& edges) {
+  vertices.clear();
+  edges.clear();
+  for (Index t : star) {
+    const int sx = c.slot_of(t, x);
+    for (int k = 0; k < 4; ++k) {
+      if (k == sx) continue;
+      const Index tri = c.face_triangle(t, k);
+      if (tri == kNoIndex || c.triangles[tri].ref != ref) continue;
+      Index other[2], n = 0;
+      for (Index v : c.triangles[tri].nodes)
+        if (v != x) other[n++] = v;
+      vertices.push_back(other[0]);
+      vertices.push_back(other[1]);
+      edges.push_back(edge_key(other[0], other[1]));
+    }
+  }
+  sort_unique(vertices);
+  sort_unique(edges);
+}
+
+// Nodes joined to x by a constrained segment, among the nodes of x's star.
+void segment_neighbours(const TetComplex& c, Index x, const std::vector<Index>& star, std::vector<Index>& out) {
+  out.clear();
+  for (Index t : star)
+    for (int k = 0; k < 4; ++k) {
+      const Index u = c.tet(t)[k];
+      if (u != x && c.edge_constrained(x, u)) out.push_back(u);
+    }
+  sort_unique(out);
+}
+
+bool disjoint(const std::vector<std::uint64_t>& a, const std::vector<std::uint64_t>& b) {
+  return common_within(a, b, std::vector<std::uint64_t>{});
+}
+
+}  // namespace
+
+bool tet_collapse(const TetComplex& c, Index removed, Index kept, TetCollapse& out) {
+  out.removed = removed;
+  out.kept = kept;
+  out.edge_tets.clear();
+  out.filling.clear();
+  out.old_triangles.clear();
+  out.new_triangles.clear();
+  out.new_edges.clear();
+  c.node_star(removed, out.star);
+  for (Index t : out.star) {
+    if (c.slot_of(t, kept) >= 0) {
+      out.edge_tets.push_back(t);
+      continue;
+    }
+    NewTet n;
+    const Index* v = c.tet(t);
+    for (int k = 0; k < 4; ++k) n.nodes[k] = v[k] == removed ? kept : v[k];
+    n.ref = c.tet_refs[t];
+    n.origin = c.tet_origin[static_cast<std::size_t>(t)];
+    out.filling.push_back(n);
+  }
+  if (out.edge_tets.empty()) return false;
+  for (Index t : out.star) {
+    const int sr = c.slot_of(t, removed);
+    for (int k = 0; k < 4; ++k) {
+      if (k == sr) continue;
+      const Index tri = c.face_triangle(t, k);
+      if (tri != kNoIndex && std::find(out.old_triangles.begin(), out.old_triangles.end(), tri) == out.old_triangles.end())
+        out.old_triangles.push_back(tri);
+    }
+  }
+  std::sort(out.old_triangles.begin(), out.old_triangles.end());
+  for (Index tri : out.old_triangles) {
+    const SurfaceTriangle& s = c.triangles[tri];
+    if (std::find(s.nodes.begin(), s.nodes.end(), kept) != s.nodes.end()) continue;
+    SurfaceTriangle n = s;
+    for (Index& v : n.nodes)
+      if (v == removed) v = kept;
+    n.alive = true;
+    n.input_index = kNoIndex;
+    n.tet = kNoIndex;
+    out.new_triangles.push_back(n);
+  }
+  std::vector<Index> seen;
+  for (Index t : out.star)
+    for (int k = 0; k < 4; ++k) {
+      const Index u = c.tet(t)[k];
+      if (u == removed || u == kept || std::find(seen.begin(), seen.end(), u) != seen.end()) continue;
+      seen.push_back(u);
+      const auto it = c.edge_index.find(edge_key(removed, u));
+      if (it == c.edge_index.end()) continue;
+      ConstrainedEdge e = c.edges[it->second];
+      e.nodes = {e.nodes[0] == removed ? kept : e.nodes[0], e.nodes[1] == removed ? kept : e.nodes[1]};
+      e.alive = true;
+      e.input_index = kNoIndex;
+      out.new_edges.push_back(e);
+    }
+  return true;
+}
+
+bool tet_link_condition(const TetComplex& c, const TetCollapse& col, std::vector<Index>& kept_star) {
+  const Index g = c.node_count();  // the ghost node
+  c.node_star(col.kept, kept_star);
+  Link lr, lk;
+  tet_link(c, col.removed, col.star, g, lr);
+  tet_link(c, col.kept, kept_star, g, lk);
+  // The link of the edge: the other nodes of its tets and their opposite
+  // edges, and g with (a, g) for each boundary face (removed, kept, a).
+  std::vector<Index> edge_vertices;
+  std::vector<std::uint64_t> edge_edges;
+  for (Index t : col.edge_tets) {
+    Index other[2], n = 0;
+    for (int k = 0; k < 4; ++k) {
+      const Index u = c.tet(t)[k];
+      if (u != col.removed && u != col.kept) other[n++] = u;
+    }
+    edge_vertices.push_back(other[0]);
+    edge_vertices.push_back(other[1]);
+    edge_edges.push_back(edge_key(other[0], other[1]));
+    for (int k = 0; k < 4; ++k) {
+      const Index u = c.tet(t)[k];
+      if (u == col.removed || u == col.kept || c.neighbor(t, k) != kNoIndex) continue;
+      // Face k is opposite u; it is a boundary face with the edge when it lacks u.
+      const Index a = other[0] == u ? other[1] : other[0];
+      edge_vertices.push_back(g);
+      edge_edges.push_back(edge_key(a, g));
+    }
+  }
+  sort_unique(edge_vertices);
+  sort_unique(edge_edges);
+  if (!common_within(lr.vertices, lk.vertices, edge_vertices)) return false;
+  if (!common_within(lr.edges, lk.edges, edge_edges)) return false;
+  if (!common_within(lr.triangles, lk.triangles, std::vector<Triple>{})) return false;
+
+  // The constrained surfaces through removed (its face; interfaces
+  // included): on each, the 2D condition.
+  std::vector<Ref> refs;
+  for (Index tri : col.old_triangles) refs.push_back(c.triangles[tri].ref);
+  sort_unique(refs);
+  std::vector<Index> vr, vk, apexes;
+  std::vector<std::uint64_t> er, ek;
+  for (Ref ref : refs) {
+    surface_link(c, col.removed, col.star, ref, vr, er);
+    surface_link(c, col.kept, kept_star, ref, vk, ek);
+    apexes.clear();
+    for (Index tri : col.old_triangles) {
+      const SurfaceTriangle& s = c.triangles[tri];
+      if (s.ref != ref || std::find(s.nodes.begin(), s.nodes.end(), col.kept) == s.nodes.end()) continue;
+      for (Index v : s.nodes)
+        if (v != col.removed && v != col.kept) apexes.push_back(v);
+    }
+    sort_unique(apexes);
+    // The face's border (its segments) would close the links with a ghost
+    // of its own; the nodes common through it are the ends of segments,
+    // which the curve check below covers, so only the apexes are allowed.
+    if (!common_within(vr, vk, apexes)) return false;
+    if (!disjoint(er, ek)) return false;
+  }
+
+  // The curve through removed: its segment neighbours and kept's share none.
+  std::vector<Index> sr, sk;
+  segment_neighbours(c, col.removed, col.star, sr);
+  if (!sr.empty()) {
+    segment_neighbours(c, col.kept, kept_star, sk);
+    if (!common_within(sr, sk, std::vector<Index>{})) return false;
+  }
+  return true;
+}
+
+bool tri_collapse(const TriComplex& c, Index removed, Index kept, TriCollapse& out) {
+  out.removed = removed;
+  out.kept = kept;
+  out.filling.clear();
+  out.old_triangles.clear();
+  out.new_segments.clear();
+  out.star = c.triangles_around(removed);
+  bool has_edge = false;
+  for (Index t : out.star) {
+    const auto& v = c.tri(t).nodes;
+    out.old_triangles.push_back(v);
+    if (std::find(v.begin(), v.end(), kept) != v.end()) {
+      has_edge = true;
+      continue;
+    }
+    TriComplex::NewTri n;
+    for (int k = 0; k < 3; ++k) n.nodes[k] = v[k] == removed ? kept : v[k];
+    n.ref = c.tri(t).ref;
+    n.origin = c.tri(t).origin;
+    out.filling.push_back(n);
+  }
+  if (!has_edge) return false;
+  std::vector<Index> seen;
+  for (Index t : out.star)
+    for (Index u : c.tri(t).nodes) {
+      if (u == removed || u == kept || std::find(seen.begin(), seen.end(), u) != seen.end()) continue;
+      seen.push_back(u);
+      const Index s = c.segment(removed, u);
+      if (s == kNoIndex) continue;
+      TriSegment n = c.segments()[s];
+      n.nodes = {n.nodes[0] == removed ? kept : n.nodes[0], n.nodes[1] == removed ? kept : n.nodes[1]};
+      n.alive = true;
+      n.input_index = kNoIndex;
+      n.origin = n.nodes;
+      n.origin_parameter = {0, 1};
+      out.new_segments.push_back(n);
+    }
+  return true;
+}
+
+namespace {
+
+// The link of x in a triangle complex closed by the ghost g over the border
+// (sides with one triangle): vertices and edges.
+void tri_link(const TriComplex& c, Index x, const std::vector<Index>& star, Index g, std::vector<Index>& vertices,
+              std::vector<std::uint64_t>& edges) {
+  vertices.clear();
+  edges.clear();
+  for (Index t : star) {
+    const auto& v = c.tri(t).nodes;
+    Index other[2], n = 0;
+    int sx = 0;
+    for (int k = 0; k < 3; ++k) {
+      if (v[k] == x) sx = k;
+      else other[n++] = v[k];
+    }
+    vertices.push_back(other[0]);
+    vertices.push_back(other[1]);
+    edges.push_back(edge_key(other[0], other[1]));
+    for (int k = 0; k < 3; ++k) {
+      if (k == sx || c.tri(t).neighbours[k] != kNoIndex) continue;
+      // Side k (opposite node k) holds x: a border side (x, a).
+      const Index a = v[k] == other[0] ? other[1] : other[0];
+      vertices.push_back(g);
+      edges.push_back(edge_key(a, g));
+    }
+  }
+  sort_unique(vertices);
+  sort_unique(edges);
+}
+
+}  // namespace
+
+bool tri_link_condition(const TriComplex& c, const TriCollapse& col) {
+  const Index g = c.node_count();
+  const std::vector<Index> kept_star = c.triangles_around(col.kept);
+  std::vector<Index> vr, vk;
+  std::vector<std::uint64_t> er, ek;
+  tri_link(c, col.removed, col.star, g, vr, er);
+  tri_link(c, col.kept, kept_star, g, vk, ek);
+  std::vector<Index> edge_vertices;
+  for (Index t : col.star) {
+    const simplex::TriFace& f = c.tri(t);
+    const int k = c.side_of(t, col.removed, col.kept);
+    if (k < 0) continue;
+    edge_vertices.push_back(f.nodes[k]);
+    if (f.neighbours[k] == kNoIndex) edge_vertices.push_back(g);
+  }
+  sort_unique(edge_vertices);
+  if (!common_within(vr, vk, edge_vertices)) return false;
+  if (!disjoint(er, ek)) return false;
+  // Segments inside the domain (edge elements between faces) are curves of
+  // their own: removed's segment neighbours and kept's share none.
+  std::vector<Index> sr, sk;
+  for (Index v : vr)
+    if (v != g && c.segment(col.removed, v) != kNoIndex) sr.push_back(v);
+  if (!sr.empty()) {
+    for (Index v : vk)
+      if (v != g && c.segment(col.kept, v) != kNoIndex) sk.push_back(v);
+    if (!common_within(sr, sk, std::vector<Index>{})) return false;
+  }
+  return true;
+}
+
+}  // namespace pam::coarsen

@@ -1,0 +1,54 @@
+#pragma once
+// The connectivity an edge collapse would make, computed on scratch data
+// before anything changes (MMG's _MMG5_chkcol_int before _MMG5_colver):
+// collapsing (removed, kept) kills the elements having both, gives the rest
+// of removed's star to kept, and does the same to the constrained
+// triangles and segments at removed. The link condition (Dey, Edelsbrunner
+// et al.) says when that keeps the topology: every simplex in the links of
+// both ends is in the link of the edge, in the complex closed by a ghost
+// node over the domain boundary, and likewise on the constrained surfaces
+// and curves (the faces and model edges of the mesh, interfaces included).
+
+#include <vector>
+
+#include "simplex/tet_complex.h"
+#include "simplex/tri_complex.h"
+
+namespace pam::coarsen {
+
+// A would-be collapse on a tet complex, the arguments TetComplex::remove_node takes.
+struct TetCollapse {
+  Index removed = kNoIndex, kept = kNoIndex;
+  std::vector<Index> star;          // removed's star (node_star)
+  std::vector<Index> edge_tets;     // the tets of the star having kept: they die
+  std::vector<simplex::NewTet> filling;  // the rest, removed replaced by kept
+  std::vector<Index> old_triangles;      // constrained triangles at removed (they die)
+  std::vector<simplex::SurfaceTriangle> new_triangles;  // those without kept, removed replaced by kept
+  std::vector<simplex::ConstrainedEdge> new_edges;      // the segment at removed not toward kept, moved to kept
+};
+
+// Fills `out` for collapsing edge (removed, kept); false when kept is not in
+// removed's star.
+bool tet_collapse(const simplex::TetComplex& c, Index removed, Index kept, TetCollapse& out);
+
+// The link condition for `col` on the tets (with the ghost node), the
+// constrained triangles of removed's face and the segments of its edge.
+// kept_star: scratch.
+bool tet_link_condition(const simplex::TetComplex& c, const TetCollapse& col, std::vector<Index>& kept_star);
+
+// A would-be collapse on a triangle complex, the arguments TriComplex::remove_node takes.
+struct TriCollapse {
+  Index removed = kNoIndex, kept = kNoIndex;
+  std::vector<Index> star;                           // the live triangles at removed
+  std::vector<simplex::TriComplex::NewTri> filling;  // those without kept, removed replaced by kept
+  std::vector<std::array<Index, 3>> old_triangles;   // the star's node triples, for the fold test
+  std::vector<simplex::TriSegment> new_segments;     // the segment at removed not toward kept, moved to kept
+};
+
+bool tri_collapse(const simplex::TriComplex& c, Index removed, Index kept, TriCollapse& out);
+
+// The link condition on the triangles (ghost node over the border) and on
+// the segments.
+bool tri_link_condition(const simplex::TriComplex& c, const TriCollapse& col);
+
+}  // namespace pam::coarsen

@@ -1,0 +1,181 @@
+#!/usr/bin/env bats
+# coarsen: edge contraction where the model shrank (paper §5.1.3): the
+# outputs keep the invariants of ARCHITECTURE §5, the report follows its
+# schema, the lineage accounts for every node, reruns are identical, and bad
+# input is refused on one line with nothing written (ARCHITECTURE §3, §4).
+bats_require_minimum_version 1.5.0
+
+setup() {
+  BIN="${PAM_BIN:-$BATS_TEST_DIRNAME/../../build/bin}"
+  TOP=$(cd "$BATS_TEST_DIRNAME/../.." && pwd)
+  PY=/usr/bin/python3
+  SCHEMA="$TOP/schemas/coarsen-report.schema.json"
+  cd "$BATS_TEST_TMPDIR"
+  # A box of 5^3 Kuhn cubes and its copy squashed to 0.4 along z (same node
+  # ids), with the squashed box's model.
+  "$PY" "$TOP/tests/data/coarsen/make_box.py" original.mesh 5 1
+  "$PY" "$TOP/tests/data/coarsen/make_box.py" model.mesh 1 0.4
+  "$PY" - <<'PY'
+lines = open("original.mesh").read().split("\n")
+out, i = [], 0
+while i < len(lines):
+    out.append(lines[i])
+    if lines[i] == "Vertices":
+        n = int(lines[i + 1]); out.append(lines[i + 1])
+        for k in range(n):
+            x, y, z, r = lines[i + 2 + k].split()
+            out.append("%r %r %r %s" % (float(x), float(y), float(z) * 0.4, r))
+        i += 2 + n
+        continue
+    i += 1
+open("copy.mesh", "w").write("\n".join(out))
+PY
+}
+
+json_value() { "$PY" -c 'import json,sys; r=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))' "$1" "$2"; }
+
+@test "a squashed box: fewer tets, the invariants kept, the report valid, the lineage whole" {
+  run "$BIN/coarsen" -i copy.mesh --model model.mesh --size-from original.mesh -o out.mesh \
+    --json report.json --lineage lineage.json
+  [ "$status" -le 1 ]
+  [ -s out.mesh ]
+  run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$SCHEMA" report.json
+  run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$TOP/schemas/lineage.schema.json" lineage.json
+  "$PY" - <<'PY'
+import json
+r = json.load(open("report.json"))
+assert r["tool"] == "coarsen" and r["mesh"] == "tetrahedra"
+assert r["collapses"]["total"] > 0 and r["collapses"]["volume"] > 0 and r["collapses"]["face"] > 0, r["collapses"]
+assert r["elements"]["after"] < 0.7 * r["elements"]["before"], r["elements"]
+assert r["short_edges"]["after"] < r["short_edges"]["before"], r["short_edges"]
+assert r["quality"]["after"]["inverted"] == 0
+# Planar faces: the volume to rounding.
+assert r["max_relative_change"] < 1e-12, r["max_relative_change"]
+l = json.load(open("lineage.json"))
+assert l["stages"] == ["coarsen"]
+assert l["counts"]["nodes"]["merged"] == r["collapses"]["total"] == r["nodes"]["merged"]
+assert l["output"]["nodes"] == r["nodes"]["after"] and l["input"]["nodes"] == r["nodes"]["before"]
+assert l["counts"]["nodes"]["inserted"] == 0 and l["counts"]["nodes"]["deleted"] == 0
+assert len(l["removed_nodes"]) == r["collapses"]["total"]
+assert all(n["fate"] == "merged" and 0 <= n["into"] < l["output"]["nodes"] for n in l["removed_nodes"]), l["removed_nodes"][:3]
+PY
+  # Valid, conforming, boundary refs kept (compared through the lineage, the
+  # nodes being renumbered), volumes to rounding, every node on its entity.
+  run -0 "$BIN/pam_check_invariants" out.mesh --reference copy.mesh --lineage lineage.json \
+    --volumes-preserved 1e-12 --model model.mesh
+}
+
+@test "two runs give byte-identical outputs" {
+  run "$BIN/coarsen" -i copy.mesh --size-from original.mesh -o a.mesh --json a.json --lineage a-l.json
+  run "$BIN/coarsen" -i copy.mesh --size-from original.mesh -o b.mesh --json b.json --lineage b-l.json
+  cmp a.mesh b.mesh
+  cmp a-l.json b-l.json
+  sed 's/a\.mesh/X/' a.json > a2.json
+  sed 's/b\.mesh/X/' b.json > b2.json
+  cmp a2.json b2.json
+}
+
+@test "the original against itself: nothing is short, the mesh comes back as it was" {
+  run -0 "$BIN/coarsen" -i original.mesh --size-from original.mesh -o same.mesh --json r.json
+  [ "$(json_value r.json 'r["collapses"]["total"]')" = 0 ]
+  run -0 "$BIN/pam_check_invariants" same.mesh --reference original.mesh --same-connectivity
+  run -0 "$PY" "$TOP/tests/tools/same_mesh.py" original.mesh same.mesh
+}
+
+@test "the shrink example (Figure 10) halved along Y gets about a fresh mesh's triangle count back" {
+  ex="$TOP/examples/shrink/out"
+  [ -f "$ex/mesh-old.mesh" ] || { echo "missing $ex/mesh-old.mesh: run make -C examples shrink" >&2; false; }
+  "$PY" - "$ex/mesh-old.mesh" <<'PY'
+import sys
+lines = open(sys.argv[1]).read().split("\n")
+out, i = [], 0
+while i < len(lines):
+    out.append(lines[i])
+    if lines[i].strip() == "Vertices":
+        n = int(lines[i + 1]); out.append(lines[i + 1])
+        for k in range(n):
+            x, y, r = lines[i + 2 + k].split()
+            out.append("%r %r %s" % (float(x), float(y) * 0.5, r))
+        i += 2 + n
+        continue
+    i += 1
+open("shrunk.mesh", "w").write("\n".join(out))
+PY
+  run "$BIN/coarsen" -i shrunk.mesh --size-from "$ex/mesh-old.mesh" -o out.mesh --json r.json --lineage l.json \
+    --radius-edge 2.5
+  [ "$status" -le 1 ]
+  run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$SCHEMA" r.json
+  "$PY" - <<'PY'
+import json
+r = json.load(open("r.json"))
+assert r["mesh"] == "planar triangles"
+assert r["elements"]["before"] == 223, r["elements"]
+# gmsh meshes the halved plate at the original size with 120 triangles
+# (docs/coarsen.md); within 15%.
+assert abs(r["elements"]["after"] - 120) <= 18, r["elements"]
+assert r["collapses"]["edge"] > 0 and r["collapses"]["face"] > 0, r["collapses"]
+assert r["quality"]["after"]["worst_radius_edge"] <= 2.5
+PY
+  run -0 "$BIN/pam_check_invariants" out.mesh --reference shrunk.mesh --lineage l.json
+}
+
+@test "a size map of the wrong length is bad input: exit 3, one line, nothing written" {
+  printf 'MeshVersionFormatted 2\nDimension 3\nSolAtVertices\n3\n1 1\n1\n1\n1\nEnd\n' > short.sol
+  run -3 --separate-stderr "$BIN/coarsen" -i copy.mesh --size-field short.sol -o out.mesh --json r.json --lineage l.json
+  [ "${#lines[@]}" -eq 0 ]
+  [ "$(printf '%s\n' "$stderr" | wc -l)" -eq 1 ]
+  [[ "$stderr" == "coarsen: error:"*"short.sol"* ]]
+  [ ! -e out.mesh ] && [ ! -e r.json ] && [ ! -e l.json ]
+}
+
+@test "a negative size in the map is bad input: exit 3, one line naming its line, nothing written" {
+  n=$(awk '/^Vertices/{getline; print; exit}' copy.mesh)
+  { printf 'MeshVersionFormatted 2\nDimension 3\nSolAtVertices\n%s\n1 1\n' "$n"
+    printf '%s\n' -1; for _ in $(seq 2 "$n"); do echo 1; done; echo End; } > negative.sol
+  run -3 --separate-stderr "$BIN/coarsen" -i copy.mesh --size-field negative.sol -o out.mesh --json r.json
+  [ "$(printf '%s\n' "$stderr" | wc -l)" -eq 1 ]
+  [[ "$stderr" == "coarsen: error:"*"negative.sol"*":6"* ]]
+  [ ! -e out.mesh ] && [ ! -e r.json ]
+  # --size given negative on the command line is a usage error (CLI11, exit 2).
+  run -2 "$BIN/coarsen" -i copy.mesh --size -1 -o out.mesh
+  [ ! -e out.mesh ]
+}
+
+@test "a mesh whose refs the model lacks is bad input: exit 3, one line naming the ref, nothing written" {
+  # Face ref 6 (z = top) renamed 99 in every triangle.
+  "$PY" - <<'PY'
+lines = open("copy.mesh").read().split("\n")
+i = lines.index("Triangles")
+n = int(lines[i + 1])
+for k in range(i + 2, i + 2 + n):
+    parts = lines[k].split()
+    if parts[-1] == "6":
+        parts[-1] = "99"
+    lines[k] = " ".join(parts)
+open("badref.mesh", "w").write("\n".join(lines))
+PY
+  run -3 --separate-stderr "$BIN/coarsen" -i badref.mesh --model model.mesh --size-from original.mesh -o out.mesh \
+    --json r.json --lineage l.json
+  [ "$(printf '%s\n' "$stderr" | wc -l)" -eq 1 ]
+  [[ "$stderr" == "coarsen: error:"*"ref 99"*"face 99"* ]]
+  [ ! -e out.mesh ] && [ ! -e r.json ] && [ ! -e l.json ]
+}
+
+@test "--size-from a mesh of another node count is bad input naming it" {
+  "$PY" "$TOP/tests/data/coarsen/make_box.py" other.mesh 3 1
+  run -3 --separate-stderr "$BIN/coarsen" -i copy.mesh --size-from other.mesh -o out.mesh
+  [[ "$stderr" == "coarsen: error:"*"other.mesh"*"64 nodes"*"216"* ]]
+  [ ! -e out.mesh ]
+}
+
+@test "no target size, or no output, is a usage error" {
+  run -2 "$BIN/coarsen" -i copy.mesh -o out.mesh
+  [ ! -e out.mesh ]
+  run -2 "$BIN/coarsen" -i copy.mesh --size 1
+}
+
+@test "a missing input exits 3 with one error line and writes nothing" {
+  run -3 --separate-stderr "$BIN/coarsen" -i nope.mesh --size 1 -o out.mesh
+  [ ! -e out.mesh ]
+  [[ "$stderr" == "coarsen: error:"*"nope.mesh"* ]]
+}

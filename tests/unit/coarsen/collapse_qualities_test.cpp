@@ -1,0 +1,71 @@
+#include "coarsen/collapse_qualities.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "mesh/generated_meshes_test_support.h"
+
+namespace pam::coarsen {
+namespace {
+
+CavityFigures figures(double radius_edge, double min_dihedral, double triangle_radius_edge = 0) {
+  CavityFigures f;
+  f.worst_radius_edge = radius_edge;
+  f.min_dihedral = min_dihedral;
+  f.worst_triangle_radius_edge = triangle_radius_edge;
+  return f;
+}
+
+TEST(CollapseQualities, AGoodCavityMayGoUpToTheBoundsAndNoFurther) {
+  const QualityBounds b{2.5, 10};
+  const CavityFigures mesh = figures(7, 3, 4);
+  EXPECT_TRUE(admits(figures(1, 30), figures(2.5, 10), b, mesh));
+  EXPECT_FALSE(admits(figures(1, 30), figures(2.6, 30), b, mesh));
+  EXPECT_FALSE(admits(figures(1, 30), figures(1, 9.9), b, mesh));
+  EXPECT_FALSE(admits(figures(1, 30, 1), figures(1, 30, 2.6), b, mesh));
+}
+
+TEST(CollapseQualities, ACavityPastTheBoundsGetsNoWorseThanItselfOrTheMesh) {
+  const QualityBounds b{2.5, 10};
+  const CavityFigures mesh = figures(7, 3, 4);
+  // Its own worst 4 and the mesh's 7: up to 7.
+  EXPECT_TRUE(admits(figures(4, 30), figures(7, 30), b, mesh));
+  EXPECT_FALSE(admits(figures(4, 30), figures(7.1, 30), b, mesh));
+  // Worse than the mesh already: up to its own.
+  EXPECT_TRUE(admits(figures(8, 30), figures(8, 30), b, mesh));
+  // Dihedral past D: down to min(own, mesh's).
+  EXPECT_TRUE(admits(figures(1, 6), figures(1, 3), b, mesh));
+  EXPECT_FALSE(admits(figures(1, 6), figures(1, 2.9), b, mesh));
+}
+
+TEST(CollapseQualities, AnInvertedCavityIsNeverAdmitted) {
+  CavityFigures after = figures(1, 30);
+  after.valid = false;
+  EXPECT_FALSE(admits(figures(1, 30), after, {2.5, 10}, figures(7, 3)));
+}
+
+TEST(CollapseQualities, FiguresOfARealCollapseAndAnInvertingOne) {
+  const simplex::TetComplex c = simplex::TetComplex::from_mesh(test::tet_grid(2, 2, 2));
+  auto at = [&](double x, double y, double z) {
+    for (Index v = 0; v < c.node_count(); ++v)
+      if (c.point(v)[0] == x && c.point(v)[1] == y && c.point(v)[2] == z) return v;
+    return kNoIndex;
+  };
+  TetCollapse col;
+  ASSERT_TRUE(tet_collapse(c, at(1, 1, 1), at(1, 1, 0), col));
+  const CavityFigures before = figures_before(c, col), after = figures_after(c, col);
+  EXPECT_TRUE(before.valid);
+  // The centre of a grid onto a face's centre: the tets on the far side
+  // stretch, none inverts.
+  EXPECT_TRUE(after.valid);
+  EXPECT_GE(after.worst_radius_edge, before.worst_radius_edge);
+  // An edge node onto the centre: the tet (1,0,0) (1,0,1) (2,0,1) (2,1,1)
+  // gets its apex on the plane z = 1 of its opposite face, flat (the
+  // filling is still built; the figures say it is not valid).
+  ASSERT_TRUE(tet_collapse(c, at(1, 0, 0), at(1, 1, 1), col));
+  EXPECT_FALSE(figures_after(c, col).valid);
+}
+
+}  // namespace
+}  // namespace pam::coarsen

@@ -1,0 +1,103 @@
+#include "coarsen/collapse_topology.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "mesh/generated_meshes_test_support.h"
+
+namespace pam::coarsen {
+namespace {
+
+using simplex::TetComplex;
+using simplex::TriComplex;
+
+Index node_at(const TetComplex& c, double x, double y, double z) {
+  for (Index v = 0; v < c.node_count(); ++v)
+    if (c.point(v)[0] == x && c.point(v)[1] == y && c.point(v)[2] == z) return v;
+  return kNoIndex;
+}
+
+TEST(CollapseTopology, TheFillingGivesTheStarWithoutTheEdgeTetsToTheKeptNode) {
+  const TetComplex c = TetComplex::from_mesh(test::tet_grid(2, 2, 2));
+  const Index v = node_at(c, 1, 1, 1), w = node_at(c, 1, 1, 0);
+  TetCollapse col;
+  ASSERT_TRUE(tet_collapse(c, v, w, col));
+  EXPECT_EQ(col.star.size(), col.edge_tets.size() + col.filling.size());
+  EXPECT_FALSE(col.edge_tets.empty());
+  for (const simplex::NewTet& t : col.filling) {
+    EXPECT_EQ(std::count(t.nodes.begin(), t.nodes.end(), v), 0);
+    EXPECT_EQ(std::count(t.nodes.begin(), t.nodes.end(), w), 1);
+  }
+  // v is interior: no constrained piece at it.
+  EXPECT_TRUE(col.old_triangles.empty());
+  EXPECT_TRUE(col.new_edges.empty());
+  // Nodes that are not joined: no collapse.
+  EXPECT_FALSE(tet_collapse(c, node_at(c, 0, 0, 0), node_at(c, 2, 2, 2), col));
+}
+
+TEST(CollapseTopology, ACollapseOnAFaceMovesItsTrianglesAndAlongAnEdgeItsSegment) {
+  const TetComplex c = TetComplex::from_mesh(test::tet_grid(2, 2, 2));
+  TetCollapse col;
+  // Face node (1,1,0) onto edge node (1,0,0): its triangles without the
+  // edge become the kept node's.
+  ASSERT_TRUE(tet_collapse(c, node_at(c, 1, 1, 0), node_at(c, 1, 0, 0), col));
+  EXPECT_FALSE(col.old_triangles.empty());
+  EXPECT_LT(col.new_triangles.size(), col.old_triangles.size());
+  for (const auto& s : col.new_triangles) EXPECT_EQ(s.input_index, kNoIndex);
+  EXPECT_TRUE(col.new_edges.empty());
+  // Edge node (1,0,0) onto corner (0,0,0): the other segment, to (2,0,0), moves.
+  ASSERT_TRUE(tet_collapse(c, node_at(c, 1, 0, 0), node_at(c, 0, 0, 0), col));
+  ASSERT_EQ(col.new_edges.size(), 1u);
+  const auto& e = col.new_edges.front().nodes;
+  EXPECT_TRUE((e[0] == node_at(c, 0, 0, 0) && e[1] == node_at(c, 2, 0, 0)) ||
+              (e[1] == node_at(c, 0, 0, 0) && e[0] == node_at(c, 2, 0, 0)));
+}
+
+TEST(CollapseTopology, TheLinkConditionHoldsInsideAndFailsForAChordBetweenTwoBoundaryNodes) {
+  std::vector<Index> scratch;
+  {
+    // Inside a 3-cube grid the centre's edges keep the topology.
+    const TetComplex c = TetComplex::from_mesh(test::tet_grid(3, 3, 3));
+    TetCollapse col;
+    ASSERT_TRUE(tet_collapse(c, node_at(c, 1, 1, 1), node_at(c, 2, 2, 2), col));
+    EXPECT_TRUE(tet_link_condition(c, col, scratch));
+    // A boundary node along its face keeps it too.
+    ASSERT_TRUE(tet_collapse(c, node_at(c, 1, 1, 0), node_at(c, 2, 2, 0), col));
+    EXPECT_TRUE(tet_link_condition(c, col, scratch));
+  }
+  {
+    // In one cube of six tets the diagonal joins two corners through the
+    // inside: contracting it would pinch the cube (both ends are on the
+    // boundary, the edge is not).
+    const TetComplex c = TetComplex::from_mesh(test::tet_grid(1, 1, 1));
+    TetCollapse col;
+    ASSERT_TRUE(tet_collapse(c, node_at(c, 0, 0, 0), node_at(c, 1, 1, 1), col));
+    EXPECT_FALSE(tet_link_condition(c, col, scratch));
+  }
+}
+
+TEST(CollapseTopology, TheLinkConditionRefusesAPinchOfATriangleStrip) {
+  // A 2 x 1 strip: the middle column's interior diagonal-free edge (1,0)-(1,1)
+  // joins the two long sides; contracting it cuts the strip in two.
+  const Mesh m = test::triangle_grid(2, 1);
+  const TriComplex c = TriComplex::from_mesh(m, true);
+  TriCollapse col;
+  ASSERT_TRUE(tri_collapse(c, 1, 4, col));  // (1,0) -> (1,1)
+  EXPECT_FALSE(tri_link_condition(c, col));
+  // Along the bottom side, (1,0) onto (0,0): the border stays one loop.
+  ASSERT_TRUE(tri_collapse(c, 1, 0, col));
+  EXPECT_TRUE(tri_link_condition(c, col));
+  EXPECT_EQ(col.new_segments.size(), 1u);
+}
+
+TEST(CollapseTopology, TheLinkConditionHoldsInsideAPlanarGrid) {
+  const TriComplex c = TriComplex::from_mesh(test::triangle_grid(4, 4), true);
+  TriCollapse col;
+  ASSERT_TRUE(tri_collapse(c, 6, 7, col));  // (1,1) -> (2,1)
+  EXPECT_TRUE(tri_link_condition(c, col));
+  EXPECT_EQ(col.filling.size() + 2, col.star.size());
+}
+
+}  // namespace
+}  // namespace pam::coarsen

@@ -1,0 +1,150 @@
+// coarsen: edge contraction where the model shrank (paper §5.1.3;
+// ARCHITECTURE §3, §4).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "coarsen/coarsen.h"
+#include "coarsen/coarsen_lineage.h"
+#include "coarsen/coarsen_report.h"
+#include "common/model_loading.h"
+#include "common/number_text.h"
+#include "common/tool.h"
+#include "core/error.h"
+#include "core/file_bytes.h"
+#include "io/medit_sol.h"
+#include "io/mesh_io.h"
+#include "lineage/lineage_file.h"
+#include "size/size_field.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"coarsen: contract the edges that are short against their target size (paper §5.1.3),\n"
+               "where a copied mesh is denser than it should be because the model shrank.\n"
+               "  coarsen -i MESH [--model MODEL [--vt VT.json]] -o OUT\n"
+               "          [--size H | --size-field SIZES.sol | --size-array NAME | --size-from ORIGINAL_MESH]\n"
+               "          [--min-length F] [--radius-edge B] [--min-dihedral D] [--no-swap] [--no-smooth]\n"
+               "          [--lineage FILE] [--json REPORT|-]\n"
+               "An edge is short below F x its target; a collapse is applied only when its new elements are\n"
+               "valid and no worse than the old cavity's worst figure or the bounds B and D. Tets, planar\n"
+               "triangles and surface triangles. The output's nodes are renumbered densely; --lineage\n"
+               "says where each went. Exit 0: no short edge left; 1: some left (output written and valid);\n"
+               "3: bad input."};
+  pam::cli::CommonOptions o;
+  pam::cli::add_common_flags(app, o, {.output = true, .model = true, .many_inputs = false, .input_required = true});
+  pam::coarsen::CoarsenOptions co;
+  std::string vt_path, lineage_path, size_field_path, size_array, size_from_path;
+  bool no_swap = false, no_smooth = false;
+  app.add_option("--vt", vt_path, "mesh model (virtual topology) over --model, a .vt.json");
+  auto* size_opt = app.add_option("--size", co.size, "H: one target edge length")->check(pam::cli::positive_number());
+  auto* field_opt = app.add_option("--size-field", size_field_path,
+                                   "a target size per node (MEDIT .sol, SolAtVertices, one scalar); an edge's "
+                                   "target is the mean of its nodes' sizes")
+                        ->excludes(size_opt);
+  auto* array_opt = app.add_option("--size-array", size_array, "the same from the input's point data array NAME")
+                        ->excludes(size_opt)
+                        ->excludes(field_opt);
+  app.add_option("--size-from", size_from_path,
+                 "the mesh the input was copied from (same node ids): its mean edge length at each node is the "
+                 "target, and an edge it had is measured against the shorter of that and its own length there "
+                 "(so an edge that did not shrink is never short)")
+      ->excludes(size_opt)
+      ->excludes(field_opt)
+      ->excludes(array_opt);
+  app.add_option("--min-length", co.min_length, "F: an edge is short below F x its target (Omega_h's default)")
+      ->check(pam::cli::number_in(1e-9, 1.0))
+      ->capture_default_str();
+  app.add_option("--radius-edge", co.radius_edge,
+                 "B: a collapse may raise its cavity's worst radius-edge up to max(B, the old worst)")
+      ->check(pam::cli::positive_number())
+      ->capture_default_str();
+  app.add_option("--min-dihedral", co.min_dihedral,
+                 "D in degrees: a collapse may lower its cavity's smallest dihedral down to min(D, the old one)")
+      ->check(pam::cli::number_in(0.0, 60.0))
+      ->capture_default_str();
+  app.add_flag("--no-swap", no_swap, "no face swaps of the touched cavities after the collapses");
+  app.add_flag("--no-smooth", no_smooth, "no smoothing of the touched nodes after the collapses");
+  app.add_option("--lineage", lineage_path, "write where each node and element came from (pam.lineage/1: JSON, or VTK "
+                 "arrays on the output mesh when FILE ends in .vtk)");
+
+  return pam::cli::run("coarsen", app, argc, argv, o, [&]() -> int {
+    const pam::cli::Log log("coarsen", o);
+    co.swap = !no_swap;
+    co.smooth = !no_smooth;
+    if (pam::cli::missing_output(log, o, "no output mesh; give -o OUT")) return pam::cli::kUsage;
+    if (!vt_path.empty() && o.model.empty()) {
+      log.error("--vt needs --model (the design model it is built on)");
+      return pam::cli::kUsage;
+    }
+    if (co.size <= 0 && size_field_path.empty() && size_array.empty() && size_from_path.empty()) {
+      log.error("no target size: give --size, --size-field, --size-array or --size-from (run 'coarsen --help' for usage)");
+      return pam::cli::kUsage;
+    }
+    pam::format_for_path(o.output, o.format);  // fail before any work
+
+    std::optional<pam::cli::ModelLoading> loading;
+    if (!o.model.empty()) loading.emplace(o.model, pam::cli::ModelLoading::What::MeshModel, vt_path);
+
+    std::vector<std::string> warnings;
+    pam::ReadOptions ropt;
+    ropt.format = o.input_format;
+    const pam::Mesh mesh = pam::read_mesh(o.input(), ropt, &warnings);
+    for (const std::string& w : warnings) log.warn(w);
+    if (!size_field_path.empty()) {
+      co.size_map.sizes = pam::read_medit_sol_scalars(
+          size_field_path, {.expected_count = static_cast<std::int64_t>(mesh.node_count()), .positive = true});
+      co.size_map.source = size_field_path;
+    } else if (!size_array.empty()) {
+      co.size_map.sizes = pam::sizing::size_map_from_point_data(mesh, size_array, o.input());
+      co.size_map.source = "point data " + size_array;
+    }
+    std::optional<pam::Mesh> original;
+    if (!size_from_path.empty()) {
+      original.emplace(pam::read_mesh(size_from_path, pam::ReadOptions{}, nullptr));
+      if (original->node_count() != mesh.node_count())
+        pam::throw_bad_input("cannot take the size from", size_from_path, 0,
+                             "it has " + std::to_string(original->node_count()) + " nodes and '" + o.input() + "' " +
+                                 std::to_string(mesh.node_count()) +
+                                 "; --size-from needs the mesh the input was copied from (the same node ids)");
+      co.size_from = &*original;
+    }
+    const pam::MeshModel* model = loading ? loading->get(log).mesh_model.get() : nullptr;
+
+    pam::coarsen::CoarsenResult result;
+    try {
+      log.progress("coarsening " + o.input());
+      result = pam::coarsen::coarsen(mesh, model, co);
+    } catch (const pam::Error& e) {
+      if (e.path().empty() && e.kind() == pam::ErrorKind::BadInput)
+        throw pam::Error(e.kind(), "cannot coarsen", o.input(), 0, e.why());
+      throw;
+    }
+    const pam::coarsen::CoarsenStats& s = result.stats;
+    const int exit_code = s.target_met ? pam::cli::kDone : pam::cli::kCheckFailed;
+
+    pam::WriteOptions wopt;
+    wopt.format = o.format;
+    pam::write_mesh(result.mesh, o.output, wopt);
+    if (!lineage_path.empty()) {
+      pam::WriteOptions lineage_write_options;
+      lineage_write_options.vtk_binary = o.vtk_binary;
+      pam::lineage::write_lineage(lineage_path, pam::coarsen::coarsen_lineage(mesh, result), result.mesh,
+                                  lineage_write_options);
+    }
+    if (!o.json.empty()) {
+      const pam::coarsen::CoarsenReportInput ri{o.input(), o.output, o.model, size_from_path, exit_code, &result, &co};
+      pam::write_file_atomically(o.json, pam::coarsen::coarsen_report(ri).dump(2) + "\n");
+    }
+    const char* kind = s.tets ? " tets" : " triangles";
+    log.info(o.input() + ": " + std::to_string(s.short_before) + " short edges, " + std::to_string(s.collapses()) +
+             " collapses (" + std::to_string(s.collapses_by_dim[1]) + " on edges, " +
+             std::to_string(s.collapses_by_dim[2]) + " on faces, " + std::to_string(s.collapses_by_dim[3]) +
+             " inside), " + std::to_string(s.quality_before.elements) + " -> " +
+             std::to_string(s.quality_after.elements) + kind + ", " + std::to_string(s.short_after) +
+             " short edges left");
+    if (!s.target_met)
+      log.warn("target not met: " + std::to_string(s.short_after) + " edges still shorter than " +
+               pam::cli::number_text(co.min_length) + " x their target (see the report's 'rejected')");
+    return exit_code;
+  });
+}
