@@ -16,9 +16,15 @@
 #   smooth   -> DIR/smoothed.meshb                      (§4.2)
 #   gate     -> DIR/gate.json, DIR/gate.status          (quality on the gate's
 #               metrics; 0 pass, 1 fail)
-#   repair   -> DIR/repaired.meshb: the gate passed: a hard link to the
-#               smoothed mesh; failed: simplices -> refine (§5.1.1,
-#               DIR/refined.meshb) then smooth again where refine changed
+#   density  -> DIR/density.json, DIR/density.status    (coarsen --check
+#               against the old mesh's own size: 1 where the copy is denser
+#               than the old mesh because the model shrank; docs/coarsen.md)
+#   repair   -> DIR/repaired.meshb: the gate passed and the copy is not
+#               over-dense: a hard link to the smoothed mesh; otherwise:
+#               simplices -> coarsen where over-dense (§5.1.3,
+#               DIR/coarsened.meshb, then smoothed where it fails the gate:
+#               DIR/coarsened-smoothed.meshb), refine (§5.1.1, DIR/refined.meshb)
+#               then smooth again where refine changed
 #               the mesh, guarded by the gate (DIR/refined-smoothed.meshb);
 #               hexahedra -> needs `hexsheet` (§5.2), which does not exist yet:
 #               the pipeline stops with exit 1 saying so.
@@ -76,6 +82,29 @@ SMOOTH_FLAGS ?= --method optimize --iterations 2
 FIRST_SMOOTH_LAYERS ?= 0
 FIRST_SMOOTH_REGION ?= --changed-from $(OLD_MESH) $(FAILING_GATE) --layers $(FIRST_SMOOTH_LAYERS)
 REFINE_FLAGS ?=
+# coarsen's own flags (it takes the gate's bounds and the old mesh's size).
+COARSEN_FLAGS ?=
+# The mesh whose density the copy should have: the old mesh. In a chain of
+# changes (the old mesh is an earlier run's result), the first mesh with
+# SIZE_LINEAGE, the earlier run's OUT/lineage.json from it to OLD_MESH, so
+# a model stretched and shrunk back gets the first mesh's density back, not
+# the stretched one's (docs/coarsen.md).
+SIZE_FROM ?= $(OLD_MESH)
+SIZE_LINEAGE ?=
+SIZE_FLAGS := --size-from $(SIZE_FROM) $(if $(SIZE_LINEAGE),--size-lineage $(SIZE_LINEAGE))
+# After coarsen, smoothing where the coarsened mesh fails the gate, grown by
+# COARSENED_LAYERS rings (coarsen renumbers the nodes, so --changed-from has
+# no reference here): refine then has fewer tets to split (booster at sz 0.3:
+# 1197 insertions instead of 2258, and the final gate passes;
+# docs/coarsen.md).
+COARSENED_LAYERS ?= 1
+# The density gate: the copy is over-dense (and coarsened) when more than
+# this share of its edges are short against the old mesh's size. Smoothing
+# shortens a few edges of a stretched copy too: booster x1.5 0.03% of them,
+# x3 0.07%, bracket's new model 0.05%, its thin-walled hole15 1.0%; a shrunk
+# copy has far more (booster at sz 0.5 19%, the shrink example at 0.5 37%)
+# (docs/coarsen.md).
+DENSITY_FRACTION ?= 0.02
 # Rings of elements around refine's changes that the second smoothing may
 # move: each ring takes in many times the changed elements. None: the
 # nodes of the changed elements only, a fraction of the movable nodes and
@@ -192,10 +221,13 @@ ID_vtcopy      := $(abspath $(OLD_VT)) $(call stat_of,$(OLD_VT) $(BIN)/vtcopy)
 ID_reassign    := $(abspath $(OLD_MESH)) $(call stat_of,$(OLD_MESH) $(BIN)/reassign)
 ID_smooth      := $(call stat_of,$(BIN)/smooth) $(SMOOTH_FLAGS) $(FIRST_SMOOTH_REGION)
 ID_gate        := $(call stat_of,$(BIN)/quality) $(GATE)
-ID_repair      := $(call stat_of,$(BIN)/refine $(BIN)/smooth $(BIN)/compose-lineage) $(REFINE_FLAGS) \
-                  $(REFINED_LAYERS) $(SMOOTH_FLAGS) $(RADIUS_EDGE) $(MIN_DIHEDRAL)
+ID_density     := $(abspath $(SIZE_FROM) $(SIZE_LINEAGE)) $(call stat_of,$(SIZE_FROM) $(SIZE_LINEAGE) $(BIN)/coarsen) \
+                  $(COARSEN_FLAGS) $(DENSITY_FRACTION)
+ID_repair      := $(call stat_of,$(BIN)/refine $(BIN)/smooth $(BIN)/compose-lineage $(BIN)/coarsen) $(REFINE_FLAGS) \
+                  $(REFINED_LAYERS) $(SMOOTH_FLAGS) $(RADIUS_EDGE) $(MIN_DIHEDRAL) $(COARSEN_FLAGS) $(COARSENED_LAYERS) \
+                  $(abspath $(SIZE_FROM) $(SIZE_LINEAGE))
 ID_final       := $(call stat_of,$(BIN)/quality) $(GATE)
-STAGE_IDS := compile-old compile-new vtcopy reassign smooth gate repair final
+STAGE_IDS := compile-old compile-new vtcopy reassign smooth gate density repair final
 stage_id = $(OUT)/.id-$(1)
 # same TEXT,FILE: non-empty when FILE holds exactly TEXT.
 same = $(and $(findstring x$(1)x,x$(call report_text,$(2))x),$(findstring x$(call report_text,$(2))x,x$(1)x))
@@ -245,9 +277,21 @@ $(OUT)/gate.status: $(OUT)/smoothed.meshb $(call stage_id,gate)
 	@$(BIN)/quality $(QUIET) -i $< --json $(OUT)/gate.json --metrics $(GATE_METRICS) $(GATE); rc=$$?; \
 	 if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo gate > $(OUT)/failed.stage; exit $$rc; fi; echo $$rc > $@
 
+# ---- the density gate: is the copy denser than the old mesh (§5.1.3)? ----
+# coarsen --check counts the edges shorter than coarsen's min length times
+# the old mesh's own size there (an edge that did not shrink never is):
+# 0 not over-dense, 1 over-dense (more than DENSITY_FRACTION of the edges),
+# which sends the copy through coarsen before refine.
+$(OUT)/density.status: $(OUT)/smoothed.meshb $(SIZE_FROM) $(SIZE_LINEAGE) $(call stage_id,density)
+	@$(BIN)/coarsen $(QUIET) --check -i $< $(SIZE_FLAGS) --min-fraction $(DENSITY_FRACTION) $(COARSEN_FLAGS) \
+	   --json $(OUT)/density.json; rc=$$?; \
+	 if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo density > $(OUT)/failed.stage; exit $$rc; fi; echo $$rc > $@
+
 # ---- §5: connectivity repair, only where the gate failed ----
-# Later stages slot in here: coarsening (§5.1.3) where elements shrank, and
-# whisker-sheet removal/split (§5.2.2) for hexahedral meshes.
+# Where the density gate found the copy over-dense, coarsen (§5.1.3)
+# contracts what shrank first, against the old mesh's own size, and refine
+# and the second smoothing work on its output; whisker-sheet removal/split
+# (§5.2.2) for hexahedral meshes would slot in here.
 # After refine the mesh is smoothed again, only where refine changed it
 # (--changed-from: the elements not in its input, or on a node it moved,
 # plus REFINED_LAYERS rings) and with the simplex gate as a guard (--keep): a move that
@@ -257,31 +301,47 @@ $(OUT)/gate.status: $(OUT)/smoothed.meshb $(call stage_id,gate)
 # is order-only: it changes only with smoothed.meshb, and a link to that
 # mesh has its time stamp, older than gate.status, which would otherwise
 # redo the repair on every run.
-$(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/gate.status
-	@read -r gate < $(OUT)/gate.status; if [ "$$gate" = 0 ]; then \
+$(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/gate.status $(OUT)/density.status
+	@read -r gate < $(OUT)/gate.status; read -r dense < $(OUT)/density.status; \
+	 sheet="$(call is_sheet_mesh,$(file <$(OUT)/gate.json))"; \
+	 if [ "$$gate" = 0 ] && { [ "$$dense" = 0 ] || [ -n "$$sheet" ]; }; then \
 	   $(call compose_lineage,$<,reassign smooth) \
 	   ln -f $< $@; \
-	 elif [ -n "$(call is_sheet_mesh,$(file <$(OUT)/gate.json))" ]; then \
+	 elif [ -n "$$sheet" ]; then \
 	   echo "adapt: the hexahedral mesh fails the gate (see $(OUT)/gate.json) and needs the" \
 	        "whisker-sheet stage (hexsheet, paper §5.2), which pam does not have yet" >&2; \
 	   echo 1 > $(OUT)/exit.status; exit 1; \
 	 else \
-	   $(BIN)/refine $(QUIET) -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
+	   src=$<; coarsened=; coarsened_smoothed=; \
+	   if [ "$$dense" = 1 ]; then \
+	     $(BIN)/coarsen $(QUIET) -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json $(SIZE_FLAGS) \
+	       --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(COARSEN_FLAGS) -o $(OUT)/coarsened.meshb \
+	       --json $(OUT)/coarsen.json --lineage $(OUT)/coarsen-lineage.json $(call or_fail_over_1,coarsen); \
+	     $(BIN)/smooth $(QUIET) -i $(OUT)/coarsened.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
+	       $(SMOOTH_FLAGS) $(FAILING_GATE) --layers $(COARSENED_LAYERS) -o $(OUT)/coarsened-smoothed.meshb \
+	       --json $(OUT)/smooth-after-coarsen.json --lineage $(OUT)/smooth-after-coarsen-lineage.json \
+	       $(call or_fail,smooth-after-coarsen); \
+	     src=$(OUT)/coarsened-smoothed.meshb; coarsened=coarsen; coarsened_smoothed=smooth-after-coarsen; \
+	   fi; \
+	   $(BIN)/refine $(QUIET) -i $$src --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
 	     --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REFINE_FLAGS) \
 	     -o $(OUT)/refined.meshb --json $(OUT)/refine.json --lineage $(OUT)/refine-lineage.json \
 	     $(call or_fail_over_1,refine); \
 	   $(BIN)/smooth $(QUIET) -i $(OUT)/refined.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
-	     $(SMOOTH_FLAGS) --changed-from $< --layers $(REFINED_LAYERS) $(KEEP) \
+	     $(SMOOTH_FLAGS) --changed-from $$src --layers $(REFINED_LAYERS) $(KEEP) \
 	     -o $(OUT)/refined-smoothed.meshb --json $(OUT)/smooth-after-refine.json \
 	     --lineage $(OUT)/smooth-after-refine-lineage.json $(call or_fail,smooth-after-refine); \
-	   $(call compose_lineage,$(OUT)/refined-smoothed.meshb,reassign smooth refine smooth-after-refine) \
+	   $(call compose_lineage,$(OUT)/refined-smoothed.meshb,reassign smooth $$coarsened $$coarsened_smoothed refine smooth-after-refine) \
 	   ln -f $(OUT)/refined-smoothed.meshb $@; \
 	 fi
 
 # compose_lineage MESH,STAGES: OUT/lineage.json from the stages' lineages,
 # checked against the old mesh and MESH (the repaired mesh), with its report
 # OUT/lineage-report.json; a shell command ending in ';' for the repair recipe.
-compose_lineage = $(BIN)/compose-lineage $(QUIET) $(foreach s,$(2),-i $(OUT)/$(s)-lineage.json) \
+# A stage written as a shell variable ($$coarsened) is the variable's value,
+# and is left out when the variable is empty (the stage did not run).
+lineage_input = $(if $(filter $$%,$(1)),$${$(1:$$%=%):+-i $(OUT)/$(1)-lineage.json},-i $(OUT)/$(1)-lineage.json)
+compose_lineage = $(BIN)/compose-lineage $(QUIET) $(foreach s,$(2),$(call lineage_input,$(s))) \
 	     --check-meshes $(OLD_MESH) $(1) -o $(OUT)/lineage.json --json $(OUT)/lineage-report.json $(call or_fail,lineage-report);
 
 # ---- the final gate; it writes the result, which is kept whatever it says ----
@@ -301,7 +361,8 @@ $(OUT)/final.mesh $(OUT)/final.status &: $(OUT)/repaired.meshb $(call stage_id,f
 # reading it gives text: $(wildcard) answers from make's cache of the
 # folder, which can predate the reports the tools wrote after make looked.
 # report_text (above) reads each report.
-SUMMARY_STAGES := compile-old compile-new vtcopy reassign smooth gate refine smooth-after-refine lineage-report final-gate
+SUMMARY_STAGES := compile-old compile-new vtcopy reassign smooth gate density coarsen smooth-after-coarsen refine \
+                  smooth-after-refine lineage-report final-gate
 summary_entry = {"stage": "$(1)", "report": $(call report_text,$(OUT)/$(1).json)}
 summary_stages = $(foreach s,$(SUMMARY_STAGES),$(if $(file <$(OUT)/$(s).json),$(s)))
 # summary_entries STAGES: their entries, comma-separated (STAGES is

@@ -12,6 +12,31 @@ namespace pam::coarsen {
 sizing::SizeField coarsen_size_field(const Mesh& mesh, const CoarsenOptions& o) {
   if (!(o.min_length > 0) || !(o.min_length <= 1))
     throw_bad_input("cannot coarsen", "", 0, "--min-length must be in (0, 1]");
+  if (o.size_from && o.size_lineage) {
+    const lineage::Lineage& l = *o.size_lineage;
+    if (static_cast<std::size_t>(l.input_nodes) != o.size_from->node_count() ||
+        static_cast<std::size_t>(l.output_nodes()) != mesh.node_count())
+      throw_bad_input("cannot coarsen", "", 0,
+                      "the size lineage goes from " + std::to_string(l.input_nodes) + " to " +
+                          std::to_string(l.output_nodes()) + " nodes; the mesh to take the size from has " +
+                          std::to_string(o.size_from->node_count()) + " and the mesh " +
+                          std::to_string(mesh.node_count()));
+    const std::vector<double> original = sizing::local_edge_lengths(*o.size_from);
+    std::vector<double> sizes(mesh.node_count(), 0.0);
+    std::size_t next = 0;
+    for (std::size_t n = 0; n < sizes.size(); ++n) {
+      const Index s = l.node_source[n];
+      if (s != kNoIndex) {
+        sizes[n] = original[static_cast<std::size_t>(s)];
+        continue;
+      }
+      if (next >= l.inserted.size() || l.inserted[next].node != static_cast<Index>(n))
+        throw_bad_input("cannot coarsen", "", 0, "the size lineage has no record of inserted node " + std::to_string(n));
+      const lineage::InsertedNode& in = l.inserted[next++];
+      for (std::size_t k = 0; k < in.from.size(); ++k) sizes[n] += in.weights[k] * original[static_cast<std::size_t>(in.from[k])];
+    }
+    return sizing::SizeField(std::move(sizes));
+  }
   if (o.size_from) {
     if (o.size_from->node_count() != mesh.node_count())
       throw_bad_input("cannot coarsen", "", 0,

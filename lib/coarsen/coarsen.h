@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "coarsen/rejection.h"
+#include "lineage/lineage.h"
 #include "mesh/mesh.h"
 #include "size/size_field.h"
 #include "size/size_map.h"
@@ -39,6 +40,13 @@ struct CoarsenOptions {
   // length at each node is the target, and an edge it had is measured
   // against the shorter of that and its own length there.
   const Mesh* size_from = nullptr;
+  // With size_from, when the input's nodes are not size_from's by id (a
+  // chain of changes: a second pipeline run's old mesh is the first run's
+  // result): the lineage from size_from to the input (pam.lineage/1, its
+  // output nodes the input's). Each input node takes the size of the
+  // size_from node it is, an inserted one the mix of its sources' sizes,
+  // and edges are matched to size_from's through the node sources.
+  const lineage::Lineage* size_lineage = nullptr;
   double min_length = sizing::SizeField::kDefaultMinLength;  // an edge is short below this fraction of its target
   double radius_edge = 2.0;     // B: the bound a collapse may go up to (tets and triangles)
   double min_dihedral = 5.0;    // D in degrees: the bound a collapse may go down to (tets)

@@ -45,6 +45,7 @@ Json coarsen_report(const CoarsenReportInput& in) {
     opts["size_map"] = Json{{"source", o.size_map.source}, {"nodes", o.size_map.sizes.size()}, {"min", *lo}, {"max", *hi}};
   }
   opts["size_from"] = in.size_from;
+  opts["size_lineage"] = in.size_lineage;
   opts["min_length"] = o.min_length;
   opts["radius_edge"] = o.radius_edge;
   opts["min_dihedral"] = o.min_dihedral;
@@ -78,6 +79,29 @@ Json coarsen_report(const CoarsenReportInput& in) {
   j[s.tets ? "volumes" : "areas"] = regions;
   j["max_relative_change"] = s.max_relative_region_change;
   j["target_met"] = s.target_met;
+  return j;
+}
+
+Json density_report(const std::string& input, const std::string& size_from, int exit_code, const CoarsenOptions& o,
+                    const DensityCheck& d, const std::string& size_lineage) {
+  Json j;
+  j["schema"] = "pam.report/1";
+  j["tool"] = "coarsen";
+  j["mode"] = "check";
+  j["input"] = input;
+  j["output"] = nullptr;
+  j["status"] = d.over_dense() ? "over-dense" : "not over-dense";
+  j["exit_code"] = exit_code;
+  j["options"] = Json{{"size", o.size},
+                      {"size_from", size_from},
+                      {"size_lineage", size_lineage},
+                      {"min_length", o.min_length},
+                      {"min_fraction", d.fraction}};
+  if (!o.size_map.empty()) j["options"]["size_map_source"] = o.size_map.source;
+  j["edges"] = d.edges;
+  j["short_edges"] = d.short_edges;
+  j["shortest_ratio"] = d.shortest_ratio;
+  j["over_dense"] = d.over_dense();
   return j;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "coarsen/coarsen.h"
+#include "coarsen/density_check.h"
 
 namespace pam::coarsen {
 
@@ -18,8 +19,15 @@ struct CoarsenReportInput {
   int exit_code = 0;
   const CoarsenResult* result = nullptr;
   const CoarsenOptions* options = nullptr;
+  std::string size_lineage;  // "" without --size-lineage
 };
 
 nlohmann::ordered_json coarsen_report(const CoarsenReportInput& in);
+
+// The report of coarsen --check (schemas/coarsen-check-report.schema.json):
+// mode "check", no output, status "over-dense" or "not over-dense".
+nlohmann::ordered_json density_report(const std::string& input, const std::string& size_from, int exit_code,
+                                      const CoarsenOptions& options, const DensityCheck& check,
+                                      const std::string& size_lineage = "");
 
 }  // namespace pam::coarsen

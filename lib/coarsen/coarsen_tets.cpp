@@ -192,8 +192,7 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* /*model*/, const C
   CoarsenResult out;
   CoarsenStats& st = out.stats;
   st.tets = true;
-  const sizing::SizeField size = coarsen_size_field(mesh, o);
-  const EdgeTargets targets = o.size_from ? EdgeTargets(size, o.min_length, *o.size_from) : EdgeTargets(size, o.min_length);
+  const EdgeTargets targets = coarsen_targets(mesh, o);
   TetComplex c = TetComplex::from_mesh(mesh);
   const NodeClasses classes = node_classes(c, mesh);
   const QualityBounds bounds{o.radius_edge, o.min_dihedral};

@@ -219,8 +219,7 @@ CoarsenResult coarsen_triangles(const Mesh& mesh, const MeshModel* model, const 
   CoarsenStats& st = out.stats;
   st.tets = false;
   st.planar = mesh.dimension == 2;
-  const sizing::SizeField size = coarsen_size_field(mesh, o);
-  const EdgeTargets targets = o.size_from ? EdgeTargets(size, o.min_length, *o.size_from) : EdgeTargets(size, o.min_length);
+  const EdgeTargets targets = coarsen_targets(mesh, o);
   TriComplex c = TriComplex::from_mesh(mesh, st.planar);
   const NodeClasses classes = node_classes(c, mesh);
   const QualityBounds bounds{o.radius_edge, o.min_dihedral};

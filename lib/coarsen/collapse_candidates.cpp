@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "coarsen/coarsen.h"
 #include "simplex/simplex_geometry.h"
 
 namespace pam::coarsen {
@@ -11,22 +12,49 @@ using simplex::TetComplex;
 using simplex::TriComplex;
 using simplex::dist2;
 
-EdgeTargets::EdgeTargets(sizing::SizeField size, double min_length, const Mesh& original)
-    : size_(std::move(size)), min_length_(min_length), max_ratio_(1.0 / min_length) {
+EdgeTargets::EdgeTargets(sizing::SizeField size, double min_length, const Mesh& original, std::vector<Index> to_original)
+    : size_(std::move(size)), min_length_(min_length), max_ratio_(1.0 / min_length), to_original_(std::move(to_original)) {
   original_ = unique_edges(top_elements(original), static_cast<Index>(original.node_count()));
   original_length_.resize(static_cast<std::size_t>(original_.size()));
   for (Index e = 0; e < original_.size(); ++e) {
     const Index a = original_.ev2v[2 * static_cast<std::size_t>(e)], b = original_.ev2v[2 * static_cast<std::size_t>(e) + 1];
     const double l = std::sqrt(dist2(original.point(a), original.point(b)));
     original_length_[static_cast<std::size_t>(e)] = l;
-    max_ratio_ = std::max(max_ratio_, l / size_.target(a, b));
+    // The original's own spread, against its own sizes (which the copy's
+    // nodes took over).
+    const double target = to_original_.empty() ? size_.target(a, b) : 0;
+    if (target > 0) max_ratio_ = std::max(max_ratio_, l / target);
   }
+  if (!to_original_.empty()) {
+    // The copy's sizes are the original's by the node map: the spread of the
+    // original edges the copy still has.
+    std::vector<Index> original_to_copy(original.node_count(), kNoIndex);
+    for (std::size_t n = 0; n < to_original_.size(); ++n)
+      if (to_original_[n] != kNoIndex) original_to_copy[static_cast<std::size_t>(to_original_[n])] = static_cast<Index>(n);
+    for (Index e = 0; e < original_.size(); ++e) {
+      const Index a = original_to_copy[static_cast<std::size_t>(original_.ev2v[2 * static_cast<std::size_t>(e)])];
+      const Index b = original_to_copy[static_cast<std::size_t>(original_.ev2v[2 * static_cast<std::size_t>(e) + 1])];
+      if (a != kNoIndex && b != kNoIndex)
+        max_ratio_ = std::max(max_ratio_, original_length_[static_cast<std::size_t>(e)] / size_.target(a, b));
+    }
+  }
+}
+
+EdgeTargets coarsen_targets(const Mesh& mesh, const CoarsenOptions& o) {
+  sizing::SizeField size = coarsen_size_field(mesh, o);
+  if (!o.size_from) return EdgeTargets(std::move(size), o.min_length);
+  if (!o.size_lineage) return EdgeTargets(std::move(size), o.min_length, *o.size_from);
+  return EdgeTargets(std::move(size), o.min_length, *o.size_from, o.size_lineage->node_source);
 }
 
 double EdgeTargets::ratio(double length, Index a, Index b) const {
   double target = size_.target(a, b);
   if (original_.size() > 0) {
-    const Index e = original_.find(a, b);
+    if (!to_original_.empty()) {
+      a = to_original_[static_cast<std::size_t>(a)];
+      b = to_original_[static_cast<std::size_t>(b)];
+    }
+    const Index e = a == kNoIndex || b == kNoIndex ? kNoIndex : original_.find(a, b);
     if (e != kNoIndex) target = std::min(target, original_length_[static_cast<std::size_t>(e)]);
   }
   return length / target;

@@ -24,13 +24,16 @@
 
 namespace pam::coarsen {
 
+struct CoarsenOptions;
+
 class EdgeTargets {
  public:
   EdgeTargets(sizing::SizeField size, double min_length)
       : size_(std::move(size)), min_length_(min_length), max_ratio_(1.0 / min_length) {}
-  // The same, with the edges of `original` (node ids as the copy's) and
-  // their lengths there.
-  EdgeTargets(sizing::SizeField size, double min_length, const Mesh& original);
+  // The same, with the edges of `original` and their lengths there; the
+  // copy's node n is original's node to_original[n] (empty: the same id;
+  // kNoIndex: no original node).
+  EdgeTargets(sizing::SizeField size, double min_length, const Mesh& original, std::vector<Index> to_original = {});
 
   // Length over target: the edge is short below min_length().
   double ratio(double length, Index a, Index b) const;
@@ -48,6 +51,7 @@ class EdgeTargets {
   double min_length_;
   double max_ratio_;
   Edges original_;                       // empty without an original
+  std::vector<Index> to_original_;       // empty: the identity
   std::vector<double> original_length_;  // per edge of original_
 };
 
@@ -59,6 +63,10 @@ struct ShortEdge {
     return a != o.a ? a < o.a : b < o.b;
   }
 };
+
+// What the options ask edges to be measured against (checked; BadInput for
+// a missing or bad size, as coarsen_size_field).
+EdgeTargets coarsen_targets(const Mesh& mesh, const CoarsenOptions& options);
 
 // The short edges of the live elements (around: only edges at those nodes;
 // empty: all), shortest relative to their target first, ties by nodes.

@@ -179,3 +179,23 @@ PY
   [ ! -e out.mesh ]
   [[ "$stderr" == "coarsen: error:"*"nope.mesh"* ]]
 }
+
+@test "--check counts the short edges: exit 1 over-dense, 0 not, and writes only its report" {
+  run -1 --separate-stderr "$BIN/coarsen" --check -i copy.mesh --size-from original.mesh --json check.json
+  run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$TOP/schemas/coarsen-check-report.schema.json" check.json
+  [ "$(json_value check.json 'r["over_dense"], r["short_edges"] > 0')" = "(True, True)" ]
+  run -0 "$BIN/coarsen" --check -i original.mesh --size-from original.mesh --json same.json
+  [ "$(json_value same.json 'r["short_edges"]')" = 0 ]
+  # Over-dense only above a share of the edges.
+  run -0 "$BIN/coarsen" --check -i copy.mesh --size-from original.mesh --min-fraction 0.9
+  run -2 "$BIN/coarsen" --check -i copy.mesh --size-from original.mesh -o out.mesh
+  [ ! -e out.mesh ]
+}
+
+@test "--size-lineage that does not join the two meshes is bad input naming it" {
+  printf '{"schema": "pam.lineage/1"}\n' > bad-lineage.json
+  run -3 --separate-stderr "$BIN/coarsen" -i copy.mesh --size-from original.mesh --size-lineage bad-lineage.json -o out.mesh
+  [[ "$stderr" == "coarsen: error:"*"bad-lineage.json"* ]]
+  [ ! -e out.mesh ]
+  run -2 "$BIN/coarsen" -i copy.mesh --size 1 --size-lineage bad-lineage.json -o out.mesh
+}

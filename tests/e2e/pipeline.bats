@@ -91,17 +91,26 @@ check_stages() {
   for stage in copied smoothed; do
     run -0 "$CHECK" "$out/$stage.meshb" --reference "$ex/mesh-old.mesh" --same-connectivity "${model[@]}"
   done
+  local refine_input="$out/smoothed.meshb" coarsened=()
+  if [ -f "$out/coarsened.meshb" ]; then
+    # coarsen renumbers the nodes it keeps: compared through its lineage.
+    run -0 "$CHECK" "$out/coarsened.meshb" --reference "$out/smoothed.meshb" --lineage "$out/coarsen-lineage.json" \
+      "${model[@]}"
+    run -0 "$CHECK" "$out/coarsened-smoothed.meshb" --reference "$out/coarsened.meshb" --same-connectivity "${model[@]}"
+    refine_input="$out/coarsened-smoothed.meshb"
+    coarsened=(coarsen smooth-after-coarsen)
+  fi
   if [ -f "$out/refined.meshb" ]; then
     # Boundary points inserted on curved faces are projected onto the
     # geometry mesh, not onto the old chords: the volume moves by the sag
     # over the split triangles, far below 1e-5 of a region.
-    run -0 "$CHECK" "$out/refined.meshb" --reference "$out/smoothed.meshb" --volumes-preserved 1e-5 \
+    run -0 "$CHECK" "$out/refined.meshb" --reference "$refine_input" --volumes-preserved 1e-5 \
       --kept-fraction-min 0.5 "${model[@]}"
     # Smoothing after refine (guarded by the gate) is the repair; it moves
     # nodes only around refine's changes.
     run -0 "$CHECK" "$out/refined-smoothed.meshb" --reference "$out/refined.meshb" --same-connectivity "${model[@]}"
     [ "$out/refined-smoothed.meshb" -ef "$out/repaired.meshb" ]
-    stages=(reassign smooth refine smooth-after-refine)
+    stages=(reassign smooth "${coarsened[@]}" refine smooth-after-refine)
   else
     [ "$out/smoothed.meshb" -ef "$out/repaired.meshb" ]
     stages=(reassign smooth)
@@ -114,7 +123,7 @@ check_stages() {
   grep -q '^MeshVersionFormatted' "$out/final.mesh"
   run -0 "$PAM_BIN/quality" -q -i "$out/repaired.meshb" -o "$BATS_TEST_TMPDIR/repaired-ascii.mesh"
   cmp "$BATS_TEST_TMPDIR/repaired-ascii.mesh" "$out/final.mesh"
-  run -0 "$CHECK" "$out/final.mesh" --reference "$ex/mesh-old.mesh" "${model[@]}"
+  run -0 "$CHECK" "$out/final.mesh" --reference "$ex/mesh-old.mesh" --lineage "$out/lineage.json" "${model[@]}"
 }
 
 # adapt_make NAME OUT MAKE_ARGS...: scripts/adapt.mk itself over example
@@ -172,7 +181,7 @@ rerun_identical() {
   [ "$(cat "$out/gate.status")" = 0 ]
   [ "$(json_value "$out/summary.json" 'r["final_gate_passed"]')" = True ]
   check_stages plate2d "$out"
-  check_summary "$out" compile-old compile-new vtcopy reassign smooth gate lineage-report final-gate
+  check_summary "$out" compile-old compile-new vtcopy reassign smooth gate density lineage-report final-gate
   up_to_date "$out" plate2d
   rerun_identical plate2d "$out"
   [ "$status" -eq 0 ]
@@ -201,7 +210,7 @@ rerun_identical() {
   [ "$(cat "$out/gate.status")" = 0 ]
   [ "$(json_value "$out/summary.json" 'r["final_gate_passed"]')" = True ]
   check_stages bracket "$out"
-  check_summary "$out" compile-old compile-new vtcopy reassign smooth gate lineage-report final-gate
+  check_summary "$out" compile-old compile-new vtcopy reassign smooth gate density lineage-report final-gate
   rerun_identical bracket "$out"
   [ "$status" -eq 0 ]
 }
@@ -279,7 +288,7 @@ rerun_identical() {
   [ "$(cat "$out/gate.status")" = 1 ]
   [ -f "$out/refined.meshb" ]
   check_stages booster "$out"
-  check_summary "$out" compile-old compile-new vtcopy reassign smooth gate refine smooth-after-refine lineage-report final-gate
+  check_summary "$out" compile-old compile-new vtcopy reassign smooth gate density refine smooth-after-refine lineage-report final-gate
   # refine itself meets the radius-edge bound and leaves no tet under 5
   # degrees (its sliver target is min(D, the input's worst)); the guarded
   # second smoothing lifts the rest to the gate's 10.

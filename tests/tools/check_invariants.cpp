@@ -435,7 +435,8 @@ void check_on_model(Checks& checks, const Mesh& out, const pam::MeshModel& model
 
 // `out` with its nodes numbered as the reference's, through the lineage's
 // node_source (each output node is the input node it was); the reference's
-// nodes the output lost keep their reference positions, in no element.
+// nodes the output lost keep their reference positions, in no element, and
+// inserted nodes (no source) follow the reference's.
 Mesh in_reference_ids(const Mesh& out, const Mesh& ref, const pam::lineage::Lineage& l) {
   if (static_cast<std::size_t>(l.output_nodes()) != out.node_count() ||
       static_cast<std::size_t>(l.input_nodes) != ref.node_count())
@@ -451,10 +452,16 @@ Mesh in_reference_ids(const Mesh& out, const Mesh& ref, const pam::lineage::Line
   m.msh.reset();
   std::vector<Index> to_ref(out.node_count());
   for (std::size_t n = 0; n < out.node_count(); ++n) {
-    const Index s = l.node_source[n];
-    if (s < 0 || static_cast<std::size_t>(s) >= ref.node_count())
+    Index s = l.node_source[n];
+    if (s == pam::kNoIndex) {
+      s = static_cast<Index>(m.coords.size() / 3);
+      m.coords.insert(m.coords.end(), {0.0, 0.0, 0.0});
+      m.node_refs.push_back(0);
+    } else if (s < 0 || static_cast<std::size_t>(s) >= ref.node_count()) {
       throw pam::Error(pam::ErrorKind::BadInput, "the lineage does not join the meshes", "", 0,
-                       "output node " + std::to_string(n) + " has no reference node");
+                       "output node " + std::to_string(n) + " has source " + std::to_string(s) +
+                           ", not a reference node");
+    }
     to_ref[n] = s;
     for (int k = 0; k < 3; ++k) m.coords[3 * static_cast<std::size_t>(s) + k] = out.coords[3 * n + k];
     if (n < out.node_refs.size()) m.node_refs[static_cast<std::size_t>(s)] = out.node_refs[n];

@@ -5,7 +5,9 @@ schemas/lineage.schema.json; composing the stages' lineages here (a second
 implementation of lineage/compose.h's rules) gives OUT/lineage.json; and
 OUT/lineage.json accounts for every node of final.mesh: node counts, kept
 nodes at their old position exactly, ids of kept and moved nodes unchanged
-(no stage removes nodes yet), inserted nodes' weights on old nodes.
+(or, after a stage that removes nodes, in their old order with every
+removed node merged into a node of final.mesh), inserted nodes' weights
+on old nodes.
 
 usage: check_lineage.py OUT OLD_MESH STAGE...   (exit 0 when all holds)
 """
@@ -47,8 +49,29 @@ def compose(a, b):
         inserted.append(dict(n, element=element, **{"from": list(mix), "weights": list(mix.values())}))
         fate.append(2); source.append(-1)
     elements = [-1 if e == -1 else a["element_source"][e] for e in b["element_source"]]
+    # Removed nodes (coarsen): one of A's merged into y follows y through B
+    # (into the node y became, or where B merged y); one B removed is A's
+    # source of it, unless A had inserted it.
+    y_to_z = {y: z for z, y in enumerate(b["node_source"]) if y != -1}
+    b_removed = {r["node"]: r for r in b["removed_nodes"]}
+    removed = []
+    for r in a["removed_nodes"]:
+        into, how = -1, "deleted"
+        if r["fate"] == "merged":
+            y = r["into"]
+            if y in y_to_z:
+                into, how = y_to_z[y], "merged"
+            elif y in b_removed and b_removed[y]["fate"] == "merged":
+                into, how = b_removed[y]["into"], "merged"
+        removed.append({"node": r["node"], "fate": how, "into": into})
+    for r in b["removed_nodes"]:
+        if a["node_fate"][r["node"]] == 2:
+            continue
+        removed.append({"node": a["node_source"][r["node"]], "fate": r["fate"],
+                        "into": r["into"] if r["fate"] == "merged" else -1})
+    removed.sort(key=lambda r: r["node"])
     return {"stages": a["stages"] + b["stages"], "node_fate": fate, "node_source": source, "inserted": inserted,
-            "element_source": elements, "removed_nodes": a["removed_nodes"] + b["removed_nodes"]}
+            "element_source": elements, "removed_nodes": removed}
 
 
 def main():
@@ -63,8 +86,11 @@ def main():
     want = lineages[0]
     for nxt in lineages[1:]:
         want = compose(want, nxt)
-    for key in ("stages", "node_fate", "node_source", "element_source", "removed_nodes"):
+    for key in ("stages", "node_fate", "node_source", "element_source"):
         assert got[key] == want[key], f"lineage.json's {key} is not the composition of the stages'"
+    norm = lambda rs: [(r["node"], r["fate"], r.get("into", -1) if r["fate"] == "merged" else -1) for r in rs]
+    assert norm(got["removed_nodes"]) == norm(want["removed_nodes"]), \
+        "lineage.json's removed_nodes is not the composition of the stages'"
     assert len(got["inserted"]) == len(want["inserted"])
     for g, w in zip(got["inserted"], want["inserted"]):
         assert (g["node"], g["element"], g["from"], g["kind"], g["entity"]) == \
@@ -76,11 +102,17 @@ def main():
     assert got["output"]["nodes"] == len(final.points), "the lineage does not end at final.mesh"
     fate, source = np.array(got["node_fate"]), np.array(got["node_source"])
     sourced = np.flatnonzero(fate != 2)
-    assert (source[sourced] == sourced).all(), "a kept or moved node changed its id"
+    if got["removed_nodes"]:
+        # A stage removed nodes and numbered the rest densely, in order.
+        assert (np.diff(source[sourced]) > 0).all(), "the nodes kept or moved are not in their old order"
+        assert len(sourced) + len(got["removed_nodes"]) == len(old.points), "an old node is not accounted for"
+        assert all(r["fate"] == "merged" and 0 <= r["into"] < len(final.points) for r in got["removed_nodes"])
+    else:
+        assert (source[sourced] == sourced).all(), "a kept or moved node changed its id"
     kept = np.flatnonzero(fate == 0)
     assert (final.points[kept] == old.points[source[kept]]).all(), "a kept node is not at its old position"
     ins = np.flatnonzero(fate == 2)
-    assert (ins >= len(old.points)).all(), "an inserted node has an old node's id"
+    assert (ins >= len(sourced)).all(), "an inserted node comes before a node of the old mesh"
     for n in got["inserted"]:
         assert abs(sum(n["weights"]) - 1) < 1e-9 and min(n["weights"]) >= 0, n
     counts = got["counts"]["nodes"]

@@ -8,6 +8,7 @@
 #include "coarsen/coarsen.h"
 #include "coarsen/coarsen_lineage.h"
 #include "coarsen/coarsen_report.h"
+#include "coarsen/density_check.h"
 #include "common/model_loading.h"
 #include "common/number_text.h"
 #include "common/tool.h"
@@ -22,19 +23,21 @@ int main(int argc, char** argv) {
   CLI::App app{"coarsen: contract the edges that are short against their target size (paper §5.1.3),\n"
                "where a copied mesh is denser than it should be because the model shrank.\n"
                "  coarsen -i MESH [--model MODEL [--vt VT.json]] -o OUT\n"
-               "          [--size H | --size-field SIZES.sol | --size-array NAME | --size-from ORIGINAL_MESH]\n"
+               "          [--size H | --size-field SIZES.sol | --size-array NAME | --size-from ORIGINAL_MESH [--size-lineage L]]\n"
                "          [--min-length F] [--radius-edge B] [--min-dihedral D] [--no-swap] [--no-smooth]\n"
                "          [--lineage FILE] [--json REPORT|-]\n"
+               "  coarsen --check -i MESH [size flags] [--min-length F] [--min-fraction P] [--json REPORT|-]\n"
                "An edge is short below F x its target; a collapse is applied only when its new elements are\n"
                "valid and no worse than the old cavity's worst figure or the bounds B and D. Tets, planar\n"
                "triangles and surface triangles. The output's nodes are renumbered densely; --lineage\n"
                "says where each went. Exit 0: no short edge left; 1: some left (output written and valid);\n"
-               "3: bad input."};
+               "3: bad input. --check only counts the short edges (the pipeline's density gate): exit 0 none,\n"
+               "1 the mesh is over-dense; nothing but the report is written."};
   pam::cli::CommonOptions o;
   pam::cli::add_common_flags(app, o, {.output = true, .model = true, .many_inputs = false, .input_required = true});
   pam::coarsen::CoarsenOptions co;
-  std::string vt_path, lineage_path, size_field_path, size_array, size_from_path;
-  bool no_swap = false, no_smooth = false;
+  std::string vt_path, lineage_path, size_field_path, size_array, size_from_path, size_lineage_path;
+  bool no_swap = false, no_smooth = false, check = false;
   app.add_option("--vt", vt_path, "mesh model (virtual topology) over --model, a .vt.json");
   auto* size_opt = app.add_option("--size", co.size, "H: one target edge length")->check(pam::cli::positive_number());
   auto* field_opt = app.add_option("--size-field", size_field_path,
@@ -51,6 +54,9 @@ int main(int argc, char** argv) {
       ->excludes(size_opt)
       ->excludes(field_opt)
       ->excludes(array_opt);
+  app.add_option("--size-lineage", size_lineage_path,
+                 "with --size-from: the lineage (pam.lineage/1) from that mesh to the input, when the input's "
+                 "nodes are not its by id (a second change after a first: the first run's OUT/lineage.json)");
   app.add_option("--min-length", co.min_length, "F: an edge is short below F x its target (Omega_h's default)")
       ->check(pam::cli::number_in(1e-9, 1.0))
       ->capture_default_str();
@@ -64,6 +70,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--no-swap", no_swap, "no face swaps of the touched cavities after the collapses");
   app.add_flag("--no-smooth", no_smooth, "no smoothing of the touched nodes after the collapses");
+  app.add_flag("--check", check, "count the short edges only (exit 1: over-dense), any element type; no -o");
+  double min_fraction = 0;
+  app.add_option("--min-fraction", min_fraction,
+                 "with --check: over-dense when more than this share of the edges are short (0: any)")
+      ->check(pam::cli::number_in(0.0, 1.0))
+      ->capture_default_str();
   app.add_option("--lineage", lineage_path, "write where each node and element came from (pam.lineage/1: JSON, or VTK "
                  "arrays on the output mesh when FILE ends in .vtk)");
 
@@ -71,7 +83,15 @@ int main(int argc, char** argv) {
     const pam::cli::Log log("coarsen", o);
     co.swap = !no_swap;
     co.smooth = !no_smooth;
-    if (pam::cli::missing_output(log, o, "no output mesh; give -o OUT")) return pam::cli::kUsage;
+    if (!check && min_fraction > 0) {
+      log.error("--min-fraction is --check's (run 'coarsen --help' for usage)");
+      return pam::cli::kUsage;
+    }
+    if (check && !o.output.empty()) {
+      log.error("--check writes no mesh; drop -o (run 'coarsen --help' for usage)");
+      return pam::cli::kUsage;
+    }
+    if (!check && pam::cli::missing_output(log, o, "no output mesh; give -o OUT")) return pam::cli::kUsage;
     if (!vt_path.empty() && o.model.empty()) {
       log.error("--vt needs --model (the design model it is built on)");
       return pam::cli::kUsage;
@@ -80,7 +100,7 @@ int main(int argc, char** argv) {
       log.error("no target size: give --size, --size-field, --size-array or --size-from (run 'coarsen --help' for usage)");
       return pam::cli::kUsage;
     }
-    pam::format_for_path(o.output, o.format);  // fail before any work
+    if (!check) pam::format_for_path(o.output, o.format);  // fail before any work
 
     std::optional<pam::cli::ModelLoading> loading;
     if (!o.model.empty()) loading.emplace(o.model, pam::cli::ModelLoading::What::MeshModel, vt_path);
@@ -98,10 +118,25 @@ int main(int argc, char** argv) {
       co.size_map.sizes = pam::sizing::size_map_from_point_data(mesh, size_array, o.input());
       co.size_map.source = "point data " + size_array;
     }
+    if (!size_lineage_path.empty() && size_from_path.empty()) {
+      log.error("--size-lineage needs --size-from (the mesh the lineage starts from)");
+      return pam::cli::kUsage;
+    }
     std::optional<pam::Mesh> original;
+    std::optional<pam::lineage::Lineage> size_lineage;
     if (!size_from_path.empty()) {
       original.emplace(pam::read_mesh(size_from_path, pam::ReadOptions{}, nullptr));
-      if (original->node_count() != mesh.node_count())
+      if (!size_lineage_path.empty()) {
+        size_lineage.emplace(pam::lineage::read_lineage(size_lineage_path));
+        if (static_cast<std::size_t>(size_lineage->input_nodes) != original->node_count() ||
+            static_cast<std::size_t>(size_lineage->output_nodes()) != mesh.node_count())
+          pam::throw_bad_input("cannot take the size through", size_lineage_path, 0,
+                               "it goes from " + std::to_string(size_lineage->input_nodes) + " to " +
+                                   std::to_string(size_lineage->output_nodes()) + " nodes; '" + size_from_path +
+                                   "' has " + std::to_string(original->node_count()) + " and '" + o.input() + "' " +
+                                   std::to_string(mesh.node_count()));
+        co.size_lineage = &*size_lineage;
+      } else if (original->node_count() != mesh.node_count())
         pam::throw_bad_input("cannot take the size from", size_from_path, 0,
                              "it has " + std::to_string(original->node_count()) + " nodes and '" + o.input() + "' " +
                                  std::to_string(mesh.node_count()) +
@@ -109,6 +144,23 @@ int main(int argc, char** argv) {
       co.size_from = &*original;
     }
     const pam::MeshModel* model = loading ? loading->get(log).mesh_model.get() : nullptr;
+    if (check) {
+      pam::coarsen::DensityCheck d;
+      try {
+        d = pam::coarsen::check_density(mesh, co, min_fraction);
+      } catch (const pam::Error& e) {
+        if (e.path().empty() && e.kind() == pam::ErrorKind::BadInput)
+          throw pam::Error(e.kind(), "cannot check the density of", o.input(), 0, e.why());
+        throw;
+      }
+      const int rc = d.over_dense() ? pam::cli::kCheckFailed : pam::cli::kDone;
+      if (!o.json.empty())
+        pam::write_file_atomically(o.json, pam::coarsen::density_report(o.input(), size_from_path, rc, co, d, size_lineage_path).dump(2) + "\n");
+      log.info(o.input() + ": " + std::to_string(d.short_edges) + " of " + std::to_string(d.edges) +
+               " edges shorter than " + pam::cli::number_text(co.min_length) + " x their target" +
+               (d.over_dense() ? ": over-dense" : ""));
+      return rc;
+    }
 
     pam::coarsen::CoarsenResult result;
     try {
@@ -132,7 +184,8 @@ int main(int argc, char** argv) {
                                   lineage_write_options);
     }
     if (!o.json.empty()) {
-      const pam::coarsen::CoarsenReportInput ri{o.input(), o.output, o.model, size_from_path, exit_code, &result, &co};
+      const pam::coarsen::CoarsenReportInput ri{o.input(), o.output,     o.model, size_from_path,
+                                                exit_code, &result,      &co,     size_lineage_path};
       pam::write_file_atomically(o.json, pam::coarsen::coarsen_report(ri).dump(2) + "\n");
     }
     const char* kind = s.tets ? " tets" : " triangles";
