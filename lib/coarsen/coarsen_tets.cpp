@@ -66,12 +66,20 @@ class TetCoarsener {
   // Tries removed -> kept; the attempt says why not.
   void evaluate(Index removed, Index kept, Attempt& at) {
     at.why = Rejection::None;
-    at.edge = tet_collapse(c_, removed, kept, at.col);
+    // The rules first: a vertex never moves, and the others need only the
+    // edge's tets, so most refusals cost no collapse.
+    if (classes_.entity[static_cast<std::size_t>(removed)].dim == 0) {
+      at.edge = true;
+      at.why = Rejection::Vertex;
+      return;
+    }
+    at.edge = tet_collapse_star(c_, removed, kept, at.col);
     if (!at.edge) return;
     const EntityKey edge = edge_entity(c_, removed, kept, at.col.edge_tets);
     at.why = check_collapse_class(classes_.entity[static_cast<std::size_t>(removed)],
                                   classes_.entity[static_cast<std::size_t>(kept)], edge);
     if (at.why != Rejection::None) return;
+    tet_collapse_rest(c_, at.col);
     for (const simplex::NewTet& t : at.col.filling)
       if (exposes_boundary_entity(classes_, t.nodes)) {
         at.why = Rejection::Exposure;

@@ -64,8 +64,8 @@ namespace {
 
 void add(std::vector<ShortEdge>& out, const EdgeTargets& targets, const double* pa, const double* pb, Index a, Index b) {
   if (a > b) std::swap(a, b), std::swap(pa, pb);
-  const double r = targets.ratio(std::sqrt(dist2(pa, pb)), a, b);
-  if (r < targets.min_length()) out.push_back({r, a, b});
+  const double length = std::sqrt(dist2(pa, pb));
+  if (targets.is_short(length, a, b)) out.push_back({targets.ratio(length, a, b), a, b});
 }
 
 void finish(std::vector<ShortEdge>& out) {

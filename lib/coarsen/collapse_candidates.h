@@ -37,7 +37,12 @@ class EdgeTargets {
 
   // Length over target: the edge is short below min_length().
   double ratio(double length, Index a, Index b) const;
-  bool is_short(double length, Index a, Index b) const { return ratio(length, a, b) < min_length_; }
+  // The target is at most the size at the ends, so an edge that is not
+  // short against that is not short at all: only the others look up the
+  // original's edges.
+  bool is_short(double length, Index a, Index b) const {
+    return length < min_length_ * size_.target(a, b) && ratio(length, a, b) < min_length_;
+  }
   double min_length() const { return min_length_; }
   // The longest a new edge may be, over its target: 1 / min_length (a short
   // edge contracted is not long), or with an original mesh the longest

@@ -128,7 +128,7 @@ bool disjoint(const std::vector<std::uint64_t>& a, const std::vector<std::uint64
 
 }  // namespace
 
-bool tet_collapse(const TetComplex& c, Index removed, Index kept, TetCollapse& out) {
+bool tet_collapse_star(const TetComplex& c, Index removed, Index kept, TetCollapse& out) {
   out.removed = removed;
   out.kept = kept;
   out.edge_tets.clear();
@@ -137,11 +137,15 @@ bool tet_collapse(const TetComplex& c, Index removed, Index kept, TetCollapse& o
   out.new_triangles.clear();
   out.new_edges.clear();
   c.node_star(removed, out.star);
+  for (Index t : out.star)
+    if (c.slot_of(t, kept) >= 0) out.edge_tets.push_back(t);
+  return !out.edge_tets.empty();
+}
+
+void tet_collapse_rest(const TetComplex& c, TetCollapse& out) {
+  const Index removed = out.removed, kept = out.kept;
   for (Index t : out.star) {
-    if (c.slot_of(t, kept) >= 0) {
-      out.edge_tets.push_back(t);
-      continue;
-    }
+    if (c.slot_of(t, kept) >= 0) continue;
     NewTet n;
     const Index* v = c.tet(t);
     for (int k = 0; k < 4; ++k) n.nodes[k] = v[k] == removed ? kept : v[k];
@@ -149,17 +153,15 @@ bool tet_collapse(const TetComplex& c, Index removed, Index kept, TetCollapse& o
     n.origin = c.tet_origin[static_cast<std::size_t>(t)];
     out.filling.push_back(n);
   }
-  if (out.edge_tets.empty()) return false;
   for (Index t : out.star) {
     const int sr = c.slot_of(t, removed);
     for (int k = 0; k < 4; ++k) {
       if (k == sr) continue;
       const Index tri = c.face_triangle(t, k);
-      if (tri != kNoIndex && std::find(out.old_triangles.begin(), out.old_triangles.end(), tri) == out.old_triangles.end())
-        out.old_triangles.push_back(tri);
+      if (tri != kNoIndex) out.old_triangles.push_back(tri);
     }
   }
-  std::sort(out.old_triangles.begin(), out.old_triangles.end());
+  sort_unique(out.old_triangles);
   for (Index tri : out.old_triangles) {
     const SurfaceTriangle& s = c.triangles[tri];
     if (std::find(s.nodes.begin(), s.nodes.end(), kept) != s.nodes.end()) continue;
@@ -171,20 +173,27 @@ bool tet_collapse(const TetComplex& c, Index removed, Index kept, TetCollapse& o
     n.tet = kNoIndex;
     out.new_triangles.push_back(n);
   }
+  // The segments at removed: only where it lies on a constrained curve.
+  if (c.edges.empty()) return;
   std::vector<Index> seen;
   for (Index t : out.star)
-    for (int k = 0; k < 4; ++k) {
-      const Index u = c.tet(t)[k];
-      if (u == removed || u == kept || std::find(seen.begin(), seen.end(), u) != seen.end()) continue;
-      seen.push_back(u);
-      const auto it = c.edge_index.find(edge_key(removed, u));
-      if (it == c.edge_index.end()) continue;
-      ConstrainedEdge e = c.edges[it->second];
-      e.nodes = {e.nodes[0] == removed ? kept : e.nodes[0], e.nodes[1] == removed ? kept : e.nodes[1]};
-      e.alive = true;
-      e.input_index = kNoIndex;
-      out.new_edges.push_back(e);
-    }
+    for (int k = 0; k < 4; ++k) seen.push_back(c.tet(t)[k]);
+  sort_unique(seen);
+  for (Index u : seen) {
+    if (u == removed || u == kept) continue;
+    const auto it = c.edge_index.find(edge_key(removed, u));
+    if (it == c.edge_index.end()) continue;
+    ConstrainedEdge e = c.edges[it->second];
+    e.nodes = {e.nodes[0] == removed ? kept : e.nodes[0], e.nodes[1] == removed ? kept : e.nodes[1]};
+    e.alive = true;
+    e.input_index = kNoIndex;
+    out.new_edges.push_back(e);
+  }
+}
+
+bool tet_collapse(const TetComplex& c, Index removed, Index kept, TetCollapse& out) {
+  if (!tet_collapse_star(c, removed, kept, out)) return false;
+  tet_collapse_rest(c, out);
   return true;
 }
 

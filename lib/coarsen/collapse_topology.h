@@ -30,6 +30,12 @@ struct TetCollapse {
 // Fills `out` for collapsing edge (removed, kept); false when kept is not in
 // removed's star.
 bool tet_collapse(const simplex::TetComplex& c, Index removed, Index kept, TetCollapse& out);
+// The same in two steps, so that the rules can refuse a collapse from the
+// edge's tets before the rest is built: removed, kept, star and edge_tets
+// (false when kept is not in the star), then the filling, triangles and
+// segments.
+bool tet_collapse_star(const simplex::TetComplex& c, Index removed, Index kept, TetCollapse& out);
+void tet_collapse_rest(const simplex::TetComplex& c, TetCollapse& out);
 
 // The link condition for `col` on the tets (with the ghost node), the
 // constrained triangles of removed's face and the segments of its edge.
