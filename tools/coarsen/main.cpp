@@ -27,12 +27,13 @@ int main(int argc, char** argv) {
                "          [--min-length F] [--radius-edge B] [--min-dihedral D] [--no-swap] [--no-smooth]\n"
                "          [--lineage FILE] [--json REPORT|-]\n"
                "  coarsen --check -i MESH [size flags] [--min-length F] [--min-fraction P] [--json REPORT|-]\n"
-               "An edge is short below F x its target; a collapse is applied only when its new elements are\n"
-               "valid and no worse than the old cavity's worst figure or the bounds B and D. Tets, planar\n"
-               "triangles and surface triangles. The output's nodes are renumbered densely; --lineage\n"
-               "says where each went. Exit 0: no short edge left; 1: some left (output written and valid);\n"
-               "3: bad input. --check only counts the short edges (the pipeline's density gate): exit 0 none,\n"
-               "1 the mesh is over-dense; nothing but the report is written."};
+               "An edge is short below F x its target; a collapse is applied only when the classification\n"
+               "rules and the link condition allow it, it makes no long edge, its new elements are valid,\n"
+               "and a cavity within B and D stays within them (one past them gets no worse than itself or\n"
+               "the input's worst). Tets, planar and surface triangles. The output's nodes are renumbered\n"
+               "densely; --lineage says where each went. Exit 0: no short edge left; 1: some left (output\n"
+               "written and valid); 3: bad input. --check only counts the short edges (the pipeline's\n"
+               "density gate): exit 0 none, 1 the mesh is over-dense; nothing but the report is written."};
   pam::cli::CommonOptions o;
   pam::cli::add_common_flags(app, o, {.output = true, .model = true, .many_inputs = false, .input_required = true});
   pam::coarsen::CoarsenOptions co;
@@ -61,11 +62,11 @@ int main(int argc, char** argv) {
       ->check(pam::cli::number_in(1e-9, 1.0))
       ->capture_default_str();
   app.add_option("--radius-edge", co.radius_edge,
-                 "B: a collapse may raise its cavity's worst radius-edge up to max(B, the old worst)")
+                 "B: a cavity within it stays within it; one past it gets no worse than itself or the input's worst")
       ->check(pam::cli::positive_number())
       ->capture_default_str();
   app.add_option("--min-dihedral", co.min_dihedral,
-                 "D in degrees: a collapse may lower its cavity's smallest dihedral down to min(D, the old one)")
+                 "D in degrees: the same for the smallest dihedral angle of tets")
       ->check(pam::cli::number_in(0.0, 60.0))
       ->capture_default_str();
   app.add_flag("--no-swap", no_swap, "no face swaps of the touched cavities after the collapses");
