@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <set>
@@ -118,6 +120,49 @@ TEST(CoarsenTets, TheOriginalItselfIsGivenBackUnchanged) {
   EXPECT_EQ(r.mesh.coords, original.coords);
   EXPECT_EQ(r.mesh.block(ElementType::Tetrahedron).nodes, original.block(ElementType::Tetrahedron).nodes);
   EXPECT_TRUE(r.stats.target_met);
+}
+
+TEST(CoarsenTets, EveryElementOutsideTheShrunkPartIsKept) {
+  // A box of 6 layers whose top three are squashed to 0.4 (z > 3 maps to
+  // 3 + 0.4 (z - 3)): only what shrank is coarsened. A tet of the bottom
+  // two layers has no node a collapse removes (its edges did not shrink,
+  // and a node at z = 3 merges into one above or beside it), so it comes out
+  // with the same nodes; the nodes of the bottom layer stay where they were.
+  const Mesh original = test::tet_grid(4, 4, 6);
+  Mesh copy = original;
+  for (std::size_t v = 0; v < copy.node_count(); ++v) {
+    double& z = copy.coords[3 * v + 2];
+    if (z > 3) z = 3 + 0.4 * (z - 3);
+  }
+  const CoarsenResult r = coarsen_tets(copy, nullptr, from(original));
+  ASSERT_GT(r.stats.collapses(), 0);
+  std::set<std::array<Index, 4>> out;
+  const ElementBlock& t = r.mesh.block(ElementType::Tetrahedron);
+  for (std::size_t e = 0; e < t.size(); ++e) {
+    std::array<Index, 4> k{t.element(e)[0], t.element(e)[1], t.element(e)[2], t.element(e)[3]};
+    std::sort(k.begin(), k.end());
+    out.insert(k);
+  }
+  const ElementBlock& in = copy.block(ElementType::Tetrahedron);
+  std::size_t below = 0;
+  for (std::size_t e = 0; e < in.size(); ++e) {
+    const Index* v = in.element(e);
+    bool low = true;
+    for (int k = 0; k < 4; ++k) low = low && copy.point(v[k])[2] <= 2;
+    if (!low) continue;
+    ++below;
+    std::array<Index, 4> k{};
+    for (int i = 0; i < 4; ++i) {
+      ASSERT_NE(r.old_to_new[v[i]], kNoIndex);
+      k[i] = r.old_to_new[v[i]];
+    }
+    std::sort(k.begin(), k.end());
+    EXPECT_TRUE(out.count(k)) << "input tet " << e << " below the shrunk part was changed";
+  }
+  EXPECT_EQ(below, 4u * 4u * 2u * 6u);
+  for (std::size_t n = 0; n < copy.node_count(); ++n)
+    if (copy.point(static_cast<Index>(n))[2] <= 1)
+      EXPECT_EQ(std::memcmp(r.mesh.point(r.old_to_new[n]), copy.point(static_cast<Index>(n)), 3 * sizeof(double)), 0);
 }
 
 TEST(CoarsenTets, TheLineageAccountsForEveryNodeAndElement) {
