@@ -1,9 +1,12 @@
 #pragma once
 // The local size a mesh has at each node: the mean length of the edges at
-// the node, over the elements around it (an edge counted once per element
-// holding it, so edges shared by more elements weigh more). What refine's
-// short-edge guard measures new edges against (refine_tets.h): the input
-// mesh's own size where it is, not a size anyone asked for.
+// the node, over the elements of the mesh's top dimension (tets; triangles
+// in a 2D or surface mesh), an edge counted once per element holding it.
+// Two stages measure against it: refine's short-edge guard (refine_tets.h)
+// takes the input mesh's own size where it is, not a size anyone asked for;
+// coarsen --size-from gives a copy back the density of the mesh it was
+// copied from (the copy keeps the node ids, so the original's size at a node
+// is the copy's target there).
 
 #include <vector>
 
@@ -11,8 +14,8 @@
 
 namespace pam::sizing {
 
-// One value per node of `mesh` from its tetrahedra, or from its triangles
-// when it has none; 0 for a node in no such element.
+// One value per node of `mesh`; 0 for a node on no element of the top
+// dimension, and all 0 for a mesh with no elements of dimension 2 or 3.
 std::vector<double> local_edge_length(const Mesh& mesh);
 
 }  // namespace pam::sizing

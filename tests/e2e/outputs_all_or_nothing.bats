@@ -108,3 +108,10 @@ sizes_for() {
   # No temporary file left anywhere.
   [ -z "$(find "$OUT" -name '.*.tmp.*')" ]
 }
+
+@test "coarsen: --json or --lineage unwritable: no mesh" {
+  nothing_written coarsen -q -i "$BR/mesh-old.mesh" --model "$BR/model-old.msh" --size 3 -o "$OUT/m.mesh" \
+    --json "$NO/r.json"
+  nothing_written coarsen -q -i "$BR/mesh-old.mesh" --model "$BR/model-old.msh" --size 3 -o "$OUT/m.mesh" \
+    --json "$OUT/r.json" --lineage "$NO/l.json"
+}

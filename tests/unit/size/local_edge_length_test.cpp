@@ -70,5 +70,34 @@ TEST(LocalEdgeLength, IsTheGridSpacingInsideAUniformGrid) {
   EXPECT_NEAR(hi, lo, 1e-12 * lo);
 }
 
+TEST(LocalEdgeLength, OnAPlanarGridTheDiagonalCounts) {
+  // A 2 x 2 square as two triangles (0,1,3), (0,3,2): nodes 0 and 3 have
+  // the sides and the diagonal, which both triangles hold; nodes 1 and 2
+  // the sides alone.
+  const Mesh m = test::triangle_grid(1, 1, {.h = 2.0});
+  const std::vector<double> h = local_edge_length(m);
+  ASSERT_EQ(h.size(), 4u);
+  const double with_diagonal = (2 + 2 + 2 * 2 * std::sqrt(2.0)) / 4, without = 2.0;
+  EXPECT_NEAR(h[0], with_diagonal, 1e-12);
+  EXPECT_NEAR(h[1], without, 1e-12);
+  EXPECT_NEAR(h[3], with_diagonal, 1e-12);
+  EXPECT_NEAR(h[2], without, 1e-12);
+}
+
+TEST(LocalEdgeLength, ScalesWithTheMesh) {
+  const std::vector<double> a = local_edge_length(test::tet_grid(2, 2, 2));
+  const std::vector<double> b = local_edge_length(test::tet_grid(2, 2, 2, {.h = 3.0}));
+  for (std::size_t n = 0; n < a.size(); ++n) EXPECT_NEAR(b[n], 3 * a[n], 1e-12);
+}
+
+TEST(LocalEdgeLength, AMeshOfEdgesAloneMeasuresZero) {
+  Mesh m;
+  m.coords = {0, 0, 0, 1, 0, 0};
+  m.node_refs = {0, 0};
+  const Index e[2] = {0, 1};
+  m.block(ElementType::Edge).add(e, 1);
+  EXPECT_EQ(local_edge_length(m), std::vector<double>(2, 0.0));
+}
+
 }  // namespace
 }  // namespace pam::sizing
