@@ -56,6 +56,9 @@ struct CoarsenOptions {
   // Tets: after the short edges, collapse edges still below their target
   // of the tets past the bounds, where that makes the cavity better.
   bool quality_pass = true;
+  // Tets: where a collapse onto either end fails on its new elements, the
+  // same collapse onto the edge's midpoint (collapse_relocation.h).
+  bool relocate = true;
 };
 
 // The area (2D, surfaces) or volume (tets) of one ref, before and after.
@@ -88,6 +91,8 @@ struct CoarsenStats {
   std::array<std::int64_t, 4> collapses_by_dim{};
   // Of those, the quality pass's (tets past the bounds; coarsen_tets.h).
   std::int64_t quality_collapses = 0;
+  // Of those, the ones onto the edge's midpoint (collapse_relocation.h).
+  std::int64_t relocated_collapses = 0;
   // Candidate edges not collapsed, by the reason of the direction that got
   // furthest through the checks, counted per attempt (an edge refused in one
   // pass may be tried again when its neighbourhood changed).

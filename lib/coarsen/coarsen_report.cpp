@@ -52,6 +52,7 @@ Json coarsen_report(const CoarsenReportInput& in) {
   opts["swap"] = o.swap;
   opts["smooth"] = o.smooth;
   opts["quality_pass"] = o.quality_pass;
+  opts["relocate"] = o.relocate;
   j["options"] = opts;
   j["elements"] = Json{{"before", s.quality_before.elements},
                        {"after", s.quality_after.elements},
@@ -66,7 +67,8 @@ Json coarsen_report(const CoarsenReportInput& in) {
                         {"edge", s.collapses_by_dim[1]},
                         {"face", s.collapses_by_dim[2]},
                         {"volume", s.collapses_by_dim[3]},
-                        {"quality_pass", s.quality_collapses}};
+                        {"quality_pass", s.quality_collapses},
+                        {"relocated", s.relocated_collapses}};
   Json rejected;
   for (int r = 1; r < kRejectionCount; ++r) rejected[rejection_name(static_cast<Rejection>(r))] = s.rejected[static_cast<std::size_t>(r)];
   j["rejected"] = rejected;

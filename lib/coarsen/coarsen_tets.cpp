@@ -6,6 +6,7 @@
 
 #include "coarsen/collapse_candidates.h"
 #include "coarsen/collapse_qualities.h"
+#include "coarsen/collapse_relocation.h"
 #include "coarsen/collapse_rules.h"
 #include "coarsen/collapse_topology.h"
 #include "geom/predicates.h"
@@ -55,18 +56,25 @@ struct Attempt {
   Rejection why = Rejection::None;
   TetCollapse col;
   CavityFigures after;
+  // A relocated collapse: the survivor goes to `to` (collapse_relocation.h),
+  // and the nodes of its own tets are touched too.
+  bool relocated = false;
+  std::array<double, 3> to{};
+  std::vector<Index> kept_neighbours;
 };
 
 class TetCoarsener {
  public:
   TetCoarsener(TetComplex& c, const NodeClasses& classes, const EdgeTargets& targets, const QualityBounds& bounds,
-               const CavityFigures& mesh, CoarsenStats& stats, std::vector<Index>& merged_into)
+               const CavityFigures& mesh, CoarsenStats& stats, std::vector<Index>& merged_into,
+               const MeshModel* model, bool relocate)
       : c_(c), classes_(classes), targets_(targets), bounds_(bounds), mesh_(mesh), stats_(stats),
-        merged_into_(merged_into) {}
+        merged_into_(merged_into), model_(model), relocate_(relocate) {}
 
   // Tries removed -> kept; the attempt says why not.
   void evaluate(Index removed, Index kept, Attempt& at) {
     at.why = Rejection::None;
+    at.relocated = false;
     // The rules first: a vertex never moves, and the others need only the
     // edge's tets, so most refusals cost no collapse.
     if (classes_.entity[static_cast<std::size_t>(removed)].dim == 0) {
@@ -97,11 +105,33 @@ class TetCoarsener {
     at.after = figures_after(c_, at.col);
     if (!at.after.valid) {
       at.why = Rejection::Inverted;
+      try_relocated(at);
       return;
     }
     const CavityFigures before = figures_before(c_, at.col);
     if (improving ? !improves(before, at.after, bounds_) : !admits(before, at.after, bounds_, mesh_))
       at.why = Rejection::Quality;
+    if (at.why == Rejection::Quality) try_relocated(at);
+  }
+
+  // Where the collapse onto the end failed on the new elements alone, the
+  // same collapse onto the edge's midpoint; at.why stays as it was when
+  // that fails too.
+  void try_relocated(Attempt& at) {
+    if (!relocate_) return;
+    const std::optional<std::array<double, 3>> to = relocation_point(c_, classes_, model_, at.col.removed, at.col.kept);
+    if (!to) return;
+    kept_star(c_, at.col, kept_star_);
+    if (makes_long_edge(c_, at.col.kept, to->data(), kept_star_.neighbours, targets_)) return;
+    const CavityFigures after = figures_after(c_, at.col, kept_star_, *to);
+    if (!after.valid) return;
+    const CavityFigures before = figures_before(c_, at.col, kept_star_);
+    if (improving ? !improves(before, after, bounds_) : !admits(before, after, bounds_, mesh_)) return;
+    at.why = Rejection::None;
+    at.after = after;
+    at.relocated = true;
+    at.to = *to;
+    at.kept_neighbours = kept_star_.neighbours;
   }
 
   // When set, a collapse must make its cavity better where it fails the
@@ -139,6 +169,11 @@ class TetCoarsener {
     }
     ++stats_.collapses_by_dim[static_cast<std::size_t>(classes_.entity[static_cast<std::size_t>(col.removed)].dim)];
     merged_into_[static_cast<std::size_t>(col.removed)] = col.kept;
+    if (best->relocated) {
+      std::copy(best->to.begin(), best->to.end(), c_.coords.begin() + 3 * static_cast<std::ptrdiff_t>(col.kept));
+      ++stats_.relocated_collapses;
+      touched.insert(touched.end(), best->kept_neighbours.begin(), best->kept_neighbours.end());
+    }
     for (Index t : col.star)
       for (int k = 0; k < 4; ++k) {
         const Index u = c_.tet(t)[k];
@@ -155,8 +190,11 @@ class TetCoarsener {
   const CavityFigures& mesh_;
   CoarsenStats& stats_;
   std::vector<Index>& merged_into_;
+  const MeshModel* model_;
+  bool relocate_;
   Attempt first_, second_;
   std::vector<Index> scratch_;
+  KeptStar kept_star_;
 };
 
 // Moves each touched node that lies on no constrained piece to the mean of
@@ -203,7 +241,7 @@ void sort_unique(std::vector<T>& v) {
 
 }  // namespace
 
-CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* /*model*/, const CoarsenOptions& o) {
+CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const CoarsenOptions& o) {
   CoarsenResult out;
   CoarsenStats& st = out.stats;
   st.tets = true;
@@ -221,7 +259,7 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* /*model*/, const C
   input_figures.worst_radius_edge = st.quality_before.worst_radius_edge;
   input_figures.min_dihedral = st.quality_before.min_dihedral;
   input_figures.worst_triangle_radius_edge = st.quality_before.worst_triangle_radius_edge;
-  TetCoarsener coarsener(c, classes, targets, bounds, input_figures, st, merged_into);
+  TetCoarsener coarsener(c, classes, targets, bounds, input_figures, st, merged_into, model, o.relocate);
   std::vector<Index> around, touched, created, all_touched;
   FlipContext flips;
   flips.rule = FlipRule::Quality;
@@ -231,6 +269,7 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* /*model*/, const C
   simplex::QualityFloor flip_floor = simplex::QualityFloor::none();
   flip_floor.min_dihedral = std::min(o.min_dihedral, st.quality_before.min_dihedral);
   flips.floor = &flip_floor;
+  flips.allows_tet = [&classes](const std::array<Index, 4>& v) { return !exposes_boundary_entity(classes, v); };
   for (int pass = 0; pass < o.max_passes; ++pass) {
     const std::vector<ShortEdge> candidates = short_edges(c, targets, around);
     if (pass == 0) st.short_before = static_cast<std::int64_t>(candidates.size());

@@ -146,6 +146,14 @@ bool makes_long_edge(const TetComplex& c, const TetCollapse& col, const EdgeTarg
   return false;
 }
 
+bool makes_long_edge(const TetComplex& c, Index kept, const double* at, std::span<const Index> neighbours,
+                     const EdgeTargets& targets) {
+  for (Index u : neighbours)
+    if (too_long(at, c.point(u), kept, u, targets) && dist2(at, c.point(u)) > dist2(c.point(kept), c.point(u)))
+      return true;
+  return false;
+}
+
 bool makes_long_edge(const TriComplex& c, const TriCollapse& col, const EdgeTargets& targets) {
   std::vector<Index> ring;
   for (const auto& v : col.old_triangles)

@@ -85,5 +85,10 @@ std::vector<ShortEdge> short_edges(const simplex::TriComplex& c, const EdgeTarge
 // guard: a short edge contracted must not leave a long one).
 bool makes_long_edge(const simplex::TetComplex& c, const TetCollapse& col, const EdgeTargets& targets);
 bool makes_long_edge(const simplex::TriComplex& c, const TriCollapse& col, const EdgeTargets& targets);
+// With the survivor moved to `at` (a relocated collapse, collapse_relocation.h):
+// true when one of its edges to `neighbours` would be longer than
+// max_ratio() times its target and longer than it is now.
+bool makes_long_edge(const simplex::TetComplex& c, Index kept, const double* at, std::span<const Index> neighbours,
+                     const EdgeTargets& targets);
 
 }  // namespace pam::coarsen

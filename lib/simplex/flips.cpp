@@ -42,6 +42,9 @@ bool accept(const TetComplex& c, const std::vector<std::array<Index, 4>>& before
   if (ctx.floor)
     for (const auto& v : after)
       if (!ctx.floor->admits(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]))) return false;
+  if (ctx.allows_tet)
+    for (const auto& v : after)
+      if (!ctx.allows_tet(v)) return false;
   if (ctx.rule == FlipRule::Delaunay) return not_delaunay;
   const Shape b = shape_of(c, before), a = shape_of(c, after);
   if (ctx.rule == FlipRule::Quality) return a.worst_radius_edge < b.worst_radius_edge * (1 - 1e-9);
@@ -229,6 +232,11 @@ bool try_edge_removal(TetComplex& c, Index t, int i, int j, FlipContext& ctx) {
         const TetMetrics mb = tet_metrics(pt(q), pt(p), pt(r), c.point(b));
         if (ma.radius_edge > cap || mb.radius_edge > cap) continue;
         if (ctx.floor && (!ctx.floor->admits(ma) || !ctx.floor->admits(mb))) continue;
+        if (ctx.allows_tet && (!ctx.allows_tet({ring[static_cast<std::size_t>(p)], ring[static_cast<std::size_t>(q)],
+                                                ring[static_cast<std::size_t>(r)], a}) ||
+                               !ctx.allows_tet({ring[static_cast<std::size_t>(q)], ring[static_cast<std::size_t>(p)],
+                                                ring[static_cast<std::size_t>(r)], b})))
+          continue;
         v = std::min(ma.min_dihedral, mb.min_dihedral);
       }
   // best[p][r]: the best worst min dihedral over triangulations of the ring

@@ -12,6 +12,7 @@
 // ends of the edge.
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "simplex/quality_floor.h"
@@ -55,6 +56,10 @@ struct FlipContext {
   // Under every rule, a flip is applied only when all its new tets pass this
   // floor (null: no floor).
   const QualityFloor* floor = nullptr;
+  // Under every rule, a flip is not applied when this says no to one of its
+  // new tets (by nodes; empty: all allowed). coarsen's rule that no element
+  // has all its nodes on one boundary entity holds for its flips this way.
+  std::function<bool(const std::array<Index, 4>&)> allows_tet;
   FlipCounts counts;
   std::vector<Index> created;  // tets made by the last successful flip
 };

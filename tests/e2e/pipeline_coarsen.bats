@@ -67,6 +67,8 @@ check_coarsened() {
   run -0 "$CHECK" "$out/coarsened.meshb" --reference "$out/smoothed.meshb" --lineage "$out/coarsen-lineage.json" \
     "${model[@]}"
   run -0 "$CHECK" "$out/coarsened-smoothed.meshb" --reference "$out/coarsened.meshb" --same-connectivity "${model[@]}"
+  # Rule (f), for the collapses and the flips after them.
+  run -0 "$PY" "$TOP/tests/tools/exposed_elements.py" "$out/coarsened.meshb"
   # refine's boundary splits on curved faces move a region's volume by the
   # sag (docs/departures.md): on the coarsened booster at sz 0.3, 1.3e-4.
   run -0 "$CHECK" "$out/refined.meshb" --reference "$out/coarsened-smoothed.meshb" --volumes-preserved 1e-3 "${model[@]}"
@@ -113,7 +115,8 @@ check_coarsened() {
   check_coarsened booster z05 "$out"
 }
 
-@test "booster shrunk to 0.3 along its axis: the final gate passes where refine alone fails it" {
+@test "booster shrunk to 0.3 along its axis: the final gate passes with a fresh mesh's count, where refine alone fails it" {
+  fresh=$(fresh_booster 0.3)
   out="$BATS_TEST_TMPDIR/z03"
   run_adapt booster z03 "$out"
   [ "$status" -eq 0 ]
@@ -121,7 +124,8 @@ check_coarsened() {
   run_adapt booster z03 "$BATS_TEST_TMPDIR/alone" DENSITY_FRACTION=1
   [ "$status" -eq 1 ]
   alone=$(count "$BATS_TEST_TMPDIR/alone/final.mesh" tetra)
-  echo "booster sz 0.3: $got tets, refine alone $alone (final gate failed)" >&3
+  echo "booster sz 0.3: $got tets, fresh $fresh, refine alone $alone (final gate failed)" >&3
+  within "$got" "$fresh" 15
   [ "$got" -lt $((alone / 2)) ]
   check_coarsened booster z03 "$out"
 }

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
                "  coarsen -i MESH [--model MODEL [--vt VT.json]] -o OUT\n"
                "          [--size H | --size-field SIZES.sol | --size-array NAME | --size-from ORIGINAL_MESH [--size-lineage L]]\n"
                "          [--min-length F] [--radius-edge B] [--min-dihedral D] [--no-swap] [--no-smooth]\n"
+               "          [--no-quality-pass] [--no-relocate]\n"
                "          [--lineage FILE] [--json REPORT|-]\n"
                "  coarsen --check -i MESH [size flags] [--min-length F] [--min-fraction P] [--json REPORT|-]\n"
                "An edge is short below F x its target; a collapse is applied only when the classification\n"
@@ -39,7 +40,7 @@ int main(int argc, char** argv) {
   pam::cli::add_common_flags(app, o, {.output = true, .model = true, .many_inputs = false, .input_required = true});
   pam::coarsen::CoarsenOptions co;
   std::string vt_path, lineage_path, size_field_path, size_array, size_from_path, size_lineage_path;
-  bool no_swap = false, no_smooth = false, no_quality_pass = false, check = false;
+  bool no_swap = false, no_smooth = false, no_quality_pass = false, no_relocate = false, check = false;
   app.add_option("--vt", vt_path, "mesh model (virtual topology) over --model, a .vt.json");
   auto* size_opt = app.add_option("--size", co.size, "H: one target edge length")->check(pam::cli::positive_number());
   auto* field_opt = app.add_option("--size-field", size_field_path,
@@ -74,6 +75,8 @@ int main(int argc, char** argv) {
   app.add_flag("--no-smooth", no_smooth, "no smoothing of the touched nodes after the collapses");
   app.add_flag("--no-quality-pass", no_quality_pass,
                "tets: no collapses of the edges below their target of the tets past the bounds after the short edges");
+  app.add_flag("--no-relocate", no_relocate,
+               "tets: no collapses onto the edge's midpoint where a collapse onto either end fails on its new elements");
   app.add_flag("--check", check, "count the short edges only (exit 1: over-dense), any element type; no -o");
   double min_fraction = 0;
   app.add_option("--min-fraction", min_fraction,
@@ -87,6 +90,7 @@ int main(int argc, char** argv) {
     const pam::cli::Log log("coarsen", o);
     co.swap = !no_swap;
     co.quality_pass = !no_quality_pass;
+    co.relocate = !no_relocate;
     co.smooth = !no_smooth;
     if (!check && min_fraction > 0) {
       log.error("--min-fraction is --check's (run 'coarsen --help' for usage)");

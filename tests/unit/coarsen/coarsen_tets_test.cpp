@@ -128,6 +128,7 @@ TEST(CoarsenTets, TheQualityPassCollapsesTetsPastTheBoundsThatTheShortEdgesLeft)
   Mesh copy = original;
   scale_z(copy, 0.2);
   CoarsenOptions o = from(original);
+  o.relocate = false;  // the collapses onto the midpoint take most of these tets first
   o.quality_pass = false;
   const CoarsenResult without = coarsen_tets(copy, nullptr, o);
   o.quality_pass = true;
@@ -141,6 +142,43 @@ TEST(CoarsenTets, TheQualityPassCollapsesTetsPastTheBoundsThatTheShortEdgesLeft)
   test::expect_conforming_with_boundary(with.mesh);
   const auto before = test::region_volumes(copy), after = test::region_volumes(with.mesh);
   for (const auto& [ref, v] : before) EXPECT_NEAR(static_cast<double>(after.at(ref)), static_cast<double>(v), 1e-9 * v);
+}
+
+// The jittered box of the test above, squashed to 0.2: interior nodes (the
+// only ones that can move without a model to place them on) that no end
+// of a short edge can take, because either end would turn a tet over or
+// past the bounds, collapse onto the edge's midpoint.
+TEST(CoarsenTets, ACollapseThatFailsAtEitherEndMayGoToTheMidpoint) {
+  Mesh original = test::tet_grid(8, 8, 10);
+  for (std::size_t v = 0; v < original.node_count(); ++v) {
+    double* x = original.coords.data() + 3 * v;
+    if (x[0] <= 0 || x[0] >= 8 || x[1] <= 0 || x[1] >= 8 || x[2] <= 0 || x[2] >= 10) continue;
+    for (int k = 0; k < 3; ++k) x[k] += 0.12 * std::sin(12.9898 * static_cast<double>(v) + 78.233 * k);
+  }
+  Mesh copy = original;
+  scale_z(copy, 0.2);
+  CoarsenOptions o = from(original);
+  o.relocate = false;
+  const CoarsenResult ends = coarsen_tets(copy, nullptr, o);
+  o.relocate = true;
+  const CoarsenResult mid = coarsen_tets(copy, nullptr, o);
+  EXPECT_EQ(ends.stats.relocated_collapses, 0);
+  ASSERT_GT(mid.stats.relocated_collapses, 0);
+  EXPECT_LT(mid.stats.short_after, ends.stats.short_after);
+  EXPECT_LT(mid.mesh.block(ElementType::Tetrahedron).size(), ends.mesh.block(ElementType::Tetrahedron).size());
+  EXPECT_EQ(test::count_not_positive(mid.mesh), 0u);
+  test::expect_conforming_with_boundary(mid.mesh);
+  EXPECT_EQ(test::count_inward_triangles(mid.mesh), 0u);
+  // Only interior nodes moved: the boundary nodes that are left are where
+  // they were, and the box's volume is kept to rounding.
+  const auto before = test::region_volumes(copy), after = test::region_volumes(mid.mesh);
+  for (const auto& [ref, v] : before) EXPECT_NEAR(static_cast<double>(after.at(ref)), static_cast<double>(v), 1e-9 * v);
+  std::set<std::array<double, 3>> boundary_before;
+  const ElementBlock& tris = copy.block(ElementType::Triangle);
+  for (Index n : tris.nodes) boundary_before.insert({copy.point(n)[0], copy.point(n)[1], copy.point(n)[2]});
+  for (Index n : mid.mesh.block(ElementType::Triangle).nodes)
+    EXPECT_TRUE(boundary_before.count({mid.mesh.point(n)[0], mid.mesh.point(n)[1], mid.mesh.point(n)[2]}))
+        << "boundary node " << n << " moved";
 }
 
 TEST(CoarsenTets, TheOriginalItselfIsGivenBackUnchanged) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -67,6 +68,30 @@ TEST(Flip32, RefusesWhenBothEndsLieOnOneSideOfTheRing) {
     EXPECT_FALSE(flip_edge_ab(c)) << ring_z;
     EXPECT_EQ(c.live_tet_count(), 3) << ring_z;
   }
+}
+
+TEST(Flip32, IsRefusedWhenTheCallerRefusesOneOfItsNewTets) {
+  // The flip of the test above, with a rule that refuses a tet with both
+  // ring nodes 2 and 3: one of the two new tets has them, so nothing changes.
+  TetComplex c = TetComplex::from_mesh(edge_star(0.5));
+  FlipContext ctx;
+  ctx.rule = FlipRule::Delaunay;
+  int asked = 0;
+  ctx.allows_tet = [&asked](const std::array<Index, 4>& v) {
+    ++asked;
+    return std::find(v.begin(), v.end(), 2) == v.end() || std::find(v.begin(), v.end(), 3) == v.end();
+  };
+  const Index* v = c.tet(0);
+  int i = -1, j = -1;
+  for (int k = 0; k < 4; ++k) {
+    if (v[k] == 0) i = k;
+    if (v[k] == 1) j = k;
+  }
+  EXPECT_FALSE(try_flip32(c, 0, i, j, ctx));
+  EXPECT_GT(asked, 0);
+  EXPECT_EQ(c.live_tet_count(), 3);
+  ctx.allows_tet = nullptr;
+  EXPECT_TRUE(try_flip32(c, 0, i, j, ctx));
 }
 
 // n tets around the edge from a = (0, 0, -h) (node 0) to b = (0, 0, h)

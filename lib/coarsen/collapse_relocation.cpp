@@ -1,0 +1,102 @@
+#include "coarsen/collapse_relocation.h"
+
+#include <algorithm>
+
+#include "geom/predicates.h"
+#include "quality/simplex_metrics.h"
+
+namespace pam::coarsen {
+
+using simplex::TetComplex;
+
+std::optional<std::array<double, 3>> relocation_point(const TetComplex& c, const NodeClasses& classes,
+                                                      const MeshModel* model, Index removed, Index kept) {
+  const EntityKey a = classes.entity[static_cast<std::size_t>(removed)];
+  const EntityKey b = classes.entity[static_cast<std::size_t>(kept)];
+  if (a != b || a.dim == 0) return std::nullopt;
+  const double* p = c.point(removed);
+  const double* q = c.point(kept);
+  const Vec3 mid{(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2};
+  if (a.dim == 3) return mid;
+  if (!model || !model->has(a) || !model->has_geometry(a)) return std::nullopt;
+  return model->project(a, mid).point;
+}
+
+void kept_star(const TetComplex& c, const TetCollapse& col, KeptStar& out) {
+  out.tets.clear();
+  out.triangles.clear();
+  out.neighbours.clear();
+  c.node_star(col.kept, out.tets);
+  out.tets.erase(std::remove_if(out.tets.begin(), out.tets.end(),
+                                [&](Index t) { return c.slot_of(t, col.removed) >= 0; }),
+                 out.tets.end());
+  for (Index t : out.tets) {
+    const int sk = c.slot_of(t, col.kept);
+    for (int k = 0; k < 4; ++k) {
+      out.neighbours.push_back(c.tet(t)[k]);
+      if (k == sk) continue;
+      const Index tri = c.face_triangle(t, k);
+      if (tri != kNoIndex) out.triangles.push_back(tri);
+    }
+  }
+  for (const simplex::NewTet& t : col.filling) out.neighbours.insert(out.neighbours.end(), t.nodes.begin(), t.nodes.end());
+  std::sort(out.triangles.begin(), out.triangles.end());
+  out.triangles.erase(std::unique(out.triangles.begin(), out.triangles.end()), out.triangles.end());
+  std::sort(out.neighbours.begin(), out.neighbours.end());
+  out.neighbours.erase(std::unique(out.neighbours.begin(), out.neighbours.end()), out.neighbours.end());
+  out.neighbours.erase(std::remove(out.neighbours.begin(), out.neighbours.end(), col.kept), out.neighbours.end());
+}
+
+namespace {
+
+// Figures of tets and triangles given by their nodes, `moved` read at `at`.
+class Figures {
+ public:
+  Figures(const TetComplex& c, Index moved, const double* at) : c_(c), moved_(moved), at_(at) {}
+  const double* point(Index n) const { return n == moved_ && at_ ? at_ : c_.point(n); }
+  void tet(const Index* v) {
+    if (!f.valid) return;
+    const double *a = point(v[0]), *b = point(v[1]), *d = point(v[2]), *e = point(v[3]);
+    if (orient3d(a, b, d, e) != Sign::Positive) {
+      f.valid = false;
+      return;
+    }
+    const TetMetrics m = tet_radius_and_angles(a, b, d, e);
+    f.worst_radius_edge = std::max(f.worst_radius_edge, m.radius_edge);
+    f.min_dihedral = std::min(f.min_dihedral, m.min_dihedral);
+  }
+  void triangle(const std::array<Index, 3>& v) {
+    f.worst_triangle_radius_edge = std::max(
+        f.worst_triangle_radius_edge, triangle_metrics(point(v[0]), point(v[1]), point(v[2]), false).radius_edge);
+  }
+  CavityFigures f;
+
+ private:
+  const TetComplex& c_;
+  Index moved_;
+  const double* at_;
+};
+
+}  // namespace
+
+CavityFigures figures_before(const TetComplex& c, const TetCollapse& col, const KeptStar& kept) {
+  Figures g(c, kNoIndex, nullptr);
+  for (Index t : col.star) g.tet(c.tet(t));
+  for (Index t : kept.tets) g.tet(c.tet(t));
+  for (Index tri : col.old_triangles) g.triangle(c.triangles[tri].nodes);
+  for (Index tri : kept.triangles) g.triangle(c.triangles[tri].nodes);
+  return g.f;
+}
+
+CavityFigures figures_after(const TetComplex& c, const TetCollapse& col, const KeptStar& kept,
+                            const std::array<double, 3>& at) {
+  Figures g(c, col.kept, at.data());
+  for (const simplex::NewTet& t : col.filling) g.tet(t.nodes.data());
+  for (Index t : kept.tets) g.tet(c.tet(t));
+  if (!g.f.valid) return g.f;
+  for (const simplex::SurfaceTriangle& s : col.new_triangles) g.triangle(s.nodes);
+  for (Index tri : kept.triangles) g.triangle(c.triangles[tri].nodes);
+  return g.f;
+}
+
+}  // namespace pam::coarsen

@@ -1,0 +1,50 @@
+#pragma once
+// A collapse onto the edge's midpoint. Contracting an edge onto one of its
+// ends (Omega_h, MMG) fails where the mesh was pressed flat: in a layer
+// squashed to a third, the short edges between two nodes of one face have
+// tets on both sides that either end would turn over, and refine then
+// splits what coarsen could not remove. Moving the survivor to the middle
+// of the edge halves the distance every one of its tets is dragged. Only
+// when both ends lie on one entity (the same model edge, the same face, or
+// both inside), so the survivor stays on it: on a model edge or face the
+// midpoint is projected onto the model's geometry; inside, it is the
+// midpoint. The cavity is then both ends' stars: the survivor's own tets
+// change shape too, and are checked like the new ones.
+
+#include <array>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "coarsen/collapse_qualities.h"
+#include "coarsen/collapse_rules.h"
+#include "coarsen/collapse_topology.h"
+#include "simplex/tet_complex.h"
+#include "vt/mesh_model.h"
+
+namespace pam::coarsen {
+
+// Where the survivor of collapsing (removed, kept) goes: the midpoint, on
+// the entity both lie on; nullopt when they lie on different entities, on
+// a model vertex, or on a model edge or face without geometry to place it
+// on (no model, or a split).
+std::optional<std::array<double, 3>> relocation_point(const simplex::TetComplex& c, const NodeClasses& classes,
+                                                      const MeshModel* model, Index removed, Index kept);
+
+// The part of a relocated collapse's cavity beyond the removed node's star:
+// the survivor's tets without the removed node, and its constrained
+// triangles without it (both keep their nodes and change shape).
+struct KeptStar {
+  std::vector<Index> tets;
+  std::vector<Index> triangles;
+  std::vector<Index> neighbours;  // the survivor's neighbours after the collapse, sorted
+};
+void kept_star(const simplex::TetComplex& c, const TetCollapse& col, KeptStar& out);
+
+// The cavity's figures before (both stars, their constrained triangles) and
+// after (the filling and the survivor's tets, the survivor at `at`).
+CavityFigures figures_before(const simplex::TetComplex& c, const TetCollapse& col, const KeptStar& kept);
+CavityFigures figures_after(const simplex::TetComplex& c, const TetCollapse& col, const KeptStar& kept,
+                            const std::array<double, 3>& at);
+
+}  // namespace pam::coarsen
