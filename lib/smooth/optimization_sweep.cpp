@@ -5,16 +5,14 @@
 #include <limits>
 #include <optional>
 
-#include "core/parallel_chunks.h"
 #include "smooth/element_shape_cache.h"
+#include "smooth/colour_sweep.h"
 #include "smooth/tet_patch.h"
 
 namespace pam::smooth {
 namespace {
 
 constexpr double kMinRelativeGain = 1e-5;
-// Fewer active nodes than this per thread are not worth starting a thread for.
-constexpr std::size_t kMinNodesPerThread = 64;
 
 // What one thread keeps while it moves the nodes of its chunk of a colour.
 struct Worker {
@@ -105,34 +103,10 @@ SweepResult optimization_sweep(Mesh& mesh, const SmoothingDomain& domain, const 
   std::optional<ElementShapeCache> own;
   if (!remembered) own.emplace(domain);
   ElementShapeCache& shapes = remembered ? *remembered : *own;
-  std::vector<Worker> workers(static_cast<std::size_t>(std::max(threads, 1)));
-  std::vector<Index> nodes;
-  for (const std::vector<Index>& colour : colouring.classes) {
-    // No element holds two nodes of a colour: none of them can wake another,
-    // so they are all settled first, then moved in any order, on any thread.
-    nodes.clear();
-    for (Index n : colour)
-      if (active.is_active(n)) {
-        active.settle(n);
-        nodes.push_back(n);
-      }
-    parallel_chunks(nodes.size(), static_cast<int>(workers.size()), kMinNodesPerThread,
-                    [&](std::size_t begin, std::size_t end, int w) {
-                      for (std::size_t i = begin; i < end; ++i)
-                        optimise_node(mesh, domain, constraints, shapes, options, guard, nodes[i],
-                                      workers[static_cast<std::size_t>(w)]);
-                    });
-    for (Worker& w : workers) {
-      for (Index n : w.moved) active.wake_patch(mesh, domain, n);
-      w.moved.clear();
-    }
-  }
-  SweepResult result;
-  for (const Worker& w : workers) {
-    result.nodes_moved += w.result.nodes_moved;
-    result.max_displacement = std::max(result.max_displacement, w.result.max_displacement);
-  }
-  return result;
+  return colour_sweep<Worker>(mesh, domain, active, colouring, threads,
+                              [&](Index node, Worker& w) {
+                                optimise_node(mesh, domain, constraints, shapes, options, guard, node, w);
+                              });
 }
 
 }  // namespace pam::smooth

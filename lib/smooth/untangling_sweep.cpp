@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/parallel_chunks.h"
+#include "smooth/colour_sweep.h"
 #include "smooth/tet_patch.h"
 #include "smooth/untangle_objective.h"
 
@@ -22,8 +22,6 @@ std::vector<std::uint8_t> patch_validity(const Mesh& mesh, const SmoothingDomain
 // A relative gain below this is no move: it would keep the node's
 // neighbours awake for nothing (active_nodes.h).
 constexpr double kMinRelativeGain = 1e-6;
-// Fewer active nodes than this per thread are not worth starting a thread for.
-constexpr std::size_t kMinNodesPerThread = 64;
 
 // What one thread keeps while it moves the nodes of its chunk of a colour.
 struct Worker {
@@ -132,34 +130,10 @@ SweepResult untangling_sweep(Mesh& mesh, const SmoothingDomain& domain, const No
 SweepResult regularized_sweep(Mesh& mesh, const SmoothingDomain& domain, const NodeConstraints& constraints,
                               ActiveNodes& active, const NodeColouring& colouring,
                               const RegularizedSweepOptions& options, MoveGuard* guard) {
-  std::vector<Worker> workers(static_cast<std::size_t>(std::max(options.threads, 1)));
-  std::vector<Index> nodes;
-  for (const std::vector<Index>& colour : colouring.classes) {
-    // No element holds two nodes of a colour: each node's objective and
-    // move depend on nodes of other colours only, which stand still.
-    nodes.clear();
-    for (Index n : colour)
-      if (active.is_active(n)) {
-        active.settle(n);
-        nodes.push_back(n);
-      }
-    parallel_chunks(nodes.size(), static_cast<int>(workers.size()), kMinNodesPerThread,
-                    [&](std::size_t begin, std::size_t end, int w) {
-                      for (std::size_t i = begin; i < end; ++i)
-                        regularized_step(mesh, domain, constraints, options, guard, nodes[i],
-                                         workers[static_cast<std::size_t>(w)]);
-                    });
-    for (Worker& w : workers) {
-      for (Index n : w.moved) active.wake_patch(mesh, domain, n);
-      w.moved.clear();
-    }
-  }
-  SweepResult result;
-  for (const Worker& w : workers) {
-    result.nodes_moved += w.result.nodes_moved;
-    result.max_displacement = std::max(result.max_displacement, w.result.max_displacement);
-  }
-  return result;
+  return colour_sweep<Worker>(mesh, domain, active, colouring, options.threads,
+                              [&](Index node, Worker& w) {
+                                regularized_step(mesh, domain, constraints, options, guard, node, w);
+                              });
 }
 
 }  // namespace pam::smooth
