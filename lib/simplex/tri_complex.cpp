@@ -254,10 +254,13 @@ std::vector<Index> TriComplex::split_side(Index t, int k, Index p, double parame
   // triangle (z, x, p): side 0 = x-p, side 1 = p-z, side 2 = z-x.
   // triangle (z, p, y): side 0 = p-y, side 1 = y-z, side 2 = z-p.
   auto halve = [&](Index s, int side_k) {
+    if (side_k < 0) throw_internal("triangle complex: splitting a side the triangle does not have");
     const Index z = tris_[s].nodes[side_k];
     const auto [x, y] = side(s, side_k);
-    const Index n_zx = tris_[s].neighbours[side_of(s, z, x)];
-    const Index n_yz = tris_[s].neighbours[side_of(s, y, z)];
+    const int zx = side_of(s, z, x), yz = side_of(s, y, z);
+    if (zx < 0 || yz < 0) throw_internal("triangle complex: a triangle without its own sides");
+    const Index n_zx = tris_[s].neighbours[zx];
+    const Index n_yz = tris_[s].neighbours[yz];
     const Ref ref = tris_[s].ref;
     const Index origin = tris_[s].origin;
     kill(s);
