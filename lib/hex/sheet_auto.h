@@ -20,7 +20,7 @@ namespace pam::hex {
 
 struct AutoOptions {
   double max_ar = 2.0;
-  double min_ar = 0.5;
+  double min_ar = 0.6;
   int max_operations = 200;
 };
 

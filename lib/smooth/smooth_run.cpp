@@ -37,7 +37,14 @@ SmoothRun::SmoothRun(const Mesh& input, const std::function<const MeshModel&()>&
   model_ = &model();
   if (reference_error) std::rethrow_exception(reference_error);
   entities_ = node_entities(mesh_, classification, *model_, on_boundary);
-  if (!options.changed_from.empty()) options_.changed_cells = std::move(changed);
+  if (!options.changed_cells.empty()) {
+    std::vector<std::uint8_t> given = order_.cells_to_working(options.changed_cells);
+    if (changed.empty())
+      changed = std::move(given);
+    else
+      for (std::size_t e = 0; e < changed.size(); ++e) changed[e] |= given[e];
+  }
+  if (!options.changed_from.empty() || !options.changed_cells.empty()) options_.changed_cells = std::move(changed);
 }
 
 void SmoothRun::constrain() {

@@ -40,6 +40,10 @@ struct SmoothRunOptions {
   // input); smooth the elements that are not elements of it, or whose
   // nodes moved (changed_elements.h). "": no such region.
   std::string changed_from;
+  // The elements an editing stage made or changed, one flag per input cell
+  // (cell-data order; hexsheet's sheet operations, whose output has no
+  // node-for-node reference to compare with); with changed_from, the union.
+  std::vector<std::uint8_t> changed_cells;
 };
 
 class SmoothRun {

@@ -179,6 +179,27 @@ TEST(SmoothRun, ChangedFromSelectsTheElementsThatDifferFromTheReference) {
   EXPECT_GT(c.nodes_moved, 0u);
 }
 
+TEST(SmoothRun, ChangedCellsGivenDirectlySelectThoseElements) {
+  // The cells an editing stage flags (hexsheet's sheet operations), in the
+  // input's cell order: the edges first, then the quads.
+  SquareModel square;
+  const Mesh before = classified_square(4, 1, 0.05);
+  const std::size_t quad_offset = before.cell_offset(ElementType::Quadrilateral);
+  Mesh mesh = before;
+  SmoothRunOptions options = laplace_options();
+  options.changed_cells.assign(before.element_count(), 0);
+  options.changed_cells[quad_offset + 5] = 1;  // the quad of the pulled node (1, 1)
+  options.changed_cells[quad_offset + 15] = 1; // the far corner's quad
+  SmoothRun run(mesh, square.when_needed(), options);
+  const SmoothReport r = run.smooth(mesh);
+  EXPECT_EQ(r.changed_elements, 2u);
+  EXPECT_EQ(r.elements_selected, 2u);
+  // A node of neither quad keeps its position bit for bit.
+  const Index off = grid_node(kN, 3, 1);
+  EXPECT_EQ(mesh.point(off)[0], before.point(off)[0]);
+  EXPECT_EQ(mesh.point(off)[1], before.point(off)[1]);
+}
+
 TEST(SmoothRun, AReferenceErrorComesAfterTheModels) {
   const Mesh mesh = classified_square();
   SmoothRunOptions options = laplace_options();

@@ -1,0 +1,115 @@
+#include "hex/hexsheet_report.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "hex/hex_validity.h"
+#include "model/design_model.h"
+#include "quality/hex_quad_metrics.h"
+
+namespace pam::hex {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json figures_json(const HexMeshFigures& f) {
+  Json j;
+  j["nodes"] = f.nodes;
+  j["hexahedra"] = f.hexes;
+  j["sheets"] = f.sheets;
+  j["min_scaled_jacobian"] = f.min_scaled_jacobian;
+  j["max_edge_ratio"] = f.max_edge_ratio;
+  j["min_sheet_aspect_ratio"] = f.min_aspect_ratio;
+  j["max_sheet_aspect_ratio"] = f.max_aspect_ratio;
+  return j;
+}
+
+}  // namespace
+
+HexMeshFigures hex_mesh_figures(const HexMesh& h, const SheetSet& sheets) {
+  HexMeshFigures f;
+  f.nodes = static_cast<std::size_t>(std::count(h.alive.begin(), h.alive.end(), 1));
+  f.hexes = h.hexes.size();
+  f.sheets = sheets.sheets.size();
+  f.min_scaled_jacobian = min_scaled_jacobian(h);
+  for (const auto& hex : h.hexes) {
+    const double* p[8];
+    for (int i = 0; i < 8; ++i) p[i] = h.points[hex[i]].data();
+    f.max_edge_ratio = std::max(f.max_edge_ratio, hex_metrics(p).edge_ratio);
+  }
+  f.min_aspect_ratio = std::numeric_limits<double>::infinity();
+  for (const Sheet& s : sheets.sheets) {
+    f.min_aspect_ratio = std::min(f.min_aspect_ratio, s.aspect_ratio);
+    f.max_aspect_ratio = std::max(f.max_aspect_ratio, s.aspect_ratio);
+  }
+  if (sheets.sheets.empty()) f.min_aspect_ratio = 0;
+  return f;
+}
+
+Json sheet_json(const Sheet& s) {
+  Json j;
+  j["id"] = s.id;
+  j["hexahedra"] = s.hexes.size();
+  j["axis_edges"] = s.axis_edges.size();
+  j["aspect_ratio"] = s.aspect_ratio;
+  j["self_intersecting"] = s.self_intersecting;
+  Json entities = Json::array();
+  for (const NodeEntity& e : s.entities)
+    entities.push_back(entity_name(EntityKey{e.dim, e.id}));
+  j["entities"] = entities;
+  return j;
+}
+
+Json hexsheet_report(const HexsheetReportInput& in) {
+  Json j;
+  j["schema"] = "pam.report/1";
+  j["tool"] = "hexsheet";
+  j["mode"] = in.mode;
+  j["input"] = in.input;
+  j["output"] = in.output;
+  j["status"] = in.status;
+  j["exit_code"] = in.exit_code;
+  j["model"] = in.model;
+  if (in.bounds) j["bounds"] = {{"max_aspect_ratio", in.bounds->max_ar}, {"min_aspect_ratio", in.bounds->min_ar}};
+  j["before"] = figures_json(in.before);
+  j["after"] = figures_json(in.after);
+  j["hexahedra_kept"] = in.hexes_kept;
+  Json ops = Json::array();
+  if (in.operations)
+    for (const SheetOperation& o : *in.operations) {
+      Json x;
+      x["operation"] = o.kind;
+      x["sheet"] = o.sheet;
+      if (o.kind == "split") x["parts"] = o.parts;
+      x["hexahedra"] = o.hexes;
+      x["applied"] = o.refusal == Refusal::None;
+      if (o.refusal != Refusal::None) {
+        x["refusal"] = refusal_name(o.refusal);
+        x["reason"] = o.reason;
+      }
+      x["aspect_ratio_before"] = o.aspect_ratio_before;
+      if (o.kind == "split" && o.refusal == Refusal::None) x["aspect_ratio_after"] = o.aspect_ratio_after;
+      x["min_scaled_jacobian_before"] = o.min_scaled_jacobian_before;
+      x["min_scaled_jacobian_after"] = o.min_scaled_jacobian_after;
+      ops.push_back(x);
+    }
+  j["operations"] = ops;
+  Json left = Json::array();
+  if (in.left)
+    for (const SheetLeft& l : *in.left)
+      left.push_back({{"sheet", l.sheet}, {"aspect_ratio", l.aspect_ratio}, {"hexahedra", l.hexes}, {"why", l.why}});
+  j["out_of_bounds"] = left;
+  if (in.smoothing)
+    j["smoothing"] = {{"hexahedra_selected", in.smoothing->hexes_selected},
+                      {"nodes_moved", in.smoothing->nodes_moved},
+                      {"inverted_after", in.smoothing->inverted_after}};
+  else
+    j["smoothing"] = nullptr;
+  Json sheets = Json::array();
+  if (in.sheets)
+    for (const Sheet& s : in.sheets->sheets) sheets.push_back(sheet_json(s));
+  j["sheets"] = sheets;
+  return j;
+}
+
+}  // namespace pam::hex

@@ -1,0 +1,51 @@
+#pragma once
+// hexsheet's JSON report (pam.report/1, schemas/hexsheet-report.schema.json):
+// the mesh before and after, every sheet of the output with its size, AR
+// and touched entities, the operations in order (applied or refused, with
+// AR and the mesh's min scaled Jacobian before and after each), the sheets
+// left out of bounds and why, and the smoothing after.
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hex/hex_mesh.h"
+#include "hex/sheet_auto.h"
+#include "hex/whisker_sheets.h"
+
+namespace pam::hex {
+
+// Figures of one state of the mesh.
+struct HexMeshFigures {
+  std::size_t nodes = 0, hexes = 0, sheets = 0;
+  double min_scaled_jacobian = 0;
+  double max_edge_ratio = 0;
+  double min_aspect_ratio = 0, max_aspect_ratio = 0;  // over the sheets
+};
+HexMeshFigures hex_mesh_figures(const HexMesh& h, const SheetSet& sheets);
+
+struct SmoothingFigures {
+  std::size_t hexes_selected = 0, nodes_moved = 0, inverted_after = 0;
+};
+
+struct HexsheetReportInput {
+  std::string mode;  // "list", "edit" or "auto"
+  std::string input, output, model;
+  std::string status;
+  int exit_code = 0;
+  std::optional<AutoOptions> bounds;  // --auto's
+  HexMeshFigures before, after;
+  std::size_t hexes_kept = 0;  // output hexes that are input hexes, nodes and all
+  const SheetSet* sheets = nullptr;  // of the output
+  const std::vector<SheetOperation>* operations = nullptr;
+  const std::vector<SheetLeft>* left = nullptr;
+  std::optional<SmoothingFigures> smoothing;
+};
+
+nlohmann::ordered_json hexsheet_report(const HexsheetReportInput& in);
+
+// One sheet as the report and the listing give it.
+nlohmann::ordered_json sheet_json(const Sheet& s);
+
+}  // namespace pam::hex

@@ -1,0 +1,145 @@
+#!/usr/bin/env bats
+# hexsheet: whisker sheets listed, removed, split (paper §5.2.2) on blocks
+# generated here (tests/e2e/hexsheet_block.py): the listing and its VTK
+# arrays read by meshio, Figure 14 (one sheet removed and one split by id)
+# with the invariants of ARCHITECTURE §5 and the lineage, refusals and bad
+# input (exit 1 or 3, one line, nothing written for 3), --auto on a
+# stretched and a pressed block, and identical reruns.
+bats_require_minimum_version 1.5.0
+
+setup() {
+  BIN="${PAM_BIN:-$BATS_TEST_DIRNAME/../../build/bin}"
+  TOP=$(cd "$BATS_TEST_DIRNAME/../.." && pwd)
+  PY=/usr/bin/python3
+  SCHEMA="$TOP/schemas/hexsheet-report.schema.json"
+  cd "$BATS_TEST_TMPDIR"
+}
+
+json_value() { "$PY" -c 'import json,sys; r=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))' "$1" "$2"; }
+block() { mkdir -p "$1" && "$PY" "$TOP/tests/e2e/hexsheet_block.py" "$@"; }
+
+@test "--list: the nine sheets of a 3x3x3 block, a table on stderr, the report valid, sheet ids on the hexes in VTK" {
+  block b 3 3 3
+  run -0 --separate-stderr "$BIN/hexsheet" -i b/mesh.mesh -o list.vtk --list --json list.json
+  [[ "$stderr" == *"b/mesh.mesh: 9 sheets (id, hexes, AR, faces touched)"* ]]
+  [ "$(printf '%s\n' "$stderr" | grep -c $'^hexsheet:   [0-9]\t9\t1\t')" = 9 ]
+  run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$SCHEMA" list.json
+  [ "$(json_value list.json '(r["mode"], r["exit_code"], len(r["sheets"]), [s["hexahedra"] for s in r["sheets"]] == [9] * 9)')" = "('list', 0, 9, True)" ]
+  # The layer x in [0, 1] (sheet 0) touches face x=0 (1), not x=3 (2).
+  [ "$(json_value list.json '"face 1" in r["sheets"][0]["entities"], "face 2" in r["sheets"][0]["entities"]')" = "(True, False)" ]
+  "$PY" - <<'PY'
+import collections
+import meshio
+m = meshio.read("list.vtk")
+hexes = [i for i, c in enumerate(m.cells) if c.type == "hexahedron"]
+assert len(hexes) == 1 and len(m.cells[hexes[0]].data) == 27, [c.type for c in m.cells]
+ids = [m.cell_data["hexsheet:sheet_" + d][hexes[0]] for d in "abc"]
+count = collections.Counter()
+for e in range(27):
+    three = {int(ids[d][e]) for d in range(3)}
+    assert len(three) == 3, (e, three)  # a hex is in three sheets
+    count.update(three)
+assert sorted(count) == list(range(9)) and set(count.values()) == {9}, count
+# Quads and edges carry -1 (the corners' VERTEX cells are the writer's, with 0).
+other = [i for i, c in enumerate(m.cells) if c.type in ("quad", "line")]
+assert len(other) == 2
+assert all((m.cell_data["hexsheet:sheet_a"][i] == -1).all() for i in other)
+PY
+}
+
+@test "Figure 14 on a 3x3x3 block: one sheet removed and one split by id, valid, conforming, refs kept, the lineage whole" {
+  block b 3 3 3
+  # Sheet 3 is the middle layer across x; sheet 2 the bottom layer across z.
+  run -0 "$BIN/hexsheet" -q -i b/mesh.mesh --model b/model.mesh -o out.mesh --remove 3 --split 2 \
+    --json r.json --lineage l.json
+  run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$SCHEMA" r.json
+  run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$TOP/schemas/lineage.schema.json" l.json
+  "$PY" - <<'PY'
+import json
+r = json.load(open("r.json"))
+assert r["mode"] == "edit" and r["status"] == "done", r["status"]
+ops = r["operations"]
+assert [(o["operation"], o["sheet"], o["applied"]) for o in ops] == [("remove", 3, True), ("split", 2, True)], ops
+assert ops[1]["parts"] == 2 and ops[1]["hexahedra"] == 6  # the bottom layer has 3 x 2 hexes after the removal
+# 27 - 9 removed + 6 added; 64 - 16 merged + 12 new nodes; 9 - 1 + 1 sheets.
+assert (r["before"]["hexahedra"], r["after"]["hexahedra"]) == (27, 24), (r["before"], r["after"])
+assert (r["before"]["nodes"], r["after"]["nodes"]) == (64, 60)
+assert r["after"]["sheets"] == 9
+assert r["after"]["min_scaled_jacobian"] > 0.9, r["after"]
+l = json.load(open("l.json"))
+c = l["counts"]["nodes"]
+assert (c["merged"], c["inserted"]) == (16, 12), c
+assert l["input"]["nodes"] == 64 and l["output"]["nodes"] == 60
+assert all(n["fate"] == "merged" and 0 <= n["into"] < 60 for n in l["removed_nodes"])
+assert all(abs(sum(n["weights"]) - 1) < 1e-12 and len(n["from"]) == 2 for n in l["inserted"])
+PY
+  # Every corner's scaled Jacobian positive (exact validity), conforming,
+  # boundary faces covered, refs kept, the volume kept, nodes on their entities.
+  run -0 "$BIN/pam_check_invariants" out.mesh --reference b/mesh.mesh --lineage l.json \
+    --volumes-preserved 1e-12 --model b/model.mesh
+  run -0 "$BIN/quality" -q -i out.mesh --require "hex:scaled_jacobian>0.9" --require "inverted==0"
+}
+
+@test "a layer as thick as the block is not removed: exit 1 with the reason, the mesh written as it was" {
+  block s 1 3 3
+  run -1 --separate-stderr "$BIN/hexsheet" -i s/mesh.mesh --model s/model.mesh -o out.mesh --remove 0 --json r.json
+  [[ "$stderr" == *"remove sheet 0 refused: hex 0 of sheet 0 has both faces across the sheet's axis on the boundary"* ]]
+  [ "$(json_value r.json '(r["status"], r["operations"][0]["refusal"], r["after"]["hexahedra"])')" = "('an operation was refused', 'opposite_boundary_faces', 9)" ]
+  run -0 "$BIN/pam_check_invariants" out.mesh --reference s/mesh.mesh --same-connectivity --model s/model.mesh
+}
+
+@test "bad input: a sheet id the mesh does not have, a mesh with tets: exit 3, one line, nothing written" {
+  block b 3 3 3
+  run -3 --separate-stderr "$BIN/hexsheet" -i b/mesh.mesh --model b/model.mesh -o out.mesh --remove 9 --json r.json
+  [ "$stderr" = "hexsheet: error: cannot edit sheet 9 of 'b/mesh.mesh': the mesh has 9 sheets, ids 0 to 8" ]
+  [ ! -e out.mesh ] && [ ! -e r.json ]
+  run -3 --separate-stderr "$BIN/hexsheet" -i b/mesh.mesh --model b/model.mesh -o out.mesh --split 12:3
+  [[ "$stderr" == "hexsheet: error: cannot edit sheet 12 of"* ]]
+  [ ! -e out.mesh ]
+  "$PY" - <<'PY'
+# One hex cut into five tets, as a MEDIT file.
+open("tets.mesh", "w").write("MeshVersionFormatted 2\nDimension 3\nVertices\n8\n"
+    + "".join("%d %d %d 0\n" % (i & 1, (i >> 1) & 1, i >> 2) for i in range(8))
+    + "Tetrahedra\n5\n1 2 4 5 1\n2 4 3 8 1\n2 5 6 8 1\n4 5 8 7 1\n2 4 5 8 1\nEnd\n")
+PY
+  run -3 --separate-stderr "$BIN/hexsheet" -i tets.mesh -o out.mesh --list --json r.json
+  [[ "$stderr" == "hexsheet: error: cannot edit the sheets of 'tets.mesh': it has 5 tetrahedra and 0 triangles; whisker sheets need an all-hexahedral mesh" ]]
+  [ ! -e out.mesh ] && [ ! -e r.json ]
+  [ "$(printf '%s\n' "$stderr" | wc -l)" = 1 ]
+  run -2 "$BIN/hexsheet" -i b/mesh.mesh --model b/model.mesh -o out.mesh --split 1:1
+  run -2 "$BIN/hexsheet" -i b/mesh.mesh -o out.mesh --remove 1
+  run -2 "$BIN/hexsheet" -i b/mesh.mesh -o out.mesh
+}
+
+@test "--auto splits a stretched block's long layers and removes a pressed block's thin ones, until every sheet is within the bounds" {
+  block long 3 3 3 9 3 3   # hexes 3 x 1 x 1: the x sheets have AR 1/3
+  run -0 "$BIN/hexsheet" -q -i long/mesh.mesh --model long/model.mesh -o long.mesh --auto --json long.json --lineage long-l.json
+  run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$SCHEMA" long.json
+  [ "$(json_value long.json '[(o["operation"], o["parts"], round(o["aspect_ratio_before"], 6), round(o["aspect_ratio_after"], 6)) for o in r["operations"]]')" = "[('split', 3, 0.333333, 1.0), ('split', 3, 0.333333, 1.0), ('split', 3, 0.333333, 1.0)]" ]
+  [ "$(json_value long.json '(r["after"]["hexahedra"], r["after"]["sheets"], r["out_of_bounds"], r["bounds"])')" = "(81, 15, [], {'max_aspect_ratio': 2.0, 'min_aspect_ratio': 0.6})" ]
+  run -0 "$BIN/pam_check_invariants" long.mesh --reference long/mesh.mesh --lineage long-l.json \
+    --volumes-preserved 1e-12 --model long/model.mesh
+  block flat 3 3 3 0.9 3 3  # hexes 0.3 x 1 x 1: the x sheets have AR 10/3
+  run -0 "$BIN/hexsheet" -q -i flat/mesh.mesh --model flat/model.mesh -o flat.mesh --auto --json flat.json --lineage flat-l.json
+  # Two of the three layers go; the last is the block's whole thickness.
+  [ "$(json_value flat.json '[(o["operation"], o["applied"]) for o in r["operations"]]')" = "[('remove', True), ('remove', True)]" ]
+  [ "$(json_value flat.json '(r["after"]["hexahedra"], r["after"]["nodes"], r["out_of_bounds"])')" = "(9, 32, [])" ]
+  run -0 "$BIN/pam_check_invariants" flat.mesh --reference flat/mesh.mesh --lineage flat-l.json \
+    --volumes-preserved 1e-12 --model flat/model.mesh
+  # Bounds that cannot be met: exit 1 naming the sheet left and why.
+  run -1 --separate-stderr "$BIN/hexsheet" -i flat/mesh.mesh --model flat/model.mesh -o flat2.mesh --auto --max-ar 1.05 --json flat2.json
+  [[ "$stderr" == *"left out of bounds: hex 0 of sheet 0 has both faces across the sheet's axis on the boundary"* ]]
+  [ "$(json_value flat2.json 'r["status"]')" = "sheets left out of bounds" ]
+}
+
+@test "two runs give byte-identical outputs, reports and lineages" {
+  block b 3 3 3 6 3 3
+  for x in a b; do
+    run -0 "$BIN/hexsheet" -q -i b/mesh.mesh --model b/model.mesh -o $x.mesh --auto --json $x.json --lineage $x-l.json
+  done
+  cmp a.mesh b.mesh
+  cmp a-l.json b-l.json
+  sed 's/"output": ".*"/X/' a.json > a2.json
+  sed 's/"output": ".*"/X/' b.json > b2.json
+  cmp a2.json b2.json
+}

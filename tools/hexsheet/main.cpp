@@ -1,0 +1,288 @@
+// hexsheet: whisker sheets of a hex mesh listed, removed, split (paper
+// §5.2.2; ARCHITECTURE §3, §4).
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/model_loading.h"
+#include "common/number_text.h"
+#include "common/tool.h"
+#include "core/error.h"
+#include "core/output_set.h"
+#include "hex/hex_lineage.h"
+#include "hex/hex_mesh.h"
+#include "hex/hexsheet_report.h"
+#include "hex/sheet_auto.h"
+#include "hex/sheet_requests.h"
+#include "hex/whisker_sheets.h"
+#include "io/mesh_io.h"
+#include "lineage/lineage_file.h"
+#include "smooth/smooth_run.h"
+
+namespace {
+
+// "ID" or "ID:K" (K >= 2; 2 without).
+bool parse_split(const std::string& text, pam::hex::SheetRequest& r) {
+  const std::size_t colon = text.find(':');
+  try {
+    std::size_t used = 0;
+    r.sheet = std::stoi(text.substr(0, colon), &used);
+    if (used != (colon == std::string::npos ? text.size() : colon)) return false;
+    r.parts = 2;
+    if (colon != std::string::npos) {
+      r.parts = std::stoi(text.substr(colon + 1), &used);
+      if (used != text.size() - colon - 1) return false;
+    }
+  } catch (const std::exception&) {
+    return false;
+  }
+  return r.parts >= 2 && r.parts <= 64;
+}
+
+// The per-hex sheet ids as cell data (one array per local direction of the
+// hex; -1 on the quads and edges), for looking at the sheets in ParaView.
+void add_sheet_arrays(pam::Mesh& m, const pam::hex::SheetSet& sheets) {
+  const std::size_t offset = m.cell_offset(pam::ElementType::Hexahedron);
+  for (int d = 0; d < 3; ++d) {
+    pam::DataArray a;
+    a.name = std::string("hexsheet:sheet_") + static_cast<char>('a' + d);
+    a.integer = true;
+    a.values.assign(m.element_count(), -1.0);
+    for (std::size_t e = 0; e < sheets.sheet_of_hex.size(); ++e) a.values[offset + e] = sheets.sheet_of_hex[e][d];
+    m.set_cell_data(std::move(a));
+  }
+}
+
+std::string sheet_line(const pam::hex::Sheet& s) {
+  std::string line = "  " + std::to_string(s.id) + "\t" + std::to_string(s.hexes.size()) + "\t" +
+                     pam::cli::number_text(s.aspect_ratio) + "\t";
+  int shown = 0;
+  for (const pam::hex::NodeEntity& e : s.entities)
+    if (e.dim == 2 && shown++ < 6) line += "face " + std::to_string(e.id) + " ";
+  return line;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hexsheet: the whisker sheets of a hexahedral mesh, listed, removed or split (paper §5.2.2).\n"
+               "  hexsheet -i MESH [--model MODEL [--vt VT.json]] -o OUT [--list] [--remove ID]... [--split ID[:K]]...\n"
+               "           [--auto [--max-ar A] [--min-ar a]] [--no-smooth] [--smooth-layers L] [--lineage FILE] [--json REPORT|-]\n"
+               "A sheet is the layer of hexes dual to a class of topologically parallel edges; its aspect ratio is\n"
+               "the paper's equation (3), averaged over its hexes (1 for cubes; large: pressed across its axis;\n"
+               "small: stretched along it). Ids are the input's sheets, numbered by their first edge.\n"
+               "--remove collapses a layer (refused, with the reason, when the result would not be valid);\n"
+               "--split cuts each hex of a layer into K (2 by default) across its axis. Removals run first.\n"
+               "--auto removes sheets above A and splits sheets below a until all are within [a, A] or no valid\n"
+               "operation is left. After any edit the changed hexes (and L rings around them) are smoothed.\n"
+               "The output is compacted (nodes renumbered densely); --lineage says where each went. A .vtk\n"
+               "output carries the cell arrays hexsheet:sheet_a/_b/_c, each hex's three sheet ids.\n"
+               "Exit 0: done; 1: an operation refused, or sheets left out of bounds (output written, valid);\n"
+               "3: bad input (a mesh with tets, a sheet id the mesh does not have)."};
+  pam::cli::CommonOptions o;
+  pam::cli::add_common_flags(app, o);
+  std::string vt_path, lineage_path;
+  bool list = false, automatic = false, no_smooth = false;
+  std::vector<int> removes;
+  std::vector<std::string> splits;
+  pam::hex::AutoOptions bounds;
+  int smooth_layers = 1;
+  app.add_option("--vt", vt_path, "mesh model (virtual topology) over --model, a .vt.json");
+  app.add_flag("--list", list, "list every sheet (size, AR, touched entities) on stderr and in the report");
+  app.add_option("--remove", removes, "remove sheet ID (an input sheet id); repeatable")->allow_extra_args(false);
+  app.add_option("--split", splits, "split sheet ID into K layers (default 2); repeatable")->allow_extra_args(false);
+  app.add_flag("--auto", automatic, "remove sheets above --max-ar, split sheets below --min-ar");
+  app.add_option("--max-ar", bounds.max_ar, "A: with --auto, a sheet above it is pressed and removed")
+      ->check(pam::cli::number_above(1.0))
+      ->capture_default_str();
+  app.add_option("--min-ar", bounds.min_ar, "a: with --auto, a sheet below it is stretched and split")
+      ->check(pam::cli::number_in(1e-6, 1.0))
+      ->capture_default_str();
+  app.add_flag("--no-smooth", no_smooth, "no smoothing of the changed hexes after the edits");
+  app.add_option("--smooth-layers", smooth_layers, "rings of hexes around the changed ones that the smoothing may move")
+      ->check(pam::cli::non_negative_number())
+      ->capture_default_str();
+  app.add_option("--lineage", lineage_path, "write where each node and element came from (pam.lineage/1: JSON, or VTK "
+                 "arrays on the output mesh when FILE ends in .vtk)");
+
+  return pam::cli::run("hexsheet", app, argc, argv, o, [&]() -> int {
+    const pam::cli::Log log("hexsheet", o);
+    if (pam::cli::missing_output(log, o, "no output mesh; give -o OUT")) return pam::cli::kUsage;
+    std::vector<pam::hex::SheetRequest> requests;
+    for (int id : removes) requests.push_back({id, 0});
+    for (const std::string& s : splits) {
+      pam::hex::SheetRequest r;
+      if (!parse_split(s, r)) {
+        log.error("--split takes ID or ID:K with K from 2 to 64, got '" + pam::printable(s) + "'");
+        return pam::cli::kUsage;
+      }
+      requests.push_back(r);
+    }
+    const bool edits = !requests.empty() || automatic;
+    if (!list && !edits) {
+      log.error("nothing to do; give --list, --remove, --split or --auto (run 'hexsheet --help' for usage)");
+      return pam::cli::kUsage;
+    }
+    if (automatic && !requests.empty()) {
+      log.error("--auto chooses the sheets itself; drop --remove and --split");
+      return pam::cli::kUsage;
+    }
+    if (edits && o.model.empty()) {
+      log.error("the edits place nodes on the model; give --model MODEL (run 'hexsheet --help' for usage)");
+      return pam::cli::kUsage;
+    }
+    if (!vt_path.empty() && o.model.empty()) {
+      log.error("--vt needs --model (the design model it is built on)");
+      return pam::cli::kUsage;
+    }
+    if (bounds.min_ar >= bounds.max_ar) {
+      log.error("--min-ar must be below --max-ar");
+      return pam::cli::kUsage;
+    }
+    pam::format_for_path(o.output, o.format);  // fail before any work
+    if (pam::lineage::lineage_path_is_vtk(lineage_path)) pam::format_for_path(lineage_path);
+
+    std::optional<pam::cli::ModelLoading> loading;
+    if (!o.model.empty()) loading.emplace(o.model, pam::cli::ModelLoading::What::MeshModel, vt_path);
+    std::vector<std::string> warnings;
+    pam::ReadOptions ropt;
+    ropt.format = o.input_format;
+    const pam::Mesh input = pam::read_mesh(o.input(), ropt, &warnings);
+    for (const std::string& w : warnings) log.warn(w);
+    pam::hex::HexMesh h = pam::hex::hex_mesh_from(input, o.input());
+    const pam::hex::SheetSet input_sheets = pam::hex::whisker_sheets(h);
+    const int missing = pam::hex::first_missing_sheet(input_sheets, requests);
+    if (missing >= 0 || (!requests.empty() && input_sheets.sheets.empty()))
+      pam::throw_bad_input("cannot edit sheet " + std::to_string(missing) + " of", o.input(), 0,
+                           "the mesh has " + std::to_string(input_sheets.sheets.size()) + " sheets, ids 0 to " +
+                               std::to_string(static_cast<int>(input_sheets.sheets.size()) - 1));
+    const pam::MeshModel* model = loading ? loading->get(log).mesh_model.get() : nullptr;
+    const pam::hex::HexMeshFigures before = pam::hex::hex_mesh_figures(h, input_sheets);
+
+    std::vector<pam::hex::SheetOperation> operations;
+    std::vector<pam::hex::SheetLeft> left;
+    if (!requests.empty()) {
+      log.progress("editing the sheets of " + o.input());
+      operations = pam::hex::apply_requests(h, input_sheets, requests, model);
+    } else if (automatic) {
+      log.progress("adapting the sheets of " + o.input());
+      pam::hex::AutoResult a = pam::hex::auto_sheets(h, model, bounds);
+      operations = std::move(a.operations);
+      left = std::move(a.left);
+    }
+    const bool applied = std::any_of(operations.begin(), operations.end(),
+                                     [](const pam::hex::SheetOperation& x) { return x.refusal == pam::hex::Refusal::None; });
+
+    std::vector<pam::Index> old_to_new;
+    pam::Mesh output = pam::hex::to_mesh(h, &old_to_new);
+    std::optional<pam::hex::SmoothingFigures> smoothing;
+    if (applied && !no_smooth) {
+      // The changed hexes, as cells of the output (edges and quads unflagged).
+      const std::vector<std::uint8_t> changed_hexes = pam::hex::changed_hexes(h, input.coords);
+      pam::smooth::SmoothRunOptions so;
+      so.smoothing.layers = smooth_layers;
+      so.changed_cells.assign(output.element_count(), 0);
+      const std::size_t offset = output.cell_offset(pam::ElementType::Hexahedron);
+      for (std::size_t e = 0; e < changed_hexes.size(); ++e) so.changed_cells[offset + e] = changed_hexes[e];
+      pam::smooth::SmoothRun run(output, [&]() -> const pam::MeshModel& { return *model; }, so);
+      run.constrain();
+      log.progress("smoothing the changed hexes");
+      const pam::smooth::SmoothReport r = run.smooth(output);
+      smoothing = pam::hex::SmoothingFigures{r.elements_selected, r.nodes_moved, r.after.inverted};
+      for (std::size_t n = 0; n < h.node_count(); ++n)
+        if (old_to_new[n] != pam::kNoIndex) {
+          const double* p = output.point(old_to_new[n]);
+          h.points[n] = {p[0], p[1], p[2]};
+        }
+    }
+    const pam::hex::SheetSet sheets = pam::hex::whisker_sheets(h);
+    const pam::hex::HexMeshFigures after = pam::hex::hex_mesh_figures(h, sheets);
+    if (automatic) {
+      // The sheets out of bounds after the smoothing (sheet ids do not move
+      // with it), with what the driver found on each.
+      std::vector<pam::hex::SheetLeft> final_left;
+      for (const pam::hex::Sheet& s : sheets.sheets) {
+        if (s.aspect_ratio <= bounds.max_ar && s.aspect_ratio >= bounds.min_ar) continue;
+        pam::hex::SheetLeft l{s.id, s.aspect_ratio, s.hexes.size(), "the smoothing after the edits moved it out of bounds"};
+        for (const pam::hex::SheetLeft& x : left)
+          if (x.sheet == s.id) l.why = x.why;
+        final_left.push_back(l);
+      }
+      left = std::move(final_left);
+    }
+    const std::size_t refused = static_cast<std::size_t>(std::count_if(
+        operations.begin(), operations.end(),
+        [](const pam::hex::SheetOperation& x) { return x.refusal != pam::hex::Refusal::None; }));
+    const bool failed = automatic ? !left.empty() : refused > 0;
+    const int exit_code = failed ? pam::cli::kCheckFailed : pam::cli::kDone;
+    const std::string status = automatic ? (failed ? "sheets left out of bounds" : "every sheet within bounds")
+                               : edits   ? (failed ? "an operation was refused" : "done")
+                                         : "listed";
+    std::size_t kept = 0;
+    for (pam::Index s : h.hex_source) kept += s != pam::kNoIndex;
+
+    add_sheet_arrays(output, sheets);
+    pam::WriteOptions wopt;
+    wopt.format = o.format;
+    wopt.vtk_binary = o.vtk_binary;
+    pam::OutputSet outputs;  // all or nothing
+    pam::write_mesh(output, o.output, wopt, outputs);
+    if (!lineage_path.empty()) {
+      pam::WriteOptions lineage_write_options;
+      lineage_write_options.vtk_binary = o.vtk_binary;
+      pam::lineage::write_lineage(outputs, lineage_path, pam::hex::sheet_lineage(input, h, old_to_new, model), output,
+                                  lineage_write_options);
+    }
+    if (!o.json.empty()) {
+      pam::hex::HexsheetReportInput ri;
+      ri.mode = automatic ? "auto" : edits ? "edit" : "list";
+      ri.input = o.input();
+      ri.output = o.output;
+      ri.model = o.model;
+      ri.status = status;
+      ri.exit_code = exit_code;
+      if (automatic) ri.bounds = bounds;
+      ri.before = before;
+      ri.after = after;
+      ri.hexes_kept = kept;
+      ri.sheets = &sheets;
+      ri.operations = &operations;
+      ri.left = &left;
+      ri.smoothing = smoothing;
+      outputs.add(o.json, pam::hex::hexsheet_report(ri).dump(2) + "\n");
+    }
+    outputs.commit();
+
+    using pam::cli::number_text;
+    if (list) {
+      log.info(o.input() + ": " + std::to_string(sheets.sheets.size()) + " sheets (id, hexes, AR, faces touched)");
+      std::vector<const pam::hex::Sheet*> shown;
+      for (const pam::hex::Sheet& s : sheets.sheets) shown.push_back(&s);
+      if (shown.size() > 20) {  // the 20 furthest from AR 1
+        std::stable_sort(shown.begin(), shown.end(), [](const pam::hex::Sheet* a, const pam::hex::Sheet* b) {
+          return std::fabs(std::log(a->aspect_ratio)) > std::fabs(std::log(b->aspect_ratio));
+        });
+        shown.resize(20);
+      }
+      for (const pam::hex::Sheet* s : shown) log.info(sheet_line(*s));
+      if (sheets.sheets.size() > shown.size())
+        log.info("  ... " + std::to_string(sheets.sheets.size() - shown.size()) +
+                 " more, nearer AR 1 (the report lists all)");
+    }
+    for (const pam::hex::SheetOperation& x : operations)
+      if (x.refusal != pam::hex::Refusal::None) log.warn(x.kind + " sheet " + std::to_string(x.sheet) + " refused: " + x.reason);
+    if (edits)
+      log.info(o.input() + ": " + std::to_string(operations.size() - refused) + " sheet operations applied, " +
+               std::to_string(refused) + " refused; " + std::to_string(before.hexes) + " -> " +
+               std::to_string(after.hexes) + " hexes, min scaled Jacobian " + number_text(before.min_scaled_jacobian) +
+               " -> " + number_text(after.min_scaled_jacobian) + ", sheet AR " + number_text(after.min_aspect_ratio) +
+               " to " + number_text(after.max_aspect_ratio));
+    for (const pam::hex::SheetLeft& l : left)
+      log.warn("sheet " + std::to_string(l.sheet) + " (AR " + number_text(l.aspect_ratio) + ", " +
+               std::to_string(l.hexes) + " hexes) left out of bounds: " + l.why);
+    return exit_code;
+  });
+}
