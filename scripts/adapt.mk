@@ -26,8 +26,10 @@
 #               DIR/coarsened-smoothed.meshb), refine (§5.1.1, DIR/refined.meshb)
 #               then smooth again where refine changed
 #               the mesh, guarded by the gate (DIR/refined-smoothed.meshb);
-#               hexahedra -> needs `hexsheet` (§5.2), which does not exist yet:
-#               the pipeline stops with exit 1 saying so.
+#               hexahedra -> hexsheet --auto (§5.2.2, DIR/sheeted.meshb):
+#               whisker sheets removed and split until each is within its
+#               AR bounds, the changed hexes smoothed (docs/hexsheet.md);
+#               sheets it leaves out of bounds are named on stderr
 #   final    -> DIR/final.mesh (ASCII MEDIT, written by the final gate),
 #               DIR/final-gate.json, DIR/final.status
 #   lineage  -> DIR/lineage.json: where every node and element of the
@@ -112,6 +114,10 @@ DENSITY_FRACTION ?= 0.02
 # radius-edge and dihedral at both sizes (docs/smooth.md, docs/pipeline.md);
 # fewer moved nodes also keep the mesh closer to the old one.
 REFINED_LAYERS ?= 0
+# hexsheet's flags in the hex branch (its --max-ar and --min-ar defaults,
+# 2 and 0.6, leave the sheets of every example's old mesh alone;
+# docs/hexsheet.md).
+HEXSHEET_FLAGS ?=
 QUIET        ?= -q
 # glibc's malloc backs its heap with transparent huge pages under this
 # tunable (the kernel's default policy here is madvise, so it does not
@@ -223,7 +229,8 @@ ID_smooth      := $(call stat_of,$(BIN)/smooth) $(SMOOTH_FLAGS) $(FIRST_SMOOTH_R
 ID_gate        := $(call stat_of,$(BIN)/quality) $(GATE)
 ID_density     := $(abspath $(SIZE_FROM) $(SIZE_LINEAGE)) $(call stat_of,$(SIZE_FROM) $(SIZE_LINEAGE) $(BIN)/coarsen) \
                   $(COARSEN_FLAGS) $(DENSITY_FRACTION)
-ID_repair      := $(call stat_of,$(BIN)/refine $(BIN)/smooth $(BIN)/compose-lineage $(BIN)/coarsen) $(REFINE_FLAGS) \
+ID_repair      := $(call stat_of,$(BIN)/refine $(BIN)/smooth $(BIN)/compose-lineage $(BIN)/coarsen $(BIN)/hexsheet) \
+                  $(REFINE_FLAGS) $(HEXSHEET_FLAGS) \
                   $(REFINED_LAYERS) $(SMOOTH_FLAGS) $(RADIUS_EDGE) $(MIN_DIHEDRAL) $(COARSEN_FLAGS) $(COARSENED_LAYERS) \
                   $(abspath $(SIZE_FROM) $(SIZE_LINEAGE))
 ID_final       := $(call stat_of,$(BIN)/quality) $(GATE)
@@ -291,7 +298,9 @@ $(OUT)/density.status: $(OUT)/smoothed.meshb $(SIZE_FROM) $(SIZE_LINEAGE) $(call
 # Where the density gate found the copy over-dense, coarsen (§5.1.3)
 # contracts what shrank first, against the old mesh's own size, and refine
 # and the second smoothing work on its output; whisker-sheet removal/split
-# (§5.2.2) for hexahedral meshes would slot in here.
+# (§5.2.2) is the hexahedral meshes' branch instead: hexsheet --auto on
+# the smoothed copy, its exit 1 (sheets left out of its AR bounds) named
+# on stderr and left to the final gate to judge.
 # After refine the mesh is smoothed again, only where refine changed it
 # (--changed-from: the elements not in its input, or on a node it moved,
 # plus REFINED_LAYERS rings) and with the simplex gate as a guard (--keep): a move that
@@ -304,29 +313,31 @@ $(OUT)/density.status: $(OUT)/smoothed.meshb $(SIZE_FROM) $(SIZE_LINEAGE) $(call
 # A branch that does not coarsen or refine removes what those stages and the
 # smoothings after them left in OUT from an earlier run into the same
 # folder: those files belong to another mesh, and nothing of this run may
-# be read from them. The hexahedral branch stops the pipeline: the result
-# an earlier run left goes too (scripts/adapt removes it after any stage
-# that fails).
+# be read from them.
 COARSEN_FILES := coarsened.meshb coarsen.json coarsen-lineage.json coarsened-smoothed.meshb \
                  smooth-after-coarsen.json smooth-after-coarsen-lineage.json
 REFINE_FILES := refined.meshb refine.json refine-lineage.json refined-smoothed.meshb \
                 smooth-after-refine.json smooth-after-refine-lineage.json
-RESULT_FILES := summary.json final.mesh final.status final-gate.json final-quality.svg lineage.json lineage-report.json
+HEXSHEET_FILES := sheeted.meshb hexsheet.json hexsheet-lineage.json
 $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/gate.status $(OUT)/density.status
 	@read -r gate < $(OUT)/gate.status; read -r dense < $(OUT)/density.status; \
 	 sheet="$(call is_sheet_mesh,$(file <$(OUT)/gate.json))"; \
 	 if [ "$$gate" = 0 ] && { [ "$$dense" = 0 ] || [ -n "$$sheet" ]; }; then \
-	   rm -f $(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES)); \
+	   rm -f $(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(HEXSHEET_FILES)); \
 	   $(call compose_lineage,$<,reassign smooth) \
 	   ln -f $< $@; \
 	 elif [ -n "$$sheet" ]; then \
-	   rm -f $(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(RESULT_FILES)); \
-	   echo "adapt: the hexahedral mesh fails the gate (see $(OUT)/gate.json) and needs the" \
-	        "whisker-sheet stage (hexsheet, paper §5.2), which pam does not have yet" >&2; \
-	   echo 1 > $(OUT)/exit.status; exit 1; \
+	   rm -f $(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES)); \
+	   $(BIN)/hexsheet $(QUIET) -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json --auto $(HEXSHEET_FLAGS) \
+	     -o $(OUT)/sheeted.meshb --json $(OUT)/hexsheet.json --lineage $(OUT)/hexsheet-lineage.json; rc=$$?; \
+	   if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo hexsheet > $(OUT)/failed.stage; exit $$rc; fi; \
+	   if [ $$rc = 1 ]; then echo "adapt: hexsheet left whisker sheets outside its aspect-ratio bounds" \
+	     "(see out_of_bounds in $(OUT)/hexsheet.json)" >&2; fi; \
+	   $(call compose_lineage,$(OUT)/sheeted.meshb,reassign smooth hexsheet) \
+	   ln -f $(OUT)/sheeted.meshb $@; \
 	 else \
 	   src=$<; coarsened=; coarsened_smoothed=; \
-	   rm -f $(addprefix $(OUT)/,$(COARSEN_FILES)); \
+	   rm -f $(addprefix $(OUT)/,$(COARSEN_FILES) $(HEXSHEET_FILES)); \
 	   if [ "$$dense" = 1 ]; then \
 	     $(BIN)/coarsen $(QUIET) -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json $(SIZE_FLAGS) \
 	       --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(COARSEN_FLAGS) -o $(OUT)/coarsened.meshb \
@@ -379,17 +390,18 @@ $(OUT)/final.mesh $(OUT)/final.status &: $(OUT)/repaired.meshb $(call stage_id,f
 # earlier run into it: a model is compiled only when not given compiled;
 # coarsen and the smoothing after it run only when the density gate found
 # the copy over-dense (density.status 1), refine and the smoothing after it
-# when either gate failed (a hexahedral mesh that fails the quality gate
-# stops before the summary, and one the density gate alone finds dense is
-# kept as it is).
+# when either gate failed on a simplicial mesh, hexsheet when the quality
+# gate failed on a hexahedral one (one the density gate alone finds dense
+# is kept as it is).
 SUMMARY_STAGES := compile-old compile-new vtcopy reassign smooth gate density coarsen smooth-after-coarsen refine \
-                  smooth-after-refine lineage-report final-gate
+                  smooth-after-refine hexsheet lineage-report final-gate
 in_run_compile-old = $(filter-out %.pamodel,$(OLD_MODEL))
 in_run_compile-new = $(filter-out %.pamodel,$(NEW_MODEL))
 in_run_sheet = $(call is_sheet_mesh,$(file <$(OUT)/gate.json))
 in_run_coarsen = $(if $(in_run_sheet),,$(filter 1,$(file <$(OUT)/density.status)))
 in_run_smooth-after-coarsen = $(in_run_coarsen)
-in_run_refine = $(or $(filter 1,$(file <$(OUT)/gate.status)),$(in_run_coarsen))
+in_run_refine = $(if $(in_run_sheet),,$(or $(filter 1,$(file <$(OUT)/gate.status)),$(in_run_coarsen)))
+in_run_hexsheet = $(if $(in_run_sheet),$(filter 1,$(file <$(OUT)/gate.status)))
 in_run_smooth-after-refine = $(in_run_refine)
 stage_in_run = $(if $(filter undefined,$(origin in_run_$(1))),yes,$(in_run_$(1)))
 summary_entry = {"stage": "$(1)", "report": $(call report_text,$(OUT)/$(1).json)}

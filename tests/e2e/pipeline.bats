@@ -100,7 +100,15 @@ check_stages() {
     refine_input="$out/coarsened-smoothed.meshb"
     coarsened=(coarsen smooth-after-coarsen)
   fi
-  if [ -f "$out/refined.meshb" ]; then
+  if [ -f "$out/sheeted.meshb" ]; then
+    # hexsheet removes nodes (sheet removal) and adds them (split): compared
+    # through its lineage; the volume moves only by the projection of new
+    # face nodes onto the geometry mesh.
+    run -0 "$CHECK" "$out/sheeted.meshb" --reference "$out/smoothed.meshb" --lineage "$out/hexsheet-lineage.json" \
+      --volumes-preserved 1e-3 "${model[@]}"
+    [ "$out/sheeted.meshb" -ef "$out/repaired.meshb" ]
+    stages=(reassign smooth hexsheet)
+  elif [ -f "$out/refined.meshb" ]; then
     # Boundary points inserted on curved faces are projected onto the
     # geometry mesh, not onto the old chords: the volume moves by the sag
     # over the split triangles, far below 1e-5 of a region.
@@ -231,17 +239,20 @@ rerun_identical() {
   done
 }
 
-@test "lshape: the stretched leg's long hexes fail the hex gate and the pipeline stops at the missing hexsheet stage" {
+@test "lshape: the stretched leg's long hexes fail the hex gate, hexsheet splits the stretched sheets into bounds, skewed hexes still fail the final gate" {
   # The leg made 2.5x longer (Figure 2): the copied and smoothed hexes stay
   # valid (scaled Jacobian above the 0.2 floor) but their edge ratio passes
-  # the gate's ceiling of 4 (the original's worst is 2.85), which only
-  # whisker-sheet splitting (hexsheet, §5.2.2) can fix. adapt exits 1 and
-  # says which stage it lacks; what it wrote keeps the invariants.
+  # the gate's ceiling of 4 (the original's worst is 2.85). hexsheet --auto
+  # splits the sheets stretched below AR 0.6 along the leg (§5.2.2) until
+  # every sheet is within its bounds; what is left over 4 are hexes of
+  # whole sheets whose mean AR is fine but which are sheared where the
+  # quad mesh runs diagonally to the stretch (docs/hexsheet.md). adapt
+  # exits 1 with the mesh written, and every stage keeps the invariants.
   need_example lshape
   out="$BATS_TEST_TMPDIR/lshape"
   adapt lshape "$out"
   [ "$status" -eq 1 ]
-  [[ "$stderr" == *"needs the whisker-sheet stage (hexsheet, paper §5.2), which pam does not have yet"* ]]
+  [[ "$stderr" == *"the pipeline finished but the final gate failed"* ]]
   [ "$(cat "$out/gate.status")" = 1 ]
   # One gate for every mesh, qualified by element type: the simplex entries
   # measure nothing here; quads (the boundary) and hexes both break the ceiling.
@@ -249,42 +260,66 @@ rerun_identical() {
   [ "$(json_value "$out/gate.json" '[q["passed"] for q in r["requirements"]]')" = "[True, True, True, True, True, False, True, False]" ]
   [ "$(json_value "$out/gate.json" '[q["evaluated"] for q in r["requirements"]][1:4]')" = "[0, 0, 0]" ]
   [ ! -e "$out/refined.meshb" ]
-  [ ! -e "$out/final.mesh" ]
-  ex=$(example_dir lshape)
-  tol=$(geometry_tol lshape)
-  for stage in copied smoothed; do
-    run -0 "$CHECK" "$out/$stage.meshb" --reference "$ex/mesh-old.mesh" --same-connectivity \
-      --model "$ex/model-new.msh" --vt "$out/new.vt.json" --geometry-tol "$tol"
-  done
+  "$PY" - "$out/hexsheet.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert (r["mode"], r["status"], r["exit_code"]) == ("auto", "every sheet within bounds", 0), r["status"]
+ops = r["operations"]
+assert ops and all(o["operation"] == "split" and o["applied"] for o in ops), ops
+assert all(o["aspect_ratio_before"] < 0.6 <= o["aspect_ratio_after"] for o in ops), ops
+assert r["before"]["hexahedra"] == 432 and r["after"]["hexahedra"] > 432, (r["before"], r["after"])
+assert 0.6 <= r["after"]["min_sheet_aspect_ratio"] and r["after"]["max_sheet_aspect_ratio"] <= 2, r["after"]
+assert r["after"]["min_scaled_jacobian"] >= r["before"]["min_scaled_jacobian"], (r["before"], r["after"])
+# Every input hex outside the split sheets is kept (the same nodes).
+assert r["hexahedra_kept"] == 432 - sum(o["hexahedra"] for o in ops), r["hexahedra_kept"]
+PY
+  [ "$(json_value "$out/final-gate.json" '[q["expr"] for q in r["requirements"] if not q["passed"]]')" = "['quad:edge_ratio<=4', 'hex:edge_ratio<=4']" ]
+  check_stages lshape "$out"
+  check_summary "$out" compile-old compile-new vtcopy reassign smooth gate density hexsheet lineage-report final-gate
   # A rerun that changes only a hex bound turns the gate's verdict: the
   # repair's identity holds the whole gate, so it is redone both ways.
   adapt lshape "$out" HEX_EDGE_RATIO=100
   [ "$status" -eq 0 ]
-  [ -e "$out/final.mesh" ]
+  [ -e "$out/final.mesh" ] && [ ! -e "$out/sheeted.meshb" ] && [ ! -e "$out/hexsheet.json" ]
   adapt lshape "$out"
   [ "$status" -eq 1 ]
-  [[ "$stderr" == *"needs the whisker-sheet stage"* ]]
-  [ ! -e "$out/final.mesh" ]
+  [ -e "$out/sheeted.meshb" ]
 }
 
-@test "lshape with a hex gate it cannot meet stops at the missing hexsheet stage, leaving no final mesh" {
-  # A scaled-Jacobian floor of 0.99 fails the gate on purpose. The recipe for
-  # repaired.meshb exits 1 naming hexsheet and records it in exit.status;
-  # make reports any failed recipe as 2, and scripts/adapt exits with the
-  # recorded 1 (a check failed, ARCHITECTURE §4).
+@test "lshape with a hex gate it cannot meet: hexsheet runs, the final gate fails, the mesh is written" {
+  # A scaled-Jacobian floor of 0.99 fails the gate on purpose: hexsheet
+  # brings its sheets into bounds, the final gate still fails, and
+  # scripts/adapt exits 1 (a check failed, ARCHITECTURE §4) with the result
+  # and its reports written.
   need_example lshape
   out="$BATS_TEST_TMPDIR/lshape-strict"
   adapt lshape "$out" SCALED_JACOBIAN=0.99 HEX_EDGE_RATIO=100
   [ "$status" -eq 1 ]
-  [[ "$stderr" == *"adapt: the hexahedral mesh fails the gate"*"needs the whisker-sheet stage (hexsheet, paper §5.2), which pam does not have yet"* ]]
+  [[ "$stderr" == *"the pipeline finished but the final gate failed"* ]]
+  [ "$(cat "$out/gate.status")" = 1 ] && [ "$(cat "$out/final.status")" = 1 ]
+  [ -e "$out/final.mesh" ] && [ -e "$out/summary.json" ]
+  [ "$(json_value "$out/final-gate.json" '[q["expr"] for q in r["requirements"] if not q["passed"]]')" = "['quad:scaled_jacobian>=0.99', 'hex:scaled_jacobian>=0.99']" ]
+  check_stages lshape "$out"
+}
+
+@test "cone: hexsheet splits the layers stretched where the cone narrows and the final gate passes" {
+  # Radius 5 to 7 at the bottom and 3 at the top (Figure 15): the copied
+  # hexes of the top layers get 0.6 as wide as they are tall and their
+  # edge ratio passes 4; hexsheet splits the three layers under AR 0.6.
+  need_example cone
+  out="$BATS_TEST_TMPDIR/cone"
+  adapt cone "$out"
+  [ "$status" -eq 0 ]
   [ "$(cat "$out/gate.status")" = 1 ]
-  [ ! -e "$out/repaired.meshb" ]
-  [ ! -e "$out/final.mesh" ]
-  [ ! -e "$out/summary.json" ]
-  # What it did write still keeps the invariants.
-  ex=$(example_dir lshape)
-  run -0 "$CHECK" "$out/smoothed.meshb" --reference "$ex/mesh-old.mesh" --same-connectivity \
-    --model "$ex/model-new.msh" --vt "$out/new.vt.json" --geometry-tol "$(geometry_tol lshape)"
+  [ "$(json_value "$out/hexsheet.json" '[(o["operation"], o["hexahedra"], o["applied"]) for o in r["operations"]]')" = "[('split', 130, True), ('split', 130, True), ('split', 130, True)]" ]
+  [ "$(json_value "$out/hexsheet.json" 'r["after"]["min_scaled_jacobian"] > r["before"]["min_scaled_jacobian"], r["hexahedra_kept"]')" = "(True, 910)" ]
+  [ "$(json_value "$out/final-gate.json" 'r["status"]')" = ok ]
+  check_summary "$out" compile-old compile-new vtcopy reassign smooth gate density hexsheet lineage-report final-gate
+  # The copy's own nodes are up to 1.5e-3 off the cone's circles before
+  # hexsheet (reassign's, docs/hexsheet.md), so the geometry is not checked here.
+  run -0 "$CHECK" "$out/sheeted.meshb" --reference "$out/smoothed.meshb" --lineage "$out/hexsheet-lineage.json" \
+    --volumes-preserved 1e-3
+  run -0 "$PY" "$TOP/tests/tools/check_lineage.py" "$out" "$(example_dir cone)/mesh-old.mesh" reassign smooth hexsheet
 }
 
 @test "booster: refine repairs the stretched slab to the gate, every stage keeps the invariants, reruns are identical" {
