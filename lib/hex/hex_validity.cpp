@@ -43,6 +43,13 @@ double min_scaled_jacobian(const HexMesh& h) {
   return worst;
 }
 
+double min_scaled_jacobian(const HexMesh& h, const std::vector<std::uint8_t>& among) {
+  double worst = std::numeric_limits<double>::infinity();
+  for (std::size_t e = 0; e < h.hexes.size() && e < among.size(); ++e)
+    if (among[e]) worst = std::min(worst, hex_scaled_jacobian(h, static_cast<Index>(e)));
+  return worst;
+}
+
 bool quads_cover_boundary(const HexMesh& h) {
   std::map<std::array<Index, 4>, int> quads;
   for (const auto& q : h.quads) {

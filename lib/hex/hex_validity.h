@@ -16,8 +16,10 @@ namespace pam::hex {
 // Scaled Jacobian of hex e (the minimum over its corners and centre, as
 // quality/hex_quad_metrics.h measures it).
 double hex_scaled_jacobian(const HexMesh& h, Index e);
-// The smallest over all hexes.
+// The smallest over all hexes, or over the hexes flagged in `among`
+// (infinity when none is).
 double min_scaled_jacobian(const HexMesh& h);
+double min_scaled_jacobian(const HexMesh& h, const std::vector<std::uint8_t>& among);
 
 // True when every boundary face of the hexes has a quad.
 bool quads_cover_boundary(const HexMesh& h);

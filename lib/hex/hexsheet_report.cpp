@@ -74,6 +74,7 @@ Json hexsheet_report(const HexsheetReportInput& in) {
   j["before"] = figures_json(in.before);
   j["after"] = figures_json(in.after);
   j["hexahedra_kept"] = in.hexes_kept;
+  j["rounds"] = in.rounds;
   Json ops = Json::array();
   if (in.operations)
     for (const SheetOperation& o : *in.operations) {
@@ -91,6 +92,8 @@ Json hexsheet_report(const HexsheetReportInput& in) {
       if (o.kind == "split" && o.refusal == Refusal::None) x["aspect_ratio_after"] = o.aspect_ratio_after;
       x["min_scaled_jacobian_before"] = o.min_scaled_jacobian_before;
       x["min_scaled_jacobian_after"] = o.min_scaled_jacobian_after;
+      x["sheet_min_scaled_jacobian_before"] = o.sheet_min_scaled_jacobian_before;
+      if (o.refusal == Refusal::None) x["changed_min_scaled_jacobian_after"] = o.sheet_min_scaled_jacobian_after;
       ops.push_back(x);
     }
   j["operations"] = ops;

@@ -25,6 +25,8 @@ struct HexMeshFigures {
 };
 HexMeshFigures hex_mesh_figures(const HexMesh& h, const SheetSet& sheets);
 
+// The last smoothing's region and inverted hexes; nodes moved summed over
+// the rounds.
 struct SmoothingFigures {
   std::size_t hexes_selected = 0, nodes_moved = 0, inverted_after = 0;
 };
@@ -41,6 +43,7 @@ struct HexsheetReportInput {
   const std::vector<SheetOperation>* operations = nullptr;
   const std::vector<SheetLeft>* left = nullptr;
   std::optional<SmoothingFigures> smoothing;
+  int rounds = 0;  // of edits and smoothing (--auto); 1 for --remove/--split, 0 for --list
 };
 
 nlohmann::ordered_json hexsheet_report(const HexsheetReportInput& in);

@@ -24,6 +24,12 @@ std::vector<std::uint64_t> signature(const SheetSet& s, const Sheet& sh) {
 
 }  // namespace
 
+double sheet_min_scaled_jacobian(const HexMesh& h, const Sheet& s) {
+  std::vector<std::uint8_t> in(h.hexes.size(), 0);
+  for (const SheetHex& x : s.hexes) in[x.hex] = 1;
+  return min_scaled_jacobian(h, in);
+}
+
 int split_parts(double ar, const AutoOptions& o) {
   int k = std::max(2, static_cast<int>(std::lround(1.0 / ar)));
   while (k > 2 && k * ar > o.max_ar) --k;
@@ -66,11 +72,13 @@ AutoResult auto_sheets(HexMesh& h, const MeshModel* model, const AutoOptions& o)
     op.hexes = pick->hexes.size();
     op.aspect_ratio_before = pick->aspect_ratio;
     op.min_scaled_jacobian_before = min_scaled_jacobian(h);
+    op.sheet_min_scaled_jacobian_before = sheet_min_scaled_jacobian(h, *pick);
     if (pick->aspect_ratio > o.max_ar) {
       op.kind = "remove";
       const RemovalResult x = remove_sheet(h, sheets, pick->id, model);
       op.refusal = x.refusal;
       op.reason = x.reason;
+      if (x.refusal == Refusal::None) op.sheet_min_scaled_jacobian_after = min_scaled_jacobian(h, x.changed_hexes);
     } else {
       op.kind = "split";
       op.parts = split_parts(pick->aspect_ratio, o);
@@ -78,6 +86,7 @@ AutoResult auto_sheets(HexMesh& h, const MeshModel* model, const AutoOptions& o)
       op.refusal = x.refusal;
       op.reason = x.reason;
       op.aspect_ratio_after = x.aspect_ratio_after;
+      if (x.refusal == Refusal::None) op.sheet_min_scaled_jacobian_after = min_scaled_jacobian(h, x.changed_hexes);
     }
     op.min_scaled_jacobian_after = min_scaled_jacobian(h);
     if (op.refusal != Refusal::None)

@@ -14,6 +14,7 @@
 
 #include "hex/hex_mesh.h"
 #include "hex/sheet_removal.h"
+#include "hex/whisker_sheets.h"
 #include "vt/mesh_model.h"
 
 namespace pam::hex {
@@ -33,6 +34,9 @@ struct SheetOperation {
   double aspect_ratio_before = 0;
   double aspect_ratio_after = 0;  // split: the new layers' mean AR; remove: 0
   double min_scaled_jacobian_before = 0, min_scaled_jacobian_after = 0;  // the whole mesh
+  // The sheet's hexes before; after, the hexes the operation made or
+  // changed (a split's new hexes, a removal's neighbours); 0 when refused.
+  double sheet_min_scaled_jacobian_before = 0, sheet_min_scaled_jacobian_after = 0;
   Refusal refusal = Refusal::None;
   std::string reason;
 };
@@ -58,6 +62,9 @@ AutoResult auto_sheets(HexMesh& h, const MeshModel* model, const AutoOptions& op
 // removal) or has a node that is not an input node at its input position
 // (`input_points`: the input's coordinates) -- the region to smooth.
 std::vector<std::uint8_t> changed_hexes(const HexMesh& h, const std::vector<double>& input_points);
+
+// The smallest scaled Jacobian over the hexes of sheet `s` of `h`.
+double sheet_min_scaled_jacobian(const HexMesh& h, const Sheet& s);
 
 // The split count for a sheet of aspect ratio `ar` (see above).
 int split_parts(double ar, const AutoOptions& options);

@@ -49,15 +49,18 @@ std::vector<SheetOperation> apply_requests(HexMesh& h, const SheetSet& input_she
     }
     op.hexes = sheets.sheets[current].hexes.size();
     op.aspect_ratio_before = sheets.sheets[current].aspect_ratio;
+    op.sheet_min_scaled_jacobian_before = sheet_min_scaled_jacobian(h, sheets.sheets[current]);
     if (r.parts == 0) {
       const RemovalResult x = remove_sheet(h, sheets, current, model);
       op.refusal = x.refusal;
       op.reason = x.reason;
+      if (x.refusal == Refusal::None) op.sheet_min_scaled_jacobian_after = min_scaled_jacobian(h, x.changed_hexes);
     } else {
       const SplitResult x = split_sheet(h, sheets, current, r.parts, model);
       op.refusal = x.refusal;
       op.reason = x.reason;
       op.aspect_ratio_after = x.aspect_ratio_after;
+      if (x.refusal == Refusal::None) op.sheet_min_scaled_jacobian_after = min_scaled_jacobian(h, x.changed_hexes);
     }
     if (op.refusal != Refusal::None && current != r.sheet)
       op.reason += " (the input's sheet " + std::to_string(r.sheet) + " is sheet " + std::to_string(current) +

@@ -70,14 +70,15 @@ std::string sheet_line(const pam::hex::Sheet& s) {
 int main(int argc, char** argv) {
   CLI::App app{"hexsheet: the whisker sheets of a hexahedral mesh, listed, removed or split (paper §5.2.2).\n"
                "  hexsheet -i MESH [--model MODEL [--vt VT.json]] -o OUT [--list] [--remove ID]... [--split ID[:K]]...\n"
-               "           [--auto [--max-ar A] [--min-ar a]] [--no-smooth] [--smooth-layers L] [--lineage FILE] [--json REPORT|-]\n"
+               "           [--auto [--max-ar A] [--min-ar a] [--max-rounds N]] [--no-smooth] [--smooth-layers L] [--lineage FILE] [--json REPORT|-]\n"
                "A sheet is the layer of hexes dual to a class of topologically parallel edges; its aspect ratio is\n"
                "the paper's equation (3), averaged over its hexes (1 for cubes; large: pressed across its axis;\n"
                "small: stretched along it). Ids are the input's sheets, numbered by their first edge.\n"
                "--remove collapses a layer (refused, with the reason, when the result would not be valid);\n"
                "--split cuts each hex of a layer into K (2 by default) across its axis. Removals run first.\n"
                "--auto removes sheets above A and splits sheets below a until all are within [a, A] or no valid\n"
-               "operation is left. After any edit the changed hexes (and L rings around them) are smoothed.\n"
+               "operation is left, then smooths; it runs again (up to N rounds) while the smoothing left sheets\n"
+               "out of bounds. After any edit the changed hexes (and L rings around them) are smoothed.\n"
                "The output is compacted (nodes renumbered densely); --lineage says where each went. A .vtk\n"
                "output carries the cell arrays hexsheet:sheet_a/_b/_c, each hex's three sheet ids.\n"
                "Exit 0: done; 1: an operation refused, or sheets left out of bounds (output written, valid);\n"
@@ -89,7 +90,7 @@ int main(int argc, char** argv) {
   std::vector<int> removes;
   std::vector<std::string> splits;
   pam::hex::AutoOptions bounds;
-  int smooth_layers = 1;
+  int smooth_layers = 1, max_rounds = 4;
   app.add_option("--vt", vt_path, "mesh model (virtual topology) over --model, a .vt.json");
   app.add_flag("--list", list, "list every sheet (size, AR, touched entities) on stderr and in the report");
   app.add_option("--remove", removes, "remove sheet ID (an input sheet id); repeatable")->allow_extra_args(false);
@@ -100,6 +101,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--min-ar", bounds.min_ar, "a: with --auto, a sheet below it is stretched and split")
       ->check(pam::cli::number_in(1e-6, 1.0))
+      ->capture_default_str();
+  app.add_option("--max-rounds", max_rounds,
+                 "with --auto: rounds of edits, each followed by the smoothing, while sheets are out of bounds")
+      ->check(CLI::Range(1, 100))
       ->capture_default_str();
   app.add_flag("--no-smooth", no_smooth, "no smoothing of the changed hexes after the edits");
   app.add_option("--smooth-layers", smooth_layers, "rings of hexes around the changed ones that the smoothing may move")
@@ -162,25 +167,13 @@ int main(int argc, char** argv) {
     const pam::MeshModel* model = loading ? loading->get(log).mesh_model.get() : nullptr;
     const pam::hex::HexMeshFigures before = pam::hex::hex_mesh_figures(h, input_sheets);
 
-    std::vector<pam::hex::SheetOperation> operations;
-    std::vector<pam::hex::SheetLeft> left;
-    if (!requests.empty()) {
-      log.progress("editing the sheets of " + o.input());
-      operations = pam::hex::apply_requests(h, input_sheets, requests, model);
-    } else if (automatic) {
-      log.progress("adapting the sheets of " + o.input());
-      pam::hex::AutoResult a = pam::hex::auto_sheets(h, model, bounds);
-      operations = std::move(a.operations);
-      left = std::move(a.left);
-    }
-    const bool applied = std::any_of(operations.begin(), operations.end(),
-                                     [](const pam::hex::SheetOperation& x) { return x.refusal == pam::hex::Refusal::None; });
-
     std::vector<pam::Index> old_to_new;
-    pam::Mesh output = pam::hex::to_mesh(h, &old_to_new);
+    pam::Mesh output;
     std::optional<pam::hex::SmoothingFigures> smoothing;
-    if (applied && !no_smooth) {
-      // The changed hexes, as cells of the output (edges and quads unflagged).
+    // Smooths the hexes the edits changed so far (against the input), plus
+    // --smooth-layers rings, and puts the positions back into h.
+    const auto smooth_changed = [&]() {
+      output = pam::hex::to_mesh(h, &old_to_new);
       const std::vector<std::uint8_t> changed_hexes = pam::hex::changed_hexes(h, input.coords);
       pam::smooth::SmoothRunOptions so;
       so.smoothing.layers = smooth_layers;
@@ -191,13 +184,48 @@ int main(int argc, char** argv) {
       run.constrain();
       log.progress("smoothing the changed hexes");
       const pam::smooth::SmoothReport r = run.smooth(output);
-      smoothing = pam::hex::SmoothingFigures{r.elements_selected, r.nodes_moved, r.after.inverted};
+      pam::hex::SmoothingFigures f{r.elements_selected, r.nodes_moved, r.after.inverted};
+      if (smoothing) f.nodes_moved += smoothing->nodes_moved;
+      smoothing = f;
       for (std::size_t n = 0; n < h.node_count(); ++n)
         if (old_to_new[n] != pam::kNoIndex) {
           const double* p = output.point(old_to_new[n]);
           h.points[n] = {p[0], p[1], p[2]};
         }
+    };
+    const auto any_applied = [](const std::vector<pam::hex::SheetOperation>& ops) {
+      return std::any_of(ops.begin(), ops.end(),
+                         [](const pam::hex::SheetOperation& x) { return x.refusal == pam::hex::Refusal::None; });
+    };
+    std::vector<pam::hex::SheetOperation> operations;
+    std::vector<pam::hex::SheetLeft> left;
+    int rounds = 0;
+    if (!requests.empty()) {
+      log.progress("editing the sheets of " + o.input());
+      operations = pam::hex::apply_requests(h, input_sheets, requests, model);
+      rounds = 1;
+      if (any_applied(operations) && !no_smooth) smooth_changed();
+    } else if (automatic) {
+      // Rounds of edits and smoothing (the paper's Figure 15 (c)-(e)): the
+      // smoothing can move a layer next to an edited one out of bounds.
+      for (rounds = 1; rounds <= max_rounds; ++rounds) {
+        log.progress("adapting the sheets of " + o.input() + ", round " + std::to_string(rounds));
+        pam::hex::AutoResult a = pam::hex::auto_sheets(h, model, bounds);
+        const bool edited = any_applied(a.operations);
+        operations.insert(operations.end(), a.operations.begin(), a.operations.end());
+        left = std::move(a.left);
+        if (!edited) break;
+        if (no_smooth) break;
+        smooth_changed();
+        const pam::hex::SheetSet now = pam::hex::whisker_sheets(h);
+        if (std::none_of(now.sheets.begin(), now.sheets.end(), [&](const pam::hex::Sheet& x) {
+              return x.aspect_ratio > bounds.max_ar || x.aspect_ratio < bounds.min_ar;
+            }))
+          break;
+      }
+      rounds = std::min(rounds, max_rounds);
     }
+    output = pam::hex::to_mesh(h, &old_to_new);
     const pam::hex::SheetSet sheets = pam::hex::whisker_sheets(h);
     const pam::hex::HexMeshFigures after = pam::hex::hex_mesh_figures(h, sheets);
     if (automatic) {
@@ -206,7 +234,9 @@ int main(int argc, char** argv) {
       std::vector<pam::hex::SheetLeft> final_left;
       for (const pam::hex::Sheet& s : sheets.sheets) {
         if (s.aspect_ratio <= bounds.max_ar && s.aspect_ratio >= bounds.min_ar) continue;
-        pam::hex::SheetLeft l{s.id, s.aspect_ratio, s.hexes.size(), "the smoothing after the edits moved it out of bounds"};
+        pam::hex::SheetLeft l{s.id, s.aspect_ratio, s.hexes.size(),
+                              "the smoothing after the last round's edits moved it out of bounds (--max-rounds " +
+                                  std::to_string(max_rounds) + ")"};
         for (const pam::hex::SheetLeft& x : left)
           if (x.sheet == s.id) l.why = x.why;
         final_left.push_back(l);
@@ -252,6 +282,7 @@ int main(int argc, char** argv) {
       ri.operations = &operations;
       ri.left = &left;
       ri.smoothing = smoothing;
+      ri.rounds = rounds;
       outputs.add(o.json, pam::hex::hexsheet_report(ri).dump(2) + "\n");
     }
     outputs.commit();

@@ -45,7 +45,9 @@ TEST(SheetRemoval, AnOuterLayerMergesOntoTheBoundary) {
   ASSERT_EQ(r.refusal, Refusal::None) << r.reason;
   // The x- face nodes stay where they were: the node at x = 1 merged onto them.
   for (std::size_t n = 0; n < h.node_count(); ++n)
-    if (h.alive[n] && h.entities[n].dim < 3) EXPECT_NE(h.points[n][0], 1.0) << n;
+    if (h.alive[n] && h.entities[n].dim < 3) {
+      EXPECT_NE(h.points[n][0], 1.0) << n;
+    }
   EXPECT_NEAR(total_volume(h), 27.0, 1e-12);
   EXPECT_EQ(hex_mesh_problem(h, std::vector<std::uint8_t>(h.hexes.size(), 1), true), "");
 }

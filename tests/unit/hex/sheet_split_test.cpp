@@ -27,13 +27,15 @@ TEST(SheetSplit, AStretchedLayerCutInThreeHasThreeTimesItsAspectRatio) {
   EXPECT_EQ(h.edges.size(), 36u + 2u * 4u);
   s = whisker_sheets(h);
   EXPECT_EQ(s.sheets.size(), 11u);
-  // The new nodes lie on the entity of their edge: x- face nodes stay on no face
-  // (they are inside the layer), box-edge nodes on the box edge along x.
+  // The new nodes lie on the entity of their edge: on a box edge along x, on a
+  // face along y or z, or inside.
   std::set<int> dims;
   for (std::size_t n = 64; n < h.node_count(); ++n) dims.insert(h.entities[n].dim);
   EXPECT_EQ(dims, (std::set<int>{1, 2, 3}));
   for (std::size_t n = 64; n < h.node_count(); ++n) {
-    if (h.entities[n].dim == 1) EXPECT_EQ(h.entities[n].id, 1 + 4 * 0 + (h.points[n][1] > 0) + 2 * (h.points[n][2] > 0));
+    if (h.entities[n].dim == 1) {  // the box edges along x: refs 1 + (y > 0) + 2 (z > 0)
+      EXPECT_EQ(h.entities[n].id, 1 + (h.points[n][1] > 0) + 2 * (h.points[n][2] > 0));
+    }
     // Inserted nodes are the mix of their edge's two ends.
     EXPECT_EQ(h.origins[n].nodes.size(), 2u);
     EXPECT_NEAR(h.origins[n].weights[0] + h.origins[n].weights[1], 1.0, 1e-15);
