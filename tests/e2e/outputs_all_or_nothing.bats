@@ -115,3 +115,12 @@ sizes_for() {
   nothing_written coarsen -q -i "$BR/mesh-old.mesh" --model "$BR/model-old.msh" --size 3 -o "$OUT/m.mesh" \
     --json "$OUT/r.json" --lineage "$NO/l.json"
 }
+
+@test "hexsheet: --json or --lineage unwritable: no mesh" {
+  blk="$BATS_TEST_TMPDIR/block"
+  mkdir -p "$blk"
+  /usr/bin/python3 "$BATS_TEST_DIRNAME/hexsheet_block.py" "$blk" 3 3 3 6 3 3
+  nothing_written hexsheet -q -i "$blk/mesh.mesh" --model "$blk/model.mesh" --auto -o "$OUT/m.mesh" --json "$NO/r.json"
+  nothing_written hexsheet -q -i "$blk/mesh.mesh" --model "$blk/model.mesh" --split 0 -o "$OUT/m.vtk" \
+    --json "$OUT/r.json" --lineage "$NO/l.json"
+}
