@@ -31,6 +31,9 @@ double sheet_min_scaled_jacobian(const HexMesh& h, const Sheet& s) {
 }
 
 int split_parts(double ar, const AutoOptions& o) {
+  // A sheet of flat hexes (AR 0) or one past 64 parts is cut into 64.
+  constexpr int kMostParts = 64;
+  if (!(ar * kMostParts > 1)) return kMostParts;
   int k = std::max(2, static_cast<int>(std::lround(1.0 / ar)));
   while (k > 2 && k * ar > o.max_ar) --k;
   return k;

@@ -4,7 +4,8 @@
 // aspect ratios respectively". Each round takes the sheet furthest out of
 // [min_ar, max_ar] (by |log AR|, the lowest id on a tie) that has not been
 // refused: above max_ar it is removed; below min_ar it is split into
-// K = max(2, round(1 / AR)) layers, fewer when K layers would pass max_ar.
+// K = max(2, round(1 / AR)) layers (64 at most), fewer when K layers
+// would pass max_ar.
 // Rounds go on until every sheet is within the bounds, or none out of them
 // can be edited, or max_operations are done. Smoothing after is the
 // caller's (changed_hexes() gives the region).

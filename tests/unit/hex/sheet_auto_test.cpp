@@ -22,6 +22,8 @@ TEST(SheetAuto, SplitPartsBringTheLayersNearOne) {
   EXPECT_EQ(split_parts(0.59, AutoOptions{1.1, 0.6, 10}), 2);  // never fewer than two
   EXPECT_EQ(split_parts(0.3, AutoOptions{1.0, 0.6, 10}), 3);
   EXPECT_EQ(split_parts(0.3, AutoOptions{0.8, 0.5, 10}), 2);   // three would pass max_ar
+  EXPECT_EQ(split_parts(0.001, o), 64);  // at most 64 parts
+  EXPECT_EQ(split_parts(0.0, o), 64);
 }
 
 TEST(SheetAuto, AStretchedBlockHasItsLongLayersSplit) {
