@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <span>
+#include <unordered_map>
 
 #include "coarsen/collapse_candidates.h"
 #include "coarsen/collapse_qualities.h"
@@ -62,7 +64,7 @@ class TetCoarsener {
   TetCoarsener(TetComplex& c, const NodeClasses& classes, const EdgeTargets& targets, const QualityBounds& bounds,
                const CavityFigures& mesh, CoarsenStats& stats, std::vector<Index>& merged_into)
       : c_(c), classes_(classes), targets_(targets), bounds_(bounds), mesh_(mesh), stats_(stats),
-        merged_into_(merged_into) {}
+        merged_into_(merged_into), changed_at_(static_cast<std::size_t>(c.node_count()), 0) {}
 
   // Tries removed -> kept; the attempt says why not.
   void evaluate(Index removed, Index kept, Attempt& at) {
@@ -108,11 +110,38 @@ class TetCoarsener {
   // bounds (the quality pass), not merely keep within them.
   bool improving = false;
 
+  // The stars of `nodes` changed outside collapse() (flips): their
+  // candidates are evaluated again.
+  void stars_changed(std::span<const Index> nodes) {
+    ++epoch_;
+    for (Index n : nodes) changed_at_[static_cast<std::size_t>(n)] = epoch_;
+  }
+
   // Collapses the edge in its better direction; false, counting why, when
   // neither passes. touched gets the nodes whose star changed.
+  //
+  // A refusal depends only on the two nodes' stars (their tets, the
+  // constrained pieces on their faces) and on positions, which no pass
+  // moves: while neither star has changed since, the same candidate is
+  // refused again for the same reason, so it is counted again without being
+  // evaluated (the report counts attempts).
   bool collapse(Index a, Index b, std::vector<Index>& touched, std::vector<Index>& created) {
+    const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+                              static_cast<std::uint32_t>(b);
+    const auto known = refusals_.find(key);
+    if (known != refusals_.end() && known->second.improving == improving &&
+        changed_at_[static_cast<std::size_t>(a)] <= known->second.epoch &&
+        changed_at_[static_cast<std::size_t>(b)] <= known->second.epoch) {
+      if (known->second.counted) ++stats_.rejected[static_cast<int>(known->second.why)];
+      return false;
+    }
+    const auto refuse = [&](bool counted, Rejection why) {
+      if (counted) ++stats_.rejected[static_cast<int>(why)];
+      refusals_[key] = Refusal{epoch_, why, counted, improving};
+      return false;
+    };
     evaluate(a, b, first_);
-    if (!first_.edge) return false;
+    if (!first_.edge) return refuse(false, Rejection::None);
     evaluate(b, a, second_);
     Attempt* best = nullptr;
     if (first_.why == Rejection::None && second_.why == Rejection::None) {
@@ -126,17 +155,19 @@ class TetCoarsener {
     } else if (second_.why == Rejection::None) {
       best = &second_;
     }
-    if (!best) {
-      ++stats_.rejected[static_cast<int>(std::max(first_.why, second_.why))];
-      return false;
-    }
+    if (!best) return refuse(true, std::max(first_.why, second_.why));
     const TetCollapse& col = best->col;
     const std::size_t before = created.size();
     if (!c_.remove_node(col.removed, col.filling, col.new_triangles, col.old_triangles, col.new_edges, &created)) {
+      // The pieces did not fit the tets around the cavity, which are not in
+      // the two stars: not remembered.
       created.resize(before);
       ++stats_.rejected[static_cast<int>(Rejection::Link)];
       return false;
     }
+    ++epoch_;
+    for (Index t : col.star)
+      for (int k = 0; k < 4; ++k) changed_at_[static_cast<std::size_t>(c_.tet(t)[k])] = epoch_;
     ++stats_.collapses_by_dim[static_cast<std::size_t>(classes_.entity[static_cast<std::size_t>(col.removed)].dim)];
     merged_into_[static_cast<std::size_t>(col.removed)] = col.kept;
     for (Index t : col.star)
@@ -157,6 +188,17 @@ class TetCoarsener {
   std::vector<Index>& merged_into_;
   Attempt first_, second_;
   std::vector<Index> scratch_;
+  // A refused candidate (removed, kept), when it was evaluated and why.
+  struct Refusal {
+    std::uint64_t epoch = 0;
+    Rejection why = Rejection::None;
+    bool counted = false;  // false: the nodes were not joined, nothing counted
+    bool improving = false;
+  };
+  std::unordered_map<std::uint64_t, Refusal> refusals_;
+  // Per node, the epoch of the last change of its star (0: never changed).
+  std::vector<std::uint64_t> changed_at_;
+  std::uint64_t epoch_ = 0;
 };
 
 // Moves each touched node that lies on no constrained piece to the mean of
@@ -193,6 +235,16 @@ std::int64_t smooth_touched(TetComplex& c, const std::vector<Index>& nodes, cons
       }
     }
   return moves;
+}
+
+// The nodes of the tets flips made or killed since the complex had
+// `first_new` slots and these live tets.
+std::vector<Index> flipped_nodes(const TetComplex& c, const std::vector<std::uint8_t>& alive_before, Index first_new) {
+  std::vector<Index> nodes;
+  for (Index t = 0; t < c.tet_slots(); ++t)
+    if (t >= first_new || (alive_before[static_cast<std::size_t>(t)] && !c.alive(t)))
+      for (int k = 0; k < 4; ++k) nodes.push_back(c.tet(t)[k]);
+  return nodes;
 }
 
 template <class T>
@@ -252,10 +304,12 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* /*model*/, const C
       for (Index t : created)
         if (c.alive(t)) start.push_back(t);
       const Index first_new = c.tet_slots();
+      const std::vector<std::uint8_t> alive_before = c.tet_alive;
       flip_until_stable(c, start, flips, 10 * static_cast<std::int64_t>(start.size()) + 100);
       for (Index t = first_new; t < c.tet_slots(); ++t)
         if (c.alive(t))
           for (int k = 0; k < 4; ++k) touched.push_back(c.tet(t)[k]);
+      coarsener.stars_changed(flipped_nodes(c, alive_before, first_new));
     }
     sort_unique(touched);
     around.clear();
@@ -315,10 +369,12 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* /*model*/, const C
       for (Index t : created)
         if (c.alive(t)) start.push_back(t);
       const Index first_new = c.tet_slots();
+      const std::vector<std::uint8_t> alive_before = c.tet_alive;
       flip_until_stable(c, start, flips, 10 * static_cast<std::int64_t>(start.size()) + 100);
       for (Index t = first_new; t < c.tet_slots(); ++t)
         if (c.alive(t))
           for (int k = 0; k < 4; ++k) touched.push_back(c.tet(t)[k]);
+      coarsener.stars_changed(flipped_nodes(c, alive_before, first_new));
     }
     sort_unique(touched);
     changed.assign(static_cast<std::size_t>(c.node_count()), 0);
