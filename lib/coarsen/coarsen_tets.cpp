@@ -76,19 +76,21 @@ class TetCoarsener {
       at.why = Rejection::Vertex;
       return;
     }
-    at.edge = tet_collapse_star(c_, removed, kept, at.col);
+    at.edge = tet_collapse_star(c_, removed, kept, star_of(removed), at.col);
     if (!at.edge) return;
     const EntityKey edge = edge_entity(c_, removed, kept, at.col.edge_tets);
     at.why = check_collapse_class(classes_.entity[static_cast<std::size_t>(removed)],
                                   classes_.entity[static_cast<std::size_t>(kept)], edge);
     if (at.why != Rejection::None) return;
-    tet_collapse_rest(c_, at.col);
+    tet_collapse_filling(c_, at.col);
     for (const simplex::NewTet& t : at.col.filling)
       if (exposes_boundary_entity(classes_, t.nodes)) {
         at.why = Rejection::Exposure;
         return;
       }
-    if (!tet_link_condition(c_, at.col, scratch_)) {
+    tet_collapse_pieces(c_, at.col);
+    if (tets_link_ < 0) tets_link_ = tet_link_condition_tets(c_, at.col, star_of(kept)) ? 1 : 0;
+    if (tets_link_ == 0 || !tet_link_condition_constrained(c_, at.col, star_of(kept))) {
       at.why = Rejection::Link;
       return;
     }
@@ -140,6 +142,9 @@ class TetCoarsener {
       refusals_[key] = Refusal{epoch_, why, counted, improving};
       return false;
     };
+    candidate_ = {a, b};
+    have_star_ = {false, false};
+    tets_link_ = -1;
     evaluate(a, b, first_);
     if (!first_.edge) return refuse(false, Rejection::None);
     evaluate(b, a, second_);
@@ -187,7 +192,21 @@ class TetCoarsener {
   CoarsenStats& stats_;
   std::vector<Index>& merged_into_;
   Attempt first_, second_;
-  std::vector<Index> scratch_;
+  // What the two directions of the candidate being evaluated share: the
+  // stars of its nodes, and the link condition on the tets (-1 not known
+  // yet, 0 fails, 1 holds).
+  std::array<Index, 2> candidate_{kNoIndex, kNoIndex};
+  std::array<bool, 2> have_star_{false, false};
+  std::array<std::vector<Index>, 2> stars_;
+  int tets_link_ = -1;
+  const std::vector<Index>& star_of(Index n) {
+    const std::size_t i = n == candidate_[0] ? 0 : 1;
+    if (!have_star_[i]) {
+      c_.node_star(n, stars_[i]);
+      have_star_[i] = true;
+    }
+    return stars_[i];
+  }
   // A refused candidate (removed, kept), when it was evaluated and why.
   struct Refusal {
     std::uint64_t epoch = 0;

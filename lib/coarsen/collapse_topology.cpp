@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <span>
 
 namespace pam::coarsen {
 
@@ -56,7 +57,7 @@ struct Link {
   std::vector<Triple> triangles;
 };
 
-void tet_link(const TetComplex& c, Index x, const std::vector<Index>& star, Index g, Link& l) {
+void tet_link(const TetComplex& c, Index x, std::span<const Index> star, Index g, Link& l) {
   l.vertices.clear();
   l.edges.clear();
   l.triangles.clear();
@@ -89,7 +90,7 @@ void tet_link(const TetComplex& c, Index x, const std::vector<Index>& star, Inde
 
 // Nodes sharing a constrained triangle of ref `ref` with x, and the
 // opposite sides of those triangles, from x's star.
-void surface_link(const TetComplex& c, Index x, const std::vector<Index>& star, Ref ref, std::vector<Index>& vertices,
+void surface_link(const TetComplex& c, Index x, std::span<const Index> star, Ref ref, std::vector<Index>& vertices,
                   std::vector<std::uint64_t>& edges) {
   vertices.clear();
   edges.clear();
@@ -112,7 +113,7 @@ void surface_link(const TetComplex& c, Index x, const std::vector<Index>& star, 
 }
 
 // Nodes joined to x by a constrained segment, among the nodes of x's star.
-void segment_neighbours(const TetComplex& c, Index x, const std::vector<Index>& star, std::vector<Index>& out) {
+void segment_neighbours(const TetComplex& c, Index x, std::span<const Index> star, std::vector<Index>& out) {
   out.clear();
   for (Index t : star)
     for (int k = 0; k < 4; ++k) {
@@ -128,7 +129,9 @@ bool disjoint(const std::vector<std::uint64_t>& a, const std::vector<std::uint64
 
 }  // namespace
 
-bool tet_collapse_star(const TetComplex& c, Index removed, Index kept, TetCollapse& out) {
+namespace {
+
+bool collapse_edge_tets(const TetComplex& c, Index removed, Index kept, TetCollapse& out) {
   out.removed = removed;
   out.kept = kept;
   out.edge_tets.clear();
@@ -136,14 +139,31 @@ bool tet_collapse_star(const TetComplex& c, Index removed, Index kept, TetCollap
   out.old_triangles.clear();
   out.new_triangles.clear();
   out.new_edges.clear();
-  c.node_star(removed, out.star);
   for (Index t : out.star)
     if (c.slot_of(t, kept) >= 0) out.edge_tets.push_back(t);
   return !out.edge_tets.empty();
 }
 
+}  // namespace
+
+bool tet_collapse_star(const TetComplex& c, Index removed, Index kept, TetCollapse& out) {
+  c.node_star(removed, out.star);
+  return collapse_edge_tets(c, removed, kept, out);
+}
+
+bool tet_collapse_star(const TetComplex& c, Index removed, Index kept, std::span<const Index> star, TetCollapse& out) {
+  out.star.assign(star.begin(), star.end());
+  return collapse_edge_tets(c, removed, kept, out);
+}
+
 void tet_collapse_rest(const TetComplex& c, TetCollapse& out) {
+  tet_collapse_filling(c, out);
+  tet_collapse_pieces(c, out);
+}
+
+void tet_collapse_filling(const TetComplex& c, TetCollapse& out) {
   const Index removed = out.removed, kept = out.kept;
+  out.filling.clear();
   for (Index t : out.star) {
     if (c.slot_of(t, kept) >= 0) continue;
     NewTet n;
@@ -153,6 +173,13 @@ void tet_collapse_rest(const TetComplex& c, TetCollapse& out) {
     n.origin = c.tet_origin[static_cast<std::size_t>(t)];
     out.filling.push_back(n);
   }
+}
+
+void tet_collapse_pieces(const TetComplex& c, TetCollapse& out) {
+  const Index removed = out.removed, kept = out.kept;
+  out.old_triangles.clear();
+  out.new_triangles.clear();
+  out.new_edges.clear();
   for (Index t : out.star) {
     const int sr = c.slot_of(t, removed);
     for (int k = 0; k < 4; ++k) {
@@ -198,8 +225,12 @@ bool tet_collapse(const TetComplex& c, Index removed, Index kept, TetCollapse& o
 }
 
 bool tet_link_condition(const TetComplex& c, const TetCollapse& col, std::vector<Index>& kept_star) {
-  const Index g = c.node_count();  // the ghost node
   c.node_star(col.kept, kept_star);
+  return tet_link_condition_tets(c, col, kept_star) && tet_link_condition_constrained(c, col, kept_star);
+}
+
+bool tet_link_condition_tets(const TetComplex& c, const TetCollapse& col, std::span<const Index> kept_star) {
+  const Index g = c.node_count();  // the ghost node
   Link lr, lk;
   tet_link(c, col.removed, col.star, g, lr);
   tet_link(c, col.kept, kept_star, g, lk);
@@ -229,8 +260,10 @@ bool tet_link_condition(const TetComplex& c, const TetCollapse& col, std::vector
   sort_unique(edge_edges);
   if (!common_within(lr.vertices, lk.vertices, edge_vertices)) return false;
   if (!common_within(lr.edges, lk.edges, edge_edges)) return false;
-  if (!common_within(lr.triangles, lk.triangles, std::vector<Triple>{})) return false;
+  return common_within(lr.triangles, lk.triangles, std::vector<Triple>{});
+}
 
+bool tet_link_condition_constrained(const TetComplex& c, const TetCollapse& col, std::span<const Index> kept_star) {
   // The constrained surfaces through removed (its face; interfaces
   // included): on each, the 2D condition.
   std::vector<Ref> refs;

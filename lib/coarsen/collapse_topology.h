@@ -9,6 +9,7 @@
 // node over the domain boundary, and likewise on the constrained surfaces
 // and curves (the faces and model edges of the mesh, interfaces included).
 
+#include <span>
 #include <vector>
 
 #include "simplex/tet_complex.h"
@@ -36,11 +37,26 @@ bool tet_collapse(const simplex::TetComplex& c, Index removed, Index kept, TetCo
 // segments.
 bool tet_collapse_star(const simplex::TetComplex& c, Index removed, Index kept, TetCollapse& out);
 void tet_collapse_rest(const simplex::TetComplex& c, TetCollapse& out);
+// The same pieces in finer steps, for a caller that evaluates both
+// directions of an edge and has removed's star already (node_star's order),
+// and that refuses on the filling (collapse_rules.h's rule (f)) before the
+// triangles and segments are built.
+bool tet_collapse_star(const simplex::TetComplex& c, Index removed, Index kept, std::span<const Index> star,
+                       TetCollapse& out);
+void tet_collapse_filling(const simplex::TetComplex& c, TetCollapse& out);
+void tet_collapse_pieces(const simplex::TetComplex& c, TetCollapse& out);
 
 // The link condition for `col` on the tets (with the ghost node), the
 // constrained triangles of removed's face and the segments of its edge.
 // kept_star: scratch.
 bool tet_link_condition(const simplex::TetComplex& c, const TetCollapse& col, std::vector<Index>& kept_star);
+// Its two halves, given kept's star (node_star): on the tets, which does not
+// depend on which end is removed (the links of the two ends and of the edge
+// are the same in both directions), and on the constrained triangles and
+// segments at removed.
+bool tet_link_condition_tets(const simplex::TetComplex& c, const TetCollapse& col, std::span<const Index> kept_star);
+bool tet_link_condition_constrained(const simplex::TetComplex& c, const TetCollapse& col,
+                                    std::span<const Index> kept_star);
 
 // A would-be collapse on a triangle complex, the arguments TriComplex::remove_node takes.
 struct TriCollapse {
