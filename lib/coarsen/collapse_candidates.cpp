@@ -16,6 +16,9 @@ EdgeTargets::EdgeTargets(sizing::SizeField size, double min_length, const Mesh& 
     : size_(std::move(size)), min_length_(min_length), max_ratio_(1.0 / min_length), to_original_(std::move(to_original)) {
   original_ = unique_edges(top_elements(original), static_cast<Index>(original.node_count()));
   original_length_.resize(static_cast<std::size_t>(original_.size()));
+  first_edge_.assign(original.node_count() + 1, 0);
+  for (Index e = 0; e < original_.size(); ++e) ++first_edge_[static_cast<std::size_t>(original_.ev2v[2 * static_cast<std::size_t>(e)]) + 1];
+  for (std::size_t n = 0; n + 1 < first_edge_.size(); ++n) first_edge_[n + 1] += first_edge_[n];
   for (Index e = 0; e < original_.size(); ++e) {
     const Index a = original_.ev2v[2 * static_cast<std::size_t>(e)], b = original_.ev2v[2 * static_cast<std::size_t>(e) + 1];
     const double l = std::sqrt(dist2(original.point(a), original.point(b)));
@@ -54,10 +57,18 @@ double EdgeTargets::ratio(double length, Index a, Index b) const {
       a = to_original_[static_cast<std::size_t>(a)];
       b = to_original_[static_cast<std::size_t>(b)];
     }
-    const Index e = a == kNoIndex || b == kNoIndex ? kNoIndex : original_.find(a, b);
+    const Index e = a == kNoIndex || b == kNoIndex ? kNoIndex : original_edge(a, b);
     if (e != kNoIndex) target = std::min(target, original_length_[static_cast<std::size_t>(e)]);
   }
   return length / target;
+}
+
+Index EdgeTargets::original_edge(Index a, Index b) const {
+  if (a > b) std::swap(a, b);
+  if (static_cast<std::size_t>(a) + 1 >= first_edge_.size()) return kNoIndex;
+  for (Index e = first_edge_[static_cast<std::size_t>(a)]; e < first_edge_[static_cast<std::size_t>(a) + 1]; ++e)
+    if (original_.ev2v[2 * static_cast<std::size_t>(e) + 1] == b) return e;
+  return kNoIndex;
 }
 
 namespace {

@@ -56,6 +56,11 @@ class EdgeTargets {
   double min_length_;
   double max_ratio_;
   Edges original_;                       // empty without an original
+  // Per original node a, the first of original_'s edges (a, b) with a < b
+  // (they are sorted by their ends): a lookup searches a's few edges, not
+  // the whole list.
+  std::vector<Index> first_edge_;
+  Index original_edge(Index a, Index b) const;
   std::vector<Index> to_original_;       // empty: the identity
   std::vector<double> original_length_;  // per edge of original_
 };
