@@ -103,7 +103,7 @@ class TetCoarsener {
       at.why = Rejection::Inverted;
       return;
     }
-    const CavityFigures before = figures_before(c_, at.col);
+    const CavityFigures before = figures_before(c_, at.col, tet_figures_);
     if (improving ? !improves(before, at.after, bounds_) : !admits(before, at.after, bounds_, mesh_))
       at.why = Rejection::Quality;
   }
@@ -192,6 +192,7 @@ class TetCoarsener {
   CoarsenStats& stats_;
   std::vector<Index>& merged_into_;
   Attempt first_, second_;
+  TetFiguresCache tet_figures_;  // valid while no node moves: until the smoothing after the passes
   // What the two directions of the candidate being evaluated share: the
   // stars of its nodes, and the link condition on the tets (-1 not known
   // yet, 0 fails, 1 holds).

@@ -41,6 +41,45 @@ CavityFigures figures_before(const TetComplex& c, const TetCollapse& col) {
   return f;
 }
 
+const TetFiguresCache::Figures& TetFiguresCache::of(const TetComplex& c, Index t) {
+  const std::size_t i = static_cast<std::size_t>(t);
+  if (i >= known_.size()) {
+    known_.resize(static_cast<std::size_t>(c.tet_slots()), 0);
+    figures_.resize(known_.size());
+  }
+  if (!known_[i]) {
+    const Index* v = c.tet(t);
+    const double *a = c.point(v[0]), *b = c.point(v[1]), *d = c.point(v[2]), *e = c.point(v[3]);
+    Figures& f = figures_[i];
+    f.positive = orient3d(a, b, d, e) == Sign::Positive;
+    if (f.positive) {
+      const TetMetrics m = tet_radius_and_angles(a, b, d, e);
+      f.radius_edge = m.radius_edge;
+      f.min_dihedral = m.min_dihedral;
+    }
+    known_[i] = 1;
+  }
+  return figures_[i];
+}
+
+CavityFigures figures_before(const TetComplex& c, const TetCollapse& col, TetFiguresCache& cache) {
+  CavityFigures f;
+  for (Index t : col.star) {
+    const TetFiguresCache::Figures& m = cache.of(c, t);
+    if (!m.positive) {
+      f.valid = false;
+      continue;
+    }
+    f.worst_radius_edge = std::max(f.worst_radius_edge, m.radius_edge);
+    f.min_dihedral = std::min(f.min_dihedral, m.min_dihedral);
+  }
+  for (Index tri : col.old_triangles) {
+    const auto& v = c.triangles[tri].nodes;
+    add_surface_triangle(f, c.point(v[0]), c.point(v[1]), c.point(v[2]));
+  }
+  return f;
+}
+
 CavityFigures figures_after(const TetComplex& c, const TetCollapse& col) {
   CavityFigures f;
   for (const simplex::NewTet& t : col.filling) {

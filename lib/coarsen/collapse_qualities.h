@@ -15,7 +15,9 @@
 // or surface mesh), smallest dihedral of the tets, worst radius-edge of a
 // tet mesh's constrained triangles.
 
+#include <cstdint>
 #include <span>
+#include <vector>
 
 #include "coarsen/collapse_topology.h"
 #include "simplex/tet_complex.h"
@@ -36,8 +38,27 @@ struct CavityFigures {
   double worst_triangle_radius_edge = 0; // a tet mesh's constrained triangles
 };
 
+// The figures of the live tets of a complex, each measured once: while no
+// node moves (coarsen's passes), a tet's figures stay what they were, and a
+// tet is in the cavity of every candidate at its nodes.
+class TetFiguresCache {
+ public:
+  struct Figures {
+    bool positive = false;  // exact orientation
+    double radius_edge = 0;
+    double min_dihedral = 0;
+  };
+  const Figures& of(const simplex::TetComplex& c, Index t);
+
+ private:
+  std::vector<Figures> figures_;
+  std::vector<std::uint8_t> known_;
+};
+
 // The cavity before (removed's star and its constrained triangles) and after.
 CavityFigures figures_before(const simplex::TetComplex& c, const TetCollapse& col);
+// The same with the star's tets measured through `cache`.
+CavityFigures figures_before(const simplex::TetComplex& c, const TetCollapse& col, TetFiguresCache& cache);
 CavityFigures figures_after(const simplex::TetComplex& c, const TetCollapse& col);
 CavityFigures figures_before(const simplex::TriComplex& c, const TriCollapse& col);
 // Planar meshes: every new triangle counter-clockwise (exact orient2d); on a
