@@ -203,10 +203,31 @@ class TetCoarsener {
   const std::vector<Index>& star_of(Index n) {
     const std::size_t i = n == candidate_[0] ? 0 : 1;
     if (!have_star_[i]) {
-      c_.node_star(n, stars_[i]);
+      // A copy: the other node may take the same slot of the table.
+      stars_[i] = recent_star(n);
       have_star_[i] = true;
     }
     return stars_[i];
+  }
+  // The stars of the nodes last evaluated, one per slot of a direct-mapped
+  // table: a node has several short edges, evaluated at different times. A
+  // star kept while its node's star has not changed is node_star's answer
+  // (the same tets, found from the same node_tet in the same order).
+  struct RecentStar {
+    Index node = kNoIndex;
+    std::uint64_t epoch = 0;
+    std::vector<Index> star;
+  };
+  static constexpr std::size_t kRecentStars = std::size_t{1} << 12;
+  std::vector<RecentStar> recent_stars_ = std::vector<RecentStar>(kRecentStars);
+  const std::vector<Index>& recent_star(Index n) {
+    RecentStar& r = recent_stars_[static_cast<std::size_t>(n) & (kRecentStars - 1)];
+    if (r.node != n || changed_at_[static_cast<std::size_t>(n)] > r.epoch) {
+      c_.node_star(n, r.star);
+      r.node = n;
+      r.epoch = epoch_;
+    }
+    return r.star;
   }
   // A refused candidate (removed, kept), when it was evaluated and why.
   struct Refusal {
