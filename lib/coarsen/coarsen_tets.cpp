@@ -89,7 +89,7 @@ class TetCoarsener {
         return;
       }
     tet_collapse_pieces(c_, at.col);
-    if (tets_link_ < 0) tets_link_ = tet_link_condition_tets(c_, at.col, star_of(kept)) ? 1 : 0;
+    if (tets_link_ < 0) tets_link_ = tet_link_condition_tets(c_, at.col, link_of(removed), link_of(kept)) ? 1 : 0;
     if (tets_link_ == 0 || !tet_link_condition_constrained(c_, at.col, star_of(kept))) {
       at.why = Rejection::Link;
       return;
@@ -144,6 +144,7 @@ class TetCoarsener {
     };
     candidate_ = {a, b};
     have_star_ = {false, false};
+    have_link_ = {false, false};
     tets_link_ = -1;
     evaluate(a, b, first_);
     if (!first_.edge) return refuse(false, Rejection::None);
@@ -217,6 +218,8 @@ class TetCoarsener {
     Index node = kNoIndex;
     std::uint64_t epoch = 0;
     std::vector<Index> star;
+    bool has_link = false;
+    TetLink link;  // tet_link of the star, once asked for
   };
   static constexpr std::size_t kRecentStars = std::size_t{1} << 12;
   std::vector<RecentStar> recent_stars_ = std::vector<RecentStar>(kRecentStars);
@@ -226,8 +229,30 @@ class TetCoarsener {
       c_.node_star(n, r.star);
       r.node = n;
       r.epoch = epoch_;
+      r.has_link = false;
     }
     return r.star;
+  }
+  // The candidate's node n's link, copied as its star is.
+  std::array<TetLink, 2> links_;
+  std::array<bool, 2> have_link_{false, false};
+  const TetLink& link_of(Index n) {
+    const std::size_t i = n == candidate_[0] ? 0 : 1;
+    if (!have_link_[i]) {
+      const std::vector<Index>& star = star_of(n);
+      RecentStar& r = recent_stars_[static_cast<std::size_t>(n) & (kRecentStars - 1)];
+      if (r.node == n && changed_at_[static_cast<std::size_t>(n)] <= r.epoch) {
+        if (!r.has_link) {
+          tet_link(c_, n, r.star, r.link);
+          r.has_link = true;
+        }
+        links_[i] = r.link;
+      } else {
+        tet_link(c_, n, star, links_[i]);
+      }
+      have_link_[i] = true;
+    }
+    return links_[i];
   }
   // A refused candidate (removed, kept), when it was evaluated and why.
   struct Refusal {

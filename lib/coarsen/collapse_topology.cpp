@@ -49,15 +49,8 @@ bool common_within(const std::vector<T>& a, const std::vector<T>& b, const std::
   return true;
 }
 
-// The link of node x in a tet complex closed by the ghost node g: its
-// vertices, edges (as edge keys) and triangles.
-struct Link {
-  std::vector<Index> vertices;
-  std::vector<std::uint64_t> edges;
-  std::vector<Triple> triangles;
-};
-
-void tet_link(const TetComplex& c, Index x, std::span<const Index> star, Index g, Link& l) {
+// The link of node x in a tet complex closed by the ghost node g.
+void tet_link(const TetComplex& c, Index x, std::span<const Index> star, Index g, TetLink& l) {
   l.vertices.clear();
   l.edges.clear();
   l.triangles.clear();
@@ -229,11 +222,19 @@ bool tet_link_condition(const TetComplex& c, const TetCollapse& col, std::vector
   return tet_link_condition_tets(c, col, kept_star) && tet_link_condition_constrained(c, col, kept_star);
 }
 
+void tet_link(const TetComplex& c, Index x, std::span<const Index> star, TetLink& out) {
+  tet_link(c, x, star, c.node_count(), out);
+}
+
 bool tet_link_condition_tets(const TetComplex& c, const TetCollapse& col, std::span<const Index> kept_star) {
+  TetLink lr, lk;
+  tet_link(c, col.removed, col.star, lr);
+  tet_link(c, col.kept, kept_star, lk);
+  return tet_link_condition_tets(c, col, lr, lk);
+}
+
+bool tet_link_condition_tets(const TetComplex& c, const TetCollapse& col, const TetLink& lr, const TetLink& lk) {
   const Index g = c.node_count();  // the ghost node
-  Link lr, lk;
-  tet_link(c, col.removed, col.star, g, lr);
-  tet_link(c, col.kept, kept_star, g, lk);
   // The link of the edge: the other nodes of its tets and their opposite
   // edges, and g with (a, g) for each boundary face (removed, kept, a).
   std::vector<Index> edge_vertices;

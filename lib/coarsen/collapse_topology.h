@@ -9,6 +9,8 @@
 // node over the domain boundary, and likewise on the constrained surfaces
 // and curves (the faces and model edges of the mesh, interfaces included).
 
+#include <array>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -55,6 +57,20 @@ bool tet_link_condition(const simplex::TetComplex& c, const TetCollapse& col, st
 // are the same in both directions), and on the constrained triangles and
 // segments at removed.
 bool tet_link_condition_tets(const simplex::TetComplex& c, const TetCollapse& col, std::span<const Index> kept_star);
+
+// The link of node x in the tet complex closed by the ghost node
+// (c.node_count()) over the domain boundary: its vertices, edges (as
+// edge keys) and triangles (sorted node triples), each sorted. It depends on
+// x's star only, so a caller may keep it while that star is unchanged.
+struct TetLink {
+  std::vector<Index> vertices;
+  std::vector<std::uint64_t> edges;
+  std::vector<std::array<Index, 3>> triangles;
+};
+void tet_link(const simplex::TetComplex& c, Index x, std::span<const Index> star, TetLink& out);
+// tet_link_condition_tets with the links of removed and kept.
+bool tet_link_condition_tets(const simplex::TetComplex& c, const TetCollapse& col, const TetLink& removed_link,
+                             const TetLink& kept_link);
 bool tet_link_condition_constrained(const simplex::TetComplex& c, const TetCollapse& col,
                                     std::span<const Index> kept_star);
 
