@@ -36,7 +36,7 @@ CoarsenQuality measure(const TetComplex& c, const QualityBounds& b, std::map<Ref
     const double *p0 = c.point(v[0]), *p1 = c.point(v[1]), *p2 = c.point(v[2]), *p3 = c.point(v[3]);
     ++q.elements;
     if (orient3d(p0, p1, p2, p3) != Sign::Positive) ++q.inverted;
-    const TetMetrics m = tet_radius_and_angles(p0, p1, p2, p3);
+    const TetMetrics m = tet_radius_and_min_dihedral(p0, p1, p2, p3);
     q.worst_radius_edge = std::max(q.worst_radius_edge, m.radius_edge);
     q.min_dihedral = std::min(q.min_dihedral, m.min_dihedral);
     if (m.radius_edge > b.radius_edge) ++q.over_radius_edge;
@@ -221,7 +221,7 @@ class TetCoarsener {
     bool has_link = false;
     TetLink link;  // tet_link of the star, once asked for
   };
-  static constexpr std::size_t kRecentStars = std::size_t{1} << 12;
+  static constexpr std::size_t kRecentStars = std::size_t{1} << 16;
   std::vector<RecentStar> recent_stars_ = std::vector<RecentStar>(kRecentStars);
   const std::vector<Index>& recent_star(Index n) {
     RecentStar& r = recent_stars_[static_cast<std::size_t>(n) & (kRecentStars - 1)];
@@ -403,7 +403,7 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* /*model*/, const C
       if (pass > 0 && !changed[static_cast<std::size_t>(v[0])] && !changed[static_cast<std::size_t>(v[1])] &&
           !changed[static_cast<std::size_t>(v[2])] && !changed[static_cast<std::size_t>(v[3])])
         continue;
-      const TetMetrics m = tet_radius_and_angles(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]));
+      const TetMetrics m = tet_radius_and_min_dihedral(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]));
       if (m.radius_edge <= bounds.radius_edge && m.min_dihedral >= bounds.min_dihedral) continue;
       for (int i = 0; i < 4; ++i)
         for (int j = i + 1; j < 4; ++j) {

@@ -17,7 +17,7 @@ void add_tet(CavityFigures& f, const double* a, const double* b, const double* c
     f.valid = false;
     return;
   }
-  const TetMetrics m = tet_radius_and_angles(a, b, c, d);
+  const TetMetrics m = tet_radius_and_min_dihedral(a, b, c, d);
   f.worst_radius_edge = std::max(f.worst_radius_edge, m.radius_edge);
   f.min_dihedral = std::min(f.min_dihedral, m.min_dihedral);
 }
@@ -53,7 +53,7 @@ const TetFiguresCache::Figures& TetFiguresCache::of(const TetComplex& c, Index t
     Figures& f = figures_[i];
     f.positive = orient3d(a, b, d, e) == Sign::Positive;
     if (f.positive) {
-      const TetMetrics m = tet_radius_and_angles(a, b, d, e);
+      const TetMetrics m = tet_radius_and_min_dihedral(a, b, d, e);
       f.radius_edge = m.radius_edge;
       f.min_dihedral = m.min_dihedral;
     }

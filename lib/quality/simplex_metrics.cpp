@@ -109,7 +109,7 @@ void dihedral_extremes(const TetCore& k, double* dmin, double* dmax) {
     }
   } else {
     lo = std::min(lo, angle_between(n1s[smallest], n2s[smallest]) * kDegreesPerRadian);
-    hi = std::max(hi, angle_between(n1s[largest], n2s[largest]) * kDegreesPerRadian);
+    if (dmax) hi = std::max(hi, angle_between(n1s[largest], n2s[largest]) * kDegreesPerRadian);
   }
   if (dmin) *dmin = lo;
   if (dmax) *dmax = hi;
@@ -178,6 +178,16 @@ TetMetrics tet_radius_and_angles(const double* a, const double* b, const double*
   m.edge_ratio = ratio_or_max(k.lmax, k.lmin);
   m.radius_edge = k.abs_det > 0 ? radius_edge_of(k) : kMetricMax;
   dihedral_extremes(k, &m.min_dihedral, &m.max_dihedral);
+  return m;
+}
+
+TetMetrics tet_radius_and_min_dihedral(const double* a, const double* b, const double* c, const double* d) {
+  const TetCore k = tet_core(a, b, c, d);
+  TetMetrics m;
+  m.validity = k.validity;
+  m.edge_ratio = ratio_or_max(k.lmax, k.lmin);
+  m.radius_edge = k.abs_det > 0 ? radius_edge_of(k) : kMetricMax;
+  dihedral_extremes(k, &m.min_dihedral, nullptr);
   return m;
 }
 

@@ -40,6 +40,9 @@ double tet_min_dihedral_only(const double* a, const double* b, const double* c, 
 // that ask only for these, such as smoothing's guard, which checks the gate's
 // radius-edge and dihedral bounds on every move.
 TetMetrics tet_radius_and_angles(const double* a, const double* b, const double* c, const double* d);
+// The same without the largest dihedral (max_dihedral stays 0): one arc
+// tangent fewer, for callers that bound only the smallest (coarsen).
+TetMetrics tet_radius_and_min_dihedral(const double* a, const double* b, const double* c, const double* d);
 
 // planar: the triangle lies in the xy plane of a 2D mesh and has an orientation
 // (counter-clockwise positive, decided by exact orient2d); a triangle on a 3D
