@@ -98,13 +98,16 @@ class TetCoarsener {
       at.why = Rejection::LongEdge;
       return;
     }
-    at.after = figures_after(c_, at.col);
-    if (!at.after.valid) {
+    if (!filling_positive(c_, at.col)) {
       at.why = Rejection::Inverted;
       return;
     }
+    // The old cavity's figures first: measuring the new elements stops at
+    // the first one past what the rule allows.
     const CavityFigures before = figures_before(c_, at.col, tet_figures_);
-    if (improving ? !improves(before, at.after, bounds_) : !admits(before, at.after, bounds_, mesh_))
+    const CavityFigures limits = improving ? improves_limits(before, bounds_) : admits_limits(before, bounds_, mesh_);
+    if (!figures_after_within(c_, at.col, limits, at.after) ||
+        (improving ? !improves(before, at.after, bounds_) : !admits(before, at.after, bounds_, mesh_)))
       at.why = Rejection::Quality;
   }
 

@@ -112,6 +112,50 @@ CavityFigures figures_after(const TriComplex& c, const TriCollapse& col) {
   return f;
 }
 
+bool filling_positive(const TetComplex& c, const TetCollapse& col) {
+  for (const simplex::NewTet& t : col.filling)
+    if (orient3d(c.point(t.nodes[0]), c.point(t.nodes[1]), c.point(t.nodes[2]), c.point(t.nodes[3])) != Sign::Positive)
+      return false;
+  return true;
+}
+
+CavityFigures admits_limits(const CavityFigures& before, const QualityBounds& b, const CavityFigures& mesh) {
+  // admits' ceilings and floor, as it computes them.
+  const auto ceiling = [&](double old_worst, double mesh_worst) {
+    return old_worst <= b.radius_edge ? b.radius_edge : std::max(old_worst, mesh_worst);
+  };
+  CavityFigures l;
+  l.worst_radius_edge = ceiling(before.worst_radius_edge, mesh.worst_radius_edge);
+  l.min_dihedral = before.min_dihedral >= b.min_dihedral ? b.min_dihedral : std::min(before.min_dihedral, mesh.min_dihedral);
+  l.worst_triangle_radius_edge = ceiling(before.worst_triangle_radius_edge, mesh.worst_triangle_radius_edge);
+  return l;
+}
+
+CavityFigures improves_limits(const CavityFigures& before, const QualityBounds& b) {
+  CavityFigures l;
+  l.worst_radius_edge = std::max(b.radius_edge, before.worst_radius_edge);
+  l.min_dihedral = std::min(b.min_dihedral, before.min_dihedral);
+  l.worst_triangle_radius_edge = std::max(b.radius_edge, before.worst_triangle_radius_edge);
+  return l;
+}
+
+bool figures_after_within(const TetComplex& c, const TetCollapse& col, const CavityFigures& limits, CavityFigures& f) {
+  f = CavityFigures{};
+  for (const simplex::NewTet& t : col.filling) {
+    const TetMetrics m =
+        tet_radius_and_min_dihedral(c.point(t.nodes[0]), c.point(t.nodes[1]), c.point(t.nodes[2]), c.point(t.nodes[3]));
+    if (m.radius_edge > limits.worst_radius_edge || m.min_dihedral < limits.min_dihedral) return false;
+    f.worst_radius_edge = std::max(f.worst_radius_edge, m.radius_edge);
+    f.min_dihedral = std::min(f.min_dihedral, m.min_dihedral);
+  }
+  for (const simplex::SurfaceTriangle& s : col.new_triangles) {
+    const double r = triangle_metrics(c.point(s.nodes[0]), c.point(s.nodes[1]), c.point(s.nodes[2]), false).radius_edge;
+    if (r > limits.worst_triangle_radius_edge) return false;
+    f.worst_triangle_radius_edge = std::max(f.worst_triangle_radius_edge, r);
+  }
+  return true;
+}
+
 bool admits(const CavityFigures& before, const CavityFigures& after, const QualityBounds& b, const CavityFigures& mesh) {
   if (!after.valid) return false;
   // Upper limits (radius-edge): B for a cavity within it, else its own

@@ -65,6 +65,18 @@ CavityFigures figures_before(const simplex::TriComplex& c, const TriCollapse& co
 // surface, none flat (the fold test is the caller's).
 CavityFigures figures_after(const simplex::TriComplex& c, const TriCollapse& col);
 
+// The same in steps that stop early, for a caller that refuses most
+// candidates: whether every new tet is positive (figures_after's `valid`),
+// the most the new elements may reach for admits (or improves) to hold
+// (worst_radius_edge and worst_triangle_radius_edge the ceilings,
+// min_dihedral the floor), and the figures of a positive filling, false as
+// soon as one new element is past those limits (`out` is then partial).
+bool filling_positive(const simplex::TetComplex& c, const TetCollapse& col);
+CavityFigures admits_limits(const CavityFigures& before, const QualityBounds& bounds, const CavityFigures& mesh);
+CavityFigures improves_limits(const CavityFigures& before, const QualityBounds& bounds);
+bool figures_after_within(const simplex::TetComplex& c, const TetCollapse& col, const CavityFigures& limits,
+                          CavityFigures& out);
+
 // The rule above; `mesh` is the input's figures (the worst of the whole
 // mesh). False for an invalid `after`.
 bool admits(const CavityFigures& before, const CavityFigures& after, const QualityBounds& bounds,
