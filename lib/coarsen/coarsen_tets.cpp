@@ -64,7 +64,9 @@ class TetCoarsener {
   TetCoarsener(TetComplex& c, const NodeClasses& classes, const EdgeTargets& targets, const QualityBounds& bounds,
                const CavityFigures& mesh, CoarsenStats& stats, std::vector<Index>& merged_into)
       : c_(c), classes_(classes), targets_(targets), bounds_(bounds), mesh_(mesh), stats_(stats),
-        merged_into_(merged_into), changed_at_(static_cast<std::size_t>(c.node_count()), 0) {}
+        merged_into_(merged_into), stars_(static_cast<std::size_t>(c.node_count())),
+        star_epoch_(static_cast<std::size_t>(c.node_count()), kNoEpoch),
+        changed_at_(static_cast<std::size_t>(c.node_count()), 0) {}
 
   // Tries removed -> kept; the attempt says why not.
   void evaluate(Index removed, Index kept, Attempt& at) {
@@ -146,7 +148,6 @@ class TetCoarsener {
       return false;
     };
     candidate_ = {a, b};
-    have_star_ = {false, false};
     have_link_ = {false, false};
     tets_link_ = -1;
     evaluate(a, b, first_);
@@ -201,58 +202,45 @@ class TetCoarsener {
   // stars of its nodes, and the link condition on the tets (-1 not known
   // yet, 0 fails, 1 holds).
   std::array<Index, 2> candidate_{kNoIndex, kNoIndex};
-  std::array<bool, 2> have_star_{false, false};
-  std::array<std::vector<Index>, 2> stars_;
   int tets_link_ = -1;
+  // Per node, its star as node_star last gave it and the epoch then: while
+  // the node's star has not changed, node_star gives the same tets in the
+  // same order (found from the same node_tet), and a node has several short
+  // edges, evaluated at different times.
+  std::vector<std::vector<Index>> stars_;
+  std::vector<std::uint64_t> star_epoch_;  // kNoEpoch: not computed
+  static constexpr std::uint64_t kNoEpoch = ~std::uint64_t{0};
   const std::vector<Index>& star_of(Index n) {
-    const std::size_t i = n == candidate_[0] ? 0 : 1;
-    if (!have_star_[i]) {
-      // A copy: the other node may take the same slot of the table.
-      stars_[i] = recent_star(n);
-      have_star_[i] = true;
+    const std::size_t i = static_cast<std::size_t>(n);
+    if (star_epoch_[i] == kNoEpoch || changed_at_[i] > star_epoch_[i]) {
+      c_.node_star(n, stars_[i]);
+      star_epoch_[i] = epoch_;
     }
     return stars_[i];
   }
-  // The stars of the nodes last evaluated, one per slot of a direct-mapped
-  // table: a node has several short edges, evaluated at different times. A
-  // star kept while its node's star has not changed is node_star's answer
-  // (the same tets, found from the same node_tet in the same order).
-  struct RecentStar {
+  // The links of recently evaluated nodes (tet_link of their star), one per
+  // slot of a direct-mapped table, kept on the same terms; the candidate's
+  // two are copied out, as its nodes may share a slot.
+  struct RecentLink {
     Index node = kNoIndex;
     std::uint64_t epoch = 0;
-    std::vector<Index> star;
-    bool has_link = false;
-    TetLink link;  // tet_link of the star, once asked for
+    TetLink link;
   };
-  static constexpr std::size_t kRecentStars = std::size_t{1} << 16;
-  std::vector<RecentStar> recent_stars_ = std::vector<RecentStar>(kRecentStars);
-  const std::vector<Index>& recent_star(Index n) {
-    RecentStar& r = recent_stars_[static_cast<std::size_t>(n) & (kRecentStars - 1)];
-    if (r.node != n || changed_at_[static_cast<std::size_t>(n)] > r.epoch) {
-      c_.node_star(n, r.star);
-      r.node = n;
-      r.epoch = epoch_;
-      r.has_link = false;
-    }
-    return r.star;
-  }
-  // The candidate's node n's link, copied as its star is.
+  static constexpr std::size_t kRecentLinks = std::size_t{1} << 14;
+  std::vector<RecentLink> recent_links_ = std::vector<RecentLink>(kRecentLinks);
   std::array<TetLink, 2> links_;
   std::array<bool, 2> have_link_{false, false};
   const TetLink& link_of(Index n) {
     const std::size_t i = n == candidate_[0] ? 0 : 1;
     if (!have_link_[i]) {
       const std::vector<Index>& star = star_of(n);
-      RecentStar& r = recent_stars_[static_cast<std::size_t>(n) & (kRecentStars - 1)];
-      if (r.node == n && changed_at_[static_cast<std::size_t>(n)] <= r.epoch) {
-        if (!r.has_link) {
-          tet_link(c_, n, r.star, r.link);
-          r.has_link = true;
-        }
-        links_[i] = r.link;
-      } else {
-        tet_link(c_, n, star, links_[i]);
+      RecentLink& r = recent_links_[static_cast<std::size_t>(n) & (kRecentLinks - 1)];
+      if (r.node != n || changed_at_[static_cast<std::size_t>(n)] > r.epoch) {
+        tet_link(c_, n, star, r.link);
+        r.node = n;
+        r.epoch = epoch_;
       }
+      links_[i] = r.link;
       have_link_[i] = true;
     }
     return links_[i];
