@@ -1,6 +1,8 @@
 #include "simplex/tet_complex.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
@@ -64,13 +66,40 @@ std::array<Index, 3> TetComplex::face_nodes(Index t, int k) const {
 void TetComplex::node_star(Index v, std::vector<Index>& out) const {
   out.clear();
   out.push_back(node_tet[v]);
+  // Whether a tet is already in `out`, from a small open-addressed table
+  // rather than a search of `out` (a star holds tens of tets, each found up
+  // to three times): the same answers, so the same order. A star past half
+  // the table is searched as before.
+  constexpr std::uint32_t kTableBits = 8;
+  constexpr std::size_t kTable = std::size_t{1} << kTableBits;
+  std::array<Index, kTable> table;
+  table.fill(kNoIndex);
+  const auto slot = [&](Index n) {
+    return static_cast<std::size_t>((static_cast<std::uint32_t>(n) * 2654435761u) >> (32 - kTableBits));
+  };
+  const auto add_new = [&](Index n) {  // true when n was not in out yet
+    if (out.size() > kTable / 2) {
+      if (std::find(out.begin(), out.end(), n) != out.end()) return false;
+      out.push_back(n);
+      return true;
+    }
+    for (std::size_t i = slot(n);; i = (i + 1) & (kTable - 1)) {
+      if (table[i] == n) return false;
+      if (table[i] == kNoIndex) {
+        table[i] = n;
+        out.push_back(n);
+        return true;
+      }
+    }
+  };
+  table[slot(out.front())] = out.front();
   for (std::size_t q = 0; q < out.size(); ++q) {
     const Index t = out[q];
     const int sv = slot_of(t, v);
     for (int k = 0; k < 4; ++k) {
       if (k == sv) continue;
       const Index n = neighbor(t, k);
-      if (n != kNoIndex && std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+      if (n != kNoIndex) add_new(n);
     }
   }
 }
