@@ -90,9 +90,13 @@ class TetCoarsener {
         at.why = Rejection::Exposure;
         return;
       }
-    tet_collapse_pieces(c_, at.col);
+    // A face or volume node has no constrained segment: the classification
+    // puts every segment's ends on model edges or vertices, and a collapse
+    // moves segments only onto a node already on one (rule (b)).
+    const bool without_segments = classes_.entity[static_cast<std::size_t>(removed)].dim >= 2;
+    tet_collapse_pieces(c_, at.col, without_segments);
     if (tets_link_ < 0) tets_link_ = tet_link_condition_tets(c_, at.col, link_of(removed), link_of(kept)) ? 1 : 0;
-    if (tets_link_ == 0 || !tet_link_condition_constrained(c_, at.col, star_of(kept))) {
+    if (tets_link_ == 0 || !tet_link_condition_constrained(c_, at.col, star_of(kept), without_segments)) {
       at.why = Rejection::Link;
       return;
     }

@@ -168,7 +168,7 @@ void tet_collapse_filling(const TetComplex& c, TetCollapse& out) {
   }
 }
 
-void tet_collapse_pieces(const TetComplex& c, TetCollapse& out) {
+void tet_collapse_pieces(const TetComplex& c, TetCollapse& out, bool without_segments) {
   const Index removed = out.removed, kept = out.kept;
   out.old_triangles.clear();
   out.new_triangles.clear();
@@ -194,7 +194,7 @@ void tet_collapse_pieces(const TetComplex& c, TetCollapse& out) {
     out.new_triangles.push_back(n);
   }
   // The segments at removed: only where it lies on a constrained curve.
-  if (c.edges.empty()) return;
+  if (c.edges.empty() || without_segments) return;
   std::vector<Index> seen;
   for (Index t : out.star)
     for (int k = 0; k < 4; ++k) seen.push_back(c.tet(t)[k]);
@@ -264,7 +264,8 @@ bool tet_link_condition_tets(const TetComplex& c, const TetCollapse& col, const 
   return common_within(lr.triangles, lk.triangles, std::vector<Triple>{});
 }
 
-bool tet_link_condition_constrained(const TetComplex& c, const TetCollapse& col, std::span<const Index> kept_star) {
+bool tet_link_condition_constrained(const TetComplex& c, const TetCollapse& col, std::span<const Index> kept_star,
+                                    bool without_segments) {
   // The constrained surfaces through removed (its face; interfaces
   // included): on each, the 2D condition.
   std::vector<Ref> refs;
@@ -291,6 +292,7 @@ bool tet_link_condition_constrained(const TetComplex& c, const TetCollapse& col,
   }
 
   // The curve through removed: its segment neighbours and kept's share none.
+  if (without_segments) return true;
   std::vector<Index> sr, sk;
   segment_neighbours(c, col.removed, col.star, sr);
   if (!sr.empty()) {

@@ -45,8 +45,10 @@ void tet_collapse_rest(const simplex::TetComplex& c, TetCollapse& out);
 // triangles and segments are built.
 bool tet_collapse_star(const simplex::TetComplex& c, Index removed, Index kept, std::span<const Index> star,
                        TetCollapse& out);
+// without_segments: the caller knows removed has no constrained segment (a
+// node of a face or a volume: collapse_rules.h), so none is looked for.
 void tet_collapse_filling(const simplex::TetComplex& c, TetCollapse& out);
-void tet_collapse_pieces(const simplex::TetComplex& c, TetCollapse& out);
+void tet_collapse_pieces(const simplex::TetComplex& c, TetCollapse& out, bool without_segments = false);
 
 // The link condition for `col` on the tets (with the ghost node), the
 // constrained triangles of removed's face and the segments of its edge.
@@ -72,7 +74,7 @@ void tet_link(const simplex::TetComplex& c, Index x, std::span<const Index> star
 bool tet_link_condition_tets(const simplex::TetComplex& c, const TetCollapse& col, const TetLink& removed_link,
                              const TetLink& kept_link);
 bool tet_link_condition_constrained(const simplex::TetComplex& c, const TetCollapse& col,
-                                    std::span<const Index> kept_star);
+                                    std::span<const Index> kept_star, bool without_segments = false);
 
 // A would-be collapse on a triangle complex, the arguments TriComplex::remove_node takes.
 struct TriCollapse {

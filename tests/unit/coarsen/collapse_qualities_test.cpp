@@ -86,5 +86,43 @@ TEST(CollapseQualities, FiguresOfARealCollapseAndAnInvertingOne) {
   EXPECT_FALSE(figures_after(c, col).valid);
 }
 
+// The steps that stop early (positive filling, limits, figures within them)
+// decide as figures_after with admits or improves do, and the per-tet cache
+// gives figures_before's figures, on every collapse of a grid's edges.
+TEST(CollapseQualities, TheEarlyStoppingStepsDecideAsTheWholeFigures) {
+  const simplex::TetComplex c = simplex::TetComplex::from_mesh(test::tet_grid(3, 3, 3));
+  TetFiguresCache cache;
+  const CavityFigures mesh = figures(1.2, 40, 1);
+  int admitted = 0, refused = 0, inverted = 0;
+  for (const QualityBounds b : {QualityBounds{2.5, 10}, QualityBounds{1.0, 50}})
+    for (Index t = 0; t < c.tet_slots(); ++t)
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+          if (i == j) continue;
+          TetCollapse col;
+          ASSERT_TRUE(tet_collapse(c, c.tet(t)[i], c.tet(t)[j], col));
+          const CavityFigures before = figures_before(c, col), cached = figures_before(c, col, cache);
+          EXPECT_EQ(cached.worst_radius_edge, before.worst_radius_edge);
+          EXPECT_EQ(cached.min_dihedral, before.min_dihedral);
+          EXPECT_EQ(cached.worst_triangle_radius_edge, before.worst_triangle_radius_edge);
+          const CavityFigures after = figures_after(c, col);
+          EXPECT_EQ(filling_positive(c, col), after.valid);
+          if (!after.valid) {
+            ++inverted;
+            continue;
+          }
+          CavityFigures within;
+          const bool a = figures_after_within(c, col, admits_limits(before, b, mesh), within) &&
+                         admits(before, within, b, mesh);
+          EXPECT_EQ(a, admits(before, after, b, mesh));
+          const bool m = figures_after_within(c, col, improves_limits(before, b), within) && improves(before, within, b);
+          EXPECT_EQ(m, improves(before, after, b));
+          (a ? admitted : refused) += 1;
+        }
+  EXPECT_GT(admitted, 0);
+  EXPECT_GT(refused, 0);
+  EXPECT_GT(inverted, 0);
+}
+
 }  // namespace
 }  // namespace pam::coarsen

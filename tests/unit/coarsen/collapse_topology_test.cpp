@@ -77,6 +77,55 @@ TEST(CollapseTopology, TheLinkConditionHoldsInsideAndFailsForAChordBetweenTwoBou
   }
 }
 
+// The steps a caller evaluating both directions uses (a star it has, the
+// filling before the triangles and segments, the link condition's halves with
+// the ends' links) give what the one-call forms give, edge by edge of a grid
+// with every kind of node.
+TEST(CollapseTopology, TheStepwiseFormsGiveTheOneCallForms) {
+  const TetComplex c = TetComplex::from_mesh(test::tet_grid(3, 3, 3));
+  std::vector<Index> star, kept_star, scratch;
+  int compared = 0, refused = 0;
+  for (Index t = 0; t < c.tet_slots(); ++t)
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        if (i == j) continue;
+        const Index removed = c.tet(t)[i], kept = c.tet(t)[j];
+        TetCollapse whole, steps;
+        ASSERT_TRUE(tet_collapse(c, removed, kept, whole));
+        c.node_star(removed, star);
+        ASSERT_TRUE(tet_collapse_star(c, removed, kept, star, steps));
+        tet_collapse_filling(c, steps);
+        // The grid's segments are its box edges: only nodes on them have any.
+        const double* x = c.point(removed);
+        int on_side = 0;
+        for (int k = 0; k < 3; ++k) on_side += x[k] == 0 || x[k] == 3;
+        tet_collapse_pieces(c, steps, on_side < 2);
+        EXPECT_EQ(steps.star, whole.star);
+        EXPECT_EQ(steps.edge_tets, whole.edge_tets);
+        ASSERT_EQ(steps.filling.size(), whole.filling.size());
+        for (std::size_t k = 0; k < whole.filling.size(); ++k) EXPECT_EQ(steps.filling[k].nodes, whole.filling[k].nodes);
+        EXPECT_EQ(steps.old_triangles, whole.old_triangles);
+        EXPECT_EQ(steps.new_triangles.size(), whole.new_triangles.size());
+        EXPECT_EQ(steps.new_edges.size(), whole.new_edges.size());
+        c.node_star(kept, kept_star);
+        TetLink lr, lk;
+        tet_link(c, removed, star, lr);
+        tet_link(c, kept, kept_star, lk);
+        const bool stepwise = tet_link_condition_tets(c, steps, lr, lk) &&
+                              tet_link_condition_constrained(c, steps, kept_star, on_side < 2);
+        const bool one_call = tet_link_condition(c, whole, scratch);
+        EXPECT_EQ(stepwise, one_call) << removed << " -> " << kept;
+        // The tets' half does not depend on the direction.
+        TetCollapse back;
+        ASSERT_TRUE(tet_collapse(c, kept, removed, back));
+        EXPECT_EQ(tet_link_condition_tets(c, steps, lr, lk), tet_link_condition_tets(c, back, lk, lr));
+        ++compared;
+        refused += one_call ? 0 : 1;
+      }
+  EXPECT_GT(compared, 0);
+  EXPECT_GT(refused, 0);  // both answers occur
+}
+
 TEST(CollapseTopology, TheLinkConditionRefusesAPinchOfATriangleStrip) {
   // A 2 x 1 strip: the middle column's interior diagonal-free edge (1,0)-(1,1)
   // joins the two long sides; contracting it cuts the strip in two.
