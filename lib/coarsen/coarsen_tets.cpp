@@ -121,6 +121,9 @@ class TetCoarsener {
   // bounds (the quality pass), not merely keep within them.
   bool improving = false;
 
+  // A live tet's figures, measured once while no node moves.
+  const TetFiguresCache::Figures& tet_figures(Index t) { return tet_figures_.of(c_, t); }
+
   // The stars of `nodes` changed outside collapse() (flips): their
   // candidates are evaluated again.
   void stars_changed(std::span<const Index> nodes) {
@@ -398,7 +401,7 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* /*model*/, const C
       if (pass > 0 && !changed[static_cast<std::size_t>(v[0])] && !changed[static_cast<std::size_t>(v[1])] &&
           !changed[static_cast<std::size_t>(v[2])] && !changed[static_cast<std::size_t>(v[3])])
         continue;
-      const TetMetrics m = tet_radius_and_min_dihedral(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]));
+      const TetFiguresCache::Figures& m = coarsener.tet_figures(t);
       if (m.radius_edge <= bounds.radius_edge && m.min_dihedral >= bounds.min_dihedral) continue;
       for (int i = 0; i < 4; ++i)
         for (int j = i + 1; j < 4; ++j) {

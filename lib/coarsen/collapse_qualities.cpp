@@ -52,11 +52,9 @@ const TetFiguresCache::Figures& TetFiguresCache::of(const TetComplex& c, Index t
     const double *a = c.point(v[0]), *b = c.point(v[1]), *d = c.point(v[2]), *e = c.point(v[3]);
     Figures& f = figures_[i];
     f.positive = orient3d(a, b, d, e) == Sign::Positive;
-    if (f.positive) {
-      const TetMetrics m = tet_radius_and_min_dihedral(a, b, d, e);
-      f.radius_edge = m.radius_edge;
-      f.min_dihedral = m.min_dihedral;
-    }
+    const TetMetrics m = tet_radius_and_min_dihedral(a, b, d, e);
+    f.radius_edge = m.radius_edge;
+    f.min_dihedral = m.min_dihedral;
     known_[i] = 1;
   }
   return figures_[i];

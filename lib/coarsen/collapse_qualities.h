@@ -45,7 +45,7 @@ class TetFiguresCache {
  public:
   struct Figures {
     bool positive = false;  // exact orientation
-    double radius_edge = 0;
+    double radius_edge = 0;   // tet_radius_and_min_dihedral's, whatever the orientation
     double min_dihedral = 0;
   };
   const Figures& of(const simplex::TetComplex& c, Index t);
