@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <span>
+#include <unordered_map>
 
 #include "coarsen/collapse_candidates.h"
 #include "coarsen/collapse_qualities.h"
@@ -35,7 +37,7 @@ CoarsenQuality measure(const TetComplex& c, const QualityBounds& b, std::map<Ref
     const double *p0 = c.point(v[0]), *p1 = c.point(v[1]), *p2 = c.point(v[2]), *p3 = c.point(v[3]);
     ++q.elements;
     if (orient3d(p0, p1, p2, p3) != Sign::Positive) ++q.inverted;
-    const TetMetrics m = tet_radius_and_angles(p0, p1, p2, p3);
+    const TetMetrics m = tet_radius_and_min_dihedral(p0, p1, p2, p3);
     q.worst_radius_edge = std::max(q.worst_radius_edge, m.radius_edge);
     q.min_dihedral = std::min(q.min_dihedral, m.min_dihedral);
     if (m.radius_edge > b.radius_edge) ++q.over_radius_edge;
@@ -69,7 +71,9 @@ class TetCoarsener {
                const CavityFigures& mesh, CoarsenStats& stats, std::vector<Index>& merged_into,
                const MeshModel* model, bool relocate)
       : c_(c), classes_(classes), targets_(targets), bounds_(bounds), mesh_(mesh), stats_(stats),
-        merged_into_(merged_into), model_(model), relocate_(relocate) {}
+        merged_into_(merged_into), model_(model), relocate_(relocate), stars_(static_cast<std::size_t>(c.node_count())),
+        star_epoch_(static_cast<std::size_t>(c.node_count()), kNoEpoch),
+        changed_at_(static_cast<std::size_t>(c.node_count()), 0) {}
 
   // Tries removed -> kept; the attempt says why not.
   void evaluate(Index removed, Index kept, Attempt& at) {
@@ -82,19 +86,25 @@ class TetCoarsener {
       at.why = Rejection::Vertex;
       return;
     }
-    at.edge = tet_collapse_star(c_, removed, kept, at.col);
+    at.edge = tet_collapse_star(c_, removed, kept, star_of(removed), at.col);
     if (!at.edge) return;
     const EntityKey edge = edge_entity(c_, removed, kept, at.col.edge_tets);
     at.why = check_collapse_class(classes_.entity[static_cast<std::size_t>(removed)],
                                   classes_.entity[static_cast<std::size_t>(kept)], edge);
     if (at.why != Rejection::None) return;
-    tet_collapse_rest(c_, at.col);
+    tet_collapse_filling(c_, at.col);
     for (const simplex::NewTet& t : at.col.filling)
       if (exposes_boundary_entity(classes_, t.nodes)) {
         at.why = Rejection::Exposure;
         return;
       }
-    if (!tet_link_condition(c_, at.col, scratch_)) {
+    // A face or volume node has no constrained segment: the classification
+    // puts every segment's ends on model edges or vertices, and a collapse
+    // moves segments only onto a node already on one (rule (b)).
+    const bool without_segments = classes_.entity[static_cast<std::size_t>(removed)].dim >= 2;
+    tet_collapse_pieces(c_, at.col, without_segments);
+    if (tets_link_ < 0) tets_link_ = tet_link_condition_tets(c_, at.col, link_of(removed), link_of(kept)) ? 1 : 0;
+    if (tets_link_ == 0 || !tet_link_condition_constrained(c_, at.col, star_of(kept), without_segments)) {
       at.why = Rejection::Link;
       return;
     }
@@ -102,14 +112,17 @@ class TetCoarsener {
       at.why = Rejection::LongEdge;
       return;
     }
-    at.after = figures_after(c_, at.col);
-    if (!at.after.valid) {
+    if (!filling_positive(c_, at.col)) {
       at.why = Rejection::Inverted;
       try_relocated(at);
       return;
     }
-    const CavityFigures before = figures_before(c_, at.col);
-    if (improving ? !improves(before, at.after, bounds_) : !admits(before, at.after, bounds_, mesh_))
+    // The old cavity's figures first: measuring the new elements stops at
+    // the first one past what the rule allows.
+    const CavityFigures before = figures_before(c_, at.col, tet_figures_);
+    const CavityFigures limits = improving ? improves_limits(before, bounds_) : admits_limits(before, bounds_, mesh_);
+    if (!figures_after_within(c_, at.col, limits, at.after) ||
+        (improving ? !improves(before, at.after, bounds_) : !admits(before, at.after, bounds_, mesh_)))
       at.why = Rejection::Quality;
     if (at.why == Rejection::Quality) try_relocated(at);
   }
@@ -121,7 +134,7 @@ class TetCoarsener {
     if (!relocate_) return;
     const std::optional<std::array<double, 3>> to = relocation_point(c_, classes_, model_, at.col.removed, at.col.kept);
     if (!to) return;
-    kept_star(c_, at.col, kept_star_);
+    kept_star(c_, at.col, star_of(at.col.kept), kept_star_);
     if (makes_long_edge(c_, at.col.kept, to->data(), kept_star_.neighbours, targets_)) return;
     const CavityFigures after = figures_after(c_, at.col, kept_star_, *to);
     if (!after.valid) return;
@@ -138,11 +151,46 @@ class TetCoarsener {
   // bounds (the quality pass), not merely keep within them.
   bool improving = false;
 
+  // A live tet's figures, measured once while none of its nodes moves (a
+  // relocated collapse forgets those of the survivor's tets).
+  const TetFiguresCache::Figures& tet_figures(Index t) { return tet_figures_.of(c_, t); }
+
+  // The stars of `nodes` changed outside collapse() (flips): their
+  // candidates are evaluated again.
+  void stars_changed(std::span<const Index> nodes) {
+    ++epoch_;
+    for (Index n : nodes) changed_at_[static_cast<std::size_t>(n)] = epoch_;
+  }
+
   // Collapses the edge in its better direction; false, counting why, when
   // neither passes. touched gets the nodes whose star changed.
+  //
+  // A refusal depends only on the two nodes' stars (their tets, the
+  // constrained pieces on their faces) and on their nodes' positions, which
+  // only a relocated collapse moves (it marks every node of the survivor's
+  // tets changed): while neither star has changed since, the same candidate is
+  // refused again for the same reason, so it is counted again without being
+  // evaluated (the report counts attempts).
   bool collapse(Index a, Index b, std::vector<Index>& touched, std::vector<Index>& created) {
+    const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+                              static_cast<std::uint32_t>(b);
+    const auto known = refusals_.find(key);
+    if (known != refusals_.end() && known->second.improving == improving &&
+        changed_at_[static_cast<std::size_t>(a)] <= known->second.epoch &&
+        changed_at_[static_cast<std::size_t>(b)] <= known->second.epoch) {
+      if (known->second.counted) ++stats_.rejected[static_cast<int>(known->second.why)];
+      return false;
+    }
+    const auto refuse = [&](bool counted, Rejection why) {
+      if (counted) ++stats_.rejected[static_cast<int>(why)];
+      refusals_[key] = Refusal{epoch_, why, counted, improving};
+      return false;
+    };
+    candidate_ = {a, b};
+    have_link_ = {false, false};
+    tets_link_ = -1;
     evaluate(a, b, first_);
-    if (!first_.edge) return false;
+    if (!first_.edge) return refuse(false, Rejection::None);
     evaluate(b, a, second_);
     Attempt* best = nullptr;
     if (first_.why == Rejection::None && second_.why == Rejection::None) {
@@ -156,22 +204,31 @@ class TetCoarsener {
     } else if (second_.why == Rejection::None) {
       best = &second_;
     }
-    if (!best) {
-      ++stats_.rejected[static_cast<int>(std::max(first_.why, second_.why))];
-      return false;
-    }
+    if (!best) return refuse(true, std::max(first_.why, second_.why));
     const TetCollapse& col = best->col;
     const std::size_t before = created.size();
     if (!c_.remove_node(col.removed, col.filling, col.new_triangles, col.old_triangles, col.new_edges, &created)) {
+      // The pieces did not fit the tets around the cavity, which are not in
+      // the two stars: not remembered.
       created.resize(before);
       ++stats_.rejected[static_cast<int>(Rejection::Link)];
       return false;
     }
+    ++epoch_;
+    for (Index t : col.star)
+      for (int k = 0; k < 4; ++k) changed_at_[static_cast<std::size_t>(c_.tet(t)[k])] = epoch_;
     ++stats_.collapses_by_dim[static_cast<std::size_t>(classes_.entity[static_cast<std::size_t>(col.removed)].dim)];
     merged_into_[static_cast<std::size_t>(col.removed)] = col.kept;
     if (best->relocated) {
       std::copy(best->to.begin(), best->to.end(), c_.coords.begin() + 3 * static_cast<std::ptrdiff_t>(col.kept));
       ++stats_.relocated_collapses;
+      // Every tet at the survivor changed shape: their figures are measured
+      // again, and every candidate at one of their nodes evaluated again.
+      c_.node_star(col.kept, moved_star_);
+      for (Index t : moved_star_) {
+        tet_figures_.forget(t);
+        for (int k = 0; k < 4; ++k) changed_at_[static_cast<std::size_t>(c_.tet(t)[k])] = epoch_;
+      }
       touched.insert(touched.end(), best->kept_neighbours.begin(), best->kept_neighbours.end());
     }
     for (Index t : col.star)
@@ -193,8 +250,67 @@ class TetCoarsener {
   const MeshModel* model_;
   bool relocate_;
   Attempt first_, second_;
-  std::vector<Index> scratch_;
   KeptStar kept_star_;
+  std::vector<Index> moved_star_;
+  TetFiguresCache tet_figures_;  // valid while no node moves: until the smoothing after the passes
+  // What the two directions of the candidate being evaluated share: the
+  // stars of its nodes, and the link condition on the tets (-1 not known
+  // yet, 0 fails, 1 holds).
+  std::array<Index, 2> candidate_{kNoIndex, kNoIndex};
+  int tets_link_ = -1;
+  // Per node, its star as node_star last gave it and the epoch then: while
+  // the node's star has not changed, node_star gives the same tets in the
+  // same order (found from the same node_tet), and a node has several short
+  // edges, evaluated at different times.
+  std::vector<std::vector<Index>> stars_;
+  std::vector<std::uint64_t> star_epoch_;  // kNoEpoch: not computed
+  static constexpr std::uint64_t kNoEpoch = ~std::uint64_t{0};
+  const std::vector<Index>& star_of(Index n) {
+    const std::size_t i = static_cast<std::size_t>(n);
+    if (star_epoch_[i] == kNoEpoch || changed_at_[i] > star_epoch_[i]) {
+      c_.node_star(n, stars_[i]);
+      star_epoch_[i] = epoch_;
+    }
+    return stars_[i];
+  }
+  // The links of recently evaluated nodes (tet_link of their star), one per
+  // slot of a direct-mapped table, kept on the same terms; the candidate's
+  // two are copied out, as its nodes may share a slot.
+  struct RecentLink {
+    Index node = kNoIndex;
+    std::uint64_t epoch = 0;
+    TetLink link;
+  };
+  static constexpr std::size_t kRecentLinks = std::size_t{1} << 14;
+  std::vector<RecentLink> recent_links_ = std::vector<RecentLink>(kRecentLinks);
+  std::array<TetLink, 2> links_;
+  std::array<bool, 2> have_link_{false, false};
+  const TetLink& link_of(Index n) {
+    const std::size_t i = n == candidate_[0] ? 0 : 1;
+    if (!have_link_[i]) {
+      const std::vector<Index>& star = star_of(n);
+      RecentLink& r = recent_links_[static_cast<std::size_t>(n) & (kRecentLinks - 1)];
+      if (r.node != n || changed_at_[static_cast<std::size_t>(n)] > r.epoch) {
+        tet_link(c_, n, star, r.link);
+        r.node = n;
+        r.epoch = epoch_;
+      }
+      links_[i] = r.link;
+      have_link_[i] = true;
+    }
+    return links_[i];
+  }
+  // A refused candidate (removed, kept), when it was evaluated and why.
+  struct Refusal {
+    std::uint64_t epoch = 0;
+    Rejection why = Rejection::None;
+    bool counted = false;  // false: the nodes were not joined, nothing counted
+    bool improving = false;
+  };
+  std::unordered_map<std::uint64_t, Refusal> refusals_;
+  // Per node, the epoch of the last change of its star (0: never changed).
+  std::vector<std::uint64_t> changed_at_;
+  std::uint64_t epoch_ = 0;
 };
 
 // Moves each touched node that lies on no constrained piece to the mean of
@@ -231,6 +347,16 @@ std::int64_t smooth_touched(TetComplex& c, const std::vector<Index>& nodes, cons
       }
     }
   return moves;
+}
+
+// The nodes of the tets flips made or killed since the complex had
+// `first_new` slots and these live tets.
+std::vector<Index> flipped_nodes(const TetComplex& c, const std::vector<std::uint8_t>& alive_before, Index first_new) {
+  std::vector<Index> nodes;
+  for (Index t = 0; t < c.tet_slots(); ++t)
+    if (t >= first_new || (alive_before[static_cast<std::size_t>(t)] && !c.alive(t)))
+      for (int k = 0; k < 4; ++k) nodes.push_back(c.tet(t)[k]);
+  return nodes;
 }
 
 template <class T>
@@ -291,10 +417,12 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
       for (Index t : created)
         if (c.alive(t)) start.push_back(t);
       const Index first_new = c.tet_slots();
+      const std::vector<std::uint8_t> alive_before = c.tet_alive;
       flip_until_stable(c, start, flips, 10 * static_cast<std::int64_t>(start.size()) + 100);
       for (Index t = first_new; t < c.tet_slots(); ++t)
         if (c.alive(t))
           for (int k = 0; k < 4; ++k) touched.push_back(c.tet(t)[k]);
+      coarsener.stars_changed(flipped_nodes(c, alive_before, first_new));
     }
     sort_unique(touched);
     around.clear();
@@ -322,7 +450,7 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
       if (pass > 0 && !changed[static_cast<std::size_t>(v[0])] && !changed[static_cast<std::size_t>(v[1])] &&
           !changed[static_cast<std::size_t>(v[2])] && !changed[static_cast<std::size_t>(v[3])])
         continue;
-      const TetMetrics m = tet_radius_and_angles(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]));
+      const TetFiguresCache::Figures& m = coarsener.tet_figures(t);
       if (m.radius_edge <= bounds.radius_edge && m.min_dihedral >= bounds.min_dihedral) continue;
       for (int i = 0; i < 4; ++i)
         for (int j = i + 1; j < 4; ++j) {
@@ -354,10 +482,12 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
       for (Index t : created)
         if (c.alive(t)) start.push_back(t);
       const Index first_new = c.tet_slots();
+      const std::vector<std::uint8_t> alive_before = c.tet_alive;
       flip_until_stable(c, start, flips, 10 * static_cast<std::int64_t>(start.size()) + 100);
       for (Index t = first_new; t < c.tet_slots(); ++t)
         if (c.alive(t))
           for (int k = 0; k < 4; ++k) touched.push_back(c.tet(t)[k]);
+      coarsener.stars_changed(flipped_nodes(c, alive_before, first_new));
     }
     sort_unique(touched);
     changed.assign(static_cast<std::size_t>(c.node_count()), 0);

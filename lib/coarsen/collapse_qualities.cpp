@@ -17,7 +17,7 @@ void add_tet(CavityFigures& f, const double* a, const double* b, const double* c
     f.valid = false;
     return;
   }
-  const TetMetrics m = tet_radius_and_angles(a, b, c, d);
+  const TetMetrics m = tet_radius_and_min_dihedral(a, b, c, d);
   f.worst_radius_edge = std::max(f.worst_radius_edge, m.radius_edge);
   f.min_dihedral = std::min(f.min_dihedral, m.min_dihedral);
 }
@@ -33,6 +33,43 @@ CavityFigures figures_before(const TetComplex& c, const TetCollapse& col) {
   for (Index t : col.star) {
     const Index* v = c.tet(t);
     add_tet(f, c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]));
+  }
+  for (Index tri : col.old_triangles) {
+    const auto& v = c.triangles[tri].nodes;
+    add_surface_triangle(f, c.point(v[0]), c.point(v[1]), c.point(v[2]));
+  }
+  return f;
+}
+
+const TetFiguresCache::Figures& TetFiguresCache::of(const TetComplex& c, Index t) {
+  const std::size_t i = static_cast<std::size_t>(t);
+  if (i >= known_.size()) {
+    known_.resize(static_cast<std::size_t>(c.tet_slots()), 0);
+    figures_.resize(known_.size());
+  }
+  if (!known_[i]) {
+    const Index* v = c.tet(t);
+    const double *a = c.point(v[0]), *b = c.point(v[1]), *d = c.point(v[2]), *e = c.point(v[3]);
+    Figures& f = figures_[i];
+    f.positive = orient3d(a, b, d, e) == Sign::Positive;
+    const TetMetrics m = tet_radius_and_min_dihedral(a, b, d, e);
+    f.radius_edge = m.radius_edge;
+    f.min_dihedral = m.min_dihedral;
+    known_[i] = 1;
+  }
+  return figures_[i];
+}
+
+CavityFigures figures_before(const TetComplex& c, const TetCollapse& col, TetFiguresCache& cache) {
+  CavityFigures f;
+  for (Index t : col.star) {
+    const TetFiguresCache::Figures& m = cache.of(c, t);
+    if (!m.positive) {
+      f.valid = false;
+      continue;
+    }
+    f.worst_radius_edge = std::max(f.worst_radius_edge, m.radius_edge);
+    f.min_dihedral = std::min(f.min_dihedral, m.min_dihedral);
   }
   for (Index tri : col.old_triangles) {
     const auto& v = c.triangles[tri].nodes;
@@ -71,6 +108,50 @@ CavityFigures figures_after(const TriComplex& c, const TriCollapse& col) {
     f.worst_radius_edge = std::max(f.worst_radius_edge, triangle_metrics(a, b, d, c.planar()).radius_edge);
   }
   return f;
+}
+
+bool filling_positive(const TetComplex& c, const TetCollapse& col) {
+  for (const simplex::NewTet& t : col.filling)
+    if (orient3d(c.point(t.nodes[0]), c.point(t.nodes[1]), c.point(t.nodes[2]), c.point(t.nodes[3])) != Sign::Positive)
+      return false;
+  return true;
+}
+
+CavityFigures admits_limits(const CavityFigures& before, const QualityBounds& b, const CavityFigures& mesh) {
+  // admits' ceilings and floor, as it computes them.
+  const auto ceiling = [&](double old_worst, double mesh_worst) {
+    return old_worst <= b.radius_edge ? b.radius_edge : std::max(old_worst, mesh_worst);
+  };
+  CavityFigures l;
+  l.worst_radius_edge = ceiling(before.worst_radius_edge, mesh.worst_radius_edge);
+  l.min_dihedral = before.min_dihedral >= b.min_dihedral ? b.min_dihedral : std::min(before.min_dihedral, mesh.min_dihedral);
+  l.worst_triangle_radius_edge = ceiling(before.worst_triangle_radius_edge, mesh.worst_triangle_radius_edge);
+  return l;
+}
+
+CavityFigures improves_limits(const CavityFigures& before, const QualityBounds& b) {
+  CavityFigures l;
+  l.worst_radius_edge = std::max(b.radius_edge, before.worst_radius_edge);
+  l.min_dihedral = std::min(b.min_dihedral, before.min_dihedral);
+  l.worst_triangle_radius_edge = std::max(b.radius_edge, before.worst_triangle_radius_edge);
+  return l;
+}
+
+bool figures_after_within(const TetComplex& c, const TetCollapse& col, const CavityFigures& limits, CavityFigures& f) {
+  f = CavityFigures{};
+  for (const simplex::NewTet& t : col.filling) {
+    const TetMetrics m =
+        tet_radius_and_min_dihedral(c.point(t.nodes[0]), c.point(t.nodes[1]), c.point(t.nodes[2]), c.point(t.nodes[3]));
+    if (m.radius_edge > limits.worst_radius_edge || m.min_dihedral < limits.min_dihedral) return false;
+    f.worst_radius_edge = std::max(f.worst_radius_edge, m.radius_edge);
+    f.min_dihedral = std::min(f.min_dihedral, m.min_dihedral);
+  }
+  for (const simplex::SurfaceTriangle& s : col.new_triangles) {
+    const double r = triangle_metrics(c.point(s.nodes[0]), c.point(s.nodes[1]), c.point(s.nodes[2]), false).radius_edge;
+    if (r > limits.worst_triangle_radius_edge) return false;
+    f.worst_triangle_radius_edge = std::max(f.worst_triangle_radius_edge, r);
+  }
+  return true;
 }
 
 bool admits(const CavityFigures& before, const CavityFigures& after, const QualityBounds& b, const CavityFigures& mesh) {

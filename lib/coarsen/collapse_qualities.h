@@ -15,7 +15,9 @@
 // or surface mesh), smallest dihedral of the tets, worst radius-edge of a
 // tet mesh's constrained triangles.
 
+#include <cstdint>
 #include <span>
+#include <vector>
 
 #include "coarsen/collapse_topology.h"
 #include "simplex/tet_complex.h"
@@ -36,13 +38,48 @@ struct CavityFigures {
   double worst_triangle_radius_edge = 0; // a tet mesh's constrained triangles
 };
 
+// The figures of the live tets of a complex, each measured once: while no
+// node moves (coarsen's passes), a tet's figures stay what they were, and a
+// tet is in the cavity of every candidate at its nodes.
+class TetFiguresCache {
+ public:
+  struct Figures {
+    bool positive = false;  // exact orientation
+    double radius_edge = 0;   // tet_radius_and_min_dihedral's, whatever the orientation
+    double min_dihedral = 0;
+  };
+  const Figures& of(const simplex::TetComplex& c, Index t);
+  // Tet t's nodes moved: measured again when next asked for.
+  void forget(Index t) {
+    if (static_cast<std::size_t>(t) < known_.size()) known_[static_cast<std::size_t>(t)] = 0;
+  }
+
+ private:
+  std::vector<Figures> figures_;
+  std::vector<std::uint8_t> known_;
+};
+
 // The cavity before (removed's star and its constrained triangles) and after.
 CavityFigures figures_before(const simplex::TetComplex& c, const TetCollapse& col);
+// The same with the star's tets measured through `cache`.
+CavityFigures figures_before(const simplex::TetComplex& c, const TetCollapse& col, TetFiguresCache& cache);
 CavityFigures figures_after(const simplex::TetComplex& c, const TetCollapse& col);
 CavityFigures figures_before(const simplex::TriComplex& c, const TriCollapse& col);
 // Planar meshes: every new triangle counter-clockwise (exact orient2d); on a
 // surface, none flat (the fold test is the caller's).
 CavityFigures figures_after(const simplex::TriComplex& c, const TriCollapse& col);
+
+// The same in steps that stop early, for a caller that refuses most
+// candidates: whether every new tet is positive (figures_after's `valid`),
+// the most the new elements may reach for admits (or improves) to hold
+// (worst_radius_edge and worst_triangle_radius_edge the ceilings,
+// min_dihedral the floor), and the figures of a positive filling, false as
+// soon as one new element is past those limits (`out` is then partial).
+bool filling_positive(const simplex::TetComplex& c, const TetCollapse& col);
+CavityFigures admits_limits(const CavityFigures& before, const QualityBounds& bounds, const CavityFigures& mesh);
+CavityFigures improves_limits(const CavityFigures& before, const QualityBounds& bounds);
+bool figures_after_within(const simplex::TetComplex& c, const TetCollapse& col, const CavityFigures& limits,
+                          CavityFigures& out);
 
 // The rule above; `mesh` is the input's figures (the worst of the whole
 // mesh). False for an invalid `after`.

@@ -22,14 +22,12 @@ std::optional<std::array<double, 3>> relocation_point(const TetComplex& c, const
   return model->project(a, mid).point;
 }
 
-void kept_star(const TetComplex& c, const TetCollapse& col, KeptStar& out) {
+void kept_star(const TetComplex& c, const TetCollapse& col, std::span<const Index> star, KeptStar& out) {
   out.tets.clear();
   out.triangles.clear();
   out.neighbours.clear();
-  c.node_star(col.kept, out.tets);
-  out.tets.erase(std::remove_if(out.tets.begin(), out.tets.end(),
-                                [&](Index t) { return c.slot_of(t, col.removed) >= 0; }),
-                 out.tets.end());
+  for (Index t : star)
+    if (c.slot_of(t, col.removed) < 0) out.tets.push_back(t);
   for (Index t : out.tets) {
     const int sk = c.slot_of(t, col.kept);
     for (int k = 0; k < 4; ++k) {

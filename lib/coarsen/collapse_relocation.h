@@ -39,7 +39,8 @@ struct KeptStar {
   std::vector<Index> triangles;
   std::vector<Index> neighbours;  // the survivor's neighbours after the collapse, sorted
 };
-void kept_star(const simplex::TetComplex& c, const TetCollapse& col, KeptStar& out);
+// `star`: the survivor's star (node_star).
+void kept_star(const simplex::TetComplex& c, const TetCollapse& col, std::span<const Index> star, KeptStar& out);
 
 // The cavity's figures before (both stars, their constrained triangles) and
 // after (the filling and the survivor's tets, the survivor at `at`).

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <span>
 
 namespace pam::coarsen {
 
@@ -48,15 +49,8 @@ bool common_within(const std::vector<T>& a, const std::vector<T>& b, const std::
   return true;
 }
 
-// The link of node x in a tet complex closed by the ghost node g: its
-// vertices, edges (as edge keys) and triangles.
-struct Link {
-  std::vector<Index> vertices;
-  std::vector<std::uint64_t> edges;
-  std::vector<Triple> triangles;
-};
-
-void tet_link(const TetComplex& c, Index x, const std::vector<Index>& star, Index g, Link& l) {
+// The link of node x in a tet complex closed by the ghost node g.
+void tet_link(const TetComplex& c, Index x, std::span<const Index> star, Index g, TetLink& l) {
   l.vertices.clear();
   l.edges.clear();
   l.triangles.clear();
@@ -89,7 +83,7 @@ void tet_link(const TetComplex& c, Index x, const std::vector<Index>& star, Inde
 
 // Nodes sharing a constrained triangle of ref `ref` with x, and the
 // opposite sides of those triangles, from x's star.
-void surface_link(const TetComplex& c, Index x, const std::vector<Index>& star, Ref ref, std::vector<Index>& vertices,
+void surface_link(const TetComplex& c, Index x, std::span<const Index> star, Ref ref, std::vector<Index>& vertices,
                   std::vector<std::uint64_t>& edges) {
   vertices.clear();
   edges.clear();
@@ -112,7 +106,7 @@ void surface_link(const TetComplex& c, Index x, const std::vector<Index>& star, 
 }
 
 // Nodes joined to x by a constrained segment, among the nodes of x's star.
-void segment_neighbours(const TetComplex& c, Index x, const std::vector<Index>& star, std::vector<Index>& out) {
+void segment_neighbours(const TetComplex& c, Index x, std::span<const Index> star, std::vector<Index>& out) {
   out.clear();
   for (Index t : star)
     for (int k = 0; k < 4; ++k) {
@@ -128,7 +122,9 @@ bool disjoint(const std::vector<std::uint64_t>& a, const std::vector<std::uint64
 
 }  // namespace
 
-bool tet_collapse_star(const TetComplex& c, Index removed, Index kept, TetCollapse& out) {
+namespace {
+
+bool collapse_edge_tets(const TetComplex& c, Index removed, Index kept, TetCollapse& out) {
   out.removed = removed;
   out.kept = kept;
   out.edge_tets.clear();
@@ -136,14 +132,31 @@ bool tet_collapse_star(const TetComplex& c, Index removed, Index kept, TetCollap
   out.old_triangles.clear();
   out.new_triangles.clear();
   out.new_edges.clear();
-  c.node_star(removed, out.star);
   for (Index t : out.star)
     if (c.slot_of(t, kept) >= 0) out.edge_tets.push_back(t);
   return !out.edge_tets.empty();
 }
 
+}  // namespace
+
+bool tet_collapse_star(const TetComplex& c, Index removed, Index kept, TetCollapse& out) {
+  c.node_star(removed, out.star);
+  return collapse_edge_tets(c, removed, kept, out);
+}
+
+bool tet_collapse_star(const TetComplex& c, Index removed, Index kept, std::span<const Index> star, TetCollapse& out) {
+  out.star.assign(star.begin(), star.end());
+  return collapse_edge_tets(c, removed, kept, out);
+}
+
 void tet_collapse_rest(const TetComplex& c, TetCollapse& out) {
+  tet_collapse_filling(c, out);
+  tet_collapse_pieces(c, out);
+}
+
+void tet_collapse_filling(const TetComplex& c, TetCollapse& out) {
   const Index removed = out.removed, kept = out.kept;
+  out.filling.clear();
   for (Index t : out.star) {
     if (c.slot_of(t, kept) >= 0) continue;
     NewTet n;
@@ -153,6 +166,13 @@ void tet_collapse_rest(const TetComplex& c, TetCollapse& out) {
     n.origin = c.tet_origin[static_cast<std::size_t>(t)];
     out.filling.push_back(n);
   }
+}
+
+void tet_collapse_pieces(const TetComplex& c, TetCollapse& out, bool without_segments) {
+  const Index removed = out.removed, kept = out.kept;
+  out.old_triangles.clear();
+  out.new_triangles.clear();
+  out.new_edges.clear();
   for (Index t : out.star) {
     const int sr = c.slot_of(t, removed);
     for (int k = 0; k < 4; ++k) {
@@ -174,7 +194,7 @@ void tet_collapse_rest(const TetComplex& c, TetCollapse& out) {
     out.new_triangles.push_back(n);
   }
   // The segments at removed: only where it lies on a constrained curve.
-  if (c.edges.empty()) return;
+  if (c.edges.empty() || without_segments) return;
   std::vector<Index> seen;
   for (Index t : out.star)
     for (int k = 0; k < 4; ++k) seen.push_back(c.tet(t)[k]);
@@ -198,11 +218,23 @@ bool tet_collapse(const TetComplex& c, Index removed, Index kept, TetCollapse& o
 }
 
 bool tet_link_condition(const TetComplex& c, const TetCollapse& col, std::vector<Index>& kept_star) {
-  const Index g = c.node_count();  // the ghost node
   c.node_star(col.kept, kept_star);
-  Link lr, lk;
-  tet_link(c, col.removed, col.star, g, lr);
-  tet_link(c, col.kept, kept_star, g, lk);
+  return tet_link_condition_tets(c, col, kept_star) && tet_link_condition_constrained(c, col, kept_star);
+}
+
+void tet_link(const TetComplex& c, Index x, std::span<const Index> star, TetLink& out) {
+  tet_link(c, x, star, c.node_count(), out);
+}
+
+bool tet_link_condition_tets(const TetComplex& c, const TetCollapse& col, std::span<const Index> kept_star) {
+  TetLink lr, lk;
+  tet_link(c, col.removed, col.star, lr);
+  tet_link(c, col.kept, kept_star, lk);
+  return tet_link_condition_tets(c, col, lr, lk);
+}
+
+bool tet_link_condition_tets(const TetComplex& c, const TetCollapse& col, const TetLink& lr, const TetLink& lk) {
+  const Index g = c.node_count();  // the ghost node
   // The link of the edge: the other nodes of its tets and their opposite
   // edges, and g with (a, g) for each boundary face (removed, kept, a).
   std::vector<Index> edge_vertices;
@@ -229,8 +261,11 @@ bool tet_link_condition(const TetComplex& c, const TetCollapse& col, std::vector
   sort_unique(edge_edges);
   if (!common_within(lr.vertices, lk.vertices, edge_vertices)) return false;
   if (!common_within(lr.edges, lk.edges, edge_edges)) return false;
-  if (!common_within(lr.triangles, lk.triangles, std::vector<Triple>{})) return false;
+  return common_within(lr.triangles, lk.triangles, std::vector<Triple>{});
+}
 
+bool tet_link_condition_constrained(const TetComplex& c, const TetCollapse& col, std::span<const Index> kept_star,
+                                    bool without_segments) {
   // The constrained surfaces through removed (its face; interfaces
   // included): on each, the 2D condition.
   std::vector<Ref> refs;
@@ -257,6 +292,7 @@ bool tet_link_condition(const TetComplex& c, const TetCollapse& col, std::vector
   }
 
   // The curve through removed: its segment neighbours and kept's share none.
+  if (without_segments) return true;
   std::vector<Index> sr, sk;
   segment_neighbours(c, col.removed, col.star, sr);
   if (!sr.empty()) {

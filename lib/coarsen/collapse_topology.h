@@ -9,6 +9,9 @@
 // node over the domain boundary, and likewise on the constrained surfaces
 // and curves (the faces and model edges of the mesh, interfaces included).
 
+#include <array>
+#include <cstdint>
+#include <span>
 #include <vector>
 
 #include "simplex/tet_complex.h"
@@ -36,11 +39,42 @@ bool tet_collapse(const simplex::TetComplex& c, Index removed, Index kept, TetCo
 // segments.
 bool tet_collapse_star(const simplex::TetComplex& c, Index removed, Index kept, TetCollapse& out);
 void tet_collapse_rest(const simplex::TetComplex& c, TetCollapse& out);
+// The same pieces in finer steps, for a caller that evaluates both
+// directions of an edge and has removed's star already (node_star's order),
+// and that refuses on the filling (collapse_rules.h's rule (f)) before the
+// triangles and segments are built.
+bool tet_collapse_star(const simplex::TetComplex& c, Index removed, Index kept, std::span<const Index> star,
+                       TetCollapse& out);
+// without_segments: the caller knows removed has no constrained segment (a
+// node of a face or a volume: collapse_rules.h), so none is looked for.
+void tet_collapse_filling(const simplex::TetComplex& c, TetCollapse& out);
+void tet_collapse_pieces(const simplex::TetComplex& c, TetCollapse& out, bool without_segments = false);
 
 // The link condition for `col` on the tets (with the ghost node), the
 // constrained triangles of removed's face and the segments of its edge.
 // kept_star: scratch.
 bool tet_link_condition(const simplex::TetComplex& c, const TetCollapse& col, std::vector<Index>& kept_star);
+// Its two halves, given kept's star (node_star): on the tets, which does not
+// depend on which end is removed (the links of the two ends and of the edge
+// are the same in both directions), and on the constrained triangles and
+// segments at removed.
+bool tet_link_condition_tets(const simplex::TetComplex& c, const TetCollapse& col, std::span<const Index> kept_star);
+
+// The link of node x in the tet complex closed by the ghost node
+// (c.node_count()) over the domain boundary: its vertices, edges (as
+// edge keys) and triangles (sorted node triples), each sorted. It depends on
+// x's star only, so a caller may keep it while that star is unchanged.
+struct TetLink {
+  std::vector<Index> vertices;
+  std::vector<std::uint64_t> edges;
+  std::vector<std::array<Index, 3>> triangles;
+};
+void tet_link(const simplex::TetComplex& c, Index x, std::span<const Index> star, TetLink& out);
+// tet_link_condition_tets with the links of removed and kept.
+bool tet_link_condition_tets(const simplex::TetComplex& c, const TetCollapse& col, const TetLink& removed_link,
+                             const TetLink& kept_link);
+bool tet_link_condition_constrained(const simplex::TetComplex& c, const TetCollapse& col,
+                                    std::span<const Index> kept_star, bool without_segments = false);
 
 // A would-be collapse on a triangle complex, the arguments TriComplex::remove_node takes.
 struct TriCollapse {

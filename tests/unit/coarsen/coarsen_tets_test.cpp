@@ -229,9 +229,10 @@ TEST(CoarsenTets, EveryElementOutsideTheShrunkPartIsKept) {
     EXPECT_TRUE(out.count(k)) << "input tet " << e << " below the shrunk part was changed";
   }
   EXPECT_EQ(below, 4u * 4u * 2u * 6u);
-  for (std::size_t n = 0; n < copy.node_count(); ++n)
-    if (copy.point(static_cast<Index>(n))[2] <= 1)
-      EXPECT_EQ(std::memcmp(r.mesh.point(r.old_to_new[n]), copy.point(static_cast<Index>(n)), 3 * sizeof(double)), 0);
+  for (std::size_t n = 0; n < copy.node_count(); ++n) {
+    if (copy.point(static_cast<Index>(n))[2] > 1) continue;
+    EXPECT_EQ(std::memcmp(r.mesh.point(r.old_to_new[n]), copy.point(static_cast<Index>(n)), 3 * sizeof(double)), 0);
+  }
 }
 
 TEST(CoarsenTets, TheLineageAccountsForEveryNodeAndElement) {
