@@ -6,6 +6,8 @@
 
 #include <cerrno>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string_view>
 
@@ -133,6 +135,27 @@ std::string last_line(const std::string& text) {
 }
 
 }  // namespace
+
+const char* tetgen_failure(int code) {
+  switch (code) {
+    case 1: return "out of memory";
+    case 2: return "internal error";
+    case 3: return "the boundary intersects itself";
+    case 4: return "a feature is too small for the given tolerance";
+    case 5: return "two boundary segments or faces are too close";
+    case 10: return "the input mesh is not valid for -r";
+    default: return "failed";
+  }
+}
+
+std::string tetgen_number(double v) {
+  char buf[400];  // DBL_MAX has 309 digits before the point
+  for (int decimals = 0; decimals <= 17; ++decimals) {
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
 
 int tetrahedralize_in_child(const std::string& switches, tetgenio& in, TetgenOutput& out) {
   int data[2], err[2];

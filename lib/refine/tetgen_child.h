@@ -8,6 +8,7 @@
 // child it is an error refine reports. The child only runs
 // tetrahedralize and sends back what it made through a pipe.
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -35,5 +36,24 @@ struct TetgenOutput {
 // A child that dies or cannot be started throws an internal error (exit 4)
 // naming the signal and TetGen's last line on stderr.
 int tetrahedralize_in_child(const std::string& switches, tetgenio& in, TetgenOutput& out);
+
+// What TetGen's error code means ("the boundary intersects itself"...).
+const char* tetgen_failure(int code);
+
+// The shortest decimal that reads back as v (1.6, not 1.6000000000000001),
+// in fixed notation: TetGen reads a switch's number as digits and a point
+// only, so "%g"'s "1e+01" for 10 gave it "-q2.5/1" (a 1 degree bound) and
+// then "-e" and three unknown switches.
+std::string tetgen_number(double v);
+
+// A copy of v for a tetgenio field: tetgenio frees its arrays with delete[],
+// so they are allocated with new[]; nullptr for an empty v.
+template <class T>
+T* tetgen_array(const std::vector<T>& v) {
+  if (v.empty()) return nullptr;
+  T* p = new T[v.size()];
+  std::copy(v.begin(), v.end(), p);
+  return p;
+}
 
 }  // namespace pam::refine

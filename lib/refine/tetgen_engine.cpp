@@ -20,52 +20,18 @@ namespace pam::refine {
 
 namespace {
 
-// tetgenio frees its arrays with delete[], so they are allocated with new[].
-template <class T>
-T* copy_array(const std::vector<T>& v) {
-  if (v.empty()) return nullptr;
-  T* p = new T[v.size()];
-  std::copy(v.begin(), v.end(), p);
-  return p;
-}
-
-// The shortest decimal that reads back as v (1.6, not 1.6000000000000001),
-// in fixed notation: TetGen reads a switch's number as digits and a point
-// only, so "%g"'s "1e+01" for 10 gave it "-q2.5/1" (a 1 degree bound) and
-// then "-e" and three unknown switches.
-std::string shortest(double v) {
-  char buf[400];  // DBL_MAX has 309 digits before the point
-  for (int decimals = 0; decimals <= 17; ++decimals) {
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
-}
-
 std::string format_switches(const TetgenOptions& o) {
   // r: refine the given tets; q: quality bound (radius-edge, and minimum
   // dihedral angle when given); A: carry region attributes; Q: quiet (the
   // library never prints); Y on request: keep boundary faces; m with sizes:
   // TetGen's sizing by point metrics.
-  std::string s = "rq" + shortest(o.radius_edge);
-  if (o.min_dihedral > 0) s += "/" + shortest(o.min_dihedral);
+  std::string s = "rq" + tetgen_number(o.radius_edge);
+  if (o.min_dihedral > 0) s += "/" + tetgen_number(o.min_dihedral);
   s += "AQ";
   if (!o.node_size.empty()) s += "m";
   if (o.keep_boundary) s += "Y";
   s += o.extra_switches;
   return s;
-}
-
-const char* tetgen_failure(int code) {
-  switch (code) {
-    case 1: return "out of memory";
-    case 2: return "internal error";
-    case 3: return "the boundary intersects itself";
-    case 4: return "a feature is too small for the given tolerance";
-    case 5: return "two boundary segments or faces are too close";
-    case 10: return "the input mesh is not valid for -r";
-    default: return "failed";
-  }
 }
 
 struct TetQuality {
@@ -112,31 +78,31 @@ TetgenResult refine_with_tetgen(const Mesh& mesh, const TetgenOptions& o) {
   tetgenio in;
   in.firstnumber = 0;
   in.numberofpoints = static_cast<int>(mesh.node_count());
-  in.pointlist = copy_array(mesh.coords);
+  in.pointlist = tetgen_array(mesh.coords);
   in.numberofcorners = 4;
   in.numberoftetrahedra = static_cast<int>(tets.size());
   // TetGen's positive tet is VTK/MEDIT's (orient3d > 0): no reordering.
-  in.tetrahedronlist = copy_array(std::vector<int>(tets.nodes.begin(), tets.nodes.end()));
+  in.tetrahedronlist = tetgen_array(std::vector<int>(tets.nodes.begin(), tets.nodes.end()));
   in.numberoftetrahedronattributes = 1;
-  in.tetrahedronattributelist = copy_array(std::vector<double>(tets.refs.begin(), tets.refs.end()));
+  in.tetrahedronattributelist = tetgen_array(std::vector<double>(tets.refs.begin(), tets.refs.end()));
   const ElementBlock& tris = mesh.block(ElementType::Triangle);
   if (!tris.empty()) {
     in.numberoftrifaces = static_cast<int>(tris.size());
-    in.trifacelist = copy_array(std::vector<int>(tris.nodes.begin(), tris.nodes.end()));
-    in.trifacemarkerlist = copy_array(std::vector<int>(tris.refs.begin(), tris.refs.end()));
+    in.trifacelist = tetgen_array(std::vector<int>(tris.nodes.begin(), tris.nodes.end()));
+    in.trifacemarkerlist = tetgen_array(std::vector<int>(tris.refs.begin(), tris.refs.end()));
   }
   const ElementBlock& edges = mesh.block(ElementType::Edge);
   if (!edges.empty()) {
     in.numberofedges = static_cast<int>(edges.size());
-    in.edgelist = copy_array(std::vector<int>(edges.nodes.begin(), edges.nodes.end()));
-    in.edgemarkerlist = copy_array(std::vector<int>(edges.refs.begin(), edges.refs.end()));
+    in.edgelist = tetgen_array(std::vector<int>(edges.nodes.begin(), edges.nodes.end()));
+    in.edgemarkerlist = tetgen_array(std::vector<int>(edges.refs.begin(), edges.refs.end()));
   }
 
   if (!o.node_size.empty()) {
     // -m's isotropic form: one size per point, the edge length wanted there.
     if (o.node_size.size() != mesh.node_count()) throw_internal("tetgen: one size per node expected");
     in.numberofpointmtrs = 1;
-    in.pointmtrlist = copy_array(o.node_size);
+    in.pointmtrlist = tetgen_array(o.node_size);
   }
   TetgenOutput out;
   if (const int code = tetrahedralize_in_child(st.switches, in, out); code != 0) {

@@ -1,0 +1,171 @@
+#include "remesh/fill_hole.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <tetgen.h>
+
+#include "core/error.h"
+#include "geom/predicates.h"
+#include "quality/simplex_metrics.h"
+#include "refine/tetgen_child.h"
+
+namespace pam::remesh {
+
+namespace {
+
+double signed_volume(const double* a, const double* b, const double* c, const double* d) {
+  double u[3], v[3], w[3];
+  for (int k = 0; k < 3; ++k) {
+    u[k] = b[k] - a[k];
+    v[k] = c[k] - a[k];
+    w[k] = d[k] - a[k];
+  }
+  return (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0])) / 6;
+}
+
+std::string switches_for(const FillOptions& o) {
+  // p: a piecewise linear complex; Y: its triangles as they are; q: the
+  // quality bound; m: sizes at the points; Q: quiet (the library never
+  // prints).
+  std::string s = "pYq" + refine::tetgen_number(o.radius_edge);
+  if (o.min_dihedral > 0) s += "/" + refine::tetgen_number(o.min_dihedral);
+  return s + "mQ";
+}
+
+// The checks of fill_hole.h on a filling; the first problem, or "".
+std::string filling_problem(const Mesh& mesh, const RegionPart& part, const HoleFilling& f, Index first_new_node) {
+  const auto point = [&](Index n) {
+    return n < first_new_node ? mesh.point(n) : f.new_points.data() + 3 * static_cast<std::size_t>(n - first_new_node);
+  };
+  double volume = 0, scale = 0;
+  for (const auto& t : f.tets) {
+    if (orient3d(point(t[0]), point(t[1]), point(t[2]), point(t[3])) != Sign::Positive)
+      return "tetgen made a tetrahedron that is not positively oriented";
+    const double v = signed_volume(point(t[0]), point(t[1]), point(t[2]), point(t[3]));
+    volume += v;
+    scale += std::abs(v);
+  }
+  double part_volume = 0;
+  const ElementBlock& tets = mesh.block(ElementType::Tetrahedron);
+  for (Index t : part.tets) {
+    const Index* v = tets.element(static_cast<std::size_t>(t));
+    const double tv = signed_volume(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]));
+    part_volume += tv;
+    scale += std::abs(tv);
+  }
+  if (std::abs(volume - part_volume) > 1e-9 * scale)
+    return "the filling's volume is not the hole's (the surface is folded or encloses kept tets)";
+
+  std::vector<std::array<Index, 3>> faces;
+  faces.reserve(4 * f.tets.size());
+  for (const auto& t : f.tets)
+    for (int k = 0; k < 4; ++k) faces.push_back(sorted_face(tet_face(t.data(), k)));
+  std::sort(faces.begin(), faces.end());
+  std::vector<std::array<Index, 3>> surface, embedded;
+  for (const auto& s : part.surface) surface.push_back(sorted_face(s));
+  for (const auto& s : part.embedded) embedded.push_back(sorted_face(s));
+  std::sort(surface.begin(), surface.end());
+  std::sort(embedded.begin(), embedded.end());
+  std::size_t on_surface = 0, on_embedded = 0;
+  for (std::size_t i = 0; i < faces.size();) {
+    std::size_t j = i;
+    while (j < faces.size() && faces[j] == faces[i]) ++j;
+    const bool s = std::binary_search(surface.begin(), surface.end(), faces[i]);
+    const bool e = std::binary_search(embedded.begin(), embedded.end(), faces[i]);
+    if (j - i > 2) return "a face of the filling has three tetrahedra or more";
+    if (s && j - i != 1) return "a surface triangle has a new tetrahedron on its outer side";
+    if (!s && j - i != 2) return "the filling has a boundary that is not the hole's surface";
+    on_surface += s ? 1 : 0;
+    on_embedded += e ? 1 : 0;
+    i = j;
+  }
+  if (on_surface != surface.size()) return "a surface triangle is no face of the filling (tetgen changed the surface)";
+  if (on_embedded != embedded.size()) return "an embedded triangle is no face of the filling";
+  return "";
+}
+
+}  // namespace
+
+HoleFilling fill_hole(const Mesh& mesh, const RegionPart& part, std::span<const double> node_size,
+                      const FillOptions& options, Index first_new_node) {
+  HoleFilling result;
+  result.switches = switches_for(options);
+
+  // The surface's nodes, numbered for TetGen in the order of their ids.
+  std::vector<Index> nodes;
+  for (const auto* list : {&part.surface, &part.embedded})
+    for (const auto& f : *list) nodes.insert(nodes.end(), f.begin(), f.end());
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  const auto local = [&nodes](Index n) {
+    return static_cast<int>(std::lower_bound(nodes.begin(), nodes.end(), n) - nodes.begin());
+  };
+
+  tetgenio in;
+  in.firstnumber = 0;
+  in.numberofpoints = static_cast<int>(nodes.size());
+  std::vector<double> coords, sizes;
+  coords.reserve(3 * nodes.size());
+  for (Index n : nodes) {
+    coords.insert(coords.end(), mesh.point(n), mesh.point(n) + 3);
+    sizes.push_back(node_size[static_cast<std::size_t>(n)]);
+  }
+  in.pointlist = refine::tetgen_array(coords);
+  in.numberofpointmtrs = 1;
+  in.pointmtrlist = refine::tetgen_array(sizes);
+  const std::size_t facet_count = part.surface.size() + part.embedded.size();
+  in.numberoffacets = static_cast<int>(facet_count);
+  in.facetlist = new tetgenio::facet[facet_count];
+  in.facetmarkerlist = new int[facet_count];
+  std::size_t i = 0;
+  for (const auto* list : {&part.surface, &part.embedded}) {
+    for (const auto& f : *list) {
+      tetgenio::facet& facet = in.facetlist[i];
+      tetgenio::init(&facet);
+      facet.numberofpolygons = 1;
+      facet.polygonlist = new tetgenio::polygon[1];
+      tetgenio::init(&facet.polygonlist[0]);
+      facet.polygonlist[0].numberofvertices = 3;
+      facet.polygonlist[0].vertexlist = new int[3]{local(f[0]), local(f[1]), local(f[2])};
+      in.facetmarkerlist[i] = 1;
+      ++i;
+    }
+  }
+
+  refine::TetgenOutput out;
+  int code = 0;
+  try {
+    code = refine::tetrahedralize_in_child(result.switches, in, out);
+  } catch (const Error& e) {
+    // TetGen died on this surface (an assertion, a crash): a hole it cannot
+    // fill, which a larger region may avoid.
+    if (e.kind() != ErrorKind::Internal) throw;
+    result.failure = e.why();
+    return result;
+  }
+  if (code != 0) {
+    if (code == 1) throw_internal("tetgen: out of memory");
+    result.failure = std::string("tetgen: ") + refine::tetgen_failure(code) + " (code " + std::to_string(code) + ")";
+    return result;
+  }
+  if (out.point_count() < in.numberofpoints || out.corners < 4) {
+    result.failure = "tetgen returned fewer points than it was given";
+    return result;
+  }
+  const int given = in.numberofpoints;
+  for (std::size_t p = 3 * static_cast<std::size_t>(given); p < out.points.size(); ++p) result.new_points.push_back(out.points[p]);
+  const auto global = [&](int l) {
+    return l < given ? nodes[static_cast<std::size_t>(l)] : first_new_node + static_cast<Index>(l - given);
+  };
+  const std::size_t tet_count = out.tets.size() / static_cast<std::size_t>(out.corners);
+  for (std::size_t t = 0; t < tet_count; ++t) {
+    const int* v = out.tets.data() + static_cast<std::size_t>(out.corners) * t;
+    result.tets.push_back({global(v[0]), global(v[1]), global(v[2]), global(v[3])});
+  }
+  result.failure = filling_problem(mesh, part, result, first_new_node);
+  return result;
+}
+
+}  // namespace pam::remesh

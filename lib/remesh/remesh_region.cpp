@@ -1,0 +1,304 @@
+#include "remesh/remesh_region.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+#include "geom/predicates.h"
+#include "mesh/compact_nodes.h"
+#include "quality/simplex_metrics.h"
+#include "remesh/fill_hole.h"
+#include "remesh/region.h"
+#include "remesh/tet_faces.h"
+#include "simplex/simplex_geometry.h"
+
+namespace pam::remesh {
+
+namespace {
+
+double distance(const double* a, const double* b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+// The size wanted at each node: the mean length of its edges in the kept
+// tets; at a node with none (on the model's boundary inside the region),
+// that of its edges in the region's surface triangles.
+std::vector<double> node_sizes(const Mesh& mesh, const Region& region) {
+  const ElementBlock& tets = mesh.block(ElementType::Tetrahedron);
+  std::vector<double> sum(mesh.node_count(), 0), count(mesh.node_count(), 0);
+  for (std::size_t t = 0; t < tets.size(); ++t) {
+    if (region.in_region[t]) continue;
+    const Index* v = tets.element(t);
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) {
+        const double l = distance(mesh.point(v[i]), mesh.point(v[j]));
+        sum[static_cast<std::size_t>(v[i])] += l;
+        sum[static_cast<std::size_t>(v[j])] += l;
+        ++count[static_cast<std::size_t>(v[i])];
+        ++count[static_cast<std::size_t>(v[j])];
+      }
+  }
+  std::vector<double> surface_sum(mesh.node_count(), 0), surface_count(mesh.node_count(), 0);
+  for (const RegionPart& p : region.parts)
+    for (const auto& f : p.surface)
+      for (int i = 0; i < 3; ++i) {
+        const Index a = f[static_cast<std::size_t>(i)], b = f[static_cast<std::size_t>((i + 1) % 3)];
+        const double l = distance(mesh.point(a), mesh.point(b));
+        surface_sum[static_cast<std::size_t>(a)] += l;
+        surface_sum[static_cast<std::size_t>(b)] += l;
+        ++surface_count[static_cast<std::size_t>(a)];
+        ++surface_count[static_cast<std::size_t>(b)];
+      }
+  std::vector<double> size(mesh.node_count(), 0);
+  for (std::size_t v = 0; v < size.size(); ++v)
+    size[v] = count[v] > 0 ? sum[v] / count[v] : surface_count[v] > 0 ? surface_sum[v] / surface_count[v] : 0;
+  return size;
+}
+
+struct Attempt {
+  Region region;
+  std::vector<HoleFilling> fillings;  // per part
+  std::string failure;
+};
+
+Attempt try_region(const Mesh& mesh, const TetFaces& faces, const std::vector<std::uint8_t>& seeds, int layers,
+                   const RemeshOptions& o) {
+  std::vector<std::uint8_t> in = seeds;
+  add_node_rings(faces, mesh, in, layers);
+  Attempt a;
+  a.region = manifold_region(faces, mesh, std::move(in));
+  const std::vector<double> size = node_sizes(mesh, a.region);
+  Index next_node = static_cast<Index>(mesh.node_count());
+  const FillOptions fo{o.radius_edge, o.min_dihedral};
+  for (const RegionPart& p : a.region.parts) {
+    HoleFilling f = fill_hole(mesh, p, size, fo, next_node);
+    if (!f.failure.empty()) {
+      a.failure = "part of volume " + std::to_string(p.ref) + " (" + std::to_string(p.tets.size()) + " tets): " + f.failure;
+      return a;
+    }
+    next_node += static_cast<Index>(f.new_points.size() / 3);
+    a.fillings.push_back(std::move(f));
+  }
+  return a;
+}
+
+// The old tet of `part` a new point lies in, with its barycentric weights:
+// the positive tet whose smallest weight is largest (the point's own tet,
+// or the nearest where the old tets do not cover it), weights clamped to
+// [0, 1] and summing to 1.
+void locate(const Mesh& mesh, const RegionPart& part, const double* p, Index& tet, std::array<double, 4>& w) {
+  const ElementBlock& tets = mesh.block(ElementType::Tetrahedron);
+  double best = -std::numeric_limits<double>::infinity();
+  for (int pass = 0; pass < 2 && tet == kNoIndex; ++pass) {
+    for (Index t : part.tets) {
+      const Index* v = tets.element(static_cast<std::size_t>(t));
+      if (pass == 0 && orient3d(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3])) != Sign::Positive)
+        continue;
+      const auto b = simplex::tet_barycentric(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]), p);
+      const double m = std::min({b[0], b[1], b[2], b[3]});
+      if (m > best) {
+        best = m;
+        tet = t;
+        w = b;
+      }
+    }
+  }
+  double sum = 0;
+  for (double& x : w) sum += (x = std::clamp(x, 0.0, 1.0));
+  if (sum > 0) {
+    for (double& x : w) x /= sum;
+  } else {
+    w = {0.25, 0.25, 0.25, 0.25};
+  }
+}
+
+void measure_after(const Mesh& out, const RemeshOptions& o, RemeshStats& s) {
+  const ElementBlock& tets = out.block(ElementType::Tetrahedron);
+  for (std::size_t t = 0; t < tets.size(); ++t) {
+    const Index* v = tets.element(t);
+    const TetMetrics m = tet_metrics(out.point(v[0]), out.point(v[1]), out.point(v[2]), out.point(v[3]));
+    const bool inverted = orient3d(out.point(v[0]), out.point(v[1]), out.point(v[2]), out.point(v[3])) != Sign::Positive;
+    s.inverted_after += inverted ? 1 : 0;
+    if (inverted || m.radius_edge > o.radius_edge || (o.min_dihedral > 0 && m.min_dihedral < o.min_dihedral)) ++s.failing_after;
+    if (!inverted) {
+      s.worst_radius_edge_after = std::max(s.worst_radius_edge_after, m.radius_edge);
+      s.min_dihedral_after = std::min(s.min_dihedral_after, m.min_dihedral);
+    }
+  }
+  s.tets_after = static_cast<std::int64_t>(tets.size());
+  s.nodes_after = static_cast<std::int64_t>(out.node_count());
+  s.target_met = s.failing_after == 0;
+}
+
+lineage::Lineage unchanged_lineage(const Mesh& mesh) {
+  lineage::Lineage l;
+  l.stages = {"remesh-region"};
+  l.input_nodes = static_cast<Index>(mesh.node_count());
+  l.input_elements = static_cast<Index>(mesh.element_count());
+  for (Index n = 0; n < l.input_nodes; ++n) l.add_node(lineage::NodeFate::Kept, n);
+  for (Index e = 0; e < l.input_elements; ++e) l.element_source.push_back(e);
+  return l;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> failing_tets(const Mesh& mesh, double radius_edge, double min_dihedral) {
+  const ElementBlock& tets = mesh.block(ElementType::Tetrahedron);
+  std::vector<std::uint8_t> failing(tets.size(), 0);
+  for (std::size_t t = 0; t < tets.size(); ++t) {
+    const Index* v = tets.element(t);
+    const double *a = mesh.point(v[0]), *b = mesh.point(v[1]), *c = mesh.point(v[2]), *d = mesh.point(v[3]);
+    if (orient3d(a, b, c, d) != Sign::Positive) {
+      failing[t] = 1;
+      continue;
+    }
+    const TetMetrics m = tet_metrics(a, b, c, d);
+    failing[t] = m.radius_edge > radius_edge || (min_dihedral > 0 && m.min_dihedral < min_dihedral) ? 1 : 0;
+  }
+  return failing;
+}
+
+RemeshResult remesh_region(const Mesh& mesh, const RemeshOptions& o) {
+  const ElementBlock& tets = mesh.block(ElementType::Tetrahedron);
+  if (tets.empty()) throw_bad_input("cannot remesh", "", 0, "the mesh has no tetrahedra");
+  if (!mesh.block(ElementType::Hexahedron).empty() || !mesh.block(ElementType::Quadrilateral).empty())
+    throw_bad_input("cannot remesh", "", 0, "the mesh has hexahedra or quadrilaterals; remesh-region takes tets and triangles");
+
+  RemeshResult result;
+  RemeshStats& s = result.stats;
+  s.tets_before = static_cast<std::int64_t>(tets.size());
+  s.nodes_before = static_cast<std::int64_t>(mesh.node_count());
+  const std::vector<std::uint8_t> failing = failing_tets(mesh, o.radius_edge, o.min_dihedral);
+  s.failing_before = std::count(failing.begin(), failing.end(), std::uint8_t{1});
+  for (std::size_t t = 0; t < tets.size(); ++t) {
+    const Index* v = tets.element(t);
+    if (orient3d(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3])) != Sign::Positive) ++s.inverted_before;
+  }
+  const TetFaces faces = tet_faces(mesh);
+  s.switches = "pYq" + std::to_string(o.radius_edge);
+
+  Attempt kept;
+  bool found = false;
+  for (int attempt = 0; s.failing_before > 0 && attempt < o.max_attempts; ++attempt) {
+    ++s.attempts;
+    Attempt a = try_region(mesh, faces, failing, o.layers + attempt, o);
+    if (a.failure.empty()) {
+      s.layers = o.layers + attempt;
+      kept = std::move(a);
+      found = true;
+      break;
+    }
+    s.failure = a.failure;
+    if (a.region.tets() == s.tets_before) break;  // the whole mesh: nothing larger to try
+  }
+  if (!found) {
+    result.mesh = mesh;
+    result.lineage = unchanged_lineage(mesh);
+    measure_after(result.mesh, o, s);
+    return result;
+  }
+  s.failure.clear();
+  s.remeshed = true;
+  const Region& region = kept.region;
+  s.pinched_edges = region.pinched_edges;
+  s.pinched_vertices = region.pinched_vertices;
+  s.region_tets = region.tets();
+  if (!kept.fillings.empty()) s.switches = kept.fillings.front().switches;
+
+  // The stitched mesh in the input's node ids, new nodes appended.
+  Mesh out = mesh;
+  out.cell_data.clear();  // the elements changed
+  const Index first_new = static_cast<Index>(mesh.node_count());
+  for (const HoleFilling& f : kept.fillings)
+    for (std::size_t p = 0; p < f.new_points.size(); p += 3) out.add_node(f.new_points[p], f.new_points[p + 1], f.new_points[p + 2], 0);
+  for (DataArray& a : out.point_data) a.values.resize(out.node_count() * static_cast<std::size_t>(a.components), 0.0);
+  if (out.msh) {
+    out.msh->node_entity_dim.resize(out.node_count(), -1);
+    out.msh->node_entity_tag.resize(out.node_count(), 0);
+    if (!out.msh->node_param.empty()) out.msh->node_param.resize(2 * out.node_count(), std::nan(""));
+  }
+  ElementBlock& tb = out.block(ElementType::Tetrahedron);
+  tb.clear();
+  std::vector<Index> tet_source;
+  for (std::size_t t = 0; t < tets.size(); ++t)
+    if (!region.in_region[t]) {
+      tb.add(tets.element(t), tets.refs[t]);
+      tet_source.push_back(static_cast<Index>(t));
+    }
+  s.tets_kept = static_cast<std::int64_t>(tb.size());
+  for (std::size_t p = 0; p < region.parts.size(); ++p) {
+    const RegionPart& part = region.parts[p];
+    const HoleFilling& f = kept.fillings[p];
+    for (const auto& t : f.tets) {
+      tb.add(t.data(), part.ref);
+      tet_source.push_back(kNoIndex);
+    }
+    s.parts.push_back({part.ref, static_cast<std::int64_t>(part.tets.size()), static_cast<std::int64_t>(f.tets.size()),
+                       static_cast<std::int64_t>(f.new_points.size() / 3), static_cast<std::int64_t>(part.surface.size())});
+  }
+  s.tets_created = static_cast<std::int64_t>(tb.size()) - s.tets_kept;
+
+  // Drop the hole's old interior (and any new point no tet uses).
+  std::vector<std::uint8_t> used(out.node_count(), 0), keep(out.node_count(), 1);
+  for (const ElementBlock& b : out.blocks)
+    for (Index v : b.nodes) used[static_cast<std::size_t>(v)] = 1;
+  for (std::size_t t = 0; t < tets.size(); ++t)
+    if (region.in_region[t])
+      for (int k = 0; k < 4; ++k) keep[static_cast<std::size_t>(tets.element(t)[k])] = used[static_cast<std::size_t>(tets.element(t)[k])];
+  for (std::size_t v = static_cast<std::size_t>(first_new); v < keep.size(); ++v) keep[v] = used[v];
+  const std::vector<Index> old_to_new = compacted_node_ids(keep);
+  result.mesh = compact_nodes(out, old_to_new);
+
+  // Lineage.
+  lineage::Lineage& l = result.lineage;
+  l.stages = {"remesh-region"};
+  l.input_nodes = static_cast<Index>(mesh.node_count());
+  l.input_elements = static_cast<Index>(mesh.element_count());
+  const Index tet_offset = static_cast<Index>(mesh.cell_offset(ElementType::Tetrahedron));
+  std::vector<Index> part_of_new(out.node_count() - static_cast<std::size_t>(first_new), kNoIndex);
+  {
+    std::size_t at = 0;
+    for (std::size_t p = 0; p < kept.fillings.size(); ++p)
+      for (std::size_t i = 0; i < kept.fillings[p].new_points.size() / 3; ++i) part_of_new[at++] = static_cast<Index>(p);
+  }
+  for (std::size_t v = 0; v < out.node_count(); ++v) {
+    if (old_to_new[v] == kNoIndex) {
+      if (v < static_cast<std::size_t>(first_new)) {
+        l.removed_nodes.push_back({static_cast<Index>(v), lineage::NodeFate::Deleted, kNoIndex});
+        ++s.nodes_deleted;
+      }
+      continue;
+    }
+    if (v < static_cast<std::size_t>(first_new)) {
+      l.add_node(lineage::NodeFate::Kept, static_cast<Index>(v));
+      continue;
+    }
+    const RegionPart& part = region.parts[static_cast<std::size_t>(part_of_new[v - static_cast<std::size_t>(first_new)])];
+    Index tet = kNoIndex;
+    std::array<double, 4> w{};
+    locate(mesh, part, out.point(static_cast<Index>(v)), tet, w);
+    lineage::InsertedNode n;
+    n.node = old_to_new[v];
+    n.element = tet_offset + tet;
+    const Index* tv = tets.element(static_cast<std::size_t>(tet));
+    n.from.assign(tv, tv + 4);
+    n.weights.assign(w.begin(), w.end());
+    n.kind = lineage::InsertionKind::Interior;
+    n.entity = part.ref;
+    l.add_inserted(std::move(n));
+    ++s.nodes_inserted;
+  }
+  for (ElementType type : kAllElementTypes) {
+    const Index offset = static_cast<Index>(mesh.cell_offset(type));
+    if (type == ElementType::Tetrahedron) {
+      for (Index src : tet_source) l.element_source.push_back(src == kNoIndex ? kNoIndex : offset + src);
+    } else {
+      for (std::size_t e = 0; e < mesh.block(type).size(); ++e) l.element_source.push_back(offset + static_cast<Index>(e));
+    }
+  }
+  measure_after(result.mesh, o, s);
+  return result;
+}
+
+}  // namespace pam::remesh

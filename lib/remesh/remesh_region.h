@@ -1,0 +1,80 @@
+#pragma once
+// remesh-region (paper §5.2.1, first paragraph; docs/remesh.md): where
+// refinement cannot finish, the tets that fail the gate (or are inverted)
+// are cut out with K rings of tets around them, the region grown until
+// each of its parts is bounded by a closed manifold surface (region.h),
+// and each part's hole filled again by TetGen's constrained Delaunay
+// refinement of that surface (fill_hole.h). Every triangle of the surface
+// stays as it is, so the result conforms to the kept mesh and keeps every
+// boundary triangle, edge element and ref.
+//
+// A part TetGen cannot fill (its surface folds, TetGen fails or dies on
+// it) fails the attempt; the region then grows by one more ring and every
+// part is filled again, up to max_attempts times. When no attempt succeeds
+// the mesh comes back unchanged with the reason.
+//
+// Stitched back: every kept tet, triangle and edge in its order (tets:
+// the kept ones first, then the new ones part by part); the nodes inside
+// the region that no element uses any more (the old interior of the hole)
+// are dropped and the rest numbered densely in their order
+// (mesh/compact_nodes.h), TetGen's new nodes appended after them. The
+// lineage says which tets were removed and, for each new node, the old
+// tet of its part it lies in (or is nearest to) and its barycentric
+// weights there.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lineage/lineage.h"
+#include "mesh/mesh.h"
+
+namespace pam::remesh {
+
+struct RemeshOptions {
+  double radius_edge = 2.5;   // a tet fails over it; TetGen's -q bound
+  double min_dihedral = 10;   // degrees: a tet fails under it; TetGen's /D bound (0: no dihedral bound)
+  int layers = 1;             // K: rings of tets around the failing ones
+  int max_attempts = 4;       // fillings tried, each with one more ring
+};
+
+struct RemeshPart {
+  Ref ref = 0;
+  std::int64_t tets_removed = 0, tets_created = 0, nodes_inserted = 0;
+  std::int64_t surface_triangles = 0;
+};
+
+struct RemeshStats {
+  std::int64_t tets_before = 0, nodes_before = 0;
+  std::int64_t failing_before = 0, inverted_before = 0;  // failing counts inverted ones
+  int attempts = 0;  // fillings tried (0: nothing failed)
+  int layers = 0;    // rings around the failing tets in the attempt kept
+  std::int64_t pinched_edges = 0, pinched_vertices = 0;  // grown over, in the attempt kept
+  std::vector<RemeshPart> parts;
+  std::int64_t region_tets = 0;  // removed
+  std::int64_t tets_kept = 0, tets_created = 0;
+  std::int64_t nodes_deleted = 0, nodes_inserted = 0;
+  std::int64_t tets_after = 0, nodes_after = 0;
+  std::int64_t failing_after = 0, inverted_after = 0;
+  double worst_radius_edge_after = 0, min_dihedral_after = 180;
+  std::string switches;  // TetGen's
+  bool remeshed = false;    // a filling was stitched in
+  std::string failure;      // why the last attempt failed, when none succeeded
+  bool target_met = false;  // no tet fails after
+};
+
+struct RemeshResult {
+  Mesh mesh;
+  lineage::Lineage lineage;
+  RemeshStats stats;
+};
+
+// Throws BadInput for a mesh without tets, with hexahedra or quadrilaterals,
+// or with a face shared by three tets.
+RemeshResult remesh_region(const Mesh& mesh, const RemeshOptions& options);
+
+// Per tet: 1 when it is inverted (exact orient3d not positive), over the
+// radius-edge bound or under the dihedral bound.
+std::vector<std::uint8_t> failing_tets(const Mesh& mesh, double radius_edge, double min_dihedral);
+
+}  // namespace pam::remesh
