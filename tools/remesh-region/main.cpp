@@ -1,0 +1,98 @@
+// remesh-region: where refinement cannot finish, the failing region of a tet
+// mesh cut out and meshed again by TetGen, conforming to the rest (paper
+// §5.2.1; ARCHITECTURE §3, §4; docs/remesh.md).
+
+#include <string>
+#include <vector>
+
+#include "common/number_text.h"
+#include "common/tool.h"
+#include "core/error.h"
+#include "core/output_set.h"
+#include "io/mesh_io.h"
+#include "lineage/lineage_file.h"
+#include "remesh/remesh_region.h"
+#include "remesh/remesh_report.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"remesh-region: cut out the tets that are inverted or fail the bounds, with K rings of tets around\n"
+               "them and grown until each part of the region is bounded by a closed manifold surface, and fill\n"
+               "each part again with TetGen's constrained Delaunay refinement of that surface (-pYq: every\n"
+               "boundary triangle kept, so the result conforms to the kept mesh and keeps every ref). A region\n"
+               "TetGen cannot fill grows by a ring and is tried again.\n"
+               "  remesh-region -i MESH -o OUT [--radius-edge B] [--min-dihedral D] [--layers K]\n"
+               "                [--max-attempts N] [--lineage FILE] [--json REPORT|-]\n"
+               "The nodes inside the region are dropped and the rest numbered densely; TetGen's nodes are\n"
+               "appended; --lineage says where each went. Exit 0: no tet fails the bounds after; 1: some do,\n"
+               "or no attempt could fill the region (output written: the mesh as far as it got); 3: bad input."};
+  pam::cli::CommonOptions o;
+  pam::cli::add_common_flags(app, o, {.output = true, .model = false, .many_inputs = false, .input_required = true});
+  pam::remesh::RemeshOptions ro;
+  std::string lineage_path;
+  app.add_option("--radius-edge", ro.radius_edge, "B: a tet fails over it (circumradius / shortest edge); TetGen's -q bound")
+      ->check(pam::cli::positive_number())
+      ->capture_default_str();
+  app.add_option("--min-dihedral", ro.min_dihedral,
+                 "D in degrees: a tet fails under it; TetGen's dihedral bound (0: none)")
+      ->check(pam::cli::number_in(0.0, 60.0))
+      ->capture_default_str();
+  app.add_option("--layers", ro.layers, "K: rings of tets around the failing ones cut out with them")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  app.add_option("--max-attempts", ro.max_attempts, "fillings tried, each with one more ring than the last")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  app.add_option("--lineage", lineage_path, "write where each node and element came from (pam.lineage/1: JSON, or VTK "
+                 "arrays on the output mesh when FILE ends in .vtk)");
+
+  return pam::cli::run("remesh-region", app, argc, argv, o, [&]() -> int {
+    const pam::cli::Log log("remesh-region", o);
+    if (pam::cli::missing_output(log, o, "no output mesh; give -o OUT")) return pam::cli::kUsage;
+    pam::format_for_path(o.output, o.format);  // fail before any work
+
+    std::vector<std::string> warnings;
+    pam::ReadOptions ropt;
+    ropt.format = o.input_format;
+    const pam::Mesh mesh = pam::read_mesh(o.input(), ropt, &warnings);
+    for (const std::string& w : warnings) log.warn(w);
+    pam::remesh::RemeshResult result;
+    try {
+      log.progress("remeshing " + o.input());
+      result = pam::remesh::remesh_region(mesh, ro);
+    } catch (const pam::Error& e) {
+      if (e.path().empty() && e.kind() == pam::ErrorKind::BadInput)
+        throw pam::Error(e.kind(), "cannot remesh", o.input(), 0, e.why());
+      throw;
+    }
+    const pam::remesh::RemeshStats& s = result.stats;
+    const int exit_code = s.target_met ? pam::cli::kDone : pam::cli::kCheckFailed;
+
+    pam::WriteOptions wopt;
+    wopt.format = o.format;
+    pam::OutputSet outputs;  // all or nothing
+    pam::write_mesh(result.mesh, o.output, wopt, outputs);
+    if (!lineage_path.empty()) {
+      pam::WriteOptions lineage_write_options;
+      lineage_write_options.vtk_binary = o.vtk_binary;
+      pam::lineage::write_lineage(outputs, lineage_path, result.lineage, result.mesh, lineage_write_options);
+    }
+    if (!o.json.empty())
+      outputs.add(o.json, pam::remesh::remesh_report(o.input(), o.output, exit_code, ro, s).dump(2) + "\n");
+    outputs.commit();
+
+    using pam::cli::number_text;
+    log.info(o.input() + ": " + std::to_string(s.failing_before) + " tets failing (" + std::to_string(s.inverted_before) +
+             " inverted); " +
+             (s.remeshed ? std::to_string(s.region_tets) + " remeshed into " + std::to_string(s.tets_created) + " in " +
+                               std::to_string(s.parts.size()) + " parts, " + std::to_string(s.tets_kept) + " of " +
+                               std::to_string(s.tets_before) + " kept"
+                         : std::string("nothing remeshed")) +
+             "; " + std::to_string(s.failing_after) + " failing after");
+    if (!s.failure.empty()) log.warn("the region could not be filled: " + s.failure);
+    if (!s.target_met && s.remeshed)
+      log.warn("target not met: " + std::to_string(s.failing_after) + " tets over radius-edge " +
+               number_text(ro.radius_edge) + " or under " + number_text(ro.min_dihedral) + " deg (worst " +
+               number_text(s.worst_radius_edge_after) + ", " + number_text(s.min_dihedral_after) + " deg)");
+    return exit_code;
+  });
+}
