@@ -26,6 +26,10 @@
 #               DIR/coarsened-smoothed.meshb), refine (§5.1.1, DIR/refined.meshb)
 #               then smooth again where refine changed
 #               the mesh, guarded by the gate (DIR/refined-smoothed.meshb);
+#               where that still fails the gate (DIR/after-refine-gate.json),
+#               remesh-region (§5.2.1, DIR/remeshed.meshb), refine again
+#               (DIR/remeshed-refined.meshb) and the guarded smoothing
+#               where it changed the mesh (DIR/remeshed-smoothed.meshb);
 #               hexahedra -> needs `hexsheet` (§5.2), which does not exist yet:
 #               the pipeline stops with exit 1 saying so.
 #   final    -> DIR/final.mesh (ASCII MEDIT, written by the final gate),
@@ -112,6 +116,16 @@ DENSITY_FRACTION ?= 0.02
 # radius-edge and dihedral at both sizes (docs/smooth.md, docs/pipeline.md);
 # fewer moved nodes also keep the mesh closer to the old one.
 REFINED_LAYERS ?= 0
+# Where refine and the smoothing after it leave the gate failed (or tets
+# inverted), remesh-region cuts the failing tets out with its --layers rings
+# around them and fills the hole again by TetGen, keeping every boundary
+# triangle (docs/remesh.md); refine then splits what is left on the model's
+# boundary (which TetGen's -Y may not) and the smoothing after it works where
+# refine changed the mesh, guarded by the gate, as after the first refine.
+# Where no filling could be made (its report says "remeshed": false; the
+# mesh is its input), the repair stays the smoothed refinement and only
+# remesh-region's report is kept, for the summary.
+REMESH_FLAGS ?=
 QUIET        ?= -q
 # glibc's malloc backs its heap with transparent huge pages under this
 # tunable (the kernel's default policy here is madvise, so it does not
@@ -223,7 +237,8 @@ ID_smooth      := $(call stat_of,$(BIN)/smooth) $(SMOOTH_FLAGS) $(FIRST_SMOOTH_R
 ID_gate        := $(call stat_of,$(BIN)/quality) $(GATE)
 ID_density     := $(abspath $(SIZE_FROM) $(SIZE_LINEAGE)) $(call stat_of,$(SIZE_FROM) $(SIZE_LINEAGE) $(BIN)/coarsen) \
                   $(COARSEN_FLAGS) $(DENSITY_FRACTION)
-ID_repair      := $(call stat_of,$(BIN)/refine $(BIN)/smooth $(BIN)/compose-lineage $(BIN)/coarsen) $(REFINE_FLAGS) \
+ID_repair      := $(call stat_of,$(BIN)/refine $(BIN)/smooth $(BIN)/compose-lineage $(BIN)/coarsen $(BIN)/quality \
+                    $(BIN)/remesh-region) $(REFINE_FLAGS) $(REMESH_FLAGS) \
                   $(REFINED_LAYERS) $(SMOOTH_FLAGS) $(RADIUS_EDGE) $(MIN_DIHEDRAL) $(COARSEN_FLAGS) $(COARSENED_LAYERS) \
                   $(abspath $(SIZE_FROM) $(SIZE_LINEAGE))
 ID_final       := $(call stat_of,$(BIN)/quality) $(GATE)
@@ -309,8 +324,11 @@ $(OUT)/density.status: $(OUT)/smoothed.meshb $(SIZE_FROM) $(SIZE_LINEAGE) $(call
 # that fails).
 COARSEN_FILES := coarsened.meshb coarsen.json coarsen-lineage.json coarsened-smoothed.meshb \
                  smooth-after-coarsen.json smooth-after-coarsen-lineage.json
+REMESH_FILES := after-refine-gate.json remeshed.meshb remesh-region.json remesh-region-lineage.json \
+                remeshed-refined.meshb refine-after-remesh.json refine-after-remesh-lineage.json \
+                remeshed-smoothed.meshb smooth-after-remesh.json smooth-after-remesh-lineage.json
 REFINE_FILES := refined.meshb refine.json refine-lineage.json refined-smoothed.meshb \
-                smooth-after-refine.json smooth-after-refine-lineage.json
+                smooth-after-refine.json smooth-after-refine-lineage.json $(REMESH_FILES)
 RESULT_FILES := summary.json final.mesh final.status final-gate.json final-quality.svg lineage.json lineage-report.json
 $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/gate.status $(OUT)/density.status
 	@read -r gate < $(OUT)/gate.status; read -r dense < $(OUT)/density.status; \
@@ -345,8 +363,32 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	     $(SMOOTH_FLAGS) --changed-from $$src --layers $(REFINED_LAYERS) $(KEEP) \
 	     -o $(OUT)/refined-smoothed.meshb --json $(OUT)/smooth-after-refine.json \
 	     --lineage $(OUT)/smooth-after-refine-lineage.json $(call or_fail,smooth-after-refine); \
-	   $(call compose_lineage,$(OUT)/refined-smoothed.meshb,reassign smooth $$coarsened $$coarsened_smoothed refine smooth-after-refine) \
-	   ln -f $(OUT)/refined-smoothed.meshb $@; \
+	   repaired=$(OUT)/refined-smoothed.meshb; remeshed=; refined_again=; remeshed_smoothed=; \
+	   rm -f $(addprefix $(OUT)/,$(REMESH_FILES)); \
+	   $(BIN)/quality $(QUIET) -i $$repaired --metrics $(GATE_METRICS) $(GATE) \
+	     --json $(OUT)/after-refine-gate.json; after_gate=$$?; \
+	   if [ $$after_gate -gt 1 ]; then echo $$after_gate > $(OUT)/exit.status; echo after-refine-gate > $(OUT)/failed.stage; exit $$after_gate; fi; \
+	   if [ $$after_gate = 1 ]; then \
+	     $(BIN)/remesh-region $(QUIET) -i $$repaired --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) \
+	       $(REMESH_FLAGS) -o $(OUT)/remeshed.meshb --json $(OUT)/remesh-region.json \
+	       --lineage $(OUT)/remesh-region-lineage.json $(call or_fail_over_1,remesh-region); \
+	   fi; \
+	   if [ $$after_gate = 1 ] && ! grep -q '^  "remeshed": true,$$' $(OUT)/remesh-region.json; then \
+	     rm -f $(OUT)/remeshed.meshb $(OUT)/remesh-region-lineage.json; \
+	   elif [ $$after_gate = 1 ]; then \
+	     $(BIN)/refine $(QUIET) -i $(OUT)/remeshed.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
+	       --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REFINE_FLAGS) \
+	       -o $(OUT)/remeshed-refined.meshb --json $(OUT)/refine-after-remesh.json \
+	       --lineage $(OUT)/refine-after-remesh-lineage.json $(call or_fail_over_1,refine-after-remesh); \
+	     $(BIN)/smooth $(QUIET) -i $(OUT)/remeshed-refined.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
+	       $(SMOOTH_FLAGS) --changed-from $(OUT)/remeshed.meshb --layers $(REFINED_LAYERS) $(KEEP) \
+	       -o $(OUT)/remeshed-smoothed.meshb --json $(OUT)/smooth-after-remesh.json \
+	       --lineage $(OUT)/smooth-after-remesh-lineage.json $(call or_fail,smooth-after-remesh); \
+	     repaired=$(OUT)/remeshed-smoothed.meshb; \
+	     remeshed=remesh-region; refined_again=refine-after-remesh; remeshed_smoothed=smooth-after-remesh; \
+	   fi; \
+	   $(call compose_lineage,$$repaired,reassign smooth $$coarsened $$coarsened_smoothed refine smooth-after-refine $$remeshed $$refined_again $$remeshed_smoothed) \
+	   ln -f $$repaired $@; \
 	 fi
 
 # compose_lineage MESH,STAGES: OUT/lineage.json from the stages' lineages,
@@ -381,9 +423,12 @@ $(OUT)/final.mesh $(OUT)/final.status &: $(OUT)/repaired.meshb $(call stage_id,f
 # the copy over-dense (density.status 1), refine and the smoothing after it
 # when either gate failed (a hexahedral mesh that fails the quality gate
 # stops before the summary, and one the density gate alone finds dense is
-# kept as it is).
+# kept as it is), the gate after them with refine, and remesh-region, the
+# refine and smoothing after it only when that gate failed (the recipe removes their
+# reports otherwise, so only this run's are there to list).
 SUMMARY_STAGES := compile-old compile-new vtcopy reassign smooth gate density coarsen smooth-after-coarsen refine \
-                  smooth-after-refine lineage-report final-gate
+                  smooth-after-refine after-refine-gate remesh-region refine-after-remesh smooth-after-remesh lineage-report \
+                  final-gate
 in_run_compile-old = $(filter-out %.pamodel,$(OLD_MODEL))
 in_run_compile-new = $(filter-out %.pamodel,$(NEW_MODEL))
 in_run_sheet = $(call is_sheet_mesh,$(file <$(OUT)/gate.json))
@@ -391,6 +436,10 @@ in_run_coarsen = $(if $(in_run_sheet),,$(filter 1,$(file <$(OUT)/density.status)
 in_run_smooth-after-coarsen = $(in_run_coarsen)
 in_run_refine = $(or $(filter 1,$(file <$(OUT)/gate.status)),$(in_run_coarsen))
 in_run_smooth-after-refine = $(in_run_refine)
+in_run_after-refine-gate = $(in_run_refine)
+in_run_remesh-region = $(in_run_refine)
+in_run_refine-after-remesh = $(in_run_refine)
+in_run_smooth-after-remesh = $(in_run_refine)
 stage_in_run = $(if $(filter undefined,$(origin in_run_$(1))),yes,$(in_run_$(1)))
 summary_entry = {"stage": "$(1)", "report": $(call report_text,$(OUT)/$(1).json)}
 summary_stages = $(foreach s,$(SUMMARY_STAGES),$(if $(call stage_in_run,$(s)),$(if $(file <$(OUT)/$(s).json),$(s))))

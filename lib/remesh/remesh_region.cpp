@@ -60,7 +60,15 @@ struct Attempt {
   Region region;
   std::vector<HoleFilling> fillings;  // per part
   std::string failure;
+  int layers = 0;
+  std::int64_t failing = 0;  // new tets that fail the bounds
 };
+
+bool fails(const double* a, const double* b, const double* c, const double* d, double radius_edge, double min_dihedral) {
+  if (orient3d(a, b, c, d) != Sign::Positive) return true;
+  const TetMetrics m = tet_metrics(a, b, c, d);
+  return m.radius_edge > radius_edge || (min_dihedral > 0 && m.min_dihedral < min_dihedral);
+}
 
 Attempt try_region(const Mesh& mesh, const TetFaces& faces, const std::vector<std::uint8_t>& seeds, int layers,
                    const RemeshOptions& o) {
@@ -77,6 +85,12 @@ Attempt try_region(const Mesh& mesh, const TetFaces& faces, const std::vector<st
       a.failure = "part of volume " + std::to_string(p.ref) + " (" + std::to_string(p.tets.size()) + " tets): " + f.failure;
       return a;
     }
+    const auto point = [&](Index n) {
+      return n < static_cast<Index>(mesh.node_count()) ? mesh.point(n)
+                                                       : f.new_points.data() + 3 * static_cast<std::size_t>(n - next_node);
+    };
+    for (const auto& t : f.tets)
+      a.failing += fails(point(t[0]), point(t[1]), point(t[2]), point(t[3]), o.radius_edge, o.min_dihedral) ? 1 : 0;
     next_node += static_cast<Index>(f.new_points.size() / 3);
     a.fillings.push_back(std::move(f));
   }
@@ -149,12 +163,7 @@ std::vector<std::uint8_t> failing_tets(const Mesh& mesh, double radius_edge, dou
   for (std::size_t t = 0; t < tets.size(); ++t) {
     const Index* v = tets.element(t);
     const double *a = mesh.point(v[0]), *b = mesh.point(v[1]), *c = mesh.point(v[2]), *d = mesh.point(v[3]);
-    if (orient3d(a, b, c, d) != Sign::Positive) {
-      failing[t] = 1;
-      continue;
-    }
-    const TetMetrics m = tet_metrics(a, b, c, d);
-    failing[t] = m.radius_edge > radius_edge || (min_dihedral > 0 && m.min_dihedral < min_dihedral) ? 1 : 0;
+    failing[t] = fails(a, b, c, d, radius_edge, min_dihedral) ? 1 : 0;
   }
   return failing;
 }
@@ -178,20 +187,28 @@ RemeshResult remesh_region(const Mesh& mesh, const RemeshOptions& o) {
   const TetFaces faces = tet_faces(mesh);
   s.switches = "pYq" + std::to_string(o.radius_edge);
 
+  // Each attempt one ring larger, until a filling leaves no new tet
+  // failing; of the fillings made, the one with the fewest failing tets
+  // (the first of those: the smallest region) is kept. A larger region
+  // moves its surface off the kept mesh's skinny faces, which bound the
+  // tets TetGen can make on them.
   Attempt kept;
   bool found = false;
   for (int attempt = 0; s.failing_before > 0 && attempt < o.max_attempts; ++attempt) {
     ++s.attempts;
     Attempt a = try_region(mesh, faces, failing, o.layers + attempt, o);
+    a.layers = o.layers + attempt;
+    const bool whole = a.region.tets() == s.tets_before;
     if (a.failure.empty()) {
-      s.layers = o.layers + attempt;
-      kept = std::move(a);
+      if (!found || a.failing < kept.failing) kept = std::move(a);
       found = true;
-      break;
+      if (kept.failing == 0) break;
+    } else {
+      s.failure = a.failure;
     }
-    s.failure = a.failure;
-    if (a.region.tets() == s.tets_before) break;  // the whole mesh: nothing larger to try
+    if (whole) break;  // the whole mesh: nothing larger to try
   }
+  s.layers = kept.layers;
   if (!found) {
     result.mesh = mesh;
     result.lineage = unchanged_lineage(mesh);

@@ -109,8 +109,24 @@ check_stages() {
     # Smoothing after refine (guarded by the gate) is the repair; it moves
     # nodes only around refine's changes.
     run -0 "$CHECK" "$out/refined-smoothed.meshb" --reference "$out/refined.meshb" --same-connectivity "${model[@]}"
-    [ "$out/refined-smoothed.meshb" -ef "$out/repaired.meshb" ]
     stages=(reassign smooth "${coarsened[@]}" refine smooth-after-refine)
+    # The gate after them: passed, the repair is the smoothed refinement;
+    # failed, remesh-region (it renumbers its nodes: compared through its
+    # lineage; the hole's surface is kept, so the volumes to rounding), refine
+    # again and the guarded smoothing are.
+    [ -f "$out/after-refine-gate.json" ]
+    if [ -f "$out/remeshed.meshb" ]; then
+      run -0 "$CHECK" "$out/remeshed.meshb" --reference "$out/refined-smoothed.meshb" \
+        --lineage "$out/remesh-region-lineage.json" --volumes-preserved 1e-9 "${model[@]}"
+      run -0 "$CHECK" "$out/remeshed-refined.meshb" --reference "$out/remeshed.meshb" --volumes-preserved 1e-5 \
+        "${model[@]}"
+      run -0 "$CHECK" "$out/remeshed-smoothed.meshb" --reference "$out/remeshed-refined.meshb" --same-connectivity \
+        "${model[@]}"
+      [ "$out/remeshed-smoothed.meshb" -ef "$out/repaired.meshb" ]
+      stages+=(remesh-region refine-after-remesh smooth-after-remesh)
+    else
+      [ "$out/refined-smoothed.meshb" -ef "$out/repaired.meshb" ]
+    fi
   else
     [ "$out/smoothed.meshb" -ef "$out/repaired.meshb" ]
     stages=(reassign smooth)
@@ -297,7 +313,8 @@ rerun_identical() {
   [ "$(cat "$out/gate.status")" = 1 ]
   [ -f "$out/refined.meshb" ]
   check_stages booster "$out"
-  check_summary "$out" compile-old compile-new vtcopy reassign smooth gate density refine smooth-after-refine lineage-report final-gate
+  check_summary "$out" compile-old compile-new vtcopy reassign smooth gate density refine smooth-after-refine \
+    after-refine-gate lineage-report final-gate
   # refine itself meets both bounds it was given (its status says so only
   # when they hold); the guarded second smoothing keeps them.
   [ "$(json_value "$out/refine.json" 'r["status"], r["exit_code"]')" = "('target met', 0)" ]
@@ -399,7 +416,7 @@ EOF
   # region volumes by about 3e-4 here (docs/departures.md), not 1e-5 as at 1.5x.
   run -0 "$CHECK" "$out/refined.meshb" --reference "$out/smoothed.meshb" --volumes-preserved 1e-3 \
     --model "$ex/model-x3.msh" --vt "$out/new.vt.json" --geometry-tol "$(geometry_tol booster)"
-  run -0 "$CHECK" "$out/final.mesh" --reference "$ex/mesh-old.mesh" \
+  run -0 "$CHECK" "$out/final.mesh" --reference "$ex/mesh-old.mesh" --lineage "$out/lineage.json" \
     --model "$ex/model-x3.msh" --vt "$out/new.vt.json" --geometry-tol "$(geometry_tol booster)"
   # TetGen 1.5 itself fails on this smoothed copy (the tetgen program stops
   # on a failed assertion; the library dies of SIGSEGV). refine runs it in a
@@ -442,7 +459,7 @@ EOF
   [ "$(json_value "$out/refine.json" 'r["bad"]["radius_edge_after"] < 20')" = True ]
   [ "$(json_value "$out/refine.json" 'r["bad"]["slivers_below_bound_after"] < 10')" = True ]
   no_worse_than_input "$out/refine.json"
-  run -0 "$CHECK" "$out/final.mesh" --reference "$ex/mesh-old.mesh" \
+  run -0 "$CHECK" "$out/final.mesh" --reference "$ex/mesh-old.mesh" --lineage "$out/lineage.json" \
     --model "$ex/model-hole15.msh" --vt "$out/new.vt.json" --geometry-tol "$(geometry_tol bracket)"
 }
 
@@ -539,7 +556,7 @@ EOF
   [ "$(cat "$out/gate.status")" = 0 ]
   check_summary "$out" compile-old compile-new vtcopy reassign smooth gate density lineage-report final-gate
   for f in refined.meshb refine.json refine-lineage.json refined-smoothed.meshb smooth-after-refine.json \
-           smooth-after-refine-lineage.json; do
+           smooth-after-refine-lineage.json after-refine-gate.json; do
     [ ! -e "$out/$f" ] || { echo "$f is left from the hole15 run"; false; }
   done
   # The result and the lineage are the fresh run's.

@@ -3,7 +3,8 @@
 # (large).
 H        := 0.4
 HGEO     := 0.12
-SETS     := old small large
+SETS     := old small large xlarge
 SET_old   := -setnumber base_l 10 -setnumber upright 7
 SET_small := -setnumber base_l 10 -setnumber upright 7.7
 SET_large := -setnumber base_l 18 -setnumber upright 10
+SET_xlarge := -setnumber base_l 25 -setnumber upright 14
