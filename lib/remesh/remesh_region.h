@@ -9,9 +9,11 @@
 // boundary triangle, edge element and ref.
 //
 // A part TetGen cannot fill (its surface folds, TetGen fails or dies on
-// it) fails the attempt; the region then grows by one more ring and every
-// part is filled again, up to max_attempts times. When no attempt succeeds
-// the mesh comes back unchanged with the reason.
+// it) fails the attempt, and a filling that leaves new tets failing is
+// tried again too: the region grows by one more ring and every part is
+// filled again, up to max_attempts times; the filling with the fewest
+// failing new tets is kept. When no attempt makes one the mesh comes back
+// unchanged with the reason.
 //
 // Stitched back: every kept tet, triangle and edge in its order (tets:
 // the kept ones first, then the new ones part by part); the nodes inside
