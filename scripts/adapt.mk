@@ -210,7 +210,11 @@ or_fail_over_1 = || { rc=$$?; [ $$rc -eq 1 ] || { echo $$rc > $(OUT)/exit.status
 # address (it compares the end with a pointer into the old buffer), which
 # depends on the heap, so a rerun's summary kept a report's newline now
 # and then. The tab marks the end; the tools' JSON has none (indents are
-# spaces, and a tab in a string is written \t).
+# spaces, and a tab in a string is written \t). It drops up to two final
+# newlines: a file with one more than a report has (tests/e2e/pipeline.bats
+# makes one to stand for that read) still reads as its report when the
+# read that keeps one happens on it too, which the heap decides (make test
+# saw it once after remesh-region's stages added reads to the summary).
 define newline
 
 
@@ -218,7 +222,7 @@ endef
 empty :=
 tab := $(empty)	$(empty)
 json_string = "$(subst $(newline),\n,$(subst ",\",$(subst \,\\,$(1))))"
-report_text = $(subst $(tab),,$(subst $(newline)$(tab),,$(file <$(1))$(tab)))
+report_text = $(subst $(tab),,$(subst $(newline)$(tab),,$(subst $(newline)$(tab),$(tab),$(file <$(1))$(tab))))
 
 # ---- what each stage is made from, beyond its input files ----
 # A stage runs again when any of its inputs changes: content (make's time
