@@ -169,6 +169,11 @@ std::vector<std::uint8_t> failing_tets(const Mesh& mesh, double radius_edge, dou
 }
 
 RemeshResult remesh_region(const Mesh& mesh, const RemeshOptions& o) {
+  if (mesh.block(ElementType::Tetrahedron).empty()) throw_bad_input("cannot remesh", "", 0, "the mesh has no tetrahedra");
+  return remesh_tets(mesh, failing_tets(mesh, o.radius_edge, o.min_dihedral), o);
+}
+
+RemeshResult remesh_tets(const Mesh& mesh, std::span<const std::uint8_t> seeds, const RemeshOptions& o) {
   const ElementBlock& tets = mesh.block(ElementType::Tetrahedron);
   if (tets.empty()) throw_bad_input("cannot remesh", "", 0, "the mesh has no tetrahedra");
   if (!mesh.block(ElementType::Hexahedron).empty() || !mesh.block(ElementType::Quadrilateral).empty())
@@ -178,14 +183,16 @@ RemeshResult remesh_region(const Mesh& mesh, const RemeshOptions& o) {
   RemeshStats& s = result.stats;
   s.tets_before = static_cast<std::int64_t>(tets.size());
   s.nodes_before = static_cast<std::int64_t>(mesh.node_count());
+  if (seeds.size() != tets.size()) throw_internal("remesh: one seed flag per tet expected");
   const std::vector<std::uint8_t> failing = failing_tets(mesh, o.radius_edge, o.min_dihedral);
   s.failing_before = std::count(failing.begin(), failing.end(), std::uint8_t{1});
+  const std::vector<std::uint8_t> seed_flags(seeds.begin(), seeds.end());
+  const bool any_seed = std::find(seed_flags.begin(), seed_flags.end(), std::uint8_t{1}) != seed_flags.end();
   for (std::size_t t = 0; t < tets.size(); ++t) {
     const Index* v = tets.element(t);
     if (orient3d(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3])) != Sign::Positive) ++s.inverted_before;
   }
   const TetFaces faces = tet_faces(mesh);
-  s.switches = "pYq" + std::to_string(o.radius_edge);
 
   // Each attempt one ring larger, until a filling leaves no new tet
   // failing; of the fillings made, the one with the fewest failing tets
@@ -194,9 +201,9 @@ RemeshResult remesh_region(const Mesh& mesh, const RemeshOptions& o) {
   // tets TetGen can make on them.
   Attempt kept;
   bool found = false;
-  for (int attempt = 0; s.failing_before > 0 && attempt < o.max_attempts; ++attempt) {
+  for (int attempt = 0; any_seed && attempt < o.max_attempts; ++attempt) {
     ++s.attempts;
-    Attempt a = try_region(mesh, faces, failing, o.layers + attempt, o);
+    Attempt a = try_region(mesh, faces, seed_flags, o.layers + attempt, o);
     a.layers = o.layers + attempt;
     const bool whole = a.region.tets() == s.tets_before;
     if (a.failure.empty()) {

@@ -25,6 +25,7 @@
 // weights there.
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,10 @@ struct RemeshResult {
 // Throws BadInput for a mesh without tets, with hexahedra or quadrilaterals,
 // or with a face shared by three tets.
 RemeshResult remesh_region(const Mesh& mesh, const RemeshOptions& options);
+
+// The same from the tets flagged in `seeds` (one flag per tet) instead of
+// the failing ones; the failing counts are still the bounds'.
+RemeshResult remesh_tets(const Mesh& mesh, std::span<const std::uint8_t> seeds, const RemeshOptions& options);
 
 // Per tet: 1 when it is inverted (exact orient3d not positive), over the
 // radius-edge bound or under the dihedral bound.
