@@ -26,6 +26,10 @@
 #               DIR/coarsened-smoothed.meshb), refine (§5.1.1, DIR/refined.meshb)
 #               then smooth again where refine changed
 #               the mesh, guarded by the gate (DIR/refined-smoothed.meshb);
+#               where that still fails the gate (DIR/after-refine-gate.json),
+#               remesh-region (§5.2.1, DIR/remeshed.meshb), refine again
+#               (DIR/remeshed-refined.meshb) and the guarded smoothing
+#               where it changed the mesh (DIR/remeshed-smoothed.meshb);
 #               hexahedra -> hexsheet --auto (§5.2.2, DIR/sheeted.meshb):
 #               whisker sheets removed and split until each is within its
 #               AR bounds, the changed hexes smoothed (docs/hexsheet.md);
@@ -118,6 +122,16 @@ REFINED_LAYERS ?= 0
 # 2 and 0.6, leave the sheets of every example's old mesh alone;
 # docs/hexsheet.md).
 HEXSHEET_FLAGS ?=
+# Where refine and the smoothing after it leave the gate failed (or tets
+# inverted), remesh-region cuts the failing tets out with its --layers rings
+# around them and fills the hole again by TetGen, keeping every boundary
+# triangle (docs/remesh.md); refine then splits what is left on the model's
+# boundary (which TetGen's -Y may not) and the smoothing after it works where
+# refine changed the mesh, guarded by the gate, as after the first refine.
+# Where no filling could be made (its report says "remeshed": false; the
+# mesh is its input), the repair stays the smoothed refinement and only
+# remesh-region's report is kept, for the summary.
+REMESH_FLAGS ?=
 QUIET        ?= -q
 # glibc's malloc backs its heap with transparent huge pages under this
 # tunable (the kernel's default policy here is madvise, so it does not
@@ -202,7 +216,11 @@ or_fail_over_1 = || { rc=$$?; [ $$rc -eq 1 ] || { echo $$rc > $(OUT)/exit.status
 # address (it compares the end with a pointer into the old buffer), which
 # depends on the heap, so a rerun's summary kept a report's newline now
 # and then. The tab marks the end; the tools' JSON has none (indents are
-# spaces, and a tab in a string is written \t).
+# spaces, and a tab in a string is written \t). It drops up to two final
+# newlines: a file with one more than a report has (tests/e2e/pipeline.bats
+# makes one to stand for that read) still reads as its report when the
+# read that keeps one happens on it too, which the heap decides (make test
+# saw it once after remesh-region's stages added reads to the summary).
 define newline
 
 
@@ -210,7 +228,7 @@ endef
 empty :=
 tab := $(empty)	$(empty)
 json_string = "$(subst $(newline),\n,$(subst ",\",$(subst \,\\,$(1))))"
-report_text = $(subst $(tab),,$(subst $(newline)$(tab),,$(file <$(1))$(tab)))
+report_text = $(subst $(tab),,$(subst $(newline)$(tab),,$(subst $(newline)$(tab),$(tab),$(file <$(1))$(tab))))
 
 # ---- what each stage is made from, beyond its input files ----
 # A stage runs again when any of its inputs changes: content (make's time
@@ -229,8 +247,8 @@ ID_smooth      := $(call stat_of,$(BIN)/smooth) $(SMOOTH_FLAGS) $(FIRST_SMOOTH_R
 ID_gate        := $(call stat_of,$(BIN)/quality) $(GATE)
 ID_density     := $(abspath $(SIZE_FROM) $(SIZE_LINEAGE)) $(call stat_of,$(SIZE_FROM) $(SIZE_LINEAGE) $(BIN)/coarsen) \
                   $(COARSEN_FLAGS) $(DENSITY_FRACTION)
-ID_repair      := $(call stat_of,$(BIN)/refine $(BIN)/smooth $(BIN)/compose-lineage $(BIN)/coarsen $(BIN)/hexsheet) \
-                  $(REFINE_FLAGS) $(HEXSHEET_FLAGS) \
+ID_repair      := $(call stat_of,$(BIN)/refine $(BIN)/smooth $(BIN)/compose-lineage $(BIN)/coarsen $(BIN)/hexsheet \
+                    $(BIN)/quality $(BIN)/remesh-region) $(REFINE_FLAGS) $(HEXSHEET_FLAGS) $(REMESH_FLAGS) \
                   $(REFINED_LAYERS) $(SMOOTH_FLAGS) $(RADIUS_EDGE) $(MIN_DIHEDRAL) $(COARSEN_FLAGS) $(COARSENED_LAYERS) \
                   $(abspath $(SIZE_FROM) $(SIZE_LINEAGE))
 ID_final       := $(call stat_of,$(BIN)/quality) $(GATE)
@@ -316,8 +334,11 @@ $(OUT)/density.status: $(OUT)/smoothed.meshb $(SIZE_FROM) $(SIZE_LINEAGE) $(call
 # be read from them.
 COARSEN_FILES := coarsened.meshb coarsen.json coarsen-lineage.json coarsened-smoothed.meshb \
                  smooth-after-coarsen.json smooth-after-coarsen-lineage.json
+REMESH_FILES := after-refine-gate.json remeshed.meshb remesh-region.json remesh-region-lineage.json \
+                remeshed-refined.meshb refine-after-remesh.json refine-after-remesh-lineage.json \
+                remeshed-smoothed.meshb smooth-after-remesh.json smooth-after-remesh-lineage.json
 REFINE_FILES := refined.meshb refine.json refine-lineage.json refined-smoothed.meshb \
-                smooth-after-refine.json smooth-after-refine-lineage.json
+                smooth-after-refine.json smooth-after-refine-lineage.json $(REMESH_FILES)
 HEXSHEET_FILES := sheeted.meshb hexsheet.json hexsheet-lineage.json
 $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/gate.status $(OUT)/density.status
 	@read -r gate < $(OUT)/gate.status; read -r dense < $(OUT)/density.status; \
@@ -356,8 +377,32 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	     $(SMOOTH_FLAGS) --changed-from $$src --layers $(REFINED_LAYERS) $(KEEP) \
 	     -o $(OUT)/refined-smoothed.meshb --json $(OUT)/smooth-after-refine.json \
 	     --lineage $(OUT)/smooth-after-refine-lineage.json $(call or_fail,smooth-after-refine); \
-	   $(call compose_lineage,$(OUT)/refined-smoothed.meshb,reassign smooth $$coarsened $$coarsened_smoothed refine smooth-after-refine) \
-	   ln -f $(OUT)/refined-smoothed.meshb $@; \
+	   repaired=$(OUT)/refined-smoothed.meshb; remeshed=; refined_again=; remeshed_smoothed=; \
+	   rm -f $(addprefix $(OUT)/,$(REMESH_FILES)); \
+	   $(BIN)/quality $(QUIET) -i $$repaired --metrics $(GATE_METRICS) $(GATE) \
+	     --json $(OUT)/after-refine-gate.json; after_gate=$$?; \
+	   if [ $$after_gate -gt 1 ]; then echo $$after_gate > $(OUT)/exit.status; echo after-refine-gate > $(OUT)/failed.stage; exit $$after_gate; fi; \
+	   if [ $$after_gate = 1 ]; then \
+	     $(BIN)/remesh-region $(QUIET) -i $$repaired --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) \
+	       $(REMESH_FLAGS) -o $(OUT)/remeshed.meshb --json $(OUT)/remesh-region.json \
+	       --lineage $(OUT)/remesh-region-lineage.json $(call or_fail_over_1,remesh-region); \
+	   fi; \
+	   if [ $$after_gate = 1 ] && ! grep -q '^  "remeshed": true,$$' $(OUT)/remesh-region.json; then \
+	     rm -f $(OUT)/remeshed.meshb $(OUT)/remesh-region-lineage.json; \
+	   elif [ $$after_gate = 1 ]; then \
+	     $(BIN)/refine $(QUIET) -i $(OUT)/remeshed.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
+	       --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REFINE_FLAGS) \
+	       -o $(OUT)/remeshed-refined.meshb --json $(OUT)/refine-after-remesh.json \
+	       --lineage $(OUT)/refine-after-remesh-lineage.json $(call or_fail_over_1,refine-after-remesh); \
+	     $(BIN)/smooth $(QUIET) -i $(OUT)/remeshed-refined.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
+	       $(SMOOTH_FLAGS) --changed-from $(OUT)/remeshed.meshb --layers $(REFINED_LAYERS) $(KEEP) \
+	       -o $(OUT)/remeshed-smoothed.meshb --json $(OUT)/smooth-after-remesh.json \
+	       --lineage $(OUT)/smooth-after-remesh-lineage.json $(call or_fail,smooth-after-remesh); \
+	     repaired=$(OUT)/remeshed-smoothed.meshb; \
+	     remeshed=remesh-region; refined_again=refine-after-remesh; remeshed_smoothed=smooth-after-remesh; \
+	   fi; \
+	   $(call compose_lineage,$$repaired,reassign smooth $$coarsened $$coarsened_smoothed refine smooth-after-refine $$remeshed $$refined_again $$remeshed_smoothed) \
+	   ln -f $$repaired $@; \
 	 fi
 
 # compose_lineage MESH,STAGES: OUT/lineage.json from the stages' lineages,
@@ -392,9 +437,12 @@ $(OUT)/final.mesh $(OUT)/final.status &: $(OUT)/repaired.meshb $(call stage_id,f
 # the copy over-dense (density.status 1), refine and the smoothing after it
 # when either gate failed on a simplicial mesh, hexsheet when the quality
 # gate failed on a hexahedral one (one the density gate alone finds dense
-# is kept as it is).
+# is kept as it is); the gate after refine, and remesh-region, the refine
+# and smoothing after it only when that gate failed (the recipe removes
+# their reports otherwise, so only this run's are there to list).
 SUMMARY_STAGES := compile-old compile-new vtcopy reassign smooth gate density coarsen smooth-after-coarsen refine \
-                  smooth-after-refine hexsheet lineage-report final-gate
+                  smooth-after-refine after-refine-gate remesh-region refine-after-remesh smooth-after-remesh hexsheet \
+                  lineage-report final-gate
 in_run_compile-old = $(filter-out %.pamodel,$(OLD_MODEL))
 in_run_compile-new = $(filter-out %.pamodel,$(NEW_MODEL))
 in_run_sheet = $(call is_sheet_mesh,$(file <$(OUT)/gate.json))
@@ -403,6 +451,10 @@ in_run_smooth-after-coarsen = $(in_run_coarsen)
 in_run_refine = $(if $(in_run_sheet),,$(or $(filter 1,$(file <$(OUT)/gate.status)),$(in_run_coarsen)))
 in_run_hexsheet = $(if $(in_run_sheet),$(filter 1,$(file <$(OUT)/gate.status)))
 in_run_smooth-after-refine = $(in_run_refine)
+in_run_after-refine-gate = $(in_run_refine)
+in_run_remesh-region = $(in_run_refine)
+in_run_refine-after-remesh = $(in_run_refine)
+in_run_smooth-after-remesh = $(in_run_refine)
 stage_in_run = $(if $(filter undefined,$(origin in_run_$(1))),yes,$(in_run_$(1)))
 summary_entry = {"stage": "$(1)", "report": $(call report_text,$(OUT)/$(1).json)}
 summary_stages = $(foreach s,$(SUMMARY_STAGES),$(if $(call stage_in_run,$(s)),$(if $(file <$(OUT)/$(s).json),$(s))))
