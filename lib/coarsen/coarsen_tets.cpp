@@ -396,6 +396,22 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
   flip_floor.min_dihedral = std::min(o.min_dihedral, st.quality_before.min_dihedral);
   flips.floor = &flip_floor;
   flips.allows_tet = [&classes](const std::array<Index, 4>& v) { return !exposes_boundary_entity(classes, v); };
+  // Flips of what a pass made where they lower the worst radius-edge: they
+  // also change which edges a refused collapse would make, so the next pass
+  // tries those again. The nodes of the flips' tets join `touched`.
+  const auto flip_what_the_pass_made = [&]() {
+    if (!o.swap) return;
+    std::vector<Index> start;
+    for (Index t : created)
+      if (c.alive(t)) start.push_back(t);
+    const Index first_new = c.tet_slots();
+    const std::vector<std::uint8_t> alive_before = c.tet_alive;
+    flip_until_stable(c, start, flips, 10 * static_cast<std::int64_t>(start.size()) + 100);
+    for (Index t = first_new; t < c.tet_slots(); ++t)
+      if (c.alive(t))
+        for (int k = 0; k < 4; ++k) touched.push_back(c.tet(t)[k]);
+    coarsener.stars_changed(flipped_nodes(c, alive_before, first_new));
+  };
   for (int pass = 0; pass < o.max_passes; ++pass) {
     const std::vector<ShortEdge> candidates = short_edges(c, targets, around);
     if (pass == 0) st.short_before = static_cast<std::int64_t>(candidates.size());
@@ -409,21 +425,7 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
       if (coarsener.collapse(e.a, e.b, touched, created)) ++applied;
     }
     if (applied == 0) break;
-    // Flips of what the pass made where they lower the worst radius-edge:
-    // they also change which edges a refused collapse would make, so the
-    // next pass tries those again.
-    if (o.swap) {
-      std::vector<Index> start;
-      for (Index t : created)
-        if (c.alive(t)) start.push_back(t);
-      const Index first_new = c.tet_slots();
-      const std::vector<std::uint8_t> alive_before = c.tet_alive;
-      flip_until_stable(c, start, flips, 10 * static_cast<std::int64_t>(start.size()) + 100);
-      for (Index t = first_new; t < c.tet_slots(); ++t)
-        if (c.alive(t))
-          for (int k = 0; k < 4; ++k) touched.push_back(c.tet(t)[k]);
-      coarsener.stars_changed(flipped_nodes(c, alive_before, first_new));
-    }
+    flip_what_the_pass_made();
     sort_unique(touched);
     around.clear();
     for (Index n : touched)
@@ -477,18 +479,7 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
     }
     st.quality_collapses += applied;
     if (applied == 0) break;
-    if (o.swap) {
-      std::vector<Index> start;
-      for (Index t : created)
-        if (c.alive(t)) start.push_back(t);
-      const Index first_new = c.tet_slots();
-      const std::vector<std::uint8_t> alive_before = c.tet_alive;
-      flip_until_stable(c, start, flips, 10 * static_cast<std::int64_t>(start.size()) + 100);
-      for (Index t = first_new; t < c.tet_slots(); ++t)
-        if (c.alive(t))
-          for (int k = 0; k < 4; ++k) touched.push_back(c.tet(t)[k]);
-      coarsener.stars_changed(flipped_nodes(c, alive_before, first_new));
-    }
+    flip_what_the_pass_made();
     sort_unique(touched);
     changed.assign(static_cast<std::size_t>(c.node_count()), 0);
     for (Index n : touched)

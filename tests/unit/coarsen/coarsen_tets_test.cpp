@@ -40,6 +40,19 @@ CoarsenOptions from(const Mesh& original) {
   return o;
 }
 
+// An 8 x 8 x 10 grid with its interior nodes moved off the lattice (a fixed
+// pattern, up to 0.12 of a cell), as a mesher's would be: the regular grid
+// coarsens into layers with no tet past the bounds.
+Mesh jittered_grid() {
+  Mesh m = test::tet_grid(8, 8, 10);
+  for (std::size_t v = 0; v < m.node_count(); ++v) {
+    double* x = m.coords.data() + 3 * v;
+    if (x[0] <= 0 || x[0] >= 8 || x[1] <= 0 || x[1] >= 8 || x[2] <= 0 || x[2] >= 10) continue;
+    for (int k = 0; k < 3; ++k) x[k] += 0.12 * std::sin(12.9898 * static_cast<double>(v) + 78.233 * k);
+  }
+  return m;
+}
+
 TEST(CoarsenTets, ASquashedBoxLosesElementsAndKeepsTheInvariants) {
   const Squashed s;
   const CoarsenResult r = coarsen_tets(s.copy, nullptr, from(s.original));
@@ -116,15 +129,7 @@ TEST(CoarsenTets, TheQualityPassCollapsesTetsPastTheBoundsThatTheShortEdgesLeft)
   // Squashed to 0.2 the box's tets are flat; the short edges' passes leave
   // some past the bounds, and the quality pass takes collapses away from
   // them, each making its cavity better: fewer elements past the bounds.
-  Mesh original = test::tet_grid(8, 8, 10);
-  // Interior nodes moved off the lattice (a fixed pattern, up to 0.12 of a
-  // cell), as a mesher's would be: the regular grid coarsens into layers
-  // with no tet past the bounds.
-  for (std::size_t v = 0; v < original.node_count(); ++v) {
-    double* x = original.coords.data() + 3 * v;
-    if (x[0] <= 0 || x[0] >= 8 || x[1] <= 0 || x[1] >= 8 || x[2] <= 0 || x[2] >= 10) continue;
-    for (int k = 0; k < 3; ++k) x[k] += 0.12 * std::sin(12.9898 * static_cast<double>(v) + 78.233 * k);
-  }
+  const Mesh original = jittered_grid();
   Mesh copy = original;
   scale_z(copy, 0.2);
   CoarsenOptions o = from(original);
@@ -144,17 +149,12 @@ TEST(CoarsenTets, TheQualityPassCollapsesTetsPastTheBoundsThatTheShortEdgesLeft)
   for (const auto& [ref, v] : before) EXPECT_NEAR(static_cast<double>(after.at(ref)), static_cast<double>(v), 1e-9 * v);
 }
 
-// The jittered box of the test above, squashed to 0.2: interior nodes (the
+// The jittered grid squashed to 0.2: interior nodes (the
 // only ones that can move without a model to place them on) that no end
 // of a short edge can take, because either end would turn a tet over or
 // past the bounds, collapse onto the edge's midpoint.
 TEST(CoarsenTets, ACollapseThatFailsAtEitherEndMayGoToTheMidpoint) {
-  Mesh original = test::tet_grid(8, 8, 10);
-  for (std::size_t v = 0; v < original.node_count(); ++v) {
-    double* x = original.coords.data() + 3 * v;
-    if (x[0] <= 0 || x[0] >= 8 || x[1] <= 0 || x[1] >= 8 || x[2] <= 0 || x[2] >= 10) continue;
-    for (int k = 0; k < 3; ++k) x[k] += 0.12 * std::sin(12.9898 * static_cast<double>(v) + 78.233 * k);
-  }
+  const Mesh original = jittered_grid();
   Mesh copy = original;
   scale_z(copy, 0.2);
   CoarsenOptions o = from(original);
