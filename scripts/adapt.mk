@@ -336,7 +336,18 @@ COARSEN_FILES := coarsened.meshb coarsen.json coarsen-lineage.json coarsened-smo
                  smooth-after-coarsen.json smooth-after-coarsen-lineage.json
 REMESH_FILES := after-refine-gate.json remeshed.meshb remesh-region.json remesh-region-lineage.json \
                 remeshed-refined.meshb refine-after-remesh.json refine-after-remesh-lineage.json \
-                remeshed-smoothed.meshb smooth-after-remesh.json smooth-after-remesh-lineage.json
+                remeshed-smoothed.meshb smooth-after-remesh.json smooth-after-remesh-lineage.json after-remesh-gate.json
+# A remesh whose result, refined and smoothed, fails the gate in no fewer
+# figures than the mesh before it (the sum of the requirements' failing
+# counts) is not kept (docs/remesh.md has the case that showed it). Its
+# files go, but remesh-region's report and the gate that judged it, which
+# say why.
+REMESH_NOT_KEPT := remeshed.meshb remesh-region-lineage.json remeshed-refined.meshb refine-after-remesh.json \
+                   refine-after-remesh-lineage.json remeshed-smoothed.meshb smooth-after-remesh.json \
+                   smooth-after-remesh-lineage.json
+# failing_sum REPORT: a shell command printing the sum of a quality
+# report's "failing" counts.
+failing_sum = grep -o '"failing": [0-9]*' $(1) | awk '{ s += $$2 } END { print s + 0 }'
 REFINE_FILES := refined.meshb refine.json refine-lineage.json refined-smoothed.meshb \
                 smooth-after-refine.json smooth-after-refine-lineage.json $(REMESH_FILES)
 HEXSHEET_FILES := sheeted.meshb hexsheet.json hexsheet-lineage.json
@@ -398,8 +409,18 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	       $(SMOOTH_FLAGS) --changed-from $(OUT)/remeshed.meshb --layers $(REFINED_LAYERS) $(KEEP) \
 	       -o $(OUT)/remeshed-smoothed.meshb --json $(OUT)/smooth-after-remesh.json \
 	       --lineage $(OUT)/smooth-after-remesh-lineage.json $(call or_fail,smooth-after-remesh); \
-	     repaired=$(OUT)/remeshed-smoothed.meshb; \
-	     remeshed=remesh-region; refined_again=refine-after-remesh; remeshed_smoothed=smooth-after-remesh; \
+	     $(BIN)/quality $(QUIET) -i $(OUT)/remeshed-smoothed.meshb --metrics $(GATE_METRICS) $(GATE) \
+	       --json $(OUT)/after-remesh-gate.json; rc=$$?; \
+	     if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo after-remesh-gate > $(OUT)/failed.stage; exit $$rc; fi; \
+	     before=$$($(call failing_sum,$(OUT)/after-refine-gate.json)); after=$$($(call failing_sum,$(OUT)/after-remesh-gate.json)); \
+	     if [ "$$after" -lt "$$before" ]; then \
+	       repaired=$(OUT)/remeshed-smoothed.meshb; \
+	       remeshed=remesh-region; refined_again=refine-after-remesh; remeshed_smoothed=smooth-after-remesh; \
+	     else \
+	       echo "adapt: remesh-region's result, refined and smoothed, fails the gate in $$after element figures" \
+	            "against $$before before it (see $(OUT)/after-remesh-gate.json): the mesh before it is kept" >&2; \
+	       rm -f $(addprefix $(OUT)/,$(REMESH_NOT_KEPT)); \
+	     fi; \
 	   fi; \
 	   $(call compose_lineage,$$repaired,reassign smooth $$coarsened $$coarsened_smoothed refine smooth-after-refine $$remeshed $$refined_again $$remeshed_smoothed) \
 	   ln -f $$repaired $@; \
