@@ -11,6 +11,7 @@
 #include "coarsen/collapse_relocation.h"
 #include "coarsen/collapse_rules.h"
 #include "coarsen/collapse_topology.h"
+#include "core/sort_unique.h"
 #include "geom/predicates.h"
 #include "quality/simplex_metrics.h"
 #include "simplex/flips.h"
@@ -357,12 +358,6 @@ std::vector<Index> flipped_nodes(const TetComplex& c, const std::vector<std::uin
     if (t >= first_new || (alive_before[static_cast<std::size_t>(t)] && !c.alive(t)))
       for (int k = 0; k < 4; ++k) nodes.push_back(c.tet(t)[k]);
   return nodes;
-}
-
-template <class T>
-void sort_unique(std::vector<T>& v) {
-  std::sort(v.begin(), v.end());
-  v.erase(std::unique(v.begin(), v.end()), v.end());
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "coarsen/collapse_qualities.h"
 #include "coarsen/collapse_rules.h"
 #include "coarsen/collapse_topology.h"
+#include "core/sort_unique.h"
 #include "geom/predicates.h"
 #include "quality/simplex_metrics.h"
 #include "simplex/simplex_geometry.h"
@@ -204,12 +205,6 @@ std::int64_t smooth_touched(TriComplex& c, const std::vector<Index>& nodes, cons
       }
     }
   return moves;
-}
-
-template <class T>
-void sort_unique(std::vector<T>& v) {
-  std::sort(v.begin(), v.end());
-  v.erase(std::unique(v.begin(), v.end()), v.end());
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/sort_unique.h"
 #include "geom/predicates.h"
 #include "quality/simplex_metrics.h"
 
@@ -38,10 +39,8 @@ void kept_star(const TetComplex& c, const TetCollapse& col, std::span<const Inde
     }
   }
   for (const simplex::NewTet& t : col.filling) out.neighbours.insert(out.neighbours.end(), t.nodes.begin(), t.nodes.end());
-  std::sort(out.triangles.begin(), out.triangles.end());
-  out.triangles.erase(std::unique(out.triangles.begin(), out.triangles.end()), out.triangles.end());
-  std::sort(out.neighbours.begin(), out.neighbours.end());
-  out.neighbours.erase(std::unique(out.neighbours.begin(), out.neighbours.end()), out.neighbours.end());
+  sort_unique(out.triangles);
+  sort_unique(out.neighbours);
   out.neighbours.erase(std::remove(out.neighbours.begin(), out.neighbours.end(), col.kept), out.neighbours.end());
 }
 

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <span>
 
+#include "core/sort_unique.h"
+
 namespace pam::coarsen {
 
 using simplex::ConstrainedEdge;
@@ -23,12 +25,6 @@ Triple sorted3(Index a, Index b, Index c) {
   Triple t{a, b, c};
   std::sort(t.begin(), t.end());
   return t;
-}
-
-template <class T>
-void sort_unique(std::vector<T>& v) {
-  std::sort(v.begin(), v.end());
-  v.erase(std::unique(v.begin(), v.end()), v.end());
 }
 
 // True when every element of sorted `a` that is in sorted `b` is in sorted `allowed`.

@@ -55,6 +55,22 @@ fresh_booster() {
 # within COUNT FRESH PERCENT: |COUNT - FRESH| <= PERCENT% of FRESH.
 within() { "$PY" -c 'import sys; c, f, p = map(float, sys.argv[1:]); sys.exit(0 if abs(c - f) <= p / 100 * f else 1)' "$@"; }
 
+# shrunk_booster SZ SET ALONE_STATUS: booster shrunk to SZ along its axis
+# (model-SET.msh) through the pipeline, which passes, into
+# BATS_TEST_TMPDIR/SET (out), and with refine alone (the density gate off),
+# which exits ALONE_STATUS; sets got and alone (their tets) and fresh (a
+# fresh mesh's).
+shrunk_booster() {
+  fresh=$(fresh_booster "$1")
+  out="$BATS_TEST_TMPDIR/$2"
+  run_adapt booster "$2" "$out"
+  [ "$status" -eq 0 ]
+  got=$(count "$out/final.mesh" tetra)
+  run_adapt booster "$2" "$BATS_TEST_TMPDIR/alone" DENSITY_FRACTION=1
+  [ "$status" -eq "$3" ]
+  alone=$(count "$BATS_TEST_TMPDIR/alone/final.mesh" tetra)
+}
+
 # check_coarsened NAME SET OUT: every stage of a coarsened run against §5:
 # the coarsened mesh against the smoothed one through coarsen's lineage
 # (it renumbers its nodes), its smoothing keeps its connectivity, the final
@@ -101,14 +117,7 @@ check_coarsened() {
 }
 
 @test "booster shrunk to 0.5 along its axis: the final gate passes with a fresh mesh's count, refine alone has half as many again" {
-  fresh=$(fresh_booster 0.5)
-  out="$BATS_TEST_TMPDIR/z05"
-  run_adapt booster z05 "$out"
-  [ "$status" -eq 0 ]
-  got=$(count "$out/final.mesh" tetra)
-  run_adapt booster z05 "$BATS_TEST_TMPDIR/alone" DENSITY_FRACTION=1
-  [ "$status" -eq 0 ]
-  alone=$(count "$BATS_TEST_TMPDIR/alone/final.mesh" tetra)
+  shrunk_booster 0.5 z05 0
   echo "booster sz 0.5: $got tets, fresh $fresh, refine alone $alone" >&3
   within "$got" "$fresh" 15
   [ "$alone" -gt $((fresh * 3 / 2)) ]
@@ -116,14 +125,7 @@ check_coarsened() {
 }
 
 @test "booster shrunk to 0.3 along its axis: the final gate passes with a fresh mesh's count, where refine alone fails it" {
-  fresh=$(fresh_booster 0.3)
-  out="$BATS_TEST_TMPDIR/z03"
-  run_adapt booster z03 "$out"
-  [ "$status" -eq 0 ]
-  got=$(count "$out/final.mesh" tetra)
-  run_adapt booster z03 "$BATS_TEST_TMPDIR/alone" DENSITY_FRACTION=1
-  [ "$status" -eq 1 ]
-  alone=$(count "$BATS_TEST_TMPDIR/alone/final.mesh" tetra)
+  shrunk_booster 0.3 z03 1
   echo "booster sz 0.3: $got tets, fresh $fresh, refine alone $alone (final gate failed)" >&3
   within "$got" "$fresh" 15
   [ "$got" -lt $((alone / 2)) ]

@@ -154,14 +154,8 @@ int main(int argc, char** argv) {
     }
     const pam::MeshModel* model = loading ? loading->get(log).mesh_model.get() : nullptr;
     if (check) {
-      pam::coarsen::DensityCheck d;
-      try {
-        d = pam::coarsen::check_density(mesh, co, min_fraction);
-      } catch (const pam::Error& e) {
-        if (e.path().empty() && e.kind() == pam::ErrorKind::BadInput)
-          throw pam::Error(e.kind(), "cannot check the density of", o.input(), 0, e.why());
-        throw;
-      }
+      const pam::coarsen::DensityCheck d = pam::cli::naming_input(
+          "cannot check the density of", o.input(), [&] { return pam::coarsen::check_density(mesh, co, min_fraction); });
       const int rc = d.over_dense() ? pam::cli::kCheckFailed : pam::cli::kDone;
       if (!o.json.empty())
         pam::write_file_atomically(o.json, pam::coarsen::density_report(o.input(), size_from_path, rc, co, d, size_lineage_path).dump(2) + "\n");
@@ -171,15 +165,9 @@ int main(int argc, char** argv) {
       return rc;
     }
 
-    pam::coarsen::CoarsenResult result;
-    try {
-      log.progress("coarsening " + o.input());
-      result = pam::coarsen::coarsen(mesh, model, co);
-    } catch (const pam::Error& e) {
-      if (e.path().empty() && e.kind() == pam::ErrorKind::BadInput)
-        throw pam::Error(e.kind(), "cannot coarsen", o.input(), 0, e.why());
-      throw;
-    }
+    log.progress("coarsening " + o.input());
+    const pam::coarsen::CoarsenResult result =
+        pam::cli::naming_input("cannot coarsen", o.input(), [&] { return pam::coarsen::coarsen(mesh, model, co); });
     const pam::coarsen::CoarsenStats& s = result.stats;
     const int exit_code = s.target_met ? pam::cli::kDone : pam::cli::kCheckFailed;
 
@@ -187,12 +175,9 @@ int main(int argc, char** argv) {
     wopt.format = o.format;
     pam::OutputSet outputs;  // all or nothing
     pam::write_mesh(result.mesh, o.output, wopt, outputs);
-    if (!lineage_path.empty()) {
-      pam::WriteOptions lineage_write_options;
-      lineage_write_options.vtk_binary = o.vtk_binary;
+    if (!lineage_path.empty())
       pam::lineage::write_lineage(outputs, lineage_path, pam::coarsen::coarsen_lineage(mesh, result), result.mesh,
-                                  lineage_write_options);
-    }
+                                  pam::cli::lineage_write_options(o));
     if (!o.json.empty()) {
       const pam::coarsen::CoarsenReportInput ri{o.input(), o.output,     o.model, size_from_path,
                                                 exit_code, &result,      &co,     size_lineage_path};

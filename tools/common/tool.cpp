@@ -171,4 +171,10 @@ int run(const std::string& tool, CLI::App& app, int argc, char** argv, const Com
   }
 }
 
+WriteOptions lineage_write_options(const CommonOptions& options) {
+  WriteOptions w;
+  w.vtk_binary = options.vtk_binary;
+  return w;
+}
+
 }  // namespace pam::cli

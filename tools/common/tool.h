@@ -8,6 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
+#include "io/mesh_io.h"
+
 namespace pam::cli {
 
 enum ExitCode : int { kDone = 0, kCheckFailed = 1, kUsage = 2, kBadInput = 3, kInternal = 4 };
@@ -70,6 +73,23 @@ class Log {
 // True, with "MESSAGE (run 'TOOL --help' for usage)" logged, when no -o was
 // given: the usage error (exit 2) of every tool that writes an output.
 bool missing_output(const Log& log, const CommonOptions& options, const std::string& message);
+
+// What the stage's library says is bad input without naming a file (a
+// size map of the wrong length, a mesh the stage cannot edit) names the
+// input mesh: runs f() and rethrows such an error as "WHAT 'INPUT': why".
+template <class F>
+auto naming_input(const std::string& what, const std::string& input, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const Error& e) {
+    if (e.path().empty() && e.kind() == ErrorKind::BadInput) throw Error(e.kind(), what, input, 0, e.why());
+    throw;
+  }
+}
+
+// How a --lineage FILE is written: a .vtk one as the output mesh is
+// (--vtk-binary), JSON otherwise.
+WriteOptions lineage_write_options(const CommonOptions& options);
 
 // Parses argv into `app`, then runs `body`. CLI11 errors give exit 2 (help
 // and --version give 0); pam::Error gives "tool: error: ..." and 3 (bad input,

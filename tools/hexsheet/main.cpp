@@ -261,10 +261,8 @@ int main(int argc, char** argv) {
     pam::OutputSet outputs;  // all or nothing
     pam::write_mesh(output, o.output, wopt, outputs);
     if (!lineage_path.empty()) {
-      pam::WriteOptions lineage_write_options;
-      lineage_write_options.vtk_binary = o.vtk_binary;
       pam::lineage::write_lineage(outputs, lineage_path, pam::hex::sheet_lineage(input, h, old_to_new, model), output,
-                                  lineage_write_options);
+                                  pam::cli::lineage_write_options(o));
     }
     if (!o.json.empty()) {
       pam::hex::HexsheetReportInput ri;

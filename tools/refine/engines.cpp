@@ -17,17 +17,6 @@ namespace {
 
 using cli::number_text;
 
-// Library errors name no file; the input is the file they are about.
-template <class F>
-auto naming_input(const std::string& input, F&& f) {
-  try {
-    return f();
-  } catch (const Error& e) {
-    if (e.path().empty() && e.kind() == ErrorKind::BadInput) throw Error(e.kind(), "cannot refine", input, 0, e.why());
-    throw;
-  }
-}
-
 void write_output(const EngineRun& run, const Mesh& mesh, OutputSet& outputs) {
   WriteOptions w;
   w.format = run.options.format;
@@ -40,7 +29,8 @@ int run_triangle_engine(const EngineRun& run, const RefineOptions& ro) {
   const RefineTriangleOptions to = triangle_refine_options(ro);
   const std::string& input = run.options.input();
   run.log.progress("refining the triangles of " + input);
-  const TriangleRefineResult r = naming_input(input, [&] { return refine_triangles(run.mesh, run.model, to); });
+  const TriangleRefineResult r =
+      cli::naming_input("cannot refine", input, [&] { return refine_triangles(run.mesh, run.model, to); });
   const TriangleRefineStats& s = r.stats;
   const int exit_code = s.target_met ? cli::kDone : cli::kCheckFailed;
   OutputSet outputs;  // all or nothing
@@ -48,11 +38,9 @@ int run_triangle_engine(const EngineRun& run, const RefineOptions& ro) {
   if (!run.size_field_out.empty())
     outputs.add(run.size_field_out, medit_sol_scalars_text(r.mesh.dimension, r.node_size));
   if (!run.lineage_path.empty()) {
-    WriteOptions lineage_write_options;
-    lineage_write_options.vtk_binary = run.options.vtk_binary;
     lineage::write_lineage(outputs, run.lineage_path,
                            lineage::with_insertions("refine", run.mesh, r.mesh, r.insertions, r.element_source), r.mesh,
-                           lineage_write_options);
+                           cli::lineage_write_options(run.options));
   }
   if (!run.options.json.empty()) {
     TriangleReportInput ri{input, run.options.output, run.options.model, exit_code, &run.mesh, &r, &to};
@@ -87,7 +75,7 @@ int run_tetgen_engine(const EngineRun& run, const RefineOptions& ro) {
   const TetgenOptions tg = tetgen_options(ro, run.mesh);
   if (!ro.insert || !ro.swap) run.log.warn("--engine tetgen ignores --no-insert and --no-swap");
   run.log.progress("running tetgen -" + std::string("r") + " on " + input);
-  const TetgenResult r = naming_input(input, [&] { return refine_with_tetgen(run.mesh, tg); });
+  const TetgenResult r = cli::naming_input("cannot refine", input, [&] { return refine_with_tetgen(run.mesh, tg); });
   const TetgenStats& s = r.stats;
   const int exit_code = s.target_met ? cli::kDone : cli::kCheckFailed;
   OutputSet outputs;  // all or nothing

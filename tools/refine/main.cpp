@@ -155,15 +155,9 @@ int main(int argc, char** argv) {
       if (!mesh.block(pam::ElementType::Triangle).empty()) return pam::refine::run_triangle_engine(run, ro);
       pam::throw_bad_input("cannot refine", o.input(), 0, "no tetrahedra or triangles to refine");
     }
-    pam::refine::RefineResult result;
-    try {
-      log.progress("refining " + o.input());
-      result = pam::refine::refine_tets(mesh, model_when_needed, ro);
-    } catch (const pam::Error& e) {
-      if (e.path().empty() && e.kind() == pam::ErrorKind::BadInput)
-        throw pam::Error(e.kind(), "cannot refine", o.input(), 0, e.why());
-      throw;
-    }
+    log.progress("refining " + o.input());
+    const pam::refine::RefineResult result = pam::cli::naming_input(
+        "cannot refine", o.input(), [&] { return pam::refine::refine_tets(mesh, model_when_needed, ro); });
     // A model refine had no use for is still read to the end: a bad one is
     // bad input whatever the mesh needed.
     model_when_needed();
@@ -176,13 +170,11 @@ int main(int argc, char** argv) {
     pam::write_mesh(result.mesh, o.output, wopt, outputs);
     if (!size_field_out.empty())
       outputs.add(size_field_out, pam::medit_sol_scalars_text(result.mesh.dimension, result.node_size));
-    pam::WriteOptions lineage_write_options;
-    lineage_write_options.vtk_binary = o.vtk_binary;
     if (!lineage_path.empty())
       pam::lineage::write_lineage(outputs, lineage_path,
                                   pam::lineage::with_insertions("refine", mesh, result.mesh, result.insertions,
                                                                 result.element_source),
-                                  result.mesh, lineage_write_options);
+                                  result.mesh, pam::cli::lineage_write_options(o));
     if (!o.json.empty()) {
       pam::refine::RefineReportInput ri{o.input(), o.output, o.model, exit_code, &mesh, &result, &ro};
       outputs.add(o.json, pam::refine::refine_report(ri).dump(2) + "\n");

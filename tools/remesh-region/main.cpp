@@ -55,15 +55,9 @@ int main(int argc, char** argv) {
     ropt.format = o.input_format;
     const pam::Mesh mesh = pam::read_mesh(o.input(), ropt, &warnings);
     for (const std::string& w : warnings) log.warn(w);
-    pam::remesh::RemeshResult result;
-    try {
-      log.progress("remeshing " + o.input());
-      result = pam::remesh::remesh_region(mesh, ro);
-    } catch (const pam::Error& e) {
-      if (e.path().empty() && e.kind() == pam::ErrorKind::BadInput)
-        throw pam::Error(e.kind(), "cannot remesh", o.input(), 0, e.why());
-      throw;
-    }
+    log.progress("remeshing " + o.input());
+    const pam::remesh::RemeshResult result =
+        pam::cli::naming_input("cannot remesh", o.input(), [&] { return pam::remesh::remesh_region(mesh, ro); });
     const pam::remesh::RemeshStats& s = result.stats;
     const int exit_code = s.target_met ? pam::cli::kDone : pam::cli::kCheckFailed;
 
@@ -71,11 +65,8 @@ int main(int argc, char** argv) {
     wopt.format = o.format;
     pam::OutputSet outputs;  // all or nothing
     pam::write_mesh(result.mesh, o.output, wopt, outputs);
-    if (!lineage_path.empty()) {
-      pam::WriteOptions lineage_write_options;
-      lineage_write_options.vtk_binary = o.vtk_binary;
-      pam::lineage::write_lineage(outputs, lineage_path, result.lineage, result.mesh, lineage_write_options);
-    }
+    if (!lineage_path.empty())
+      pam::lineage::write_lineage(outputs, lineage_path, result.lineage, result.mesh, pam::cli::lineage_write_options(o));
     if (!o.json.empty())
       outputs.add(o.json, pam::remesh::remesh_report(o.input(), o.output, exit_code, ro, s).dump(2) + "\n");
     outputs.commit();

@@ -169,10 +169,8 @@ int main(int argc, char** argv) {
     pam::OutputSet outputs;  // all or nothing
     pam::write_mesh(input, o.output, wopt, outputs);
     if (original) {
-      pam::WriteOptions lineage_write_options;
-      lineage_write_options.vtk_binary = o.vtk_binary;
       pam::lineage::write_lineage(outputs, lineage_path, pam::lineage::same_connectivity("smooth", *original, input),
-                                  input, lineage_write_options);
+                                  input, pam::cli::lineage_write_options(o));
     }
     if (!o.json.empty()) outputs.add(o.json, json_text);
     outputs.commit();
