@@ -100,16 +100,13 @@ SIZE_LINEAGE ?=
 SIZE_FLAGS := --size-from $(SIZE_FROM) $(if $(SIZE_LINEAGE),--size-lineage $(SIZE_LINEAGE))
 # After coarsen, smoothing where the coarsened mesh fails the gate, grown by
 # COARSENED_LAYERS rings (coarsen renumbers the nodes, so --changed-from has
-# no reference here): refine then has fewer tets to split (booster at sz 0.3:
-# 1197 insertions instead of 2258, and the final gate passes;
-# docs/coarsen.md).
+# no reference here): refine then has fewer tets to split (docs/pipeline.md
+# has the runs).
 COARSENED_LAYERS ?= 1
 # The density gate: the copy is over-dense (and coarsened) when more than
 # this share of its edges are short against the old mesh's size. Smoothing
-# shortens a few edges of a stretched copy too: booster x1.5 0.03% of them,
-# x3 0.07%, bracket's new model 0.05%, its thin-walled hole15 1.0%; a shrunk
-# copy has far more (booster at sz 0.5 19%, the shrink example at 0.5 37%)
-# (docs/coarsen.md).
+# shortens a few edges of a stretched copy too, a shrunk copy has many times
+# more; the bound lies between (docs/pipeline.md has the shares measured).
 DENSITY_FRACTION ?= 0.02
 # Rings of elements around refine's changes that the second smoothing may
 # move: each ring takes in many times the changed elements. None: the
