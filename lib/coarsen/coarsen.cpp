@@ -13,14 +13,15 @@ namespace pam::coarsen {
 
 namespace {
 
-// The original's own size at each node, every node of it on an element and
+// The original's own size at each node, measured along the boundary there
+// (size/local_edge_length.h says why), every node of it on an element and
 // every edge of positive length: a target of 0 would make no edge short and
 // hide a broken original.
 std::vector<double> original_size(const Mesh& original) {
   const ElementSet top = top_elements(original);
   if (top.empty() || top.dimension() < 2)
     throw_bad_input("cannot measure the mesh's size", "", 0, "it has no triangles, quadrilaterals, tetrahedra or hexahedra");
-  std::vector<double> h = sizing::local_edge_length(original);
+  std::vector<double> h = sizing::local_edge_length_along_boundary(original);
   double total = 0;
   std::size_t measured = 0;
   for (double s : h)

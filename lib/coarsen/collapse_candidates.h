@@ -4,7 +4,7 @@
 // The target of an edge is the size at its ends (size/size_field.h: one H,
 // or the mean of its nodes' sizes in a map). With the original mesh the
 // copy came from (--size-from), the sizes are the original's own
-// (size/local_edge_length.h), and an edge the original had is measured
+// (size/local_edge_length.h, along the boundary), and an edge the original had is measured
 // against the shorter of that size and its own length there: an edge that
 // did not shrink is never short, so where the model did not change the
 // mesh is left exactly as it was, however short its edges are against the

@@ -5,17 +5,15 @@
 #include "mesh/topology.h"
 
 namespace pam::sizing {
+namespace {
 
-std::vector<double> local_edge_length(const Mesh& mesh) {
-  std::vector<double> sum(mesh.node_count(), 0.0);
-  const ElementSet top = top_elements(mesh);
-  if (top.empty() || top.dimension() < 2) return sum;
-  std::vector<int> count(mesh.node_count(), 0);
-  // An edge counts once per element holding it, so edges shared by more
-  // elements weigh more (refine's guard was measured against this weighting).
-  for (Index e = 0; e < top.size(); ++e) {
-    const ElementType type = top.type(e);
-    const Index* v = top.nodes(e);
+// Adds each edge of `elements` to the sums of its two nodes, once per
+// element holding it, so edges shared by more elements weigh more (refine's
+// guard was measured against this weighting).
+void add_edges(const Mesh& mesh, const ElementSet& elements, std::vector<double>& sum, std::vector<int>& count) {
+  for (Index e = 0; e < elements.size(); ++e) {
+    const ElementType type = elements.type(e);
+    const Index* v = elements.nodes(e);
     for (int k = 0; k < local_edge_count(type); ++k) {
       const Index p = v[local_edge(type, k)[0]], q = v[local_edge(type, k)[1]];
       const double* a = mesh.point(p);
@@ -28,9 +26,38 @@ std::vector<double> local_edge_length(const Mesh& mesh) {
       }
     }
   }
+}
+
+void divide(std::vector<double>& sum, const std::vector<int>& count) {
   for (std::size_t n = 0; n < sum.size(); ++n)
     if (count[n] > 0) sum[n] /= count[n];
+}
+
+}  // namespace
+
+std::vector<double> local_edge_length(const Mesh& mesh) {
+  std::vector<double> sum(mesh.node_count(), 0.0);
+  const ElementSet top = top_elements(mesh);
+  if (top.empty() || top.dimension() < 2) return sum;
+  std::vector<int> count(mesh.node_count(), 0);
+  add_edges(mesh, top, sum, count);
+  divide(sum, count);
   return sum;
+}
+
+std::vector<double> local_edge_length_along_boundary(const Mesh& mesh) {
+  std::vector<double> h = local_edge_length(mesh);
+  const ElementSet top = top_elements(mesh);
+  if (top.empty() || top.dimension() < 3) return h;
+  const ElementSet facets = surface_elements(mesh);
+  if (facets.empty()) return h;
+  std::vector<double> sum(mesh.node_count(), 0.0);
+  std::vector<int> count(mesh.node_count(), 0);
+  add_edges(mesh, facets, sum, count);
+  divide(sum, count);
+  for (std::size_t n = 0; n < h.size(); ++n)
+    if (count[n] > 0 && sum[n] > 0) h[n] = sum[n];
+  return h;
 }
 
 }  // namespace pam::sizing

@@ -99,5 +99,59 @@ TEST(LocalEdgeLength, AMeshOfEdgesAloneMeasuresZero) {
   EXPECT_EQ(local_edge_length(m), std::vector<double>(2, 0.0));
 }
 
+TEST(LocalEdgeLengthAlongBoundary, ABoundaryNodeTakesItsBoundaryEdgesOnly) {
+  // The corner tet with its face (0, 1, 2) as a boundary triangle: nodes 0,
+  // 1 and 2 measure that triangle's edges (each once, one triangle), node 3
+  // is on no triangle and keeps the mean over the tet's edges.
+  Mesh m = corner_tet();
+  const Index f[3] = {0, 1, 2};
+  m.block(ElementType::Triangle).add(f, 7);
+  const std::vector<double> h = local_edge_length_along_boundary(m);
+  const std::vector<double> all = local_edge_length(m);
+  const double e01 = 1, e02 = 2, e12 = std::sqrt(5.0);
+  EXPECT_DOUBLE_EQ(h[0], (e01 + e02) / 2);
+  EXPECT_DOUBLE_EQ(h[1], (e01 + e12) / 2);
+  EXPECT_DOUBLE_EQ(h[2], (e02 + e12) / 2);
+  EXPECT_DOUBLE_EQ(h[3], all[3]);
+  // The plain measure ignores the triangle: the tet's edges at node 0 (1, 2
+  // and 3) give 2, not 1.5.
+  EXPECT_DOUBLE_EQ(all[0], 2.0);
+}
+
+TEST(LocalEdgeLengthAlongBoundary, OnAGridTheSurfaceIsItsSpacingAndTheInsideUnchanged) {
+  // tet_grid has its boundary triangles: a node on a face measures the
+  // face's triangles (sides and diagonals), at most the mean over its tets,
+  // which reach inwards along longer diagonals, and less at most nodes (a
+  // node whose tets hold no cube diagonal measures the same).
+  const Mesh m = test::tet_grid(3, 3, 3);
+  ASSERT_FALSE(m.block(ElementType::Triangle).empty());
+  const std::vector<double> h = local_edge_length_along_boundary(m);
+  const std::vector<double> all = local_edge_length(m);
+  int boundary = 0, smaller = 0;
+  for (std::size_t n = 0; n < m.node_count(); ++n) {
+    const double* p = m.point(static_cast<Index>(n));
+    const bool inside = p[0] > 0 && p[0] < 3 && p[1] > 0 && p[1] < 3 && p[2] > 0 && p[2] < 3;
+    if (inside) {
+      EXPECT_DOUBLE_EQ(h[n], all[n]);
+    } else {
+      ++boundary;
+      EXPECT_GE(h[n], 1.0);
+      EXPECT_LE(h[n], std::sqrt(2.0));
+      EXPECT_LE(h[n], all[n]);
+      if (h[n] < all[n]) ++smaller;
+    }
+  }
+  EXPECT_EQ(boundary, 4 * 4 * 4 - 2 * 2 * 2);
+  EXPECT_GT(smaller, boundary / 2);
+}
+
+TEST(LocalEdgeLengthAlongBoundary, ATriangleMeshIsMeasuredAsLocalEdgeLengthDoes) {
+  // Its boundary lines do not count: a planar mesh is measured over its
+  // triangles alone.
+  const Mesh m = test::triangle_grid(2, 2, {.h = 2.0});
+  ASSERT_FALSE(m.block(ElementType::Edge).empty());
+  EXPECT_EQ(local_edge_length_along_boundary(m), local_edge_length(m));
+}
+
 }  // namespace
 }  // namespace pam::sizing
