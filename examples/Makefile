@@ -5,7 +5,7 @@
 # The rules shared by all examples are in example.mk; each example's
 # parameters and meshing choices are in <name>/params.mk.
 
-EXAMPLES := plate2d dodecahedron notch lshape tube cone shrink bracket booster
+EXAMPLES := plate2d dodecahedron notch lshape tube cone shrink bracket booster crank
 
 .PHONY: all clean $(EXAMPLES)
 

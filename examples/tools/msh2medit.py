@@ -17,6 +17,11 @@ Labels come from one of:
                  shape (a simplified copy, an extrusion instead of a loft):
                  each entity is matched to the mesh-model entity of the same
                  dimension with the nearest bounding box, one to one.
+  --rename       the mesh was made on the design model's construction but
+                 for a feature the mesh model suppresses, which renumbered
+                 the entities it touched (crank's blend): those entities are
+                 named by their design tags (DIM:TAG=DESIGN_TAG), the others
+                 keep theirs, then the default applies.
 
 The result is checked: every boundary and interface face of the volume mesh is
 present with a ref, every mesh-model entity carries elements."""
@@ -67,6 +72,25 @@ def match_by_bbox(msh, model):
             labels[(dim, tag)] = mid
             used.add(mid)
     return labels
+
+
+def parse_renames(items, msh):
+    """(dim, mesh tag) -> design tag from DIM:TAG=DESIGN_TAG items; each mesh
+    entity named once and present in the mesh."""
+    renamed = {}
+    for item in items:
+        try:
+            left, design = item.split("=")
+            dim, tag = (int(v) for v in left.split(":"))
+            design = int(design)
+        except ValueError:
+            raise ValueError(f"--rename '{item}': expected DIM:TAG=DESIGN_TAG") from None
+        if dim not in range(4) or tag not in msh.entities[dim]:
+            raise ValueError(f"--rename '{item}': the mesh has no entity {tag} of dimension {dim}")
+        if (dim, tag) in renamed:
+            raise ValueError(f"--rename '{item}': entity {tag} of dimension {dim} is renamed twice")
+        renamed[(dim, tag)] = design
+    return renamed
 
 
 # What to say when elements are missing from a file with Physical groups.
@@ -140,6 +164,8 @@ def main():
     ap.add_argument("--warp", help="python file defining warp(x, y, z) -> (x, y, z), applied to every node")
     ap.add_argument("--warp-arg", action="append", default=[], metavar="NAME=VALUE",
                     help="a number passed to warp() as a keyword argument (repeatable)")
+    ap.add_argument("--rename", action="append", default=[], metavar="DIM:TAG=DESIGN_TAG",
+                    help="the design tag of the mesh's entity TAG of dimension DIM (repeatable)")
     ap.add_argument("--planar", action="store_true", help="write a 2D mesh (Dimension 2)")
     args = ap.parse_args()
     try:
@@ -153,13 +179,17 @@ def main():
         if args.match_bbox:
             labels = match_by_bbox(msh, model)
         elif model is not None:
+            renamed = parse_renames(args.rename, msh)
             labels = {}
             for dim in range(4):
                 for tag in msh.entities[dim]:
-                    if (dim, tag) not in model.design_to_model:
-                        raise ValueError(f"entity {tag} of dimension {dim} is not in the design model '{args.model}'")
-                    labels[(dim, tag)] = model.design_to_model[(dim, tag)]
+                    design = (dim, renamed.get((dim, tag), tag))
+                    if design not in model.design_to_model:
+                        raise ValueError(f"entity {design[1]} of dimension {dim} is not in the design model '{args.model}'")
+                    labels[(dim, tag)] = model.design_to_model[design]
         else:
+            if args.rename:
+                raise ValueError("--rename needs --model")
             labels = {}
         warp = None
         if args.warp:

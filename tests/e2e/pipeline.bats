@@ -338,6 +338,43 @@ PY
   run -0 "$PY" "$TOP/tests/tools/check_lineage.py" "$out" "$(example_dir cone)/mesh-old.mesh" reassign smooth hexsheet
 }
 
+@test "crank (Figure 17): the narrower board and the thinner, longer right tip are split into bounds, the unchanged parts keep their hexes, the final gate passes" {
+  # Board width 3 -> 2, right tip radius 1.8 -> 1.2 and height 3 -> 6, and
+  # the left wheel's blend (suppressed in the mesh model) from 10 to 15
+  # degrees. The right tip's hexes end four times as tall as wide and the
+  # board's layers as deep as the narrowed board is wide over 0.6: hexsheet
+  # splits them (docs/hexsheet.md says why the board's sheets across its
+  # width, which the paper removes, stay within the bounds).
+  need_example crank
+  out="$BATS_TEST_TMPDIR/crank"
+  adapt crank "$out"
+  [ "$status" -eq 0 ]
+  [ "$(json_value "$out/vtcopy.json" '[(c["old_id"], c["passed"], c["new_size"] > c["old_size"]) for c in r["checks"]["suppressed"]]')" = "[(47, True, True)]" ]
+  [ "$(cat "$out/gate.status")" = 1 ]
+  [ "$(json_value "$out/hexsheet.json" 'r["status"], all(o["applied"] for o in r["operations"]), r["out_of_bounds"]')" = "('every sheet within bounds', True, [])" ]
+  [ "$(json_value "$out/final-gate.json" 'r["status"]')" = ok ]
+  # Hexes per part: the left tip (1), the wheels (100, 101) have as many as
+  # before; the board (7) and the right tip (102) have more.
+  "$PY" - "$(example_dir crank)/mesh-old.mesh" "$out/final.mesh" <<'PY'
+import collections, sys
+import meshio
+def per_part(path):
+    m = meshio.read(path)
+    c = collections.Counter()
+    for block, refs in zip(m.cells, m.cell_data["medit:ref"]):
+        if block.type == "hexahedron":
+            c.update(int(v) for v in refs)
+    return c
+old, new = per_part(sys.argv[1]), per_part(sys.argv[2])
+assert sorted(old) == [1, 7, 100, 101, 102], old
+for part in (1, 100, 101):
+    assert new[part] == old[part], (part, old, new)
+for part in (7, 102):
+    assert new[part] > old[part], (part, old, new)
+PY
+  check_stages crank "$out"
+}
+
 @test "booster: refine repairs the stretched slab to the gate, every stage keeps the invariants, reruns are identical" {
   # About 25 s per run on this machine (2 cores).
   need_example booster
