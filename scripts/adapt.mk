@@ -260,7 +260,10 @@ $(foreach s,$(STAGE_IDS),$(if $(call same,$(ID_$(s)),$(call stage_id,$(s))),,$(f
 .PHONY: all
 all: $(OUT)/summary.json
 	@read -r status < $(OUT)/final.status; \
-	 if [ "$$status" != 0 ]; then echo "adapt: the pipeline finished but the final gate failed" \
+	 if [ "$$status" != 0 ]; then \
+	   if [ -e $(OUT)/sheeted.meshb ]; then echo "adapt: hexsheet's whole-sheet edits left hexes the gate fails;" \
+	     "the stage still missing is the partial re-sweep of the changed region (paper §5.2.1, docs/hexsheet.md)" >&2; fi; \
+	   echo "adapt: the pipeline finished but the final gate failed" \
 	   "(the mesh is written: $(OUT)/final.mesh): see $(OUT)/final-gate.json" >&2; \
 	   echo $$status > $(OUT)/exit.status; fi; \
 	 exit $$status

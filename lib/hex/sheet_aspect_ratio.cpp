@@ -14,4 +14,18 @@ double hex_aspect_ratio(const HexMesh& h, Index e, int direction) {
   return across / (2 * along);
 }
 
+bool hex_out_of_bounds(const HexMesh& h, Index e, double min_ar, double max_ar) {
+  for (int d = 0; d < 3; ++d) {
+    const double ar = hex_aspect_ratio(h, e, d);
+    if (!(ar >= min_ar && ar <= max_ar)) return true;
+  }
+  return false;
+}
+
+std::size_t hexes_out_of_bounds(const HexMesh& h, double min_ar, double max_ar) {
+  std::size_t n = 0;
+  for (std::size_t e = 0; e < h.hexes.size(); ++e) n += hex_out_of_bounds(h, static_cast<Index>(e), min_ar, max_ar);
+  return n;
+}
+
 }  // namespace pam::hex

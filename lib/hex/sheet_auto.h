@@ -9,7 +9,24 @@
 // Rounds go on until every sheet is within the bounds, or none out of them
 // can be edited, or max_operations are done. Smoothing after is the
 // caller's (changed_hexes() gives the region).
+//
+// Before those, on a mesh where some sheet is out of the bounds (so not an
+// unchanged model's), the removals a sheet's mean hides: a sheet whose mean AR is
+// within the bounds but some of whose hexes are pressed past max_ar along
+// its axis (the cone's layers that run its whole height, pressed where it
+// narrows and wide where it widens: Figure 15 removes them). Such a removal
+// trades hexes pressed at one end for hexes stretched at the other, so it
+// is tried (most pressed hex first), the result smoothed with
+// `smooth`, and kept only when fewer of the mesh's hexes are out of
+// [min_ar, max_ar] in some direction (per hex of the mesh: the removal takes
+// the sheet's own away) and the mesh's min scaled Jacobian is not lower; a
+// trial not kept is reported refused (no_gain). This goes on until no
+// candidate is kept or max_removal_trials trials are spent; the count of
+// removals comes from that balance (where the model contracted against
+// where it grew), the size ratio of §5.2.2's last paragraph read off the
+// hexes.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,11 +41,25 @@ struct AutoOptions {
   double max_ar = 2.0;
   double min_ar = 0.6;
   int max_operations = 200;
+  // No split that would take the mesh past this many hexes (0: no limit).
+  // Splits can cascade: one makes the sheets across it thinner, so with a
+  // narrow [min_ar, max_ar] those fall below min_ar in turn, and the mesh
+  // would grow without end; the caller sets a multiple of its input's.
+  std::size_t max_hexes = 0;
+  // The pressed-hexes removals (above): trials at most (0: none), and the
+  // smoothing a trial's result gets before it is judged, given the hexes
+  // the removal changed (none: judged as edited).
+  int max_removal_trials = 24;
+
+  std::function<void(HexMesh&, const std::vector<std::uint8_t>&)> smooth;
 };
 
 // One operation tried, applied or refused.
 struct SheetOperation {
   std::string kind;  // "remove" or "split"
+  bool pressed_hexes = false;  // a pressed-hexes removal (above), not the sheet's mean AR
+  double most_pressed = 0;     // pressed_hexes: the largest AR along the axis over the sheet's hexes
+  std::size_t out_of_bounds_before = 0, out_of_bounds_after = 0;  // pressed_hexes: hexes_out_of_bounds()
   int sheet = 0;     // its id in the mesh as it was before the operation
   int parts = 0;     // split: K
   std::size_t hexes = 0;  // of the sheet
@@ -53,6 +84,7 @@ struct SheetLeft {
 struct AutoResult {
   std::vector<SheetOperation> operations;  // in order, refused ones included
   std::vector<SheetLeft> left;             // in the final mesh's sheet ids
+  int removal_trials = 0;                  // pressed-hexes trials spent
   bool within_bounds() const { return left.empty(); }
 };
 

@@ -38,6 +38,7 @@ const char* refusal_name(Refusal r) {
     case Refusal::DifferentEntities: return "different_entities";
     case Refusal::Invalid: return "invalid";
     case Refusal::LonelySheet: return "lonely_sheet";
+    case Refusal::NoGain: return "no_gain";
   }
   return "none";
 }

@@ -35,6 +35,7 @@ enum class Refusal {
   DifferentEntities,
   Invalid,         // an invariant of hex_validity.h would break
   LonelySheet,     // STC condition 4
+  NoGain,          // --auto's pressed-hexes removal: valid, but the smoothed result was not better
 };
 // "none", "no_such_sheet", "self_intersecting", ...
 const char* refusal_name(Refusal r);

@@ -132,6 +132,23 @@ PY
   [ "$(json_value flat2.json 'r["status"]')" = "sheets left out of bounds" ]
 }
 
+@test "--auto in a narrow band (--min-ar 0.95) stops at the hex budget instead of cascading: exit 1 naming it, the mesh valid" {
+  # Hexes 4/3 x 1 x 1: the x sheets (AR 0.75) are split in two, which makes
+  # the y sheets' hexes 0.83 and splits them, then the z sheets', then the
+  # x sheets' again: without a bound the mesh grows without end.
+  block b 3 3 3 4 3 3
+  run -1 --separate-stderr timeout 120 "$BIN/hexsheet" -i b/mesh.mesh --model b/model.mesh -o b.mesh --auto --min-ar 0.95 \
+    --json b.json --lineage b-l.json
+  [[ "$stderr" == *"left out of bounds: a split would take the mesh past 108 hexes"* ]]
+  run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$SCHEMA" b.json
+  [ "$(json_value b.json 'r["status"], r["after"]["hexahedra"] <= 108, len(r["out_of_bounds"]) > 0')" = "('sheets left out of bounds', True, True)" ]
+  run -0 "$BIN/pam_check_invariants" b.mesh --reference b/mesh.mesh --lineage b-l.json --volumes-preserved 1e-12 \
+    --model b/model.mesh
+  run -1 --separate-stderr timeout 120 "$BIN/hexsheet" -i b/mesh.mesh --model b/model.mesh -o b2.mesh --auto --min-ar 0.95 \
+    --max-growth 2 --json b2.json
+  [ "$(json_value b2.json 'r["after"]["hexahedra"] <= 54')" = True ]
+}
+
 @test "two runs give byte-identical outputs, reports and lineages" {
   block b 3 3 3 6 3 3
   for x in a b; do

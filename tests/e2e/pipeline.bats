@@ -255,20 +255,24 @@ rerun_identical() {
   done
 }
 
-@test "lshape: the stretched leg's long hexes fail the hex gate, hexsheet splits the stretched sheets into bounds, skewed hexes still fail the final gate" {
+@test "lshape: the stretched leg's long hexes fail the hex gate, hexsheet removes pressed sheets and splits the stretched ones into bounds, skewed hexes still fail the final gate" {
   # The leg made 2.5x longer (Figure 2): the copied and smoothed hexes stay
   # valid (scaled Jacobian above the 0.2 floor) but their edge ratio passes
   # the gate's ceiling of 4 (the original's worst is 2.85). hexsheet --auto
-  # splits the sheets stretched below AR 0.6 along the leg (§5.2.2) until
-  # every sheet is within its bounds; what is left over 4 are hexes of
-  # whole sheets whose mean AR is fine but which are sheared where the
-  # quad mesh runs diagonally to the stretch (docs/hexsheet.md). adapt
-  # exits 1 with the mesh written, and every stage keeps the invariants.
+  # removes the sheets whose hexes are pressed past AR 2 where each removal,
+  # smoothed, leaves fewer hexes out of bounds, and splits the sheets
+  # stretched below AR 0.6 along the leg (§5.2.2) until every sheet is
+  # within its bounds; what is left over 4 (14 hexes; 25 with splits alone)
+  # are hexes sheared where the quad mesh runs diagonally to the stretch,
+  # which only a re-sweep of the leg would mend (docs/hexsheet.md): adapt
+  # exits 1 with the mesh written, names that missing stage, and every
+  # stage keeps the invariants.
   need_example lshape
   out="$BATS_TEST_TMPDIR/lshape"
   adapt lshape "$out"
   [ "$status" -eq 1 ]
   [[ "$stderr" == *"the pipeline finished but the final gate failed"* ]]
+  [[ "$stderr" == *"the stage still missing is the partial re-sweep of the changed region"* ]]
   [ "$(cat "$out/gate.status")" = 1 ]
   # One gate for every mesh, qualified by element type: the simplex entries
   # measure nothing here; quads (the boundary) and hexes both break the ceiling.
@@ -280,16 +284,31 @@ rerun_identical() {
 import json, sys
 r = json.load(open(sys.argv[1]))
 assert (r["mode"], r["status"], r["exit_code"]) == ("auto", "every sheet within bounds", 0), r["status"]
-ops = r["operations"]
-assert ops and all(o["operation"] == "split" and o["applied"] for o in ops), ops
-assert all(o["aspect_ratio_before"] < 0.6 <= o["aspect_ratio_after"] for o in ops), ops
-assert r["before"]["hexahedra"] == 432 and r["after"]["hexahedra"] > 432, (r["before"], r["after"])
+ops = [o for o in r["operations"] if o["applied"]]
+splits = [o for o in ops if o["operation"] == "split"]
+removals = [o for o in ops if o["operation"] == "remove"]
+assert splits and removals and len(splits) + len(removals) == len(ops), ops
+assert all(o["criterion"] == "sheet_aspect_ratio" and o["aspect_ratio_before"] < 0.6 <= o["aspect_ratio_after"]
+           for o in splits), splits
+# Each removal: hexes of it pressed past 2 though its mean is within bounds,
+# fewer hexes out of bounds after it (per hex of the mesh), min SJ not lower.
+for o in removals:
+    assert o["criterion"] == "pressed_hexes" and o["most_pressed_hex_aspect_ratio"] > 2 >= o["aspect_ratio_before"], o
+    assert o["min_scaled_jacobian_after"] >= o["min_scaled_jacobian_before"] - 1e-12, o
+    assert o["hexahedra_out_of_bounds_after"] < o["hexahedra_out_of_bounds_before"], o
+# The trials not kept say why.
+assert all(o["refusal"] in ("no_gain", "invalid") for o in r["operations"] if not o["applied"]), r["operations"]
+assert r["before"]["hexahedra"] == 432, r["before"]
 assert 0.6 <= r["after"]["min_sheet_aspect_ratio"] and r["after"]["max_sheet_aspect_ratio"] <= 2, r["after"]
-assert r["after"]["min_scaled_jacobian"] >= r["before"]["min_scaled_jacobian"], (r["before"], r["after"])
-# Every input hex outside the split sheets is kept (the same nodes).
-assert r["hexahedra_kept"] == 432 - sum(o["hexahedra"] for o in ops), r["hexahedra_kept"]
+assert r["after"]["min_scaled_jacobian"] > r["before"]["min_scaled_jacobian"], (r["before"], r["after"])
 PY
-  [ "$(json_value "$out/final-gate.json" '[q["expr"] for q in r["requirements"] if not q["passed"]]')" = "['quad:edge_ratio<=4', 'hex:edge_ratio<=4']" ]
+  "$PY" - "$out/final-gate.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+failing = {q["expr"]: q["failing"] for q in r["requirements"] if not q["passed"]}
+# Fewer than the 25 hexes the splits alone left over edge ratio 4.
+assert list(failing) == ["quad:edge_ratio<=4", "hex:edge_ratio<=4"] and failing["hex:edge_ratio<=4"] < 25, failing
+PY
   check_stages lshape "$out"
   check_summary "$out" compile-old compile-new vtcopy reassign smooth gate density hexsheet lineage-report final-gate
   # A rerun that changes only a hex bound turns the gate's verdict: the
@@ -318,24 +337,71 @@ PY
   check_stages lshape "$out"
 }
 
-@test "cone: hexsheet splits the layers stretched where the cone narrows and the final gate passes" {
+@test "cone: hexsheet removes a layer pressed where the cone narrows, splits the top's tall layers, smooths, and the final gate passes" {
   # Radius 5 to 7 at the bottom and 3 at the top (Figure 15): the copied
   # hexes of the top layers get 0.6 as wide as they are tall and their
-  # edge ratio passes 4; hexsheet splits the three layers under AR 0.6.
+  # edge ratio passes 4. hexsheet first removes one of the disk's layers
+  # that run the cone's height (its mean AR 1.34 within bounds, its hexes
+  # at the narrow top pressed past 2; smoothed, it leaves 247 hexes out of
+  # bounds where there were 338), then splits the two top layers still
+  # under AR 0.6; each operation reports AR and scaled Jacobian before and
+  # after.
   need_example cone
   out="$BATS_TEST_TMPDIR/cone"
   adapt cone "$out"
   [ "$status" -eq 0 ]
   [ "$(cat "$out/gate.status")" = 1 ]
-  [ "$(json_value "$out/hexsheet.json" '[(o["operation"], o["hexahedra"], o["applied"]) for o in r["operations"]]')" = "[('split', 130, True), ('split', 130, True), ('split', 130, True)]" ]
-  [ "$(json_value "$out/hexsheet.json" 'r["after"]["min_scaled_jacobian"] > r["before"]["min_scaled_jacobian"], r["hexahedra_kept"]')" = "(True, 910)" ]
+  [ "$(json_value "$out/hexsheet.json" '[(o["operation"], o["criterion"], o["hexahedra"]) for o in r["operations"] if o["applied"]]')" = "[('remove', 'pressed_hexes', 100), ('split', 'sheet_aspect_ratio', 120), ('split', 'sheet_aspect_ratio', 120)]" ]
+  "$PY" - "$out/hexsheet.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+ops = [o for o in r["operations"] if o["applied"]]
+remove = ops[0]
+assert remove["most_pressed_hex_aspect_ratio"] > 2 >= remove["aspect_ratio_before"] > 1, remove
+assert remove["hexahedra_out_of_bounds_after"] < remove["hexahedra_out_of_bounds_before"], remove
+for o in ops:
+    assert {"aspect_ratio_before", "min_scaled_jacobian_before", "min_scaled_jacobian_after",
+            "sheet_min_scaled_jacobian_before", "changed_min_scaled_jacobian_after"} <= set(o), o
+    assert o["min_scaled_jacobian_after"] >= o["min_scaled_jacobian_before"] - 1e-12, o
+for o in ops[1:]:
+    assert o["aspect_ratio_before"] < 0.6 <= o["aspect_ratio_after"], o
+assert r["after"]["min_scaled_jacobian"] > r["before"]["min_scaled_jacobian"], (r["before"], r["after"])
+assert r["after"]["hexahedra"] == 1300 - 100 + 2 * 120 and r["smoothing"]["nodes_moved"] > 0, r["after"]
+PY
   [ "$(json_value "$out/final-gate.json" 'r["status"]')" = ok ]
   check_summary "$out" compile-old compile-new vtcopy reassign smooth gate density hexsheet lineage-report final-gate
   # The copy's own nodes are up to 1.5e-3 off the cone's circles before
-  # hexsheet (reassign's, docs/hexsheet.md), so the geometry is not checked here.
+  # hexsheet (reassign's, docs/hexsheet.md), so the geometry is not checked
+  # here. A removal through the curved side leaves its polygon two sides
+  # fewer, which loses the sag between them (0.15% of the volume here).
   run -0 "$CHECK" "$out/sheeted.meshb" --reference "$out/smoothed.meshb" --lineage "$out/hexsheet-lineage.json" \
-    --volumes-preserved 1e-3
+    --volumes-preserved 3e-3
   run -0 "$PY" "$TOP/tests/tools/check_lineage.py" "$out" "$(example_dir cone)/mesh-old.mesh" reassign smooth hexsheet
+}
+
+@test "cone at radii 8 and 2 (bench/sweep's): the removals where it narrows take the sheared hexes with them and the final gate passes" {
+  # With splits alone 4 hexes of the disk stayed over edge ratio 4 (worst
+  # 5.04): a quad of the disk with a short side, pressed to 0.4 of its
+  # width at the top. The pressed-hexes removals take out layers through
+  # the narrow end (docs/hexsheet.md), and every hex ends within the gate.
+  need_example cone
+  ex=$(example_dir cone)
+  model="$BATS_TEST_TMPDIR/cone82.msh"
+  gmsh "$TOP/examples/cone/cone.geo" -nopopup -format msh41 -2 -setnumber r_bottom 8 -setnumber r_top 2 \
+    -setnumber h 0.25 -save_parametric -o "$model" >/dev/null
+  out="$BATS_TEST_TMPDIR/cone82"
+  run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$ex/mesh-old.mesh" --from "$ex/model-old.msh" \
+    --to "$model" -o "$out"
+  [ "$status" -eq 0 ]
+  [ "$(cat "$out/gate.status")" = 1 ]
+  [ "$(json_value "$out/hexsheet.json" 'r["status"], sum(o["applied"] and o["criterion"] == "pressed_hexes" for o in r["operations"]) >= 1')" = "('every sheet within bounds', True)" ]
+  [ "$(json_value "$out/final-gate.json" 'r["status"]')" = ok ]
+  # Each removal leaves the side's polygon two sides fewer: the volume
+  # loses the sag between them (0.62% after four).
+  run -0 "$CHECK" "$out/sheeted.meshb" --reference "$out/smoothed.meshb" --lineage "$out/hexsheet-lineage.json" \
+    --volumes-preserved 1e-2
+  run -0 "$PY" "$TOP/tests/tools/check_lineage.py" "$out" "$ex/mesh-old.mesh" reassign smooth hexsheet
+  run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$TOP/schemas/hexsheet-report.schema.json" "$out/hexsheet.json"
 }
 
 @test "booster: refine repairs the stretched slab to the gate, every stage keeps the invariants, reruns are identical" {

@@ -70,14 +70,16 @@ std::string sheet_line(const pam::hex::Sheet& s) {
 int main(int argc, char** argv) {
   CLI::App app{"hexsheet: the whisker sheets of a hexahedral mesh, listed, removed or split (paper §5.2.2).\n"
                "  hexsheet -i MESH [--model MODEL [--vt VT.json]] -o OUT [--list] [--remove ID]... [--split ID[:K]]...\n"
-               "           [--auto [--max-ar A] [--min-ar a] [--max-rounds N]] [--no-smooth] [--smooth-layers L] [--lineage FILE] [--json REPORT|-]\n"
+               "           [--auto [--max-ar A] [--min-ar a] [--removal-trials T] [--max-growth G] [--max-rounds N]] [--no-smooth] [--smooth-layers L] [--lineage FILE] [--json REPORT|-]\n"
                "A sheet is the layer of hexes dual to a class of topologically parallel edges; its aspect ratio is\n"
                "the paper's equation (3), averaged over its hexes (1 for cubes; large: pressed across its axis;\n"
                "small: stretched along it). Ids are the input's sheets, numbered by their first edge.\n"
                "--remove collapses a layer (refused, with the reason, when the result would not be valid);\n"
                "--split cuts each hex of a layer into K (2 by default) across its axis. Removals run first.\n"
-               "--auto removes sheets above A and splits sheets below a until all are within [a, A] or no valid\n"
-               "operation is left, then smooths; it runs again (up to N rounds) while the smoothing left sheets\n"
+               "--auto first tries removing sheets within [a, A] on average but with hexes pressed past A (kept\n"
+               "when, smoothed, fewer hexes are out of [a, A] and the min scaled Jacobian is not lower; the cone's\n"
+               "layers where it narrows), then removes sheets above A and splits sheets below a until all are\n"
+               "within [a, A] or no valid operation is left, then smooths; it runs again (up to N rounds) while the smoothing left sheets\n"
                "out of bounds. After any edit the changed hexes (and L rings around them) are smoothed.\n"
                "The output is compacted (nodes renumbered densely); --lineage says where each went. A .vtk\n"
                "output carries the cell arrays hexsheet:sheet_a/_b/_c, each hex's three sheet ids.\n"
@@ -91,6 +93,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> splits;
   pam::hex::AutoOptions bounds;
   int smooth_layers = 1, max_rounds = 4;
+  double max_growth = 4;
   app.add_option("--vt", vt_path, "mesh model (virtual topology) over --model, a .vt.json");
   app.add_flag("--list", list, "list every sheet (size, AR, touched entities) on stderr and in the report");
   app.add_option("--remove", removes, "remove sheet ID (an input sheet id); repeatable")->allow_extra_args(false);
@@ -101,6 +104,15 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--min-ar", bounds.min_ar, "a: with --auto, a sheet below it is stretched and split")
       ->check(pam::cli::number_in(1e-6, 1.0))
+      ->capture_default_str();
+  app.add_option("--removal-trials", bounds.max_removal_trials,
+                 "with --auto: removals tried (each smoothed, kept when better) of sheets whose mean AR is within "
+                 "bounds but with hexes pressed past A; 0: none")
+      ->check(CLI::Range(0, 10000))
+      ->capture_default_str();
+  app.add_option("--max-growth", max_growth,
+                 "with --auto: no split that takes the mesh past this many times its input's hexes")
+      ->check(pam::cli::number_above(1.0))
       ->capture_default_str();
   app.add_option("--max-rounds", max_rounds,
                  "with --auto: rounds of edits, each followed by the smoothing, while sheets are out of bounds")
@@ -170,28 +182,34 @@ int main(int argc, char** argv) {
     std::vector<pam::Index> old_to_new;
     pam::Mesh output;
     std::optional<pam::hex::SmoothingFigures> smoothing;
-    // Smooths the hexes the edits changed so far (against the input), plus
-    // --smooth-layers rings, and puts the positions back into h.
-    const auto smooth_changed = [&]() {
-      output = pam::hex::to_mesh(h, &old_to_new);
-      const std::vector<std::uint8_t> changed_hexes = pam::hex::changed_hexes(h, input.coords);
+    // Smooths the hexes of `m` flagged in `changed_hexes`, plus
+    // --smooth-layers rings, and puts the positions back into m.
+    const auto smooth_mesh = [&](pam::hex::HexMesh& m, const std::vector<std::uint8_t>& changed_hexes, int sweeps) {
+      std::vector<pam::Index> to_new;
+      pam::Mesh out = pam::hex::to_mesh(m, &to_new);
       pam::smooth::SmoothRunOptions so;
       so.smoothing.layers = smooth_layers;
-      so.changed_cells.assign(output.element_count(), 0);
-      const std::size_t offset = output.cell_offset(pam::ElementType::Hexahedron);
+      so.smoothing.iterations = sweeps;
+      so.changed_cells.assign(out.element_count(), 0);
+      const std::size_t offset = out.cell_offset(pam::ElementType::Hexahedron);
       for (std::size_t e = 0; e < changed_hexes.size(); ++e) so.changed_cells[offset + e] = changed_hexes[e];
-      pam::smooth::SmoothRun run(output, [&]() -> const pam::MeshModel& { return *model; }, so);
+      pam::smooth::SmoothRun run(out, [&]() -> const pam::MeshModel& { return *model; }, so);
       run.constrain();
+      const pam::smooth::SmoothReport r = run.smooth(out);
+      for (std::size_t n = 0; n < m.node_count(); ++n)
+        if (to_new[n] != pam::kNoIndex) {
+          const double* p = out.point(to_new[n]);
+          m.points[n] = {p[0], p[1], p[2]};
+        }
+      return r;
+    };
+    const auto smooth_changed = [&]() {
       log.progress("smoothing the changed hexes");
-      const pam::smooth::SmoothReport r = run.smooth(output);
+      // The hexes the edits changed so far, against the input.
+      const pam::smooth::SmoothReport r = smooth_mesh(h, pam::hex::changed_hexes(h, input.coords), pam::smooth::SmoothOptions{}.iterations);
       pam::hex::SmoothingFigures f{r.elements_selected, r.nodes_moved, r.after.inverted};
       if (smoothing) f.nodes_moved += smoothing->nodes_moved;
       smoothing = f;
-      for (std::size_t n = 0; n < h.node_count(); ++n)
-        if (old_to_new[n] != pam::kNoIndex) {
-          const double* p = output.point(old_to_new[n]);
-          h.points[n] = {p[0], p[1], p[2]};
-        }
     };
     const auto any_applied = [](const std::vector<pam::hex::SheetOperation>& ops) {
       return std::any_of(ops.begin(), ops.end(),
@@ -206,11 +224,17 @@ int main(int argc, char** argv) {
       rounds = 1;
       if (any_applied(operations) && !no_smooth) smooth_changed();
     } else if (automatic) {
+      bounds.max_hexes = static_cast<std::size_t>(std::floor(max_growth * static_cast<double>(h.hexes.size())));
+      if (!no_smooth)
+        bounds.smooth = [&](pam::hex::HexMesh& m, const std::vector<std::uint8_t>& changed) {
+          smooth_mesh(m, changed, pam::smooth::SmoothOptions{}.iterations);
+        };
       // Rounds of edits and smoothing (the paper's Figure 15 (c)-(e)): the
       // smoothing can move a layer next to an edited one out of bounds.
       for (rounds = 1; rounds <= max_rounds; ++rounds) {
         log.progress("adapting the sheets of " + o.input() + ", round " + std::to_string(rounds));
         pam::hex::AutoResult a = pam::hex::auto_sheets(h, model, bounds);
+        bounds.max_removal_trials -= a.removal_trials;  // one budget for the run
         const bool edited = any_applied(a.operations);
         operations.insert(operations.end(), a.operations.begin(), a.operations.end());
         left = std::move(a.left);
