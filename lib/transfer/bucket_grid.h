@@ -32,6 +32,11 @@ class BucketGrid {
   // the grid).
   double ring_clearance(const double* p, const std::array<int, 3>& cell, int r) const;
   int max_ring() const { return std::max({n_[0], n_[1], n_[2]}); }
+  // Calls f(item) for every item of the buckets the box (min xyz, max xyz)
+  // overlaps (an item once per bucket: a caller that must not see it twice
+  // dedupes).
+  template <class F>
+  void for_box(const std::array<double, 6>& box, F&& f) const;
 
  private:
   std::size_t bucket(int i, int j, int k) const {
@@ -63,6 +68,17 @@ bool BucketGrid::for_ring(const std::array<int, 3>& c, int r, F&& f) const {
         for (std::int64_t at = offsets_[b]; at < offsets_[b + 1]; ++at) f(items_[static_cast<std::size_t>(at)]);
       }
   return any;
+}
+
+template <class F>
+void BucketGrid::for_box(const std::array<double, 6>& box, F&& f) const {
+  const std::array<int, 3> lo = cell_of(box.data()), hi = cell_of(box.data() + 3);
+  for (int k = lo[2]; k <= hi[2]; ++k)
+    for (int j = lo[1]; j <= hi[1]; ++j)
+      for (int i = lo[0]; i <= hi[0]; ++i) {
+        const std::size_t b = bucket(i, j, k);
+        for (std::int64_t at = offsets_[b]; at < offsets_[b + 1]; ++at) f(items_[static_cast<std::size_t>(at)]);
+      }
 }
 
 }  // namespace pam::transfer

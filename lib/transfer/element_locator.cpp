@@ -58,7 +58,8 @@ ElementLocator::ElementLocator(const Mesh& mesh, ElementType type) : mesh_(mesh)
   flat_ = mesh.top_dimension() == 2 && is_planar(mesh);
   containment_ = type == ElementType::Tetrahedron || (type == ElementType::Triangle && flat_);
   const int k = block_.stride();
-  std::vector<std::array<double, 6>> boxes(block_.size());
+  std::vector<std::array<double, 6>>& boxes = boxes_;
+  boxes.resize(block_.size());
   centroids_.assign(3 * block_.size(), 0.0);
   for (std::size_t e = 0; e < block_.size(); ++e) {
     const Index* en = block_.element(e);
@@ -78,19 +79,36 @@ ElementLocator::ElementLocator(const Mesh& mesh, ElementType type) : mesh_(mesh)
     if (!containment_)
       for (int d = 0; d < 3; ++d) b[d] = b[3 + d] = centroids_[3 * e + static_cast<std::size_t>(d)];
   }
-  grid_.emplace(boxes, flat_);
+}
+
+const BucketGrid& ElementLocator::grid() const {
+  std::call_once(built_, [this] {
+    grid_.emplace(boxes_, flat_);
+    boxes_.clear();
+    boxes_.shrink_to_fit();
+  });
+  return *grid_;
+}
+
+bool ElementLocator::holds(Index e, const double* p) const {
+  const Index* n = block_.element(static_cast<std::size_t>(e));
+  return block_.type == ElementType::Tetrahedron
+             ? tet_holds(mesh_.point(n[0]), mesh_.point(n[1]), mesh_.point(n[2]), mesh_.point(n[3]), p)
+             : triangle_holds(mesh_.point(n[0]), mesh_.point(n[1]), mesh_.point(n[2]), p);
+}
+
+double ElementLocator::centroid_distance2(Index e, const double* p) const {
+  const double* c = centroids_.data() + 3 * static_cast<std::size_t>(e);
+  double d2 = 0;
+  for (int d = 0; d < (flat_ ? 2 : 3); ++d) d2 += (c[d] - p[d]) * (c[d] - p[d]);
+  return d2;
 }
 
 Located ElementLocator::locate(const double* p) const { return containment_ ? contain(p) : nearest_centroid(p); }
 
 Located ElementLocator::contain(const double* p) const {
-  const std::array<int, 3> cell = grid_->cell_of(p);
+  const std::array<int, 3> cell = grid().cell_of(p);
   const bool tets = block_.type == ElementType::Tetrahedron;
-  auto holds = [&](Index e) {
-    const Index* n = block_.element(static_cast<std::size_t>(e));
-    return tets ? tet_holds(mesh_.point(n[0]), mesh_.point(n[1]), mesh_.point(n[2]), mesh_.point(n[3]), p)
-                : triangle_holds(mesh_.point(n[0]), mesh_.point(n[1]), mesh_.point(n[2]), p);
-  };
   auto weights = [&](Index e) {
     const Index* n = block_.element(static_cast<std::size_t>(e));
     return tets ? tet_barycentric(mesh_.point(n[0]), mesh_.point(n[1]), mesh_.point(n[2]), mesh_.point(n[3]), p)
@@ -100,8 +118,8 @@ Located ElementLocator::contain(const double* p) const {
   out.count = tets ? 4 : 3;
   // An element holding p overlaps p's bucket when p is inside the grid.
   Index holder = kNoIndex;
-  grid_->for_ring(cell, 0, [&](Index e) {
-    if ((holder == kNoIndex || e < holder) && holds(e)) holder = e;
+  grid().for_ring(cell, 0, [&](Index e) {
+    if ((holder == kNoIndex || e < holder) && holds(e, p)) holder = e;
   });
   if (holder != kNoIndex) {
     out.element = holder;
@@ -113,9 +131,9 @@ Located ElementLocator::contain(const double* p) const {
   // of the ring after it.
   double best = -std::numeric_limits<double>::infinity();
   int first_ring = -1;
-  for (int r = 0; r <= grid_->max_ring(); ++r) {
+  for (int r = 0; r <= grid().max_ring(); ++r) {
     if (first_ring >= 0 && r > first_ring + 1) break;
-    grid_->for_ring(cell, r, [&](Index e) {
+    grid().for_ring(cell, r, [&](Index e) {
       const std::array<double, 4> w = weights(e);
       double lowest = w[0];
       for (int i = 1; i < out.count; ++i) lowest = std::min(lowest, w[static_cast<std::size_t>(i)]);
@@ -133,21 +151,19 @@ Located ElementLocator::contain(const double* p) const {
 }
 
 Located ElementLocator::nearest_centroid(const double* p) const {
-  const std::array<int, 3> cell = grid_->cell_of(p);
+  const std::array<int, 3> cell = grid().cell_of(p);
   Located out;
   double best = std::numeric_limits<double>::infinity();
-  for (int r = 0; r <= grid_->max_ring(); ++r) {
-    grid_->for_ring(cell, r, [&](Index e) {
-      const double* c = centroids_.data() + 3 * static_cast<std::size_t>(e);
-      double d2 = 0;
-      for (int d = 0; d < (flat_ ? 2 : 3); ++d) d2 += (c[d] - p[d]) * (c[d] - p[d]);
+  for (int r = 0; r <= grid().max_ring(); ++r) {
+    grid().for_ring(cell, r, [&](Index e) {
+      const double d2 = centroid_distance2(e, p);
       if (d2 < best || (d2 == best && e < out.element)) {
         best = d2;
         out.element = e;
       }
     });
     if (out.element != kNoIndex) {
-      const double clear = grid_->ring_clearance(p, cell, r);
+      const double clear = grid().ring_clearance(p, cell, r);
       if (best <= clear * clear) break;
     }
   }

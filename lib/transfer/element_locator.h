@@ -10,6 +10,7 @@
 // Ties go to the element listed first.
 
 #include <array>
+#include <mutex>
 #include <optional>
 
 #include "mesh/mesh.h"
@@ -30,16 +31,23 @@ class ElementLocator {
   ElementLocator(const Mesh& mesh, ElementType type);
   Located locate(const double* p) const;
   bool by_containment() const { return containment_; }
+  // By containment: whether element e (in the block) holds p, by exact
+  // orientation tests. Otherwise: p's squared distance to e's centroid.
+  bool holds(Index e, const double* p) const;
+  double centroid_distance2(Index e, const double* p) const;
 
  private:
   Located contain(const double* p) const;
   Located nearest_centroid(const double* p) const;
+  const BucketGrid& grid() const;  // built on first use
   const Mesh& mesh_;
   const ElementBlock& block_;
   bool containment_ = false;
   bool flat_ = false;
   std::vector<double> centroids_;
-  std::optional<BucketGrid> grid_;
+  mutable std::vector<std::array<double, 6>> boxes_;
+  mutable std::once_flag built_;
+  mutable std::optional<BucketGrid> grid_;
 };
 
 }  // namespace pam::transfer

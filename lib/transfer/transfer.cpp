@@ -1,5 +1,7 @@
 #include "transfer/transfer.h"
 
+#include <optional>
+
 #include "core/error.h"
 #include "transfer/cell_sources.h"
 #include "transfer/node_mixes.h"
@@ -23,6 +25,8 @@ TransferResult transfer_fields(const Mesh& old_mesh, const Mesh& new_mesh, const
                                const TransferOptions& options) {
   for (const DataArray& a : point_fields) check_length(a, old_mesh.node_count(), "nodes");
   for (const DataArray& a : cell_fields) check_length(a, old_mesh.element_count(), "elements");
+  if (!l && options.cells == CellRule::Conservative && !cell_fields.empty())
+    throw_bad_input("cannot remap conservatively", "", 0, "--cells conservative needs a lineage (its cavities)");
   if (l) {
     if (const std::string why = lineage_misfit(*l, old_mesh, new_mesh); !why.empty())
       throw_bad_input("the lineage does not describe these meshes", "", 0, why);
@@ -46,12 +50,24 @@ TransferResult transfer_fields(const Mesh& old_mesh, const Mesh& new_mesh, const
                      options.threads);
     r.cells_kept = sources.kept;
     r.cells_inherited = sources.inherited;
+    std::optional<RemapPlan> plan;
+    Mesh material;
+    if (options.cells == CellRule::Conservative) {
+      plan = conservative_plan(old_mesh, new_mesh, l->element_source, points, options.threads);
+      r.cavities = static_cast<std::int64_t>(plan->cavities.size());
+      r.cavities_without_old_tets = plan->cavities_without_old_tets();
+      r.old_tets_without_cavity = plan->old_tets_without_cavity;
+      r.cells_remapped = static_cast<std::int64_t>(plan->new_tets.size());
+      material = new_mesh;
+      material.coords = points;
+    }
     for (const DataArray& a : cell_fields) {
       FieldTransfer f;
       f.on_cells = true;
       f.field = cell_array_from(a, sources);
+      if (plan) f.field = conservative_cell_array(a, f.field, *plan, old_mesh, new_mesh, &f.remap);
       f.before = cell_field_integrals(old_mesh, a);
-      f.after = cell_field_integrals(new_mesh, f.field);
+      f.after = cell_field_integrals(plan ? material : new_mesh, f.field);
       r.fields.push_back(std::move(f));
     }
   }

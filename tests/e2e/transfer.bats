@@ -95,12 +95,52 @@ kept = source >= 0
 assert (c_new[kept] == c_old[source[kept]]).all()
 # an inherited value is some old element's value
 assert np.isin(c_new[~kept], c_old).all()
-assert report["elements"] == {"total": len(source), "kept": int(kept.sum()), "inherited": int((~kept).sum())}
+assert report["elements"] == {"total": len(source), "kept": int(kept.sum()), "inherited": int((~kept).sum()), "remapped": 0}
+assert report["cavities"] is None
 names = [f["name"] for f in report["fields"]]
 assert names == ["u", "c"], names
 for f in report["fields"]:
     assert f["regions"] and all(r["before"] is not None and r["after"] is not None for r in f["regions"])
 PY
+}
+
+@test "--cells conservative: a cell field's integral over every region (recomputed here) and every cavity preserved to 1e-12, stretched and shrunk" {
+  for set in new z05; do
+    run -0 "$PAM_BIN/transfer" -q -i "$RUNS/old.vtk" --lineage "$RUNS/$set/lineage.json" --to "$RUNS/$set/final.mesh" \
+      --fields c --cells conservative -o "$OUT/$set-cons.vtk" --json "$OUT/$set-cons.json"
+    valid "$OUT/$set-cons.json"
+    run -0 "$PY" - "$OLD" "$RUNS/old.vtk" "$OUT/$set-cons.vtk" "$RUNS/$set/lineage.json" "$OUT/$set-cons.json" <<'PY'
+import json, sys
+import meshio, numpy as np
+old_mesh, old, new = meshio.read(sys.argv[1]), meshio.read(sys.argv[2]), meshio.read(sys.argv[3])
+lineage, report = json.load(open(sys.argv[4])), json.load(open(sys.argv[5]))
+# material points: a kept or moved node at its old node, an inserted one at its mix
+inserted = {n["node"]: n for n in lineage["inserted"]}
+mat = np.array([old.points[s] if s >= 0 else np.asarray(inserted[n]["weights"]) @ old.points[inserted[n]["from"]]
+                for n, s in enumerate(lineage["node_source"])])
+def integrals(points, mesh):
+    out = {}
+    for b, c, r in zip(mesh.cells, mesh.cell_data["c"], mesh.cell_data["medit:ref"]):
+        if b.type != "tetra":
+            continue
+        c, r = np.asarray(c, dtype=float).reshape(-1), np.asarray(r).reshape(-1)
+        p = points[b.data]
+        vol = np.abs(np.einsum("ij,ij->i", p[:, 1] - p[:, 0], np.cross(p[:, 2] - p[:, 0], p[:, 3] - p[:, 0]))) / 6
+        for ref in np.unique(r):
+            out[int(ref)] = float((vol * c)[r == ref].sum())
+    return out
+before, after = integrals(old.points, old), integrals(mat, new)
+assert before.keys() == after.keys() and before, (before, after)
+for ref in before:
+    assert abs(after[ref] - before[ref]) <= 1e-12 * abs(before[ref]), (ref, before[ref], after[ref])
+assert report["cavities"]["count"] > 0 and report["cavities"]["without_old_tets"] == 0
+assert report["cavities"]["old_tets_without_cavity"] == 0
+assert report["fields"][0]["remap"]["largest_cavity_error"] <= 1e-12, report["fields"][0]["remap"]
+assert report["elements"]["remapped"] > 0
+print(before, after, report["fields"][0]["remap"])
+PY
+    echo "$output"
+  done
 }
 
 @test "--probe gives the same bytes for any thread count" {
@@ -151,5 +191,6 @@ PY
   run -2 "$PAM_BIN/transfer" -i "$RUNS/old.vtk" --probe --to "$RUNS/new/final.mesh" -o "$OUT/x.mesh"
   run -2 "$PAM_BIN/transfer" -i "$RUNS/old.vtk" --probe --fields c --to "$RUNS/new/final.mesh" -o "$OUT/x.sol"
   run -2 "$PAM_BIN/transfer" -i "$RUNS/old.vtk" --probe --cells conservative --to "$RUNS/new/final.mesh" -o "$OUT/x.vtk"
+  run -2 "$PAM_BIN/transfer" -i "$RUNS/old.vtk" --probe --cells average --to "$RUNS/new/final.mesh" -o "$OUT/x.vtk"
   [ ! -e "$OUT/x.vtk" ] && [ ! -e "$OUT/x.sol" ]
 }

@@ -4,7 +4,8 @@
 // (lib/transfer, docs/transfer.md).
 //
 //   transfer -i OLD.vtk|OLD.mesh [--sol OLD.sol] (--lineage LINEAGE.json | --probe) --to NEW_MESH
-//            -o OUT.vtk|OUT.sol [--fields a,b] [--cells inherit] [--merged keep|average] [--json REPORT]
+//            -o OUT.vtk|OUT.sol [--fields a,b] [--cells inherit|conservative] [--merged keep|average]
+//            [--json REPORT]
 
 #include <nlohmann/json.hpp>
 
@@ -51,10 +52,11 @@ int main(int argc, char** argv) {
   CLI::App app{"transfer: carry point and cell fields from an old mesh onto a new one, through the lineage\n"
                "between them (pam.lineage/1, the pipeline's OUT/lineage.json) or by point location (--probe).\n"
                "  transfer -i OLD.vtk|OLD.mesh [--sol OLD.sol] (--lineage LINEAGE.json | --probe) --to NEW_MESH\n"
-               "           -o OUT.vtk|OUT.sol [--fields a,b] [--cells inherit] [--merged keep|average] [--json REPORT]\n"
+               "           -o OUT.vtk|OUT.sol [--fields a,b] [--cells inherit|conservative] [--merged keep|average]\n"
+               "           [--json REPORT]\n"
                "Point fields: a node kept or moved keeps its value, an inserted node the lineage's mix of old\n"
                "values. Cell fields: a kept element keeps its value, any other inherits that of the old element\n"
-               "holding its centroid. Exit 3 when the lineage is not the one between these meshes, or a field\n"
+               "holding its centroid, or (--cells conservative) a remap within its cavity. Exit 3 when the lineage is not the one between these meshes, or a field\n"
                "has the wrong length; nothing is written then.",
                "transfer"};
   pam::cli::CommonOptions o;
@@ -72,13 +74,14 @@ int main(int argc, char** argv) {
   app.add_option("--fields", field_names, "the fields to carry (point or cell arrays, by name), comma separated; default all")
       ->delimiter(',');
   app.add_option("--cells", cells, "cell values of the elements the lineage did not keep: inherit (the old element holding "
-                                   "the centroid); a conservative remap is not implemented")
-      ->check(CLI::IsMember({"inherit"}))
+                                   "the centroid) or conservative (tets: within each repaired cavity, by the volumes new "
+                                   "and old tets share, the cavity's integral kept; needs --lineage)")
+      ->check(CLI::IsMember({"inherit", "conservative"}))
       ->capture_default_str();
   app.add_option("--merged", merged, "a node old nodes were merged into: keep its own value, or average it with theirs")
       ->check(CLI::IsMember({"keep", "average"}))
       ->capture_default_str();
-  app.add_flag("--timing", timing, "add the seconds spent reading, transferring and writing to the report");
+  app.add_flag("--timing", timing, "add the seconds spent reading the meshes and fields, reading the lineage, transferring and writing to the report");
   pam::cli::add_threads_flag(app, threads, "locating points (--probe, inherited cells)");
 
   return pam::cli::run("transfer", app, argc, argv, o, [&]() -> int {
@@ -86,6 +89,10 @@ int main(int argc, char** argv) {
     if (pam::cli::missing_output(log, o, "no output; give -o OUT.vtk or OUT.sol")) return pam::cli::kUsage;
     if (lineage_path.empty() && !probe) {
       log.error("give --lineage LINEAGE.json, or --probe to locate the new nodes in the old mesh");
+      return pam::cli::kUsage;
+    }
+    if (probe && cells == "conservative") {
+      log.error("--cells conservative remaps within the lineage's cavities: give --lineage, not --probe");
       return pam::cli::kUsage;
     }
     const bool sol_out = o.output.ends_with(".sol");
@@ -101,9 +108,11 @@ int main(int argc, char** argv) {
       pam::SolFields s = pam::read_medit_sol_fields(sol, static_cast<std::int64_t>(old_mesh.node_count()));
       for (pam::DataArray& a : s.fields) point_arrays.push_back(std::move(a));
     }
+    const double read_seconds = seconds_since(t_read);
+    const Clock::time_point t_lineage = Clock::now();
     std::optional<pam::lineage::Lineage> lineage;
     if (!probe) lineage = pam::lineage::read_lineage(lineage_path);
-    const double read_seconds = seconds_since(t_read);
+    const double lineage_seconds = seconds_since(t_lineage);
 
     // The fields asked for, point arrays first, in the order named.
     std::vector<pam::DataArray> points, cells_in;
@@ -136,6 +145,7 @@ int main(int argc, char** argv) {
     pam::transfer::TransferOptions topt;
     topt.merged = merged == "average" ? pam::transfer::MergedNodes::Average : pam::transfer::MergedNodes::Keep;
     topt.threads = threads;
+    topt.cells = cells == "conservative" ? pam::transfer::CellRule::Conservative : pam::transfer::CellRule::Inherit;
     const Clock::time_point t_transfer = Clock::now();
     const pam::transfer::TransferResult r = pam::cli::naming_input(
         probe ? "cannot transfer" : "the lineage does not describe these meshes", probe ? to : lineage_path,
@@ -175,15 +185,25 @@ int main(int argc, char** argv) {
                     {"old_nodes_merged", r.lineage.merged_nodes},
                     {"probed_inside", r.probe.inside},
                     {"probed_extrapolated", r.probe.extrapolated}};
-      j["elements"] = {{"total", new_mesh.element_count()}, {"kept", r.cells_kept}, {"inherited", r.cells_inherited}};
+      j["elements"] = {{"total", new_mesh.element_count()}, {"kept", r.cells_kept}, {"inherited", r.cells_inherited},
+                       {"remapped", r.cells_remapped}};
+      j["cavities"] = cells == "conservative"
+                          ? nlohmann::ordered_json{{"count", r.cavities},
+                                                   {"without_old_tets", r.cavities_without_old_tets},
+                                                   {"old_tets_without_cavity", r.old_tets_without_cavity}}
+                          : nlohmann::ordered_json(nullptr);
       nlohmann::ordered_json fields = nlohmann::ordered_json::array();
       for (const auto& f : r.fields)
         fields.push_back({{"name", f.field.name},
                           {"location", f.on_cells ? "cell" : "point"},
                           {"components", f.field.components},
-                          {"regions", integrals_json(f)}});
+                          {"regions", integrals_json(f)},
+                          {"remap", f.on_cells && cells == "conservative"
+                                        ? nlohmann::ordered_json{{"largest_correction", f.remap.largest_correction},
+                                                                 {"largest_cavity_error", f.remap.largest_error}}
+                                        : nlohmann::ordered_json(nullptr)}});
       j["fields"] = fields;
-      if (timing) j["seconds"] = {{"read", read_seconds}, {"transfer", transfer_seconds}, {"write", write_seconds}};
+      if (timing) j["seconds"] = {{"read", read_seconds}, {"read_lineage", lineage_seconds}, {"transfer", transfer_seconds}, {"write", write_seconds}};
       outputs.add(o.json, j.dump(2) + "\n");
     }
     outputs.commit();
