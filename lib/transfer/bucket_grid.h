@@ -58,15 +58,23 @@ bool BucketGrid::for_ring(const std::array<int, 3>& c, int r, F&& f) const {
     hi[d] = std::min(c[d] + r, n_[d] - 1);
     if (lo[d] > hi[d]) return false;
   }
+  // Only the shell: a row whose j and k are inside the cube holds two of
+  // its buckets (i = c - r and c + r), so a ring costs O(r^2), not O(r^3).
   bool any = false;
+  auto visit = [&](int i, int j, int k) {
+    any = true;
+    const std::size_t b = bucket(i, j, k);
+    for (std::int64_t at = offsets_[b]; at < offsets_[b + 1]; ++at) f(items_[static_cast<std::size_t>(at)]);
+  };
   for (int k = lo[2]; k <= hi[2]; ++k)
-    for (int j = lo[1]; j <= hi[1]; ++j)
-      for (int i = lo[0]; i <= hi[0]; ++i) {
-        if (std::max({std::abs(i - c[0]), std::abs(j - c[1]), std::abs(k - c[2])}) != r) continue;
-        any = true;
-        const std::size_t b = bucket(i, j, k);
-        for (std::int64_t at = offsets_[b]; at < offsets_[b + 1]; ++at) f(items_[static_cast<std::size_t>(at)]);
+    for (int j = lo[1]; j <= hi[1]; ++j) {
+      if (std::abs(j - c[1]) == r || std::abs(k - c[2]) == r) {
+        for (int i = lo[0]; i <= hi[0]; ++i) visit(i, j, k);
+      } else {
+        if (c[0] - r >= 0) visit(c[0] - r, j, k);
+        if (r > 0 && c[0] + r < n_[0]) visit(c[0] + r, j, k);
       }
+    }
   return any;
 }
 

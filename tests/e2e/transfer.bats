@@ -42,7 +42,7 @@ json_value() { "$PY" -c 'import json,sys; r=json.load(open(sys.argv[1])); print(
 exact() {
   local set=$1 run="$RUNS/$1"
   run -0 "$PAM_BIN/transfer" -q -i "$RUNS/old.vtk" --lineage "$run/lineage.json" --to "$run/final.mesh" \
-    -o "$OUT/$set.vtk" --json "$OUT/$set.json"
+    -o "$OUT/$set.vtk" --json "$OUT/$set.json" --timing
   valid "$OUT/$set.json"
   run -0 "$PY" "$FIELD" check "$OLD" "$OUT/$set.vtk" --lineage "$run/lineage.json"
   echo "$output"

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <ctime>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -27,6 +28,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+// CPU seconds of the process (all threads) since `t`: on a loaded machine
+// the wall time of a phase says more about the others' work than its own.
+double cpu_since(std::clock_t t) { return static_cast<double>(std::clock() - t) / CLOCKS_PER_SEC; }
 
 nlohmann::ordered_json integrals_json(const pam::transfer::FieldTransfer& f) {
   nlohmann::ordered_json regions = nlohmann::ordered_json::array();
@@ -101,6 +105,7 @@ int main(int argc, char** argv) {
       return pam::cli::kUsage;
     }
     const Clock::time_point t_read = Clock::now();
+    const std::clock_t cpu_read = std::clock();
     const pam::Mesh old_mesh = pam::read_mesh(o.input());
     const pam::Mesh new_mesh = pam::read_mesh(to);
     std::vector<pam::DataArray> point_arrays = old_mesh.point_data, cell_arrays = old_mesh.cell_data;
@@ -108,11 +113,12 @@ int main(int argc, char** argv) {
       pam::SolFields s = pam::read_medit_sol_fields(sol, static_cast<std::int64_t>(old_mesh.node_count()));
       for (pam::DataArray& a : s.fields) point_arrays.push_back(std::move(a));
     }
-    const double read_seconds = seconds_since(t_read);
+    const double read_seconds = seconds_since(t_read), read_cpu = cpu_since(cpu_read);
     const Clock::time_point t_lineage = Clock::now();
+    const std::clock_t cpu_lineage = std::clock();
     std::optional<pam::lineage::Lineage> lineage;
     if (!probe) lineage = pam::lineage::read_lineage(lineage_path);
-    const double lineage_seconds = seconds_since(t_lineage);
+    const double lineage_seconds = seconds_since(t_lineage), lineage_cpu = cpu_since(cpu_lineage);
 
     // The fields asked for, point arrays first, in the order named.
     std::vector<pam::DataArray> points, cells_in;
@@ -147,12 +153,14 @@ int main(int argc, char** argv) {
     topt.threads = threads;
     topt.cells = cells == "conservative" ? pam::transfer::CellRule::Conservative : pam::transfer::CellRule::Inherit;
     const Clock::time_point t_transfer = Clock::now();
+    const std::clock_t cpu_transfer = std::clock();
     const pam::transfer::TransferResult r = pam::cli::naming_input(
         probe ? "cannot transfer" : "the lineage does not describe these meshes", probe ? to : lineage_path,
         [&] { return pam::transfer::transfer_fields(old_mesh, new_mesh, lineage ? &*lineage : nullptr, points, cells_in, topt); });
-    const double transfer_seconds = seconds_since(t_transfer);
+    const double transfer_seconds = seconds_since(t_transfer), transfer_cpu = cpu_since(cpu_transfer);
 
     const Clock::time_point t_write = Clock::now();
+    const std::clock_t cpu_write = std::clock();
     pam::OutputSet outputs;  // all or nothing
     if (sol_out) {
       std::vector<pam::DataArray> fields;
@@ -168,7 +176,7 @@ int main(int argc, char** argv) {
       wopt.vtk_binary = o.vtk_binary;
       pam::write_mesh(out, o.output, wopt, outputs);
     }
-    const double write_seconds = seconds_since(t_write);
+    const double write_seconds = seconds_since(t_write), write_cpu = cpu_since(cpu_write);
     if (!o.json.empty()) {
       nlohmann::ordered_json j = pam::cli::report_envelope(
           {.tool = "transfer", .input = o.input(), .output = o.output, .status = "done", .exit_code = 0});
@@ -203,7 +211,10 @@ int main(int argc, char** argv) {
                                                                  {"largest_cavity_error", f.remap.largest_error}}
                                         : nlohmann::ordered_json(nullptr)}});
       j["fields"] = fields;
-      if (timing) j["seconds"] = {{"read", read_seconds}, {"read_lineage", lineage_seconds}, {"transfer", transfer_seconds}, {"write", write_seconds}};
+      if (timing) {
+        j["seconds"] = {{"read", read_seconds}, {"read_lineage", lineage_seconds}, {"transfer", transfer_seconds}, {"write", write_seconds}};
+        j["cpu_seconds"] = {{"read", read_cpu}, {"read_lineage", lineage_cpu}, {"transfer", transfer_cpu}, {"write", write_cpu}};
+      }
       outputs.add(o.json, j.dump(2) + "\n");
     }
     outputs.commit();
