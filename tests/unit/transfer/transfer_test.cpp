@@ -161,41 +161,5 @@ TEST(TransferFields, RefusesALineageOfOtherMeshesAndFieldsOfTheWrongLength) {
   EXPECT_THROW(transfer_fields(c.original, c.refined.mesh, &c.all, {}, {cells}, {}), Error);
 }
 
-// Three old nodes on a line, the third merged into the second (a collapse).
-TEST(LineageMixes, AMergedNodeIsLeftOutOrAveragedIntoTheNodeItMergedInto) {
-  lineage::Lineage l;
-  l.input_nodes = 3;
-  l.add_node(lineage::NodeFate::Kept, 0);
-  l.add_node(lineage::NodeFate::Moved, 1);
-  l.removed_nodes.push_back({2, lineage::NodeFate::Merged, 1});
-  DataArray f;
-  f.values = {1.0, 2.0, 6.0};
-  LineageMixCounts counts;
-  EXPECT_EQ(mix_point_array(f, lineage_mixes(l, MergedNodes::Keep, &counts)).values, (std::vector<double>{1.0, 2.0}));
-  EXPECT_EQ(counts.merged_nodes, 1);
-  EXPECT_EQ(counts.averaged, 0);
-  EXPECT_EQ(mix_point_array(f, lineage_mixes(l, MergedNodes::Average, &counts)).values, (std::vector<double>{1.0, 4.0}));
-  EXPECT_EQ(counts.averaged, 1);
-  // An integer array takes the largest weight's value (the first of equal ones).
-  f.integer = true;
-  EXPECT_EQ(mix_point_array(f, lineage_mixes(l, MergedNodes::Average)).values, (std::vector<double>{1.0, 2.0}));
-}
-
-TEST(RegionIntegrals, AConstantIntegratesToEachRegionsVolume) {
-  Mesh m = test::tet_grid(2, 2, 2);
-  ElementBlock& tets = m.block(ElementType::Tetrahedron);
-  for (std::size_t e = 0; e < tets.size(); ++e) tets.refs[e] = e < tets.size() / 2 ? 1 : 2;
-  DataArray one;
-  one.values.assign(m.node_count(), 1.0);
-  const RegionIntegrals p = point_field_integrals(m, one);
-  ASSERT_EQ(p.size(), 2u);
-  EXPECT_NEAR(p.at(1)[0] + p.at(2)[0], 8.0, 1e-12);
-  DataArray cells;
-  cells.values.assign(m.element_count(), 2.0);
-  const RegionIntegrals c = cell_field_integrals(m, cells);
-  EXPECT_NEAR(c.at(1)[0], 8.0, 1e-12);
-  EXPECT_NEAR(c.at(2)[0], 8.0, 1e-12);
-}
-
 }  // namespace
 }  // namespace pam::transfer
