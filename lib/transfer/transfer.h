@@ -4,7 +4,8 @@
 // none by point location (--probe). Point fields through node mixes
 // (lineage_mixes.h, probe_mixes.h); cell fields: a kept element keeps its
 // value, any other inherits that of the old element holding its centroid
-// (cell_sources.h). docs/transfer.md.
+// (cell_sources.h), or, for tets through a lineage, the conservative remap
+// within its cavity (conservative_remap.h). docs/transfer.md.
 
 #include <cstdint>
 #include <string>

@@ -9,9 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
-#include <sstream>
+#include <optional>
 #include <string>
 #include <vector>
 
