@@ -139,8 +139,8 @@ int main(int argc, char** argv) {
           cells_in.push_back(*c);
         } else {
           std::string have;
-          for (const auto& a : point_arrays) have += (have.empty() ? "" : ", ") + a.name;
-          for (const auto& a : cell_arrays) have += (have.empty() ? "" : ", ") + a.name;
+          for (const auto& a : point_arrays) have += (have.empty() ? "" : ", ") + pam::printable(a.name);
+          for (const auto& a : cell_arrays) have += (have.empty() ? "" : ", ") + pam::printable(a.name);
           pam::throw_bad_input("no field '" + pam::printable(name) + "'", sol.empty() ? o.input() : sol, 0,
                                "it has: " + (have.empty() ? std::string("none") : have));
         }

@@ -1,0 +1,12 @@
+MeshVersionFormatted 2
+
+Dimension 3
+
+SolAtVertices
+3
+1 1
+0.4
+0.4
+0.4
+
+End
