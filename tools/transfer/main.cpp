@@ -61,8 +61,9 @@ int main(int argc, char** argv) {
                "           [--json REPORT]\n"
                "Point fields: a node kept or moved keeps its value, an inserted node the lineage's mix of old\n"
                "values. Cell fields: a kept element keeps its value, any other inherits that of the old element\n"
-               "holding its centroid, or (--cells conservative) a remap within its cavity. Exit 3 when the lineage is not the one between these meshes, or a field\n"
-               "has the wrong length; nothing is written then.",
+               "holding its centroid, or (--cells conservative) a remap within its cavity. Exit 3 when the\n"
+               "lineage is not the one between these meshes, or a field has the wrong length; nothing is\n"
+               "written then.",
                "transfer"};
   pam::cli::CommonOptions o;
   pam::cli::add_common_flags(app, o, {.output = true, .model = false});
