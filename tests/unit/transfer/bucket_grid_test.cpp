@@ -41,8 +41,12 @@ TEST(BucketGrid, RingsVisitEachBucketOnce) {
     const auto& b = boxes[e];
     const bool overlaps = b[0] >= 1.2 && b[0] <= 2.8 && b[1] >= 1.2 && b[1] <= 2.8 && b[2] >= 1.2 && b[2] <= 2.8;
     const bool near = b[0] > 0.2 && b[0] < 3.8 && b[1] > 0.2 && b[1] < 3.8 && b[2] > 0.2 && b[2] < 3.8;
-    if (overlaps) EXPECT_EQ(in_box.count(static_cast<Index>(e)), 1u) << e;
-    if (!near) EXPECT_EQ(in_box.count(static_cast<Index>(e)), 0u) << e;
+    if (overlaps) {
+      EXPECT_EQ(in_box.count(static_cast<Index>(e)), 1u) << e;
+    }
+    if (!near) {
+      EXPECT_EQ(in_box.count(static_cast<Index>(e)), 0u) << e;
+    }
   }
 }
 
