@@ -16,8 +16,17 @@ setup_file() {
   # sx 0.5: coarsen runs; sx 6: refine runs; radius 1.6: the copy passes;
   # radius 4.5: the hole cuts the plate in two, vtcopy refuses.
   printf 'sx\tradius\n0.5\t1.2\n6\t1.2\n1\t1.6\n1\t4.5\n' > "$BATS_FILE_TMPDIR/params.tsv"
+  # A field on the old mesh, carried to each final mesh (field=).
+  make -s -C "$TOP/examples" plate2d >&2
+  "$PY" - "$TOP/examples/plate2d/out/mesh-old.mesh" "$BATS_FILE_TMPDIR/u.vtk" <<'PY'
+import sys, meshio
+m = meshio.read(sys.argv[1])
+u = 2 * m.points[:, 0] + 3 * m.points[:, 1] + 1
+meshio.write(sys.argv[2], meshio.Mesh(m.points, m.cells, point_data={"u": u}), file_format="vtk", binary=False)
+PY
+  export FIELD="$BATS_FILE_TMPDIR/u.vtk"
   snakemake -s "$TOP/workflow/Snakefile" --cores 2 --keep-going --directory "$STUDY" \
-    --config example=plate2d params="$BATS_FILE_TMPDIR/params.tsv" bin="$PAM_BIN" -q \
+    --config example=plate2d params="$BATS_FILE_TMPDIR/params.tsv" bin="$PAM_BIN" field="$FIELD" -q \
     > "$BATS_FILE_TMPDIR/first.log" 2>&1 || { cat "$BATS_FILE_TMPDIR/first.log" >&3; return 1; }
 }
 
@@ -31,6 +40,7 @@ by = {r["radius"] + "/" + r["sx"]: r for r in rows}
 refused = by["4.5/1.0"]
 assert refused["ended"] == "vtcopy refused" and refused["exit"] == "1" and refused["failed_stage"] == "vtcopy", refused
 assert refused["elements"] == "" and refused["final_gate_passed"] == "", refused
+assert refused["transfer"] == "no final mesh", refused
 for r in rows:
     if r is refused:
         continue
@@ -46,6 +56,10 @@ for r in rows:
     assert float(r["triangles_radius_edge_max"]) == final["metrics"]["triangles"]["radius_edge"]["max"], r
     assert r["invariants"] == "ok", r
     assert r["stages"].split() == [s["stage"] for s in summary["stages"]], r
+    assert r["transfer"] == "done", r
+    import meshio
+    f = meshio.read(os.path.join(study, "variants", r["variant"], "field.vtk"))
+    assert len(f.point_data["u"]) == len(f.points), r["variant"]
 assert by["1.2/0.5"]["collapses"] not in ("", "0"), by["1.2/0.5"]
 assert by["1.2/6.0"]["insertions"] not in ("", "0"), by["1.2/6.0"]
 for name in ("kept", "worst-quality"):
@@ -57,7 +71,7 @@ PY
 
 @test "a second run of the same study does nothing" {
   run -0 snakemake -s "$TOP/workflow/Snakefile" --cores 2 --directory "$STUDY" -n \
-    --config example=plate2d params="$BATS_FILE_TMPDIR/params.tsv" bin="$PAM_BIN"
+    --config example=plate2d params="$BATS_FILE_TMPDIR/params.tsv" bin="$PAM_BIN" field="$FIELD"
   [[ "$output" == *"Nothing to be done"* ]]
 }
 
@@ -67,7 +81,7 @@ PY
   grep -q '^5' "$BATS_TEST_TMPDIR/params.tsv"
   before=$(stat -c %Y "$STUDY/variants/sx~0.5+radius~1.2/result.json")
   run -0 snakemake -s "$TOP/workflow/Snakefile" --cores 2 --directory "$STUDY" \
-    --config example=plate2d params="$BATS_TEST_TMPDIR/params.tsv" bin="$PAM_BIN"
+    --config example=plate2d params="$BATS_TEST_TMPDIR/params.tsv" bin="$PAM_BIN" field="$FIELD"
   # One model, one pipeline run, one row, one picture, then the collection.
   [ "$(grep -c '^rule adapt:' <<< "$output")" -eq 1 ]
   [ "$(grep -c '^rule variant_model:' <<< "$output")" -eq 1 ]

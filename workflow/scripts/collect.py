@@ -13,7 +13,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import pam_study  # noqa: E402
 
 FIGURES = ["ended", "exit", "failed_stage", "final_gate_passed", "elements", "kept", "collapses", "insertions",
-           "sheet_operations", "remeshed", "invariants", "missed", "wall"]
+           "sheet_operations", "remeshed", "invariants", "missed", "wall", "transfer", "transfer_nodes_interpolated"]
 # Worst-quality columns, in the order they are written when present.
 WORST = ["tetrahedra_radius_edge_max", "tetrahedra_min_dihedral_min", "triangles_radius_edge_max",
          "hexahedra_scaled_jacobian_min", "hexahedra_edge_ratio_max", "quadrilaterals_scaled_jacobian_min"]
@@ -75,6 +75,13 @@ def main():
     with open(a.params) as f:
         columns = next(csv.reader(f, delimiter="\t"))
     rows = [json.load(open(p)) for p in a.results]
+    # A field carried to each final mesh (the workflow's field=), when there.
+    for p, r in zip(a.results, rows):
+        t = pam_study.read_json(os.path.join(os.path.dirname(p), "transfer.json"))
+        if t is not None:
+            r["transfer"] = t.get("status")
+            nodes = t.get("nodes", {})
+            r["transfer_nodes_interpolated"] = nodes.get("interpolated")
     worst = [k for k in WORST if any(k in r.get("worst", {}) for r in rows)]
     stages = []
     for r in rows:
