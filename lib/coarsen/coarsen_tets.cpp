@@ -104,12 +104,12 @@ class TetCoarsener {
     // moves segments only onto a node already on one (rule (b)).
     const bool without_segments = classes_.entity[static_cast<std::size_t>(removed)].dim >= 2;
     tet_collapse_pieces(c_, at.col, without_segments);
-    if (tets_link_ < 0) tets_link_ = tet_link_condition_tets(c_, at.col, link_of(removed), link_of(kept)) ? 1 : 0;
+    if (tets_link_ < 0) tets_link_ = link_check_.holds(c_, removed, kept, star_of(removed), star_of(kept)) ? 1 : 0;
     if (tets_link_ == 0 || !tet_link_condition_constrained(c_, at.col, star_of(kept), without_segments)) {
       at.why = Rejection::Link;
       return;
     }
-    if (makes_long_edge(c_, at.col, targets_)) {
+    if (makes_long_edge(c_, at.col, targets_, marks_)) {
       at.why = Rejection::LongEdge;
       return;
     }
@@ -137,9 +137,12 @@ class TetCoarsener {
     if (!to) return;
     kept_star(c_, at.col, star_of(at.col.kept), kept_star_);
     if (makes_long_edge(c_, at.col.kept, to->data(), kept_star_.neighbours, targets_)) return;
-    const CavityFigures after = figures_after(c_, at.col, kept_star_, *to);
-    if (!after.valid) return;
-    const CavityFigures before = figures_before(c_, at.col, kept_star_);
+    // As evaluate's figures: the old cavity's first, then the new one's,
+    // stopping at the first element past what the rule allows.
+    const CavityFigures before = figures_before(c_, at.col, kept_star_, tet_figures_);
+    const CavityFigures limits = improving ? improves_limits(before, bounds_) : admits_limits(before, bounds_, mesh_);
+    CavityFigures after;
+    if (!figures_after_within(c_, at.col, kept_star_, *to, limits, after)) return;
     if (improving ? !improves(before, after, bounds_) : !admits(before, after, bounds_, mesh_)) return;
     at.why = Rejection::None;
     at.after = after;
@@ -187,8 +190,6 @@ class TetCoarsener {
       refusals_[key] = Refusal{epoch_, why, counted, improving};
       return false;
     };
-    candidate_ = {a, b};
-    have_link_ = {false, false};
     tets_link_ = -1;
     evaluate(a, b, first_);
     if (!first_.edge) return refuse(false, Rejection::None);
@@ -252,13 +253,14 @@ class TetCoarsener {
   bool relocate_;
   Attempt first_, second_;
   KeptStar kept_star_;
+  NodeMarks marks_;
   std::vector<Index> moved_star_;
   TetFiguresCache tet_figures_;  // valid while no node moves: until the smoothing after the passes
   // What the two directions of the candidate being evaluated share: the
-  // stars of its nodes, and the link condition on the tets (-1 not known
-  // yet, 0 fails, 1 holds).
-  std::array<Index, 2> candidate_{kNoIndex, kNoIndex};
+  // link condition on the tets, which does not depend on the direction (-1
+  // not known yet, 0 fails, 1 holds).
   int tets_link_ = -1;
+  TetLinkCheck link_check_;
   // Per node, its star as node_star last gave it and the epoch then: while
   // the node's star has not changed, node_star gives the same tets in the
   // same order (found from the same node_tet), and a node has several short
@@ -273,33 +275,6 @@ class TetCoarsener {
       star_epoch_[i] = epoch_;
     }
     return stars_[i];
-  }
-  // The links of recently evaluated nodes (tet_link of their star), one per
-  // slot of a direct-mapped table, kept on the same terms; the candidate's
-  // two are copied out, as its nodes may share a slot.
-  struct RecentLink {
-    Index node = kNoIndex;
-    std::uint64_t epoch = 0;
-    TetLink link;
-  };
-  static constexpr std::size_t kRecentLinks = std::size_t{1} << 14;
-  std::vector<RecentLink> recent_links_ = std::vector<RecentLink>(kRecentLinks);
-  std::array<TetLink, 2> links_;
-  std::array<bool, 2> have_link_{false, false};
-  const TetLink& link_of(Index n) {
-    const std::size_t i = n == candidate_[0] ? 0 : 1;
-    if (!have_link_[i]) {
-      const std::vector<Index>& star = star_of(n);
-      RecentLink& r = recent_links_[static_cast<std::size_t>(n) & (kRecentLinks - 1)];
-      if (r.node != n || changed_at_[static_cast<std::size_t>(n)] > r.epoch) {
-        tet_link(c_, n, star, r.link);
-        r.node = n;
-        r.epoch = epoch_;
-      }
-      links_[i] = r.link;
-      have_link_[i] = true;
-    }
-    return links_[i];
   }
   // A refused candidate (removed, kept), when it was evaluated and why.
   struct Refusal {

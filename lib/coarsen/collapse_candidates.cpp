@@ -145,15 +145,19 @@ bool too_long(const double* p, const double* q, Index a, Index b, const EdgeTarg
 }  // namespace
 
 bool makes_long_edge(const TetComplex& c, const TetCollapse& col, const EdgeTargets& targets) {
-  std::vector<Index> ring;
+  NodeMarks scratch;
+  return makes_long_edge(c, col, targets, scratch);
+}
+
+bool makes_long_edge(const TetComplex& c, const TetCollapse& col, const EdgeTargets& targets, NodeMarks& marks) {
+  // Each node of the filling once (a node is in several of its tets), the
+  // edge's ring (kept among it) left out.
+  marks.clear(static_cast<std::size_t>(c.node_count()));
   for (Index t : col.edge_tets)
-    for (int k = 0; k < 4; ++k) ring.push_back(c.tet(t)[k]);
-  std::sort(ring.begin(), ring.end());
+    for (int k = 0; k < 4; ++k) marks.add(c.tet(t)[k]);
   for (const simplex::NewTet& t : col.filling)
     for (Index u : t.nodes)
-      if (u != col.kept && !std::binary_search(ring.begin(), ring.end(), u) &&
-          too_long(c.point(col.kept), c.point(u), col.kept, u, targets))
-        return true;
+      if (marks.add(u) && too_long(c.point(col.kept), c.point(u), col.kept, u, targets)) return true;
   return false;
 }
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "coarsen/collapse_topology.h"
+#include "coarsen/node_marks.h"
 #include "mesh/mesh.h"
 #include "mesh/topology.h"
 #include "simplex/tet_complex.h"
@@ -89,6 +90,9 @@ std::vector<ShortEdge> short_edges(const simplex::TriComplex& c, const EdgeTarge
 // an edge longer than max_ratio() times its target (Omega_h's overshoot
 // guard: a short edge contracted must not leave a long one).
 bool makes_long_edge(const simplex::TetComplex& c, const TetCollapse& col, const EdgeTargets& targets);
+// The same with the caller's scratch.
+bool makes_long_edge(const simplex::TetComplex& c, const TetCollapse& col, const EdgeTargets& targets,
+                     NodeMarks& scratch);
 bool makes_long_edge(const simplex::TriComplex& c, const TriCollapse& col, const EdgeTargets& targets);
 // With the survivor moved to `at` (a relocated collapse, collapse_relocation.h):
 // true when one of its edges to `neighbours` would be longer than

@@ -29,19 +29,21 @@ void kept_star(const TetComplex& c, const TetCollapse& col, std::span<const Inde
   out.neighbours.clear();
   for (Index t : star)
     if (c.slot_of(t, col.removed) < 0) out.tets.push_back(t);
+  out.marks.clear(static_cast<std::size_t>(c.node_count()));
+  out.marks.add(col.kept);
   for (Index t : out.tets) {
     const int sk = c.slot_of(t, col.kept);
     for (int k = 0; k < 4; ++k) {
-      out.neighbours.push_back(c.tet(t)[k]);
+      if (out.marks.add(c.tet(t)[k])) out.neighbours.push_back(c.tet(t)[k]);
       if (k == sk) continue;
       const Index tri = c.face_triangle(t, k);
       if (tri != kNoIndex) out.triangles.push_back(tri);
     }
   }
-  for (const simplex::NewTet& t : col.filling) out.neighbours.insert(out.neighbours.end(), t.nodes.begin(), t.nodes.end());
+  for (const simplex::NewTet& t : col.filling)
+    for (Index u : t.nodes)
+      if (out.marks.add(u)) out.neighbours.push_back(u);
   sort_unique(out.triangles);
-  sort_unique(out.neighbours);
-  out.neighbours.erase(std::remove(out.neighbours.begin(), out.neighbours.end(), col.kept), out.neighbours.end());
 }
 
 namespace {
@@ -65,6 +67,25 @@ class Figures {
   void triangle(const std::array<Index, 3>& v) {
     f.worst_triangle_radius_edge = std::max(
         f.worst_triangle_radius_edge, triangle_metrics(point(v[0]), point(v[1]), point(v[2]), false).radius_edge);
+  }
+  // Within limits: false once an element is inverted or past them.
+  bool tet_within(const Index* v, const CavityFigures& limits) {
+    const double *a = point(v[0]), *b = point(v[1]), *d = point(v[2]), *e = point(v[3]);
+    if (orient3d(a, b, d, e) != Sign::Positive) {
+      f.valid = false;
+      return false;
+    }
+    const TetMetrics m = tet_radius_and_min_dihedral(a, b, d, e);
+    if (m.radius_edge > limits.worst_radius_edge || m.min_dihedral < limits.min_dihedral) return false;
+    f.worst_radius_edge = std::max(f.worst_radius_edge, m.radius_edge);
+    f.min_dihedral = std::min(f.min_dihedral, m.min_dihedral);
+    return true;
+  }
+  bool triangle_within(const std::array<Index, 3>& v, const CavityFigures& limits) {
+    const double r = triangle_metrics(point(v[0]), point(v[1]), point(v[2]), false).radius_edge;
+    if (r > limits.worst_triangle_radius_edge) return false;
+    f.worst_triangle_radius_edge = std::max(f.worst_triangle_radius_edge, r);
+    return true;
   }
   CavityFigures f;
 
@@ -94,6 +115,39 @@ CavityFigures figures_after(const TetComplex& c, const TetCollapse& col, const K
   for (const simplex::SurfaceTriangle& s : col.new_triangles) g.triangle(s.nodes);
   for (Index tri : kept.triangles) g.triangle(c.triangles[tri].nodes);
   return g.f;
+}
+
+CavityFigures figures_before(const TetComplex& c, const TetCollapse& col, const KeptStar& kept, TetFiguresCache& cache) {
+  CavityFigures f = figures_before(c, col, cache);
+  for (Index t : kept.tets) {
+    const TetFiguresCache::Figures& m = cache.of(c, t);
+    if (!m.positive) {
+      f.valid = false;
+      continue;
+    }
+    f.worst_radius_edge = std::max(f.worst_radius_edge, m.radius_edge);
+    f.min_dihedral = std::min(f.min_dihedral, m.min_dihedral);
+  }
+  Figures g(c, kNoIndex, nullptr);
+  g.f.worst_triangle_radius_edge = f.worst_triangle_radius_edge;
+  for (Index tri : kept.triangles) g.triangle(c.triangles[tri].nodes);
+  f.worst_triangle_radius_edge = g.f.worst_triangle_radius_edge;
+  return f;
+}
+
+bool figures_after_within(const TetComplex& c, const TetCollapse& col, const KeptStar& kept,
+                          const std::array<double, 3>& at, const CavityFigures& limits, CavityFigures& out) {
+  Figures g(c, col.kept, at.data());
+  for (const simplex::NewTet& t : col.filling)
+    if (!g.tet_within(t.nodes.data(), limits)) return out = g.f, false;
+  for (Index t : kept.tets)
+    if (!g.tet_within(c.tet(t), limits)) return out = g.f, false;
+  for (const simplex::SurfaceTriangle& s : col.new_triangles)
+    if (!g.triangle_within(s.nodes, limits)) return out = g.f, false;
+  for (Index tri : kept.triangles)
+    if (!g.triangle_within(c.triangles[tri].nodes, limits)) return out = g.f, false;
+  out = g.f;
+  return true;
 }
 
 }  // namespace pam::coarsen

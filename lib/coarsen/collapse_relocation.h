@@ -19,6 +19,7 @@
 #include "coarsen/collapse_qualities.h"
 #include "coarsen/collapse_rules.h"
 #include "coarsen/collapse_topology.h"
+#include "coarsen/node_marks.h"
 #include "simplex/tet_complex.h"
 #include "vt/mesh_model.h"
 
@@ -37,7 +38,8 @@ std::optional<std::array<double, 3>> relocation_point(const simplex::TetComplex&
 struct KeptStar {
   std::vector<Index> tets;
   std::vector<Index> triangles;
-  std::vector<Index> neighbours;  // the survivor's neighbours after the collapse, sorted
+  std::vector<Index> neighbours;  // the survivor's neighbours after the collapse, each once, in no set order
+  NodeMarks marks;                // scratch
 };
 // `star`: the survivor's star (node_star).
 void kept_star(const simplex::TetComplex& c, const TetCollapse& col, std::span<const Index> star, KeptStar& out);
@@ -47,5 +49,13 @@ void kept_star(const simplex::TetComplex& c, const TetCollapse& col, std::span<c
 CavityFigures figures_before(const simplex::TetComplex& c, const TetCollapse& col, const KeptStar& kept);
 CavityFigures figures_after(const simplex::TetComplex& c, const TetCollapse& col, const KeptStar& kept,
                             const std::array<double, 3>& at);
+// The same in the steps coarsen takes (collapse_qualities.h): the cavity
+// before with its tets measured through `cache` (every live tet of the
+// complex is positive), and the cavity after, false as soon as one of its
+// elements is inverted or past `limits` (`out` is then partial).
+CavityFigures figures_before(const simplex::TetComplex& c, const TetCollapse& col, const KeptStar& kept,
+                             TetFiguresCache& cache);
+bool figures_after_within(const simplex::TetComplex& c, const TetCollapse& col, const KeptStar& kept,
+                          const std::array<double, 3>& at, const CavityFigures& limits, CavityFigures& out);
 
 }  // namespace pam::coarsen

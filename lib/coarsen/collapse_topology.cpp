@@ -260,6 +260,139 @@ bool tet_link_condition_tets(const TetComplex& c, const TetCollapse& col, const 
   return common_within(lr.triangles, lk.triangles, std::vector<Triple>{});
 }
 
+namespace {
+
+constexpr std::uint64_t kEmptyKey = ~std::uint64_t{0};
+
+std::size_t hash_slot(std::uint64_t key, std::size_t mask) {
+  return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 40) & mask;
+}
+
+void insert_key(std::vector<std::uint64_t>& table, std::uint64_t key) {
+  const std::size_t mask = table.size() - 1;
+  for (std::size_t i = hash_slot(key, mask);; i = (i + 1) & mask) {
+    if (table[i] == key) return;
+    if (table[i] == kEmptyKey) {
+      table[i] = key;
+      return;
+    }
+  }
+}
+
+bool has_key(const std::vector<std::uint64_t>& table, std::uint64_t key) {
+  const std::size_t mask = table.size() - 1;
+  for (std::size_t i = hash_slot(key, mask);; i = (i + 1) & mask) {
+    if (table[i] == key) return true;
+    if (table[i] == kEmptyKey) return false;
+  }
+}
+
+// An empty table of at least twice `entries` slots, a power of two.
+void reset_table(std::vector<std::uint64_t>& table, std::size_t entries) {
+  std::size_t size = 16;
+  while (size < 2 * entries) size *= 2;
+  table.assign(size, kEmptyKey);
+}
+
+}  // namespace
+
+bool TetLinkCheck::holds(const TetComplex& c, Index a, Index b, std::span<const Index> star_a,
+                         std::span<const Index> star_b) {
+  const Index g = c.node_count();  // the ghost node
+  const std::size_t nodes = static_cast<std::size_t>(g) + 1;
+  if (in_link_b_.size() < nodes) {
+    in_link_b_.resize(nodes, 0);
+    in_link_ab_.resize(nodes, 0);
+  }
+  if (++stamp_ == 0) {  // wrapped: every old mark must read as unset
+    std::fill(in_link_b_.begin(), in_link_b_.end(), 0);
+    std::fill(in_link_ab_.begin(), in_link_ab_.end(), 0);
+    stamp_ = 1;
+  }
+  const std::uint32_t s = stamp_;
+  // b's link: its star's other nodes, its faces' opposite edges, and the
+  // ghost with (u, g) and (u, v, g) for each boundary face (b, u, v).
+  boundary_b_.clear();
+  boundary_faces_b_.clear();
+  reset_table(edges_b_, 3 * star_b.size());
+  for (Index t : star_b) {
+    const int sb = c.slot_of(t, b);
+    const auto f = c.face_nodes(t, sb);
+    for (Index v : f) in_link_b_[static_cast<std::size_t>(v)] = s;
+    insert_key(edges_b_, edge_key(f[0], f[1]));
+    insert_key(edges_b_, edge_key(f[1], f[2]));
+    insert_key(edges_b_, edge_key(f[0], f[2]));
+    for (int k = 0; k < 4; ++k) {
+      if (k == sb || c.neighbor(t, k) != kNoIndex) continue;
+      Index other[2], n = 0;
+      for (Index v : c.face_nodes(t, k))
+        if (v != b) other[n++] = v;
+      in_link_b_[static_cast<std::size_t>(g)] = s;
+      boundary_b_.push_back(other[0]);
+      boundary_b_.push_back(other[1]);
+      boundary_faces_b_.push_back({std::min(other[0], other[1]), std::max(other[0], other[1])});
+    }
+  }
+  // The edge's link: the other two nodes of each tet having a and b and
+  // their edge, and the ghost with (u, g) for each boundary face (a, b, u).
+  boundary_ab_.clear();
+  edges_ab_.clear();
+  for (Index t : star_a) {
+    if (c.slot_of(t, b) < 0) continue;
+    Index other[2], n = 0;
+    for (int k = 0; k < 4; ++k) {
+      const Index u = c.tet(t)[k];
+      if (u != a && u != b) other[n++] = u;
+    }
+    in_link_ab_[static_cast<std::size_t>(other[0])] = s;
+    in_link_ab_[static_cast<std::size_t>(other[1])] = s;
+    edges_ab_.push_back(edge_key(other[0], other[1]));
+    for (int k = 0; k < 4; ++k) {
+      const Index u = c.tet(t)[k];
+      if (u == a || u == b || c.neighbor(t, k) != kNoIndex) continue;
+      in_link_ab_[static_cast<std::size_t>(g)] = s;
+      boundary_ab_.push_back(other[0] == u ? other[1] : other[0]);
+    }
+  }
+  const auto in_b = [&](Index v) { return in_link_b_[static_cast<std::size_t>(v)] == s; };
+  const auto in_ab = [&](Index v) { return in_link_ab_[static_cast<std::size_t>(v)] == s; };
+  const auto contains = [](const auto& list, const auto& x) { return std::find(list.begin(), list.end(), x) != list.end(); };
+  // a's link, walked against those.
+  for (Index t : star_a) {
+    const int sa = c.slot_of(t, a);
+    const auto f = c.face_nodes(t, sa);
+    // Vertices common to both links are the edge's.
+    for (Index v : f)
+      if (in_b(v) && !in_ab(v)) return false;
+    // Edges common to both links are the edge's.
+    const std::uint64_t e[3] = {edge_key(f[0], f[1]), edge_key(f[1], f[2]), edge_key(f[0], f[2])};
+    const Index ends[3][2] = {{f[0], f[1]}, {f[1], f[2]}, {f[0], f[2]}};
+    for (int k = 0; k < 3; ++k)
+      if (in_b(ends[k][0]) && in_b(ends[k][1]) && has_key(edges_b_, e[k]) && !contains(edges_ab_, e[k])) return false;
+    // No triangle in both links: a face f without b, with b across it.
+    const Index n = c.neighbor(t, sa);
+    if (n != kNoIndex && c.slot_of(t, b) < 0) {
+      const Index* w = c.tet(n);
+      for (int k = 0; k < 4; ++k)
+        if (w[k] == b) return false;
+    }
+    for (int k = 0; k < 4; ++k) {
+      if (k == sa || c.neighbor(t, k) != kNoIndex) continue;
+      // A boundary face (a, u, v): the ghost, (u, g), (v, g) and (u, v, g)
+      // in a's link.
+      Index other[2], m = 0;
+      for (Index v : c.face_nodes(t, k))
+        if (v != a) other[m++] = v;
+      if (in_b(g) && !in_ab(g)) return false;
+      for (Index u : other)
+        if (contains(boundary_b_, u) && !contains(boundary_ab_, u)) return false;
+      if (contains(boundary_faces_b_, std::array<Index, 2>{std::min(other[0], other[1]), std::max(other[0], other[1])}))
+        return false;
+    }
+  }
+  return true;
+}
+
 bool tet_link_condition_constrained(const TetComplex& c, const TetCollapse& col, std::span<const Index> kept_star,
                                     bool without_segments) {
   // The constrained surfaces through removed (its face; interfaces

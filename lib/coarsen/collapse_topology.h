@@ -76,6 +76,29 @@ bool tet_link_condition_tets(const simplex::TetComplex& c, const TetCollapse& co
 bool tet_link_condition_constrained(const simplex::TetComplex& c, const TetCollapse& col,
                                     std::span<const Index> kept_star, bool without_segments = false);
 
+// The same answer as tet_link_condition_tets with the ends' links, from the
+// two stars alone, without building the links: the nodes of one star are
+// marked, its link's edges go in a small hash set, and the other star is
+// walked once. A common triangle of the links is a face with a on one side
+// and b on the other (the tet across it), a common ghost triangle two
+// boundary faces on one side (u, v). Keeps its scratch between calls.
+class TetLinkCheck {
+ public:
+  // a, b: the edge's ends; star_a, star_b: their stars (node_star).
+  bool holds(const simplex::TetComplex& c, Index a, Index b, std::span<const Index> star_a,
+             std::span<const Index> star_b);
+
+ private:
+  std::vector<std::uint32_t> in_link_b_;  // per node (and the ghost), == stamp_: a vertex of b's link
+  std::vector<std::uint32_t> in_link_ab_;  // == stamp_: a vertex of the edge's link
+  std::uint32_t stamp_ = 0;
+  std::vector<std::uint64_t> edges_b_;     // open-addressed set of b's link edges (non-ghost)
+  std::vector<std::uint64_t> edges_ab_;    // the edge's link edges (non-ghost)
+  std::vector<Index> boundary_b_;          // nodes u with (b, u) on a boundary face: b's ghost edges (u, g)
+  std::vector<std::array<Index, 2>> boundary_faces_b_;  // (u, v) sorted, of b's boundary faces (b, u, v)
+  std::vector<Index> boundary_ab_;         // nodes u of boundary faces (a, b, u): the edge's ghost edges
+};
+
 // A would-be collapse on a triangle complex, the arguments TriComplex::remove_node takes.
 struct TriCollapse {
   Index removed = kNoIndex, kept = kNoIndex;

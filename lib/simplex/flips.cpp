@@ -17,11 +17,19 @@ struct Shape {
   double min_dihedral = 180;
 };
 
+// tet_metrics' radius-edge and min dihedral (the same values, without the
+// figures no rule reads); with_dihedral false: the radius-edge alone, as
+// FlipRule::Quality reads (min_dihedral stays 180).
 template <class Tets>
-Shape shape_of(const TetComplex& c, const Tets& tets) {
+Shape shape_of(const TetComplex& c, const Tets& tets, bool with_dihedral = true) {
   Shape s;
   for (const auto& v : tets) {
-    const TetMetrics m = tet_metrics(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]));
+    if (!with_dihedral) {
+      s.worst_radius_edge =
+          std::max(s.worst_radius_edge, tet_radius_edge_only(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3])));
+      continue;
+    }
+    const TetMetrics m = tet_radius_and_min_dihedral(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]));
     s.worst_radius_edge = std::max(s.worst_radius_edge, m.radius_edge);
     s.min_dihedral = std::min(s.min_dihedral, m.min_dihedral);
   }
@@ -46,7 +54,8 @@ bool accept(const TetComplex& c, const std::vector<std::array<Index, 4>>& before
     for (const auto& v : after)
       if (!ctx.allows_tet(v)) return false;
   if (ctx.rule == FlipRule::Delaunay) return not_delaunay;
-  const Shape b = shape_of(c, before), a = shape_of(c, after);
+  const bool with_dihedral = ctx.rule != FlipRule::Quality;
+  const Shape b = shape_of(c, before, with_dihedral), a = shape_of(c, after, with_dihedral);
   if (ctx.rule == FlipRule::Quality) return a.worst_radius_edge < b.worst_radius_edge * (1 - 1e-9);
   return a.min_dihedral > b.min_dihedral + 1e-9 &&
          a.worst_radius_edge <= std::max(ctx.radius_edge_bound, b.worst_radius_edge);
@@ -116,7 +125,7 @@ bool try_flip32(TetComplex& c, Index t, int i, int j, FlipContext& ctx) {
   const Index a = c.tet(t)[i], b = c.tet(t)[j];
   if (c.edge_constrained(a, b)) return false;
   std::vector<Index> star;
-  c.edge_star(a, b, t, false, star);
+  c.edge_star(a, b, t, false, star, 3);
   if (star.size() != 3) return false;
   // The ring must close inside the region: each star tet's two faces around
   // the edge lead to other star tets through free faces.

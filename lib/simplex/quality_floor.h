@@ -40,6 +40,14 @@ struct QualityFloor {
            m.mean_ratio >= min_mean_ratio && m.scaled_jacobian >= min_scaled_jacobian;
   }
   bool admits(const double* a, const double* b, const double* c, const double* d) const {
+    // With no max-dihedral, mean-ratio or Jacobian limit a tet that is not
+    // inverted passes those three whatever it is (a dihedral is at most 180,
+    // the other two are >= 0), so its radius-edge and min dihedral, the
+    // values tet_metrics has, decide alone (coarsen's flips: a dihedral floor).
+    if (max_dihedral >= 180 && min_mean_ratio <= 0 && min_scaled_jacobian <= 0) {
+      const TetMetrics m = tet_radius_and_min_dihedral(a, b, c, d);
+      if (m.validity != Validity::Inverted) return m.radius_edge <= max_radius_edge && m.min_dihedral >= min_dihedral;
+    }
     return admits(tet_metrics(a, b, c, d));
   }
 

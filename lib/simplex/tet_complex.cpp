@@ -115,10 +115,11 @@ std::vector<std::uint8_t> TetComplex::free_nodes() const {
   return free;
 }
 
-void TetComplex::edge_star(Index a, Index b, Index start, bool cross_constrained, std::vector<Index>& out) const {
+void TetComplex::edge_star(Index a, Index b, Index start, bool cross_constrained, std::vector<Index>& out,
+                           std::size_t limit) const {
   out.clear();
   out.push_back(start);
-  for (std::size_t q = 0; q < out.size(); ++q) {
+  for (std::size_t q = 0; q < out.size() && out.size() <= limit; ++q) {
     const Index t = out[q];
     const int ia = slot_of(t, a), ib = slot_of(t, b);
     for (int k = 0; k < 4; ++k) {

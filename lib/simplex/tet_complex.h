@@ -117,7 +117,10 @@ class TetComplex {
   // Tets that have both a and b, found from `start` (which must have both)
   // through faces holding the edge. cross_constrained: also through
   // constrained faces (the whole star rather than the part in start's region).
-  void edge_star(Index a, Index b, Index start, bool cross_constrained, std::vector<Index>& out) const;
+  // limit: stop once more than that many are found (a caller that wants a
+  // star of exactly `limit` tets; the star it gets is then the same).
+  void edge_star(Index a, Index b, Index start, bool cross_constrained, std::vector<Index>& out,
+                 std::size_t limit = SIZE_MAX) const;
 
   bool edge_constrained(Index a, Index b) const { return edge_index.count(edge_key(a, b)) != 0; }
 

@@ -126,6 +126,45 @@ TEST(CollapseTopology, TheStepwiseFormsGiveTheOneCallForms) {
   EXPECT_GT(refused, 0);  // both answers occur
 }
 
+// TetLinkCheck gives the set-based answer (tet_link_condition_tets with the
+// ends' links) for every directed edge, on a grid and on what collapsing its
+// edges one after another makes of it (stars with boundary faces, pinches
+// where the condition fails).
+TEST(CollapseTopology, TheLinkCheckFromTheStarsGivesTheLinksAnswer) {
+  TetComplex c = TetComplex::from_mesh(test::tet_grid(3, 3, 3));
+  TetLinkCheck check;
+  std::vector<Index> star_a, star_b;
+  int compared = 0, refused = 0, collapsed = 0;
+  for (int round = 0; round < 4; ++round) {
+    for (Index t = 0; t < c.tet_slots(); ++t) {
+      if (!c.alive(t)) continue;
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+          if (i == j || !c.alive(t)) continue;
+          const Index a = c.tet(t)[i], b = c.tet(t)[j];
+          TetCollapse col;
+          ASSERT_TRUE(tet_collapse(c, a, b, col));
+          c.node_star(a, star_a);
+          c.node_star(b, star_b);
+          TetLink la, lb;
+          tet_link(c, a, star_a, la);
+          tet_link(c, b, star_b, lb);
+          const bool links = tet_link_condition_tets(c, col, la, lb);
+          EXPECT_EQ(check.holds(c, a, b, star_a, star_b), links) << a << " -> " << b << " in round " << round;
+          ++compared;
+          refused += links ? 0 : 1;
+          // Every third admissible collapse of an interior or face node is
+          // applied, so later rounds see what collapses make.
+          if (links && tet_link_condition_constrained(c, col, star_b) && (compared % 3 == 0) &&
+              c.remove_node(a, col.filling, col.new_triangles, col.old_triangles, col.new_edges))
+            ++collapsed;
+        }
+    }
+  }
+  EXPECT_GT(collapsed, 10);
+  EXPECT_GT(refused, 0);  // both answers occur
+}
+
 TEST(CollapseTopology, TheLinkConditionRefusesAPinchOfATriangleStrip) {
   // A 2 x 1 strip: the middle column's interior diagonal-free edge (1,0)-(1,1)
   // joins the two long sides; contracting it cuts the strip in two.
