@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <span>
 #include <unordered_map>
 
@@ -13,6 +14,7 @@
 #include "coarsen/collapse_topology.h"
 #include "core/sort_unique.h"
 #include "geom/predicates.h"
+#include "geom/vec3.h"
 #include "quality/simplex_metrics.h"
 #include "simplex/flips.h"
 #include "simplex/quality_floor.h"
@@ -43,7 +45,13 @@ CoarsenQuality measure(const TetComplex& c, const QualityBounds& b, std::map<Ref
     q.min_dihedral = std::min(q.min_dihedral, m.min_dihedral);
     if (m.radius_edge > b.radius_edge) ++q.over_radius_edge;
     if (m.min_dihedral < b.min_dihedral) ++q.under_min_dihedral;
-    if (volumes) (*volumes)[c.tet_refs[t]] += tet_metrics(p0, p1, p2, p3).volume;
+    if (volumes) {
+      // tet_metrics' signed volume, as it computes it, without its other figures.
+      const Vec3 a = to_vec3(p0);
+      const double abs_det =
+          m.validity == Validity::Degenerate ? 0 : std::fabs(det3(to_vec3(p1) - a, to_vec3(p2) - a, to_vec3(p3) - a));
+      (*volumes)[c.tet_refs[t]] += (m.validity == Validity::Inverted ? -1.0 : 1.0) * (abs_det / 6.0);
+    }
   }
   for (const simplex::SurfaceTriangle& s : c.triangles)
     if (s.alive)
@@ -133,7 +141,13 @@ class TetCoarsener {
   // that fails too.
   void try_relocated(Attempt& at) {
     if (!relocate_) return;
-    const std::optional<std::array<double, 3>> to = relocation_point(c_, classes_, model_, at.col.removed, at.col.kept);
+    // The midpoint and its projection do not depend on the direction: the
+    // candidate's second direction takes the first's.
+    if (!relocation_known_) {
+      relocation_ = relocation_point(c_, classes_, model_, at.col.removed, at.col.kept);
+      relocation_known_ = true;
+    }
+    const std::optional<std::array<double, 3>>& to = relocation_;
     if (!to) return;
     kept_star(c_, at.col, star_of(at.col.kept), kept_star_);
     if (makes_long_edge(c_, at.col.kept, to->data(), kept_star_.neighbours, targets_)) return;
@@ -191,6 +205,7 @@ class TetCoarsener {
       return false;
     };
     tets_link_ = -1;
+    relocation_known_ = false;
     evaluate(a, b, first_);
     if (!first_.edge) return refuse(false, Rejection::None);
     evaluate(b, a, second_);
@@ -209,7 +224,8 @@ class TetCoarsener {
     if (!best) return refuse(true, std::max(first_.why, second_.why));
     const TetCollapse& col = best->col;
     const std::size_t before = created.size();
-    if (!c_.remove_node(col.removed, col.filling, col.new_triangles, col.old_triangles, col.new_edges, &created)) {
+    if (!c_.remove_node(col.removed, col.star, col.filling, col.new_triangles, col.old_triangles, col.new_edges,
+                        &created)) {
       // The pieces did not fit the tets around the cavity, which are not in
       // the two stars: not remembered.
       created.resize(before);
@@ -261,6 +277,8 @@ class TetCoarsener {
   // not known yet, 0 fails, 1 holds).
   int tets_link_ = -1;
   TetLinkCheck link_check_;
+  bool relocation_known_ = false;  // and where the survivor of a relocated collapse goes
+  std::optional<std::array<double, 3>> relocation_;
   // Per node, its star as node_star last gave it and the epoch then: while
   // the node's star has not changed, node_star gives the same tets in the
   // same order (found from the same node_tet), and a node has several short

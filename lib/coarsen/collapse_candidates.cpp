@@ -102,13 +102,16 @@ std::vector<ShortEdge> short_edges(const TetComplex& c, const EdgeTargets& targe
     }
   } else {
     std::vector<Index> star;
+    NodeMarks seen;  // n's neighbours measured, each once
     for (Index n : around) {
       if (!c.node_alive(n) || c.node_tet[n] == kNoIndex) continue;
       c.node_star(n, star);
+      seen.clear(static_cast<std::size_t>(c.node_count()));
+      seen.add(n);
       for (Index t : star)
         for (int k = 0; k < 4; ++k) {
           const Index u = c.tet(t)[k];
-          if (u != n) add(out, targets, c.point(n), c.point(u), n, u);
+          if (seen.add(u)) add(out, targets, c.point(n), c.point(u), n, u);
         }
     }
   }

@@ -397,11 +397,13 @@ bool tet_link_condition_constrained(const TetComplex& c, const TetCollapse& col,
                                     bool without_segments) {
   // The constrained surfaces through removed (its face; interfaces
   // included): on each, the 2D condition.
-  std::vector<Ref> refs;
+  // Scratch kept between calls (this runs for most candidates).
+  thread_local std::vector<Ref> refs;
+  thread_local std::vector<Index> vr, vk, apexes, sr, sk;
+  thread_local std::vector<std::uint64_t> er, ek;
+  refs.clear();
   for (Index tri : col.old_triangles) refs.push_back(c.triangles[tri].ref);
   sort_unique(refs);
-  std::vector<Index> vr, vk, apexes;
-  std::vector<std::uint64_t> er, ek;
   for (Ref ref : refs) {
     surface_link(c, col.removed, col.star, ref, vr, er);
     surface_link(c, col.kept, kept_star, ref, vk, ek);
@@ -422,7 +424,6 @@ bool tet_link_condition_constrained(const TetComplex& c, const TetCollapse& col,
 
   // The curve through removed: its segment neighbours and kept's share none.
   if (without_segments) return true;
-  std::vector<Index> sr, sk;
   segment_neighbours(c, col.removed, col.star, sr);
   if (!sr.empty()) {
     segment_neighbours(c, col.kept, kept_star, sk);

@@ -47,6 +47,12 @@ bool positive(const TetComplex& c, const std::array<Index, 4>& v) {
 
 bool accept(const TetComplex& c, const std::vector<std::array<Index, 4>>& before,
             const std::vector<std::array<Index, 4>>& after, bool not_delaunay, const FlipContext& ctx) {
+  // The quality rule's own test first, the cheapest and the one that
+  // refuses most (each test reads only the tets, so the order changes no
+  // answer).
+  if (ctx.rule == FlipRule::Quality &&
+      !(shape_of(c, after, false).worst_radius_edge < shape_of(c, before, false).worst_radius_edge * (1 - 1e-9)))
+    return false;
   if (ctx.floor)
     for (const auto& v : after)
       if (!ctx.floor->admits(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]))) return false;
@@ -54,9 +60,8 @@ bool accept(const TetComplex& c, const std::vector<std::array<Index, 4>>& before
     for (const auto& v : after)
       if (!ctx.allows_tet(v)) return false;
   if (ctx.rule == FlipRule::Delaunay) return not_delaunay;
-  const bool with_dihedral = ctx.rule != FlipRule::Quality;
-  const Shape b = shape_of(c, before, with_dihedral), a = shape_of(c, after, with_dihedral);
-  if (ctx.rule == FlipRule::Quality) return a.worst_radius_edge < b.worst_radius_edge * (1 - 1e-9);
+  if (ctx.rule == FlipRule::Quality) return true;  // tested above
+  const Shape b = shape_of(c, before), a = shape_of(c, after);
   return a.min_dihedral > b.min_dihedral + 1e-9 &&
          a.worst_radius_edge <= std::max(ctx.radius_edge_bound, b.worst_radius_edge);
 }
@@ -84,8 +89,10 @@ bool try_flip23(TetComplex& c, Index t, int k, FlipContext& ctx) {
   for (Index x : nv)
     if (std::find(tv.begin(), tv.end(), x) == tv.end()) e = x;
   if (e == kNoIndex) return false;
-  const bool not_delaunay = insphere(c.point(tv[0]), c.point(tv[1]), c.point(tv[2]), c.point(tv[3]), c.point(e)) ==
-                            Sign::Positive;
+  // Only the Delaunay rule reads the insphere test.
+  const bool not_delaunay =
+      ctx.rule == FlipRule::Delaunay &&
+      insphere(c.point(tv[0]), c.point(tv[1]), c.point(tv[2]), c.point(tv[3]), c.point(e)) == Sign::Positive;
   // In step 1 a Delaunay face is left alone: only faces that are not locally
   // Delaunay are flipped, which is what guarantees the flipping ends.
   if (ctx.rule == FlipRule::Delaunay && !not_delaunay) return false;

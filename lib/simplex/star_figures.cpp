@@ -30,7 +30,9 @@ StarFigures star_figures(const TetComplex& c, std::span<const Index> star, const
       s.positive = false;
       return s;
     }
-    const TetFigures m = TetFigures::of(tet_metrics(a, b, d, e));
+    // Without a floor only the radius-edge and min dihedral are read: the
+    // same values from the cheaper measure.
+    const TetFigures m = TetFigures::of(floor ? tet_metrics(a, b, d, e) : tet_radius_and_min_dihedral(a, b, d, e));
     if (floor && !floor->admits(m)) {
       ++s.failing;
       s.shortfall += floor_shortfall(*floor, m);

@@ -466,10 +466,19 @@ bool TetComplex::remove_node(Index v, std::span<const NewTet> filling,
   if (v < 0 || v >= node_count() || !node_alive(v)) return false;
   const Index start = node_tet[v];
   if (start == kNoIndex || !alive(start) || slot_of(start, v) < 0) return false;
-  for (const NewTet& t : filling)
-    if (std::find(t.nodes.begin(), t.nodes.end(), v) != t.nodes.end()) return false;
   std::vector<Index> star;
   node_star(v, star);
+  return remove_node(v, star, filling, new_triangles, dead_triangles, new_edges, created);
+}
+
+bool TetComplex::remove_node(Index v, std::span<const Index> star, std::span<const NewTet> filling,
+                             std::span<const SurfaceTriangle> new_triangles, std::span<const Index> dead_triangles,
+                             std::span<const ConstrainedEdge> new_edges, std::vector<Index>* created) {
+  if (v < 0 || v >= node_count() || !node_alive(v)) return false;
+  const Index start = node_tet[v];
+  if (start == kNoIndex || !alive(start) || slot_of(start, v) < 0) return false;
+  for (const NewTet& t : filling)
+    if (std::find(t.nodes.begin(), t.nodes.end(), v) != t.nodes.end()) return false;
   // The constrained edges at v join it to nodes of its star.
   std::vector<Index> edges_at_v;
   for (Index t : star)

@@ -99,6 +99,10 @@ class TetComplex {
   bool remove_node(Index v, std::span<const NewTet> filling, std::span<const SurfaceTriangle> new_triangles,
                    std::span<const Index> dead_triangles, std::span<const ConstrainedEdge> new_edges,
                    std::vector<Index>* created = nullptr);
+  // The same for a caller that has v's star as node_star gives it now.
+  bool remove_node(Index v, std::span<const Index> star, std::span<const NewTet> filling,
+                   std::span<const SurfaceTriangle> new_triangles, std::span<const Index> dead_triangles,
+                   std::span<const ConstrainedEdge> new_edges, std::vector<Index>* created = nullptr);
 
   // ---- tets ----
   Index tet_slots() const { return static_cast<Index>(tet_refs.size()); }
