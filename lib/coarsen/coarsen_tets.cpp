@@ -32,25 +32,29 @@ using simplex::star_figures;
 
 namespace {
 
-CoarsenQuality measure(const TetComplex& c, const QualityBounds& b, std::map<Ref, long double>* volumes) {
+// The tets' figures through `cache` (the same values tet_radius_and_min_dihedral
+// gives; the passes read them again from it).
+CoarsenQuality measure(const TetComplex& c, const QualityBounds& b, std::map<Ref, long double>* volumes,
+                       TetFiguresCache& cache) {
   CoarsenQuality q;
   for (Index t = 0; t < c.tet_slots(); ++t) {
     if (!c.alive(t)) continue;
     const Index* v = c.tet(t);
     const double *p0 = c.point(v[0]), *p1 = c.point(v[1]), *p2 = c.point(v[2]), *p3 = c.point(v[3]);
     ++q.elements;
-    if (orient3d(p0, p1, p2, p3) != Sign::Positive) ++q.inverted;
-    const TetMetrics m = tet_radius_and_min_dihedral(p0, p1, p2, p3);
+    const TetFiguresCache::Figures& m = cache.of(c, t);
+    if (!m.positive) ++q.inverted;
     q.worst_radius_edge = std::max(q.worst_radius_edge, m.radius_edge);
     q.min_dihedral = std::min(q.min_dihedral, m.min_dihedral);
     if (m.radius_edge > b.radius_edge) ++q.over_radius_edge;
     if (m.min_dihedral < b.min_dihedral) ++q.under_min_dihedral;
-    if (volumes) {
-      // tet_metrics' signed volume, as it computes it, without its other figures.
+    if (!volumes) continue;
+    if (m.positive) {
+      // tet_metrics' volume of a positive tet, as it computes it, without its other figures.
       const Vec3 a = to_vec3(p0);
-      const double abs_det =
-          m.validity == Validity::Degenerate ? 0 : std::fabs(det3(to_vec3(p1) - a, to_vec3(p2) - a, to_vec3(p3) - a));
-      (*volumes)[c.tet_refs[t]] += (m.validity == Validity::Inverted ? -1.0 : 1.0) * (abs_det / 6.0);
+      (*volumes)[c.tet_refs[t]] += 1.0 * (std::fabs(det3(to_vec3(p1) - a, to_vec3(p2) - a, to_vec3(p3) - a)) / 6.0);
+    } else {
+      (*volumes)[c.tet_refs[t]] += tet_metrics(p0, p1, p2, p3).volume;
     }
   }
   for (const simplex::SurfaceTriangle& s : c.triangles)
@@ -78,9 +82,10 @@ class TetCoarsener {
  public:
   TetCoarsener(TetComplex& c, const NodeClasses& classes, const EdgeTargets& targets, const QualityBounds& bounds,
                const CavityFigures& mesh, CoarsenStats& stats, std::vector<Index>& merged_into,
-               const MeshModel* model, bool relocate)
+               const MeshModel* model, bool relocate, TetFiguresCache& figures)
       : c_(c), classes_(classes), targets_(targets), bounds_(bounds), mesh_(mesh), stats_(stats),
-        merged_into_(merged_into), model_(model), relocate_(relocate), stars_(static_cast<std::size_t>(c.node_count())),
+        merged_into_(merged_into), model_(model), relocate_(relocate), tet_figures_(figures),
+        stars_(static_cast<std::size_t>(c.node_count())),
         star_epoch_(static_cast<std::size_t>(c.node_count()), kNoEpoch),
         changed_at_(static_cast<std::size_t>(c.node_count()), 0) {}
 
@@ -97,7 +102,12 @@ class TetCoarsener {
     }
     at.edge = tet_collapse_star(c_, removed, kept, star_of(removed), at.col);
     if (!at.edge) return;
-    const EntityKey edge = edge_entity(c_, removed, kept, at.col.edge_tets);
+    // The edge's entity does not depend on the direction either.
+    if (!edge_known_) {
+      edge_ = edge_entity(c_, removed, kept, at.col.edge_tets);
+      edge_known_ = true;
+    }
+    const EntityKey edge = edge_;
     at.why = check_collapse_class(classes_.entity[static_cast<std::size_t>(removed)],
                                   classes_.entity[static_cast<std::size_t>(kept)], edge);
     if (at.why != Rejection::None) return;
@@ -206,6 +216,7 @@ class TetCoarsener {
     };
     tets_link_ = -1;
     relocation_known_ = false;
+    edge_known_ = false;
     evaluate(a, b, first_);
     if (!first_.edge) return refuse(false, Rejection::None);
     evaluate(b, a, second_);
@@ -271,12 +282,14 @@ class TetCoarsener {
   KeptStar kept_star_;
   NodeMarks marks_;
   std::vector<Index> moved_star_;
-  TetFiguresCache tet_figures_;  // valid while no node moves: until the smoothing after the passes
+  TetFiguresCache& tet_figures_;  // valid while no node moves (smooth_touched forgets what it moves)
   // What the two directions of the candidate being evaluated share: the
   // link condition on the tets, which does not depend on the direction (-1
   // not known yet, 0 fails, 1 holds).
   int tets_link_ = -1;
   TetLinkCheck link_check_;
+  bool edge_known_ = false;  // and the entity the edge lies on
+  EntityKey edge_;
   bool relocation_known_ = false;  // and where the survivor of a relocated collapse goes
   std::optional<std::array<double, 3>> relocation_;
   // Per node, its star as node_star last gave it and the epoch then: while
@@ -310,7 +323,9 @@ class TetCoarsener {
 // Moves each touched node that lies on no constrained piece to the mean of
 // its neighbours when its star's smallest dihedral rises and the worst
 // radius-edge stays within max(B, its old value). Returns the moves.
-std::int64_t smooth_touched(TetComplex& c, const std::vector<Index>& nodes, const QualityBounds& b) {
+// The figures of the tets of a node it moves are forgotten in `figures`.
+std::int64_t smooth_touched(TetComplex& c, const std::vector<Index>& nodes, const QualityBounds& b,
+                            TetFiguresCache& figures) {
   const std::vector<std::uint8_t> free = c.free_nodes();
   std::vector<Index> star, neighbours;
   std::int64_t moves = 0;
@@ -327,7 +342,17 @@ std::int64_t smooth_touched(TetComplex& c, const std::vector<Index>& nodes, cons
       double centre[3] = {0, 0, 0};
       for (Index u : neighbours)
         for (int k = 0; k < 3; ++k) centre[k] += c.point(u)[k] / static_cast<double>(neighbours.size());
-      const StarFigures old = star_figures(c, star, nullptr);
+      // The star's figures as star_figures gives them, from `figures`.
+      StarFigures old;
+      for (Index t : star) {
+        const TetFiguresCache::Figures& m = figures.of(c, t);
+        if (!m.positive) {
+          old.positive = false;
+          break;
+        }
+        old.min_dihedral = std::min(old.min_dihedral, m.min_dihedral);
+        old.worst_radius_edge = std::max(old.worst_radius_edge, m.radius_edge);
+      }
       double* x = c.coords.data() + 3 * static_cast<std::size_t>(v);
       const double home[3] = {x[0], x[1], x[2]};
       for (int k = 0; k < 3; ++k) x[k] = centre[k];
@@ -336,6 +361,7 @@ std::int64_t smooth_touched(TetComplex& c, const std::vector<Index>& nodes, cons
                           now.worst_radius_edge <= std::max(b.radius_edge, old.worst_radius_edge);
       if (better) {
         ++moves;
+        for (Index t : star) figures.forget(t);
       } else {
         for (int k = 0; k < 3; ++k) x[k] = home[k];
       }
@@ -364,7 +390,10 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
   const NodeClasses classes = node_classes(c, mesh);
   const QualityBounds bounds{o.radius_edge, o.min_dihedral};
   std::map<Ref, long double> volume_before, volume_after;
-  st.quality_before = measure(c, bounds, &volume_before);
+  // Each tet's figures are measured once while no node moves: the first
+  // measure's serve the passes.
+  TetFiguresCache figures;
+  st.quality_before = measure(c, bounds, &volume_before, figures);
   st.nodes_before = c.node_count();
 
   std::vector<Index>& merged_into = out.merged_into;
@@ -373,7 +402,7 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
   input_figures.worst_radius_edge = st.quality_before.worst_radius_edge;
   input_figures.min_dihedral = st.quality_before.min_dihedral;
   input_figures.worst_triangle_radius_edge = st.quality_before.worst_triangle_radius_edge;
-  TetCoarsener coarsener(c, classes, targets, bounds, input_figures, st, merged_into, model, o.relocate);
+  TetCoarsener coarsener(c, classes, targets, bounds, input_figures, st, merged_into, model, o.relocate, figures);
   std::vector<Index> around, touched, created, all_touched;
   FlipContext flips;
   flips.rule = FlipRule::Quality;
@@ -479,11 +508,11 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
   st.flips = flips.counts.total();
   sort_unique(all_touched);
 
-  if (o.smooth) st.smoothing_moves = smooth_touched(c, all_touched, bounds);
+  if (o.smooth) st.smoothing_moves = smooth_touched(c, all_touched, bounds, figures);
 
   st.short_after = static_cast<std::int64_t>(short_edges(c, targets).size());
   st.target_met = st.short_after == 0;
-  st.quality_after = measure(c, bounds, &volume_after);
+  st.quality_after = measure(c, bounds, &volume_after, figures);
   for (const auto& [ref, v] : volume_before) st.regions.push_back({ref, static_cast<double>(v), static_cast<double>(volume_after[ref])});
   for (const RegionMeasure& r : st.regions)
     st.max_relative_region_change = std::max(st.max_relative_region_change, std::abs(r.relative_change()));

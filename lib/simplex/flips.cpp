@@ -50,9 +50,17 @@ bool accept(const TetComplex& c, const std::vector<std::array<Index, 4>>& before
   // The quality rule's own test first, the cheapest and the one that
   // refuses most (each test reads only the tets, so the order changes no
   // answer).
-  if (ctx.rule == FlipRule::Quality &&
-      !(shape_of(c, after, false).worst_radius_edge < shape_of(c, before, false).worst_radius_edge * (1 - 1e-9)))
-    return false;
+  if (ctx.rule == FlipRule::Quality) {
+    // The new tets' worst radius-edge under the old one's, measured up to
+    // the first new tet that settles it.
+    const double limit = shape_of(c, before, false).worst_radius_edge * (1 - 1e-9);
+    double worst = 0;
+    for (const auto& v : after) {
+      worst = std::max(worst, tet_radius_edge_only(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3])));
+      if (worst >= limit) return false;
+    }
+    if (!(worst < limit)) return false;
+  }
   if (ctx.floor)
     for (const auto& v : after)
       if (!ctx.floor->admits(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]))) return false;
