@@ -120,10 +120,11 @@ REFINED_LAYERS ?= 0
 # docs/hexsheet.md).
 HEXSHEET_FLAGS ?=
 # Where refine and the smoothing after it leave the gate failed (or tets
-# inverted), remesh-region cuts the failing tets out with its --layers rings
-# around them and fills the hole again by TetGen, keeping every boundary
-# triangle (docs/remesh.md); refine then splits what is left on the model's
-# boundary (which TetGen's -Y may not) and the smoothing after it works where
+# inverted), remesh-region cuts the failing tets (and those on boundary
+# triangles over the bound) out with its --layers rings around them, meshes
+# the model's faces inside that region again on the new model, and fills
+# the hole by TetGen on that surface (docs/remesh.md); refine then splits
+# what is left on the model's boundary and the smoothing after it works where
 # refine changed the mesh, guarded by the gate, as after the first refine.
 # Where no filling could be made (its report says "remeshed": false; the
 # mesh is its input), the repair stays the smoothed refinement and only
@@ -391,8 +392,8 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	     --json $(OUT)/after-refine-gate.json; after_gate=$$?; \
 	   if [ $$after_gate -gt 1 ]; then echo $$after_gate > $(OUT)/exit.status; echo after-refine-gate > $(OUT)/failed.stage; exit $$after_gate; fi; \
 	   if [ $$after_gate = 1 ]; then \
-	     $(BIN)/remesh-region $(QUIET) -i $$repaired --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) \
-	       $(REMESH_FLAGS) -o $(OUT)/remeshed.meshb --json $(OUT)/remesh-region.json \
+	     $(BIN)/remesh-region $(QUIET) -i $$repaired --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
+	       --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REMESH_FLAGS) -o $(OUT)/remeshed.meshb --json $(OUT)/remesh-region.json \
 	       --lineage $(OUT)/remesh-region-lineage.json $(call or_fail_over_1,remesh-region); \
 	   fi; \
 	   if [ $$after_gate = 1 ] && ! grep -q '^  "remeshed": true,$$' $(OUT)/remesh-region.json; then \

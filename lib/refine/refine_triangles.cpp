@@ -46,6 +46,8 @@ struct Candidate {
   bool operator<(const Candidate& o) const { return score != o.score ? score < o.score : tri > o.tri; }
 };
 
+std::pair<Index, Index> side_key(Index a, Index b) { return a < b ? std::pair{a, b} : std::pair{b, a}; }
+
 // Attempts per triangle before it is left as it is (each attempt that splits
 // a segment instead leaves the triangle alive and queued again).
 constexpr int kMaxAttempts = 6;
@@ -86,6 +88,8 @@ class TriangleRefiner {
     flips_.geometry = &geometry_;
     flips_.fold_angle = o.fold_angle;
     min_split_length_ = o.min_split_fraction * bounding_box_diagonal(c.coords());
+    for (const auto& f : o.fixed_sides) fixed_.push_back(side_key(f[0], f[1]));
+    std::sort(fixed_.begin(), fixed_.end());
   }
 
   double score(Index t) const {
@@ -215,7 +219,7 @@ class TriangleRefiner {
       for (int k = 0; k < 3; ++k) {
         const auto s = c_.side(t, k);
         if (c_.constrained(t, k)) {
-          if (inside_diametral_ball(c_.vec(s[0]), c_.vec(s[1]), p)) return {t, k};
+          if (!fixed(s[0], s[1]) && inside_diametral_ball(c_.vec(s[0]), c_.vec(s[1]), p)) return {t, k};
           continue;
         }
         const Index u = c_.tri(t).neighbours[k];
@@ -239,8 +243,10 @@ class TriangleRefiner {
     switch (at.where) {
       case TriLocation::Lost:
       case TriLocation::OnNode: return false;
-      case TriLocation::Blocked: return split_segment(at.tri, at.side);
+      case TriLocation::Blocked:
+        return fixed_side(at.tri, at.side) ? split_longest_side(t) : split_segment(at.tri, at.side);
       case TriLocation::OnSide:
+        if (fixed_side(at.tri, at.side)) return split_longest_side(t);
         if (c_.constrained(at.tri, at.side)) return split_segment(at.tri, at.side);
         break;
       case TriLocation::Inside: break;
@@ -294,16 +300,17 @@ class TriangleRefiner {
   // projection would tilt a new triangle too far): the midpoint of t's
   // longest side, on the model, as in longest-edge refinement (§5.1.1).
   bool split_longest_side(Index t) {
-    int k = 0;
+    int k = -1;
     double longest = -1;
     for (int i = 0; i < 3; ++i) {
       const auto s = c_.side(t, i);
       const double l = distance(c_.vec(s[0]), c_.vec(s[1]));
-      if (l > longest) {
+      if (l > longest && !fixed(s[0], s[1])) {
         longest = l;
         k = i;
       }
     }
+    if (k < 0) return false;  // every side fixed
     if (c_.constrained(t, k)) return split_segment(t, k);
     const auto [a, b] = c_.side(t, k);
     const Ref ref = c_.tri(t).ref;
@@ -322,10 +329,18 @@ class TriangleRefiner {
     return true;
   }
 
+  bool fixed(Index a, Index b) const {
+    return !fixed_.empty() && std::binary_search(fixed_.begin(), fixed_.end(), side_key(a, b));
+  }
+  bool fixed_side(Index t, int k) const {
+    const auto s = c_.side(t, k);
+    return fixed(s[0], s[1]);
+  }
+
   bool split_segment(Index t, int k) {
     const auto [a, b] = c_.side(t, k);
     const Index seg = c_.segment(a, b);
-    if (seg == kNoIndex) return false;
+    if (seg == kNoIndex || fixed(a, b)) return false;
     const Vec3 pa = c_.vec(a), pb = c_.vec(b);
     if (distance(pa, pb) < min_split_length_) {
       ++out_.stats.skipped_short_edges;
@@ -396,6 +411,7 @@ class TriangleRefiner {
   std::priority_queue<Candidate> queue_;
   std::vector<int> attempts_;
   double min_split_length_ = 0;
+  std::vector<std::pair<Index, Index>> fixed_;  // options' fixed sides, (lower, higher), sorted
 };
 
 }  // namespace
@@ -453,6 +469,8 @@ TriangleRefineResult refine_triangles(const Mesh& mesh, const MeshModel* model, 
   count(&st.bad_after, &st.oversized_after);
 
   out.mesh = c.to_mesh(mesh, &out.element_source);
+  for (Index t = 0; t < c.slots(); ++t)
+    if (c.alive(t)) out.triangle_origin.push_back(c.tri(t).origin);
   interpolate_point_data(out.mesh, mesh, out.insertions);
   out.node_size = size.output_sizes(out.mesh.node_count());
   const TriangleQualityCount q1 = triangle_quality(out.mesh, o.radius_edge);

@@ -19,6 +19,7 @@
 // keep their node ids and come out first in their input order; new nodes
 // are appended.
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -46,6 +47,14 @@ struct RefineTriangleOptions {
   // Surface meshes: how far (degrees) a new triangle may turn away from its
   // face's normal, unless the triangles it replaces already did more.
   double fold_angle = 30.0;
+  // Sides (input node pairs, either order) never split: the border of a
+  // patch cut out of a larger mesh, which must stay as it is so that the
+  // patch still fits the rest (remesh-region's surface remesh). Each must
+  // be a constrained segment (a side of one triangle, or an edge element),
+  // so no flip removes it either. A circumcentre that encroaches one goes
+  // in all the same; one beyond it, or on it, gives way to the midpoint of
+  // the triangle's longest side that is not fixed. Empty for refine.
+  std::vector<std::array<Index, 2>> fixed_sides;
 };
 
 // The tet engine's options carried over to the triangle engine (refine
@@ -103,6 +112,9 @@ struct TriangleRefineResult {
   std::vector<Index> element_source;
   // With a size map: the map at every output node (new nodes interpolated).
   std::vector<double> node_size;
+  // Per output triangle, the input triangle (in its block) it descends from:
+  // itself when kept, the one whose piece it is when created.
+  std::vector<Index> triangle_origin;
 };
 
 // A 2D mesh (dimension 2) is refined in the plane; otherwise the triangles

@@ -55,6 +55,7 @@ std::string filling_problem(const Mesh& mesh, const RegionPart& part, const Hole
     part_volume += tv;
     scale += std::abs(tv);
   }
+  part_volume += part.volume_change;
   if (std::abs(volume - part_volume) > 1e-9 * scale)
     return "the filling's volume is not the hole's (the surface is folded or encloses kept tets)";
 

@@ -12,7 +12,8 @@
 // The filling is checked before it is used: every new tet positive
 // (exact orient3d), every surface triangle a face of exactly one new tet,
 // every other face of two, and the new tets' volume the part's (the
-// signed volume its old tets enclose, which holds for inverted ones too).
+// signed volume its old tets enclose, which holds for inverted ones too,
+// plus the part's volume_change where its surface was meshed again).
 
 #include <array>
 #include <span>

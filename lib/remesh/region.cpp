@@ -118,6 +118,42 @@ void pinches(const std::vector<std::array<Index, 3>>& surface, std::vector<Edge>
   }
 }
 
+// Adds every component of kept tets (connected through faces) that has no
+// face on the domain boundary: the region surrounds it, and TetGen would
+// fill it as part of the hole (a hole point is what it needs to leave one).
+std::int64_t absorb_enclosed(const TetFaces& faces, std::vector<std::uint8_t>& in_region) {
+  const std::size_t n = in_region.size();
+  std::vector<std::uint8_t> seen(n, 0);
+  std::vector<Index> component, work;
+  std::int64_t added = 0;
+  for (std::size_t start = 0; start < n; ++start) {
+    if (in_region[start] || seen[start]) continue;
+    component.clear();
+    work.assign(1, static_cast<Index>(start));
+    seen[start] = 1;
+    bool open = false;
+    while (!work.empty()) {
+      const Index t = work.back();
+      work.pop_back();
+      component.push_back(t);
+      for (int k = 0; k < 4; ++k) {
+        const Index u = faces.across(t, k);
+        if (u == kNoIndex) {
+          open = true;
+          continue;
+        }
+        if (in_region[static_cast<std::size_t>(u)] || seen[static_cast<std::size_t>(u)]) continue;
+        seen[static_cast<std::size_t>(u)] = 1;
+        work.push_back(u);
+      }
+    }
+    if (open) continue;
+    for (Index t : component) in_region[static_cast<std::size_t>(t)] = 1;
+    added += static_cast<std::int64_t>(component.size());
+  }
+  return added;
+}
+
 }  // namespace
 
 std::int64_t Region::tets() const {
@@ -145,6 +181,7 @@ Region manifold_region(const TetFaces& faces, const Mesh& mesh, std::vector<std:
   std::vector<Edge> bad_edges;
   std::vector<Index> bad_nodes;
   while (true) {
+    region.enclosed_tets += absorb_enclosed(faces, in_region);
     region.parts = region_parts(faces, mesh, in_region);
     bad_edges.clear();
     bad_nodes.clear();

@@ -32,6 +32,10 @@ struct RegionPart {
   // Wall faces with the part on both sides (a triangle element inside one
   // volume): kept inside the filling as well.
   std::vector<std::array<Index, 3>> embedded;
+  // How much the volume the surface encloses grew when its model-face
+  // triangles were meshed again (surface_remesh.h); 0 for the old surface,
+  // which encloses the old tets' volume.
+  double volume_change = 0;
 };
 
 struct Region {
@@ -39,13 +43,16 @@ struct Region {
   std::vector<RegionPart> parts;        // by their smallest tet
   std::int64_t pinched_edges = 0;       // pinches found (and grown over) on the way
   std::int64_t pinched_vertices = 0;
+  std::int64_t enclosed_tets = 0;       // kept tets the region surrounded, taken in
   std::int64_t tets() const;
 };
 
 // Adds every tet with a node of the region, `rings` times.
 void add_node_rings(const TetFaces& faces, const Mesh& mesh, std::vector<std::uint8_t>& in_region, int rings);
 
-// The parts of `in_region` with their surfaces, grown until the boundary of
+// The parts of `in_region` with their surfaces, grown until no kept tets
+// are enclosed by the region (a component of them with no face on the
+// domain boundary is taken in: TetGen would fill it) and the boundary of
 // every part, and of the parts of one volume taken together, is a closed
 // manifold surface (a whole mesh always is one where the mesh is a
 // manifold; where growing changes nothing, the mesh itself is pinched and

@@ -10,6 +10,7 @@
 #include "quality/simplex_metrics.h"
 #include "remesh/fill_hole.h"
 #include "remesh/region.h"
+#include "remesh/surface_remesh.h"
 #include "remesh/tet_faces.h"
 #include "simplex/simplex_geometry.h"
 
@@ -58,10 +59,11 @@ std::vector<double> node_sizes(const Mesh& mesh, const Region& region) {
 
 struct Attempt {
   Region region;
+  SurfaceRemesh surface;  // its mesh is the one filled when it changed
   std::vector<HoleFilling> fillings;  // per part
   std::string failure;
   int layers = 0;
-  std::int64_t failing = 0;  // new tets that fail the bounds
+  std::int64_t failing = 0;  // new tets that fail the bounds, and triangles left over the bound in the region
 };
 
 bool fails(const double* a, const double* b, const double* c, const double* d, double radius_edge, double min_dihedral) {
@@ -70,13 +72,19 @@ bool fails(const double* a, const double* b, const double* c, const double* d, d
   return m.radius_edge > radius_edge || (min_dihedral > 0 && m.min_dihedral < min_dihedral);
 }
 
-Attempt try_region(const Mesh& mesh, const TetFaces& faces, const std::vector<std::uint8_t>& seeds, int layers,
-                   const RemeshOptions& o) {
+Attempt try_region(const Mesh& input, const TetFaces& faces, const std::vector<std::uint8_t>& seeds, int layers,
+                   const RemeshOptions& o, const MeshModel* model) {
   std::vector<std::uint8_t> in = seeds;
-  add_node_rings(faces, mesh, in, layers);
+  add_node_rings(faces, input, in, layers);
   Attempt a;
-  a.region = manifold_region(faces, mesh, std::move(in));
-  const std::vector<double> size = node_sizes(mesh, a.region);
+  a.region = manifold_region(faces, input, std::move(in));
+  std::vector<double> size = node_sizes(input, a.region);
+  if (model) {
+    a.surface = remesh_surface(input, faces, a.region, *model, size, o.radius_edge);
+    a.failing += a.surface.bad_after;
+    if (a.surface.changed) size = a.surface.node_size;
+  }
+  const Mesh& mesh = a.surface.changed ? a.surface.mesh : input;
   Index next_node = static_cast<Index>(mesh.node_count());
   const FillOptions fo{o.radius_edge, o.min_dihedral};
   for (const RegionPart& p : a.region.parts) {
@@ -127,7 +135,18 @@ void locate(const Mesh& mesh, const RegionPart& part, const double* p, Index& te
   }
 }
 
+std::int64_t triangles_over(const Mesh& mesh, double radius_edge) {
+  const ElementBlock& tb = mesh.block(ElementType::Triangle);
+  std::int64_t n = 0;
+  for (std::size_t e = 0; e < tb.size(); ++e) {
+    const Index* v = tb.element(e);
+    n += triangle_metrics(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), false).radius_edge > radius_edge ? 1 : 0;
+  }
+  return n;
+}
+
 void measure_after(const Mesh& out, const RemeshOptions& o, RemeshStats& s) {
+  s.bad_triangles_after = triangles_over(out, o.radius_edge);
   const ElementBlock& tets = out.block(ElementType::Tetrahedron);
   for (std::size_t t = 0; t < tets.size(); ++t) {
     const Index* v = tets.element(t);
@@ -142,7 +161,7 @@ void measure_after(const Mesh& out, const RemeshOptions& o, RemeshStats& s) {
   }
   s.tets_after = static_cast<std::int64_t>(tets.size());
   s.nodes_after = static_cast<std::int64_t>(out.node_count());
-  s.target_met = s.failing_after == 0;
+  s.target_met = s.failing_after == 0 && (!s.surface || s.bad_triangles_after == 0);
 }
 
 lineage::Lineage unchanged_lineage(const Mesh& mesh) {
@@ -168,12 +187,18 @@ std::vector<std::uint8_t> failing_tets(const Mesh& mesh, double radius_edge, dou
   return failing;
 }
 
-RemeshResult remesh_region(const Mesh& mesh, const RemeshOptions& o) {
+RemeshResult remesh_region(const Mesh& mesh, const RemeshOptions& o, const MeshModel* model) {
   if (mesh.block(ElementType::Tetrahedron).empty()) throw_bad_input("cannot remesh", "", 0, "the mesh has no tetrahedra");
-  return remesh_tets(mesh, failing_tets(mesh, o.radius_edge, o.min_dihedral), o);
+  std::vector<std::uint8_t> seeds = failing_tets(mesh, o.radius_edge, o.min_dihedral);
+  if (model) {
+    const std::vector<std::uint8_t> on_bad = tets_on_bad_triangles(mesh, o.radius_edge);
+    for (std::size_t t = 0; t < seeds.size(); ++t) seeds[t] |= on_bad[t];
+  }
+  return remesh_tets(mesh, seeds, o, model);
 }
 
-RemeshResult remesh_tets(const Mesh& mesh, std::span<const std::uint8_t> seeds, const RemeshOptions& o) {
+RemeshResult remesh_tets(const Mesh& mesh, std::span<const std::uint8_t> seeds, const RemeshOptions& o,
+                         const MeshModel* model) {
   const ElementBlock& tets = mesh.block(ElementType::Tetrahedron);
   if (tets.empty()) throw_bad_input("cannot remesh", "", 0, "the mesh has no tetrahedra");
   if (!mesh.block(ElementType::Hexahedron).empty() || !mesh.block(ElementType::Quadrilateral).empty())
@@ -186,6 +211,8 @@ RemeshResult remesh_tets(const Mesh& mesh, std::span<const std::uint8_t> seeds, 
   if (seeds.size() != tets.size()) throw_internal("remesh: one seed flag per tet expected");
   const std::vector<std::uint8_t> failing = failing_tets(mesh, o.radius_edge, o.min_dihedral);
   s.failing_before = std::count(failing.begin(), failing.end(), std::uint8_t{1});
+  s.surface = model != nullptr;
+  s.bad_triangles_before = triangles_over(mesh, o.radius_edge);
   const std::vector<std::uint8_t> seed_flags(seeds.begin(), seeds.end());
   const bool any_seed = std::find(seed_flags.begin(), seed_flags.end(), std::uint8_t{1}) != seed_flags.end();
   for (std::size_t t = 0; t < tets.size(); ++t) {
@@ -203,7 +230,7 @@ RemeshResult remesh_tets(const Mesh& mesh, std::span<const std::uint8_t> seeds, 
   bool found = false;
   for (int attempt = 0; any_seed && attempt < o.max_attempts; ++attempt) {
     ++s.attempts;
-    Attempt a = try_region(mesh, faces, seed_flags, o.layers + attempt, o);
+    Attempt a = try_region(mesh, faces, seed_flags, o.layers + attempt, o, model);
     a.layers = o.layers + attempt;
     const bool whole = a.region.tets() == s.tets_before;
     if (a.failure.empty()) {
@@ -229,11 +256,21 @@ RemeshResult remesh_tets(const Mesh& mesh, std::span<const std::uint8_t> seeds, 
   s.pinched_vertices = region.pinched_vertices;
   s.region_tets = region.tets();
   if (!kept.fillings.empty()) s.switches = kept.fillings.front().switches;
+  const SurfaceRemesh& surface = kept.surface;
+  s.patch_triangles = surface.patch_triangles;
+  if (surface.changed) {
+    s.triangles_removed = surface.triangles_removed;
+    s.triangles_created = surface.triangles_created;
+    s.surface_nodes_inserted = static_cast<std::int64_t>(surface.insertions.size());
+  }
 
-  // The stitched mesh in the input's node ids, new nodes appended.
-  Mesh out = mesh;
+  // The stitched mesh in the input's node ids, the surface's new nodes and
+  // then TetGen's appended.
+  const Mesh& with_surface = surface.changed ? surface.mesh : mesh;
+  Mesh out = with_surface;
   out.cell_data.clear();  // the elements changed
-  const Index first_new = static_cast<Index>(mesh.node_count());
+  const Index input_nodes = static_cast<Index>(mesh.node_count());
+  const Index first_new = static_cast<Index>(with_surface.node_count());
   for (const HoleFilling& f : kept.fillings)
     for (std::size_t p = 0; p < f.new_points.size(); p += 3) out.add_node(f.new_points[p], f.new_points[p + 1], f.new_points[p + 2], 0);
   for (DataArray& a : out.point_data) a.values.resize(out.node_count() * static_cast<std::size_t>(a.components), 0.0);
@@ -280,6 +317,7 @@ RemeshResult remesh_tets(const Mesh& mesh, std::span<const std::uint8_t> seeds, 
   l.input_nodes = static_cast<Index>(mesh.node_count());
   l.input_elements = static_cast<Index>(mesh.element_count());
   const Index tet_offset = static_cast<Index>(mesh.cell_offset(ElementType::Tetrahedron));
+  const Index tri_offset = static_cast<Index>(mesh.cell_offset(ElementType::Triangle));
   std::vector<Index> part_of_new(out.node_count() - static_cast<std::size_t>(first_new), kNoIndex);
   {
     std::size_t at = 0;
@@ -288,14 +326,30 @@ RemeshResult remesh_tets(const Mesh& mesh, std::span<const std::uint8_t> seeds, 
   }
   for (std::size_t v = 0; v < out.node_count(); ++v) {
     if (old_to_new[v] == kNoIndex) {
-      if (v < static_cast<std::size_t>(first_new)) {
+      if (v < static_cast<std::size_t>(input_nodes)) {
         l.removed_nodes.push_back({static_cast<Index>(v), lineage::NodeFate::Deleted, kNoIndex});
         ++s.nodes_deleted;
       }
       continue;
     }
-    if (v < static_cast<std::size_t>(first_new)) {
+    if (v < static_cast<std::size_t>(input_nodes)) {
       l.add_node(lineage::NodeFate::Kept, static_cast<Index>(v));
+      continue;
+    }
+    if (v < static_cast<std::size_t>(first_new)) {
+      // A new node of the surface: on the old boundary triangle under it.
+      const lineage::Insertion& at = surface.insertions[v - static_cast<std::size_t>(input_nodes)];
+      lineage::InsertedNode n;
+      n.node = old_to_new[v];
+      n.element = tri_offset + at.triangle;
+      const Index* tv = mesh.block(ElementType::Triangle).element(static_cast<std::size_t>(at.triangle));
+      n.from.assign(tv, tv + 3);
+      n.weights.assign(at.triangle_barycentric.begin(), at.triangle_barycentric.end());
+      n.kind = at.kind;
+      n.entity = at.entity;
+      n.projected = at.projected;
+      l.add_inserted(std::move(n));
+      ++s.nodes_inserted;
       continue;
     }
     const RegionPart& part = region.parts[static_cast<std::size_t>(part_of_new[v - static_cast<std::size_t>(first_new)])];
@@ -317,6 +371,9 @@ RemeshResult remesh_tets(const Mesh& mesh, std::span<const std::uint8_t> seeds, 
     const Index offset = static_cast<Index>(mesh.cell_offset(type));
     if (type == ElementType::Tetrahedron) {
       for (Index src : tet_source) l.element_source.push_back(src == kNoIndex ? kNoIndex : offset + src);
+    } else if (surface.changed && (type == ElementType::Triangle || type == ElementType::Edge)) {
+      for (Index src : type == ElementType::Triangle ? surface.triangle_source : surface.edge_source)
+        l.element_source.push_back(src == kNoIndex ? kNoIndex : offset + src);
     } else {
       for (std::size_t e = 0; e < mesh.block(type).size(); ++e) l.element_source.push_back(offset + static_cast<Index>(e));
     }

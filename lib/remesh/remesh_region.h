@@ -19,10 +19,12 @@
 // the kept ones first, then the new ones part by part); the nodes inside
 // the region that no element uses any more (the old interior of the hole)
 // are dropped and the rest numbered densely in their order
-// (mesh/compact_nodes.h), TetGen's new nodes appended after them. The
-// lineage says which tets were removed and, for each new node, the old
-// tet of its part it lies in (or is nearest to) and its barycentric
-// weights there.
+// (mesh/compact_nodes.h), the surface remesh's new nodes and then TetGen's
+// appended after them. The lineage says which tets (and triangles and
+// edges, where the surface was meshed again) were removed and, for each
+// new node, the old element it lies in (a new surface node: the old
+// boundary triangle under it; a new interior node: the old tet of its part
+// it lies in or is nearest to) and its barycentric weights there.
 
 #include <cstdint>
 #include <span>
@@ -31,6 +33,7 @@
 
 #include "lineage/lineage.h"
 #include "mesh/mesh.h"
+#include "vt/mesh_model.h"
 
 namespace pam::remesh {
 
@@ -60,10 +63,15 @@ struct RemeshStats {
   std::int64_t tets_after = 0, nodes_after = 0;
   std::int64_t failing_after = 0, inverted_after = 0;
   double worst_radius_edge_after = 0, min_dihedral_after = 180;
+  // The surface remesh (with a model; surface_remesh.h), in the attempt kept.
+  bool surface = false;                                  // asked for (a model given)
+  std::int64_t bad_triangles_before = 0, bad_triangles_after = 0;  // the mesh's, over the bound
+  std::int64_t patch_triangles = 0;       // triangles whose every tet was cut out
+  std::int64_t triangles_removed = 0, triangles_created = 0, surface_nodes_inserted = 0;
   std::string switches;  // TetGen's
   bool remeshed = false;    // a filling was stitched in
   std::string failure;      // why the last attempt failed, when none succeeded
-  bool target_met = false;  // no tet fails after
+  bool target_met = false;  // no tet fails after (with a model: and no triangle is over the bound)
 };
 
 struct RemeshResult {
@@ -72,13 +80,18 @@ struct RemeshResult {
   RemeshStats stats;
 };
 
+// With a model (the new one), the region takes the tets on triangles over
+// the radius-edge bound too, and the model's faces inside it are meshed
+// again on it (surface_remesh.h) before the hole is filled; without one,
+// every boundary triangle stays as it is.
 // Throws BadInput for a mesh without tets, with hexahedra or quadrilaterals,
 // or with a face shared by three tets.
-RemeshResult remesh_region(const Mesh& mesh, const RemeshOptions& options);
+RemeshResult remesh_region(const Mesh& mesh, const RemeshOptions& options, const MeshModel* model = nullptr);
 
 // The same from the tets flagged in `seeds` (one flag per tet) instead of
 // the failing ones; the failing counts are still the bounds'.
-RemeshResult remesh_tets(const Mesh& mesh, std::span<const std::uint8_t> seeds, const RemeshOptions& options);
+RemeshResult remesh_tets(const Mesh& mesh, std::span<const std::uint8_t> seeds, const RemeshOptions& options,
+                         const MeshModel* model = nullptr);
 
 // Per tet: 1 when it is inverted (exact orient3d not positive), over the
 // radius-edge bound or under the dihedral bound.

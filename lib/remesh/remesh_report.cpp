@@ -52,6 +52,15 @@ Json remesh_report(const std::string& input, const std::string& output, int exit
                    {"kept_fraction", before > 0 ? static_cast<double>(s.remeshed ? s.tets_kept : s.tets_before) / before : 1.0},
                    {"remeshed_fraction", before > 0 ? static_cast<double>(s.region_tets) / before : 0.0}};
   j["nodes"] = Json{{"before", s.nodes_before}, {"after", s.nodes_after}, {"deleted", s.nodes_deleted}, {"inserted", s.nodes_inserted}};
+  // The surface remesh (with --model): the triangles whose every tet was
+  // cut out, and what became of them.
+  j["surface"] = Json{{"with_model", s.surface},
+                      {"bad_triangles_before", s.bad_triangles_before},
+                      {"bad_triangles_after", s.bad_triangles_after},
+                      {"patch_triangles", s.patch_triangles},
+                      {"triangles_removed", s.triangles_removed},
+                      {"triangles_created", s.triangles_created},
+                      {"nodes_inserted", s.surface_nodes_inserted}};
   j["quality_after"] = Json{{"worst_radius_edge", s.worst_radius_edge_after}, {"min_dihedral", s.min_dihedral_after}};
   j["remeshed"] = s.remeshed;
   j["target_met"] = s.target_met;

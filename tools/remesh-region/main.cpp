@@ -2,9 +2,11 @@
 // mesh cut out and meshed again by TetGen, conforming to the rest (paper
 // §5.2.1; ARCHITECTURE §3, §4; docs/remesh.md).
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "common/model_loading.h"
 #include "common/number_text.h"
 #include "common/tool.h"
 #include "core/error.h"
@@ -19,16 +21,21 @@ int main(int argc, char** argv) {
                "them and grown until each part of the region is bounded by a closed manifold surface, and fill\n"
                "each part again with TetGen's constrained Delaunay refinement of that surface (-pYq: every\n"
                "boundary triangle kept, so the result conforms to the kept mesh and keeps every ref). A region\n"
-               "TetGen cannot fill grows by a ring and is tried again.\n"
-               "  remesh-region -i MESH -o OUT [--radius-edge B] [--min-dihedral D] [--layers K]\n"
+               "TetGen cannot fill grows by a ring and is tried again. With --model (the new design model), the\n"
+               "region also takes the tets on boundary triangles over B, and the model's faces inside it are\n"
+               "meshed again on the model first (new nodes projected onto it, the border with the kept mesh\n"
+               "fixed), so TetGen fills a surface that meets the bound.\n"
+               "  remesh-region -i MESH -o OUT [--model MODEL [--vt VT.json]] [--radius-edge B] [--min-dihedral D] [--layers K]\n"
                "                [--max-attempts N] [--lineage FILE] [--json REPORT|-]\n"
-               "The nodes inside the region are dropped and the rest numbered densely; TetGen's nodes are\n"
-               "appended; --lineage says where each went. Exit 0: no tet fails the bounds after; 1: some do,\n"
+               "The nodes inside the region are dropped and the rest numbered densely; the new surface nodes and\n"
+               "TetGen's are appended; --lineage says where each went. Exit 0: no tet fails the bounds after\n"
+               "(with --model: and no triangle is over B); 1: some do,\n"
                "or no attempt could fill the region (output written: the mesh as far as it got); 3: bad input."};
   pam::cli::CommonOptions o;
-  pam::cli::add_common_flags(app, o, {.output = true, .model = false, .many_inputs = false, .input_required = true});
+  pam::cli::add_common_flags(app, o, {.output = true, .model = true, .many_inputs = false, .input_required = true});
   pam::remesh::RemeshOptions ro;
-  std::string lineage_path;
+  std::string lineage_path, vt_path;
+  app.add_option("--vt", vt_path, "mesh model (virtual topology) over --model, a .vt.json");
   app.add_option("--radius-edge", ro.radius_edge, "B: a tet fails over it (circumradius / shortest edge); TetGen's -q bound")
       ->check(pam::cli::positive_number())
       ->capture_default_str();
@@ -48,16 +55,23 @@ int main(int argc, char** argv) {
   return pam::cli::run("remesh-region", app, argc, argv, o, [&]() -> int {
     const pam::cli::Log log("remesh-region", o);
     if (pam::cli::missing_output(log, o, "no output mesh; give -o OUT")) return pam::cli::kUsage;
+    if (!vt_path.empty() && o.model.empty()) {
+      log.error("--vt needs --model (the design model it is built on)");
+      return pam::cli::kUsage;
+    }
     pam::format_for_path(o.output, o.format);  // fail before any work
+    std::optional<pam::cli::ModelLoading> loading;
+    if (!o.model.empty()) loading.emplace(o.model, pam::cli::ModelLoading::What::MeshModel, vt_path);
 
     std::vector<std::string> warnings;
     pam::ReadOptions ropt;
     ropt.format = o.input_format;
     const pam::Mesh mesh = pam::read_mesh(o.input(), ropt, &warnings);
     for (const std::string& w : warnings) log.warn(w);
+    const pam::MeshModel* model = loading ? loading->get(log).mesh_model.get() : nullptr;
     log.progress("remeshing " + o.input());
     const pam::remesh::RemeshResult result =
-        pam::cli::naming_input("cannot remesh", o.input(), [&] { return pam::remesh::remesh_region(mesh, ro); });
+        pam::cli::naming_input("cannot remesh", o.input(), [&] { return pam::remesh::remesh_region(mesh, ro, model); });
     const pam::remesh::RemeshStats& s = result.stats;
     const int exit_code = s.target_met ? pam::cli::kDone : pam::cli::kCheckFailed;
 

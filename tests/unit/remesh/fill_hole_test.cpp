@@ -39,18 +39,36 @@ TEST(FillHole, AWholeBoxIsFilledWithItsSurfaceKept) {
 }
 
 TEST(FillHole, AShellAroundKeptTetsIsRefused) {
-  // The region is the box without its centre cube: one part whose surface
-  // has two pieces, the box's and the cube's. TetGen meshes the cube too;
-  // the check finds the filling's volume larger than the hole's.
+  // A part that is the box without its centre cube: its surface has two
+  // pieces, the box's and the cube's. TetGen meshes the cube too; the check
+  // finds the filling's volume larger than the hole's. (manifold_region
+  // never makes such a part: it takes the enclosed cube in.)
   const Mesh m = test::tet_grid(3, 3, 3);
   const TetFaces f = tet_faces(m);
-  const Region r = manifold_region(f, m, all_but_the_centre_cube(m));
+  const std::vector<std::uint8_t> shell = all_but_the_centre_cube(m);
+  const Region r = manifold_region(f, m, shell);
   ASSERT_EQ(r.parts.size(), 1u);
-  EXPECT_EQ(r.pinched_edges + r.pinched_vertices, 0);
-  const HoleFilling h = fill_hole(m, r.parts[0], unit_sizes(m), {.radius_edge = 2.5, .min_dihedral = 10},
+  EXPECT_EQ(r.enclosed_tets, 6);
+  EXPECT_EQ(r.tets(), static_cast<std::int64_t>(shell.size()));
+  RegionPart part = r.parts[0];
+  part.tets.clear();
+  const ElementBlock& tets = m.block(ElementType::Tetrahedron);
+  for (std::size_t t = 0; t < shell.size(); ++t) {
+    if (!shell[t]) continue;
+    part.tets.push_back(static_cast<Index>(t));
+    for (int k = 0; k < 4; ++k) {
+      const Index u = f.across(static_cast<Index>(t), k);
+      if (u != kNoIndex && !shell[static_cast<std::size_t>(u)]) part.surface.push_back(tet_face(tets.element(t), k));
+    }
+  }
+  const HoleFilling h = fill_hole(m, part, unit_sizes(m), {.radius_edge = 2.5, .min_dihedral = 10},
                                   static_cast<Index>(m.node_count()));
   EXPECT_NE(h.failure, "");
   EXPECT_EQ(h.switches, "pYq2.5/10mQ");
+  // The whole box fills.
+  const HoleFilling whole = fill_hole(m, r.parts[0], unit_sizes(m), {.radius_edge = 2.5, .min_dihedral = 10},
+                                      static_cast<Index>(m.node_count()));
+  EXPECT_EQ(whole.failure, "");
 }
 
 }  // namespace

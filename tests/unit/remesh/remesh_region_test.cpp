@@ -179,11 +179,12 @@ TEST(RemeshRegion, NewNodesSayWhichOldTetTheyLieIn) {
   }
 }
 
-TEST(RemeshRegion, ARegionTetGenCannotFillGrowsByARingAndIsFilled) {
+TEST(RemeshRegion, KeptTetsTheRegionEnclosesAreTakenIn) {
   // The seeds: every tet of a 3x3x3 grid but the centre cube's. With no
   // ring the region is a shell around those six kept tets, which TetGen
-  // meshes as well (the filling's volume check refuses it); one ring more
-  // takes them in, and the whole box is filled.
+  // would mesh as well (the filling's volume check refuses that,
+  // fill_hole_test); the region takes them in, and the whole box is filled
+  // at the first attempt.
   const Mesh m = test::tet_grid(3, 3, 3);
   const ElementBlock& t = m.block(ElementType::Tetrahedron);
   std::vector<std::uint8_t> seeds(t.size(), 1);
@@ -193,19 +194,14 @@ TEST(RemeshRegion, ARegionTetGenCannotFillGrowsByARingAndIsFilled) {
       for (int d = 0; d < 3; ++d) c[d] += m.point(t.element(e)[k])[d] / 4;
     if (c[0] > 1 && c[0] < 2 && c[1] > 1 && c[1] < 2 && c[2] > 1 && c[2] < 2) seeds[e] = 0;
   }
-  const RemeshResult r = remesh_tets(m, seeds, {.radius_edge = 2.5, .min_dihedral = 10, .layers = 0, .max_attempts = 3});
+  const RemeshResult r = remesh_tets(m, seeds, {.radius_edge = 2.5, .min_dihedral = 10, .layers = 0, .max_attempts = 1});
   ASSERT_TRUE(r.stats.remeshed) << r.stats.failure;
-  EXPECT_EQ(r.stats.attempts, 2);
-  EXPECT_EQ(r.stats.layers, 1);
+  EXPECT_EQ(r.stats.attempts, 1);
+  EXPECT_EQ(r.stats.layers, 0);
   EXPECT_EQ(r.stats.region_tets, r.stats.tets_before);
   EXPECT_EQ(r.stats.tets_kept, 0);
   EXPECT_EQ(r.stats.failing_before, 0);  // the seeds were given, not failing
   expect_invariants(m, r);
-  // One attempt only: the shell cannot be filled, and the mesh comes back as it was.
-  const RemeshResult once = remesh_tets(m, seeds, {.radius_edge = 2.5, .min_dihedral = 10, .layers = 0, .max_attempts = 1});
-  EXPECT_FALSE(once.stats.remeshed);
-  EXPECT_NE(once.stats.failure, "");
-  EXPECT_EQ(once.mesh.block(ElementType::Tetrahedron).nodes, t.nodes);
 }
 
 }  // namespace
