@@ -57,6 +57,10 @@ double signed_volume(const double* a, const double* b, const double* c, const do
   return (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0])) / 6;
 }
 
+// The size of a node whose triangles are refined to the bound alone: no
+// side is ever over 1.5 times it.
+constexpr double kNoSize = 1e30;
+
 // How far a new surface triangle may turn from its model face (refine's
 // fold angle, there 30 degrees).
 constexpr double kFoldAngle = 60;
@@ -77,7 +81,7 @@ struct Listing {
 // its triangles plus 200 (a refinement that ran away), or into no fewer
 // triangles over the bound than it had (when it has any left): a
 // remesh is kept only where it helps.
-std::vector<std::uint8_t> runaway_components(const Mesh& mesh, const std::vector<Index>& patch,
+std::vector<std::uint8_t> components_left_as_they_were(const Mesh& mesh, const std::vector<Index>& patch,
                                              const std::vector<std::array<Index, 3>>& oriented,
                                              const refine::TriangleRefineResult& r, double radius_edge) {
   const std::size_t n = patch.size();
@@ -189,6 +193,7 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
   std::size_t real_edges = 0;
   refine::TriangleRefineResult r;
   std::int64_t dropped_bad = 0;  // of the triangles dropped, over the bound
+  std::vector<std::uint8_t> sized(patch.size(), 1);  // per patch triangle: refined to the size too
   for (;;) {
     // Fixed sides: those of a kept tet.
     sides.clear();
@@ -257,16 +262,31 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
       sub_edges.add(w, 0);
     }
 
+    // To the size where it does not run away (a side over 1.5 x the mean
+    // of its nodes' sizes, refine's rule): the components that did are
+    // refined again to the radius-edge bound alone (a size no side reaches).
+    ro.size_map.sizes.assign(nodes.size(), 0);
+    for (std::size_t i = 0; i < patch.size(); ++i)
+      for (Index n : oriented[i])
+        ro.size_map.sizes[static_cast<std::size_t>(local(n))] =
+            std::max(ro.size_map.sizes[static_cast<std::size_t>(local(n))], sized[i] ? node_size[static_cast<std::size_t>(n)] : kNoSize);
+    ro.size_map.source = "the kept mesh's edge lengths";
+
     r = refine::refine_triangles(sub, &model, ro);
     if (r.stats.insertions() == 0 && r.stats.swap_flips == 0 && r.stats.repair_flips == 0) return result;
 
     // A component of the patch whose refinement ran away or made a
     // degenerate triangle (circumcentres projected onto the same point of a
     // face's rim, one node on another: TetGen dies on such a surface), or
-    // left as many triangles over the bound as it had, keeps its old
+    // left as many triangles over the bound as it had, is refined again
+    // without the size, and then, if it still does, keeps its old
     // triangles; the rest is refined again without it.
-    const std::vector<std::uint8_t> drop = runaway_components(mesh, patch, oriented, r, radius_edge);
+    const std::vector<std::uint8_t> drop = components_left_as_they_were(mesh, patch, oriented, r, radius_edge);
     if (std::find(drop.begin(), drop.end(), std::uint8_t{1}) == drop.end()) break;
+    bool retry = false;
+    for (std::size_t i = 0; i < patch.size(); ++i)
+      if (drop[i] && sized[i]) sized[i] = 0, retry = true;
+    if (retry) continue;
     std::size_t at = 0;
     for (std::size_t i = 0; i < patch.size(); ++i) {
       if (drop[i]) {
@@ -276,11 +296,13 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
       }
       patch[at] = patch[i];
       oriented[at] = oriented[i];
+      sized[at] = sized[i];
       ++at;
     }
     result.dropped_triangles += static_cast<std::int64_t>(patch.size() - at);
     patch.resize(at);
     oriented.resize(at);
+    sized.resize(at);
     if (patch.empty()) return result;
   }
   result.changed = true;

@@ -6,16 +6,16 @@
 // (those whose every tet is cut out) are refined in 2D on the surface by
 // refine's triangle engine (refine/refine_triangles.h: flips toward
 // Delaunay, circumcentres projected onto their model face, edge midpoints
-// onto the model edge, each face in its own geometry) to the radius-edge
-// bound, the gate's (not to a size: refine's size rule, with the kept
-// mesh's edge lengths as the size, ran away on booster's stretched
-// copies; docs/remesh.md). The sides that belong to a
+// onto the model edge, each face in its own geometry) to the gate's
+// radius-edge bound and to the sizes of the kept mesh around (to the bound
+// alone where the size makes it run away). The sides that belong to a
 // kept tet (the patch's border against the kept mesh) are fixed, never
 // split or flipped, so the result still conforms; inside the region a
 // model edge may be split, its new node on the model edge. Patches with no
-// triangle over the bound come back as they are, and so does a
-// connected piece of the patch whose refinement ran away or made a
-// degenerate triangle (the rest is refined again without it).
+// triangle over the bound or the size come back as they are, and so does
+// a connected piece of the patch whose refinement, to the bound alone too,
+// ran away, made a degenerate triangle or did not lower its count over
+// the bound (the rest is refined again without it).
 //
 // The region's part surfaces are rewritten with the new triangles, each
 // oriented as the triangle it descends from was in that part's list, and
