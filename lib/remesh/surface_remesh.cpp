@@ -436,6 +436,15 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b)
           if (v[a] == f[static_cast<std::size_t>(b)]) w[static_cast<std::size_t>(a)] = in.triangle_barycentric[static_cast<std::size_t>(b)];
+      // A node projected onto a curved face lies off the old triangle's
+      // plane, a little outside it: weights clamped to [0, 1], summing to 1.
+      double sum = 0;
+      for (double& x : w) sum += (x = std::clamp(x, 0.0, 1.0));
+      if (sum > 0) {
+        for (double& x : w) x /= sum;
+      } else {
+        w = {1.0 / 3, 1.0 / 3, 1.0 / 3};
+      }
       l.triangle_barycentric = w;
     }
     result.insertions.push_back(l);

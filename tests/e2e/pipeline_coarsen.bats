@@ -124,9 +124,12 @@ check_coarsened() {
   check_coarsened booster z05 "$out"
 }
 
-@test "booster shrunk to 0.3 along its axis: the final gate passes with a fresh mesh's count, where refine alone fails it" {
-  shrunk_booster 0.3 z03 1
-  echo "booster sz 0.3: $got tets, fresh $fresh, refine alone $alone (final gate failed)" >&3
+@test "booster shrunk to 0.3 along its axis: the final gate passes with a fresh mesh's count, refine alone with the copy's" {
+  # Refine alone (the density gate off) left one boundary triangle and 12
+  # tets over 2.5, which remesh-region's surface remesh now repairs
+  # (docs/remesh.md): it passes too, with the over-dense copy's count.
+  shrunk_booster 0.3 z03 0
+  echo "booster sz 0.3: $got tets, fresh $fresh, refine alone $alone" >&3
   within "$got" "$fresh" 15
   [ "$got" -lt $((alone / 2)) ]
   check_coarsened booster z03 "$out"

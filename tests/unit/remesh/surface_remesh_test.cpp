@@ -93,6 +93,20 @@ TEST_F(SlidBoundaryNode, TheModelFaceInsideTheRegionIsMeshedAgain) {
   EXPECT_EQ(v.detached_boundary_elements.count, 0u);
   EXPECT_EQ(lineage::inconsistency(r.lineage), "");
   EXPECT_EQ(lineage::mismatch(r.lineage, mesh, r.mesh), "");
+  // Every inserted node's weights are a convex combination (the lineage
+  // schema's rule), the new surface nodes' on their old triangle's nodes.
+  std::int64_t on_triangles = 0;
+  for (const lineage::InsertedNode& n : r.lineage.inserted) {
+    double sum = 0;
+    for (double w : n.weights) {
+      EXPECT_GE(w, 0);
+      EXPECT_LE(w, 1);
+      sum += w;
+    }
+    EXPECT_NEAR(sum, 1, 1e-12);
+    on_triangles += n.from.size() == 3 ? 1 : 0;
+  }
+  EXPECT_EQ(on_triangles, r.stats.surface_nodes_inserted);
   // The box is planar: its volume is kept, every triangle lies on its face's plane.
   EXPECT_NEAR(volume(r.mesh), volume(mesh), 1e-9 * volume(mesh));
   const double plane[7] = {0, 0, 5, 0, 5, 0, 4};
