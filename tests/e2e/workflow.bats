@@ -133,3 +133,31 @@ PY
   [ "$(wc -l <<< "$stderr")" -eq 1 ]
   [ ! -e "$BATS_TEST_TMPDIR/bad.png" ]
 }
+
+@test "a study of a user's own .geo and old mesh (geo= mesh=): the .geo as given is the old design, the geometry size from the mesh" {
+  printf 'sx\n1.5\n' > "$BATS_TEST_TMPDIR/own.tsv"
+  run -0 snakemake -s "$TOP/workflow/Snakefile" --cores 2 --directory "$BATS_TEST_TMPDIR/own" -q \
+    --config params="$BATS_TEST_TMPDIR/own.tsv" geo="$TOP/examples/plate2d/plate2d.geo" \
+    mesh="$TOP/examples/plate2d/out/mesh-old.mesh" bin="$PAM_BIN"
+  # A quarter of the old mesh's mean boundary edge.
+  run -0 "$PY" - "$BATS_TEST_TMPDIR/own" <<'PY'
+import csv, os, sys
+d = sys.argv[1]
+h = float(open(os.path.join(d, "old", "hgeo")).read())
+assert 0.1 < h < 0.5, h
+rows = list(csv.DictReader(open(os.path.join(d, "results.csv"))))
+assert len(rows) == 1 and rows[0]["ended"] == "passed" and rows[0]["invariants"] == "ok", rows
+assert os.path.getsize(os.path.join(d, "variants", rows[0]["variant"], "before-after.png")) > 1000
+PY
+}
+
+@test "a study without a parameter table, or with an example pam does not have, says so in one line" {
+  run snakemake -s "$TOP/workflow/Snakefile" --cores 1 --directory "$BATS_TEST_TMPDIR/none" -n --config example=plate2d
+  [ "$status" -ne 0 ]
+  [[ "$output" == *"workflow: error: give --config params=TSV"* ]]
+  printf 'sx\n1.5\n' > "$BATS_TEST_TMPDIR/p.tsv"
+  run snakemake -s "$TOP/workflow/Snakefile" --cores 1 --directory "$BATS_TEST_TMPDIR/none" -n \
+    --config example=nosuch params="$BATS_TEST_TMPDIR/p.tsv"
+  [ "$status" -ne 0 ]
+  [[ "$output" == *"workflow: error: no bundled example 'nosuch'"* ]]
+}
