@@ -60,9 +60,8 @@ const TetFiguresCache::Figures& TetFiguresCache::of(const TetComplex& c, Index t
   return figures_[i];
 }
 
-CavityFigures figures_before(const TetComplex& c, const TetCollapse& col, TetFiguresCache& cache) {
-  CavityFigures f;
-  for (Index t : col.star) {
+void add_cached_tets(CavityFigures& f, const TetComplex& c, std::span<const Index> tets, TetFiguresCache& cache) {
+  for (Index t : tets) {
     const TetFiguresCache::Figures& m = cache.of(c, t);
     if (!m.positive) {
       f.valid = false;
@@ -71,6 +70,11 @@ CavityFigures figures_before(const TetComplex& c, const TetCollapse& col, TetFig
     f.worst_radius_edge = std::max(f.worst_radius_edge, m.radius_edge);
     f.min_dihedral = std::min(f.min_dihedral, m.min_dihedral);
   }
+}
+
+CavityFigures figures_before(const TetComplex& c, const TetCollapse& col, TetFiguresCache& cache) {
+  CavityFigures f;
+  add_cached_tets(f, c, col.star, cache);
   for (Index tri : col.old_triangles) {
     const auto& v = c.triangles[tri].nodes;
     add_surface_triangle(f, c.point(v[0]), c.point(v[1]), c.point(v[2]));

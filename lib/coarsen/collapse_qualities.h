@@ -63,6 +63,8 @@ class TetFiguresCache {
 CavityFigures figures_before(const simplex::TetComplex& c, const TetCollapse& col);
 // The same with the star's tets measured through `cache`.
 CavityFigures figures_before(const simplex::TetComplex& c, const TetCollapse& col, TetFiguresCache& cache);
+// Folds the cached figures of `tets` into f (a tet not positive makes it invalid).
+void add_cached_tets(CavityFigures& f, const simplex::TetComplex& c, std::span<const Index> tets, TetFiguresCache& cache);
 CavityFigures figures_after(const simplex::TetComplex& c, const TetCollapse& col);
 CavityFigures figures_before(const simplex::TriComplex& c, const TriCollapse& col);
 // Planar meshes: every new triangle counter-clockwise (exact orient2d); on a

@@ -119,15 +119,7 @@ CavityFigures figures_after(const TetComplex& c, const TetCollapse& col, const K
 
 CavityFigures figures_before(const TetComplex& c, const TetCollapse& col, const KeptStar& kept, TetFiguresCache& cache) {
   CavityFigures f = figures_before(c, col, cache);
-  for (Index t : kept.tets) {
-    const TetFiguresCache::Figures& m = cache.of(c, t);
-    if (!m.positive) {
-      f.valid = false;
-      continue;
-    }
-    f.worst_radius_edge = std::max(f.worst_radius_edge, m.radius_edge);
-    f.min_dihedral = std::min(f.min_dihedral, m.min_dihedral);
-  }
+  add_cached_tets(f, c, kept.tets, cache);
   Figures g(c, kNoIndex, nullptr);
   g.f.worst_triangle_radius_edge = f.worst_triangle_radius_edge;
   for (Index tri : kept.triangles) g.triangle(c.triangles[tri].nodes);
