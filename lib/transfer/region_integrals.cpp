@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "geom/vec3.h"
+#include "transfer/cell_tets.h"
 
 namespace pam::transfer {
 
@@ -40,9 +41,8 @@ void for_simplices(const Mesh& m, ElementType t, const Index* n, F&& f) {
       }
       break;
     case ElementType::Hexahedron:
-      // Six tets around the diagonal 0-6.
-      for (const auto& q : {std::array<int, 4>{0, 1, 2, 6}, std::array<int, 4>{0, 2, 3, 6}, std::array<int, 4>{0, 3, 7, 6},
-                            std::array<int, 4>{0, 7, 4, 6}, std::array<int, 4>{0, 4, 5, 6}, std::array<int, 4>{0, 5, 1, 6}}) {
+      // The split the conservative remap measures a hex by.
+      for (const std::array<int, 4>& q : cell_tet_split(ElementType::Hexahedron)) {
         const std::array<Index, 4> s{n[q[0]], n[q[1]], n[q[2]], n[q[3]]};
         f(tet_volume(m, s[0], s[1], s[2], s[3]), s.data(), 4);
       }

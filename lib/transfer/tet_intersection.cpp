@@ -1,6 +1,8 @@
 #include "transfer/tet_intersection.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace pam::transfer {
@@ -20,63 +22,57 @@ std::vector<Polygon> tet_faces(const Tet& t) {
   return f;
 }
 
-// Keeps the part of the closed polyhedron `faces` where dot(n, x) <= d, and
-// closes the cut with the polygon of the new edges.
+// Keeps the part of the convex polyhedron `faces` where dot(n, x) <= d,
+// and closes the cut with the cap: the points where the faces' edges
+// cross the plane and the kept vertices on it, in angular order around
+// their mean. Ordered by angle rather than chained edge to edge, the cap
+// stays right where the plane passes through a vertex or along an edge or
+// a face (hex splits and structured meshes give such planes exactly):
+// there a face's cut degenerates to a point, and chaining took the wrong
+// successor.
 std::vector<Polygon> clip(const std::vector<Polygon>& faces, const Vec3& n, double d) {
   std::vector<Polygon> out;
-  std::vector<std::array<Vec3, 2>> cut_edges;
+  Polygon on_plane;
+  bool cut = false;
   for (const Polygon& f : faces) {
     Polygon kept;
-    Vec3 enter{}, leave{};
-    bool have_enter = false, have_leave = false;
     for (std::size_t i = 0; i < f.size(); ++i) {
       const Vec3& p = f[i];
       const Vec3& q = f[(i + 1) % f.size()];
       const double sp = dot(n, p) - d, sq = dot(n, q) - d;
       if (sp <= 0) kept.push_back(p);
+      if (sp == 0) on_plane.push_back(p);
       if ((sp <= 0) != (sq <= 0)) {
+        cut = true;
         const double t = sp / (sp - sq);
         const Vec3 x = p + t * (q - p);
         kept.push_back(x);
-        if (sp <= 0) {
-          leave = x;
-          have_leave = true;
-        } else {
-          enter = x;
-          have_enter = true;
-        }
+        on_plane.push_back(x);
       }
     }
     if (kept.size() >= 3) out.push_back(std::move(kept));
-    // The face's new edge runs from where it leaves the kept side to where
-    // it enters again; the cap polygon runs those edges the other way.
-    if (have_enter && have_leave) cut_edges.push_back({enter, leave});
   }
-  if (cut_edges.size() >= 3) {
-    // Chain the cap's edges (each starts where another ends).
-    Polygon cap;
-    std::vector<bool> used(cut_edges.size(), false);
-    cap.push_back(cut_edges[0][0]);
-    Vec3 at = cut_edges[0][1];
-    used[0] = true;
-    for (std::size_t step = 1; step < cut_edges.size(); ++step) {
-      std::size_t best = cut_edges.size();
-      double best_d = INFINITY;
-      for (std::size_t k = 0; k < cut_edges.size(); ++k) {
-        if (used[k]) continue;
-        const double dd = squared_norm(cut_edges[k][0] - at);
-        if (dd < best_d) {
-          best_d = dd;
-          best = k;
-        }
-      }
-      if (best == cut_edges.size()) break;
-      used[best] = true;
-      cap.push_back(cut_edges[best][0]);
-      at = cut_edges[best][1];
-    }
-    out.push_back(std::move(cap));
-  }
+  // Nothing crossed: the polyhedron is wholly kept (at most touching the
+  // plane) or wholly dropped, and needs no cap.
+  if (!cut || on_plane.size() < 3) return out;
+  Vec3 c{0, 0, 0};
+  for (const Vec3& p : on_plane) c = c + p;
+  c = (1.0 / static_cast<double>(on_plane.size())) * c;
+  // A basis of the plane, from the point farthest from the mean.
+  const Vec3* far = &on_plane[0];
+  for (const Vec3& p : on_plane)
+    if (squared_norm(p - c) > squared_norm(*far - c)) far = &p;
+  const Vec3 u = *far - c;
+  const Vec3 v = cross(n, u);
+  if (!(squared_norm(u) > 0)) return out;
+  std::vector<std::pair<double, Vec3>> around;
+  around.reserve(on_plane.size());
+  for (const Vec3& p : on_plane) around.push_back({std::atan2(dot(p - c, v), dot(p - c, u)), p});
+  std::sort(around.begin(), around.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  // Counter-clockwise about n: the cap's normal is n, out of the kept side.
+  Polygon cap;
+  for (const auto& [angle, p] : around) cap.push_back(p);
+  out.push_back(std::move(cap));
   return out;
 }
 

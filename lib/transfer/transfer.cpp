@@ -55,9 +55,10 @@ TransferResult transfer_fields(const Mesh& old_mesh, const Mesh& new_mesh, const
     if (options.cells == CellRule::Conservative) {
       plan = conservative_plan(old_mesh, new_mesh, l->element_source, points, options.threads);
       r.cavities = static_cast<std::int64_t>(plan->cavities.size());
-      r.cavities_without_old_tets = plan->cavities_without_old_tets();
-      r.old_tets_without_cavity = plan->old_tets_without_cavity;
-      r.cells_remapped = static_cast<std::int64_t>(plan->new_tets.size());
+      r.cavities_without_old_cells = plan->cavities_without_old_cells();
+      r.old_cells_without_cavity = plan->old_cells_without_cavity;
+      r.cells_remapped = static_cast<std::int64_t>(plan->new_cells.size());
+      r.remapped_type = plan->type;
       material = new_mesh;
       material.coords = points;
     }

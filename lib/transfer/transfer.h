@@ -4,8 +4,8 @@
 // none by point location (--probe). Point fields through node mixes
 // (lineage_mixes.h, probe_mixes.h); cell fields: a kept element keeps its
 // value, any other inherits that of the old element holding its centroid
-// (cell_sources.h), or, for tets through a lineage, the conservative remap
-// within its cavity (conservative_remap.h). docs/transfer.md.
+// (cell_sources.h), or, for tets or hexes through a lineage, the
+// conservative remap within its cavity (conservative_remap.h). docs/transfer.md.
 
 #include <cstdint>
 #include <string>
@@ -45,8 +45,9 @@ struct TransferResult {
   ProbeCounts probe;         // --probe
   std::int64_t cells_kept = 0, cells_inherited = 0;
   // CellRule::Conservative: cavities, and what could not be conserved.
-  std::int64_t cavities = 0, cavities_without_old_tets = 0, old_tets_without_cavity = 0;
-  std::int64_t cells_remapped = 0;  // created tets given the remap (counted in cells_inherited too)
+  std::int64_t cavities = 0, cavities_without_old_cells = 0, old_cells_without_cavity = 0;
+  std::int64_t cells_remapped = 0;  // created volume cells given the remap (counted in cells_inherited too)
+  ElementType remapped_type = ElementType::Tetrahedron;
 };
 
 // `point_fields` and `cell_fields` are arrays on old_mesh's nodes and

@@ -7,7 +7,8 @@
 # at its old material point (its old node, or its mix of old nodes); with
 # --probe at its own position; both to 1e-12 relative. The pipeline runs
 # twice: booster stretched 1.5x (reassign, smoothing, refine) and shrunk
-# to 0.5 along its axis (coarsen too). Needs `make -C examples booster`.
+# to 0.5 along its axis (coarsen too); the tube (hexes) for the
+# conservative remap of hex cells. Needs `make -C examples booster tube`.
 
 bats_require_minimum_version 1.5.0
 
@@ -133,14 +134,60 @@ before, after = integrals(old.points, old), integrals(mat, new)
 assert before.keys() == after.keys() and before, (before, after)
 for ref in before:
     assert abs(after[ref] - before[ref]) <= 1e-12 * abs(before[ref]), (ref, before[ref], after[ref])
-assert report["cavities"]["count"] > 0 and report["cavities"]["without_old_tets"] == 0
-assert report["cavities"]["old_tets_without_cavity"] == 0
+assert report["cavities"]["count"] > 0 and report["cavities"]["without_old_cells"] == 0
+assert report["cavities"]["old_cells_without_cavity"] == 0
 assert report["fields"][0]["remap"]["largest_cavity_error"] <= 1e-12, report["fields"][0]["remap"]
 assert report["elements"]["remapped"] > 0
 print(before, after, report["fields"][0]["remap"])
 PY
     echo "$output"
   done
+}
+
+@test "--cells conservative on hexes: tube made taller (hexsheet split its layers), each region's integral (recomputed here) preserved to 1e-12" {
+  local ex="$TOP/examples/tube/out"
+  [ -f "$ex/model-new.msh" ] || { echo "missing $ex/model-new.msh: run make -C examples tube" >&2; return 1; }
+  run -0 env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$ex/mesh-old.mesh" --from "$ex/model-old.msh" \
+    --to "$ex/model-new.msh" --vt "$TOP/examples/tube/tube.vt.json" -o "$OUT/tube"
+  "$PY" "$FIELD" write "$ex/mesh-old.mesh" "$OUT/tube-old.vtk" "$OUT/tube-old.sol" 2> /dev/null
+  run -0 "$PAM_BIN/transfer" -q -i "$OUT/tube-old.vtk" --lineage "$OUT/tube/lineage.json" --to "$OUT/tube/final.mesh" \
+    --fields c --cells conservative -o "$OUT/tube-cons.vtk" --json "$OUT/tube-cons.json"
+  valid "$OUT/tube-cons.json"
+  run -0 "$PY" - "$OUT/tube-old.vtk" "$OUT/tube-cons.vtk" "$OUT/tube/lineage.json" "$OUT/tube-cons.json" <<'PY'
+import json, sys
+import meshio, numpy as np
+old, new = meshio.read(sys.argv[1]), meshio.read(sys.argv[2])
+lineage, report = json.load(open(sys.argv[3])), json.load(open(sys.argv[4]))
+inserted = {n["node"]: n for n in lineage["inserted"]}
+mat = np.array([old.points[s] if s >= 0 else np.asarray(inserted[n]["weights"]) @ old.points[inserted[n]["from"]]
+                for n, s in enumerate(lineage["node_source"])])
+# A hex measured by its six tets around the diagonal 0-6 (docs/transfer.md).
+SPLIT = [(0, 1, 2, 6), (0, 2, 3, 6), (0, 3, 7, 6), (0, 7, 4, 6), (0, 4, 5, 6), (0, 5, 1, 6)]
+def integrals(points, mesh):
+    out = {}
+    for b, c, r in zip(mesh.cells, mesh.cell_data["c"], mesh.cell_data["medit:ref"]):
+        if b.type != "hexahedron":
+            continue
+        c, r = np.asarray(c, dtype=float).reshape(-1), np.asarray(r).reshape(-1)
+        vol = np.zeros(len(b.data))
+        for t in SPLIT:
+            p = points[b.data[:, list(t)]]
+            vol += np.abs(np.einsum("ij,ij->i", p[:, 1] - p[:, 0], np.cross(p[:, 2] - p[:, 0], p[:, 3] - p[:, 0]))) / 6
+        for ref in np.unique(r):
+            out[int(ref)] = float((vol * c)[r == ref].sum())
+    return out
+before, after = integrals(old.points, old), integrals(mat, new)
+assert before.keys() == after.keys() and len(before) == 2, (before, after)
+for ref in before:
+    assert abs(after[ref] - before[ref]) <= 1e-12 * abs(before[ref]), (ref, before[ref], after[ref])
+cav = report["cavities"]
+assert cav["cell_type"] == "hexahedron" and cav["count"] > 0, cav
+assert cav["without_old_cells"] == 0 and cav["old_cells_without_cavity"] == 0, cav
+assert report["fields"][0]["remap"]["largest_cavity_error"] <= 1e-12, report["fields"][0]["remap"]
+assert report["elements"]["remapped"] > 0
+print(before, after, cav, report["fields"][0]["remap"])
+PY
+  echo "$output"
 }
 
 @test "--probe gives the same bytes for any thread count" {

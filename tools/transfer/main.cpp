@@ -80,8 +80,8 @@ int main(int argc, char** argv) {
   app.add_option("--fields", field_names, "the fields to carry (point or cell arrays, by name), comma separated; default all")
       ->delimiter(',');
   app.add_option("--cells", cells, "cell values of the elements the lineage did not keep: inherit (the old element holding "
-                                   "the centroid) or conservative (tets: within each repaired cavity, by the volumes new "
-                                   "and old tets share, the cavity's integral kept; needs --lineage)")
+                                   "the centroid) or conservative (tets or hexes: within each repaired cavity, by the "
+                                   "volumes new and old cells share, the cavity's integral kept; needs --lineage)")
       ->check(CLI::IsMember({"inherit", "conservative"}))
       ->capture_default_str();
   app.add_option("--merged", merged, "a node old nodes were merged into: keep its own value, or average it with theirs")
@@ -199,8 +199,9 @@ int main(int argc, char** argv) {
                        {"remapped", r.cells_remapped}};
       j["cavities"] = cells == "conservative"
                           ? nlohmann::ordered_json{{"count", r.cavities},
-                                                   {"without_old_tets", r.cavities_without_old_tets},
-                                                   {"old_tets_without_cavity", r.old_tets_without_cavity}}
+                                                   {"cell_type", pam::element_type_name(r.remapped_type)},
+                                                   {"without_old_cells", r.cavities_without_old_cells},
+                                                   {"old_cells_without_cavity", r.old_cells_without_cavity}}
                           : nlohmann::ordered_json(nullptr);
       nlohmann::ordered_json fields = nlohmann::ordered_json::array();
       for (const auto& f : r.fields)
