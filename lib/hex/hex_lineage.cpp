@@ -34,7 +34,11 @@ lineage::Lineage sheet_lineage(const Mesh& input, const HexMesh& h, const std::v
     l.add_inserted(std::move(i));
   }
   for (Index n = 0; n < h.input_nodes; ++n)
-    if (!h.alive[n]) l.removed_nodes.push_back({n, lineage::NodeFate::Merged, old_to_new[h.representative(n)]});
+    if (!h.alive[n]) {
+      // Merged by a removal, or deleted with a re-swept part's inner layers.
+      if (h.merged_into[n] == kNoIndex) l.removed_nodes.push_back({n, lineage::NodeFate::Deleted, kNoIndex});
+      else l.removed_nodes.push_back({n, lineage::NodeFate::Merged, old_to_new[h.representative(n)]});
+    }
   if (h.edges_written)
     for (Index s : h.edge_source) l.element_source.push_back(s);
   for (Index s : h.quad_source) l.element_source.push_back(s);

@@ -4,6 +4,7 @@
 // (an input node, renumbered densely after removals) or inserted (a split
 // node, a mix of input nodes along its axis edge); each input node a
 // removal merged, `merged` into the output node that took its place; each
+// inner node of a re-swept part (resweep.h), `deleted`; each
 // element kept when its nodes are the input element's, else created.
 
 #include "hex/hex_mesh.h"
