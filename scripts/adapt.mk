@@ -30,9 +30,12 @@
 #               remesh-region (§5.2.1, DIR/remeshed.meshb), refine again
 #               (DIR/remeshed-refined.meshb) and the guarded smoothing
 #               where it changed the mesh (DIR/remeshed-smoothed.meshb);
-#               hexahedra -> hexsheet --auto (§5.2.2, DIR/sheeted.meshb):
-#               whisker sheets removed and split until each is within its
-#               AR bounds, the changed hexes smoothed (docs/hexsheet.md);
+#               hexahedra -> hexsheet --auto (§5.2.1-2, DIR/sheeted.meshb):
+#               sweepable parts whose layers are out of the AR bounds as a
+#               whole re-swept (from the copy before smoothing, with the
+#               layer thickness of OLD_MESH), then whisker sheets removed
+#               and split until each is within its AR bounds, the changed
+#               hexes smoothed (docs/hexsheet.md);
 #               sheets it leaves out of bounds are named on stderr
 #   final    -> DIR/final.mesh (ASCII MEDIT, written by the final gate),
 #               DIR/final-gate.json, DIR/final.status
@@ -262,8 +265,9 @@ $(foreach s,$(STAGE_IDS),$(if $(call same,$(ID_$(s)),$(call stage_id,$(s))),,$(f
 all: $(OUT)/summary.json
 	@read -r status < $(OUT)/final.status; \
 	 if [ "$$status" != 0 ]; then \
-	   if [ -e $(OUT)/sheeted.meshb ]; then echo "adapt: hexsheet's whole-sheet edits left hexes the gate fails;" \
-	     "the stage still missing is the partial re-sweep of the changed region (paper §5.2.1, docs/hexsheet.md)" >&2; fi; \
+	   if [ -e $(OUT)/sheeted.meshb ]; then echo "adapt: hexsheet's re-sweeps and whole-sheet edits left hexes the" \
+	     "gate fails; the parts it could not re-sweep, and why, are under resweeps in $(OUT)/hexsheet.json" \
+	     "(a part that is not a sweep needs a re-mesh of its profile, paper §5.2.1, docs/hexsheet.md)" >&2; fi; \
 	   echo "adapt: the pipeline finished but the final gate failed" \
 	   "(the mesh is written: $(OUT)/final.mesh): see $(OUT)/final-gate.json" >&2; \
 	   echo $$status > $(OUT)/exit.status; fi; \
@@ -362,7 +366,7 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	 elif [ -n "$$sheet" ]; then \
 	   rm -f $(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES)); \
 	   $(BIN)/hexsheet $(QUIET) -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json --auto $(HEXSHEET_FLAGS) \
-	     -o $(OUT)/sheeted.meshb --json $(OUT)/hexsheet.json --lineage $(OUT)/hexsheet-lineage.json; rc=$$?; \
+	     --old-mesh $(OLD_MESH) --unsmoothed $(OUT)/copied.meshb -o $(OUT)/sheeted.meshb --json $(OUT)/hexsheet.json --lineage $(OUT)/hexsheet-lineage.json; rc=$$?; \
 	   if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo hexsheet > $(OUT)/failed.stage; exit $$rc; fi; \
 	   if [ $$rc = 1 ]; then echo "adapt: hexsheet left whisker sheets outside its aspect-ratio bounds" \
 	     "(see out_of_bounds in $(OUT)/hexsheet.json)" >&2; fi; \

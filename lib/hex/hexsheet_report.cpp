@@ -1,6 +1,7 @@
 #include "hex/hexsheet_report.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 
 #include "hex/hex_validity.h"
@@ -57,6 +58,52 @@ Json sheet_json(const Sheet& s) {
   for (const NodeEntity& e : s.entities)
     entities.push_back(entity_name(EntityKey{e.dim, e.id}));
   j["entities"] = entities;
+  return j;
+}
+
+void add_sheet_arrays(Mesh& m, const SheetSet& sheets) {
+  const std::size_t offset = m.cell_offset(ElementType::Hexahedron);
+  for (int d = 0; d < 3; ++d) {
+    DataArray a;
+    a.name = std::string("hexsheet:sheet_") + static_cast<char>('a' + d);
+    a.integer = true;
+    a.values.assign(m.element_count(), -1.0);
+    for (std::size_t e = 0; e < sheets.sheet_of_hex.size(); ++e) a.values[offset + e] = sheets.sheet_of_hex[e][d];
+    m.set_cell_data(std::move(a));
+  }
+}
+
+std::string sheet_line(const Sheet& s) {
+  char ar[32];
+  std::snprintf(ar, sizeof ar, "%.4g", s.aspect_ratio);
+  std::string line = "  " + std::to_string(s.id) + "\t" + std::to_string(s.hexes.size()) + "\t" + ar + "\t";
+  int shown = 0;
+  for (const NodeEntity& e : s.entities)
+    if (e.dim == 2 && shown++ < 6) line += "face " + std::to_string(e.id) + " ";
+  return line;
+}
+
+Json sweep_part_json(const SweepPart& p) {
+  Json j;
+  j["volume"] = p.volume;
+  j["sweep"] = p.sweep;
+  j["hexahedra"] = p.hexes.size();
+  if (!p.sweep) {
+    j["reason"] = p.reason;
+    return j;
+  }
+  j["layers"] = p.layers;
+  j["columns"] = p.columns.size();
+  j["source_faces"] = p.source_faces;
+  j["target_faces"] = p.target_faces;
+  j["linking_faces"] = p.linking_faces;
+  j["source_neighbours"] = p.source_neighbours;
+  j["target_neighbours"] = p.target_neighbours;
+  j["linking_neighbours"] = p.linking_neighbours;
+  j["length"] = p.length;
+  j["layer_thickness"] = p.layer_thickness();
+  j["source_edge_length"] = p.source_edge_length;
+  j["distribution"] = p.distribution;
   return j;
 }
 
@@ -119,6 +166,39 @@ Json hexsheet_report(const HexsheetReportInput& in) {
   if (in.sheets)
     for (const Sheet& s : in.sheets->sheets) sheets.push_back(sheet_json(s));
   j["sheets"] = sheets;
+  Json parts = Json::array();
+  if (in.parts)
+    for (const SweepPart& p : *in.parts) parts.push_back(sweep_part_json(p));
+  j["parts"] = parts;
+  Json resweeps = Json::array();
+  if (in.resweeps)
+    for (const PartResweep& p : *in.resweeps) {
+      const ResweepResult& r = p.result;
+      Json x;
+      x["volume"] = r.volume;
+      x["criterion"] = p.criterion;
+      x["sweep"] = p.part.sweep;
+      x["tried"] = p.tried;
+      x["applied"] = r.applied;
+      if (!r.applied) x["reason"] = r.reason;
+      if (p.part.sweep) {
+        x["layer_aspect_ratio"] = p.layer_aspect_ratio;
+        x["length"] = r.length;
+        x["layer_thickness"] = p.layer_thickness;
+        x["layers_before"] = r.layers_before;
+        x["layers_after"] = r.layers_after;
+      }
+      if (r.applied) {
+        x["hexahedra_removed"] = r.hexes_removed;
+        x["hexahedra_added"] = r.hexes_added;
+        x["nodes_removed"] = r.nodes_removed;
+        x["nodes_added"] = r.nodes_added;
+        x["min_scaled_jacobian_before"] = r.min_scaled_jacobian_before;
+        x["min_scaled_jacobian_after"] = r.min_scaled_jacobian_after;
+      }
+      resweeps.push_back(x);
+    }
+  j["resweeps"] = resweeps;
   return j;
 }
 

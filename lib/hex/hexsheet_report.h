@@ -3,7 +3,8 @@
 // the mesh before and after, every sheet of the output with its size, AR
 // and touched entities, the operations in order (applied or refused, with
 // AR and the mesh's min scaled Jacobian before and after each), the sheets
-// left out of bounds and why, and the smoothing after.
+// left out of bounds and why, and the smoothing after; the mesh's volumes
+// as sweeps (or why not) and the re-sweeps made or refused (§5.2.1).
 
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -12,6 +13,8 @@
 
 #include "hex/hex_mesh.h"
 #include "hex/sheet_auto.h"
+#include "hex/sweep_auto.h"
+#include "hex/sweep_detection.h"
 #include "hex/whisker_sheets.h"
 
 namespace pam::hex {
@@ -44,9 +47,22 @@ struct HexsheetReportInput {
   const std::vector<SheetLeft>* left = nullptr;
   std::optional<SmoothingFigures> smoothing;
   int rounds = 0;  // of edits and smoothing (--auto); 1 for --remove/--split, 0 for --list
+  const std::vector<SweepPart>* parts = nullptr;       // the input's volumes as sweeps, or why not
+  const std::vector<PartResweep>* resweeps = nullptr;  // --resweep's, or --auto's
 };
 
+// One volume as a sweep (or why it is not one), as the report gives it.
+nlohmann::ordered_json sweep_part_json(const SweepPart& p);
+
 nlohmann::ordered_json hexsheet_report(const HexsheetReportInput& in);
+
+// The per-hex sheet ids of `m` (to_mesh of the mesh `sheets` are of) as
+// cell data, one array per local direction of the hex (hexsheet:sheet_a,
+// _b, _c; -1 on the quads and edges), to look at the sheets in ParaView.
+void add_sheet_arrays(Mesh& m, const SheetSet& sheets);
+
+// One line of --list's table: id, hexes, AR, the first six faces touched.
+std::string sheet_line(const Sheet& s);
 
 // One sheet as the report and the listing give it.
 nlohmann::ordered_json sheet_json(const Sheet& s);

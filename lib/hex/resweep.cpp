@@ -109,7 +109,8 @@ int resweep_layers(double length, double thickness) {
   return std::max(1, static_cast<int>(std::lround(length / thickness)));
 }
 
-ResweepResult resweep(HexMesh& h, const SweepPart& part, int layers, const MeshModel* model) {
+ResweepResult resweep(HexMesh& h, const SweepPart& part, int layers, const MeshModel* model,
+                      const std::vector<double>* unsmoothed) {
   ResweepResult r;
   r.volume = part.volume;
   r.layers_before = part.layers;
@@ -171,6 +172,18 @@ ResweepResult resweep(HexMesh& h, const SweepPart& part, int layers, const MeshM
   std::vector<std::uint8_t> in_part(h.hexes.size(), 0);
   for (Index e : part.hexes) in_part[e] = 1;
   r.min_scaled_jacobian_before = min_scaled_jacobian(h, in_part);
+  // The part's ends back where the copy put them; the kept hexes on them
+  // are checked with the new ones.
+  std::vector<std::uint8_t> end_moved(h.node_count(), 0);
+  if (unsmoothed)
+    for (const std::vector<Index>& col : part.columns)
+      for (Index n : {col.front(), col.back()}) {
+        if (n >= h.input_nodes) continue;
+        const Vec3 p{(*unsmoothed)[3 * n], (*unsmoothed)[3 * n + 1], (*unsmoothed)[3 * n + 2]};
+        if (p == h.points[n]) continue;
+        h.points[n] = p;
+        end_moved[n] = 1;
+      }
 
   // The old columns' arc lengths, for the new levels' places on them.
   std::vector<std::vector<double>> arc(nc, std::vector<double>(old_layers + 1, 0.0));
@@ -322,7 +335,10 @@ ResweepResult resweep(HexMesh& h, const SweepPart& part, int layers, const MeshM
   r.hexes_added = h.hexes.size() - kept_hexes;
   r.new_hexes.assign(h.hexes.size(), 0);
   std::fill(r.new_hexes.begin() + static_cast<std::ptrdiff_t>(kept_hexes), r.new_hexes.end(), 1);
-  const std::string problem = hex_mesh_problem(h, r.new_hexes, quads_cover_boundary(before));
+  std::vector<std::uint8_t> check = r.new_hexes;
+  for (std::size_t e = 0; e < kept_hexes; ++e)
+    for (Index n : h.hexes[e]) check[e] |= end_moved[n];
+  const std::string problem = hex_mesh_problem(h, check, quads_cover_boundary(before));
   if (!problem.empty()) {
     h = before;
     ResweepResult refused;

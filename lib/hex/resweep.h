@@ -57,6 +57,12 @@ int resweep_layers(double length, double thickness);
 
 // Re-sweeps `part` (find_sweep on `h` as it is) with `layers` layers.
 // `model` places the new nodes on their entities; may be null.
-ResweepResult resweep(HexMesh& h, const SweepPart& part, int layers, const MeshModel* model);
+// `unsmoothed` (optional, 3 coordinates per input node): the mesh before a
+// smoothing that tried to mend the part's stretched hexes; the part's
+// source and target nodes go back there first, so the hexes of the rest
+// that share them are the copy's again (the smoothing's reason is gone with
+// the hexes the re-sweep replaces).
+ResweepResult resweep(HexMesh& h, const SweepPart& part, int layers, const MeshModel* model,
+                      const std::vector<double>* unsmoothed = nullptr);
 
 }  // namespace pam::hex

@@ -1,12 +1,30 @@
 #include "hex/sheet_requests.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "hex/hex_validity.h"
 #include "hex/sheet_removal.h"
 #include "hex/sheet_split.h"
 
 namespace pam::hex {
+
+bool parse_id_count(const std::string& text, int& id, int& count, int default_count, int min_count, int max_count) {
+  const std::size_t colon = text.find(':');
+  try {
+    std::size_t used = 0;
+    id = std::stoi(text.substr(0, colon), &used);
+    if (used != (colon == std::string::npos ? text.size() : colon)) return false;
+    count = default_count;
+    if (colon != std::string::npos) {
+      count = std::stoi(text.substr(colon + 1), &used);
+      if (used != text.size() - colon - 1) return false;
+    }
+  } catch (const std::exception&) {
+    return false;
+  }
+  return count >= min_count && count <= max_count;
+}
 
 int first_missing_sheet(const SheetSet& input_sheets, const std::vector<SheetRequest>& requests) {
   for (const SheetRequest& r : requests)

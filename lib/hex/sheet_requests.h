@@ -6,6 +6,7 @@
 // through the merges of earlier removals (node ids are stable while
 // editing; a split adds nodes only on its own sheet's edges).
 
+#include <string>
 #include <vector>
 
 #include "hex/hex_mesh.h"
@@ -19,6 +20,11 @@ struct SheetRequest {
   int sheet = 0;  // input id
   int parts = 0;  // 0: remove; 2 or more: split into that many
 };
+
+// "ID" or "ID:N" (hexsheet --split ID[:K], --resweep VOLUME[:LAYERS]): the
+// id and N, `default_count` without ":N"; false unless both are whole
+// numbers and N is within [min_count, max_count].
+bool parse_id_count(const std::string& text, int& id, int& count, int default_count, int min_count, int max_count);
 
 // The first request naming a sheet `input_sheets` does not have, or -1.
 int first_missing_sheet(const SheetSet& input_sheets, const std::vector<SheetRequest>& requests);

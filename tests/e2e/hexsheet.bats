@@ -111,25 +111,44 @@ PY
   run -2 "$BIN/hexsheet" -i b/mesh.mesh -o out.mesh
 }
 
-@test "--auto splits a stretched block's long layers and removes a pressed block's thin ones, until every sheet is within the bounds" {
+@test "--auto --no-resweep splits a stretched block's long layers and removes a pressed block's thin ones, until every sheet is within the bounds" {
+  # The sheet edits alone (a block is a sweep stretched as a whole, which
+  # --auto re-sweeps otherwise: the next test).
   block long 3 3 3 9 3 3   # hexes 3 x 1 x 1: the x sheets have AR 1/3
-  run -0 "$BIN/hexsheet" -q -i long/mesh.mesh --model long/model.mesh -o long.mesh --auto --json long.json --lineage long-l.json
+  run -0 "$BIN/hexsheet" -q -i long/mesh.mesh --model long/model.mesh -o long.mesh --auto --no-resweep --json long.json --lineage long-l.json
   run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$SCHEMA" long.json
   [ "$(json_value long.json '[(o["operation"], o["parts"], round(o["aspect_ratio_before"], 6), round(o["aspect_ratio_after"], 6)) for o in r["operations"]]')" = "[('split', 3, 0.333333, 1.0), ('split', 3, 0.333333, 1.0), ('split', 3, 0.333333, 1.0)]" ]
   [ "$(json_value long.json '(r["after"]["hexahedra"], r["after"]["sheets"], r["out_of_bounds"], r["bounds"])')" = "(81, 15, [], {'max_aspect_ratio': 2.0, 'min_aspect_ratio': 0.6})" ]
   run -0 "$BIN/pam_check_invariants" long.mesh --reference long/mesh.mesh --lineage long-l.json \
     --volumes-preserved 1e-12 --model long/model.mesh
   block flat 3 3 3 0.9 3 3  # hexes 0.3 x 1 x 1: the x sheets have AR 10/3
-  run -0 "$BIN/hexsheet" -q -i flat/mesh.mesh --model flat/model.mesh -o flat.mesh --auto --json flat.json --lineage flat-l.json
+  run -0 "$BIN/hexsheet" -q -i flat/mesh.mesh --model flat/model.mesh -o flat.mesh --auto --no-resweep --json flat.json --lineage flat-l.json
   # Two of the three layers go; the last is the block's whole thickness.
   [ "$(json_value flat.json '[(o["operation"], o["applied"]) for o in r["operations"]]')" = "[('remove', True), ('remove', True)]" ]
   [ "$(json_value flat.json '(r["after"]["hexahedra"], r["after"]["nodes"], r["out_of_bounds"])')" = "(9, 32, [])" ]
   run -0 "$BIN/pam_check_invariants" flat.mesh --reference flat/mesh.mesh --lineage flat-l.json \
     --volumes-preserved 1e-12 --model flat/model.mesh
   # Bounds that cannot be met: exit 1 naming the sheet left and why.
-  run -1 --separate-stderr "$BIN/hexsheet" -i flat/mesh.mesh --model flat/model.mesh -o flat2.mesh --auto --max-ar 1.05 --json flat2.json
+  run -1 --separate-stderr "$BIN/hexsheet" -i flat/mesh.mesh --model flat/model.mesh -o flat2.mesh --auto --no-resweep --max-ar 1.05 --json flat2.json
   [[ "$stderr" == *"left out of bounds: hex 0 of sheet 0 has both faces across the sheet's axis on the boundary"* ]]
   [ "$(json_value flat2.json 'r["status"]')" = "sheets left out of bounds" ]
+}
+
+@test "--auto re-sweeps a block stretched or pressed as a whole (a sweep): cube-shaped layers, no sheet edited, the lineage whole" {
+  block long 3 3 3 9 3 3   # hexes 3 x 1 x 1: a sweep along x, layers 3 thick over a source face of unit edges
+  run -0 "$BIN/hexsheet" -q -i long/mesh.mesh --model long/model.mesh -o long.mesh --auto --json long.json --lineage long-l.json
+  run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$SCHEMA" long.json
+  [ "$(json_value long.json '[(x["volume"], x["criterion"], x["applied"], x["layers_before"], x["layers_after"], round(x["layer_aspect_ratio"], 6)) for x in r["resweeps"]]')" = "[(1, 'layer_aspect_ratio', True, 3, 9, 0.333333)]" ]
+  [ "$(json_value long.json '(r["operations"], r["after"]["hexahedra"], r["out_of_bounds"], round(r["after"]["min_scaled_jacobian"], 12))')" = "([], 81, [], 1.0)" ]
+  run -0 "$BIN/pam_check_invariants" long.mesh --reference long/mesh.mesh --lineage long-l.json \
+    --volumes-preserved 1e-12 --model long/model.mesh
+  block flat 3 3 3 0.9 3 3  # hexes 0.3 x 1 x 1: one layer of 0.9 is nearest cubes
+  run -0 "$BIN/hexsheet" -q -i flat/mesh.mesh --model flat/model.mesh -o flat.mesh --auto --json flat.json
+  [ "$(json_value flat.json '[(x["applied"], x["layers_before"], x["layers_after"]) for x in r["resweeps"]], r["operations"], r["after"]["hexahedra"]')" = "([(True, 3, 1)], [], 9)" ]
+  # The unchanged block (cubes) is left alone.
+  block cube 3 3 3
+  run -0 "$BIN/hexsheet" -q -i cube/mesh.mesh --model cube/model.mesh -o cube.mesh --auto --json cube.json
+  [ "$(json_value cube.json '[(x["tried"], x["reason"]) for x in r["resweeps"]], r["hexahedra_kept"]')" = "([(False, 'its layers are within bounds as a whole (mean AR along the sweep 1)')], 27)" ]
 }
 
 @test "--auto in a narrow band (--min-ar 0.95) stops at the hex budget instead of cascading: exit 1 naming it, the mesh valid" {
@@ -137,15 +156,15 @@ PY
   # the y sheets' hexes 0.83 and splits them, then the z sheets', then the
   # x sheets' again: without a bound the mesh grows without end.
   block b 3 3 3 4 3 3
-  run -1 --separate-stderr timeout 120 "$BIN/hexsheet" -i b/mesh.mesh --model b/model.mesh -o b.mesh --auto --min-ar 0.95 \
-    --json b.json --lineage b-l.json
+  run -1 --separate-stderr timeout 120 "$BIN/hexsheet" -i b/mesh.mesh --model b/model.mesh -o b.mesh --auto --no-resweep \
+    --min-ar 0.95 --json b.json --lineage b-l.json
   [[ "$stderr" == *"left out of bounds: a split would take the mesh past 108 hexes"* ]]
   run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$SCHEMA" b.json
   [ "$(json_value b.json 'r["status"], r["after"]["hexahedra"] <= 108, len(r["out_of_bounds"]) > 0')" = "('sheets left out of bounds', True, True)" ]
   run -0 "$BIN/pam_check_invariants" b.mesh --reference b/mesh.mesh --lineage b-l.json --volumes-preserved 1e-12 \
     --model b/model.mesh
-  run -1 --separate-stderr timeout 120 "$BIN/hexsheet" -i b/mesh.mesh --model b/model.mesh -o b2.mesh --auto --min-ar 0.95 \
-    --max-growth 2 --json b2.json
+  run -1 --separate-stderr timeout 120 "$BIN/hexsheet" -i b/mesh.mesh --model b/model.mesh -o b2.mesh --auto --no-resweep \
+    --min-ar 0.95 --max-growth 2 --json b2.json
   [ "$(json_value b2.json 'r["after"]["hexahedra"] <= 54')" = True ]
 }
 

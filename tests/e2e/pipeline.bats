@@ -279,7 +279,7 @@ rerun_identical() {
   adapt lshape "$out"
   [ "$status" -eq 1 ]
   [[ "$stderr" == *"the pipeline finished but the final gate failed"* ]]
-  [[ "$stderr" == *"the stage still missing is the partial re-sweep of the changed region"* ]]
+  [[ "$stderr" == *"the parts it could not re-sweep, and why, are under resweeps in"* ]]
   [ "$(cat "$out/gate.status")" = 1 ]
   # One gate for every mesh, qualified by element type: the simplex entries
   # measure nothing here; quads (the boundary) and hexes both break the ceiling.
@@ -386,15 +386,15 @@ PY
   run -0 "$PY" "$TOP/tests/tools/check_lineage.py" "$out" "$(example_dir cone)/mesh-old.mesh" reassign smooth hexsheet
 }
 
-@test "crank (Figure 17): sheets removed where the right tip narrowed, the longer tip and the narrower board split, the left tip and wheel keep their hexes, the final gate passes" {
+@test "crank (Figure 17): the lengthened right tip and the narrowed board re-swept, the other parts keep their hexes, the final gate passes" {
   # Board width 3 -> 2, right tip radius 1.8 -> 1.2 and height 3 -> 6, and
   # the left wheel's blend (suppressed in the mesh model) from 10 to 15
-  # degrees. hexsheet removes layers pressed where the right tip's radius
-  # shrank (through the tip and the right wheel; trials that would not
-  # help are refused and reported), splits the tip's layers, now four
-  # times as tall as wide, and the board's, as deep as the narrowed board
-  # is wide over 0.6 (examples/crank/README.md says why the board's sheets
-  # across its width, which the paper removes, stay).
+  # degrees. hexsheet finds the five parts are sweeps; the right tip's
+  # layers (mean AR 0.25 along its sweep) and the board's (0.55) are out
+  # of [0.6, 2] as a whole, so both are re-swept with layers of the old
+  # shape (the old thickness scaled as their source faces' edges shrank):
+  # the tip 6 -> 18 layers, the board 8 -> 9; no sheet needs an edit after
+  # (examples/crank/README.md, docs/hexsheet.md).
   need_example crank
   out="$BATS_TEST_TMPDIR/crank"
   adapt crank "$out"
@@ -402,10 +402,11 @@ PY
   [ "$(json_value "$out/vtcopy.json" '[(c["old_id"], c["passed"], c["new_size"] > c["old_size"]) for c in r["checks"]["suppressed"]]')" = "[(47, True, True)]" ]
   [ "$(cat "$out/gate.status")" = 1 ]
   [ "$(json_value "$out/hexsheet.json" 'r["status"], r["out_of_bounds"]')" = "('every sheet within bounds', [])" ]
-  [ "$(json_value "$out/hexsheet.json" 'sum(o["applied"] and o["operation"] == "remove" for o in r["operations"]) >= 1, sum(o["applied"] and o["operation"] == "split" for o in r["operations"]) >= 1')" = "(True, True)" ]
+  [ "$(json_value "$out/hexsheet.json" '[(x["volume"], x["layers_before"], x["layers_after"]) for x in r["resweeps"] if x["applied"]]')" = "[(7, 8, 9), (102, 6, 18)]" ]
+  [ "$(json_value "$out/hexsheet.json" '[p["volume"] for p in r["parts"] if p["sweep"]]')" = "[1, 7, 100, 101, 102]" ]
   [ "$(json_value "$out/final-gate.json" 'r["status"]')" = ok ]
-  # Hexes per part: the left tip (1) and the left wheel (100) as many as
-  # before; the board (7) more; the right wheel (101) and tip (102) changed.
+  # Hexes per part: the left tip (1) and both wheels (100, 101) as many as
+  # before; the board (7) and the right tip (102) their layers' worth.
   "$PY" - "$(example_dir crank)/mesh-old.mesh" "$out/final.mesh" <<'PY'
 import collections, sys
 import meshio
@@ -418,11 +419,9 @@ def per_part(path):
     return c
 old, new = per_part(sys.argv[1]), per_part(sys.argv[2])
 assert sorted(old) == [1, 7, 100, 101, 102], old
-for part in (1, 100):
+for part in (1, 100, 101):
     assert new[part] == old[part], (part, old, new)
-assert new[7] > old[7], (old, new)
-for part in (101, 102):
-    assert new[part] != old[part], (part, old, new)
+assert new[7] == old[7] // 8 * 9 and new[102] == old[102] // 6 * 18, (old, new)
 PY
   check_stages crank "$out"
 }

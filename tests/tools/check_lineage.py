@@ -106,7 +106,9 @@ def main():
         # A stage removed nodes and numbered the rest densely, in order.
         assert (np.diff(source[sourced]) > 0).all(), "the nodes kept or moved are not in their old order"
         assert len(sourced) + len(got["removed_nodes"]) == len(old.points), "an old node is not accounted for"
-        assert all(r["fate"] == "merged" and 0 <= r["into"] < len(final.points) for r in got["removed_nodes"])
+        # Merged into a node of the final mesh, or deleted (a re-swept part's inner layers).
+        assert all((r["fate"] == "merged" and 0 <= r["into"] < len(final.points)) or r["fate"] == "deleted"
+                   for r in got["removed_nodes"])
     else:
         assert (source[sourced] == sourced).all(), "a kept or moved node changed its id"
     kept = np.flatnonzero(fate == 0)

@@ -17,60 +17,17 @@
 #include "hex/hexsheet_report.h"
 #include "hex/sheet_auto.h"
 #include "hex/sheet_requests.h"
+#include "hex/sweep_auto.h"
+#include "hex/sweep_detection.h"
 #include "hex/whisker_sheets.h"
 #include "io/mesh_io.h"
 #include "lineage/lineage_file.h"
 #include "smooth/smooth_run.h"
 
-namespace {
-
-// "ID" or "ID:K" (K >= 2; 2 without).
-bool parse_split(const std::string& text, pam::hex::SheetRequest& r) {
-  const std::size_t colon = text.find(':');
-  try {
-    std::size_t used = 0;
-    r.sheet = std::stoi(text.substr(0, colon), &used);
-    if (used != (colon == std::string::npos ? text.size() : colon)) return false;
-    r.parts = 2;
-    if (colon != std::string::npos) {
-      r.parts = std::stoi(text.substr(colon + 1), &used);
-      if (used != text.size() - colon - 1) return false;
-    }
-  } catch (const std::exception&) {
-    return false;
-  }
-  return r.parts >= 2 && r.parts <= 64;
-}
-
-// The per-hex sheet ids as cell data (one array per local direction of the
-// hex; -1 on the quads and edges), for looking at the sheets in ParaView.
-void add_sheet_arrays(pam::Mesh& m, const pam::hex::SheetSet& sheets) {
-  const std::size_t offset = m.cell_offset(pam::ElementType::Hexahedron);
-  for (int d = 0; d < 3; ++d) {
-    pam::DataArray a;
-    a.name = std::string("hexsheet:sheet_") + static_cast<char>('a' + d);
-    a.integer = true;
-    a.values.assign(m.element_count(), -1.0);
-    for (std::size_t e = 0; e < sheets.sheet_of_hex.size(); ++e) a.values[offset + e] = sheets.sheet_of_hex[e][d];
-    m.set_cell_data(std::move(a));
-  }
-}
-
-std::string sheet_line(const pam::hex::Sheet& s) {
-  std::string line = "  " + std::to_string(s.id) + "\t" + std::to_string(s.hexes.size()) + "\t" +
-                     pam::cli::number_text(s.aspect_ratio) + "\t";
-  int shown = 0;
-  for (const pam::hex::NodeEntity& e : s.entities)
-    if (e.dim == 2 && shown++ < 6) line += "face " + std::to_string(e.id) + " ";
-  return line;
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
   CLI::App app{"hexsheet: the whisker sheets of a hexahedral mesh, listed, removed or split (paper §5.2.2).\n"
                "  hexsheet -i MESH [--model MODEL [--vt VT.json]] -o OUT [--list] [--remove ID]... [--split ID[:K]]...\n"
-               "           [--auto [--max-ar A] [--min-ar a] [--removal-trials T] [--max-growth G] [--max-rounds N]] [--no-smooth] [--smooth-layers L] [--lineage FILE] [--json REPORT|-]\n"
+               "           [--old-mesh OLD] [--unsmoothed COPY] [--auto [--no-resweep] [--max-ar A] [--min-ar a] [--removal-trials T] [--max-growth G] [--max-rounds N]] [--no-smooth] [--smooth-layers L] [--lineage FILE] [--json REPORT|-]\n"
                "A sheet is the layer of hexes dual to a class of topologically parallel edges; its aspect ratio is\n"
                "the paper's equation (3), averaged over its hexes (1 for cubes; large: pressed across its axis;\n"
                "small: stretched along it). Ids are the input's sheets, numbered by their first edge.\n"
@@ -84,14 +41,22 @@ int main(int argc, char** argv) {
                "smoothing left sheets out of bounds. After any edit the changed hexes (and L rings) are smoothed.\n"
                "The output is compacted (nodes renumbered densely); --lineage says where each went. A .vtk\n"
                "output carries the cell arrays hexsheet:sheet_a/_b/_c, each hex's three sheet ids.\n"
+               "--resweep re-meshes a sweepable part (the hexes of one volume ref, paper §5.2.1): its inner layers go\n"
+               "and its source face mesh is swept again to its target with LAYERS layers (default: its length over\n"
+               "its layer thickness in --old-mesh, the mesh it was copied from, scaled as its source face's edges\n"
+               "were; else over its source face's edge length), conforming to the rest, which is left as it was\n"
+               "(no smoothing); refused, with the reason,\n"
+               "when the part is not a sweep. --auto first re-sweeps each part whose layers, as a whole, are out of\n"
+               "[a, A] (the mean AR along its sweep; not with --no-resweep), then edits the sheets of the rest.\n"
                "Exit 0: done; 1: an operation refused, or sheets left out of bounds (output written, valid);\n"
                "3: bad input (a mesh with tets, a sheet id the mesh does not have)."};
   pam::cli::CommonOptions o;
   pam::cli::add_common_flags(app, o);
   std::string vt_path, lineage_path;
-  bool list = false, automatic = false, no_smooth = false;
+  bool list = false, automatic = false, no_smooth = false, no_resweep = false;
   std::vector<int> removes;
-  std::vector<std::string> splits;
+  std::vector<std::string> splits, resweeps_asked;
+  std::string old_mesh_path, unsmoothed_path;
   pam::hex::AutoOptions bounds;
   int smooth_layers = 1, max_rounds = 4;
   double max_growth = 4;
@@ -99,6 +64,14 @@ int main(int argc, char** argv) {
   app.add_flag("--list", list, "list every sheet (size, AR, touched entities) on stderr and in the report");
   app.add_option("--remove", removes, "remove sheet ID (an input sheet id); repeatable")->allow_extra_args(false);
   app.add_option("--split", splits, "split sheet ID into K layers (default 2); repeatable")->allow_extra_args(false);
+  app.add_option("--resweep", resweeps_asked, "re-sweep the part of volume VOLUME (a hex ref) with LAYERS layers; repeatable")
+      ->allow_extra_args(false);
+  app.add_option("--old-mesh", old_mesh_path,
+                 "the mesh the input was copied from (same nodes and hexes): the old layer thickness for --resweep "
+                 "and --auto's re-sweeps");
+  app.add_option("--unsmoothed", unsmoothed_path,
+                 "the input before its smoothing (same nodes and hexes): a re-swept part's source and target faces "
+                 "start from it, so the rest is the copy's");
   app.add_flag("--auto", automatic, "remove sheets above --max-ar, split sheets below --min-ar");
   app.add_option("--max-ar", bounds.max_ar, "A: with --auto, a sheet above it is pressed and removed")
       ->check(pam::cli::number_above(1.0))
@@ -119,6 +92,7 @@ int main(int argc, char** argv) {
                  "with --auto: rounds of edits, each followed by the smoothing, while sheets are out of bounds")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
+  app.add_flag("--no-resweep", no_resweep, "with --auto: no re-sweeps, the sheet edits alone");
   app.add_flag("--no-smooth", no_smooth, "no smoothing of the changed hexes after the edits");
   app.add_option("--smooth-layers", smooth_layers, "rings of hexes around the changed ones that the smoothing may move")
       ->check(pam::cli::non_negative_number())
@@ -133,19 +107,32 @@ int main(int argc, char** argv) {
     for (int id : removes) requests.push_back({id, 0});
     for (const std::string& s : splits) {
       pam::hex::SheetRequest r;
-      if (!parse_split(s, r)) {
+      if (!pam::hex::parse_id_count(s, r.sheet, r.parts, 2, 2, 64)) {
         log.error("--split takes ID or ID:K with K from 2 to 64, got '" + pam::printable(s) + "'");
         return pam::cli::kUsage;
       }
       requests.push_back(r);
     }
-    const bool edits = !requests.empty() || automatic;
+    std::vector<std::array<int, 2>> resweep_requests;  // volume, layers (0: from the thickness)
+    for (const std::string& s : resweeps_asked) {
+      int volume = 0, layers = 0;
+      if (!pam::hex::parse_id_count(s, volume, layers, 0, 0, 10000) || (layers == 0 && s.find(':') != std::string::npos)) {
+        log.error("--resweep takes VOLUME or VOLUME:LAYERS with LAYERS from 1 to 10000, got '" + pam::printable(s) + "'");
+        return pam::cli::kUsage;
+      }
+      resweep_requests.push_back({volume, layers});
+    }
+    const bool edits = !requests.empty() || automatic || !resweep_requests.empty();
     if (!list && !edits) {
-      log.error("nothing to do; give --list, --remove, --split or --auto (run 'hexsheet --help' for usage)");
+      log.error("nothing to do; give --list, --remove, --split, --resweep or --auto (run 'hexsheet --help' for usage)");
       return pam::cli::kUsage;
     }
-    if (automatic && !requests.empty()) {
-      log.error("--auto chooses the sheets itself; drop --remove and --split");
+    if (automatic && (!requests.empty() || !resweep_requests.empty())) {
+      log.error("--auto chooses the sheets and parts itself; drop --remove, --split and --resweep");
+      return pam::cli::kUsage;
+    }
+    if (!resweep_requests.empty() && !requests.empty()) {
+      log.error("--resweep leaves the rest of the mesh as it was; give --remove and --split in another run");
       return pam::cli::kUsage;
     }
     if (edits && o.model.empty()) {
@@ -171,6 +158,41 @@ int main(int argc, char** argv) {
     const pam::Mesh input = pam::read_mesh(o.input(), ropt, &warnings);
     for (const std::string& w : warnings) log.warn(w);
     pam::hex::HexMesh h = pam::hex::hex_mesh_from(input, o.input());
+    std::optional<pam::hex::HexMesh> old_mesh;
+    if (!old_mesh_path.empty()) {
+      old_mesh = pam::hex::hex_mesh_from(pam::read_mesh(old_mesh_path, pam::ReadOptions{}, &warnings), old_mesh_path);
+      if (old_mesh->hexes != h.hexes)
+        pam::throw_bad_input("cannot take the old layer thickness from", old_mesh_path, 0,
+                             "its hexahedra are not the input's (" + std::to_string(old_mesh->hexes.size()) + " against " +
+                                 std::to_string(h.hexes.size()) + ", or other nodes); give the mesh the input was copied from");
+    }
+    std::optional<pam::Mesh> unsmoothed;
+    if (!unsmoothed_path.empty()) {
+      unsmoothed = pam::read_mesh(unsmoothed_path, pam::ReadOptions{}, &warnings);
+      if (unsmoothed->node_count() != input.node_count() ||
+          pam::hex::hex_mesh_from(*unsmoothed, unsmoothed_path).hexes != h.hexes)
+        pam::throw_bad_input("cannot take the unsmoothed positions from", unsmoothed_path, 0,
+                             "its nodes or hexahedra are not the input's; give the input as it was before smoothing");
+    }
+    const std::vector<double>* unsmoothed_points = unsmoothed ? &unsmoothed->coords : nullptr;
+    // The old layer thickness of a part: the same hexes' sweep in the old
+    // mesh, scaled as its source face's edges were (layers of the old shape).
+    const pam::hex::LayerThickness old_thickness = [&](const pam::hex::SweepPart& p) {
+      if (!old_mesh) return 0.0;
+      const pam::hex::SweepPart was = pam::hex::find_sweep(*old_mesh, p.volume);
+      if (!was.sweep || was.layers != p.layers || !(was.source_edge_length > 0)) return 0.0;
+      return was.layer_thickness() * p.source_edge_length / was.source_edge_length;
+    };
+    std::vector<pam::hex::SweepPart> parts;
+    const std::vector<pam::Ref> volumes = pam::hex::hex_volumes(h);
+    for (pam::Ref v : volumes) parts.push_back(pam::hex::find_sweep(h, v));
+    for (const auto& [volume, layers] : resweep_requests)
+      if (!std::binary_search(volumes.begin(), volumes.end(), volume)) {
+        std::string known;
+        for (pam::Ref v : volumes) known += (known.empty() ? "" : ", ") + std::to_string(v);
+        pam::throw_bad_input("cannot re-sweep volume " + std::to_string(volume) + " of", o.input(), 0,
+                             "no hexahedron has that ref (the mesh's volumes: " + known + ")");
+      }
     const pam::hex::SheetSet input_sheets = pam::hex::whisker_sheets(h);
     const int missing = pam::hex::first_missing_sheet(input_sheets, requests);
     if (missing >= 0 || (!requests.empty() && input_sheets.sheets.empty()))
@@ -219,6 +241,18 @@ int main(int argc, char** argv) {
     std::vector<pam::hex::SheetOperation> operations;
     std::vector<pam::hex::SheetLeft> left;
     int rounds = 0;
+    std::vector<pam::hex::PartResweep> resweeps;
+    for (const auto& [volume, layers] : resweep_requests) {
+      log.progress("re-sweeping volume " + std::to_string(volume) + " of " + o.input());
+      resweeps.push_back(pam::hex::resweep_volume(h, volume, layers, old_thickness, model, unsmoothed_points));
+    }
+    if (automatic) {
+      if (!no_resweep) log.progress("looking for parts of " + o.input() + " to re-sweep");
+      if (!no_resweep)
+        resweeps = pam::hex::auto_resweeps(
+            h, bounds.min_ar, bounds.max_ar, old_thickness, model, unsmoothed_points,
+            static_cast<std::size_t>(std::floor(max_growth * static_cast<double>(h.hexes.size()))));
+    }
     if (!requests.empty()) {
       log.progress("editing the sheets of " + o.input());
       operations = pam::hex::apply_requests(h, input_sheets, requests, model);
@@ -271,7 +305,9 @@ int main(int argc, char** argv) {
     const std::size_t refused = static_cast<std::size_t>(std::count_if(
         operations.begin(), operations.end(),
         [](const pam::hex::SheetOperation& x) { return x.refusal != pam::hex::Refusal::None; }));
-    const bool failed = automatic ? !left.empty() : refused > 0;
+    const std::size_t resweeps_refused = static_cast<std::size_t>(std::count_if(
+        resweeps.begin(), resweeps.end(), [](const pam::hex::PartResweep& x) { return x.tried && !x.result.applied; }));
+    const bool failed = automatic ? !left.empty() : refused + resweeps_refused > 0;
     const int exit_code = failed ? pam::cli::kCheckFailed : pam::cli::kDone;
     const std::string status = automatic ? (failed ? "sheets left out of bounds" : "every sheet within bounds")
                                : edits   ? (failed ? "an operation was refused" : "done")
@@ -279,7 +315,7 @@ int main(int argc, char** argv) {
     std::size_t kept = 0;
     for (pam::Index s : h.hex_source) kept += s != pam::kNoIndex;
 
-    add_sheet_arrays(output, sheets);
+    pam::hex::add_sheet_arrays(output, sheets);
     pam::WriteOptions wopt;
     wopt.format = o.format;
     wopt.vtk_binary = o.vtk_binary;
@@ -306,6 +342,8 @@ int main(int argc, char** argv) {
       ri.left = &left;
       ri.smoothing = smoothing;
       ri.rounds = rounds;
+      ri.parts = &parts;
+      ri.resweeps = &resweeps;
       outputs.add(o.json, pam::hex::hexsheet_report(ri).dump(2) + "\n");
     }
     outputs.commit();
@@ -321,13 +359,21 @@ int main(int argc, char** argv) {
         });
         shown.resize(20);
       }
-      for (const pam::hex::Sheet* s : shown) log.info(sheet_line(*s));
+      for (const pam::hex::Sheet* s : shown) log.info(pam::hex::sheet_line(*s));
       if (sheets.sheets.size() > shown.size())
         log.info("  ... " + std::to_string(sheets.sheets.size() - shown.size()) +
                  " more, nearer AR 1 (the report lists all)");
     }
     for (const pam::hex::SheetOperation& x : operations)
       if (x.refusal != pam::hex::Refusal::None) log.warn(x.kind + " sheet " + std::to_string(x.sheet) + " refused: " + x.reason);
+    for (const pam::hex::PartResweep& x : resweeps) {
+      if (x.result.applied)
+        log.info("volume " + std::to_string(x.result.volume) + " re-swept: " + std::to_string(x.result.layers_before) +
+                 " -> " + std::to_string(x.result.layers_after) + " layers, min scaled Jacobian " +
+                 number_text(x.result.min_scaled_jacobian_before) + " -> " + number_text(x.result.min_scaled_jacobian_after));
+      else if (x.tried)
+        log.warn("re-sweep of volume " + std::to_string(x.result.volume) + " refused: " + x.result.reason);
+    }
     if (edits)
       log.info(o.input() + ": " + std::to_string(operations.size() - refused) + " sheet operations applied, " +
                std::to_string(refused) + " refused; " + std::to_string(before.hexes) + " -> " +

@@ -1,0 +1,86 @@
+#include "hex/sweep_auto.h"
+
+#include <cstdio>
+
+#include "hex/sheet_aspect_ratio.h"
+
+namespace pam::hex {
+namespace {
+
+std::string short_number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
+}
+
+double thickness_of(const SweepPart& part, const LayerThickness& thickness) {
+  const double t = thickness ? thickness(part) : 0.0;
+  return t > 0 ? t : part.source_edge_length;
+}
+
+}  // namespace
+
+double layer_aspect_ratio(const HexMesh& h, const SweepPart& part) {
+  if (!part.sweep || part.hexes.empty()) return 0;
+  double sum = 0;
+  for (Index e : part.hexes) sum += hex_aspect_ratio(h, e, part.hex_direction[e]);
+  return sum / static_cast<double>(part.hexes.size());
+}
+
+PartResweep resweep_volume(HexMesh& h, Ref volume, int layers, const LayerThickness& thickness, const MeshModel* model,
+                           const std::vector<double>* unsmoothed) {
+  PartResweep p;
+  p.criterion = "requested";
+  p.part = find_sweep(h, volume);
+  p.tried = true;
+  p.layer_aspect_ratio = layer_aspect_ratio(h, p.part);
+  if (p.part.sweep) {
+    p.layer_thickness = thickness_of(p.part, thickness);
+    if (layers <= 0) layers = resweep_layers(p.part.length, p.layer_thickness);
+  }
+  p.result = resweep(h, p.part, layers, model, unsmoothed);
+  return p;
+}
+
+std::vector<PartResweep> auto_resweeps(HexMesh& h, double min_ar, double max_ar, const LayerThickness& thickness,
+                                       const MeshModel* model, const std::vector<double>* unsmoothed,
+                                       std::size_t max_hexes) {
+  std::vector<PartResweep> out;
+  for (Ref volume : hex_volumes(h)) {
+    PartResweep p;
+    p.criterion = "layer_aspect_ratio";
+    p.part = find_sweep(h, volume);
+    p.result.volume = volume;
+    if (!p.part.sweep) {
+      p.result.reason = "volume " + std::to_string(volume) + " is " + p.part.reason + "; left to the sheet edits";
+      out.push_back(std::move(p));
+      continue;
+    }
+    p.layer_aspect_ratio = layer_aspect_ratio(h, p.part);
+    p.layer_thickness = thickness_of(p.part, thickness);
+    p.result.layers_before = p.part.layers;
+    p.result.length = p.part.length;
+    const int layers = resweep_layers(p.part.length, p.layer_thickness);
+    p.result.layers_after = layers;
+    if (p.layer_aspect_ratio >= min_ar && p.layer_aspect_ratio <= max_ar) {
+      p.result.reason = "its layers are within bounds as a whole (mean AR along the sweep " +
+                        short_number(p.layer_aspect_ratio) + ")";
+    } else if (const std::size_t after = h.hexes.size() - p.part.hexes.size() +
+                                         p.part.hexes.size() / static_cast<std::size_t>(p.part.layers) *
+                                             static_cast<std::size_t>(layers);
+               max_hexes > 0 && after > max_hexes) {
+      p.result.reason = "re-swept with " + std::to_string(layers) + " layers the mesh would have " +
+                        std::to_string(after) + " hexes, past " + std::to_string(max_hexes) + "; left to the sheet edits";
+    } else if (layers == p.part.layers) {
+      p.result.reason = "its length and old layer thickness give the layer count it has (" + std::to_string(layers) + ")";
+    } else {
+      p.tried = true;
+      p.result = resweep(h, p.part, layers, model, unsmoothed);
+      if (!p.result.applied) p.result.reason += "; left to the sheet edits";
+    }
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+}  // namespace pam::hex
