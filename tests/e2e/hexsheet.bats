@@ -4,7 +4,9 @@
 # arrays read by meshio, Figure 14 (one sheet removed and one split by id)
 # with the invariants of ARCHITECTURE §5 and the lineage, refusals and bad
 # input (exit 1 or 3, one line, nothing written for 3), --auto on a
-# stretched and a pressed block, and identical reruns.
+# stretched and a pressed block (the sheet edits alone, and the re-sweep of
+# the block as a whole), a mesh that is no sweep (--resweep refused, --auto
+# on the sheets), and identical reruns.
 bats_require_minimum_version 1.5.0
 
 setup() {
@@ -149,6 +151,19 @@ PY
   block cube 3 3 3
   run -0 "$BIN/hexsheet" -q -i cube/mesh.mesh --model cube/model.mesh -o cube.mesh --auto --json cube.json
   [ "$(json_value cube.json '[(x["tried"], x["reason"]) for x in r["resweeps"]], r["hexahedra_kept"]')" = "([(False, 'its layers are within bounds as a whole (mean AR along the sweep 1)')], 27)" ]
+}
+
+@test "a mesh that is no sweep (a cube inside a cube): --resweep refused with where its layers turn, --auto falls back to the sheets" {
+  block m 1 1 1 9 3 3  # the box's model
+  "$PY" "$TOP/tests/e2e/hexsheet_cube_in_cube.py" cic.mesh
+  run -1 --separate-stderr "$BIN/hexsheet" -i cic.mesh --model m/model.mesh --resweep 1 -o r.mesh --json r.json
+  [[ "$stderr" == *"re-sweep of volume 1 refused: volume 1 is not a sweep: along the first hex's direction 0: the layers turn at hex "*"(an inner sheet turns)"* ]]
+  [ "$(json_value r.json '[(x["sweep"], x["applied"]) for x in r["resweeps"]], r["parts"][0]["sweep"], r["after"]["hexahedra"]')" = "([(False, False)], False, 7)" ]
+  run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$SCHEMA" r.json
+  run -0 "$BIN/hexsheet" -q -i cic.mesh --model m/model.mesh --auto -o a.mesh --json a.json --lineage a-l.json
+  [ "$(json_value a.json '[(x["sweep"], x["tried"], x["reason"].endswith("left to the sheet edits")) for x in r["resweeps"]]')" = "[(False, False, True)]" ]
+  [ "$(json_value a.json 'r["status"], sum(o["applied"] for o in r["operations"]) > 0')" = "('every sheet within bounds', True)" ]
+  run -0 "$BIN/pam_check_invariants" a.mesh --reference cic.mesh --lineage a-l.json --volumes-preserved 1e-12
 }
 
 @test "--auto in a narrow band (--min-ar 0.95) stops at the hex budget instead of cascading: exit 1 naming it, the mesh valid" {
