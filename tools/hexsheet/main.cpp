@@ -17,6 +17,7 @@
 #include "hex/hexsheet_report.h"
 #include "hex/sheet_auto.h"
 #include "hex/sheet_requests.h"
+#include "hex/sheet_rounds.h"
 #include "hex/sweep_auto.h"
 #include "hex/sweep_detection.h"
 #include "hex/whisker_sheets.h"
@@ -234,10 +235,6 @@ int main(int argc, char** argv) {
       if (smoothing) f.nodes_moved += smoothing->nodes_moved;
       smoothing = f;
     };
-    const auto any_applied = [](const std::vector<pam::hex::SheetOperation>& ops) {
-      return std::any_of(ops.begin(), ops.end(),
-                         [](const pam::hex::SheetOperation& x) { return x.refusal == pam::hex::Refusal::None; });
-    };
     std::vector<pam::hex::SheetOperation> operations;
     std::vector<pam::hex::SheetLeft> left;
     int rounds = 0;
@@ -257,51 +254,23 @@ int main(int argc, char** argv) {
       log.progress("editing the sheets of " + o.input());
       operations = pam::hex::apply_requests(h, input_sheets, requests, model);
       rounds = 1;
-      if (any_applied(operations) && !no_smooth) smooth_changed();
+      if (pam::hex::any_applied(operations) && !no_smooth) smooth_changed();
     } else if (automatic) {
       bounds.max_hexes = static_cast<std::size_t>(std::floor(max_growth * static_cast<double>(h.hexes.size())));
       if (!no_smooth)
         bounds.smooth = [&](pam::hex::HexMesh& m, const std::vector<std::uint8_t>& changed) {
           smooth_mesh(m, changed, pam::smooth::SmoothOptions{}.iterations);
         };
-      // Rounds of edits and smoothing (the paper's Figure 15 (c)-(e)): the
-      // smoothing can move a layer next to an edited one out of bounds.
-      for (rounds = 1; rounds <= max_rounds; ++rounds) {
-        log.progress("adapting the sheets of " + o.input() + ", round " + std::to_string(rounds));
-        pam::hex::AutoResult a = pam::hex::auto_sheets(h, model, bounds);
-        bounds.max_removal_trials -= a.removal_trials;  // one budget for the run
-        const bool edited = any_applied(a.operations);
-        operations.insert(operations.end(), a.operations.begin(), a.operations.end());
-        left = std::move(a.left);
-        if (!edited) break;
-        if (no_smooth) break;
-        smooth_changed();
-        const pam::hex::SheetSet now = pam::hex::whisker_sheets(h);
-        if (std::none_of(now.sheets.begin(), now.sheets.end(), [&](const pam::hex::Sheet& x) {
-              return x.aspect_ratio > bounds.max_ar || x.aspect_ratio < bounds.min_ar;
-            }))
-          break;
-      }
-      rounds = std::min(rounds, max_rounds);
+      pam::hex::RoundsResult a = pam::hex::auto_rounds(
+          h, model, bounds, max_rounds, no_smooth ? std::function<void()>() : std::function<void()>(smooth_changed),
+          [&](int round) { log.progress("adapting the sheets of " + o.input() + ", round " + std::to_string(round)); });
+      operations = std::move(a.operations);
+      left = std::move(a.left);
+      rounds = a.rounds;
     }
     output = pam::hex::to_mesh(h, &old_to_new);
     const pam::hex::SheetSet sheets = pam::hex::whisker_sheets(h);
     const pam::hex::HexMeshFigures after = pam::hex::hex_mesh_figures(h, sheets);
-    if (automatic) {
-      // The sheets out of bounds after the smoothing (sheet ids do not move
-      // with it), with what the driver found on each.
-      std::vector<pam::hex::SheetLeft> final_left;
-      for (const pam::hex::Sheet& s : sheets.sheets) {
-        if (s.aspect_ratio <= bounds.max_ar && s.aspect_ratio >= bounds.min_ar) continue;
-        pam::hex::SheetLeft l{s.id, s.aspect_ratio, s.hexes.size(),
-                              "the smoothing after the last round's edits moved it out of bounds (--max-rounds " +
-                                  std::to_string(max_rounds) + ")"};
-        for (const pam::hex::SheetLeft& x : left)
-          if (x.sheet == s.id) l.why = x.why;
-        final_left.push_back(l);
-      }
-      left = std::move(final_left);
-    }
     const std::size_t refused = static_cast<std::size_t>(std::count_if(
         operations.begin(), operations.end(),
         [](const pam::hex::SheetOperation& x) { return x.refusal != pam::hex::Refusal::None; }));
