@@ -8,10 +8,12 @@ import time
 
 
 def read_params(path):
-    """params.mk's `NAME := value` lines."""
+    """params.mk's `NAME := value` lines (a value continued over lines
+    ending in a backslash joined, as make joins them)."""
     params = {}
     with open(path) as f:
-        for line in f:
+        text = re.sub(r"\\\n\s*", " ", f.read())
+        for line in text.splitlines():
             m = re.match(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*:?=\s*(.*?)\s*$", line.split("#", 1)[0])
             if m:
                 params[m.group(1)] = m.group(2)
