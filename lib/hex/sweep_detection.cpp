@@ -233,12 +233,15 @@ SweepPart sweep_along(const HexMesh& h, const FaceMaps& f, const std::vector<std
           for (Index qi : q->second) faces[kind].insert(h.quad_refs[qi]);
         for (const FaceUse& u : f.hexes.at(key))
           if (u.hex != e) neighbours[kind].insert(h.hex_refs[u.hex]);
-        if (kind == 0)
+        if (kind == 0) {
+          const int (&corners)[4] = kHexFacesAcross[d][s];
+          part.source_quads.push_back(
+              {h.hexes[e][corners[0]], h.hexes[e][corners[1]], h.hexes[e][corners[2]], h.hexes[e][corners[3]]});
           for (int c = 0; c < 4; ++c) {
-            const int (&corners)[4] = kHexFacesAcross[d][s];
             edge_sum += distance(h.points[h.hexes[e][corners[c]]], h.points[h.hexes[e][corners[(c + 1) % 4]]]);
             ++edge_count;
           }
+        }
       }
   part.source_faces.assign(faces[0].begin(), faces[0].end());
   part.target_faces.assign(faces[1].begin(), faces[1].end());
@@ -265,6 +268,32 @@ SweepPart sweep_along(const HexMesh& h, const FaceMaps& f, const std::vector<std
 }
 
 }  // namespace
+
+namespace {
+
+double distance_at(const std::vector<double>& points, Index a, Index b) {
+  const double* p = points.data() + 3 * static_cast<std::size_t>(a);
+  const double* q = points.data() + 3 * static_cast<std::size_t>(b);
+  return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+}
+
+}  // namespace
+
+double columns_length(const SweepPart& part, const std::vector<double>& points) {
+  if (part.columns.empty()) return 0;
+  double total = 0;
+  for (const std::vector<Index>& column : part.columns)
+    for (std::size_t l = 1; l < column.size(); ++l) total += distance_at(points, column[l - 1], column[l]);
+  return total / static_cast<double>(part.columns.size());
+}
+
+double source_edge_length(const SweepPart& part, const std::vector<double>& points) {
+  if (part.source_quads.empty()) return 0;
+  double total = 0;
+  for (const std::array<Index, 4>& q : part.source_quads)
+    for (int c = 0; c < 4; ++c) total += distance_at(points, q[c], q[(c + 1) % 4]);
+  return total / static_cast<double>(4 * part.source_quads.size());
+}
 
 std::vector<Ref> hex_volumes(const HexMesh& h) {
   std::set<Ref> s(h.hex_refs.begin(), h.hex_refs.end());

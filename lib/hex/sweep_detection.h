@@ -17,6 +17,7 @@
 // face's edge length) is taken: the direction a parameter change
 // stretched or pressed.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,8 @@ struct SweepPart {
   // columns of the arc length from the source as a fraction of the
   // column's length (0 ... 1).
   std::vector<double> distribution;
+  // The source face's quads (the first layer's faces toward the source).
+  std::vector<std::array<Index, 4>> source_quads;
   double length = 0;              // the columns' mean length
   double source_edge_length = 0;  // the mean edge length of the source face's quads
   double layer_thickness() const { return layers > 0 ? length / layers : 0; }
@@ -56,6 +59,12 @@ struct SweepPart {
 
 // The part of volume `volume` (hexes with that ref) as a sweep, or why not.
 SweepPart find_sweep(const HexMesh& h, Ref volume);
+
+// The columns' mean length and the source quads' mean edge length with the
+// nodes at `points` (3 per node: another state of the same mesh, such as the
+// mesh it was copied from).
+double columns_length(const SweepPart& part, const std::vector<double>& points);
+double source_edge_length(const SweepPart& part, const std::vector<double>& points);
 
 // The distinct hex refs of `h`, increasing.
 std::vector<Ref> hex_volumes(const HexMesh& h);

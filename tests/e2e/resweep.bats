@@ -133,6 +133,14 @@ PY
     --resweep 7 -o bad.mesh
   [[ "$stderr" == "hexsheet: error: cannot re-sweep volume 7 of '$out/copied.meshb'"*"no hexahedron has that ref (the mesh's volumes: 3, 100)"* ]]
   [ ! -e bad.mesh ]
+  # An old mesh that is not the input's original, or an unsmoothed one.
+  run -3 --separate-stderr "$BIN/hexsheet" -i "$out/copied.meshb" --model "$out/new.pamodel" --vt "$out/new.vt.json" \
+    --resweep 3 --old-mesh "$TOP/examples/lshape/out/mesh-old.mesh" -o bad.mesh
+  [[ "$stderr" == "hexsheet: error: cannot take the old layer thickness from"*"give the mesh the input was copied from" ]]
+  run -3 --separate-stderr "$BIN/hexsheet" -i "$out/copied.meshb" --model "$out/new.pamodel" --vt "$out/new.vt.json" \
+    --resweep 3 --unsmoothed "$TOP/examples/lshape/out/mesh-old.mesh" -o bad.mesh
+  [[ "$stderr" == "hexsheet: error: cannot take the unsmoothed positions from"* ]]
+  [ ! -e bad.mesh ]
   run -2 "$BIN/hexsheet" -i "$out/copied.meshb" --model "$out/new.pamodel" --resweep 3:0 -o bad.mesh
   run -2 "$BIN/hexsheet" -i "$out/copied.meshb" --model "$out/new.pamodel" --resweep 3 --split 1 -o bad.mesh
 }

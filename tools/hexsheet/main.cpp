@@ -159,13 +159,15 @@ int main(int argc, char** argv) {
     const pam::Mesh input = pam::read_mesh(o.input(), ropt, &warnings);
     for (const std::string& w : warnings) log.warn(w);
     pam::hex::HexMesh h = pam::hex::hex_mesh_from(input, o.input());
-    std::optional<pam::hex::HexMesh> old_mesh;
+    std::optional<pam::Mesh> old_mesh;
     if (!old_mesh_path.empty()) {
-      old_mesh = pam::hex::hex_mesh_from(pam::read_mesh(old_mesh_path, pam::ReadOptions{}, &warnings), old_mesh_path);
-      if (old_mesh->hexes != h.hexes)
+      old_mesh = pam::read_mesh(old_mesh_path, pam::ReadOptions{}, &warnings);
+      if (old_mesh->node_count() != input.node_count() ||
+          pam::hex::hex_mesh_from(*old_mesh, old_mesh_path).hexes != h.hexes)
         pam::throw_bad_input("cannot take the old layer thickness from", old_mesh_path, 0,
-                             "its hexahedra are not the input's (" + std::to_string(old_mesh->hexes.size()) + " against " +
-                                 std::to_string(h.hexes.size()) + ", or other nodes); give the mesh the input was copied from");
+                             "its nodes or hexahedra are not the input's (" + std::to_string(old_mesh->node_count()) +
+                                 " nodes against " + std::to_string(input.node_count()) +
+                                 "); give the mesh the input was copied from");
     }
     std::optional<pam::Mesh> unsmoothed;
     if (!unsmoothed_path.empty()) {
@@ -176,13 +178,14 @@ int main(int argc, char** argv) {
                              "its nodes or hexahedra are not the input's; give the input as it was before smoothing");
     }
     const std::vector<double>* unsmoothed_points = unsmoothed ? &unsmoothed->coords : nullptr;
-    // The old layer thickness of a part: the same hexes' sweep in the old
-    // mesh, scaled as its source face's edges were (layers of the old shape).
+    // The old layer thickness of a part: its columns' length in the old
+    // mesh over its layers, scaled as its source face's edges changed since
+    // (layers of the old shape).
     const pam::hex::LayerThickness old_thickness = [&](const pam::hex::SweepPart& p) {
-      if (!old_mesh) return 0.0;
-      const pam::hex::SweepPart was = pam::hex::find_sweep(*old_mesh, p.volume);
-      if (!was.sweep || was.layers != p.layers || !(was.source_edge_length > 0)) return 0.0;
-      return was.layer_thickness() * p.source_edge_length / was.source_edge_length;
+      if (!old_mesh || p.layers <= 0) return 0.0;
+      const double old_edge = pam::hex::source_edge_length(p, old_mesh->coords);
+      if (!(old_edge > 0)) return 0.0;
+      return pam::hex::columns_length(p, old_mesh->coords) / p.layers * p.source_edge_length / old_edge;
     };
     std::vector<pam::hex::SweepPart> parts;
     const std::vector<pam::Ref> volumes = pam::hex::hex_volumes(h);

@@ -80,6 +80,23 @@ TEST(Resweep, TheUpperPartSweptAgainWithCubesKeepsTheLowerOne) {
   EXPECT_EQ(out.node_count(), input.node_count() - 9 + 45);
 }
 
+TEST(Resweep, TheUnsmoothedCopyPutsThePartsEndsBackSoTheRestIsAsCopied) {
+  const Mesh input = two_part_block(2);
+  HexMesh h = hex_mesh_from(input, "block");
+  // A smoothing moved the middle node of the face the parts share (z 6)
+  // and one of volume 1's own.
+  const Index shared = 4 + 9 * 2, own = 4 + 9 * 1;
+  h.points[shared][0] += 0.1;
+  h.points[own][0] += 0.1;
+  const SweepPart part = find_sweep(h, 2);
+  ASSERT_TRUE(part.sweep) << part.reason;
+  const ResweepResult r = resweep(h, part, 4, nullptr, &input.coords);
+  ASSERT_TRUE(r.applied) << r.reason;
+  EXPECT_EQ(h.points[shared][0], input.point(shared)[0]);  // back where the copy had it
+  EXPECT_EQ(h.points[own][0], input.point(own)[0] + 0.1);  // not the part's: left as it was
+  EXPECT_EQ(hex_mesh_problem(h, std::vector<std::uint8_t>(h.hexes.size(), 1), true), "");
+}
+
 TEST(Resweep, ASingleLayerPartGetsItsColumnsEntitiesFromTheElementsAlongIt) {
   const Mesh input = two_part_block(3);
   HexMesh h = hex_mesh_from(input, "block");

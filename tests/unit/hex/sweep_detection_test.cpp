@@ -47,6 +47,14 @@ TEST(SweepDetection, AStretchedBlockIsASweepAlongItsStretch) {
   EXPECT_NEAR(s.layer_thickness(), 3.0, 1e-12);
   EXPECT_NEAR(s.source_edge_length, 1.0, 1e-12);
   for (Index e : s.hexes) EXPECT_EQ(s.hex_direction[e], 2);
+  // The same columns and source quads measured at other positions (the
+  // mesh the part was copied from): here the block twice as large.
+  EXPECT_EQ(s.source_quads.size(), 4u);
+  std::vector<double> twice;
+  for (const Vec3& p : h.points)
+    for (double x : p) twice.push_back(2 * x);
+  EXPECT_NEAR(columns_length(s, twice), 24.0, 1e-12);
+  EXPECT_NEAR(source_edge_length(s, twice), 2.0, 1e-12);
 }
 
 TEST(SweepDetection, APartOfTheMeshIsFoundByItsRefWithItsNeighbour) {
