@@ -6,7 +6,8 @@
 # block by id and position; the final gate passes with a min scaled Jacobian
 # at least that of gmsh's fresh hex mesh of the new model made the example's
 # way (measured here). hexsheet --resweep by hand: the layer count given,
-# the report and its schema, the lineage, a volume the mesh does not have.
+# the report and its schema, the lineage, identical reruns, the default
+# count with and without --old-mesh, and bad input.
 bats_require_minimum_version 1.5.0
 
 setup_file() {
@@ -111,6 +112,11 @@ PY
   run -0 --separate-stderr "$BIN/hexsheet" -i "$out/copied.meshb" --model "$out/new.pamodel" --vt "$out/new.vt.json" \
     --resweep 3:7 -o r.mesh --json r.json --lineage l.json
   [[ "$stderr" == *"volume 3 re-swept: 2 -> 7 layers"* ]]
+  # A second run gives the same bytes.
+  run -0 "$BIN/hexsheet" -q -i "$out/copied.meshb" --model "$out/new.pamodel" --vt "$out/new.vt.json" \
+    --resweep 3:7 -o r2.mesh --lineage l2.json
+  cmp r.mesh r2.mesh
+  cmp l.json l2.json
   run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$TOP/schemas/hexsheet-report.schema.json" r.json
   run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$TOP/schemas/lineage.schema.json" l.json
   [ "$(json_value r.json '[(x["criterion"], x["applied"], x["layers_after"], x["hexahedra_removed"], x["hexahedra_added"]) for x in r["resweeps"]]')" = "[('requested', True, 7, 64, 224)]" ]
