@@ -144,15 +144,18 @@ PY
   done
 }
 
-@test "--cells conservative on hexes: tube made taller (hexsheet split its layers), each region's integral (recomputed here) preserved to 1e-12" {
+@test "hexes: tube made taller (hexsheet re-swept the tube): linear point fields exact at every node (the re-swept ones interpolated along their columns), --cells conservative keeps each region's integral (recomputed here) to 1e-12" {
   local ex="$TOP/examples/tube/out"
   [ -f "$ex/model-new.msh" ] || { echo "missing $ex/model-new.msh: run make -C examples tube" >&2; return 1; }
   run -0 env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$ex/mesh-old.mesh" --from "$ex/model-old.msh" \
     --to "$ex/model-new.msh" --vt "$TOP/examples/tube/tube.vt.json" -o "$OUT/tube"
   "$PY" "$FIELD" write "$ex/mesh-old.mesh" "$OUT/tube-old.vtk" "$OUT/tube-old.sol" 2> /dev/null
   run -0 "$PAM_BIN/transfer" -q -i "$OUT/tube-old.vtk" --lineage "$OUT/tube/lineage.json" --to "$OUT/tube/final.mesh" \
-    --fields c --cells conservative -o "$OUT/tube-cons.vtk" --json "$OUT/tube-cons.json"
+    --fields u,g,m,c --cells conservative -o "$OUT/tube-cons.vtk" --json "$OUT/tube-cons.json"
   valid "$OUT/tube-cons.json"
+  [ "$(json_value "$OUT/tube/hexsheet.json" 'any(x["applied"] for x in r["resweeps"])')" = True ]
+  [ "$(json_value "$OUT/tube-cons.json" 'r["nodes"]["interpolated"] > 0')" = True ]
+  run -0 "$PY" "$FIELD" check "$ex/mesh-old.mesh" "$OUT/tube-cons.vtk" --lineage "$OUT/tube/lineage.json"
   run -0 "$PY" - "$OUT/tube-old.vtk" "$OUT/tube-cons.vtk" "$OUT/tube/lineage.json" "$OUT/tube-cons.json" <<'PY'
 import json, sys
 import meshio, numpy as np
@@ -183,9 +186,10 @@ for ref in before:
 cav = report["cavities"]
 assert cav["cell_type"] == "hexahedron" and cav["count"] > 0, cav
 assert cav["without_old_cells"] == 0 and cav["old_cells_without_cavity"] == 0, cav
-assert report["fields"][0]["remap"]["largest_cavity_error"] <= 1e-12, report["fields"][0]["remap"]
+remap = [f for f in report["fields"] if f["name"] == "c"][0]["remap"]
+assert remap["largest_cavity_error"] <= 1e-12, remap
 assert report["elements"]["remapped"] > 0
-print(before, after, cav, report["fields"][0]["remap"])
+print(before, after, cav, remap)
 PY
   echo "$output"
 }
