@@ -41,6 +41,17 @@ std::vector<double> original_size(const Mesh& original) {
 sizing::SizeField coarsen_size_field(const Mesh& mesh, const CoarsenOptions& o) {
   if (!(o.min_length > 0) || !(o.min_length <= 1))
     throw_bad_input("cannot coarsen", "", 0, "--min-length must be in (0, 1]");
+  if (o.size_from && !o.size_map.empty()) {
+    if (o.size_lineage && static_cast<std::size_t>(o.size_lineage->output_nodes()) != mesh.node_count())
+      throw_bad_input("cannot coarsen", "", 0,
+                      "the size lineage goes to " + std::to_string(o.size_lineage->output_nodes()) +
+                          " nodes and the mesh has " + std::to_string(mesh.node_count()));
+    if (!o.size_lineage && o.size_from->node_count() > mesh.node_count())
+      throw_bad_input("cannot coarsen", "", 0,
+                      "the mesh the edges are taken from has " + std::to_string(o.size_from->node_count()) +
+                          " nodes, more than the mesh's " + std::to_string(mesh.node_count()));
+    return sizing::SizeField::of(mesh, 0, o.size_map, nullptr);
+  }
   if (o.size_from && o.size_lineage) {
     const lineage::Lineage& l = *o.size_lineage;
     if (static_cast<std::size_t>(l.input_nodes) != o.size_from->node_count() ||

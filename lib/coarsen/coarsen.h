@@ -40,6 +40,12 @@ struct CoarsenOptions {
   // length at each node is the target, and an edge it had is measured
   // against the shorter of that and its own length there.
   const Mesh* size_from = nullptr;
+  // With size_from, a size_map (one per input node) is the target at each
+  // node instead of the original's own size, and the original's edges are
+  // still measured against no more than their length there; the input's
+  // nodes are size_from's by id up to its node count, later ones new, or,
+  // with size_lineage, its node sources (lib/packing's removals between
+  // its insertions).
   // With size_from, when the input's nodes are not size_from's by id (a
   // chain of changes: a second pipeline run's old mesh is the first run's
   // result): the lineage from size_from to the input (pam.lineage/1, its

@@ -93,6 +93,7 @@ class TriangleRefiner {
   }
 
   double score(Index t) const {
+    if (o_.criterion) return o_.criterion(c_, t, size_);
     const auto& v = c_.tri(t).nodes;
     const TriangleMetrics m = triangle_metrics(c_.point(v[0]), c_.point(v[1]), c_.point(v[2]), c_.planar());
     double s = m.radius_edge / o_.radius_edge;
@@ -104,10 +105,19 @@ class TriangleRefiner {
   // between two good triangles changes the mesh and repairs nothing: on
   // Figures 7 and 8 the restriction changed no insertion count and kept
   // more of the input triangles (docs/refine_triangles.md).
+  // With a criterion, the flips start at the triangles it asks to refine and
+  // spread to those they make: its witnesses (circumcircles) are then
+  // Delaunay ones.
   std::int64_t swap_all() {
-    flips_.only_over_radius_edge = o_.radius_edge;
+    std::vector<Index> start;
+    if (o_.criterion) {
+      for (Index t = 0; t < c_.slots(); ++t)
+        if (c_.alive(t) && score(t) > 1) start.push_back(t);
+    } else {
+      flips_.only_over_radius_edge = o_.radius_edge;
+    }
     c_.created().clear();
-    const std::int64_t n = flip_to_delaunay(c_, {}, flips_, 100 * static_cast<std::int64_t>(c_.slots()) + 1000);
+    const std::int64_t n = flip_to_delaunay(c_, start, flips_, 100 * static_cast<std::int64_t>(c_.slots()) + 1000);
     flips_.only_over_radius_edge = 0;
     c_.created().clear();
     return n;
@@ -459,9 +469,15 @@ TriangleRefineResult refine_triangles(const Mesh& mesh, const MeshModel* model, 
     }
   };
   count(&st.bad_before, &st.oversized_before);
+  auto criterion_asks = [&] {
+    if (!o.criterion) return false;
+    for (Index t = 0; t < c.slots(); ++t)
+      if (c.alive(t) && o.criterion(c, t, size) > 1) return true;
+    return false;
+  };
   // A mesh that already meets the target is left exactly as it is: the
   // flips of step 1 serve the refinement, not a mesh with nothing to repair.
-  if (o.swap && (st.bad_before > 0 || st.oversized_before > 0)) {
+  if (o.swap && (st.bad_before > 0 || st.oversized_before > 0 || criterion_asks())) {
     st.swap_flips = refiner.swap_all();
     count(&st.bad_before, &st.oversized_before);
   }

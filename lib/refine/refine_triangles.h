@@ -21,12 +21,18 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "mesh/mesh.h"
 #include "refine/refine_tets.h"
+#include "size/size_field.h"
 #include "size/size_map.h"
 #include "vt/mesh_model.h"
+
+namespace pam::simplex {
+class TriComplex;
+}
 
 namespace pam::refine {
 
@@ -55,6 +61,11 @@ struct RefineTriangleOptions {
   // in all the same; one beyond it, or on it, gives way to the midpoint of
   // the triangle's longest side that is not fixed. Empty for refine.
   std::vector<std::array<Index, 2>> fixed_sides;
+  // Another reason for step 3 instead of radius-edge and size (lib/packing's
+  // gaps): a live triangle is refined while this is > 1, worst first, as a
+  // bad triangle is; it is given the complex, the triangle and the size
+  // field (the map, new nodes interpolated). Empty for refine.
+  std::function<double(const simplex::TriComplex&, Index, const sizing::SizeField&)> criterion;
 };
 
 // The tet engine's options carried over to the triangle engine (refine
