@@ -12,6 +12,7 @@
 #include "core/file_bytes.h"
 #include "core/output_set.h"
 #include "engines.h"
+#include "packing_run.h"
 #include "io/medit_sol.h"
 #include "io/mesh_io.h"
 #include "lineage/lineage_file.h"
@@ -48,7 +49,12 @@ int main(int argc, char** argv) {
                "         [--size-field-out OUT.sol] [--no-swap] [--no-insert] [--no-sliver] [--max-insertions N]\n"
                "         [--min-edge-fraction F] [--progress-window N]\n"
                "         [--lineage FILE] [--json REPORT|-] [--engine pam|tetgen]\n"
+               "  refine --packing -i MESH [--model MODEL [--vt VT.json]] -o OUT\n"
+               "         (--size H | --size-field SIZES.sol | --size-array NAME | --size-from ORIGINAL)\n"
+               "         [--beta BETA] [--overlap A] [--radius-edge B] [--min-dihedral D] [--lineage FILE] [--json REPORT|-]\n"
                "Triangle meshes (2D, or surfaces: each face in its own geometry) go to the triangle engine.\n"
+               "--packing: sphere-packing maintenance (§5.1.2): the gaps of the packing filled by insertions, then\n"
+               "the overlapping nodes removed by coarsen's contraction, in one pass (docs/packing.md).\n"
                "Exit 0: target met; 1: not met (output written and valid); 3: bad input."};
   pam::cli::CommonOptions o;
   pam::cli::add_common_flags(app, o, {.output = true, .model = true, .many_inputs = false, .input_required = true});
@@ -100,6 +106,27 @@ int main(int argc, char** argv) {
   app.add_option("--engine", engine, "pam, or tetgen: TetGen 1.5's -r -q on the same tet mesh, for comparison")
       ->check(CLI::IsMember({"pam", "tetgen"}))
       ->capture_default_str();
+  bool packing = false;
+  pam::refine::PackingFlags pf;
+  app.add_flag("--packing", packing,
+               "sphere-packing maintenance instead of refinement: fill the gaps of the packing B(p, gns(p)/2), "
+               "then remove the nodes whose balls overlap (docs/packing.md)");
+  auto* beta_opt = app.add_option("--beta", pf.options.bounds.beta,
+                                  "--packing: a gap is a point whose ball of radius BETA x gns / 2 meets no node's ball")
+                       ->check(pam::cli::positive_number())
+                       ->capture_default_str();
+  auto* overlap_opt =
+      app.add_option("--overlap", pf.options.bounds.overlap,
+                     "--packing: two neighbours overlap when closer than A x the sum of their radii (coarsen's "
+                     "short edge)")
+          ->check(pam::cli::number_in(0.0, 1.0))
+          ->capture_default_str();
+  auto* size_from_opt =
+      app.add_option("--size-from", pf.size_from,
+                     "--packing: the spacing is the mesh the input was copied from, its mean edge length at each "
+                     "node (the same node ids, as coarsen --size-from)")
+          ->excludes(size_opt)
+          ->excludes(field_opt);
   pam::cli::add_threads_flag(app, ro.threads, "measuring the input's tets");
   app.add_option("--lineage", lineage_path, "write where each node and element came from (pam.lineage/1: JSON, or VTK arrays on the output "
                  "mesh when FILE ends in .vtk)");
@@ -119,8 +146,24 @@ int main(int argc, char** argv) {
       log.error("--size-gradation needs a size map (--size-field or --size-array)");
       return pam::cli::kUsage;
     }
-    if (!size_field_out.empty() && size_field_path.empty() && size_array.empty()) {
+    if (!size_field_out.empty() && size_field_path.empty() && size_array.empty() && !packing) {
       log.error("--size-field-out needs a size map (--size-field or --size-array)");
+      return pam::cli::kUsage;
+    }
+    if (!packing && (beta_opt->count() > 0 || overlap_opt->count() > 0 || size_from_opt->count() > 0)) {
+      log.error("--beta, --overlap and --size-from need --packing");
+      return pam::cli::kUsage;
+    }
+    if (packing && engine != "pam") {
+      log.error("--packing runs pam's own engines, not --engine " + engine);
+      return pam::cli::kUsage;
+    }
+    if (packing && ro.size <= 0 && size_field_path.empty() && size_array.empty() && pf.size_from.empty()) {
+      log.error("--packing needs a spacing: --size, --size-field, --size-array or --size-from");
+      return pam::cli::kUsage;
+    }
+    if (packing && !size_array.empty() && !pf.size_from.empty()) {
+      log.error("--size-array and --size-from do not go together");
       return pam::cli::kUsage;
     }
     pam::format_for_path(o.output, o.format);  // fail before any work
@@ -146,6 +189,19 @@ int main(int argc, char** argv) {
     for (const std::string& w : warnings) log.warn(w);
     read_size_map(mesh, o.input(), size_field_path, size_array, ro);
 
+    if (packing) {
+      pf.options.spacing.size = ro.size;
+      pf.options.spacing.size_map = ro.size_map;
+      pf.options.radius_edge = ro.radius_edge;
+      pf.options.min_dihedral = ro.sliver ? ro.min_dihedral : 0.0;
+      pf.options.max_insertions = ro.max_insertions;
+      pf.options.threads = ro.threads;
+      pf.spacing_source = ro.size > 0                ? "size " + pam::cli::number_text(ro.size)
+                          : !ro.size_map.empty()     ? ro.size_map.source
+                                                     : "size-from " + pf.size_from;
+      const pam::refine::EngineRun run{o, log, mesh, model_when_needed(), lineage_path, size_field_out};
+      return pam::refine::run_packing(run, pf);
+    }
     // Dispatch on what the mesh holds: tetrahedra go to the tet engine,
     // triangle-only meshes to the triangle engine.
     const bool tets = !mesh.block(pam::ElementType::Tetrahedron).empty();

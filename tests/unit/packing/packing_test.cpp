@@ -1,0 +1,122 @@
+#include "packing/packing.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "geom/predicates.h"
+#include "lineage/lineage.h"
+#include "mesh/generated_meshes_test_support.h"
+
+namespace pam::packing {
+namespace {
+
+std::size_t not_counter_clockwise(const Mesh& m) {
+  std::size_t n = 0;
+  const ElementBlock& t = m.block(ElementType::Triangle);
+  for (std::size_t e = 0; e < t.size(); ++e) {
+    const Index* v = t.element(e);
+    if (orient2d(m.point(v[0]), m.point(v[1]), m.point(v[2])) != Sign::Positive) ++n;
+  }
+  return n;
+}
+
+PackingOptions from(const Mesh& original) {
+  PackingOptions o;
+  o.spacing.size_from = &original;
+  return o;
+}
+
+// y -> f(y) on every node.
+template <class F>
+Mesh mapped_y(const Mesh& m, F f) {
+  Mesh out = m;
+  for (std::size_t n = 0; n < out.node_count(); ++n) out.coords[3 * n + 1] = f(out.coords[3 * n + 1]);
+  return out;
+}
+
+TEST(Packing, TheOriginalItselfIsAPackingAndIsLeftAsItIs) {
+  const Mesh original = test::triangle_grid(6, 6);
+  const PackingResult r = pack(original, nullptr, from(original));
+  EXPECT_EQ(r.stats.before.gaps, 0);
+  EXPECT_EQ(r.stats.before.overlaps, 0);
+  EXPECT_EQ(r.stats.insertions(), 0);
+  EXPECT_EQ(r.stats.removals(), 0);
+  EXPECT_EQ(r.mesh.coords, original.coords);
+  EXPECT_EQ(r.mesh.block(ElementType::Triangle).nodes, original.block(ElementType::Triangle).nodes);
+  EXPECT_EQ(r.stats.kept, 72);
+  EXPECT_TRUE(r.stats.target_met);
+}
+
+TEST(Packing, AStretchedGridGetsItsGapsFilledWithGoodTriangles) {
+  const Mesh original = test::triangle_grid(6, 6);
+  const Mesh copy = mapped_y(original, [](double y) { return 2 * y; });
+  // The grid's side as the spacing (its own mean edge length is larger:
+  // the diagonals count).
+  PackingOptions o;
+  o.spacing.size = 1;
+  const PackingResult r = pack(copy, nullptr, o);
+  const PackingStats& s = r.stats;
+  EXPECT_EQ(s.before.gaps, 72);
+  EXPECT_EQ(s.after.gaps, 0);
+  EXPECT_EQ(s.after.overlaps, 0);
+  EXPECT_LE(s.after.beta_reached, 1.0);
+  EXPECT_GT(s.insertions(), 0);
+  EXPECT_GT(s.insertions_by_dim[1], 0) << "the long sides are split on the boundary";
+  EXPECT_EQ(s.quality_after.over_radius_edge, 0);
+  EXPECT_LE(s.quality_after.worst_radius_edge, s.quality_before.worst_radius_edge);
+  EXPECT_EQ(not_counter_clockwise(r.mesh), 0u);
+  EXPECT_TRUE(s.target_met);
+  // The lineage goes from the copy to the output.
+  EXPECT_EQ(r.lineage.input_nodes, static_cast<Index>(copy.node_count()));
+  EXPECT_EQ(r.lineage.output_nodes(), static_cast<Index>(r.mesh.node_count()));
+  EXPECT_EQ(lineage::inconsistency(r.lineage), "");
+  EXPECT_EQ(lineage::mismatch(r.lineage, copy, r.mesh), "");
+  EXPECT_EQ(r.spacing.size(), r.mesh.node_count());
+}
+
+TEST(Packing, OnePassFillsWhereTheModelStretchedAndThinsWhereItWasPressed) {
+  // The lower half pressed to a third, the upper half stretched 2x.
+  const Mesh original = test::triangle_grid(8, 8);
+  const Mesh copy = mapped_y(original, [](double y) { return y <= 4 ? y / 3 : 4.0 / 3 + 2 * (y - 4); });
+  const PackingResult r = pack(copy, nullptr, from(original));
+  const PackingStats& s = r.stats;
+  EXPECT_GT(s.before.gaps, 0);
+  EXPECT_GT(s.before.overlaps, 0);
+  EXPECT_GT(s.insertions(), 0);
+  EXPECT_GT(s.removals(), 0);
+  EXPECT_EQ(s.after.gaps, 0);
+  EXPECT_LT(s.after.overlaps, s.before.overlaps);
+  EXPECT_EQ(s.quality_after.over_radius_edge, 0);
+  EXPECT_EQ(not_counter_clockwise(r.mesh), 0u);
+  EXPECT_EQ(lineage::inconsistency(r.lineage), "");
+  EXPECT_EQ(lineage::mismatch(r.lineage, copy, r.mesh), "");
+}
+
+TEST(Packing, WithoutTheRemovalStepThePressedPartKeepsItsOverlaps) {
+  const Mesh original = test::triangle_grid(6, 6);
+  const Mesh copy = mapped_y(original, [](double y) { return y / 3; });
+  PackingOptions o = from(original);
+  o.remove = false;
+  const PackingResult kept = pack(copy, nullptr, o);
+  EXPECT_EQ(kept.stats.after.overlaps, kept.stats.before.overlaps);
+  const PackingResult thinned = pack(copy, nullptr, from(original));
+  EXPECT_GT(thinned.stats.removals(), 0);
+  EXPECT_LT(thinned.stats.after.overlaps, kept.stats.after.overlaps);
+  EXPECT_LT(thinned.mesh.node_count(), copy.node_count());
+}
+
+TEST(Packing, RefusesWhatItCannotWorkOn) {
+  const Mesh grid = test::triangle_grid(2, 2);
+  PackingOptions none;
+  EXPECT_THROW(pack(grid, nullptr, none), Error);  // no spacing
+  PackingOptions bad = from(grid);
+  bad.bounds.beta = 0;
+  EXPECT_THROW(pack(grid, nullptr, bad), Error);
+  bad = from(grid);
+  bad.bounds.overlap = 1.5;
+  EXPECT_THROW(pack(grid, nullptr, bad), Error);
+  EXPECT_THROW(pack(test::quad_grid(2, 2), nullptr, from(test::quad_grid(2, 2))), Error);
+}
+
+}  // namespace
+}  // namespace pam::packing
