@@ -18,7 +18,10 @@
 //      orientation and quality guards all hold);
 //   5. the packing check; where the removals opened gaps again, another
 //      round of 3 and 4 (PackingOptions::max_rounds);
-//   6. the quality after.
+//   6. a final step where elements past the bounds (B; tets: also D, by
+//      refine's sliver removal) or gaps are left: refine's engine once more,
+//      the gap test or the bound as its criterion, no removal after it;
+//   7. the quality after.
 // Both steps change the mesh locally; it is never triangulated again.
 
 #include <array>
@@ -67,6 +70,13 @@ struct PackingStats {
   // model edge, 2 a face (the domain of a 2D mesh), 3 a volume) and
   // removals by the dimension of the removed node's entity.
   std::array<std::int64_t, 4> insertions_by_dim{}, removals_by_dim{};
+  // Tets: of the insertions, those refine's sliver removal made (its flips
+  // and moves run after the gaps' insertions, as in refine).
+  std::int64_t sliver_insertions = 0;
+  // The final step (refine on what the rounds left past the bounds or
+  // gapped) ran, and its insertions (counted in insertions_by_dim too).
+  bool final_step = false;
+  std::int64_t final_insertions = 0;
   PackingQuality quality_before, quality_after;
   std::int64_t kept = 0, created = 0, removed = 0;  // top-dimension elements against the input
   bool target_met = false;  // no gap, no overlap, nothing past the quality bounds

@@ -57,6 +57,9 @@ Json packing_report(const PackingReportInput& in) {
                       {"after_insertions", check_json(s.after_insertion)},
                       {"after", check_json(s.after)}};
   j["insertions"] = by_dim(s.insertions_by_dim);
+  j["insertions"]["for_slivers"] = s.sliver_insertions;
+  j["insertions"]["final_step"] = s.final_insertions;
+  j["packing"]["final_step"] = s.final_step;
   j["removals"] = by_dim(s.removals_by_dim);
   j["nodes"] = Json{{"before", s.nodes_before}, {"after_insertions", s.nodes_after_insertion}, {"after", s.nodes_after}};
   const std::int64_t before = s.quality_before.elements;

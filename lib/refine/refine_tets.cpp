@@ -125,6 +125,7 @@ class Refiner {
 
   // > 1 for a tet refinement must treat.
   double score(Index t) {
+    if (o_.criterion) return o_.criterion(c_, t, size_);
     double s = quality_.at(t).radius_edge / o_.radius_edge;
     if (size_.active()) s = std::max(s, tet_size_ratio(c_, size_, c_.tet(t)));
     return s;
@@ -786,9 +787,16 @@ RefineResult refine_run(const Mesh& mesh, const std::function<const MeshModel*()
     // a Delaunay pass would rewrite good tets refinement has no reason to touch.
     std::vector<Index> start;
     for (Index t = 0; t < c.tet_slots(); ++t) {
+      if (o.criterion) {
+        if (c.alive(t) && o.criterion(c, t, size) > 1) start.push_back(t);
+        continue;
+      }
       if (!tet_oversized(c, size, c.tet(t)) && quality.at(t).radius_edge <= o.radius_edge) continue;
       start.push_back(t);
     }
+    // With a criterion, Delaunay flips from the tets it asks for: their
+    // circumspheres, its witnesses, are then Delaunay ones.
+    if (o.criterion) ctx.rule = FlipRule::Delaunay;
     if (!start.empty()) flip_until_stable(c, start, ctx, 20 * static_cast<std::int64_t>(c.live_tet_count()) + 100);
     st.swap_flips = ctx.counts;
   }

@@ -24,8 +24,13 @@
 #include "simplex/flips.h"
 #include "simplex/quality_floor.h"
 #include "simplex/tet_quality_cache.h"
+#include "size/size_field.h"
 #include "size/size_map.h"
 #include "vt/mesh_model.h"
+
+namespace pam::simplex {
+class TetComplex;
+}
 
 namespace pam::refine {
 
@@ -72,6 +77,12 @@ struct RefineOptions {
   // Threads for measuring every input tet once at the start (the result is
   // the same for any count); the refinement itself runs on one.
   int threads = 1;
+  // Another reason for step 3 instead of radius-edge and size (lib/packing's
+  // gaps): a live tet is refined while this is > 1, worst first, as a bad
+  // tet is; it is given the complex, the tet and the size field (the map,
+  // new nodes interpolated). Step 1 then flips toward Delaunay from the
+  // tets it asks for. Steps 4 and on run as they do. Empty for refine.
+  std::function<double(const simplex::TetComplex&, Index, const sizing::SizeField&)> criterion;
 };
 
 // Why insertion stopped (RefineStats::stop).

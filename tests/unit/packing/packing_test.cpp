@@ -105,6 +105,58 @@ TEST(Packing, WithoutTheRemovalStepThePressedPartKeepsItsOverlaps) {
   EXPECT_LT(thinned.mesh.node_count(), copy.node_count());
 }
 
+std::size_t not_positive(const Mesh& m) {
+  std::size_t n = 0;
+  const ElementBlock& t = m.block(ElementType::Tetrahedron);
+  for (std::size_t e = 0; e < t.size(); ++e) {
+    const Index* v = t.element(e);
+    if (orient3d(m.point(v[0]), m.point(v[1]), m.point(v[2]), m.point(v[3])) != Sign::Positive) ++n;
+  }
+  return n;
+}
+
+// z -> f(z) on every node.
+template <class F>
+Mesh mapped_z(const Mesh& m, F f) {
+  Mesh out = m;
+  for (std::size_t n = 0; n < out.node_count(); ++n) out.coords[3 * n + 2] = f(out.coords[3 * n + 2]);
+  return out;
+}
+
+TEST(Packing, TetsTheGapsOfAStretchedBoxAreFilled) {
+  const Mesh original = test::tet_grid(3, 3, 3);
+  const Mesh copy = mapped_z(original, [](double z) { return 2.5 * z; });
+  PackingOptions o;
+  o.spacing.size = 1;
+  o.radius_edge = 2.5;
+  const PackingResult r = pack(copy, nullptr, o);
+  const PackingStats& s = r.stats;
+  EXPECT_TRUE(s.tets);
+  EXPECT_GT(s.before.gaps, 0);
+  EXPECT_EQ(s.after.gaps, 0);
+  EXPECT_GT(s.insertions(), 0);
+  EXPECT_EQ(not_positive(r.mesh), 0u);
+  EXPECT_EQ(s.quality_after.over_radius_edge, 0);
+  EXPECT_EQ(lineage::inconsistency(r.lineage), "");
+  EXPECT_EQ(lineage::mismatch(r.lineage, copy, r.mesh), "");
+}
+
+TEST(Packing, TetsOnePassFillsTheStretchedHalfAndThinsThePressedHalf) {
+  const Mesh original = test::tet_grid(3, 3, 6);
+  const Mesh copy = mapped_z(original, [](double z) { return z <= 3 ? z / 3 : 1 + 2.5 * (z - 3); });
+  const PackingResult r = pack(copy, nullptr, from(original));
+  const PackingStats& s = r.stats;
+  EXPECT_GT(s.before.gaps, 0);
+  EXPECT_GT(s.before.overlaps, 0);
+  EXPECT_GT(s.insertions(), 0);
+  EXPECT_GT(s.removals(), 0);
+  EXPECT_LT(s.after.gaps, s.before.gaps);
+  EXPECT_LT(s.after.overlaps, s.before.overlaps);
+  EXPECT_EQ(not_positive(r.mesh), 0u);
+  EXPECT_EQ(lineage::inconsistency(r.lineage), "");
+  EXPECT_EQ(lineage::mismatch(r.lineage, copy, r.mesh), "");
+}
+
 TEST(Packing, RefusesWhatItCannotWorkOn) {
   const Mesh grid = test::triangle_grid(2, 2);
   PackingOptions none;
