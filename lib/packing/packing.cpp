@@ -212,7 +212,7 @@ PackingResult pack(const Mesh& mesh, const MeshModel* model, const PackingOption
   }
   // The final step: what the rounds left past the bounds, or gaps a last
   // removal opened, refined once (no removal after it).
-  PackingQuality q = quality_of(current, o);
+  const PackingQuality q = quality_of(current, o);
   if (now.gaps > 0 || q.over_radius_edge > 0 || q.under_min_dihedral > 0) {
     st.final_step = true;
     Oversampled over = tets ? oversample_tets(current, model, out.spacing, o, true, st)

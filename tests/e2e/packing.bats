@@ -106,6 +106,8 @@ PY
   [[ "$output" == *"needs a spacing"* ]]
   run -2 "$PAM_BIN/refine" -i "$PLATE/mesh-old.mesh" --beta 0.5 -o out.mesh
   [[ "$output" == *"need --packing"* ]]
+  run -2 "$PAM_BIN/refine" --packing --no-insert -i "$PLATE/mesh-old.mesh" --size 1 -o out.mesh
+  [[ "$output" == *"do not apply to --packing"* ]]
   [ ! -e out.mesh ]
 }
 

@@ -154,6 +154,10 @@ int main(int argc, char** argv) {
       log.error("--beta, --overlap and --size-from need --packing");
       return pam::cli::kUsage;
     }
+    if (packing && (no_swap || no_insert)) {
+      log.error("--no-swap and --no-insert do not apply to --packing (its insertions and flips are its method)");
+      return pam::cli::kUsage;
+    }
     if (packing && engine != "pam") {
       log.error("--packing runs pam's own engines, not --engine " + engine);
       return pam::cli::kUsage;

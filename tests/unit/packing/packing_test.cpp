@@ -157,6 +157,18 @@ TEST(Packing, TetsOnePassFillsTheStretchedHalfAndThinsThePressedHalf) {
   EXPECT_EQ(lineage::mismatch(r.lineage, copy, r.mesh), "");
 }
 
+TEST(Packing, TetsTheSameMeshForAnyThreadCount) {
+  const Mesh original = test::tet_grid(3, 3, 6);
+  const Mesh copy = mapped_z(original, [](double z) { return z <= 3 ? z / 3 : 1 + 2.5 * (z - 3); });
+  PackingOptions one = from(original);
+  PackingOptions three = one;
+  three.threads = 3;
+  const PackingResult a = pack(copy, nullptr, one), b = pack(copy, nullptr, three);
+  EXPECT_EQ(a.mesh.coords, b.mesh.coords);
+  EXPECT_EQ(a.mesh.block(ElementType::Tetrahedron).nodes, b.mesh.block(ElementType::Tetrahedron).nodes);
+  EXPECT_EQ(a.lineage.element_source, b.lineage.element_source);
+}
+
 TEST(Packing, RefusesWhatItCannotWorkOn) {
   const Mesh grid = test::triangle_grid(2, 2);
   PackingOptions none;
