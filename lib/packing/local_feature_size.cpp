@@ -76,10 +76,11 @@ LocalFeatureSize::LocalFeatureSize(const MeshModel& model) : grid_(std::span<con
   grid_ = SampleGrid(points_);
 }
 
-double LocalFeatureSize::at(const Vec3& x) const {
+double LocalFeatureSize::at(const Vec3& x, double reach) const {
   double lfs = std::numeric_limits<double>::infinity();
   std::vector<int> seen;  // features met so far, nearest first
   grid_.nearest_first(x, [&](std::size_t s, double d) {
+    if (d > reach) return true;
     const int f = samples_[s].feature;
     if (std::find(seen.begin(), seen.end(), f) != seen.end()) return false;
     for (int g : seen)
@@ -93,7 +94,8 @@ double LocalFeatureSize::at(const Vec3& x) const {
   return lfs;
 }
 
-std::vector<double> local_feature_size_at_boundary(const Mesh& mesh, const LocalFeatureSize& lfs) {
+std::vector<double> local_feature_size_at_boundary(const Mesh& mesh, const LocalFeatureSize& lfs,
+                                                   std::span<const double> reach) {
   std::vector<double> out(mesh.node_count(), std::numeric_limits<double>::infinity());
   if (lfs.samples().empty()) return out;
   std::vector<std::uint8_t> boundary(mesh.node_count(), 0);
@@ -109,7 +111,7 @@ std::vector<double> local_feature_size_at_boundary(const Mesh& mesh, const Local
   for (std::size_t n = 0; n < out.size(); ++n) {
     if (!boundary[n]) continue;
     const double* p = mesh.point(static_cast<Index>(n));
-    out[n] = lfs.at({p[0], p[1], p[2]});
+    out[n] = lfs.at({p[0], p[1], p[2]}, reach.empty() ? std::numeric_limits<double>::infinity() : reach[n]);
   }
   return out;
 }

@@ -15,7 +15,9 @@
 // mesh from the boundary values bounds it from above.
 
 #include <cstdint>
+#include <limits>
 #include <map>
+#include <span>
 #include <vector>
 
 #include "geom/vec3.h"
@@ -36,8 +38,10 @@ class LocalFeatureSize {
   LocalFeatureSize(const LocalFeatureSize&) = delete;
   LocalFeatureSize& operator=(const LocalFeatureSize&) = delete;
 
-  // +infinity when fewer than two non-incident features are within reach.
-  double at(const Vec3& x) const;
+  // +infinity when fewer than two non-incident features are within `reach`
+  // of x (the search stops there: past the numerical spacing at x, lfs
+  // does not change gns).
+  double at(const Vec3& x, double reach = std::numeric_limits<double>::infinity()) const;
 
   const std::vector<EntityKey>& features() const { return features_; }
   const std::vector<FeatureSample>& samples() const { return samples_; }
@@ -54,8 +58,10 @@ class LocalFeatureSize {
 };
 
 // lfs at each node of `mesh` on its boundary (on an edge element, a
-// boundary or interface triangle of a volume mesh, or a corner); every
-// other node +infinity.
-std::vector<double> local_feature_size_at_boundary(const Mesh& mesh, const LocalFeatureSize& lfs);
+// boundary or interface triangle of a volume mesh, or a corner), searched
+// up to reach[n] (empty: everywhere); every other node, and a node whose
+// lfs is past its reach, +infinity.
+std::vector<double> local_feature_size_at_boundary(const Mesh& mesh, const LocalFeatureSize& lfs,
+                                                   std::span<const double> reach = {});
 
 }  // namespace pam::packing

@@ -51,7 +51,9 @@ Spacing spacing(const Mesh& mesh, const MeshModel* model, const SpacingSource& s
   if (model) {
     const LocalFeatureSize lfs(*model);
     s.feature_samples = static_cast<std::int64_t>(lfs.samples().size());
-    s.feature = local_feature_size_at_boundary(mesh, lfs);
+    // Past nsf_e(x), lfs(x) leaves min(lfs, nsf_e) at x as it is, and the
+    // Lipschitz limit from x starts from that minimum: the search stops there.
+    s.feature = local_feature_size_at_boundary(mesh, lfs, s.numerical);
   }
   s.gns.resize(mesh.node_count());
   for (std::size_t n = 0; n < s.gns.size(); ++n) {

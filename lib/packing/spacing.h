@@ -32,7 +32,9 @@ struct SpacingSource {
 
 struct Spacing {
   std::vector<double> numerical;  // nsf_e per node
-  std::vector<double> feature;    // lfs per node (+infinity inside, or without a model)
+  // lfs per node where it is under nsf_e (+infinity elsewhere: inside, past
+  // nsf_e, or without a model).
+  std::vector<double> feature;
   std::vector<double> gns;        // per node
   std::int64_t feature_bound = 0;  // nodes where lfs < nsf_e
   std::int64_t limited = 0;        // nodes the Lipschitz limit lowered

@@ -62,3 +62,17 @@ TEST(LocalFeatureSize, OnASlabItIsTheThicknessOrHalfOfIt) {
 
 }  // namespace
 }  // namespace pam::packing
+
+namespace pam::packing {
+namespace {
+
+TEST(LocalFeatureSize, TheSearchStopsAtItsReach) {
+  const DesignModel design = DesignModel::from_mesh(test::triangle_grid(8, 2), "rectangle");
+  const MeshModel model(design);
+  const LocalFeatureSize lfs(model);
+  EXPECT_DOUBLE_EQ(lfs.at({4, 0, 0}, 2.5), 2.0);
+  EXPECT_TRUE(std::isinf(lfs.at({4, 0, 0}, 1.5)));
+}
+
+}  // namespace
+}  // namespace pam::packing
