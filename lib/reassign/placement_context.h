@@ -23,6 +23,14 @@ struct PlacementContext {
   std::vector<double>& coords;                 // 3 * #nodes, the copy
   std::vector<std::int8_t>& placed;            // #nodes, 1 once a node has its new position
   std::vector<PlacementMethod>& methods;       // #nodes
+  // Each boundary node's projection onto its old entity (measure_old_offsets
+  // fills it; the nodes' old offsets from the old geometry), and per old
+  // edge and face the geometry's own chordal tolerance there: twice the
+  // largest such offset of its nodes (0 for a straight edge or a plane,
+  // whose nodes lie on the facets).
+  std::vector<Vec3> old_projection = {};
+  std::vector<double> old_offset = {};  // #nodes, -1 where not measured
+  std::map<EntityKey, double> chord_tolerance = {};
 
   Vec3 old_point(Index n) const;
   // Where the new geometry puts node n: the point `on_new` found on its new
@@ -32,7 +40,11 @@ struct PlacementContext {
   // the facets, and keeps that sub-tolerance offset instead of snapping onto
   // them, so a model reassigned onto itself moves nothing.
   // Where on_new is the old projection itself (the geometry there did not
-  // change), the old point exactly.
+  // change), the old point exactly; and on a curved edge or face, where the
+  // old point is within the entity's chordal tolerance of on_new: a
+  // design model of the changed part tessellates an unchanged face anew,
+  // with other facets that approximate the same surface, and a node the
+  // change did not touch must not move by the difference (docs/reassign.md).
   Vec3 on_new_geometry(Index n, const Vec3& on_new) const;
   // The same for a rule other than projection (an edge's arc length): the
   // old point exactly where the rule gives the new geometry the point it
@@ -45,6 +57,9 @@ struct PlacementContext {
   int new_vertex(int old_vertex) const;
 };
 
+// Fills c.old_projection and c.chord_tolerance (on up to `threads` threads;
+// the result does not depend on the count).
+void measure_old_offsets(PlacementContext& c, int threads);
 void place_vertices(PlacementContext& c);
 void place_edge_nodes(PlacementContext& c);
 // Adds the faces placed by each method to the counts.

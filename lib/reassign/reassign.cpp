@@ -6,6 +6,7 @@
 #include "geom/vec3.h"
 
 #include "core/error.h"
+#include "core/parallel_chunks.h"
 #include "reassign/boundary_elements_check.h"
 #include "reassign/node_classification.h"
 #include "reassign/place_face_nodes_uv.h"
@@ -23,12 +24,44 @@ Vec3 PlacementContext::old_point(Index n) const {
 Vec3 PlacementContext::on_new_geometry(Index n, const Vec3& on_new) const {
   const Vec3 p = old_point(n);
   const EntityKey& e = old_entities[static_cast<std::size_t>(n)];
-  const Vec3 on_old = old_model.project(e, p).point;
+  const std::size_t i = static_cast<std::size_t>(n);
+  const Vec3 on_old = i < old_offset.size() && old_offset[i] >= 0 ? old_projection[i] : old_model.project(e, p).point;
   // Where the new geometry gives the very point the old one did, the node
   // keeps its old position bit for bit: on_new + (p - on_old) would round
   // it by an ulp, and a node the change did not touch must not move.
   if (on_new == on_old) return p;
+  // Where the new facets pass within the geometry's own chordal tolerance
+  // of the old point, the surface there is the old one tessellated again.
+  if (e.dim == 1 || e.dim == 2) {
+    auto it = chord_tolerance.find(e);
+    if (it != chord_tolerance.end() && it->second > 0 && norm(on_new - p) <= it->second) return p;
+  }
   return on_new + (p - on_old);
+}
+
+void measure_old_offsets(PlacementContext& c, int threads) {
+  const std::size_t n = c.old_entities.size();
+  c.old_projection.assign(n, Vec3{0, 0, 0});
+  // Each chunk projects its own nodes; the largest offset per entity is
+  // taken over the chunks in order afterwards, so the thread count does
+  // not change it.
+  c.old_offset.assign(n, -1.0);
+  std::vector<double>& offset = c.old_offset;
+  parallel_chunks(n, threads, 512, [&](std::size_t begin, std::size_t end, int) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const EntityKey& e = c.old_entities[i];
+      if (e.dim < 0 || e.dim > 2 || !c.old_model.has_geometry(e)) continue;
+      const Vec3 p = c.old_point(static_cast<Index>(i));
+      c.old_projection[i] = c.old_model.project(e, p).point;
+      offset[i] = norm(p - c.old_projection[i]);
+    }
+  });
+  for (std::size_t i = 0; i < n; ++i) {
+    const EntityKey& e = c.old_entities[i];
+    if (offset[i] < 0 || (e.dim != 1 && e.dim != 2)) continue;
+    double& t = c.chord_tolerance[e];
+    t = std::max(t, 2 * offset[i]);
+  }
 }
 
 Vec3 PlacementContext::on_new_geometry(Index n, const Vec3& on_new, const Vec3& on_old_by_same_rule) const {
@@ -193,6 +226,7 @@ Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshM
     ahead = std::move(*options.ahead);
   else
     ahead = reassign_detail::start_background_ahead(c, options);
+  reassign_detail::measure_old_offsets(c, ahead ? std::max(1, options.threads - 1) : options.threads);
   reassign_detail::place_vertices(c);
   reassign_detail::place_edge_nodes(c);
   if (options.faces == FaceMethod::Uv) reassign_detail::place_face_nodes_uv(c, &r.faces_uv);

@@ -139,6 +139,47 @@ TEST(ReassignMesh, KeepsConnectivityRefsAndPutsBoundaryNodesOnTheNewGeometry) {
   }
 }
 
+// The box with its top bulged up by `bulge` sin(pi x / 3): a curved face
+// (z = 3 + bulge sin(pi x / 3)) and two curved top edges, tessellated as a
+// tet grid of `cells` cubes a side; the nodes are on the surface, the facets
+// its chords.
+DesignModel bulged_box_model(double bulge, int cells, const std::string& name) {
+  Mesh g = test::tet_grid(cells, cells, cells, {.h = 3.0 / cells});
+  for (std::size_t n = 0; n < g.node_count(); ++n) {
+    double* p = g.point(static_cast<Index>(n));
+    p[2] += bulge * std::sin(M_PI * p[0] / 3.0) * p[2] / 3.0;
+  }
+  return DesignModel::from_mesh(std::move(g), name);
+}
+
+TEST(ReassignMesh, AnUnchangedCurvedFaceTessellatedAgainKeepsItsNodes) {
+  // The changed part's design model tessellates the unchanged surface with
+  // other facets (3 cubes a side against 2): the nodes stay bit for bit,
+  // though the new chords lie up to 0.04 from the old ones there. With the
+  // same surface bulged twice as far, the top's nodes move onto it.
+  const DesignModel old_design = bulged_box_model(0.3, 2, "old.mesh");
+  const DesignModel again_design = bulged_box_model(0.3, 3, "again.mesh");
+  const DesignModel changed_design = bulged_box_model(0.6, 3, "changed.mesh");
+  const MeshModel old_model(old_design), again_model(again_design), changed_model(changed_design);
+  Mesh old_mesh = test::tet_grid(3, 3, 3, {.h = 1.0});
+  for (std::size_t n = 0; n < old_mesh.node_count(); ++n) {
+    double* p = old_mesh.point(static_cast<Index>(n));
+    p[2] += 0.3 * std::sin(M_PI * p[0] / 3.0) * p[2] / 3.0;
+  }
+  ReassignReport report;
+  const Mesh copy = reassign_mesh(old_mesh, old_model, again_model, DesignIdMap{}, {}, &report);
+  EXPECT_EQ(copy.coords, old_mesh.coords);
+  EXPECT_EQ(report.max_displacement, 0.0);
+  const Mesh moved = reassign_mesh(old_mesh, old_model, changed_model, DesignIdMap{}, {}, &report);
+  std::size_t top_moved = 0;
+  for (std::size_t n = 0; n < old_mesh.node_count(); ++n) {
+    const double* a = old_mesh.point(static_cast<Index>(n));
+    const double* b = moved.point(static_cast<Index>(n));
+    if (a[2] > 3.0 + 1e-9 && std::abs(b[2] - a[2]) > 0.1) ++top_moved;
+  }
+  EXPECT_EQ(top_moved, 2u * 4u);  // the nodes at x = 1 and 2 on the top's four rows
+}
+
 TEST(ReassignMesh, AGivenBackgroundGivesTheSameCopy) {
   const DesignModel old_design = box_model(1.0, "old.mesh");
   const DesignModel new_design = box_model(1.7, "new.mesh");
