@@ -1,5 +1,7 @@
 #include "smooth/model_constraints.h"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "core/error.h"
@@ -10,6 +12,9 @@ namespace pam::smooth {
 namespace {
 // Below this many nodes per thread, starting one costs more than it saves.
 constexpr std::size_t kMinNodesPerThread = 4096;
+// A polyline vertex where the direction turns by more than this is a corner
+// of the curve itself, not a chord's: the tangent there stays a chord's.
+const double kCornerCosine = std::cos(45.0 * M_PI / 180.0);
 }  // namespace
 
 ModelConstraints::ModelConstraints(const MeshModel& model, std::vector<EntityKey> node_entities, bool planar,
@@ -59,6 +64,47 @@ Projection ModelConstraints::project_node(Index node, const Vec3& p) const {
   return hit;
 }
 
+Vec3 ModelConstraints::curve_tangent(const Projection& foot) const {
+  const DesignModel& design = model_->design();
+  const std::vector<Index>& line = design.edge_polyline(foot.on.id);
+  const std::size_t count = line.size();
+  const std::size_t i = static_cast<std::size_t>(foot.piece);
+  const bool closed = count > 2 && line.front() == line.back();
+  auto at = [&](std::size_t k) { return design.node_point(line[k]); };
+  const Vec3 a = at(i), b = at(i + 1);
+  const double length = norm(b - a);
+  if (!(length > 0)) return {0, 0, 0};
+  const Vec3 d = (1.0 / length) * (b - a);
+  // The curve's tangent at polyline vertex k: the mean of its two chords'
+  // directions (a circle's own tangent there); none at an end of an open
+  // polyline or at a corner.
+  auto vertex_tangent = [&](std::size_t k, Vec3* t) {
+    const bool first = k == 0, last = k + 1 == count;
+    if ((first || last) && !closed) return false;
+    const std::size_t prev = first ? count - 2 : k - 1;
+    const std::size_t next = last ? 1 : k + 1;
+    const Vec3 in = normalized(at(k) - at(prev)), out = normalized(at(next) - at(k));
+    if (!(dot(in, out) > kCornerCosine)) return false;
+    *t = normalized(in + out);
+    return true;
+  };
+  Vec3 ta = d, tb = d;
+  const bool has_a = vertex_tangent(i, &ta), has_b = vertex_tangent(i + 1, &tb);
+  // Where one end has no tangent of its own, the parabola's: the other's
+  // mirrored about the chord; where neither has, the chord itself.
+  if (!has_a && has_b) ta = normalized(2.0 * dot(tb, d) * d - tb);
+  if (has_a && !has_b) tb = normalized(2.0 * dot(ta, d) * d - ta);
+  // The derivative of the cubic Hermite segment from a to b with those
+  // tangents (times the chord's length) at the foot's parameter along the
+  // chord: continuous across the vertices, the chord's direction only where
+  // the curve's turns are even.
+  const double t = std::clamp(dot(foot.point - a, d) / length, 0.0, 1.0);
+  const double t2 = t * t;
+  const Vec3 slope = (6 * t2 - 6 * t) * a + (3 * t2 - 4 * t + 1) * (length * ta) + (-6 * t2 + 6 * t) * b +
+                     (3 * t2 - 2 * t) * (length * tb);
+  return normalized(slope);
+}
+
 Vec3 ModelConstraints::project(Index node, const Vec3& p) const { return project_node(node, p).point; }
 
 Vec3 ModelConstraints::direction(Index node, const Vec3& p) const {
@@ -74,6 +120,8 @@ Vec3 ModelConstraints::direction(Index node, const Vec3& p) const {
   if (hit.piece == kNoIndex) return {0, 0, 0};
   auto at = [&](Index i) { return design.node_point(i); };
   if (hit.on.dim == 1) {
+    const Vec3 t = curve_tangent(hit);
+    if (norm(t) > 0) return t;
     const auto& polyline = design.edge_polyline(hit.on.id);
     return normalized(at(polyline[hit.piece + 1]) - at(polyline[hit.piece]));
   }

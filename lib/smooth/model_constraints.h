@@ -50,6 +50,12 @@ class ModelConstraints : public NodeConstraints {
   mutable std::vector<std::uint8_t> has_foot_;
 
   Projection project_node(Index node, const Vec3& p) const;
+  // The unit tangent, at a curve node's foot, of the smooth curve through
+  // its edge's polyline (cubic Hermite segments through the vertices, the
+  // tangent at each the mean of its two chords' directions): what
+  // direction() gives a curve node, so one at a polyline vertex is not
+  // steered along one of its chords only (docs/smooth.md).
+  Vec3 curve_tangent(const Projection& foot) const;
 };
 
 }  // namespace pam::smooth

@@ -596,7 +596,10 @@ EOF
   [ "$status" -eq 0 ]
   [ "$(cat "$BATS_TEST_TMPDIR/hole15-default/gate.status")" = 0 ]
   out="$BATS_TEST_TMPDIR/hole15"
-  adapt_to bracket hole15 "$out" FIRST_SMOOTH_REGION=
+  # Refine's case: the smart Laplacian over the whole mesh leaves the thin
+  # walls failing the gate (the optimiser over the whole mesh, this test's
+  # input before the curve nodes' tangents, now meets it; docs/smooth.md).
+  adapt_to bracket hole15 "$out" FIRST_SMOOTH_REGION= SMOOTH_FLAGS="--method smart --iterations 2"
   [[ "$status" =~ ^[01]$ ]]
   # A final gate that fails says so, apart from a stage that could not finish.
   if [ "$status" -eq 1 ]; then
@@ -693,10 +696,10 @@ EOF
   # passes it. Into one folder, hole15 then new: the summary listed the
   # hole15 run's refine and smooth-after-refine reports (it took every
   # report file in the folder) and their files stayed. (hole15 needs refine
-  # with the first smoothing over the whole mesh: FIRST_SMOOTH_REGION=.)
+  # with the smart Laplacian as the first smoothing, over the whole mesh.)
   need_example bracket
   out="$BATS_TEST_TMPDIR/bracket-reused"
-  adapt_to bracket hole15 "$out" FIRST_SMOOTH_REGION=
+  adapt_to bracket hole15 "$out" FIRST_SMOOTH_REGION= SMOOTH_FLAGS="--method smart --iterations 2"
   [[ "$status" =~ ^[01]$ ]]
   [ "$(cat "$out/gate.status")" = 1 ]
   [ -e "$out/refine.json" ] && [ -e "$out/refined.meshb" ]

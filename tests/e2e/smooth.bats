@@ -397,7 +397,7 @@ booster_keep_copy() {
     cmp "$OUT/t$t.meshb" "$OUT/regularized.meshb"
   done
   # The copy's elements, valid and conforming; and the boundary nodes moved
-  # on their faces and edges: of the copy's 2354 nodes off their entities
+  # on their faces and edges: of the copy's 2352 nodes off their entities
   # (reassign's placement measured on the geometry mesh), the few left are
   # nodes smoothing did not move.
   for m in copied regularized; do
@@ -406,7 +406,7 @@ booster_keep_copy() {
   done
   off='int((next(c["detail"] for c in r["checks"] if c["check"] == "nodes-on-model").split() or ["0"])[0])'
   [ "$(json_value "$OUT/regularized.invariants.json" "[c['check'] for c in r['checks'] if not c['passed'] and c['check'] != 'nodes-on-model']")" = "[]" ]
-  [ "$(json_value "$OUT/copied.invariants.json" "$off")" = 2354 ]
+  [ "$(json_value "$OUT/copied.invariants.json" "$off")" = 2352 ]
   [ "$(json_value "$OUT/regularized.invariants.json" "$off < 24")" = True ]
   run -1 --separate-stderr "$PAM_BIN/smooth" -i "$OUT/copied.meshb" --model "$OUT/new.pamodel" --vt "$OUT/new.vt.json" \
     --untangler beta --method optimize --iterations 2 -o "$OUT/beta.meshb" --json "$OUT/beta.json"
