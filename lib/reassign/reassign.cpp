@@ -246,6 +246,7 @@ Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshM
       d2 += d * d;
     }
     const double d = std::sqrt(d2);
+    if (d2 > 0) ++r.nodes_moved;
     sum += d;
     if (r.max_displacement_node == kNoIndex || d > r.max_displacement) {
       r.max_displacement = d;
@@ -253,6 +254,19 @@ Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshM
     }
   }
   r.mean_displacement = node_count ? sum / static_cast<double>(node_count) : 0;
+  const int top = copy.top_dimension();
+  for (const ElementBlock& b : copy.blocks) {
+    if (element_dimension(b.type) != top) continue;
+    const std::size_t per = static_cast<std::size_t>(nodes_per_element(b.type));
+    for (std::size_t e = 0; e < b.size(); ++e)
+      for (std::size_t k = 0; k < per; ++k) {
+        const std::size_t n = 3 * static_cast<std::size_t>(b.nodes[e * per + k]);
+        if (r.displacement[n] != 0 || r.displacement[n + 1] != 0 || r.displacement[n + 2] != 0) {
+          ++r.elements_touched;
+          break;
+        }
+      }
+  }
   r.model_size = new_model.design().diagonal();
   r.validation = validate_elements(copy);
   refuse_inside_out(copy, r.validation, options);

@@ -105,6 +105,11 @@ struct ReassignReport {
   std::size_t faces_background = 0;        // faces placed by their background triangulation
   std::size_t faces_harmonic = 0;          // faces without a planar parameterisation
   std::size_t faces_uv = 0;                // faces with nodes placed by (u, v)
+  // Nodes the copy moved from their old position (the others are kept bit
+  // for bit), and the top-dimensional elements with at least one of them:
+  // the part of the mesh the change touched.
+  std::size_t nodes_moved = 0;
+  std::size_t elements_touched = 0;
   double max_displacement = 0;
   double mean_displacement = 0;
   Index max_displacement_node = kNoIndex;

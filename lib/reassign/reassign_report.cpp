@@ -86,11 +86,13 @@ ordered_json reassign_report(const ReassignReport& r, const Mesh& copy, const Me
   nodes["by_entity_dimension"] = by_dim;
   nodes["unclassified"] = r.unclassified_nodes;
   nodes["without_geometry"] = r.nodes_without_geometry;
+  nodes["moved"] = r.nodes_moved;
   ordered_json by_method = ordered_json::object();
   for (int m = 0; m < kPlacementMethodCount; ++m)
     by_method[placement_method_name(static_cast<PlacementMethod>(m))] = r.nodes_by_method[static_cast<std::size_t>(m)];
   nodes["by_method"] = by_method;
   j["nodes"] = nodes;
+  j["elements_touched"] = r.elements_touched;
   j["faces"] = {{"uv", r.faces_uv}, {"background", r.faces_background}, {"harmonic", r.faces_harmonic}};
 
   ordered_json disp;

@@ -170,6 +170,8 @@ TEST(ReassignMesh, AnUnchangedCurvedFaceTessellatedAgainKeepsItsNodes) {
   const Mesh copy = reassign_mesh(old_mesh, old_model, again_model, DesignIdMap{}, {}, &report);
   EXPECT_EQ(copy.coords, old_mesh.coords);
   EXPECT_EQ(report.max_displacement, 0.0);
+  EXPECT_EQ(report.nodes_moved, 0u);
+  EXPECT_EQ(report.elements_touched, 0u);
   const Mesh moved = reassign_mesh(old_mesh, old_model, changed_model, DesignIdMap{}, {}, &report);
   std::size_t top_moved = 0;
   for (std::size_t n = 0; n < old_mesh.node_count(); ++n) {
@@ -178,6 +180,17 @@ TEST(ReassignMesh, AnUnchangedCurvedFaceTessellatedAgainKeepsItsNodes) {
     if (a[2] > 3.0 + 1e-9 && std::abs(b[2] - a[2]) > 0.1) ++top_moved;
   }
   EXPECT_EQ(top_moved, 2u * 4u);  // the nodes at x = 1 and 2 on the top's four rows
+  // The report counts every node that moved (the top's and the interior
+  // ones the background moved with them) and the tets on them.
+  std::size_t any_moved = 0;
+  for (std::size_t i = 0; i < moved.coords.size(); i += 3)
+    if (moved.coords[i] != old_mesh.coords[i] || moved.coords[i + 1] != old_mesh.coords[i + 1] ||
+        moved.coords[i + 2] != old_mesh.coords[i + 2])
+      ++any_moved;
+  EXPECT_EQ(report.nodes_moved, any_moved);
+  EXPECT_GE(report.nodes_moved, top_moved);
+  EXPECT_GT(report.elements_touched, 0u);
+  EXPECT_LT(report.elements_touched, old_mesh.block(ElementType::Tetrahedron).size());
 }
 
 TEST(ReassignMesh, AGivenBackgroundGivesTheSameCopy) {
