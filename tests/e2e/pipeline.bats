@@ -248,10 +248,13 @@ rerun_identical() {
 
 @test "an unchanged model gives back the original mesh, node for node, where the original meets the gate" {
   # bracket: a gmsh -3 original (tets); plate2d: planar triangles;
-  # dodecahedron: a surface. Reassign keeps every node exactly where the
-  # geometry gives it the point it had, and the first smoothing touches only
-  # what moved or fails the gate: nothing here.
-  for name in bracket plate2d dodecahedron; do
+  # dodecahedron: a surface; shrink: planar triangles round a hole; crank,
+  # notch and tube: hexes on virtual topology (crank's wheels and tips
+  # curved). Reassign
+  # keeps every node exactly where the geometry gives it the point it had,
+  # and the first smoothing touches only what moved or fails the gate:
+  # nothing here.
+  for name in bracket plate2d dodecahedron shrink crank notch tube; do
     need_example "$name"
     out="$BATS_TEST_TMPDIR/$name-unchanged"
     adapt_to "$name" old "$out"
