@@ -129,6 +129,12 @@ HEXSHEET_FLAGS ?=
 # Where no filling could be made (its report says "remeshed": false; the
 # mesh is its input), the repair stays the smoothed refinement and only
 # remesh-region's report is kept, for the summary.
+# Where that remesh is kept and its gate still fails, one more round runs
+# on its result the same way (remesh-region-2, refine-after-remesh-2,
+# smooth-after-remesh-2, OUT/after-remesh-2-gate.json), kept only when it
+# fails in fewer figures: the first round's region can be most of the mesh
+# (a large change), and what it leaves is a few tets that a small region
+# around them mends (docs/remesh.md, holeblock xlarge).
 REMESH_FLAGS ?=
 QUIET        ?= -q
 # glibc's malloc backs its heap with transparent huge pages under this
@@ -337,7 +343,10 @@ COARSEN_FILES := coarsened.meshb coarsen.json coarsen-lineage.json coarsened-smo
                  smooth-after-coarsen.json smooth-after-coarsen-lineage.json
 REMESH_FILES := after-refine-gate.json remeshed.meshb remesh-region.json remesh-region-lineage.json \
                 remeshed-refined.meshb refine-after-remesh.json refine-after-remesh-lineage.json \
-                remeshed-smoothed.meshb smooth-after-remesh.json smooth-after-remesh-lineage.json after-remesh-gate.json
+                remeshed-smoothed.meshb smooth-after-remesh.json smooth-after-remesh-lineage.json after-remesh-gate.json \
+                remeshed-2.meshb remesh-region-2.json remesh-region-2-lineage.json remeshed-2-refined.meshb \
+                refine-after-remesh-2.json refine-after-remesh-2-lineage.json remeshed-2-smoothed.meshb \
+                smooth-after-remesh-2.json smooth-after-remesh-2-lineage.json after-remesh-2-gate.json
 # A remesh whose result, refined and smoothed, fails the gate in no fewer
 # figures than the mesh before it (the sum of the requirements' failing
 # counts) is not kept (docs/remesh.md has the case that showed it). Its
@@ -346,6 +355,10 @@ REMESH_FILES := after-refine-gate.json remeshed.meshb remesh-region.json remesh-
 REMESH_NOT_KEPT := remeshed.meshb remesh-region-lineage.json remeshed-refined.meshb refine-after-remesh.json \
                    refine-after-remesh-lineage.json remeshed-smoothed.meshb smooth-after-remesh.json \
                    smooth-after-remesh-lineage.json
+# The second round's (below) the same way.
+REMESH_2_NOT_KEPT := remeshed-2.meshb remesh-region-2-lineage.json remeshed-2-refined.meshb refine-after-remesh-2.json \
+                     refine-after-remesh-2-lineage.json remeshed-2-smoothed.meshb smooth-after-remesh-2.json \
+                     smooth-after-remesh-2-lineage.json
 # failing_sum REPORT: a shell command printing the sum of a quality
 # report's "failing" counts.
 failing_sum = grep -o '"failing": [0-9]*' $(1) | awk '{ s += $$2 } END { print s + 0 }'
@@ -423,7 +436,37 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	       rm -f $(addprefix $(OUT)/,$(REMESH_NOT_KEPT)); \
 	     fi; \
 	   fi; \
-	   $(call compose_lineage,$$repaired,reassign smooth $$coarsened $$coarsened_smoothed refine smooth-after-refine $$remeshed $$refined_again $$remeshed_smoothed) \
+	   remeshed2=; refined_again2=; remeshed_smoothed2=; \
+	   if [ -n "$$remeshed" ] && [ $$rc = 1 ]; then \
+	     $(BIN)/remesh-region $(QUIET) -i $(OUT)/remeshed-smoothed.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
+	       --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REMESH_FLAGS) -o $(OUT)/remeshed-2.meshb \
+	       --json $(OUT)/remesh-region-2.json --lineage $(OUT)/remesh-region-2-lineage.json $(call or_fail_over_1,remesh-region-2); \
+	     if ! grep -q '^  "remeshed": true,$$' $(OUT)/remesh-region-2.json; then \
+	       rm -f $(OUT)/remeshed-2.meshb $(OUT)/remesh-region-2-lineage.json; \
+	     else \
+	       $(BIN)/refine $(QUIET) -i $(OUT)/remeshed-2.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
+	         --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REFINE_FLAGS) \
+	         -o $(OUT)/remeshed-2-refined.meshb --json $(OUT)/refine-after-remesh-2.json \
+	         --lineage $(OUT)/refine-after-remesh-2-lineage.json $(call or_fail_over_1,refine-after-remesh-2); \
+	       $(BIN)/smooth $(QUIET) -i $(OUT)/remeshed-2-refined.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
+	         $(SMOOTH_FLAGS) --changed-from $(OUT)/remeshed-2.meshb --layers $(REFINED_LAYERS) $(KEEP) \
+	         -o $(OUT)/remeshed-2-smoothed.meshb --json $(OUT)/smooth-after-remesh-2.json \
+	         --lineage $(OUT)/smooth-after-remesh-2-lineage.json $(call or_fail,smooth-after-remesh-2); \
+	       $(BIN)/quality $(QUIET) -i $(OUT)/remeshed-2-smoothed.meshb --metrics $(GATE_METRICS) $(GATE) \
+	         --json $(OUT)/after-remesh-2-gate.json; rc=$$?; \
+	       if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo after-remesh-2-gate > $(OUT)/failed.stage; exit $$rc; fi; \
+	       before=$$($(call failing_sum,$(OUT)/after-remesh-gate.json)); after=$$($(call failing_sum,$(OUT)/after-remesh-2-gate.json)); \
+	       if [ "$$after" -lt "$$before" ]; then \
+	         repaired=$(OUT)/remeshed-2-smoothed.meshb; \
+	         remeshed2=remesh-region-2; refined_again2=refine-after-remesh-2; remeshed_smoothed2=smooth-after-remesh-2; \
+	       else \
+	         echo "adapt: the second remesh-region's result, refined and smoothed, fails the gate in $$after element figures" \
+	              "against $$before before it (see $(OUT)/after-remesh-2-gate.json): the mesh before it is kept" >&2; \
+	         rm -f $(addprefix $(OUT)/,$(REMESH_2_NOT_KEPT)); \
+	       fi; \
+	     fi; \
+	   fi; \
+	   $(call compose_lineage,$$repaired,reassign smooth $$coarsened $$coarsened_smoothed refine smooth-after-refine $$remeshed $$refined_again $$remeshed_smoothed $$remeshed2 $$refined_again2 $$remeshed_smoothed2) \
 	   ln -f $$repaired $@; \
 	 fi
 
@@ -463,7 +506,8 @@ $(OUT)/final.mesh $(OUT)/final.status &: $(OUT)/repaired.meshb $(call stage_id,f
 # and smoothing after it only when that gate failed (the recipe removes
 # their reports otherwise, so only this run's are there to list).
 SUMMARY_STAGES := compile-old compile-new vtcopy reassign smooth gate density coarsen smooth-after-coarsen refine \
-                  smooth-after-refine after-refine-gate remesh-region refine-after-remesh smooth-after-remesh hexsheet \
+                  smooth-after-refine after-refine-gate remesh-region refine-after-remesh smooth-after-remesh \
+                  remesh-region-2 refine-after-remesh-2 smooth-after-remesh-2 hexsheet \
                   lineage-report final-gate
 in_run_compile-old = $(filter-out %.pamodel,$(OLD_MODEL))
 in_run_compile-new = $(filter-out %.pamodel,$(NEW_MODEL))
@@ -477,6 +521,9 @@ in_run_after-refine-gate = $(in_run_refine)
 in_run_remesh-region = $(in_run_refine)
 in_run_refine-after-remesh = $(in_run_refine)
 in_run_smooth-after-remesh = $(in_run_refine)
+in_run_remesh-region-2 = $(in_run_refine)
+in_run_refine-after-remesh-2 = $(in_run_refine)
+in_run_smooth-after-remesh-2 = $(in_run_refine)
 stage_in_run = $(if $(filter undefined,$(origin in_run_$(1))),yes,$(in_run_$(1)))
 summary_entry = {"stage": "$(1)", "report": $(call report_text,$(OUT)/$(1).json)}
 summary_stages = $(foreach s,$(SUMMARY_STAGES),$(if $(call stage_in_run,$(s)),$(if $(file <$(OUT)/$(s).json),$(s))))

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include <tetgen.h>
@@ -10,6 +11,7 @@
 #include "geom/predicates.h"
 #include "quality/simplex_metrics.h"
 #include "refine/tetgen_child.h"
+#include "remesh/surface_crossings.h"
 
 namespace pam::remesh {
 
@@ -93,6 +95,27 @@ HoleFilling fill_hole(const Mesh& mesh, const RegionPart& part, std::span<const 
                       const FillOptions& options, Index first_new_node) {
   HoleFilling result;
   result.switches = switches_for(options);
+
+  // A surface that crosses itself is no hole TetGen can fill, and it may
+  // die on one (a segmentation fault on holeblock xlarge's region): said
+  // here instead, with where.
+  {
+    std::vector<std::array<Index, 3>> all = part.surface;
+    all.insert(all.end(), part.embedded.begin(), part.embedded.end());
+    std::vector<std::uint8_t> made(all.size(), 0);
+    for (std::size_t k = 0; k < all.size(); ++k)
+      for (Index n : all[k]) made[k] = made[k] || n >= options.check_from_node;
+    const auto crossings = surface_crossings(mesh, all, made);
+    if (!crossings.empty()) {
+      const double* p = mesh.point(all[crossings.front().first][0]);
+      char at[96];
+      std::snprintf(at, sizeof at, "(%.4g, %.4g, %.4g)", p[0], p[1], p[2]);
+      result.failure = "its surface crosses itself (" + std::to_string(crossings.size()) +
+                       (crossings.size() == 1 ? " pair" : " pairs") + " of triangles, the first at node " + at +
+                       "), so tetgen was not asked to fill it";
+      return result;
+    }
+  }
 
   // The surface's nodes, numbered for TetGen in the order of their ids.
   std::vector<Index> nodes;

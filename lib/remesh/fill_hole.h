@@ -9,7 +9,8 @@
 // runs through refine's child process (refine/tetgen_child.h), so TetGen
 // dying on an input is a failure to report, not the tool's crash.
 //
-// The filling is checked before it is used: every new tet positive
+// A surface that crosses itself (surface_crossings.h) is refused before
+// TetGen sees it. The filling is checked before it is used: every new tet positive
 // (exact orient3d), every surface triangle a face of exactly one new tet,
 // every other face of two, and the new tets' volume the part's (the
 // signed volume its old tets enclose, which holds for inverted ones too,
@@ -28,6 +29,11 @@ namespace pam::remesh {
 struct FillOptions {
   double radius_edge = 2.5;  // TetGen's -q bound
   double min_dihedral = 0;   // TetGen's -q /D bound when > 0
+  // The crossing check looks at the pairs with a triangle that has a node
+  // at or above this one (the surface remesh's new nodes): 0 checks every
+  // pair; the old surface's own crossings are the region's to find
+  // (remesh_region.h).
+  Index check_from_node = 0;
 };
 
 struct HoleFilling {

@@ -2,14 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "core/error.h"
 #include "geom/predicates.h"
 #include "mesh/compact_nodes.h"
 #include "quality/simplex_metrics.h"
+#include "refine/tetgen_child.h"
 #include "remesh/fill_hole.h"
 #include "remesh/region.h"
+#include "remesh/surface_crossings.h"
 #include "remesh/surface_remesh.h"
 #include "remesh/tet_faces.h"
 #include "simplex/simplex_geometry.h"
@@ -64,6 +67,7 @@ struct Attempt {
   std::string failure;
   int layers = 0;
   std::int64_t failing = 0;  // new tets that fail the bounds, and triangles left over the bound in the region
+  bool hopeless = false;     // a larger region cannot do better
 };
 
 bool fails(const double* a, const double* b, const double* c, const double* d, double radius_edge, double min_dihedral) {
@@ -72,21 +76,75 @@ bool fails(const double* a, const double* b, const double* c, const double* d, d
   return m.radius_edge > radius_edge || (min_dihedral > 0 && m.min_dihedral < min_dihedral);
 }
 
+// The pairs of the mesh's triangle elements that cross (surface_crossings.h):
+// the copy's boundary folding through the part where a change moved it far
+// (revolve xlarge: chords of a cylinder stretched over 60 degrees).
+struct BoundaryCrossings {
+  std::vector<std::array<Index, 3>> triangles;  // the crossing triangles' nodes, sorted
+  std::size_t pairs = 0;
+  std::array<double, 3> first{};  // a node of the first pair
+};
+
+BoundaryCrossings boundary_crossings(const Mesh& mesh) {
+  const ElementBlock& tb = mesh.block(ElementType::Triangle);
+  std::vector<std::array<Index, 3>> tris(tb.size());
+  for (std::size_t e = 0; e < tb.size(); ++e) tris[e] = {tb.element(e)[0], tb.element(e)[1], tb.element(e)[2]};
+  BoundaryCrossings b;
+  const auto pairs = surface_crossings(mesh, tris);
+  b.pairs = pairs.size();
+  for (const auto& [i, j] : pairs) {
+    b.triangles.push_back(sorted_face(tris[i]));
+    b.triangles.push_back(sorted_face(tris[j]));
+  }
+  std::sort(b.triangles.begin(), b.triangles.end());
+  b.triangles.erase(std::unique(b.triangles.begin(), b.triangles.end()), b.triangles.end());
+  if (!pairs.empty()) {
+    const double* p = mesh.point(tris[pairs.front().first][0]);
+    b.first = {p[0], p[1], p[2]};
+  }
+  return b;
+}
+
+// Whether a crossing triangle bounds the region: then every region around
+// it has that fold in its surface, whatever its size, and no filling can
+// be made (the surface remesh splits only what is over its bounds, and
+// keeps the nodes it has).
+bool region_meets_crossing(const Region& region, const BoundaryCrossings& b) {
+  if (b.triangles.empty()) return false;
+  for (const RegionPart& p : region.parts)
+    for (const auto* list : {&p.surface, &p.embedded})
+      for (const auto& f : *list)
+        if (std::binary_search(b.triangles.begin(), b.triangles.end(), sorted_face(f))) return true;
+  return false;
+}
+
 Attempt try_region(const Mesh& input, const TetFaces& faces, const std::vector<std::uint8_t>& seeds, int layers,
-                   const RemeshOptions& o, const MeshModel* model) {
+                   const RemeshOptions& o, const MeshModel* model, const BoundaryCrossings& crossings) {
   std::vector<std::uint8_t> in = seeds;
   add_node_rings(faces, input, in, layers);
   Attempt a;
   a.region = manifold_region(faces, input, std::move(in));
+  if (region_meets_crossing(a.region, crossings)) {
+    char at[96];
+    std::snprintf(at, sizeof at, "(%.4g, %.4g, %.4g)", crossings.first[0], crossings.first[1], crossings.first[2]);
+    a.failure = "the mesh's boundary crosses itself in the region (" + std::to_string(crossings.pairs) +
+                (crossings.pairs == 1 ? " pair" : " pairs") + " of its triangles, the first at node " + at +
+                "): no region around it can be filled";
+    a.hopeless = true;
+    return a;
+  }
   std::vector<double> size = node_sizes(input, a.region);
   if (model) {
-    a.surface = remesh_surface(input, faces, a.region, *model, size, o.radius_edge);
+    a.surface = remesh_surface(input, faces, a.region, *model, size, o.radius_edge, std::min(o.surface_radius_edge, o.radius_edge));
     a.failing += a.surface.bad_after;
     if (a.surface.changed) size = a.surface.node_size;
   }
   const Mesh& mesh = a.surface.changed ? a.surface.mesh : input;
   Index next_node = static_cast<Index>(mesh.node_count());
-  const FillOptions fo{o.radius_edge, o.min_dihedral};
+  // Only the surface remesh's new triangles are checked for crossings
+  // before TetGen: the copy's own boundary was checked once (above), and
+  // the faces of kept tets cross nothing in a conforming mesh.
+  const FillOptions fo{o.radius_edge, o.min_dihedral, static_cast<Index>(input.node_count())};
   for (const RegionPart& p : a.region.parts) {
     HoleFilling f = fill_hole(mesh, p, size, fo, next_node);
     if (!f.failure.empty()) {
@@ -220,6 +278,7 @@ RemeshResult remesh_tets(const Mesh& mesh, std::span<const std::uint8_t> seeds, 
     if (orient3d(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3])) != Sign::Positive) ++s.inverted_before;
   }
   const TetFaces faces = tet_faces(mesh);
+  const BoundaryCrossings crossings = any_seed ? boundary_crossings(mesh) : BoundaryCrossings{};
 
   // Each attempt one ring larger, until a filling leaves no new tet
   // failing; of the fillings made, the one with the fewest failing tets
@@ -230,7 +289,7 @@ RemeshResult remesh_tets(const Mesh& mesh, std::span<const std::uint8_t> seeds, 
   bool found = false;
   for (int attempt = 0; any_seed && attempt < o.max_attempts; ++attempt) {
     ++s.attempts;
-    Attempt a = try_region(mesh, faces, seed_flags, o.layers + attempt, o, model);
+    Attempt a = try_region(mesh, faces, seed_flags, o.layers + attempt, o, model, crossings);
     a.layers = o.layers + attempt;
     const bool whole = a.region.tets() == s.tets_before;
     if (a.failure.empty()) {
@@ -238,9 +297,16 @@ RemeshResult remesh_tets(const Mesh& mesh, std::span<const std::uint8_t> seeds, 
       found = true;
       if (kept.failing == 0) break;
     } else {
-      s.failure = a.failure;
+      // The last attempt's reason, with its region and what the surface
+      // remesh made of it, so a failure says how far it got.
+      s.failure = std::to_string(a.layers) + (a.layers == 1 ? " ring" : " rings") + ", " + std::to_string(a.region.tets()) +
+                  " of " + std::to_string(s.tets_before) + " tets";
+      if (model && !a.hopeless)
+        s.failure += ", its boundary triangles over " + refine::tetgen_number(o.radius_edge) + " " +
+                     std::to_string(a.surface.bad_before) + " -> " + std::to_string(a.surface.bad_after);
+      s.failure += ": " + a.failure;
     }
-    if (whole) break;  // the whole mesh: nothing larger to try
+    if (whole || a.hopeless) break;  // the whole mesh, or a fold every larger region has: nothing to try
   }
   s.layers = kept.layers;
   if (!found) {

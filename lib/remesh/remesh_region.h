@@ -42,6 +42,13 @@ struct RemeshOptions {
   double min_dihedral = 10;   // degrees: a tet fails under it; TetGen's /D bound (0: no dihedral bound)
   int layers = 1;             // K: rings of tets around the failing ones
   int max_attempts = 4;       // fillings tried, each with one more ring
+  // With a model: the radius-edge bound the region's model-face triangles
+  // are refined to (surface_remesh.h; at most radius_edge). Below the
+  // gate's B because a tet on a triangle near B is over B and TetGen's -Y
+  // cannot split the triangle; 1.6 is a smallest angle of about 18 degrees,
+  // above the sqrt(2) (20.7 degrees) where Ruppert-style refinement stops
+  // being sure to end (docs/remesh.md has the measurements).
+  double surface_radius_edge = 1.6;
 };
 
 struct RemeshPart {

@@ -21,7 +21,8 @@ Json remesh_report(const std::string& input, const std::string& output, int exit
   j["options"] = Json{{"radius_edge", o.radius_edge},
                       {"min_dihedral", o.min_dihedral},
                       {"layers", o.layers},
-                      {"max_attempts", o.max_attempts}};
+                      {"max_attempts", o.max_attempts},
+                      {"surface_radius_edge", o.surface_radius_edge}};
   j["failing"] = Json{{"before", s.failing_before},
                       {"inverted_before", s.inverted_before},
                       {"after", s.failing_after},

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "quality/simplex_metrics.h"
 #include "refine/refine_triangles.h"
+#include "remesh/surface_crossings.h"
 
 namespace pam::remesh {
 
@@ -64,6 +65,10 @@ constexpr double kNoSize = 1e30;
 // How far a new surface triangle may turn from its model face (refine's
 // fold angle, there 30 degrees).
 constexpr double kFoldAngle = 60;
+
+// Rounds of refinement that leave the triangles at a crossing of the new
+// surface as they were, before the surface is left as it was.
+constexpr int kMaxCrossingRounds = 8;
 
 std::pair<Index, Index> edge_key(Index a, Index b) { return a < b ? std::pair{a, b} : std::pair{b, a}; }
 
@@ -151,7 +156,7 @@ std::vector<std::uint8_t> tets_on_bad_triangles(const Mesh& mesh, double radius_
 }
 
 SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& region, const MeshModel& model,
-                             std::span<const double> node_size, double radius_edge) {
+                             std::span<const double> node_size, double radius_edge, double refine_radius_edge) {
   SurfaceRemesh result;
   const ElementBlock& tets = mesh.block(ElementType::Tetrahedron);
   const ElementBlock& tb = mesh.block(ElementType::Triangle);
@@ -194,6 +199,9 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
   refine::TriangleRefineResult r;
   std::int64_t dropped_bad = 0;  // of the triangles dropped, over the bound
   std::vector<std::uint8_t> sized(patch.size(), 1);  // per patch triangle: refined to the size too
+  std::vector<std::pair<Index, Index>> left_sides;  // of the triangles left as they were, sorted
+  std::vector<std::array<Index, 3>> left_triangles;
+  int crossing_rounds = 0;
   for (;;) {
     // Fixed sides: those of a kept tet.
     sides.clear();
@@ -212,7 +220,9 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
         const Index* v = tets.element(static_cast<std::size_t>(t));
         kept = std::find(v, v + 4, b) != v + 4;
       }
-      if (kept) fixed.push_back({a, b});
+      // A side of a triangle left as it was is fixed too: that triangle
+      // keeps it.
+      if (kept || std::binary_search(left_sides.begin(), left_sides.end(), std::pair{a, b})) fixed.push_back({a, b});
     }
     result.fixed_sides = static_cast<std::int64_t>(fixed.size());
 
@@ -243,7 +253,7 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
     // again after.
     real_edges = sub_edges.size();
     refine::RefineTriangleOptions ro;
-    ro.radius_edge = radius_edge;
+    ro.radius_edge = refine_radius_edge;
     // Needles across a curved face (a copy stretched across a fillet) are
     // split only by points that tilt their pieces far from the face; at
     // refine's 30 degrees most splits were refused (docs/remesh.md).
@@ -281,7 +291,49 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
     // left as many triangles over the bound as it had, is refined again
     // without the size, and then, if it still does, keeps its old
     // triangles; the rest is refined again without it.
-    const std::vector<std::uint8_t> drop = components_left_as_they_were(mesh, patch, oriented, r, radius_edge);
+    std::vector<std::uint8_t> drop = components_left_as_they_were(mesh, patch, oriented, r, radius_edge);
+    // So does a triangle the new surface crosses itself at (refined or
+    // not, it meets another of the patch where it should not: holeblock
+    // xlarge's fillets folded over each other at a corner of three of
+    // them, and TetGen died on that surface), and the one across from it.
+    // The triangles left as they were in earlier rounds are looked at with
+    // the refined ones: the new ones next to them must not cross them.
+    {
+      const ElementBlock& rt = r.mesh.block(ElementType::Triangle);
+      Mesh check;
+      check.coords = r.mesh.coords;
+      std::vector<std::array<Index, 3>> tris(rt.size());
+      for (std::size_t e = 0; e < rt.size(); ++e) tris[e] = {rt.element(e)[0], rt.element(e)[1], rt.element(e)[2]};
+      std::vector<std::pair<Index, Index>> appended;  // global node, its index in check; sorted by insertion
+      const auto checked = [&](Index n) {
+        const auto it = std::lower_bound(nodes.begin(), nodes.end(), n);
+        if (it != nodes.end() && *it == n) return static_cast<Index>(it - nodes.begin());
+        for (const auto& [g, c] : appended)
+          if (g == n) return c;
+        const Index c = static_cast<Index>(check.coords.size() / 3);
+        check.coords.insert(check.coords.end(), mesh.point(n), mesh.point(n) + 3);
+        appended.push_back({n, c});
+        return c;
+      };
+      for (const auto& f : left_triangles) tris.push_back({checked(f[0]), checked(f[1]), checked(f[2])});
+      // Two old triangles that cross (the copy's own surface folds through
+      // itself: revolve xlarge) are no remesh's doing, and none mends
+      // them: the filling refuses that surface (fill_hole.h).
+      const std::size_t tri_offset = r.mesh.cell_offset(ElementType::Triangle);
+      std::vector<std::uint8_t> made(tris.size(), 0);
+      for (std::size_t k = 0; k < rt.size(); ++k) made[k] = r.element_source[tri_offset + k] == kNoIndex;
+      bool crossed = false;
+      for (const auto& [i, j] : surface_crossings(check, tris, made)) {
+        for (const std::size_t k : {i, j})
+          if (k < rt.size()) drop[static_cast<std::size_t>(r.triangle_origin[k])] = 1;
+        ++result.crossings;
+        crossed = true;
+      }
+      // Each round leaves the triangles at a crossing as they were, and
+      // the new ones around them can cross those in turn; after a few
+      // rounds the surface is left as it was.
+      if (crossed && ++crossing_rounds > kMaxCrossingRounds) return result;
+    }
     if (std::find(drop.begin(), drop.end(), std::uint8_t{1}) == drop.end()) break;
     bool retry = false;
     for (std::size_t i = 0; i < patch.size(); ++i)
@@ -291,6 +343,8 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
     for (std::size_t i = 0; i < patch.size(); ++i) {
       if (drop[i]) {
         const auto& f = oriented[i];
+        for (int k = 0; k < 3; ++k) left_sides.push_back(edge_key(f[k], f[(k + 1) % 3]));
+        left_triangles.push_back(f);
         dropped_bad += triangle_metrics(mesh.point(f[0]), mesh.point(f[1]), mesh.point(f[2]), false).radius_edge > radius_edge;
         continue;
       }
@@ -299,6 +353,7 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
       sized[at] = sized[i];
       ++at;
     }
+    std::sort(left_sides.begin(), left_sides.end());
     result.dropped_triangles += static_cast<std::int64_t>(patch.size() - at);
     patch.resize(at);
     oriented.resize(at);
@@ -306,7 +361,14 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
     if (patch.empty()) return result;
   }
   result.changed = true;
-  result.bad_after = r.stats.bad_after + dropped_bad;
+  result.bad_after = dropped_bad;
+  {
+    const ElementBlock& rt = r.mesh.block(ElementType::Triangle);
+    for (std::size_t e = 0; e < rt.size(); ++e) {
+      const Index* v = rt.element(e);
+      result.bad_after += triangle_metrics(r.mesh.point(v[0]), r.mesh.point(v[1]), r.mesh.point(v[2]), false).radius_edge > radius_edge;
+    }
+  }
 
   // The new mesh: the input's nodes, then refine's new ones.
   const std::size_t sub_nodes = nodes.size();

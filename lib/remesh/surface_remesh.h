@@ -7,7 +7,7 @@
 // refine's triangle engine (refine/refine_triangles.h: flips toward
 // Delaunay, circumcentres projected onto their model face, edge midpoints
 // onto the model edge, each face in its own geometry) to the gate's
-// radius-edge bound and to the sizes of the kept mesh around (to the bound
+// radius-edge bound for the surface (tighter than the gate's) and to the sizes of the kept mesh around (to the bound
 // alone where the size makes it run away). The sides that belong to a
 // kept tet (the patch's border against the kept mesh) are fixed, never
 // split or flipped, so the result still conforms; inside the region a
@@ -57,12 +57,19 @@ struct SurfaceRemesh {
   // Patch triangles left as they were because their component's
   // refinement ran away or made a degenerate triangle.
   std::int64_t dropped_triangles = 0;
+  // Pairs of triangles the refined patch crossed itself at, over its
+  // rounds (their patch triangles refined again, then left as they were).
+  std::int64_t crossings = 0;
 };
 
 // `node_size`: one per input node (carried into SurfaceRemesh::node_size). The region's parts are rewritten in
-// place when the surface changes.
+// place when the surface changes. `radius_edge` is the gate's bound (a triangle over it is bad, and a
+// component whose refinement leaves as many of those as it had is left as it was); the patch is refined to
+// `refine_radius_edge`, at most that: a tet on a triangle near the gate's bound is over it (its circumradius
+// is at least the triangle's, its shortest edge at most the triangle's), and TetGen's -Y cannot split the
+// triangle to mend it.
 SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& region, const MeshModel& model,
-                             std::span<const double> node_size, double radius_edge);
+                             std::span<const double> node_size, double radius_edge, double refine_radius_edge);
 
 // Per tet: 1 when a triangle element over the radius-edge bound is one of
 // its faces (the tets the surface remesh needs in the region).

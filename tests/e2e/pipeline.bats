@@ -137,8 +137,19 @@ check_stages() {
         "${model[@]}"
       run -0 "$CHECK" "$out/remeshed-smoothed.meshb" --reference "$out/remeshed-refined.meshb" --same-connectivity \
         "${model[@]}"
-      [ "$out/remeshed-smoothed.meshb" -ef "$out/repaired.meshb" ]
       stages+=(remesh-region refine-after-remesh smooth-after-remesh)
+      # A second round where the first left the gate failed, kept when it
+      # does better.
+      if [ -f "$out/remeshed-2-smoothed.meshb" ]; then
+        run -0 "$CHECK" "$out/remeshed-2.meshb" --reference "$out/remeshed-smoothed.meshb" \
+          --lineage "$out/remesh-region-2-lineage.json" --volumes-preserved 1e-5 "${model[@]}"
+        run -0 "$CHECK" "$out/remeshed-2-smoothed.meshb" --reference "$out/remeshed-2-refined.meshb" --same-connectivity \
+          "${model[@]}"
+        [ "$out/remeshed-2-smoothed.meshb" -ef "$out/repaired.meshb" ]
+        stages+=(remesh-region-2 refine-after-remesh-2 smooth-after-remesh-2)
+      else
+        [ "$out/remeshed-smoothed.meshb" -ef "$out/repaired.meshb" ]
+      fi
     else
       [ "$out/refined-smoothed.meshb" -ef "$out/repaired.meshb" ]
     fi

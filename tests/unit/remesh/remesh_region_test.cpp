@@ -159,6 +159,29 @@ TEST(RemeshRegion, AMeshThatPassesComesBackUnchanged) {
   EXPECT_EQ(lineage::mismatch(r.lineage, m, r.mesh), "");
 }
 
+TEST(RemeshRegion, ABoundaryThatCrossesItselfInTheRegionIsNotRemeshedAndComesBackAsItWas) {
+  // A node of the top face pushed down through the box and out of its
+  // bottom face: its tets invert, and its top-face triangles pierce the
+  // bottom face's. Every region around them has that fold in its surface,
+  // so no filling is tried (TetGen may die on such a surface) and no larger
+  // region after the first.
+  Mesh m = test::tet_grid(3, 3, 3);
+  double* p = m.point(grid_node(3, 3, 1, 1, 3));
+  p[2] = -0.5;
+  const RemeshResult r = remesh_region(m, {});
+  EXPECT_FALSE(r.stats.remeshed);
+  EXPECT_FALSE(r.stats.target_met);
+  EXPECT_EQ(r.stats.attempts, 1);
+  EXPECT_GT(r.stats.inverted_before, 0);
+  EXPECT_NE(r.stats.failure.find("the mesh's boundary crosses itself in the region"), std::string::npos) << r.stats.failure;
+  EXPECT_EQ(r.stats.failing_after, r.stats.failing_before);
+  EXPECT_EQ(r.mesh.coords, m.coords);
+  EXPECT_EQ(r.mesh.block(ElementType::Tetrahedron).nodes, m.block(ElementType::Tetrahedron).nodes);
+  EXPECT_EQ(r.mesh.block(ElementType::Triangle).nodes, m.block(ElementType::Triangle).nodes);
+  EXPECT_EQ(lineage::inconsistency(r.lineage), "");
+  EXPECT_EQ(lineage::mismatch(r.lineage, m, r.mesh), "");
+}
+
 TEST(RemeshRegion, NewNodesSayWhichOldTetTheyLieIn) {
   Mesh m = test::tet_grid(6, 6, 6);
   m.point(grid_node(6, 6, 3, 3, 3))[2] += 1.7;

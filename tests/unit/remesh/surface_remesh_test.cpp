@@ -151,7 +151,7 @@ TEST_F(SlidBoundaryNode, TheBorderWithTheKeptMeshIsFixed) {
   Region region = manifold_region(faces, mesh, in);
   ASSERT_FALSE(region.parts.empty());
   std::vector<double> size(mesh.node_count(), 1.0);
-  const SurfaceRemesh s = remesh_surface(mesh, faces, region, model, size, 2.5);
+  const SurfaceRemesh s = remesh_surface(mesh, faces, region, model, size, 2.5, 2.5);
   ASSERT_TRUE(s.changed);
   EXPECT_GT(s.fixed_sides, 0);
   EXPECT_EQ(s.bad_after, 0);

@@ -1,0 +1,204 @@
+#include "remesh/surface_crossings.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geom/predicates.h"
+
+namespace pam::remesh {
+
+namespace {
+
+using Point = const double*;
+
+// orient3d, answered at once where the four points share a coordinate
+// (an axis-aligned plane, as most planar model faces are): exactly zero
+// there, which the filtered predicate could only find by exact arithmetic,
+// the bulk of the time on booster's planar faces.
+Sign orient(Point a, Point b, Point c, Point d) {
+  for (int k = 0; k < 3; ++k)
+    if (a[k] == b[k] && a[k] == c[k] && a[k] == d[k]) return Sign::Zero;
+  return orient3d(a, b, c, d);
+}
+
+bool positive(Sign s) { return s == Sign::Positive; }
+bool negative(Sign s) { return s == Sign::Negative; }
+
+// The axis dropped to see a plane in 2D: the largest component of its
+// normal (inexact, but any axis the plane is not parallel to will do).
+int dropped_axis(Point a, Point b, Point c) {
+  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const double n[3] = {std::abs(u[1] * v[2] - u[2] * v[1]), std::abs(u[2] * v[0] - u[0] * v[2]),
+                       std::abs(u[0] * v[1] - u[1] * v[0])};
+  return n[0] >= n[1] && n[0] >= n[2] ? 0 : (n[1] >= n[2] ? 1 : 2);
+}
+
+// A point of the plane seen with `axis` dropped (exact: a copy of two
+// coordinates), for orient2d.
+struct Flat {
+  double xy[3];
+  Flat(Point p, int axis) : xy{p[(axis + 1) % 3], p[(axis + 2) % 3], 0} {}
+};
+
+Sign orient(const Flat& a, const Flat& b, const Flat& c) { return orient2d(a.xy, b.xy, c.xy); }
+
+// Point r, collinear with p and q, lies on the closed segment pq.
+bool on_segment(const Flat& p, const Flat& q, const Flat& r) {
+  for (int k = 0; k < 2; ++k)
+    if (r.xy[k] < std::min(p.xy[k], q.xy[k]) || r.xy[k] > std::max(p.xy[k], q.xy[k])) return false;
+  return true;
+}
+
+// Closed segments pq and rs of one plane meet.
+bool segments_meet(const Flat& p, const Flat& q, const Flat& r, const Flat& s) {
+  const Sign a = orient(p, q, r), b = orient(p, q, s), c = orient(r, s, p), d = orient(r, s, q);
+  if (a != Sign::Zero && b != Sign::Zero && c != Sign::Zero && d != Sign::Zero) return a != b && c != d;
+  return (a == Sign::Zero && on_segment(p, q, r)) || (b == Sign::Zero && on_segment(p, q, s)) ||
+         (c == Sign::Zero && on_segment(r, s, p)) || (d == Sign::Zero && on_segment(r, s, q));
+}
+
+// Point p in the closed triangle abc of one plane (abc not degenerate).
+bool point_in_triangle(const Flat& p, const Flat& a, const Flat& b, const Flat& c) {
+  const Sign o = orient(a, b, c);
+  for (const Sign s : {orient(a, b, p), orient(b, c, p), orient(c, a, p)})
+    if (s != Sign::Zero && s != o) return false;
+  return true;
+}
+
+// Closed segment pq and closed triangle abc seen along `axis` (their
+// shadows; the same as meeting when all five are in one plane).
+bool coplanar_segment_meets_triangle(Point p, Point q, Point a, Point b, Point c, int axis) {
+  const Flat fp(p, axis), fq(q, axis), fa(a, axis), fb(b, axis), fc(c, axis);
+  return point_in_triangle(fp, fa, fb, fc) || point_in_triangle(fq, fa, fb, fc) || segments_meet(fp, fq, fa, fb) ||
+         segments_meet(fp, fq, fb, fc) || segments_meet(fp, fq, fc, fa);
+}
+
+// Closed segment pq and closed triangle abc (not degenerate) meet.
+bool segment_meets_triangle(Point p, Point q, Point a, Point b, Point c) {
+  const Sign sp = orient(a, b, c, p), sq = orient(a, b, c, q);
+  if (sp == sq && sp != Sign::Zero) return false;
+  if (sp == Sign::Zero && sq == Sign::Zero) return coplanar_segment_meets_triangle(p, q, a, b, c, dropped_axis(a, b, c));
+  // The line crosses the plane within the segment: inside the triangle
+  // when it passes no side of it on opposite hands.
+  const Sign s1 = orient(p, q, a, b), s2 = orient(p, q, b, c), s3 = orient(p, q, c, a);
+  const bool pos = positive(s1) || positive(s2) || positive(s3);
+  const bool neg = negative(s1) || negative(s2) || negative(s3);
+  return !(pos && neg);
+}
+
+// Triangles t and u of a closed surface meet where they should not.
+bool crossing(const Mesh& mesh, const std::array<Index, 3>& t, const std::array<Index, 3>& u) {
+  int shared = 0;
+  int t_only[3], u_only[3];
+  int nt = 0, nu = 0;
+  for (int i = 0; i < 3; ++i) {
+    const bool in_u = std::find(u.begin(), u.end(), t[static_cast<std::size_t>(i)]) != u.end();
+    shared += in_u ? 1 : 0;
+    if (!in_u) t_only[nt++] = i;
+    if (std::find(t.begin(), t.end(), u[static_cast<std::size_t>(i)]) == t.end()) u_only[nu++] = i;
+  }
+  const auto P = [&mesh](Index n) { return mesh.point(n); };
+  Point ta = P(t[0]), tb = P(t[1]), tc = P(t[2]);
+  Point ua = P(u[0]), ub = P(u[1]), uc = P(u[2]);
+  if (shared == 3) return true;
+  // Two triangles that meet (in 3D) meet seen along any axis too: where
+  // their shadows along t's normal meet only as a surface's neighbours do,
+  // they cannot cross. Filtered orient2d settles that at once for most
+  // pairs, where the exact tests below would need exact arithmetic for
+  // every coplanar neighbour of a planar face.
+  {
+    const int axis = dropped_axis(ta, tb, tc);
+    if (shared == 2) {
+      Index s0 = kNoIndex, s1 = kNoIndex;
+      for (Index n : t)
+        if (std::find(u.begin(), u.end(), n) != u.end()) (s0 == kNoIndex ? s0 : s1) = n;
+      const Flat f0(P(s0), axis), f1(P(s1), axis);
+      const Sign sw = orient(f0, f1, Flat(P(t[static_cast<std::size_t>(t_only[0])]), axis));
+      const Sign sz = orient(f0, f1, Flat(P(u[static_cast<std::size_t>(u_only[0])]), axis));
+      if (sw != Sign::Zero && sz != Sign::Zero && sw != sz) return false;
+    } else if (shared == 1) {
+      Point t1 = P(t[static_cast<std::size_t>(t_only[0])]), t2 = P(t[static_cast<std::size_t>(t_only[1])]);
+      Point u1 = P(u[static_cast<std::size_t>(u_only[0])]), u2 = P(u[static_cast<std::size_t>(u_only[1])]);
+      if (!coplanar_segment_meets_triangle(t1, t2, ua, ub, uc, axis) && !coplanar_segment_meets_triangle(u1, u2, ta, tb, tc, axis))
+        return false;
+    } else {
+      bool meet = false;
+      for (int k = 0; k < 3 && !meet; ++k) {
+        meet = coplanar_segment_meets_triangle(P(t[static_cast<std::size_t>(k)]), P(t[static_cast<std::size_t>((k + 1) % 3)]), ua, ub, uc, axis) ||
+               coplanar_segment_meets_triangle(P(u[static_cast<std::size_t>(k)]), P(u[static_cast<std::size_t>((k + 1) % 3)]), ta, tb, tc, axis);
+      }
+      if (!meet) return false;
+    }
+  }
+  if (shared == 2) {
+    // A common side: they meet beyond it only folded flat onto each other.
+    Point w = P(t[static_cast<std::size_t>(t_only[0])]), z = P(u[static_cast<std::size_t>(u_only[0])]);
+    Index s0 = kNoIndex, s1 = kNoIndex;
+    for (Index n : t)
+      if (std::find(u.begin(), u.end(), n) != u.end()) (s0 == kNoIndex ? s0 : s1) = n;
+    if (orient(P(s0), P(s1), w, z) != Sign::Zero) return false;
+    const int axis = dropped_axis(P(s0), P(s1), w);
+    const Sign sw = orient(Flat(P(s0), axis), Flat(P(s1), axis), Flat(w, axis));
+    const Sign sz = orient(Flat(P(s0), axis), Flat(P(s1), axis), Flat(z, axis));
+    return sw == sz || sw == Sign::Zero || sz == Sign::Zero;
+  }
+  if (shared == 1) {
+    // A common corner: they meet beyond it when the side of one opposite
+    // it meets the other.
+    Point t1 = P(t[static_cast<std::size_t>(t_only[0])]), t2 = P(t[static_cast<std::size_t>(t_only[1])]);
+    Point u1 = P(u[static_cast<std::size_t>(u_only[0])]), u2 = P(u[static_cast<std::size_t>(u_only[1])]);
+    return segment_meets_triangle(t1, t2, ua, ub, uc) || segment_meets_triangle(u1, u2, ta, tb, tc);
+  }
+  return segment_meets_triangle(ta, tb, ua, ub, uc) || segment_meets_triangle(tb, tc, ua, ub, uc) ||
+         segment_meets_triangle(tc, ta, ua, ub, uc) || segment_meets_triangle(ua, ub, ta, tb, tc) ||
+         segment_meets_triangle(ub, uc, ta, tb, tc) || segment_meets_triangle(uc, ua, ta, tb, tc);
+}
+
+}  // namespace
+
+std::vector<std::pair<std::size_t, std::size_t>> surface_crossings(const Mesh& mesh,
+                                                                   std::span<const std::array<Index, 3>> triangles,
+                                                                   std::span<const std::uint8_t> only) {
+  std::vector<std::pair<std::size_t, std::size_t>> found;
+  const std::size_t n = triangles.size();
+  struct Box {
+    double lo[3], hi[3];
+  };
+  std::vector<Box> box(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      box[i].lo[k] = INFINITY;
+      box[i].hi[k] = -INFINITY;
+    }
+    for (Index v : triangles[i])
+      for (int k = 0; k < 3; ++k) {
+        box[i].lo[k] = std::min(box[i].lo[k], mesh.point(v)[k]);
+        box[i].hi[k] = std::max(box[i].hi[k], mesh.point(v)[k]);
+      }
+  }
+  // A sweep along x over the boxes; pairs whose boxes touch are tested.
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&box](std::size_t a, std::size_t b) {
+    return box[a].lo[0] != box[b].lo[0] ? box[a].lo[0] < box[b].lo[0] : a < b;
+  });
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t a = order[i];
+    const auto& ta = triangles[a];
+    const bool a_flagged = only.empty() || only[a];
+    if (a_flagged && collinear3d(mesh.point(ta[0]), mesh.point(ta[1]), mesh.point(ta[2]))) found.push_back({a, a});
+    for (std::size_t j = i + 1; j < n && box[order[j]].lo[0] <= box[a].hi[0]; ++j) {
+      const std::size_t b = order[j];
+      if (!a_flagged && !only[b]) continue;
+      if (box[b].lo[1] > box[a].hi[1] || box[a].lo[1] > box[b].hi[1] || box[b].lo[2] > box[a].hi[2] ||
+          box[a].lo[2] > box[b].hi[2])
+        continue;
+      if (crossing(mesh, ta, triangles[b])) found.push_back({std::min(a, b), std::max(a, b)});
+    }
+  }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+}  // namespace pam::remesh

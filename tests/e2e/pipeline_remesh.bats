@@ -1,0 +1,71 @@
+#!/usr/bin/env bats
+# remesh-region in the pipeline on bench/external's large changes, at the
+# bench's sizes (docs/remesh.md): holeblock with its fillets at 1.4 (the
+# region is most of the part, and the surface remesh once folded its
+# fillets over each other at a corner, where TetGen died), and revolve at
+# 300 degrees (the copy's own boundary crosses itself: no filling can be
+# made, and the pipeline keeps the mesh before the remesh).
+
+bats_require_minimum_version 1.5.0
+
+setup() {
+  : "${PAM_BIN:?set PAM_BIN to the folder holding the pam executables}"
+  TOP=$(cd "$BATS_TEST_DIRNAME/../.." && pwd)
+  CHECK="$PAM_BIN/pam_check_invariants"
+  PY=/usr/bin/python3
+}
+
+json_value() { "$PY" -c 'import json, sys; r = json.load(open(sys.argv[1])); print(eval(sys.argv[2]))' "$1" "$2"; }
+
+# models NAME SET: bench/external/NAME's original and its SET model, made
+# by examples/example.mk at the bench's sizes, into $models.
+models() {
+  models="$BATS_TEST_TMPDIR/$1-models"
+  run -0 make -s -C "$TOP/bench/external/$1" -f "$TOP/examples/example.mk" OUT="$models" \
+    TOOLS="$TOP/examples/tools" SETS="old $2" models "$models/mesh-old.mesh"
+}
+
+# invariants OUT SET: the final mesh against the original, through the
+# lineage, on the new model within three times the original's own offset.
+invariants() {
+  local tol
+  tol=$("$CHECK" "$models/mesh-old.mesh" --model "$models/model-old.msh" --json - 2>/dev/null |
+        "$PY" -c 'import json,sys; r=json.load(sys.stdin); print(max(3 * next(c["value"] for c in r["checks"] if c["check"] == "nodes-on-model"), 1e-6))')
+  run -0 "$CHECK" "$1/final.mesh" --reference "$models/mesh-old.mesh" --lineage "$1/lineage.json" \
+    --model "$models/model-$2.msh" --vt "$1/new.vt.json" --geometry-tol "$tol"
+}
+
+@test "holeblock xlarge: the surface remesh's fold is caught before TetGen, the region is filled and the final gate passes" {
+  models holeblock xlarge
+  local out="$BATS_TEST_TMPDIR/hb"
+  run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$models/mesh-old.mesh" \
+    --from "$models/model-old.msh" --to "$models/model-xlarge.msh" -o "$out"
+  [ "$status" -eq 0 ] || { echo "$stderr"; cat "$out/remesh-region.json"; false; }
+  [ "$(json_value "$out/summary.json" 'r["final_gate_passed"]')" = True ]
+  # refine could not finish; remesh-region filled its region (no attempt
+  # failed on a surface TetGen could not take) and the surface remesh left
+  # no boundary triangle over the bound in it.
+  [ "$(json_value "$out/after-refine-gate.json" 'r["exit_code"]')" = 1 ]
+  [ "$(json_value "$out/remesh-region.json" 'r["remeshed"], r["region"]["failure"], r["surface"]["bad_triangles_after"]')" = "(True, '', 0)" ]
+  invariants "$out" xlarge
+}
+
+@test "revolve xlarge: no region can be filled where the copy's boundary crosses itself; the mesh before the remesh is kept" {
+  models revolve xlarge
+  local out="$BATS_TEST_TMPDIR/rv"
+  run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$models/mesh-old.mesh" \
+    --from "$models/model-old.msh" --to "$models/model-xlarge.msh" -o "$out"
+  [ "$status" -eq 1 ]
+  [ "$(json_value "$out/summary.json" 'r["final_gate_passed"]')" = False ]
+  # One clear reason, found before any surface remesh or TetGen run, and
+  # no larger region tried after it.
+  [ "$(json_value "$out/remesh-region.json" 'r["status"], r["remeshed"], r["region"]["attempts"]')" = "('not remeshed', False, 1)" ]
+  json_value "$out/remesh-region.json" 'r["region"]["failure"]' | grep -q "the mesh's boundary crosses itself in the region ([0-9]* pairs of its triangles"
+  # The revert branch: no remeshed mesh or lineage, the repair is the
+  # smoothed refinement, the summary has remesh-region's report and no
+  # stage after it.
+  [ ! -e "$out/remeshed.meshb" ] && [ ! -e "$out/remesh-region-lineage.json" ] && [ ! -e "$out/remeshed-smoothed.meshb" ]
+  [ "$out/refined-smoothed.meshb" -ef "$out/repaired.meshb" ]
+  [ "$(json_value "$out/summary.json" '[s["stage"] for s in r["stages"]][-5:]')" = "['smooth-after-refine', 'after-refine-gate', 'remesh-region', 'lineage-report', 'final-gate']" ]
+  invariants "$out" xlarge
+}
