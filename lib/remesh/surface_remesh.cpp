@@ -139,6 +139,36 @@ std::vector<std::uint8_t> components_left_as_they_were(const Mesh& mesh, const s
   return drop;
 }
 
+// Per patch triangle, its component (triangles joined through shared
+// sides), numbered from 0 in the order of their first triangles.
+std::vector<Index> patch_components(const std::vector<std::array<Index, 3>>& oriented) {
+  const std::size_t n = oriented.size();
+  std::vector<Index> root(n);
+  for (std::size_t i = 0; i < n; ++i) root[i] = static_cast<Index>(i);
+  const auto find = [&root](Index x) {
+    while (root[static_cast<std::size_t>(x)] != x) x = root[static_cast<std::size_t>(x)] = root[static_cast<std::size_t>(root[static_cast<std::size_t>(x)])];
+    return x;
+  };
+  std::vector<std::pair<std::pair<Index, Index>, Index>> uses;
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k)
+      uses.push_back({edge_key(oriented[i][static_cast<std::size_t>(k)], oriented[i][static_cast<std::size_t>((k + 1) % 3)]), static_cast<Index>(i)});
+  std::sort(uses.begin(), uses.end());
+  for (std::size_t i = 1; i < uses.size(); ++i)
+    if (uses[i].first == uses[i - 1].first) {
+      const Index a = find(uses[i].second), b = find(uses[i - 1].second);
+      root[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+    }
+  std::vector<Index> number(n, kNoIndex), out(n);
+  Index next = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t r = static_cast<std::size_t>(find(static_cast<Index>(i)));
+    if (number[r] == kNoIndex) number[r] = next++;
+    out[i] = number[r];
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> tets_on_bad_triangles(const Mesh& mesh, double radius_edge) {
@@ -202,6 +232,11 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
   std::vector<std::pair<Index, Index>> left_sides;  // of the triangles left as they were, sorted
   std::vector<std::array<Index, 3>> left_triangles;
   int crossing_rounds = 0;
+  // One patch refined until no component of it is left to refine again or
+  // leave as it was: true with `r` its refinement, false when the patch
+  // needs nothing, was all left as it was, or crossed itself round after
+  // round.
+  const auto settle = [&]() -> bool {
   for (;;) {
     // Fixed sides: those of a kept tet.
     sides.clear();
@@ -283,7 +318,7 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
     ro.size_map.source = "the kept mesh's edge lengths";
 
     r = refine::refine_triangles(sub, &model, ro);
-    if (r.stats.insertions() == 0 && r.stats.swap_flips == 0 && r.stats.repair_flips == 0) return result;
+    if (r.stats.insertions() == 0 && r.stats.swap_flips == 0 && r.stats.repair_flips == 0) return false;
 
     // A component of the patch whose refinement ran away or made a
     // degenerate triangle (circumcentres projected onto the same point of a
@@ -332,9 +367,9 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
       // Each round leaves the triangles at a crossing as they were, and
       // the new ones around them can cross those in turn; after a few
       // rounds the surface is left as it was.
-      if (crossed && ++crossing_rounds > kMaxCrossingRounds) return result;
+      if (crossed && ++crossing_rounds > kMaxCrossingRounds) return false;
     }
-    if (std::find(drop.begin(), drop.end(), std::uint8_t{1}) == drop.end()) break;
+    if (std::find(drop.begin(), drop.end(), std::uint8_t{1}) == drop.end()) return true;
     bool retry = false;
     for (std::size_t i = 0; i < patch.size(); ++i)
       if (drop[i] && sized[i]) sized[i] = 0, retry = true;
@@ -358,8 +393,72 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
     patch.resize(at);
     oriented.resize(at);
     sized.resize(at);
-    if (patch.empty()) return result;
+    if (patch.empty()) return false;
   }
+  };
+
+  // Each component of the patch (triangles joined through sides) settled
+  // on its own first: they share no side, and a component left as it was
+  // no longer makes every other one be refined again (booster x3's region:
+  // 40 rounds of the whole patch, 36 s). Then the whole patch once more,
+  // which finds where two components' new triangles cross.
+  {
+    const std::vector<Index> component = patch_components(oriented);
+    const Index count = component.empty() ? 0 : *std::max_element(component.begin(), component.end()) + 1;
+    if (count > 1) {
+      const std::vector<Index> all_patch = patch;
+      const std::vector<std::array<Index, 3>> all_oriented = oriented;
+      std::vector<std::size_t> settled;           // positions in all_patch that stay in the patch
+      std::vector<std::uint8_t> settled_sized;    // their sized flags
+      for (Index c = 0; c < count; ++c) {
+        std::vector<std::size_t> members;
+        for (std::size_t i = 0; i < all_patch.size(); ++i)
+          if (component[i] == c) members.push_back(i);
+        patch.clear();
+        oriented.clear();
+        for (std::size_t i : members) {
+          patch.push_back(all_patch[i]);
+          oriented.push_back(all_oriented[i]);
+        }
+        sized.assign(members.size(), 1);
+        crossing_rounds = 0;
+        const bool refined = settle();
+        if (!refined && crossing_rounds > kMaxCrossingRounds) {
+          // Crossed itself round after round: left as it was.
+          for (const auto& f : oriented) {
+            for (int k = 0; k < 3; ++k) left_sides.push_back(edge_key(f[k], f[(k + 1) % 3]));
+            left_triangles.push_back(f);
+            dropped_bad += triangle_metrics(mesh.point(f[0]), mesh.point(f[1]), mesh.point(f[2]), false).radius_edge > radius_edge;
+          }
+          result.dropped_triangles += static_cast<std::int64_t>(patch.size());
+          std::sort(left_sides.begin(), left_sides.end());
+          continue;
+        }
+        // What is still in the patch (in member order), with its flags.
+        std::size_t at = 0;
+        for (std::size_t m = 0; m < members.size() && at < patch.size(); ++m)
+          if (patch[at] == all_patch[members[m]]) {
+            settled.push_back(members[m]);
+            settled_sized.push_back(sized[at]);
+            ++at;
+          }
+      }
+      std::vector<std::size_t> order(settled.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return settled[a] < settled[b]; });
+      patch.clear();
+      oriented.clear();
+      sized.clear();
+      for (std::size_t i : order) {
+        patch.push_back(all_patch[settled[i]]);
+        oriented.push_back(all_oriented[settled[i]]);
+        sized.push_back(settled_sized[i]);
+      }
+      crossing_rounds = 0;
+      if (patch.empty()) return result;
+    }
+  }
+  if (!settle()) return result;
   result.changed = true;
   result.bad_after = dropped_bad;
   {
