@@ -74,6 +74,30 @@ bool coplanar_segment_meets_triangle(Point p, Point q, Point a, Point b, Point c
          segments_meet(fp, fq, fb, fc) || segments_meet(fp, fq, fc, fa);
 }
 
+// Two triangles of one plane whose closed sets do not meet: one of their
+// six sides has the other triangle strictly on its far side (two convex
+// shapes apart have a separating line along a side of one of them).
+bool shadows_apart(const std::array<Flat, 3>& t, const std::array<Flat, 3>& u) {
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::array<Flat, 3>& a = pass == 0 ? t : u;
+    const std::array<Flat, 3>& b = pass == 0 ? u : t;
+    for (int k = 0; k < 3; ++k) {
+      const Flat& p = a[static_cast<std::size_t>(k)];
+      const Flat& q = a[static_cast<std::size_t>((k + 1) % 3)];
+      const Sign inside = orient(p, q, a[static_cast<std::size_t>((k + 2) % 3)]);
+      if (inside == Sign::Zero) continue;
+      bool all_beyond = true;
+      for (const Flat& x : b) {
+        const Sign side = orient(p, q, x);
+        all_beyond = all_beyond && side != Sign::Zero && side != inside;
+        if (!all_beyond) break;
+      }
+      if (all_beyond) return true;
+    }
+  }
+  return false;
+}
+
 // Closed segment pq and closed triangle abc (not degenerate) meet.
 bool segment_meets_triangle(Point p, Point q, Point a, Point b, Point c) {
   const Sign sp = orient(a, b, c, p), sq = orient(a, b, c, q);
@@ -122,13 +146,8 @@ bool crossing(const Mesh& mesh, const std::array<Index, 3>& t, const std::array<
       Point u1 = P(u[static_cast<std::size_t>(u_only[0])]), u2 = P(u[static_cast<std::size_t>(u_only[1])]);
       if (!coplanar_segment_meets_triangle(t1, t2, ua, ub, uc, axis) && !coplanar_segment_meets_triangle(u1, u2, ta, tb, tc, axis))
         return false;
-    } else {
-      bool meet = false;
-      for (int k = 0; k < 3 && !meet; ++k) {
-        meet = coplanar_segment_meets_triangle(P(t[static_cast<std::size_t>(k)]), P(t[static_cast<std::size_t>((k + 1) % 3)]), ua, ub, uc, axis) ||
-               coplanar_segment_meets_triangle(P(u[static_cast<std::size_t>(k)]), P(u[static_cast<std::size_t>((k + 1) % 3)]), ta, tb, tc, axis);
-      }
-      if (!meet) return false;
+    } else if (shadows_apart({Flat(ta, axis), Flat(tb, axis), Flat(tc, axis)}, {Flat(ua, axis), Flat(ub, axis), Flat(uc, axis)})) {
+      return false;
     }
   }
   if (shared == 2) {
