@@ -70,6 +70,10 @@ constexpr double kFoldAngle = 60;
 // surface as they were, before the surface is left as it was.
 constexpr int kMaxCrossingRounds = 8;
 
+// How far a new node may lie from its model entity, against the shortest
+// side of the triangle it came from (refine projects it onto the entity).
+constexpr double kOffModel = 1e-3;
+
 std::pair<Index, Index> edge_key(Index a, Index b) { return a < b ? std::pair{a, b} : std::pair{b, a}; }
 
 // Where a patch triangle is listed in the region: which part, which list,
@@ -327,6 +331,37 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
     // without the size, and then, if it still does, keeps its old
     // triangles; the rest is refined again without it.
     std::vector<std::uint8_t> drop = components_left_as_they_were(mesh, patch, oriented, r, radius_edge);
+    // A new node must lie on the model entity it was put on; one that does
+    // not (bracket hole15 at S = 1.6: a node 0.33 from its model edge)
+    // leaves the triangles it came from as they were too.
+    for (const lineage::Insertion& in : r.insertions) {
+      const bool on_edge = in.kind == lineage::InsertionKind::BoundaryEdge;
+      const EntityKey key{on_edge ? 1 : 2, in.entity};
+      if (!model.has(key) || !model.has_geometry(key)) continue;
+      const double* q = r.mesh.point(in.node);
+      const double off = model.project(key, Vec3{q[0], q[1], q[2]}).distance;
+      std::vector<std::size_t> from;
+      if (in.triangle != kNoIndex) {
+        from.push_back(static_cast<std::size_t>(in.triangle));
+      } else if (on_edge && in.edge[0] != kNoIndex && in.edge[0] < static_cast<Index>(nodes.size()) &&
+                 in.edge[1] < static_cast<Index>(nodes.size())) {
+        const Index a = nodes[static_cast<std::size_t>(in.edge[0])], b = nodes[static_cast<std::size_t>(in.edge[1])];
+        for (std::size_t i = 0; i < oriented.size(); ++i)
+          if (std::find(oriented[i].begin(), oriented[i].end(), a) != oriented[i].end() &&
+              std::find(oriented[i].begin(), oriented[i].end(), b) != oriented[i].end())
+            from.push_back(i);
+      }
+      for (std::size_t i : from) {
+        const auto& f = oriented[i];
+        double side = INFINITY;
+        for (int k = 0; k < 3; ++k) {
+          const double* x = mesh.point(f[static_cast<std::size_t>(k)]);
+          const double* y = mesh.point(f[static_cast<std::size_t>((k + 1) % 3)]);
+          side = std::min(side, std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2])));
+        }
+        if (off > kOffModel * side) drop[i] = 1;
+      }
+    }
     // So does a triangle the new surface crosses itself at (refined or
     // not, it meets another of the patch where it should not: holeblock
     // xlarge's fillets folded over each other at a corner of three of

@@ -86,7 +86,9 @@ PY
   local out="$BATS_TEST_TMPDIR/x3"
   run env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$EX/mesh-old.mesh" --from "$EX/model-old.msh" \
     --to "$EX/model-x3.msh" -o "$out"
-  [ "$status" -eq 1 ]
+  # refine cannot finish here; remesh-region and its second round lift the
+  # mesh to the final gate (docs/remesh.md).
+  [ "$status" -eq 0 ]
   [ "$(json_value "$out/refine.json" 'r["exit_code"], r["status"]')" = "(1, 'target not met')" ]
   [ "$(json_value "$out/refine.json" 'r["stop"]["reason"] in ("no progress", "no tet left to refine")')" = True ]
   [ "$(json_value "$out/refine.json" 'len(r["left"]) > 0 and r["insertions"]["total"] < 5000')" = True ]
