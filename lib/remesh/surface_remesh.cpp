@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "quality/simplex_metrics.h"
 #include "refine/refine_triangles.h"
+#include "remesh/surface_crossings.h"
 
 namespace pam::remesh {
 
@@ -64,6 +65,14 @@ constexpr double kNoSize = 1e30;
 // How far a new surface triangle may turn from its model face (refine's
 // fold angle, there 30 degrees).
 constexpr double kFoldAngle = 60;
+
+// Rounds of refinement that leave the triangles at a crossing of the new
+// surface as they were, before the surface is left as it was.
+constexpr int kMaxCrossingRounds = 8;
+
+// How far a new node may lie from its model entity, against the shortest
+// side of the triangle it came from (refine projects it onto the entity).
+constexpr double kOffModel = 1e-3;
 
 std::pair<Index, Index> edge_key(Index a, Index b) { return a < b ? std::pair{a, b} : std::pair{b, a}; }
 
@@ -134,6 +143,36 @@ std::vector<std::uint8_t> components_left_as_they_were(const Mesh& mesh, const s
   return drop;
 }
 
+// Per patch triangle, its component (triangles joined through shared
+// sides), numbered from 0 in the order of their first triangles.
+std::vector<Index> patch_components(const std::vector<std::array<Index, 3>>& oriented) {
+  const std::size_t n = oriented.size();
+  std::vector<Index> root(n);
+  for (std::size_t i = 0; i < n; ++i) root[i] = static_cast<Index>(i);
+  const auto find = [&root](Index x) {
+    while (root[static_cast<std::size_t>(x)] != x) x = root[static_cast<std::size_t>(x)] = root[static_cast<std::size_t>(root[static_cast<std::size_t>(x)])];
+    return x;
+  };
+  std::vector<std::pair<std::pair<Index, Index>, Index>> uses;
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k)
+      uses.push_back({edge_key(oriented[i][static_cast<std::size_t>(k)], oriented[i][static_cast<std::size_t>((k + 1) % 3)]), static_cast<Index>(i)});
+  std::sort(uses.begin(), uses.end());
+  for (std::size_t i = 1; i < uses.size(); ++i)
+    if (uses[i].first == uses[i - 1].first) {
+      const Index a = find(uses[i].second), b = find(uses[i - 1].second);
+      root[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+    }
+  std::vector<Index> number(n, kNoIndex), out(n);
+  Index next = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t r = static_cast<std::size_t>(find(static_cast<Index>(i)));
+    if (number[r] == kNoIndex) number[r] = next++;
+    out[i] = number[r];
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> tets_on_bad_triangles(const Mesh& mesh, double radius_edge) {
@@ -151,7 +190,7 @@ std::vector<std::uint8_t> tets_on_bad_triangles(const Mesh& mesh, double radius_
 }
 
 SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& region, const MeshModel& model,
-                             std::span<const double> node_size, double radius_edge) {
+                             std::span<const double> node_size, double radius_edge, double refine_radius_edge) {
   SurfaceRemesh result;
   const ElementBlock& tets = mesh.block(ElementType::Tetrahedron);
   const ElementBlock& tb = mesh.block(ElementType::Triangle);
@@ -194,6 +233,14 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
   refine::TriangleRefineResult r;
   std::int64_t dropped_bad = 0;  // of the triangles dropped, over the bound
   std::vector<std::uint8_t> sized(patch.size(), 1);  // per patch triangle: refined to the size too
+  std::vector<std::pair<Index, Index>> left_sides;  // of the triangles left as they were, sorted
+  std::vector<std::array<Index, 3>> left_triangles;
+  int crossing_rounds = 0;
+  // One patch refined until no component of it is left to refine again or
+  // leave as it was: true with `r` its refinement, false when the patch
+  // needs nothing, was all left as it was, or crossed itself round after
+  // round.
+  const auto settle = [&]() -> bool {
   for (;;) {
     // Fixed sides: those of a kept tet.
     sides.clear();
@@ -212,7 +259,9 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
         const Index* v = tets.element(static_cast<std::size_t>(t));
         kept = std::find(v, v + 4, b) != v + 4;
       }
-      if (kept) fixed.push_back({a, b});
+      // A side of a triangle left as it was is fixed too: that triangle
+      // keeps it.
+      if (kept || std::binary_search(left_sides.begin(), left_sides.end(), std::pair{a, b})) fixed.push_back({a, b});
     }
     result.fixed_sides = static_cast<std::int64_t>(fixed.size());
 
@@ -243,7 +292,7 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
     // again after.
     real_edges = sub_edges.size();
     refine::RefineTriangleOptions ro;
-    ro.radius_edge = radius_edge;
+    ro.radius_edge = refine_radius_edge;
     // Needles across a curved face (a copy stretched across a fillet) are
     // split only by points that tilt their pieces far from the face; at
     // refine's 30 degrees most splits were refused (docs/remesh.md).
@@ -273,7 +322,7 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
     ro.size_map.source = "the kept mesh's edge lengths";
 
     r = refine::refine_triangles(sub, &model, ro);
-    if (r.stats.insertions() == 0 && r.stats.swap_flips == 0 && r.stats.repair_flips == 0) return result;
+    if (r.stats.insertions() == 0 && r.stats.swap_flips == 0 && r.stats.repair_flips == 0) return false;
 
     // A component of the patch whose refinement ran away or made a
     // degenerate triangle (circumcentres projected onto the same point of a
@@ -281,8 +330,81 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
     // left as many triangles over the bound as it had, is refined again
     // without the size, and then, if it still does, keeps its old
     // triangles; the rest is refined again without it.
-    const std::vector<std::uint8_t> drop = components_left_as_they_were(mesh, patch, oriented, r, radius_edge);
-    if (std::find(drop.begin(), drop.end(), std::uint8_t{1}) == drop.end()) break;
+    std::vector<std::uint8_t> drop = components_left_as_they_were(mesh, patch, oriented, r, radius_edge);
+    // A new node must lie on the model entity it was put on; one that does
+    // not (bracket hole15 at S = 1.6: a node 0.33 from its model edge)
+    // leaves the triangles it came from as they were too.
+    for (const lineage::Insertion& in : r.insertions) {
+      const bool on_edge = in.kind == lineage::InsertionKind::BoundaryEdge;
+      const EntityKey key{on_edge ? 1 : 2, in.entity};
+      if (!model.has(key) || !model.has_geometry(key)) continue;
+      const double* q = r.mesh.point(in.node);
+      const double off = model.project(key, Vec3{q[0], q[1], q[2]}).distance;
+      std::vector<std::size_t> from;
+      if (in.triangle != kNoIndex) {
+        from.push_back(static_cast<std::size_t>(in.triangle));
+      } else if (on_edge && in.edge[0] != kNoIndex && in.edge[0] < static_cast<Index>(nodes.size()) &&
+                 in.edge[1] < static_cast<Index>(nodes.size())) {
+        const Index a = nodes[static_cast<std::size_t>(in.edge[0])], b = nodes[static_cast<std::size_t>(in.edge[1])];
+        for (std::size_t i = 0; i < oriented.size(); ++i)
+          if (std::find(oriented[i].begin(), oriented[i].end(), a) != oriented[i].end() &&
+              std::find(oriented[i].begin(), oriented[i].end(), b) != oriented[i].end())
+            from.push_back(i);
+      }
+      for (std::size_t i : from) {
+        const auto& f = oriented[i];
+        double side = INFINITY;
+        for (int k = 0; k < 3; ++k) {
+          const double* x = mesh.point(f[static_cast<std::size_t>(k)]);
+          const double* y = mesh.point(f[static_cast<std::size_t>((k + 1) % 3)]);
+          side = std::min(side, std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2])));
+        }
+        if (off > kOffModel * side) drop[i] = 1;
+      }
+    }
+    // So does a triangle the new surface crosses itself at (refined or
+    // not, it meets another of the patch where it should not: holeblock
+    // xlarge's fillets folded over each other at a corner of three of
+    // them, and TetGen died on that surface), and the one across from it.
+    // The triangles left as they were in earlier rounds are looked at with
+    // the refined ones: the new ones next to them must not cross them.
+    {
+      const ElementBlock& rt = r.mesh.block(ElementType::Triangle);
+      Mesh check;
+      check.coords = r.mesh.coords;
+      std::vector<std::array<Index, 3>> tris(rt.size());
+      for (std::size_t e = 0; e < rt.size(); ++e) tris[e] = {rt.element(e)[0], rt.element(e)[1], rt.element(e)[2]};
+      std::vector<std::pair<Index, Index>> appended;  // global node, its index in check; sorted by insertion
+      const auto checked = [&](Index n) {
+        const auto it = std::lower_bound(nodes.begin(), nodes.end(), n);
+        if (it != nodes.end() && *it == n) return static_cast<Index>(it - nodes.begin());
+        for (const auto& [g, c] : appended)
+          if (g == n) return c;
+        const Index c = static_cast<Index>(check.coords.size() / 3);
+        check.coords.insert(check.coords.end(), mesh.point(n), mesh.point(n) + 3);
+        appended.push_back({n, c});
+        return c;
+      };
+      for (const auto& f : left_triangles) tris.push_back({checked(f[0]), checked(f[1]), checked(f[2])});
+      // Two old triangles that cross (the copy's own surface folds through
+      // itself: revolve xlarge) are no remesh's doing, and none mends
+      // them: the filling refuses that surface (fill_hole.h).
+      const std::size_t tri_offset = r.mesh.cell_offset(ElementType::Triangle);
+      std::vector<std::uint8_t> made(tris.size(), 0);
+      for (std::size_t k = 0; k < rt.size(); ++k) made[k] = r.element_source[tri_offset + k] == kNoIndex;
+      bool crossed = false;
+      for (const auto& [i, j] : surface_crossings(check, tris, made)) {
+        for (const std::size_t k : {i, j})
+          if (k < rt.size()) drop[static_cast<std::size_t>(r.triangle_origin[k])] = 1;
+        ++result.crossings;
+        crossed = true;
+      }
+      // Each round leaves the triangles at a crossing as they were, and
+      // the new ones around them can cross those in turn; after a few
+      // rounds the surface is left as it was.
+      if (crossed && ++crossing_rounds > kMaxCrossingRounds) return false;
+    }
+    if (std::find(drop.begin(), drop.end(), std::uint8_t{1}) == drop.end()) return true;
     bool retry = false;
     for (std::size_t i = 0; i < patch.size(); ++i)
       if (drop[i] && sized[i]) sized[i] = 0, retry = true;
@@ -291,6 +413,8 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
     for (std::size_t i = 0; i < patch.size(); ++i) {
       if (drop[i]) {
         const auto& f = oriented[i];
+        for (int k = 0; k < 3; ++k) left_sides.push_back(edge_key(f[k], f[(k + 1) % 3]));
+        left_triangles.push_back(f);
         dropped_bad += triangle_metrics(mesh.point(f[0]), mesh.point(f[1]), mesh.point(f[2]), false).radius_edge > radius_edge;
         continue;
       }
@@ -299,14 +423,86 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
       sized[at] = sized[i];
       ++at;
     }
+    std::sort(left_sides.begin(), left_sides.end());
     result.dropped_triangles += static_cast<std::int64_t>(patch.size() - at);
     patch.resize(at);
     oriented.resize(at);
     sized.resize(at);
-    if (patch.empty()) return result;
+    if (patch.empty()) return false;
   }
+  };
+
+  // Each component of the patch (triangles joined through sides) settled
+  // on its own first: they share no side, and a component left as it was
+  // no longer makes every other one be refined again (booster x3's region:
+  // 40 rounds of the whole patch, 36 s). Then the whole patch once more,
+  // which finds where two components' new triangles cross.
+  {
+    const std::vector<Index> component = patch_components(oriented);
+    const Index count = component.empty() ? 0 : *std::max_element(component.begin(), component.end()) + 1;
+    if (count > 1) {
+      const std::vector<Index> all_patch = patch;
+      const std::vector<std::array<Index, 3>> all_oriented = oriented;
+      std::vector<std::size_t> settled;           // positions in all_patch that stay in the patch
+      std::vector<std::uint8_t> settled_sized;    // their sized flags
+      for (Index c = 0; c < count; ++c) {
+        std::vector<std::size_t> members;
+        for (std::size_t i = 0; i < all_patch.size(); ++i)
+          if (component[i] == c) members.push_back(i);
+        patch.clear();
+        oriented.clear();
+        for (std::size_t i : members) {
+          patch.push_back(all_patch[i]);
+          oriented.push_back(all_oriented[i]);
+        }
+        sized.assign(members.size(), 1);
+        crossing_rounds = 0;
+        const bool refined = settle();
+        if (!refined && crossing_rounds > kMaxCrossingRounds) {
+          // Crossed itself round after round: left as it was.
+          for (const auto& f : oriented) {
+            for (int k = 0; k < 3; ++k) left_sides.push_back(edge_key(f[k], f[(k + 1) % 3]));
+            left_triangles.push_back(f);
+            dropped_bad += triangle_metrics(mesh.point(f[0]), mesh.point(f[1]), mesh.point(f[2]), false).radius_edge > radius_edge;
+          }
+          result.dropped_triangles += static_cast<std::int64_t>(patch.size());
+          std::sort(left_sides.begin(), left_sides.end());
+          continue;
+        }
+        // What is still in the patch (in member order), with its flags.
+        std::size_t at = 0;
+        for (std::size_t m = 0; m < members.size() && at < patch.size(); ++m)
+          if (patch[at] == all_patch[members[m]]) {
+            settled.push_back(members[m]);
+            settled_sized.push_back(sized[at]);
+            ++at;
+          }
+      }
+      std::vector<std::size_t> order(settled.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return settled[a] < settled[b]; });
+      patch.clear();
+      oriented.clear();
+      sized.clear();
+      for (std::size_t i : order) {
+        patch.push_back(all_patch[settled[i]]);
+        oriented.push_back(all_oriented[settled[i]]);
+        sized.push_back(settled_sized[i]);
+      }
+      crossing_rounds = 0;
+      if (patch.empty()) return result;
+    }
+  }
+  if (!settle()) return result;
   result.changed = true;
-  result.bad_after = r.stats.bad_after + dropped_bad;
+  result.bad_after = dropped_bad;
+  {
+    const ElementBlock& rt = r.mesh.block(ElementType::Triangle);
+    for (std::size_t e = 0; e < rt.size(); ++e) {
+      const Index* v = rt.element(e);
+      result.bad_after += triangle_metrics(r.mesh.point(v[0]), r.mesh.point(v[1]), r.mesh.point(v[2]), false).radius_edge > radius_edge;
+    }
+  }
 
   // The new mesh: the input's nodes, then refine's new ones.
   const std::size_t sub_nodes = nodes.size();

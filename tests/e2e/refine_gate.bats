@@ -94,10 +94,9 @@ PY
   local out="$BATS_TEST_TMPDIR/x3"
   run env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$EX/mesh-old.mesh" --from "$EX/model-old.msh" \
     --to "$EX/model-x3.msh" -o "$out"
-  # The final gate's verdict is remesh-region's, after refine: it failed,
-  # and passes since reassign keeps nodes on unchanged curved faces and
-  # curve nodes smooth along the curve's tangent (docs/smooth.md).
-  [[ "$status" =~ ^[01]$ ]]
+  # refine cannot finish here; remesh-region and its second round lift the
+  # mesh to the final gate (docs/remesh.md).
+  [ "$status" -eq 0 ]
   [ "$(json_value "$out/refine.json" 'r["exit_code"], r["status"]')" = "(1, 'target not met')" ]
   [ "$(json_value "$out/refine.json" 'r["stop"]["reason"] in ("no progress", "no tet left to refine")')" = True ]
   [ "$(json_value "$out/refine.json" 'len(r["left"]) > 0 and r["insertions"]["total"] < 5000')" = True ]
