@@ -1,11 +1,37 @@
 #include "packing/sample_grid.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <queue>
 
 namespace pam::packing {
+
+std::array<int, 3> SampleGrid::cell_at(const Vec3& x) const {
+  const int n[3] = {nx_, ny_, nz_};
+  std::array<int, 3> c{};
+  for (int d = 0; d < 3; ++d)
+    c[static_cast<std::size_t>(d)] = std::clamp(static_cast<int>(std::floor((x[d] - lo_[d]) / cell_)), 0, n[d] - 1);
+  return c;
+}
+
+template <class F>
+void SampleGrid::for_shell(const std::array<int, 3>& c, int r, F&& f) const {
+  for (int k = c[2] - r; k <= c[2] + r; ++k) {
+    if (k < 0 || k >= nz_) continue;
+    for (int j = c[1] - r; j <= c[1] + r; ++j) {
+      if (j < 0 || j >= ny_) continue;
+      // Inside the shell's faces only its two ends along i are on the shell.
+      const bool inner = std::abs(k - c[2]) < r && std::abs(j - c[1]) < r;
+      for (int i = c[0] - r; i <= c[0] + r; i += (inner ? 2 * std::max(r, 1) : 1)) {
+        if (i < 0 || i >= nx_) continue;
+        const auto cell = static_cast<std::size_t>(cell_of(i, j, k));
+        for (std::size_t a = start_[cell]; a < start_[cell + 1]; ++a) f(items_[a]);
+      }
+    }
+  }
+}
 
 SampleGrid::SampleGrid(std::span<const Vec3> points, double per_cell) : points_(points) {
   if (points.empty()) return;
@@ -27,9 +53,7 @@ SampleGrid::SampleGrid(std::span<const Vec3> points, double per_cell) : points_(
   std::vector<std::int64_t> cell(points.size());
   start_.assign(static_cast<std::size_t>(nx_) * ny_ * nz_ + 1, 0);
   for (std::size_t n = 0; n < points.size(); ++n) {
-    int c[3];
-    for (int d = 0; d < 3; ++d)
-      c[d] = std::clamp(static_cast<int>(std::floor((points[n][d] - lo_[d]) / cell_)), 0, (d == 0 ? nx_ : d == 1 ? ny_ : nz_) - 1);
+    const std::array<int, 3> c = cell_at(points[n]);
     cell[n] = cell_of(c[0], c[1], c[2]);
     ++start_[static_cast<std::size_t>(cell[n]) + 1];
   }
@@ -42,41 +66,23 @@ SampleGrid::SampleGrid(std::span<const Vec3> points, double per_cell) : points_(
 double SampleGrid::minimum(const Vec3& x, const std::function<double(std::size_t, double)>& cost) const {
   double best = std::numeric_limits<double>::infinity();
   if (points_.empty()) return best;
-  int c[3];
-  const int n[3] = {nx_, ny_, nz_};
-  for (int d = 0; d < 3; ++d) c[d] = std::clamp(static_cast<int>(std::floor((x[d] - lo_[d]) / cell_)), 0, n[d] - 1);
+  const std::array<int, 3> c = cell_at(x);
   // How far x lies outside the grid along each axis bounds the first shells' distance from below.
-  const int shells = std::max({n[0], n[1], n[2]});
+  const int shells = std::max({nx_, ny_, nz_});
   for (int r = 0; r <= shells; ++r) {
     // Every point outside the shells up to r - 1 is at least (r - 1) cells from x's cell, so at least that far.
     if (r > 0 && best <= (r - 1) * cell_) break;
-    for (int k = c[2] - r; k <= c[2] + r; ++k) {
-      if (k < 0 || k >= n[2]) continue;
-      for (int j = c[1] - r; j <= c[1] + r; ++j) {
-        if (j < 0 || j >= n[1]) continue;
-        const bool inner = std::abs(k - c[2]) < r && std::abs(j - c[1]) < r;
-        for (int i = c[0] - r; i <= c[0] + r; i += (inner ? 2 * std::max(r, 1) : 1)) {
-          if (i < 0 || i >= n[0]) continue;
-          const std::int64_t cell = cell_of(i, j, k);
-          for (std::size_t a = start_[static_cast<std::size_t>(cell)]; a < start_[static_cast<std::size_t>(cell) + 1]; ++a) {
-            const std::size_t s = items_[a];
-            best = std::min(best, cost(s, distance(x, points_[s])));
-          }
-        }
-      }
-    }
+    for_shell(c, r, [&](std::size_t p) { best = std::min(best, cost(p, distance(x, points_[p]))); });
   }
   return best;
 }
 
 void SampleGrid::nearest_first(const Vec3& x, const std::function<bool(std::size_t, double)>& visit) const {
   if (points_.empty()) return;
-  int c[3];
-  const int n[3] = {nx_, ny_, nz_};
-  for (int d = 0; d < 3; ++d) c[d] = std::clamp(static_cast<int>(std::floor((x[d] - lo_[d]) / cell_)), 0, n[d] - 1);
+  const std::array<int, 3> c = cell_at(x);
   using Item = std::pair<double, std::size_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
-  const int shells = std::max({n[0], n[1], n[2]});
+  const int shells = std::max({nx_, ny_, nz_});
   int loaded = -1;  // shells 0..loaded are in the heap or visited
   while (true) {
     // Points of shells past `loaded` are at least `loaded` cells away.
@@ -88,19 +94,7 @@ void SampleGrid::nearest_first(const Vec3& x, const std::function<bool(std::size
     }
     if (loaded >= shells) return;
     const int r = ++loaded;
-    for (int k = c[2] - r; k <= c[2] + r; ++k) {
-      if (k < 0 || k >= n[2]) continue;
-      for (int j = c[1] - r; j <= c[1] + r; ++j) {
-        if (j < 0 || j >= n[1]) continue;
-        const bool inner = std::abs(k - c[2]) < r && std::abs(j - c[1]) < r;
-        for (int i = c[0] - r; i <= c[0] + r; i += (inner ? 2 * std::max(r, 1) : 1)) {
-          if (i < 0 || i >= n[0]) continue;
-          const std::int64_t cell = cell_of(i, j, k);
-          for (std::size_t a = start_[static_cast<std::size_t>(cell)]; a < start_[static_cast<std::size_t>(cell) + 1]; ++a)
-            heap.push({distance(x, points_[items_[a]]), items_[a]});
-        }
-      }
-    }
+    for_shell(c, r, [&](std::size_t p) { heap.push({distance(x, points_[p]), p}); });
   }
 }
 

@@ -5,6 +5,7 @@
 // around the query are searched outward until the next shell is farther
 // than the best cost found; or the points one by one, nearest first.
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -29,6 +30,11 @@ class SampleGrid {
 
  private:
   std::int64_t cell_of(int i, int j, int k) const { return (static_cast<std::int64_t>(k) * ny_ + j) * nx_ + i; }
+  // The cell holding x, clamped to the grid.
+  std::array<int, 3> cell_at(const Vec3& x) const;
+  // f(point) for each point of the cells at Chebyshev distance r from cell c.
+  template <class F>
+  void for_shell(const std::array<int, 3>& c, int r, F&& f) const;
   std::span<const Vec3> points_;
   Vec3 lo_{};
   double cell_ = 1;
