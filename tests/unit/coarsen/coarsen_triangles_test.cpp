@@ -11,6 +11,7 @@
 #include "geom/predicates.h"
 #include "lineage/lineage.h"
 #include "mesh/generated_meshes_test_support.h"
+#include "simplex/simplex_test_support.h"
 
 namespace pam::coarsen {
 namespace {
@@ -30,16 +31,6 @@ double area(const Mesh& m) {
   return a;
 }
 
-std::size_t not_counter_clockwise(const Mesh& m) {
-  std::size_t n = 0;
-  const ElementBlock& t = m.block(ElementType::Triangle);
-  for (std::size_t e = 0; e < t.size(); ++e) {
-    const Index* v = t.element(e);
-    if (orient2d(m.point(v[0]), m.point(v[1]), m.point(v[2])) != Sign::Positive) ++n;
-  }
-  return n;
-}
-
 CoarsenOptions from(const Mesh& original) {
   CoarsenOptions o;
   o.size_from = &original;
@@ -56,7 +47,7 @@ TEST(CoarsenTriangles, AShrunkPlateGetsAboutTheOriginalsDensityBack) {
   // A fresh mesh of 8 x 4 would have 64 triangles; the copy has 128.
   EXPECT_LT(after, before * 3 / 4);
   EXPECT_GT(after, before / 4);
-  EXPECT_EQ(not_counter_clockwise(r.mesh), 0u);
+  EXPECT_EQ(test::count_not_counter_clockwise(r.mesh), 0u);
   EXPECT_NEAR(area(r.mesh), area(copy), 1e-12 * area(copy));
   EXPECT_LT(r.stats.max_relative_region_change, 1e-12);
   EXPECT_GT(r.stats.collapses_by_dim[1], 0);  // along the shrunk sides
@@ -145,7 +136,7 @@ TEST(CoarsenTriangles, OnACurvedBoundaryNoTriangleGetsAllItsNodesOnOneEdge) {
   const Mesh copy = quarter_annulus(2, 16, 0.4);
   const CoarsenResult r = coarsen_triangles(copy, nullptr, from(original));
   EXPECT_GT(r.stats.collapses_by_dim[1], 0);
-  EXPECT_EQ(not_counter_clockwise(r.mesh), 0u);
+  EXPECT_EQ(test::count_not_counter_clockwise(r.mesh), 0u);
   std::vector<std::vector<Ref>> on(r.mesh.node_count());
   const ElementBlock& e = r.mesh.block(ElementType::Edge);
   for (std::size_t k = 0; k < e.size(); ++k)

@@ -6,19 +6,10 @@
 #include "geom/predicates.h"
 #include "lineage/lineage.h"
 #include "mesh/generated_meshes_test_support.h"
+#include "simplex/simplex_test_support.h"
 
 namespace pam::packing {
 namespace {
-
-std::size_t not_counter_clockwise(const Mesh& m) {
-  std::size_t n = 0;
-  const ElementBlock& t = m.block(ElementType::Triangle);
-  for (std::size_t e = 0; e < t.size(); ++e) {
-    const Index* v = t.element(e);
-    if (orient2d(m.point(v[0]), m.point(v[1]), m.point(v[2])) != Sign::Positive) ++n;
-  }
-  return n;
-}
 
 PackingOptions from(const Mesh& original) {
   PackingOptions o;
@@ -64,7 +55,7 @@ TEST(Packing, AStretchedGridGetsItsGapsFilledWithGoodTriangles) {
   EXPECT_GT(s.insertions_by_dim[1], 0) << "the long sides are split on the boundary";
   EXPECT_EQ(s.quality_after.over_radius_edge, 0);
   EXPECT_LE(s.quality_after.worst_radius_edge, s.quality_before.worst_radius_edge);
-  EXPECT_EQ(not_counter_clockwise(r.mesh), 0u);
+  EXPECT_EQ(test::count_not_counter_clockwise(r.mesh), 0u);
   EXPECT_TRUE(s.target_met);
   // The lineage goes from the copy to the output.
   EXPECT_EQ(r.lineage.input_nodes, static_cast<Index>(copy.node_count()));
@@ -87,7 +78,7 @@ TEST(Packing, OnePassFillsWhereTheModelStretchedAndThinsWhereItWasPressed) {
   EXPECT_EQ(s.after.gaps, 0);
   EXPECT_LT(s.after.overlaps, s.before.overlaps);
   EXPECT_EQ(s.quality_after.over_radius_edge, 0);
-  EXPECT_EQ(not_counter_clockwise(r.mesh), 0u);
+  EXPECT_EQ(test::count_not_counter_clockwise(r.mesh), 0u);
   EXPECT_EQ(lineage::inconsistency(r.lineage), "");
   EXPECT_EQ(lineage::mismatch(r.lineage, copy, r.mesh), "");
 }
@@ -103,16 +94,6 @@ TEST(Packing, WithoutTheRemovalStepThePressedPartKeepsItsOverlaps) {
   EXPECT_GT(thinned.stats.removals(), 0);
   EXPECT_LT(thinned.stats.after.overlaps, kept.stats.after.overlaps);
   EXPECT_LT(thinned.mesh.node_count(), copy.node_count());
-}
-
-std::size_t not_positive(const Mesh& m) {
-  std::size_t n = 0;
-  const ElementBlock& t = m.block(ElementType::Tetrahedron);
-  for (std::size_t e = 0; e < t.size(); ++e) {
-    const Index* v = t.element(e);
-    if (orient3d(m.point(v[0]), m.point(v[1]), m.point(v[2]), m.point(v[3])) != Sign::Positive) ++n;
-  }
-  return n;
 }
 
 // z -> f(z) on every node.
@@ -135,7 +116,7 @@ TEST(Packing, TetsTheGapsOfAStretchedBoxAreFilled) {
   EXPECT_GT(s.before.gaps, 0);
   EXPECT_EQ(s.after.gaps, 0);
   EXPECT_GT(s.insertions(), 0);
-  EXPECT_EQ(not_positive(r.mesh), 0u);
+  EXPECT_EQ(test::count_not_positive(r.mesh), 0u);
   EXPECT_EQ(s.quality_after.over_radius_edge, 0);
   EXPECT_EQ(lineage::inconsistency(r.lineage), "");
   EXPECT_EQ(lineage::mismatch(r.lineage, copy, r.mesh), "");
@@ -152,7 +133,7 @@ TEST(Packing, TetsOnePassFillsTheStretchedHalfAndThinsThePressedHalf) {
   EXPECT_GT(s.removals(), 0);
   EXPECT_LT(s.after.gaps, s.before.gaps);
   EXPECT_LT(s.after.overlaps, s.before.overlaps);
-  EXPECT_EQ(not_positive(r.mesh), 0u);
+  EXPECT_EQ(test::count_not_positive(r.mesh), 0u);
   EXPECT_EQ(lineage::inconsistency(r.lineage), "");
   EXPECT_EQ(lineage::mismatch(r.lineage, copy, r.mesh), "");
 }

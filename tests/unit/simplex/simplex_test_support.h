@@ -1,7 +1,8 @@
 #pragma once
-// Meshes and checks shared by the refine tests: a box tet grid with its
-// interior nodes displaced (fixed seed) or stretched, and the invariants of
-// ARCHITECTURE §5 checked independently of lib/refine (orientation by exact
+// Meshes and checks shared by the tests of the stages that edit simplices
+// (refine, coarsen, packing): a box tet grid with its interior nodes
+// displaced (fixed seed) or stretched, and the invariants of ARCHITECTURE §5
+// checked independently of the stages (orientation by exact orient2d and
 // orient3d, conformity from lib/mesh/topology, volumes per ref).
 
 #include <gtest/gtest.h>
@@ -54,6 +55,17 @@ inline std::size_t count_not_positive(const Mesh& m) {
   for (std::size_t e = 0; e < t.size(); ++e) {
     const Index* v = t.element(e);
     if (orient3d(m.point(v[0]), m.point(v[1]), m.point(v[2]), m.point(v[3])) != Sign::Positive) ++bad;
+  }
+  return bad;
+}
+
+// Planar triangles not counter-clockwise (exact orient2d).
+inline std::size_t count_not_counter_clockwise(const Mesh& m) {
+  const ElementBlock& t = m.block(ElementType::Triangle);
+  std::size_t bad = 0;
+  for (std::size_t e = 0; e < t.size(); ++e) {
+    const Index* v = t.element(e);
+    if (orient2d(m.point(v[0]), m.point(v[1]), m.point(v[2])) != Sign::Positive) ++bad;
   }
   return bad;
 }
