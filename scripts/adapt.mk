@@ -82,6 +82,9 @@ HEX_EDGE_RATIO ?= 4
 # over radius-edge 2.5 than the smart Laplacian, for little CPU
 # (docs/pipeline.md).
 SMOOTH_FLAGS ?= --method optimize --iterations 2
+# reassign's own flags: how far a moved node's displacement spreads
+# (docs/reassign.md, "Reach"); nodes beyond keep their place.
+REASSIGN_FLAGS ?= --reach 20
 # Where the first smoothing works (smooth's region flags; empty: the whole
 # mesh): the elements with a node reassign moved (--changed-from the old
 # mesh, whose node ids the copy keeps) and those the gate fails, inverted
@@ -249,7 +252,7 @@ stat_of = $(shell stat -L -c '%n %s %Y' $(1) 2>/dev/null)
 ID_compile-old := $(abspath $(OLD_MODEL)) $(call stat_of,$(OLD_MODEL) $(BIN)/compile-model)
 ID_compile-new := $(abspath $(NEW_MODEL)) $(call stat_of,$(NEW_MODEL) $(BIN)/compile-model)
 ID_vtcopy      := $(abspath $(OLD_VT)) $(call stat_of,$(OLD_VT) $(BIN)/vtcopy)
-ID_reassign    := $(abspath $(OLD_MESH)) $(call stat_of,$(OLD_MESH) $(BIN)/reassign)
+ID_reassign    := $(abspath $(OLD_MESH)) $(call stat_of,$(OLD_MESH) $(BIN)/reassign) $(REASSIGN_FLAGS)
 ID_smooth      := $(call stat_of,$(BIN)/smooth) $(SMOOTH_FLAGS) $(FIRST_SMOOTH_REGION)
 ID_gate        := $(call stat_of,$(BIN)/quality) $(GATE)
 ID_density     := $(abspath $(SIZE_FROM) $(SIZE_LINEAGE)) $(call stat_of,$(SIZE_FROM) $(SIZE_LINEAGE) $(BIN)/coarsen) \
@@ -300,7 +303,7 @@ $(OUT)/new.vt.json $(OUT)/map.json &: $(OLD_COMPILED) $(NEW_COMPILED) $(OLD_VT) 
 # ---- §4.1: mesh reassignment ----
 $(OUT)/copied.meshb: $(OLD_MESH) $(OUT)/map.json $(OUT)/new.vt.json $(call stage_id,reassign)
 	$(BIN)/reassign $(QUIET) -i $(OLD_MESH) --from $(OLD_COMPILED) --to $(NEW_COMPILED) \
-	  --map $(OUT)/map.json --vt $(OUT)/new.vt.json -o $@ --json $(OUT)/reassign.json \
+	  --map $(OUT)/map.json --vt $(OUT)/new.vt.json $(REASSIGN_FLAGS) -o $@ --json $(OUT)/reassign.json \
 	  --lineage $(OUT)/reassign-lineage.json $(call or_fail_over_1,reassign)
 
 # ---- §4.2: smoothing ----

@@ -20,6 +20,7 @@
 #include "mesh/topology.h"
 #include "model/closest_point_tree.h"
 #include "reassign/background_mesh.h"
+#include "reassign/change_reach.h"
 #include "reassign/face_harmonic_uv.h"
 #include "reassign/harmonic_interior.h"
 #include "reassign/placement_context.h"
@@ -87,6 +88,22 @@ std::vector<Index> in_curve_order(const PlacementContext& c, std::size_t count, 
   return curve_order(at);
 }
 
+// Each local node's neighbours along `edges` (pairs of local indices),
+// an edge listed as often as it appears.
+Csr patch_adjacency(const std::vector<Index>& edges, std::size_t count) {
+  Csr a;
+  a.offsets.assign(count + 1, 0);
+  for (Index n : edges) ++a.offsets[static_cast<std::size_t>(n) + 1];
+  for (std::size_t k = 0; k < count; ++k) a.offsets[k + 1] += a.offsets[k];
+  a.values.resize(edges.size());
+  std::vector<Index> fill(a.offsets.begin(), a.offsets.end() - 1);
+  for (std::size_t e = 0; e + 1 < edges.size(); e += 2) {
+    a.values[static_cast<std::size_t>(fill[static_cast<std::size_t>(edges[e])]++)] = edges[e + 1];
+    a.values[static_cast<std::size_t>(fill[static_cast<std::size_t>(edges[e + 1])]++)] = edges[e];
+  }
+  return a;
+}
+
 }  // namespace
 
 void place_face_nodes(PlacementContext& c, int threads, std::size_t* faces_background, std::size_t* faces_harmonic) {
@@ -138,13 +155,58 @@ void place_face_nodes(PlacementContext& c, int threads, std::size_t* faces_backg
     std::vector<std::array<double, 3>> plane(nodes.size());  // (x, y, 0) in the face's plane, by local index
     for (std::size_t k = 0; k < nodes.size(); ++k) plane[k] = {dot(points[k], axes[0]), dot(points[k], axes[1]), 0};
 
-    if (boundary.size() >= 3 && projects_injectively(patch, local, plane)) {
+    std::vector<Index> edges;  // local index pairs, an edge once per element that has it
+    for (std::size_t e = 0; e < patch.elements.size(); ++e)
+      for (int k = 0; k < local_edge_count(patch.types[e]); ++k) {
+        const auto& le = local_edge(patch.types[e], k);
+        edges.push_back(static_cast<Index>(local_of(patch.elements[e][le[0]])));
+        edges.push_back(static_cast<Index>(local_of(patch.elements[e][le[1]])));
+      }
+
+    // With a reach (change_reach.h), the face nodes it gets to are placed
+    // from the moved nodes and the anchors at its edge, the rest projected
+    // from their old position; `inner` keeps the former, `beyond` the latter.
+    std::vector<Index> beyond, from_nodes = boundary;
+    if (c.reach > 0) {
+      const Csr adjacency = patch_adjacency(edges, nodes.size());
+      std::vector<std::uint8_t> to_place(nodes.size(), 0);
+      for (Index n : inner) to_place[local_of(n)] = 1;
+      const auto for_neighbours = [&](std::size_t k, auto visit) {
+        for (Index j : adjacency.row(static_cast<Index>(k))) visit(static_cast<std::size_t>(j));
+      };
+      const auto moved = [&](std::size_t k) { return c.displacement_length(nodes[k]); };
+      const ChangeReach reach = change_reach(
+          nodes.size(), c.reach, [&](std::size_t k) { return to_place[k] != 0; }, moved,
+          [&](std::size_t k) { return points[k]; }, for_neighbours);
+      if (!reach.everything()) {
+        from_nodes.clear();
+        for (std::size_t k : reach_interpolants(reach, moved, for_neighbours)) from_nodes.push_back(nodes[k]);
+        std::vector<Index> within;
+        for (Index n : inner) (reach.within(local_of(n)) ? within : beyond).push_back(n);
+        inner = std::move(within);
+        c.face_nodes_beyond_reach += beyond.size();
+      }
+    }
+    // Nodes beyond the reach, once those within it have read their (zero)
+    // displacement: their old point onto the new face.
+    const auto place_beyond = [&](PlacementMethod method) {
+      const std::vector<Index> order = in_curve_order(c, beyond.size(), [&](std::size_t i) { return beyond[i]; });
+      parallel_chunks(beyond.size(), threads, kMinNodesPerThread, [&](std::size_t b, std::size_t e, int) {
+        for (std::size_t k = b; k < e; ++k) {
+          const Index n = beyond[static_cast<std::size_t>(order[k])];
+          c.set(n, c.on_new_geometry(n, c.new_model.project(new_face, c.old_point(n)).point), method);
+        }
+      });
+    };
+
+    if (from_nodes.size() >= 3 && projects_injectively(patch, local, plane)) {
       std::vector<std::array<double, 2>> bpts, ipts;
-      for (Index n : boundary) bpts.push_back({plane[local_of(n)][0], plane[local_of(n)][1]});
+      for (Index n : from_nodes) bpts.push_back({plane[local_of(n)][0], plane[local_of(n)][1]});
       for (Index n : inner) ipts.push_back({plane[local_of(n)][0], plane[local_of(n)][1]});
       // Each node is placed from placed nodes only, and projection is
       // thread-safe: the nodes go in chunks on `threads` threads.
-      const std::vector<BarycentricPlacement> placements = triangle_background(bpts, boundary, ipts, inner);
+      const std::vector<BarycentricPlacement> placements =
+          inner.empty() ? std::vector<BarycentricPlacement>{} : triangle_background(bpts, from_nodes, ipts, inner);
       const std::vector<Index> order = in_curve_order(c, placements.size(), [&](std::size_t i) { return placements[i].node; });
       parallel_chunks(placements.size(), threads, kMinNodesPerThread, [&](std::size_t b, std::size_t e, int) {
         for (std::size_t k = b; k < e; ++k) {
@@ -154,25 +216,25 @@ void place_face_nodes(PlacementContext& c, int threads, std::size_t* faces_backg
                 PlacementMethod::FaceBackground);
         }
       });
+      place_beyond(PlacementMethod::FaceBackground);
       ++*faces_background;
       continue;
     }
 
     std::vector<NodeRole> roles(nodes.size(), NodeRole::Ignored);
-    for (Index n : boundary) roles[local_of(n)] = NodeRole::Known;
-    for (Index n : inner) roles[local_of(n)] = NodeRole::Free;
-    std::vector<Index> edges;
-    for (std::size_t e = 0; e < patch.elements.size(); ++e)
-      for (int k = 0; k < local_edge_count(patch.types[e]); ++k) {
-        const auto& le = local_edge(patch.types[e], k);
-        edges.push_back(static_cast<Index>(local_of(patch.elements[e][le[0]])));
-        edges.push_back(static_cast<Index>(local_of(patch.elements[e][le[1]])));
+    // In the face's (u, v) where both models give them, over the whole face
+    // (the reach is not applied there); else in 3D.
+    if (beyond.empty()) {
+      for (Index n : boundary) roles[local_of(n)] = NodeRole::Known;
+      for (Index n : inner) roles[local_of(n)] = NodeRole::Free;
+      if (place_face_harmonic_uv(c, old_face, new_face, nodes, roles, edges, threads)) {
+        ++*faces_harmonic;
+        continue;
       }
-    // In the face's (u, v) where both models give them; else in 3D.
-    if (place_face_harmonic_uv(c, old_face, new_face, nodes, roles, edges, threads)) {
-      ++*faces_harmonic;
-      continue;
     }
+    for (Index n : boundary) roles[local_of(n)] = NodeRole::Known;
+    for (Index n : beyond) roles[local_of(n)] = NodeRole::Known;
+    for (Index n : inner) roles[local_of(n)] = NodeRole::Free;
     std::vector<double> displacement(3 * nodes.size(), 0.0);
     for (Index n : boundary) {
       const std::size_t l = local_of(n);
@@ -189,6 +251,7 @@ void place_face_nodes(PlacementContext& c, int threads, std::size_t* faces_backg
         c.set(n, c.on_new_geometry(n, c.new_model.project(new_face, x).point), PlacementMethod::FaceHarmonic);
       }
     });
+    place_beyond(PlacementMethod::FaceHarmonic);
     ++*faces_harmonic;
   }
 }

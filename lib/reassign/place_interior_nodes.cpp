@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "geom/vec3.h"
 #include "mesh/topology.h"
+#include "reassign/change_reach.h"
 #include "reassign/harmonic_interior.h"
 #include "reassign/placement_context.h"
 
@@ -58,8 +59,62 @@ InteriorSplit split_nodes(std::size_t node_count, const std::vector<std::uint8_t
   return split;
 }
 
+// With a reach, the background is built over what the change reaches once
+// the boundary is placed, so none is built ahead.
 bool needs_built_background(const Mesh& old_mesh, const ReassignOptions& options) {
-  return options.interior == InteriorMethod::Background && old_mesh.top_dimension() >= 3 && !options.background;
+  return options.interior == InteriorMethod::Background && old_mesh.top_dimension() >= 3 && !options.background &&
+         options.reach == 0;
+}
+
+// The interior nodes within the change's reach (change_reach.h), placed by
+// `options.interior` from the moved nodes and the anchors at the reach's
+// edge; the others kept. False, with nothing placed, when the reach takes in
+// every interior node: the whole-volume placement is then the same thing.
+bool place_within_reach(PlacementContext& c, const ReassignOptions& options, const InteriorSplit& split) {
+  const std::size_t node_count = c.old_mesh.node_count();
+  std::vector<std::uint8_t> to_place(node_count, 0);
+  for (Index n : split.interior) to_place[static_cast<std::size_t>(n)] = 1;
+  const ElementSet elements = top_elements(c.old_mesh);
+  const Csr n2e = nodes2elements(elements, static_cast<Index>(node_count));
+  const auto for_neighbours = [&](std::size_t k, auto visit) {
+    for (Index e : n2e.row(static_cast<Index>(k))) {
+      const ElementType t = elements.type(e);
+      const Index* v = elements.nodes(e);
+      for (int l = 0; l < local_edge_count(t); ++l) {
+        const auto& le = local_edge(t, l);
+        const std::size_t a = static_cast<std::size_t>(v[le[0]]), b = static_cast<std::size_t>(v[le[1]]);
+        if (a == k) visit(b);
+        else if (b == k) visit(a);
+      }
+    }
+  };
+  const auto moved = [&](std::size_t k) { return c.displacement_length(static_cast<Index>(k)); };
+  const ChangeReach reach = change_reach(
+      node_count, options.reach, [&](std::size_t k) { return to_place[k] != 0; }, moved,
+      [&](std::size_t k) { return c.old_point(static_cast<Index>(k)); }, for_neighbours);
+  if (reach.everything()) return false;
+  const std::vector<std::size_t> from = reach_interpolants(reach, moved, for_neighbours);
+  InteriorSplit local;
+  for (std::size_t k : from) local.boundary.push_back(static_cast<Index>(k));
+  for (Index n : split.interior) {
+    if (reach.within(static_cast<std::size_t>(n))) {
+      local.interior.push_back(n);
+    } else {
+      c.set(n, c.old_point(n), PlacementMethod::Kept);
+      ++c.interior_nodes_beyond_reach;
+    }
+  }
+  if (local.interior.empty()) return true;
+  // The anchors among the interior nodes are set above, at zero
+  // displacement, before anything reads them.
+  if (options.interior == InteriorMethod::Harmonic || c.old_mesh.top_dimension() < 3 || local.boundary.size() < 4) {
+    place_harmonic(c, local.boundary, local.interior);
+    return true;
+  }
+  const VolumeBackground background = volume_background(c.old_mesh.coords, local.boundary, local.interior);
+  for (const BarycentricPlacement& p : background.placements)
+    c.set(p.node, c.displaced(p.node, p), PlacementMethod::VolumeBackground);
+  return true;
 }
 
 // The thread reads the old coordinates and its own copy of the split only.
@@ -115,10 +170,13 @@ std::optional<VolumeBackground> place_interior_nodes(PlacementContext& c, const 
   const std::vector<Index>& interior = split.interior;
   if (interior.empty()) return std::nullopt;
 
+  if (options.interior == InteriorMethod::Keep) {
+    for (Index n : interior) c.set(n, c.old_point(n), PlacementMethod::Kept);
+    return std::nullopt;
+  }
+  if (options.reach > 0 && !options.background && place_within_reach(c, options, split)) return std::nullopt;
   switch (options.interior) {
-    case InteriorMethod::Keep:
-      for (Index n : interior) c.set(n, c.old_point(n), PlacementMethod::Kept);
-      return std::nullopt;
+    case InteriorMethod::Keep: break;
     case InteriorMethod::Harmonic:
       place_harmonic(c, boundary, interior);
       return std::nullopt;

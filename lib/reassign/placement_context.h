@@ -31,6 +31,10 @@ struct PlacementContext {
   std::vector<Vec3> old_projection = {};
   std::vector<double> old_offset = {};  // #nodes, -1 where not measured
   std::map<EntityKey, double> chord_tolerance = {};
+  // ReassignOptions::reach, and the nodes to place no reach got to.
+  double reach = 0;
+  std::size_t face_nodes_beyond_reach = 0;
+  std::size_t interior_nodes_beyond_reach = 0;
 
   Vec3 old_point(Index n) const;
   // Where the new geometry puts node n: the point `on_new` found on its new
@@ -52,6 +56,8 @@ struct PlacementContext {
   Vec3 on_new_geometry(Index n, const Vec3& on_new, const Vec3& on_old_by_same_rule) const;
   // Old point of n moved by sum_k weights[k] * (displacement of node of[k]).
   Vec3 displaced(Index n, const BarycentricPlacement& p) const;
+  // |new - old| of a placed node; 0 for one not placed.
+  double displacement_length(Index n) const;
   void set(Index n, const Vec3& p, PlacementMethod m);
   // New id of an old mesh-model vertex.
   int new_vertex(int old_vertex) const;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "geom/vec3.h"
 
@@ -15,6 +16,12 @@
 namespace pam {
 
 namespace reassign_detail {
+
+namespace {
+// How many ulps (of a point's largest coordinate) two projections of the
+// same point onto differently tessellated copies of one surface may differ.
+constexpr double kRoundingUlps = 16;
+}  // namespace
 
 Vec3 PlacementContext::old_point(Index n) const {
   const double* p = old_mesh.point(n);
@@ -30,6 +37,11 @@ Vec3 PlacementContext::on_new_geometry(Index n, const Vec3& on_new) const {
   // keeps its old position bit for bit: on_new + (p - on_old) would round
   // it by an ulp, and a node the change did not touch must not move.
   if (on_new == on_old) return p;
+  // Nor where they differ by rounding only: a plane tessellated with other
+  // triangles projects the same point a few ulps away, and a change that
+  // small is no change of the geometry.
+  const double scale = std::max({std::fabs(on_old[0]), std::fabs(on_old[1]), std::fabs(on_old[2]), 1.0});
+  if (norm(on_new - on_old) <= kRoundingUlps * std::numeric_limits<double>::epsilon() * scale) return p;
   // Where the new facets pass within the geometry's own chordal tolerance
   // of the old point, the surface there is the old one tessellated again.
   if (e.dim == 1 || e.dim == 2) {
@@ -77,6 +89,12 @@ Vec3 PlacementContext::displaced(Index n, const BarycentricPlacement& p) const {
     for (std::size_t d = 0; d < 3; ++d) x[d] += p.weights[k] * (coords[i + d] - old_mesh.coords[i + d]);
   }
   return x;
+}
+
+double PlacementContext::displacement_length(Index n) const {
+  const std::size_t i = static_cast<std::size_t>(n);
+  if (!placed[i]) return 0;
+  return norm(Vec3{coords[3 * i], coords[3 * i + 1], coords[3 * i + 2]} - old_point(n));
 }
 
 void PlacementContext::set(Index n, const Vec3& p, PlacementMethod m) {
@@ -221,6 +239,7 @@ Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshM
   r.methods.assign(node_count, PlacementMethod::Kept);
   reassign_detail::PlacementContext c{old_mesh,     old_model,  new_model, r.node_entities, new_entities,
                                       new_vertex_ids, copy.coords, placed,    r.methods};
+  c.reach = options.reach;
   std::optional<BackgroundAhead> ahead;
   if (options.ahead && options.ahead->built.valid())
     ahead = std::move(*options.ahead);
@@ -234,6 +253,8 @@ Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshM
   const int face_threads = ahead ? std::max(1, options.threads - 1) : options.threads;
   reassign_detail::place_face_nodes(c, face_threads, &r.faces_background, &r.faces_harmonic);
   r.built_background = reassign_detail::place_interior_nodes(c, options, std::move(ahead));
+  r.face_nodes_beyond_reach = c.face_nodes_beyond_reach;
+  r.interior_nodes_beyond_reach = c.interior_nodes_beyond_reach;
 
   r.displacement.assign(3 * node_count, 0.0);
   double sum = 0;

@@ -92,6 +92,12 @@ struct ReassignOptions {
   // so the copy does not depend on it. nullptr: with threads > 1 reassign
   // starts one itself once the models have classified the nodes.
   BackgroundAhead* ahead = nullptr;
+  // How far a moved node's displacement reaches into its faces and volumes,
+  // in multiples of its length (change_reach.h): nodes beyond every reach
+  // keep their old position. 0: the whole entity (the paper's background
+  // mesh over all of an entity's boundary nodes), which also reproduces an
+  // affine change exactly.
+  double reach = 0;
 };
 
 struct ReassignReport {
@@ -105,6 +111,10 @@ struct ReassignReport {
   std::size_t faces_background = 0;        // faces placed by their background triangulation
   std::size_t faces_harmonic = 0;          // faces without a planar parameterisation
   std::size_t faces_uv = 0;                // faces with nodes placed by (u, v)
+  // Nodes to place that no moved node's reach got to (options.reach): face
+  // nodes projected from their old position, interior nodes kept.
+  std::size_t face_nodes_beyond_reach = 0;
+  std::size_t interior_nodes_beyond_reach = 0;
   // Nodes the copy moved from their old position (the others are kept bit
   // for bit), and the top-dimensional elements with at least one of them:
   // the part of the mesh the change touched.

@@ -94,6 +94,9 @@ ordered_json reassign_report(const ReassignReport& r, const Mesh& copy, const Me
   j["nodes"] = nodes;
   j["elements_touched"] = r.elements_touched;
   j["faces"] = {{"uv", r.faces_uv}, {"background", r.faces_background}, {"harmonic", r.faces_harmonic}};
+  j["reach"] = {{"factor", in.reach},
+                {"face_nodes_beyond", r.face_nodes_beyond_reach},
+                {"interior_nodes_beyond", r.interior_nodes_beyond_reach}};
 
   ordered_json disp;
   disp["max"] = r.max_displacement;

@@ -16,6 +16,7 @@ namespace pam {
 struct ReassignReportInputs {
   std::string input, output, from, to, map, vt, background;  // "" when not given
   InteriorMethod interior = InteriorMethod::Background;
+  double reach = 0;  // ReassignOptions::reach
   bool background_reused = false;  // read from --background rather than built
   int exit_code = 0;
   double radius_edge_bound = 2.5;  // tets counted above this radius-edge ratio

@@ -37,7 +37,7 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 int main(int argc, char** argv) {
   CLI::App app{"reassign: place an old mesh on a changed model (same connectivity, new node positions).\n"
                "  reassign -i OLD_MESH --from OLD_MODEL --to NEW_MODEL [--map MAP.json] [--vt NEW.vt.json]\n"
-               "           -o NEW_MESH [--interior background|harmonic|keep] [--faces uv|background] [--background FILE]\n"
+               "           -o NEW_MESH [--interior background|harmonic|keep] [--faces uv|background] [--reach F] [--background FILE]\n"
                "           [--lineage FILE.json|FILE.vtk] [--json REPORT|-]\n"
                "Exit 0: done; 1: the copy has inverted elements (it is still written, for smooth to untangle);\n"
                "3: bad input (a map naming missing entities, an entity without geometry, a mesh on entities\n"
@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   pam::cli::add_common_flags(app, o, {.output = true, .model = false});
   std::string from, to, map_path, vt_path, from_vt_path, interior_name = "background", faces_name = "uv", background_path, lineage_path;
   double radius_edge_bound = 2.5;
+  double reach = 0;
   app.add_option("--from", from, "old design model (geometry mesh the old mesh was made on)")->required();
   app.add_option("--to", to, "new design model (geometry mesh of the changed parameters)")->required();
   app.add_option("--map", map_path, "entity map old -> new design ids (vtcopy's .map.json); default: same ids");
@@ -61,6 +62,10 @@ int main(int argc, char** argv) {
   app.add_option("--background", background_path,
                  "volume background mesh file (JSON): read when it exists, else built and written, so it is built "
                  "once for many variants");
+  app.add_option("--reach", reach,
+                 "how far a moved node's displacement spreads into its faces and volume, in multiples of its "
+                 "length (strain about 1/F); nodes beyond keep their place. 0: the whole entity, as the paper")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--lineage", lineage_path,
                  "write where each node came from (pam.lineage/1, with each node's displacement and placement method): JSON, or VTK arrays on the copy when FILE ends in .vtk");
   app.add_option("--radius-edge-bound", radius_edge_bound, "report the tets above this radius-edge ratio")
@@ -93,6 +98,7 @@ int main(int argc, char** argv) {
     options.mesh_path = o.input();
     options.map_path = map_path;
     options.threads = threads;
+    options.reach = reach;
     const bool reuse_background = !background_path.empty() && std::filesystem::exists(background_path) &&
                                   options.interior == pam::InteriorMethod::Background;
     // The volume background needs the old mesh only: built while the
@@ -159,6 +165,7 @@ int main(int argc, char** argv) {
       in.background = background_path;
       in.background_reused = reuse_background;
       in.interior = options.interior;
+      in.reach = options.reach;
       in.exit_code = exit_code;
       in.radius_edge_bound = radius_edge_bound;
       json_text = pam::reassign_report(report, copy, quality, in).dump(2) + "\n";

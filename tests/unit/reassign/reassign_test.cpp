@@ -193,6 +193,64 @@ TEST(ReassignMesh, AnUnchangedCurvedFaceTessellatedAgainKeepsItsNodes) {
   EXPECT_LT(report.elements_touched, old_mesh.block(ElementType::Tetrahedron).size());
 }
 
+// A bar 12 long, its x+ end pushed out by 0.1 (the geometry's x scaled by
+// 12.1 / 12; the analysis mesh 12 x 2 x 2 unit cells).
+struct LongBar {
+  DesignModel old_design = scaled_bar(1.0, "bar.mesh");
+  DesignModel new_design = scaled_bar(12.1 / 12.0, "longer.mesh");
+  MeshModel old_model{old_design}, new_model{new_design};
+  Mesh old_mesh = test::tet_grid(12, 2, 2, {.h = 1.0});
+  static DesignModel scaled_bar(double sx, const std::string& name) {
+    Mesh g = test::tet_grid(6, 1, 1, {.h = 2.0});
+    for (std::size_t n = 0; n < g.node_count(); ++n) g.coords[3 * n] *= sx;
+    return DesignModel::from_mesh(std::move(g), name);
+  }
+  // Nodes off the bar's twelve edges with x <= 6 that moved.
+  std::size_t far_nodes_moved(const Mesh& copy) const {
+    std::size_t moved = 0;
+    for (std::size_t n = 0; n < old_mesh.node_count(); ++n) {
+      const double* a = old_mesh.point(static_cast<Index>(n));
+      const int on_sides = (a[1] == 0 || a[1] == 2) + (a[2] == 0 || a[2] == 2);
+      if (a[0] > 6 || on_sides == 2) continue;
+      const double* b = copy.point(static_cast<Index>(n));
+      if (a[0] != b[0] || a[1] != b[1] || a[2] != b[2]) ++moved;
+    }
+    return moved;
+  }
+};
+
+TEST(ReassignMesh, WithAReachNodesFarFromTheChangeKeepTheirPlace) {
+  // The paper's whole-entity backgrounds stretch the bar affinely: every
+  // node with x > 0 moves. With a reach of 20 (2 from the end face, whose
+  // nodes move by 0.1; 20 x 0.05 = 1 from an edge node halfway, which the
+  // arc length moves by 0.05), the nodes off the edges with x <= 6 stay bit
+  // for bit, and those next to the end still follow it.
+  const LongBar bar;
+  ReassignReport whole, local;
+  const Mesh stretched = reassign_mesh(bar.old_mesh, bar.old_model, bar.new_model, DesignIdMap{}, {}, &whole);
+  EXPECT_GT(bar.far_nodes_moved(stretched), 20u);
+  EXPECT_LE(max_distance_to_stretch(bar.old_mesh, stretched, 12.1 / 12.0), 1e-12);
+  const Mesh copy = reassign_mesh(bar.old_mesh, bar.old_model, bar.new_model, DesignIdMap{}, {.reach = 20}, &local);
+  EXPECT_EQ(bar.far_nodes_moved(copy), 0u);
+  EXPECT_EQ(local.validation.inverted.count, 0u);
+  EXPECT_LT(local.nodes_moved, whole.nodes_moved);
+  EXPECT_GT(local.face_nodes_beyond_reach, 0u);
+  EXPECT_GT(local.interior_nodes_beyond_reach, 0u);
+  // The interior node one cell from the end face moved along with it, by
+  // less than the end did.
+  for (std::size_t n = 0; n < bar.old_mesh.node_count(); ++n) {
+    const double* a = bar.old_mesh.point(static_cast<Index>(n));
+    if (a[0] != 11 || a[1] != 1 || a[2] != 1) continue;
+    const double dx = copy.point(static_cast<Index>(n))[0] - a[0];
+    EXPECT_GT(dx, 0.0);
+    EXPECT_LT(dx, 0.1);
+  }
+  // A reach long enough for every node is the whole-entity placement.
+  ReassignReport far;
+  const Mesh same = reassign_mesh(bar.old_mesh, bar.old_model, bar.new_model, DesignIdMap{}, {.reach = 1e6}, &far);
+  EXPECT_EQ(same.coords, stretched.coords);
+}
+
 TEST(ReassignMesh, AGivenBackgroundGivesTheSameCopy) {
   const DesignModel old_design = box_model(1.0, "old.mesh");
   const DesignModel new_design = box_model(1.7, "new.mesh");
