@@ -135,6 +135,8 @@ MeshQuality mesh_quality(const Mesh& mesh, const QualityOptions& options, const 
     tq.type = t;
     tq.count = block.size();
     if (block.empty()) continue;
+    if (!options.types.empty() && std::find(options.types.begin(), options.types.end(), t) == options.types.end())
+      continue;
     for (const MetricDefinition& d : metric_definitions()) {
       if (d.type != t) continue;
       const auto listed = [&](const std::vector<Metric>& list) {

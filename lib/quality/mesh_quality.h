@@ -25,6 +25,9 @@ struct QualityOptions {
   double size = 0;
   // Threads measuring the elements; the figures are the same for any count.
   int threads = 1;
+  // The element types measured; empty: every type. The others keep their
+  // count and nothing else.
+  std::vector<ElementType> types;
 };
 
 struct TypeQuality {

@@ -1,5 +1,7 @@
 #include "smooth/cells_matching.h"
 
+#include <algorithm>
+
 #include "quality/mesh_quality.h"
 
 namespace pam::smooth {
@@ -16,6 +18,33 @@ std::vector<std::uint8_t> cells_matching(const Mesh& mesh, const Requirement& re
     const std::size_t offset = mesh.cell_offset(t);
     for (std::size_t e = 0; e < values->size(); ++e)
       cells[offset + e] = compare((*values)[e], requirement.op, requirement.bound);
+  }
+  return cells;
+}
+
+std::vector<std::uint8_t> cells_matching_any(const Mesh& mesh, const std::vector<Requirement>& requirements,
+                                             int threads) {
+  std::vector<std::uint8_t> cells(mesh.element_count(), 0);
+  for (ElementType t : kAllElementTypes) {
+    if (mesh.block(t).empty()) continue;
+    QualityOptions q;
+    q.threads = threads;
+    q.types = {t};
+    std::vector<const Requirement*> applying;
+    for (const Requirement& r : requirements) {
+      if (r.type && *r.type != t) continue;
+      applying.push_back(&r);
+      if (std::find(q.metrics.begin(), q.metrics.end(), r.metric) == q.metrics.end()) q.metrics.push_back(r.metric);
+    }
+    if (applying.empty()) continue;
+    const MeshQuality quality = mesh_quality(mesh, q);
+    const std::size_t offset = mesh.cell_offset(t);
+    for (const Requirement* r : applying) {
+      const std::vector<double>* values = quality.of(t).find(r->metric);
+      if (!values) continue;
+      for (std::size_t e = 0; e < values->size(); ++e)
+        if (compare((*values)[e], r->op, r->bound)) cells[offset + e] = 1;
+    }
   }
   return cells;
 }

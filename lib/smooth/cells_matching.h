@@ -17,4 +17,12 @@ namespace pam::smooth {
 // qualified by another type ("hex:scaled_jacobian<0.2" flags no tet).
 std::vector<std::uint8_t> cells_matching(const Mesh& mesh, const Requirement& requirement);
 
+// The same for several requirements at once: 1 where any holds. Each
+// element type is measured once, for the metrics of the requirements that
+// apply to it (a gate's seven bounds measured tets seven times, with the
+// full kernel for "quad:scaled_jacobian"), on `threads` threads; the flags
+// are those of cells_matching, or-ed.
+std::vector<std::uint8_t> cells_matching_any(const Mesh& mesh, const std::vector<Requirement>& requirements,
+                                             int threads = 1);
+
 }  // namespace pam::smooth

@@ -49,13 +49,12 @@ SmoothRun::SmoothRun(const Mesh& input, const std::function<const MeshModel&()>&
 
 void SmoothRun::constrain() {
   constraints_.emplace(*model_, entities_.entities, mesh_.dimension == 2, &mesh_);
-  for (const Requirement& r : only_below_) {
-    const std::vector<std::uint8_t> matching = cells_matching(mesh_, r);
-    if (options_.poor_cells.empty()) {
+  if (!only_below_.empty()) {
+    const std::vector<std::uint8_t> matching = cells_matching_any(mesh_, only_below_, options_.threads);
+    if (options_.poor_cells.empty())
       options_.poor_cells = matching;
-      continue;
-    }
-    for (std::size_t e = 0; e < matching.size(); ++e) options_.poor_cells[e] |= matching[e];
+    else
+      for (std::size_t e = 0; e < matching.size(); ++e) options_.poor_cells[e] |= matching[e];
   }
 }
 

@@ -77,5 +77,31 @@ TEST(SmoothCellsMatching, AQualifiedRequirementFlagsOnlyItsType) {
   for (std::uint8_t f : hexes) EXPECT_EQ(f, 0);
 }
 
+TEST(SmoothCellsMatching, SeveralRequirementsAtOnceAreTheOneByOneFlagsOred) {
+  // A bent quad grid with a triangle: qualified and unqualified bounds on
+  // different metrics, measured one type at a time, flag what the single
+  // requirements flag together, and nothing of a type none applies to.
+  Mesh m = testing::square_grid(3, ElementType::Quadrilateral);
+  double* p = m.point(grid_node(3, 1, 1));
+  p[0] -= 0.25;
+  p[1] -= 0.1;
+  const Index t[3] = {grid_node(3, 3, 0), grid_node(3, 3, 1), grid_node(3, 2, 0)};
+  m.block(ElementType::Triangle).add(t, 1);
+  const std::vector<Requirement> gate = {metric_requirement("quad:shape<0.99"), metric_requirement("tri:radius_edge>0.6"),
+                                         metric_requirement("edge_ratio>1.2"), metric_requirement("hex:shape<0.5")};
+  std::vector<std::uint8_t> expected(m.element_count(), 0);
+  std::size_t flagged = 0;
+  for (const Requirement& r : gate) {
+    const std::vector<std::uint8_t> one = cells_matching(m, r);
+    for (std::size_t c = 0; c < one.size(); ++c) expected[c] |= one[c];
+  }
+  for (std::uint8_t f : expected) flagged += f;
+  EXPECT_GT(flagged, 1u);
+  EXPECT_LT(flagged, m.element_count());
+  EXPECT_EQ(cells_matching_any(m, gate), expected);
+  EXPECT_EQ(cells_matching_any(m, gate, 3), expected);
+  EXPECT_EQ(cells_matching_any(m, {}), std::vector<std::uint8_t>(m.element_count(), 0));
+}
+
 }  // namespace
 }  // namespace pam::smooth
