@@ -774,3 +774,27 @@ EOF
   [ "$(json_value "$out/vtcopy.json" 'r["status"]')" = "suppressed feature grew" ]
   [ ! -e "$out/final.mesh" ] && [ ! -e "$out/summary.json" ]
 }
+
+@test "booster's fins widened (a change of part of the model): nodes beyond the change's reach keep their place, the final gate passes" {
+  # fin_width 1.1 -> 1.3 moves the star's fin sides by 0.1 and nothing
+  # else. With the pipeline's reach (REASSIGN_FLAGS=--reach 20) reassign
+  # leaves the nodes far from the fins where they were, and the first
+  # smoothing (elements with a moved node, and the gate's) with them; the
+  # paper's whole-entity backgrounds (REASSIGN_FLAGS=) move nearly all.
+  need_example booster
+  ex=$(example_dir booster)
+  [ -f "$ex/model-finw.msh" ]
+  out="$BATS_TEST_TMPDIR/finw"
+  adapt_to booster finw "$out"
+  [ "$status" -eq 0 ]
+  [ "$(json_value "$out/reassign.json" 'r["reach"]["factor"]')" = 20.0 ]
+  [ "$(json_value "$out/reassign.json" 'r["reach"]["face_nodes_beyond"] > 2000')" = True ]
+  kept=$(json_value "$out/lineage-report.json" 'r["nodes"]["kept"]')
+  [ "$kept" -gt 2000 ]
+  run -0 "$CHECK" "$out/final.mesh" --model "$ex/model-finw.msh" --vt "$out/new.vt.json" \
+    --geometry-tol "$(geometry_tol booster)"
+  whole="$BATS_TEST_TMPDIR/finw-whole"
+  adapt_to booster finw "$whole" REASSIGN_FLAGS=
+  [ "$status" -eq 0 ]
+  [ "$(json_value "$whole/lineage-report.json" 'r["nodes"]["kept"]')" -lt $((kept / 4)) ]
+}

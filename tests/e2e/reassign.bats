@@ -165,6 +165,16 @@ PYEOF
   cmp "$OUT/t1.meshb" "$OUT/t3.meshb"
   cmp "$OUT/t1.lineage.json" "$OUT/t3.lineage.json"
   diff <(sed 's/t[13]\.meshb//' "$OUT/t1.json") <(sed 's/t[13]\.meshb//' "$OUT/t3.json")
+  # With a reach, on a change of part of the model (the fins widened), the
+  # nodes within it are placed on the threads before those beyond it.
+  [ -f "$B/model-finw.msh" ]
+  for t in 1 3; do
+    run -0 "$PAM_BIN/reassign" -q -i "$B/mesh-old.mesh" --from "$B/model-old.msh" --to "$B/model-finw.msh" \
+      --reach 20 --threads "$t" -o "$OUT/r$t.meshb" --json "$OUT/r$t.json"
+  done
+  cmp "$OUT/r1.meshb" "$OUT/r3.meshb"
+  diff <(sed 's/r[13]\.meshb//' "$OUT/r1.json") <(sed 's/r[13]\.meshb//' "$OUT/r3.json")
+  [ "$(json_value "$OUT/r1.json" 'r["reach"]["interior_nodes_beyond"] > 0')" = True ]
 }
 
 @test "booster with interior nodes kept: inverted elements give exit 1 and the mesh is still written" {
