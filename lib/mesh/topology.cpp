@@ -348,6 +348,29 @@ Edges unique_edges(const ElementSet& elements, Index node_count) {
   return out;
 }
 
+std::vector<Index> unique_edge_nodes(const ElementSet& elements, Index node_count) {
+  const Csr n2e = nodes2elements(elements, node_count);
+  std::vector<Index> ev2v;
+  std::vector<Index> bucket;  // the higher nodes of the edges from `low`
+  for (Index low = 0; low < node_count; ++low) {
+    bucket.clear();
+    for (Index e : n2e.row(low)) {
+      const ElementSpan& s = elements.span_of(e);
+      const Index* v = s.nodes + static_cast<std::size_t>(e - s.first) * nodes_per_element(s.type);
+      for (int k = 0, ne = local_edge_count(s.type); k < ne; ++k) {
+        const Index a = v[local_edge(s.type, k)[0]], b = v[local_edge(s.type, k)[1]];
+        if (std::min(a, b) == low) bucket.push_back(std::max(a, b));
+      }
+    }
+    std::sort(bucket.begin(), bucket.end());
+    for (auto it = bucket.begin(); it != bucket.end(); it = std::upper_bound(it, bucket.end(), *it)) {
+      ev2v.push_back(low);
+      ev2v.push_back(*it);
+    }
+  }
+  return ev2v;
+}
+
 // ---------------------------------------------------------------------------
 
 Index Faces::opposite(Index f, Index e) const {

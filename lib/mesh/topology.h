@@ -130,6 +130,10 @@ struct Edges {
   Index find(Index a, Index b) const;
 };
 Edges unique_edges(const ElementSet& elements, Index node_count);
+// The ev2v of unique_edges alone, without the adjacency, for a pass over the
+// edges that needs only their nodes (a density count): the same pairs in
+// the same order.
+std::vector<Index> unique_edge_nodes(const ElementSet& elements, Index node_count);
 
 // Unique sides of the elements (faces of volumes, edges of 2D elements). The
 // set must hold elements of one dimension, 2 or 3 (throws Internal otherwise).

@@ -205,6 +205,18 @@ TEST(Topology, EulerCharacteristicOfATetMeshedBallAndItsBoundary) {
   EXPECT_EQ(std::count(edge_in_face.begin(), edge_in_face.end(), false), 0);
 }
 
+TEST(Topology, UniqueEdgeNodesAreTheEdgesPairsInTheirOrder) {
+  // Tets and hexes with their boundary quads, shuffled: the light pass
+  // gives unique_edges' ev2v exactly.
+  for (const Mesh& m : {shuffled(tet_grid(3, 2, 2)), shuffled(hex_grid(2, 3, 2))}) {
+    for (const ElementSet& set : {volume_elements(m), surface_elements(m), top_elements(m)}) {
+      const std::vector<Index> pairs = unique_edge_nodes(set, static_cast<Index>(m.node_count()));
+      EXPECT_FALSE(pairs.empty());
+      EXPECT_EQ(pairs, unique_edges(set, static_cast<Index>(m.node_count())).ev2v);
+    }
+  }
+}
+
 TEST(Topology, EdgesAreSortedUniqueAndConsistentWithTheirElements) {
   const Mesh m = shuffled(tet_grid(3, 3, 3));
   const ElementSet tets = volume_elements(m);
