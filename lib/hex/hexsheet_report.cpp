@@ -135,14 +135,23 @@ Json hexsheet_report(const HexsheetReportInput& in) {
         x["refusal"] = refusal_name(o.refusal);
         x["reason"] = o.reason;
       }
-      if (in.mode == "auto") x["criterion"] = o.pressed_hexes ? "pressed_hexes" : "sheet_aspect_ratio";
+      if (in.mode == "auto")
+        x["criterion"] = o.pressed_hexes ? "pressed_hexes" : o.stretched_hexes ? "stretched_hexes" : "sheet_aspect_ratio";
       if (o.pressed_hexes) {
         x["most_pressed_hex_aspect_ratio"] = o.most_pressed;
         x["hexahedra_out_of_bounds_before"] = o.out_of_bounds_before;
         if (o.refusal == Refusal::None || o.refusal == Refusal::NoGain)
           x["hexahedra_out_of_bounds_after"] = o.out_of_bounds_after;
       }
+      if (o.stretched_hexes) {
+        x["most_stretched_hex_aspect_ratio"] = o.most_pressed;
+        x["hexahedra_out_of_bounds_before"] = o.out_of_bounds_before;
+        if (o.refusal == Refusal::None || o.refusal == Refusal::NoGain)
+          x["hexahedra_out_of_bounds_after"] = o.out_of_bounds_after;
+      }
       x["aspect_ratio_before"] = o.aspect_ratio_before;
+      if (o.size_ratio > 0) x["size_ratio"] = o.size_ratio;
+      if (o.kind == "split" && in.mode == "auto") x["parts_from"] = o.parts_from_size_ratio ? "size_ratio" : "aspect_ratio";
       if (o.kind == "split" && o.refusal == Refusal::None) x["aspect_ratio_after"] = o.aspect_ratio_after;
       x["min_scaled_jacobian_before"] = o.min_scaled_jacobian_before;
       x["min_scaled_jacobian_after"] = o.min_scaled_jacobian_after;

@@ -1,5 +1,6 @@
 #include "hex/sheet_aspect_ratio.h"
 
+#include "hex/figure_tolerance.h"
 #include "hex/hex_edges.h"
 
 namespace pam::hex {
@@ -17,7 +18,7 @@ double hex_aspect_ratio(const HexMesh& h, Index e, int direction) {
 bool hex_out_of_bounds(const HexMesh& h, Index e, double min_ar, double max_ar) {
   for (int d = 0; d < 3; ++d) {
     const double ar = hex_aspect_ratio(h, e, d);
-    if (!(ar >= min_ar && ar <= max_ar)) return true;
+    if (!(at_least(ar, min_ar) && at_least(max_ar, ar))) return true;  // within figure_tolerance.h's tolerance
   }
   return false;
 }

@@ -15,7 +15,7 @@ namespace pam::hex {
 double hex_aspect_ratio(const HexMesh& h, Index e, int direction);
 
 // True when hex e's AR through some direction is below min_ar or above
-// max_ar: a hex pressed or stretched however its sheets' means lie (a
+// max_ar (beyond figure_tolerance.h's tolerance): a hex pressed or stretched however its sheets' means lie (a
 // sheet's mean can hide hexes pressed at one end and stretched at the
 // other, the cone's layers along its height).
 bool hex_out_of_bounds(const HexMesh& h, Index e, double min_ar, double max_ar);

@@ -3,17 +3,26 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <set>
 
+#include "hex/figure_tolerance.h"
 #include "hex/hex_validity.h"
 #include "hex/sheet_aspect_ratio.h"
+#include "hex/sheet_size_ratio.h"
 #include "hex/sheet_split.h"
 #include "hex/whisker_sheets.h"
 
 namespace pam::hex {
 namespace {
 
-bool out_of_bounds(double ar, const AutoOptions& o) { return ar > o.max_ar || ar < o.min_ar; }
+bool out_of_bounds(double ar, const AutoOptions& o) {
+  return clearly_above(ar, o.max_ar) || clearly_above(o.min_ar, ar);
+}
+
+double size_ratio_of(const HexMesh& h, const Sheet& s, const AutoOptions& o) {
+  return o.size_ratio_meshes.old_points ? sheet_size_ratio(h, s, o.size_ratio_meshes) : std::numeric_limits<double>::quiet_NaN();
+}
 
 // What identifies a sheet across operations that do not touch it: its
 // axis edges by their end nodes (node ids are stable while editing).
@@ -23,10 +32,14 @@ std::vector<std::uint64_t> signature(const SheetSet& s, const Sheet& sh) {
   return k;
 }
 
-// The largest AR along its axis over the hexes of s.
-double most_pressed_hex(const HexMesh& h, const Sheet& s) {
+// The largest AR along its axis over the hexes of s; with the old mesh,
+// over those that contracted along it (a hex pressed because it grew
+// across the axis is no removal's case).
+double most_pressed_hex(const HexMesh& h, const Sheet& s, const AutoOptions& o) {
   double m = 0;
-  for (const SheetHex& x : s.hexes) m = std::max(m, hex_aspect_ratio(h, x.hex, x.direction));
+  for (const SheetHex& x : s.hexes)
+    if (!o.size_ratio_meshes.old_points || contracted(hex_size_ratio(h, x.hex, x.direction, o.size_ratio_meshes)))
+      m = std::max(m, hex_aspect_ratio(h, x.hex, x.direction));
   return m;
 }
 
@@ -56,11 +69,20 @@ void remove_pressed_sheets(HexMesh& h, const MeshModel* model, const AutoOptions
     std::vector<std::pair<double, int>> candidates;  // (most pressed hex, id)
     for (const Sheet& sh : sheets.sheets) {
       if (sh.self_intersecting || out_of_bounds(sh.aspect_ratio, o)) continue;
-      const double m = most_pressed_hex(h, sh);
-      if (m > o.max_ar && !was_rejected(sheets, sh)) candidates.emplace_back(m, sh.id);
+      const double m = most_pressed_hex(h, sh, o);
+      if (clearly_above(m, o.max_ar) && !was_rejected(sheets, sh)) candidates.emplace_back(m, sh.id);
     }
-    std::sort(candidates.begin(), candidates.end(),
-              [](const auto& a, const auto& b) { return a.first != b.first ? a.first > b.first : a.second < b.second; });
+    // The most pressed first, a near tie (figure_tolerance.h) to the lowest
+    // id: picked one at a time (a tolerance is no strict weak order to sort by).
+    std::vector<std::pair<double, int>> ordered;
+    while (!candidates.empty()) {
+      std::size_t best = 0;  // candidates are in id order
+      for (std::size_t i = 1; i < candidates.size(); ++i)
+        if (clearly_above(candidates[i].first, candidates[best].first)) best = i;
+      ordered.push_back(candidates[best]);
+      candidates.erase(candidates.begin() + static_cast<std::ptrdiff_t>(best));
+    }
+    candidates = std::move(ordered);
     const std::size_t out_before = hexes_out_of_bounds(h, o.min_ar, o.max_ar);
     const double sj_before = min_scaled_jacobian(h);
     bool kept = false;
@@ -75,6 +97,7 @@ void remove_pressed_sheets(HexMesh& h, const MeshModel* model, const AutoOptions
       op.sheet = id;
       op.hexes = sh.hexes.size();
       op.aspect_ratio_before = sh.aspect_ratio;
+      op.size_ratio = size_ratio_of(h, sh, o);
       op.min_scaled_jacobian_before = sj_before;
       op.sheet_min_scaled_jacobian_before = sheet_min_scaled_jacobian(h, sh);
       op.out_of_bounds_before = out_before;
@@ -89,7 +112,7 @@ void remove_pressed_sheets(HexMesh& h, const MeshModel* model, const AutoOptions
         const double sj_after = min_scaled_jacobian(trial);
         // Fewer out of bounds per hex of the mesh: after / |after| < before / |before|.
         const bool fewer = op.out_of_bounds_after * h.hexes.size() < out_before * trial.hexes.size();
-        if (fewer && sj_after >= sj_before) {
+        if (fewer && at_least(sj_after, sj_before)) {
           op.min_scaled_jacobian_after = sj_after;
           op.sheet_min_scaled_jacobian_after = min_scaled_jacobian(trial, x.changed_hexes);
         } else {
@@ -114,6 +137,96 @@ void remove_pressed_sheets(HexMesh& h, const MeshModel* model, const AutoOptions
   }
 }
 
+// The stretched-hexes splits (sheet_auto.h): the mirror of the above.
+void split_stretched_sheets(HexMesh& h, const MeshModel* model, const AutoOptions& o, AutoResult& r) {
+  // A sheet tried and not kept, by its axis edges (a later split adds edges
+  // to the sheets across it, so it is known by any one of its old ones).
+  std::set<std::uint64_t> rejected;
+  const auto was_rejected = [&](const SheetSet& sheets, const Sheet& sh) {
+    for (Index e : sh.axis_edges)
+      if (rejected.count(edge_key(sheets.edges.ends[e][0], sheets.edges.ends[e][1]))) return true;
+    return false;
+  };
+  while (r.split_trials < o.max_split_trials) {
+    const SheetSet sheets = whisker_sheets(h);
+    struct Candidate {
+      double most_stretched;
+      int id;
+      int parts;
+    };
+    std::vector<Candidate> candidates;  // in id order
+    for (const Sheet& sh : sheets.sheets) {
+      if (sh.self_intersecting || out_of_bounds(sh.aspect_ratio, o) || was_rejected(sheets, sh)) continue;
+      double least = std::numeric_limits<double>::infinity(), log_sum = 0;
+      int grown = 0;
+      for (const SheetHex& x : sh.hexes) {
+        const double ar = hex_aspect_ratio(h, x.hex, x.direction);
+        if (!clearly_above(o.min_ar, ar)) continue;
+        const double g = o.size_ratio_meshes.old_points ? hex_size_ratio(h, x.hex, x.direction, o.size_ratio_meshes) : 0;
+        if (o.size_ratio_meshes.old_points && !(layers_for_size_ratio(g) >= 2)) continue;  // stretched, but it did not grow
+        least = std::min(least, ar);
+        if (g > 0) log_sum += std::log(g);
+        ++grown;
+      }
+      if (grown == 0) continue;
+      // How many times: the stretched hexes' size ratio where the old mesh
+      // gives it (their geometric mean), else the most stretched hex's AR.
+      const int parts = o.size_ratio_meshes.old_points ? layers_for_size_ratio(std::exp(log_sum / grown)) : split_parts(least, o);
+      if (o.max_hexes > 0 && h.hexes.size() + sh.hexes.size() * static_cast<std::size_t>(parts - 1) > o.max_hexes)
+        continue;
+      candidates.push_back({least, sh.id, parts});
+    }
+    if (candidates.empty()) break;
+    std::size_t best = 0;  // the most stretched, a near tie to the lowest id
+    for (std::size_t i = 1; i < candidates.size(); ++i)
+      if (clearly_above(candidates[best].most_stretched, candidates[i].most_stretched)) best = i;
+    const Candidate c = candidates[best];
+    const Sheet& sh = sheets.sheets[c.id];
+    ++r.split_trials;
+    SheetOperation op;
+    op.kind = "split";
+    op.stretched_hexes = true;
+    op.most_pressed = c.most_stretched;
+    op.sheet = c.id;
+    op.parts = c.parts;
+    op.parts_from_size_ratio = o.size_ratio_meshes.old_points != nullptr;
+    op.hexes = sh.hexes.size();
+    op.aspect_ratio_before = sh.aspect_ratio;
+    op.size_ratio = size_ratio_of(h, sh, o);
+    const double sj_before = min_scaled_jacobian(h);
+    op.min_scaled_jacobian_before = sj_before;
+    op.min_scaled_jacobian_after = sj_before;
+    op.sheet_min_scaled_jacobian_before = sheet_min_scaled_jacobian(h, sh);
+    op.out_of_bounds_before = hexes_out_of_bounds(h, o.min_ar, o.max_ar);
+    HexMesh trial = h;
+    const SplitResult x = split_sheet(trial, sheets, c.id, c.parts, model);
+    op.refusal = x.refusal;
+    op.reason = x.reason;
+    op.aspect_ratio_after = x.aspect_ratio_after;
+    if (x.refusal == Refusal::None) {
+      if (o.smooth) o.smooth(trial, x.changed_hexes);
+      op.out_of_bounds_after = hexes_out_of_bounds(trial, o.min_ar, o.max_ar);
+      const double sj_after = min_scaled_jacobian(trial);
+      // Fewer hexes out of bounds, counted (a split adds hexes within them).
+      if (op.out_of_bounds_after < op.out_of_bounds_before && at_least(sj_after, sj_before)) {
+        op.min_scaled_jacobian_after = sj_after;
+        op.sheet_min_scaled_jacobian_after = min_scaled_jacobian(trial, x.changed_hexes);
+      } else {
+        op.refusal = Refusal::NoGain;
+        op.reason = "splitting sheet " + std::to_string(c.id) + " into " + std::to_string(c.parts) +
+                    " and smoothing leaves " + std::to_string(op.out_of_bounds_after) + " hexes out of bounds (" +
+                    std::to_string(op.out_of_bounds_before) + " before) and a min scaled Jacobian of " +
+                    std::to_string(sj_after) + " (" + std::to_string(sj_before) + " before)";
+      }
+    }
+    if (op.refusal == Refusal::None)
+      h = std::move(trial);
+    else
+      for (Index e : sh.axis_edges) rejected.insert(edge_key(sheets.edges.ends[e][0], sheets.edges.ends[e][1]));
+    r.operations.push_back(std::move(op));
+  }
+}
+
 }  // namespace
 
 double sheet_min_scaled_jacobian(const HexMesh& h, const Sheet& s) {
@@ -126,8 +239,18 @@ int split_parts(double ar, const AutoOptions& o) {
   // A sheet of flat hexes (AR 0) or one past 64 parts is cut into 64.
   constexpr int kMostParts = 64;
   if (!(ar * kMostParts > 1)) return kMostParts;
-  int k = std::max(2, static_cast<int>(std::lround(1.0 / ar)));
-  while (k > 2 && k * ar > o.max_ar) --k;
+  const double q = 1.0 / ar;
+  int k = static_cast<int>(std::floor(q));
+  if (at_least(q - k, 0.5)) ++k;  // a half rounds up, within the tolerance
+  k = std::max(2, k);
+  while (k > 2 && clearly_above(k * ar, o.max_ar)) --k;
+  return k;
+}
+
+int split_parts(double ar, double size_ratio, const AutoOptions& o) {
+  int k = layers_for_size_ratio(size_ratio);
+  if (k < 2) return split_parts(ar, o);
+  while (k > 2 && clearly_above(k * ar, o.max_ar)) --k;
   return k;
 }
 
@@ -147,6 +270,10 @@ std::vector<std::uint8_t> changed_hexes(const HexMesh& h, const std::vector<doub
 
 AutoResult auto_sheets(HexMesh& h, const MeshModel* model, const AutoOptions& o) {
   AutoResult r;
+  // Only where the sheet rule has work (an unchanged model's mesh is left alone).
+  const SheetSet first = whisker_sheets(h);
+  const bool work = std::any_of(first.sheets.begin(), first.sheets.end(),
+                                [&](const Sheet& sh) { return out_of_bounds(sh.aspect_ratio, o); });
   remove_pressed_sheets(h, model, o, r);
   std::set<std::vector<std::uint64_t>> refused;
   int applied = 0;
@@ -158,15 +285,17 @@ AutoResult auto_sheets(HexMesh& h, const MeshModel* model, const AutoOptions& o)
     for (const Sheet& sh : sheets.sheets) {
       if (!out_of_bounds(sh.aspect_ratio, o) || refused.count(signature(sheets, sh))) continue;
       const double badness = std::fabs(std::log(sh.aspect_ratio));
-      if (!pick || badness > worst) {
+      if (!pick || clearly_above(badness, worst)) {  // a near tie keeps the lower id
         pick = &sh;
         worst = badness;
       }
     }
     if (!pick) break;
-    if (pick->aspect_ratio < o.min_ar && o.max_hexes > 0 &&
-        h.hexes.size() + pick->hexes.size() * static_cast<std::size_t>(split_parts(pick->aspect_ratio, o) - 1) >
-            o.max_hexes) {
+    const double size_ratio = size_ratio_of(h, *pick, o);
+    const bool split = clearly_above(o.min_ar, pick->aspect_ratio);
+    const int parts = split ? split_parts(pick->aspect_ratio, size_ratio, o) : 0;
+    if (split && o.max_hexes > 0 &&
+        h.hexes.size() + pick->hexes.size() * static_cast<std::size_t>(parts - 1) > o.max_hexes) {
       // Left as it is (reported with the sheets out of bounds); smaller ones may still fit.
       too_big.insert(signature(sheets, *pick));
       refused.insert(signature(sheets, *pick));
@@ -176,17 +305,28 @@ AutoResult auto_sheets(HexMesh& h, const MeshModel* model, const AutoOptions& o)
     op.sheet = pick->id;
     op.hexes = pick->hexes.size();
     op.aspect_ratio_before = pick->aspect_ratio;
+    op.size_ratio = size_ratio;
     op.min_scaled_jacobian_before = min_scaled_jacobian(h);
     op.sheet_min_scaled_jacobian_before = sheet_min_scaled_jacobian(h, *pick);
-    if (pick->aspect_ratio > o.max_ar) {
+    if (!split) {
       op.kind = "remove";
-      const RemovalResult x = remove_sheet(h, sheets, pick->id, model);
-      op.refusal = x.refusal;
-      op.reason = x.reason;
-      if (x.refusal == Refusal::None) op.sheet_min_scaled_jacobian_after = min_scaled_jacobian(h, x.changed_hexes);
+      if (size_ratio > 0 && !contracted(size_ratio)) {
+        // Pressed by its hexes growing across its axis (a stretch), not by a
+        // contraction along it: a removal would coarsen what grew.
+        op.refusal = Refusal::NotContracted;
+        op.reason = "sheet " + std::to_string(pick->id) + " is pressed (AR " + std::to_string(pick->aspect_ratio) +
+                    ") but did not contract along its axis (size ratio " + std::to_string(size_ratio) +
+                    ", a removal needs 1/sqrt(2) or less): its hexes grew across it";
+      } else {
+        const RemovalResult x = remove_sheet(h, sheets, pick->id, model);
+        op.refusal = x.refusal;
+        op.reason = x.reason;
+        if (x.refusal == Refusal::None) op.sheet_min_scaled_jacobian_after = min_scaled_jacobian(h, x.changed_hexes);
+      }
     } else {
       op.kind = "split";
-      op.parts = split_parts(pick->aspect_ratio, o);
+      op.parts = parts;
+      op.parts_from_size_ratio = layers_for_size_ratio(size_ratio) >= 2;
       const SplitResult x = split_sheet(h, sheets, pick->id, op.parts, model);
       op.refusal = x.refusal;
       op.reason = x.reason;
@@ -200,6 +340,7 @@ AutoResult auto_sheets(HexMesh& h, const MeshModel* model, const AutoOptions& o)
       ++applied;
     r.operations.push_back(std::move(op));
   }
+  if (work) split_stretched_sheets(h, model, o, r);
   const SheetSet final_sheets = whisker_sheets(h);
   for (const Sheet& sh : final_sheets.sheets) {
     if (!out_of_bounds(sh.aspect_ratio, o)) continue;

@@ -2,7 +2,8 @@
 // The automatic use of the two sheet operations (paper §5.2.2): "removal
 // and split operations are applied to sheets with extremely high or low
 // aspect ratios respectively". Each round takes the sheet furthest out of
-// [min_ar, max_ar] (by |log AR|, the lowest id on a tie) that has not been
+// [min_ar, max_ar] (by |log AR|, the lowest id on a tie, figures compared
+// within figure_tolerance.h's relative tolerance) that has not been
 // refused: above max_ar it is removed; below min_ar it is split into
 // K = max(2, round(1 / AR)) layers (64 at most), fewer when K layers
 // would pass max_ar.
@@ -25,6 +26,19 @@
 // removals comes from that balance (where the model contracted against
 // where it grew), the size ratio of §5.2.2's last paragraph read off the
 // hexes.
+//
+// After the sheets' means, the mirror of the first step, the splits a
+// sheet's mean hides: a sheet within the bounds on average with hexes
+// stretched below min_ar along its axis (a quad mesh's chords turn, so one
+// layer runs across a stretched leg in one place and along it in another:
+// lshape's). With the old mesh only hexes that grew along the axis (size
+// ratio 2 layers or more) count, and K is the layer count of their size
+// ratio (geometric mean), else split_parts of the most stretched one. The
+// most stretched sheet is split on a copy, smoothed, and kept when fewer
+// of the mesh's hexes are out of bounds (counted: a split adds hexes
+// within them) and the min scaled Jacobian is not lower; otherwise
+// refused (no_gain) and not tried again; until none is kept or
+// max_split_trials are spent.
 
 #include <functional>
 #include <string>
@@ -32,6 +46,7 @@
 
 #include "hex/hex_mesh.h"
 #include "hex/sheet_removal.h"
+#include "hex/sheet_size_ratio.h"
 #include "hex/whisker_sheets.h"
 #include "vt/mesh_model.h"
 
@@ -50,21 +65,36 @@ struct AutoOptions {
   // smoothing a trial's result gets before it is judged, given the hexes
   // the removal changed (none: judged as edited).
   int max_removal_trials = 24;
+  // The stretched-hexes splits (above): trials at most (0: none).
+  int max_split_trials = 0;
 
   std::function<void(HexMesh&, const std::vector<std::uint8_t>&)> smooth;
+  // The mesh the input was copied from and the copy before smoothing
+  // (sheet_size_ratio.h; no old mesh: not known). With it the size ratios decide:
+  // a pressed hex counts for the pressed-hexes removals only where it
+  // contracted along the sheet's axis, a sheet above max_ar is removed
+  // only where it contracted (one pressed because its hexes grew across
+  // its axis is refused, not_contracted), and a split's K is the size
+  // ratio's layer count where that is 2 or more.
+  SizeRatioMeshes size_ratio_meshes;
 };
 
 // One operation tried, applied or refused.
 struct SheetOperation {
   std::string kind;  // "remove" or "split"
   bool pressed_hexes = false;  // a pressed-hexes removal (above), not the sheet's mean AR
-  double most_pressed = 0;     // pressed_hexes: the largest AR along the axis over the sheet's hexes
-  std::size_t out_of_bounds_before = 0, out_of_bounds_after = 0;  // pressed_hexes: hexes_out_of_bounds()
+  bool stretched_hexes = false;  // a stretched-hexes split (above)
+  // pressed_hexes: the largest AR along the axis over the sheet's (counted) hexes;
+  // stretched_hexes: the smallest
+  double most_pressed = 0;
+  std::size_t out_of_bounds_before = 0, out_of_bounds_after = 0;  // either: hexes_out_of_bounds()
   int sheet = 0;     // its id in the mesh as it was before the operation
   int parts = 0;     // split: K
   std::size_t hexes = 0;  // of the sheet
   double aspect_ratio_before = 0;
   double aspect_ratio_after = 0;  // split: the new layers' mean AR; remove: 0
+  double size_ratio = 0;  // with AutoOptions::old_points: the sheet's (sheet_size_ratio.h); NaN: unknown
+  bool parts_from_size_ratio = false;  // split: K is layers_for_size_ratio(size_ratio)
   double min_scaled_jacobian_before = 0, min_scaled_jacobian_after = 0;  // the whole mesh
   // The sheet's hexes before; after, the hexes the operation made or
   // changed (a split's new hexes, a removal's neighbours); 0 when refused.
@@ -85,6 +115,7 @@ struct AutoResult {
   std::vector<SheetOperation> operations;  // in order, refused ones included
   std::vector<SheetLeft> left;             // in the final mesh's sheet ids
   int removal_trials = 0;                  // pressed-hexes trials spent
+  int split_trials = 0;                    // stretched-hexes trials spent
   bool within_bounds() const { return left.empty(); }
 };
 
@@ -99,7 +130,12 @@ std::vector<std::uint8_t> changed_hexes(const HexMesh& h, const std::vector<doub
 // The smallest scaled Jacobian over the hexes of sheet `s` of `h`.
 double sheet_min_scaled_jacobian(const HexMesh& h, const Sheet& s);
 
-// The split count for a sheet of aspect ratio `ar` (see above).
+// The split count for a sheet of aspect ratio `ar` (see above; a half
+// rounds up, within figure_tolerance.h's tolerance).
 int split_parts(double ar, const AutoOptions& options);
+// The split count for a sheet of aspect ratio `ar` and size ratio
+// `size_ratio` (NaN: unknown): layers_for_size_ratio where that is 2 or
+// more (fewer while K layers would pass max_ar), else split_parts(ar).
+int split_parts(double ar, double size_ratio, const AutoOptions& options);
 
 }  // namespace pam::hex

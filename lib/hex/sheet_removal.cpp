@@ -39,6 +39,7 @@ const char* refusal_name(Refusal r) {
     case Refusal::Invalid: return "invalid";
     case Refusal::LonelySheet: return "lonely_sheet";
     case Refusal::NoGain: return "no_gain";
+    case Refusal::NotContracted: return "not_contracted";
   }
   return "none";
 }

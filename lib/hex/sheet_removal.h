@@ -36,6 +36,7 @@ enum class Refusal {
   Invalid,         // an invariant of hex_validity.h would break
   LonelySheet,     // STC condition 4
   NoGain,          // --auto's pressed-hexes removal: valid, but the smoothed result was not better
+  NotContracted,   // --auto with the old mesh: pressed, but its size ratio along the axis says it did not contract
 };
 // "none", "no_such_sheet", "self_intersecting", ...
 const char* refusal_name(Refusal r);

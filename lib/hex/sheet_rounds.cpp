@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "hex/figure_tolerance.h"
 #include "hex/whisker_sheets.h"
 
 namespace pam::hex {
@@ -15,7 +16,9 @@ RoundsResult auto_rounds(HexMesh& h, const MeshModel* model, AutoOptions options
                          const std::function<void()>& smooth_changed, const std::function<void(int)>& round_started) {
   RoundsResult r;
   std::vector<SheetLeft> left;
-  const auto out_of_bounds = [&](const Sheet& s) { return s.aspect_ratio > options.max_ar || s.aspect_ratio < options.min_ar; };
+  const auto out_of_bounds = [&](const Sheet& s) {
+    return clearly_above(s.aspect_ratio, options.max_ar) || clearly_above(options.min_ar, s.aspect_ratio);
+  };
   for (r.rounds = 1; r.rounds <= max_rounds; ++r.rounds) {
     if (round_started) round_started(r.rounds);
     AutoResult a = auto_sheets(h, model, options);

@@ -276,16 +276,18 @@ rerun_identical() {
   done
 }
 
-@test "lshape: the stretched leg's long hexes fail the hex gate, hexsheet removes pressed sheets and splits the stretched ones into bounds, skewed hexes still fail the final gate" {
+@test "lshape: the stretched leg's long hexes fail the hex gate, hexsheet splits the layers across the leg by its size ratio and removes none, sheared hexes still fail the final gate" {
   # The leg made 2.5x longer (Figure 2): the copied and smoothed hexes stay
   # valid (scaled Jacobian above the 0.2 floor) but their edge ratio passes
   # the gate's ceiling of 4 (the original's worst is 2.85). hexsheet --auto
-  # removes the sheets whose hexes are pressed past AR 2 where each removal,
-  # smoothed, leaves fewer hexes out of bounds, and splits the sheets
-  # stretched below AR 0.6 along the leg (§5.2.2) until every sheet is
-  # within its bounds; what is left over 4 (14 hexes; 25 with splits alone)
-  # are hexes sheared where the quad mesh runs diagonally to the stretch,
-  # which only a re-sweep of the leg would mend (docs/hexsheet.md): adapt
+  # splits the sheets stretched below AR 0.6 across the leg (§5.2.2), each
+  # into K = 3 layers from its size ratio against the old mesh (about 3),
+  # until every sheet is within its bounds. Nothing contracted, so nothing
+  # is removed: the sheets whose hexes read pressed past AR 2 are pressed
+  # because the leg grew across their axis (their size ratio along it is
+  # about 1), and every hex outside the split sheets is kept. What is left
+  # over 4 are hexes sheared where the profile's quad mesh runs diagonally
+  # to the stretch, which a split cannot unshear (docs/hexsheet.md): adapt
   # exits 1 with the mesh written, names that missing stage, and every
   # stage keeps the invariants.
   need_example lshape
@@ -307,28 +309,22 @@ r = json.load(open(sys.argv[1]))
 assert (r["mode"], r["status"], r["exit_code"]) == ("auto", "every sheet within bounds", 0), r["status"]
 ops = [o for o in r["operations"] if o["applied"]]
 splits = [o for o in ops if o["operation"] == "split"]
-removals = [o for o in ops if o["operation"] == "remove"]
-assert splits and removals and len(splits) + len(removals) == len(ops), ops
-assert all(o["criterion"] == "sheet_aspect_ratio" and o["aspect_ratio_before"] < 0.6 <= o["aspect_ratio_after"]
-           for o in splits), splits
-# Each removal: hexes of it pressed past 2 though its mean is within bounds,
-# fewer hexes out of bounds after it (per hex of the mesh), min SJ not lower.
-for o in removals:
-    assert o["criterion"] == "pressed_hexes" and o["most_pressed_hex_aspect_ratio"] > 2 >= o["aspect_ratio_before"], o
-    assert o["min_scaled_jacobian_after"] >= o["min_scaled_jacobian_before"] - 1e-12, o
-    assert o["hexahedra_out_of_bounds_after"] < o["hexahedra_out_of_bounds_before"], o
-# The trials not kept say why.
-assert all(o["refusal"] in ("no_gain", "invalid") for o in r["operations"] if not o["applied"]), r["operations"]
+assert splits and len(splits) == len(ops), ops  # no removal
+for o in splits:
+    assert o["criterion"] == "sheet_aspect_ratio" and o["aspect_ratio_before"] < 0.6 <= o["aspect_ratio_after"], o
+    assert o["parts_from"] == "size_ratio" and o["parts"] == 3 and 2.45 <= o["size_ratio"] < 3.47, o
 assert r["before"]["hexahedra"] == 432, r["before"]
+# Every hex outside the split sheets kept (same nodes), the split ones made K times.
+assert r["hexahedra_kept"] == 432 - sum(o["hexahedra"] for o in splits), r["hexahedra_kept"]
+assert r["after"]["hexahedra"] == 432 + sum(o["hexahedra"] * (o["parts"] - 1) for o in splits), r["after"]
 assert 0.6 <= r["after"]["min_sheet_aspect_ratio"] and r["after"]["max_sheet_aspect_ratio"] <= 2, r["after"]
-assert r["after"]["min_scaled_jacobian"] > r["before"]["min_scaled_jacobian"], (r["before"], r["after"])
+assert r["after"]["min_scaled_jacobian"] >= r["before"]["min_scaled_jacobian"], (r["before"], r["after"])
 PY
   "$PY" - "$out/final-gate.json" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
 failing = {q["expr"]: q["failing"] for q in r["requirements"] if not q["passed"]}
-# Fewer than the 25 hexes the splits alone left over edge ratio 4.
-assert list(failing) == ["quad:edge_ratio<=4", "hex:edge_ratio<=4"] and failing["hex:edge_ratio<=4"] < 25, failing
+assert list(failing) == ["quad:edge_ratio<=4", "hex:edge_ratio<=4"], failing
 PY
   check_stages lshape "$out"
   check_summary "$out" compile-old compile-new vtcopy reassign smooth gate density hexsheet lineage-report final-gate

@@ -28,7 +28,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"hexsheet: the whisker sheets of a hexahedral mesh, listed, removed or split (paper §5.2.2).\n"
                "  hexsheet -i MESH [--model MODEL [--vt VT.json]] -o OUT [--list] [--remove ID]... [--split ID[:K]]...\n"
-               "           [--old-mesh OLD] [--unsmoothed COPY] [--auto [--no-resweep] [--max-ar A] [--min-ar a] [--removal-trials T] [--max-growth G] [--max-rounds N]] [--no-smooth] [--smooth-layers L] [--lineage FILE] [--json REPORT|-]\n"
+               "           [--old-mesh OLD] [--unsmoothed COPY] [--auto [--no-resweep] [--no-size-ratio] [--max-ar A] [--min-ar a] [--removal-trials T] [--split-trials S] [--max-growth G] [--max-rounds N]] [--no-smooth] [--smooth-layers L] [--lineage FILE] [--json REPORT|-]\n"
                "A sheet is the layer of hexes dual to a class of topologically parallel edges; its aspect ratio is\n"
                "the paper's equation (3), averaged over its hexes (1 for cubes; large: pressed across its axis;\n"
                "small: stretched along it). Ids are the input's sheets, numbered by their first edge.\n"
@@ -38,8 +38,12 @@ int main(int argc, char** argv) {
                "but with hexes pressed past A (the cone's layers where it narrows; kept when, smoothed, fewer hexes\n"
                "are out of [a, A] and the min scaled Jacobian is not lower; at most T tries), then removes sheets\n"
                "above A and splits sheets below a (to at most G times the input's hexes) until all are within\n"
-               "[a, A] or no valid operation is left, then smooths; it runs again (up to N rounds) while the\n"
+               "[a, A] or no valid operation is left (then, with S > 0, tries splitting sheets within [a, A] with\n"
+               "hexes stretched below a), then smooths; it runs again (up to N rounds) while the\n"
                "smoothing left sheets out of bounds. After any edit the changed hexes (and L rings) are smoothed.\n"
+               "With --old-mesh the size ratio of the change decides (now, or in --unsmoothed, over the old mesh,\n"
+               "along a sheet's axis): a sheet or hex counts as pressed for a removal only where it contracted to\n"
+               "1/sqrt(2) or less, and a split's K is the ratio's nearest integer in log where that is 2 or more.\n"
                "The output is compacted (nodes renumbered densely); --lineage says where each went. A .vtk\n"
                "output carries the cell arrays hexsheet:sheet_a/_b/_c, each hex's three sheet ids.\n"
                "--resweep re-meshes a sweepable part (the hexes of one volume ref, paper §5.2.1): its inner layers go\n"
@@ -54,7 +58,7 @@ int main(int argc, char** argv) {
   pam::cli::CommonOptions o;
   pam::cli::add_common_flags(app, o);
   std::string vt_path, lineage_path;
-  bool list = false, automatic = false, no_smooth = false, no_resweep = false;
+  bool list = false, automatic = false, no_smooth = false, no_resweep = false, no_size_ratio = false;
   std::vector<int> removes;
   std::vector<std::string> splits, resweeps_asked;
   std::string old_mesh_path, unsmoothed_path;
@@ -85,6 +89,11 @@ int main(int argc, char** argv) {
                  "bounds but with hexes pressed past A; 0: none")
       ->check(CLI::Range(0, 10000))
       ->capture_default_str();
+  app.add_option("--split-trials", bounds.max_split_trials,
+                 "with --auto: splits tried (each smoothed, kept when fewer hexes are out of bounds) of sheets whose "
+                 "mean AR is within bounds but with hexes stretched below a (that grew, with --old-mesh); 0: none")
+      ->check(CLI::Range(0, 10000))
+      ->capture_default_str();
   app.add_option("--max-growth", max_growth,
                  "with --auto: no split that takes the mesh past this many times its input's hexes")
       ->check(pam::cli::number_above(1.0))
@@ -94,6 +103,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
   app.add_flag("--no-resweep", no_resweep, "with --auto: no re-sweeps, the sheet edits alone");
+  app.add_flag("--no-size-ratio", no_size_ratio,
+               "with --auto: the sheet edits decided by the AR alone, not by the size ratio against --old-mesh");
   app.add_flag("--no-smooth", no_smooth, "no smoothing of the changed hexes after the edits");
   app.add_option("--smooth-layers", smooth_layers, "rings of hexes around the changed ones that the smoothing may move")
       ->check(pam::cli::non_negative_number())
@@ -260,6 +271,7 @@ int main(int argc, char** argv) {
       if (pam::hex::any_applied(operations) && !no_smooth) smooth_changed();
     } else if (automatic) {
       bounds.max_hexes = static_cast<std::size_t>(std::floor(max_growth * static_cast<double>(h.hexes.size())));
+      if (old_mesh && !no_size_ratio) bounds.size_ratio_meshes = {&old_mesh->coords, unsmoothed ? &unsmoothed->coords : nullptr};
       if (!no_smooth)
         bounds.smooth = [&](pam::hex::HexMesh& m, const std::vector<std::uint8_t>& changed) {
           smooth_mesh(m, changed, pam::smooth::SmoothOptions{}.iterations);

@@ -153,6 +153,131 @@ TEST(SheetAuto, APressedBlockLosesLayersUntilTheLastIsTheWholeThickness) {
   EXPECT_EQ(tight.left[0].why, tight.operations[0].reason);
 }
 
+std::vector<double> coords_of(const HexMesh& h) {
+  std::vector<double> c;
+  for (const Vec3& p : h.points) c.insert(c.end(), p.begin(), p.end());
+  return c;
+}
+
+TEST(SheetAuto, HexesPressedBecauseTheyGrewAcrossTheAxisAreNoRemovalsCase) {
+  // The narrowing block's top hexes are pressed along x (AR 2.67); against
+  // a unit grid they contracted along x (0.375) and go as without the old
+  // mesh; against an old mesh half as wide they grew along x (ratio 2), so
+  // the pressing is a stretch across the axis and nothing is removed.
+  const Mesh unit = test::hex_grid(3, 3, 3);
+  AutoOptions o;
+  o.min_ar = 0.7;
+  HexMesh h = block_narrowing_in_x();
+  o.size_ratio_meshes = {&unit.coords, nullptr};
+  const AutoResult contracted_run = auto_sheets(h, nullptr, o);
+  ASSERT_FALSE(contracted_run.operations.empty());
+  EXPECT_EQ(contracted_run.operations.front().kind, "remove");
+  EXPECT_TRUE(contracted_run.operations.front().pressed_hexes);
+  EXPECT_EQ(contracted_run.operations.front().refusal, Refusal::None);
+
+  HexMesh g = block_narrowing_in_x();
+  std::vector<double> narrower = coords_of(g);
+  for (std::size_t n = 0; n < g.node_count(); ++n) narrower[3 * n] *= 0.5;
+  o.size_ratio_meshes = {&narrower, nullptr};
+  const AutoResult grown_run = auto_sheets(g, nullptr, o);
+  for (const SheetOperation& op : grown_run.operations) EXPECT_NE(op.kind, "remove") << op.sheet;
+  EXPECT_EQ(grown_run.removal_trials, 0);
+}
+
+TEST(SheetAuto, APressedSheetThatDidNotContractIsRefusedNotContracted) {
+  // x sheets at AR 10/3 (0.3 wide, 1 across); the old mesh a grid of 0.3
+  // cubes: the x edges did not shrink, the hexes grew across x.
+  HexMesh h = block_scaled_in_x(0.3);
+  Mesh old = test::hex_grid(3, 3, 3);
+  for (double& c : old.coords) c *= 0.3;
+  AutoOptions o;
+  o.size_ratio_meshes = {&old.coords, nullptr};
+  const AutoResult r = auto_sheets(h, nullptr, o);
+  ASSERT_FALSE(r.operations.empty());
+  for (const SheetOperation& op : r.operations) {
+    EXPECT_EQ(op.refusal, Refusal::NotContracted) << op.reason;
+    EXPECT_NEAR(op.size_ratio, 1.0, 1e-12);
+  }
+  EXPECT_EQ(h.hexes.size(), 27u);
+  ASSERT_EQ(r.left.size(), 3u);
+  for (const SheetLeft& l : r.left) EXPECT_NE(l.why.find("did not contract"), std::string::npos) << l.why;
+  // Against a unit grid they contracted (0.3): removed as without it.
+  HexMesh g = block_scaled_in_x(0.3);
+  const Mesh unit = test::hex_grid(3, 3, 3);
+  o.size_ratio_meshes = {&unit.coords, nullptr};
+  const AutoResult u = auto_sheets(g, nullptr, o);
+  EXPECT_EQ(g.hexes.size(), 9u);
+  EXPECT_TRUE(u.within_bounds());
+}
+
+TEST(SheetAuto, TheSplitCountComesFromTheSizeRatioWhereTheOldMeshGivesIt) {
+  // Old: 1.5 wide (AR 0.67, within bounds); now 4.5 (AR 0.22): the size
+  // ratio 3 says three layers, the old ones' shape; the AR alone says 5.
+  Mesh old = test::hex_grid(3, 3, 3);
+  for (std::size_t n = 0; n < old.node_count(); ++n) old.coords[3 * n] *= 1.5;
+  AutoOptions o;
+  o.size_ratio_meshes = {&old.coords, nullptr};
+  HexMesh h = block_scaled_in_x(4.5);
+  const AutoResult r = auto_sheets(h, nullptr, o);
+  ASSERT_EQ(r.operations.size(), 3u);
+  for (const SheetOperation& op : r.operations) {
+    EXPECT_EQ(op.kind, "split");
+    EXPECT_EQ(op.parts, 3);
+    EXPECT_TRUE(op.parts_from_size_ratio);
+    EXPECT_NEAR(op.size_ratio, 3.0, 1e-12);
+  }
+  EXPECT_EQ(h.hexes.size(), 81u);
+  HexMesh plain = block_scaled_in_x(4.5);
+  const AutoResult p = auto_sheets(plain, nullptr, AutoOptions{});
+  ASSERT_EQ(p.operations.size(), 3u);
+  for (const SheetOperation& op : p.operations) {
+    EXPECT_EQ(op.parts, 5);
+    EXPECT_FALSE(op.parts_from_size_ratio);
+  }
+  EXPECT_EQ(split_parts(0.22, 3.0, o), 3);
+  EXPECT_EQ(split_parts(0.22, std::nan(""), o), 5);
+  EXPECT_EQ(split_parts(0.9, 4.0, o), 2);  // four layers of 0.9 would pass max_ar
+}
+
+TEST(SheetAuto, FiguresThatDifferByRoundingMakeTheSameDecisions) {
+  // Three x sheets at AR 1/3 exactly: the lowest id is split first. Moving
+  // the far face of the highest-id end slab out by a few ulps makes that
+  // sheet's AR smaller by rounding only; it must still go second, not first.
+  HexMesh h = block_scaled_in_x(3);
+  const SheetSet sheets = whisker_sheets(h);
+  std::vector<int> x_sheets;  // ids of the sheets with their axis along x
+  for (const Sheet& s : sheets.sheets)
+    if (s.hexes.front().direction == 0) x_sheets.push_back(s.id);
+  ASSERT_EQ(x_sheets.size(), 3u);
+  const auto slab_of = [&](int id) {  // 0, 1, 2 by the x of its first hex's centre
+    double x = 0;
+    for (Index n : h.hexes[sheets.sheets[id].hexes.front().hex]) x += h.points[n][0];
+    return static_cast<int>(x / 8 / 3);
+  };
+  int end = -1;
+  for (int id : x_sheets)
+    if (slab_of(id) != 1) end = std::max(end, id);
+  ASSERT_GT(end, x_sheets.front());
+  const bool far = slab_of(end) == 2;
+  HexMesh g = h;
+  for (Vec3& p : g.points)
+    if (p[0] == (far ? 9.0 : 0.0))
+      for (int k = 0; k < 4; ++k) p[0] = std::nextafter(p[0], far ? 100.0 : -100.0);
+  const SheetSet moved = whisker_sheets(g);
+  ASSERT_LT(moved.sheets[end].aspect_ratio, moved.sheets[x_sheets.front()].aspect_ratio);  // rounding decides, raw
+  ASSERT_NEAR(moved.sheets[end].aspect_ratio, moved.sheets[x_sheets.front()].aspect_ratio, 1e-14);  // by rounding only
+  const AutoResult a = auto_sheets(h, nullptr, AutoOptions{});
+  const AutoResult b = auto_sheets(g, nullptr, AutoOptions{});
+  ASSERT_EQ(a.operations.size(), b.operations.size());
+  EXPECT_EQ(a.operations.front().sheet, x_sheets.front());
+  for (std::size_t i = 0; i < a.operations.size(); ++i) {
+    EXPECT_EQ(a.operations[i].sheet, b.operations[i].sheet) << i;
+    EXPECT_EQ(a.operations[i].parts, b.operations[i].parts) << i;
+  }
+  // A half rounds up within the tolerance: 1 / AR = 2.5 less a rounding.
+  EXPECT_EQ(split_parts(0.4 * (1 + 1e-15), AutoOptions{}), 3);
+}
+
 TEST(SheetAuto, ChangedHexesAreTheNewOnesAndThoseWithMovedNodes) {
   HexMesh h = block_scaled_in_x(3);
   std::vector<double> input;

@@ -1,0 +1,118 @@
+#!/usr/bin/python3
+"""lshape's leg, looked at through its profile (docs/hexsheet.md, "Why
+splits alone do not bring the leg within the gate"):
+
+    bench/hexsheet/lshape_leg.py chords MESH OLD_MESH
+        the chords of MESH's profile (the quads at z = 0; ASCII MEDIT, node
+        for node with OLD_MESH): per chord its quads, the mean, least and
+        largest AR along its axis (equation (3) with the z thickness of 1),
+        how many are below 0.6 and above 2, and its size ratio along the
+        axis against OLD_MESH (least, geometric mean, largest); then the
+        count of chords with hexes on both sides of [0.6, 2].
+    bench/hexsheet/lshape_leg.py affine OLD_MESH LEG_X OUT
+        OLD_MESH with the leg stretched affinely to length LEG_X (x > 4.4
+        mapped from [4.4, 12] onto [4.4, LEG_X], the rest kept): a test
+        input, the copy without the arc-length placement along the bottom.
+
+A survey, not a test.
+"""
+import math
+import sys
+
+
+def read_medit(path):
+    toks = open(path).read().split()
+    pts, quads, i = [], [], 0
+    while i < len(toks):
+        if toks[i] == "Vertices":
+            n = int(toks[i + 1])
+            i += 2
+            for _ in range(n):
+                pts.append(tuple(float(x) for x in toks[i:i + 3]))
+                i += 4
+        elif toks[i] == "Quadrilaterals":
+            n = int(toks[i + 1])
+            i += 2
+            for _ in range(n):
+                quads.append([int(x) - 1 for x in toks[i:i + 4]])
+                i += 5
+        else:
+            i += 1
+    return pts, quads
+
+
+def chords(mesh, old_mesh):
+    pts, quads = read_medit(mesh)
+    old, _ = read_medit(old_mesh)
+    profile = [q for q in quads if all(abs(pts[n][2]) < 1e-9 for n in q)]
+    parent = {}
+
+    def find(e):
+        while parent.setdefault(e, e) != e:
+            e = parent[e]
+        return e
+
+    def key(a, b):
+        return (min(a, b), max(a, b))
+
+    for q in profile:  # opposite edges of a quad are one chord's axis edges
+        for i in (0, 1):
+            parent[find(key(q[i], q[i + 1]))] = find(key(q[i + 2], q[(i + 3) % 4]))
+    members = {}
+    for q in profile:
+        for i in (0, 1):
+            members.setdefault(find(key(q[i], q[i + 1])), []).append((q, i))
+
+    def length(p, a, b):
+        return math.dist(p[a][:2], p[b][:2])
+
+    rows = []
+    for items in members.values():
+        ars, ratios = [], []
+        for q, i in items:
+            along = (length(pts, q[i], q[i + 1]) + length(pts, q[i + 2], q[(i + 3) % 4])) / 2
+            across = (length(pts, q[i + 1], q[i + 2]) + length(pts, q[(i + 3) % 4], q[i])) / 2
+            ars.append((across + 1) / (2 * along))
+            ratios.append(along / ((length(old, q[i], q[i + 1]) + length(old, q[i + 2], q[(i + 3) % 4])) / 2))
+        gm = math.exp(sum(math.log(r) for r in ratios) / len(ratios))
+        rows.append((sum(ars) / len(ars), len(items), min(ars), max(ars), sum(a < 0.6 for a in ars),
+                     sum(a > 2 for a in ars), min(ratios), gm, max(ratios)))
+    rows.sort()
+    print("| mean AR | quads | least | largest | below 0.6 | above 2 | size ratio (least / mean / largest) |")
+    print("|---|---|---|---|---|---|---|")
+    for r in rows:
+        print("| %.2f | %d | %.2f | %.2f | %d | %d | %.2f / %.2f / %.2f |" % r)
+    both = sum(r[4] > 0 and r[5] > 0 for r in rows)
+    only = sum(r[4] == r[1] for r in rows)
+    print("%d chords; %d with every quad below 0.6; %d with quads both below 0.6 and above 2" % (len(rows), only, both))
+
+
+def affine(old_mesh, leg_x, out):
+    lines = open(old_mesh).read().split("\n")
+    o, i = [], 0
+    while i < len(lines):
+        o.append(lines[i])
+        if lines[i].strip() == "Vertices":
+            n = int(lines[i + 1])
+            o.append(lines[i + 1])
+            i += 2
+            for _ in range(n):
+                t = lines[i].split()
+                x = float(t[0])
+                if x > 4.4:
+                    x = 4.4 + (x - 4.4) * (leg_x - 4.4) / (12 - 4.4)
+                o.append("%.17g %s %s %s" % (x, t[1], t[2], t[3]))
+                i += 1
+            continue
+        i += 1
+    open(out, "w").write("\n".join(o))
+
+
+if __name__ == "__main__":
+    if len(sys.argv) == 4 and sys.argv[1] == "chords":
+        chords(sys.argv[2], sys.argv[3])
+    elif len(sys.argv) == 5 and sys.argv[1] == "affine":
+        affine(sys.argv[2], float(sys.argv[3]), sys.argv[4])
+    else:
+        print(__doc__, file=sys.stderr)
+        sys.exit(2)
