@@ -56,14 +56,6 @@ void remove_pressed_sheets(HexMesh& h, const MeshModel* model, const AutoOptions
       if (mine.count(edge_key(h.representative(x[0]), h.representative(x[1])))) return true;
     return false;
   };
-  {
-    // Only where the sheet rule has work: a mesh whose sheets all lie within
-    // the bounds (an unchanged model's) is left as it is.
-    const SheetSet sheets = whisker_sheets(h);
-    if (std::none_of(sheets.sheets.begin(), sheets.sheets.end(),
-                     [&](const Sheet& sh) { return out_of_bounds(sh.aspect_ratio, o); }))
-      return;
-  }
   while (r.removal_trials < o.max_removal_trials) {
     const SheetSet sheets = whisker_sheets(h);
     std::vector<std::pair<double, int>> candidates;  // (most pressed hex, id)
@@ -270,11 +262,12 @@ std::vector<std::uint8_t> changed_hexes(const HexMesh& h, const std::vector<doub
 
 AutoResult auto_sheets(HexMesh& h, const MeshModel* model, const AutoOptions& o) {
   AutoResult r;
-  // Only where the sheet rule has work (an unchanged model's mesh is left alone).
+  // The trials run only where the sheet rule has work: a mesh whose sheets
+  // all lie within the bounds (an unchanged model's) is left as it is.
   const SheetSet first = whisker_sheets(h);
   const bool work = std::any_of(first.sheets.begin(), first.sheets.end(),
                                 [&](const Sheet& sh) { return out_of_bounds(sh.aspect_ratio, o); });
-  remove_pressed_sheets(h, model, o, r);
+  if (work) remove_pressed_sheets(h, model, o, r);
   std::set<std::vector<std::uint64_t>> refused;
   int applied = 0;
   std::set<std::vector<std::uint64_t>> too_big;  // sheets whose split would pass max_hexes
