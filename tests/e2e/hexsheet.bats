@@ -6,7 +6,7 @@
 # input (exit 1 or 3, one line, nothing written for 3), --auto on a
 # stretched and a pressed block (the sheet edits alone, and the re-sweep of
 # the block as a whole), a mesh that is no sweep (--resweep refused, --auto
-# on the sheets), and identical reruns.
+# on the sheets), the size ratio against --old-mesh, and identical reruns.
 bats_require_minimum_version 1.5.0
 
 setup() {
@@ -134,6 +134,35 @@ PY
   run -1 --separate-stderr "$BIN/hexsheet" -i flat/mesh.mesh --model flat/model.mesh -o flat2.mesh --auto --no-resweep --max-ar 1.05 --json flat2.json
   [[ "$stderr" == *"left out of bounds: hex 0 of sheet 0 has both faces across the sheet's axis on the boundary"* ]]
   [ "$(json_value flat2.json 'r["status"]')" = "sheets left out of bounds" ]
+}
+
+@test "--auto --old-mesh: the size ratio of the change decides: no removal where nothing contracted, K from the ratio" {
+  # Hexes 0.3 x 1 x 1 (x sheets at AR 10/3) copied from cubes of 0.3: the
+  # x edges did not shrink, the hexes grew across x, so the removals are
+  # refused (not_contracted) and the sheets left out of bounds, exit 1.
+  block flat 3 3 3 0.9 3 3
+  block small 3 3 3 0.9 0.9 0.9
+  run -1 --separate-stderr "$BIN/hexsheet" -i flat/mesh.mesh --model flat/model.mesh -o flat.mesh --auto --no-resweep \
+    --old-mesh small/mesh.mesh --json flat.json
+  [[ "$stderr" == *"left out of bounds: sheet "*" did not contract along its axis (size ratio 1.000000"* ]]
+  run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$SCHEMA" flat.json
+  [ "$(json_value flat.json 'sorted(set((o["operation"], o["refusal"], round(o["size_ratio"], 9)) for o in r["operations"])), r["after"]["hexahedra"], len(r["out_of_bounds"])')" = "([('remove', 'not_contracted', 1.0)], 27, 3)" ]
+  # --no-size-ratio: the AR alone decides, two layers go as without --old-mesh.
+  run -0 "$BIN/hexsheet" -q -i flat/mesh.mesh --model flat/model.mesh -o flat2.mesh --auto --no-resweep \
+    --old-mesh small/mesh.mesh --no-size-ratio --json flat2.json
+  [ "$(json_value flat2.json '[(o["operation"], o["applied"]) for o in r["operations"]], r["after"]["hexahedra"]')" = "([('remove', True), ('remove', True)], 9)" ]
+  # Hexes 4.5 wide (AR 0.22) copied from 1.5 wide ones (AR 0.67): the ratio
+  # 3 gives three layers of the old shape; the AR alone would give 5.
+  block long 3 3 3 13.5 3 3
+  block old 3 3 3 4.5 3 3
+  run -0 "$BIN/hexsheet" -q -i long/mesh.mesh --model long/model.mesh -o long.mesh --auto --no-resweep \
+    --old-mesh old/mesh.mesh --json long.json --lineage long-l.json
+  run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$SCHEMA" long.json
+  [ "$(json_value long.json '[(o["parts"], o["parts_from"], round(o["size_ratio"], 9)) for o in r["operations"]], r["after"]["hexahedra"]')" = "([(3, 'size_ratio', 3.0), (3, 'size_ratio', 3.0), (3, 'size_ratio', 3.0)], 81)" ]
+  run -0 "$BIN/pam_check_invariants" long.mesh --reference long/mesh.mesh --lineage long-l.json \
+    --volumes-preserved 1e-12 --model long/model.mesh
+  run -0 "$BIN/hexsheet" -q -i long/mesh.mesh --model long/model.mesh -o long2.mesh --auto --no-resweep --max-growth 10 --json long2.json
+  [ "$(json_value long2.json '[(o["parts"], o["parts_from"]) for o in r["operations"]]')" = "[(5, 'aspect_ratio'), (5, 'aspect_ratio'), (5, 'aspect_ratio')]" ]
 }
 
 @test "--auto re-sweeps a block stretched or pressed as a whole (a sweep): cube-shaped layers, no sheet edited, the lineage whole" {
