@@ -13,6 +13,10 @@ splits alone do not bring the leg within the gate"):
         OLD_MESH with the leg stretched affinely to length LEG_X (x > 4.4
         mapped from [4.4, 12] onto [4.4, LEG_X], the rest kept): a test
         input, the copy without the arc-length placement along the bottom.
+    bench/hexsheet/lshape_leg.py perturb MESH SEED OUT
+        MESH (ASCII MEDIT) with each coordinate that is not an integer moved
+        by one ulp up or down, in two of three cases (a fixed pseudo-random
+        pattern per SEED): inputs that differ by rounding only.
 
 A survey, not a test.
 """
@@ -108,11 +112,37 @@ def affine(old_mesh, leg_x, out):
     open(out, "w").write("\n".join(o))
 
 
+def perturb(mesh, seed, out):
+    lines = open(mesh).read().split("\n")
+    o, i, k = [], 0, seed
+    while i < len(lines):
+        o.append(lines[i])
+        if lines[i].strip() == "Vertices":
+            n = int(lines[i + 1])
+            o.append(lines[i + 1])
+            i += 2
+            for _ in range(n):
+                t = lines[i].split()
+                c = []
+                for x in map(float, t[:3]):
+                    k = (k * 1103515245 + 12345) % 2**31
+                    if x != 0 and (k >> 8) % 3 != 0 and abs(x - round(x)) > 1e-12:
+                        x = math.nextafter(x, math.inf if (k >> 4) % 2 else -math.inf)
+                    c.append("%.17g" % x)
+                o.append(" ".join(c + [t[3]]))
+                i += 1
+            continue
+        i += 1
+    open(out, "w").write("\n".join(o))
+
+
 if __name__ == "__main__":
     if len(sys.argv) == 4 and sys.argv[1] == "chords":
         chords(sys.argv[2], sys.argv[3])
     elif len(sys.argv) == 5 and sys.argv[1] == "affine":
         affine(sys.argv[2], float(sys.argv[3]), sys.argv[4])
+    elif len(sys.argv) == 5 and sys.argv[1] == "perturb":
+        perturb(sys.argv[2], int(sys.argv[3]), sys.argv[4])
     else:
         print(__doc__, file=sys.stderr)
         sys.exit(2)
