@@ -6,6 +6,8 @@
 #include "coarsen/coarsen_lineage.h"
 #include "core/error.h"
 #include "lineage/compose.h"
+#include "packing/input_node_ids.h"
+#include "packing/pass_smoothing.h"
 #include "quality/simplex_metrics.h"
 #include "refine/refine_tets.h"
 #include "refine/refine_triangles.h"
@@ -108,6 +110,7 @@ Oversampled oversample_tets(const Mesh& mesh, const MeshModel* model, const std:
   ro.size_map.source = "packing spacing";
   ro.max_insertions = o.max_insertions;
   ro.threads = o.threads;
+  ro.relaxed_floors = final || o.round_relaxed_floors;
   const double beta = o.bounds.beta;
   const double bound = final ? o.radius_edge : 0;
   ro.criterion = [beta, bound](const simplex::TetComplex& c, Index t, const sizing::SizeField& size) {
@@ -200,6 +203,7 @@ PackingResult pack(const Mesh& mesh, const MeshModel* model, const PackingOption
     co.min_dihedral = o.min_dihedral;
     const coarsen::CoarsenResult c = coarsen::coarsen(current, model, co);
     for (int d = 1; d <= 3; ++d) st.removals_by_dim[static_cast<std::size_t>(d)] += c.stats.collapses_by_dim[static_cast<std::size_t>(d)];
+    st.removals_refused = c.stats.rejected;
     chain(coarsen::coarsen_lineage(current, c));
     std::vector<double> kept(c.mesh.node_count(), 0.0);
     for (std::size_t n = 0; n < c.old_to_new.size(); ++n)
@@ -222,11 +226,33 @@ PackingResult pack(const Mesh& mesh, const MeshModel* model, const PackingOption
     current = std::move(over.mesh);
     now = check_packing(current, out.spacing, o.bounds, original, out.lineage.node_source);
   }
+  // The guarded smoothing of what is still past the bounds (pass_smoothing.h).
+  const PackingQuality left = quality_of(current, o);
+  st.quality_before_smoothing = left;
+  if (model && o.smooth && (left.over_radius_edge > 0 || left.under_min_dihedral > 0)) {
+    PassSmoothingOptions so;
+    so.radius_edge = o.radius_edge;
+    so.min_dihedral = tets ? o.min_dihedral : 0.0;
+    so.iterations = o.smooth_iterations;
+    so.layers = o.smooth_layers;
+    so.threads = o.threads;
+    const Mesh before = current;
+    const PassSmoothing ps = smooth_past_bounds(current, *model, so);
+    st.smoothed = true;
+    st.smoothing_region = static_cast<std::int64_t>(ps.region_elements);
+    st.smoothing_moved = static_cast<std::int64_t>(ps.nodes_moved);
+    if (ps.nodes_moved > 0) {
+      chain(lineage::same_connectivity("smooth", before, current));
+      now = check_packing(current, out.spacing, o.bounds, original, out.lineage.node_source);
+    }
+  }
   if (st.nodes_after_insertion == 0) {  // no insertion round
     st.nodes_after_insertion = st.nodes_before;
     st.after_insertion = st.before;
   }
   if (!changed) out.lineage = lineage::same_connectivity("refine", mesh, current);
+  // Kept nodes back at their input ids (input_node_ids.h).
+  if (changed) renumber_output(current, out.lineage, out.spacing, input_node_ids(out.lineage));
   out.mesh = std::move(current);
   st.nodes_after = static_cast<std::int64_t>(out.mesh.node_count());
   st.after = now;

@@ -21,13 +21,17 @@
 //   6. a final step where elements past the bounds (B; tets: also D, by
 //      refine's sliver removal) or gaps are left: refine's engine once more,
 //      the gap test or the bound as its criterion, no removal after it;
-//   7. the quality after.
+//   7. the guarded smoothing of the elements still past the bounds and a
+//      ring around them (pass_smoothing.h), when a model is given;
+//   8. the quality after; the output numbered as the input where it can
+//      be (input_node_ids.h: a kept node keeps its id).
 // Both steps change the mesh locally; it is never triangulated again.
 
 #include <array>
 #include <cstdint>
 #include <vector>
 
+#include "coarsen/rejection.h"
 #include "lineage/lineage.h"
 #include "mesh/mesh.h"
 #include "packing/packing_check.h"
@@ -47,7 +51,19 @@ struct PackingOptions {
   // survivor's ball does not reach everything the removed one did), which
   // the next round's insertions fill; a round ends the pass when it
   // leaves no gap and no overlap, or changes nothing.
-  int max_rounds = 3;
+  int max_rounds = 6;
+  // Tets: refine's relaxed floor and last resorts in the rounds
+  // (RefineOptions::relaxed_floors). Off by default: a gap nothing fills
+  // under refine's strict floor is left to the next round, after the
+  // removals changed the mesh around it, and to the final step, which has
+  // them; the retries under the looser floors were half the pass's time
+  // (docs/packing.md has both runs).
+  bool round_relaxed_floors = false;
+  // Step 7: the guarded smoothing of what is left past the bounds (needs
+  // the model), its sweeps and rings.
+  bool smooth = true;
+  int smooth_iterations = 2;
+  int smooth_layers = 1;
   int threads = 1;
 };
 
@@ -70,6 +86,9 @@ struct PackingStats {
   // model edge, 2 a face (the domain of a 2D mesh), 3 a volume) and
   // removals by the dimension of the removed node's entity.
   std::array<std::int64_t, 4> insertions_by_dim{}, removals_by_dim{};
+  // The last removal's refused contractions by the guard that refused them
+  // (coarsen/rejection.h, counted per attempt): why the overlaps left stay.
+  std::array<std::int64_t, coarsen::kRejectionCount> removals_refused{};
   // Tets: of the insertions, those refine's sliver removal made (its flips
   // and moves run after the gaps' insertions, as in refine).
   std::int64_t sliver_insertions = 0;
@@ -78,6 +97,11 @@ struct PackingStats {
   bool final_step = false;
   std::int64_t final_insertions = 0;
   PackingQuality quality_before, quality_after;
+  // Step 7: the quality before it, whether it ran, its region (elements)
+  // and the nodes it moved.
+  PackingQuality quality_before_smoothing;
+  bool smoothed = false;
+  std::int64_t smoothing_region = 0, smoothing_moved = 0;
   std::int64_t kept = 0, created = 0, removed = 0;  // top-dimension elements against the input
   bool target_met = false;  // no gap, no overlap, nothing past the quality bounds
   std::int64_t insertions() const { return insertions_by_dim[1] + insertions_by_dim[2] + insertions_by_dim[3]; }
@@ -87,7 +111,7 @@ struct PackingStats {
 struct PackingResult {
   Mesh mesh;
   PackingStats stats;
-  lineage::Lineage lineage;   // input -> output ("refine" then "coarsen" composed)
+  lineage::Lineage lineage;   // input -> output (the rounds' "refine" and "coarsen", then "smooth", composed)
   std::vector<double> spacing;  // gns at every output node (inserted nodes interpolated)
 };
 

@@ -1,5 +1,7 @@
 #include "packing/packing_report.h"
 
+#include "coarsen/rejection.h"
+
 namespace pam::packing {
 
 namespace {
@@ -45,7 +47,7 @@ Json packing_report(const PackingReportInput& in) {
   j["mesh"] = s.tets ? "tetrahedral" : "triangle";
   j["options"] = Json{{"beta", o.bounds.beta},          {"overlap", o.bounds.overlap}, {"radius_edge", o.radius_edge},
                       {"min_dihedral", s.tets ? o.min_dihedral : 0.0}, {"remove", o.remove},
-                      {"max_rounds", o.max_rounds}, {"max_insertions", o.max_insertions}};
+                      {"max_rounds", o.max_rounds}, {"max_insertions", o.max_insertions}, {"smooth", o.smooth}};
   j["spacing"] = Json{{"source", in.spacing},
                       {"feature_samples", s.feature_samples},
                       {"feature_bound_nodes", s.feature_bound},
@@ -61,6 +63,10 @@ Json packing_report(const PackingReportInput& in) {
   j["insertions"]["final_step"] = s.final_insertions;
   j["packing"]["final_step"] = s.final_step;
   j["removals"] = by_dim(s.removals_by_dim);
+  Json refused;
+  for (int r = 1; r < coarsen::kRejectionCount; ++r)
+    refused[coarsen::rejection_name(static_cast<coarsen::Rejection>(r))] = s.removals_refused[static_cast<std::size_t>(r)];
+  j["removals"]["refused_last_round"] = refused;
   j["nodes"] = Json{{"before", s.nodes_before}, {"after_insertions", s.nodes_after_insertion}, {"after", s.nodes_after}};
   const std::int64_t before = s.quality_before.elements;
   j["elements"] = Json{{"before", before},
@@ -69,6 +75,10 @@ Json packing_report(const PackingReportInput& in) {
                        {"created", s.created},
                        {"removed", s.removed},
                        {"kept_fraction", before ? static_cast<double>(s.kept) / static_cast<double>(before) : 1.0}};
+  j["smoothing"] = Json{{"ran", s.smoothed},
+                        {"quality_before", quality_json(s.quality_before_smoothing, s.tets)},
+                        {"region_elements", s.smoothing_region},
+                        {"nodes_moved", s.smoothing_moved}};
   j["quality"] = Json{{"before", quality_json(s.quality_before, s.tets)}, {"after", quality_json(s.quality_after, s.tets)}};
   j["target_met"] = s.target_met;
   return j;

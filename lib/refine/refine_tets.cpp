@@ -238,7 +238,7 @@ class Refiner {
   bool refine_tet(Index t, bool alternatives_only) {
     floor_ = strict_;
     if ((!alternatives_only && circumcentre_insertion(t)) || best_alternative(t)) return true;
-    if (!strict_) return false;
+    if (!strict_ || !o_.relaxed_floors) return false;
     floor_ = &relaxed_;
     const std::int64_t before = out_.stats.insertions();
     bool done = (!alternatives_only && circumcentre_insertion(t)) || best_alternative(t);

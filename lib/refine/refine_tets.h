@@ -83,6 +83,11 @@ struct RefineOptions {
   // new nodes interpolated). Step 1 then flips toward Delaunay from the
   // tets it asks for. Steps 4 and on run as they do. Empty for refine.
   std::function<double(const simplex::TetComplex&, Index, const sizing::SizeField&)> criterion;
+  // Step 3's relaxed floor and last resorts, for a tet whose circumcentre
+  // and alternatives all fail the strict floor. Off: that tet is left as it
+  // is (lib/packing's gap rounds, whose next round and final step take what
+  // is left; refine's own runs keep them on).
+  bool relaxed_floors = true;
 };
 
 // Why insertion stopped (RefineStats::stop).

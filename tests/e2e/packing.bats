@@ -122,7 +122,7 @@ PY
   diff <(grep -v '"output"' run1.json) <(grep -v '"output"' run2.json)
 }
 
-@test "booster stretched 1.5x in X and pressed 0.6x along its axis: one packing pass, near a fresh mesh's count" {
+@test "booster stretched 1.5x in X and pressed 0.6x along its axis: one packing pass passes the final gate, near a fresh mesh's count" {
   local B="$TOP/examples/booster/out"
   [ -f "$B/mesh-old.mesh" ] || { echo "missing $B/mesh-old.mesh: run make -C examples booster" >&2; return 1; }
   gmsh "$TOP/examples/booster/booster.geo" -nopopup -format msh41 -2 -setnumber sx 1.5 -setnumber sz 0.6 \
@@ -135,12 +135,8 @@ PY
   [[ "$stderr" == *"insertions"*"removals"* ]]
   run -0 "$PAM_BIN/pam_check_invariants" packed.meshb --reference pipe/smoothed.meshb --lineage packed-lineage.json
   run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$TOP/schemas/refine-packing-report.schema.json" packed.json
-  # The pipeline's guarded smoothing after it, then its final gate.
-  local keep=(--keep "tri:radius_edge<=2.5" --keep "tet:radius_edge<=2.5" --keep "tet:min_dihedral>=10")
-  "$PAM_BIN/smooth" -q -i packed.meshb --model pipe/new.pamodel --vt pipe/new.vt.json --method optimize --iterations 2 \
-    --only-below "tri:radius_edge>2.5" --only-below "tet:radius_edge>2.5" --only-below "tet:min_dihedral<10" \
-    --layers 1 "${keep[@]}" -o smoothed.meshb
-  run -0 "$PAM_BIN/quality" -q -i smoothed.meshb --require "inverted==0" --require "tri:radius_edge<=2.5" \
+  # The pass alone (its last step the guarded smoothing) meets the pipeline's final gate.
+  run -0 "$PAM_BIN/quality" -q -i packed.meshb --require "inverted==0" --require "tri:radius_edge<=2.5" \
     --require "tet:radius_edge<=2.5" --require "tet:min_dihedral>=10" --json gate.json
   # refine alone on the same copy, for the count.
   run -0 "$PAM_BIN/refine" -q -i pipe/smoothed.meshb --model pipe/new.pamodel --vt pipe/new.vt.json \
@@ -155,7 +151,8 @@ assert k["before"]["gaps"] > 1000 and k["before"]["overlaps"] > 1000, k["before"
 assert p["insertions"]["total"] > 1000 and p["removals"]["total"] > 1000, (p["insertions"], p["removals"])
 assert k["after"]["gaps"] < k["before"]["gaps"] / 20 and k["after"]["overlaps"] < k["before"]["overlaps"] / 2, k
 assert p["quality"]["after"]["under_min_dihedral"] == 0, p["quality"]
-assert p["quality"]["after"]["over_radius_edge"] < p["quality"]["before"]["over_radius_edge"] / 100, p["quality"]
+assert p["quality"]["after"]["over_radius_edge"] == 0, p["quality"]
+assert p["smoothing"]["ran"] and p["smoothing"]["quality_before"]["over_radius_edge"] > 0, p["smoothing"]
 tets = g["counts"]["tetrahedra"]
 fresh = 31309  # gmsh's surface at 0.55 and TetGen -pYq2.0A of the changed model (docs/packing.md)
 assert abs(tets - fresh) <= 0.15 * fresh, tets

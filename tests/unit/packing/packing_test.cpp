@@ -25,6 +25,16 @@ Mesh mapped_y(const Mesh& m, F f) {
   return out;
 }
 
+// Output nodes that are input nodes of an id the output has, not at that id.
+std::size_t kept_nodes_renumbered(const PackingResult& r) {
+  std::size_t wrong = 0;
+  for (std::size_t o = 0; o < r.lineage.node_source.size(); ++o) {
+    const Index s = r.lineage.node_source[o];
+    if (s != kNoIndex && static_cast<std::size_t>(s) < r.mesh.node_count() && s != static_cast<Index>(o)) ++wrong;
+  }
+  return wrong;
+}
+
 TEST(Packing, TheOriginalItselfIsAPackingAndIsLeftAsItIs) {
   const Mesh original = test::triangle_grid(6, 6);
   const PackingResult r = pack(original, nullptr, from(original));
@@ -81,6 +91,8 @@ TEST(Packing, OnePassFillsWhereTheModelStretchedAndThinsWhereItWasPressed) {
   EXPECT_EQ(test::count_not_counter_clockwise(r.mesh), 0u);
   EXPECT_EQ(lineage::inconsistency(r.lineage), "");
   EXPECT_EQ(lineage::mismatch(r.lineage, copy, r.mesh), "");
+  // Removals and insertions both ran; the kept nodes keep their ids.
+  EXPECT_EQ(kept_nodes_renumbered(r), 0u);
 }
 
 TEST(Packing, WithoutTheRemovalStepThePressedPartKeepsItsOverlaps) {
@@ -136,6 +148,7 @@ TEST(Packing, TetsOnePassFillsTheStretchedHalfAndThinsThePressedHalf) {
   EXPECT_EQ(test::count_not_positive(r.mesh), 0u);
   EXPECT_EQ(lineage::inconsistency(r.lineage), "");
   EXPECT_EQ(lineage::mismatch(r.lineage, copy, r.mesh), "");
+  EXPECT_EQ(kept_nodes_renumbered(r), 0u);
 }
 
 TEST(Packing, TetsTheSameMeshForAnyThreadCount) {
