@@ -30,6 +30,9 @@
 #               remesh-region (§5.2.1, DIR/remeshed.meshb), refine again
 #               (DIR/remeshed-refined.meshb) and the guarded smoothing
 #               where it changed the mesh (DIR/remeshed-smoothed.meshb);
+#               with PACKING=1, simplices -> refine --packing (§5.1.2,
+#               DIR/packed.meshb) then the guarded smoothing where it
+#               changed the mesh (DIR/packed-smoothed.meshb) instead;
 #               hexahedra -> hexsheet --auto (§5.2.1-2, DIR/sheeted.meshb):
 #               sweepable parts whose layers are out of the AR bounds as a
 #               whole re-swept (from the copy before smoothing, with the
@@ -118,6 +121,21 @@ DENSITY_FRACTION ?= 0.02
 # radius-edge and dihedral at both sizes (docs/smooth.md, docs/pipeline.md);
 # fewer moved nodes also keep the mesh closer to the old one.
 REFINED_LAYERS ?= 0
+# PACKING=1: on a simplex mesh that needs repair, the sphere-packing pass
+# (refine --packing, §5.1.2, docs/packing.md) instead of coarsen and refine:
+# one pass fills the gaps where the model stretched and removes the nodes
+# where it was pressed, against the old mesh's spacing (--size-from
+# OLD_MESH, by node id; SIZE_FROM and SIZE_LINEAGE are coarsen's and not
+# taken here), and ends with its own guarded smoothing of what is left
+# past the bounds (DIR/packed.meshb, DIR/packing.json). The pass keeps the
+# ids of the nodes it keeps, so the smoothing after it works where it
+# changed the mesh (--changed-from the smoothed copy, REFINED_LAYERS rings,
+# the gate as its guard: DIR/packed-smoothed.meshb), as after refine. Its
+# exit 1 (gaps or overlaps left, reported) is the final gate's to judge;
+# remesh-region does not run after it. Empty (the default): coarsen and
+# refine as above.
+PACKING ?=
+PACKING_FLAGS ?=
 # hexsheet's flags in the hex branch (its --max-ar and --min-ar defaults,
 # 2 and 0.6, leave the sheets of every example's old mesh alone;
 # docs/hexsheet.md).
@@ -257,7 +275,7 @@ ID_density     := $(abspath $(SIZE_FROM) $(SIZE_LINEAGE)) $(call stat_of,$(SIZE_
 ID_repair      := $(call stat_of,$(BIN)/refine $(BIN)/smooth $(BIN)/compose-lineage $(BIN)/coarsen $(BIN)/hexsheet \
                     $(BIN)/quality $(BIN)/remesh-region) $(REFINE_FLAGS) $(HEXSHEET_FLAGS) $(REMESH_FLAGS) \
                   $(REFINED_LAYERS) $(SMOOTH_FLAGS) $(RADIUS_EDGE) $(MIN_DIHEDRAL) $(COARSEN_FLAGS) $(COARSENED_LAYERS) \
-                  $(abspath $(SIZE_FROM) $(SIZE_LINEAGE))
+                  $(abspath $(SIZE_FROM) $(SIZE_LINEAGE)) $(if $(PACKING),packing $(PACKING_FLAGS))
 ID_final       := $(call stat_of,$(BIN)/quality) $(GATE)
 STAGE_IDS := compile-old compile-new vtcopy reassign smooth gate density repair final
 stage_id = $(OUT)/.id-$(1)
@@ -369,15 +387,17 @@ failing_sum = grep -o '"failing": [0-9]*' $(1) | awk '{ s += $$2 } END { print s
 REFINE_FILES := refined.meshb refine.json refine-lineage.json refined-smoothed.meshb \
                 smooth-after-refine.json smooth-after-refine-lineage.json $(REMESH_FILES)
 HEXSHEET_FILES := sheeted.meshb hexsheet.json hexsheet-lineage.json
+PACKING_FILES := packed.meshb packing.json packing-lineage.json packed-smoothed.meshb \
+                 smooth-after-packing.json smooth-after-packing-lineage.json
 $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/gate.status $(OUT)/density.status
 	@read -r gate < $(OUT)/gate.status; read -r dense < $(OUT)/density.status; \
 	 sheet="$(call is_sheet_mesh,$(file <$(OUT)/gate.json))"; \
 	 if [ "$$gate" = 0 ] && { [ "$$dense" = 0 ] || [ -n "$$sheet" ]; }; then \
-	   rm -f $(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(HEXSHEET_FILES)); \
+	   rm -f $(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(HEXSHEET_FILES) $(PACKING_FILES)); \
 	   $(call compose_lineage,$<,reassign smooth) \
 	   ln -f $< $@; \
 	 elif [ -n "$$sheet" ]; then \
-	   rm -f $(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES)); \
+	   rm -f $(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(PACKING_FILES)); \
 	   $(BIN)/hexsheet $(QUIET) -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json --auto $(HEXSHEET_FLAGS) \
 	     --old-mesh $(OLD_MESH) --unsmoothed $(OUT)/copied.meshb -o $(OUT)/sheeted.meshb --json $(OUT)/hexsheet.json --lineage $(OUT)/hexsheet-lineage.json; rc=$$?; \
 	   if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo hexsheet > $(OUT)/failed.stage; exit $$rc; fi; \
@@ -385,9 +405,20 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	     "(see out_of_bounds in $(OUT)/hexsheet.json)" >&2; fi; \
 	   $(call compose_lineage,$(OUT)/sheeted.meshb,reassign smooth hexsheet) \
 	   ln -f $(OUT)/sheeted.meshb $@; \
+	 elif [ -n "$(PACKING)" ]; then \
+	   rm -f $(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(HEXSHEET_FILES)); \
+	   $(BIN)/refine $(QUIET) --packing -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json --size-from $(OLD_MESH) \
+	     --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(PACKING_FLAGS) -o $(OUT)/packed.meshb \
+	     --json $(OUT)/packing.json --lineage $(OUT)/packing-lineage.json $(call or_fail_over_1,packing); \
+	   $(BIN)/smooth $(QUIET) -i $(OUT)/packed.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
+	     $(SMOOTH_FLAGS) --changed-from $< --layers $(REFINED_LAYERS) $(KEEP) \
+	     -o $(OUT)/packed-smoothed.meshb --json $(OUT)/smooth-after-packing.json \
+	     --lineage $(OUT)/smooth-after-packing-lineage.json $(call or_fail,smooth-after-packing); \
+	   $(call compose_lineage,$(OUT)/packed-smoothed.meshb,reassign smooth packing smooth-after-packing) \
+	   ln -f $(OUT)/packed-smoothed.meshb $@; \
 	 else \
 	   src=$<; coarsened=; coarsened_smoothed=; \
-	   rm -f $(addprefix $(OUT)/,$(COARSEN_FILES) $(HEXSHEET_FILES)); \
+	   rm -f $(addprefix $(OUT)/,$(COARSEN_FILES) $(HEXSHEET_FILES) $(PACKING_FILES)); \
 	   if [ "$$dense" = 1 ]; then \
 	     $(BIN)/coarsen $(QUIET) -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json $(SIZE_FLAGS) \
 	       --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(COARSEN_FLAGS) -o $(OUT)/coarsened.meshb \
@@ -511,14 +542,17 @@ $(OUT)/final.mesh $(OUT)/final.status &: $(OUT)/repaired.meshb $(call stage_id,f
 # their reports otherwise, so only this run's are there to list).
 SUMMARY_STAGES := compile-old compile-new vtcopy reassign smooth gate density coarsen smooth-after-coarsen refine \
                   smooth-after-refine after-refine-gate remesh-region refine-after-remesh smooth-after-remesh \
-                  remesh-region-2 refine-after-remesh-2 smooth-after-remesh-2 hexsheet \
+                  remesh-region-2 refine-after-remesh-2 smooth-after-remesh-2 packing smooth-after-packing hexsheet \
                   lineage-report final-gate
 in_run_compile-old = $(filter-out %.pamodel,$(OLD_MODEL))
 in_run_compile-new = $(filter-out %.pamodel,$(NEW_MODEL))
 in_run_sheet = $(call is_sheet_mesh,$(file <$(OUT)/gate.json))
-in_run_coarsen = $(if $(in_run_sheet),,$(filter 1,$(file <$(OUT)/density.status)))
+in_run_coarsen = $(if $(in_run_sheet)$(PACKING),,$(filter 1,$(file <$(OUT)/density.status)))
 in_run_smooth-after-coarsen = $(in_run_coarsen)
-in_run_refine = $(if $(in_run_sheet),,$(or $(filter 1,$(file <$(OUT)/gate.status)),$(in_run_coarsen)))
+in_run_repair = $(if $(in_run_sheet),,$(or $(filter 1,$(file <$(OUT)/gate.status)),$(filter 1,$(file <$(OUT)/density.status))))
+in_run_refine = $(if $(in_run_sheet)$(PACKING),,$(or $(filter 1,$(file <$(OUT)/gate.status)),$(in_run_coarsen)))
+in_run_packing = $(if $(PACKING),$(in_run_repair))
+in_run_smooth-after-packing = $(in_run_packing)
 in_run_hexsheet = $(if $(in_run_sheet),$(filter 1,$(file <$(OUT)/gate.status)))
 in_run_smooth-after-refine = $(in_run_refine)
 in_run_after-refine-gate = $(in_run_refine)
