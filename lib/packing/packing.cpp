@@ -40,6 +40,13 @@ PackingQuality tet_quality(const Mesh& mesh, double radius_edge, double min_dihe
     if (m.radius_edge > radius_edge) ++p.over_radius_edge;
     if (m.min_dihedral < min_dihedral) ++p.under_min_dihedral;
   }
+  // The boundary triangles: the gate bounds them too.
+  const ElementBlock& tris = mesh.block(ElementType::Triangle);
+  for (std::size_t e = 0; e < tris.size(); ++e) {
+    const Index* v = tris.element(e);
+    if (triangle_metrics(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), false).radius_edge > radius_edge)
+      ++p.boundary_over_radius_edge;
+  }
   return p;
 }
 
@@ -229,7 +236,7 @@ PackingResult pack(const Mesh& mesh, const MeshModel* model, const PackingOption
   // The guarded smoothing of what is still past the bounds (pass_smoothing.h).
   const PackingQuality left = quality_of(current, o);
   st.quality_before_smoothing = left;
-  if (model && o.smooth && (left.over_radius_edge > 0 || left.under_min_dihedral > 0)) {
+  if (model && o.smooth && (left.over_radius_edge > 0 || left.under_min_dihedral > 0 || left.boundary_over_radius_edge > 0)) {
     PassSmoothingOptions so;
     so.radius_edge = o.radius_edge;
     so.min_dihedral = tets ? o.min_dihedral : 0.0;
@@ -264,7 +271,7 @@ PackingResult pack(const Mesh& mesh, const MeshModel* model, const PackingOption
     (out.lineage.element_source[e] == kNoIndex ? st.created : st.kept) += 1;
   st.removed = static_cast<std::int64_t>(mesh.block(top).size()) - st.kept;
   st.target_met = st.after.gaps == 0 && st.after.overlaps == 0 && st.quality_after.over_radius_edge == 0 &&
-                  st.quality_after.under_min_dihedral == 0;
+                  st.quality_after.under_min_dihedral == 0 && st.quality_after.boundary_over_radius_edge == 0;
   return out;
 }
 

@@ -73,6 +73,7 @@ struct PackingQuality {
   double min_angle = 180;          // triangles: smallest angle; tets: smallest dihedral (degrees)
   std::int64_t over_radius_edge = 0;
   std::int64_t under_min_dihedral = 0;  // tets
+  std::int64_t boundary_over_radius_edge = 0;  // tets: boundary triangles over B
 };
 
 struct PackingStats {

@@ -19,6 +19,7 @@ Json quality_json(const PackingQuality& q, bool tets) {
   if (tets) {
     j["min_dihedral"] = q.min_angle;
     j["under_min_dihedral"] = q.under_min_dihedral;
+    j["boundary_triangles_over_radius_edge"] = q.boundary_over_radius_edge;
   } else {
     j["min_angle"] = q.min_angle;
   }

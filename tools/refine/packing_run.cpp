@@ -53,6 +53,9 @@ int run_packing(const EngineRun& run, PackingFlags& flags) {
     if (s.quality_after.over_radius_edge > 0)
       add(std::to_string(s.quality_after.over_radius_edge) + what + " over radius-edge " +
           number_text(flags.options.radius_edge) + " (worst " + number_text(s.quality_after.worst_radius_edge) + ")");
+    if (s.quality_after.boundary_over_radius_edge > 0)
+      add(std::to_string(s.quality_after.boundary_over_radius_edge) + " boundary triangles over radius-edge " +
+          number_text(flags.options.radius_edge));
     if (s.quality_after.under_min_dihedral > 0)
       add(std::to_string(s.quality_after.under_min_dihedral) + " tets with a dihedral below " +
           number_text(flags.options.min_dihedral) + " deg");
