@@ -67,7 +67,7 @@ Json packing_report(const PackingReportInput& in) {
   Json refused;
   for (int r = 1; r < coarsen::kRejectionCount; ++r)
     refused[coarsen::rejection_name(static_cast<coarsen::Rejection>(r))] = s.removals_refused[static_cast<std::size_t>(r)];
-  j["removals"]["refused_last_round"] = refused;
+  j["removals"]["refused_by_last_removal"] = refused;
   j["nodes"] = Json{{"before", s.nodes_before}, {"after_insertions", s.nodes_after_insertion}, {"after", s.nodes_after}};
   const std::int64_t before = s.quality_before.elements;
   j["elements"] = Json{{"before", before},
