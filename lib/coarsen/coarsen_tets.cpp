@@ -57,11 +57,9 @@ CoarsenQuality measure(const TetComplex& c, const QualityBounds& b, std::map<Ref
       (*volumes)[c.tet_refs[t]] += tet_metrics(p0, p1, p2, p3).volume;
     }
   }
-  for (const simplex::SurfaceTriangle& s : c.triangles)
-    if (s.alive)
-      q.worst_triangle_radius_edge =
-          std::max(q.worst_triangle_radius_edge,
-                   triangle_metrics(c.point(s.nodes[0]), c.point(s.nodes[1]), c.point(s.nodes[2]), false).radius_edge);
+  for (Index s = 0; s < static_cast<Index>(c.triangles.size()); ++s)
+    if (c.triangles[s].alive)
+      q.worst_triangle_radius_edge = std::max(q.worst_triangle_radius_edge, cache.triangle_radius_edge(c, s));
   return q;
 }
 
@@ -256,6 +254,8 @@ class TetCoarsener {
       c_.node_star(col.kept, moved_star_);
       for (Index t : moved_star_) {
         tet_figures_.forget(t);
+        for (int k = 0; k < 4; ++k)
+          if (const Index tri = c_.face_triangle(t, k); tri != kNoIndex) tet_figures_.forget_triangle(tri);
         for (int k = 0; k < 4; ++k) changed_at_[static_cast<std::size_t>(c_.tet(t)[k])] = epoch_;
       }
       touched.insert(touched.end(), best->kept_neighbours.begin(), best->kept_neighbours.end());

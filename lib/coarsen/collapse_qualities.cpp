@@ -51,13 +51,28 @@ const TetFiguresCache::Figures& TetFiguresCache::of(const TetComplex& c, Index t
     const Index* v = c.tet(t);
     const double *a = c.point(v[0]), *b = c.point(v[1]), *d = c.point(v[2]), *e = c.point(v[3]);
     Figures& f = figures_[i];
-    f.positive = orient3d(a, b, d, e) == Sign::Positive;
+    // The validity is the exact orient3d's.
     const TetMetrics m = tet_radius_and_min_dihedral(a, b, d, e);
+    f.positive = m.validity == Validity::Valid;
     f.radius_edge = m.radius_edge;
     f.min_dihedral = m.min_dihedral;
     known_[i] = 1;
   }
   return figures_[i];
+}
+
+double TetFiguresCache::triangle_radius_edge(const TetComplex& c, Index tri) {
+  const std::size_t i = static_cast<std::size_t>(tri);
+  if (i >= triangle_known_.size()) {
+    triangle_known_.resize(c.triangles.size(), 0);
+    triangle_radius_edge_.resize(triangle_known_.size());
+  }
+  if (!triangle_known_[i]) {
+    const auto& v = c.triangles[tri].nodes;
+    triangle_radius_edge_[i] = triangle_metrics(c.point(v[0]), c.point(v[1]), c.point(v[2]), false).radius_edge;
+    triangle_known_[i] = 1;
+  }
+  return triangle_radius_edge_[i];
 }
 
 void add_cached_tets(CavityFigures& f, const TetComplex& c, std::span<const Index> tets, TetFiguresCache& cache) {
@@ -75,10 +90,8 @@ void add_cached_tets(CavityFigures& f, const TetComplex& c, std::span<const Inde
 CavityFigures figures_before(const TetComplex& c, const TetCollapse& col, TetFiguresCache& cache) {
   CavityFigures f;
   add_cached_tets(f, c, col.star, cache);
-  for (Index tri : col.old_triangles) {
-    const auto& v = c.triangles[tri].nodes;
-    add_surface_triangle(f, c.point(v[0]), c.point(v[1]), c.point(v[2]));
-  }
+  for (Index tri : col.old_triangles)
+    f.worst_triangle_radius_edge = std::max(f.worst_triangle_radius_edge, cache.triangle_radius_edge(c, tri));
   return f;
 }
 
@@ -143,9 +156,10 @@ CavityFigures improves_limits(const CavityFigures& before, const QualityBounds& 
 
 bool figures_after_within(const TetComplex& c, const TetCollapse& col, const CavityFigures& limits, CavityFigures& f) {
   f = CavityFigures{};
+  // filling_positive has found every new tet positive.
   for (const simplex::NewTet& t : col.filling) {
-    const TetMetrics m =
-        tet_radius_and_min_dihedral(c.point(t.nodes[0]), c.point(t.nodes[1]), c.point(t.nodes[2]), c.point(t.nodes[3]));
+    const TetMetrics m = tet_radius_and_min_dihedral_of_positive(c.point(t.nodes[0]), c.point(t.nodes[1]),
+                                                                 c.point(t.nodes[2]), c.point(t.nodes[3]));
     if (m.radius_edge > limits.worst_radius_edge || m.min_dihedral < limits.min_dihedral) return false;
     f.worst_radius_edge = std::max(f.worst_radius_edge, m.radius_edge);
     f.min_dihedral = std::min(f.min_dihedral, m.min_dihedral);

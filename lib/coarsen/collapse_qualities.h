@@ -53,10 +53,19 @@ class TetFiguresCache {
   void forget(Index t) {
     if (static_cast<std::size_t>(t) < known_.size()) known_[static_cast<std::size_t>(t)] = 0;
   }
+  // The radius-edge of constrained triangle `tri` (triangle_metrics' on a
+  // surface), the same way: a triangle is in the old cavity of every
+  // candidate at its nodes.
+  double triangle_radius_edge(const simplex::TetComplex& c, Index tri);
+  void forget_triangle(Index tri) {
+    if (static_cast<std::size_t>(tri) < triangle_known_.size()) triangle_known_[static_cast<std::size_t>(tri)] = 0;
+  }
 
  private:
   std::vector<Figures> figures_;
   std::vector<std::uint8_t> known_;
+  std::vector<double> triangle_radius_edge_;
+  std::vector<std::uint8_t> triangle_known_;
 };
 
 // The cavity before (removed's star and its constrained triangles) and after.
@@ -76,7 +85,9 @@ CavityFigures figures_after(const simplex::TriComplex& c, const TriCollapse& col
 // the most the new elements may reach for admits (or improves) to hold
 // (worst_radius_edge and worst_triangle_radius_edge the ceilings,
 // min_dihedral the floor), and the figures of a positive filling, false as
-// soon as one new element is past those limits (`out` is then partial).
+// soon as one new element is past those limits (`out` is then partial);
+// figures_after_within takes a filling filling_positive has passed (it does
+// not test the orientations again).
 bool filling_positive(const simplex::TetComplex& c, const TetCollapse& col);
 CavityFigures admits_limits(const CavityFigures& before, const QualityBounds& bounds, const CavityFigures& mesh);
 CavityFigures improves_limits(const CavityFigures& before, const QualityBounds& bounds);

@@ -68,14 +68,14 @@ class Figures {
     f.worst_triangle_radius_edge = std::max(
         f.worst_triangle_radius_edge, triangle_metrics(point(v[0]), point(v[1]), point(v[2]), false).radius_edge);
   }
-  // Within limits: false once an element is inverted or past them.
+  // Whether the tet is positive (exact orient3d).
+  bool positive(const Index* v) const {
+    return orient3d(point(v[0]), point(v[1]), point(v[2]), point(v[3])) == Sign::Positive;
+  }
+  // Within limits, for a tet found positive: false once one is past them.
   bool tet_within(const Index* v, const CavityFigures& limits) {
     const double *a = point(v[0]), *b = point(v[1]), *d = point(v[2]), *e = point(v[3]);
-    if (orient3d(a, b, d, e) != Sign::Positive) {
-      f.valid = false;
-      return false;
-    }
-    const TetMetrics m = tet_radius_and_min_dihedral(a, b, d, e);
+    const TetMetrics m = tet_radius_and_min_dihedral_of_positive(a, b, d, e);
     if (m.radius_edge > limits.worst_radius_edge || m.min_dihedral < limits.min_dihedral) return false;
     f.worst_radius_edge = std::max(f.worst_radius_edge, m.radius_edge);
     f.min_dihedral = std::min(f.min_dihedral, m.min_dihedral);
@@ -120,16 +120,20 @@ CavityFigures figures_after(const TetComplex& c, const TetCollapse& col, const K
 CavityFigures figures_before(const TetComplex& c, const TetCollapse& col, const KeptStar& kept, TetFiguresCache& cache) {
   CavityFigures f = figures_before(c, col, cache);
   add_cached_tets(f, c, kept.tets, cache);
-  Figures g(c, kNoIndex, nullptr);
-  g.f.worst_triangle_radius_edge = f.worst_triangle_radius_edge;
-  for (Index tri : kept.triangles) g.triangle(c.triangles[tri].nodes);
-  f.worst_triangle_radius_edge = g.f.worst_triangle_radius_edge;
+  for (Index tri : kept.triangles)
+    f.worst_triangle_radius_edge = std::max(f.worst_triangle_radius_edge, cache.triangle_radius_edge(c, tri));
   return f;
 }
 
 bool figures_after_within(const TetComplex& c, const TetCollapse& col, const KeptStar& kept,
                           const std::array<double, 3>& at, const CavityFigures& limits, CavityFigures& out) {
   Figures g(c, col.kept, at.data());
+  // Every orientation first, as the endpoint collapse does: the cheap test
+  // refuses before any tet is measured (either refusal gives false).
+  for (const simplex::NewTet& t : col.filling)
+    if (!g.positive(t.nodes.data())) return out = g.f, out.valid = false, false;
+  for (Index t : kept.tets)
+    if (!g.positive(c.tet(t))) return out = g.f, out.valid = false, false;
   for (const simplex::NewTet& t : col.filling)
     if (!g.tet_within(t.nodes.data(), limits)) return out = g.f, false;
   for (Index t : kept.tets)

@@ -36,7 +36,8 @@ struct TetCore {
   Validity validity;
 };
 
-TetCore tet_core(const double* pa, const double* pb, const double* pc, const double* pd) {
+// known_positive: the caller has the exact predicate's answer already (Positive).
+TetCore tet_core(const double* pa, const double* pb, const double* pc, const double* pd, bool known_positive = false) {
   TetCore k;
   const Vec3 a = to_vec3(pa), b = to_vec3(pb), c = to_vec3(pc), d = to_vec3(pd);
   k.pts[0] = a, k.pts[1] = b, k.pts[2] = c, k.pts[3] = d;
@@ -51,7 +52,7 @@ TetCore tet_core(const double* pa, const double* pb, const double* pc, const dou
   k.lmin = *std::min_element(k.l, k.l + 6);
   k.lmax = *std::max_element(k.l, k.l + 6);
   k.det = det3(k.u, k.v, k.w);
-  const Sign orientation = orient3d(pa, pb, pc, pd);
+  const Sign orientation = known_positive ? Sign::Positive : orient3d(pa, pb, pc, pd);
   k.validity = orientation == Sign::Negative ? Validity::Inverted
                : orientation == Sign::Zero   ? Validity::Degenerate
                                              : Validity::Valid;
@@ -183,6 +184,16 @@ TetMetrics tet_radius_and_angles(const double* a, const double* b, const double*
 
 TetMetrics tet_radius_and_min_dihedral(const double* a, const double* b, const double* c, const double* d) {
   const TetCore k = tet_core(a, b, c, d);
+  TetMetrics m;
+  m.validity = k.validity;
+  m.edge_ratio = ratio_or_max(k.lmax, k.lmin);
+  m.radius_edge = k.abs_det > 0 ? radius_edge_of(k) : kMetricMax;
+  dihedral_extremes(k, &m.min_dihedral, nullptr);
+  return m;
+}
+
+TetMetrics tet_radius_and_min_dihedral_of_positive(const double* a, const double* b, const double* c, const double* d) {
+  const TetCore k = tet_core(a, b, c, d, true);
   TetMetrics m;
   m.validity = k.validity;
   m.edge_ratio = ratio_or_max(k.lmax, k.lmin);

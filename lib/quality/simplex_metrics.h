@@ -43,6 +43,10 @@ TetMetrics tet_radius_and_angles(const double* a, const double* b, const double*
 // The same without the largest dihedral (max_dihedral stays 0): one arc
 // tangent fewer, for callers that bound only the smallest (coarsen).
 TetMetrics tet_radius_and_min_dihedral(const double* a, const double* b, const double* c, const double* d);
+// The same for a tet the caller has found positive with the exact orient3d
+// (validity Valid): the predicate is not evaluated again. Coarsen tests every
+// new tet's orientation before it measures any.
+TetMetrics tet_radius_and_min_dihedral_of_positive(const double* a, const double* b, const double* c, const double* d);
 
 // planar: the triangle lies in the xy plane of a 2D mesh and has an orientation
 // (counter-clockwise positive, decided by exact orient2d); a triangle on a 3D

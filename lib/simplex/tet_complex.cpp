@@ -150,8 +150,10 @@ bool TetComplex::replace(std::span<const Index> old_tets, std::span<const NewTet
   auto is_dead = [&](Index tri) {
     return std::find(dead_triangles.begin(), dead_triangles.end(), tri) != dead_triangles.end();
   };
-  std::vector<FaceRecord> faces;
-  faces.reserve(4 * (old_tets.size() + new_tets.size()));
+  // Scratch kept between calls (coarsen and refine replace cavities many
+  // thousand times; the allocations cost more than the small sorts).
+  thread_local std::vector<FaceRecord> faces;
+  faces.clear();
   for (Index t : old_tets)
     for (int k = 0; k < 4; ++k) {
       const Index n = neighbor(t, k);
@@ -167,7 +169,8 @@ bool TetComplex::replace(std::span<const Index> old_tets, std::span<const NewTet
     }
   std::sort(faces.begin(), faces.end());
 
-  std::vector<Key3> new_tri_keys;
+  thread_local std::vector<Key3> new_tri_keys;
+  new_tri_keys.clear();
   for (const SurfaceTriangle& s : new_triangles) new_tri_keys.push_back(sorted3(s.nodes[0], s.nodes[1], s.nodes[2]));
   auto new_tri_of = [&](const Key3& k) -> Index {
     for (std::size_t i = 0; i < new_tri_keys.size(); ++i)
@@ -185,8 +188,10 @@ bool TetComplex::replace(std::span<const Index> old_tets, std::span<const NewTet
     Index triangle;    // existing triangle, or kNoIndex
     Index new_triangle;  // position in new_triangles, or kNoIndex
   };
-  std::vector<Link> links;
-  std::vector<int> new_tri_uses(new_triangles.size(), 0);
+  thread_local std::vector<Link> links;
+  links.clear();
+  thread_local std::vector<int> new_tri_uses;
+  new_tri_uses.assign(new_triangles.size(), 0);
   for (std::size_t i = 0; i < faces.size();) {
     std::size_t j = i;
     while (j < faces.size() && faces[j].key == faces[i].key) ++j;
@@ -480,7 +485,8 @@ bool TetComplex::remove_node(Index v, std::span<const Index> star, std::span<con
   for (const NewTet& t : filling)
     if (std::find(t.nodes.begin(), t.nodes.end(), v) != t.nodes.end()) return false;
   // The constrained edges at v join it to nodes of its star.
-  std::vector<Index> edges_at_v;
+  thread_local std::vector<Index> edges_at_v;
+  edges_at_v.clear();
   for (Index t : star)
     for (int k = 0; k < 4; ++k) {
       const Index u = tet(t)[k];
