@@ -148,7 +148,12 @@ class TetCoarsener {
   // same collapse onto the edge's midpoint; at.why stays as it was when
   // that fails too.
   void try_relocated(Attempt& at) {
-    if (!relocate_) return;
+    // Settled by the other direction: its tets failed, and these are the
+    // same tets, the survivor at the same point, against the same limits
+    // (tets_after_within), so they fail again; or it succeeded, and this
+    // direction's relocated collapse, with the same tets' figures, would
+    // not be the better one (collapse() keeps the first on a tie).
+    if (!relocate_ || relocation_settled_) return;
     // The midpoint and its projection do not depend on the direction: the
     // candidate's second direction takes the first's.
     if (!relocation_known_) {
@@ -164,8 +169,13 @@ class TetCoarsener {
     const CavityFigures before = figures_before(c_, at.col, kept_star_, tet_figures_);
     const CavityFigures limits = improving ? improves_limits(before, bounds_) : admits_limits(before, bounds_, mesh_);
     CavityFigures after;
-    if (!figures_after_within(c_, at.col, kept_star_, *to, limits, after)) return;
+    if (!tets_after_within(c_, at.col, kept_star_, *to, limits, after)) {
+      relocation_settled_ = true;
+      return;
+    }
+    if (!triangles_after_within(c_, at.col, kept_star_, *to, limits, after)) return;
     if (improving ? !improves(before, after, bounds_) : !admits(before, after, bounds_, mesh_)) return;
+    relocation_settled_ = true;
     at.why = Rejection::None;
     at.after = after;
     at.relocated = true;
@@ -214,6 +224,7 @@ class TetCoarsener {
     };
     tets_link_ = -1;
     relocation_known_ = false;
+    relocation_settled_ = false;
     edge_known_ = false;
     evaluate(a, b, first_);
     if (!first_.edge) return refuse(false, Rejection::None);
@@ -292,6 +303,7 @@ class TetCoarsener {
   EntityKey edge_;
   bool relocation_known_ = false;  // and where the survivor of a relocated collapse goes
   std::optional<std::array<double, 3>> relocation_;
+  bool relocation_settled_ = false;  // and whether one direction's relocated collapse settled both
   // Per node, its star as node_star last gave it and the epoch then: while
   // the node's star has not changed, node_star gives the same tets in the
   // same order (found from the same node_tet), and a node has several short
@@ -413,6 +425,8 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
   flip_floor.min_dihedral = std::min(o.min_dihedral, st.quality_before.min_dihedral);
   flips.floor = &flip_floor;
   flips.allows_tet = [&classes](const std::array<Index, 4>& v) { return !exposes_boundary_entity(classes, v); };
+  // The old tets' radius-edge from the run's cache (the same value).
+  flips.radius_edge_of = [&coarsener](Index t) { return coarsener.tet_figures(t).radius_edge; };
   // Flips of what a pass made where they lower the worst radius-edge: they
   // also change which edges a refused collapse would make, so the next pass
   // tries those again. The nodes of the flips' tets join `touched`.

@@ -127,6 +127,11 @@ CavityFigures figures_before(const TetComplex& c, const TetCollapse& col, const 
 
 bool figures_after_within(const TetComplex& c, const TetCollapse& col, const KeptStar& kept,
                           const std::array<double, 3>& at, const CavityFigures& limits, CavityFigures& out) {
+  return tets_after_within(c, col, kept, at, limits, out) && triangles_after_within(c, col, kept, at, limits, out);
+}
+
+bool tets_after_within(const TetComplex& c, const TetCollapse& col, const KeptStar& kept,
+                       const std::array<double, 3>& at, const CavityFigures& limits, CavityFigures& out) {
   Figures g(c, col.kept, at.data());
   // Every orientation first, as the endpoint collapse does: the cheap test
   // refuses before any tet is measured (either refusal gives false).
@@ -138,6 +143,14 @@ bool figures_after_within(const TetComplex& c, const TetCollapse& col, const Kep
     if (!g.tet_within(t.nodes.data(), limits)) return out = g.f, false;
   for (Index t : kept.tets)
     if (!g.tet_within(c.tet(t), limits)) return out = g.f, false;
+  out = g.f;
+  return true;
+}
+
+bool triangles_after_within(const TetComplex& c, const TetCollapse& col, const KeptStar& kept,
+                            const std::array<double, 3>& at, const CavityFigures& limits, CavityFigures& out) {
+  Figures g(c, col.kept, at.data());
+  g.f = out;
   for (const simplex::SurfaceTriangle& s : col.new_triangles)
     if (!g.triangle_within(s.nodes, limits)) return out = g.f, false;
   for (Index tri : kept.triangles)

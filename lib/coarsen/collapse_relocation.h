@@ -57,5 +57,16 @@ CavityFigures figures_before(const simplex::TetComplex& c, const TetCollapse& co
                              TetFiguresCache& cache);
 bool figures_after_within(const simplex::TetComplex& c, const TetCollapse& col, const KeptStar& kept,
                           const std::array<double, 3>& at, const CavityFigures& limits, CavityFigures& out);
+// figures_after_within in its two steps: the tets (every orientation first,
+// then each tet up to the first past `limits`), then, with `out` as the tets
+// left it, the constrained triangles. The tets' step gives the same answer
+// in both directions of an edge: the cavity's tets are the two stars'
+// without the edge's, the survivor at `at` in either, so their figures are
+// the same, and `limits` for them come from the two stars' tets alone
+// (admits_limits, improves_limits); the triangles may differ.
+bool tets_after_within(const simplex::TetComplex& c, const TetCollapse& col, const KeptStar& kept,
+                       const std::array<double, 3>& at, const CavityFigures& limits, CavityFigures& out);
+bool triangles_after_within(const simplex::TetComplex& c, const TetCollapse& col, const KeptStar& kept,
+                            const std::array<double, 3>& at, const CavityFigures& limits, CavityFigures& out);
 
 }  // namespace pam::coarsen

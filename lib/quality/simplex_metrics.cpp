@@ -172,6 +172,10 @@ double tet_radius_edge_only(const double* a, const double* b, const double* c, c
   return radius_edge_of(tet_core(a, b, c, d));
 }
 
+double tet_radius_edge_only_of_positive(const double* a, const double* b, const double* c, const double* d) {
+  return radius_edge_of(tet_core(a, b, c, d, true));
+}
+
 TetMetrics tet_radius_and_angles(const double* a, const double* b, const double* c, const double* d) {
   const TetCore k = tet_core(a, b, c, d);
   TetMetrics m;

@@ -34,6 +34,9 @@ TetMetrics tet_metrics(const double* a, const double* b, const double* c, const 
 // One metric of tet_metrics, the same value, for loops over whole meshes
 // that need only it (refine's scans for bad tets and slivers).
 double tet_radius_edge_only(const double* a, const double* b, const double* c, const double* d);
+// The same for a tet the caller has found positive with the exact orient3d:
+// the predicate is not evaluated again (the flips test every new tet first).
+double tet_radius_edge_only_of_positive(const double* a, const double* b, const double* c, const double* d);
 double tet_min_dihedral_only(const double* a, const double* b, const double* c, const double* d);
 // validity, radius_edge, edge_ratio and the dihedral extremes of tet_metrics,
 // the same values, and nothing else (the other fields stay 0): for callers

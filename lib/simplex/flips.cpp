@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <deque>
+#include <span>
 
 #include "geom/predicates.h"
 #include "quality/simplex_metrics.h"
@@ -45,7 +46,10 @@ bool positive(const TetComplex& c, const std::array<Index, 4>& v) {
   return orient3d(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3])) == Sign::Positive;
 }
 
-bool accept(const TetComplex& c, const std::vector<std::array<Index, 4>>& before,
+// before_tets: the live tets `before` lists, in its order; the new tets
+// `after` are positive (the flips test every one with the exact orient3d
+// first).
+bool accept(const TetComplex& c, std::span<const Index> before_tets, const std::vector<std::array<Index, 4>>& before,
             const std::vector<std::array<Index, 4>>& after, bool not_delaunay, const FlipContext& ctx) {
   // The quality rule's own test first, the cheapest and the one that
   // refuses most (each test reads only the tets, so the order changes no
@@ -53,10 +57,16 @@ bool accept(const TetComplex& c, const std::vector<std::array<Index, 4>>& before
   if (ctx.rule == FlipRule::Quality) {
     // The new tets' worst radius-edge under the old one's, measured up to
     // the first new tet that settles it.
-    const double limit = shape_of(c, before, false).worst_radius_edge * (1 - 1e-9);
+    double old_worst = 0;
+    if (ctx.radius_edge_of) {
+      for (Index t : before_tets) old_worst = std::max(old_worst, ctx.radius_edge_of(t));
+    } else {
+      old_worst = shape_of(c, before, false).worst_radius_edge;
+    }
+    const double limit = old_worst * (1 - 1e-9);
     double worst = 0;
     for (const auto& v : after) {
-      worst = std::max(worst, tet_radius_edge_only(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3])));
+      worst = std::max(worst, tet_radius_edge_only_of_positive(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3])));
       if (worst >= limit) return false;
     }
     if (!(worst < limit)) return false;
@@ -128,8 +138,8 @@ bool try_flip23(TetComplex& c, Index t, int k, FlipContext& ctx) {
     return try_flip32(c, t, i, j, ctx);
   }
   if (c.edge_constrained(d, e)) return false;
-  if (!accept(c, {tv, nv}, after, not_delaunay, ctx)) return false;
   const Index olds[2] = {t, n};
+  if (!accept(c, olds, {tv, nv}, after, not_delaunay, ctx)) return false;
   if (!apply(c, olds, after, c.tet_refs[t], c.tet_origin[t], ctx)) return false;
   ++ctx.counts.flip23;
   return true;
@@ -178,7 +188,7 @@ bool try_flip32(TetComplex& c, Index t, int i, int j, FlipContext& ctx) {
   std::vector<std::array<Index, 4>> before;
   for (Index s : star) before.push_back(nodes_of(c, s));
   const std::vector<std::array<Index, 4>> after{ta, tb};
-  if (!accept(c, before, after, true, ctx)) return false;
+  if (!accept(c, star, before, after, true, ctx)) return false;
   if (!apply(c, star, after, c.tet_refs[t], c.tet_origin[t], ctx)) return false;
   ++ctx.counts.flip32;
   return true;

@@ -60,6 +60,11 @@ struct FlipContext {
   // new tets (by nodes; empty: all allowed). coarsen's rule that no element
   // has all its nodes on one boundary entity holds for its flips this way.
   std::function<bool(const std::array<Index, 4>&)> allows_tet;
+  // The radius-edge of a live tet as tet_radius_edge_only gives it, from a
+  // cache the caller keeps while no node moves (empty: measured): the
+  // quality rule compares the new tets against the old ones', and a tet is
+  // tried for the flips of each of its faces and edges.
+  std::function<double(Index)> radius_edge_of;
   FlipCounts counts;
   std::vector<Index> created;  // tets made by the last successful flip
 };
