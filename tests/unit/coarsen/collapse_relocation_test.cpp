@@ -57,5 +57,53 @@ TEST(CollapseRelocation, TheEarlyStoppingStepsDecideAsTheWholeFigures) {
   EXPECT_GT(inverted, 0);
 }
 
+// What coarsen shares between the two directions of an edge: with the
+// survivor at the same point, the tets' step decides the same way and gives
+// the same tet figures, whichever end is removed (its limits from the old
+// tets alone), on every edge of a grid with a node pressed toward another.
+TEST(CollapseRelocation, TheTetsStepIsTheSameInBothDirections) {
+  Mesh m = test::tet_grid(3, 3, 3);
+  // Press one inner node most of the way toward a neighbour, so that some
+  // cavities fail and others pass.
+  m.coords[3 * 21 + 0] += 0.3;
+  m.coords[3 * 21 + 2] -= 0.2;
+  const simplex::TetComplex c = simplex::TetComplex::from_mesh(m);
+  TetFiguresCache cache;
+  CavityFigures mesh;
+  mesh.worst_radius_edge = 1.2;
+  mesh.min_dihedral = 40;
+  int passed = 0, failed = 0;
+  std::vector<Index> star;
+  const auto step = [&](Index removed, Index kept, const std::array<double, 3>& at, const QualityBounds& b,
+                        CavityFigures& out) {
+    TetCollapse col;
+    EXPECT_TRUE(tet_collapse(c, removed, kept, col));
+    c.node_star(kept, star);
+    KeptStar ks;
+    kept_star(c, col, star, ks);
+    const CavityFigures before = figures_before(c, col, ks, cache);
+    return tets_after_within(c, col, ks, at, admits_limits(before, b, mesh), out);
+  };
+  for (const QualityBounds b : {QualityBounds{2.5, 10}, QualityBounds{1.5, 30}})
+    for (Index t = 0; t < c.tet_slots(); ++t)
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) {
+          const Index x = c.tet(t)[i], y = c.tet(t)[j];
+          const double* p = c.point(x);
+          const double* q = c.point(y);
+          const std::array<double, 3> at{(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2};
+          CavityFigures one, other;
+          const bool a = step(x, y, at, b, one);
+          EXPECT_EQ(a, step(y, x, at, b, other));
+          if (a) {
+            EXPECT_EQ(one.worst_radius_edge, other.worst_radius_edge);
+            EXPECT_EQ(one.min_dihedral, other.min_dihedral);
+          }
+          (a ? passed : failed) += 1;
+        }
+  EXPECT_GT(passed, 0);
+  EXPECT_GT(failed, 0);
+}
+
 }  // namespace
 }  // namespace pam::coarsen
