@@ -28,7 +28,6 @@ using simplex::FlipRule;
 using simplex::StarFigures;
 using simplex::TetComplex;
 using simplex::flip_until_stable;
-using simplex::star_figures;
 
 namespace {
 
@@ -340,6 +339,7 @@ std::int64_t smooth_touched(TetComplex& c, const std::vector<Index>& nodes, cons
                             TetFiguresCache& figures) {
   const std::vector<std::uint8_t> free = c.free_nodes();
   std::vector<Index> star, neighbours;
+  std::vector<TetFiguresCache::Figures> moved;
   std::int64_t moves = 0;
   for (int sweep = 0; sweep < 2; ++sweep)
     for (Index v : nodes) {
@@ -368,12 +368,29 @@ std::int64_t smooth_touched(TetComplex& c, const std::vector<Index>& nodes, cons
       double* x = c.coords.data() + 3 * static_cast<std::size_t>(v);
       const double home[3] = {x[0], x[1], x[2]};
       for (int k = 0; k < 3; ++k) x[k] = centre[k];
-      const StarFigures now = star_figures(c, star, nullptr);
-      const bool better = now.positive && now.min_dihedral > old.min_dihedral + 1e-9 &&
-                          now.worst_radius_edge <= std::max(b.radius_edge, old.worst_radius_edge);
+      // Better: every tet positive, with a smallest dihedral over the old
+      // star's and a radius-edge within max(B, its old worst); the star is
+      // measured as star_figures does, every orientation first, and up to
+      // the first tet that says no (the same answer).
+      const double floor = old.min_dihedral + 1e-9;
+      const double cap = std::max(b.radius_edge, old.worst_radius_edge);
+      bool better = true;
+      for (std::size_t i = 0; i < star.size() && better; ++i) {
+        const Index* w = c.tet(star[i]);
+        better = orient3d(c.point(w[0]), c.point(w[1]), c.point(w[2]), c.point(w[3])) == Sign::Positive;
+      }
+      moved.clear();
+      for (std::size_t i = 0; i < star.size() && better; ++i) {
+        const Index* w = c.tet(star[i]);
+        const TetMetrics m = tet_radius_and_min_dihedral_of_positive(c.point(w[0]), c.point(w[1]), c.point(w[2]),
+                                                                     c.point(w[3]));
+        better = m.min_dihedral > floor && m.radius_edge <= cap;
+        moved.push_back({true, m.radius_edge, m.min_dihedral});
+      }
       if (better) {
         ++moves;
-        for (Index t : star) figures.forget(t);
+        // The star's figures at the new position, as the cache would measure them.
+        for (std::size_t i = 0; i < star.size(); ++i) figures.remember(star[i], moved[i]);
       } else {
         for (int k = 0; k < 3; ++k) x[k] = home[k];
       }

@@ -61,6 +61,16 @@ const TetFiguresCache::Figures& TetFiguresCache::of(const TetComplex& c, Index t
   return figures_[i];
 }
 
+void TetFiguresCache::remember(Index t, const Figures& f) {
+  const std::size_t i = static_cast<std::size_t>(t);
+  if (i >= known_.size()) {
+    known_.resize(i + 1, 0);
+    figures_.resize(known_.size());
+  }
+  figures_[i] = f;
+  known_[i] = 1;
+}
+
 double TetFiguresCache::triangle_radius_edge(const TetComplex& c, Index tri) {
   const std::size_t i = static_cast<std::size_t>(tri);
   if (i >= triangle_known_.size()) {

@@ -53,6 +53,9 @@ class TetFiguresCache {
   void forget(Index t) {
     if (static_cast<std::size_t>(t) < known_.size()) known_[static_cast<std::size_t>(t)] = 0;
   }
+  // Tet t's nodes moved and its figures at the new positions are `f`, as
+  // of() would measure them.
+  void remember(Index t, const Figures& f);
   // The radius-edge of constrained triangle `tri` (triangle_metrics' on a
   // surface), the same way: a triangle is in the old cavity of every
   // candidate at its nodes.
