@@ -137,7 +137,7 @@ TEST(QualitySimplexMetrics, MetricsAreInvariantUnderScalingAndTranslation) {
 // dihedral extremes picked by cosine are those of all six angles.
 TEST(TetMetrics, SingleMetricFunctionsAgreeBitForBit) {
   const double base[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  int checked = 0;
+  int checked = 0, positive = 0;
   for (int k = 0; k < 500; ++k) {
     double p[4][3];
     for (int v = 0; v < 4; ++v)
@@ -147,6 +147,15 @@ TEST(TetMetrics, SingleMetricFunctionsAgreeBitForBit) {
     const TetMetrics m = tet_metrics(p[0], p[1], p[2], p[3]);
     EXPECT_EQ(tet_radius_edge_only(p[0], p[1], p[2], p[3]), m.radius_edge) << k;
     EXPECT_EQ(tet_min_dihedral_only(p[0], p[1], p[2], p[3]), m.min_dihedral) << k;
+    if (m.validity == Validity::Valid) {
+      // The variants for a tet the caller found positive (coarsen, the flips).
+      EXPECT_EQ(tet_radius_edge_only_of_positive(p[0], p[1], p[2], p[3]), m.radius_edge) << k;
+      const TetMetrics q = tet_radius_and_min_dihedral_of_positive(p[0], p[1], p[2], p[3]);
+      EXPECT_EQ(q.validity, Validity::Valid) << k;
+      EXPECT_EQ(q.radius_edge, m.radius_edge) << k;
+      EXPECT_EQ(q.min_dihedral, m.min_dihedral) << k;
+      ++positive;
+    }
     // Against all six angles measured one by one.
     static constexpr int kEdges[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}, {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
     double lo = 180, hi = 0;
@@ -176,6 +185,7 @@ TEST(TetMetrics, SingleMetricFunctionsAgreeBitForBit) {
     ++checked;
   }
   EXPECT_EQ(checked, 500);
+  EXPECT_GT(positive, 100);
 }
 
 }  // namespace
