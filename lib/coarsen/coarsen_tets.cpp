@@ -28,7 +28,6 @@ using simplex::FlipRule;
 using simplex::StarFigures;
 using simplex::TetComplex;
 using simplex::flip_until_stable;
-using simplex::star_figures;
 
 namespace {
 
@@ -57,11 +56,9 @@ CoarsenQuality measure(const TetComplex& c, const QualityBounds& b, std::map<Ref
       (*volumes)[c.tet_refs[t]] += tet_metrics(p0, p1, p2, p3).volume;
     }
   }
-  for (const simplex::SurfaceTriangle& s : c.triangles)
-    if (s.alive)
-      q.worst_triangle_radius_edge =
-          std::max(q.worst_triangle_radius_edge,
-                   triangle_metrics(c.point(s.nodes[0]), c.point(s.nodes[1]), c.point(s.nodes[2]), false).radius_edge);
+  for (Index s = 0; s < static_cast<Index>(c.triangles.size()); ++s)
+    if (c.triangles[s].alive)
+      q.worst_triangle_radius_edge = std::max(q.worst_triangle_radius_edge, cache.triangle_radius_edge(c, s));
   return q;
 }
 
@@ -150,7 +147,12 @@ class TetCoarsener {
   // same collapse onto the edge's midpoint; at.why stays as it was when
   // that fails too.
   void try_relocated(Attempt& at) {
-    if (!relocate_) return;
+    // Settled by the other direction: its tets failed, and these are the
+    // same tets, the survivor at the same point, against the same limits
+    // (tets_after_within), so they fail again; or it succeeded, and this
+    // direction's relocated collapse, with the same tets' figures, would
+    // not be the better one (collapse() keeps the first on a tie).
+    if (!relocate_ || relocation_settled_) return;
     // The midpoint and its projection do not depend on the direction: the
     // candidate's second direction takes the first's.
     if (!relocation_known_) {
@@ -166,8 +168,13 @@ class TetCoarsener {
     const CavityFigures before = figures_before(c_, at.col, kept_star_, tet_figures_);
     const CavityFigures limits = improving ? improves_limits(before, bounds_) : admits_limits(before, bounds_, mesh_);
     CavityFigures after;
-    if (!figures_after_within(c_, at.col, kept_star_, *to, limits, after)) return;
+    if (!tets_after_within(c_, at.col, kept_star_, *to, limits, after)) {
+      relocation_settled_ = true;
+      return;
+    }
+    if (!triangles_after_within(c_, at.col, kept_star_, *to, limits, after)) return;
     if (improving ? !improves(before, after, bounds_) : !admits(before, after, bounds_, mesh_)) return;
+    relocation_settled_ = true;
     at.why = Rejection::None;
     at.after = after;
     at.relocated = true;
@@ -216,6 +223,7 @@ class TetCoarsener {
     };
     tets_link_ = -1;
     relocation_known_ = false;
+    relocation_settled_ = false;
     edge_known_ = false;
     evaluate(a, b, first_);
     if (!first_.edge) return refuse(false, Rejection::None);
@@ -256,6 +264,8 @@ class TetCoarsener {
       c_.node_star(col.kept, moved_star_);
       for (Index t : moved_star_) {
         tet_figures_.forget(t);
+        for (int k = 0; k < 4; ++k)
+          if (const Index tri = c_.face_triangle(t, k); tri != kNoIndex) tet_figures_.forget_triangle(tri);
         for (int k = 0; k < 4; ++k) changed_at_[static_cast<std::size_t>(c_.tet(t)[k])] = epoch_;
       }
       touched.insert(touched.end(), best->kept_neighbours.begin(), best->kept_neighbours.end());
@@ -292,6 +302,7 @@ class TetCoarsener {
   EntityKey edge_;
   bool relocation_known_ = false;  // and where the survivor of a relocated collapse goes
   std::optional<std::array<double, 3>> relocation_;
+  bool relocation_settled_ = false;  // and whether one direction's relocated collapse settled both
   // Per node, its star as node_star last gave it and the epoch then: while
   // the node's star has not changed, node_star gives the same tets in the
   // same order (found from the same node_tet), and a node has several short
@@ -328,6 +339,7 @@ std::int64_t smooth_touched(TetComplex& c, const std::vector<Index>& nodes, cons
                             TetFiguresCache& figures) {
   const std::vector<std::uint8_t> free = c.free_nodes();
   std::vector<Index> star, neighbours;
+  std::vector<TetFiguresCache::Figures> moved;
   std::int64_t moves = 0;
   for (int sweep = 0; sweep < 2; ++sweep)
     for (Index v : nodes) {
@@ -356,12 +368,29 @@ std::int64_t smooth_touched(TetComplex& c, const std::vector<Index>& nodes, cons
       double* x = c.coords.data() + 3 * static_cast<std::size_t>(v);
       const double home[3] = {x[0], x[1], x[2]};
       for (int k = 0; k < 3; ++k) x[k] = centre[k];
-      const StarFigures now = star_figures(c, star, nullptr);
-      const bool better = now.positive && now.min_dihedral > old.min_dihedral + 1e-9 &&
-                          now.worst_radius_edge <= std::max(b.radius_edge, old.worst_radius_edge);
+      // Better: every tet positive, with a smallest dihedral over the old
+      // star's and a radius-edge within max(B, its old worst); the star is
+      // measured as star_figures does, every orientation first, and up to
+      // the first tet that says no (the same answer).
+      const double floor = old.min_dihedral + 1e-9;
+      const double cap = std::max(b.radius_edge, old.worst_radius_edge);
+      bool better = true;
+      for (std::size_t i = 0; i < star.size() && better; ++i) {
+        const Index* w = c.tet(star[i]);
+        better = orient3d(c.point(w[0]), c.point(w[1]), c.point(w[2]), c.point(w[3])) == Sign::Positive;
+      }
+      moved.clear();
+      for (std::size_t i = 0; i < star.size() && better; ++i) {
+        const Index* w = c.tet(star[i]);
+        const TetMetrics m = tet_radius_and_min_dihedral_of_positive(c.point(w[0]), c.point(w[1]), c.point(w[2]),
+                                                                     c.point(w[3]));
+        better = m.min_dihedral > floor && m.radius_edge <= cap;
+        moved.push_back({true, m.radius_edge, m.min_dihedral});
+      }
       if (better) {
         ++moves;
-        for (Index t : star) figures.forget(t);
+        // The star's figures at the new position, as the cache would measure them.
+        for (std::size_t i = 0; i < star.size(); ++i) figures.remember(star[i], moved[i]);
       } else {
         for (int k = 0; k < 3; ++k) x[k] = home[k];
       }
@@ -413,6 +442,8 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
   flip_floor.min_dihedral = std::min(o.min_dihedral, st.quality_before.min_dihedral);
   flips.floor = &flip_floor;
   flips.allows_tet = [&classes](const std::array<Index, 4>& v) { return !exposes_boundary_entity(classes, v); };
+  // The old tets' radius-edge from the run's cache (the same value).
+  flips.radius_edge_of = [&coarsener](Index t) { return coarsener.tet_figures(t).radius_edge; };
   // Flips of what a pass made where they lower the worst radius-edge: they
   // also change which edges a refused collapse would make, so the next pass
   // tries those again. The nodes of the flips' tets join `touched`.
