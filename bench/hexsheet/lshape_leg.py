@@ -91,8 +91,10 @@ def chords(mesh, old_mesh):
     print("%d chords; %d with every quad below 0.6; %d with quads both below 0.6 and above 2" % (len(rows), only, both))
 
 
-def affine(old_mesh, leg_x, out):
-    lines = open(old_mesh).read().split("\n")
+def rewrite_vertices(mesh, out, vertex_line):
+    """A copy of the MEDIT file with each Vertices line replaced by
+    vertex_line(its tokens), every other line as it was."""
+    lines = open(mesh).read().split("\n")
     o, i = [], 0
     while i < len(lines):
         o.append(lines[i])
@@ -101,39 +103,35 @@ def affine(old_mesh, leg_x, out):
             o.append(lines[i + 1])
             i += 2
             for _ in range(n):
-                t = lines[i].split()
-                x = float(t[0])
-                if x > 4.4:
-                    x = 4.4 + (x - 4.4) * (leg_x - 4.4) / (12 - 4.4)
-                o.append("%.17g %s %s %s" % (x, t[1], t[2], t[3]))
+                o.append(vertex_line(lines[i].split()))
                 i += 1
             continue
         i += 1
     open(out, "w").write("\n".join(o))
+
+
+def affine(old_mesh, leg_x, out):
+    def stretched(t):
+        x = float(t[0])
+        if x > 4.4:
+            x = 4.4 + (x - 4.4) * (leg_x - 4.4) / (12 - 4.4)
+        return "%.17g %s %s %s" % (x, t[1], t[2], t[3])
+    rewrite_vertices(old_mesh, out, stretched)
 
 
 def perturb(mesh, seed, out):
-    lines = open(mesh).read().split("\n")
-    o, i, k = [], 0, seed
-    while i < len(lines):
-        o.append(lines[i])
-        if lines[i].strip() == "Vertices":
-            n = int(lines[i + 1])
-            o.append(lines[i + 1])
-            i += 2
-            for _ in range(n):
-                t = lines[i].split()
-                c = []
-                for x in map(float, t[:3]):
-                    k = (k * 1103515245 + 12345) % 2**31
-                    if x != 0 and (k >> 8) % 3 != 0 and abs(x - round(x)) > 1e-12:
-                        x = math.nextafter(x, math.inf if (k >> 4) % 2 else -math.inf)
-                    c.append("%.17g" % x)
-                o.append(" ".join(c + [t[3]]))
-                i += 1
-            continue
-        i += 1
-    open(out, "w").write("\n".join(o))
+    state = [seed]
+
+    def nudged(t):
+        c = []
+        for x in map(float, t[:3]):
+            state[0] = (state[0] * 1103515245 + 12345) % 2**31
+            k = state[0]
+            if x != 0 and (k >> 8) % 3 != 0 and abs(x - round(x)) > 1e-12:
+                x = math.nextafter(x, math.inf if (k >> 4) % 2 else -math.inf)
+            c.append("%.17g" % x)
+        return " ".join(c + [t[3]])
+    rewrite_vertices(mesh, out, nudged)
 
 
 if __name__ == "__main__":

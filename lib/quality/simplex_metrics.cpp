@@ -186,8 +186,9 @@ TetMetrics tet_radius_and_angles(const double* a, const double* b, const double*
   return m;
 }
 
-TetMetrics tet_radius_and_min_dihedral(const double* a, const double* b, const double* c, const double* d) {
-  const TetCore k = tet_core(a, b, c, d);
+namespace {
+
+TetMetrics radius_and_min_dihedral_of(const TetCore& k) {
   TetMetrics m;
   m.validity = k.validity;
   m.edge_ratio = ratio_or_max(k.lmax, k.lmin);
@@ -196,14 +197,14 @@ TetMetrics tet_radius_and_min_dihedral(const double* a, const double* b, const d
   return m;
 }
 
+}  // namespace
+
+TetMetrics tet_radius_and_min_dihedral(const double* a, const double* b, const double* c, const double* d) {
+  return radius_and_min_dihedral_of(tet_core(a, b, c, d));
+}
+
 TetMetrics tet_radius_and_min_dihedral_of_positive(const double* a, const double* b, const double* c, const double* d) {
-  const TetCore k = tet_core(a, b, c, d, true);
-  TetMetrics m;
-  m.validity = k.validity;
-  m.edge_ratio = ratio_or_max(k.lmax, k.lmin);
-  m.radius_edge = k.abs_det > 0 ? radius_edge_of(k) : kMetricMax;
-  dihedral_extremes(k, &m.min_dihedral, nullptr);
-  return m;
+  return radius_and_min_dihedral_of(tet_core(a, b, c, d, true));
 }
 
 double tet_min_dihedral_only(const double* a, const double* b, const double* c, const double* d) {
