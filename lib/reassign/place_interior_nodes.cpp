@@ -59,12 +59,14 @@ InteriorSplit split_nodes(std::size_t node_count, const std::vector<std::uint8_t
   return split;
 }
 
-// With a reach, the background is built over what the change reaches once
-// the boundary is placed, so none is built ahead.
 bool needs_built_background(const Mesh& old_mesh, const ReassignOptions& options) {
-  return options.interior == InteriorMethod::Background && old_mesh.top_dimension() >= 3 && !options.background &&
-         options.reach == 0;
+  return options.interior == InteriorMethod::Background && old_mesh.top_dimension() >= 3 && !options.background;
 }
+
+// Of the nodes on model edges and vertices, the share that moved at or
+// above which a change with a reach is taken for one that reaches every
+// interior node, so the whole-volume background is worth building ahead.
+constexpr double kGlobalChangeShare = 0.9;
 
 // The interior nodes within the change's reach (change_reach.h), placed by
 // `options.interior` from the moved nodes and the anchors at the reach's
@@ -128,14 +130,33 @@ std::optional<BackgroundAhead> build_ahead(const Mesh& old_mesh, InteriorSplit s
   return ahead;
 }
 
-}  // namespace
-
-std::optional<BackgroundAhead> start_background_ahead(const PlacementContext& c, const ReassignOptions& options) {
-  if (options.threads < 2 || !needs_built_background(c.old_mesh, options)) return std::nullopt;
+// The background for the split the classification predicts: the vertex,
+// edge and face steps place exactly the nodes on entities with geometry.
+std::optional<BackgroundAhead> ahead_for_classification(const PlacementContext& c) {
   return build_ahead(c.old_mesh, split_nodes(c.old_mesh.node_count(), on_element_flags(c.old_mesh), [&](std::size_t i) {
                        const EntityKey& e = c.new_entities[i];
                        return e.dim >= 0 && e.dim <= 2 && c.new_model.has_geometry(e);
                      }));
+}
+
+}  // namespace
+
+std::optional<BackgroundAhead> start_background_ahead(const PlacementContext& c, const ReassignOptions& options) {
+  if (options.threads < 2 || options.reach > 0 || !needs_built_background(c.old_mesh, options)) return std::nullopt;
+  return ahead_for_classification(c);
+}
+
+std::optional<BackgroundAhead> start_background_ahead_if_global(const PlacementContext& c, const ReassignOptions& options) {
+  if (options.threads < 2 || options.reach == 0 || !needs_built_background(c.old_mesh, options)) return std::nullopt;
+  std::size_t on_edges = 0, moved = 0;
+  for (std::size_t i = 0; i < c.old_entities.size(); ++i) {
+    if (c.old_entities[i].dim < 0 || c.old_entities[i].dim > 1 || !c.placed[i]) continue;
+    ++on_edges;
+    if (c.displacement_length(static_cast<Index>(i)) > 0) ++moved;
+  }
+  if (on_edges == 0 || static_cast<double>(moved) < kGlobalChangeShare * static_cast<double>(on_edges))
+    return std::nullopt;
+  return ahead_for_classification(c);
 }
 
 }  // namespace pam::reassign_detail
@@ -143,7 +164,10 @@ std::optional<BackgroundAhead> start_background_ahead(const PlacementContext& c,
 namespace pam {
 
 std::optional<BackgroundAhead> start_background_ahead(const Mesh& old_mesh, const ReassignOptions& options) {
-  if (options.threads < 2 || !reassign_detail::needs_built_background(old_mesh, options)) return std::nullopt;
+  // With a reach, whether the change takes in every interior node is known
+  // only once its edges are placed (start_background_ahead_if_global).
+  if (options.threads < 2 || options.reach > 0 || !reassign_detail::needs_built_background(old_mesh, options))
+    return std::nullopt;
   std::vector<std::uint8_t> on_boundary_element(old_mesh.node_count(), 0);
   const int top = old_mesh.top_dimension();
   for (const ElementBlock& b : old_mesh.blocks)

@@ -78,6 +78,13 @@ void place_face_nodes(PlacementContext& c, int threads, std::size_t* faces_backg
 // did not start one from the mesh alone. nullopt when the interior step
 // needs none or threads < 2.
 std::optional<BackgroundAhead> start_background_ahead(const PlacementContext& c, const ReassignOptions& options);
+// With a reach (options.reach > 0), the same once the vertices and edges are
+// placed, when at least 90% of their nodes moved: a change that moves the
+// model's edges nearly everywhere takes in every interior node, whose
+// whole-volume background is then built while the faces are placed. The copy
+// does not depend on it (a background built ahead for another split is
+// dropped). nullopt otherwise, or without a reach.
+std::optional<BackgroundAhead> start_background_ahead_if_global(const PlacementContext& c, const ReassignOptions& options);
 
 // Places every node not yet placed that lies on an element. Returns the
 // volume background when it built one. `ahead` is taken when it was built

@@ -248,6 +248,7 @@ Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshM
   reassign_detail::measure_old_offsets(c, ahead ? std::max(1, options.threads - 1) : options.threads);
   reassign_detail::place_vertices(c);
   reassign_detail::place_edge_nodes(c);
+  if (!ahead) ahead = reassign_detail::start_background_ahead_if_global(c, options);
   if (options.faces == FaceMethod::Uv) reassign_detail::place_face_nodes_uv(c, &r.faces_uv);
   // While the background is built ahead it holds one of the threads.
   const int face_threads = ahead ? std::max(1, options.threads - 1) : options.threads;

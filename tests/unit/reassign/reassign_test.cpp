@@ -249,6 +249,17 @@ TEST(ReassignMesh, WithAReachNodesFarFromTheChangeKeepTheirPlace) {
   ReassignReport far;
   const Mesh same = reassign_mesh(bar.old_mesh, bar.old_model, bar.new_model, DesignIdMap{}, {.reach = 1e6}, &far);
   EXPECT_EQ(same.coords, stretched.coords);
+  // On two threads (where a change that moves 90% of the edge nodes has its
+  // whole-volume background built while the faces are placed) the copies
+  // are those of one thread.
+  ReassignReport ahead;
+  const Mesh threaded =
+      reassign_mesh(bar.old_mesh, bar.old_model, bar.new_model, DesignIdMap{}, {.threads = 2, .reach = 1e6}, &ahead);
+  EXPECT_EQ(threaded.coords, stretched.coords);
+  ASSERT_TRUE(ahead.built_background.has_value());
+  const Mesh local_threaded =
+      reassign_mesh(bar.old_mesh, bar.old_model, bar.new_model, DesignIdMap{}, {.threads = 2, .reach = 20}, nullptr);
+  EXPECT_EQ(local_threaded.coords, copy.coords);
 }
 
 TEST(ReassignMesh, AGivenBackgroundGivesTheSameCopy) {
