@@ -104,6 +104,26 @@ Csr patch_adjacency(const std::vector<Index>& edges, std::size_t count) {
   return a;
 }
 
+// True when three of the nodes are not collinear in the face's plane
+// (at(n): its point there): the first, the farthest from it, and any off
+// their line (exact orient2d).
+template <class At>
+bool spans_plane(const std::vector<Index>& nodes, At at) {
+  if (nodes.size() < 3) return false;
+  const double* a = at(nodes[0]);
+  std::size_t far = 0;
+  double far_d = 0;
+  for (std::size_t k = 1; k < nodes.size(); ++k) {
+    const double* p = at(nodes[k]);
+    const double d = (p[0] - a[0]) * (p[0] - a[0]) + (p[1] - a[1]) * (p[1] - a[1]);
+    if (d > far_d) far_d = d, far = k;
+  }
+  if (far_d == 0) return false;
+  for (std::size_t k = 1; k < nodes.size(); ++k)
+    if (orient2d(a, at(nodes[far]), at(nodes[k])) != Sign::Zero) return true;
+  return false;
+}
+
 }  // namespace
 
 void place_face_nodes(PlacementContext& c, int threads, std::size_t* faces_background, std::size_t* faces_harmonic) {
@@ -179,12 +199,17 @@ void place_face_nodes(PlacementContext& c, int threads, std::size_t* faces_backg
           nodes.size(), c.reach, [&](std::size_t k) { return to_place[k] != 0; }, moved,
           [&](std::size_t k) { return points[k]; }, for_neighbours);
       if (!reach.everything()) {
-        from_nodes.clear();
-        for (std::size_t k : reach_interpolants(reach, moved, for_neighbours)) from_nodes.push_back(nodes[k]);
-        std::vector<Index> within;
-        for (Index n : inner) (reach.within(local_of(n)) ? within : beyond).push_back(n);
-        inner = std::move(within);
-        c.face_nodes_beyond_reach += beyond.size();
+        std::vector<Index> from, within, outside;
+        for (std::size_t k : reach_interpolants(reach, moved, for_neighbours)) from.push_back(nodes[k]);
+        for (Index n : inner) (reach.within(local_of(n)) ? within : outside).push_back(n);
+        // Interpolants on one line span no triangle (anchors surround what
+        // the reach got to, so it should not happen): the whole face's then.
+        if (within.empty() || spans_plane(from, [&](Index n) { return plane[local_of(n)].data(); })) {
+          from_nodes = std::move(from);
+          inner = std::move(within);
+          beyond = std::move(outside);
+          c.face_nodes_beyond_reach += beyond.size();
+        }
       }
     }
     // Nodes beyond the reach, once those within it have read their (zero)

@@ -8,6 +8,7 @@
 #include <future>
 
 #include "core/error.h"
+#include "geom/predicates.h"
 #include "geom/vec3.h"
 #include "mesh/topology.h"
 #include "reassign/change_reach.h"
@@ -68,6 +69,32 @@ bool needs_built_background(const Mesh& old_mesh, const ReassignOptions& options
 // interior node, so the whole-volume background is worth building ahead.
 constexpr double kGlobalChangeShare = 0.9;
 
+// True when some four of the nodes are not coplanar: the first node, the
+// one farthest from it, the one farthest from their line, and any fourth
+// off their plane (exact orient3d). A false answer only sends the caller
+// to the whole-volume placement, which is always possible.
+bool spans_space(const Mesh& mesh, const std::vector<Index>& nodes) {
+  if (nodes.size() < 4) return false;
+  const Vec3 a = to_vec3(mesh.point(nodes[0]));
+  std::size_t far = 0, off = 0;
+  double far_d = 0, off_d = 0;
+  for (std::size_t k = 1; k < nodes.size(); ++k) {
+    const double d = squared_norm(to_vec3(mesh.point(nodes[k])) - a);
+    if (d > far_d) far_d = d, far = k;
+  }
+  if (far_d == 0) return false;
+  const Vec3 u = to_vec3(mesh.point(nodes[far])) - a;
+  for (std::size_t k = 1; k < nodes.size(); ++k) {
+    const double d = squared_norm(cross(u, to_vec3(mesh.point(nodes[k])) - a));
+    if (d > off_d) off_d = d, off = k;
+  }
+  if (off_d == 0) return false;
+  for (std::size_t k = 1; k < nodes.size(); ++k)
+    if (orient3d(mesh.point(nodes[0]), mesh.point(nodes[far]), mesh.point(nodes[off]), mesh.point(nodes[k])) != Sign::Zero)
+      return true;
+  return false;
+}
+
 // The interior nodes within the change's reach (change_reach.h), placed by
 // `options.interior` from the moved nodes and the anchors at the reach's
 // edge; the others kept. False, with nothing placed, when the reach takes in
@@ -98,18 +125,22 @@ bool place_within_reach(PlacementContext& c, const ReassignOptions& options, con
   const std::vector<std::size_t> from = reach_interpolants(reach, moved, for_neighbours);
   InteriorSplit local;
   for (std::size_t k : from) local.boundary.push_back(static_cast<Index>(k));
-  for (Index n : split.interior) {
-    if (reach.within(static_cast<std::size_t>(n))) {
-      local.interior.push_back(n);
-    } else {
+  for (Index n : split.interior)
+    if (reach.within(static_cast<std::size_t>(n))) local.interior.push_back(n);
+  // Interpolants in one plane span no tetrahedron (it should not happen:
+  // anchors surround what the reach got to); the whole volume's do.
+  if (!local.interior.empty() && options.interior == InteriorMethod::Background && c.old_mesh.top_dimension() >= 3 &&
+      !spans_space(c.old_mesh, local.boundary))
+    return false;
+  for (Index n : split.interior)
+    if (!reach.within(static_cast<std::size_t>(n))) {
       c.set(n, c.old_point(n), PlacementMethod::Kept);
       ++c.interior_nodes_beyond_reach;
     }
-  }
   if (local.interior.empty()) return true;
   // The anchors among the interior nodes are set above, at zero
   // displacement, before anything reads them.
-  if (options.interior == InteriorMethod::Harmonic || c.old_mesh.top_dimension() < 3 || local.boundary.size() < 4) {
+  if (options.interior == InteriorMethod::Harmonic || c.old_mesh.top_dimension() < 3) {
     place_harmonic(c, local.boundary, local.interior);
     return true;
   }
