@@ -14,13 +14,15 @@ using simplex::dist2;
 
 EdgeTargets::EdgeTargets(sizing::SizeField size, double min_length, const Mesh& original, std::vector<Index> to_original)
     : size_(std::move(size)), min_length_(min_length), max_ratio_(1.0 / min_length), to_original_(std::move(to_original)) {
-  original_ = unique_edges(top_elements(original), static_cast<Index>(original.node_count()));
-  original_length_.resize(static_cast<std::size_t>(original_.size()));
+  // The edges' nodes alone: the adjacency unique_edges builds is not used.
+  original_ev2v_ = unique_edge_nodes(top_elements(original), static_cast<Index>(original.node_count()));
+  const Index edge_count = static_cast<Index>(original_ev2v_.size() / 2);
+  original_length_.resize(static_cast<std::size_t>(edge_count));
   first_edge_.assign(original.node_count() + 1, 0);
-  for (Index e = 0; e < original_.size(); ++e) ++first_edge_[static_cast<std::size_t>(original_.ev2v[2 * static_cast<std::size_t>(e)]) + 1];
+  for (Index e = 0; e < edge_count; ++e) ++first_edge_[static_cast<std::size_t>(original_ev2v_[2 * static_cast<std::size_t>(e)]) + 1];
   for (std::size_t n = 0; n + 1 < first_edge_.size(); ++n) first_edge_[n + 1] += first_edge_[n];
-  for (Index e = 0; e < original_.size(); ++e) {
-    const Index a = original_.ev2v[2 * static_cast<std::size_t>(e)], b = original_.ev2v[2 * static_cast<std::size_t>(e) + 1];
+  for (Index e = 0; e < edge_count; ++e) {
+    const Index a = original_ev2v_[2 * static_cast<std::size_t>(e)], b = original_ev2v_[2 * static_cast<std::size_t>(e) + 1];
     const double l = std::sqrt(dist2(original.point(a), original.point(b)));
     original_length_[static_cast<std::size_t>(e)] = l;
     // The original's own spread, against its own sizes (which the copy's
@@ -34,9 +36,9 @@ EdgeTargets::EdgeTargets(sizing::SizeField size, double min_length, const Mesh& 
     std::vector<Index> original_to_copy(original.node_count(), kNoIndex);
     for (std::size_t n = 0; n < to_original_.size(); ++n)
       if (to_original_[n] != kNoIndex) original_to_copy[static_cast<std::size_t>(to_original_[n])] = static_cast<Index>(n);
-    for (Index e = 0; e < original_.size(); ++e) {
-      const Index a = original_to_copy[static_cast<std::size_t>(original_.ev2v[2 * static_cast<std::size_t>(e)])];
-      const Index b = original_to_copy[static_cast<std::size_t>(original_.ev2v[2 * static_cast<std::size_t>(e) + 1])];
+    for (Index e = 0; e < edge_count; ++e) {
+      const Index a = original_to_copy[static_cast<std::size_t>(original_ev2v_[2 * static_cast<std::size_t>(e)])];
+      const Index b = original_to_copy[static_cast<std::size_t>(original_ev2v_[2 * static_cast<std::size_t>(e) + 1])];
       if (a != kNoIndex && b != kNoIndex)
         max_ratio_ = std::max(max_ratio_, original_length_[static_cast<std::size_t>(e)] / size_.target(a, b));
     }
@@ -52,7 +54,7 @@ EdgeTargets coarsen_targets(const Mesh& mesh, const CoarsenOptions& o) {
 
 double EdgeTargets::ratio(double length, Index a, Index b) const {
   double target = size_.target(a, b);
-  if (original_.size() > 0) {
+  if (!original_ev2v_.empty()) {
     if (!to_original_.empty()) {
       a = to_original_[static_cast<std::size_t>(a)];
       b = to_original_[static_cast<std::size_t>(b)];
@@ -67,7 +69,7 @@ Index EdgeTargets::original_edge(Index a, Index b) const {
   if (a > b) std::swap(a, b);
   if (static_cast<std::size_t>(a) + 1 >= first_edge_.size()) return kNoIndex;
   for (Index e = first_edge_[static_cast<std::size_t>(a)]; e < first_edge_[static_cast<std::size_t>(a) + 1]; ++e)
-    if (original_.ev2v[2 * static_cast<std::size_t>(e) + 1] == b) return e;
+    if (original_ev2v_[2 * static_cast<std::size_t>(e) + 1] == b) return e;
   return kNoIndex;
 }
 

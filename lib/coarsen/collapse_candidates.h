@@ -51,19 +51,22 @@ class EdgeTargets {
   // original has edges up to 1.96 times its local mean: docs/coarsen.md).
   double max_ratio() const { return max_ratio_; }
   const sizing::SizeField& size() const { return size_; }
+  // The original's edges as unique_edge_nodes gives them (empty without an
+  // original): a copy with the original's elements has these edges.
+  const std::vector<Index>& original_edge_nodes() const { return original_ev2v_; }
 
  private:
   sizing::SizeField size_;
   double min_length_;
   double max_ratio_;
-  Edges original_;                       // empty without an original
-  // Per original node a, the first of original_'s edges (a, b) with a < b
+  std::vector<Index> original_ev2v_;     // empty without an original
+  // Per original node a, the first of original_ev2v_'s edges (a, b) with a < b
   // (they are sorted by their ends): a lookup searches a's few edges, not
   // the whole list.
   std::vector<Index> first_edge_;
   Index original_edge(Index a, Index b) const;
   std::vector<Index> to_original_;       // empty: the identity
-  std::vector<double> original_length_;  // per edge of original_
+  std::vector<double> original_length_;  // per edge of original_ev2v_
 };
 
 struct ShortEdge {

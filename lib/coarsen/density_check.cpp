@@ -9,9 +9,34 @@
 
 namespace pam::coarsen {
 
+namespace {
+
+// Whether the two sets hold the same elements, in the same blocks and order
+// (a copy that only moved nodes): then they have the same edges.
+bool same_elements(const ElementSet& x, const ElementSet& y) {
+  if (x.spans().size() != y.spans().size()) return false;
+  for (std::size_t k = 0; k < x.spans().size(); ++k) {
+    const ElementSpan& a = x.spans()[k];
+    const ElementSpan& b = y.spans()[k];
+    if (a.type != b.type || a.count != b.count) return false;
+    const std::size_t n = static_cast<std::size_t>(a.count) * static_cast<std::size_t>(nodes_per_element(a.type));
+    if (!std::equal(a.nodes, a.nodes + n, b.nodes)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 DensityCheck check_density(const Mesh& mesh, const CoarsenOptions& o, double fraction) {
   const EdgeTargets targets = coarsen_targets(mesh, o);
-  const std::vector<Index> ev2v = unique_edge_nodes(top_elements(mesh), static_cast<Index>(mesh.node_count()));
+  // The original's edges were listed for the targets; a copy with the same
+  // ids (no lineage) and elements has them too, and is not listed again.
+  const ElementSet top = top_elements(mesh);
+  const bool as_original = o.size_from && !o.size_lineage && o.size_from->node_count() == mesh.node_count() &&
+                           same_elements(top, top_elements(*o.size_from));
+  const std::vector<Index> listed =
+      as_original ? std::vector<Index>{} : unique_edge_nodes(top, static_cast<Index>(mesh.node_count()));
+  const std::vector<Index>& ev2v = as_original ? targets.original_edge_nodes() : listed;
   DensityCheck d;
   d.fraction = fraction;
   d.edges = static_cast<std::int64_t>(ev2v.size() / 2);

@@ -34,6 +34,29 @@ TEST(DensityCheck, CountsTheShortEdgesCoarsenWouldFind) {
   EXPECT_FALSE(check_density(original, o).over_dense());
 }
 
+TEST(DensityCheck, ACopyWithOtherElementsIsMeasuredOnItsOwnEdges) {
+  // The original's edges are reused only for a copy with its elements: a
+  // copy that lost its last triangle (one square's diagonal and outer
+  // sides go with it) is counted on the edges it has.
+  const Mesh original = test::triangle_grid(4, 4);
+  Mesh copy = shrunk_y(original, 0.5);
+  for (ElementBlock& b : copy.blocks) {
+    if (b.type == ElementType::Triangle) {
+      b.nodes.resize(b.nodes.size() - 3);
+      b.refs.resize(b.refs.size() - 1);
+    }
+    if (b.type == ElementType::Edge) b.clear();  // the lost triangle's sides among them
+  }
+  CoarsenOptions o;
+  o.size_from = &original;
+  const DensityCheck d = check_density(copy, o);
+  EXPECT_EQ(static_cast<std::size_t>(d.edges),
+            unique_edge_nodes(top_elements(copy), static_cast<Index>(copy.node_count())).size() / 2);
+  EXPECT_LT(d.edges, check_density(shrunk_y(original, 0.5), o).edges);
+  EXPECT_EQ(static_cast<std::size_t>(d.short_edges),
+            short_edges(simplex::TriComplex::from_mesh(copy, true), coarsen_targets(copy, o)).size());
+}
+
 TEST(DensityCheck, HexMeshesAreMeasuredToo) {
   const Mesh original = test::hex_grid(2, 2, 2);
   CoarsenOptions o;
