@@ -40,7 +40,8 @@
 #               and split until each is within its AR bounds, the changed
 #               hexes smoothed (docs/hexsheet.md);
 #               sheets it leaves out of bounds are named on stderr
-#   final    -> DIR/final.mesh (ASCII MEDIT, written by the final gate),
+#   final    -> DIR/final.mesh (ASCII MEDIT, written by the final gate;
+#               FINAL_FORMAT=meshb: DIR/final.meshb, binary MEDIT, or vtk),
 #               DIR/final-gate.json, DIR/final.status
 #   lineage  -> DIR/lineage.json: where every node and element of the
 #               repaired mesh came from in OLD_MESH (pam.lineage/1), the
@@ -71,6 +72,15 @@ $(error NEW_MODEL is not set)
 endif
 
 TOP          := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/..)
+# The result's format: mesh (ASCII MEDIT, the default: gmsh, meshio and
+# ParaView's readers take it), meshb (binary MEDIT: written and read many
+# times faster, for a chain of changes or a large mesh; meshio reads it) or
+# vtk (legacy VTK). The result is OUT/final.<format> (docs/pipeline.md).
+FINAL_FORMAT ?= mesh
+ifeq ($(filter mesh meshb vtk,$(FINAL_FORMAT)),)
+$(error FINAL_FORMAT is '$(FINAL_FORMAT)': mesh, meshb or vtk)
+endif
+FINAL := $(OUT)/final.$(FINAL_FORMAT)
 BIN          ?= $(TOP)/build/bin
 RADIUS_EDGE  ?= 2.5
 # The gate's sliver bound, and refine's --min-dihedral. refine's own default
@@ -279,7 +289,7 @@ ID_repair      := $(call stat_of,$(BIN)/refine $(BIN)/smooth $(BIN)/compose-line
                     $(BIN)/quality $(BIN)/remesh-region) $(REFINE_FLAGS) $(HEXSHEET_FLAGS) $(REMESH_FLAGS) \
                   $(REFINED_LAYERS) $(SMOOTH_FLAGS) $(RADIUS_EDGE) $(MIN_DIHEDRAL) $(COARSEN_FLAGS) $(COARSENED_LAYERS) \
                   $(abspath $(SIZE_FROM) $(SIZE_LINEAGE)) $(if $(PACKING),packing $(PACKING_FLAGS))
-ID_final       := $(call stat_of,$(BIN)/quality) $(GATE)
+ID_final       := $(call stat_of,$(BIN)/quality) $(GATE) $(FINAL_FORMAT)
 STAGE_IDS := compile-old compile-new vtcopy reassign smooth gate density repair final
 stage_id = $(OUT)/.id-$(1)
 # same TEXT,FILE: non-empty when FILE holds exactly TEXT.
@@ -296,7 +306,7 @@ all: $(OUT)/summary.json
 	     "gate fails; the parts it could not re-sweep, and why, are under resweeps in $(OUT)/hexsheet.json" \
 	     "(a part that is not a sweep needs a re-mesh of its profile, paper §5.2.1, docs/hexsheet.md)" >&2; fi; \
 	   echo "adapt: the pipeline finished but the final gate failed" \
-	   "(the mesh is written: $(OUT)/final.mesh): see $(OUT)/final-gate.json" >&2; \
+	   "(the mesh is written: $(FINAL)): see $(OUT)/final-gate.json" >&2; \
 	   echo $$status > $(OUT)/exit.status; fi; \
 	 exit $$status
 
@@ -519,9 +529,11 @@ compose_lineage = $(BIN)/compose-lineage $(QUIET) $(foreach s,$(2),$(call lineag
 
 # ---- the final gate; it writes the result, which is kept whatever it says ----
 # quality -o writes the mesh it measured; MEDIT carries no cell data, so
-# final.mesh is the repaired mesh in ASCII, converted once.
-$(OUT)/final.mesh $(OUT)/final.status &: $(OUT)/repaired.meshb $(call stage_id,final)
-	@$(BIN)/quality $(QUIET) -i $< -o $(OUT)/final.mesh --json $(OUT)/final-gate.json \
+# the result is the repaired mesh in FINAL_FORMAT, converted once. A result
+# of another format from an earlier run into OUT is not this run's.
+$(FINAL) $(OUT)/final.status &: $(OUT)/repaired.meshb $(call stage_id,final)
+	@rm -f $(filter-out $(FINAL),$(OUT)/final.mesh $(OUT)/final.meshb $(OUT)/final.vtk); \
+	 $(BIN)/quality $(QUIET) -i $< -o $(FINAL) --json $(OUT)/final-gate.json \
 	   --plot $(OUT)/final-quality.svg $(GATE); rc=$$?; \
 	 if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo final-gate > $(OUT)/failed.stage; exit $$rc; fi; \
 	 echo $$rc > $(OUT)/final.status
@@ -571,7 +583,7 @@ summary_stages = $(foreach s,$(SUMMARY_STAGES),$(if $(call stage_in_run,$(s)),$(
 # summary_entries STAGES: their entries, comma-separated (STAGES is
 # expanded once, so each report is checked once).
 summary_entries = $(call summary_entry,$(firstword $(1)))$(foreach s,$(wordlist 2,99,$(1)),,$(newline)$(call summary_entry,$(s)))
-summary_json = {$(newline)  "schema": "pam.adapt-summary/1",$(newline)  "folder": $(call json_string,$(OUT)),$(newline)  "stages": [$(newline)$(call summary_entries,$(summary_stages))$(newline)  ],$(newline)  "final_gate_passed": $(if $(filter 0,$(file <$(OUT)/final.status)),true,false)$(newline)}
+summary_json = {$(newline)  "schema": "pam.adapt-summary/1",$(newline)  "folder": $(call json_string,$(OUT)),$(newline)  "stages": [$(newline)$(call summary_entries,$(summary_stages))$(newline)  ],$(newline)  "final_mesh": $(call json_string,$(FINAL)),$(newline)  "final_gate_passed": $(if $(filter 0,$(file <$(OUT)/final.status)),true,false)$(newline)}
 
 $(OUT)/summary.json: $(OUT)/final.status
 	$(file >$@.tmp,$(summary_json))

@@ -257,6 +257,37 @@ rerun_identical() {
   [ "$status" -eq 0 ]
 }
 
+@test "--final-format meshb writes the result as binary MEDIT with the same mesh, replaces the earlier format's, and a format it does not know is a usage error" {
+  need_example bracket
+  out="$BATS_TEST_TMPDIR/bracket-final"
+  adapt bracket "$out"
+  [ "$status" -eq 0 ]
+  [ -f "$out/final.mesh" ]
+  ex=$(example_dir bracket)
+  run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$ex/mesh-old.mesh" --from "$ex/model-old.msh" \
+    --to "$ex/model-new.msh" -o "$out" --final-format meshb
+  [ "$status" -eq 0 ]
+  [ -f "$out/final.meshb" ]
+  [ ! -e "$out/final.mesh" ]
+  [ "$(json_value "$out/summary.json" 'r["final_mesh"]')" = "$out/final.meshb" ]
+  # meshio, an independent reader, finds the mesh the gate measured: its
+  # counts in final-gate.json, and the repaired mesh's points.
+  "$PY" - "$out" <<'PYEOF'
+import json, sys
+import meshio
+out = sys.argv[1]
+m = meshio.read(out + "/final.meshb")
+r = meshio.read(out + "/repaired.meshb")
+counts = json.load(open(out + "/final-gate.json"))["counts"]
+assert sum(len(c.data) for c in m.cells if c.type == "tetra") == counts["tetrahedra"], counts
+assert (m.points == r.points).all()
+PYEOF
+  run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$ex/mesh-old.mesh" --from "$ex/model-old.msh" \
+    --to "$ex/model-new.msh" -o "$out" --final-format msh
+  [ "$status" -eq 2 ]
+  [ "$stderr" = "adapt: error: --final-format takes mesh, meshb or vtk, not 'msh'" ]
+}
+
 @test "an unchanged model gives back the original mesh, node for node, where the original meets the gate" {
   # bracket: a gmsh -3 original (tets); plate2d: planar triangles;
   # dodecahedron: a surface; shrink: planar triangles round a hole; crank,
