@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -127,7 +128,10 @@ std::optional<std::pair<std::size_t, std::size_t>> first_repeated_element(const 
     ++start[static_cast<std::size_t>(*std::min_element(v, v + N)) + 1];
   }
   for (std::size_t i = 1; i <= node_count; ++i) start[i] += start[i - 1];
-  std::vector<Keyed> bucketed(n);
+  // Default-initialised: every slot is written below, and zeroing as
+  // many bytes as the elements take first costs as much as the check.
+  const std::unique_ptr<Keyed[]> slots(new Keyed[n]);
+  Keyed* const bucketed = slots.get();
   for (std::size_t e = 0; e < n; ++e) {
     Keyed k;
     std::copy(b.element(e), b.element(e) + N, k.nodes.begin());
@@ -143,8 +147,8 @@ std::optional<std::pair<std::size_t, std::size_t>> first_repeated_element(const 
       first = std::pair<std::size_t, std::size_t>(static_cast<std::size_t>(earlier), static_cast<std::size_t>(later));
   };
   for (std::size_t v = 0, begin = 0; v < node_count; begin = static_cast<std::size_t>(start[v++])) {
-    const auto bucket_begin = bucketed.begin() + static_cast<std::ptrdiff_t>(begin);
-    const auto bucket_end = bucketed.begin() + start[v];
+    Keyed* const bucket_begin = bucketed + begin;
+    Keyed* const bucket_end = bucketed + start[v];
     if (bucket_end - bucket_begin < 2) continue;
     if (bucket_end - bucket_begin <= 16) {  // the usual few: each against those before it
       bool repeat = false;  // the rest of the bucket comes later in the file
