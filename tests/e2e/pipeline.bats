@@ -804,7 +804,7 @@ EOF
 
 @test "booster's fins widened (a change of part of the model): nodes beyond the change's reach keep their place, the final gate passes" {
   # fin_width 1.1 -> 1.3 moves the star's fin sides by 0.1 and nothing
-  # else. With the pipeline's reach (REASSIGN_FLAGS=--reach 20) reassign
+  # else. With the pipeline's reach (REASSIGN_FLAGS=--reach 5) reassign
   # leaves the nodes far from the fins where they were, and the first
   # smoothing (elements with a moved node, and the gate's) with them; the
   # paper's whole-entity backgrounds (REASSIGN_FLAGS=) move nearly all.
@@ -814,7 +814,7 @@ EOF
   out="$BATS_TEST_TMPDIR/finw"
   adapt_to booster finw "$out"
   [ "$status" -eq 0 ]
-  [ "$(json_value "$out/reassign.json" 'r["reach"]["factor"]')" = 20.0 ]
+  [ "$(json_value "$out/reassign.json" 'r["reach"]["factor"]')" = 5.0 ]
   [ "$(json_value "$out/reassign.json" 'r["reach"]["face_nodes_beyond"] > 2000')" = True ]
   kept=$(json_value "$out/lineage-report.json" 'r["nodes"]["kept"]')
   [ "$kept" -gt 2000 ]
