@@ -136,7 +136,17 @@ Json hexsheet_report(const HexsheetReportInput& in) {
         x["reason"] = o.reason;
       }
       if (in.mode == "auto")
-        x["criterion"] = o.pressed_hexes ? "pressed_hexes" : o.stretched_hexes ? "stretched_hexes" : "sheet_aspect_ratio";
+        x["criterion"] = o.narrowed_part != 0 ? "narrowed_sweep"
+                         : o.pressed_hexes    ? "pressed_hexes"
+                         : o.stretched_hexes  ? "stretched_hexes"
+                                              : "sheet_aspect_ratio";
+      if (o.narrowed_part != 0) {
+        x["part"] = o.narrowed_part;
+        x["part_layer_aspect_ratio"] = o.most_pressed;
+        x["hexahedra_out_of_bounds_before"] = o.out_of_bounds_before;
+        if (o.refusal == Refusal::None || o.refusal == Refusal::NoGain)
+          x["hexahedra_out_of_bounds_after"] = o.out_of_bounds_after;
+      }
       if (o.pressed_hexes) {
         x["most_pressed_hex_aspect_ratio"] = o.most_pressed;
         x["hexahedra_out_of_bounds_before"] = o.out_of_bounds_before;
@@ -196,6 +206,9 @@ Json hexsheet_report(const HexsheetReportInput& in) {
         x["layer_thickness"] = p.layer_thickness;
         x["layers_before"] = r.layers_before;
         x["layers_after"] = r.layers_after;
+        if (p.old_length > 0) x["old_length"] = p.old_length;
+        x["narrowed"] = p.narrowed;
+        if (!p.sheet_edits_first.empty()) x["sheet_edits_first"] = p.sheet_edits_first;
       }
       if (r.applied) {
         x["hexahedra_removed"] = r.hexes_removed;

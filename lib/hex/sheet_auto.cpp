@@ -11,6 +11,8 @@
 #include "hex/sheet_aspect_ratio.h"
 #include "hex/sheet_size_ratio.h"
 #include "hex/sheet_split.h"
+#include "hex/sweep_auto.h"
+#include "hex/sweep_detection.h"
 #include "hex/whisker_sheets.h"
 
 namespace pam::hex {
@@ -126,6 +128,132 @@ void remove_pressed_sheets(HexMesh& h, const MeshModel* model, const AutoOptions
       r.operations.push_back(std::move(op));
     }
     if (!kept) break;
+  }
+}
+
+// The removals across a narrowed sweep (sheet_auto.h).
+void remove_across_narrowed_parts(HexMesh& h, const MeshModel* model, const AutoOptions& o, AutoResult& r) {
+  if (!o.size_ratio_meshes.old_points) return;
+  std::vector<std::array<Index, 2>> rejected_edges;  // as in remove_pressed_sheets
+  const auto was_rejected = [&](const SheetSet& sheets, const Sheet& sh) {
+    std::set<std::uint64_t> mine;
+    for (Index e : sh.axis_edges) mine.insert(edge_key(sheets.edges.ends[e][0], sheets.edges.ends[e][1]));
+    for (const auto& x : rejected_edges)
+      if (mine.count(edge_key(h.representative(x[0]), h.representative(x[1])))) return true;
+    return false;
+  };
+  for (Ref volume : o.narrowed_parts) {
+    while (r.removal_trials < o.max_removal_trials) {
+      const SweepPart part = find_sweep(h, volume);
+      if (!part.sweep) break;
+      const double layer_ar = layer_aspect_ratio(h, part);
+      if (!out_of_bounds(layer_ar, o)) break;
+      const SheetSet sheets = whisker_sheets(h);
+      std::vector<std::pair<double, int>> candidates;  // (size ratio across the sweep, id), in id order
+      // Why none may be left: the sheets across the sweep that cross
+      // themselves, and those that did not contract (the least ratio).
+      int crossing = 0, crossing_themselves = 0, not_contracted = 0;
+      double least_ratio = std::numeric_limits<double>::infinity();
+      for (const Sheet& sh : sheets.sheets) {
+        if (was_rejected(sheets, sh)) continue;
+        double log_sum = 0;
+        int across = 0;
+        bool along = false, unknown = false;
+        for (const SheetHex& x : sh.hexes) {
+          if (h.hex_refs[x.hex] != volume) continue;
+          if (x.direction == part.hex_direction[x.hex]) {
+            along = true;  // a layer of the sweep: removing it is the re-sweep's business
+            break;
+          }
+          const double g = hex_size_ratio(h, x.hex, x.direction, o.size_ratio_meshes);
+          if (!(g > 0)) {
+            unknown = true;
+            break;
+          }
+          log_sum += std::log(g);
+          ++across;
+        }
+        if (along || unknown || across == 0) continue;
+        ++crossing;
+        const double ratio = std::exp(log_sum / across);
+        if (sh.self_intersecting)
+          ++crossing_themselves;
+        else if (!contracted(ratio)) {
+          ++not_contracted;
+          least_ratio = std::min(least_ratio, ratio);
+        } else
+          candidates.emplace_back(ratio, sh.id);
+      }
+      if (candidates.empty()) {
+        std::string why = "no sheet across the sweep of volume " + std::to_string(volume) + " left to remove (" +
+                          std::to_string(crossing) + " cross it, not tried before";
+        if (crossing_themselves > 0) why += "; " + std::to_string(crossing_themselves) + " cross themselves";
+        if (not_contracted > 0)
+          why += "; " + std::to_string(not_contracted) + " did not contract to 1/sqrt(2) or less (size ratio " +
+                 std::to_string(least_ratio) + " at the least)";
+        r.narrowed_unmended.emplace_back(volume, why + ")");
+        break;
+      }
+      std::vector<std::pair<double, int>> ordered;  // the most contracted first, a near tie to the lowest id
+      while (!candidates.empty()) {
+        std::size_t best = 0;
+        for (std::size_t i = 1; i < candidates.size(); ++i)
+          if (clearly_above(candidates[best].first, candidates[i].first)) best = i;
+        ordered.push_back(candidates[best]);
+        candidates.erase(candidates.begin() + static_cast<std::ptrdiff_t>(best));
+      }
+      const std::size_t out_before = hexes_out_of_bounds(h, o.min_ar, o.max_ar);
+      const double sj_before = min_scaled_jacobian(h);
+      bool kept = false;
+      for (const auto& [ratio, id] : ordered) {
+        if (r.removal_trials >= o.max_removal_trials) break;
+        ++r.removal_trials;
+        const Sheet& sh = sheets.sheets[id];
+        SheetOperation op;
+        op.kind = "remove";
+        op.narrowed_part = volume;
+        op.most_pressed = layer_ar;
+        op.sheet = id;
+        op.hexes = sh.hexes.size();
+        op.aspect_ratio_before = sh.aspect_ratio;
+        op.size_ratio = ratio;
+        op.min_scaled_jacobian_before = sj_before;
+        op.min_scaled_jacobian_after = sj_before;
+        op.sheet_min_scaled_jacobian_before = sheet_min_scaled_jacobian(h, sh);
+        op.out_of_bounds_before = out_before;
+        HexMesh trial = h;
+        const RemovalResult x = remove_sheet(trial, sheets, id, model);
+        op.refusal = x.refusal;
+        op.reason = x.reason;
+        if (x.refusal == Refusal::None) {
+          if (o.smooth) o.smooth(trial, x.changed_hexes);
+          op.out_of_bounds_after = hexes_out_of_bounds(trial, o.min_ar, o.max_ar);
+          const double sj_after = min_scaled_jacobian(trial);
+          const bool fewer = op.out_of_bounds_after * h.hexes.size() < out_before * trial.hexes.size();
+          if (fewer && at_least(sj_after, sj_before)) {
+            op.min_scaled_jacobian_after = sj_after;
+            op.sheet_min_scaled_jacobian_after = min_scaled_jacobian(trial, x.changed_hexes);
+          } else {
+            op.refusal = Refusal::NoGain;
+            op.reason = "removing sheet " + std::to_string(id) + " across the sweep of volume " +
+                        std::to_string(volume) + " and smoothing leaves " + std::to_string(op.out_of_bounds_after) +
+                        " of " + std::to_string(trial.hexes.size()) + " hexes out of bounds (" +
+                        std::to_string(out_before) + " of " + std::to_string(h.hexes.size()) +
+                        " before) and a min scaled Jacobian of " + std::to_string(sj_after) + " (" +
+                        std::to_string(sj_before) + " before)";
+          }
+        }
+        if (op.refusal == Refusal::None) {
+          h = std::move(trial);
+          kept = true;
+          r.operations.push_back(std::move(op));
+          break;
+        }
+        for (Index e : sh.axis_edges) rejected_edges.push_back(sheets.edges.ends[e]);
+        r.operations.push_back(std::move(op));
+      }
+      if (!kept) break;
+    }
   }
 }
 
@@ -267,6 +395,13 @@ AutoResult auto_sheets(HexMesh& h, const MeshModel* model, const AutoOptions& o)
   const SheetSet first = whisker_sheets(h);
   const bool work = std::any_of(first.sheets.begin(), first.sheets.end(),
                                 [&](const Sheet& sh) { return out_of_bounds(sh.aspect_ratio, o); });
+  remove_across_narrowed_parts(h, model, o, r);
+  if (o.stop_when_a_narrowed_part_is_unmended)
+    for (const auto& [volume, why] : r.narrowed_unmended)
+      if (std::none_of(r.operations.begin(), r.operations.end(), [v = volume](const SheetOperation& x) {
+            return x.narrowed_part == v && x.refusal == Refusal::None;
+          }))
+        return r;
   if (work) remove_pressed_sheets(h, model, o, r);
   std::set<std::vector<std::uint64_t>> refused;
   int applied = 0;

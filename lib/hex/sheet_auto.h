@@ -27,6 +27,18 @@
 // where it grew), the size ratio of §5.2.2's last paragraph read off the
 // hexes.
 //
+// First of all, the removals across a narrowed sweep (sweep_auto.h): for
+// each volume in narrowed_parts (a sweep out of bounds as a whole whose
+// length per layer did not change) while its layers are still out of
+// bounds as a whole (the mean AR along its sweep), a sheet whose hexes in
+// the part all lie across its sweep and that contracted there (size ratio,
+// geometric mean over those hexes, 1/sqrt(2) or less) is removed on a
+// copy, the result smoothed, and kept when fewer of the mesh's hexes are
+// out of bounds (per hex of the mesh) and the min scaled Jacobian is not
+// lower, as for the pressed-hexes removals (the same trial budget); the
+// most contracted first, a near tie to the lowest id. The paper's
+// operation for the crank's board (Figure 17: a sheet removed in it).
+//
 // After the sheets' means, the mirror of the first step, the splits a
 // sheet's mean hides: a sheet within the bounds on average with hexes
 // stretched below min_ar along its axis (a quad mesh's chords turn, so one
@@ -77,6 +89,14 @@ struct AutoOptions {
   // its axis is refused, not_contracted), and a split's K is the size
   // ratio's layer count where that is 2 or more.
   SizeRatioMeshes size_ratio_meshes;
+  // Sweep parts (volume refs) to narrow by removals across their sweep
+  // (above); needs size_ratio_meshes.
+  std::vector<Ref> narrowed_parts;
+  // Return right after those removals when one of narrowed_parts is left
+  // out of bounds without any removal applied to it (no candidate, or none
+  // kept): the caller re-sweeps it and starts again, so the other edits
+  // would be thrown away. auto_rounds keeps it for its first round only.
+  bool stop_when_a_narrowed_part_is_unmended = false;
 };
 
 // One operation tried, applied or refused.
@@ -84,6 +104,7 @@ struct SheetOperation {
   std::string kind;  // "remove" or "split"
   bool pressed_hexes = false;  // a pressed-hexes removal (above), not the sheet's mean AR
   bool stretched_hexes = false;  // a stretched-hexes split (above)
+  Ref narrowed_part = 0;  // a removal across this narrowed part's sweep (above); 0: not one
   // pressed_hexes: the largest AR along the axis over the sheet's (counted) hexes;
   // stretched_hexes: the smallest
   double most_pressed = 0;
@@ -116,6 +137,10 @@ struct AutoResult {
   std::vector<SheetLeft> left;             // in the final mesh's sheet ids
   int removal_trials = 0;                  // pressed-hexes trials spent
   int split_trials = 0;                    // stretched-hexes trials spent
+  // Per narrowed part the removals left out of bounds with no candidate:
+  // why none was left (the sheets across its sweep that cross themselves,
+  // that did not contract).
+  std::vector<std::pair<Ref, std::string>> narrowed_unmended;
   bool within_bounds() const { return left.empty(); }
 };
 

@@ -23,8 +23,10 @@ RoundsResult auto_rounds(HexMesh& h, const MeshModel* model, AutoOptions options
     if (round_started) round_started(r.rounds);
     AutoResult a = auto_sheets(h, model, options);
     options.max_removal_trials -= a.removal_trials;
+    options.stop_when_a_narrowed_part_is_unmended = false;
     const bool edited = any_applied(a.operations);
     r.operations.insert(r.operations.end(), a.operations.begin(), a.operations.end());
+    r.narrowed_unmended.insert(r.narrowed_unmended.end(), a.narrowed_unmended.begin(), a.narrowed_unmended.end());
     left = std::move(a.left);
     if (!edited || !smooth_changed) break;
     smooth_changed();

@@ -20,6 +20,7 @@ namespace pam::hex {
 struct RoundsResult {
   std::vector<SheetOperation> operations;  // every round's, in order
   std::vector<SheetLeft> left;             // in the final mesh's sheet ids
+  std::vector<std::pair<Ref, std::string>> narrowed_unmended;  // every round's (AutoResult)
   int rounds = 0;
 };
 

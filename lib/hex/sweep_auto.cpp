@@ -1,7 +1,10 @@
 #include "hex/sweep_auto.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
+#include "hex/figure_tolerance.h"
 #include "hex/sheet_aspect_ratio.h"
 
 namespace pam::hex {
@@ -19,6 +22,14 @@ double thickness_of(const SweepPart& part, const LayerThickness& thickness) {
 }
 
 }  // namespace
+
+int layers_at_old_thickness(const SweepPart& part, double old_length) {
+  if (!(old_length > 0) || part.layers <= 0) return 0;
+  const double q = part.layers * part.length / old_length;
+  int n = static_cast<int>(std::floor(q));
+  if (at_least(q - n, 0.5)) ++n;  // a half rounds up, within the tolerance
+  return std::max(1, n);
+}
 
 double layer_aspect_ratio(const HexMesh& h, const SweepPart& part) {
   if (!part.sweep || part.hexes.empty()) return 0;
@@ -44,7 +55,8 @@ PartResweep resweep_volume(HexMesh& h, Ref volume, int layers, const LayerThickn
 
 std::vector<PartResweep> auto_resweeps(HexMesh& h, double min_ar, double max_ar, const LayerThickness& thickness,
                                        const MeshModel* model, const std::vector<double>* unsmoothed,
-                                       std::size_t max_hexes) {
+                                       std::size_t max_hexes, const OldLength& old_length,
+                                       const std::vector<Ref>& resweep_anyway) {
   std::vector<PartResweep> out;
   for (Ref volume : hex_volumes(h)) {
     PartResweep p;
@@ -62,7 +74,18 @@ std::vector<PartResweep> auto_resweeps(HexMesh& h, double min_ar, double max_ar,
     p.result.length = p.part.length;
     const int layers = resweep_layers(p.part.length, p.layer_thickness);
     p.result.layers_after = layers;
-    if (p.layer_aspect_ratio >= min_ar && p.layer_aspect_ratio <= max_ar) {
+    p.old_length = old_length ? old_length(p.part) : 0.0;
+    const bool out_of_bounds = p.layer_aspect_ratio < min_ar || p.layer_aspect_ratio > max_ar;
+    const bool anyway = std::find(resweep_anyway.begin(), resweep_anyway.end(), volume) != resweep_anyway.end();
+    if (out_of_bounds && !anyway && layers_at_old_thickness(p.part, p.old_length) == p.part.layers) {
+      p.narrowed = true;
+      p.result.reason = "its layers are out of bounds as a whole (mean AR along the sweep " +
+                        short_number(p.layer_aspect_ratio) + ") but its length along the sweep (" +
+                        short_number(p.part.length) + ", " + short_number(p.old_length) +
+                        " in the old mesh) holds its " + std::to_string(p.part.layers) +
+                        " layers at the old thickness: its cross-section changed, not its length; left to the "
+                        "sheet edits (removals across the sweep)";
+    } else if (p.layer_aspect_ratio >= min_ar && p.layer_aspect_ratio <= max_ar) {
       p.result.reason = "its layers are within bounds as a whole (mean AR along the sweep " +
                         short_number(p.layer_aspect_ratio) + ")";
     } else if (const std::size_t after = h.hexes.size() - p.part.hexes.size() +

@@ -5,7 +5,8 @@
 # with the invariants of ARCHITECTURE §5 and the lineage, refusals and bad
 # input (exit 1 or 3, one line, nothing written for 3), --auto on a
 # stretched and a pressed block (the sheet edits alone, and the re-sweep of
-# the block as a whole), a mesh that is no sweep (--resweep refused, --auto
+# the block as a whole; a sweep narrowed across its sweep gets a sheet
+# removed instead), a mesh that is no sweep (--resweep refused, --auto
 # on the sheets), the size ratio against --old-mesh, and identical reruns.
 bats_require_minimum_version 1.5.0
 
@@ -180,6 +181,40 @@ PY
   block cube 3 3 3
   run -0 "$BIN/hexsheet" -q -i cube/mesh.mesh --model cube/model.mesh -o cube.mesh --auto --json cube.json
   [ "$(json_value cube.json '[(x["tried"], x["reason"]) for x in r["resweeps"]], r["hexahedra_kept"]')" = "([(False, 'its layers are within bounds as a whole (mean AR along the sweep 1)')], 27)" ]
+}
+
+@test "--auto --old-mesh: a sweep narrowed across its sweep gets a sheet removed across it, one lengthened along it is re-swept" {
+  # A block 3 x 1.5 x 3 of 6 x 3 x 4 hexes (0.5 x 0.5 x 0.75) whose profile
+  # has one quad collapsed (hexsheet_collapsed_profile.py), so it is a sweep
+  # along z only, as the crank's board.
+  collapsed() { block "$1" 6 3 4 "$2" "$3" "$4" && "$PY" "$TOP/tests/e2e/hexsheet_collapsed_profile.py" "$1/mesh.mesh" "$1/c.mesh" 6 3 4 4 1; }
+  collapsed old 3 1.5 3
+  # Narrowed to 2 wide: hexes 1/3 x 0.5 x 0.75, deeper along the sweep than
+  # wide (mean AR along it 0.585 < 0.6), its length 3 as in the old mesh:
+  # left to the sheet edits, which remove one straight layer across x (size
+  # ratio 2/3), after which the part is within bounds; no re-sweep (before,
+  # it was re-swept 4 -> 5 layers and every hex replaced).
+  collapsed narrow 2 1.5 3
+  run -0 "$BIN/hexsheet" -q -i narrow/c.mesh --model narrow/model.mesh -o narrow.mesh --auto --old-mesh old/c.mesh \
+    --json narrow.json --lineage narrow-l.json
+  run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$SCHEMA" narrow.json
+  [ "$(json_value narrow.json '[(x["sweep"], x["narrowed"], x["tried"], x["applied"], round(x["old_length"], 9)) for x in r["resweeps"]]')" = "[(True, True, False, False, 3.0)]" ]
+  [[ "$(json_value narrow.json 'r["resweeps"][0]["reason"]')" == *"holds its 4 layers at the old thickness: its cross-section changed, not its length; left to the sheet edits"* ]]
+  [ "$(json_value narrow.json '[(o["operation"], o["criterion"], o["part"], o["applied"], round(o["size_ratio"], 9)) for o in r["operations"]]')" = "[('remove', 'narrowed_sweep', 1, True, 0.666666667)]" ]
+  [ "$(json_value narrow.json 'r["status"], r["before"]["hexahedra"], r["after"]["hexahedra"], r["hexahedra_kept"]')" = "('every sheet within bounds', 68, 56, 44)" ]
+  run -0 "$BIN/pam_check_invariants" narrow.mesh --reference narrow/c.mesh --lineage narrow-l.json \
+    --volumes-preserved 1e-12 --model narrow/model.mesh
+  # Without the removals (no trial budget) the sheet edits cannot mend it:
+  # re-swept after all, from the mesh before, with what they found.
+  run -0 "$BIN/hexsheet" -q -i narrow/c.mesh --model narrow/model.mesh -o n0.mesh --auto --old-mesh old/c.mesh \
+    --removal-trials 0 --json n0.json
+  run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$SCHEMA" n0.json
+  [ "$(json_value n0.json '[(x["narrowed"], x["applied"], x["layers_before"], x["layers_after"], x["sheet_edits_first"]) for x in r["resweeps"]]')" = "[(False, True, 4, 5, 'left to the sheet edits first (its length per layer did not change): no removal across its sweep tried; re-swept')]" ]
+  # Lengthened along its sweep (3 -> 6): re-swept with 8 layers of the old
+  # thickness, no sheet edited.
+  collapsed long 3 1.5 6
+  run -0 "$BIN/hexsheet" -q -i long/c.mesh --model long/model.mesh -o long.mesh --auto --old-mesh old/c.mesh --json long.json
+  [ "$(json_value long.json '[(x["narrowed"], x["applied"], x["layers_before"], x["layers_after"]) for x in r["resweeps"]], r["operations"], r["after"]["hexahedra"]')" = "([(False, True, 4, 8)], [], 136)" ]
 }
 
 @test "a mesh that is no sweep (a cube inside a cube): --resweep refused with where its layers turn, --auto falls back to the sheets" {

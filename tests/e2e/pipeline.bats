@@ -404,7 +404,12 @@ PY
   # of [0.6, 2] as a whole, so both are re-swept with layers of the old
   # shape (the old thickness scaled as their source faces' edges shrank):
   # the tip 6 -> 18 layers, the board 8 -> 9; no sheet needs an edit after
-  # (examples/crank/README.md, docs/hexsheet.md).
+  # (examples/crank/README.md, docs/hexsheet.md). The board's length did not
+  # change (8 layers at the old thickness), so it goes to the sheet edits
+  # first, for a removal across its width (the paper's operation); none can
+  # be removed there (the seven sheets across it cross themselves in the
+  # wheels' or the board's profile, or turn and did not contract to
+  # 1/sqrt(2)), so it is re-swept after all, and the report says so.
   need_example crank
   out="$BATS_TEST_TMPDIR/crank"
   adapt crank "$out"
@@ -414,6 +419,8 @@ PY
   [ "$(json_value "$out/hexsheet.json" 'r["status"], r["out_of_bounds"]')" = "('every sheet within bounds', [])" ]
   [ "$(json_value "$out/hexsheet.json" '[(x["volume"], x["layers_before"], x["layers_after"]) for x in r["resweeps"] if x["applied"]]')" = "[(7, 8, 9), (102, 6, 18)]" ]
   [ "$(json_value "$out/hexsheet.json" '[p["volume"] for p in r["parts"] if p["sweep"]]')" = "[1, 7, 100, 101, 102]" ]
+  [ "$(json_value "$out/hexsheet.json" '[(x["volume"], "sheet_edits_first" in x) for x in r["resweeps"] if x["applied"]]')" = "[(7, True), (102, False)]" ]
+  [[ "$(json_value "$out/hexsheet.json" 'r["resweeps"][1]["sheet_edits_first"]')" == *"no sheet across the sweep of volume 7 left to remove (7 cross it, not tried before; 6 cross themselves; 1 did not contract to 1/sqrt(2) or less"*"re-swept" ]]
   [ "$(json_value "$out/final-gate.json" 'r["status"]')" = ok ]
   # Hexes per part: the left tip (1) and both wheels (100, 101) as many as
   # before; the board (7) and the right tip (102) their layers' worth.

@@ -53,6 +53,10 @@ int main(int argc, char** argv) {
                "(no smoothing); refused, with the reason,\n"
                "when the part is not a sweep. --auto first re-sweeps each part whose layers, as a whole, are out of\n"
                "[a, A] (the mean AR along its sweep; not with --no-resweep), then edits the sheets of the rest.\n"
+               "With --old-mesh, a part whose length along its sweep still holds its layers at the old thickness\n"
+               "(its cross-section changed, not its length) is left to the sheet edits first: sheets across its\n"
+               "sweep that contracted to 1/sqrt(2) or less are removed (each tried, smoothed, kept when better)\n"
+               "while it is out of bounds; where they cannot mend it, it is re-swept after all.\n"
                "Exit 0: done; 1: an operation refused, or sheets left out of bounds (output written, valid);\n"
                "3: bad input (a mesh with tets, a sheet id the mesh does not have)."};
   pam::cli::CommonOptions o;
@@ -198,6 +202,9 @@ int main(int argc, char** argv) {
       if (!(old_edge > 0)) return 0.0;
       return pam::hex::columns_length(p, old_mesh->coords) / p.layers * p.source_edge_length / old_edge;
     };
+    const pam::hex::OldLength old_length = [&](const pam::hex::SweepPart& p) {
+      return old_mesh ? pam::hex::columns_length(p, old_mesh->coords) : 0.0;
+    };
     std::vector<pam::hex::SweepPart> parts;
     const std::vector<pam::Ref> volumes = pam::hex::hex_volumes(h);
     for (pam::Ref v : volumes) parts.push_back(pam::hex::find_sweep(h, v));
@@ -257,12 +264,21 @@ int main(int argc, char** argv) {
       log.progress("re-sweeping volume " + std::to_string(volume) + " of " + o.input());
       resweeps.push_back(pam::hex::resweep_volume(h, volume, layers, old_thickness, model, unsmoothed_points));
     }
-    if (automatic) {
-      if (!no_resweep) log.progress("looking for parts of " + o.input() + " to re-sweep");
-      if (!no_resweep)
-        resweeps = pam::hex::auto_resweeps(
-            h, bounds.min_ar, bounds.max_ar, old_thickness, model, unsmoothed_points,
-            static_cast<std::size_t>(std::floor(max_growth * static_cast<double>(h.hexes.size()))));
+    // --auto: the mesh before its re-sweeps, for a second start when the
+    // sheet edits cannot mend a part left to them as narrowed.
+    std::optional<pam::hex::HexMesh> before_resweeps;
+    const std::size_t input_hexes = h.hexes.size();
+    // The size ratio decides the removals across a narrowed part's sweep.
+    const bool narrowing = old_mesh && !no_size_ratio;
+    const auto run_auto_resweeps = [&](const std::vector<pam::Ref>& resweep_anyway) {
+      return pam::hex::auto_resweeps(h, bounds.min_ar, bounds.max_ar, old_thickness, model, unsmoothed_points,
+                                     static_cast<std::size_t>(std::floor(max_growth * static_cast<double>(input_hexes))),
+                                     narrowing ? old_length : pam::hex::OldLength{}, resweep_anyway);
+    };
+    if (automatic && !no_resweep) {
+      log.progress("looking for parts of " + o.input() + " to re-sweep");
+      if (narrowing) before_resweeps = h;
+      resweeps = run_auto_resweeps({});
     }
     if (!requests.empty()) {
       log.progress("editing the sheets of " + o.input());
@@ -270,15 +286,60 @@ int main(int argc, char** argv) {
       rounds = 1;
       if (pam::hex::any_applied(operations) && !no_smooth) smooth_changed();
     } else if (automatic) {
-      bounds.max_hexes = static_cast<std::size_t>(std::floor(max_growth * static_cast<double>(h.hexes.size())));
       if (old_mesh && !no_size_ratio) bounds.size_ratio_meshes = {&old_mesh->coords, unsmoothed ? &unsmoothed->coords : nullptr};
       if (!no_smooth)
         bounds.smooth = [&](pam::hex::HexMesh& m, const std::vector<std::uint8_t>& changed) {
           smooth_mesh(m, changed, pam::smooth::SmoothOptions{}.iterations);
         };
-      pam::hex::RoundsResult a = pam::hex::auto_rounds(
-          h, model, bounds, max_rounds, no_smooth ? std::function<void()>() : std::function<void()>(smooth_changed),
-          [&](int round) { log.progress("adapting the sheets of " + o.input() + ", round " + std::to_string(round)); });
+      const auto run_rounds = [&]() {
+        bounds.max_hexes = static_cast<std::size_t>(std::floor(max_growth * static_cast<double>(h.hexes.size())));
+        bounds.narrowed_parts.clear();
+        for (const pam::hex::PartResweep& p : resweeps)
+          if (p.narrowed) bounds.narrowed_parts.push_back(p.result.volume);
+        bounds.stop_when_a_narrowed_part_is_unmended = before_resweeps.has_value();
+        return pam::hex::auto_rounds(
+            h, model, bounds, max_rounds, no_smooth ? std::function<void()>() : std::function<void()>(smooth_changed),
+            [&](int round) { log.progress("adapting the sheets of " + o.input() + ", round " + std::to_string(round)); });
+      };
+      pam::hex::RoundsResult a = run_rounds();
+      // A narrowed part the sheet edits could not mend (no removal across
+      // its sweep applied, or sheets left out of bounds) is re-swept after
+      // all: a second start from the mesh before the re-sweeps.
+      std::vector<pam::Ref> failed;
+      std::vector<std::string> why;
+      for (const pam::Ref v : bounds.narrowed_parts) {
+        std::size_t tried = 0, applied = 0;
+        std::string first, unmended;
+        for (const auto& [volume, sentence] : a.narrowed_unmended)
+          if (volume == v && unmended.empty()) unmended = sentence;
+        for (const pam::hex::SheetOperation& x : a.operations)
+          if (x.narrowed_part == v) {
+            ++tried;
+            applied += x.refusal == pam::hex::Refusal::None;
+            if (first.empty() && x.refusal != pam::hex::Refusal::None) first = x.reason;
+          }
+        if (applied > 0 && a.left.empty()) continue;
+        failed.push_back(v);
+        std::string none = tried == 0 ? "no removal across its sweep tried"
+                                      : std::to_string(tried) + " removals across its sweep tried, none applied (the first: " +
+                                            first + ")";
+        if (!unmended.empty()) none += "; " + unmended;
+        why.push_back(applied == 0 ? none
+                                   : std::to_string(applied) + " removals across its sweep applied, but " +
+                                         std::to_string(a.left.size()) + " sheets left out of bounds");
+      }
+      if (!failed.empty() && before_resweeps) {
+        log.progress("the sheet edits could not mend every narrowed part; re-sweeping them");
+        h = *before_resweeps;
+        smoothing.reset();
+        resweeps = run_auto_resweeps(failed);
+        for (pam::hex::PartResweep& p : resweeps)
+          for (std::size_t k = 0; k < failed.size(); ++k)
+            if (p.result.volume == failed[k])
+              p.sheet_edits_first = "left to the sheet edits first (its length per layer did not change): " + why[k] +
+                                    "; re-swept";
+        a = run_rounds();
+      }
       operations = std::move(a.operations);
       left = std::move(a.left);
       rounds = a.rounds;
