@@ -209,7 +209,7 @@ PY
   run -0 "$BIN/hexsheet" -q -i narrow/c.mesh --model narrow/model.mesh -o n0.mesh --auto --old-mesh old/c.mesh \
     --removal-trials 0 --json n0.json
   run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$SCHEMA" n0.json
-  [ "$(json_value n0.json '[(x["narrowed"], x["applied"], x["layers_before"], x["layers_after"], x["sheet_edits_first"]) for x in r["resweeps"]]')" = "[(False, True, 4, 5, 'left to the sheet edits first (its length per layer did not change): no removal across its sweep tried; re-swept')]" ]
+  [ "$(json_value n0.json '[(x["narrowed"], x["applied"], x["layers_before"], x["layers_after"], x["sheet_edits_first"]) for x in r["resweeps"]]')" = "[(False, True, 4, 5, 'left to the sheet edits first (its length per layer did not change): no removal across its sweep tried; re-swept after all')]" ]
   # Lengthened along its sweep (3 -> 6): re-swept with 8 layers of the old
   # thickness, no sheet edited.
   collapsed long 3 1.5 6

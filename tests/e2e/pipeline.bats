@@ -420,7 +420,7 @@ PY
   [ "$(json_value "$out/hexsheet.json" '[(x["volume"], x["layers_before"], x["layers_after"]) for x in r["resweeps"] if x["applied"]]')" = "[(7, 8, 9), (102, 6, 18)]" ]
   [ "$(json_value "$out/hexsheet.json" '[p["volume"] for p in r["parts"] if p["sweep"]]')" = "[1, 7, 100, 101, 102]" ]
   [ "$(json_value "$out/hexsheet.json" '[(x["volume"], "sheet_edits_first" in x) for x in r["resweeps"] if x["applied"]]')" = "[(7, True), (102, False)]" ]
-  [[ "$(json_value "$out/hexsheet.json" 'r["resweeps"][1]["sheet_edits_first"]')" == *"no sheet across the sweep of volume 7 left to remove (7 cross it, not tried before; 6 cross themselves; 1 did not contract to 1/sqrt(2) or less"*"re-swept" ]]
+  [[ "$(json_value "$out/hexsheet.json" 'r["resweeps"][1]["sheet_edits_first"]')" == *"no sheet across the sweep of volume 7 left to remove (7 cross it, not tried before; 6 cross themselves; 1 did not contract to 1/sqrt(2) or less"*"; re-swept after all" ]]
   [ "$(json_value "$out/final-gate.json" 'r["status"]')" = ok ]
   # Hexes per part: the left tip (1) and both wheels (100, 101) as many as
   # before; the board (7) and the right tip (102) their layers' worth.

@@ -291,17 +291,19 @@ int main(int argc, char** argv) {
         bounds.smooth = [&](pam::hex::HexMesh& m, const std::vector<std::uint8_t>& changed) {
           smooth_mesh(m, changed, pam::smooth::SmoothOptions{}.iterations);
         };
-      const auto run_rounds = [&]() {
+      // `first_start`: a second start may follow, so the first may stop
+      // as soon as a narrowed part is left unmended.
+      const auto run_rounds = [&](bool first_start) {
         bounds.max_hexes = static_cast<std::size_t>(std::floor(max_growth * static_cast<double>(h.hexes.size())));
         bounds.narrowed_parts.clear();
         for (const pam::hex::PartResweep& p : resweeps)
           if (p.narrowed) bounds.narrowed_parts.push_back(p.result.volume);
-        bounds.stop_when_a_narrowed_part_is_unmended = before_resweeps.has_value();
+        bounds.stop_when_a_narrowed_part_is_unmended = first_start && before_resweeps.has_value();
         return pam::hex::auto_rounds(
             h, model, bounds, max_rounds, no_smooth ? std::function<void()>() : std::function<void()>(smooth_changed),
             [&](int round) { log.progress("adapting the sheets of " + o.input() + ", round " + std::to_string(round)); });
       };
-      pam::hex::RoundsResult a = run_rounds();
+      pam::hex::RoundsResult a = run_rounds(true);
       // A narrowed part the sheet edits could not mend (no removal across
       // its sweep applied, or sheets left out of bounds) is re-swept after
       // all: a second start from the mesh before the re-sweeps.
@@ -337,8 +339,8 @@ int main(int argc, char** argv) {
           for (std::size_t k = 0; k < failed.size(); ++k)
             if (p.result.volume == failed[k])
               p.sheet_edits_first = "left to the sheet edits first (its length per layer did not change): " + why[k] +
-                                    "; re-swept";
-        a = run_rounds();
+                                    (p.result.applied ? "; re-swept after all" : "; then not re-swept either (see reason)");
+        a = run_rounds(false);
       }
       operations = std::move(a.operations);
       left = std::move(a.left);
