@@ -15,6 +15,7 @@
 #include "hex/hex_lineage.h"
 #include "hex/hex_mesh.h"
 #include "hex/hexsheet_report.h"
+#include "hex/narrowed_sweeps.h"
 #include "hex/sheet_auto.h"
 #include "hex/sheet_requests.h"
 #include "hex/sheet_rounds.h"
@@ -264,87 +265,42 @@ int main(int argc, char** argv) {
       log.progress("re-sweeping volume " + std::to_string(volume) + " of " + o.input());
       resweeps.push_back(pam::hex::resweep_volume(h, volume, layers, old_thickness, model, unsmoothed_points));
     }
-    // --auto: the mesh before its re-sweeps, for a second start when the
-    // sheet edits cannot mend a part left to them as narrowed.
-    std::optional<pam::hex::HexMesh> before_resweeps;
-    const std::size_t input_hexes = h.hexes.size();
-    // The size ratio decides the removals across a narrowed part's sweep.
-    const bool narrowing = old_mesh && !no_size_ratio;
-    const auto run_auto_resweeps = [&](const std::vector<pam::Ref>& resweep_anyway) {
-      return pam::hex::auto_resweeps(h, bounds.min_ar, bounds.max_ar, old_thickness, model, unsmoothed_points,
-                                     static_cast<std::size_t>(std::floor(max_growth * static_cast<double>(input_hexes))),
-                                     narrowing ? old_length : pam::hex::OldLength{}, resweep_anyway);
-    };
-    if (automatic && !no_resweep) {
-      log.progress("looking for parts of " + o.input() + " to re-sweep");
-      if (narrowing) before_resweeps = h;
-      resweeps = run_auto_resweeps({});
-    }
     if (!requests.empty()) {
       log.progress("editing the sheets of " + o.input());
       operations = pam::hex::apply_requests(h, input_sheets, requests, model);
       rounds = 1;
       if (pam::hex::any_applied(operations) && !no_smooth) smooth_changed();
     } else if (automatic) {
-      if (old_mesh && !no_size_ratio) bounds.size_ratio_meshes = {&old_mesh->coords, unsmoothed ? &unsmoothed->coords : nullptr};
+      // The size ratio decides the removals across a narrowed part's sweep,
+      // so a part is left to them as narrowed only with it.
+      const bool size_ratio = old_mesh && !no_size_ratio;
+      if (size_ratio) bounds.size_ratio_meshes = {&old_mesh->coords, unsmoothed ? &unsmoothed->coords : nullptr};
       if (!no_smooth)
         bounds.smooth = [&](pam::hex::HexMesh& m, const std::vector<std::uint8_t>& changed) {
           smooth_mesh(m, changed, pam::smooth::SmoothOptions{}.iterations);
         };
-      // `first_start`: a second start may follow, so the first may stop
-      // as soon as a narrowed part is left unmended.
-      const auto run_rounds = [&](bool first_start) {
-        bounds.max_hexes = static_cast<std::size_t>(std::floor(max_growth * static_cast<double>(h.hexes.size())));
-        bounds.narrowed_parts.clear();
-        for (const pam::hex::PartResweep& p : resweeps)
-          if (p.narrowed) bounds.narrowed_parts.push_back(p.result.volume);
-        bounds.stop_when_a_narrowed_part_is_unmended = first_start && before_resweeps.has_value();
-        return pam::hex::auto_rounds(
-            h, model, bounds, max_rounds, no_smooth ? std::function<void()>() : std::function<void()>(smooth_changed),
-            [&](int round) { log.progress("adapting the sheets of " + o.input() + ", round " + std::to_string(round)); });
+      pam::hex::ResweepsAndRoundsOptions sweeps;
+      sweeps.resweep = !no_resweep;
+      sweeps.thickness = old_thickness;
+      if (size_ratio) sweeps.old_length = old_length;
+      sweeps.unsmoothed = unsmoothed_points;
+      sweeps.max_growth = max_growth;
+      sweeps.max_rounds = max_rounds;
+      pam::hex::ResweepsAndRoundsCallbacks callbacks;
+      if (!no_smooth) callbacks.smooth_changed = smooth_changed;
+      callbacks.round_started = [&](int round) {
+        log.progress("adapting the sheets of " + o.input() + ", round " + std::to_string(round));
       };
-      pam::hex::RoundsResult a = run_rounds(true);
-      // A narrowed part the sheet edits could not mend (no removal across
-      // its sweep applied, or sheets left out of bounds) is re-swept after
-      // all: a second start from the mesh before the re-sweeps.
-      std::vector<pam::Ref> failed;
-      std::vector<std::string> why;
-      for (const pam::Ref v : bounds.narrowed_parts) {
-        std::size_t tried = 0, applied = 0;
-        std::string first, unmended;
-        for (const auto& [volume, sentence] : a.narrowed_unmended)
-          if (volume == v && unmended.empty()) unmended = sentence;
-        for (const pam::hex::SheetOperation& x : a.operations)
-          if (x.narrowed_part == v) {
-            ++tried;
-            applied += x.refusal == pam::hex::Refusal::None;
-            if (first.empty() && x.refusal != pam::hex::Refusal::None) first = x.reason;
-          }
-        if (applied > 0 && a.left.empty()) continue;
-        failed.push_back(v);
-        std::string none = tried == 0 ? "no removal across its sweep tried"
-                                      : std::to_string(tried) + " removals across its sweep tried, none applied (the first: " +
-                                            first + ")";
-        if (!unmended.empty()) none += "; " + unmended;
-        why.push_back(applied == 0 ? none
-                                   : std::to_string(applied) + " removals across its sweep applied, but " +
-                                         std::to_string(a.left.size()) + " sheets left out of bounds");
-      }
-      if (!failed.empty() && before_resweeps) {
+      callbacks.resweeps_started = [&]() { log.progress("looking for parts of " + o.input() + " to re-sweep"); };
+      callbacks.second_start = [&]() {
         log.progress("the sheet edits could not mend every narrowed part; re-sweeping them");
-        h = *before_resweeps;
         smoothing.reset();
-        resweeps = run_auto_resweeps(failed);
-        for (pam::hex::PartResweep& p : resweeps)
-          for (std::size_t k = 0; k < failed.size(); ++k)
-            if (p.result.volume == failed[k])
-              p.sheet_edits_first = "left to the sheet edits first (its length per layer did not change): " + why[k] +
-                                    (p.result.applied ? "; re-swept after all" : "; then not re-swept either (see reason)");
-        a = run_rounds(false);
-      }
-      operations = std::move(a.operations);
-      left = std::move(a.left);
-      rounds = a.rounds;
+      };
+      pam::hex::ResweepsAndRounds a = pam::hex::auto_resweeps_and_rounds(h, model, bounds, sweeps, callbacks);
+      resweeps = std::move(a.resweeps);
+      operations = std::move(a.rounds.operations);
+      left = std::move(a.rounds.left);
+      rounds = a.rounds.rounds;
     }
     output = pam::hex::to_mesh(h, &old_to_new);
     const pam::hex::SheetSet sheets = pam::hex::whisker_sheets(h);
