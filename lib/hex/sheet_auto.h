@@ -94,8 +94,9 @@ struct AutoOptions {
   std::vector<Ref> narrowed_parts;
   // Return right after those removals when one of narrowed_parts is left
   // out of bounds without any removal applied to it (no candidate, or none
-  // kept): the caller re-sweeps it and starts again, so the other edits
-  // would be thrown away. auto_rounds keeps it for its first round only.
+  // kept): narrowed_sweeps.h re-sweeps it and starts again, so the edits
+  // after would be thrown away. auto_rounds keeps it for its first round
+  // only.
   bool stop_when_a_narrowed_part_is_unmended = false;
 };
 

@@ -17,7 +17,7 @@
 // every hex to fix what the removal of sheets across the sweep fixes, so
 // such a part is left to the sheet edits (`narrowed`, with the reason;
 // AutoOptions::narrowed_parts), and re-swept only when they cannot mend
-// it (the caller asks again with the volume in `resweep_anyway`).
+// it (narrowed_sweeps.h asks again with the volume in `resweep_anyway`).
 
 #include <functional>
 #include <string>
