@@ -15,6 +15,7 @@
 #include "hex/hex_lineage.h"
 #include "hex/hex_mesh.h"
 #include "hex/hexsheet_report.h"
+#include "hex/narrowed_sweeps.h"
 #include "hex/sheet_auto.h"
 #include "hex/sheet_requests.h"
 #include "hex/sheet_rounds.h"
@@ -53,6 +54,10 @@ int main(int argc, char** argv) {
                "(no smoothing); refused, with the reason,\n"
                "when the part is not a sweep. --auto first re-sweeps each part whose layers, as a whole, are out of\n"
                "[a, A] (the mean AR along its sweep; not with --no-resweep), then edits the sheets of the rest.\n"
+               "With --old-mesh, a part whose length along its sweep still holds its layers at the old thickness\n"
+               "(its cross-section changed, not its length) is left to the sheet edits first: sheets across its\n"
+               "sweep that contracted to 1/sqrt(2) or less are removed (each tried, smoothed, kept when better)\n"
+               "while it is out of bounds; where they cannot mend it, it is re-swept after all.\n"
                "Exit 0: done; 1: an operation refused, or sheets left out of bounds (output written, valid);\n"
                "3: bad input (a mesh with tets, a sheet id the mesh does not have)."};
   pam::cli::CommonOptions o;
@@ -198,6 +203,9 @@ int main(int argc, char** argv) {
       if (!(old_edge > 0)) return 0.0;
       return pam::hex::columns_length(p, old_mesh->coords) / p.layers * p.source_edge_length / old_edge;
     };
+    const pam::hex::OldLength old_length = [&](const pam::hex::SweepPart& p) {
+      return old_mesh ? pam::hex::columns_length(p, old_mesh->coords) : 0.0;
+    };
     std::vector<pam::hex::SweepPart> parts;
     const std::vector<pam::Ref> volumes = pam::hex::hex_volumes(h);
     for (pam::Ref v : volumes) parts.push_back(pam::hex::find_sweep(h, v));
@@ -257,31 +265,42 @@ int main(int argc, char** argv) {
       log.progress("re-sweeping volume " + std::to_string(volume) + " of " + o.input());
       resweeps.push_back(pam::hex::resweep_volume(h, volume, layers, old_thickness, model, unsmoothed_points));
     }
-    if (automatic) {
-      if (!no_resweep) log.progress("looking for parts of " + o.input() + " to re-sweep");
-      if (!no_resweep)
-        resweeps = pam::hex::auto_resweeps(
-            h, bounds.min_ar, bounds.max_ar, old_thickness, model, unsmoothed_points,
-            static_cast<std::size_t>(std::floor(max_growth * static_cast<double>(h.hexes.size()))));
-    }
     if (!requests.empty()) {
       log.progress("editing the sheets of " + o.input());
       operations = pam::hex::apply_requests(h, input_sheets, requests, model);
       rounds = 1;
       if (pam::hex::any_applied(operations) && !no_smooth) smooth_changed();
     } else if (automatic) {
-      bounds.max_hexes = static_cast<std::size_t>(std::floor(max_growth * static_cast<double>(h.hexes.size())));
-      if (old_mesh && !no_size_ratio) bounds.size_ratio_meshes = {&old_mesh->coords, unsmoothed ? &unsmoothed->coords : nullptr};
+      // The size ratio decides the removals across a narrowed part's sweep,
+      // so a part is left to them as narrowed only with it.
+      const bool size_ratio = old_mesh && !no_size_ratio;
+      if (size_ratio) bounds.size_ratio_meshes = {&old_mesh->coords, unsmoothed ? &unsmoothed->coords : nullptr};
       if (!no_smooth)
         bounds.smooth = [&](pam::hex::HexMesh& m, const std::vector<std::uint8_t>& changed) {
           smooth_mesh(m, changed, pam::smooth::SmoothOptions{}.iterations);
         };
-      pam::hex::RoundsResult a = pam::hex::auto_rounds(
-          h, model, bounds, max_rounds, no_smooth ? std::function<void()>() : std::function<void()>(smooth_changed),
-          [&](int round) { log.progress("adapting the sheets of " + o.input() + ", round " + std::to_string(round)); });
-      operations = std::move(a.operations);
-      left = std::move(a.left);
-      rounds = a.rounds;
+      pam::hex::ResweepsAndRoundsOptions sweeps;
+      sweeps.resweep = !no_resweep;
+      sweeps.thickness = old_thickness;
+      if (size_ratio) sweeps.old_length = old_length;
+      sweeps.unsmoothed = unsmoothed_points;
+      sweeps.max_growth = max_growth;
+      sweeps.max_rounds = max_rounds;
+      pam::hex::ResweepsAndRoundsCallbacks callbacks;
+      if (!no_smooth) callbacks.smooth_changed = smooth_changed;
+      callbacks.round_started = [&](int round) {
+        log.progress("adapting the sheets of " + o.input() + ", round " + std::to_string(round));
+      };
+      callbacks.resweeps_started = [&]() { log.progress("looking for parts of " + o.input() + " to re-sweep"); };
+      callbacks.second_start = [&]() {
+        log.progress("the sheet edits could not mend every narrowed part; re-sweeping them");
+        smoothing.reset();
+      };
+      pam::hex::ResweepsAndRounds a = pam::hex::auto_resweeps_and_rounds(h, model, bounds, sweeps, callbacks);
+      resweeps = std::move(a.resweeps);
+      operations = std::move(a.rounds.operations);
+      left = std::move(a.rounds.left);
+      rounds = a.rounds.rounds;
     }
     output = pam::hex::to_mesh(h, &old_to_new);
     const pam::hex::SheetSet sheets = pam::hex::whisker_sheets(h);
