@@ -116,11 +116,9 @@ void dihedral_extremes(const TetCore& k, double* dmin, double* dmax) {
   if (dmax) *dmax = hi;
 }
 
-}  // namespace
-
-TetMetrics tet_metrics(const double* pa, const double* pb, const double* pc, const double* pd) {
+// Every figure of tet_metrics from a tet's core.
+TetMetrics metrics_of(const TetCore& k) {
   TetMetrics m;
-  const TetCore k = tet_core(pa, pb, pc, pd);
   const double* l2 = k.l2;
   const double* l = k.l;
   m.validity = k.validity;
@@ -166,6 +164,16 @@ TetMetrics tet_metrics(const double* pa, const double* pb, const double* pc, con
   }
   dihedral_extremes(k, &m.min_dihedral, &m.max_dihedral);
   return m;
+}
+
+}  // namespace
+
+TetMetrics tet_metrics(const double* a, const double* b, const double* c, const double* d) {
+  return metrics_of(tet_core(a, b, c, d));
+}
+
+TetMetrics tet_metrics_of_positive(const double* a, const double* b, const double* c, const double* d) {
+  return metrics_of(tet_core(a, b, c, d, true));
 }
 
 double tet_radius_edge_only(const double* a, const double* b, const double* c, const double* d) {

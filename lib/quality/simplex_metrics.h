@@ -31,6 +31,10 @@ struct TetMetrics {
 };
 
 TetMetrics tet_metrics(const double* a, const double* b, const double* c, const double* d);
+// The same for a tet the caller has found positive with the exact orient3d
+// (validity Valid): the predicate is not evaluated again (sliver
+// perturbation tests every candidate's tets first).
+TetMetrics tet_metrics_of_positive(const double* a, const double* b, const double* c, const double* d);
 // One metric of tet_metrics, the same value, for loops over whole meshes
 // that need only it (refine's scans for bad tets and slivers).
 double tet_radius_edge_only(const double* a, const double* b, const double* c, const double* d);

@@ -815,6 +815,8 @@ RefineResult refine_run(const Mesh& mesh, const std::function<const MeshModel*()
   so.floor = floor;
   so.quality = &quality;
   so.model = model;
+  FailedSearches failed_searches;
+  so.failed = &failed_searches;
   const auto remove = [&] {
     const SliverStats ss = remove_slivers(c, so);
     st.sliver_flips.flip23 += ss.flips.flip23;

@@ -42,6 +42,32 @@ std::vector<EntityKey> sliding_entities(const TetComplex& c, const MeshModel& mo
   return on;
 }
 
+// Whether the star at the node's current position is a better one: every
+// tet positive (exact orient3d) and admitted by the floor, each one's min
+// dihedral above min_above and radius-edge at most re_cap; then *star_min
+// is the star's smallest dihedral. The same answer as star_figures' figures
+// compared with those bounds, from the same measures, but it stops at the
+// first tet that fails: most candidates of a search fail, and a full
+// measure of every tet of every candidate's star was most of refine's time
+// on the pipeline's far-off copies (docs/refine.md).
+bool better_star(const TetComplex& c, const std::vector<Index>& star, const QualityFloor* floor, double min_above,
+                 double re_cap, double* star_min) {
+  double lo = 180;
+  for (Index t : star) {
+    const Index* v = c.tet(t);
+    const double *a = c.point(v[0]), *b = c.point(v[1]), *d = c.point(v[2]), *e = c.point(v[3]);
+    if (orient3d(a, b, d, e) != Sign::Positive) return false;
+    // With a floor every figure is read, without one only these two (the
+    // same values either way).
+    const TetMetrics m = floor ? tet_metrics_of_positive(a, b, d, e) : tet_radius_and_min_dihedral_of_positive(a, b, d, e);
+    if (m.min_dihedral <= min_above || m.radius_edge > re_cap) return false;
+    if (floor && !floor->admits(simplex::TetFigures::of(m))) return false;
+    lo = std::min(lo, m.min_dihedral);
+  }
+  *star_min = lo;
+  return true;
+}
+
 // The perturbation search for node v: candidates in a ball around it, each
 // passed through `place` (identity for a free node, the slide onto its
 // entity for a boundary one). A local search: each round draws its
@@ -65,9 +91,9 @@ bool perturb(TetComplex& c, Index v, const SliverOptions& o, std::vector<Index>&
     for (int i = 0; i < o.candidates; ++i) {
       const Point p = place(point_in_ball(rng, centre, radius));
       for (int k = 0; k < 3; ++k) x[k] = p[k];
-      const StarFigures s = star_figures(c, star, o.floor);
-      if (s.positive && s.failing == 0 && s.min_dihedral > best_min + 1e-9 && s.worst_radius_edge <= re_cap) {
-        best_min = s.min_dihedral;
+      double star_min = 0;
+      if (better_star(c, star, o.floor, best_min + 1e-9, re_cap, &star_min)) {
+        best_min = star_min;
         best = {x[0], x[1], x[2]};
         improved = true;
       }
@@ -96,7 +122,37 @@ std::vector<Index> slivers(const TetComplex& c, double min_dihedral, TetQualityC
   return out;
 }
 
+// What a node's perturbation search reads: its star's tets (their nodes,
+// in the order node_star gives them) and where those nodes are. perturb()
+// is a function of exactly this (its generator is seeded by the node id,
+// the floor and bounds are the call's), so a node whose search found no
+// better place and whose star reads the same again would find none again.
+void star_signature(const TetComplex& c, const std::vector<Index>& star, std::vector<double>& out) {
+  out.clear();
+  for (Index t : star) {
+    const Index* v = c.tet(t);
+    for (int k = 0; k < 4; ++k) {
+      out.push_back(static_cast<double>(v[k]));
+      const double* x = c.point(v[k]);
+      out.insert(out.end(), x, x + 3);
+    }
+  }
+}
+
 }  // namespace
+
+bool FailedSearches::run(const TetComplex& c, Index v, std::vector<Index>& star, const std::function<bool()>& search) {
+  c.node_star(v, star);
+  star_signature(c, star, now_);
+  auto it = failed_.find(v);
+  if (it != failed_.end() && it->second == now_) return false;
+  if (search()) {
+    if (it != failed_.end()) failed_.erase(it);
+    return true;
+  }
+  failed_[v] = now_;
+  return false;
+}
 
 std::vector<Index> sliver_tets(const TetComplex& c, TetQualityCache& quality, double min_dihedral) {
   return slivers(c, min_dihedral, &quality);
@@ -124,6 +180,8 @@ SliverStats remove_slivers(TetComplex& c, const SliverOptions& o) {
   std::vector<Index> list = slivers(c, o.min_dihedral, o.quality);
   st.slivers_before = static_cast<std::int64_t>(list.size());
   std::vector<Index> star;
+  FailedSearches own;
+  FailedSearches& failed = o.failed ? *o.failed : own;
   for (int pass = 0; pass < 6 && !list.empty(); ++pass) {
     bool changed = false;
     for (Index t : list) {
@@ -141,7 +199,7 @@ SliverStats remove_slivers(TetComplex& c, const SliverOptions& o) {
       for (int k = 0; k < 4 && still_sliver(); ++k) {
         const Index v = c.tet(t)[k];
         if (!node_free[v]) continue;
-        moved = perturb(c, v, o, star, stay) || moved;
+        moved = failed.run(c, v, star, [&] { return perturb(c, v, o, star, stay); }) || moved;
       }
       // Only then, when none of them could move, its boundary nodes,
       // sliding on their entities.
@@ -153,7 +211,7 @@ SliverStats remove_slivers(TetComplex& c, const SliverOptions& o) {
           const Projection pr = o.model->project(e, Vec3{p[0], p[1], p[2]});
           return Point{pr.point[0], pr.point[1], pr.point[2]};
         };
-        if (perturb(c, v, o, star, slide)) {
+        if (failed.run(c, v, star, [&] { return perturb(c, v, o, star, slide); })) {
           ++st.boundary_perturbations;
           moved = true;
         }

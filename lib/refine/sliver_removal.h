@@ -22,6 +22,8 @@
 // entities without design geometry do not move.
 
 #include <cstdint>
+#include <functional>
+#include <unordered_map>
 #include <vector>
 
 #include "simplex/flips.h"
@@ -36,6 +38,26 @@ using simplex::FlipCounts;
 using simplex::QualityFloor;
 using simplex::TetComplex;
 using simplex::TetQualityCache;
+
+// The perturbation searches that found no better place, by node, with the
+// star each read (its tets' nodes in node_star's order and their
+// positions). A search is a function of exactly that (its generator is
+// seeded by the node id; the floor and bounds are the options'), so a node
+// whose star reads the same again would find nothing again: each pass over
+// the slivers, and each call in one refine run, asks about the nodes of
+// every sliver left, most of them unchanged since they were last tried,
+// and skipping those gives the same moves in less time (docs/refine.md).
+// Valid across calls only with the same options.
+class FailedSearches {
+ public:
+  // search() (the perturbation of v) as it would be; false at once when v's
+  // star reads as it did when its last search failed.
+  bool run(const TetComplex& c, Index v, std::vector<Index>& star, const std::function<bool()>& search);
+
+ private:
+  std::unordered_map<Index, std::vector<double>> failed_;
+  std::vector<double> now_;
+};
 
 struct SliverOptions {
   double min_dihedral = 5.0;  // degrees
@@ -53,6 +75,9 @@ struct SliverOptions {
   // The mesh model whose geometry boundary nodes may slide on; nullptr:
   // only free nodes move.
   const MeshModel* model = nullptr;
+  // Kept across calls with these options (one refine run); nullptr: one
+  // call's own.
+  FailedSearches* failed = nullptr;
 };
 
 struct SliverStats {
