@@ -118,6 +118,9 @@ Oversampled oversample_tets(const Mesh& mesh, const MeshModel* model, const std:
   ro.max_insertions = o.max_insertions;
   ro.threads = o.threads;
   ro.relaxed_floors = final || o.round_relaxed_floors;
+  // The gap rounds are judged by their criterion, not the count over the
+  // radius-edge bound that refine's giving up compares.
+  ro.give_up = false;
   const double beta = o.bounds.beta;
   const double bound = final ? o.radius_edge : 0;
   ro.criterion = [beta, bound](const simplex::TetComplex& c, Index t, const sizing::SizeField& size) {

@@ -126,7 +126,7 @@ Json refine_report(const RefineReportInput& in) {
   j["options"] = Json{{"radius_edge", o.radius_edge}, {"min_dihedral", o.min_dihedral}, {"size", o.size},
                       {"swap", o.swap},           {"insert", o.insert},             {"sliver", o.sliver},
                       {"max_insertions", s.max_insertions}, {"min_edge_fraction", o.min_edge_fraction},
-                      {"progress_window", o.progress_window}};
+                      {"progress_window", o.progress_window}, {"give_up", o.give_up}};
   if (!o.size_map.empty()) j["options"]["size_map"] = size_map_json(o.size_map, s.sizes_graded);
   const std::size_t tets_before = in.before->block(ElementType::Tetrahedron).size();
   j["tets"] = Json{{"before", tets_before},

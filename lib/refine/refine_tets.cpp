@@ -747,6 +747,7 @@ const char* refine_stop_name(RefineStop s) {
     case RefineStop::QueueEmpty: return "no tet left to refine";
     case RefineStop::Budget: return "insertion budget reached";
     case RefineStop::NoProgress: return "no progress";
+    case RefineStop::GaveUp: return "gave up";
   }
   return "?";
 }
@@ -807,6 +808,11 @@ RefineResult refine_run(const Mesh& mesh, const std::function<const MeshModel*()
     refiner.emplace(c, quality, model, o, floor, mesh, size, out, allow_loose);
     refiner->run();
   }
+  // Insertion stopped making headway and left more tets over the bound
+  // than it started from: nothing after it reaches the target (RefineOptions::give_up).
+  const bool gave_up = refiner && o.give_up && st.stop == RefineStop::NoProgress &&
+                       count_over(c, quality, o.radius_edge, size, nullptr) > st.bad_before;
+  if (gave_up) st.stop = RefineStop::GaveUp;
   const bool slivers_on = o.sliver && o.min_dihedral > 0;
   SliverOptions so;
   so.min_dihedral = o.min_dihedral;
@@ -837,11 +843,13 @@ RefineResult refine_run(const Mesh& mesh, const std::function<const MeshModel*()
     }
     return before;
   };
-  if (slivers_on) {
+  if (slivers_on && gave_up) {
+    st.slivers_before = count_slivers(c, quality, o.min_dihedral);
+  } else if (slivers_on) {
     if (refiner) refiner->remember_input_nodes();
     st.slivers_before = sliver_rounds();
   }
-  if (floor) {
+  if (floor && !gave_up) {
     // Insertions under the relaxed floor, or none, may have left tets below
     // the input's worst figures; move their free nodes back above them,
     // first making no sliver below D that was not there; when that leaves
@@ -922,7 +930,7 @@ RefineResult refine_tets(const Mesh& mesh, const std::function<const MeshModel*(
   // reaches B (the tests' cylinder, displaced box and graded size map,
   // booster at 0.5x) the first run stands.
   const RefineStats& s = first.stats;
-  if (s.target_met || s.floor_failing_after == 0 || s.unfloored == 0) return first;
+  if (s.target_met || s.floor_failing_after == 0 || s.unfloored == 0 || s.stop == RefineStop::GaveUp) return first;
   RefineResult second = refine_run(mesh, model_when_needed, o, false);
   if (shortfall(second.stats) >= shortfall(first.stats)) {
     first.stats.loose_rerun = true;

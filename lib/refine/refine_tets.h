@@ -66,6 +66,15 @@ struct RefineOptions {
   // when fewer than W / 2 were left W insertions ago). Not with a size.
   // 0: never.
   std::int64_t progress_window = 500;
+  // Giving up: when the early stop ended insertion and more tets are over
+  // the bound than when it began, refinement is making the copy worse
+  // where it is far from its model (the pipeline's large changes), and no
+  // later step brings it to the target: refine stops there (RefineStop::
+  // GaveUp), without sliver removal, the floor repair or the run without
+  // the loose last resort, which on such copies took most of its time for a
+  // target still missed (docs/refine.md). The output is the mesh as
+  // insertion left it. Off: those steps run as they do otherwise.
+  bool give_up = true;
   std::uint32_t seed = 1;  // perturbation's and candidate points' random sequence
   // Every operation must keep its new tets above the input's worst figures
   // (refine/quality_floor.h). Off only to compare with plain refinement.
@@ -96,6 +105,7 @@ enum class RefineStop : std::uint8_t {
   QueueEmpty,  // every tet over the bound was refined or had no admissible operation
   Budget,      // the insertion budget ran out
   NoProgress,  // insertions stopped lowering the tets over the bound (RefineOptions::progress_window)
+  GaveUp,      // NoProgress with more tets over the bound than at the start (RefineOptions::give_up)
 };
 const char* refine_stop_name(RefineStop s);
 

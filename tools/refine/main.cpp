@@ -102,6 +102,10 @@ int main(int argc, char** argv) {
                  "bound (not with a size; 0: never)")
       ->check(pam::cli::non_negative_number())
       ->capture_default_str();
+  bool keep_going = false;
+  app.add_flag("--keep-going", keep_going,
+               "do not give up where insertion stopped without progress and left more tets over the bound than "
+               "it started from (by default refine stops there, exit 1, stop.reason 'gave up')");
   std::string engine = "pam";
   app.add_option("--engine", engine, "pam, or tetgen: TetGen 1.5's -r -q on the same tet mesh, for comparison")
       ->check(CLI::IsMember({"pam", "tetgen"}))
@@ -136,6 +140,7 @@ int main(int argc, char** argv) {
     ro.swap = !no_swap;
     ro.insert = !no_insert;
     ro.sliver = !no_sliver;
+    ro.give_up = !keep_going;
     ro.report_quality = !o.json.empty();
     if (pam::cli::missing_output(log, o, "no output mesh; give -o OUT")) return pam::cli::kUsage;
     if (!vt_path.empty() && o.model.empty()) {
@@ -260,7 +265,12 @@ int main(int argc, char** argv) {
       if (s.slivers_after > 0)
         add(std::to_string(s.slivers_after) + " tets with a dihedral below " + number_text(ro.min_dihedral) +
             " deg (worst " + number_text(s.worst_min_dihedral_after) + ")");
-      log.warn("target not met: " + left + "; insertion stopped: " + pam::refine::refine_stop_name(s.stop));
+      std::string why = pam::refine::refine_stop_name(s.stop);
+      if (s.stop == pam::refine::RefineStop::GaveUp)
+        why += " (the early stop left more tets over the bound than the " + std::to_string(s.bad_before) +
+               " it began with: the copy is too far from its model to refine; sliver removal and the floor repair "
+               "not run, --keep-going runs them)";
+      log.warn("target not met: " + left + "; insertion stopped: " + why);
     }
     return exit_code;
   });

@@ -418,5 +418,56 @@ TEST(RefineTets, StopsInsertingWhenAWindowOfInsertionsTakesTooFewTetsOffTheBound
   EXPECT_NE(refine_tets(m, nullptr, o).stats.stop, RefineStop::NoProgress);
 }
 
+// A copy far from any shape a Delaunay refinement mends: the cylinder
+// pressed to 0.3 of its height and stretched 3x across. Insertion there
+// leaves more tets over the bound than it began with; refine gives up at
+// the early stop, and only with give_up off goes on to sliver removal.
+TEST(RefineTets, GivesUpWhereInsertionLeavesMoreTetsOverTheBoundThanItBeganWith) {
+  Mesh m = read_mesh(std::string(PAM_TEST_DATA) + "/refine/cylinder-mesh.msh");
+  for (std::size_t v = 0; v < m.node_count(); ++v) {
+    m.coords[3 * v] *= 3.0;
+    m.coords[3 * v + 2] *= 0.3;
+  }
+  RefineOptions o;
+  o.radius_edge = 2.5;
+  o.min_dihedral = 10;
+  o.progress_window = 20;
+  const RefineResult gave_up = refine_tets(m, nullptr, o);
+  EXPECT_EQ(gave_up.stats.stop, RefineStop::GaveUp);
+  EXPECT_STREQ(refine_stop_name(gave_up.stats.stop), "gave up");
+  EXPECT_FALSE(gave_up.stats.target_met);
+  EXPECT_GT(gave_up.stats.bad_after, gave_up.stats.bad_before);
+  // Within the early stop's window of insertions, and nothing after them.
+  EXPECT_LE(gave_up.stats.insertions(), 2 * o.progress_window);
+  EXPECT_EQ(gave_up.stats.perturbations, 0);
+  EXPECT_EQ(gave_up.stats.sliver_flips.flip23 + gave_up.stats.sliver_flips.flip32, 0);
+  EXPECT_FALSE(gave_up.stats.loose_rerun);
+  EXPECT_GT(gave_up.stats.slivers_after, 0);
+  EXPECT_EQ(count_not_positive(gave_up.mesh), 0u);
+  expect_invariants(m, gave_up.mesh, 1e-9);
+
+  o.give_up = false;
+  const RefineResult went_on = refine_tets(m, nullptr, o);
+  EXPECT_EQ(went_on.stats.stop, RefineStop::NoProgress);
+  EXPECT_GT(went_on.stats.perturbations + went_on.stats.sliver_flips.flip23 + went_on.stats.sliver_flips.flip32, 0);
+}
+
+// Where refinement finishes, giving up never comes into it: the same mesh
+// with it on and off.
+TEST(RefineTets, GivingUpLeavesARefinementThatFinishesAsItWas) {
+  Mesh m = read_mesh(std::string(PAM_TEST_DATA) + "/refine/cylinder-mesh.msh");
+  for (std::size_t v = 0; v < m.node_count(); ++v) m.coords[3 * v + 2] *= 2.0;
+  RefineOptions o;
+  o.radius_edge = 2.5;
+  o.min_dihedral = 10;
+  const RefineResult on = refine_tets(m, nullptr, o);
+  EXPECT_TRUE(on.stats.target_met);
+  o.give_up = false;
+  const RefineResult off = refine_tets(m, nullptr, o);
+  EXPECT_EQ(on.mesh.coords, off.mesh.coords);
+  EXPECT_EQ(on.mesh.block(ElementType::Tetrahedron).nodes, off.mesh.block(ElementType::Tetrahedron).nodes);
+  EXPECT_EQ(on.stats.insertions(), off.stats.insertions());
+}
+
 }  // namespace
 }  // namespace pam::refine
