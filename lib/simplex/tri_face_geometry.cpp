@@ -1,6 +1,8 @@
 #include "simplex/tri_face_geometry.h"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "simplex/simplex_geometry.h"
 
@@ -14,13 +16,29 @@ bool TriFaceGeometry::has_edge(Ref edge) const {
   return model_ && model_->has({1, edge}) && model_->has_geometry({1, edge});
 }
 
+std::size_t TriFaceGeometry::NormalKeyHash::operator()(const NormalKey& k) const {
+  std::uint64_t h = static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.face)) * 0x9E3779B97F4A7C15ull;
+  for (const double* v : {&k.x, &k.y, &k.z}) {
+    std::uint64_t bits;
+    std::memcpy(&bits, v, sizeof bits);
+    h ^= bits + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+  }
+  return static_cast<std::size_t>(h);
+}
+
 Vec3 TriFaceGeometry::normal(Ref face, const Vec3& p) const {
   if (!has_face(face)) return {0, 0, 0};
+  const NormalKey key{face, p[0], p[1], p[2]};
+  if (const auto it = normals_.find(key); it != normals_.end()) return it->second;
+  Vec3 n{0, 0, 0};
   const Projection pr = model_->project({2, face}, p);
-  if (pr.on.dim != 2 || pr.piece == kNoIndex) return {0, 0, 0};
-  const DesignModel& d = model_->design();
-  const auto& tri = d.face_triangles(pr.on.id)[pr.piece];
-  return normalized(triangle_normal(d.node_point(tri[0]), d.node_point(tri[1]), d.node_point(tri[2])));
+  if (pr.on.dim == 2 && pr.piece != kNoIndex) {
+    const DesignModel& d = model_->design();
+    const auto& tri = d.face_triangles(pr.on.id)[pr.piece];
+    n = normalized(triangle_normal(d.node_point(tri[0]), d.node_point(tri[1]), d.node_point(tri[2])));
+  }
+  normals_.emplace(key, n);
+  return n;
 }
 
 Vec3 TriFaceGeometry::project_to_face(Ref face, const Vec3& p, double* moved) const {
