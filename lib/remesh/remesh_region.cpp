@@ -351,9 +351,15 @@ RemeshResult remesh_tets(const Mesh& mesh, std::span<const std::uint8_t> seeds, 
     a.layers = o.layers + attempt;
     const bool whole = a.region.tets() == s.tets_before;
     if (a.failure.empty()) {
+      // A filling of a larger region that fails in more figures than the
+      // best so far ends the search: on bench/external's lbracket and stack
+      // xlarge each ring more did worse than the one before (9, 20, 37, 64
+      // failing), and the three larger fillings, most of the stage's time,
+      // were made only to be thrown away (docs/remesh.md).
+      const bool worse = found && a.failing > kept.failing;
       if (!found || a.failing < kept.failing) kept = std::move(a);
       found = true;
-      if (kept.failing == 0) break;
+      if (kept.failing == 0 || worse) break;
     } else {
       // The last attempt's reason, with its region and what the surface
       // remesh made of it, so a failure says how far it got.

@@ -11,8 +11,9 @@
 // A part TetGen cannot fill (its surface folds, TetGen fails or dies on
 // it) fails the attempt, and a filling that leaves new tets failing is
 // tried again too: the region grows by one more ring and every part is
-// filled again, up to max_attempts times; the filling with the fewest
-// failing new tets is kept. When no attempt makes one the mesh comes back
+// filled again, up to max_attempts times, or until a filling fails in
+// more figures than the best so far (a larger region that did worse);
+// the filling with the fewest failing new tets is kept. When no attempt makes one the mesh comes back
 // unchanged with the reason.
 //
 // Stitched back: every kept tet, triangle and edge in its order (tets:

@@ -4,7 +4,8 @@
 # region is most of the part, and the surface remesh once folded its
 # fillets over each other at a corner, where TetGen died), and revolve at
 # 300 degrees (the copy's own boundary crosses itself: no filling can be
-# made, and the pipeline keeps the mesh before the remesh).
+# made, and the pipeline keeps the mesh before the remesh), and lbracket
+# at base 25 and upright 14 (each ring more fills worse: the search stops).
 
 bats_require_minimum_version 1.5.0
 
@@ -51,6 +52,21 @@ invariants() {
   [ "$(json_value "$out/after-refine-gate.json" 'r["exit_code"]')" = 1 ]
   [ "$(json_value "$out/remesh-region.json" 'r["remeshed"], r["region"]["failure"]')" = "(True, '')" ]
   [ "$(json_value "$out/remesh-region.json" 'r["surface"]["bad_triangles_after"] * 20 < r["surface"]["bad_triangles_before"]')" = True ]
+  invariants "$out" xlarge
+}
+
+@test "lbracket xlarge: a filling of a larger region that does worse ends the search; the first is kept and the final gate passes" {
+  models lbracket xlarge
+  local out="$BATS_TEST_TMPDIR/lb"
+  run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$models/mesh-old.mesh" \
+    --from "$models/model-old.msh" --to "$models/model-xlarge.msh" -o "$out"
+  [ "$status" -eq 0 ] || { echo "$stderr"; cat "$out/remesh-region.json"; false; }
+  # refine cannot finish here but makes headway, so it does not give up
+  # (docs/refine.md); remesh-region's second ring filled worse than its
+  # first (docs/remesh.md), and no third or fourth was tried.
+  [ "$(json_value "$out/refine.json" 'r["exit_code"], r["stop"]["reason"]')" = "(1, 'no progress')" ]
+  [ "$(json_value "$out/remesh-region.json" 'r["remeshed"], r["region"]["attempts"], r["region"]["layers"]')" = "(True, 2, 1)" ]
+  [ "$(json_value "$out/summary.json" 'r["final_gate_passed"]')" = True ]
   invariants "$out" xlarge
 }
 
