@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <set>
 
@@ -45,88 +46,129 @@ double most_pressed_hex(const HexMesh& h, const Sheet& s, const AutoOptions& o) 
   return m;
 }
 
-// The pressed-hexes removals (sheet_auto.h).
-void remove_pressed_sheets(HexMesh& h, const MeshModel* model, const AutoOptions& o, AutoResult& r) {
-  // A sheet tried and not kept stays so for the call: held by its axis
-  // edges' ends, followed through later merges (node ids are stable), so a
-  // removal elsewhere that renames its edges does not bring it back.
-  std::vector<std::array<Index, 2>> rejected_edges;
-  const auto was_rejected = [&](const SheetSet& sheets, const Sheet& sh) {
+// The removals tried and not kept stay so for the call: a sheet is held by
+// its axis edges' ends, followed through later merges (node ids are
+// stable), so a removal elsewhere that renames its edges does not bring it
+// back.
+class RemovalsRefused {
+ public:
+  bool holds(const HexMesh& h, const SheetSet& sheets, const Sheet& sh) const {
     std::set<std::uint64_t> mine;
     for (Index e : sh.axis_edges) mine.insert(edge_key(sheets.edges.ends[e][0], sheets.edges.ends[e][1]));
-    for (const auto& x : rejected_edges)
+    for (const auto& x : edges_)
       if (mine.count(edge_key(h.representative(x[0]), h.representative(x[1])))) return true;
     return false;
-  };
+  }
+  void add(const SheetSet& sheets, const Sheet& sh) {
+    for (Index e : sh.axis_edges) edges_.push_back(sheets.edges.ends[e]);
+  }
+
+ private:
+  std::vector<std::array<Index, 2>> edges_;
+};
+
+// The candidates, (figure, id) in id order, one at a time by the figure:
+// the largest first (or the smallest), a near tie (figure_tolerance.h) to
+// the lowest id (a tolerance is no strict weak order to sort by).
+std::vector<std::pair<double, int>> in_trial_order(std::vector<std::pair<double, int>> candidates, bool largest_first) {
+  std::vector<std::pair<double, int>> ordered;
+  while (!candidates.empty()) {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < candidates.size(); ++i)
+      if (largest_first ? clearly_above(candidates[i].first, candidates[best].first)
+                        : clearly_above(candidates[best].first, candidates[i].first))
+        best = i;
+    ordered.push_back(candidates[best]);
+    candidates.erase(candidates.begin() + static_cast<std::ptrdiff_t>(best));
+  }
+  return ordered;
+}
+
+// A sheet trial (the removal rules of sheet_auto.h): sheet `id` of `sheets`
+// removed from a copy of `h`, smoothed, and kept when fewer hexes per hex
+// of the mesh are out of bounds and the min scaled Jacobian is not lower
+// than `sj_before`; `h` becomes the copy then. Fills op's refusal, reason
+// and after figures; `what` names the removal in a refusal's reason.
+bool try_removal(HexMesh& h, const SheetSet& sheets, int id, const MeshModel* model, const AutoOptions& o,
+                 std::size_t out_before, double sj_before, const std::string& what, SheetOperation& op) {
+  HexMesh trial = h;
+  const RemovalResult x = remove_sheet(trial, sheets, id, model);
+  op.refusal = x.refusal;
+  op.reason = x.reason;
+  op.min_scaled_jacobian_after = sj_before;
+  if (x.refusal == Refusal::None) {
+    if (o.smooth) o.smooth(trial, x.changed_hexes);
+    op.out_of_bounds_after = hexes_out_of_bounds(trial, o.min_ar, o.max_ar);
+    const double sj_after = min_scaled_jacobian(trial);
+    // Fewer out of bounds per hex of the mesh: after / |after| < before / |before|.
+    const bool fewer = op.out_of_bounds_after * h.hexes.size() < out_before * trial.hexes.size();
+    if (fewer && at_least(sj_after, sj_before)) {
+      op.min_scaled_jacobian_after = sj_after;
+      op.sheet_min_scaled_jacobian_after = min_scaled_jacobian(trial, x.changed_hexes);
+    } else {
+      op.refusal = Refusal::NoGain;
+      op.reason = what + " and smoothing leaves " + std::to_string(op.out_of_bounds_after) + " of " +
+                  std::to_string(trial.hexes.size()) + " hexes out of bounds (" + std::to_string(out_before) + " of " +
+                  std::to_string(h.hexes.size()) + " before) and a min scaled Jacobian of " + std::to_string(sj_after) +
+                  " (" + std::to_string(sj_before) + " before)";
+    }
+  }
+  if (op.refusal != Refusal::None) return false;
+  h = std::move(trial);
+  return true;
+}
+
+// The trials of `ordered` ((figure, id), in trial order) on `h` until one
+// is kept (true) or the call's trial budget is spent: each is described by
+// `describe` (the criterion's fields of its operation, from its figure),
+// tried (try_removal, named by `what`) and reported; one not kept is
+// refused for the rest of the call.
+bool removal_trials(HexMesh& h, const SheetSet& sheets, const std::vector<std::pair<double, int>>& ordered,
+                    const MeshModel* model, const AutoOptions& o, RemovalsRefused& refused, AutoResult& r,
+                    const std::function<void(SheetOperation&, double, const Sheet&)>& describe,
+                    const std::function<std::string(int)>& what) {
+  const std::size_t out_before = hexes_out_of_bounds(h, o.min_ar, o.max_ar);
+  const double sj_before = min_scaled_jacobian(h);
+  for (const auto& [figure, id] : ordered) {
+    if (r.removal_trials >= o.max_removal_trials) break;
+    ++r.removal_trials;
+    const Sheet& sh = sheets.sheets[id];
+    SheetOperation op;
+    op.kind = "remove";
+    op.sheet = id;
+    op.hexes = sh.hexes.size();
+    op.aspect_ratio_before = sh.aspect_ratio;
+    describe(op, figure, sh);
+    op.min_scaled_jacobian_before = sj_before;
+    op.sheet_min_scaled_jacobian_before = sheet_min_scaled_jacobian(h, sh);
+    op.out_of_bounds_before = out_before;
+    const bool kept = try_removal(h, sheets, id, model, o, out_before, sj_before, what(id), op);
+    if (!kept) refused.add(sheets, sh);
+    r.operations.push_back(std::move(op));
+    if (kept) return true;
+  }
+  return false;
+}
+
+// The pressed-hexes removals (sheet_auto.h).
+void remove_pressed_sheets(HexMesh& h, const MeshModel* model, const AutoOptions& o, AutoResult& r) {
+  RemovalsRefused refused;
   while (r.removal_trials < o.max_removal_trials) {
     const SheetSet sheets = whisker_sheets(h);
     std::vector<std::pair<double, int>> candidates;  // (most pressed hex, id)
     for (const Sheet& sh : sheets.sheets) {
       if (sh.self_intersecting || out_of_bounds(sh.aspect_ratio, o)) continue;
       const double m = most_pressed_hex(h, sh, o);
-      if (clearly_above(m, o.max_ar) && !was_rejected(sheets, sh)) candidates.emplace_back(m, sh.id);
+      if (clearly_above(m, o.max_ar) && !refused.holds(h, sheets, sh)) candidates.emplace_back(m, sh.id);
     }
-    // The most pressed first, a near tie (figure_tolerance.h) to the lowest
-    // id: picked one at a time (a tolerance is no strict weak order to sort by).
-    std::vector<std::pair<double, int>> ordered;
-    while (!candidates.empty()) {
-      std::size_t best = 0;  // candidates are in id order
-      for (std::size_t i = 1; i < candidates.size(); ++i)
-        if (clearly_above(candidates[i].first, candidates[best].first)) best = i;
-      ordered.push_back(candidates[best]);
-      candidates.erase(candidates.begin() + static_cast<std::ptrdiff_t>(best));
-    }
-    candidates = std::move(ordered);
-    const std::size_t out_before = hexes_out_of_bounds(h, o.min_ar, o.max_ar);
-    const double sj_before = min_scaled_jacobian(h);
-    bool kept = false;
-    for (const auto& [pressed, id] : candidates) {
-      if (r.removal_trials >= o.max_removal_trials) break;
-      ++r.removal_trials;
-      const Sheet& sh = sheets.sheets[id];
-      SheetOperation op;
-      op.kind = "remove";
-      op.pressed_hexes = true;
-      op.most_pressed = pressed;
-      op.sheet = id;
-      op.hexes = sh.hexes.size();
-      op.aspect_ratio_before = sh.aspect_ratio;
-      op.size_ratio = size_ratio_of(h, sh, o);
-      op.min_scaled_jacobian_before = sj_before;
-      op.sheet_min_scaled_jacobian_before = sheet_min_scaled_jacobian(h, sh);
-      op.out_of_bounds_before = out_before;
-      HexMesh trial = h;
-      const RemovalResult x = remove_sheet(trial, sheets, id, model);
-      op.refusal = x.refusal;
-      op.reason = x.reason;
-      op.min_scaled_jacobian_after = sj_before;
-      if (x.refusal == Refusal::None) {
-        if (o.smooth) o.smooth(trial, x.changed_hexes);
-        op.out_of_bounds_after = hexes_out_of_bounds(trial, o.min_ar, o.max_ar);
-        const double sj_after = min_scaled_jacobian(trial);
-        // Fewer out of bounds per hex of the mesh: after / |after| < before / |before|.
-        const bool fewer = op.out_of_bounds_after * h.hexes.size() < out_before * trial.hexes.size();
-        if (fewer && at_least(sj_after, sj_before)) {
-          op.min_scaled_jacobian_after = sj_after;
-          op.sheet_min_scaled_jacobian_after = min_scaled_jacobian(trial, x.changed_hexes);
-        } else {
-          op.refusal = Refusal::NoGain;
-          op.reason = "removing sheet " + std::to_string(id) + " and smoothing leaves " +
-                      std::to_string(op.out_of_bounds_after) + " of " + std::to_string(trial.hexes.size()) +
-                      " hexes out of bounds (" + std::to_string(out_before) + " of " +
-                      std::to_string(h.hexes.size()) + " before) and a min scaled Jacobian of " +
-                      std::to_string(sj_after) + " (" + std::to_string(sj_before) + " before)";
-        }
-      }
-      if (op.refusal == Refusal::None) {
-        h = std::move(trial);
-        kept = true;
-        r.operations.push_back(std::move(op));
-        break;
-      }
-      for (Index e : sh.axis_edges) rejected_edges.push_back(sheets.edges.ends[e]);
-      r.operations.push_back(std::move(op));
-    }
+    const bool kept = removal_trials(
+        h, sheets, in_trial_order(std::move(candidates), true), model, o, refused, r,  // the most pressed first
+        [&](SheetOperation& op, double pressed, const Sheet& sh) {
+          op.pressed_hexes = true;
+          op.most_pressed = pressed;
+          op.size_ratio = size_ratio_of(h, sh, o);
+        },
+        [](int id) { return "removing sheet " + std::to_string(id); });
     if (!kept) break;
   }
 }
@@ -134,14 +176,7 @@ void remove_pressed_sheets(HexMesh& h, const MeshModel* model, const AutoOptions
 // The removals across a narrowed sweep (sheet_auto.h).
 void remove_across_narrowed_parts(HexMesh& h, const MeshModel* model, const AutoOptions& o, AutoResult& r) {
   if (!o.size_ratio_meshes.old_points) return;
-  std::vector<std::array<Index, 2>> rejected_edges;  // as in remove_pressed_sheets
-  const auto was_rejected = [&](const SheetSet& sheets, const Sheet& sh) {
-    std::set<std::uint64_t> mine;
-    for (Index e : sh.axis_edges) mine.insert(edge_key(sheets.edges.ends[e][0], sheets.edges.ends[e][1]));
-    for (const auto& x : rejected_edges)
-      if (mine.count(edge_key(h.representative(x[0]), h.representative(x[1])))) return true;
-    return false;
-  };
+  RemovalsRefused refused;
   for (Ref volume : o.narrowed_parts) {
     while (r.removal_trials < o.max_removal_trials) {
       const SweepPart part = find_sweep(h, volume);
@@ -155,7 +190,7 @@ void remove_across_narrowed_parts(HexMesh& h, const MeshModel* model, const Auto
       int crossing = 0, crossing_themselves = 0, not_contracted = 0;
       double least_ratio = std::numeric_limits<double>::infinity();
       for (const Sheet& sh : sheets.sheets) {
-        if (was_rejected(sheets, sh)) continue;
+        if (refused.holds(h, sheets, sh)) continue;
         double log_sum = 0;
         int across = 0;
         bool along = false, unknown = false;
@@ -194,64 +229,16 @@ void remove_across_narrowed_parts(HexMesh& h, const MeshModel* model, const Auto
         r.narrowed_unmended.emplace_back(volume, why + ")");
         break;
       }
-      std::vector<std::pair<double, int>> ordered;  // the most contracted first, a near tie to the lowest id
-      while (!candidates.empty()) {
-        std::size_t best = 0;
-        for (std::size_t i = 1; i < candidates.size(); ++i)
-          if (clearly_above(candidates[best].first, candidates[i].first)) best = i;
-        ordered.push_back(candidates[best]);
-        candidates.erase(candidates.begin() + static_cast<std::ptrdiff_t>(best));
-      }
-      const std::size_t out_before = hexes_out_of_bounds(h, o.min_ar, o.max_ar);
-      const double sj_before = min_scaled_jacobian(h);
-      bool kept = false;
-      for (const auto& [ratio, id] : ordered) {
-        if (r.removal_trials >= o.max_removal_trials) break;
-        ++r.removal_trials;
-        const Sheet& sh = sheets.sheets[id];
-        SheetOperation op;
-        op.kind = "remove";
-        op.narrowed_part = volume;
-        op.most_pressed = layer_ar;
-        op.sheet = id;
-        op.hexes = sh.hexes.size();
-        op.aspect_ratio_before = sh.aspect_ratio;
-        op.size_ratio = ratio;
-        op.min_scaled_jacobian_before = sj_before;
-        op.min_scaled_jacobian_after = sj_before;
-        op.sheet_min_scaled_jacobian_before = sheet_min_scaled_jacobian(h, sh);
-        op.out_of_bounds_before = out_before;
-        HexMesh trial = h;
-        const RemovalResult x = remove_sheet(trial, sheets, id, model);
-        op.refusal = x.refusal;
-        op.reason = x.reason;
-        if (x.refusal == Refusal::None) {
-          if (o.smooth) o.smooth(trial, x.changed_hexes);
-          op.out_of_bounds_after = hexes_out_of_bounds(trial, o.min_ar, o.max_ar);
-          const double sj_after = min_scaled_jacobian(trial);
-          const bool fewer = op.out_of_bounds_after * h.hexes.size() < out_before * trial.hexes.size();
-          if (fewer && at_least(sj_after, sj_before)) {
-            op.min_scaled_jacobian_after = sj_after;
-            op.sheet_min_scaled_jacobian_after = min_scaled_jacobian(trial, x.changed_hexes);
-          } else {
-            op.refusal = Refusal::NoGain;
-            op.reason = "removing sheet " + std::to_string(id) + " across the sweep of volume " +
-                        std::to_string(volume) + " and smoothing leaves " + std::to_string(op.out_of_bounds_after) +
-                        " of " + std::to_string(trial.hexes.size()) + " hexes out of bounds (" +
-                        std::to_string(out_before) + " of " + std::to_string(h.hexes.size()) +
-                        " before) and a min scaled Jacobian of " + std::to_string(sj_after) + " (" +
-                        std::to_string(sj_before) + " before)";
-          }
-        }
-        if (op.refusal == Refusal::None) {
-          h = std::move(trial);
-          kept = true;
-          r.operations.push_back(std::move(op));
-          break;
-        }
-        for (Index e : sh.axis_edges) rejected_edges.push_back(sheets.edges.ends[e]);
-        r.operations.push_back(std::move(op));
-      }
+      const bool kept = removal_trials(
+          h, sheets, in_trial_order(std::move(candidates), false), model, o, refused, r,  // the most contracted first
+          [&](SheetOperation& op, double ratio, const Sheet&) {
+            op.narrowed_part = volume;
+            op.most_pressed = layer_ar;
+            op.size_ratio = ratio;
+          },
+          [&](int id) {
+            return "removing sheet " + std::to_string(id) + " across the sweep of volume " + std::to_string(volume);
+          });
       if (!kept) break;
     }
   }
