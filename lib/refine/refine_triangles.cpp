@@ -144,7 +144,7 @@ class TriangleRefiner {
     std::int64_t budget = o_.max_insertions;
     if (budget < 0) budget = 10 * static_cast<std::int64_t>(queue_.size()) + 1000 + sizing_budget();
     st.max_insertions = budget;
-    while (!queue_.empty() && st.insertions() < budget) {
+    while (!queue_.empty() && st.insertions() < budget && st.ran_away_from == kNoIndex) {
       const Candidate top = queue_.top();
       queue_.pop();
       const Index t = top.tri;
@@ -254,9 +254,10 @@ class TriangleRefiner {
       case TriLocation::Lost:
       case TriLocation::OnNode: return false;
       case TriLocation::Blocked:
-        return fixed_side(at.tri, at.side) ? split_longest_side(t) : split_segment(at.tri, at.side);
+        if (!fixed_side(at.tri, at.side)) return split_segment(at.tri, at.side);
+        return !runs_away(t, at) && split_longest_side(t);
       case TriLocation::OnSide:
-        if (fixed_side(at.tri, at.side)) return split_longest_side(t);
+        if (fixed_side(at.tri, at.side)) return !runs_away(t, at) && split_longest_side(t);
         if (c_.constrained(at.tri, at.side)) return split_segment(at.tri, at.side);
         break;
       case TriLocation::Inside: break;
@@ -336,6 +337,18 @@ class TriangleRefiner {
     c_.split_side(t, k, p, 0);
     out_.stats.max_projection = std::max(out_.stats.max_projection, moved);
     ++out_.stats.insertions_interior;
+    return true;
+  }
+
+  // Counts a circumcentre of t stopped by the fixed side at `at`: true (and
+  // the refinement ends) when that side has stopped more than the options
+  // allow.
+  bool runs_away(Index t, const TriLocated& at) {
+    if (o_.max_fixed_side_blocks <= 0) return false;
+    const auto s = c_.side(at.tri, at.side);
+    std::int64_t& n = fixed_blocks_[side_key(s[0], s[1])];
+    if (++n <= o_.max_fixed_side_blocks) return false;
+    out_.stats.ran_away_from = c_.tri(t).origin;
     return true;
   }
 
@@ -422,6 +435,7 @@ class TriangleRefiner {
   std::vector<int> attempts_;
   double min_split_length_ = 0;
   std::vector<std::pair<Index, Index>> fixed_;  // options' fixed sides, (lower, higher), sorted
+  std::map<std::pair<Index, Index>, std::int64_t> fixed_blocks_;  // circumcentres each fixed side stopped
 };
 
 }  // namespace

@@ -61,6 +61,14 @@ struct RefineTriangleOptions {
   // in all the same; one beyond it, or on it, gives way to the midpoint of
   // the triangle's longest side that is not fixed. Empty for refine.
   std::vector<std::array<Index, 2>> fixed_sides;
+  // How many circumcentres one fixed side may stop (beyond it or on it)
+  // before the refinement is taken to have run away and ends there
+  // (TriangleRefineStats::ran_away_from); 0: no limit. A circumcentre
+  // beyond a side is that of a triangle obtuse across it, and the midpoint
+  // of its longest free side makes another, thinner one on the same side:
+  // with the side fixed, that repeats until the insertion budget
+  // (remesh-region's surface remesh, docs/refine_triangles.md).
+  std::int64_t max_fixed_side_blocks = 0;
   // Another reason for step 3 instead of radius-edge and size (lib/packing's
   // gaps): a live triangle is refined while this is > 1, worst first, as a
   // bad triangle is; it is given the complex, the triangle and the size
@@ -110,6 +118,10 @@ struct TriangleRefineStats {
   std::vector<FaceAreaChange> faces;                  // by increasing ref
   double max_relative_area_change = 0;
   bool target_met = true;
+  // With max_fixed_side_blocks: the input triangle that the triangle whose
+  // circumcentre went over the limit descends from, when the refinement
+  // ended there; kNoIndex when it did not.
+  Index ran_away_from = kNoIndex;
   std::int64_t insertions() const { return insertions_interior + insertions_edge; }
 };
 

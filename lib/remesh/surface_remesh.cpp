@@ -70,6 +70,10 @@ constexpr double kFoldAngle = 60;
 // surface as they were, before the surface is left as it was.
 constexpr int kMaxCrossingRounds = 8;
 
+// Circumcentres one fixed side (the patch's border) may stop before the
+// refinement is taken to have run away (refine_triangles' option).
+constexpr std::int64_t kMaxFixedSideBlocks = 16;
+
 // How far a new node may lie from its model entity, against the shortest
 // side of the triangle it came from (refine projects it onto the entity).
 constexpr double kOffModel = 1e-3;
@@ -297,6 +301,7 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
     // split only by points that tilt their pieces far from the face; at
     // refine's 30 degrees most splits were refused (docs/remesh.md).
     ro.fold_angle = kFoldAngle;
+    ro.max_fixed_side_blocks = kMaxFixedSideBlocks;
     for (const auto& [a, b] : fixed) {
       ro.fixed_sides.push_back({local(a), local(b)});
       const auto uses = std::equal_range(side_uses.begin(), side_uses.end(), std::pair{a, b});
@@ -322,14 +327,39 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
     ro.size_map.source = "the kept mesh's edge lengths";
 
     r = refine::refine_triangles(sub, &model, ro);
-    if (r.stats.insertions() == 0 && r.stats.swap_flips == 0 && r.stats.repair_flips == 0) return false;
-
-    // A component of the patch whose refinement ran away or made a
-    // degenerate triangle (circumcentres projected onto the same point of a
-    // face's rim, one node on another: TetGen dies on such a surface), or
-    // left as many triangles over the bound as it had, is refined again
-    // without the size, and then, if it still does, keeps its old
-    // triangles; the rest is refined again without it.
+    if (r.stats.ran_away_from != kNoIndex) {
+      // Ended early (a fixed side stopping circumcentre after circumcentre):
+      // its component is refined again without the size, or left as it
+      // was, as one that ran to the budget would be; the rest is refined
+      // again with it left out, and checked then.
+      const std::vector<Index> component = patch_components(oriented);
+      const Index c = component[static_cast<std::size_t>(r.stats.ran_away_from)];
+      bool retry = false;
+      for (std::size_t i = 0; i < patch.size(); ++i)
+        if (component[i] == c && sized[i]) sized[i] = 0, retry = true;
+      if (retry) continue;
+      std::size_t at = 0;
+      for (std::size_t i = 0; i < patch.size(); ++i) {
+        if (component[i] == c) {
+          const auto& f = oriented[i];
+          for (int k = 0; k < 3; ++k) left_sides.push_back(edge_key(f[k], f[(k + 1) % 3]));
+          left_triangles.push_back(f);
+          dropped_bad += triangle_metrics(mesh.point(f[0]), mesh.point(f[1]), mesh.point(f[2]), false).radius_edge > radius_edge;
+          continue;
+        }
+        patch[at] = patch[i];
+        oriented[at] = oriented[i];
+        sized[at] = sized[i];
+        ++at;
+      }
+      std::sort(left_sides.begin(), left_sides.end());
+      result.dropped_triangles += static_cast<std::int64_t>(patch.size() - at);
+      patch.resize(at);
+      oriented.resize(at);
+      sized.resize(at);
+      if (patch.empty()) return false;
+      continue;
+    }
     std::vector<std::uint8_t> drop = components_left_as_they_were(mesh, patch, oriented, r, radius_edge);
     // A new node must lie on the model entity it was put on; one that does
     // not (bracket hole15 at S = 1.6: a node 0.33 from its model edge)

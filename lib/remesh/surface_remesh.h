@@ -8,7 +8,8 @@
 // Delaunay, circumcentres projected onto their model face, edge midpoints
 // onto the model edge, each face in its own geometry) to the gate's
 // radius-edge bound for the surface (tighter than the gate's) and to the sizes of the kept mesh around (to the bound
-// alone where the size makes it run away). The sides that belong to a
+// alone where the size makes it run away; a fan of ever thinner triangles
+// on one fixed side ends the refinement early, as one that ran away). The sides that belong to a
 // kept tet (the patch's border against the kept mesh) are fixed, never
 // split or flipped, so the result still conforms; inside the region a
 // model edge may be split, its new node on the model edge. Patches with no

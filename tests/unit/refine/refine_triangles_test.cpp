@@ -473,5 +473,43 @@ TEST(RefineTriangles, SplitsANonManifoldEdgeInEveryFaceOnIt) {
   EXPECT_EQ(validate(r.mesh).degenerate.count, 0u);
 }
 
+// A fixed side under an obtuse triangle (remesh-region's patch border): its
+// circumcentre lies beyond the side, the midpoint of a free side makes a
+// thinner triangle on the same side, and so on. With a limit on the
+// circumcentres one fixed side may stop, the refinement ends there and says
+// where it ran away from; without one it goes on far longer.
+TEST(RefineTriangles, EndsWhereAFixedSideStopsCircumcentreAfterCircumcentre) {
+  Mesh m;
+  m.dimension = 2;
+  m.add_node(0, 0, 0);
+  m.add_node(10, 0, 0);
+  m.add_node(5, 1, 0);  // the obtuse corner above the fixed side 0-1
+  m.add_node(5, 6, 0);
+  const Index t0[3] = {0, 1, 2}, t1[3] = {0, 2, 3}, t2[3] = {2, 1, 3};
+  m.block(ElementType::Triangle).add(t0, 1);
+  m.block(ElementType::Triangle).add(t1, 1);
+  m.block(ElementType::Triangle).add(t2, 1);
+  RefineTriangleOptions o;
+  o.fixed_sides = {{0, 1}};
+  const TriangleRefineResult unlimited = refine_triangles(m, nullptr, o);
+  EXPECT_EQ(unlimited.stats.ran_away_from, kNoIndex);
+  o.max_fixed_side_blocks = 16;
+  const TriangleRefineResult limited = refine_triangles(m, nullptr, o);
+  EXPECT_EQ(limited.stats.ran_away_from, 0);
+  EXPECT_LE(limited.stats.insertions(), 16);
+  EXPECT_GT(unlimited.stats.insertions(), 10 * limited.stats.insertions());
+  // The fixed side is never split either way.
+  for (const TriangleRefineResult* r : {&unlimited, &limited}) {
+    bool side = false;
+    const ElementBlock& t = r->mesh.block(ElementType::Triangle);
+    for (std::size_t e = 0; e < t.size(); ++e)
+      for (int k = 0; k < 3; ++k) {
+        const Index a = t.element(e)[k], b = t.element(e)[(k + 1) % 3];
+        side = side || (std::min(a, b) == 0 && std::max(a, b) == 1);
+      }
+    EXPECT_TRUE(side);
+  }
+}
+
 }  // namespace
 }  // namespace pam::refine
