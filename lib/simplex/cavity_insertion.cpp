@@ -71,8 +71,18 @@ bool insert_point(TetComplex& c, const CavityRequest& rq, CavityWorkspace& ws, C
   // of the cavity): a lookup per face instead of a scan of the cavity,
   // which cost most of the insertion on cavities of a few dozen tets.
   auto in_cavity = [&](Index t) { return ws.mark[t] == ws.stamp; };
+  // A tet that joined the cavity across a forced tet's face (below) and is
+  // dropped again in the very next round leaves the cavity as it was two
+  // rounds before: the rounds are a function of the cavity alone, so they
+  // would go round those two until the guard ends them, and the insertion
+  // fails now instead (stack xlarge: 1,702 of refine's 7,107 insertions and
+  // dry runs, 1.7 million rounds).
+  int step = 0, joined_in = -2;
+  Index joined = kNoIndex;
+  bool cycles = false;
   auto drop = [&](Index t) {
     if (contains(rq.forced, t)) return false;
+    cycles = cycles || (t == joined && joined_in == step - 1);
     cavity.erase(std::find(cavity.begin(), cavity.end(), t));
     ws.mark[t] = 0;  // stamps start at 1
     return true;
@@ -122,36 +132,72 @@ bool insert_point(TetComplex& c, const CavityRequest& rq, CavityWorkspace& ws, C
       if (!contains(rim_nodes, v)) return fail();
   }
 
+  // Whether face k of cavity tet t joined to p is a valid new tet (positive
+  // by exact orient3d and not flat): a function of those four nodes only,
+  // so worked out once per insertion however often the cavity shrinks.
+  if (ws.face_mark.size() < ws.mark.size()) {
+    ws.face_mark.resize(ws.mark.size(), 0);
+    ws.face_valid.resize(ws.mark.size(), 0);
+    ws.face_measured.resize(ws.mark.size(), 0);
+    ws.face_measure.resize(4 * ws.mark.size(), 0);
+  }
+  ws.measured.clear();
+  if (++ws.face_stamp == 0) {
+    std::fill(ws.face_mark.begin(), ws.face_mark.end(), 0);
+    ws.face_stamp = 1;
+  }
+  auto this_insertion = [&](std::size_t s) {
+    if (ws.face_mark[s] == ws.face_stamp) return;
+    ws.face_mark[s] = ws.face_stamp;
+    ws.face_valid[s] = 0;
+    ws.face_measured[s] = 0;
+  };
+  auto valid_face = [&](Index t, int k) {
+    const std::size_t s = static_cast<std::size_t>(t);
+    this_insertion(s);
+    if (!(ws.face_valid[s] & (1u << k))) {
+      const Index* v = c.tet(t);
+      const double* x[4] = {c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3])};
+      x[k] = rq.point.data();
+      const bool ok = orient3d(x[0], x[1], x[2], x[3]) == Sign::Positive && !is_flat(x[0], x[1], x[2], x[3]);
+      ws.face_valid[s] |= static_cast<std::uint8_t>((1u << k) | (ok ? 1u << (4 + k) : 0u));
+    }
+    return (ws.face_valid[s] & (1u << (4 + k))) != 0;
+  };
+  auto open_face = [&](Index t, int k) {
+    const Index n = c.neighbor(t, k);
+    if (n != kNoIndex && in_cavity(n)) return false;
+    const Index tri = c.face_triangle(t, k);
+    return !(tri != kNoIndex && contains(rq.surface_cavity, tri));
+  };
+  // The cavity tets before `resume` (in cavity order) have no invalid open
+  // face: a tet dropped gives open faces only to its cavity neighbours, so
+  // the search for the first invalid one starts again at the first of those.
+  std::size_t resume = 0;
   for (int guard = 0; guard < 1000; ++guard) {
-    ws.new_tets.clear();
-    ws.new_source.clear();
+    step = guard;
+    if (cycles) return fail();
     Index bad_tet = kNoIndex;
     int bad_face = -1;
-    for (Index t : cavity) {
-      for (int k = 0; k < 4; ++k) {
-        const Index n = c.neighbor(t, k);
-        if (n != kNoIndex && in_cavity(n)) continue;
-        const Index tri = c.face_triangle(t, k);
-        if (tri != kNoIndex && contains(rq.surface_cavity, tri)) continue;
-        NewTet nt;
-        const Index* v = c.tet(t);
-        nt.nodes = {v[0], v[1], v[2], v[3]};
-        nt.nodes[k] = p;
-        nt.ref = c.tet_refs[t];
-        nt.origin = c.tet_origin[t];
-        const double* x[4] = {c.point(nt.nodes[0]), c.point(nt.nodes[1]), c.point(nt.nodes[2]), c.point(nt.nodes[3])};
-        if (orient3d(x[0], x[1], x[2], x[3]) != Sign::Positive || is_flat(x[0], x[1], x[2], x[3])) {
-          bad_tet = t;
+    std::size_t bad_at = 0;
+    for (std::size_t i = resume; i < cavity.size() && bad_tet == kNoIndex; ++i)
+      for (int k = 0; k < 4; ++k)
+        if (open_face(cavity[i], k) && !valid_face(cavity[i], k)) {
+          bad_tet = cavity[i];
           bad_face = k;
+          bad_at = i;
           break;
         }
-        ws.new_tets.push_back(nt);
-        ws.new_source.push_back(t);
-      }
-      if (bad_tet != kNoIndex) break;
-    }
     if (bad_tet != kNoIndex) {
-      if (drop(bad_tet)) continue;
+      if (drop(bad_tet)) {
+        resume = bad_at;
+        for (int k = 0; k < 4; ++k) {
+          const Index n = c.neighbor(bad_tet, k);
+          if (n == kNoIndex || !in_cavity(n)) continue;
+          resume = std::min(resume, static_cast<std::size_t>(std::find(cavity.begin(), cavity.end(), n) - cavity.begin()));
+        }
+        continue;
+      }
       // A forced tet with the point (nearly) on one of its faces: the tet
       // beyond that face joins the cavity instead.
       if (bad_face < 0) return fail();
@@ -160,8 +206,27 @@ bool insert_point(TetComplex& c, const CavityRequest& rq, CavityWorkspace& ws, C
       if (n == kNoIndex || in_cavity(n) || (tri != kNoIndex && !contains(rq.surface_cavity, tri))) return fail();
       cavity.push_back(n);
       ws.mark[n] = ws.stamp;
+      joined = n;
+      joined_in = guard;
+      resume = bad_at;
       continue;
     }
+    ws.new_tets.clear();
+    ws.new_source.clear();
+    for (Index t : cavity)
+      for (int k = 0; k < 4; ++k) {
+        if (!open_face(t, k)) continue;
+        NewTet nt;
+        const Index* v = c.tet(t);
+        nt.nodes = {v[0], v[1], v[2], v[3]};
+        nt.nodes[k] = p;
+        nt.ref = c.tet_refs[t];
+        nt.origin = c.tet_origin[t];
+        ws.new_tets.push_back(nt);
+        ws.new_source.push_back(t);
+      }
+    // The drops below (a lost node, the floor) may open faces anywhere.
+    resume = 0;
     // Every node of the removed tets must remain in a new tet: the new
     // tets' nodes are marked, then the first unmarked node of the cavity
     // (in cavity order) is the one lost.
@@ -194,8 +259,19 @@ bool insert_point(TetComplex& c, const CavityRequest& rq, CavityWorkspace& ws, C
     result.worst_radius_edge = 0;
     Index below = kNoIndex;
     for (std::size_t i = 0; i < ws.new_tets.size(); ++i) {
+      // The same figures however often the cavity shrank: a function of the
+      // new tet's nodes, worked out once per insertion.
       const auto& v = ws.new_tets[i].nodes;
-      const TetMetrics m = tet_metrics(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]));
+      const std::size_t s = static_cast<std::size_t>(ws.new_source[i]);
+      this_insertion(s);
+      const int k = static_cast<int>(std::find(v.begin(), v.end(), p) - v.begin());
+      std::uint32_t& at = ws.face_measure[4 * s + static_cast<std::size_t>(k)];
+      if (!(ws.face_measured[s] & (1u << k))) {
+        at = static_cast<std::uint32_t>(ws.measured.size());
+        ws.measured.push_back(tet_metrics(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3])));
+        ws.face_measured[s] |= static_cast<std::uint8_t>(1u << k);
+      }
+      const TetMetrics m = ws.measured[at];
       result.worst_min_dihedral = std::min(result.worst_min_dihedral, m.min_dihedral);
       result.worst_radius_edge = std::max(result.worst_radius_edge, m.radius_edge);
       if (rq.floor && !rq.floor->admits(m)) {

@@ -6,7 +6,9 @@
 // until it is star-shaped from the point (every new tet positive by exact
 // orient3d and not flat) and keeps every node and constrained edge of the
 // tets it removes; a forced tet that would have to go makes the insertion
-// fail, leaving the complex unchanged.
+// fail, leaving the complex unchanged, and so does a tet taken in across a
+// forced tet's face that has to go again at once (the shrinking would
+// cycle).
 
 #include <span>
 #include <vector>
@@ -57,6 +59,16 @@ struct CavityWorkspace {
   std::vector<NewTet> new_tets;
   std::vector<Index> new_source;  // the cavity tet each new tet replaces a face of
   std::vector<SurfaceTriangle> new_triangles;
+  // Per tet slot, within one insertion (== face_stamp): which of its faces
+  // joined to the point were checked (bit k) and gave a valid tet (bit 4 + k).
+  std::vector<std::uint32_t> face_mark;
+  std::vector<std::uint8_t> face_valid;
+  // Per tet slot, within one insertion: which faces' new tets were measured
+  // (bit k), and where their figures are in `measured` (4 per slot).
+  std::vector<std::uint8_t> face_measured;
+  std::vector<std::uint32_t> face_measure;
+  std::vector<TetMetrics> measured;
+  std::uint32_t face_stamp = 0;
 };
 
 // The tets whose circumsphere strictly holds p, grown from `seeds` across
