@@ -327,6 +327,7 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
     ro.size_map.source = "the kept mesh's edge lengths";
 
     r = refine::refine_triangles(sub, &model, ro);
+    std::vector<std::uint8_t> drop;
     if (r.stats.ran_away_from != kNoIndex) {
       // Ended early (a fixed side stopping circumcentre after circumcentre):
       // its component is refined again without the size, or left as it
@@ -334,105 +335,83 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
       // again with it left out, and checked then.
       const std::vector<Index> component = patch_components(oriented);
       const Index c = component[static_cast<std::size_t>(r.stats.ran_away_from)];
-      bool retry = false;
-      for (std::size_t i = 0; i < patch.size(); ++i)
-        if (component[i] == c && sized[i]) sized[i] = 0, retry = true;
-      if (retry) continue;
-      std::size_t at = 0;
-      for (std::size_t i = 0; i < patch.size(); ++i) {
-        if (component[i] == c) {
+      drop.assign(patch.size(), 0);
+      for (std::size_t i = 0; i < patch.size(); ++i) drop[i] = component[i] == c;
+    } else {
+      drop = components_left_as_they_were(mesh, patch, oriented, r, radius_edge);
+      // A new node must lie on the model entity it was put on; one that does
+      // not (bracket hole15 at S = 1.6: a node 0.33 from its model edge)
+      // leaves the triangles it came from as they were too.
+      for (const lineage::Insertion& in : r.insertions) {
+        const bool on_edge = in.kind == lineage::InsertionKind::BoundaryEdge;
+        const EntityKey key{on_edge ? 1 : 2, in.entity};
+        if (!model.has(key) || !model.has_geometry(key)) continue;
+        const double* q = r.mesh.point(in.node);
+        const double off = model.project(key, Vec3{q[0], q[1], q[2]}).distance;
+        std::vector<std::size_t> from;
+        if (in.triangle != kNoIndex) {
+          from.push_back(static_cast<std::size_t>(in.triangle));
+        } else if (on_edge && in.edge[0] != kNoIndex && in.edge[0] < static_cast<Index>(nodes.size()) &&
+                   in.edge[1] < static_cast<Index>(nodes.size())) {
+          const Index a = nodes[static_cast<std::size_t>(in.edge[0])], b = nodes[static_cast<std::size_t>(in.edge[1])];
+          for (std::size_t i = 0; i < oriented.size(); ++i)
+            if (std::find(oriented[i].begin(), oriented[i].end(), a) != oriented[i].end() &&
+                std::find(oriented[i].begin(), oriented[i].end(), b) != oriented[i].end())
+              from.push_back(i);
+        }
+        for (std::size_t i : from) {
           const auto& f = oriented[i];
-          for (int k = 0; k < 3; ++k) left_sides.push_back(edge_key(f[k], f[(k + 1) % 3]));
-          left_triangles.push_back(f);
-          dropped_bad += triangle_metrics(mesh.point(f[0]), mesh.point(f[1]), mesh.point(f[2]), false).radius_edge > radius_edge;
-          continue;
+          double side = INFINITY;
+          for (int k = 0; k < 3; ++k) {
+            const double* x = mesh.point(f[static_cast<std::size_t>(k)]);
+            const double* y = mesh.point(f[static_cast<std::size_t>((k + 1) % 3)]);
+            side = std::min(side, std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2])));
+          }
+          if (off > kOffModel * side) drop[i] = 1;
         }
-        patch[at] = patch[i];
-        oriented[at] = oriented[i];
-        sized[at] = sized[i];
-        ++at;
       }
-      std::sort(left_sides.begin(), left_sides.end());
-      result.dropped_triangles += static_cast<std::int64_t>(patch.size() - at);
-      patch.resize(at);
-      oriented.resize(at);
-      sized.resize(at);
-      if (patch.empty()) return false;
-      continue;
-    }
-    std::vector<std::uint8_t> drop = components_left_as_they_were(mesh, patch, oriented, r, radius_edge);
-    // A new node must lie on the model entity it was put on; one that does
-    // not (bracket hole15 at S = 1.6: a node 0.33 from its model edge)
-    // leaves the triangles it came from as they were too.
-    for (const lineage::Insertion& in : r.insertions) {
-      const bool on_edge = in.kind == lineage::InsertionKind::BoundaryEdge;
-      const EntityKey key{on_edge ? 1 : 2, in.entity};
-      if (!model.has(key) || !model.has_geometry(key)) continue;
-      const double* q = r.mesh.point(in.node);
-      const double off = model.project(key, Vec3{q[0], q[1], q[2]}).distance;
-      std::vector<std::size_t> from;
-      if (in.triangle != kNoIndex) {
-        from.push_back(static_cast<std::size_t>(in.triangle));
-      } else if (on_edge && in.edge[0] != kNoIndex && in.edge[0] < static_cast<Index>(nodes.size()) &&
-                 in.edge[1] < static_cast<Index>(nodes.size())) {
-        const Index a = nodes[static_cast<std::size_t>(in.edge[0])], b = nodes[static_cast<std::size_t>(in.edge[1])];
-        for (std::size_t i = 0; i < oriented.size(); ++i)
-          if (std::find(oriented[i].begin(), oriented[i].end(), a) != oriented[i].end() &&
-              std::find(oriented[i].begin(), oriented[i].end(), b) != oriented[i].end())
-            from.push_back(i);
-      }
-      for (std::size_t i : from) {
-        const auto& f = oriented[i];
-        double side = INFINITY;
-        for (int k = 0; k < 3; ++k) {
-          const double* x = mesh.point(f[static_cast<std::size_t>(k)]);
-          const double* y = mesh.point(f[static_cast<std::size_t>((k + 1) % 3)]);
-          side = std::min(side, std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) + (x[2] - y[2]) * (x[2] - y[2])));
+      // So does a triangle the new surface crosses itself at (refined or
+      // not, it meets another of the patch where it should not: holeblock
+      // xlarge's fillets folded over each other at a corner of three of
+      // them, and TetGen died on that surface), and the one across from it.
+      // The triangles left as they were in earlier rounds are looked at with
+      // the refined ones: the new ones next to them must not cross them.
+      {
+        const ElementBlock& rt = r.mesh.block(ElementType::Triangle);
+        Mesh check;
+        check.coords = r.mesh.coords;
+        std::vector<std::array<Index, 3>> tris(rt.size());
+        for (std::size_t e = 0; e < rt.size(); ++e) tris[e] = {rt.element(e)[0], rt.element(e)[1], rt.element(e)[2]};
+        std::vector<std::pair<Index, Index>> appended;  // global node, its index in check; sorted by insertion
+        const auto checked = [&](Index n) {
+          const auto it = std::lower_bound(nodes.begin(), nodes.end(), n);
+          if (it != nodes.end() && *it == n) return static_cast<Index>(it - nodes.begin());
+          for (const auto& [g, c] : appended)
+            if (g == n) return c;
+          const Index c = static_cast<Index>(check.coords.size() / 3);
+          check.coords.insert(check.coords.end(), mesh.point(n), mesh.point(n) + 3);
+          appended.push_back({n, c});
+          return c;
+        };
+        for (const auto& f : left_triangles) tris.push_back({checked(f[0]), checked(f[1]), checked(f[2])});
+        // Two old triangles that cross (the copy's own surface folds through
+        // itself: revolve xlarge) are no remesh's doing, and none mends
+        // them: the filling refuses that surface (fill_hole.h).
+        const std::size_t tri_offset = r.mesh.cell_offset(ElementType::Triangle);
+        std::vector<std::uint8_t> made(tris.size(), 0);
+        for (std::size_t k = 0; k < rt.size(); ++k) made[k] = r.element_source[tri_offset + k] == kNoIndex;
+        bool crossed = false;
+        for (const auto& [i, j] : surface_crossings(check, tris, made)) {
+          for (const std::size_t k : {i, j})
+            if (k < rt.size()) drop[static_cast<std::size_t>(r.triangle_origin[k])] = 1;
+          ++result.crossings;
+          crossed = true;
         }
-        if (off > kOffModel * side) drop[i] = 1;
+        // Each round leaves the triangles at a crossing as they were, and
+        // the new ones around them can cross those in turn; after a few
+        // rounds the surface is left as it was.
+        if (crossed && ++crossing_rounds > kMaxCrossingRounds) return false;
       }
-    }
-    // So does a triangle the new surface crosses itself at (refined or
-    // not, it meets another of the patch where it should not: holeblock
-    // xlarge's fillets folded over each other at a corner of three of
-    // them, and TetGen died on that surface), and the one across from it.
-    // The triangles left as they were in earlier rounds are looked at with
-    // the refined ones: the new ones next to them must not cross them.
-    {
-      const ElementBlock& rt = r.mesh.block(ElementType::Triangle);
-      Mesh check;
-      check.coords = r.mesh.coords;
-      std::vector<std::array<Index, 3>> tris(rt.size());
-      for (std::size_t e = 0; e < rt.size(); ++e) tris[e] = {rt.element(e)[0], rt.element(e)[1], rt.element(e)[2]};
-      std::vector<std::pair<Index, Index>> appended;  // global node, its index in check; sorted by insertion
-      const auto checked = [&](Index n) {
-        const auto it = std::lower_bound(nodes.begin(), nodes.end(), n);
-        if (it != nodes.end() && *it == n) return static_cast<Index>(it - nodes.begin());
-        for (const auto& [g, c] : appended)
-          if (g == n) return c;
-        const Index c = static_cast<Index>(check.coords.size() / 3);
-        check.coords.insert(check.coords.end(), mesh.point(n), mesh.point(n) + 3);
-        appended.push_back({n, c});
-        return c;
-      };
-      for (const auto& f : left_triangles) tris.push_back({checked(f[0]), checked(f[1]), checked(f[2])});
-      // Two old triangles that cross (the copy's own surface folds through
-      // itself: revolve xlarge) are no remesh's doing, and none mends
-      // them: the filling refuses that surface (fill_hole.h).
-      const std::size_t tri_offset = r.mesh.cell_offset(ElementType::Triangle);
-      std::vector<std::uint8_t> made(tris.size(), 0);
-      for (std::size_t k = 0; k < rt.size(); ++k) made[k] = r.element_source[tri_offset + k] == kNoIndex;
-      bool crossed = false;
-      for (const auto& [i, j] : surface_crossings(check, tris, made)) {
-        for (const std::size_t k : {i, j})
-          if (k < rt.size()) drop[static_cast<std::size_t>(r.triangle_origin[k])] = 1;
-        ++result.crossings;
-        crossed = true;
-      }
-      // Each round leaves the triangles at a crossing as they were, and
-      // the new ones around them can cross those in turn; after a few
-      // rounds the surface is left as it was.
-      if (crossed && ++crossing_rounds > kMaxCrossingRounds) return false;
     }
     if (std::find(drop.begin(), drop.end(), std::uint8_t{1}) == drop.end()) return true;
     bool retry = false;
