@@ -128,8 +128,9 @@ std::optional<std::pair<std::size_t, std::size_t>> first_repeated_element(const 
     ++start[static_cast<std::size_t>(*std::min_element(v, v + N)) + 1];
   }
   for (std::size_t i = 1; i <= node_count; ++i) start[i] += start[i - 1];
-  // Default-initialised: every slot is written below, and zeroing as
-  // many bytes as the elements take first costs as much as the check.
+  // Default-initialised: every slot is written below, so zeroing them
+  // first would be a pass over as many bytes as the elements take, for
+  // nothing.
   const std::unique_ptr<Keyed[]> slots(new Keyed[n]);
   Keyed* const bucketed = slots.get();
   for (std::size_t e = 0; e < n; ++e) {

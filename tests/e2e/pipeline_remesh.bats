@@ -26,6 +26,13 @@ models() {
     TOOLS="$TOP/examples/tools" SETS="old $2" models "$models/mesh-old.mesh"
 }
 
+# adapt_to_xlarge OUT: the pipeline from $models's original to its xlarge
+# model, into OUT. Sets $status/$output/$stderr as `run` does.
+adapt_to_xlarge() {
+  run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$models/mesh-old.mesh" \
+    --from "$models/model-old.msh" --to "$models/model-xlarge.msh" -o "$1"
+}
+
 # invariants OUT SET: the final mesh against the original, through the
 # lineage, on the new model within three times the original's own offset.
 invariants() {
@@ -39,8 +46,7 @@ invariants() {
 @test "holeblock xlarge: the surface remesh's fold is caught before TetGen, the region is filled and the final gate passes" {
   models holeblock xlarge
   local out="$BATS_TEST_TMPDIR/hb"
-  run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$models/mesh-old.mesh" \
-    --from "$models/model-old.msh" --to "$models/model-xlarge.msh" -o "$out"
+  adapt_to_xlarge "$out"
   [ "$status" -eq 0 ] || { echo "$stderr"; cat "$out/remesh-region.json"; false; }
   [ "$(json_value "$out/summary.json" 'r["final_gate_passed"]')" = True ]
   # refine could not finish and gave up at its early stop, without sliver
@@ -58,8 +64,7 @@ invariants() {
 @test "lbracket xlarge: a filling of a larger region that does worse ends the search; the first is kept and the final gate passes" {
   models lbracket xlarge
   local out="$BATS_TEST_TMPDIR/lb"
-  run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$models/mesh-old.mesh" \
-    --from "$models/model-old.msh" --to "$models/model-xlarge.msh" -o "$out"
+  adapt_to_xlarge "$out"
   [ "$status" -eq 0 ] || { echo "$stderr"; cat "$out/remesh-region.json"; false; }
   # refine cannot finish here but makes headway, so it does not give up
   # (docs/refine.md); remesh-region's second ring filled worse than its
@@ -73,8 +78,7 @@ invariants() {
 @test "revolve xlarge: no region can be filled where the copy's boundary crosses itself; the mesh before the remesh is kept" {
   models revolve xlarge
   local out="$BATS_TEST_TMPDIR/rv"
-  run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$models/mesh-old.mesh" \
-    --from "$models/model-old.msh" --to "$models/model-xlarge.msh" -o "$out"
+  adapt_to_xlarge "$out"
   [ "$status" -eq 1 ]
   [ "$(json_value "$out/summary.json" 'r["final_gate_passed"]')" = False ]
   # One clear reason, found before any surface remesh or TetGen run, and
