@@ -5,4 +5,4 @@ HGEO     := 0.1
 SETS     := old new
 SET_old  := -setnumber leg_x 12
 SET_new  := -setnumber leg_x 30
-CONVERT  := --match-bbox --warp fillet_warp.py --warp-arg t=4 --warp-arg r=0.4
+CONVERT  := --decomposed --warp fillet_warp.py --warp-arg t=4 --warp-arg r=0.4

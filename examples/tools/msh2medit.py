@@ -17,6 +17,13 @@ Labels come from one of:
                  shape (a simplified copy, an extrusion instead of a loft):
                  each entity is matched to the mesh-model entity of the same
                  dimension with the nearest bounding box, one to one.
+  --decomposed   the mesh was made on the shape cut into blocks (each block
+                 mapped, as a user of gmsh's Transfinite or Cubit's submap
+                 does): each entity is labelled by the mesh-model entity of
+                 the same dimension whose bounding box holds it (several
+                 blocks' faces make one model face); an entity that no such
+                 box holds is a cut between blocks, inside the model, and is
+                 dropped (its nodes keep the ref 0 of interior nodes).
   --rename       the mesh was made on the design model's construction but
                  for a feature the mesh model suppresses, which renumbered
                  the entities it touched (crank's blend): those entities are
@@ -71,6 +78,32 @@ def match_by_bbox(msh, model):
                                  f"near its bounding box (nearest free one {mid} at {d:.3g})")
             labels[(dim, tag)] = mid
             used.add(mid)
+    return labels
+
+
+def protrusion(inner, outer):
+    """How far the box `inner` sticks out of the box `outer` (0 inside it)."""
+    return max(max(outer[i] - inner[i], inner[i + 3] - outer[i + 3], 0.0) for i in range(3))
+
+
+def match_decomposed(msh, model):
+    """(dim, input tag) -> mesh-model id or None. A cut between the blocks of
+    a decomposition sticks out of every model entity of its dimension by about
+    a block's size; a block's part of a model entity only by what a --warp
+    moves later (the example's fillet), so a tolerance of 5% of the model's
+    size tells them apart on the examples' shapes. The tightest holding box
+    wins: a block's edge lies in one model curve's box, and in a face's box
+    too only at a higher dimension."""
+    boxes = list(model.ids[3].values()) or list(model.ids[2].values())
+    lo = [min(b[i] for b in boxes) for i in range(3)]
+    hi = [max(b[i + 3] for b in boxes) for i in range(3)]
+    tolerance = 0.05 * bbox_distance(lo, hi)
+    labels = {}
+    for dim in range(4):
+        for tag, e in msh.entities[dim].items():
+            holding = sorted((protrusion(e.bbox, box), bbox_distance(box[:3], box[3:]), mid)
+                             for mid, box in model.ids[dim].items())
+            labels[(dim, tag)] = holding[0][2] if holding and holding[0][0] <= tolerance else None
     return labels
 
 
@@ -161,6 +194,8 @@ def main():
     ap.add_argument("--model", help="design model (geometry mesh, MSH 4.1) the refs refer to")
     ap.add_argument("--vt", help="pam.vt/1 virtual topology on top of --model")
     ap.add_argument("--match-bbox", action="store_true", help="label entities by bounding-box match to the mesh model")
+    ap.add_argument("--decomposed", action="store_true",
+                    help="the mesh was made on the shape cut into blocks: label entities by the model box holding them")
     ap.add_argument("--warp", help="python file defining warp(x, y, z) -> (x, y, z), applied to every node")
     ap.add_argument("--warp-arg", action="append", default=[], metavar="NAME=VALUE",
                     help="a number passed to warp() as a keyword argument (repeatable)")
@@ -174,10 +209,14 @@ def main():
         if args.model:
             design = msh41.read(args.model)
             model = MeshModel(design, load_vt(args.vt) if args.vt else None)
-        elif args.vt or args.match_bbox:
-            raise ValueError("--vt and --match-bbox need --model")
+        elif args.vt or args.match_bbox or args.decomposed:
+            raise ValueError("--vt, --match-bbox and --decomposed need --model")
+        if args.match_bbox and args.decomposed:
+            raise ValueError("--match-bbox and --decomposed are two ways of labelling; give one")
         if args.match_bbox:
             labels = match_by_bbox(msh, model)
+        elif args.decomposed:
+            labels = match_decomposed(msh, model)
         elif model is not None:
             renamed = parse_renames(args.rename, msh)
             labels = {}

@@ -167,6 +167,28 @@ for c, (a, b, d) in {0: (1, 3, 4), 1: (2, 0, 5), 2: (3, 1, 6), 3: (0, 2, 7),
 '
 }
 
+@test "msh2medit --decomposed: lshape's profile cut into three mapped blocks gets the paved mesh's refs, the cuts dropped; with --match-bbox too it refuses" {
+  gmsh "$EX/lshape/lshape.geo" -nopopup -format msh41 -3 -setnumber h 1 -setnumber analysis 1 -setnumber mapped 1 \
+    -o "$BATS_TEST_TMPDIR/mapped.msh" > /dev/null 2>&1
+  run -0 "$PY" "$EX/tools/msh2medit.py" "$BATS_TEST_TMPDIR/mapped.msh" --model "$EX/lshape/out/model-old.msh" \
+    --vt "$EX/lshape/lshape.vt.json" --decomposed -o "$BATS_TEST_TMPDIR/mapped.mesh"
+  check "
+m, r = refs('$BATS_TEST_TMPDIR/mapped.mesh')
+_, paved = refs(f'{ex}/lshape/out/mesh-old.mesh')
+assert r == paved, (r, paved)
+# A corner at every model vertex and none where the cuts meet the boundary.
+assert len(corners('$BATS_TEST_TMPDIR/mapped.mesh')) == len(corners(f'{ex}/lshape/out/mesh-old.mesh')) == 12
+assert len(m.cells_dict['hexahedron']) == 216, len(m.cells_dict['hexahedron'])
+"
+  # Without --decomposed the blocks' cuts have no mesh-model entity.
+  run -3 --separate-stderr "$PY" "$EX/tools/msh2medit.py" "$BATS_TEST_TMPDIR/mapped.msh" --model "$EX/lshape/out/model-old.msh" \
+    --vt "$EX/lshape/lshape.vt.json" --match-bbox -o "$BATS_TEST_TMPDIR/x.mesh"
+  [[ "$stderr" == *"not the same shape"* ]] && [ ! -e "$BATS_TEST_TMPDIR/x.mesh" ]
+  run -3 --separate-stderr "$PY" "$EX/tools/msh2medit.py" "$BATS_TEST_TMPDIR/mapped.msh" --model "$EX/lshape/out/model-old.msh" \
+    --vt "$EX/lshape/lshape.vt.json" --match-bbox --decomposed -o "$BATS_TEST_TMPDIR/x.mesh"
+  [[ "$stderr" == *"give one"* ]] && [ ! -e "$BATS_TEST_TMPDIR/x.mesh" ]
+}
+
 @test "tube: two hex parts, the block composed into volume 100 with its bottom face 101" {
   check '
 m, r = refs(f"{ex}/tube/out/mesh-old.mesh")

@@ -369,6 +369,65 @@ PY
   [ -e "$out/sheeted.meshb" ]
 }
 
+@test "lshape with its profile mapped (msh2medit --decomposed): the 2.5x leg's copy passes the gate; hexsheet --auto splits the leg's eight layers in three and keeps every other hex" {
+  # The profile cut into three transfinite blocks (the corner and the two
+  # legs, as Cubit's submap meshes an L), so the layers run straight across
+  # the leg (§5.2.2: the case the sheet edits are for). The copy's leg hexes
+  # are 3.25 long against 1.1 and 1 across, under the gate's edge ratio 4, so
+  # the pipeline passes without hexsheet: the gate holds no element size
+  # (docs/hexsheet.md, "A mapped L"). hexsheet --auto against the old mesh
+  # splits exactly the eight layers across the leg, each in three from its
+  # size ratio, and keeps every hex outside them.
+  need_example lshape
+  local ex w out
+  ex=$(example_dir lshape)
+  w="$BATS_TEST_TMPDIR/mapped"
+  out="$w/out"
+  mkdir -p "$w"
+  gmsh "$TOP/examples/lshape/lshape.geo" -nopopup -format msh41 -3 -setnumber leg_x 12 -setnumber h 1 \
+    -setnumber analysis 1 -setnumber mapped 1 -o "$w/mesh-old.msh" > "$w/gmsh.log" 2>&1
+  run -0 "$PY" "$TOP/examples/tools/msh2medit.py" "$w/mesh-old.msh" --model "$ex/model-old.msh" \
+    --vt "$TOP/examples/lshape/lshape.vt.json" --decomposed --warp "$TOP/examples/lshape/fillet_warp.py" \
+    --warp-arg t=4 --warp-arg r=0.4 -o "$w/mesh-old.mesh"
+  # Structured: 4 x 4 + 8 x 4 + 4 x 6 quads in the profile, 3 layers.
+  "$PY" - "$w/mesh-old.mesh" <<'PY'
+import collections, sys
+import meshio
+m = meshio.read(sys.argv[1], file_format="medit")
+refs = collections.defaultdict(set)
+for block, r in zip(m.cells, m.cell_data["medit:ref"]):
+    refs[block.type].update(int(v) for v in r)
+assert len(m.cells_dict["hexahedron"]) == 216 and len(m.points) == 380, (len(m.cells_dict["hexahedron"]), len(m.points))
+# The paved mesh's faces, no cut between the blocks among them.
+assert refs["quad"] == {1, 2, 3, 6, 7, 8, 9, 100} and refs["hexahedron"] == {1}, dict(refs)
+PY
+  run -0 --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$w/mesh-old.mesh" \
+    --from "$ex/model-old.msh" --to "$ex/model-new.msh" --vt "$TOP/examples/lshape/lshape.vt.json" -o "$out"
+  [ "$(cat "$out/gate.status")" = 0 ] && [ ! -e "$out/hexsheet.json" ]
+  run -0 "$CHECK" "$out/smoothed.meshb" --reference "$w/mesh-old.mesh" --same-connectivity \
+    --model "$ex/model-new.msh" --vt "$out/new.vt.json"
+  run -0 --separate-stderr "$PAM_BIN/hexsheet" -q -i "$out/smoothed.meshb" --model "$out/new.pamodel" \
+    --vt "$out/new.vt.json" --auto --old-mesh "$w/mesh-old.mesh" --unsmoothed "$out/copied.meshb" \
+    -o "$w/sheeted.meshb" --json "$w/hexsheet.json" --lineage "$w/hexsheet-lineage.json"
+  "$PY" - "$w/hexsheet.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["before"]["hexahedra"] == 216, r["before"]
+ops = [o for o in r["operations"] if o["applied"]]
+assert len(ops) == 8 and all(o["operation"] == "split" for o in ops), ops
+for o in ops:
+    assert o["parts_from"] == "size_ratio" and o["parts"] == 3 and o["hexahedra"] == 12, o
+    assert o["aspect_ratio_before"] < 0.6 <= o["aspect_ratio_after"], o
+assert r["hexahedra_kept"] == 216 - 8 * 12 and r["after"]["hexahedra"] == 216 + 8 * 12 * 2, r
+assert 0.6 <= r["after"]["min_sheet_aspect_ratio"] and r["after"]["max_sheet_aspect_ratio"] <= 2, r["after"]
+assert r["after"]["min_scaled_jacobian"] >= r["before"]["min_scaled_jacobian"], r
+PY
+  # The first layer's split puts its new top nodes on the fillet, where the
+  # copy's top edge is a chord across it: the volume moves by that sag.
+  run -0 "$CHECK" "$w/sheeted.meshb" --reference "$out/smoothed.meshb" --lineage "$w/hexsheet-lineage.json" \
+    --volumes-preserved 5e-3 --model "$ex/model-new.msh" --vt "$out/new.vt.json"
+}
+
 @test "lshape with a hex gate it cannot meet: hexsheet runs, the final gate fails, the mesh is written" {
   # A scaled-Jacobian floor of 0.99 fails the gate on purpose: hexsheet
   # brings its sheets into bounds, the final gate still fails, and
