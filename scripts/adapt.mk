@@ -18,9 +18,12 @@
 #               metrics; 0 pass, 1 fail)
 #   density  -> DIR/density.json, DIR/density.status    (coarsen --check
 #               against the old mesh's own size: 1 where the copy is denser
-#               than the old mesh because the model shrank; docs/coarsen.md)
+#               than the old mesh because the model shrank; docs/coarsen.md;
+#               its report also says under_dense, edges stretched past
+#               sqrt 2 of their old length)
 #   repair   -> DIR/repaired.meshb: the gate passed and the copy is not
-#               over-dense: a hard link to the smoothed mesh; otherwise:
+#               over-dense (a hex mesh: nor under-dense): a hard link to
+#               the smoothed mesh; otherwise:
 #               simplices -> coarsen where over-dense (§5.1.3,
 #               DIR/coarsened.meshb, then smoothed where it fails the gate:
 #               DIR/coarsened-smoothed.meshb), refine (§5.1.1, DIR/refined.meshb)
@@ -33,7 +36,9 @@
 #               with PACKING=1, simplices -> refine --packing (§5.1.2,
 #               DIR/packed.meshb) then the guarded smoothing where it
 #               changed the mesh (DIR/packed-smoothed.meshb) instead;
-#               hexahedra -> hexsheet --auto (§5.2.1-2, DIR/sheeted.meshb):
+#               hexahedra -> hexsheet --auto (§5.2.1-2, DIR/sheeted.meshb),
+#               also where only the density gate found the copy over- or
+#               under-dense (edges stretched past sqrt 2 of the old mesh's):
 #               sweepable parts whose layers are out of the AR bounds as a
 #               whole re-swept (from the copy before smoothing, with the
 #               layer thickness of OLD_MESH), then whisker sheets removed
@@ -290,7 +295,7 @@ ID_density     := $(abspath $(SIZE_FROM) $(SIZE_LINEAGE)) $(call stat_of,$(SIZE_
 ID_repair      := $(call stat_of,$(BIN)/refine $(BIN)/smooth $(BIN)/compose-lineage $(BIN)/coarsen $(BIN)/hexsheet \
                     $(BIN)/quality $(BIN)/remesh-region) $(REFINE_FLAGS) $(HEXSHEET_FLAGS) $(REMESH_FLAGS) \
                   $(REFINED_LAYERS) $(SMOOTH_FLAGS) $(RADIUS_EDGE) $(MIN_DIHEDRAL) $(COARSEN_FLAGS) $(COARSENED_LAYERS) \
-                  $(abspath $(SIZE_FROM) $(SIZE_LINEAGE)) $(if $(PACKING),packing $(PACKING_FLAGS))
+                  $(abspath $(SIZE_FROM) $(SIZE_LINEAGE)) $(DENSITY_FRACTION) $(if $(PACKING),packing $(PACKING_FLAGS))
 ID_final       := $(call stat_of,$(BIN)/quality) $(GATE) $(FINAL_FORMAT)
 STAGE_IDS := compile-old compile-new vtcopy reassign smooth gate density repair final
 stage_id = $(OUT)/.id-$(1)
@@ -356,6 +361,15 @@ $(OUT)/density.status: $(OUT)/smoothed.meshb $(SIZE_FROM) $(SIZE_LINEAGE) $(call
 	   --json $(OUT)/density.json; rc=$$?; \
 	 if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo density > $(OUT)/failed.stage; exit $$rc; fi; echo $$rc > $@
 
+# is_under_dense: non-empty when the density gate found more than
+# DENSITY_FRACTION of the copy's edges stretched past coarsen's max length
+# (sqrt 2) against the old mesh's. The hex branch's splits are for those:
+# the quality gate holds no size, so a leg stretched 3x across straight
+# layers passes it with hexes three times the old length (docs/hexsheet.md,
+# "A mapped L"). Read as the repair recipe is expanded, after coarsen
+# --check wrote its report.
+is_under_dense = $(findstring "under_dense": true,$(file <$(OUT)/density.json))
+
 # ---- §5: connectivity repair, only where the gate failed ----
 # Where the density gate found the copy over-dense, coarsen (§5.1.3)
 # contracts what shrank first, against the old mesh's own size, and refine
@@ -406,8 +420,8 @@ PACKING_FILES := packed.meshb packing.json packing-lineage.json packed-smoothed.
                  smooth-after-packing.json smooth-after-packing-lineage.json
 $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/gate.status $(OUT)/density.status
 	@read -r gate < $(OUT)/gate.status; read -r dense < $(OUT)/density.status; \
-	 sheet="$(call is_sheet_mesh,$(file <$(OUT)/gate.json))"; \
-	 if [ "$$gate" = 0 ] && { [ "$$dense" = 0 ] || [ -n "$$sheet" ]; }; then \
+	 sheet="$(call is_sheet_mesh,$(file <$(OUT)/gate.json))"; under="$(call is_under_dense)"; \
+	 if [ "$$gate" = 0 ] && [ "$$dense" = 0 ] && { [ -z "$$sheet" ] || [ -z "$$under" ]; }; then \
 	   rm -f $(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(HEXSHEET_FILES) $(PACKING_FILES)); \
 	   $(call compose_lineage,$<,reassign smooth) \
 	   ln -f $< $@; \
@@ -553,8 +567,8 @@ $(FINAL) $(OUT)/final.status &: $(OUT)/repaired.meshb $(call stage_id,final)
 # coarsen and the smoothing after it run only when the density gate found
 # the copy over-dense (density.status 1), refine and the smoothing after it
 # when either gate failed on a simplicial mesh, hexsheet when the quality
-# gate failed on a hexahedral one (one the density gate alone finds dense
-# is kept as it is); the gate after refine, and remesh-region, the refine
+# gate failed on a hexahedral one or the density gate found it over- or
+# under-dense; the gate after refine, and remesh-region, the refine
 # and smoothing after it only when that gate failed (the recipe removes
 # their reports otherwise, so only this run's are there to list).
 SUMMARY_STAGES := compile-old compile-new vtcopy reassign smooth gate density coarsen smooth-after-coarsen refine \
@@ -570,7 +584,7 @@ in_run_repair = $(if $(in_run_sheet),,$(or $(filter 1,$(file <$(OUT)/gate.status
 in_run_refine = $(if $(in_run_sheet)$(PACKING),,$(or $(filter 1,$(file <$(OUT)/gate.status)),$(in_run_coarsen)))
 in_run_packing = $(if $(PACKING),$(in_run_repair))
 in_run_smooth-after-packing = $(in_run_packing)
-in_run_hexsheet = $(if $(in_run_sheet),$(filter 1,$(file <$(OUT)/gate.status)))
+in_run_hexsheet = $(if $(in_run_sheet),$(or $(filter 1,$(file <$(OUT)/gate.status)),$(filter 1,$(file <$(OUT)/density.status)),$(is_under_dense)))
 in_run_smooth-after-refine = $(in_run_refine)
 in_run_after-refine-gate = $(in_run_refine)
 in_run_remesh-region = $(in_run_refine)

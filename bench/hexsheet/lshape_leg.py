@@ -13,6 +13,10 @@ splits alone do not bring the leg within the gate"):
         OLD_MESH with the leg stretched affinely to length LEG_X (x > 4.4
         mapped from [4.4, 12] onto [4.4, LEG_X], the rest kept): a test
         input, the copy without the arc-length placement along the bottom.
+    bench/hexsheet/lshape_leg.py end OLD_MESH LEG_X OUT
+        OLD_MESH with only the leg's end face moved to x = LEG_X (the nodes at
+        x = 12), every other node where it was: a test input, the copy a
+        reassignment would make that keeps each node still on its entity.
     bench/hexsheet/lshape_leg.py perturb MESH SEED OUT
         MESH (ASCII MEDIT) with each coordinate that is not an integer moved
         by one ulp up or down, in two of three cases (a fixed pseudo-random
@@ -119,6 +123,13 @@ def affine(old_mesh, leg_x, out):
     rewrite_vertices(old_mesh, out, stretched)
 
 
+def end(old_mesh, leg_x, out):
+    def moved(t):
+        x = float(t[0])
+        return "%.17g %s %s %s" % (leg_x if abs(x - 12) < 1e-9 else x, t[1], t[2], t[3])
+    rewrite_vertices(old_mesh, out, moved)
+
+
 def perturb(mesh, seed, out):
     state = [seed]
 
@@ -139,6 +150,8 @@ if __name__ == "__main__":
         chords(sys.argv[2], sys.argv[3])
     elif len(sys.argv) == 5 and sys.argv[1] == "affine":
         affine(sys.argv[2], float(sys.argv[3]), sys.argv[4])
+    elif len(sys.argv) == 5 and sys.argv[1] == "end":
+        end(sys.argv[2], float(sys.argv[3]), sys.argv[4])
     elif len(sys.argv) == 5 and sys.argv[1] == "perturb":
         perturb(sys.argv[2], int(sys.argv[3]), sys.argv[4])
     else:

@@ -100,12 +100,16 @@ Json density_report(const std::string& input, const std::string& size_from, int 
                       {"size_from", size_from},
                       {"size_lineage", size_lineage},
                       {"min_length", o.min_length},
+                      {"max_length", d.max_length},
                       {"min_fraction", d.fraction}};
   if (!o.size_map.empty()) j["options"]["size_map_source"] = o.size_map.source;
   j["edges"] = d.edges;
   j["short_edges"] = d.short_edges;
   j["shortest_ratio"] = d.shortest_ratio;
   j["over_dense"] = d.over_dense();
+  j["long_edges"] = d.long_edges;
+  j["longest_ratio"] = d.longest_ratio;
+  j["under_dense"] = d.under_dense();
   return j;
 }
 

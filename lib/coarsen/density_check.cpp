@@ -27,7 +27,7 @@ bool same_elements(const ElementSet& x, const ElementSet& y) {
 
 }  // namespace
 
-DensityCheck check_density(const Mesh& mesh, const CoarsenOptions& o, double fraction) {
+DensityCheck check_density(const Mesh& mesh, const CoarsenOptions& o, double fraction, double max_length) {
   const EdgeTargets targets = coarsen_targets(mesh, o);
   // The original's edges were listed for the targets; a copy with the same
   // ids (no lineage) and elements has them too, and is not listed again.
@@ -39,13 +39,23 @@ DensityCheck check_density(const Mesh& mesh, const CoarsenOptions& o, double fra
   const std::vector<Index>& ev2v = as_original ? targets.original_edge_nodes() : listed;
   DensityCheck d;
   d.fraction = fraction;
+  d.max_length = max_length;
   d.edges = static_cast<std::int64_t>(ev2v.size() / 2);
   d.shortest_ratio = d.edges > 0 ? INFINITY : 0;
   for (std::size_t e = 0; 2 * e < ev2v.size(); ++e) {
     const Index a = ev2v[2 * e], b = ev2v[2 * e + 1];
-    const double r = targets.ratio(std::sqrt(simplex::dist2(mesh.point(a), mesh.point(b))), a, b);
+    const double length = std::sqrt(simplex::dist2(mesh.point(a), mesh.point(b)));
+    const double r = targets.ratio(length, a, b);
     d.shortest_ratio = std::min(d.shortest_ratio, r);
     if (r < o.min_length) ++d.short_edges;
+    // A copy's edge is long when it stretched past max_length: against its
+    // own length in the original, not the size at its ends, which is a mean
+    // of the edges there (a tet's long edges are over sqrt 2 of that mean in
+    // any original).
+    const double stretch =
+        as_original ? length / std::sqrt(simplex::dist2(o.size_from->point(a), o.size_from->point(b))) : r;
+    d.longest_ratio = std::max(d.longest_ratio, stretch);
+    if (stretch > max_length) ++d.long_edges;
   }
   return d;
 }

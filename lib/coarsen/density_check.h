@@ -1,7 +1,9 @@
 #pragma once
 // Whether a mesh is denser than its target (coarsen --check, the
 // pipeline's density gate): its short edges counted exactly as coarsen
-// would find them (collapse_candidates.h), from the mesh's own edges,
+// would find them (collapse_candidates.h), and its long ones (over
+// max_length x their target: the hex branch's splits are for them, the
+// quality gate holds no size), from the mesh's own edges,
 // without building a complex, so that a copy with nothing to coarsen costs
 // one pass over its edges. Any element type: the gate runs before the
 // pipeline knows whether the mesh is simplicial.
@@ -15,15 +17,22 @@ namespace pam::coarsen {
 struct DensityCheck {
   std::int64_t edges = 0;        // of the top-dimension elements
   std::int64_t short_edges = 0;  // under min_length x their target
+  std::int64_t long_edges = 0;   // over max_length x their length in the original (a copy), else x their target
   double shortest_ratio = 0;     // the smallest length / target (0 without edges)
-  double fraction = 0;           // the share of short edges above which the mesh is over-dense
+  double longest_ratio = 0;      // the largest such ratio
+  double fraction = 0;           // the share of short (long) edges above which the mesh is over- (under-)dense
+  double max_length = 0;
   bool over_dense() const { return static_cast<double>(short_edges) > fraction * static_cast<double>(edges); }
+  bool under_dense() const { return static_cast<double>(long_edges) > fraction * static_cast<double>(edges); }
 };
 
 // The mesh is over-dense when more than `fraction` of its edges are short
-// (0: any). A copy the model stretched has a few edges its smoothing
-// shortened, a shrunk one a large share (docs/coarsen.md). Throws BadInput
-// as coarsen does for a missing or bad size.
-DensityCheck check_density(const Mesh& mesh, const CoarsenOptions& options, double fraction = 0);
+// (0: any), under-dense when more than `fraction` are long. A copy the
+// model stretched has a few edges its smoothing shortened, a shrunk one a
+// large share (docs/coarsen.md). Throws BadInput as coarsen does for a
+// missing or bad size.
+inline constexpr double kDefaultMaxLength = 1.4142135623730951;  // Omega_h's, the inverse of min_length's
+DensityCheck check_density(const Mesh& mesh, const CoarsenOptions& options, double fraction = 0,
+                           double max_length = kDefaultMaxLength);
 
 }  // namespace pam::coarsen

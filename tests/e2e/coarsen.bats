@@ -185,7 +185,16 @@ PY
   run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$TOP/schemas/coarsen-check-report.schema.json" check.json
   [ "$(json_value check.json 'r["over_dense"], r["short_edges"] > 0')" = "(True, True)" ]
   run -0 "$BIN/coarsen" --check -i original.mesh --size-from original.mesh --json same.json
-  [ "$(json_value same.json 'r["short_edges"]')" = 0 ]
+  [ "$(json_value same.json 'r["short_edges"], r["long_edges"], r["under_dense"]')" = "(0, 0, False)" ]
+  # The original against the squashed copy's sizes: its z edges are 2.5x
+  # their target, long; under-dense, which the exit code does not say.
+  run -0 --separate-stderr "$BIN/coarsen" --check -i original.mesh --size-from copy.mesh --json long.json
+  run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$TOP/schemas/coarsen-check-report.schema.json" long.json
+  [ "$(json_value long.json 'r["over_dense"], r["under_dense"], r["long_edges"] > 0, round(r["longest_ratio"], 6)')" = "(False, True, True, 2.5)" ]
+  [[ "$stderr" == *"longer than 1.414: under-dense"* ]]
+  run -0 "$BIN/coarsen" --check -i original.mesh --size-from copy.mesh --max-length 3 --json long3.json
+  [ "$(json_value long3.json 'r["long_edges"], r["options"]["max_length"]')" = "(0, 3.0)" ]
+  run -2 "$BIN/coarsen" -i copy.mesh --size-from original.mesh --max-length 2 -o out.mesh
   # Over-dense only above a share of the edges.
   run -0 "$BIN/coarsen" --check -i copy.mesh --size-from original.mesh --min-fraction 0.9
   run -2 "$BIN/coarsen" --check -i copy.mesh --size-from original.mesh -o out.mesh

@@ -369,15 +369,18 @@ PY
   [ -e "$out/sheeted.meshb" ]
 }
 
-@test "lshape with its profile mapped (msh2medit --decomposed): the 2.5x leg's copy passes the gate; hexsheet --auto splits the leg's eight layers in three and keeps every other hex" {
+@test "lshape with its profile mapped (msh2medit --decomposed): the 2.5x leg's copy passes the quality gate, the density gate finds it under-dense, hexsheet splits the leg's eight layers in three and keeps every other hex" {
   # The profile cut into three transfinite blocks (the corner and the two
   # legs, as Cubit's submap meshes an L), so the layers run straight across
   # the leg (§5.2.2: the case the sheet edits are for). The copy's leg hexes
-  # are 3.25 long against 1.1 and 1 across, under the gate's edge ratio 4, so
-  # the pipeline passes without hexsheet: the gate holds no element size
-  # (docs/hexsheet.md, "A mapped L"). hexsheet --auto against the old mesh
-  # splits exactly the eight layers across the leg, each in three from its
-  # size ratio, and keeps every hex outside them.
+  # are 3.25 long against 1.1 and 1 across, under the gate's edge ratio 4:
+  # the quality gate passes. Their long edges, stretched 3.25x, are a third
+  # of the mesh's, so the density gate finds the copy under-dense and the
+  # hex branch runs hexsheet --auto: it splits exactly the eight layers
+  # across the leg, each in three from its size ratio, and keeps every hex
+  # outside them. The corner, sheared by reassign's arc-length placement
+  # along the bottom edge, keeps the worst hex (docs/hexsheet.md, "A mapped
+  # L"); the final gate passes.
   need_example lshape
   local ex w out
   ex=$(example_dir lshape)
@@ -389,7 +392,6 @@ PY
   run -0 "$PY" "$TOP/examples/tools/msh2medit.py" "$w/mesh-old.msh" --model "$ex/model-old.msh" \
     --vt "$TOP/examples/lshape/lshape.vt.json" --decomposed --warp "$TOP/examples/lshape/fillet_warp.py" \
     --warp-arg t=4 --warp-arg r=0.4 -o "$w/mesh-old.mesh"
-  # Structured: 4 x 4 + 8 x 4 + 4 x 6 quads in the profile, 3 layers.
   "$PY" - "$w/mesh-old.mesh" <<'PY'
 import collections, sys
 import meshio
@@ -397,19 +399,16 @@ m = meshio.read(sys.argv[1], file_format="medit")
 refs = collections.defaultdict(set)
 for block, r in zip(m.cells, m.cell_data["medit:ref"]):
     refs[block.type].update(int(v) for v in r)
+# Structured: 4 x 4 + 8 x 4 + 4 x 6 quads in the profile, 3 layers.
 assert len(m.cells_dict["hexahedron"]) == 216 and len(m.points) == 380, (len(m.cells_dict["hexahedron"]), len(m.points))
 # The paved mesh's faces, no cut between the blocks among them.
 assert refs["quad"] == {1, 2, 3, 6, 7, 8, 9, 100} and refs["hexahedron"] == {1}, dict(refs)
 PY
   run -0 --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$w/mesh-old.mesh" \
     --from "$ex/model-old.msh" --to "$ex/model-new.msh" --vt "$TOP/examples/lshape/lshape.vt.json" -o "$out"
-  [ "$(cat "$out/gate.status")" = 0 ] && [ ! -e "$out/hexsheet.json" ]
-  run -0 "$CHECK" "$out/smoothed.meshb" --reference "$w/mesh-old.mesh" --same-connectivity \
-    --model "$ex/model-new.msh" --vt "$out/new.vt.json"
-  run -0 --separate-stderr "$PAM_BIN/hexsheet" -q -i "$out/smoothed.meshb" --model "$out/new.pamodel" \
-    --vt "$out/new.vt.json" --auto --old-mesh "$w/mesh-old.mesh" --unsmoothed "$out/copied.meshb" \
-    -o "$w/sheeted.meshb" --json "$w/hexsheet.json" --lineage "$w/hexsheet-lineage.json"
-  "$PY" - "$w/hexsheet.json" <<'PY'
+  [ "$(cat "$out/gate.status")" = 0 ] && [ "$(cat "$out/density.status")" = 0 ] && [ "$(cat "$out/final.status")" = 0 ]
+  [ "$(json_value "$out/density.json" 'r["under_dense"], r["over_dense"], 3 < r["longest_ratio"] < 3.5')" = "(True, False, True)" ]
+  "$PY" - "$out/hexsheet.json" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
 assert r["before"]["hexahedra"] == 216, r["before"]
@@ -422,10 +421,18 @@ assert r["hexahedra_kept"] == 216 - 8 * 12 and r["after"]["hexahedra"] == 216 + 
 assert 0.6 <= r["after"]["min_sheet_aspect_ratio"] and r["after"]["max_sheet_aspect_ratio"] <= 2, r["after"]
 assert r["after"]["min_scaled_jacobian"] >= r["before"]["min_scaled_jacobian"], r
 PY
+  check_summary "$out" compile-old compile-new vtcopy reassign smooth gate density hexsheet lineage-report final-gate
+  run -0 "$CHECK" "$out/smoothed.meshb" --reference "$w/mesh-old.mesh" --same-connectivity \
+    --model "$ex/model-new.msh" --vt "$out/new.vt.json"
   # The first layer's split puts its new top nodes on the fillet, where the
   # copy's top edge is a chord across it: the volume moves by that sag.
-  run -0 "$CHECK" "$w/sheeted.meshb" --reference "$out/smoothed.meshb" --lineage "$w/hexsheet-lineage.json" \
+  run -0 "$CHECK" "$out/sheeted.meshb" --reference "$out/smoothed.meshb" --lineage "$out/hexsheet-lineage.json" \
     --volumes-preserved 5e-3 --model "$ex/model-new.msh" --vt "$out/new.vt.json"
+  # Onto its own model the copy is the old mesh: nothing long, no hexsheet.
+  run -0 --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$w/mesh-old.mesh" \
+    --from "$ex/model-old.msh" --to "$ex/model-old.msh" --vt "$TOP/examples/lshape/lshape.vt.json" -o "$w/same"
+  [ "$(json_value "$w/same/density.json" 'r["long_edges"], r["under_dense"]')" = "(0, False)" ] && [ ! -e "$w/same/hexsheet.json" ]
+  run -0 "$PY" "$TOP/tests/tools/same_mesh.py" "$w/mesh-old.mesh" "$w/same/final.mesh"
 }
 
 @test "lshape with a hex gate it cannot meet: hexsheet runs, the final gate fails, the mesh is written" {

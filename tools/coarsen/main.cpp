@@ -83,6 +83,12 @@ int main(int argc, char** argv) {
                  "with --check: over-dense when more than this share of the edges are short (0: any)")
       ->check(pam::cli::number_in(0.0, 1.0))
       ->capture_default_str();
+  double max_length = pam::coarsen::kDefaultMaxLength;
+  app.add_option("--max-length", max_length,
+                 "with --check: an edge is long over F x its target (reported: under_dense; the exit code "
+                 "says over-dense only)")
+      ->check(pam::cli::number_in(1.0, 1e9))
+      ->capture_default_str();
   app.add_option("--lineage", lineage_path, "write where each node and element came from (pam.lineage/1: JSON, or VTK "
                  "arrays on the output mesh when FILE ends in .vtk)");
 
@@ -94,6 +100,10 @@ int main(int argc, char** argv) {
     co.smooth = !no_smooth;
     if (!check && min_fraction > 0) {
       log.error("--min-fraction is --check's (run 'coarsen --help' for usage)");
+      return pam::cli::kUsage;
+    }
+    if (!check && app.count("--max-length") > 0) {
+      log.error("--max-length is --check's (run 'coarsen --help' for usage)");
       return pam::cli::kUsage;
     }
     if (check && !o.output.empty()) {
@@ -155,13 +165,14 @@ int main(int argc, char** argv) {
     const pam::MeshModel* model = loading ? loading->get(log).mesh_model.get() : nullptr;
     if (check) {
       const pam::coarsen::DensityCheck d = pam::cli::naming_input(
-          "cannot check the density of", o.input(), [&] { return pam::coarsen::check_density(mesh, co, min_fraction); });
+          "cannot check the density of", o.input(), [&] { return pam::coarsen::check_density(mesh, co, min_fraction, max_length); });
       const int rc = d.over_dense() ? pam::cli::kCheckFailed : pam::cli::kDone;
       if (!o.json.empty())
         pam::write_file_atomically(o.json, pam::coarsen::density_report(o.input(), size_from_path, rc, co, d, size_lineage_path).dump(2) + "\n");
       log.info(o.input() + ": " + std::to_string(d.short_edges) + " of " + std::to_string(d.edges) +
                " edges shorter than " + pam::cli::number_text(co.min_length) + " x their target" +
-               (d.over_dense() ? ": over-dense" : ""));
+               (d.over_dense() ? ": over-dense" : "") + ", " + std::to_string(d.long_edges) + " longer than " +
+               pam::cli::number_text(max_length) + (d.under_dense() ? ": under-dense" : ""));
       return rc;
     }
 

@@ -66,6 +66,30 @@ TEST(DensityCheck, HexMeshesAreMeasuredToo) {
   EXPECT_EQ(check_density(copy, o).short_edges, 3 * 3 * 2);  // the z edges
 }
 
+TEST(DensityCheck, CountsTheLongEdgesAndSaysUnderDenseAboveTheShare) {
+  // A hex block stretched 2x along z: its z edges are twice their target,
+  // over sqrt 2; the others keep theirs. Long is reported beside short: the
+  // copy is not over-dense.
+  const Mesh original = test::hex_grid(2, 2, 2);
+  CoarsenOptions o;
+  o.size_from = &original;
+  Mesh copy = original;
+  for (std::size_t v = 0; v < copy.node_count(); ++v) copy.coords[3 * v + 2] *= 2;
+  const DensityCheck d = check_density(copy, o);
+  EXPECT_EQ(d.edges, 3 * 3 * 2 * 3);
+  EXPECT_EQ(d.long_edges, 3 * 3 * 2);  // the z edges
+  EXPECT_EQ(d.short_edges, 0);
+  EXPECT_NEAR(d.longest_ratio, 2, 1e-12);
+  EXPECT_TRUE(d.under_dense());
+  EXPECT_FALSE(d.over_dense());
+  // A third of the edges are long: under-dense above a share under it only.
+  EXPECT_TRUE(check_density(copy, o, 0.3).under_dense());
+  EXPECT_FALSE(check_density(copy, o, 0.34).under_dense());
+  // Long only past max_length: 2x is not long against 2.5.
+  EXPECT_EQ(check_density(copy, o, 0, 2.5).long_edges, 0);
+  EXPECT_FALSE(check_density(original, o).under_dense());
+}
+
 TEST(DensityCheck, ThroughALineageTheSizesAndEdgesAreTheOriginalsNodes) {
   // The copy's nodes renumbered by the mirror in x ((i, j) <-> (3 - i, j)):
   // a lineage says which original node each is; through it the copy is
