@@ -104,7 +104,7 @@ SMOOTH_FLAGS ?= --method optimize --iterations 2
 # (docs/reassign.md, "Reach"); nodes beyond keep their place. 5: the
 # smallest factor tried that passes every case 20 passed (bench/sweep,
 # bench/external), with far more nodes left in place (docs/pipeline.md).
-REASSIGN_FLAGS ?= --reach 5
+REASSIGN_FLAGS ?= --reach 5 --local-hex
 # Where the first smoothing works (smooth's region flags; empty: the whole
 # mesh): the elements with a node reassign moved (--changed-from the old
 # mesh, whose node ids the copy keeps) and those the gate fails, inverted

@@ -13,7 +13,7 @@ DefineConstant[
   r         = {0.4, Name "Parameters/r"},         // fillet radius
   h        = {1, Name "Mesh/h"},
   analysis = {0, Name "Mesh/analysis"},
-  mapped   = {0, Name "Mesh/mapped"}      // 0: the profile paved (Blossom); 1: mapped block by block
+  mapped   = {1, Name "Mesh/mapped"}      // 1: the profile mapped block by block (the paper's Figure 1); 0: paved (Blossom)
 ];
 t = thickness;
 

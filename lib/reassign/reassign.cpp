@@ -11,6 +11,7 @@
 #include "reassign/boundary_elements_check.h"
 #include "reassign/node_classification.h"
 #include "reassign/place_face_nodes_uv.h"
+#include "reassign/local_hex_copy.h"
 #include "reassign/placement_context.h"
 
 namespace pam {
@@ -181,6 +182,7 @@ const char* placement_method_name(PlacementMethod m) {
     case PlacementMethod::VolumeHarmonic: return "harmonic";
     case PlacementMethod::Kept: return "keep";
     case PlacementMethod::FaceUV: return "face_uv";
+    case PlacementMethod::Projected: return "projected";
   }
   return "?";
 }
@@ -256,6 +258,28 @@ Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshM
   r.built_background = reassign_detail::place_interior_nodes(c, options, std::move(ahead));
   r.face_nodes_beyond_reach = c.face_nodes_beyond_reach;
   r.interior_nodes_beyond_reach = c.interior_nodes_beyond_reach;
+  if (options.local_hex && reassign_detail::is_hexahedral(old_mesh)) {
+    reassign_detail::LocalHexCopy l = reassign_detail::local_hex_copy(c);
+    Mesh local_mesh = old_mesh;
+    local_mesh.coords = l.coords;
+    const Validation v = validate_elements(local_mesh);
+    r.local_copy.tried = true;
+    r.local_copy.inverted = v.inverted.count + v.degenerate.count;
+    r.local_copy.min_scaled_jacobian = reassign_detail::min_scaled_jacobian(local_mesh);
+    r.local_copy.usual_min_scaled_jacobian = reassign_detail::min_scaled_jacobian(copy);
+    // Taken where spreading the change makes the worst element worse than
+    // keeping the nodes does. Where both copies have the same worst element
+    // (one the change did not touch), the usual copy stays: its layers keep
+    // their proportions along a sweep, which a re-sweep takes as the part's
+    // node distribution (the tube: the local copy's is one stretched layer).
+    r.local_copy.kept =
+        r.local_copy.inverted == 0 && r.local_copy.min_scaled_jacobian > r.local_copy.usual_min_scaled_jacobian;
+    if (r.local_copy.kept) {
+      copy.coords = std::move(l.coords);
+      r.methods = std::move(l.methods);
+      r.face_nodes_beyond_reach = r.interior_nodes_beyond_reach = 0;
+    }
+  }
 
   r.displacement.assign(3 * node_count, 0.0);
   double sum = 0;

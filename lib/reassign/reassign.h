@@ -46,9 +46,11 @@ enum class PlacementMethod : std::int8_t {
   VolumeHarmonic,    // harmonic extension of the boundary displacement
   Kept,              // old position (--interior keep, or a node of no element)
   FaceUV,            // same normalised (u, v) on the new face, projected
+  Projected,         // its old point projected onto its new edge or face (a hex mesh's local copy)
 };
-constexpr int kPlacementMethodCount = 8;
-// "vertex", "arc_length", "face_background", "face_harmonic", "background", "harmonic", "keep", "face_uv".
+constexpr int kPlacementMethodCount = 9;
+// "vertex", "arc_length", "face_background", "face_harmonic", "background", "harmonic", "keep", "face_uv",
+// "projected".
 const char* placement_method_name(PlacementMethod m);
 
 // The nodes the interior step triangulates (placed by the vertex, edge and
@@ -98,6 +100,11 @@ struct ReassignOptions {
   // mesh over all of an entity's boundary nodes), which also reproduces an
   // affine change exactly.
   double reach = 0;
+  // A hexahedral mesh (or planar quads): also make the local copy
+  // (local_hex_copy.h: edge and face nodes projected from their old point,
+  // interior nodes kept) and keep it where it inverts nothing and its least
+  // scaled Jacobian is better than the usual copy's.
+  bool local_hex = false;
 };
 
 struct ReassignReport {
@@ -129,6 +136,15 @@ struct ReassignReport {
   // The copy's element checks (exact predicates); its conformity is the old
   // mesh's, the connectivity being kept, and is not checked again.
   Validation validation;
+  // options.local_hex: whether the local copy was made and kept, the least
+  // scaled Jacobian of it and of the usual copy, and its inverted elements.
+  struct LocalCopy {
+    bool tried = false;
+    bool kept = false;
+    double min_scaled_jacobian = 0;
+    double usual_min_scaled_jacobian = 0;
+    std::size_t inverted = 0;
+  } local_copy;
 };
 
 // old_model: the mesh model the old mesh's refs name (on the old design

@@ -97,6 +97,11 @@ ordered_json reassign_report(const ReassignReport& r, const Mesh& copy, const Me
   j["reach"] = {{"factor", in.reach},
                 {"face_nodes_beyond", r.face_nodes_beyond_reach},
                 {"interior_nodes_beyond", r.interior_nodes_beyond_reach}};
+  if (r.local_copy.tried)
+    j["local_copy"] = {{"kept", r.local_copy.kept},
+                       {"min_scaled_jacobian", r.local_copy.min_scaled_jacobian},
+                       {"usual_min_scaled_jacobian", r.local_copy.usual_min_scaled_jacobian},
+                       {"inverted", r.local_copy.inverted}};
 
   ordered_json disp;
   disp["max"] = r.max_displacement;

@@ -167,25 +167,28 @@ for c, (a, b, d) in {0: (1, 3, 4), 1: (2, 0, 5), 2: (3, 1, 6), 3: (0, 2, 7),
 '
 }
 
-@test "msh2medit --decomposed: lshape's profile cut into three mapped blocks gets the paved mesh's refs, the cuts dropped; with --match-bbox too it refuses" {
-  gmsh "$EX/lshape/lshape.geo" -nopopup -format msh41 -3 -setnumber h 1 -setnumber analysis 1 -setnumber mapped 1 \
-    -o "$BATS_TEST_TMPDIR/mapped.msh" > /dev/null 2>&1
-  run -0 "$PY" "$EX/tools/msh2medit.py" "$BATS_TEST_TMPDIR/mapped.msh" --model "$EX/lshape/out/model-old.msh" \
-    --vt "$EX/lshape/lshape.vt.json" --decomposed -o "$BATS_TEST_TMPDIR/mapped.mesh"
+@test "msh2medit --decomposed: lshape's mapped mesh (three blocks) has the paved mesh's refs and corners, the cuts dropped; on the paved mesh it gives --match-bbox's file; --match-bbox refuses the blocks" {
+  gmsh "$EX/lshape/lshape.geo" -nopopup -format msh41 -3 -setnumber h 1 -setnumber analysis 1 -setnumber mapped 0 \
+    -o "$BATS_TEST_TMPDIR/paved.msh" > /dev/null 2>&1
+  local to=(--model "$EX/lshape/out/model-old.msh" --vt "$EX/lshape/lshape.vt.json")
+  run -0 "$PY" "$EX/tools/msh2medit.py" "$BATS_TEST_TMPDIR/paved.msh" "${to[@]}" --decomposed -o "$BATS_TEST_TMPDIR/d.mesh"
+  run -0 "$PY" "$EX/tools/msh2medit.py" "$BATS_TEST_TMPDIR/paved.msh" "${to[@]}" --match-bbox -o "$BATS_TEST_TMPDIR/b.mesh"
+  cmp "$BATS_TEST_TMPDIR/d.mesh" "$BATS_TEST_TMPDIR/b.mesh"
+  run -0 "$PY" "$EX/tools/msh2medit.py" "$EX/lshape/out/mesh-old.msh" "${to[@]}" --decomposed -o "$BATS_TEST_TMPDIR/mapped.mesh"
   check "
 m, r = refs('$BATS_TEST_TMPDIR/mapped.mesh')
-_, paved = refs(f'{ex}/lshape/out/mesh-old.mesh')
+_, paved = refs('$BATS_TEST_TMPDIR/d.mesh')
 assert r == paved, (r, paved)
 # A corner at every model vertex and none where the cuts meet the boundary.
-assert len(corners('$BATS_TEST_TMPDIR/mapped.mesh')) == len(corners(f'{ex}/lshape/out/mesh-old.mesh')) == 12
+assert len(corners('$BATS_TEST_TMPDIR/mapped.mesh')) == len(corners('$BATS_TEST_TMPDIR/d.mesh')) == 12
 assert len(m.cells_dict['hexahedron']) == 216, len(m.cells_dict['hexahedron'])
 "
   # Without --decomposed the blocks' cuts have no mesh-model entity.
-  run -3 --separate-stderr "$PY" "$EX/tools/msh2medit.py" "$BATS_TEST_TMPDIR/mapped.msh" --model "$EX/lshape/out/model-old.msh" \
-    --vt "$EX/lshape/lshape.vt.json" --match-bbox -o "$BATS_TEST_TMPDIR/x.mesh"
+  run -3 --separate-stderr "$PY" "$EX/tools/msh2medit.py" "$EX/lshape/out/mesh-old.msh" "${to[@]}" --match-bbox \
+    -o "$BATS_TEST_TMPDIR/x.mesh"
   [[ "$stderr" == *"not the same shape"* ]] && [ ! -e "$BATS_TEST_TMPDIR/x.mesh" ]
-  run -3 --separate-stderr "$PY" "$EX/tools/msh2medit.py" "$BATS_TEST_TMPDIR/mapped.msh" --model "$EX/lshape/out/model-old.msh" \
-    --vt "$EX/lshape/lshape.vt.json" --match-bbox --decomposed -o "$BATS_TEST_TMPDIR/x.mesh"
+  run -3 --separate-stderr "$PY" "$EX/tools/msh2medit.py" "$EX/lshape/out/mesh-old.msh" "${to[@]}" --match-bbox --decomposed \
+    -o "$BATS_TEST_TMPDIR/x.mesh"
   [[ "$stderr" == *"give one"* ]] && [ ! -e "$BATS_TEST_TMPDIR/x.mesh" ]
 }
 

@@ -307,7 +307,86 @@ PYEOF
   done
 }
 
-@test "lshape: the stretched leg's long hexes fail the hex gate, hexsheet splits the layers across the leg by its size ratio and removes none, sheared hexes still fail the final gate" {
+@test "lshape (Figure 2), the leg 2.5x: reassign keeps every node still on its entity, hexsheet splits the stretched end layer in 19, every other hex stays in place, with gmsh's fresh mesh's hex count and min scaled Jacobian" {
+  # The example's profile is mapped block by block (the corner and the two
+  # legs, as Cubit's submap meshes an L), so the layers run straight across
+  # the leg (§5.2.2: the case the sheet edits are for). The usual copy
+  # spreads the longer bottom edge's nodes by arc length and shears the
+  # corner; every old node but the end face's still lies on its entity, so
+  # reassign --local-hex keeps that copy instead: only the end face moves,
+  # by 18, and the last layer is 19 long. The gate fails on it; hexsheet
+  # --auto splits it in 19 from its size ratio and keeps the other 204 hexes
+  # where they were. The result has the hex count, the worst scaled
+  # Jacobian and the worst edge ratio of gmsh's fresh mesh of the new model
+  # made the example's way (docs/hexsheet.md, "lshape").
+  need_example lshape
+  local ex w out
+  ex=$(example_dir lshape)
+  w="$BATS_TEST_TMPDIR/l"
+  out="$w/out"
+  mkdir -p "$w"
+  gmsh "$TOP/examples/lshape/lshape.geo" -nopopup -format msh41 -3 -setnumber h 1 -setnumber analysis 1 \
+    -setnumber leg_x 30 -o "$w/fresh.msh" > "$w/gmsh-fresh.log" 2>&1
+  run -0 "$PY" "$TOP/examples/tools/msh2medit.py" "$w/fresh.msh" --model "$ex/model-new.msh" \
+    --vt "$TOP/examples/lshape/lshape.vt.json" --decomposed --warp "$TOP/examples/lshape/fillet_warp.py" \
+    --warp-arg t=4 --warp-arg r=0.4 -o "$w/fresh.mesh"
+  adapt lshape "$out"
+  [ "$status" -eq 0 ]
+  [ "$(json_value "$out/reassign.json" 'r["local_copy"]["kept"], r["local_copy"]["inverted"], r["nodes"]["moved"]')" = "(True, 0, 20)" ]
+  [ "$(json_value "$out/reassign.json" 'r["local_copy"]["min_scaled_jacobian"] > r["local_copy"]["usual_min_scaled_jacobian"]')" = True ]
+  [ "$(cat "$out/gate.status")" = 1 ] && [ "$(cat "$out/final.status")" = 0 ]
+  # One gate for every mesh, qualified by element type: the simplex entries
+  # measure nothing here; the stretched layer's quads and hexes break the
+  # edge-ratio ceiling.
+  [ "$(json_value "$out/gate.json" '[q["expr"] for q in r["requirements"]]')" = "['inverted==0', 'tri:radius_edge<=2.5', 'tet:radius_edge<=2.5', 'tet:min_dihedral>=10', 'quad:scaled_jacobian>=0.2', 'quad:edge_ratio<=4', 'hex:scaled_jacobian>=0.2', 'hex:edge_ratio<=4']" ]
+  [ "$(json_value "$out/gate.json" '[q["passed"] for q in r["requirements"]]')" = "[True, True, True, True, True, False, True, False]" ]
+  [ "$(json_value "$out/gate.json" '[q["evaluated"] for q in r["requirements"]][1:4]')" = "[0, 0, 0]" ]
+  [ ! -e "$out/refined.meshb" ]
+  "$PY" - "$out/hexsheet.json" "$out/lineage-report.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert (r["mode"], r["status"], r["exit_code"]) == ("auto", "every sheet within bounds", 0), r["status"]
+assert r["before"]["hexahedra"] == 216, r["before"]
+ops = [o for o in r["operations"] if o["applied"]]
+assert len(ops) == 1 and ops[0]["operation"] == "split", ops  # no removal
+o = ops[0]
+assert o["criterion"] == "sheet_aspect_ratio" and o["aspect_ratio_before"] < 0.6 <= o["aspect_ratio_after"], o
+assert o["parts_from"] == "size_ratio" and o["parts"] == 19 and o["hexahedra"] == 12, o
+# Every hex outside the split sheet kept, the split one made 19 times.
+assert r["hexahedra_kept"] == 216 - 12 and r["after"]["hexahedra"] == 216 + 12 * 18, r
+assert 0.6 <= r["after"]["min_sheet_aspect_ratio"] and r["after"]["max_sheet_aspect_ratio"] <= 2, r["after"]
+# Every node but the end face's where it was, bit for bit.
+n = json.load(open(sys.argv[2]))["nodes"]
+assert (n["kept"], n["moved"], n["merged"], n["deleted"]) == (360, 20, 0, 0), n
+PY
+  run -0 "$PAM_BIN/quality" -q -i "$out/final.mesh" --json "$w/final-q.json"
+  run -0 "$PAM_BIN/quality" -q -i "$w/fresh.mesh" --json "$w/fresh-q.json"
+  "$PY" - "$w/final-q.json" "$w/fresh-q.json" <<'PY'
+import json, sys
+pam, fresh = (json.load(open(f))["metrics"]["hexahedra"] for f in sys.argv[1:])
+assert pam["scaled_jacobian"]["count"] == fresh["scaled_jacobian"]["count"] == 432, (pam["scaled_jacobian"], fresh["scaled_jacobian"])
+assert pam["scaled_jacobian"]["min"] >= fresh["scaled_jacobian"]["min"] - 1e-12, (pam["scaled_jacobian"], fresh["scaled_jacobian"])
+assert pam["edge_ratio"]["max"] <= fresh["edge_ratio"]["max"] + 1e-12, (pam["edge_ratio"], fresh["edge_ratio"])
+PY
+  check_stages lshape "$out"
+  check_summary "$out" compile-old compile-new vtcopy reassign smooth gate density hexsheet lineage-report final-gate
+  # A rerun that changes only the bounds turns the verdicts: the repair's
+  # identity holds the whole gate and the density bound, so it is redone
+  # both ways.
+  adapt lshape "$out" HEX_EDGE_RATIO=100 DENSITY_FRACTION=1
+  [ "$status" -eq 0 ]
+  [ -e "$out/final.mesh" ] && [ ! -e "$out/sheeted.meshb" ] && [ ! -e "$out/hexsheet.json" ]
+  adapt lshape "$out"
+  [ "$status" -eq 0 ]
+  [ -e "$out/sheeted.meshb" ]
+  # Onto its own model the copy is the old mesh: nothing long, no hexsheet.
+  adapt_to lshape old "$w/same"
+  [ "$status" -eq 0 ]
+  [ "$(json_value "$w/same/density.json" 'r["long_edges"], r["under_dense"]')" = "(0, False)" ] && [ ! -e "$w/same/hexsheet.json" ]
+  run -0 "$PY" "$TOP/tests/tools/same_mesh.py" "$ex/mesh-old.mesh" "$w/same/final.mesh"
+}
+
+@test "lshape paved (-setnumber mapped 0): the stretched leg's long hexes fail the hex gate, hexsheet splits the layers across the leg by its size ratio and removes none, sheared hexes still fail the final gate" {
   # The leg made 2.5x longer (Figure 2): the copied and smoothed hexes stay
   # valid (scaled Jacobian above the 0.2 floor) but their edge ratio passes
   # the gate's ceiling of 4 (the original's worst is 2.85). hexsheet --auto
@@ -321,7 +400,20 @@ PYEOF
   # to the stretch, which a split cannot unshear (docs/hexsheet.md): adapt
   # exits 1 with the mesh written, names that missing stage, and every
   # stage keeps the invariants.
+  # The profile paved (Blossom) instead of mapped: no layer runs across the
+  # leg, the case §5.2.2 says the sheet edits are less effective for. The
+  # local copy keeps the leg's end layer stretched through sheared quads,
+  # worse than the usual copy, which reassign keeps (docs/hexsheet.md).
   need_example lshape
+  local paved="$BATS_TEST_TMPDIR/paved"
+  mkdir -p "$paved"
+  cp "$(example_dir lshape)/model-old.msh" "$(example_dir lshape)/model-new.msh" "$paved/"
+  gmsh "$TOP/examples/lshape/lshape.geo" -nopopup -format msh41 -3 -setnumber h 1 -setnumber analysis 1 \
+    -setnumber mapped 0 -o "$paved/mesh-old.msh" > "$paved/gmsh.log" 2>&1
+  run -0 "$PY" "$TOP/examples/tools/msh2medit.py" "$paved/mesh-old.msh" --model "$paved/model-old.msh" \
+    --vt "$TOP/examples/lshape/lshape.vt.json" --decomposed --warp "$TOP/examples/lshape/fillet_warp.py" \
+    --warp-arg t=4 --warp-arg r=0.4 -o "$paved/mesh-old.mesh"
+  example_dir() { echo "$paved"; }
   out="$BATS_TEST_TMPDIR/lshape"
   adapt lshape "$out"
   [ "$status" -eq 1 ]
@@ -345,6 +437,7 @@ for o in splits:
     assert o["criterion"] == "sheet_aspect_ratio" and o["aspect_ratio_before"] < 0.6 <= o["aspect_ratio_after"], o
     assert o["parts_from"] == "size_ratio" and o["parts"] == 3 and 2.45 <= o["size_ratio"] < 3.47, o
 assert r["before"]["hexahedra"] == 432, r["before"]
+assert json.load(open(sys.argv[1].replace("hexsheet.json", "reassign.json")))["local_copy"]["kept"] is False
 # Every hex outside the split sheets kept (same nodes), the split ones made K times.
 assert r["hexahedra_kept"] == 432 - sum(o["hexahedra"] for o in splits), r["hexahedra_kept"]
 assert r["after"]["hexahedra"] == 432 + sum(o["hexahedra"] * (o["parts"] - 1) for o in splits), r["after"]
@@ -359,80 +452,6 @@ assert list(failing) == ["quad:edge_ratio<=4", "hex:edge_ratio<=4"], failing
 PY
   check_stages lshape "$out"
   check_summary "$out" compile-old compile-new vtcopy reassign smooth gate density hexsheet lineage-report final-gate
-  # A rerun that changes only a hex bound turns the gate's verdict: the
-  # repair's identity holds the whole gate, so it is redone both ways.
-  adapt lshape "$out" HEX_EDGE_RATIO=100
-  [ "$status" -eq 0 ]
-  [ -e "$out/final.mesh" ] && [ ! -e "$out/sheeted.meshb" ] && [ ! -e "$out/hexsheet.json" ]
-  adapt lshape "$out"
-  [ "$status" -eq 1 ]
-  [ -e "$out/sheeted.meshb" ]
-}
-
-@test "lshape with its profile mapped (msh2medit --decomposed): the 2.5x leg's copy passes the quality gate, the density gate finds it under-dense, hexsheet splits the leg's eight layers in three and keeps every other hex" {
-  # The profile cut into three transfinite blocks (the corner and the two
-  # legs, as Cubit's submap meshes an L), so the layers run straight across
-  # the leg (§5.2.2: the case the sheet edits are for). The copy's leg hexes
-  # are 3.25 long against 1.1 and 1 across, under the gate's edge ratio 4:
-  # the quality gate passes. Their long edges, stretched 3.25x, are a third
-  # of the mesh's, so the density gate finds the copy under-dense and the
-  # hex branch runs hexsheet --auto: it splits exactly the eight layers
-  # across the leg, each in three from its size ratio, and keeps every hex
-  # outside them. The corner, sheared by reassign's arc-length placement
-  # along the bottom edge, keeps the worst hex (docs/hexsheet.md, "A mapped
-  # L"); the final gate passes.
-  need_example lshape
-  local ex w out
-  ex=$(example_dir lshape)
-  w="$BATS_TEST_TMPDIR/mapped"
-  out="$w/out"
-  mkdir -p "$w"
-  gmsh "$TOP/examples/lshape/lshape.geo" -nopopup -format msh41 -3 -setnumber leg_x 12 -setnumber h 1 \
-    -setnumber analysis 1 -setnumber mapped 1 -o "$w/mesh-old.msh" > "$w/gmsh.log" 2>&1
-  run -0 "$PY" "$TOP/examples/tools/msh2medit.py" "$w/mesh-old.msh" --model "$ex/model-old.msh" \
-    --vt "$TOP/examples/lshape/lshape.vt.json" --decomposed --warp "$TOP/examples/lshape/fillet_warp.py" \
-    --warp-arg t=4 --warp-arg r=0.4 -o "$w/mesh-old.mesh"
-  "$PY" - "$w/mesh-old.mesh" <<'PY'
-import collections, sys
-import meshio
-m = meshio.read(sys.argv[1], file_format="medit")
-refs = collections.defaultdict(set)
-for block, r in zip(m.cells, m.cell_data["medit:ref"]):
-    refs[block.type].update(int(v) for v in r)
-# Structured: 4 x 4 + 8 x 4 + 4 x 6 quads in the profile, 3 layers.
-assert len(m.cells_dict["hexahedron"]) == 216 and len(m.points) == 380, (len(m.cells_dict["hexahedron"]), len(m.points))
-# The paved mesh's faces, no cut between the blocks among them.
-assert refs["quad"] == {1, 2, 3, 6, 7, 8, 9, 100} and refs["hexahedron"] == {1}, dict(refs)
-PY
-  run -0 --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$w/mesh-old.mesh" \
-    --from "$ex/model-old.msh" --to "$ex/model-new.msh" --vt "$TOP/examples/lshape/lshape.vt.json" -o "$out"
-  [ "$(cat "$out/gate.status")" = 0 ] && [ "$(cat "$out/density.status")" = 0 ] && [ "$(cat "$out/final.status")" = 0 ]
-  [ "$(json_value "$out/density.json" 'r["under_dense"], r["over_dense"], 3 < r["longest_ratio"] < 3.5')" = "(True, False, True)" ]
-  "$PY" - "$out/hexsheet.json" <<'PY'
-import json, sys
-r = json.load(open(sys.argv[1]))
-assert r["before"]["hexahedra"] == 216, r["before"]
-ops = [o for o in r["operations"] if o["applied"]]
-assert len(ops) == 8 and all(o["operation"] == "split" for o in ops), ops
-for o in ops:
-    assert o["parts_from"] == "size_ratio" and o["parts"] == 3 and o["hexahedra"] == 12, o
-    assert o["aspect_ratio_before"] < 0.6 <= o["aspect_ratio_after"], o
-assert r["hexahedra_kept"] == 216 - 8 * 12 and r["after"]["hexahedra"] == 216 + 8 * 12 * 2, r
-assert 0.6 <= r["after"]["min_sheet_aspect_ratio"] and r["after"]["max_sheet_aspect_ratio"] <= 2, r["after"]
-assert r["after"]["min_scaled_jacobian"] >= r["before"]["min_scaled_jacobian"], r
-PY
-  check_summary "$out" compile-old compile-new vtcopy reassign smooth gate density hexsheet lineage-report final-gate
-  run -0 "$CHECK" "$out/smoothed.meshb" --reference "$w/mesh-old.mesh" --same-connectivity \
-    --model "$ex/model-new.msh" --vt "$out/new.vt.json"
-  # The first layer's split puts its new top nodes on the fillet, where the
-  # copy's top edge is a chord across it: the volume moves by that sag.
-  run -0 "$CHECK" "$out/sheeted.meshb" --reference "$out/smoothed.meshb" --lineage "$out/hexsheet-lineage.json" \
-    --volumes-preserved 5e-3 --model "$ex/model-new.msh" --vt "$out/new.vt.json"
-  # Onto its own model the copy is the old mesh: nothing long, no hexsheet.
-  run -0 --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$w/mesh-old.mesh" \
-    --from "$ex/model-old.msh" --to "$ex/model-old.msh" --vt "$TOP/examples/lshape/lshape.vt.json" -o "$w/same"
-  [ "$(json_value "$w/same/density.json" 'r["long_edges"], r["under_dense"]')" = "(0, False)" ] && [ ! -e "$w/same/hexsheet.json" ]
-  run -0 "$PY" "$TOP/tests/tools/same_mesh.py" "$w/mesh-old.mesh" "$w/same/final.mesh"
 }
 
 @test "lshape with a hex gate it cannot meet: hexsheet runs, the final gate fails, the mesh is written" {

@@ -37,7 +37,7 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 int main(int argc, char** argv) {
   CLI::App app{"reassign: place an old mesh on a changed model (same connectivity, new node positions).\n"
                "  reassign -i OLD_MESH --from OLD_MODEL --to NEW_MODEL [--map MAP.json] [--vt NEW.vt.json]\n"
-               "           -o NEW_MESH [--interior background|harmonic|keep] [--faces uv|background] [--reach F] [--background FILE]\n"
+               "           -o NEW_MESH [--interior background|harmonic|keep] [--faces uv|background] [--reach F] [--local-hex] [--background FILE]\n"
                "           [--lineage FILE.json|FILE.vtk] [--json REPORT|-]\n"
                "Exit 0: done; 1: the copy has inverted elements (it is still written, for smooth to untangle);\n"
                "3: bad input (a map naming missing entities, an entity without geometry, a mesh on entities\n"
@@ -66,6 +66,11 @@ int main(int argc, char** argv) {
                  "how far a moved node's displacement spreads into its faces and volume, in multiples of its "
                  "length (strain about 1/F); nodes beyond keep their place. 0: the whole entity, as the paper")
       ->check(CLI::NonNegativeNumber);
+  bool local_hex = false;
+  app.add_flag("--local-hex", local_hex,
+               "a hex mesh: also make the copy that keeps every node on its entity (edge and face nodes projected "
+               "from their old point, interior nodes kept), and keep it where it inverts nothing and its least "
+               "scaled Jacobian is better than the usual copy's");
   app.add_option("--lineage", lineage_path,
                  "write where each node came from (pam.lineage/1, with each node's displacement and placement method): JSON, or VTK arrays on the copy when FILE ends in .vtk");
   app.add_option("--radius-edge-bound", radius_edge_bound, "report the tets above this radius-edge ratio")
@@ -99,6 +104,7 @@ int main(int argc, char** argv) {
     options.map_path = map_path;
     options.threads = threads;
     options.reach = reach;
+    options.local_hex = local_hex;
     const bool reuse_background = !background_path.empty() && std::filesystem::exists(background_path) &&
                                   options.interior == pam::InteriorMethod::Background;
     // The volume background needs the old mesh only: built while the
