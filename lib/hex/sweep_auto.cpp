@@ -78,25 +78,22 @@ std::vector<PartResweep> auto_resweeps(HexMesh& h, double min_ar, double max_ar,
     const bool out_of_bounds = p.layer_aspect_ratio < min_ar || p.layer_aspect_ratio > max_ar;
     const bool anyway = std::find(resweep_anyway.begin(), resweep_anyway.end(), volume) != resweep_anyway.end();
     const bool length_holds = layers_at_old_thickness(p.part, p.old_length) == p.part.layers;
+    const auto length_holds_reason = [&](const std::string& what) {
+      return "its layers are out of bounds as a whole (mean AR along the sweep " + short_number(p.layer_aspect_ratio) +
+             ") but its length along the sweep (" + short_number(p.part.length) + ", " + short_number(p.old_length) +
+             " in the old mesh) holds its " + std::to_string(p.part.layers) + " layers at the old thickness: " + what;
+    };
     if (p.layer_aspect_ratio > max_ar && !anyway && length_holds) {
       // The cross-section grew (the layers wide for their thickness) where
       // the length did not: splits across the sweep are for that, and a
       // re-sweep would only make the layers thicker still (lshape's leg
       // made 4x longer in the local copy: one layer across it 37 long).
-      p.result.reason = "its layers are out of bounds as a whole (mean AR along the sweep " +
-                        short_number(p.layer_aspect_ratio) + ") but its length along the sweep (" +
-                        short_number(p.part.length) + ", " + short_number(p.old_length) +
-                        " in the old mesh) holds its " + std::to_string(p.part.layers) +
-                        " layers at the old thickness: its cross-section grew, not its length; left to the sheet "
-                        "edits (splits across the sweep)";
+      p.result.reason = length_holds_reason(
+          "its cross-section grew, not its length; left to the sheet edits (splits across the sweep)");
     } else if (out_of_bounds && !anyway && length_holds) {
       p.narrowed = true;
-      p.result.reason = "its layers are out of bounds as a whole (mean AR along the sweep " +
-                        short_number(p.layer_aspect_ratio) + ") but its length along the sweep (" +
-                        short_number(p.part.length) + ", " + short_number(p.old_length) +
-                        " in the old mesh) holds its " + std::to_string(p.part.layers) +
-                        " layers at the old thickness: its cross-section changed, not its length; left to the "
-                        "sheet edits (removals across the sweep)";
+      p.result.reason = length_holds_reason(
+          "its cross-section changed, not its length; left to the sheet edits (removals across the sweep)");
     } else if (p.layer_aspect_ratio >= min_ar && p.layer_aspect_ratio <= max_ar) {
       p.result.reason = "its layers are within bounds as a whole (mean AR along the sweep " +
                         short_number(p.layer_aspect_ratio) + ")";

@@ -379,6 +379,23 @@ PY
   adapt lshape "$out"
   [ "$status" -eq 0 ]
   [ -e "$out/sheeted.meshb" ]
+  # 4x (48 long): the end layer, 37 long, makes the L's sweep along Z out
+  # of bounds as a whole (mean AR over 2) while its length holds its layers:
+  # a cross-section that grew goes to the splits, not to a re-sweep.
+  make -s -C "$TOP/examples/lshape" -f ../example.mk OUT="$w/m" TOOLS="$TOP/examples/tools" SETS=x4 \
+    SET_x4="-setnumber leg_x 48" "$w/m/model-x4.msh" > "$w/make.log" 2>&1
+  run -0 --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$ex/mesh-old.mesh" --from "$ex/model-old.msh" \
+    --to "$w/m/model-x4.msh" --vt "$TOP/examples/lshape/lshape.vt.json" -o "$w/x4"
+  "$PY" - "$w/x4/hexsheet.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+(sweep,) = r["resweeps"]
+assert not sweep["applied"] and not sweep["narrowed"] and "cross-section grew" in sweep["reason"], sweep
+assert sweep["layer_aspect_ratio"] > 2, sweep
+ops = [o for o in r["operations"] if o["applied"]]
+assert [(o["operation"], o["parts"], o["hexahedra"]) for o in ops] == [("split", 37, 12)], ops
+assert (r["after"]["hexahedra"], r["hexahedra_kept"]) == (648, 204), r
+PY
   # Onto its own model the copy is the old mesh: nothing long, no hexsheet.
   adapt_to lshape old "$w/same"
   [ "$status" -eq 0 ]
