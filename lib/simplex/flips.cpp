@@ -49,8 +49,8 @@ bool positive(const TetComplex& c, const std::array<Index, 4>& v) {
 // before_tets: the live tets `before` lists, in its order; the new tets
 // `after` are positive (the flips test every one with the exact orient3d
 // first).
-bool accept(const TetComplex& c, std::span<const Index> before_tets, const std::vector<std::array<Index, 4>>& before,
-            const std::vector<std::array<Index, 4>>& after, bool not_delaunay, const FlipContext& ctx) {
+bool accept(const TetComplex& c, std::span<const Index> before_tets, std::span<const std::array<Index, 4>> before,
+            std::span<const std::array<Index, 4>> after, bool not_delaunay, const FlipContext& ctx) {
   // The quality rule's own test first, the cheapest and the one that
   // refuses most (each test reads only the tets, so the order changes no
   // answer).
@@ -84,9 +84,10 @@ bool accept(const TetComplex& c, std::span<const Index> before_tets, const std::
          a.worst_radius_edge <= std::max(ctx.radius_edge_bound, b.worst_radius_edge);
 }
 
-bool apply(TetComplex& c, std::span<const Index> old_tets, const std::vector<std::array<Index, 4>>& after, Ref ref,
+bool apply(TetComplex& c, std::span<const Index> old_tets, std::span<const std::array<Index, 4>> after, Ref ref,
            Index origin, FlipContext& ctx) {
-  std::vector<NewTet> nt;
+  std::vector<NewTet>& nt = ctx.new_tets;
+  nt.clear();
   for (const auto& v : after) nt.push_back({v, ref, origin});
   ctx.created.clear();
   return c.replace(old_tets, nt, {}, {}, &ctx.created);
@@ -114,7 +115,10 @@ bool try_flip23(TetComplex& c, Index t, int k, FlipContext& ctx) {
   // In step 1 a Delaunay face is left alone: only faces that are not locally
   // Delaunay are flipped, which is what guarantees the flipping ends.
   if (ctx.rule == FlipRule::Delaunay && !not_delaunay) return false;
-  std::vector<std::array<Index, 4>> after;
+  // At most three new tets: fixed arrays, not vectors (a flip is tried on
+  // every face of every tet a pass made, and most are refused).
+  std::array<std::array<Index, 4>, 3> after;
+  std::size_t made = 0;
   int reflex = -1;
   for (int i = 0; i < 4; ++i) {
     if (i == k) continue;
@@ -125,7 +129,7 @@ bool try_flip23(TetComplex& c, Index t, int k, FlipContext& ctx) {
       reflex = i;
       continue;
     }
-    after.push_back(v);
+    after[made++] = v;
   }
   if (reflex >= 0) {
     // Segment de passes beside the face, across the edge of the face that
@@ -139,8 +143,10 @@ bool try_flip23(TetComplex& c, Index t, int k, FlipContext& ctx) {
   }
   if (c.edge_constrained(d, e)) return false;
   const Index olds[2] = {t, n};
-  if (!accept(c, olds, {tv, nv}, after, not_delaunay, ctx)) return false;
-  if (!apply(c, olds, after, c.tet_refs[t], c.tet_origin[t], ctx)) return false;
+  const std::array<std::array<Index, 4>, 2> before{tv, nv};
+  const std::span<const std::array<Index, 4>> new_tets(after.data(), made);
+  if (!accept(c, olds, before, new_tets, not_delaunay, ctx)) return false;
+  if (!apply(c, olds, new_tets, c.tet_refs[t], c.tet_origin[t], ctx)) return false;
   ++ctx.counts.flip23;
   return true;
 }
@@ -149,7 +155,7 @@ bool try_flip32(TetComplex& c, Index t, int i, int j, FlipContext& ctx) {
   if (!c.alive(t)) return false;
   const Index a = c.tet(t)[i], b = c.tet(t)[j];
   if (c.edge_constrained(a, b)) return false;
-  std::vector<Index> star;
+  std::vector<Index>& star = ctx.edge_star;
   c.edge_star(a, b, t, false, star, 3);
   if (star.size() != 3) return false;
   // The ring must close inside the region: each star tet's two faces around
@@ -185,9 +191,8 @@ bool try_flip32(TetComplex& c, Index t, int i, int j, FlipContext& ctx) {
   if (sa == Sign::Zero || sb == Sign::Zero || sa == sb) return false;
   if (sa != Sign::Positive) std::swap(ta[0], ta[1]);
   if (sb != Sign::Positive) std::swap(tb[0], tb[1]);
-  std::vector<std::array<Index, 4>> before;
-  for (Index s : star) before.push_back(nodes_of(c, s));
-  const std::vector<std::array<Index, 4>> after{ta, tb};
+  const std::array<std::array<Index, 4>, 3> before{nodes_of(c, star[0]), nodes_of(c, star[1]), nodes_of(c, star[2])};
+  const std::array<std::array<Index, 4>, 2> after{ta, tb};
   if (!accept(c, star, before, after, true, ctx)) return false;
   if (!apply(c, star, after, c.tet_refs[t], c.tet_origin[t], ctx)) return false;
   ++ctx.counts.flip32;
@@ -198,7 +203,7 @@ bool try_edge_removal(TetComplex& c, Index t, int i, int j, FlipContext& ctx) {
   if (ctx.rule != FlipRule::Dihedral || !c.alive(t)) return false;
   const Index a = c.tet(t)[i], b = c.tet(t)[j];
   if (c.edge_constrained(a, b)) return false;
-  std::vector<Index> star;
+  std::vector<Index>& star = ctx.edge_star;
   c.edge_star(a, b, t, false, star);
   const int n = static_cast<int>(star.size());
   if (n < 4 || n > kMaxEdgeRemovalRing) return false;

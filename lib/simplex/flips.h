@@ -67,6 +67,10 @@ struct FlipContext {
   std::function<double(Index)> radius_edge_of;
   FlipCounts counts;
   std::vector<Index> created;  // tets made by the last successful flip
+  // Scratch kept between flips (most are tried and refused, and the
+  // allocations cost more than the tests): an edge's star, the new tets.
+  std::vector<Index> edge_star;
+  std::vector<NewTet> new_tets;
 };
 
 // Tries the 2-3 flip of face k of tet t. True when applied.
