@@ -152,7 +152,7 @@ double worst_radius_edge(const TriComplex& c, const std::vector<Index>& tris) {
   double w = 0;
   for (Index t : tris) {
     const auto& v = c.tri(t).nodes;
-    w = std::max(w, triangle_metrics(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.planar()).radius_edge);
+    w = std::max(w, triangle_radius_edge_only(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.planar()));
   }
   return w;
 }

@@ -23,7 +23,7 @@ void add_tet(CavityFigures& f, const double* a, const double* b, const double* c
 }
 
 void add_surface_triangle(CavityFigures& f, const double* a, const double* b, const double* c) {
-  f.worst_triangle_radius_edge = std::max(f.worst_triangle_radius_edge, triangle_metrics(a, b, c, false).radius_edge);
+  f.worst_triangle_radius_edge = std::max(f.worst_triangle_radius_edge, triangle_radius_edge_only(a, b, c, false));
 }
 
 }  // namespace
@@ -79,7 +79,7 @@ double TetFiguresCache::triangle_radius_edge(const TetComplex& c, Index tri) {
   }
   if (!triangle_known_[i]) {
     const auto& v = c.triangles[tri].nodes;
-    triangle_radius_edge_[i] = triangle_metrics(c.point(v[0]), c.point(v[1]), c.point(v[2]), false).radius_edge;
+    triangle_radius_edge_[i] = triangle_radius_edge_only(c.point(v[0]), c.point(v[1]), c.point(v[2]), false);
     triangle_known_[i] = 1;
   }
   return triangle_radius_edge_[i];
@@ -120,7 +120,7 @@ CavityFigures figures_before(const TriComplex& c, const TriCollapse& col) {
   CavityFigures f;
   for (const auto& v : col.old_triangles)
     f.worst_radius_edge =
-        std::max(f.worst_radius_edge, triangle_metrics(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.planar()).radius_edge);
+        std::max(f.worst_radius_edge, triangle_radius_edge_only(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.planar()));
   return f;
 }
 
@@ -132,7 +132,7 @@ CavityFigures figures_after(const TriComplex& c, const TriCollapse& col) {
       f.valid = false;
       return f;
     }
-    f.worst_radius_edge = std::max(f.worst_radius_edge, triangle_metrics(a, b, d, c.planar()).radius_edge);
+    f.worst_radius_edge = std::max(f.worst_radius_edge, triangle_radius_edge_only(a, b, d, c.planar()));
   }
   return f;
 }
@@ -175,7 +175,7 @@ bool figures_after_within(const TetComplex& c, const TetCollapse& col, const Cav
     f.min_dihedral = std::min(f.min_dihedral, m.min_dihedral);
   }
   for (const simplex::SurfaceTriangle& s : col.new_triangles) {
-    const double r = triangle_metrics(c.point(s.nodes[0]), c.point(s.nodes[1]), c.point(s.nodes[2]), false).radius_edge;
+    const double r = triangle_radius_edge_only(c.point(s.nodes[0]), c.point(s.nodes[1]), c.point(s.nodes[2]), false);
     if (r > limits.worst_triangle_radius_edge) return false;
     f.worst_triangle_radius_edge = std::max(f.worst_triangle_radius_edge, r);
   }

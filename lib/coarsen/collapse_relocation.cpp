@@ -66,7 +66,7 @@ class Figures {
   }
   void triangle(const std::array<Index, 3>& v) {
     f.worst_triangle_radius_edge = std::max(
-        f.worst_triangle_radius_edge, triangle_metrics(point(v[0]), point(v[1]), point(v[2]), false).radius_edge);
+        f.worst_triangle_radius_edge, triangle_radius_edge_only(point(v[0]), point(v[1]), point(v[2]), false));
   }
   // Whether the tet is positive (exact orient3d).
   bool positive(const Index* v) const {
@@ -82,7 +82,7 @@ class Figures {
     return true;
   }
   bool triangle_within(const std::array<Index, 3>& v, const CavityFigures& limits) {
-    const double r = triangle_metrics(point(v[0]), point(v[1]), point(v[2]), false).radius_edge;
+    const double r = triangle_radius_edge_only(point(v[0]), point(v[1]), point(v[2]), false);
     if (r > limits.worst_triangle_radius_edge) return false;
     f.worst_triangle_radius_edge = std::max(f.worst_triangle_radius_edge, r);
     return true;

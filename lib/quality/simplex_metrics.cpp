@@ -79,41 +79,60 @@ double radius_edge_of(const TetCore& k) {
 // e x (r - p) and e x (s - p), atan2(|n1 x n2|, n1 . n2); it falls as its
 // cosine rises, so the extremes are picked by cosine and only those two go
 // through atan2 (refine measures every tet it touches).
-void dihedral_extremes(const TetCore& k, double* dmin, double* dmax) {
-  static constexpr int kEdges[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
-                                       {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
+constexpr int kDihedralEdges[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
+                                      {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
+
+// The same, each normal computed from the points as its edge gives it: the
+// case where a normal vanishes, where atan2(0, +-0) is 0 or 180 by the sign
+// of a zero, which no cosine orders; all six are measured as they are.
+void dihedral_extremes_degenerate(const TetCore& k, double* dmin, double* dmax) {
   const Vec3* pts = k.pts;
-  Vec3 n1s[6], n2s[6];
-  int smallest = 0, largest = 0;
-  double cos_max = -2, cos_min = 2;
-  bool degenerate = false;
-  for (int i = 0; i < 6; ++i) {
-    const auto& e = kEdges[i];
-    const Vec3 dir = pts[e[1]] - pts[e[0]];
-    n1s[i] = cross(dir, pts[e[2]] - pts[e[0]]);
-    n2s[i] = cross(dir, pts[e[3]] - pts[e[0]]);
-    const double s = norm(cross(n1s[i], n2s[i])), c = dot(n1s[i], n2s[i]);
-    const double h = std::sqrt(s * s + c * c);
-    degenerate = degenerate || !(h > 0);
-    const double cosine = h > 0 ? c / h : 1.0;
-    if (cosine > cos_max) cos_max = cosine, smallest = i;
-    if (cosine < cos_min) cos_min = cosine, largest = i;
-  }
   double lo = 180.0, hi = 0.0;
-  if (degenerate) {
-    // A vanishing normal: atan2(0, +-0) is 0 or 180 by the sign of a zero,
-    // which no cosine orders; measure all six as they are.
-    for (int i = 0; i < 6; ++i) {
-      const double angle = angle_between(n1s[i], n2s[i]) * kDegreesPerRadian;
-      lo = std::min(lo, angle);
-      hi = std::max(hi, angle);
-    }
-  } else {
-    lo = std::min(lo, angle_between(n1s[smallest], n2s[smallest]) * kDegreesPerRadian);
-    if (dmax) hi = std::max(hi, angle_between(n1s[largest], n2s[largest]) * kDegreesPerRadian);
+  for (const auto& e : kDihedralEdges) {
+    const Vec3 dir = pts[e[1]] - pts[e[0]];
+    const double angle =
+        angle_between(cross(dir, pts[e[2]] - pts[e[0]]), cross(dir, pts[e[3]] - pts[e[0]])) * kDegreesPerRadian;
+    lo = std::min(lo, angle);
+    hi = std::max(hi, angle);
   }
   if (dmin) *dmin = lo;
   if (dmax) *dmax = hi;
+}
+
+void dihedral_extremes(const TetCore& k, double* dmin, double* dmax) {
+  // The twelve normals from eight cross products of the core's edge
+  // vectors: each edge's own e x (r - p) is one of them or its negation,
+  // exactly (IEEE subtraction and products are symmetric; P0 - P1 is
+  // -(P1 - P0)), but for the sign of a zero component. That sign changes
+  // no |n1 x n2| and at most the sign of a zero n1 . n2, and atan2(s, +-0)
+  // is 90 degrees for s > 0; s and the dot both zero is the degenerate
+  // case, measured from the points as before.
+  const Vec3 &u = k.u, &v = k.v, &w = k.w, &bc = k.bc, &bd = k.bd, &cd = k.cd;
+  const Vec3 uv = cross(u, v), uw = cross(u, w), vw = cross(v, w);
+  const Vec3 bcu = cross(bc, u), bcbd = cross(bc, bd), bdu = cross(bd, u);
+  const Vec3 cdv = cross(cd, v), cdbc = cross(cd, bc);
+  const auto neg = [](const Vec3& x) { return Vec3{-x[0], -x[1], -x[2]}; };
+  // In kDihedralEdges' order: (0,1): u x v, u x w; (0,2): v x u, v x w;
+  // (0,3): w x u, w x v; (1,2): bc x -u, bc x bd; (1,3): bd x -u, bd x bc;
+  // (2,3): cd x -v, cd x -bc.
+  const Vec3 n1s[6] = {uv, neg(uv), neg(uw), neg(bcu), neg(bdu), neg(cdv)};
+  const Vec3 n2s[6] = {uw, vw, neg(vw), bcbd, neg(bcbd), neg(cdbc)};
+  double sines[6], cosines[6];
+  int smallest = 0, largest = 0;
+  double cos_max = -2, cos_min = 2;
+  for (int i = 0; i < 6; ++i) {
+    const double s = norm(cross(n1s[i], n2s[i])), c = dot(n1s[i], n2s[i]);
+    const double h = std::sqrt(s * s + c * c);
+    if (!(h > 0)) return dihedral_extremes_degenerate(k, dmin, dmax);
+    sines[i] = s;
+    cosines[i] = c;
+    const double cosine = c / h;
+    if (cosine > cos_max) cos_max = cosine, smallest = i;
+    if (cosine < cos_min) cos_min = cosine, largest = i;
+  }
+  // angle_between's atan2 of the same two numbers.
+  if (dmin) *dmin = std::min(180.0, std::atan2(sines[smallest], cosines[smallest]) * kDegreesPerRadian);
+  if (dmax) *dmax = std::max(0.0, std::atan2(sines[largest], cosines[largest]) * kDegreesPerRadian);
 }
 
 // Every figure of tet_metrics from a tet's core.
@@ -221,27 +240,58 @@ double tet_min_dihedral_only(const double* a, const double* b, const double* c, 
   return dmin;
 }
 
-TriangleMetrics triangle_metrics(const double* pa, const double* pb, const double* pc, bool planar) {
-  TriangleMetrics m;
-  const Vec3 a = to_vec3(pa), b = to_vec3(pb), c = to_vec3(pc);
-  const Vec3 ab = b - a, ac = c - a, bc = c - b;
-  const double lab = norm(ab), lac = norm(ac), lbc = norm(bc);
-  const double lmin = std::min({lab, lac, lbc});
-  const double lmax = std::max({lab, lac, lbc});
+namespace {
 
-  double twice_area;  // unsigned
-  double sign = 1.0;
+// The quantities of a triangle its metrics start from (as TetCore for tets).
+struct TriangleCore {
+  Vec3 a, b, c;
+  Vec3 ab, ac, bc;
+  double lab, lac, lbc, lmin, lmax;
+  double twice_area;  // unsigned; 0 when the exact predicate says degenerate
+  double area;
+  double sign;  // -1 for an inverted planar triangle
+  Validity validity;
+};
+
+TriangleCore triangle_core(const double* pa, const double* pb, const double* pc, bool planar) {
+  TriangleCore k;
+  k.a = to_vec3(pa), k.b = to_vec3(pb), k.c = to_vec3(pc);
+  k.ab = k.b - k.a, k.ac = k.c - k.a, k.bc = k.c - k.b;
+  k.lab = norm(k.ab), k.lac = norm(k.ac), k.lbc = norm(k.bc);
+  k.lmin = std::min({k.lab, k.lac, k.lbc});
+  k.lmax = std::max({k.lab, k.lac, k.lbc});
+  k.sign = 1.0;
   if (planar) {
     const Sign s = orient2d(pa, pb, pc);
-    m.validity = s == Sign::Negative ? Validity::Inverted : s == Sign::Zero ? Validity::Degenerate : Validity::Valid;
-    twice_area = std::fabs(ab[0] * ac[1] - ab[1] * ac[0]);
-    if (m.validity == Validity::Inverted) sign = -1.0;
+    k.validity = s == Sign::Negative ? Validity::Inverted : s == Sign::Zero ? Validity::Degenerate : Validity::Valid;
+    k.twice_area = std::fabs(k.ab[0] * k.ac[1] - k.ab[1] * k.ac[0]);
+    if (k.validity == Validity::Inverted) k.sign = -1.0;
   } else {
-    m.validity = collinear3d(pa, pb, pc) ? Validity::Degenerate : Validity::Valid;
-    twice_area = norm(cross(ab, ac));
+    k.validity = collinear3d(pa, pb, pc) ? Validity::Degenerate : Validity::Valid;
+    k.twice_area = norm(cross(k.ab, k.ac));
   }
-  if (m.validity == Validity::Degenerate) twice_area = 0;
-  const double area = 0.5 * twice_area;
+  if (k.validity == Validity::Degenerate) k.twice_area = 0;
+  k.area = 0.5 * k.twice_area;
+  return k;
+}
+
+double triangle_radius_edge_of(const TriangleCore& k) {
+  if (!(k.area > 0)) return kMetricMax;
+  const double circumradius = k.lab * k.lac * k.lbc / (4.0 * k.area);
+  return ratio_or_max(circumradius, k.lmin);
+}
+
+}  // namespace
+
+TriangleMetrics triangle_metrics(const double* pa, const double* pb, const double* pc, bool planar) {
+  TriangleMetrics m;
+  const TriangleCore k = triangle_core(pa, pb, pc, planar);
+  const Vec3 &a = k.a, &b = k.b, &c = k.c;
+  const Vec3 &ab = k.ab, &ac = k.ac, &bc = k.bc;
+  const double lab = k.lab, lac = k.lac, lbc = k.lbc;
+  const double lmin = k.lmin, lmax = k.lmax;
+  const double twice_area = k.twice_area, area = k.area, sign = k.sign;
+  m.validity = k.validity;
   m.area = sign * area;
   m.edge_ratio = ratio_or_max(lmax, lmin);
 
@@ -252,8 +302,7 @@ TriangleMetrics triangle_metrics(const double* pa, const double* pb, const doubl
   m.max_angle = std::max({angle_a, angle_b, angle_c}) * kDegreesPerRadian;
 
   if (area > 0) {
-    const double circumradius = lab * lac * lbc / (4.0 * area);
-    m.radius_edge = ratio_or_max(circumradius, lmin);
+    m.radius_edge = triangle_radius_edge_of(k);
     m.aspect_ratio = ratio_or_max(lmax * (lab + lac + lbc), 4.0 * std::sqrt(3.0) * area);
     const double corner = std::max({lab * lac, lab * lbc, lac * lbc});
     m.scaled_jacobian = sign * (2.0 / std::sqrt(3.0)) * twice_area / corner;
@@ -266,6 +315,10 @@ TriangleMetrics triangle_metrics(const double* pa, const double* pb, const doubl
     for (double* v : {&m.area, &m.scaled_jacobian})
       if (!(*v < 0)) *v = -std::numeric_limits<double>::min();
   return m;
+}
+
+double triangle_radius_edge_only(const double* a, const double* b, const double* c, bool planar) {
+  return triangle_radius_edge_of(triangle_core(a, b, c, planar));
 }
 
 }  // namespace pam

@@ -70,5 +70,8 @@ struct TriangleMetrics {
 };
 
 TriangleMetrics triangle_metrics(const double* a, const double* b, const double* c, bool planar);
+// triangle_metrics' radius_edge, the same value, without its angles' arc
+// tangents (coarsen measures the constrained triangles of every cavity).
+double triangle_radius_edge_only(const double* a, const double* b, const double* c, bool planar);
 
 }  // namespace pam

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+
+#include "geom/vec3.h"
 
 namespace pam {
 namespace {
@@ -186,6 +189,90 @@ TEST(TetMetrics, SingleMetricFunctionsAgreeBitForBit) {
   }
   EXPECT_EQ(checked, 500);
   EXPECT_GT(positive, 100);
+}
+
+// The dihedral extremes from the core's shared normals are, bit for bit,
+// what measuring each edge's two face normals from its own points gives
+// (the angle picked by cosine, the first on a tie, then its atan2; all six
+// where a normal vanishes): on random tets, on grid tets whose vectors have
+// zero components (where a shared normal differs in the sign of a zero),
+// and on flat and degenerate ones.
+TEST(TetMetrics, DihedralExtremesFromSharedNormalsAreTheEdgesOwn) {
+  static constexpr int kEdges[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}, {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
+  const auto reference = [](const double (*p)[3], double& lo, double& hi) {
+    Vec3 n1s[6], n2s[6];
+    int smallest = 0, largest = 0;
+    double cos_max = -2, cos_min = 2;
+    bool degenerate = false;
+    for (int i = 0; i < 6; ++i) {
+      const auto& e = kEdges[i];
+      const Vec3 a = to_vec3(p[e[0]]);
+      const Vec3 dir = to_vec3(p[e[1]]) - a;
+      n1s[i] = cross(dir, to_vec3(p[e[2]]) - a);
+      n2s[i] = cross(dir, to_vec3(p[e[3]]) - a);
+      const double s = norm(cross(n1s[i], n2s[i])), c = dot(n1s[i], n2s[i]);
+      const double h = std::sqrt(s * s + c * c);
+      degenerate = degenerate || !(h > 0);
+      const double cosine = h > 0 ? c / h : 1.0;
+      if (cosine > cos_max) cos_max = cosine, smallest = i;
+      if (cosine < cos_min) cos_min = cosine, largest = i;
+    }
+    lo = 180.0, hi = 0.0;
+    for (int i = 0; i < 6; ++i) {
+      if (!degenerate && i != smallest && i != largest) continue;
+      const double angle = angle_between(n1s[i], n2s[i]) * kDegreesPerRadian;
+      if (degenerate || i == smallest) lo = std::min(lo, angle);
+      if (degenerate || i == largest) hi = std::max(hi, angle);
+    }
+  };
+  int checked = 0, grid = 0, degenerate = 0;
+  for (int k = 0; k < 3000; ++k) {
+    double p[4][3];
+    if (k % 3 == 0) {
+      // Small integer coordinates: right angles, ties and zero components.
+      for (int v = 0; v < 4; ++v)
+        for (int i = 0; i < 3; ++i) p[v][i] = static_cast<double>((k * 7 + v * 5 + i * 3 + (k / 3) * (v + i)) % 3);
+      ++grid;
+    } else {
+      for (int v = 0; v < 4; ++v)
+        for (int i = 0; i < 3; ++i) p[v][i] = std::sin(1.7 * k + 2.3 * v + 0.9 * i) * ((k % 5) ? 1.0 : 1e-3);
+      if (k % 97 == 1) for (int i = 0; i < 3; ++i) p[3][i] = (p[0][i] + p[1][i] + p[2][i]) / 3;  // flat
+    }
+    double lo = 0, hi = 0;
+    reference(p, lo, hi);
+    const TetMetrics m = tet_metrics(p[0], p[1], p[2], p[3]);
+    if (m.validity == Validity::Degenerate) ++degenerate;
+    EXPECT_EQ(m.min_dihedral, lo) << k;
+    EXPECT_EQ(m.max_dihedral, hi) << k;
+    EXPECT_EQ(tet_radius_and_min_dihedral(p[0], p[1], p[2], p[3]).min_dihedral, lo) << k;
+    EXPECT_EQ(tet_min_dihedral_only(p[0], p[1], p[2], p[3]), lo) << k;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3000);
+  EXPECT_GT(grid, 500);
+  EXPECT_GT(degenerate, 10);
+}
+
+// triangle_radius_edge_only gives triangle_metrics' radius-edge bit for
+// bit, planar or on a surface, valid, inverted, flat or degenerate.
+TEST(TriangleMetrics, RadiusEdgeOnlyAgreesBitForBit) {
+  int flat = 0;
+  for (int k = 0; k < 1000; ++k) {
+    double p[3][3];
+    for (int v = 0; v < 3; ++v)
+      for (int i = 0; i < 3; ++i) p[v][i] = std::sin(1.1 * k + 2.9 * v + 0.4 * i);
+    if (k % 40 == 0) for (int i = 0; i < 3; ++i) p[2][i] = (p[0][i] + p[1][i]) / 2;  // collinear
+    if (k % 40 == 1) std::copy(p[0], p[0] + 3, p[1]);                             // repeated corner
+    for (const bool planar : {true, false}) {
+      double q[3][3];
+      for (int v = 0; v < 3; ++v)
+        for (int i = 0; i < 3; ++i) q[v][i] = planar && i == 2 ? 0.0 : p[v][i];
+      const TriangleMetrics m = triangle_metrics(q[0], q[1], q[2], planar);
+      if (m.validity == Validity::Degenerate) ++flat;
+      EXPECT_EQ(triangle_radius_edge_only(q[0], q[1], q[2], planar), m.radius_edge) << k << " " << planar;
+    }
+  }
+  EXPECT_GT(flat, 20);
 }
 
 }  // namespace
