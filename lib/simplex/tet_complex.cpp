@@ -20,9 +20,21 @@ namespace {
 using Key3 = std::array<Index, 3>;
 
 Key3 sorted3(Index a, Index b, Index c) {
-  Key3 k{a, b, c};
-  std::sort(k.begin(), k.end());
-  return k;
+  // Three compare-exchanges: the ascending order std::sort gives.
+  if (b < a) std::swap(a, b);
+  if (c < b) std::swap(b, c);
+  if (b < a) std::swap(a, b);
+  return {a, b, c};
+}
+
+// std::array's == and <, component by component: the same answers, without
+// the call to memcmp the library's == makes (faces are matched by these keys
+// in every cavity replaced).
+bool same_key(const Key3& x, const Key3& y) { return x[0] == y[0] && x[1] == y[1] && x[2] == y[2]; }
+bool key_less(const Key3& x, const Key3& y) {
+  if (x[0] != y[0]) return x[0] < y[0];
+  if (x[1] != y[1]) return x[1] < y[1];
+  return x[2] < y[2];
 }
 
 // A face occurrence while faces are matched: who has it and what it carries.
@@ -34,7 +46,7 @@ struct FaceRecord {
   Index across;   // outer: the tet beyond (kNoIndex on the boundary)
   Index triangle; // outer: its constrained triangle
   bool operator<(const FaceRecord& o) const {
-    if (key != o.key) return key < o.key;
+    if (!same_key(key, o.key)) return key_less(key, o.key);
     if (is_new != o.is_new) return is_new < o.is_new;
     if (owner != o.owner) return owner < o.owner;
     return side < o.side;
@@ -48,19 +60,6 @@ Index TetComplex::add_node(const double* p) {
   node_tet.push_back(kNoIndex);
   if (!node_dead_.empty()) node_dead_.push_back(0);
   return node_count() - 1;
-}
-
-int TetComplex::slot_of(Index t, Index n) const {
-  const Index* v = tet(t);
-  for (int k = 0; k < 4; ++k)
-    if (v[k] == n) return k;
-  return -1;
-}
-
-std::array<Index, 3> TetComplex::face_nodes(Index t, int k) const {
-  const Index* v = tet(t);
-  const auto& s = kTetFaceSlots[k];
-  return {v[s[0]], v[s[1]], v[s[2]]};
 }
 
 void TetComplex::node_star(Index v, std::vector<Index>& out) const {
@@ -174,7 +173,7 @@ bool TetComplex::replace(std::span<const Index> old_tets, std::span<const NewTet
   for (const SurfaceTriangle& s : new_triangles) new_tri_keys.push_back(sorted3(s.nodes[0], s.nodes[1], s.nodes[2]));
   auto new_tri_of = [&](const Key3& k) -> Index {
     for (std::size_t i = 0; i < new_tri_keys.size(); ++i)
-      if (new_tri_keys[i] == k) return static_cast<Index>(i);
+      if (same_key(new_tri_keys[i], k)) return static_cast<Index>(i);
     return kNoIndex;
   };
 
@@ -194,7 +193,7 @@ bool TetComplex::replace(std::span<const Index> old_tets, std::span<const NewTet
   new_tri_uses.assign(new_triangles.size(), 0);
   for (std::size_t i = 0; i < faces.size();) {
     std::size_t j = i;
-    while (j < faces.size() && faces[j].key == faces[i].key) ++j;
+    while (j < faces.size() && same_key(faces[j].key, faces[i].key)) ++j;
     const std::size_t count = j - i;
     const FaceRecord& f0 = faces[i];
     if (count > 2) return false;
@@ -262,7 +261,7 @@ bool TetComplex::replace(std::span<const Index> old_tets, std::span<const NewTet
           const auto fk = face_nodes(l.across_old, k);
           const auto& v = new_tets[l.new_tet].nodes;
           const auto& s = kTetFaceSlots[l.side];
-          if (sorted3(fk[0], fk[1], fk[2]) == sorted3(v[s[0]], v[s[1]], v[s[2]])) {
+          if (same_key(sorted3(fk[0], fk[1], fk[2]), sorted3(v[s[0]], v[s[1]], v[s[2]]))) {
             if (remember_input_adjacency_ && l.across_old < input_tets) {
               const std::size_t at_old = 4 * static_cast<std::size_t>(l.across_old);
               input_adjacency_.try_emplace(l.across_old, std::array<Index, 4>{tet_adj[at_old], tet_adj[at_old + 1],
@@ -367,7 +366,7 @@ TetComplex TetComplex::from_mesh(const Mesh& mesh) {
               slots.begin() + static_cast<std::ptrdiff_t>(bucket[n + 1]));
   for (std::size_t i = 0; i < slots.size();) {
     std::size_t j = i + 1;
-    while (j < slots.size() && slots[j].key == slots[i].key) ++j;
+    while (j < slots.size() && same_key(slots[j].key, slots[i].key)) ++j;
     if (j - i > 2)
       throw_bad_input("not a valid tetrahedral mesh", "", 0,
                       "non-manifold face of tetrahedron " + std::to_string(slots[i].code / 4) + " (shared by " +
@@ -389,12 +388,12 @@ TetComplex TetComplex::from_mesh(const Mesh& mesh) {
     const auto bucket_end = slots.begin() + static_cast<std::ptrdiff_t>(bucket[static_cast<std::size_t>(key[0]) + 1]);
     auto it = std::lower_bound(slots.begin() + static_cast<std::ptrdiff_t>(bucket[static_cast<std::size_t>(key[0])]),
                                bucket_end, Slot{key, -1});
-    if (it == bucket_end || it->key != key)
+    if (it == bucket_end || !same_key(it->key, key))
       throw_bad_input("not a valid tetrahedral mesh", "", 0,
                       "triangle " + std::to_string(e) + " is not a face of any tetrahedron");
     const Index id = static_cast<Index>(c.triangles.size());
     c.triangles.push_back({{v[0], v[1], v[2]}, tris.refs[e], true, true, static_cast<Index>(e)});
-    for (; it != bucket_end && it->key == key; ++it) {
+    for (; it != bucket_end && same_key(it->key, key); ++it) {
       if (c.tet_face_tri[it->code] != kNoIndex)
         throw_bad_input("not a valid tetrahedral mesh", "", 0, "triangle " + std::to_string(e) + " repeats another triangle");
       c.tet_face_tri[it->code] = id;

@@ -111,8 +111,14 @@ class TetComplex {
   Index neighbor(Index t, int k) const { return tet_adj[4 * static_cast<std::size_t>(t) + k]; }
   Index face_triangle(Index t, int k) const { return tet_face_tri[4 * static_cast<std::size_t>(t) + k]; }
   bool face_constrained(Index t, int k) const { return face_triangle(t, k) != kNoIndex; }
-  // Slot of node n in tet t, -1 when absent.
-  int slot_of(Index t, Index n) const;
+  // Slot of node n in tet t, -1 when absent (inline: coarsen's checks ask
+  // it for every tet of every star they walk).
+  int slot_of(Index t, Index n) const {
+    const Index* v = tet(t);
+    for (int k = 0; k < 4; ++k)
+      if (v[k] == n) return k;
+    return -1;
+  }
   // The three nodes of face k, in the order that with node k appended gives
   // a positive tet.
   std::array<Index, 3> face_nodes(Index t, int k) const;
@@ -190,5 +196,12 @@ class TetComplex {
 
 // Local face k of a tet as slots, ordered so that (face..., k) is positive.
 extern const std::array<std::array<int, 3>, 4> kTetFaceSlots;
+
+// Inline for the same reason as slot_of.
+inline std::array<Index, 3> TetComplex::face_nodes(Index t, int k) const {
+  const Index* v = tet(t);
+  const auto& s = kTetFaceSlots[k];
+  return {v[s[0]], v[s[1]], v[s[2]]};
+}
 
 }  // namespace pam::simplex
