@@ -1,6 +1,9 @@
 #include "mesh/topology.h"
 
 #include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
 #include <string>
 
 #include "core/error.h"
@@ -349,21 +352,39 @@ Edges unique_edges(const ElementSet& elements, Index node_count) {
 }
 
 std::vector<Index> unique_edge_nodes(const ElementSet& elements, Index node_count) {
-  const Csr n2e = nodes2elements(elements, node_count);
-  std::vector<Index> ev2v;
-  std::vector<Index> bucket;  // the higher nodes of the edges from `low`
-  for (Index low = 0; low < node_count; ++low) {
-    bucket.clear();
-    for (Index e : n2e.row(low)) {
-      const ElementSpan& s = elements.span_of(e);
-      const Index* v = s.nodes + static_cast<std::size_t>(e - s.first) * nodes_per_element(s.type);
-      for (int k = 0, ne = local_edge_count(s.type); k < ne; ++k) {
-        const Index a = v[local_edge(s.type, k)[0]], b = v[local_edge(s.type, k)[1]];
-        if (std::min(a, b) == low) bucket.push_back(std::max(a, b));
+  check_node_range(elements, node_count);
+  // Every element's edges bucketed by their lower node (a counting sort),
+  // then each bucket's higher nodes sorted and made unique: the pairs of
+  // unique_edges in its order (by lower node, then higher), without the
+  // node-to-element map it walks.
+  std::vector<std::size_t> first(static_cast<std::size_t>(node_count) + 1, 0);
+  const auto for_each_edge = [&](auto&& f) {
+    for (const ElementSpan& s : elements.spans()) {
+      const int m = nodes_per_element(s.type), ne = local_edge_count(s.type);
+      std::array<std::array<std::int8_t, 2>, 12> ends{};
+      for (int k = 0; k < ne; ++k) ends[static_cast<std::size_t>(k)] = local_edge(s.type, k);
+      for (Index i = 0; i < s.count; ++i) {
+        const Index* v = s.nodes + static_cast<std::size_t>(i) * m;
+        for (int k = 0; k < ne; ++k) {
+          const Index a = v[ends[static_cast<std::size_t>(k)][0]], b = v[ends[static_cast<std::size_t>(k)][1]];
+          f(std::min(a, b), std::max(a, b));
+        }
       }
     }
-    std::sort(bucket.begin(), bucket.end());
-    for (auto it = bucket.begin(); it != bucket.end(); it = std::upper_bound(it, bucket.end(), *it)) {
+  };
+  for_each_edge([&](Index low, Index) { ++first[static_cast<std::size_t>(low) + 1]; });
+  for (std::size_t n = 0; n + 1 < first.size(); ++n) first[n + 1] += first[n];
+  std::vector<Index> high(first.back());
+  {
+    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+    for_each_edge([&](Index low, Index h) { high[fill[static_cast<std::size_t>(low)]++] = h; });
+  }
+  std::vector<Index> ev2v;
+  for (Index low = 0; low < node_count; ++low) {
+    const auto begin = high.begin() + static_cast<std::ptrdiff_t>(first[static_cast<std::size_t>(low)]);
+    const auto end = high.begin() + static_cast<std::ptrdiff_t>(first[static_cast<std::size_t>(low) + 1]);
+    std::sort(begin, end);
+    for (auto it = begin; it != end; it = std::upper_bound(it, end, *it)) {
       ev2v.push_back(low);
       ev2v.push_back(*it);
     }
