@@ -12,7 +12,7 @@
 #include "coarsen/collapse_relocation.h"
 #include "coarsen/collapse_rules.h"
 #include "coarsen/collapse_topology.h"
-#include "core/sort_unique.h"
+#include "coarsen/node_marks.h"
 #include "geom/predicates.h"
 #include "geom/vec3.h"
 #include "quality/simplex_metrics.h"
@@ -398,6 +398,18 @@ std::int64_t smooth_touched(TetComplex& c, const std::vector<Index>& nodes, cons
   return moves;
 }
 
+// sort_unique's result (ascending, each node once) with the repeats dropped
+// by marks first: a pass's touched nodes hold each node many times over, and
+// sorting them all cost more than the marks.
+void sort_distinct(std::vector<Index>& nodes, NodeMarks& marks, std::size_t node_count) {
+  marks.clear(node_count);
+  std::size_t kept = 0;
+  for (Index n : nodes)
+    if (marks.add(n)) nodes[kept++] = n;
+  nodes.resize(kept);
+  std::sort(nodes.begin(), nodes.end());
+}
+
 // The nodes of the tets flips made or killed since the complex had
 // `first_new` slots and these live tets.
 std::vector<Index> flipped_nodes(const TetComplex& c, const std::vector<std::uint8_t>& alive_before, Index first_new) {
@@ -433,6 +445,7 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
   input_figures.worst_triangle_radius_edge = st.quality_before.worst_triangle_radius_edge;
   TetCoarsener coarsener(c, classes, targets, bounds, input_figures, st, merged_into, model, o.relocate, figures);
   std::vector<Index> around, touched, created, all_touched;
+  NodeMarks distinct;
   FlipContext flips;
   flips.rule = FlipRule::Quality;
   flips.radius_edge_bound = o.radius_edge;
@@ -474,7 +487,7 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
     }
     if (applied == 0) break;
     flip_what_the_pass_made();
-    sort_unique(touched);
+    sort_distinct(touched, distinct, static_cast<std::size_t>(c.node_count()));
     around.clear();
     for (Index n : touched)
       if (c.node_alive(n)) around.push_back(n);
@@ -528,7 +541,7 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
     st.quality_collapses += applied;
     if (applied == 0) break;
     flip_what_the_pass_made();
-    sort_unique(touched);
+    sort_distinct(touched, distinct, static_cast<std::size_t>(c.node_count()));
     changed.assign(static_cast<std::size_t>(c.node_count()), 0);
     for (Index n : touched)
       if (c.node_alive(n)) {
@@ -537,7 +550,7 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
       }
   }
   st.flips = flips.counts.total();
-  sort_unique(all_touched);
+  sort_distinct(all_touched, distinct, static_cast<std::size_t>(c.node_count()));
 
   if (o.smooth) st.smoothing_moves = smooth_touched(c, all_touched, bounds, figures);
 

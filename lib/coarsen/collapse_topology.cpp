@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <span>
 
+#include "coarsen/node_marks.h"
 #include "core/sort_unique.h"
 
 namespace pam::coarsen {
@@ -75,30 +76,6 @@ void tet_link(const TetComplex& c, Index x, std::span<const Index> star, Index g
   sort_unique(l.vertices);
   sort_unique(l.edges);
   sort_unique(l.triangles);
-}
-
-// Nodes sharing a constrained triangle of ref `ref` with x, and the
-// opposite sides of those triangles, from x's star.
-void surface_link(const TetComplex& c, Index x, std::span<const Index> star, Ref ref, std::vector<Index>& vertices,
-                  std::vector<std::uint64_t>& edges) {
-  vertices.clear();
-  edges.clear();
-  for (Index t : star) {
-    const int sx = c.slot_of(t, x);
-    for (int k = 0; k < 4; ++k) {
-      if (k == sx) continue;
-      const Index tri = c.face_triangle(t, k);
-      if (tri == kNoIndex || c.triangles[tri].ref != ref) continue;
-      Index other[2], n = 0;
-      for (Index v : c.triangles[tri].nodes)
-        if (v != x) other[n++] = v;
-      vertices.push_back(other[0]);
-      vertices.push_back(other[1]);
-      edges.push_back(edge_key(other[0], other[1]));
-    }
-  }
-  sort_unique(vertices);
-  sort_unique(edges);
 }
 
 // Nodes joined to x by a constrained segment, among the nodes of x's star.
@@ -399,14 +376,35 @@ bool tet_link_condition_constrained(const TetComplex& c, const TetCollapse& col,
   // included): on each, the 2D condition.
   // Scratch kept between calls (this runs for most candidates).
   thread_local std::vector<Ref> refs;
-  thread_local std::vector<Index> vr, vk, apexes, sr, sk;
-  thread_local std::vector<std::uint64_t> er, ek;
+  thread_local std::vector<Index> apexes, sr, sk;
+  thread_local std::vector<std::uint64_t> ek;
+  thread_local NodeMarks in_kept_link;
   refs.clear();
   for (Index tri : col.old_triangles) refs.push_back(c.triangles[tri].ref);
   sort_unique(refs);
+  const auto contains = [](const auto& list, const auto& x) { return std::find(list.begin(), list.end(), x) != list.end(); };
   for (Ref ref : refs) {
-    surface_link(c, col.removed, col.star, ref, vr, er);
-    surface_link(c, col.kept, kept_star, ref, vk, ek);
+    // The surface link of kept on `ref` (the nodes sharing one of its
+    // triangles of that ref, marked, and those triangles' opposite sides),
+    // then removed's walked against it: a node in both links must be an
+    // apex, and no side may be in both (the answers of the sorted links
+    // intersected; a unit test compares the two).
+    in_kept_link.clear(static_cast<std::size_t>(c.node_count()));
+    ek.clear();
+    for (Index t : kept_star) {
+      const int sx = c.slot_of(t, col.kept);
+      for (int k = 0; k < 4; ++k) {
+        if (k == sx) continue;
+        const Index tri = c.face_triangle(t, k);
+        if (tri == kNoIndex || c.triangles[tri].ref != ref) continue;
+        Index other[2], n = 0;
+        for (Index v : c.triangles[tri].nodes)
+          if (v != col.kept) other[n++] = v;
+        in_kept_link.add(other[0]);
+        in_kept_link.add(other[1]);
+        ek.push_back(edge_key(other[0], other[1]));
+      }
+    }
     apexes.clear();
     for (Index tri : col.old_triangles) {
       const SurfaceTriangle& s = c.triangles[tri];
@@ -414,12 +412,23 @@ bool tet_link_condition_constrained(const TetComplex& c, const TetCollapse& col,
       for (Index v : s.nodes)
         if (v != col.removed && v != col.kept) apexes.push_back(v);
     }
-    sort_unique(apexes);
     // The face's border (its segments) would close the links with a ghost
     // of its own; the nodes common through it are the ends of segments,
     // which the curve check below covers, so only the apexes are allowed.
-    if (!common_within(vr, vk, apexes)) return false;
-    if (!disjoint(er, ek)) return false;
+    for (Index t : col.star) {
+      const int sx = c.slot_of(t, col.removed);
+      for (int k = 0; k < 4; ++k) {
+        if (k == sx) continue;
+        const Index tri = c.face_triangle(t, k);
+        if (tri == kNoIndex || c.triangles[tri].ref != ref) continue;
+        Index other[2], n = 0;
+        for (Index v : c.triangles[tri].nodes)
+          if (v != col.removed) other[n++] = v;
+        for (Index v : other)
+          if (in_kept_link.has(v) && !contains(apexes, v)) return false;
+        if (contains(ek, edge_key(other[0], other[1]))) return false;
+      }
+    }
   }
 
   // The curve through removed: its segment neighbours and kept's share none.

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <iterator>
 #include <vector>
 
 #include "mesh/generated_meshes_test_support.h"
@@ -162,6 +165,108 @@ TEST(CollapseTopology, TheLinkCheckFromTheStarsGivesTheLinksAnswer) {
     }
   }
   EXPECT_GT(collapsed, 10);
+  EXPECT_GT(refused, 0);  // both answers occur
+}
+
+// The constrained half of the link condition, as it was computed before the
+// marks (each surface link built, sorted and intersected), for the test
+// below to compare against.
+bool constrained_links_sorted(const TetComplex& c, const TetCollapse& col, const std::vector<Index>& kept_star) {
+  const auto sorted_unique = [](auto& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  };
+  const auto surface_link = [&](Index x, const std::vector<Index>& star, Ref ref, std::vector<Index>& vertices,
+                                std::vector<std::uint64_t>& edges) {
+    vertices.clear();
+    edges.clear();
+    for (Index t : star) {
+      const int sx = c.slot_of(t, x);
+      for (int k = 0; k < 4; ++k) {
+        if (k == sx) continue;
+        const Index tri = c.face_triangle(t, k);
+        if (tri == kNoIndex || c.triangles[tri].ref != ref) continue;
+        Index other[2], n = 0;
+        for (Index v : c.triangles[tri].nodes)
+          if (v != x) other[n++] = v;
+        vertices.push_back(other[0]);
+        vertices.push_back(other[1]);
+        edges.push_back(simplex::edge_key(other[0], other[1]));
+      }
+    }
+    sorted_unique(vertices);
+    sorted_unique(edges);
+  };
+  std::vector<Ref> refs;
+  for (Index tri : col.old_triangles) refs.push_back(c.triangles[tri].ref);
+  sorted_unique(refs);
+  for (Ref ref : refs) {
+    std::vector<Index> vr, vk, apexes, common;
+    std::vector<std::uint64_t> er, ek, shared;
+    surface_link(col.removed, col.star, ref, vr, er);
+    surface_link(col.kept, kept_star, ref, vk, ek);
+    for (Index tri : col.old_triangles) {
+      const simplex::SurfaceTriangle& s = c.triangles[tri];
+      if (s.ref != ref || std::find(s.nodes.begin(), s.nodes.end(), col.kept) == s.nodes.end()) continue;
+      for (Index v : s.nodes)
+        if (v != col.removed && v != col.kept) apexes.push_back(v);
+    }
+    sorted_unique(apexes);
+    std::set_intersection(vr.begin(), vr.end(), vk.begin(), vk.end(), std::back_inserter(common));
+    for (Index v : common)
+      if (!std::binary_search(apexes.begin(), apexes.end(), v)) return false;
+    std::set_intersection(er.begin(), er.end(), ek.begin(), ek.end(), std::back_inserter(shared));
+    if (!shared.empty()) return false;
+  }
+  const auto segment_neighbours = [&](Index x, const std::vector<Index>& star) {
+    std::vector<Index> out;
+    for (Index t : star)
+      for (int k = 0; k < 4; ++k) {
+        const Index u = c.tet(t)[k];
+        if (u != x && c.edge_constrained(x, u)) out.push_back(u);
+      }
+    sorted_unique(out);
+    return out;
+  };
+  const std::vector<Index> sr = segment_neighbours(col.removed, col.star);
+  if (sr.empty()) return true;
+  const std::vector<Index> sk = segment_neighbours(col.kept, kept_star);
+  std::vector<Index> common;
+  std::set_intersection(sr.begin(), sr.end(), sk.begin(), sk.end(), std::back_inserter(common));
+  return common.empty();
+}
+
+// tet_link_condition_constrained (kept's surface link marked, removed's
+// walked against it) gives the sorted links' answer for every directed edge
+// of a box grid with its six faces and twelve edges, and of what collapsing
+// its edges one after another makes of it.
+TEST(CollapseTopology, TheConstrainedLinkConditionGivesTheSortedLinksAnswer) {
+  TetComplex c = TetComplex::from_mesh(test::tet_grid(3, 3, 3));
+  std::vector<Index> star_b;
+  int compared = 0, refused = 0, on_faces = 0, collapsed = 0;
+  for (int round = 0; round < 4; ++round) {
+    for (Index t = 0; t < c.tet_slots(); ++t) {
+      if (!c.alive(t)) continue;
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+          if (i == j || !c.alive(t)) continue;
+          const Index a = c.tet(t)[i], b = c.tet(t)[j];
+          TetCollapse col;
+          ASSERT_TRUE(tet_collapse(c, a, b, col));
+          c.node_star(b, star_b);
+          const bool sorted = constrained_links_sorted(c, col, star_b);
+          EXPECT_EQ(tet_link_condition_constrained(c, col, star_b), sorted) << a << " -> " << b << " in round " << round;
+          ++compared;
+          refused += sorted ? 0 : 1;
+          on_faces += col.old_triangles.empty() ? 0 : 1;
+          if (sorted && tet_link_condition_tets(c, col, star_b) && (compared % 3 == 0) &&
+              c.remove_node(a, col.filling, col.new_triangles, col.old_triangles, col.new_edges))
+            ++collapsed;
+        }
+    }
+  }
+  EXPECT_GT(collapsed, 10);
+  EXPECT_GT(on_faces, 100);
   EXPECT_GT(refused, 0);  // both answers occur
 }
 
