@@ -26,9 +26,10 @@ namespace {
 // The quantities of a tet every metric starts from; tet_metrics and the
 // single-metric functions below share them, so a metric has one definition.
 struct TetCore {
-  Vec3 pts[4];
+  const double* pts[4];  // the corners as given (the degenerate dihedrals read them)
   Vec3 u, v, w, bc, bd, cd;  // edges from a; the other three
-  double l2[6], l[6];
+  Vec3 uv, uw, vw;           // u x v, u x w, v x w: the determinant's, the circumradius's and the dihedrals'
+  double l2[6];
   double lmin, lmax;
   double det;      // det3(u, v, w), as rounded
   double abs_det;  // |det|, 0 when the exact predicate says degenerate
@@ -40,18 +41,19 @@ struct TetCore {
 TetCore tet_core(const double* pa, const double* pb, const double* pc, const double* pd, bool known_positive = false) {
   TetCore k;
   const Vec3 a = to_vec3(pa), b = to_vec3(pb), c = to_vec3(pc), d = to_vec3(pd);
-  k.pts[0] = a, k.pts[1] = b, k.pts[2] = c, k.pts[3] = d;
+  k.pts[0] = pa, k.pts[1] = pb, k.pts[2] = pc, k.pts[3] = pd;
   k.u = b - a, k.v = c - a, k.w = d - a;
   k.bc = c - b, k.bd = d - b, k.cd = d - c;
   const double l2[6] = {squared_norm(k.u),  squared_norm(k.v),  squared_norm(k.w),
                         squared_norm(k.bc), squared_norm(k.bd), squared_norm(k.cd)};
-  for (int i = 0; i < 6; ++i) {
-    k.l2[i] = l2[i];
-    k.l[i] = std::sqrt(l2[i]);
-  }
-  k.lmin = *std::min_element(k.l, k.l + 6);
-  k.lmax = *std::max_element(k.l, k.l + 6);
-  k.det = det3(k.u, k.v, k.w);
+  for (int i = 0; i < 6; ++i) k.l2[i] = l2[i];
+  // The shortest and longest edge as the smallest and largest of the six
+  // lengths: sqrt is correctly rounded and monotone, so the root of the
+  // smallest square is the smallest root (metrics_of takes the six roots).
+  k.lmin = std::sqrt(*std::min_element(k.l2, k.l2 + 6));
+  k.lmax = std::sqrt(*std::max_element(k.l2, k.l2 + 6));
+  k.uv = cross(k.u, k.v), k.uw = cross(k.u, k.w), k.vw = cross(k.v, k.w);
+  k.det = dot(k.u, k.vw);  // det3(u, v, w), as it computes it
   const Sign orientation = known_positive ? Sign::Positive : orient3d(pa, pb, pc, pd);
   k.validity = orientation == Sign::Negative ? Validity::Inverted
                : orientation == Sign::Zero   ? Validity::Degenerate
@@ -66,7 +68,10 @@ TetCore tet_core(const double* pa, const double* pb, const double* pc, const dou
 
 double circumradius_of(const TetCore& k) {
   // Circumcentre offset from a: (|u|^2 v x w + |v|^2 w x u + |w|^2 u x v) / (2 det).
-  const Vec3 num = k.l2[0] * cross(k.v, k.w) + k.l2[1] * cross(k.w, k.u) + k.l2[2] * cross(k.u, k.v);
+  // w x u is -(u x w) exactly but for the sign of a zero component, which
+  // the norm does not see (a zero term adds nothing to a non-zero one).
+  const Vec3 wu{-k.uw[0], -k.uw[1], -k.uw[2]};
+  const Vec3 num = k.l2[0] * k.vw + k.l2[1] * wu + k.l2[2] * k.uv;
   return norm(num) / (2.0 * k.abs_det);
 }
 
@@ -86,7 +91,7 @@ constexpr int kDihedralEdges[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
 // case where a normal vanishes, where atan2(0, +-0) is 0 or 180 by the sign
 // of a zero, which no cosine orders; all six are measured as they are.
 void dihedral_extremes_degenerate(const TetCore& k, double* dmin, double* dmax) {
-  const Vec3* pts = k.pts;
+  const Vec3 pts[4] = {to_vec3(k.pts[0]), to_vec3(k.pts[1]), to_vec3(k.pts[2]), to_vec3(k.pts[3])};
   double lo = 180.0, hi = 0.0;
   for (const auto& e : kDihedralEdges) {
     const Vec3 dir = pts[e[1]] - pts[e[0]];
@@ -106,30 +111,39 @@ void dihedral_extremes(const TetCore& k, double* dmin, double* dmax) {
   // -(P1 - P0)), but for the sign of a zero component. That sign changes
   // no |n1 x n2| and at most the sign of a zero n1 . n2, and atan2(s, +-0)
   // is 90 degrees for s > 0; s and the dot both zero is the degenerate
-  // case, measured from the points as before.
-  const Vec3 &u = k.u, &v = k.v, &w = k.w, &bc = k.bc, &bd = k.bd, &cd = k.cd;
-  const Vec3 uv = cross(u, v), uw = cross(u, w), vw = cross(v, w);
-  const Vec3 bcu = cross(bc, u), bcbd = cross(bc, bd), bdu = cross(bd, u);
-  const Vec3 cdv = cross(cd, v), cdbc = cross(cd, bc);
-  const auto neg = [](const Vec3& x) { return Vec3{-x[0], -x[1], -x[2]}; };
-  // In kDihedralEdges' order: (0,1): u x v, u x w; (0,2): v x u, v x w;
-  // (0,3): w x u, w x v; (1,2): bc x -u, bc x bd; (1,3): bd x -u, bd x bc;
-  // (2,3): cd x -v, cd x -bc.
-  const Vec3 n1s[6] = {uv, neg(uv), neg(uw), neg(bcu), neg(bdu), neg(cdv)};
-  const Vec3 n2s[6] = {uw, vw, neg(vw), bcbd, neg(bcbd), neg(cdbc)};
+  // case, measured from the points as before. A negated normal negates
+  // the dot and leaves |n1 x n2|, so each edge takes the unsigned products
+  // and the sign of its dot:
+  //   (0,1): u x v, u x w;       (0,2): -(u x v), v x w;   (0,3): -(u x w), -(v x w);
+  //   (1,2): -(bc x u), bc x bd; (1,3): -(bd x u), -(bc x bd); (2,3): -(cd x v), -(cd x bc).
+  const Vec3 &uv = k.uv, &uw = k.uw, &vw = k.vw;
+  const Vec3 bcu = cross(k.bc, k.u), bcbd = cross(k.bc, k.bd), bdu = cross(k.bd, k.u);
+  const Vec3 cdv = cross(k.cd, k.v), cdbc = cross(k.cd, k.bc);
   double sines[6], cosines[6];
   int smallest = 0, largest = 0;
   double cos_max = -2, cos_min = 2;
-  for (int i = 0; i < 6; ++i) {
-    const double s = norm(cross(n1s[i], n2s[i])), c = dot(n1s[i], n2s[i]);
+  bool degenerate = false;
+  // Edge i with the unsigned products x, y (the dot negated when one of
+  // its normals is): written out per edge, which the compiler unrolls.
+  const auto edge = [&](int i, const Vec3& x, const Vec3& y, bool negated) {
+    const double s = norm(cross(x, y));
+    const double d = dot(x, y);
+    const double c = negated ? -d : d;
     const double h = std::sqrt(s * s + c * c);
-    if (!(h > 0)) return dihedral_extremes_degenerate(k, dmin, dmax);
+    degenerate = degenerate || !(h > 0);
     sines[i] = s;
     cosines[i] = c;
-    const double cosine = c / h;
+    const double cosine = h > 0 ? c / h : 1.0;
     if (cosine > cos_max) cos_max = cosine, smallest = i;
     if (cosine < cos_min) cos_min = cosine, largest = i;
-  }
+  };
+  edge(0, uv, uw, false);
+  edge(1, uv, vw, true);
+  edge(2, uw, vw, false);
+  edge(3, bcu, bcbd, true);
+  edge(4, bdu, bcbd, false);
+  edge(5, cdv, cdbc, false);
+  if (degenerate) return dihedral_extremes_degenerate(k, dmin, dmax);
   // angle_between's atan2 of the same two numbers.
   if (dmin) *dmin = std::min(180.0, std::atan2(sines[smallest], cosines[smallest]) * kDegreesPerRadian);
   if (dmax) *dmax = std::max(0.0, std::atan2(sines[largest], cosines[largest]) * kDegreesPerRadian);
@@ -139,7 +153,8 @@ void dihedral_extremes(const TetCore& k, double* dmin, double* dmax) {
 TetMetrics metrics_of(const TetCore& k) {
   TetMetrics m;
   const double* l2 = k.l2;
-  const double* l = k.l;
+  double l[6];
+  for (int i = 0; i < 6; ++i) l[i] = std::sqrt(l2[i]);
   m.validity = k.validity;
   const double abs_det = k.abs_det;
   const double sign = k.sign;

@@ -191,12 +191,13 @@ TEST(TetMetrics, SingleMetricFunctionsAgreeBitForBit) {
   EXPECT_GT(positive, 100);
 }
 
-// The dihedral extremes from the core's shared normals are, bit for bit,
-// what measuring each edge's two face normals from its own points gives
-// (the angle picked by cosine, the first on a tie, then its atan2; all six
-// where a normal vanishes): on random tets, on grid tets whose vectors have
-// zero components (where a shared normal differs in the sign of a zero),
-// and on flat and degenerate ones.
+// The dihedral extremes from the core's shared cross products are, bit for
+// bit, what measuring each edge's two face normals from its own points
+// gives (the angle picked by cosine, the first on a tie, then its atan2;
+// all six where a normal vanishes), and the radius-edge what the
+// circumradius's own cross products give: on random tets, on grid tets
+// whose vectors have zero components (where a shared product differs in
+// the sign of a zero), and on flat and degenerate ones.
 TEST(TetMetrics, DihedralExtremesFromSharedNormalsAreTheEdgesOwn) {
   static constexpr int kEdges[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}, {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
   const auto reference = [](const double (*p)[3], double& lo, double& hi) {
@@ -225,7 +226,7 @@ TEST(TetMetrics, DihedralExtremesFromSharedNormalsAreTheEdgesOwn) {
       if (degenerate || i == largest) hi = std::max(hi, angle);
     }
   };
-  int checked = 0, grid = 0, degenerate = 0;
+  int checked = 0, grid = 0, degenerate = 0, valid = 0;
   for (int k = 0; k < 3000; ++k) {
     double p[4][3];
     if (k % 3 == 0) {
@@ -242,6 +243,19 @@ TEST(TetMetrics, DihedralExtremesFromSharedNormalsAreTheEdgesOwn) {
     reference(p, lo, hi);
     const TetMetrics m = tet_metrics(p[0], p[1], p[2], p[3]);
     if (m.validity == Validity::Degenerate) ++degenerate;
+    if (m.validity == Validity::Valid) {
+      // The radius-edge with the circumradius's own three cross products
+      // (the core shares them with the determinant and the dihedrals).
+      const Vec3 a = to_vec3(p[0]), b = to_vec3(p[1]), c = to_vec3(p[2]), d = to_vec3(p[3]);
+      const Vec3 u = b - a, v = c - a, w = d - a;
+      const double lmin = std::min({norm(u), norm(v), norm(w), norm(c - b), norm(d - b), norm(d - c)});
+      const double abs_det = std::fabs(det3(u, v, w));
+      const Vec3 num = squared_norm(u) * cross(v, w) + squared_norm(v) * cross(w, u) + squared_norm(w) * cross(u, v);
+      const double radius_edge =
+          abs_det > 0 && lmin > 0 ? std::min(norm(num) / (2.0 * abs_det) / lmin, kMetricMax) : kMetricMax;
+      EXPECT_EQ(m.radius_edge, radius_edge) << k;
+      ++valid;
+    }
     EXPECT_EQ(m.min_dihedral, lo) << k;
     EXPECT_EQ(m.max_dihedral, hi) << k;
     EXPECT_EQ(tet_radius_and_min_dihedral(p[0], p[1], p[2], p[3]).min_dihedral, lo) << k;
@@ -251,6 +265,7 @@ TEST(TetMetrics, DihedralExtremesFromSharedNormalsAreTheEdgesOwn) {
   EXPECT_EQ(checked, 3000);
   EXPECT_GT(grid, 500);
   EXPECT_GT(degenerate, 10);
+  EXPECT_GT(valid, 500);
 }
 
 // triangle_radius_edge_only gives triangle_metrics' radius-edge bit for
