@@ -80,10 +80,23 @@ std::string lineage_json_text(const Lineage& l, const char* tool_data_key, const
                         {"entity", n.entity},
                         {"projected", n.projected}});
   out += ",\"inserted\":" + inserted.dump();
-  Json removed = Json::array();
-  for (const RemovedNode& r : l.removed_nodes)
-    removed.push_back({{"node", r.node}, {"fate", node_fate_name(r.fate)}, {"into", r.into}});
-  out += ",\"removed_nodes\":" + removed.dump();
+  // One record per node a coarsening removed (a hundred thousand at 1M
+  // tets), written by hand as the arrays are: the text the JSON tree's dump
+  // gives (the fate names need no escaping).
+  out += ",\"removed_nodes\":[";
+  char buf[24];
+  for (std::size_t i = 0; i < l.removed_nodes.size(); ++i) {
+    const RemovedNode& r = l.removed_nodes[i];
+    if (i) out += ',';
+    out += "{\"node\":";
+    out.append(buf, std::to_chars(buf, buf + sizeof buf, static_cast<long long>(r.node)).ptr);
+    out += ",\"fate\":\"";
+    out += node_fate_name(r.fate);
+    out += "\",\"into\":";
+    out.append(buf, std::to_chars(buf, buf + sizeof buf, static_cast<long long>(r.into)).ptr);
+    out += '}';
+  }
+  out += ']';
   out += ",\"element_source\":";
   append_int_array(out, l.element_source, [](Index e) { return e; });
   if (tool_data_key && tool_data) out += ",\"" + std::string(tool_data_key) + "\":" + tool_data->dump();

@@ -56,6 +56,22 @@ TEST(LineageJson, ToolDataGoesUnderItsKey) {
   EXPECT_EQ(j["counts"]["elements"]["removed"], 1);
 }
 
+// The removed nodes' records, written by hand, are the text the JSON
+// tree's dump gives: merged and deleted nodes (into -1), and none.
+TEST(LineageJson, RemovedNodesAreWhatTheJsonDumpWrites) {
+  Lineage l = example();
+  l.input_nodes = 5;
+  l.removed_nodes = {{1, NodeFate::Merged, 0}, {3, NodeFate::Deleted, kNoIndex}, {4, NodeFate::Merged, 12345}};
+  for (const bool none : {false, true}) {
+    if (none) l.removed_nodes.clear();
+    nlohmann::ordered_json removed = nlohmann::ordered_json::array();
+    for (const RemovedNode& r : l.removed_nodes)
+      removed.push_back({{"node", r.node}, {"fate", node_fate_name(r.fate)}, {"into", r.into}});
+    const std::string expected = "\"removed_nodes\":" + removed.dump() + ",\"element_source\":";
+    EXPECT_NE(lineage_json_text(l).find(expected), std::string::npos) << expected;
+  }
+}
+
 void expect_bad(const std::string& text, const std::string& why) {
   try {
     lineage_from_json_text(text, "bad.json");
