@@ -73,6 +73,11 @@ struct Attempt {
   bool relocated = false;
   std::array<double, 3> to{};
   std::vector<Index> kept_neighbours;
+  // The new tets' figures as the cache would measure them: the filling's
+  // (and, relocated, then those of kept_tets, the survivor's own tets at
+  // `to`), remembered for the tets the collapse makes.
+  std::vector<TetFiguresCache::Figures> figures;
+  std::vector<Index> kept_tets;
 };
 
 class TetCoarsener {
@@ -137,7 +142,7 @@ class TetCoarsener {
     // the first one past what the rule allows.
     const CavityFigures before = figures_before(c_, at.col, tet_figures_);
     const CavityFigures limits = improving ? improves_limits(before, bounds_) : admits_limits(before, bounds_, mesh_);
-    if (!figures_after_within(c_, at.col, limits, at.after) ||
+    if (!figures_after_within(c_, at.col, limits, at.after, &at.figures) ||
         (improving ? !improves(before, at.after, bounds_) : !admits(before, at.after, bounds_, mesh_)))
       at.why = Rejection::Quality;
     if (at.why == Rejection::Quality) try_relocated(at);
@@ -168,7 +173,7 @@ class TetCoarsener {
     const CavityFigures before = figures_before(c_, at.col, kept_star_, tet_figures_);
     const CavityFigures limits = improving ? improves_limits(before, bounds_) : admits_limits(before, bounds_, mesh_);
     CavityFigures after;
-    if (!tets_after_within(c_, at.col, kept_star_, *to, limits, after)) {
+    if (!tets_after_within(c_, at.col, kept_star_, *to, limits, after, &relocated_figures_)) {
       relocation_settled_ = true;
       return;
     }
@@ -180,6 +185,8 @@ class TetCoarsener {
     at.relocated = true;
     at.to = *to;
     at.kept_neighbours = kept_star_.neighbours;
+    at.figures.swap(relocated_figures_);
+    at.kept_tets = kept_star_.tets;
   }
 
   // When set, a collapse must make its cavity better where it fails the
@@ -269,7 +276,13 @@ class TetCoarsener {
         for (int k = 0; k < 4; ++k) changed_at_[static_cast<std::size_t>(c_.tet(t)[k])] = epoch_;
       }
       touched.insert(touched.end(), best->kept_neighbours.begin(), best->kept_neighbours.end());
+      // The survivor's own tets at their new shape, as measured (moved_star_
+      // holds them and the tets just made).
+      for (std::size_t i = 0; i < best->kept_tets.size(); ++i)
+        tet_figures_.remember(best->kept_tets[i], best->figures[col.filling.size() + i]);
     }
+    // The tets just made, in the filling's order, as measured.
+    for (std::size_t i = 0; i < col.filling.size(); ++i) tet_figures_.remember(created[before + i], best->figures[i]);
     for (Index t : col.star)
       for (int k = 0; k < 4; ++k) {
         const Index u = c_.tet(t)[k];
@@ -290,6 +303,7 @@ class TetCoarsener {
   bool relocate_;
   Attempt first_, second_;
   KeptStar kept_star_;
+  std::vector<TetFiguresCache::Figures> relocated_figures_;
   NodeMarks marks_;
   std::vector<Index> moved_star_;
   TetFiguresCache& tet_figures_;  // valid while no node moves (smooth_touched forgets what it moves)

@@ -164,12 +164,15 @@ CavityFigures improves_limits(const CavityFigures& before, const QualityBounds& 
   return l;
 }
 
-bool figures_after_within(const TetComplex& c, const TetCollapse& col, const CavityFigures& limits, CavityFigures& f) {
+bool figures_after_within(const TetComplex& c, const TetCollapse& col, const CavityFigures& limits, CavityFigures& f,
+                          std::vector<TetFiguresCache::Figures>* each) {
   f = CavityFigures{};
+  if (each) each->clear();
   // filling_positive has found every new tet positive.
   for (const simplex::NewTet& t : col.filling) {
     const TetMetrics m = tet_radius_and_min_dihedral_of_positive(c.point(t.nodes[0]), c.point(t.nodes[1]),
                                                                  c.point(t.nodes[2]), c.point(t.nodes[3]));
+    if (each) each->push_back({true, m.radius_edge, m.min_dihedral});
     if (m.radius_edge > limits.worst_radius_edge || m.min_dihedral < limits.min_dihedral) return false;
     f.worst_radius_edge = std::max(f.worst_radius_edge, m.radius_edge);
     f.min_dihedral = std::min(f.min_dihedral, m.min_dihedral);

@@ -90,12 +90,15 @@ CavityFigures figures_after(const simplex::TriComplex& c, const TriCollapse& col
 // min_dihedral the floor), and the figures of a positive filling, false as
 // soon as one new element is past those limits (`out` is then partial);
 // figures_after_within takes a filling filling_positive has passed (it does
-// not test the orientations again).
+// not test the orientations again). `each`, when given, gets every new tet's
+// figures in the filling's order as TetFiguresCache measures them (complete
+// when the answer is true), so that a caller applying the collapse can
+// remember them for the tets it makes.
 bool filling_positive(const simplex::TetComplex& c, const TetCollapse& col);
 CavityFigures admits_limits(const CavityFigures& before, const QualityBounds& bounds, const CavityFigures& mesh);
 CavityFigures improves_limits(const CavityFigures& before, const QualityBounds& bounds);
 bool figures_after_within(const simplex::TetComplex& c, const TetCollapse& col, const CavityFigures& limits,
-                          CavityFigures& out);
+                          CavityFigures& out, std::vector<TetFiguresCache::Figures>* each = nullptr);
 
 // The rule above; `mesh` is the input's figures (the worst of the whole
 // mesh). False for an invalid `after`.

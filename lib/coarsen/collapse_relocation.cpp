@@ -73,9 +73,10 @@ class Figures {
     return orient3d(point(v[0]), point(v[1]), point(v[2]), point(v[3])) == Sign::Positive;
   }
   // Within limits, for a tet found positive: false once one is past them.
-  bool tet_within(const Index* v, const CavityFigures& limits) {
+  bool tet_within(const Index* v, const CavityFigures& limits, std::vector<TetFiguresCache::Figures>* each) {
     const double *a = point(v[0]), *b = point(v[1]), *d = point(v[2]), *e = point(v[3]);
     const TetMetrics m = tet_radius_and_min_dihedral_of_positive(a, b, d, e);
+    if (each) each->push_back({true, m.radius_edge, m.min_dihedral});
     if (m.radius_edge > limits.worst_radius_edge || m.min_dihedral < limits.min_dihedral) return false;
     f.worst_radius_edge = std::max(f.worst_radius_edge, m.radius_edge);
     f.min_dihedral = std::min(f.min_dihedral, m.min_dihedral);
@@ -131,8 +132,10 @@ bool figures_after_within(const TetComplex& c, const TetCollapse& col, const Kep
 }
 
 bool tets_after_within(const TetComplex& c, const TetCollapse& col, const KeptStar& kept,
-                       const std::array<double, 3>& at, const CavityFigures& limits, CavityFigures& out) {
+                       const std::array<double, 3>& at, const CavityFigures& limits, CavityFigures& out,
+                       std::vector<TetFiguresCache::Figures>* each) {
   Figures g(c, col.kept, at.data());
+  if (each) each->clear();
   // Every orientation first, as the endpoint collapse does: the cheap test
   // refuses before any tet is measured (either refusal gives false).
   for (const simplex::NewTet& t : col.filling)
@@ -140,9 +143,9 @@ bool tets_after_within(const TetComplex& c, const TetCollapse& col, const KeptSt
   for (Index t : kept.tets)
     if (!g.positive(c.tet(t))) return out = g.f, out.valid = false, false;
   for (const simplex::NewTet& t : col.filling)
-    if (!g.tet_within(t.nodes.data(), limits)) return out = g.f, false;
+    if (!g.tet_within(t.nodes.data(), limits, each)) return out = g.f, false;
   for (Index t : kept.tets)
-    if (!g.tet_within(c.tet(t), limits)) return out = g.f, false;
+    if (!g.tet_within(c.tet(t), limits, each)) return out = g.f, false;
   out = g.f;
   return true;
 }

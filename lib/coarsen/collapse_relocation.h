@@ -63,9 +63,12 @@ bool figures_after_within(const simplex::TetComplex& c, const TetCollapse& col, 
 // in both directions of an edge: the cavity's tets are the two stars'
 // without the edge's, the survivor at `at` in either, so their figures are
 // the same, and `limits` for them come from the two stars' tets alone
-// (admits_limits, improves_limits); the triangles may differ.
+// (admits_limits, improves_limits); the triangles may differ. `each`, when
+// given, gets the tets' figures as TetFiguresCache measures them, the
+// filling's then kept.tets' (complete when the answer is true).
 bool tets_after_within(const simplex::TetComplex& c, const TetCollapse& col, const KeptStar& kept,
-                       const std::array<double, 3>& at, const CavityFigures& limits, CavityFigures& out);
+                       const std::array<double, 3>& at, const CavityFigures& limits, CavityFigures& out,
+                       std::vector<TetFiguresCache::Figures>* each = nullptr);
 bool triangles_after_within(const simplex::TetComplex& c, const TetCollapse& col, const KeptStar& kept,
                             const std::array<double, 3>& at, const CavityFigures& limits, CavityFigures& out);
 

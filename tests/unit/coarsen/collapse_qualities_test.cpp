@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <vector>
 
 #include "mesh/generated_meshes_test_support.h"
 
@@ -122,6 +123,43 @@ TEST(CollapseQualities, TheEarlyStoppingStepsDecideAsTheWholeFigures) {
   EXPECT_GT(admitted, 0);
   EXPECT_GT(refused, 0);
   EXPECT_GT(inverted, 0);
+}
+
+// The figures figures_after_within gives each new tet are those the cache
+// measures for the tet the collapse makes (coarsen remembers them for it):
+// every admitted collapse of a grid's edges, applied to a copy.
+TEST(CollapseQualities, EachNewTetsFiguresAreWhatTheCacheMeasures) {
+  const simplex::TetComplex grid = simplex::TetComplex::from_mesh(test::tet_grid(3, 3, 3));
+  const QualityBounds b{2.5, 10};
+  const CavityFigures mesh = figures(1.2, 40, 1);
+  int applied = 0;
+  for (Index t = 0; t < grid.tet_slots(); ++t)
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        if (i == j) continue;
+        simplex::TetComplex c = grid;
+        TetCollapse col;
+        ASSERT_TRUE(tet_collapse(c, c.tet(t)[i], c.tet(t)[j], col));
+        if (!filling_positive(c, col)) continue;
+        const CavityFigures before = figures_before(c, col);
+        CavityFigures within;
+        std::vector<TetFiguresCache::Figures> each;
+        if (!figures_after_within(c, col, admits_limits(before, b, mesh), within, &each)) continue;
+        ASSERT_EQ(each.size(), col.filling.size());
+        std::vector<Index> created;
+        if (!c.remove_node(col.removed, col.filling, col.new_triangles, col.old_triangles, col.new_edges, &created))
+          continue;
+        ASSERT_EQ(created.size(), each.size());
+        TetFiguresCache fresh;
+        for (std::size_t k = 0; k < created.size(); ++k) {
+          const TetFiguresCache::Figures& m = fresh.of(c, created[k]);
+          EXPECT_EQ(m.positive, each[k].positive);
+          EXPECT_EQ(m.radius_edge, each[k].radius_edge);
+          EXPECT_EQ(m.min_dihedral, each[k].min_dihedral);
+        }
+        ++applied;
+      }
+  EXPECT_GT(applied, 50);
 }
 
 }  // namespace

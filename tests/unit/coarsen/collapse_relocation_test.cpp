@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <vector>
+
 #include "mesh/generated_meshes_test_support.h"
 
 namespace pam::coarsen {
@@ -103,6 +107,52 @@ TEST(CollapseRelocation, TheTetsStepIsTheSameInBothDirections) {
         }
   EXPECT_GT(passed, 0);
   EXPECT_GT(failed, 0);
+}
+
+// tets_after_within's figures for each tet, the filling's then kept.tets',
+// are those the cache measures once the collapse is applied and the
+// survivor moved to the midpoint (coarsen remembers them for those tets).
+TEST(CollapseRelocation, EachTetsFiguresAreWhatTheCacheMeasuresAfterTheMove) {
+  const simplex::TetComplex grid = simplex::TetComplex::from_mesh(test::tet_grid(3, 3, 3));
+  CavityFigures limits;
+  limits.worst_radius_edge = 1e30;
+  limits.min_dihedral = 0;
+  limits.worst_triangle_radius_edge = 1e30;
+  int applied = 0;
+  std::vector<Index> star;
+  KeptStar kept;
+  for (Index t = 0; t < grid.tet_slots(); ++t)
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        if (i == j) continue;
+        simplex::TetComplex c = grid;
+        TetCollapse col;
+        ASSERT_TRUE(tet_collapse(c, c.tet(t)[i], c.tet(t)[j], col));
+        c.node_star(col.kept, star);
+        kept_star(c, col, star, kept);
+        const double* p = c.point(col.removed);
+        const double* q = c.point(col.kept);
+        const std::array<double, 3> at{(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2};
+        CavityFigures out;
+        std::vector<TetFiguresCache::Figures> each;
+        if (!tets_after_within(c, col, kept, at, limits, out, &each)) continue;
+        ASSERT_EQ(each.size(), col.filling.size() + kept.tets.size());
+        std::vector<Index> created;
+        if (!c.remove_node(col.removed, col.filling, col.new_triangles, col.old_triangles, col.new_edges, &created))
+          continue;
+        std::copy(at.begin(), at.end(), c.coords.begin() + 3 * static_cast<std::ptrdiff_t>(col.kept));
+        std::vector<Index> tets = created;
+        tets.insert(tets.end(), kept.tets.begin(), kept.tets.end());
+        TetFiguresCache fresh;
+        for (std::size_t k = 0; k < tets.size(); ++k) {
+          const TetFiguresCache::Figures& m = fresh.of(c, tets[k]);
+          EXPECT_EQ(m.positive, each[k].positive);
+          EXPECT_EQ(m.radius_edge, each[k].radius_edge);
+          EXPECT_EQ(m.min_dihedral, each[k].min_dihedral);
+        }
+        ++applied;
+      }
+  EXPECT_GT(applied, 50);
 }
 
 }  // namespace
