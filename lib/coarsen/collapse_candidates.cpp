@@ -78,7 +78,8 @@ namespace {
 void add(std::vector<ShortEdge>& out, const EdgeTargets& targets, const double* pa, const double* pb, Index a, Index b) {
   if (a > b) std::swap(a, b), std::swap(pa, pb);
   const double length = std::sqrt(dist2(pa, pb));
-  if (targets.is_short(length, a, b)) out.push_back({targets.ratio(length, a, b), a, b});
+  double r = 0;
+  if (targets.is_short(length, a, b, r)) out.push_back({r, a, b});
 }
 
 void finish(std::vector<ShortEdge>& out) {

@@ -42,7 +42,15 @@ class EdgeTargets {
   // short against that is not short at all: only the others look up the
   // original's edges.
   bool is_short(double length, Index a, Index b) const {
-    return length < min_length_ * size_.target(a, b) && ratio(length, a, b) < min_length_;
+    double r = 0;
+    return is_short(length, a, b, r);
+  }
+  // The same, leaving the ratio in `r` when it was computed (the candidate
+  // lists keep it).
+  bool is_short(double length, Index a, Index b, double& r) const {
+    if (!(length < min_length_ * size_.target(a, b))) return false;
+    r = ratio(length, a, b);
+    return r < min_length_;
   }
   double min_length() const { return min_length_; }
   // The longest a new edge may be, over its target: 1 / min_length (a short

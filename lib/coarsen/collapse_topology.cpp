@@ -346,8 +346,9 @@ bool TetLinkCheck::holds(const TetComplex& c, Index a, Index b, std::span<const 
     const Index ends[3][2] = {{f[0], f[1]}, {f[1], f[2]}, {f[0], f[2]}};
     for (int k = 0; k < 3; ++k)
       if (in_b(ends[k][0]) && in_b(ends[k][1]) && has_key(edges_b_, e[k]) && !contains(edges_ab_, e[k])) return false;
-    // No triangle in both links: a face f without b, with b across it.
-    const Index n = c.neighbor(t, sa);
+    // No triangle in both links: a face f without b, with b across it
+    // (then f's nodes are all in b's link: only then is the tet across read).
+    const Index n = in_b(f[0]) && in_b(f[1]) && in_b(f[2]) ? c.neighbor(t, sa) : kNoIndex;
     if (n != kNoIndex && c.slot_of(t, b) < 0) {
       const Index* w = c.tet(n);
       for (int k = 0; k < 4; ++k)

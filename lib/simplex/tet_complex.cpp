@@ -145,7 +145,30 @@ void TetComplex::kill_edge(Index e) {
 bool TetComplex::replace(std::span<const Index> old_tets, std::span<const NewTet> new_tets,
                          std::span<const SurfaceTriangle> new_triangles, std::span<const Index> dead_triangles,
                          std::vector<Index>* created) {
-  auto is_old = [&](Index t) { return std::find(old_tets.begin(), old_tets.end(), t) != old_tets.end(); };
+  // Whether a tet is one of old_tets, from a small open-addressed table
+  // rather than a search of the list (each old tet's four neighbours are
+  // asked, and again when the links are made): the same answers.
+  thread_local std::vector<Index> old_table;
+  std::size_t table_size = 16;
+  while (table_size < 2 * old_tets.size()) table_size *= 2;
+  old_table.assign(table_size, kNoIndex);
+  const std::size_t mask = table_size - 1;
+  const auto slot = [&](Index t) { return static_cast<std::size_t>(static_cast<std::uint32_t>(t) * 2654435761u) & mask; };
+  for (Index t : old_tets)
+    for (std::size_t i = slot(t);; i = (i + 1) & mask) {
+      if (old_table[i] == t) break;
+      if (old_table[i] == kNoIndex) {
+        old_table[i] = t;
+        break;
+      }
+    }
+  auto is_old = [&](Index t) {
+    if (t == kNoIndex) return false;
+    for (std::size_t i = slot(t);; i = (i + 1) & mask) {
+      if (old_table[i] == t) return true;
+      if (old_table[i] == kNoIndex) return false;
+    }
+  };
   auto is_dead = [&](Index tri) {
     return std::find(dead_triangles.begin(), dead_triangles.end(), tri) != dead_triangles.end();
   };
