@@ -78,6 +78,10 @@ struct Attempt {
   // `to`), remembered for the tets the collapse makes.
   std::vector<TetFiguresCache::Figures> figures;
   std::vector<Index> kept_tets;
+  // The filling's tet that refused the collapse onto the end (inverted or
+  // past the limits; the filling's size: none), which the relocated
+  // attempt tests first.
+  std::size_t refused_tet = 0;
 };
 
 class TetCoarsener {
@@ -95,6 +99,7 @@ class TetCoarsener {
   void evaluate(Index removed, Index kept, Attempt& at) {
     at.why = Rejection::None;
     at.relocated = false;
+    at.refused_tet = static_cast<std::size_t>(-1);
     // The rules first: a vertex never moves, and the others need only the
     // edge's tets, so most refusals cost no collapse.
     if (classes_.entity[static_cast<std::size_t>(removed)].dim == 0) {
@@ -133,7 +138,7 @@ class TetCoarsener {
       at.why = Rejection::LongEdge;
       return;
     }
-    if (!filling_positive(c_, at.col)) {
+    if (!filling_positive(c_, at.col, &at.refused_tet)) {
       at.why = Rejection::Inverted;
       try_relocated(at);
       return;
@@ -142,7 +147,7 @@ class TetCoarsener {
     // the first one past what the rule allows.
     const CavityFigures before = figures_before(c_, at.col, tet_figures_);
     const CavityFigures limits = improving ? improves_limits(before, bounds_) : admits_limits(before, bounds_, mesh_);
-    if (!figures_after_within(c_, at.col, limits, at.after, &at.figures) ||
+    if (!figures_after_within(c_, at.col, limits, at.after, &at.figures, &at.refused_tet) ||
         (improving ? !improves(before, at.after, bounds_) : !admits(before, at.after, bounds_, mesh_)))
       at.why = Rejection::Quality;
     if (at.why == Rejection::Quality) try_relocated(at);
@@ -173,7 +178,7 @@ class TetCoarsener {
     const CavityFigures before = figures_before(c_, at.col, kept_star_, tet_figures_);
     const CavityFigures limits = improving ? improves_limits(before, bounds_) : admits_limits(before, bounds_, mesh_);
     CavityFigures after;
-    if (!tets_after_within(c_, at.col, kept_star_, *to, limits, after, &relocated_figures_)) {
+    if (!tets_after_within(c_, at.col, kept_star_, *to, limits, after, &relocated_figures_, at.refused_tet)) {
       relocation_settled_ = true;
       return;
     }

@@ -137,10 +137,14 @@ CavityFigures figures_after(const TriComplex& c, const TriCollapse& col) {
   return f;
 }
 
-bool filling_positive(const TetComplex& c, const TetCollapse& col) {
-  for (const simplex::NewTet& t : col.filling)
-    if (orient3d(c.point(t.nodes[0]), c.point(t.nodes[1]), c.point(t.nodes[2]), c.point(t.nodes[3])) != Sign::Positive)
+bool filling_positive(const TetComplex& c, const TetCollapse& col, std::size_t* first_not_positive) {
+  for (std::size_t i = 0; i < col.filling.size(); ++i) {
+    const simplex::NewTet& t = col.filling[i];
+    if (orient3d(c.point(t.nodes[0]), c.point(t.nodes[1]), c.point(t.nodes[2]), c.point(t.nodes[3])) != Sign::Positive) {
+      if (first_not_positive) *first_not_positive = i;
       return false;
+    }
+  }
   return true;
 }
 
@@ -165,15 +169,20 @@ CavityFigures improves_limits(const CavityFigures& before, const QualityBounds& 
 }
 
 bool figures_after_within(const TetComplex& c, const TetCollapse& col, const CavityFigures& limits, CavityFigures& f,
-                          std::vector<TetFiguresCache::Figures>* each) {
+                          std::vector<TetFiguresCache::Figures>* each, std::size_t* failed) {
   f = CavityFigures{};
   if (each) each->clear();
+  if (failed) *failed = col.filling.size();
   // filling_positive has found every new tet positive.
-  for (const simplex::NewTet& t : col.filling) {
+  for (std::size_t i = 0; i < col.filling.size(); ++i) {
+    const simplex::NewTet& t = col.filling[i];
     const TetMetrics m = tet_radius_and_min_dihedral_of_positive(c.point(t.nodes[0]), c.point(t.nodes[1]),
                                                                  c.point(t.nodes[2]), c.point(t.nodes[3]));
     if (each) each->push_back({true, m.radius_edge, m.min_dihedral});
-    if (m.radius_edge > limits.worst_radius_edge || m.min_dihedral < limits.min_dihedral) return false;
+    if (m.radius_edge > limits.worst_radius_edge || m.min_dihedral < limits.min_dihedral) {
+      if (failed) *failed = i;
+      return false;
+    }
     f.worst_radius_edge = std::max(f.worst_radius_edge, m.radius_edge);
     f.min_dihedral = std::min(f.min_dihedral, m.min_dihedral);
   }

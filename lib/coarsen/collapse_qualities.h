@@ -94,11 +94,16 @@ CavityFigures figures_after(const simplex::TriComplex& c, const TriCollapse& col
 // figures in the filling's order as TetFiguresCache measures them (complete
 // when the answer is true), so that a caller applying the collapse can
 // remember them for the tets it makes.
-bool filling_positive(const simplex::TetComplex& c, const TetCollapse& col);
+// `first_not_positive` / `failed`, when given, get the position in the
+// filling of the tet that refused (filling_positive: the first not
+// positive; figures_after_within: the one past the limits, or the filling's
+// size when a triangle was): the tet a relocated attempt tests first.
+bool filling_positive(const simplex::TetComplex& c, const TetCollapse& col, std::size_t* first_not_positive = nullptr);
 CavityFigures admits_limits(const CavityFigures& before, const QualityBounds& bounds, const CavityFigures& mesh);
 CavityFigures improves_limits(const CavityFigures& before, const QualityBounds& bounds);
 bool figures_after_within(const simplex::TetComplex& c, const TetCollapse& col, const CavityFigures& limits,
-                          CavityFigures& out, std::vector<TetFiguresCache::Figures>* each = nullptr);
+                          CavityFigures& out, std::vector<TetFiguresCache::Figures>* each = nullptr,
+                          std::size_t* failed = nullptr);
 
 // The rule above; `mesh` is the input's figures (the worst of the whole
 // mesh). False for an invalid `after`.

@@ -133,17 +133,35 @@ bool figures_after_within(const TetComplex& c, const TetCollapse& col, const Kep
 
 bool tets_after_within(const TetComplex& c, const TetCollapse& col, const KeptStar& kept,
                        const std::array<double, 3>& at, const CavityFigures& limits, CavityFigures& out,
-                       std::vector<TetFiguresCache::Figures>* each) {
+                       std::vector<TetFiguresCache::Figures>* each, std::size_t first) {
   Figures g(c, col.kept, at.data());
   if (each) each->clear();
+  // The tet that refused the endpoint collapse, first: its orientation, and
+  // its figures once every orientation has passed (kept for its turn below).
+  const bool hinted = first < col.filling.size();
+  if (hinted && !g.positive(col.filling[first].nodes.data())) return out = g.f, out.valid = false, false;
   // Every orientation first, as the endpoint collapse does: the cheap test
   // refuses before any tet is measured (either refusal gives false).
   for (const simplex::NewTet& t : col.filling)
     if (!g.positive(t.nodes.data())) return out = g.f, out.valid = false, false;
   for (Index t : kept.tets)
     if (!g.positive(c.tet(t))) return out = g.f, out.valid = false, false;
-  for (const simplex::NewTet& t : col.filling)
-    if (!g.tet_within(t.nodes.data(), limits, each)) return out = g.f, false;
+  TetFiguresCache::Figures hint;
+  if (hinted) {
+    Figures h(c, col.kept, at.data());
+    if (!h.tet_within(col.filling[first].nodes.data(), limits, nullptr)) return out = h.f, false;
+    hint = {true, h.f.worst_radius_edge, h.f.min_dihedral};
+  }
+  for (std::size_t i = 0; i < col.filling.size(); ++i) {
+    if (hinted && i == first) {
+      // As tet_within would measure and fold it.
+      if (each) each->push_back(hint);
+      g.f.worst_radius_edge = std::max(g.f.worst_radius_edge, hint.radius_edge);
+      g.f.min_dihedral = std::min(g.f.min_dihedral, hint.min_dihedral);
+      continue;
+    }
+    if (!g.tet_within(col.filling[i].nodes.data(), limits, each)) return out = g.f, false;
+  }
   for (Index t : kept.tets)
     if (!g.tet_within(c.tet(t), limits, each)) return out = g.f, false;
   out = g.f;

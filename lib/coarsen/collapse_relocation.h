@@ -65,10 +65,14 @@ bool figures_after_within(const simplex::TetComplex& c, const TetCollapse& col, 
 // the same, and `limits` for them come from the two stars' tets alone
 // (admits_limits, improves_limits); the triangles may differ. `each`, when
 // given, gets the tets' figures as TetFiguresCache measures them, the
-// filling's then kept.tets' (complete when the answer is true).
+// filling's then kept.tets' (complete when the answer is true). `first`, a
+// position in the filling (the tet that refused the collapse onto the end),
+// is tested before the others, orientation and figures: a conjunction in
+// another order, the same answer, found sooner where that tet refuses again.
 bool tets_after_within(const simplex::TetComplex& c, const TetCollapse& col, const KeptStar& kept,
                        const std::array<double, 3>& at, const CavityFigures& limits, CavityFigures& out,
-                       std::vector<TetFiguresCache::Figures>* each = nullptr);
+                       std::vector<TetFiguresCache::Figures>* each = nullptr,
+                       std::size_t first = static_cast<std::size_t>(-1));
 bool triangles_after_within(const simplex::TetComplex& c, const TetCollapse& col, const KeptStar& kept,
                             const std::array<double, 3>& at, const CavityFigures& limits, CavityFigures& out);
 

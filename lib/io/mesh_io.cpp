@@ -121,6 +121,12 @@ std::optional<std::pair<std::size_t, std::size_t>> first_repeated_element(const 
     std::array<Index, N> nodes;  // sorted
     Index element;
   };
+  // std::array's ==, node by node: the same answer without its call to memcmp.
+  const auto same_nodes = [](const std::array<Index, N>& x, const std::array<Index, N>& y) {
+    for (int i = 0; i < N; ++i)
+      if (x[i] != y[i]) return false;
+    return true;
+  };
   const std::size_t n = b.size();
   std::vector<Index> start(node_count + 1, 0);
   for (std::size_t e = 0; e < n; ++e) {
@@ -155,7 +161,7 @@ std::optional<std::pair<std::size_t, std::size_t>> first_repeated_element(const 
       bool repeat = false;  // the rest of the bucket comes later in the file
       for (auto later = bucket_begin + 1; later != bucket_end && !repeat; ++later)
         for (auto earlier = bucket_begin; earlier != later && !repeat; ++earlier)
-          if (earlier->nodes == later->nodes) {
+          if (same_nodes(earlier->nodes, later->nodes)) {
             found(earlier->element, later->element);
             repeat = true;
           }
@@ -166,7 +172,7 @@ std::optional<std::pair<std::size_t, std::size_t>> first_repeated_element(const 
       return x.nodes != y.nodes ? x.nodes < y.nodes : x.element < y.element;
     });
     for (auto k = bucket_begin + 1; k != bucket_end; ++k)
-      if (k->nodes == (k - 1)->nodes) found((k - 1)->element, k->element);
+      if (same_nodes(k->nodes, (k - 1)->nodes)) found((k - 1)->element, k->element);
   }
   return first;
 }

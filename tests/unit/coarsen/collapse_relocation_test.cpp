@@ -155,5 +155,56 @@ TEST(CollapseRelocation, EachTetsFiguresAreWhatTheCacheMeasuresAfterTheMove) {
   EXPECT_GT(applied, 50);
 }
 
+// tets_after_within with a tet to test first gives the answer, the figures
+// and each tet's figures it gives without, whichever tet goes first, on the
+// edges of a grid with a node pressed toward another (cavities that pass,
+// fail on an orientation and fail on the limits).
+TEST(CollapseRelocation, TheTetTestedFirstChangesNoAnswer) {
+  Mesh m = test::tet_grid(3, 3, 3);
+  m.coords[3 * 21 + 0] += 0.3;
+  m.coords[3 * 21 + 2] -= 0.2;
+  const simplex::TetComplex c = simplex::TetComplex::from_mesh(m);
+  TetFiguresCache cache;
+  CavityFigures mesh;
+  mesh.worst_radius_edge = 1.2;
+  mesh.min_dihedral = 40;
+  int passed = 0, failed = 0;
+  std::vector<Index> star;
+  for (const QualityBounds b : {QualityBounds{2.5, 10}, QualityBounds{1.5, 30}})
+    for (Index t = 0; t < c.tet_slots(); ++t)
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+          if (i == j) continue;
+          TetCollapse col;
+          ASSERT_TRUE(tet_collapse(c, c.tet(t)[i], c.tet(t)[j], col));
+          c.node_star(col.kept, star);
+          KeptStar ks;
+          kept_star(c, col, star, ks);
+          const CavityFigures limits = admits_limits(figures_before(c, col, ks, cache), b, mesh);
+          const double* p = c.point(col.removed);
+          const double* q = c.point(col.kept);
+          const std::array<double, 3> at{(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2};
+          CavityFigures plain;
+          std::vector<TetFiguresCache::Figures> plain_each;
+          const bool answer = tets_after_within(c, col, ks, at, limits, plain, &plain_each);
+          for (std::size_t first = 0; first < col.filling.size(); ++first) {
+            CavityFigures hinted;
+            std::vector<TetFiguresCache::Figures> each;
+            ASSERT_EQ(tets_after_within(c, col, ks, at, limits, hinted, &each, first), answer);
+            if (!answer) continue;
+            EXPECT_EQ(hinted.worst_radius_edge, plain.worst_radius_edge);
+            EXPECT_EQ(hinted.min_dihedral, plain.min_dihedral);
+            ASSERT_EQ(each.size(), plain_each.size());
+            for (std::size_t k = 0; k < each.size(); ++k) {
+              EXPECT_EQ(each[k].radius_edge, plain_each[k].radius_edge);
+              EXPECT_EQ(each[k].min_dihedral, plain_each[k].min_dihedral);
+            }
+          }
+          (answer ? passed : failed) += 1;
+        }
+  EXPECT_GT(passed, 0);
+  EXPECT_GT(failed, 0);
+}
+
 }  // namespace
 }  // namespace pam::coarsen
