@@ -82,6 +82,9 @@ struct Attempt {
   // past the limits; the filling's size: none), which the relocated
   // attempt tests first.
   std::size_t refused_tet = 0;
+  // The nodes of the tet that refused this direction when the candidate was
+  // last evaluated (kNoIndex: none known): tested first again.
+  std::array<Index, 4> hint{kNoIndex, kNoIndex, kNoIndex, kNoIndex};
 };
 
 class TetCoarsener {
@@ -138,6 +141,22 @@ class TetCoarsener {
       at.why = Rejection::LongEdge;
       return;
     }
+    // The tet that refused last time, where the filling has it again: its
+    // orientation and figures are tested before the others' (the same
+    // answers: every one must pass).
+    std::size_t hinted = static_cast<std::size_t>(-1);
+    if (at.hint[0] != kNoIndex)
+      for (std::size_t i = 0; i < at.col.filling.size() && hinted == static_cast<std::size_t>(-1); ++i)
+        if (at.col.filling[i].nodes == at.hint) hinted = i;
+    if (hinted != static_cast<std::size_t>(-1)) {
+      const auto& v = at.col.filling[hinted].nodes;
+      if (orient3d(c_.point(v[0]), c_.point(v[1]), c_.point(v[2]), c_.point(v[3])) != Sign::Positive) {
+        at.refused_tet = hinted;
+        at.why = Rejection::Inverted;
+        try_relocated(at);
+        return;
+      }
+    }
     if (!filling_positive(c_, at.col, &at.refused_tet)) {
       at.why = Rejection::Inverted;
       try_relocated(at);
@@ -147,7 +166,7 @@ class TetCoarsener {
     // the first one past what the rule allows.
     const CavityFigures before = figures_before(c_, at.col, tet_figures_);
     const CavityFigures limits = improving ? improves_limits(before, bounds_) : admits_limits(before, bounds_, mesh_);
-    if (!figures_after_within(c_, at.col, limits, at.after, &at.figures, &at.refused_tet) ||
+    if (!figures_after_within(c_, at.col, limits, at.after, &at.figures, &at.refused_tet, hinted) ||
         (improving ? !improves(before, at.after, bounds_) : !admits(before, at.after, bounds_, mesh_)))
       at.why = Rejection::Quality;
     if (at.why == Rejection::Quality) try_relocated(at);
@@ -228,9 +247,12 @@ class TetCoarsener {
       if (known->second.counted) ++stats_.rejected[static_cast<int>(known->second.why)];
       return false;
     }
+    const std::array<Index, 4> none{kNoIndex, kNoIndex, kNoIndex, kNoIndex};
+    first_.hint = known != refusals_.end() ? known->second.first_tet : none;
+    second_.hint = known != refusals_.end() ? known->second.second_tet : none;
     const auto refuse = [&](bool counted, Rejection why) {
       if (counted) ++stats_.rejected[static_cast<int>(why)];
-      refusals_[key] = Refusal{epoch_, why, counted, improving};
+      refusals_[key] = Refusal{epoch_, why, counted, improving, refused_nodes(first_), refused_nodes(second_)};
       return false;
     };
     tets_link_ = -1;
@@ -238,7 +260,10 @@ class TetCoarsener {
     relocation_settled_ = false;
     edge_known_ = false;
     evaluate(a, b, first_);
-    if (!first_.edge) return refuse(false, Rejection::None);
+    if (!first_.edge) {
+      second_.edge = false;  // not evaluated: no hint of it to keep
+      return refuse(false, Rejection::None);
+    }
     evaluate(b, a, second_);
     Attempt* best = nullptr;
     if (first_.why == Rejection::None && second_.why == Rejection::None) {
@@ -343,7 +368,15 @@ class TetCoarsener {
     Rejection why = Rejection::None;
     bool counted = false;  // false: the nodes were not joined, nothing counted
     bool improving = false;
+    // Per direction, the nodes of the filling tet that refused it (inverted
+    // or past the limits; kNoIndex: none), the hint for the next evaluation.
+    std::array<Index, 4> first_tet{kNoIndex, kNoIndex, kNoIndex, kNoIndex};
+    std::array<Index, 4> second_tet{kNoIndex, kNoIndex, kNoIndex, kNoIndex};
   };
+  static std::array<Index, 4> refused_nodes(const Attempt& at) {
+    if (!at.edge || at.refused_tet >= at.col.filling.size()) return {kNoIndex, kNoIndex, kNoIndex, kNoIndex};
+    return at.col.filling[at.refused_tet].nodes;
+  }
   std::unordered_map<std::uint64_t, Refusal> refusals_;
   // Per node, the epoch of the last change of its star (0: never changed).
   std::vector<std::uint64_t> changed_at_;

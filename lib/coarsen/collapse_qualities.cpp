@@ -169,15 +169,31 @@ CavityFigures improves_limits(const CavityFigures& before, const QualityBounds& 
 }
 
 bool figures_after_within(const TetComplex& c, const TetCollapse& col, const CavityFigures& limits, CavityFigures& f,
-                          std::vector<TetFiguresCache::Figures>* each, std::size_t* failed) {
+                          std::vector<TetFiguresCache::Figures>* each, std::size_t* failed, std::size_t first) {
   f = CavityFigures{};
   if (each) each->clear();
   if (failed) *failed = col.filling.size();
+  const auto measure = [&](std::size_t i) {
+    const simplex::NewTet& t = col.filling[i];
+    return tet_radius_and_min_dihedral_of_positive(c.point(t.nodes[0]), c.point(t.nodes[1]), c.point(t.nodes[2]),
+                                                   c.point(t.nodes[3]));
+  };
+  const auto past = [&](const TetMetrics& m) {
+    return m.radius_edge > limits.worst_radius_edge || m.min_dihedral < limits.min_dihedral;
+  };
+  // The tet given first, measured before the others and kept for its turn.
+  const bool hinted = first < col.filling.size();
+  TetMetrics hint;
+  if (hinted) {
+    hint = measure(first);
+    if (past(hint)) {
+      if (failed) *failed = first;
+      return false;
+    }
+  }
   // filling_positive has found every new tet positive.
   for (std::size_t i = 0; i < col.filling.size(); ++i) {
-    const simplex::NewTet& t = col.filling[i];
-    const TetMetrics m = tet_radius_and_min_dihedral_of_positive(c.point(t.nodes[0]), c.point(t.nodes[1]),
-                                                                 c.point(t.nodes[2]), c.point(t.nodes[3]));
+    const TetMetrics m = hinted && i == first ? hint : measure(i);
     if (each) each->push_back({true, m.radius_edge, m.min_dihedral});
     if (m.radius_edge > limits.worst_radius_edge || m.min_dihedral < limits.min_dihedral) {
       if (failed) *failed = i;

@@ -98,12 +98,15 @@ CavityFigures figures_after(const simplex::TriComplex& c, const TriCollapse& col
 // filling of the tet that refused (filling_positive: the first not
 // positive; figures_after_within: the one past the limits, or the filling's
 // size when a triangle was): the tet a relocated attempt tests first.
+// figures_after_within's `first`, a position in the filling, is measured
+// before the others (a conjunction in another order: the same answer, and
+// the same figures when it is true, found sooner where that tet refuses).
 bool filling_positive(const simplex::TetComplex& c, const TetCollapse& col, std::size_t* first_not_positive = nullptr);
 CavityFigures admits_limits(const CavityFigures& before, const QualityBounds& bounds, const CavityFigures& mesh);
 CavityFigures improves_limits(const CavityFigures& before, const QualityBounds& bounds);
 bool figures_after_within(const simplex::TetComplex& c, const TetCollapse& col, const CavityFigures& limits,
                           CavityFigures& out, std::vector<TetFiguresCache::Figures>* each = nullptr,
-                          std::size_t* failed = nullptr);
+                          std::size_t* failed = nullptr, std::size_t first = static_cast<std::size_t>(-1));
 
 // The rule above; `mesh` is the input's figures (the worst of the whole
 // mesh). False for an invalid `after`.

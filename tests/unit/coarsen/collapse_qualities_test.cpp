@@ -162,5 +162,51 @@ TEST(CollapseQualities, EachNewTetsFiguresAreWhatTheCacheMeasures) {
   EXPECT_GT(applied, 50);
 }
 
+// figures_after_within with a tet to measure first gives the answer, the
+// figures and each tet's figures it gives without, whichever tet goes first,
+// on every collapse of a grid with a node pressed toward another.
+TEST(CollapseQualities, TheTetMeasuredFirstChangesNoAnswer) {
+  Mesh m = test::tet_grid(3, 3, 3);
+  m.coords[3 * 21 + 0] += 0.3;
+  m.coords[3 * 21 + 2] -= 0.2;
+  const simplex::TetComplex c = simplex::TetComplex::from_mesh(m);
+  const CavityFigures mesh = figures(1.2, 40, 1);
+  int passed = 0, failed = 0;
+  for (const QualityBounds b : {QualityBounds{2.5, 10}, QualityBounds{1.5, 30}})
+    for (Index t = 0; t < c.tet_slots(); ++t)
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+          if (i == j) continue;
+          TetCollapse col;
+          ASSERT_TRUE(tet_collapse(c, c.tet(t)[i], c.tet(t)[j], col));
+          if (!filling_positive(c, col)) continue;
+          const CavityFigures limits = admits_limits(figures_before(c, col), b, mesh);
+          CavityFigures plain;
+          std::vector<TetFiguresCache::Figures> plain_each;
+          const bool answer = figures_after_within(c, col, limits, plain, &plain_each);
+          for (std::size_t first = 0; first < col.filling.size(); ++first) {
+            CavityFigures hinted;
+            std::vector<TetFiguresCache::Figures> each;
+            std::size_t refused = 0;
+            ASSERT_EQ(figures_after_within(c, col, limits, hinted, &each, &refused, first), answer);
+            if (!answer) {
+              EXPECT_LE(refused, col.filling.size());
+              continue;
+            }
+            EXPECT_EQ(hinted.worst_radius_edge, plain.worst_radius_edge);
+            EXPECT_EQ(hinted.min_dihedral, plain.min_dihedral);
+            EXPECT_EQ(hinted.worst_triangle_radius_edge, plain.worst_triangle_radius_edge);
+            ASSERT_EQ(each.size(), plain_each.size());
+            for (std::size_t k = 0; k < each.size(); ++k) {
+              EXPECT_EQ(each[k].radius_edge, plain_each[k].radius_edge);
+              EXPECT_EQ(each[k].min_dihedral, plain_each[k].min_dihedral);
+            }
+          }
+          (answer ? passed : failed) += 1;
+        }
+  EXPECT_GT(passed, 0);
+  EXPECT_GT(failed, 0);
+}
+
 }  // namespace
 }  // namespace pam::coarsen
