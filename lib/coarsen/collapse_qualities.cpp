@@ -43,11 +43,8 @@ CavityFigures figures_before(const TetComplex& c, const TetCollapse& col) {
 
 const TetFiguresCache::Figures& TetFiguresCache::of(const TetComplex& c, Index t) {
   const std::size_t i = static_cast<std::size_t>(t);
-  if (i >= known_.size()) {
-    known_.resize(static_cast<std::size_t>(c.tet_slots()), 0);
-    figures_.resize(known_.size());
-  }
-  if (!known_[i]) {
+  if (i >= figures_.size()) figures_.resize(static_cast<std::size_t>(c.tet_slots()), Figures{false, kUnknown, 0});
+  if (figures_[i].radius_edge == kUnknown) {
     const Index* v = c.tet(t);
     const double *a = c.point(v[0]), *b = c.point(v[1]), *d = c.point(v[2]), *e = c.point(v[3]);
     Figures& f = figures_[i];
@@ -56,31 +53,22 @@ const TetFiguresCache::Figures& TetFiguresCache::of(const TetComplex& c, Index t
     f.positive = m.validity == Validity::Valid;
     f.radius_edge = m.radius_edge;
     f.min_dihedral = m.min_dihedral;
-    known_[i] = 1;
   }
   return figures_[i];
 }
 
 void TetFiguresCache::remember(Index t, const Figures& f) {
   const std::size_t i = static_cast<std::size_t>(t);
-  if (i >= known_.size()) {
-    known_.resize(i + 1, 0);
-    figures_.resize(known_.size());
-  }
+  if (i >= figures_.size()) figures_.resize(i + 1, Figures{false, kUnknown, 0});
   figures_[i] = f;
-  known_[i] = 1;
 }
 
 double TetFiguresCache::triangle_radius_edge(const TetComplex& c, Index tri) {
   const std::size_t i = static_cast<std::size_t>(tri);
-  if (i >= triangle_known_.size()) {
-    triangle_known_.resize(c.triangles.size(), 0);
-    triangle_radius_edge_.resize(triangle_known_.size());
-  }
-  if (!triangle_known_[i]) {
+  if (i >= triangle_radius_edge_.size()) triangle_radius_edge_.resize(c.triangles.size(), kUnknown);
+  if (triangle_radius_edge_[i] == kUnknown) {
     const auto& v = c.triangles[tri].nodes;
     triangle_radius_edge_[i] = triangle_radius_edge_only(c.point(v[0]), c.point(v[1]), c.point(v[2]), false);
-    triangle_known_[i] = 1;
   }
   return triangle_radius_edge_[i];
 }

@@ -51,7 +51,7 @@ class TetFiguresCache {
   const Figures& of(const simplex::TetComplex& c, Index t);
   // Tet t's nodes moved: measured again when next asked for.
   void forget(Index t) {
-    if (static_cast<std::size_t>(t) < known_.size()) known_[static_cast<std::size_t>(t)] = 0;
+    if (static_cast<std::size_t>(t) < figures_.size()) figures_[static_cast<std::size_t>(t)].radius_edge = kUnknown;
   }
   // Tet t's nodes moved and its figures at the new positions are `f`, as
   // of() would measure them.
@@ -61,14 +61,17 @@ class TetFiguresCache {
   // candidate at its nodes.
   double triangle_radius_edge(const simplex::TetComplex& c, Index tri);
   void forget_triangle(Index tri) {
-    if (static_cast<std::size_t>(tri) < triangle_known_.size()) triangle_known_[static_cast<std::size_t>(tri)] = 0;
+    if (static_cast<std::size_t>(tri) < triangle_radius_edge_.size())
+      triangle_radius_edge_[static_cast<std::size_t>(tri)] = kUnknown;
   }
 
  private:
+  // A radius-edge no element has (they are positive or kMetricMax): not
+  // measured yet. Kept in the figures themselves, not beside them, so that a
+  // look-up reads one place (the tets are read all over the mesh).
+  static constexpr double kUnknown = -1;
   std::vector<Figures> figures_;
-  std::vector<std::uint8_t> known_;
   std::vector<double> triangle_radius_edge_;
-  std::vector<std::uint8_t> triangle_known_;
 };
 
 // The cavity before (removed's star and its constrained triangles) and after.
