@@ -12,7 +12,7 @@
 #include "coarsen/collapse_relocation.h"
 #include "coarsen/collapse_rules.h"
 #include "coarsen/collapse_topology.h"
-#include "core/sort_unique.h"
+#include "coarsen/node_marks.h"
 #include "geom/predicates.h"
 #include "geom/vec3.h"
 #include "quality/simplex_metrics.h"
@@ -73,6 +73,18 @@ struct Attempt {
   bool relocated = false;
   std::array<double, 3> to{};
   std::vector<Index> kept_neighbours;
+  // The new tets' figures as the cache would measure them: the filling's
+  // (and, relocated, then those of kept_tets, the survivor's own tets at
+  // `to`), remembered for the tets the collapse makes.
+  std::vector<TetFiguresCache::Figures> figures;
+  std::vector<Index> kept_tets;
+  // The filling's tet that refused the collapse onto the end (inverted or
+  // past the limits; the filling's size: none), which the relocated
+  // attempt tests first.
+  std::size_t refused_tet = 0;
+  // The nodes of the tet that refused this direction when the candidate was
+  // last evaluated (kNoIndex: none known): tested first again.
+  std::array<Index, 4> hint{kNoIndex, kNoIndex, kNoIndex, kNoIndex};
 };
 
 class TetCoarsener {
@@ -90,6 +102,7 @@ class TetCoarsener {
   void evaluate(Index removed, Index kept, Attempt& at) {
     at.why = Rejection::None;
     at.relocated = false;
+    at.refused_tet = static_cast<std::size_t>(-1);
     // The rules first: a vertex never moves, and the others need only the
     // edge's tets, so most refusals cost no collapse.
     if (classes_.entity[static_cast<std::size_t>(removed)].dim == 0) {
@@ -128,7 +141,23 @@ class TetCoarsener {
       at.why = Rejection::LongEdge;
       return;
     }
-    if (!filling_positive(c_, at.col)) {
+    // The tet that refused last time, where the filling has it again: its
+    // orientation and figures are tested before the others' (the same
+    // answers: every one must pass).
+    std::size_t hinted = static_cast<std::size_t>(-1);
+    if (at.hint[0] != kNoIndex)
+      for (std::size_t i = 0; i < at.col.filling.size() && hinted == static_cast<std::size_t>(-1); ++i)
+        if (at.col.filling[i].nodes == at.hint) hinted = i;
+    if (hinted != static_cast<std::size_t>(-1)) {
+      const auto& v = at.col.filling[hinted].nodes;
+      if (orient3d(c_.point(v[0]), c_.point(v[1]), c_.point(v[2]), c_.point(v[3])) != Sign::Positive) {
+        at.refused_tet = hinted;
+        at.why = Rejection::Inverted;
+        try_relocated(at);
+        return;
+      }
+    }
+    if (!filling_positive(c_, at.col, &at.refused_tet)) {
       at.why = Rejection::Inverted;
       try_relocated(at);
       return;
@@ -137,7 +166,7 @@ class TetCoarsener {
     // the first one past what the rule allows.
     const CavityFigures before = figures_before(c_, at.col, tet_figures_);
     const CavityFigures limits = improving ? improves_limits(before, bounds_) : admits_limits(before, bounds_, mesh_);
-    if (!figures_after_within(c_, at.col, limits, at.after) ||
+    if (!figures_after_within(c_, at.col, limits, at.after, &at.figures, &at.refused_tet, hinted) ||
         (improving ? !improves(before, at.after, bounds_) : !admits(before, at.after, bounds_, mesh_)))
       at.why = Rejection::Quality;
     if (at.why == Rejection::Quality) try_relocated(at);
@@ -168,7 +197,7 @@ class TetCoarsener {
     const CavityFigures before = figures_before(c_, at.col, kept_star_, tet_figures_);
     const CavityFigures limits = improving ? improves_limits(before, bounds_) : admits_limits(before, bounds_, mesh_);
     CavityFigures after;
-    if (!tets_after_within(c_, at.col, kept_star_, *to, limits, after)) {
+    if (!tets_after_within(c_, at.col, kept_star_, *to, limits, after, &relocated_figures_, at.refused_tet)) {
       relocation_settled_ = true;
       return;
     }
@@ -180,6 +209,8 @@ class TetCoarsener {
     at.relocated = true;
     at.to = *to;
     at.kept_neighbours = kept_star_.neighbours;
+    at.figures.swap(relocated_figures_);
+    at.kept_tets = kept_star_.tets;
   }
 
   // When set, a collapse must make its cavity better where it fails the
@@ -216,9 +247,12 @@ class TetCoarsener {
       if (known->second.counted) ++stats_.rejected[static_cast<int>(known->second.why)];
       return false;
     }
+    const std::array<Index, 4> none{kNoIndex, kNoIndex, kNoIndex, kNoIndex};
+    first_.hint = known != refusals_.end() ? known->second.first_tet : none;
+    second_.hint = known != refusals_.end() ? known->second.second_tet : none;
     const auto refuse = [&](bool counted, Rejection why) {
       if (counted) ++stats_.rejected[static_cast<int>(why)];
-      refusals_[key] = Refusal{epoch_, why, counted, improving};
+      refusals_[key] = Refusal{epoch_, why, counted, improving, refused_nodes(first_), refused_nodes(second_)};
       return false;
     };
     tets_link_ = -1;
@@ -226,7 +260,10 @@ class TetCoarsener {
     relocation_settled_ = false;
     edge_known_ = false;
     evaluate(a, b, first_);
-    if (!first_.edge) return refuse(false, Rejection::None);
+    if (!first_.edge) {
+      second_.edge = false;  // not evaluated: no hint of it to keep
+      return refuse(false, Rejection::None);
+    }
     evaluate(b, a, second_);
     Attempt* best = nullptr;
     if (first_.why == Rejection::None && second_.why == Rejection::None) {
@@ -269,7 +306,13 @@ class TetCoarsener {
         for (int k = 0; k < 4; ++k) changed_at_[static_cast<std::size_t>(c_.tet(t)[k])] = epoch_;
       }
       touched.insert(touched.end(), best->kept_neighbours.begin(), best->kept_neighbours.end());
+      // The survivor's own tets at their new shape, as measured (moved_star_
+      // holds them and the tets just made).
+      for (std::size_t i = 0; i < best->kept_tets.size(); ++i)
+        tet_figures_.remember(best->kept_tets[i], best->figures[col.filling.size() + i]);
     }
+    // The tets just made, in the filling's order, as measured.
+    for (std::size_t i = 0; i < col.filling.size(); ++i) tet_figures_.remember(created[before + i], best->figures[i]);
     for (Index t : col.star)
       for (int k = 0; k < 4; ++k) {
         const Index u = c_.tet(t)[k];
@@ -290,6 +333,7 @@ class TetCoarsener {
   bool relocate_;
   Attempt first_, second_;
   KeptStar kept_star_;
+  std::vector<TetFiguresCache::Figures> relocated_figures_;
   NodeMarks marks_;
   std::vector<Index> moved_star_;
   TetFiguresCache& tet_figures_;  // valid while no node moves (smooth_touched forgets what it moves)
@@ -324,7 +368,15 @@ class TetCoarsener {
     Rejection why = Rejection::None;
     bool counted = false;  // false: the nodes were not joined, nothing counted
     bool improving = false;
+    // Per direction, the nodes of the filling tet that refused it (inverted
+    // or past the limits; kNoIndex: none), the hint for the next evaluation.
+    std::array<Index, 4> first_tet{kNoIndex, kNoIndex, kNoIndex, kNoIndex};
+    std::array<Index, 4> second_tet{kNoIndex, kNoIndex, kNoIndex, kNoIndex};
   };
+  static std::array<Index, 4> refused_nodes(const Attempt& at) {
+    if (!at.edge || at.refused_tet >= at.col.filling.size()) return {kNoIndex, kNoIndex, kNoIndex, kNoIndex};
+    return at.col.filling[at.refused_tet].nodes;
+  }
   std::unordered_map<std::uint64_t, Refusal> refusals_;
   // Per node, the epoch of the last change of its star (0: never changed).
   std::vector<std::uint64_t> changed_at_;
@@ -398,6 +450,18 @@ std::int64_t smooth_touched(TetComplex& c, const std::vector<Index>& nodes, cons
   return moves;
 }
 
+// sort_unique's result (ascending, each node once) with the repeats dropped
+// by marks first: a pass's touched nodes hold each node many times over, and
+// sorting them all cost more than the marks.
+void sort_distinct(std::vector<Index>& nodes, NodeMarks& marks, std::size_t node_count) {
+  marks.clear(node_count);
+  std::size_t kept = 0;
+  for (Index n : nodes)
+    if (marks.add(n)) nodes[kept++] = n;
+  nodes.resize(kept);
+  std::sort(nodes.begin(), nodes.end());
+}
+
 // The nodes of the tets flips made or killed since the complex had
 // `first_new` slots and these live tets.
 std::vector<Index> flipped_nodes(const TetComplex& c, const std::vector<std::uint8_t>& alive_before, Index first_new) {
@@ -433,6 +497,7 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
   input_figures.worst_triangle_radius_edge = st.quality_before.worst_triangle_radius_edge;
   TetCoarsener coarsener(c, classes, targets, bounds, input_figures, st, merged_into, model, o.relocate, figures);
   std::vector<Index> around, touched, created, all_touched;
+  NodeMarks distinct;
   FlipContext flips;
   flips.rule = FlipRule::Quality;
   flips.radius_edge_bound = o.radius_edge;
@@ -474,7 +539,7 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
     }
     if (applied == 0) break;
     flip_what_the_pass_made();
-    sort_unique(touched);
+    sort_distinct(touched, distinct, static_cast<std::size_t>(c.node_count()));
     around.clear();
     for (Index n : touched)
       if (c.node_alive(n)) around.push_back(n);
@@ -528,7 +593,7 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
     st.quality_collapses += applied;
     if (applied == 0) break;
     flip_what_the_pass_made();
-    sort_unique(touched);
+    sort_distinct(touched, distinct, static_cast<std::size_t>(c.node_count()));
     changed.assign(static_cast<std::size_t>(c.node_count()), 0);
     for (Index n : touched)
       if (c.node_alive(n)) {
@@ -537,7 +602,7 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
       }
   }
   st.flips = flips.counts.total();
-  sort_unique(all_touched);
+  sort_distinct(all_touched, distinct, static_cast<std::size_t>(c.node_count()));
 
   if (o.smooth) st.smoothing_moves = smooth_touched(c, all_touched, bounds, figures);
 

@@ -23,7 +23,7 @@ void add_tet(CavityFigures& f, const double* a, const double* b, const double* c
 }
 
 void add_surface_triangle(CavityFigures& f, const double* a, const double* b, const double* c) {
-  f.worst_triangle_radius_edge = std::max(f.worst_triangle_radius_edge, triangle_metrics(a, b, c, false).radius_edge);
+  f.worst_triangle_radius_edge = std::max(f.worst_triangle_radius_edge, triangle_radius_edge_only(a, b, c, false));
 }
 
 }  // namespace
@@ -43,11 +43,8 @@ CavityFigures figures_before(const TetComplex& c, const TetCollapse& col) {
 
 const TetFiguresCache::Figures& TetFiguresCache::of(const TetComplex& c, Index t) {
   const std::size_t i = static_cast<std::size_t>(t);
-  if (i >= known_.size()) {
-    known_.resize(static_cast<std::size_t>(c.tet_slots()), 0);
-    figures_.resize(known_.size());
-  }
-  if (!known_[i]) {
+  if (i >= figures_.size()) figures_.resize(static_cast<std::size_t>(c.tet_slots()), Figures{false, kUnknown, 0});
+  if (figures_[i].radius_edge == kUnknown) {
     const Index* v = c.tet(t);
     const double *a = c.point(v[0]), *b = c.point(v[1]), *d = c.point(v[2]), *e = c.point(v[3]);
     Figures& f = figures_[i];
@@ -56,31 +53,22 @@ const TetFiguresCache::Figures& TetFiguresCache::of(const TetComplex& c, Index t
     f.positive = m.validity == Validity::Valid;
     f.radius_edge = m.radius_edge;
     f.min_dihedral = m.min_dihedral;
-    known_[i] = 1;
   }
   return figures_[i];
 }
 
 void TetFiguresCache::remember(Index t, const Figures& f) {
   const std::size_t i = static_cast<std::size_t>(t);
-  if (i >= known_.size()) {
-    known_.resize(i + 1, 0);
-    figures_.resize(known_.size());
-  }
+  if (i >= figures_.size()) figures_.resize(i + 1, Figures{false, kUnknown, 0});
   figures_[i] = f;
-  known_[i] = 1;
 }
 
 double TetFiguresCache::triangle_radius_edge(const TetComplex& c, Index tri) {
   const std::size_t i = static_cast<std::size_t>(tri);
-  if (i >= triangle_known_.size()) {
-    triangle_known_.resize(c.triangles.size(), 0);
-    triangle_radius_edge_.resize(triangle_known_.size());
-  }
-  if (!triangle_known_[i]) {
+  if (i >= triangle_radius_edge_.size()) triangle_radius_edge_.resize(c.triangles.size(), kUnknown);
+  if (triangle_radius_edge_[i] == kUnknown) {
     const auto& v = c.triangles[tri].nodes;
-    triangle_radius_edge_[i] = triangle_metrics(c.point(v[0]), c.point(v[1]), c.point(v[2]), false).radius_edge;
-    triangle_known_[i] = 1;
+    triangle_radius_edge_[i] = triangle_radius_edge_only(c.point(v[0]), c.point(v[1]), c.point(v[2]), false);
   }
   return triangle_radius_edge_[i];
 }
@@ -120,7 +108,7 @@ CavityFigures figures_before(const TriComplex& c, const TriCollapse& col) {
   CavityFigures f;
   for (const auto& v : col.old_triangles)
     f.worst_radius_edge =
-        std::max(f.worst_radius_edge, triangle_metrics(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.planar()).radius_edge);
+        std::max(f.worst_radius_edge, triangle_radius_edge_only(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.planar()));
   return f;
 }
 
@@ -132,15 +120,19 @@ CavityFigures figures_after(const TriComplex& c, const TriCollapse& col) {
       f.valid = false;
       return f;
     }
-    f.worst_radius_edge = std::max(f.worst_radius_edge, triangle_metrics(a, b, d, c.planar()).radius_edge);
+    f.worst_radius_edge = std::max(f.worst_radius_edge, triangle_radius_edge_only(a, b, d, c.planar()));
   }
   return f;
 }
 
-bool filling_positive(const TetComplex& c, const TetCollapse& col) {
-  for (const simplex::NewTet& t : col.filling)
-    if (orient3d(c.point(t.nodes[0]), c.point(t.nodes[1]), c.point(t.nodes[2]), c.point(t.nodes[3])) != Sign::Positive)
+bool filling_positive(const TetComplex& c, const TetCollapse& col, std::size_t* first_not_positive) {
+  for (std::size_t i = 0; i < col.filling.size(); ++i) {
+    const simplex::NewTet& t = col.filling[i];
+    if (orient3d(c.point(t.nodes[0]), c.point(t.nodes[1]), c.point(t.nodes[2]), c.point(t.nodes[3])) != Sign::Positive) {
+      if (first_not_positive) *first_not_positive = i;
       return false;
+    }
+  }
   return true;
 }
 
@@ -164,18 +156,42 @@ CavityFigures improves_limits(const CavityFigures& before, const QualityBounds& 
   return l;
 }
 
-bool figures_after_within(const TetComplex& c, const TetCollapse& col, const CavityFigures& limits, CavityFigures& f) {
+bool figures_after_within(const TetComplex& c, const TetCollapse& col, const CavityFigures& limits, CavityFigures& f,
+                          std::vector<TetFiguresCache::Figures>* each, std::size_t* failed, std::size_t first) {
   f = CavityFigures{};
+  if (each) each->clear();
+  if (failed) *failed = col.filling.size();
+  const auto measure = [&](std::size_t i) {
+    const simplex::NewTet& t = col.filling[i];
+    return tet_radius_and_min_dihedral_of_positive(c.point(t.nodes[0]), c.point(t.nodes[1]), c.point(t.nodes[2]),
+                                                   c.point(t.nodes[3]));
+  };
+  const auto past = [&](const TetMetrics& m) {
+    return m.radius_edge > limits.worst_radius_edge || m.min_dihedral < limits.min_dihedral;
+  };
+  // The tet given first, measured before the others and kept for its turn.
+  const bool hinted = first < col.filling.size();
+  TetMetrics hint;
+  if (hinted) {
+    hint = measure(first);
+    if (past(hint)) {
+      if (failed) *failed = first;
+      return false;
+    }
+  }
   // filling_positive has found every new tet positive.
-  for (const simplex::NewTet& t : col.filling) {
-    const TetMetrics m = tet_radius_and_min_dihedral_of_positive(c.point(t.nodes[0]), c.point(t.nodes[1]),
-                                                                 c.point(t.nodes[2]), c.point(t.nodes[3]));
-    if (m.radius_edge > limits.worst_radius_edge || m.min_dihedral < limits.min_dihedral) return false;
+  for (std::size_t i = 0; i < col.filling.size(); ++i) {
+    const TetMetrics m = hinted && i == first ? hint : measure(i);
+    if (each) each->push_back({true, m.radius_edge, m.min_dihedral});
+    if (m.radius_edge > limits.worst_radius_edge || m.min_dihedral < limits.min_dihedral) {
+      if (failed) *failed = i;
+      return false;
+    }
     f.worst_radius_edge = std::max(f.worst_radius_edge, m.radius_edge);
     f.min_dihedral = std::min(f.min_dihedral, m.min_dihedral);
   }
   for (const simplex::SurfaceTriangle& s : col.new_triangles) {
-    const double r = triangle_metrics(c.point(s.nodes[0]), c.point(s.nodes[1]), c.point(s.nodes[2]), false).radius_edge;
+    const double r = triangle_radius_edge_only(c.point(s.nodes[0]), c.point(s.nodes[1]), c.point(s.nodes[2]), false);
     if (r > limits.worst_triangle_radius_edge) return false;
     f.worst_triangle_radius_edge = std::max(f.worst_triangle_radius_edge, r);
   }

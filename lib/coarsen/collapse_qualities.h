@@ -51,7 +51,7 @@ class TetFiguresCache {
   const Figures& of(const simplex::TetComplex& c, Index t);
   // Tet t's nodes moved: measured again when next asked for.
   void forget(Index t) {
-    if (static_cast<std::size_t>(t) < known_.size()) known_[static_cast<std::size_t>(t)] = 0;
+    if (static_cast<std::size_t>(t) < figures_.size()) figures_[static_cast<std::size_t>(t)].radius_edge = kUnknown;
   }
   // Tet t's nodes moved and its figures at the new positions are `f`, as
   // of() would measure them.
@@ -61,14 +61,17 @@ class TetFiguresCache {
   // candidate at its nodes.
   double triangle_radius_edge(const simplex::TetComplex& c, Index tri);
   void forget_triangle(Index tri) {
-    if (static_cast<std::size_t>(tri) < triangle_known_.size()) triangle_known_[static_cast<std::size_t>(tri)] = 0;
+    if (static_cast<std::size_t>(tri) < triangle_radius_edge_.size())
+      triangle_radius_edge_[static_cast<std::size_t>(tri)] = kUnknown;
   }
 
  private:
+  // A radius-edge no element has (they are positive or kMetricMax): not
+  // measured yet. Kept in the figures themselves, not beside them, so that a
+  // look-up reads one place (the tets are read all over the mesh).
+  static constexpr double kUnknown = -1;
   std::vector<Figures> figures_;
-  std::vector<std::uint8_t> known_;
   std::vector<double> triangle_radius_edge_;
-  std::vector<std::uint8_t> triangle_known_;
 };
 
 // The cavity before (removed's star and its constrained triangles) and after.
@@ -90,12 +93,23 @@ CavityFigures figures_after(const simplex::TriComplex& c, const TriCollapse& col
 // min_dihedral the floor), and the figures of a positive filling, false as
 // soon as one new element is past those limits (`out` is then partial);
 // figures_after_within takes a filling filling_positive has passed (it does
-// not test the orientations again).
-bool filling_positive(const simplex::TetComplex& c, const TetCollapse& col);
+// not test the orientations again). `each`, when given, gets every new tet's
+// figures in the filling's order as TetFiguresCache measures them (complete
+// when the answer is true), so that a caller applying the collapse can
+// remember them for the tets it makes.
+// `first_not_positive` / `failed`, when given, get the position in the
+// filling of the tet that refused (filling_positive: the first not
+// positive; figures_after_within: the one past the limits, or the filling's
+// size when a triangle was): the tet a relocated attempt tests first.
+// figures_after_within's `first`, a position in the filling, is measured
+// before the others (a conjunction in another order: the same answer, and
+// the same figures when it is true, found sooner where that tet refuses).
+bool filling_positive(const simplex::TetComplex& c, const TetCollapse& col, std::size_t* first_not_positive = nullptr);
 CavityFigures admits_limits(const CavityFigures& before, const QualityBounds& bounds, const CavityFigures& mesh);
 CavityFigures improves_limits(const CavityFigures& before, const QualityBounds& bounds);
 bool figures_after_within(const simplex::TetComplex& c, const TetCollapse& col, const CavityFigures& limits,
-                          CavityFigures& out);
+                          CavityFigures& out, std::vector<TetFiguresCache::Figures>* each = nullptr,
+                          std::size_t* failed = nullptr, std::size_t first = static_cast<std::size_t>(-1));
 
 // The rule above; `mesh` is the input's figures (the worst of the whole
 // mesh). False for an invalid `after`.

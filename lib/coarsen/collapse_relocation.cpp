@@ -66,23 +66,24 @@ class Figures {
   }
   void triangle(const std::array<Index, 3>& v) {
     f.worst_triangle_radius_edge = std::max(
-        f.worst_triangle_radius_edge, triangle_metrics(point(v[0]), point(v[1]), point(v[2]), false).radius_edge);
+        f.worst_triangle_radius_edge, triangle_radius_edge_only(point(v[0]), point(v[1]), point(v[2]), false));
   }
   // Whether the tet is positive (exact orient3d).
   bool positive(const Index* v) const {
     return orient3d(point(v[0]), point(v[1]), point(v[2]), point(v[3])) == Sign::Positive;
   }
   // Within limits, for a tet found positive: false once one is past them.
-  bool tet_within(const Index* v, const CavityFigures& limits) {
+  bool tet_within(const Index* v, const CavityFigures& limits, std::vector<TetFiguresCache::Figures>* each) {
     const double *a = point(v[0]), *b = point(v[1]), *d = point(v[2]), *e = point(v[3]);
     const TetMetrics m = tet_radius_and_min_dihedral_of_positive(a, b, d, e);
+    if (each) each->push_back({true, m.radius_edge, m.min_dihedral});
     if (m.radius_edge > limits.worst_radius_edge || m.min_dihedral < limits.min_dihedral) return false;
     f.worst_radius_edge = std::max(f.worst_radius_edge, m.radius_edge);
     f.min_dihedral = std::min(f.min_dihedral, m.min_dihedral);
     return true;
   }
   bool triangle_within(const std::array<Index, 3>& v, const CavityFigures& limits) {
-    const double r = triangle_metrics(point(v[0]), point(v[1]), point(v[2]), false).radius_edge;
+    const double r = triangle_radius_edge_only(point(v[0]), point(v[1]), point(v[2]), false);
     if (r > limits.worst_triangle_radius_edge) return false;
     f.worst_triangle_radius_edge = std::max(f.worst_triangle_radius_edge, r);
     return true;
@@ -131,18 +132,38 @@ bool figures_after_within(const TetComplex& c, const TetCollapse& col, const Kep
 }
 
 bool tets_after_within(const TetComplex& c, const TetCollapse& col, const KeptStar& kept,
-                       const std::array<double, 3>& at, const CavityFigures& limits, CavityFigures& out) {
+                       const std::array<double, 3>& at, const CavityFigures& limits, CavityFigures& out,
+                       std::vector<TetFiguresCache::Figures>* each, std::size_t first) {
   Figures g(c, col.kept, at.data());
+  if (each) each->clear();
+  // The tet that refused the endpoint collapse, first: its orientation, and
+  // its figures once every orientation has passed (kept for its turn below).
+  const bool hinted = first < col.filling.size();
+  if (hinted && !g.positive(col.filling[first].nodes.data())) return out = g.f, out.valid = false, false;
   // Every orientation first, as the endpoint collapse does: the cheap test
   // refuses before any tet is measured (either refusal gives false).
   for (const simplex::NewTet& t : col.filling)
     if (!g.positive(t.nodes.data())) return out = g.f, out.valid = false, false;
   for (Index t : kept.tets)
     if (!g.positive(c.tet(t))) return out = g.f, out.valid = false, false;
-  for (const simplex::NewTet& t : col.filling)
-    if (!g.tet_within(t.nodes.data(), limits)) return out = g.f, false;
+  TetFiguresCache::Figures hint;
+  if (hinted) {
+    Figures h(c, col.kept, at.data());
+    if (!h.tet_within(col.filling[first].nodes.data(), limits, nullptr)) return out = h.f, false;
+    hint = {true, h.f.worst_radius_edge, h.f.min_dihedral};
+  }
+  for (std::size_t i = 0; i < col.filling.size(); ++i) {
+    if (hinted && i == first) {
+      // As tet_within would measure and fold it.
+      if (each) each->push_back(hint);
+      g.f.worst_radius_edge = std::max(g.f.worst_radius_edge, hint.radius_edge);
+      g.f.min_dihedral = std::min(g.f.min_dihedral, hint.min_dihedral);
+      continue;
+    }
+    if (!g.tet_within(col.filling[i].nodes.data(), limits, each)) return out = g.f, false;
+  }
   for (Index t : kept.tets)
-    if (!g.tet_within(c.tet(t), limits)) return out = g.f, false;
+    if (!g.tet_within(c.tet(t), limits, each)) return out = g.f, false;
   out = g.f;
   return true;
 }
