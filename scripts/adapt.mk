@@ -278,7 +278,21 @@ report_text = $(subst $(tab),,$(subst $(newline)$(tab),,$(subst $(newline)$(tab)
 # OUT/.id-STAGE as make reads this file, and only when it differs from the
 # last run's, so the file's time stamp is that of the last change and the
 # stage depends on it like on any input.
-stat_of = $(shell stat -L -c '%n %s %Y' $(1) 2>/dev/null)
+# One stat process names every file the identities read ("PATH SIZE TIME"
+# each, a missing file left out), in the same shell that makes OUT; each
+# stage's part is looked up in it: a stat process per stage, and a shell
+# per $(shell), were 18 of the pipeline's processes at about 3 ms each
+# (docs/pipeline.md). The identities' text is what one stat per stage gave.
+ID_FILES := $(sort $(OLD_MODEL) $(NEW_MODEL) $(OLD_VT) $(OLD_MESH) $(SIZE_FROM) $(SIZE_LINEAGE) \
+              $(addprefix $(BIN)/,compile-model vtcopy reassign smooth quality coarsen refine compose-lineage \
+                hexsheet remesh-region))
+ID_STATS := $(shell mkdir -p $(OUT); stat -L -c '%n %s %Y' $(ID_FILES) 2>/dev/null)
+# equal A,B: non-empty when A and B are the same text (no pattern characters).
+equal = $(and $(findstring x$(1)x,x$(2)x),$(findstring x$(2)x,x$(1)x))
+# stat_find PATH,STATS: the "PATH SIZE TIME" of PATH in STATS (by threes).
+stat_find = $(if $(2),$(if $(call equal,$(1),$(firstword $(2))),$(wordlist 1,3,$(2)),$(call stat_find,$(1),$(call after_three,$(2)))))
+after_three = $(wordlist 4,$(words $(1)),$(1))
+stat_of = $(strip $(foreach f,$(1),$(call stat_find,$(f),$(ID_STATS))))
 ID_compile-old := $(abspath $(OLD_MODEL)) $(call stat_of,$(OLD_MODEL) $(BIN)/compile-model)
 ID_compile-new := $(abspath $(NEW_MODEL)) $(call stat_of,$(NEW_MODEL) $(BIN)/compile-model)
 ID_vtcopy      := $(abspath $(OLD_VT)) $(call stat_of,$(OLD_VT) $(BIN)/vtcopy)
@@ -296,7 +310,6 @@ STAGE_IDS := compile-old compile-new vtcopy reassign smooth gate density repair 
 stage_id = $(OUT)/.id-$(1)
 # same TEXT,FILE: non-empty when FILE holds exactly TEXT.
 same = $(and $(findstring x$(1)x,x$(call report_text,$(2))x),$(findstring x$(call report_text,$(2))x,x$(1)x))
-$(shell mkdir -p $(OUT))
 $(foreach s,$(STAGE_IDS),$(if $(call same,$(ID_$(s)),$(call stage_id,$(s))),,$(file >$(call stage_id,$(s)),$(ID_$(s)))))
 
 .DELETE_ON_ERROR:
@@ -312,8 +325,10 @@ all: $(OUT)/summary.json
 	   echo $$status > $(OUT)/exit.status; fi; \
 	 exit $$status
 
+# OUT itself is made as make reads this file (ID_STATS, above): the mark
+# is written by make, with no shell or mkdir process.
 $(OUT)/.dir:
-	@mkdir -p $(OUT) && : > $@
+	$(file >$@)
 
 # ---- the design models, each compiled once for every stage that reads it ----
 # Every stage loads the new model and two load the old one; from the
@@ -396,9 +411,17 @@ REMESH_NOT_KEPT := remeshed.meshb remesh-region-lineage.json remeshed-refined.me
 REMESH_2_NOT_KEPT := remeshed-2.meshb remesh-region-2-lineage.json remeshed-2-refined.meshb refine-after-remesh-2.json \
                      refine-after-remesh-2-lineage.json remeshed-2-smoothed.meshb smooth-after-remesh-2.json \
                      smooth-after-remesh-2-lineage.json
-# failing_sum REPORT: a shell command printing the sum of a quality
-# report's "failing" counts.
-failing_sum = grep -o '"failing": [0-9]*' $(1) | awk '{ s += $$2 } END { print s + 0 }'
+# failing_sums BEFORE,AFTER: shell commands setting $$before and $$after to
+# the sums of the two quality reports' "failing" counts: one awk for both
+# reports, where a grep and an awk in a subshell for each were six
+# processes (docs/pipeline.md).
+failing_sums = set -- $$(awk '{ k = FILENAME == ARGV[1] ? 1 : 2; l = $$0; \
+                 while (match(l, /"failing": [0-9]*/)) { s[k] += substr(l, RSTART + 11, RLENGTH - 11); \
+                 l = substr(l, RSTART + RLENGTH) } } END { print s[1] + 0, s[2] + 0 }' $(1) $(2)); \
+               before=$$1; after=$$2
+# rm_f FILES: rm -f FILES, without starting rm where none of them is there
+# (most runs: a fresh folder, or an earlier run that took the same branch).
+rm_f = for rm_file in $(1); do if [ -e $$rm_file ] || [ -L $$rm_file ]; then rm -f $(1); break; fi; done
 REFINE_FILES := refined.meshb refine.json refine-lineage.json refined-smoothed.meshb \
                 smooth-after-refine.json smooth-after-refine-lineage.json $(REMESH_FILES)
 HEXSHEET_FILES := sheeted.meshb hexsheet.json hexsheet-lineage.json
@@ -408,11 +431,11 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	@read -r gate < $(OUT)/gate.status; read -r dense < $(OUT)/density.status; \
 	 sheet="$(call is_sheet_mesh,$(file <$(OUT)/gate.json))"; \
 	 if [ "$$gate" = 0 ] && { [ "$$dense" = 0 ] || [ -n "$$sheet" ]; }; then \
-	   rm -f $(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(HEXSHEET_FILES) $(PACKING_FILES)); \
+	   $(call rm_f,$(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(HEXSHEET_FILES) $(PACKING_FILES))); \
 	   $(call compose_lineage,$<,reassign smooth) \
 	   ln -f $< $@; \
 	 elif [ -n "$$sheet" ]; then \
-	   rm -f $(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(PACKING_FILES)); \
+	   $(call rm_f,$(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(PACKING_FILES))); \
 	   $(BIN)/hexsheet $(QUIET) -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json --auto $(HEXSHEET_FLAGS) \
 	     --old-mesh $(OLD_MESH) --unsmoothed $(OUT)/copied.meshb -o $(OUT)/sheeted.meshb --json $(OUT)/hexsheet.json --lineage $(OUT)/hexsheet-lineage.json; rc=$$?; \
 	   if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo hexsheet > $(OUT)/failed.stage; exit $$rc; fi; \
@@ -421,7 +444,7 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	   $(call compose_lineage,$(OUT)/sheeted.meshb,reassign smooth hexsheet) \
 	   ln -f $(OUT)/sheeted.meshb $@; \
 	 elif [ -n "$(PACKING)" ]; then \
-	   rm -f $(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(HEXSHEET_FILES)); \
+	   $(call rm_f,$(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(HEXSHEET_FILES))); \
 	   $(BIN)/refine $(QUIET) --packing -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json --size-from $(OLD_MESH) \
 	     --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(PACKING_FLAGS) -o $(OUT)/packed.meshb \
 	     --json $(OUT)/packing.json --lineage $(OUT)/packing-lineage.json $(call or_fail_over_1,packing); \
@@ -433,7 +456,7 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	   ln -f $(OUT)/packed-smoothed.meshb $@; \
 	 else \
 	   src=$<; coarsened=; coarsened_smoothed=; \
-	   rm -f $(addprefix $(OUT)/,$(COARSEN_FILES) $(HEXSHEET_FILES) $(PACKING_FILES)); \
+	   $(call rm_f,$(addprefix $(OUT)/,$(COARSEN_FILES) $(HEXSHEET_FILES) $(PACKING_FILES))); \
 	   if [ "$$dense" = 1 ]; then \
 	     $(BIN)/coarsen $(QUIET) -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json $(SIZE_FLAGS) \
 	       --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(COARSEN_FLAGS) -o $(OUT)/coarsened.meshb \
@@ -453,7 +476,7 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	     -o $(OUT)/refined-smoothed.meshb --json $(OUT)/smooth-after-refine.json \
 	     --lineage $(OUT)/smooth-after-refine-lineage.json $(call or_fail,smooth-after-refine); \
 	   repaired=$(OUT)/refined-smoothed.meshb; remeshed=; refined_again=; remeshed_smoothed=; \
-	   rm -f $(addprefix $(OUT)/,$(REMESH_FILES)); \
+	   $(call rm_f,$(addprefix $(OUT)/,$(REMESH_FILES))); \
 	   $(BIN)/quality $(QUIET) -i $$repaired --metrics $(GATE_METRICS) $(GATE) \
 	     --json $(OUT)/after-refine-gate.json; after_gate=$$?; \
 	   if [ $$after_gate -gt 1 ]; then echo $$after_gate > $(OUT)/exit.status; echo after-refine-gate > $(OUT)/failed.stage; exit $$after_gate; fi; \
@@ -476,7 +499,7 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	     $(BIN)/quality $(QUIET) -i $(OUT)/remeshed-smoothed.meshb --metrics $(GATE_METRICS) $(GATE) \
 	       --json $(OUT)/after-remesh-gate.json; rc=$$?; \
 	     if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo after-remesh-gate > $(OUT)/failed.stage; exit $$rc; fi; \
-	     before=$$($(call failing_sum,$(OUT)/after-refine-gate.json)); after=$$($(call failing_sum,$(OUT)/after-remesh-gate.json)); \
+	     $(call failing_sums,$(OUT)/after-refine-gate.json,$(OUT)/after-remesh-gate.json); \
 	     if [ "$$after" -lt "$$before" ]; then \
 	       repaired=$(OUT)/remeshed-smoothed.meshb; \
 	       remeshed=remesh-region; refined_again=refine-after-remesh; remeshed_smoothed=smooth-after-remesh; \
@@ -505,7 +528,7 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	       $(BIN)/quality $(QUIET) -i $(OUT)/remeshed-2-smoothed.meshb --metrics $(GATE_METRICS) $(GATE) \
 	         --json $(OUT)/after-remesh-2-gate.json; rc=$$?; \
 	       if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo after-remesh-2-gate > $(OUT)/failed.stage; exit $$rc; fi; \
-	       before=$$($(call failing_sum,$(OUT)/after-remesh-gate.json)); after=$$($(call failing_sum,$(OUT)/after-remesh-2-gate.json)); \
+	       $(call failing_sums,$(OUT)/after-remesh-gate.json,$(OUT)/after-remesh-2-gate.json); \
 	       if [ "$$after" -lt "$$before" ]; then \
 	         repaired=$(OUT)/remeshed-2-smoothed.meshb; \
 	         remeshed2=remesh-region-2; refined_again2=refine-after-remesh-2; remeshed_smoothed2=smooth-after-remesh-2; \
@@ -534,7 +557,7 @@ compose_lineage = $(BIN)/compose-lineage $(QUIET) $(foreach s,$(2),$(call lineag
 # the result is the repaired mesh in FINAL_FORMAT, converted once. A result
 # of another format from an earlier run into OUT is not this run's.
 $(FINAL) $(OUT)/final.status &: $(OUT)/repaired.meshb $(call stage_id,final)
-	@rm -f $(filter-out $(FINAL),$(OUT)/final.mesh $(OUT)/final.meshb $(OUT)/final.vtk); \
+	@$(call rm_f,$(filter-out $(FINAL),$(OUT)/final.mesh $(OUT)/final.meshb $(OUT)/final.vtk)); \
 	 $(BIN)/quality $(QUIET) -i $< -o $(FINAL) --json $(OUT)/final-gate.json \
 	   --plot $(OUT)/final-quality.svg $(GATE); rc=$$?; \
 	 if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo final-gate > $(OUT)/failed.stage; exit $$rc; fi; \
