@@ -1,6 +1,7 @@
 #include "remesh/remesh_region.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -12,6 +13,7 @@
 #include "quality/simplex_metrics.h"
 #include "refine/tetgen_child.h"
 #include "remesh/fill_hole.h"
+#include "remesh/part_locator.h"
 #include "remesh/region.h"
 #include "remesh/surface_crossings.h"
 #include "remesh/surface_remesh.h"
@@ -163,93 +165,6 @@ Attempt try_region(const Mesh& input, const TetFaces& faces, const std::vector<s
   }
   return a;
 }
-
-// The old tet of `part` a new point lies in, with its barycentric weights:
-// the positive tet whose smallest weight is largest (the point's own tet,
-// or the nearest where the old tets do not cover it), weights clamped to
-// [0, 1] and summing to 1. The part's tets are measured once (their
-// orientation and box); a point is first tried against the positive tets
-// whose box, widened by 1e-6 of its diagonal, holds it: a tet whose box
-// does not is one the point lies outside of, its smallest weight below 0
-// by far more than rounding, so where one of those holds the point (a
-// smallest weight >= 0) it is the tet the whole scan finds, and only a
-// point no old tet holds is scanned against all (a whole-mesh region, one
-// scan per TetGen node, was a quarter of remesh-region's time on
-// holeblock's xlarge copy: docs/remesh.md).
-class PartLocator {
- public:
-  PartLocator(const Mesh& mesh, const RegionPart& part) : mesh_(mesh), part_(part) {
-    const ElementBlock& tets = mesh.block(ElementType::Tetrahedron);
-    positive_.resize(part.tets.size());
-    box_.resize(6 * part.tets.size());
-    for (std::size_t i = 0; i < part.tets.size(); ++i) {
-      const Index* v = tets.element(static_cast<std::size_t>(part.tets[i]));
-      positive_[i] = orient3d(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3])) == Sign::Positive;
-      double* b = box_.data() + 6 * i;
-      for (int k = 0; k < 3; ++k) {
-        b[k] = std::numeric_limits<double>::infinity();
-        b[3 + k] = -std::numeric_limits<double>::infinity();
-      }
-      for (int j = 0; j < 4; ++j)
-        for (int k = 0; k < 3; ++k) {
-          b[k] = std::min(b[k], mesh.point(v[j])[k]);
-          b[3 + k] = std::max(b[3 + k], mesh.point(v[j])[k]);
-        }
-      double d2 = 0;
-      for (int k = 0; k < 3; ++k) d2 += (b[3 + k] - b[k]) * (b[3 + k] - b[k]);
-      const double pad = 1e-6 * std::sqrt(d2);
-      for (int k = 0; k < 3; ++k) {
-        b[k] -= pad;
-        b[3 + k] += pad;
-      }
-    }
-  }
-
-  void locate(const double* p, Index& tet, std::array<double, 4>& w) const {
-    tet = kNoIndex;
-    double best = -std::numeric_limits<double>::infinity();
-    scan(p, true, true, best, tet, w);
-    if (tet == kNoIndex || !(best >= 0)) {
-      best = -std::numeric_limits<double>::infinity();
-      tet = kNoIndex;
-      for (int pass = 0; pass < 2 && tet == kNoIndex; ++pass) scan(p, pass == 0, false, best, tet, w);
-    }
-    double sum = 0;
-    for (double& x : w) sum += (x = std::clamp(x, 0.0, 1.0));
-    if (sum > 0) {
-      for (double& x : w) x /= sum;
-    } else {
-      w = {0.25, 0.25, 0.25, 0.25};
-    }
-  }
-
- private:
-  // The part's tets in order (only the positive ones, only those whose box
-  // holds p): the first with the largest smallest weight.
-  void scan(const double* p, bool positive_only, bool boxed, double& best, Index& tet, std::array<double, 4>& w) const {
-    const ElementBlock& tets = mesh_.block(ElementType::Tetrahedron);
-    for (std::size_t i = 0; i < part_.tets.size(); ++i) {
-      if (positive_only && !positive_[i]) continue;
-      if (boxed) {
-        const double* b = box_.data() + 6 * i;
-        if (p[0] < b[0] || p[1] < b[1] || p[2] < b[2] || p[0] > b[3] || p[1] > b[4] || p[2] > b[5]) continue;
-      }
-      const Index* v = tets.element(static_cast<std::size_t>(part_.tets[i]));
-      const auto bw = simplex::tet_barycentric(mesh_.point(v[0]), mesh_.point(v[1]), mesh_.point(v[2]), mesh_.point(v[3]), p);
-      const double m = std::min({bw[0], bw[1], bw[2], bw[3]});
-      if (m > best) {
-        best = m;
-        tet = part_.tets[i];
-        w = bw;
-      }
-    }
-  }
-
-  const Mesh& mesh_;
-  const RegionPart& part_;
-  std::vector<std::uint8_t> positive_;
-  std::vector<double> box_;  // per tet: min x y z, max x y z, widened
-};
 
 std::int64_t triangles_over(const Mesh& mesh, double radius_edge) {
   const ElementBlock& tb = mesh.block(ElementType::Triangle);
@@ -485,7 +400,7 @@ RemeshResult remesh_tets(const Mesh& mesh, std::span<const std::uint8_t> seeds, 
     }
     const std::size_t pi = static_cast<std::size_t>(part_of_new[v - static_cast<std::size_t>(first_new)]);
     const RegionPart& part = region.parts[pi];
-    if (!locators[pi]) locators[pi].emplace(mesh, part);
+    if (!locators[pi]) locators[pi].emplace(mesh, std::span<const Index>(part.tets));
     Index tet = kNoIndex;
     std::array<double, 4> w{};
     locators[pi]->locate(out.point(static_cast<Index>(v)), tet, w);
