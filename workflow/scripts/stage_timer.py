@@ -2,9 +2,11 @@
 tool, that log each call's wall, user and system seconds (bash's `time`)
 to the file $PAM_STAGE_LOG names, the call named by the report it writes
 (--json DIR/<stage>.json); scripts/adapt.mk runs them with BIN=that folder.
-A wrapper is one bash process more per stage (a few milliseconds). The
-workflow and the benchmarks (bench/remesh, bench/coarsen) time the
-pipeline's stages this way."""
+A wrapper is one bash process more per stage, whose CPU is not in the
+stage's figures but is in a timing of the whole run, which is best timed
+without them (docs/pipeline.md, "The processes make and its shells start",
+has what they add). The workflow and the benchmarks
+(bench/remesh, bench/coarsen) time the pipeline's stages this way."""
 
 import os
 
@@ -23,7 +25,7 @@ def write_wrappers(bin_dir, folder, tools=None):
         with open(path + ".tmp", "w") as f:
             f.write('#!/bin/bash\nstage=%s\nargs=("$@")\n'
                     'for ((i = 0; i + 1 < ${#args[@]}; i++)); do\n'
-                    '  if [ "${args[i]}" = --json ]; then stage=$(basename "${args[i+1]}" .json); fi\n'
+                    '  if [ "${args[i]}" = --json ]; then stage=${args[i+1]##*/}; stage=${stage%%.json}; fi\n'
                     'done\n'
                     'exec 3>&2\nTIMEFORMAT="$stage %%3R %%3U %%3S"\n'
                     '{ time "%s" "$@" 2>&3 3>&- ; } 2>>"${PAM_STAGE_LOG:-/dev/null}"\n' % (tool, real))
