@@ -50,28 +50,51 @@ bool on_segment(const Flat& p, const Flat& q, const Flat& r) {
   return true;
 }
 
-// Closed segments pq and rs of one plane meet.
-bool segments_meet(const Flat& p, const Flat& q, const Flat& r, const Flat& s) {
-  const Sign a = orient(p, q, r), b = orient(p, q, s), c = orient(r, s, p), d = orient(r, s, q);
-  if (a != Sign::Zero && b != Sign::Zero && c != Sign::Zero && d != Sign::Zero) return a != b && c != d;
-  return (a == Sign::Zero && on_segment(p, q, r)) || (b == Sign::Zero && on_segment(p, q, s)) ||
-         (c == Sign::Zero && on_segment(r, s, p)) || (d == Sign::Zero && on_segment(r, s, q));
-}
-
-// Point p in the closed triangle abc of one plane (abc not degenerate).
-bool point_in_triangle(const Flat& p, const Flat& a, const Flat& b, const Flat& c) {
-  const Sign o = orient(a, b, c);
-  for (const Sign s : {orient(a, b, p), orient(b, c, p), orient(c, a, p)})
-    if (s != Sign::Zero && s != o) return false;
-  return true;
-}
-
 // Closed segment pq and closed triangle abc seen along `axis` (their
-// shadows; the same as meeting when all five are in one plane).
+// shadows; the same as meeting when all five are in one plane): p or q in
+// the closed triangle (on no side's far hand, the triangle not
+// degenerate), or pq meeting one of its sides as closed segments (crossing
+// strictly, or an end of one on the other), tried in that order. The two kinds of test share their
+// orientations (p's test against side ab is orient(a, b, p), which is also
+// that side's test against p), so each is computed once, when first
+// needed, with the same points in the same order: the same answers with
+// half the orient2d calls, most of the time of the surface remesh's
+// crossing checks on holeblock xlarge (docs/remesh.md).
 bool coplanar_segment_meets_triangle(Point p, Point q, Point a, Point b, Point c, int axis) {
-  const Flat fp(p, axis), fq(q, axis), fa(a, axis), fb(b, axis), fc(c, axis);
-  return point_in_triangle(fp, fa, fb, fc) || point_in_triangle(fq, fa, fb, fc) || segments_meet(fp, fq, fa, fb) ||
-         segments_meet(fp, fq, fb, fc) || segments_meet(fp, fq, fc, fa);
+  const Flat fp(p, axis), fq(q, axis);
+  const std::array<Flat, 3> corner{Flat(a, axis), Flat(b, axis), Flat(c, axis)};
+  constexpr signed char kUnknown = 2;
+  signed char tri = kUnknown;
+  std::array<signed char, 3> side_p{kUnknown, kUnknown, kUnknown}, side_q{kUnknown, kUnknown, kUnknown},
+      through{kUnknown, kUnknown, kUnknown};
+  const auto remembered = [](signed char& slot, const Flat& x, const Flat& y, const Flat& z) {
+    if (slot == kUnknown) slot = static_cast<signed char>(orient(x, y, z));
+    return static_cast<Sign>(slot);
+  };
+  const auto next = [](std::size_t k) { return (k + 1) % 3; };
+  // orient(corner k, corner k+1, x): x against side k.
+  const auto side = [&](std::array<signed char, 3>& slots, std::size_t k, const Flat& x) {
+    return remembered(slots[k], corner[k], corner[next(k)], x);
+  };
+  // orient(p, q, corner k).
+  const auto across = [&](std::size_t k) { return remembered(through[k], fp, fq, corner[k]); };
+  const auto in_triangle = [&](std::array<signed char, 3>& slots, const Flat& x) {
+    const Sign o = remembered(tri, corner[0], corner[1], corner[2]);
+    for (std::size_t k = 0; k < 3; ++k) {
+      const Sign s = side(slots, k, x);
+      if (s != Sign::Zero && s != o) return false;
+    }
+    return true;
+  };
+  const auto meets_side = [&](std::size_t k) {
+    const Flat& r = corner[k];
+    const Flat& t = corner[next(k)];
+    const Sign sa = across(k), sb = across(next(k)), sc = side(side_p, k, fp), sd = side(side_q, k, fq);
+    if (sa != Sign::Zero && sb != Sign::Zero && sc != Sign::Zero && sd != Sign::Zero) return sa != sb && sc != sd;
+    return (sa == Sign::Zero && on_segment(fp, fq, r)) || (sb == Sign::Zero && on_segment(fp, fq, t)) ||
+           (sc == Sign::Zero && on_segment(r, t, fp)) || (sd == Sign::Zero && on_segment(r, t, fq));
+  };
+  return in_triangle(side_p, fp) || in_triangle(side_q, fq) || meets_side(0) || meets_side(1) || meets_side(2);
 }
 
 // Two triangles of one plane whose closed sets do not meet: one of their

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cstdint>
+#include <random>
 #include <vector>
 
 #include "../mesh/generated_meshes_test_support.h"
@@ -50,6 +52,91 @@ TEST(SurfaceCrossings, ANodePushedThroughTheOppositeSideIsFound) {
     if (p[0] == 0 && p[1] == 0 && p[2] == 0) p[0] = 1.5, p[1] = 0.5, p[2] = 0.5;
   }
   EXPECT_FALSE(surface_crossings(m, s).empty());
+}
+
+// Coplanar pairs, checked against closed triangles and segments in exact
+// integer arithmetic on the plane's own coordinates: random pairs on a
+// small grid (collinear points, shared sides' lines, corners on sides, one
+// triangle inside the other), in the plane z = 0 and in z = x + 2y, whose
+// crossing checks see it with y dropped. Two with no common node cross
+// when a side of one meets the other; two with a common corner when the
+// side of one opposite it meets the other (the tool's rule, surface_crossings.h).
+namespace plane {
+using P = std::array<std::int64_t, 2>;
+int orient(const P& a, const P& b, const P& c) {
+  const std::int64_t d = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+  return (d > 0) - (d < 0);
+}
+bool on_segment(const P& p, const P& q, const P& r) {
+  for (int k = 0; k < 2; ++k)
+    if (r[k] < std::min(p[k], q[k]) || r[k] > std::max(p[k], q[k])) return false;
+  return true;
+}
+bool segments_meet(const P& p, const P& q, const P& r, const P& s) {
+  const int a = orient(p, q, r), b = orient(p, q, s), c = orient(r, s, p), d = orient(r, s, q);
+  if (a && b && c && d) return a != b && c != d;
+  return (!a && on_segment(p, q, r)) || (!b && on_segment(p, q, s)) || (!c && on_segment(r, s, p)) ||
+         (!d && on_segment(r, s, q));
+}
+bool inside(const P& p, const P& a, const P& b, const P& c) {
+  const int o = orient(a, b, c);
+  for (int s : {orient(a, b, p), orient(b, c, p), orient(c, a, p)})
+    if (s != 0 && s != o) return false;
+  return true;
+}
+bool segment_meets_triangle(const P& p, const P& q, const P& a, const P& b, const P& c) {
+  return inside(p, a, b, c) || inside(q, a, b, c) || segments_meet(p, q, a, b) || segments_meet(p, q, b, c) ||
+         segments_meet(p, q, c, a);
+}
+}  // namespace plane
+
+TEST(SurfaceCrossings, CoplanarPairsAsClosedTrianglesInThePlane) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> coordinate(0, 3);
+  int crossing = 0, apart = 0;
+  for (int tilted = 0; tilted < 2; ++tilted)
+    for (int shared = 0; shared < 2; ++shared)
+      for (int it = 0; it < 4000; ++it) {
+        std::array<plane::P, 6> q;
+        for (auto& x : q) x = {coordinate(rng), coordinate(rng)};
+        // t = (0, 1, 2); u = (3, 4, 5), or (0, 4, 5) with a common corner.
+        const std::array<int, 3> t{0, 1, 2};
+        const std::array<int, 3> u{shared ? 0 : 3, 4, 5};
+        const auto distinct = [&](const std::array<int, 3>& v) {
+          return plane::orient(q[static_cast<std::size_t>(v[0])], q[static_cast<std::size_t>(v[1])],
+                               q[static_cast<std::size_t>(v[2])]) != 0;
+        };
+        if (!distinct(t) || !distinct(u)) continue;
+        bool same_point = false;
+        for (int i = 0; i < 6; ++i)
+          for (int j = i + 1; j < 6; ++j) same_point = same_point || (q[static_cast<std::size_t>(i)] == q[static_cast<std::size_t>(j)] && !(shared && i == 0 && j == 3));
+        if (same_point) continue;  // a node twice, or a common node the triangles do not share
+        const auto Q = [&](int i) { return q[static_cast<std::size_t>(i)]; };
+        bool expected;
+        if (shared) {
+          expected = plane::segment_meets_triangle(Q(1), Q(2), Q(0), Q(4), Q(5)) ||
+                     plane::segment_meets_triangle(Q(4), Q(5), Q(0), Q(1), Q(2));
+        } else {
+          expected = false;
+          for (int k = 0; k < 3; ++k) {
+            expected = expected || plane::segment_meets_triangle(Q(t[k]), Q(t[(k + 1) % 3]), Q(3), Q(4), Q(5)) ||
+                       plane::segment_meets_triangle(Q(u[k]), Q(u[(k + 1) % 3]), Q(0), Q(1), Q(2));
+          }
+        }
+        std::vector<std::array<double, 3>> p;
+        for (int i = 0; i < 6; ++i) {
+          const double x = static_cast<double>(Q(i)[0]), y = static_cast<double>(Q(i)[1]);
+          p.push_back({x, y, tilted ? x + 2 * y : 0.0});
+        }
+        const Mesh m = points(p);
+        const std::vector<Tri> s{{t[0], t[1], t[2]}, {u[0], u[1], u[2]}};
+        const bool found = !surface_crossings(m, s).empty();
+        EXPECT_EQ(found, expected) << "tilted " << tilted << " shared " << shared << " at " << it;
+        (expected ? crossing : apart) += 1;
+      }
+  // Both answers came up often enough to mean something.
+  EXPECT_GT(crossing, 1000);
+  EXPECT_GT(apart, 1000);
 }
 
 TEST(SurfaceCrossings, TrianglesThatTouchOnlyAsASurfaceShouldAreNoCrossing) {
