@@ -359,18 +359,7 @@ std::vector<Index> unique_edge_nodes(const ElementSet& elements, Index node_coun
   // node-to-element map it walks.
   std::vector<std::size_t> first(static_cast<std::size_t>(node_count) + 1, 0);
   const auto for_each_edge = [&](auto&& f) {
-    for (const ElementSpan& s : elements.spans()) {
-      const int m = nodes_per_element(s.type), ne = local_edge_count(s.type);
-      std::array<std::array<std::int8_t, 2>, 12> ends{};
-      for (int k = 0; k < ne; ++k) ends[static_cast<std::size_t>(k)] = local_edge(s.type, k);
-      for (Index i = 0; i < s.count; ++i) {
-        const Index* v = s.nodes + static_cast<std::size_t>(i) * m;
-        for (int k = 0; k < ne; ++k) {
-          const Index a = v[ends[static_cast<std::size_t>(k)][0]], b = v[ends[static_cast<std::size_t>(k)][1]];
-          f(std::min(a, b), std::max(a, b));
-        }
-      }
-    }
+    for_each_element_edge(elements, [&](Index a, Index b) { f(std::min(a, b), std::max(a, b)); });
   };
   for_each_edge([&](Index low, Index) { ++first[static_cast<std::size_t>(low) + 1]; });
   for (std::size_t n = 0; n + 1 < first.size(); ++n) first[n + 1] += first[n];

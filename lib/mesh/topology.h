@@ -130,6 +130,22 @@ struct Edges {
   Index find(Index a, Index b) const;
 };
 Edges unique_edges(const ElementSet& elements, Index node_count);
+// Calls f(a, b) for each local edge of each element of the set, span by span
+// in element order and each element's edges in local order (a shared edge
+// once per element holding it); the type's local edges are looked up once
+// per span, not per element.
+template <class F>
+void for_each_element_edge(const ElementSet& elements, F&& f) {
+  for (const ElementSpan& s : elements.spans()) {
+    const int m = nodes_per_element(s.type), ne = local_edge_count(s.type);
+    std::array<std::array<std::int8_t, 2>, 12> ends{};
+    for (int k = 0; k < ne; ++k) ends[static_cast<std::size_t>(k)] = local_edge(s.type, k);
+    for (Index i = 0; i < s.count; ++i) {
+      const Index* v = s.nodes + static_cast<std::size_t>(i) * m;
+      for (int k = 0; k < ne; ++k) f(v[ends[static_cast<std::size_t>(k)][0]], v[ends[static_cast<std::size_t>(k)][1]]);
+    }
+  }
+}
 // The ev2v of unique_edges alone, without the adjacency, for a pass over the
 // edges that needs only their nodes (a density count): the same pairs in
 // the same order.

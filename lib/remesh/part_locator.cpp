@@ -14,8 +14,8 @@ namespace pam::remesh {
 // lies outside of, its smallest weight below 0 by far more than rounding,
 // so where one of those holds the point (a smallest weight >= 0) it is the
 // tet the whole scan finds, and only a point no old tet holds is scanned
-// against all (a whole-mesh region, one scan per TetGen node, was a quarter
-// of remesh-region's time on holeblock's xlarge copy: docs/remesh.md).
+// against all (a whole-mesh region, one scan per TetGen node, was a large
+// share of remesh-region's time; docs/remesh.md has the figures).
 // The boxed tets are found through a grid of cells over the boxes, each
 // cell listing in part order the positive tets whose box meets it: a box
 // that holds the point meets the point's cell (the cell of a coordinate is
@@ -153,23 +153,26 @@ std::size_t PartLocator::cell_index(int x, int y, int z) const {
 
 // The tets in order (only the positive ones, only those whose box holds
 // p): the first with the largest smallest weight.
+void PartLocator::try_tet(std::size_t i, const double* p, double& best, Index& tet, std::array<double, 4>& w) const {
+  const Index* v = mesh_.block(ElementType::Tetrahedron).element(static_cast<std::size_t>(tets_[i]));
+  const auto bw = simplex::tet_barycentric(mesh_.point(v[0]), mesh_.point(v[1]), mesh_.point(v[2]), mesh_.point(v[3]), p);
+  const double m = std::min({bw[0], bw[1], bw[2], bw[3]});
+  if (m > best) {
+    best = m;
+    tet = tets_[i];
+    w = bw;
+  }
+}
+
 void PartLocator::scan(const double* p, bool positive_only, bool boxed, double& best, Index& tet,
                        std::array<double, 4>& w) const {
-  const ElementBlock& block = mesh_.block(ElementType::Tetrahedron);
   for (std::size_t i = 0; i < tets_.size(); ++i) {
     if (positive_only && !positive_[i]) continue;
     if (boxed) {
       const double* b = box_.data() + 6 * i;
       if (p[0] < b[0] || p[1] < b[1] || p[2] < b[2] || p[0] > b[3] || p[1] > b[4] || p[2] > b[5]) continue;
     }
-    const Index* v = block.element(static_cast<std::size_t>(tets_[i]));
-    const auto bw = simplex::tet_barycentric(mesh_.point(v[0]), mesh_.point(v[1]), mesh_.point(v[2]), mesh_.point(v[3]), p);
-    const double m = std::min({bw[0], bw[1], bw[2], bw[3]});
-    if (m > best) {
-      best = m;
-      tet = tets_[i];
-      w = bw;
-    }
+    try_tet(i, p, best, tet, w);
   }
 }
 
@@ -179,20 +182,12 @@ void PartLocator::scan(const double* p, bool positive_only, bool boxed, double& 
 // compares), as the boxed scan found.
 void PartLocator::scan_cell(const double* p, double& best, Index& tet, std::array<double, 4>& w) const {
   if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) return;
-  const ElementBlock& block = mesh_.block(ElementType::Tetrahedron);
   const std::size_t c = cell_index(cell_of(p[0], 0), cell_of(p[1], 1), cell_of(p[2], 2));
   for (std::size_t j = start_[c]; j < start_[c + 1]; ++j) {
     const std::size_t i = static_cast<std::size_t>(listed_[j]);
     const double* b = box_.data() + 6 * i;
     if (p[0] < b[0] || p[1] < b[1] || p[2] < b[2] || p[0] > b[3] || p[1] > b[4] || p[2] > b[5]) continue;
-    const Index* v = block.element(static_cast<std::size_t>(tets_[i]));
-    const auto bw = simplex::tet_barycentric(mesh_.point(v[0]), mesh_.point(v[1]), mesh_.point(v[2]), mesh_.point(v[3]), p);
-    const double m = std::min({bw[0], bw[1], bw[2], bw[3]});
-    if (m > best) {
-      best = m;
-      tet = tets_[i];
-      w = bw;
-    }
+    try_tet(i, p, best, tet, w);
   }
 }
 

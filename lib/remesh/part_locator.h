@@ -32,6 +32,9 @@ class PartLocator {
   std::size_t cell_index(int x, int y, int z) const;
   void scan(const double* p, bool positive_only, bool boxed, double& best, Index& tet, std::array<double, 4>& w) const;
   void scan_cell(const double* p, double& best, Index& tet, std::array<double, 4>& w) const;
+  // The part's tet i tried for p: kept when p's smallest weight in it is the
+  // largest so far.
+  void try_tet(std::size_t i, const double* p, double& best, Index& tet, std::array<double, 4>& w) const;
   void finish(const double* p, bool grid, Index& tet, std::array<double, 4>& w) const;
 
   const Mesh& mesh_;

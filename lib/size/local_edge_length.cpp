@@ -1,8 +1,6 @@
 #include "size/local_edge_length.h"
 
-#include <array>
 #include <cmath>
-#include <cstdint>
 
 #include "mesh/topology.h"
 
@@ -13,27 +11,17 @@ namespace {
 // element holding it, so edges shared by more elements weigh more (refine's
 // guard was measured against this weighting).
 void add_edges(const Mesh& mesh, const ElementSet& elements, std::vector<double>& sum, std::vector<int>& count) {
-  // Span by span, in element order (the sums add in the same order); the
-  // type's local edges looked up once per span, not per element.
-  for (const ElementSpan& s : elements.spans()) {
-    const int m = nodes_per_element(s.type), ne = local_edge_count(s.type);
-    std::array<std::array<std::int8_t, 2>, 12> ends{};
-    for (int k = 0; k < ne; ++k) ends[static_cast<std::size_t>(k)] = local_edge(s.type, k);
-    for (Index i = 0; i < s.count; ++i) {
-      const Index* v = s.nodes + static_cast<std::size_t>(i) * m;
-      for (int k = 0; k < ne; ++k) {
-        const Index p = v[ends[static_cast<std::size_t>(k)][0]], q = v[ends[static_cast<std::size_t>(k)][1]];
-        const double* a = mesh.point(p);
-        const double* b = mesh.point(q);
-        const double length =
-            std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
-        for (const Index n : {p, q}) {
-          sum[static_cast<std::size_t>(n)] += length;
-          ++count[static_cast<std::size_t>(n)];
-        }
-      }
+  // In element order, so the sums add in the same order.
+  for_each_element_edge(elements, [&](Index p, Index q) {
+    const double* a = mesh.point(p);
+    const double* b = mesh.point(q);
+    const double length =
+        std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+    for (const Index n : {p, q}) {
+      sum[static_cast<std::size_t>(n)] += length;
+      ++count[static_cast<std::size_t>(n)];
     }
-  }
+  });
 }
 
 void divide(std::vector<double>& sum, const std::vector<int>& count) {
