@@ -13,7 +13,7 @@ DefineConstant[
   r         = {0.4, Name "Parameters/r"},         // fillet radius
   h        = {1, Name "Mesh/h"},
   analysis = {0, Name "Mesh/analysis"},
-  mapped   = {1, Name "Mesh/mapped"}      // 1: the profile mapped block by block (the paper's Figure 1); 0: paved (Blossom)
+  mapped   = {1, Name "Mesh/mapped"}      // 1: the profile mapped block by block; 0: paved (Blossom)
 ];
 t = thickness;
 
@@ -44,7 +44,7 @@ Else
   // fillet_warp.py then pulls the horizontal leg's top down onto the design
   // geometry (the top face and the fillet), so every node lies on the model.
   If (mapped)
-    // Mapped as Cubit's submap meshes an L (the paper's Figure 1): the
+    // Mapped as Cubit's submap meshes an L: the
     // profile cut into the corner and the two legs, each a transfinite
     // block, so the layers of hexes run straight across each leg and a
     // change of a leg's length is a change across its layers (§5.2.2).
