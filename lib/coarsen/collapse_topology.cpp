@@ -89,6 +89,26 @@ void segment_neighbours(const TetComplex& c, Index x, std::span<const Index> sta
   sort_unique(out);
 }
 
+// Calls side(a, b) for the side opposite `centre` of each triangle of `ref`
+// on a face of the star's tets, until side returns false (then false): the
+// centre's surface link on that ref, side by side.
+template <class Star, class Side>
+bool link_sides(const TetComplex& c, const Star& star, Index centre, Ref ref, Side&& side) {
+  for (Index t : star) {
+    const int sx = c.slot_of(t, centre);
+    for (int k = 0; k < 4; ++k) {
+      if (k == sx) continue;
+      const Index tri = c.face_triangle(t, k);
+      if (tri == kNoIndex || c.triangles[tri].ref != ref) continue;
+      Index other[2], n = 0;
+      for (Index v : c.triangles[tri].nodes)
+        if (v != centre) other[n++] = v;
+      if (!side(other[0], other[1])) return false;
+    }
+  }
+  return true;
+}
+
 bool disjoint(const std::vector<std::uint64_t>& a, const std::vector<std::uint64_t>& b) {
   return common_within(a, b, std::vector<std::uint64_t>{});
 }
@@ -334,24 +354,6 @@ bool TetLinkCheck::holds(const TetComplex& c, Index a, Index b, std::span<const 
   const auto in_b = [&](Index v) { return in_link_b_[static_cast<std::size_t>(v)] == s; };
   const auto in_ab = [&](Index v) { return in_link_ab_[static_cast<std::size_t>(v)] == s; };
   const auto contains = [](const auto& list, const auto& x) { return std::find(list.begin(), list.end(), x) != list.end(); };
-  // Calls side(a, b) for the side opposite `centre` of each triangle of
-  // `ref` on a face of the star's tets, until side returns false (then
-  // false): the centre's surface link on that ref, side by side.
-  const auto link_sides = [&c](const auto& star, Index centre, Ref ref, auto&& side) {
-    for (Index t : star) {
-      const int sx = c.slot_of(t, centre);
-      for (int k = 0; k < 4; ++k) {
-        if (k == sx) continue;
-        const Index tri = c.face_triangle(t, k);
-        if (tri == kNoIndex || c.triangles[tri].ref != ref) continue;
-        Index other[2], n = 0;
-        for (Index v : c.triangles[tri].nodes)
-          if (v != centre) other[n++] = v;
-        if (!side(other[0], other[1])) return false;
-      }
-    }
-    return true;
-  };
   // a's link, walked against those.
   for (Index t : star_a) {
     const int sa = c.slot_of(t, a);
@@ -402,24 +404,6 @@ bool tet_link_condition_constrained(const TetComplex& c, const TetCollapse& col,
   for (Index tri : col.old_triangles) refs.push_back(c.triangles[tri].ref);
   sort_unique(refs);
   const auto contains = [](const auto& list, const auto& x) { return std::find(list.begin(), list.end(), x) != list.end(); };
-  // Calls side(a, b) for the side opposite `centre` of each triangle of
-  // `ref` on a face of the star's tets, until side returns false (then
-  // false): the centre's surface link on that ref, side by side.
-  const auto link_sides = [&c](const auto& star, Index centre, Ref ref, auto&& side) {
-    for (Index t : star) {
-      const int sx = c.slot_of(t, centre);
-      for (int k = 0; k < 4; ++k) {
-        if (k == sx) continue;
-        const Index tri = c.face_triangle(t, k);
-        if (tri == kNoIndex || c.triangles[tri].ref != ref) continue;
-        Index other[2], n = 0;
-        for (Index v : c.triangles[tri].nodes)
-          if (v != centre) other[n++] = v;
-        if (!side(other[0], other[1])) return false;
-      }
-    }
-    return true;
-  };
   for (Ref ref : refs) {
     // The surface link of kept on `ref` (the nodes sharing one of its
     // triangles of that ref, marked, and those triangles' opposite sides),
@@ -428,7 +412,7 @@ bool tet_link_condition_constrained(const TetComplex& c, const TetCollapse& col,
     // intersected; a unit test compares the two).
     in_kept_link.clear(static_cast<std::size_t>(c.node_count()));
     ek.clear();
-    link_sides(kept_star, col.kept, ref, [&](Index a, Index b) {
+    link_sides(c, kept_star, col.kept, ref, [&](Index a, Index b) {
       in_kept_link.add(a);
       in_kept_link.add(b);
       ek.push_back(edge_key(a, b));
@@ -444,7 +428,7 @@ bool tet_link_condition_constrained(const TetComplex& c, const TetCollapse& col,
     // The face's border (its segments) would close the links with a ghost
     // of its own; the nodes common through it are the ends of segments,
     // which the curve check below covers, so only the apexes are allowed.
-    const bool joined_only_at_apexes = link_sides(col.star, col.removed, ref, [&](Index a, Index b) {
+    const bool joined_only_at_apexes = link_sides(c, col.star, col.removed, ref, [&](Index a, Index b) {
       for (Index v : {a, b})
         if (in_kept_link.has(v) && !contains(apexes, v)) return false;
       return !contains(ek, edge_key(a, b));
