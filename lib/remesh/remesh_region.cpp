@@ -69,6 +69,7 @@ struct Attempt {
   std::vector<HoleFilling> fillings;  // per part
   std::string failure;
   int layers = 0;
+  bool whole = false;        // widened to the whole mesh (RemeshOptions::whole_above)
   std::int64_t failing = 0;  // new tets that fail the bounds, and triangles left over the bound in the region
   bool hopeless = false;     // a larger region cannot do better
 };
@@ -126,6 +127,11 @@ Attempt try_region(const Mesh& input, const TetFaces& faces, const std::vector<s
   std::vector<std::uint8_t> in = seeds;
   add_node_rings(faces, input, in, layers);
   Attempt a;
+  const auto taken = static_cast<double>(std::count(in.begin(), in.end(), std::uint8_t{1}));
+  if (taken < static_cast<double>(in.size()) && taken > o.whole_above * static_cast<double>(in.size())) {
+    std::fill(in.begin(), in.end(), std::uint8_t{1});
+    a.whole = true;
+  }
   a.region = manifold_region(faces, input, std::move(in));
   if (region_meets_crossing(a.region, crossings)) {
     char at[96];
@@ -288,6 +294,7 @@ RemeshResult remesh_tets(const Mesh& mesh, std::span<const std::uint8_t> seeds, 
     if (whole || a.hopeless) break;  // the whole mesh, or a fold every larger region has: nothing to try
   }
   s.layers = kept.layers;
+  s.whole = kept.whole;
   if (!found) {
     result.mesh = mesh;
     result.lineage = unchanged_lineage(mesh);

@@ -43,6 +43,12 @@ struct RemeshOptions {
   double min_dihedral = 10;   // degrees: a tet fails under it; TetGen's /D bound (0: no dihedral bound)
   int layers = 1;             // K: rings of tets around the failing ones
   int max_attempts = 4;       // fillings tried, each with one more ring
+  // A region whose rings take in more than this share of the mesh's tets
+  // is widened to the whole mesh at once: the rings after it would each
+  // fill nearly the whole mesh again for the few tets they keep, and the
+  // whole mesh's filling is the one such a search ends at (docs/remesh.md,
+  // "Most of the mesh"). 1 turns it off.
+  double whole_above = 0.5;
   // With a model: the radius-edge bound the region's model-face triangles
   // are refined to (surface_remesh.h; at most radius_edge). Below the
   // gate's B because a tet on a triangle near B is over B and TetGen's -Y
@@ -63,6 +69,7 @@ struct RemeshStats {
   std::int64_t failing_before = 0, inverted_before = 0;  // failing counts inverted ones
   int attempts = 0;  // fillings tried (0: nothing failed)
   int layers = 0;    // rings around the failing tets in the attempt kept
+  bool whole = false;  // that attempt's region was widened to the whole mesh (whole_above)
   std::int64_t pinched_edges = 0, pinched_vertices = 0;  // grown over, in the attempt kept
   std::vector<RemeshPart> parts;
   std::int64_t region_tets = 0;  // removed

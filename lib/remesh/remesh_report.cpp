@@ -22,6 +22,7 @@ Json remesh_report(const std::string& input, const std::string& output, int exit
                       {"min_dihedral", o.min_dihedral},
                       {"layers", o.layers},
                       {"max_attempts", o.max_attempts},
+                      {"whole_above", o.whole_above},
                       {"surface_radius_edge", o.surface_radius_edge}};
   j["failing"] = Json{{"before", s.failing_before},
                       {"inverted_before", s.inverted_before},
@@ -30,6 +31,7 @@ Json remesh_report(const std::string& input, const std::string& output, int exit
   Json region;
   region["attempts"] = s.attempts;
   region["layers"] = s.layers;
+  region["whole"] = s.whole;
   region["tets"] = s.region_tets;
   region["pinched_edges"] = s.pinched_edges;
   region["pinched_vertices"] = s.pinched_vertices;

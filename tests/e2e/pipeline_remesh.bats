@@ -58,6 +58,10 @@ invariants() {
   [ "$(json_value "$out/after-refine-gate.json" 'r["exit_code"]')" = 1 ]
   [ "$(json_value "$out/remesh-region.json" 'r["remeshed"], r["region"]["failure"]')" = "(True, '')" ]
   [ "$(json_value "$out/remesh-region.json" 'r["surface"]["bad_triangles_after"] * 20 < r["surface"]["bad_triangles_before"]')" = True ]
+  # The first ring already takes more than half the tets: that attempt
+  # takes the whole mesh, and no ring after it is tried (docs/remesh.md,
+  # "Most of the mesh").
+  [ "$(json_value "$out/remesh-region.json" 'r["region"]["attempts"], r["region"]["whole"], r["tets"]["kept"]')" = "(1, True, 0)" ]
   invariants "$out" xlarge
 }
 

@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
                "meshed again on the model first (new nodes projected onto it, the border with the kept mesh\n"
                "fixed), so TetGen fills a surface that meets the bound.\n"
                "  remesh-region -i MESH -o OUT [--model MODEL [--vt VT.json]] [--radius-edge B] [--min-dihedral D] [--layers K]\n"
-               "                [--max-attempts N] [--surface-radius-edge S] [--lineage FILE] [--json REPORT|-]\n"
+               "                [--max-attempts N] [--whole-above F] [--surface-radius-edge S] [--lineage FILE] [--json REPORT|-]\n"
                "The nodes inside the region are dropped and the rest numbered densely; the new surface nodes and\n"
                "TetGen's are appended; --lineage says where each went. Exit 0: no tet fails the bounds after\n"
                "(with --model: and no triangle is over B); 1: some do,\n"
@@ -48,6 +48,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--max-attempts", ro.max_attempts, "fillings tried, each with one more ring than the last")
       ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  app.add_option("--whole-above", ro.whole_above,
+                 "a share of the tets: a region that takes in more is widened to the whole mesh (1: never)")
+      ->check(pam::cli::number_in(0.0, 1.0))
       ->capture_default_str();
   app.add_option("--surface-radius-edge", ro.surface_radius_edge,
                  "with --model: the radius-edge bound the region's model-face triangles are refined to (at most B: a tet "

@@ -99,6 +99,35 @@ TEST(RemeshRegion, InvertedInteriorTetsAreRemeshedAndTheRestKept) {
   expect_invariants(m, r);
 }
 
+// A region whose rings take in more than whole_above of the tets is
+// widened to the whole mesh in that attempt, not grown ring by ring; with
+// whole_above 1 it is left as its rings made it.
+TEST(RemeshRegion, ARegionOverTheWholeAboveShareTakesTheWholeMesh) {
+  Mesh m = test::tet_grid(6, 6, 6);
+  double* p = m.point(grid_node(6, 6, 3, 3, 3));
+  p[0] += 1.6;
+  p[1] += 0.3;
+  const RemeshResult rings = remesh_region(m, {.layers = 1, .max_attempts = 1, .whole_above = 1});
+  ASSERT_TRUE(rings.stats.remeshed) << rings.stats.failure;
+  EXPECT_FALSE(rings.stats.whole);
+  const double share = static_cast<double>(rings.stats.region_tets) / static_cast<double>(rings.stats.tets_before);
+  ASSERT_GT(share, 0.1);
+  ASSERT_LT(share, 0.9);
+
+  const RemeshResult above = remesh_region(m, {.layers = 1, .max_attempts = 1, .whole_above = share - 0.05});
+  ASSERT_TRUE(above.stats.remeshed) << above.stats.failure;
+  EXPECT_TRUE(above.stats.whole);
+  EXPECT_EQ(above.stats.attempts, 1);
+  EXPECT_EQ(above.stats.region_tets, above.stats.tets_before);
+  EXPECT_EQ(above.stats.tets_kept, 0);
+  EXPECT_EQ(above.stats.inverted_after, 0);
+  expect_invariants(m, above);
+
+  const RemeshResult under = remesh_region(m, {.layers = 1, .max_attempts = 1, .whole_above = share + 0.05});
+  EXPECT_FALSE(under.stats.whole);
+  EXPECT_EQ(under.stats.region_tets, rings.stats.region_tets);
+}
+
 TEST(RemeshRegion, ARegionOnTheBoundaryKeepsEveryBoundaryTriangle) {
   Mesh m = test::tet_grid(5, 5, 4);
   // A node of the z- face slid far along it: the tets under it become
