@@ -19,8 +19,7 @@ void write_lineage(OutputSet& outputs, const std::string& path, const Lineage& l
     write_mesh(m, path, options, outputs);
     return;
   }
-  outputs.add(path, tool_data ? lineage_json_text(l, tool_data->key.c_str(), &tool_data->json)
-                                        : lineage_json_text(l));
+  outputs.add(path, tool_data ? lineage_json_text(l, tool_data->key, tool_data->json_text) : lineage_json_text(l));
 }
 
 Lineage read_lineage(const std::string& path) { return lineage_from_json_text(read_file_bytes(path), path); }

@@ -3,7 +3,6 @@
 // ending in .vtk the output mesh with the lineage as data arrays
 // (lineage_arrays.h). The one writer every tool's --lineage uses.
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -12,11 +11,13 @@
 
 namespace pam::lineage {
 
-// What a tool adds of its own: an object under `key` in the JSON, arrays on
-// the mesh in the VTK file.
+// What a tool adds of its own: an object under `key` in the JSON (its text,
+// as the tool renders it: reassign writes a record per node, which it
+// prints by hand rather than build as a JSON tree), arrays on the mesh in
+// the VTK file.
 struct ToolData {
   std::string key;
-  nlohmann::ordered_json json;
+  std::string json_text;
   std::vector<DataArray> point_data;
 };
 

@@ -53,6 +53,11 @@ Index count_of(const nlohmann::json& j, const char* key, const std::string& path
 }  // namespace
 
 std::string lineage_json_text(const Lineage& l, const char* tool_data_key, const Json* tool_data) {
+  if (tool_data_key && tool_data) return lineage_json_text(l, std::string(tool_data_key), tool_data->dump());
+  return lineage_json_text(l, std::string(), std::string());
+}
+
+std::string lineage_json_text(const Lineage& l, const std::string& tool_data_key, const std::string& tool_data_text) {
   const LineageCounts c = counts(l);
   Json head;
   head["schema"] = "pam.lineage/1";
@@ -99,7 +104,12 @@ std::string lineage_json_text(const Lineage& l, const char* tool_data_key, const
   out += ']';
   out += ",\"element_source\":";
   append_int_array(out, l.element_source, [](Index e) { return e; });
-  if (tool_data_key && tool_data) out += ",\"" + std::string(tool_data_key) + "\":" + tool_data->dump();
+  if (!tool_data_key.empty()) {
+    out += ",\"";
+    out += tool_data_key;
+    out += "\":";
+    out += tool_data_text;
+  }
   out += "}\n";
   return out;
 }

@@ -31,6 +31,10 @@ namespace pam::lineage {
 std::string lineage_json_text(const Lineage& l, const char* tool_data_key = nullptr,
                               const nlohmann::ordered_json* tool_data = nullptr);
 
+// The same with the tool's object given as its JSON text (written as it is,
+// under `tool_data_key`).
+std::string lineage_json_text(const Lineage& l, const std::string& tool_data_key, const std::string& tool_data_text);
+
 // Reads a lineage file's text; BadInput naming `path` when it is not one.
 Lineage lineage_from_json_text(const std::string& text, const std::string& path);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/json_number.h"
 #include "quality/metric_catalog.h"
 
 namespace pam {
@@ -132,14 +133,31 @@ ordered_json reassign_report(const ReassignReport& r, const Mesh& copy, const Me
 lineage::ToolData lineage_tool_data(const ReassignReport& r) {
   lineage::ToolData d;
   d.key = "reassign";
-  ordered_json disp = ordered_json::array();
-  ordered_json method = ordered_json::array();
+  // {"displacement":[[dx,dy,dz],...],"method":["vertex",...]}, the text an
+  // ordered_json tree of it dumps (the method names need no escaping), a
+  // record per node: the tree cost more to build than the copy took to place
+  // on a local change at 1M tets (docs/reassign.md, "Speed").
+  std::string& out = d.json_text;
+  out.reserve(r.methods.size() * 32);
+  out += "{\"displacement\":[";
   for (std::size_t i = 0; i < r.methods.size(); ++i) {
-    disp.push_back({r.displacement[3 * i], r.displacement[3 * i + 1], r.displacement[3 * i + 2]});
-    method.push_back(placement_method_name(r.methods[i]));
+    if (i) out += ',';
+    out += '[';
+    append_json_number(out, r.displacement[3 * i]);
+    out += ',';
+    append_json_number(out, r.displacement[3 * i + 1]);
+    out += ',';
+    append_json_number(out, r.displacement[3 * i + 2]);
+    out += ']';
   }
-  d.json["displacement"] = std::move(disp);
-  d.json["method"] = std::move(method);
+  out += "],\"method\":[";
+  for (std::size_t i = 0; i < r.methods.size(); ++i) {
+    if (i) out += ',';
+    out += '"';
+    out += placement_method_name(r.methods[i]);
+    out += '"';
+  }
+  out += "]}";
   d.point_data.push_back({"reassign:displacement", 3, false, r.displacement});
   DataArray codes{"reassign:method", 1, true, {}};
   for (PlacementMethod m : r.methods) codes.values.push_back(static_cast<double>(m));
