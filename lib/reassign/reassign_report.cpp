@@ -134,9 +134,9 @@ lineage::ToolData lineage_tool_data(const ReassignReport& r) {
   lineage::ToolData d;
   d.key = "reassign";
   // {"displacement":[[dx,dy,dz],...],"method":["vertex",...]}, the text an
-  // ordered_json tree of it dumps (the method names need no escaping), a
-  // record per node: the tree cost more to build than the copy took to place
-  // on a local change at 1M tets (docs/reassign.md, "Speed").
+  // ordered_json tree of it dumps (the method names need no escaping),
+  // printed record by record: a tree of a record per node is a large share
+  // of reassign's time on a local change (docs/reassign.md, "Outputs").
   std::string& out = d.json_text;
   out.reserve(r.methods.size() * 32);
   out += "{\"displacement\":[";
