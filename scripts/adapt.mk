@@ -114,6 +114,14 @@ REASSIGN_FLAGS ?= --reach 5 --local-hex
 FIRST_SMOOTH_LAYERS ?= 0
 FIRST_SMOOTH_REGION ?= --changed-from $(OLD_MESH) $(FAILING_GATE) --layers $(FIRST_SMOOTH_LAYERS)
 REFINE_FLAGS ?=
+# refine after remesh-region (both rounds) with --keep-going: refine gives
+# up where its insertions leave more tets over the bound than it began with
+# (docs/refine.md, "Giving up"), for the first refine of a copy far from
+# its model, which remesh-region then takes over; on remesh-region's own
+# filling nothing comes after it, and booster sx4's refine after the remesh
+# gave up there, the remesh was then thrown away as no better and the
+# final gate failed (docs/pipeline.md, "After remesh-region").
+REMESH_REFINE_FLAGS ?= --keep-going
 # coarsen's own flags (it takes the gate's bounds and the old mesh's size).
 COARSEN_FLAGS ?=
 # The mesh whose density the copy should have: the old mesh. In a chain of
@@ -307,7 +315,7 @@ ID_gate        := $(call stat_of,$(BIN)/quality) $(GATE)
 ID_density     := $(abspath $(SIZE_FROM) $(SIZE_LINEAGE)) $(call stat_of,$(SIZE_FROM) $(SIZE_LINEAGE) $(BIN)/coarsen) \
                   $(COARSEN_FLAGS) $(DENSITY_FRACTION)
 ID_repair      := $(call stat_of,$(BIN)/refine $(BIN)/smooth $(BIN)/compose-lineage $(BIN)/coarsen $(BIN)/hexsheet \
-                    $(BIN)/quality $(BIN)/remesh-region) $(REFINE_FLAGS) $(HEXSHEET_FLAGS) $(REMESH_FLAGS) \
+                    $(BIN)/quality $(BIN)/remesh-region) $(REFINE_FLAGS) $(REMESH_REFINE_FLAGS) $(HEXSHEET_FLAGS) $(REMESH_FLAGS) \
                   $(REFINED_LAYERS) $(SMOOTH_FLAGS) $(RADIUS_EDGE) $(MIN_DIHEDRAL) $(COARSEN_FLAGS) $(COARSENED_LAYERS) \
                   $(abspath $(SIZE_FROM) $(SIZE_LINEAGE)) $(DENSITY_FRACTION) $(if $(PACKING),packing $(PACKING_FLAGS))
 ID_final       := $(call stat_of,$(BIN)/quality) $(GATE) $(FINAL_FORMAT)
@@ -503,7 +511,7 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	     rm -f $(OUT)/remeshed.meshb $(OUT)/remesh-region-lineage.json; \
 	   elif [ $$after_gate = 1 ]; then \
 	     $(BIN)/refine $(QUIET) -i $(OUT)/remeshed.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
-	       --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REFINE_FLAGS) \
+	       --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REFINE_FLAGS) $(REMESH_REFINE_FLAGS) \
 	       -o $(OUT)/remeshed-refined.meshb --json $(OUT)/refine-after-remesh.json \
 	       --lineage $(OUT)/refine-after-remesh-lineage.json $(call or_fail_over_1,refine-after-remesh); \
 	     $(BIN)/smooth $(QUIET) -i $(OUT)/remeshed-refined.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
@@ -532,7 +540,7 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	       rm -f $(OUT)/remeshed-2.meshb $(OUT)/remesh-region-2-lineage.json; \
 	     else \
 	       $(BIN)/refine $(QUIET) -i $(OUT)/remeshed-2.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
-	         --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REFINE_FLAGS) \
+	         --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REFINE_FLAGS) $(REMESH_REFINE_FLAGS) \
 	         -o $(OUT)/remeshed-2-refined.meshb --json $(OUT)/refine-after-remesh-2.json \
 	         --lineage $(OUT)/refine-after-remesh-2-lineage.json $(call or_fail_over_1,refine-after-remesh-2); \
 	       $(BIN)/smooth $(QUIET) -i $(OUT)/remeshed-2-refined.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \

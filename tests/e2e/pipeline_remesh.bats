@@ -76,6 +76,11 @@ invariants() {
   [ "$(json_value "$out/refine.json" 'r["exit_code"], r["stop"]["reason"]')" = "(1, 'no progress')" ]
   [ "$(json_value "$out/remesh-region.json" 'r["remeshed"], r["region"]["attempts"], r["region"]["layers"]')" = "(True, 2, 1)" ]
   [ "$(json_value "$out/summary.json" 'r["final_gate_passed"]')" = True ]
+  # The first refine may give up; the refines after each remesh round keep
+  # going (REMESH_REFINE_FLAGS, docs/pipeline.md: nothing comes after them).
+  [ "$(json_value "$out/refine.json" 'r["options"]["give_up"]')" = True ]
+  [ "$(json_value "$out/refine-after-remesh.json" 'r["options"]["give_up"]')" = False ]
+  [ "$(json_value "$out/refine-after-remesh-2.json" 'r["options"]["give_up"]')" = False ]
   invariants "$out" xlarge
 }
 
