@@ -40,6 +40,22 @@ Vec3 geometric_normal(const Mesh& mesh, const DomainElement& de) {
 }  // namespace
 
 SmoothingDomain::SmoothingDomain(const Mesh& mesh, const NodeConstraints& constraints) {
+  build_elements(mesh, constraints);
+  build_adjacency(mesh, nullptr);
+}
+
+SmoothingDomain::SmoothingDomain(const Mesh& mesh, const NodeConstraints& constraints,
+                                 const std::vector<std::uint8_t>& adjacent) {
+  build_elements(mesh, constraints);
+  restrict_adjacency(mesh, adjacent);
+}
+
+void SmoothingDomain::restrict_adjacency(const Mesh& mesh, const std::vector<std::uint8_t>& adjacent) {
+  if (adjacent.size() != mesh.node_count()) throw_internal("adjacency node flags do not match the mesh");
+  build_adjacency(mesh, &adjacent);
+}
+
+void SmoothingDomain::build_elements(const Mesh& mesh, const NodeConstraints& constraints) {
   const int top = mesh.top_dimension();
   if (top < 2)
     throw_bad_input("cannot smooth mesh", "", 0,
@@ -56,13 +72,52 @@ SmoothingDomain::SmoothingDomain(const Mesh& mesh, const NodeConstraints& constr
     for (std::size_t i = 0; i < b.size(); ++i) elements_.push_back({t, static_cast<Index>(i)});
   }
 
+  if (frame_ != OrientationFrame::Surface) return;
+  // Reference normals: the surface's normal where the element has Surface
+  // nodes, aligned with the first one so that an unoriented normal field
+  // does not cancel itself out.
+  normals_.resize(elements_.size());
+  std::vector<std::uint8_t> from_surface(elements_.size(), 0);
+  std::map<Ref, double> agreement_by_ref;  // sum of sign(geometric . surface) per face ref
+  for (std::size_t e = 0; e < elements_.size(); ++e) {
+    const ElementBlock& b = mesh.block(elements_[e].type);
+    const Index* v = b.element(elements_[e].index);
+    Vec3 sum{0, 0, 0};
+    bool any = false;
+    for (int k = 0; k < b.stride(); ++k) {
+      if (constraints.motion(v[k]) != NodeMotion::Surface) continue;
+      Vec3 n = normalized(constraints.direction(v[k], to_vec3(mesh.point(v[k]))));
+      if (any && dot(n, sum) < 0) n = -1.0 * n;
+      sum = sum + n;
+      any = true;
+    }
+    const Vec3 own = geometric_normal(mesh, elements_[e]);
+    if (any && norm(sum) > 0) {
+      normals_[e] = normalized(sum);
+      from_surface[e] = 1;
+      agreement_by_ref[b.refs[elements_[e].index]] += dot(own, normals_[e]) >= 0 ? 1.0 : -1.0;
+    } else {
+      normals_[e] = own;
+    }
+  }
+  for (std::size_t e = 0; e < elements_.size(); ++e) {
+    if (!from_surface[e]) continue;
+    const Ref r = mesh.block(elements_[e].type).refs[elements_[e].index];
+    if (agreement_by_ref[r] < 0) normals_[e] = -1.0 * normals_[e];
+  }
+}
+
+void SmoothingDomain::build_adjacency(const Mesh& mesh, const std::vector<std::uint8_t>* adjacent) {
+  const int top = mesh.top_dimension();
+  auto wanted = [&](Index n) { return !adjacent || (*adjacent)[static_cast<std::size_t>(n)] != 0; };
   const std::size_t nodes = mesh.node_count();
   node2elems_offsets_.assign(nodes + 1, 0);
   for (ElementType t : kAllElementTypes) {
     if (element_dimension(t) != top) continue;
     const ElementBlock& b = mesh.block(t);
     const std::size_t n = b.size() * static_cast<std::size_t>(b.stride());
-    for (std::size_t i = 0; i < n; ++i) ++node2elems_offsets_[static_cast<std::size_t>(b.nodes[i]) + 1];
+    for (std::size_t i = 0; i < n; ++i)
+      if (wanted(b.nodes[i])) ++node2elems_offsets_[static_cast<std::size_t>(b.nodes[i]) + 1];
   }
   for (std::size_t n = 0; n < nodes; ++n) node2elems_offsets_[n + 1] += node2elems_offsets_[n];
   node2elems_.resize(node2elems_offsets_.back());
@@ -75,7 +130,8 @@ SmoothingDomain::SmoothingDomain(const Mesh& mesh, const NodeConstraints& constr
       const int stride = b.stride();
       for (std::size_t i = 0; i < b.size(); ++i, ++e) {
         const Index* v = b.element(i);
-        for (int k = 0; k < stride; ++k) node2elems_[fill[v[k]]++] = e;
+        for (int k = 0; k < stride; ++k)
+          if (wanted(v[k])) node2elems_[fill[v[k]]++] = e;
       }
     }
   }
@@ -84,6 +140,7 @@ SmoothingDomain::SmoothingDomain(const Mesh& mesh, const NodeConstraints& constr
   // them in the same order. Gathered node by node from the elements around
   // it into one scratch list: one CSR, no list per node.
   node2neighbours_offsets_.assign(nodes + 1, 0);
+  node2neighbours_.clear();
   node2neighbours_.reserve(node2elems_.size() * 2);  // an upper bound for tets; untouched pages cost nothing
   // listed_by[m] == n: m is in n's list already (a tet's neighbour is met
   // again in most of the node's other tets), so only distinct ones are sorted.
@@ -157,39 +214,6 @@ SmoothingDomain::SmoothingDomain(const Mesh& mesh, const NodeConstraints& constr
     node2neighbours_offsets_[n + 1] = static_cast<Index>(node2neighbours_.size());
   }
 
-  if (frame_ != OrientationFrame::Surface) return;
-  // Reference normals: the surface's normal where the element has Surface
-  // nodes, aligned with the first one so that an unoriented normal field
-  // does not cancel itself out.
-  normals_.resize(elements_.size());
-  std::vector<std::uint8_t> from_surface(elements_.size(), 0);
-  std::map<Ref, double> agreement_by_ref;  // sum of sign(geometric . surface) per face ref
-  for (std::size_t e = 0; e < elements_.size(); ++e) {
-    const ElementBlock& b = mesh.block(elements_[e].type);
-    const Index* v = b.element(elements_[e].index);
-    Vec3 sum{0, 0, 0};
-    bool any = false;
-    for (int k = 0; k < b.stride(); ++k) {
-      if (constraints.motion(v[k]) != NodeMotion::Surface) continue;
-      Vec3 n = normalized(constraints.direction(v[k], to_vec3(mesh.point(v[k]))));
-      if (any && dot(n, sum) < 0) n = -1.0 * n;
-      sum = sum + n;
-      any = true;
-    }
-    const Vec3 own = geometric_normal(mesh, elements_[e]);
-    if (any && norm(sum) > 0) {
-      normals_[e] = normalized(sum);
-      from_surface[e] = 1;
-      agreement_by_ref[b.refs[elements_[e].index]] += dot(own, normals_[e]) >= 0 ? 1.0 : -1.0;
-    } else {
-      normals_[e] = own;
-    }
-  }
-  for (std::size_t e = 0; e < elements_.size(); ++e) {
-    if (!from_surface[e]) continue;
-    const Ref r = mesh.block(elements_[e].type).refs[elements_[e].index];
-    if (agreement_by_ref[r] < 0) normals_[e] = -1.0 * normals_[e];
-  }
 }
 
 ElementView SmoothingDomain::view(const Mesh& mesh, std::size_t e) const {

@@ -29,13 +29,27 @@ class SmoothingDomain {
   // Surface node keeps its own normal at construction. Throws BadInput
   // when the mesh has no triangles, quadrilaterals, tetrahedra or hexahedra.
   SmoothingDomain(const Mesh& mesh, const NodeConstraints& constraints);
+  // The same element list, frame and normals, with the adjacency of the
+  // flagged nodes only (#nodes flags): elements_of() and neighbours_of()
+  // give empty lists for the others. Smoothing a region needs the
+  // adjacency of the nodes that may move, so a region's domain costs in
+  // proportion to the region, beside one pass over the elements (smooth.h).
+  SmoothingDomain(const Mesh& mesh, const NodeConstraints& constraints, const std::vector<std::uint8_t>& adjacent);
+
+  // Replaces the adjacency by that of the flagged nodes only, as the
+  // constructor above builds it; the element list, frame and normals stay.
+  // A node's elements are listed in domain order and its neighbours
+  // ascending, whichever nodes are flagged, so a flagged node's lists are
+  // the ones the whole-mesh domain gives it.
+  void restrict_adjacency(const Mesh& mesh, const std::vector<std::uint8_t>& adjacent);
 
   OrientationFrame frame() const { return frame_; }
   std::size_t element_count() const { return elements_.size(); }
   const DomainElement& element(std::size_t e) const { return elements_[e]; }
   ElementView view(const Mesh& mesh, std::size_t e) const;
 
-  // Elements around a node: node2elems_[node2elems_offsets_[n] .. [n+1]).
+  // Elements around a node: node2elems_[node2elems_offsets_[n] .. [n+1]);
+  // none for a node whose adjacency was not built.
   const Index* elements_of(Index node, std::size_t* count) const;
   // Nodes sharing an element edge with `node`, ascending.
   const Index* neighbours_of(Index node, std::size_t* count) const;
@@ -44,6 +58,11 @@ class SmoothingDomain {
   std::size_t node_count() const { return node2elems_offsets_.size() - 1; }
 
  private:
+  // The element list, frame and normals.
+  void build_elements(const Mesh& mesh, const NodeConstraints& constraints);
+  // The adjacency of the flagged nodes (nullptr: of every node).
+  void build_adjacency(const Mesh& mesh, const std::vector<std::uint8_t>* adjacent);
+
   OrientationFrame frame_ = OrientationFrame::Volume;
   std::vector<DomainElement> elements_;
   std::vector<Vec3> normals_;  // per element; Surface frame only

@@ -16,12 +16,6 @@ std::vector<std::uint8_t> elements_below_mean_ratio(const Mesh& mesh, const Smoo
   return below;
 }
 
-std::vector<std::uint8_t> invalid_elements(const Mesh& mesh, const SmoothingDomain& domain) {
-  std::vector<std::uint8_t> invalid(domain.element_count(), 0);
-  for (std::size_t e = 0; e < invalid.size(); ++e) invalid[e] = !is_valid(mesh, domain.frame(), domain.view(mesh, e));
-  return invalid;
-}
-
 std::vector<std::uint8_t> domain_elements_from_cells(const Mesh& mesh, const SmoothingDomain& domain,
                                                      const std::vector<std::uint8_t>& cells) {
   if (cells.size() != mesh.element_count())
@@ -38,13 +32,20 @@ std::vector<std::uint8_t> domain_elements_from_cells(const Mesh& mesh, const Smo
 
 std::vector<std::uint8_t> grow_by_layers(const Mesh& mesh, const SmoothingDomain& domain,
                                          std::vector<std::uint8_t> seed, int layers) {
+  // A pass over the elements per ring rather than the node-to-element
+  // adjacency, which the region's domain builds only once it knows the
+  // region: an element joins when one of its nodes is a node of the ring
+  // before, the same elements the adjacency would give.
   for (int layer = 0; layer < layers; ++layer) {
     const std::vector<std::uint8_t> nodes = nodes_of_elements(mesh, domain, seed);
-    for (std::size_t n = 0; n < nodes.size(); ++n) {
-      if (!nodes[n]) continue;
-      std::size_t count = 0;
-      const Index* elems = domain.elements_of(static_cast<Index>(n), &count);
-      for (std::size_t i = 0; i < count; ++i) seed[elems[i]] = 1;
+    for (std::size_t e = 0; e < seed.size(); ++e) {
+      if (seed[e]) continue;
+      const ElementView v = domain.view(mesh, e);
+      for (int k = 0; k < nodes_per_element(v.type); ++k)
+        if (nodes[static_cast<std::size_t>(v.nodes[k])]) {
+          seed[e] = 1;
+          break;
+        }
     }
   }
   return seed;

@@ -24,10 +24,8 @@ std::vector<std::uint8_t> elements_below_mean_ratio(const Mesh& mesh, const Smoo
 std::vector<std::uint8_t> domain_elements_from_cells(const Mesh& mesh, const SmoothingDomain& domain,
                                                      const std::vector<std::uint8_t>& cells);
 
-// Domain elements that fail the exact validity test (inverted or flat).
-std::vector<std::uint8_t> invalid_elements(const Mesh& mesh, const SmoothingDomain& domain);
-
-// seed grown by `layers` rings of node-adjacent elements.
+// seed grown by `layers` rings of node-adjacent elements. Needs no
+// adjacency of the domain (a pass over its elements per ring).
 std::vector<std::uint8_t> grow_by_layers(const Mesh& mesh, const SmoothingDomain& domain,
                                          std::vector<std::uint8_t> seed, int layers);
 

@@ -156,6 +156,77 @@ TEST(SmoothSmooth, ChangedCellsSelectTheRegion) {
   EXPECT_THROW(smooth_mesh(u, box, wrong), pam::Error);
 }
 
+TEST(SmoothSmooth, ARegionsReportIsTheWholeMeshMeasuredAfresh) {
+  // A region's smoothing measures again only the elements around the nodes
+  // it moved: its figures must be those of the whole mesh measured anew,
+  // bit for bit, and the nodes outside the region must not have moved.
+  for (SmoothMethod method : kMethods)
+    for (ElementType type : kTypes) {
+      Mesh m = grid(type, 4);
+      const BoxConstraints box(m);
+      testing::perturb(m, box, 0.25, 0.35, 7);
+      const Mesh input = m;
+      SmoothOptions o;
+      o.method = method;
+      o.changed_cells.assign(m.element_count(), 0);
+      const std::size_t first = m.cell_offset(type);
+      for (std::size_t e = 0; e < m.block(type).size(); e += 7) o.changed_cells[first + e] = 1;
+      o.layers = 1;
+      const SmoothReport r = smooth_mesh(m, box, o);
+      ASSERT_GT(r.nodes_moved, 0u) << smooth_method_name(method) << " " << element_type_name(type);
+      const SmoothingDomain d(m, box);
+      const QualitySummary fresh = quality_summary(m, d);
+      EXPECT_EQ(r.after.elements, fresh.elements);
+      EXPECT_EQ(r.after.inverted, fresh.inverted);
+      EXPECT_EQ(r.after.worst_mean_ratio, fresh.worst_mean_ratio) << smooth_method_name(method);
+      EXPECT_EQ(r.after.mean_mean_ratio, fresh.mean_mean_ratio) << smooth_method_name(method);
+      const QualitySummary before = quality_summary(input, SmoothingDomain(input, box));
+      EXPECT_EQ(r.before.mean_mean_ratio, before.mean_mean_ratio);
+      EXPECT_EQ(r.before.worst_mean_ratio, before.worst_mean_ratio);
+    }
+}
+
+TEST(SmoothSmooth, AGrownRegionKeepsEveryOtherNodeInPlace) {
+  // One poor tet grown by two rings (by passes over the elements, before
+  // any adjacency is built): the region has the elements the definition
+  // gives, the run is repeatable, and no node outside the region moves.
+  Mesh a = testing::cube_grid(4, ElementType::Tetrahedron);
+  const BoxConstraints box(a);
+  testing::perturb(a, box, 0.25, 0.35, 11);
+  const Mesh input = a;
+  SmoothOptions o;
+  o.poor_cells.assign(a.element_count(), 0);
+  o.poor_cells[a.cell_offset(ElementType::Tetrahedron) + 100] = 1;
+  o.layers = 2;
+  Mesh b = input;
+  const SmoothReport ra = smooth_mesh(a, box, o);
+  const SmoothReport rb = smooth_mesh(b, box, o);
+  EXPECT_EQ(a.coords, b.coords);
+  EXPECT_EQ(ra.nodes_moved, rb.nodes_moved);
+  // The region: two rings around tet 100, by the definition (a node of the ring before).
+  const ElementBlock& tets = input.block(ElementType::Tetrahedron);
+  std::vector<std::uint8_t> in(tets.size(), 0);
+  in[100] = 1;
+  for (int layer = 0; layer < 2; ++layer) {
+    std::vector<std::uint8_t> nodes(input.node_count(), 0);
+    for (std::size_t e = 0; e < tets.size(); ++e)
+      if (in[e])
+        for (int k = 0; k < 4; ++k) nodes[static_cast<std::size_t>(tets.element(e)[k])] = 1;
+    for (std::size_t e = 0; e < tets.size(); ++e)
+      for (int k = 0; k < 4; ++k) in[e] = in[e] || nodes[static_cast<std::size_t>(tets.element(e)[k])];
+  }
+  EXPECT_EQ(ra.elements_selected, static_cast<std::size_t>(std::count(in.begin(), in.end(), 1)));
+  std::vector<std::uint8_t> region_nodes(input.node_count(), 0);
+  for (std::size_t e = 0; e < tets.size(); ++e)
+    if (in[e])
+      for (int k = 0; k < 4; ++k) region_nodes[static_cast<std::size_t>(tets.element(e)[k])] = 1;
+  for (std::size_t n = 0; n < input.node_count(); ++n) {
+    if (region_nodes[n]) continue;
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(a.coords[3 * n + k], input.coords[3 * n + k]) << "node " << n;
+  }
+  EXPECT_GT(ra.nodes_moved, 0u);
+}
+
 TEST(SmoothSmooth, OptimizeImprovesEveryElementType) {
   for (ElementType type : kTypes) {
     const int n = element_dimension(type) == 3 ? 4 : 6;

@@ -51,6 +51,50 @@ TEST(SmoothSmoothingDomain, NeighboursAreTheEdgeNeighboursOfTheTopology) {
   }
 }
 
+TEST(SmoothSmoothingDomain, RestrictedAdjacencyIsTheWholeOnesForTheFlaggedNodes) {
+  // The flagged nodes get the very lists the whole-mesh domain gives them
+  // (element order, ascending neighbours); the others none; the element
+  // list is the whole mesh's either way.
+  const Mesh m = cube_grid(3, ElementType::Tetrahedron);
+  const FreeExceptListed all_free({});
+  const SmoothingDomain whole(m, all_free);
+  std::vector<std::uint8_t> flagged(m.node_count(), 0);
+  for (Index n : {grid_node(3, 1, 1, 1), grid_node(3, 2, 1, 1), grid_node(3, 0, 0, 0), grid_node(3, 3, 3, 2)})
+    flagged[static_cast<std::size_t>(n)] = 1;
+  SmoothingDomain part(m, all_free, flagged);
+  auto lists_match = [&](const SmoothingDomain& d, const std::vector<std::uint8_t>& on) {
+    EXPECT_EQ(d.element_count(), whole.element_count());
+    for (Index n = 0; n < static_cast<Index>(m.node_count()); ++n) {
+      std::size_t count = 0, whole_count = 0;
+      const Index* around = d.elements_of(n, &count);
+      const Index* whole_around = whole.elements_of(n, &whole_count);
+      const Index* nbrs = nullptr;
+      std::size_t nbr_count = 0, whole_nbr_count = 0;
+      nbrs = d.neighbours_of(n, &nbr_count);
+      const Index* whole_nbrs = whole.neighbours_of(n, &whole_nbr_count);
+      if (on[static_cast<std::size_t>(n)]) {
+        EXPECT_EQ(std::vector<Index>(around, around + count),
+                  std::vector<Index>(whole_around, whole_around + whole_count)) << "node " << n;
+        EXPECT_EQ(std::vector<Index>(nbrs, nbrs + nbr_count),
+                  std::vector<Index>(whole_nbrs, whole_nbrs + whole_nbr_count)) << "node " << n;
+      } else {
+        EXPECT_EQ(count, 0u) << "node " << n;
+        EXPECT_EQ(nbr_count, 0u) << "node " << n;
+      }
+    }
+  };
+  lists_match(part, flagged);
+  // Restricted again to other nodes: the earlier lists are gone.
+  std::vector<std::uint8_t> others(m.node_count(), 0);
+  others[static_cast<std::size_t>(grid_node(3, 2, 2, 2))] = 1;
+  part.restrict_adjacency(m, others);
+  lists_match(part, others);
+  // Every node flagged: the whole-mesh adjacency.
+  part.restrict_adjacency(m, std::vector<std::uint8_t>(m.node_count(), 1));
+  lists_match(part, std::vector<std::uint8_t>(m.node_count(), 1));
+  EXPECT_THROW(part.restrict_adjacency(m, std::vector<std::uint8_t>(3, 1)), pam::Error);
+}
+
 TEST(SmoothSmoothingDomain, FramesFollowTheMesh) {
   const FreeExceptListed all_free({});
   EXPECT_EQ(SmoothingDomain(square_grid(2, ElementType::Triangle), all_free).frame(), OrientationFrame::Plane);
