@@ -99,6 +99,19 @@ std::vector<std::uint8_t> changed_cells(const Mesh& mesh, const Mesh& reference)
       std::fill_n(changed.begin() + offset, block.size(), 1);
       continue;
     }
+    // The block as it was, element for element (a repair that kept the
+    // connectivity: reassign's copy, a smoothing): each element is its own
+    // old element, so it changed exactly when one of its nodes did. No
+    // tuples to file or look up.
+    if (block.nodes == old_block.nodes) {
+      for (std::size_t e = 0; e < block.size(); ++e) {
+        const Index* nodes = block.element(e);
+        bool kept = true;
+        for (int k = 0; k < stride && kept; ++k) kept = node_kept[static_cast<std::size_t>(nodes[k])] != 0;
+        changed[offset + e] = kept ? 0 : 1;
+      }
+      continue;
+    }
     // Kept nodes are below `shared`, so every tuple looked up is in range.
     const TuplesByLowestNode old_tuples(old_block, shared);
     // Lookups land in random buckets: each is prefetched a few elements

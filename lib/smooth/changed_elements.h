@@ -17,8 +17,10 @@ namespace pam::smooth {
 // quads, tets, hexes): 1 where no element of the same type in `reference`
 // has the same set of node ids, or where one of its nodes lies elsewhere in
 // `reference` or is not there at all (sliver removal moves old nodes; new
-// nodes are appended). Sorted node tuples and binary search: O(n log n),
-// deterministic.
+// nodes are appended). Tuples filed by their lowest node and looked up
+// there: O(n), deterministic. A block whose connectivity is the reference's
+// own (the same node ids, element for element) needs no lookup: an element
+// changed where one of its nodes did.
 std::vector<std::uint8_t> changed_cells(const Mesh& mesh, const Mesh& reference);
 
 }  // namespace pam::smooth

@@ -85,6 +85,42 @@ TEST(SmoothChangedElements, AMovedNodeChangesTheElementsAroundIt) {
   EXPECT_EQ(count(changed), around);
 }
 
+TEST(SmoothChangedElements, TheSameConnectivityAgreesWithTheLookup) {
+  // A copy with the reference's own connectivity (no tuple lookup needed)
+  // against the same copy compared with a reference whose elements are in
+  // another order (found by lookup): the same flags, over tets and their
+  // boundary triangles, with nodes moved in and on the boundary.
+  Mesh reference = testing::cube_grid(3, ElementType::Tetrahedron);
+  const ElementBlock& tets = reference.block(ElementType::Tetrahedron);
+  for (std::size_t e = 0; e < tets.size(); e += 5) {
+    const Index tri[3] = {tets.element(e)[0], tets.element(e)[1], tets.element(e)[2]};
+    reference.block(ElementType::Triangle).add(tri, 2);
+  }
+  Mesh m = reference;
+  for (Index n : {testing::grid_node(3, 1, 1, 1), testing::grid_node(3, 0, 2, 3), testing::grid_node(3, 2, 2, 1)})
+    m.point(n)[2] += 0.01;
+  const std::vector<std::uint8_t> same = changed_cells(m, reference);
+  Mesh shuffled = reference;
+  for (ElementType t : {ElementType::Triangle, ElementType::Tetrahedron}) {
+    ElementBlock& b = shuffled.block(t);
+    std::rotate(b.nodes.begin(), b.nodes.begin() + 3 * b.stride(), b.nodes.end());
+  }
+  ASSERT_NE(shuffled.block(ElementType::Tetrahedron).nodes, m.block(ElementType::Tetrahedron).nodes);
+  EXPECT_EQ(same, changed_cells(m, shuffled));
+  std::size_t expected = 0;
+  for (ElementType t : {ElementType::Triangle, ElementType::Tetrahedron}) {
+    const ElementBlock& b = m.block(t);
+    for (std::size_t e = 0; e < b.size(); ++e) {
+      bool moved = false;
+      for (int k = 0; k < b.stride(); ++k) moved = moved || m.point(b.element(e)[k])[2] != reference.point(b.element(e)[k])[2];
+      expected += moved;
+      EXPECT_EQ(same[m.cell_offset(t) + e], moved ? 1 : 0) << element_type_name(t) << " " << e;
+    }
+  }
+  EXPECT_GT(expected, 0u);
+  EXPECT_EQ(count(same), expected);
+}
+
 TEST(SmoothChangedElements, TypesAreComparedApart) {
   // A triangle over three nodes of a tet is not that tet's face "kept":
   // only a triangle of the reference can match a triangle.
