@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -114,38 +115,63 @@ namespace {
 // bucketed by it (a counting sort, in file order within a bucket) and only
 // the few in a bucket are compared: linear, and cache-friendly where node
 // numbers follow the elements, as a hash table or a sort of all the keys is not.
+// A bucket holds each element's id and a signature of its node multiset
+// (the same for any node order): 8 bytes an element rather than its sorted
+// nodes, and two elements' nodes are compared, sorted, only when their
+// signatures agree, which for a valid mesh is almost never (BENCHMARKS.md,
+// bench/scaling's bracket, has the figures).
 template <int N>
 std::optional<std::pair<std::size_t, std::size_t>> first_repeated_element(const ElementBlock& b,
                                                                           std::size_t node_count) {
+  using Nodes = std::array<Index, N>;
   struct Keyed {
-    std::array<Index, N> nodes;  // sorted
+    Nodes nodes;  // sorted
     Index element;
   };
+  struct Entry {
+    std::uint32_t signature;
+    Index element;
+  };
+  const auto lowest = [](const Index* v) {
+    Index lo = v[0];
+    for (int i = 1; i < N; ++i) lo = std::min(lo, v[i]);
+    return lo;
+  };
+  // A sum of mixed node ids: equal node multisets give equal signatures.
+  const auto signature = [](const Index* v) {
+    std::uint32_t sum = 0;
+    for (int i = 0; i < N; ++i) {
+      const std::uint32_t x = static_cast<std::uint32_t>(v[i]) * 0x9E3779B1u;
+      sum += x ^ (x >> 15);
+    }
+    return sum;
+  };
+  const auto sorted = [&](Index e) {
+    Nodes k;
+    std::copy(b.element(static_cast<std::size_t>(e)), b.element(static_cast<std::size_t>(e)) + N, k.begin());
+    for (int i = 1; i < N; ++i)
+      for (int j = i; j > 0 && k[j - 1] > k[j]; --j) std::swap(k[j - 1], k[j]);
+    return k;
+  };
   // std::array's ==, node by node: the same answer without its call to memcmp.
-  const auto same_nodes = [](const std::array<Index, N>& x, const std::array<Index, N>& y) {
+  const auto same_nodes = [](const Nodes& x, const Nodes& y) {
     for (int i = 0; i < N; ++i)
       if (x[i] != y[i]) return false;
     return true;
   };
   const std::size_t n = b.size();
   std::vector<Index> start(node_count + 1, 0);
-  for (std::size_t e = 0; e < n; ++e) {
-    const Index* v = b.element(e);
-    ++start[static_cast<std::size_t>(*std::min_element(v, v + N)) + 1];
-  }
+  for (std::size_t e = 0; e < n; ++e) ++start[static_cast<std::size_t>(lowest(b.element(e))) + 1];
   for (std::size_t i = 1; i <= node_count; ++i) start[i] += start[i - 1];
   // Default-initialised: every slot is written below, so zeroing them
   // first would be a pass over as many bytes as the elements take, for
   // nothing.
-  const std::unique_ptr<Keyed[]> slots(new Keyed[n]);
-  Keyed* const bucketed = slots.get();
+  const std::unique_ptr<Entry[]> slots(new Entry[n]);
+  Entry* const bucketed = slots.get();
   for (std::size_t e = 0; e < n; ++e) {
-    Keyed k;
-    std::copy(b.element(e), b.element(e) + N, k.nodes.begin());
-    for (int i = 1; i < N; ++i)
-      for (int j = i; j > 0 && k.nodes[j - 1] > k.nodes[j]; --j) std::swap(k.nodes[j - 1], k.nodes[j]);
-    k.element = static_cast<Index>(e);
-    bucketed[static_cast<std::size_t>(start[static_cast<std::size_t>(k.nodes[0])]++)] = k;
+    const Index* v = b.element(e);
+    bucketed[static_cast<std::size_t>(start[static_cast<std::size_t>(lowest(v))]++)] = {signature(v),
+                                                                                         static_cast<Index>(e)};
   }
   // start[v] is now the end of v's bucket, and the start of v + 1's.
   std::optional<std::pair<std::size_t, std::size_t>> first;
@@ -153,26 +179,48 @@ std::optional<std::pair<std::size_t, std::size_t>> first_repeated_element(const 
     if (!first || static_cast<std::size_t>(later) < first->second)
       first = std::pair<std::size_t, std::size_t>(static_cast<std::size_t>(earlier), static_cast<std::size_t>(later));
   };
+  std::vector<Keyed> fan;
   for (std::size_t v = 0, begin = 0; v < node_count; begin = static_cast<std::size_t>(start[v++])) {
-    Keyed* const bucket_begin = bucketed + begin;
-    Keyed* const bucket_end = bucketed + start[v];
+    Entry* const bucket_begin = bucketed + begin;
+    Entry* const bucket_end = bucketed + start[v];
     if (bucket_end - bucket_begin < 2) continue;
     if (bucket_end - bucket_begin <= 16) {  // the usual few: each against those before it
       bool repeat = false;  // the rest of the bucket comes later in the file
       for (auto later = bucket_begin + 1; later != bucket_end && !repeat; ++later)
         for (auto earlier = bucket_begin; earlier != later && !repeat; ++earlier)
-          if (same_nodes(earlier->nodes, later->nodes)) {
+          if (earlier->signature == later->signature && same_nodes(sorted(earlier->element), sorted(later->element))) {
             found(earlier->element, later->element);
             repeat = true;
           }
       continue;
     }
-    // A node in many elements (a fan's centre): sorted, then neighbours.
-    std::sort(bucket_begin, bucket_end, [](const Keyed& x, const Keyed& y) {
-      return x.nodes != y.nodes ? x.nodes < y.nodes : x.element < y.element;
+    // A node in many elements (a fan's centre): sorted by signature, and
+    // only the runs of one signature compared; a long run (signatures that
+    // collide) by its sorted nodes, then neighbours.
+    std::sort(bucket_begin, bucket_end, [](const Entry& x, const Entry& y) {
+      return x.signature != y.signature ? x.signature < y.signature : x.element < y.element;
     });
-    for (auto k = bucket_begin + 1; k != bucket_end; ++k)
-      if (same_nodes(k->nodes, (k - 1)->nodes)) found((k - 1)->element, k->element);
+    for (Entry* run = bucket_begin; run != bucket_end;) {
+      Entry* run_end = run + 1;
+      while (run_end != bucket_end && run_end->signature == run->signature) ++run_end;
+      if (run_end - run <= 16) {
+        for (auto later = run + 1; later != run_end; ++later)
+          for (auto earlier = run; earlier != later; ++earlier)
+            if (same_nodes(sorted(earlier->element), sorted(later->element))) {
+              found(earlier->element, later->element);
+              break;
+            }
+      } else {
+        fan.clear();
+        for (auto k = run; k != run_end; ++k) fan.push_back({sorted(k->element), k->element});
+        std::sort(fan.begin(), fan.end(), [](const Keyed& x, const Keyed& y) {
+          return x.nodes != y.nodes ? x.nodes < y.nodes : x.element < y.element;
+        });
+        for (std::size_t k = 1; k < fan.size(); ++k)
+          if (same_nodes(fan[k].nodes, fan[k - 1].nodes)) found(fan[k - 1].element, fan[k].element);
+      }
+      run = run_end;
+    }
   }
   return first;
 }

@@ -4,8 +4,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
+#include <random>
+#include <set>
 #include <string>
 
 #include "core/error.h"
@@ -98,6 +102,44 @@ TEST(CheckReadMesh, FindsTheFirstRepeatAroundANodeOfManyElements) {
     EXPECT_NE(check_message(m).find("triangles 3 and " + std::to_string(fan + 1) + " have the same nodes"),
               std::string::npos)
         << fan << ": " << check_message(m);
+  }
+}
+
+// Against a brute-force search over every pair, on random tets over few
+// nodes (buckets of every size, many elements sharing their smallest node,
+// many pairs of the same node sum) with repeats put in at random.
+TEST(CheckReadMesh, NamesTheSameRepeatAsAPairByPairSearch) {
+  std::mt19937 rng(5);
+  for (int round = 0; round < 40; ++round) {
+    Mesh m;
+    const int nodes = 6 + round % 20;
+    for (int i = 0; i < nodes; ++i) m.add_node(i, i % 3, i % 5, 0);
+    auto& tets = m.block(ElementType::Tetrahedron);
+    std::set<std::array<Index, 4>> used;
+    const std::size_t distinct = static_cast<std::size_t>(nodes) * (nodes - 1) * (nodes - 2) * (nodes - 3) / 24;
+    const std::size_t wanted = std::min<std::size_t>(static_cast<std::size_t>((2 + round % 5 * 3) * nodes), distinct / 2);
+    while (tets.size() < wanted) {
+      std::array<Index, 4> t;
+      for (Index& v : t) v = static_cast<Index>(rng() % nodes);
+      std::array<Index, 4> key = t;
+      std::sort(key.begin(), key.end());
+      if (std::adjacent_find(key.begin(), key.end()) != key.end() || !used.insert(key).second) continue;
+      tets.add(t.data(), 1);
+    }
+    EXPECT_EQ(check_message(m), "") << round;
+    for (int r = 0; r < 1 + round % 3; ++r) {  // copies of earlier tets, their nodes shuffled
+      std::array<Index, 4> t;
+      std::copy_n(tets.element(rng() % tets.size()), 4, t.begin());
+      std::shuffle(t.begin(), t.end(), rng);
+      tets.add(t.data(), 1);
+    }
+    std::string expected;
+    for (std::size_t later = 1; later < tets.size() && expected.empty(); ++later)
+      for (std::size_t earlier = 0; earlier < later && expected.empty(); ++earlier)
+        if (std::is_permutation(tets.element(earlier), tets.element(earlier) + 4, tets.element(later)))
+          expected = "tetrahedra " + std::to_string(earlier + 1) + " and " + std::to_string(later + 1) + " have";
+    ASSERT_FALSE(expected.empty());
+    EXPECT_NE(check_message(m).find(expected), std::string::npos) << round << ": " << check_message(m);
   }
 }
 
