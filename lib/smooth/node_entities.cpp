@@ -20,23 +20,58 @@ constexpr std::size_t kMinElementsPerWorker = 20000;
 constexpr std::size_t kMinNodesPerWorker = 5000;
 }  // namespace
 
+namespace {
+
+// A side's nodes after its lowest one, sorted and padded with kNoIndex,
+// and the ref of the element it is a side of: any top elements.
+struct SideUse {
+  std::array<Index, 3> rest;
+  Ref ref;
+
+  static SideUse of(const Index* rest_nodes, Ref ref) { return {{rest_nodes[0], rest_nodes[1], rest_nodes[2]}, ref}; }
+  bool operator<(const SideUse& o) const {
+    if (rest[0] != o.rest[0]) return rest[0] < o.rest[0];
+    if (rest[1] != o.rest[1]) return rest[1] < o.rest[1];
+    return rest[2] < o.rest[2];
+  }
+  bool same_side(const SideUse& o) const { return rest == o.rest; }
+  bool same_ref(const SideUse& o) const { return ref == o.ref; }
+  template <class Flag>
+  void flag_rest(Flag&& flag) const {
+    for (Index r : rest)
+      if (r != kNoIndex) flag(r);
+  }
+};
+
+// The same for a mesh of tets (or of triangles) of one ref: a triangle's
+// (an edge's) two (one) other nodes in one 64-bit key, half the bytes to
+// file and a plain integer sort. The ref is left out: it is the same for all.
+struct SimplexSideUse {
+  std::uint64_t rest;  // rest[0] << 32 | rest[1], kNoIndex as all ones
+
+  static SimplexSideUse of(const Index* rest_nodes, Ref) {
+    return {static_cast<std::uint64_t>(static_cast<std::uint32_t>(rest_nodes[0])) << 32 |
+            static_cast<std::uint32_t>(rest_nodes[1])};
+  }
+  bool operator<(const SimplexSideUse& o) const { return rest < o.rest; }
+  bool same_side(const SimplexSideUse& o) const { return rest == o.rest; }
+  bool same_ref(const SimplexSideUse&) const { return true; }
+  template <class Flag>
+  void flag_rest(Flag&& flag) const {
+    flag(static_cast<Index>(rest >> 32));
+    const auto second = static_cast<std::uint32_t>(rest);
+    if (second != static_cast<std::uint32_t>(kNoIndex)) flag(static_cast<Index>(second));
+  }
+};
+
 // Only a flag per node is wanted, so the side uses are not numbered as
 // unique_faces() numbers them: each use is filed under its lowest node by a
 // counting sort, and the uses of one side meet in that node's small bucket.
 // That costs two passes over the elements instead of node-to-element
 // adjacency, and the result does not depend on any order.
-std::vector<std::uint8_t> boundary_nodes(const Mesh& mesh, int threads) {
-  const std::size_t node_count = mesh.node_count();
+template <class Use>
+std::vector<std::uint8_t> flag_boundary_nodes(const ElementSet& top, std::size_t node_count, int threads) {
   std::vector<std::uint8_t> on(node_count, 0);
-  const ElementSet top = top_elements(mesh);
-  if (top.empty() || top.dimension() < 2) return on;
-
-  // A side's nodes after its lowest one, sorted and padded with kNoIndex,
-  // and the ref of the element it is a side of.
-  struct SideUse {
-    std::array<Index, 3> rest;
-    Ref ref;
-  };
   // Calls visit(lowest node, use) for every side of the elements of ids
   // [begin, end) of the set.
   auto for_each_side = [&](Index begin, Index end, auto&& visit) {
@@ -54,21 +89,12 @@ std::vector<std::uint8_t> boundary_nodes(const Mesh& mesh, int threads) {
           for (int j = 0; j < sn; ++j) key[j] = v[side[j]];
           for (int a = 1; a < sn; ++a)
             for (int b = a; b > 0 && key[b - 1] > key[b]; --b) std::swap(key[b - 1], key[b]);
-          visit(key[0], SideUse{{key[1], key[2], key[3]}, ref});
+          visit(key[0], Use::of(key + 1, ref));
         }
       }
     }
   };
 
-  for (const ElementSpan& s : top.spans()) {
-    const std::size_t n = static_cast<std::size_t>(s.count) * nodes_per_element(s.type);
-    for (std::size_t i = 0; i < n; ++i)
-      if (s.nodes[i] < 0 || static_cast<std::size_t>(s.nodes[i]) >= node_count)
-        throw_bad_input("bad mesh", "", 0,
-                        std::string(element_type_name(s.type)) + " " +
-                            std::to_string(i / nodes_per_element(s.type)) + " has node index " +
-                            std::to_string(s.nodes[i]) + " outside [0, " + std::to_string(node_count) + ")");
-  }
   // The uses are filed by a counting sort, each worker counting and then
   // filling the uses of its own run of elements: worker w's uses of a node
   // follow those of workers before it, so the buckets hold what one worker
@@ -83,7 +109,7 @@ std::vector<std::uint8_t> boundary_nodes(const Mesh& mesh, int threads) {
   parallel_chunks(static_cast<std::size_t>(workers), workers, 1, [&](std::size_t, std::size_t, int w) {
     std::vector<Index>& count = at[static_cast<std::size_t>(w)];
     const auto [begin, end] = run_of(w);
-    for_each_side(begin, end, [&](Index low, const SideUse&) { ++count[static_cast<std::size_t>(low)]; });
+    for_each_side(begin, end, [&](Index low, const Use&) { ++count[static_cast<std::size_t>(low)]; });
   });
   std::vector<Index> offsets(node_count + 1, 0);
   for (std::size_t n = 0; n < node_count; ++n) {
@@ -97,41 +123,74 @@ std::vector<std::uint8_t> boundary_nodes(const Mesh& mesh, int threads) {
   }
   // Default-initialised: every slot is written by the fill below, and
   // zeroing tens of megabytes first would cost as much as the fill.
-  const std::unique_ptr<SideUse[]> uses(new SideUse[static_cast<std::size_t>(offsets.back())]);
+  const std::unique_ptr<Use[]> uses(new Use[static_cast<std::size_t>(offsets.back())]);
   parallel_chunks(static_cast<std::size_t>(workers), workers, 1, [&](std::size_t, std::size_t, int w) {
     std::vector<Index>& fill = at[static_cast<std::size_t>(w)];
     const auto [begin, end] = run_of(w);
-    for_each_side(begin, end, [&](Index low, const SideUse& u) { uses[static_cast<std::size_t>(fill[low]++)] = u; });
+    for_each_side(begin, end, [&](Index low, const Use& u) { uses[static_cast<std::size_t>(fill[low]++)] = u; });
   });
 
   // Each bucket on its own; a side's other nodes may be any node, so
   // their flags are set through atomic references (all set the same 1).
   parallel_chunks(node_count, workers, kMinNodesPerWorker, [&](std::size_t first, std::size_t last, int) {
+    auto flag = [&](Index n) {
+      std::atomic_ref<std::uint8_t>(on[static_cast<std::size_t>(n)]).store(1, std::memory_order_relaxed);
+    };
     for (std::size_t low = first; low < last; ++low) {
-      SideUse* const begin = uses.get() + offsets[low];
-      SideUse* const end = uses.get() + offsets[low + 1];
-      std::sort(begin, end, [](const SideUse& a, const SideUse& b) {
-        if (a.rest[0] != b.rest[0]) return a.rest[0] < b.rest[0];
-        if (a.rest[1] != b.rest[1]) return a.rest[1] < b.rest[1];
-        return a.rest[2] < b.rest[2];
-      });
-      auto same_side = [](const SideUse& a, const SideUse& b) {
-        return a.rest[0] == b.rest[0] && a.rest[1] == b.rest[1] && a.rest[2] == b.rest[2];
-      };
-      for (SideUse* it = begin; it != end;) {
-        SideUse* next = it + 1;
-        while (next != end && same_side(*next, *it)) ++next;
-        const bool boundary = next - it != 2 || it->ref != (it + 1)->ref;
+      Use* const begin = uses.get() + offsets[low];
+      Use* const end = uses.get() + offsets[low + 1];
+      std::sort(begin, end);
+      for (Use* it = begin; it != end;) {
+        Use* next = it + 1;
+        while (next != end && next->same_side(*it)) ++next;
+        const bool boundary = next - it != 2 || !it->same_ref(*(it + 1));
         if (boundary) {
-          std::atomic_ref<std::uint8_t>(on[low]).store(1, std::memory_order_relaxed);
-          for (Index r : it->rest)
-            if (r != kNoIndex) std::atomic_ref<std::uint8_t>(on[static_cast<std::size_t>(r)]).store(1, std::memory_order_relaxed);
+          flag(static_cast<Index>(low));
+          it->flag_rest(flag);
         }
         it = next;
       }
     }
   });
   return on;
+}
+
+// Tets only, or triangles only, all of one ref (or none).
+bool simplices_of_one_ref(const ElementSet& top) {
+  const ElementType t = top.spans().front().type;
+  if (t != ElementType::Tetrahedron && t != ElementType::Triangle) return false;
+  const Ref* first_ref = nullptr;
+  for (const ElementSpan& s : top.spans()) {
+    if (s.type != t) return false;
+    if (!s.refs) continue;
+    for (Index i = 0; i < s.count; ++i) {
+      if (!first_ref) first_ref = s.refs + i;
+      if (s.refs[i] != *first_ref) return false;
+    }
+  }
+  // A span without refs reads as ref 0 in the general path.
+  for (const ElementSpan& s : top.spans())
+    if (!s.refs && first_ref && *first_ref != 0) return false;
+  return true;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> boundary_nodes(const Mesh& mesh, int threads) {
+  const std::size_t node_count = mesh.node_count();
+  const ElementSet top = top_elements(mesh);
+  if (top.empty() || top.dimension() < 2) return std::vector<std::uint8_t>(node_count, 0);
+  for (const ElementSpan& s : top.spans()) {
+    const std::size_t n = static_cast<std::size_t>(s.count) * nodes_per_element(s.type);
+    for (std::size_t i = 0; i < n; ++i)
+      if (s.nodes[i] < 0 || static_cast<std::size_t>(s.nodes[i]) >= node_count)
+        throw_bad_input("bad mesh", "", 0,
+                        std::string(element_type_name(s.type)) + " " +
+                            std::to_string(i / nodes_per_element(s.type)) + " has node index " +
+                            std::to_string(s.nodes[i]) + " outside [0, " + std::to_string(node_count) + ")");
+  }
+  return simplices_of_one_ref(top) ? flag_boundary_nodes<SimplexSideUse>(top, node_count, threads)
+                                   : flag_boundary_nodes<SideUse>(top, node_count, threads);
 }
 
 namespace {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 
 #include "core/error.h"
 
@@ -119,6 +120,54 @@ TEST(SmoothNodeEntities, BoundaryNodesNeedOnlyTheMesh) {
   const Classification c = node_classification(m);
   EXPECT_EQ(node_entities(m, c, model, split).entities, node_entities(m, c, model).entities);
   EXPECT_THROW(node_entities(m, c, model, std::vector<std::uint8_t>(3, 0)), Error);
+}
+
+// The flags against a count of every side's uses in a map: a side used
+// other than twice, or by two elements of different refs, flags its nodes.
+// Tets and triangles of one ref (the path with 64-bit keys) and of two
+// refs, with elements taken out and one side shared by three tets.
+std::vector<std::uint8_t> boundary_by_map(const Mesh& m, ElementType type) {
+  const ElementBlock& b = m.block(type);
+  std::map<std::vector<Index>, std::vector<Ref>> uses;
+  const int sides = type == ElementType::Tetrahedron ? 4 : 3;
+  for (std::size_t e = 0; e < b.size(); ++e)
+    for (int k = 0; k < sides; ++k) {
+      std::vector<Index> side;
+      for (int j = 0; j < b.stride(); ++j)
+        if (j != k) side.push_back(b.element(e)[j]);
+      std::sort(side.begin(), side.end());
+      uses[side].push_back(b.refs[e]);
+    }
+  std::vector<std::uint8_t> on(m.node_count(), 0);
+  for (const auto& [side, refs] : uses)
+    if (refs.size() != 2 || refs[0] != refs[1])
+      for (Index n : side) on[static_cast<std::size_t>(n)] = 1;
+  return on;
+}
+
+TEST(SmoothNodeEntities, BoundaryNodesMatchACountOfSideUses) {
+  for (ElementType type : {ElementType::Tetrahedron, ElementType::Triangle})
+    for (bool two_refs : {false, true}) {
+      Mesh m = type == ElementType::Tetrahedron ? testing::cube_grid(5, type) : testing::square_grid(8, type);
+      ElementBlock& b = m.block(type);
+      ElementBlock kept;
+      kept.type = type;
+      for (std::size_t e = 0; e < b.size(); ++e)
+        if (e % 13 != 5) kept.add(b.element(e), two_refs && 2 * e < b.size() ? 2 : 1);
+      if (type == ElementType::Tetrahedron) {  // a third tet on a face of tet 0
+        const Index* t = kept.element(0);
+        const Index extra = m.add_node(-1, -1, -1);
+        const Index third[4] = {t[0], t[1], t[2], extra};
+        kept.add(third, 1);
+      }
+      b = kept;
+      for (ElementBlock& other : m.blocks)
+        if (other.type != type) other.clear();
+      const std::vector<std::uint8_t> expected = boundary_by_map(m, type);
+      EXPECT_GT(std::count(expected.begin(), expected.end(), 0), 0);
+      EXPECT_EQ(boundary_nodes(m, 1), expected) << element_type_name(type) << " two refs " << two_refs;
+      EXPECT_EQ(boundary_nodes(m, 2), expected) << element_type_name(type) << " two refs " << two_refs;
+    }
 }
 
 // The flags do not depend on the thread count: a grid big enough for two
