@@ -3,9 +3,13 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <set>
+#include <vector>
 
 #include "core/error.h"
 #include "core/json_text.h"
+#include "lineage/lineage_text_scan.h"
 
 namespace pam::lineage {
 
@@ -36,12 +40,34 @@ const nlohmann::json& member(const nlohmann::json& j, const char* key, const std
   return j.at(key);
 }
 
+Index index_in(std::int64_t v, Index lo, Index hi, const std::string& path, const char* what);
+
 Index index_of(const nlohmann::json& j, Index lo, Index hi, const std::string& path, const char* what) {
   if (!j.is_number_integer()) bad(path, std::string(what) + " is not an integer");
-  const std::int64_t v = j.get<std::int64_t>();
+  return index_in(j.get<std::int64_t>(), lo, hi, path, what);
+}
+
+Index index_in(std::int64_t v, Index lo, Index hi, const std::string& path, const char* what) {
   if (v < lo || v >= hi) bad(path, std::string(what) + " " + std::to_string(v) + " out of range");
   return static_cast<Index>(v);
 }
+
+// One of the long arrays: a JSON array of the whole-document parse, or the
+// integers the scan read (lineage_text_scan.h).
+class IntArray {
+ public:
+  explicit IntArray(const nlohmann::json& json) : json_(&json) {}
+  explicit IntArray(const std::vector<std::int64_t>& ints) : ints_(&ints) {}
+  bool is_array() const { return ints_ || json_->is_array(); }
+  std::size_t size() const { return ints_ ? ints_->size() : json_->size(); }
+  Index index(std::size_t i, Index lo, Index hi, const std::string& path, const char* what) const {
+    return ints_ ? index_in((*ints_)[i], lo, hi, path, what) : index_of((*json_)[i], lo, hi, path, what);
+  }
+
+ private:
+  const nlohmann::json* json_ = nullptr;
+  const std::vector<std::int64_t>* ints_ = nullptr;
+};
 
 Index count_of(const nlohmann::json& j, const char* key, const std::string& path) {
   const nlohmann::json& v = member(j, key, path);
@@ -104,8 +130,13 @@ std::string lineage_json_text(const Lineage& l, const char* tool_data_key, const
   return out;
 }
 
-Lineage lineage_from_json_text(const std::string& text, const std::string& path) {
-  const nlohmann::json j = parse_json_text(text, "bad lineage file", path);
+namespace {
+
+// The lineage in `j` (its members other than the long arrays) and `ints`
+// (the long array under a key, or BadInput "no" it), checked in one order
+// whichever way the text was read.
+template <class Ints>
+Lineage lineage_from(const nlohmann::json& j, Ints&& ints, const std::string& path) {
   const nlohmann::json& schema = member(j, "schema", path);
   if (!schema.is_string() || schema.get<std::string>() != "pam.lineage/1")
     bad(path, "not a pam.lineage/1 file (\"schema\" is " + schema.dump(-1, ' ', true) + ")");
@@ -123,17 +154,17 @@ Lineage lineage_from_json_text(const std::string& text, const std::string& path)
   const Index output_nodes = count_of(output, "nodes", path);
   const Index output_elements = count_of(output, "elements", path);
 
-  const nlohmann::json& fates = member(j, "node_fate", path);
-  const nlohmann::json& sources = member(j, "node_source", path);
+  const IntArray fates = ints("node_fate");
+  const IntArray sources = ints("node_source");
   if (!fates.is_array() || fates.size() != static_cast<std::size_t>(output_nodes))
     bad(path, "\"node_fate\" does not have one entry per output node");
   if (!sources.is_array() || sources.size() != static_cast<std::size_t>(output_nodes))
     bad(path, "\"node_source\" does not have one entry per output node");
   for (std::size_t n = 0; n < fates.size(); ++n) {
-    const NodeFate f = static_cast<NodeFate>(index_of(fates[n], 0, 3, path, "a node fate"));
+    const NodeFate f = static_cast<NodeFate>(fates.index(n, 0, 3, path, "a node fate"));
     l.node_fate.push_back(f);
-    l.node_source.push_back(f == NodeFate::Inserted ? index_of(sources[n], -1, 0, path, "an inserted node's source")
-                                                    : index_of(sources[n], 0, l.input_nodes, path, "a node source"));
+    l.node_source.push_back(f == NodeFate::Inserted ? sources.index(n, -1, 0, path, "an inserted node's source")
+                                                    : sources.index(n, 0, l.input_nodes, path, "a node source"));
   }
   const nlohmann::json& inserted = member(j, "inserted", path);
   if (!inserted.is_array()) bad(path, "\"inserted\" is not a list");
@@ -179,12 +210,38 @@ Lineage lineage_from_json_text(const std::string& text, const std::string& path)
     n.into = index_of(member(r, "into", path), -1, output_nodes, path, "a merged node's target");
     l.removed_nodes.push_back(n);
   }
-  const nlohmann::json& elements = member(j, "element_source", path);
+  const IntArray elements = ints("element_source");
   if (!elements.is_array() || elements.size() != static_cast<std::size_t>(output_elements))
     bad(path, "\"element_source\" does not have one entry per output element");
-  for (const auto& e : elements) l.element_source.push_back(index_of(e, -1, l.input_elements, path, "an element source"));
+  for (std::size_t e = 0; e < elements.size(); ++e)
+    l.element_source.push_back(elements.index(e, -1, l.input_elements, path, "an element source"));
   if (const std::string why = inconsistency(l); !why.empty()) bad(path, why);
   return l;
+}
+
+}  // namespace
+
+Lineage lineage_from_json_text(const std::string& text, const std::string& path) {
+  // Most of a lineage file is its long arrays: scanned straight into
+  // integers when the text is plain JSON, as every tool writes it (at 1M
+  // tets the tree of a whole-document parse took most of a read); any
+  // other text is parsed whole, which reads it or says what is wrong.
+  static const std::set<std::string> used = {"schema", "stages", "input", "output", "inserted", "removed_nodes"};
+  if (std::optional<ScannedLineage> scanned = scan_lineage_text(text, used)) {
+    const ScannedLineage& sl = *scanned;
+    return lineage_from(
+        sl.members,
+        [&](const char* key) {
+          const std::optional<std::vector<std::int64_t>>& v = std::string(key) == "node_fate"     ? sl.node_fate
+                                                              : std::string(key) == "node_source" ? sl.node_source
+                                                                                                  : sl.element_source;
+          if (!v) bad(path, std::string("no \"") + key + "\"");
+          return IntArray(*v);
+        },
+        path);
+  }
+  const nlohmann::json j = parse_json_text(text, "bad lineage file", path);
+  return lineage_from(j, [&](const char* key) { return IntArray(member(j, key, path)); }, path);
 }
 
 }  // namespace pam::lineage

@@ -96,5 +96,77 @@ TEST(LineageJson, RefusesWhatIsNotALineage) {
   expect_bad(unaccounted, "input node 1 is not accounted for");
 }
 
+// The scanned read (plain JSON, as the tools write it) and the whole-document
+// parse (any other JSON: here the same text with an escape in a key of its
+// own, which the scan leaves to the parse) read the same lineage, and
+// refuse the same texts with the same message.
+void expect_same(const Lineage& a, const Lineage& b) {
+  EXPECT_EQ(a.stages, b.stages);
+  EXPECT_EQ(a.input_nodes, b.input_nodes);
+  EXPECT_EQ(a.input_elements, b.input_elements);
+  EXPECT_EQ(a.node_fate, b.node_fate);
+  EXPECT_EQ(a.node_source, b.node_source);
+  EXPECT_EQ(a.element_source, b.element_source);
+  EXPECT_EQ(lineage_json_text(a), lineage_json_text(b));
+}
+
+std::string message_of(const std::string& text) {
+  try {
+    lineage_from_json_text(text, "x.json");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string with_escaped_key(std::string text) {
+  return text.insert(1, "\"k\\u0041\":1,");
+}
+
+TEST(LineageJson, ScannedAndParsedReadsAgree) {
+  const nlohmann::ordered_json extra = {{"displacement", {{0.5, -1e-3, 2.0E+10}, {0, 0, 0}}},
+                                        {"method", {"keep", "moved"}},
+                                        {"flags", {true, false, nullptr}}};
+  const std::string text = lineage_json_text(example(), "reassign", &extra);
+  const std::string escaped = with_escaped_key(text);
+  ASSERT_NE(escaped, text);
+  expect_same(lineage_from_json_text(text, "x.json"), lineage_from_json_text(escaped, "x.json"));
+  // Spaces and newlines between the tokens read the same.
+  std::string spaced;
+  for (char c : text) {
+    spaced += c;
+    if (c == ',' || c == ':' || c == '[') spaced += " \n\t";
+  }
+  expect_same(lineage_from_json_text(spaced, "x.json"), lineage_from_json_text(text, "x.json"));
+
+  // Wrong in the long arrays, in the members beside them, or not JSON at all.
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    const std::size_t at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return t.replace(at, from.size(), to);
+  };
+  const std::vector<std::string> bad = {
+      replaced("\"node_fate\":[0,1,2]", "\"node_fate\":[0,1.0,2]"),
+      replaced("\"node_fate\":[0,1,2]", "\"node_fate\":[0,1,7]"),
+      replaced("\"node_fate\":[0,1,2]", "\"node_fate\":[0,1]"),
+      replaced("\"node_fate\":[0,1,2]", "\"node_fate\":[0,01,2]"),
+      replaced("\"node_fate\":[0,1,2]", "\"node_fate\":\"kept\""),
+      replaced("\"node_fate\":[0,1,2]", "\"node_fates_gone\":[0,1,2]"),
+      replaced("\"element_source\":[1,-1]", "\"element_source\":[1,-2]"),
+      replaced("\"element_source\":[1,-1]", "\"element_source\":[1,-1],\"element_source\":[1]"),
+      replaced("\"stages\":[\"reassign\",\"refine\"]", "\"stages\":[\"reassign\",3]"),
+      replaced("\"flags\":[true,false,null]", "\"flags\":[true,fals,null]"),
+      replaced("-0.001", "1e999"),
+      text.substr(0, text.size() / 2),
+      text + "x",
+  };
+  for (const std::string& t : bad) {
+    const std::string m = message_of(t);
+    EXPECT_NE(m, "") << t;
+    EXPECT_EQ(m, message_of(with_escaped_key(t))) << t;
+  }
+}
+
 }  // namespace
 }  // namespace pam::lineage
