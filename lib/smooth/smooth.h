@@ -1,9 +1,12 @@
 #pragma once
 // Smoothing (§4.2): better node positions, same connectivity. The driver
-// builds the smoothing domain, untangles inverted elements first (any
-// method; untangle_mesh.h), then runs the chosen method's sweeps until a
-// sweep moves nothing or the sweep budget is spent, and reports quality
-// before and after and where inverted elements remain.
+// lists the domain's elements, measures them once and finds the region,
+// builds the adjacency of the region's nodes only (smoothing_domain.h),
+// untangles inverted elements first (any method; untangle_mesh.h), then
+// runs the chosen method's sweeps until a sweep moves nothing or the sweep
+// budget is spent, and reports quality before and after (after: the
+// elements around the moved nodes measured again, the rest as before) and
+// where inverted elements remain.
 //
 // Guarantees (checked with exact orientation predicates, per move in the
 // method sweeps, per sweep in untangling, which keeps the positions of its

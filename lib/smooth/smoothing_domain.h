@@ -2,7 +2,8 @@
 // What the smoother works on: the mesh's elements of top dimension (tets
 // and hexes of a volume mesh; triangles and quads of a surface or planar
 // mesh), their orientation frame and reference normals, and the adjacency
-// the kernels walk (node -> elements, node -> edge neighbours), as CSR.
+// the kernels walk (node -> elements, node -> edge neighbours), as CSR: of
+// every node, or of the nodes of a region only.
 // Lower-dimensional elements (boundary triangles of a tet mesh, edges) only
 // classify nodes; they follow their nodes and are not measured.
 
