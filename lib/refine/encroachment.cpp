@@ -39,7 +39,19 @@ Index surface_neighbor(const TetComplex& c, Index tri, int k) {
 SurfaceLocation locate_on_surface(const TetComplex& c, Index tri, const double* p) {
   SurfaceLocation r;
   Index cur = tri;
-  for (int step = 0; step < 1000; ++step) {
+  // Each step is a function of the triangle it stands on alone, so a walk
+  // that comes back to a triangle goes round the same loop until the step
+  // limit and finds nothing: it stops there instead (Brent's check: the
+  // triangle at the last power-of-two step is kept and compared). On a
+  // curved face the plane projections can send a walk back and forth
+  // between two triangles for ever.
+  Index mark = kNoIndex;
+  for (int step = 0, next_mark = 1; step < 1000; ++step) {
+    if (cur == mark) break;
+    if (step == next_mark) {
+      mark = cur;
+      next_mark *= 2;
+    }
     const SurfaceTriangle& s = c.triangles[cur];
     const auto l = triangle_barycentric(c.point(s.nodes[0]), c.point(s.nodes[1]), c.point(s.nodes[2]), p);
     int worst = 0;
