@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/loop_check.h"
+
 namespace pam::refine {
 
 using simplex::Point;
@@ -41,17 +43,11 @@ SurfaceLocation locate_on_surface(const TetComplex& c, Index tri, const double* 
   Index cur = tri;
   // Each step is a function of the triangle it stands on alone, so a walk
   // that comes back to a triangle goes round the same loop until the step
-  // limit and finds nothing: it stops there instead (Brent's check: the
-  // triangle at the last power-of-two step is kept and compared). On a
-  // curved face the plane projections can send a walk back and forth
-  // between two triangles for ever.
-  Index mark = kNoIndex;
-  for (int step = 0, next_mark = 1; step < 1000; ++step) {
-    if (cur == mark) break;
-    if (step == next_mark) {
-      mark = cur;
-      next_mark *= 2;
-    }
+  // limit and finds nothing: it stops there instead. On a curved face the
+  // plane projections can send a walk back and forth for ever.
+  LoopCheck<Index> loop;
+  for (int step = 0; step < 1000; ++step) {
+    if (loop.repeats(cur)) break;
     const SurfaceTriangle& s = c.triangles[cur];
     const auto l = triangle_barycentric(c.point(s.nodes[0]), c.point(s.nodes[1]), c.point(s.nodes[2]), p);
     int worst = 0;

@@ -174,9 +174,15 @@ bool insert_point(TetComplex& c, const CavityRequest& rq, CavityWorkspace& ws, C
   // face: a tet dropped gives open faces only to its cavity neighbours, so
   // the search for the first invalid one starts again at the first of those.
   std::size_t resume = 0;
+  // Each round is a function of the cavity (in order) and `resume` alone,
+  // so when both come back as they were in an earlier round the rounds go
+  // round the same loop until the guard and the insertion fails: it fails
+  // there instead. The check of a join dropped at once, above, is the loop
+  // of two rounds that has a join in it.
+  ws.rounds.restart();
   for (int guard = 0; guard < 1000; ++guard) {
     step = guard;
-    if (cycles) return fail();
+    if (cycles || ws.rounds.repeats(cavity, resume)) return fail();
     Index bad_tet = kNoIndex;
     int bad_face = -1;
     std::size_t bad_at = 0;

@@ -7,12 +7,14 @@
 // orient3d and not flat) and keeps every node and constrained edge of the
 // tets it removes; a forced tet that would have to go makes the insertion
 // fail, leaving the complex unchanged, and so does a tet taken in across a
-// forced tet's face that has to go again at once (the shrinking would
-// cycle).
+// forced tet's face that has to go again at once, or any round of the
+// shrinking that comes back to a cavity an earlier round had (the
+// shrinking would cycle until its guard, and fail there).
 
 #include <span>
 #include <vector>
 
+#include "core/loop_check.h"
 #include "simplex/quality_floor.h"
 #include "simplex/simplex_geometry.h"
 #include "simplex/tet_complex.h"
@@ -69,6 +71,7 @@ struct CavityWorkspace {
   std::vector<std::uint32_t> face_measure;
   std::vector<TetMetrics> measured;
   std::uint32_t face_stamp = 0;
+  LoopCheck<std::vector<Index>, std::size_t> rounds;  // insert_point's check of its rounds for a loop
 };
 
 // The tets whose circumsphere strictly holds p, grown from `seeds` across
