@@ -18,6 +18,7 @@ using simplex::TetComplex;
 using simplex::TetFigures;
 using simplex::StarFigures;
 using simplex::star_figures;
+using simplex::star_figures_within;
 using simplex::TetQualityCache;
 using simplex::point_in_ball;
 using simplex::shortest_star_edge;
@@ -44,10 +45,13 @@ bool improve_node(TetComplex& c, TetQualityCache& quality, Index v, const Qualit
     for (int i = 0; i < o.candidates; ++i) {
       const Point p = point_in_ball(rng, home, radius);
       for (int k = 0; k < 3; ++k) x[k] = p[k];
-      const StarFigures s = star_figures(c, star, &floor);
-      if (!s.positive || s.worst_radius_edge > re_cap || s.min_dihedral < dihedral_keep ||
-          s.failing > best_figures.failing)
-        continue;
+      // A candidate is of no use once its star is not positive or breaks
+      // these: the measure stops at the first tet that shows it (most
+      // candidates fail).
+      bool within = false;
+      const StarFigures s =
+          star_figures_within(c, star, floor, {re_cap, dihedral_keep, best_figures.failing}, &within);
+      if (!within) continue;
       if (s.failing < best_figures.failing || s.shortfall < best_figures.shortfall * (1 - 1e-9)) {
         best_figures = s;
         best = {x[0], x[1], x[2]};

@@ -43,4 +43,30 @@ StarFigures star_figures(const TetComplex& c, std::span<const Index> star, const
   return s;
 }
 
+StarFigures star_figures_within(const TetComplex& c, std::span<const Index> star, const QualityFloor& floor,
+                                const StarLimits& limits, bool* within) {
+  StarFigures s;
+  *within = false;
+  for (Index t : star) {
+    const Index* v = c.tet(t);
+    const double *a = c.point(v[0]), *b = c.point(v[1]), *d = c.point(v[2]), *e = c.point(v[3]);
+    if (orient3d(a, b, d, e) != Sign::Positive) {
+      s.positive = false;
+      return s;
+    }
+    const TetFigures m = TetFigures::of(tet_metrics_of_positive(a, b, d, e));
+    if (!floor.admits(m)) {
+      ++s.failing;
+      s.shortfall += floor_shortfall(floor, m);
+    }
+    s.min_dihedral = std::min(s.min_dihedral, m.min_dihedral);
+    s.worst_radius_edge = std::max(s.worst_radius_edge, m.radius_edge);
+    if (s.worst_radius_edge > limits.max_radius_edge || s.min_dihedral < limits.min_dihedral ||
+        s.failing > limits.max_failing)
+      return s;
+  }
+  *within = true;
+  return s;
+}
+
 }  // namespace pam::simplex
