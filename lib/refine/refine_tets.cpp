@@ -594,6 +594,9 @@ class Refiner {
     floored.floor = floor_;
     floored.dry_run = false;
     if (!insert_point(c_, floored, ws_, r)) return false;
+    // The new tets' figures as the insertion measured them: scoring them
+    // below would measure them again.
+    for (std::size_t i = 0; i < r.created.size(); ++i) quality_.set(r.created[i], r.created_metrics[i]);
     RefineStats& st = out_.stats;
     int depth = floor_ == &last_resort_ ? 1 : 0;
     int inherited = 0;

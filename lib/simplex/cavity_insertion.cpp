@@ -315,6 +315,13 @@ bool insert_point(TetComplex& c, const CavityRequest& rq, CavityWorkspace& ws, C
     result.node = p;
     result.removed = std::move(cavity);
     result.created = std::move(created);
+    result.created_metrics.reserve(ws.new_tets.size());
+    for (std::size_t i = 0; i < ws.new_tets.size(); ++i) {
+      const auto& v = ws.new_tets[i].nodes;
+      const std::size_t s = static_cast<std::size_t>(ws.new_source[i]);
+      const int k = static_cast<int>(std::find(v.begin(), v.end(), p) - v.begin());
+      result.created_metrics.push_back(ws.measured[ws.face_measure[4 * s + static_cast<std::size_t>(k)]]);
+    }
     return true;
   }
   return fail();

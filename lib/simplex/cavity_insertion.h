@@ -46,6 +46,9 @@ struct CavityResult {
   Index node = kNoIndex;         // the new node
   std::vector<Index> removed;    // tets replaced
   std::vector<Index> created;    // tets appended
+  // tet_metrics of each created tet (in its node order), as the floor
+  // check measured them: what a TetQualityCache would measure again.
+  std::vector<TetMetrics> created_metrics;
   // Worst figures of the new tets (also filled by a dry run).
   double worst_min_dihedral = 180;
   double worst_radius_edge = 0;

@@ -44,6 +44,10 @@ class TetQualityCache {
 
   // The current figures of live slot t (measured now when not known).
   const TetFigures& at(Index t);
+  // Live slot t's figures, measured elsewhere from the same four points in
+  // the slot's node order (cavity insertion's floor check): kept as at()
+  // would have measured them.
+  void set(Index t, const TetMetrics& m);
   // Tet t's nodes are about to move (or have moved): measure it again on
   // next use. For an input tet the figures it had are kept for input().
   void forget(Index t);
@@ -51,6 +55,8 @@ class TetQualityCache {
   const TetFigures& input(Index t) const;
 
  private:
+  void make_room(Index t);
+
   const TetComplex& c_;
   std::vector<TetFigures> q_;
   std::vector<std::uint8_t> known_;

@@ -78,5 +78,41 @@ TEST(CavityInsertion, MinEdgeRefusesAPointTooNearANodeOfItsCavity) {
   EXPECT_FALSE(in.c.alive(in.tet));
 }
 
+TEST(CavityInsertion, CreatedMetricsAreTheCreatedTetsOwn) {
+  // Insertions at the centroids of tets, every other one under a loose
+  // floor (some cavities shrink to keep it): each created tet's metrics as the insertion gives
+  // them are tet_metrics of the tet as the complex now has it, bit for bit.
+  Interior in = interior_tet();
+  QualityFloor floor = QualityFloor::none();
+  floor.min_dihedral = 12;
+  CavityWorkspace ws;
+  int inserted = 0;
+  for (Index t = 0; t < in.c.tet_slots() && inserted < 20; t += 5) {
+    if (!in.c.alive(t)) continue;
+    const Index* v = in.c.tet(t);
+    CavityRequest rq;
+    for (int k = 0; k < 4; ++k)
+      for (int i = 0; i < 3; ++i) rq.point[i] += 0.25 * in.c.point(v[k])[i];
+    rq.forced = {t};
+    rq.floor = t % 2 ? &floor : nullptr;
+    CavityResult r;
+    if (!insert_point(in.c, rq, ws, r)) continue;
+    ++inserted;
+    ASSERT_EQ(r.created_metrics.size(), r.created.size());
+    for (std::size_t i = 0; i < r.created.size(); ++i) {
+      const Index* u = in.c.tet(r.created[i]);
+      const TetMetrics m = tet_metrics(in.c.point(u[0]), in.c.point(u[1]), in.c.point(u[2]), in.c.point(u[3]));
+      const TetMetrics& got = r.created_metrics[i];
+      EXPECT_EQ(got.radius_edge, m.radius_edge);
+      EXPECT_EQ(got.min_dihedral, m.min_dihedral);
+      EXPECT_EQ(got.max_dihedral, m.max_dihedral);
+      EXPECT_EQ(got.mean_ratio, m.mean_ratio);
+      EXPECT_EQ(got.scaled_jacobian, m.scaled_jacobian);
+      EXPECT_EQ(got.volume, m.volume);
+    }
+  }
+  EXPECT_GT(inserted, 5);
+}
+
 }  // namespace
 }  // namespace pam::simplex
