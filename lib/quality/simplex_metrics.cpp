@@ -104,7 +104,15 @@ void dihedral_extremes_degenerate(const TetCore& k, double* dmin, double* dmax) 
   if (dmax) *dmax = hi;
 }
 
-void dihedral_extremes(const TetCore& k, double* dmin, double* dmax) {
+// Which edges have the smallest and largest dihedral angle, picked by
+// cosine, with the two numbers atan2 takes for each; degenerate when a
+// normal vanishes (then dihedral_extremes_degenerate measures them).
+struct DihedralPick {
+  double sine_min = 0, cosine_min = 0, sine_max = 0, cosine_max = 0;
+  bool degenerate = false;
+};
+
+DihedralPick pick_dihedrals(const TetCore& k) {
   // The twelve normals from eight cross products of the core's edge
   // vectors: each edge's own e x (r - p) is one of them or its negation,
   // exactly (IEEE subtraction and products are symmetric; P0 - P1 is
@@ -143,14 +151,37 @@ void dihedral_extremes(const TetCore& k, double* dmin, double* dmax) {
   edge(3, bcu, bcbd, true);
   edge(4, bdu, bcbd, false);
   edge(5, cdv, cdbc, false);
-  if (degenerate) return dihedral_extremes_degenerate(k, dmin, dmax);
-  // angle_between's atan2 of the same two numbers.
-  if (dmin) *dmin = std::min(180.0, std::atan2(sines[smallest], cosines[smallest]) * kDegreesPerRadian);
-  if (dmax) *dmax = std::max(0.0, std::atan2(sines[largest], cosines[largest]) * kDegreesPerRadian);
+  return {sines[smallest], cosines[smallest], sines[largest], cosines[largest], degenerate};
 }
 
-// Every figure of tet_metrics from a tet's core.
-TetMetrics metrics_of(const TetCore& k) {
+// angle_between's atan2 of the same two numbers.
+double min_dihedral_of(const TetCore& k, const DihedralPick& p) {
+  if (p.degenerate) {
+    double d = 0;
+    dihedral_extremes_degenerate(k, &d, nullptr);
+    return d;
+  }
+  return std::min(180.0, std::atan2(p.sine_min, p.cosine_min) * kDegreesPerRadian);
+}
+
+double max_dihedral_of(const TetCore& k, const DihedralPick& p) {
+  if (p.degenerate) {
+    double d = 0;
+    dihedral_extremes_degenerate(k, nullptr, &d);
+    return d;
+  }
+  return std::max(0.0, std::atan2(p.sine_max, p.cosine_max) * kDegreesPerRadian);
+}
+
+void dihedral_extremes(const TetCore& k, double* dmin, double* dmax) {
+  const DihedralPick p = pick_dihedrals(k);
+  if (p.degenerate) return dihedral_extremes_degenerate(k, dmin, dmax);
+  if (dmin) *dmin = min_dihedral_of(k, p);
+  if (dmax) *dmax = max_dihedral_of(k, p);
+}
+
+// Every figure of tet_metrics from a tet's core but the dihedral angles.
+TetMetrics metrics_but_dihedrals_of(const TetCore& k) {
   TetMetrics m;
   const double* l2 = k.l2;
   double l[6];
@@ -196,6 +227,12 @@ TetMetrics metrics_of(const TetCore& k) {
     for (double* v : {&m.jacobian, &m.volume, &m.mean_ratio, &m.scaled_jacobian})
       if (!(*v < 0)) *v = -std::numeric_limits<double>::min();
   }
+  return m;
+}
+
+// Every figure of tet_metrics from a tet's core.
+TetMetrics metrics_of(const TetCore& k) {
+  TetMetrics m = metrics_but_dihedrals_of(k);
   dihedral_extremes(k, &m.min_dihedral, &m.max_dihedral);
   return m;
 }
@@ -247,6 +284,31 @@ TetMetrics tet_radius_and_min_dihedral(const double* a, const double* b, const d
 
 TetMetrics tet_radius_and_min_dihedral_of_positive(const double* a, const double* b, const double* c, const double* d) {
   return radius_and_min_dihedral_of(tet_core(a, b, c, d, true));
+}
+
+TetMetrics tet_metrics_of_positive_unless(const double* a, const double* b, const double* c, const double* d, bool all,
+                                          double max_radius_edge, double min_dihedral_above, bool* rejected) {
+  const TetCore k = tet_core(a, b, c, d, true);
+  TetMetrics m;
+  m.validity = k.validity;
+  // As metrics_of and radius_and_min_dihedral_of have it: radius_edge_of
+  // is kMetricMax for a flat tet too.
+  m.radius_edge = radius_edge_of(k);
+  *rejected = true;
+  if (m.radius_edge > max_radius_edge) return m;
+  const DihedralPick p = pick_dihedrals(k);
+  m.min_dihedral = min_dihedral_of(k, p);
+  if (m.min_dihedral <= min_dihedral_above) return m;
+  *rejected = false;
+  if (!all) {
+    m.edge_ratio = ratio_or_max(k.lmax, k.lmin);
+    return m;
+  }
+  const double min_dihedral = m.min_dihedral;
+  m = metrics_but_dihedrals_of(k);
+  m.min_dihedral = min_dihedral;
+  m.max_dihedral = max_dihedral_of(k, p);
+  return m;
 }
 
 double tet_min_dihedral_only(const double* a, const double* b, const double* c, const double* d) {

@@ -54,6 +54,14 @@ TetMetrics tet_radius_and_min_dihedral(const double* a, const double* b, const d
 // (validity Valid): the predicate is not evaluated again. Coarsen tests every
 // new tet's orientation before it measures any.
 TetMetrics tet_radius_and_min_dihedral_of_positive(const double* a, const double* b, const double* c, const double* d);
+// For a search that rejects a positive tet over a radius-edge cap or with a
+// min dihedral at most a bound (sliver perturbation, most of whose
+// candidates fail): tet_metrics_of_positive (all) or
+// tet_radius_and_min_dihedral_of_positive (!all), the same values, but
+// measured in that order and stopped at the first of the two the tet
+// fails, with *rejected set; then only the figures measured so far are set.
+TetMetrics tet_metrics_of_positive_unless(const double* a, const double* b, const double* c, const double* d, bool all,
+                                          double max_radius_edge, double min_dihedral_above, bool* rejected);
 
 // planar: the triangle lies in the xy plane of a 2D mesh and has an orientation
 // (counter-clockwise positive, decided by exact orient2d); a triangle on a 3D

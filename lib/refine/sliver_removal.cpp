@@ -66,9 +66,11 @@ bool better_star(const TetComplex& c, const std::vector<Index>& star, const Qual
     bool ok = orient3d(a, b, d, e) == Sign::Positive;
     if (ok) {
       // With a floor every figure is read, without one only these two (the
-      // same values either way).
-      const TetMetrics m = floor ? tet_metrics_of_positive(a, b, d, e) : tet_radius_and_min_dihedral_of_positive(a, b, d, e);
-      ok = !(m.min_dihedral <= min_above || m.radius_edge > re_cap) && (!floor || floor->admits(simplex::TetFigures::of(m)));
+      // same values either way); the radius-edge and the min dihedral come
+      // first, and a tet that fails one of them is not measured further.
+      bool rejected = false;
+      const TetMetrics m = tet_metrics_of_positive_unless(a, b, d, e, floor != nullptr, re_cap, min_above, &rejected);
+      ok = !rejected && (!floor || floor->admits(simplex::TetFigures::of(m)));
       lo = std::min(lo, m.min_dihedral);
     }
     if (!ok) {

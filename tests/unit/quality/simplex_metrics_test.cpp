@@ -191,6 +191,50 @@ TEST(TetMetrics, SingleMetricFunctionsAgreeBitForBit) {
   EXPECT_GT(positive, 100);
 }
 
+// The measure that stops at a radius-edge cap or a min-dihedral bound gives
+// tet_metrics_of_positive's figures (or the two-figure variant's) bit for
+// bit when it does not stop, and stops exactly when the full figures fail
+// one of the two, on random positive tets (some nearly flat) against caps
+// and bounds around their own figures.
+TEST(TetMetrics, MeasureUnlessStopsExactlyWhereTheFullFiguresFail) {
+  const double base[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  int stopped = 0, measured = 0;
+  for (int k = 0; k < 400; ++k) {
+    double p[4][3];
+    for (int v = 0; v < 4; ++v)
+      for (int i = 0; i < 3; ++i) p[v][i] = base[v][i] + 0.9 * std::sin(1.7 * k + 2.3 * v + 0.5 * i) * ((k % 4) ? 1 : 0.02);
+    const TetMetrics m = tet_metrics(p[0], p[1], p[2], p[3]);
+    if (m.validity != Validity::Valid) continue;
+    const TetMetrics two = tet_radius_and_min_dihedral_of_positive(p[0], p[1], p[2], p[3]);
+    for (double cap : {0.5 * m.radius_edge, m.radius_edge, 2 * m.radius_edge})
+      for (double above : {0.0, 0.5 * m.min_dihedral, m.min_dihedral, 1.5 * m.min_dihedral})
+        for (bool all : {true, false}) {
+          bool rejected = false;
+          const TetMetrics u = tet_metrics_of_positive_unless(p[0], p[1], p[2], p[3], all, cap, above, &rejected);
+          ASSERT_EQ(rejected, m.radius_edge > cap || m.min_dihedral <= above) << k;
+          if (rejected) {
+            ++stopped;
+            continue;
+          }
+          ++measured;
+          const TetMetrics& want = all ? m : two;
+          EXPECT_EQ(u.validity, want.validity) << k;
+          EXPECT_EQ(u.radius_edge, want.radius_edge) << k;
+          EXPECT_EQ(u.min_dihedral, want.min_dihedral) << k;
+          EXPECT_EQ(u.max_dihedral, want.max_dihedral) << k;
+          EXPECT_EQ(u.edge_ratio, want.edge_ratio) << k;
+          EXPECT_EQ(u.mean_ratio, want.mean_ratio) << k;
+          EXPECT_EQ(u.scaled_jacobian, want.scaled_jacobian) << k;
+          EXPECT_EQ(u.radius_ratio, want.radius_ratio) << k;
+          EXPECT_EQ(u.aspect_ratio, want.aspect_ratio) << k;
+          EXPECT_EQ(u.volume, want.volume) << k;
+          EXPECT_EQ(u.jacobian, want.jacobian) << k;
+        }
+  }
+  EXPECT_GT(stopped, 1000);
+  EXPECT_GT(measured, 1000);
+}
+
 // The dihedral extremes from the core's shared cross products are, bit for
 // bit, what measuring each edge's two face normals from its own points
 // gives (the angle picked by cosine, the first on a tie, then its atan2;
