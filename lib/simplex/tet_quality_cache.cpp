@@ -37,23 +37,21 @@ TetQualityCache::TetQualityCache(const TetComplex& c, int threads) : c_(c), inpu
   });
 }
 
-void TetQualityCache::make_room(Index t) {
-  if (static_cast<std::size_t>(t) >= q_.size()) {
-    // Grow geometrically: new slots arrive a few at a time.
-    const std::size_t want = std::max<std::size_t>(static_cast<std::size_t>(c_.tet_slots()), q_.size() + q_.size() / 8);
-    q_.resize(want);
-    known_.resize(want, 0);
-  }
+void TetQualityCache::grow() {
+  // Geometrically: new slots arrive a few at a time.
+  const std::size_t want = std::max<std::size_t>(static_cast<std::size_t>(c_.tet_slots()), q_.size() + q_.size() / 8);
+  q_.resize(want);
+  known_.resize(want, 0);
 }
 
 void TetQualityCache::set(Index t, const TetMetrics& m) {
-  make_room(t);
+  if (static_cast<std::size_t>(t) >= q_.size()) grow();
   q_[t] = TetFigures::of(m);
   known_[t] = 1;
 }
 
 const TetFigures& TetQualityCache::at(Index t) {
-  make_room(t);
+  if (static_cast<std::size_t>(t) >= q_.size()) grow();
   if (!known_[t]) {
     q_[t] = measure(c_, t);
     known_[t] = 1;

@@ -7,7 +7,8 @@
 // Tets never change in place (a changed tet is a new slot), so a slot's
 // figures stay right until one of its nodes moves; whoever moves a node
 // (sliver perturbation) must forget the tets around it. Slots appended to
-// the complex are measured on first use.
+// the complex are measured on first use, unless the insertion that made
+// them hands over the figures it measured (set).
 
 #include <cstdint>
 #include <map>
@@ -55,7 +56,7 @@ class TetQualityCache {
   const TetFigures& input(Index t) const;
 
  private:
-  void make_room(Index t);
+  void grow();  // room for every slot of the complex
 
   const TetComplex& c_;
   std::vector<TetFigures> q_;
