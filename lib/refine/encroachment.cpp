@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/loop_check.h"
+
 namespace pam::refine {
 
 using simplex::Point;
@@ -39,7 +41,13 @@ Index surface_neighbor(const TetComplex& c, Index tri, int k) {
 SurfaceLocation locate_on_surface(const TetComplex& c, Index tri, const double* p) {
   SurfaceLocation r;
   Index cur = tri;
+  // Each step is a function of the triangle it stands on alone, so a walk
+  // that comes back to a triangle goes round the same loop until the step
+  // limit and finds nothing: it stops there instead. On a curved face the
+  // plane projections can send a walk back and forth for ever.
+  LoopCheck<Index> loop;
   for (int step = 0; step < 1000; ++step) {
+    if (loop.repeats(cur)) break;
     const SurfaceTriangle& s = c.triangles[cur];
     const auto l = triangle_barycentric(c.point(s.nodes[0]), c.point(s.nodes[1]), c.point(s.nodes[2]), p);
     int worst = 0;

@@ -174,9 +174,15 @@ bool insert_point(TetComplex& c, const CavityRequest& rq, CavityWorkspace& ws, C
   // face: a tet dropped gives open faces only to its cavity neighbours, so
   // the search for the first invalid one starts again at the first of those.
   std::size_t resume = 0;
+  // Each round is a function of the cavity (in order) and `resume` alone,
+  // so when both come back as they were in an earlier round the rounds go
+  // round the same loop until the guard and the insertion fails: it fails
+  // there instead. The check of a join dropped at once, above, is the loop
+  // of two rounds that has a join in it.
+  ws.rounds.restart();
   for (int guard = 0; guard < 1000; ++guard) {
     step = guard;
-    if (cycles) return fail();
+    if (cycles || ws.rounds.repeats(cavity, resume)) return fail();
     Index bad_tet = kNoIndex;
     int bad_face = -1;
     std::size_t bad_at = 0;
@@ -309,6 +315,13 @@ bool insert_point(TetComplex& c, const CavityRequest& rq, CavityWorkspace& ws, C
     result.node = p;
     result.removed = std::move(cavity);
     result.created = std::move(created);
+    result.created_metrics.reserve(ws.new_tets.size());
+    for (std::size_t i = 0; i < ws.new_tets.size(); ++i) {
+      const auto& v = ws.new_tets[i].nodes;
+      const std::size_t s = static_cast<std::size_t>(ws.new_source[i]);
+      const int k = static_cast<int>(std::find(v.begin(), v.end(), p) - v.begin());
+      result.created_metrics.push_back(ws.measured[ws.face_measure[4 * s + static_cast<std::size_t>(k)]]);
+    }
     return true;
   }
   return fail();

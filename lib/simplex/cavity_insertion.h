@@ -7,12 +7,14 @@
 // orient3d and not flat) and keeps every node and constrained edge of the
 // tets it removes; a forced tet that would have to go makes the insertion
 // fail, leaving the complex unchanged, and so does a tet taken in across a
-// forced tet's face that has to go again at once (the shrinking would
-// cycle).
+// forced tet's face that has to go again at once, or any round of the
+// shrinking that comes back to a cavity an earlier round had (the
+// shrinking would cycle until its guard, and fail there).
 
 #include <span>
 #include <vector>
 
+#include "core/loop_check.h"
 #include "simplex/quality_floor.h"
 #include "simplex/simplex_geometry.h"
 #include "simplex/tet_complex.h"
@@ -44,6 +46,9 @@ struct CavityResult {
   Index node = kNoIndex;         // the new node
   std::vector<Index> removed;    // tets replaced
   std::vector<Index> created;    // tets appended
+  // tet_metrics of each created tet (in its node order), as the floor
+  // check measured them: what a TetQualityCache would measure again.
+  std::vector<TetMetrics> created_metrics;
   // Worst figures of the new tets (also filled by a dry run).
   double worst_min_dihedral = 180;
   double worst_radius_edge = 0;
@@ -69,6 +74,7 @@ struct CavityWorkspace {
   std::vector<std::uint32_t> face_measure;
   std::vector<TetMetrics> measured;
   std::uint32_t face_stamp = 0;
+  LoopCheck<std::vector<Index>, std::size_t> rounds;  // insert_point's check of its rounds for a loop
 };
 
 // The tets whose circumsphere strictly holds p, grown from `seeds` across

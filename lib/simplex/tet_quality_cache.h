@@ -7,7 +7,8 @@
 // Tets never change in place (a changed tet is a new slot), so a slot's
 // figures stay right until one of its nodes moves; whoever moves a node
 // (sliver perturbation) must forget the tets around it. Slots appended to
-// the complex are measured on first use.
+// the complex are measured on first use, unless the insertion that made
+// them hands over the figures it measured (set).
 
 #include <cstdint>
 #include <map>
@@ -44,6 +45,10 @@ class TetQualityCache {
 
   // The current figures of live slot t (measured now when not known).
   const TetFigures& at(Index t);
+  // Live slot t's figures, measured elsewhere from the same four points in
+  // the slot's node order (cavity insertion's floor check): kept as at()
+  // would have measured them.
+  void set(Index t, const TetMetrics& m);
   // Tet t's nodes are about to move (or have moved): measure it again on
   // next use. For an input tet the figures it had are kept for input().
   void forget(Index t);
@@ -51,6 +56,8 @@ class TetQualityCache {
   const TetFigures& input(Index t) const;
 
  private:
+  void grow();  // room for every slot of the complex
+
   const TetComplex& c_;
   std::vector<TetFigures> q_;
   std::vector<std::uint8_t> known_;
