@@ -21,15 +21,26 @@ double floor_shortfall(const QualityFloor& f, const TetFigures& m) {
   return s;
 }
 
+namespace {
+
+// The corners of tet t, and whether it is positive (exact orient3d).
+bool positive_corners(const TetComplex& c, Index t, const double* (&p)[4]) {
+  const Index* v = c.tet(t);
+  for (int k = 0; k < 4; ++k) p[k] = c.point(v[k]);
+  return orient3d(p[0], p[1], p[2], p[3]) == Sign::Positive;
+}
+
+}  // namespace
+
 StarFigures star_figures(const TetComplex& c, std::span<const Index> star, const QualityFloor* floor) {
   StarFigures s;
   for (Index t : star) {
-    const Index* v = c.tet(t);
-    const double *a = c.point(v[0]), *b = c.point(v[1]), *d = c.point(v[2]), *e = c.point(v[3]);
-    if (orient3d(a, b, d, e) != Sign::Positive) {
+    const double* p[4];
+    if (!positive_corners(c, t, p)) {
       s.positive = false;
       return s;
     }
+    const double *a = p[0], *b = p[1], *d = p[2], *e = p[3];
     // Without a floor only the radius-edge and min dihedral are read: the
     // same values from the cheaper measure.
     const TetFigures m = TetFigures::of(floor ? tet_metrics(a, b, d, e) : tet_radius_and_min_dihedral(a, b, d, e));
@@ -48,13 +59,12 @@ StarFigures star_figures_within(const TetComplex& c, std::span<const Index> star
   StarFigures s;
   *within = false;
   for (Index t : star) {
-    const Index* v = c.tet(t);
-    const double *a = c.point(v[0]), *b = c.point(v[1]), *d = c.point(v[2]), *e = c.point(v[3]);
-    if (orient3d(a, b, d, e) != Sign::Positive) {
+    const double* p[4];
+    if (!positive_corners(c, t, p)) {
       s.positive = false;
       return s;
     }
-    const TetFigures m = TetFigures::of(tet_metrics_of_positive(a, b, d, e));
+    const TetFigures m = TetFigures::of(tet_metrics_of_positive(p[0], p[1], p[2], p[3]));
     if (!floor.admits(m)) {
       ++s.failing;
       s.shortfall += floor_shortfall(floor, m);
