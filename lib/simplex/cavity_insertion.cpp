@@ -75,8 +75,8 @@ bool insert_point(TetComplex& c, const CavityRequest& rq, CavityWorkspace& ws, C
   // dropped again in the very next round leaves the cavity as it was two
   // rounds before: the rounds are a function of the cavity alone, so they
   // would go round those two until the guard ends them, and the insertion
-  // fails now instead (stack xlarge: 1,702 of refine's 7,107 insertions and
-  // dry runs, 1.7 million rounds).
+  // fails now instead (how often that was, on stack xlarge: docs/refine.md,
+  // "Performance notes").
   int step = 0, joined_in = -2;
   Index joined = kNoIndex;
   bool cycles = false;
