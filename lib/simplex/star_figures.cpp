@@ -30,6 +30,17 @@ bool positive_corners(const TetComplex& c, Index t, const double* (&p)[4]) {
   return orient3d(p[0], p[1], p[2], p[3]) == Sign::Positive;
 }
 
+// One tet's figures taken into the star's: against the floor when there is
+// one, and into the worst radius-edge and smallest dihedral.
+void take_in(StarFigures& s, const TetFigures& m, const QualityFloor* floor) {
+  if (floor && !floor->admits(m)) {
+    ++s.failing;
+    s.shortfall += floor_shortfall(*floor, m);
+  }
+  s.min_dihedral = std::min(s.min_dihedral, m.min_dihedral);
+  s.worst_radius_edge = std::max(s.worst_radius_edge, m.radius_edge);
+}
+
 }  // namespace
 
 StarFigures star_figures(const TetComplex& c, std::span<const Index> star, const QualityFloor* floor) {
@@ -43,13 +54,7 @@ StarFigures star_figures(const TetComplex& c, std::span<const Index> star, const
     const double *a = p[0], *b = p[1], *d = p[2], *e = p[3];
     // Without a floor only the radius-edge and min dihedral are read: the
     // same values from the cheaper measure.
-    const TetFigures m = TetFigures::of(floor ? tet_metrics(a, b, d, e) : tet_radius_and_min_dihedral(a, b, d, e));
-    if (floor && !floor->admits(m)) {
-      ++s.failing;
-      s.shortfall += floor_shortfall(*floor, m);
-    }
-    s.min_dihedral = std::min(s.min_dihedral, m.min_dihedral);
-    s.worst_radius_edge = std::max(s.worst_radius_edge, m.radius_edge);
+    take_in(s, TetFigures::of(floor ? tet_metrics(a, b, d, e) : tet_radius_and_min_dihedral(a, b, d, e)), floor);
   }
   return s;
 }
@@ -64,13 +69,7 @@ StarFigures star_figures_within(const TetComplex& c, std::span<const Index> star
       s.positive = false;
       return s;
     }
-    const TetFigures m = TetFigures::of(tet_metrics_of_positive(p[0], p[1], p[2], p[3]));
-    if (!floor.admits(m)) {
-      ++s.failing;
-      s.shortfall += floor_shortfall(floor, m);
-    }
-    s.min_dihedral = std::min(s.min_dihedral, m.min_dihedral);
-    s.worst_radius_edge = std::max(s.worst_radius_edge, m.radius_edge);
+    take_in(s, TetFigures::of(tet_metrics_of_positive(p[0], p[1], p[2], p[3])), &floor);
     if (s.worst_radius_edge > limits.max_radius_edge || s.min_dihedral < limits.min_dihedral ||
         s.failing > limits.max_failing)
       return s;
