@@ -66,7 +66,7 @@ class Scan {
     if (c == 't') return word("true");
     if (c == 'f') return word("false");
     if (c == 'n') return word("null");
-    return number(nullptr);
+    return number();
   }
 
   // An array of integers (-?(0|[1-9][0-9]*), at most kMaxIntDigits digits).
@@ -126,7 +126,7 @@ class Scan {
 
   // A JSON number: -?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]{1,2})?,
   // at most kMaxNumberChars characters.
-  bool number(std::int64_t*) {
+  bool number() {
     std::size_t i = pos_;
     if (i < text_.size() && text_[i] == '-') ++i;
     if (!digit_at(i)) return false;

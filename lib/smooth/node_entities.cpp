@@ -18,9 +18,6 @@ namespace {
 // Below these a second worker costs more than it saves.
 constexpr std::size_t kMinElementsPerWorker = 20000;
 constexpr std::size_t kMinNodesPerWorker = 5000;
-}  // namespace
-
-namespace {
 
 // A side's nodes after its lowest one, sorted and padded with kNoIndex,
 // and the ref of the element it is a side of: any top elements.
