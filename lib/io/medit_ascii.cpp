@@ -145,8 +145,9 @@ class AsciiReader {
     b.refs.resize(first + count);
     const std::int64_t limit = vertex_limit();
     Index* n = b.nodes.data() + first * stride;
+    const char* const name = element_type_name(type);  // looked up once, not per index
     for (std::int64_t e = 0; e < count; ++e) {
-      for (int k = 0; k < stride; ++k) *n++ = read_index(limit, "vertex index", element_type_name(type), first + e);
+      for (int k = 0; k < stride; ++k) *n++ = read_index(limit, "vertex index", name, first + e);
       b.refs[first + e] = read_ref();
     }
     if (type == ElementType::Edge) edges_read_ = true;

@@ -235,8 +235,9 @@ class BinaryReader {
     Index* n = b.nodes.data() + first * stride;
     Ref* r = b.refs.data() + first;
     const char* p = data_ + pos_;
+    const char* const name = element_type_name(type);  // looked up once, not per index
     for (std::size_t e = 0; e < count; ++e) {
-      for (int k = 0; k < stride; ++k, p += sizeof(Int)) *n++ = index_at(p, limit, "vertex index", element_type_name(type), first + e);
+      for (int k = 0; k < stride; ++k, p += sizeof(Int)) *n++ = index_at(p, limit, "vertex index", name, first + e);
       r[e] = ref_at(p);
       p += sizeof(Int);
     }
