@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/parallel_chunks.h"
+#include "quality/figure_reuse.h"
 #include "quality/hex_quad_metrics.h"
 #include "quality/simplex_metrics.h"
 
@@ -88,7 +89,44 @@ double pick(Metric m, const HexMetrics& q) { return m == Metric::Volume ? q.volu
 
 bool is_sizing(Metric m) { return metric_info(m).needs_size; }
 
+// True when the earlier figures of type `t` can stand for what `now` is
+// about to measure: every metric asked for is there, none is a sizing
+// metric (a size is not a function of the points), and the elements lie in
+// the same kind of space (a planar mesh's triangles are signed).
+bool reusable(const EarlierFigures& earlier, ElementType t, const TypeQuality& now, bool planar) {
+  const EarlierType& was = earlier.types[static_cast<int>(t)];
+  if (!earlier.mesh || !was.measured || was.count != earlier.mesh->block(t).size() || was.count == 0) return false;
+  if (earlier.planar != planar) return false;
+  return std::all_of(now.metrics.begin(), now.metrics.end(),
+                     [&](Metric m) { return !is_sizing(m) && was.find(m) != nullptr; });
+}
+
 }  // namespace
+
+const double* EarlierType::find(Metric m) const {
+  for (std::size_t k = 0; k < metrics.size(); ++k)
+    if (metrics[k] == m) return values[k];
+  return nullptr;
+}
+
+EarlierFigures earlier_figures(const Mesh& mesh, const MeshQuality& quality) {
+  EarlierFigures f;
+  f.mesh = &mesh;
+  f.planar = quality.planar;
+  for (const TypeQuality& tq : quality.types) {
+    EarlierType& et = f.types[static_cast<int>(tq.type)];
+    et.measured = tq.count > 0 && tq.validity.size() == tq.count;
+    if (!et.measured) continue;
+    et.count = tq.count;
+    et.validity = tq.validity.data();
+    for (std::size_t k = 0; k < tq.metrics.size(); ++k) {
+      if (is_sizing(tq.metrics[k])) continue;
+      et.metrics.push_back(tq.metrics[k]);
+      et.values.push_back(tq.values[k].data());
+    }
+  }
+  return f;
+}
 
 const std::vector<double>* TypeQuality::find(Metric m) const {
   for (std::size_t k = 0; k < metrics.size(); ++k)
@@ -103,9 +141,11 @@ bool is_planar(const Mesh& mesh) {
   return mesh.dimension == 2;
 }
 
-MeshQuality mesh_quality(const Mesh& mesh, const QualityOptions& options, const std::string& path) {
+MeshQuality mesh_quality(const Mesh& mesh, const QualityOptions& options, const std::string& path,
+                         const EarlierFigures* earlier) {
   MeshQuality result;
   result.planar = is_planar(mesh);
+  std::vector<std::uint8_t> in_place;  // filled for the first type that can reuse
 
   const DataArray* size_array = nullptr;
   if (options.size > 0) {
@@ -152,10 +192,27 @@ MeshQuality mesh_quality(const Mesh& mesh, const QualityOptions& options, const 
     const int stride = block.stride();
     const auto& edges = local_edges(t);
     const bool angles_only = radius_and_angles_suffice(tq.metrics.data(), tq.metrics.size());
+    // Where each element's figures come from: the earlier mesh's element
+    // (its index in the earlier block) or kNotReused, measured here.
+    std::vector<std::size_t> source;
+    std::vector<const double*> earlier_values;
+    const EarlierType* earlier_type = nullptr;
+    if (earlier && reusable(*earlier, t, tq, result.planar)) {
+      earlier_type = &earlier->types[static_cast<int>(t)];
+      for (Metric m : tq.metrics) earlier_values.push_back(earlier_type->find(m));
+      if (in_place.empty()) in_place = nodes_in_place(mesh, *earlier->mesh);
+      source = figure_sources(mesh, *earlier->mesh, t, in_place);
+    }
     // Each element writes only its own slots: the blocks go in chunks on
     // options.threads threads, and the counts are taken afterwards.
     auto measure = [&](std::size_t begin, std::size_t end, int) {
       for (std::size_t e = begin; e < end; ++e) {
+        if (earlier_type && source[e] != kNotReused) {
+          const std::size_t from = source[e];
+          tq.validity[e] = earlier_type->validity[from];
+          for (std::size_t k = 0; k < tq.metrics.size(); ++k) tq.values[k][e] = earlier_values[k][from];
+          continue;
+        }
         const Index* nodes = block.element(e);
         const double* p[8];
         for (int k = 0; k < stride; ++k) p[k] = mesh.point(nodes[k]);
@@ -198,6 +255,9 @@ MeshQuality mesh_quality(const Mesh& mesh, const QualityOptions& options, const 
       }
     };
     parallel_chunks(block.size(), options.threads, 2048, measure);  // a small block is not worth a thread
+    if (earlier_type)
+      tq.reused = static_cast<std::size_t>(
+          std::count_if(source.begin(), source.end(), [](std::size_t s) { return s != kNotReused; }));
     for (Validity v : tq.validity) {
       if (v == Validity::Inverted) ++tq.inverted;
       if (v == Validity::Degenerate) ++tq.degenerate;

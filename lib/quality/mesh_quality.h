@@ -38,6 +38,9 @@ struct TypeQuality {
   std::vector<Validity> validity;            // #count
   std::vector<Metric> metrics;               // computed metrics, catalog order
   std::vector<std::vector<double>> values;   // #metrics by #count
+  // Elements whose figures were taken from earlier ones (EarlierFigures)
+  // rather than measured.
+  std::size_t reused = 0;
 
   // nullptr when the metric was not computed for this type.
   const std::vector<double>* find(Metric m) const;
@@ -54,9 +57,40 @@ struct MeshQuality {
   const TypeQuality& of(ElementType t) const { return types[static_cast<int>(t)]; }
 };
 
+// Figures measured earlier on `mesh` (quality/element_figures.h keeps them
+// in a file and reads them in place): an element of the mesh measured now
+// that is one of `mesh`'s, by quality/figure_reuse.h's rule, takes its
+// figures from here. A type whose earlier figures lack a metric asked for
+// now, or for which a sizing metric is asked, is measured whole. The tets'
+// two kernels (tet_radius_and_angles and tet_metrics) give the lighter
+// one's figures through the same functions of the same core, so either
+// kernel's figures stand for the other's.
+struct EarlierType {
+  bool measured = false;  // false: no figures for this type
+  std::size_t count = 0;
+  const Validity* validity = nullptr;  // #count
+  std::vector<Metric> metrics;
+  std::vector<const double*> values;   // #metrics arrays of #count
+
+  // nullptr when the metric is not there.
+  const double* find(Metric m) const;
+};
+struct EarlierFigures {
+  const Mesh* mesh = nullptr;
+  bool planar = false;
+  std::array<EarlierType, kElementTypeCount> types;
+};
+
+// The figures `quality` holds of `mesh`, as EarlierFigures (pointing into
+// `quality`, which must outlive the result): figures measured in this
+// process, for a second mesh that shares elements with `mesh`.
+EarlierFigures earlier_figures(const Mesh& mesh, const MeshQuality& quality);
+
 // Throws BadInput when a sizing metric is asked for without a target size,
-// or when the 'size' point array is not positive everywhere.
-MeshQuality mesh_quality(const Mesh& mesh, const QualityOptions& options, const std::string& path = "");
+// or when the 'size' point array is not positive everywhere. With
+// `earlier`, the figures are the same numbers, only fewer are measured.
+MeshQuality mesh_quality(const Mesh& mesh, const QualityOptions& options, const std::string& path = "",
+                         const EarlierFigures* earlier = nullptr);
 
 // True for a 2D mesh (mesh.dimension == 2): its triangles and quads lie in
 // the xy plane and carry an orientation.

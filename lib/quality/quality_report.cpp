@@ -161,6 +161,16 @@ nlohmann::ordered_json quality_report(const std::vector<MeasuredMesh>& measured,
   for (const MeasuredMesh& m : measured)
     for (const RequirementResult& r : m.requirements) reqs.push_back(requirement_json(r, m.path));
   j["requirements"] = reqs;
+  if (!options.figures_from.empty() && !measured.empty()) {
+    // What this run measured and what it took from the earlier figures:
+    // the work a gate did after a local change.
+    std::size_t reused = 0, elements = 0;
+    for (const TypeQuality& tq : measured.front().quality->types) {
+      reused += tq.reused;
+      elements += tq.count;
+    }
+    j["figures"] = {{"reused_from", options.figures_from}, {"reused", reused}, {"measured", elements - reused}};
+  }
   if (measured.size() > 1) {
     ordered_json after;
     after["input"] = measured[1].path;

@@ -27,6 +27,9 @@ struct QualityReportOptions {
   // Threads for the per-metric figures (statistics, histograms); the report
   // is the same for any count.
   int threads = 1;
+  // --reuse-figures: the figures file the first mesh's unchanged elements
+  // took their figures from ("": none; no "figures" object).
+  std::string figures_from;
 };
 
 // measured: one or two meshes; the first is described at the top level, the

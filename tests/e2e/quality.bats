@@ -249,3 +249,72 @@ PY
   [[ "$stderr" == *"'min_dihedral' does not apply to triangles; it applies to: tetrahedra"* ]]
   [ ! -e "$OUT/r.json" ]
 }
+
+# kuhn_cube FILE [DX]: the unit cube as 2x2x2 cubes of six tets each, in
+# MEDIT, its centre node moved by DX along x.
+kuhn_cube() {
+  "$PY" - "$1" "${2:-0}" <<'PYEOF'
+import itertools, sys
+n, dx = 2, float(sys.argv[2])
+node = lambda i, j, k: (k * (n + 1) + j) * (n + 1) + i + 1
+pts = [(i / n + (dx if (i, j, k) == (1, 1, 1) else 0), j / n, k / n)
+       for k in range(n + 1) for j in range(n + 1) for i in range(n + 1)]
+tets = []
+for i, j, k in itertools.product(range(n), repeat=3):
+    c = [node(i + (b & 1), j + (b >> 1 & 1), k + (b >> 2 & 1)) for b in range(8)]
+    for p in itertools.permutations((1, 2, 4)):
+        t = [c[0], c[p[0]], c[p[0] | p[1]], c[7]]
+        a, b, d, e = (pts[v - 1] for v in t)
+        u, v, w = ([b[x] - a[x] for x in range(3)], [d[x] - a[x] for x in range(3)], [e[x] - a[x] for x in range(3)])
+        det = u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0])
+        if det < 0: t[1], t[2] = t[2], t[1]
+        tets.append(t)
+with open(sys.argv[1], "w") as f:
+    f.write("MeshVersionFormatted 2\nDimension 3\nVertices\n%d\n" % len(pts))
+    f.writelines("%r %r %r 0\n" % p for p in pts)
+    f.write("Tetrahedra\n%d\n" % len(tets))
+    f.writelines("%d %d %d %d 1\n" % tuple(t) for t in tets)
+    f.write("End\n")
+PYEOF
+}
+
+@test "--reuse-figures: the same report as measuring every element, with how many were taken" {
+  kuhn_cube "$OUT/before.mesh"
+  kuhn_cube "$OUT/after.mesh" 0.1
+  run -0 "$PAM_BIN/quality" -q -i "$OUT/before.mesh" --metrics radius_edge,min_dihedral,scaled_jacobian \
+    --figures-out "$OUT/before.figures"
+  [ -s "$OUT/before.figures" ]
+  run -0 "$PAM_BIN/quality" -q -i "$OUT/after.mesh" --metrics radius_edge,min_dihedral --json "$OUT/whole.json"
+  run -0 "$PAM_BIN/quality" -q -i "$OUT/after.mesh" --metrics radius_edge,min_dihedral --json "$OUT/reused.json" \
+    --reuse-figures "$OUT/before.figures" --figures-of "$OUT/before.mesh"
+  # The centre node is in 24 of the 48 tets: the other 24 are taken.
+  [ "$(json_value "$OUT/reused.json" "r['figures']")" = "{'reused_from': '$OUT/before.figures', 'reused': 24, 'measured': 24}" ]
+  "$PY" -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); b.pop("figures"); sys.exit(a != b)' \
+    "$OUT/whole.json" "$OUT/reused.json"
+  "$PY" "$TOOLS/check_json_schema.py" "$SCHEMA" "$OUT/reused.json"
+  # Of the mesh itself (no --figures-of): every element is taken; with a
+  # metric the file lacks, none.
+  run -0 "$PAM_BIN/quality" -q -i "$OUT/before.mesh" --metrics min_dihedral,scaled_jacobian --json "$OUT/self.json" \
+    --reuse-figures "$OUT/before.figures"
+  [ "$(json_value "$OUT/self.json" "r['figures']['reused']")" = 48 ]
+  run -0 "$PAM_BIN/quality" -q -i "$OUT/before.mesh" --metrics radius_edge,mean_ratio --json "$OUT/more.json" \
+    --reuse-figures "$OUT/before.figures"
+  [ "$(json_value "$OUT/more.json" "r['figures']['reused']")" = 0 ]
+}
+
+@test "--reuse-figures of another mesh, or of a damaged file, is exit 3 in one line with nothing written" {
+  kuhn_cube "$OUT/before.mesh"
+  kuhn_cube "$OUT/after.mesh" 0.1
+  run -0 "$PAM_BIN/quality" -q -i "$OUT/before.mesh" --figures-out "$OUT/before.figures"
+  run -3 --separate-stderr "$PAM_BIN/quality" -q -i "$OUT/after.mesh" --json "$OUT/r.json" \
+    --reuse-figures "$OUT/before.figures" --figures-of "$OUT/after.mesh"
+  [ "${#stderr_lines[@]}" -eq 1 ]
+  [[ "$stderr" == "quality: error: figures of another mesh '$OUT/before.figures': they were not measured on $OUT/after.mesh" ]]
+  head -c 100 "$OUT/before.figures" > "$OUT/cut.figures"
+  run -3 --separate-stderr "$PAM_BIN/quality" -q -i "$OUT/before.mesh" --json "$OUT/r.json" --reuse-figures "$OUT/cut.figures"
+  [ "${#stderr_lines[@]}" -eq 1 ]
+  [[ "$stderr" == "quality: error: bad figures file '$OUT/cut.figures': it ends inside"* ]]
+  [ ! -e "$OUT/r.json" ]
+  run -2 --separate-stderr "$PAM_BIN/quality" -q -i "$OUT/before.mesh" --figures-of "$OUT/before.mesh"
+  [[ "$stderr" == *"give --reuse-figures too"* ]]
+}

@@ -11,7 +11,7 @@ out=$top/tests/fuzz/corpus
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 rm -rf "$out"
-mkdir -p "$out"/{medit_ascii,medit_binary,vtk,msh,sol,vt_json,entity_map,lineage_json,background,pamodel}
+mkdir -p "$out"/{medit_ascii,medit_binary,vtk,msh,sol,vt_json,entity_map,lineage_json,background,pamodel,figures}
 
 meshes=("$data"/quality/*.mesh "$data/mixed_small.mesh")
 for m in "${meshes[@]}"; do
@@ -57,6 +57,39 @@ printf '%s\n' '{"schema": "pam.vt/1", "mesh_size": 1, "entities": [{"dim": 2, "i
   -o "$out/vt_json/plate-wide.vt.json" --map "$out/entity_map/plate-wide.map.json" || true
 "$bin/vtcopy" -q --from "$data/model/plate.msh" --to "$data/model/plate-hole.msh" \
   -o "$tmp/hole.vt.json" --map "$out/entity_map/plate-hole.map.json" 2> /dev/null || true
+
+# The figures of figures_fuzz's cube (its six tets and one triangle, in the
+# same order), every metric and the gate's alone, and of another mesh.
+cat > "$tmp/cube.mesh" <<'MESH'
+MeshVersionFormatted 2
+Dimension 3
+Vertices
+8
+0 0 0 0
+1 0 0 0
+0 1 0 0
+1 1 0 0
+0 0 1 0
+1 0 1 0
+0 1 1 0
+1 1 1 0
+Triangles
+1
+1 2 4 2
+Tetrahedra
+6
+1 2 4 8 1
+1 4 3 8 1
+1 3 7 8 1
+1 7 5 8 1
+1 5 6 8 1
+1 6 2 8 1
+End
+MESH
+"$bin/quality" -q -i "$tmp/cube.mesh" --figures-out "$out/figures/cube-all.figures"
+"$bin/quality" -q -i "$tmp/cube.mesh" --metrics radius_edge,min_dihedral,scaled_jacobian,edge_ratio \
+  --figures-out "$out/figures/cube-gate.figures"
+"$bin/quality" -q -i "$data/quality/regular_tet.mesh" --figures-out "$out/figures/regular_tet.figures"
 
 # A background over the harness's old mesh (a cube's corners and centre):
 # six tets and the centre placed in one of them. The harness fits the

@@ -1,6 +1,7 @@
 // quality: measure a mesh, gate on requirements, write a report, the mesh with
 // per-element metric arrays and an SVG histogram (ARCHITECTURE §3, §4).
 
+#include <filesystem>
 #include <future>
 #include <optional>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include "core/file_bytes.h"
 #include "core/output_set.h"
 #include "io/mesh_io.h"
+#include "quality/element_figures.h"
 #include "quality/mesh_quality.h"
 #include "quality/metric_catalog.h"
 #include "quality/metric_selection.h"
@@ -53,7 +55,8 @@ void print_summary(const pam::cli::Log& log, const pam::MeasuredMesh& m) {
 int main(int argc, char** argv) {
   CLI::App app{"quality: measure the elements of a mesh, gate on requirements, report.\n"
                "  quality -i MESH [-i MESH2] [-o MESH_WITH_METRICS] [--json FILE|-] [--plot FILE.svg]\n"
-               "          [--metrics a,b,c] [--require EXPR]... [--by-ref] [--size H] [--list-metrics]"};
+               "          [--metrics a,b,c] [--require EXPR]... [--by-ref] [--size H] [--list-metrics]\n"
+               "          [--figures-out FIGURES] [--reuse-figures FIGURES [--figures-of MESH]]"};
   pam::cli::CommonOptions o;
   pam::cli::add_common_flags(app, o, {.output = true, .model = false, .many_inputs = true, .input_required = false});
   std::string plot;
@@ -72,6 +75,14 @@ int main(int argc, char** argv) {
   app.add_flag("--by-ref", by_ref, "add per-ref summaries to the report");
   app.add_option("--size", size, "target edge length H for size_max/size_min (edge length / H)")
       ->check(pam::cli::positive_number());
+  std::string figures_out, reuse_figures, figures_of;
+  app.add_option("--figures-out", figures_out,
+                 "write every element's figures (not the sizing metrics') to FIGURES, for a later --reuse-figures");
+  app.add_option("--reuse-figures", reuse_figures,
+                 "take the figures of the elements unchanged since the mesh FIGURES was measured on (--figures-of) "
+                 "from FIGURES instead of measuring them; the same numbers, fewer measured");
+  app.add_option("--figures-of", figures_of,
+                 "the mesh --reuse-figures's file was measured on (default: the input itself)");
   app.add_flag("--list-metrics", list_metrics, "print every metric with its formula, range and ideal value, and exit");
   int threads = 1;
   pam::cli::add_threads_flag(app, threads, "measuring the elements");
@@ -95,6 +106,14 @@ int main(int argc, char** argv) {
       return pam::cli::kUsage;
     }
     if (!o.output.empty()) pam::format_for_path(o.output, o.format);  // fail before any work
+    if ((!reuse_figures.empty() || !figures_out.empty()) && o.inputs.size() > 1) {
+      log.error("--reuse-figures and --figures-out are for a single -i");
+      return pam::cli::kUsage;
+    }
+    if (!figures_of.empty() && reuse_figures.empty()) {
+      log.error("--figures-of names the mesh of --reuse-figures's file: give --reuse-figures too");
+      return pam::cli::kUsage;
+    }
 
     std::vector<pam::Requirement> requirements;
     for (const std::string& text : requirement_texts) requirements.push_back(pam::parse_requirement(text));
@@ -135,7 +154,27 @@ int main(int argc, char** argv) {
         }
       }
       log.progress("measuring " + path);
-      qualities.push_back(pam::mesh_quality(meshes.back(), qopt, path));
+      if (reuse_figures.empty()) {
+        qualities.push_back(pam::mesh_quality(meshes.back(), qopt, path));
+        continue;
+      }
+      // The earlier figures, and the mesh they were measured on (the input
+      // itself unless --figures-of names another), which must be the one
+      // they were measured on.
+      const pam::StoredFigures stored(reuse_figures);
+      std::optional<pam::Mesh> other;
+      std::error_code same_error;
+      // The same file under another name (the pipeline's repaired mesh is
+      // a hard link) is not read twice.
+      if (!figures_of.empty() && figures_of != path && !std::filesystem::equivalent(figures_of, path, same_error)) {
+        std::vector<std::string> other_warnings;
+        pam::ReadOptions oopt;
+        oopt.format = o.input_format;
+        other = pam::read_mesh(figures_of, oopt, &other_warnings);
+      }
+      const pam::EarlierFigures earlier =
+          stored.figures_of(other ? *other : meshes.back(), other ? figures_of : path);
+      qualities.push_back(pam::mesh_quality(meshes.back(), qopt, path, &earlier));
     }
 
     std::vector<pam::MeasuredMesh> measured;
@@ -158,6 +197,7 @@ int main(int argc, char** argv) {
       ropt.exit_code = exit_code;
       ropt.by_ref = by_ref;
       ropt.threads = threads;
+      ropt.figures_from = reuse_figures;
       json_text = pam::quality_report(measured, ropt).dump(2) + "\n";
     }
     std::string svg_text;
@@ -171,6 +211,7 @@ int main(int argc, char** argv) {
     }
     if (!o.json.empty()) outputs.add(o.json, json_text);
     if (!plot.empty()) outputs.add(plot, svg_text);
+    if (!figures_out.empty()) pam::write_figures(outputs.open(figures_out), meshes.front(), qualities.front());
     outputs.commit();
 
     // Its lines are all info, hidden by -q; its medians are selections over
