@@ -220,6 +220,31 @@ GATE := --require "inverted==0" \
 # with the same requirement figures (docs/pipeline.md).
 GATE_METRICS := radius_edge,min_dihedral,scaled_jacobian,edge_ratio
 
+# REUSE_FIGURES (yes; empty turns it off): reassign keeps the copy's
+# per-element figures of the gate's metrics in OUT/copied.figures, and the
+# gates after it (the first, and those after refine and remesh-region)
+# measure only the elements that changed since the copy, taking the
+# others' figures from that file: the same reports, with a "figures" object
+# saying how many were taken. The first smoothing's --only-below region
+# (the elements the gate fails) is read from it too. The final gate measures every metric, which
+# the file does not hold, so it measures every element (docs/pipeline.md,
+# "The gates' figures").
+REUSE_FIGURES ?= yes
+# OLD_FIGURES (empty): a figures file of OLD_MESH kept outside OUT for a
+# design study's many variants of one original: reassign reads it when it
+# is there, else measures OLD_MESH and writes it, and the copy's elements
+# the change left in place take their figures from it, so each variant
+# after the first measures only what its change moved (docs/pipeline.md).
+OLD_FIGURES ?=
+# The final gate measures every metric, which OLD_FIGURES holds (reassign
+# measures them all when it writes the file): the final mesh's elements
+# that are the original's, unmoved, take their figures from it.
+FINAL_FIGURES = $(if $(OLD_FIGURES),--reuse-figures $(OLD_FIGURES) --figures-of $(OLD_MESH))
+COPY_FIGURES = $(if $(REUSE_FIGURES),--figures $(OUT)/copied.figures --figure-metrics $(GATE_METRICS)) \
+               $(if $(OLD_FIGURES),--old-figures $(OLD_FIGURES))
+GATE_FIGURES = $(if $(REUSE_FIGURES),--reuse-figures $(OUT)/copied.figures --figures-of $(OUT)/copied.meshb)
+SMOOTH_FIGURES = $(if $(REUSE_FIGURES),--figures $(OUT)/copied.figures)
+
 # The elements the gate fails, as smooth's region (--only-below: where any holds).
 FAILING_GATE := --only-below "tri:radius_edge>$(RADIUS_EDGE)" --only-below "tet:radius_edge>$(RADIUS_EDGE)" \
         --only-below "tet:min_dihedral<$(MIN_DIHEDRAL)" \
@@ -309,16 +334,17 @@ stat_of = $(strip $(foreach f,$(1),$(call stat_find,$(f),$(ID_STATS))))
 ID_compile-old := $(abspath $(OLD_MODEL)) $(call stat_of,$(OLD_MODEL) $(BIN)/compile-model)
 ID_compile-new := $(abspath $(NEW_MODEL)) $(call stat_of,$(NEW_MODEL) $(BIN)/compile-model)
 ID_vtcopy      := $(abspath $(OLD_VT)) $(call stat_of,$(OLD_VT) $(BIN)/vtcopy)
-ID_reassign    := $(abspath $(OLD_MESH)) $(call stat_of,$(OLD_MESH) $(BIN)/reassign) $(REASSIGN_FLAGS)
-ID_smooth      := $(call stat_of,$(BIN)/smooth) $(SMOOTH_FLAGS) $(FIRST_SMOOTH_REGION)
-ID_gate        := $(call stat_of,$(BIN)/quality) $(GATE)
+ID_reassign    := $(abspath $(OLD_MESH)) $(call stat_of,$(OLD_MESH) $(BIN)/reassign) $(REASSIGN_FLAGS) $(COPY_FIGURES)
+ID_smooth      := $(call stat_of,$(BIN)/smooth) $(SMOOTH_FLAGS) $(FIRST_SMOOTH_REGION) $(SMOOTH_FIGURES)
+ID_gate        := $(call stat_of,$(BIN)/quality) $(GATE) $(GATE_FIGURES)
 ID_density     := $(abspath $(SIZE_FROM) $(SIZE_LINEAGE)) $(call stat_of,$(SIZE_FROM) $(SIZE_LINEAGE) $(BIN)/coarsen) \
                   $(COARSEN_FLAGS) $(DENSITY_FRACTION)
 ID_repair      := $(call stat_of,$(BIN)/refine $(BIN)/smooth $(BIN)/compose-lineage $(BIN)/coarsen $(BIN)/hexsheet \
                     $(BIN)/quality $(BIN)/remesh-region) $(REFINE_FLAGS) $(REMESH_REFINE_FLAGS) $(HEXSHEET_FLAGS) $(REMESH_FLAGS) \
                   $(REFINED_LAYERS) $(SMOOTH_FLAGS) $(RADIUS_EDGE) $(MIN_DIHEDRAL) $(COARSEN_FLAGS) $(COARSENED_LAYERS) \
-                  $(abspath $(SIZE_FROM) $(SIZE_LINEAGE)) $(DENSITY_FRACTION) $(if $(PACKING),packing $(PACKING_FLAGS))
-ID_final       := $(call stat_of,$(BIN)/quality) $(GATE) $(FINAL_FORMAT)
+                  $(abspath $(SIZE_FROM) $(SIZE_LINEAGE)) $(DENSITY_FRACTION) $(if $(PACKING),packing $(PACKING_FLAGS)) \
+                  $(GATE_FIGURES)
+ID_final       := $(call stat_of,$(BIN)/quality) $(GATE) $(FINAL_FORMAT) $(FINAL_FIGURES)
 STAGE_IDS := compile-old compile-new vtcopy reassign smooth gate density repair final
 stage_id = $(OUT)/.id-$(1)
 # same TEXT,FILE: non-empty when FILE holds exactly TEXT.
@@ -362,16 +388,16 @@ $(OUT)/new.vt.json $(OUT)/map.json &: $(OLD_COMPILED) $(NEW_COMPILED) $(OLD_VT) 
 $(OUT)/copied.meshb: $(OLD_MESH) $(OUT)/map.json $(OUT)/new.vt.json $(call stage_id,reassign)
 	$(BIN)/reassign $(QUIET) -i $(OLD_MESH) --from $(OLD_COMPILED) --to $(NEW_COMPILED) \
 	  --map $(OUT)/map.json --vt $(OUT)/new.vt.json $(REASSIGN_FLAGS) -o $@ --json $(OUT)/reassign.json \
-	  --lineage $(OUT)/reassign-lineage.json $(call or_fail_over_1,reassign)
+	  --lineage $(OUT)/reassign-lineage.json $(COPY_FIGURES) $(call or_fail_over_1,reassign)
 
 # ---- §4.2: smoothing ----
 $(OUT)/smoothed.meshb: $(OUT)/copied.meshb $(call stage_id,smooth)
 	$(BIN)/smooth $(QUIET) -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json $(SMOOTH_FLAGS) \
-	  $(FIRST_SMOOTH_REGION) -o $@ --json $(OUT)/smooth.json --lineage $(OUT)/smooth-lineage.json $(call or_fail,smooth)
+	  $(FIRST_SMOOTH_REGION) $(SMOOTH_FIGURES) -o $@ --json $(OUT)/smooth.json --lineage $(OUT)/smooth-lineage.json $(call or_fail,smooth)
 
 # ---- the quality gate: its exit status decides which repairs run ----
 $(OUT)/gate.status: $(OUT)/smoothed.meshb $(call stage_id,gate)
-	@$(BIN)/quality $(QUIET) -i $< --json $(OUT)/gate.json --metrics $(GATE_METRICS) $(GATE); rc=$$?; \
+	@$(BIN)/quality $(QUIET) -i $< --json $(OUT)/gate.json --metrics $(GATE_METRICS) $(GATE) $(GATE_FIGURES); rc=$$?; \
 	 if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo gate > $(OUT)/failed.stage; exit $$rc; fi; echo $$rc > $@
 
 # ---- the density gate: is the copy denser than the old mesh (§5.1.3)? ----
@@ -499,7 +525,7 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	     --lineage $(OUT)/smooth-after-refine-lineage.json $(call or_fail,smooth-after-refine); \
 	   repaired=$(OUT)/refined-smoothed.meshb; remeshed=; refined_again=; remeshed_smoothed=; \
 	   $(call rm_f,$(addprefix $(OUT)/,$(REMESH_FILES))); \
-	   $(BIN)/quality $(QUIET) -i $$repaired --metrics $(GATE_METRICS) $(GATE) \
+	   $(BIN)/quality $(QUIET) -i $$repaired --metrics $(GATE_METRICS) $(GATE) $(GATE_FIGURES) \
 	     --json $(OUT)/after-refine-gate.json; after_gate=$$?; \
 	   if [ $$after_gate -gt 1 ]; then echo $$after_gate > $(OUT)/exit.status; echo after-refine-gate > $(OUT)/failed.stage; exit $$after_gate; fi; \
 	   if [ $$after_gate = 1 ]; then \
@@ -518,7 +544,7 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	       $(SMOOTH_FLAGS) --changed-from $(OUT)/remeshed.meshb --layers $(REFINED_LAYERS) $(KEEP) \
 	       -o $(OUT)/remeshed-smoothed.meshb --json $(OUT)/smooth-after-remesh.json \
 	       --lineage $(OUT)/smooth-after-remesh-lineage.json $(call or_fail,smooth-after-remesh); \
-	     $(BIN)/quality $(QUIET) -i $(OUT)/remeshed-smoothed.meshb --metrics $(GATE_METRICS) $(GATE) \
+	     $(BIN)/quality $(QUIET) -i $(OUT)/remeshed-smoothed.meshb --metrics $(GATE_METRICS) $(GATE) $(GATE_FIGURES) \
 	       --json $(OUT)/after-remesh-gate.json; rc=$$?; \
 	     if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo after-remesh-gate > $(OUT)/failed.stage; exit $$rc; fi; \
 	     $(call failing_sums,$(OUT)/after-refine-gate.json,$(OUT)/after-remesh-gate.json); \
@@ -547,7 +573,7 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	         $(SMOOTH_FLAGS) --changed-from $(OUT)/remeshed-2.meshb --layers $(REFINED_LAYERS) $(KEEP) \
 	         -o $(OUT)/remeshed-2-smoothed.meshb --json $(OUT)/smooth-after-remesh-2.json \
 	         --lineage $(OUT)/smooth-after-remesh-2-lineage.json $(call or_fail,smooth-after-remesh-2); \
-	       $(BIN)/quality $(QUIET) -i $(OUT)/remeshed-2-smoothed.meshb --metrics $(GATE_METRICS) $(GATE) \
+	       $(BIN)/quality $(QUIET) -i $(OUT)/remeshed-2-smoothed.meshb --metrics $(GATE_METRICS) $(GATE) $(GATE_FIGURES) \
 	         --json $(OUT)/after-remesh-2-gate.json; rc=$$?; \
 	       if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo after-remesh-2-gate > $(OUT)/failed.stage; exit $$rc; fi; \
 	       $(call failing_sums,$(OUT)/after-remesh-gate.json,$(OUT)/after-remesh-2-gate.json); \
@@ -581,7 +607,7 @@ compose_lineage = $(BIN)/compose-lineage $(QUIET) $(foreach s,$(2),$(call lineag
 $(FINAL) $(OUT)/final.status &: $(OUT)/repaired.meshb $(call stage_id,final)
 	@$(call rm_f,$(filter-out $(FINAL),$(OUT)/final.mesh $(OUT)/final.meshb $(OUT)/final.vtk)); \
 	 $(BIN)/quality $(QUIET) -i $< -o $(FINAL) --json $(OUT)/final-gate.json \
-	   --plot $(OUT)/final-quality.svg $(GATE); rc=$$?; \
+	   --plot $(OUT)/final-quality.svg $(GATE) $(FINAL_FIGURES); rc=$$?; \
 	 if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo final-gate > $(OUT)/failed.stage; exit $$rc; fi; \
 	 echo $$rc > $(OUT)/final.status
 

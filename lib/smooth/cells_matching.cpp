@@ -23,7 +23,7 @@ std::vector<std::uint8_t> cells_matching(const Mesh& mesh, const Requirement& re
 }
 
 std::vector<std::uint8_t> cells_matching_any(const Mesh& mesh, const std::vector<Requirement>& requirements,
-                                             int threads) {
+                                             int threads, const EarlierFigures* earlier) {
   std::vector<std::uint8_t> cells(mesh.element_count(), 0);
   for (ElementType t : kAllElementTypes) {
     if (mesh.block(t).empty()) continue;
@@ -37,7 +37,7 @@ std::vector<std::uint8_t> cells_matching_any(const Mesh& mesh, const std::vector
       if (std::find(q.metrics.begin(), q.metrics.end(), r.metric) == q.metrics.end()) q.metrics.push_back(r.metric);
     }
     if (applying.empty()) continue;
-    const MeshQuality quality = mesh_quality(mesh, q);
+    const MeshQuality quality = mesh_quality(mesh, q, "", earlier);
     const std::size_t offset = mesh.cell_offset(t);
     for (const Requirement* r : applying) {
       const std::vector<double>* values = quality.of(t).find(r->metric);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mesh/mesh.h"
+#include "quality/mesh_quality.h"
 #include "quality/requirement.h"
 
 namespace pam::smooth {
@@ -21,8 +22,10 @@ std::vector<std::uint8_t> cells_matching(const Mesh& mesh, const Requirement& re
 // element type is measured once, for the metrics of the requirements that
 // apply to it (a gate's seven bounds measured tets seven times, with the
 // full kernel for "quad:scaled_jacobian"), on `threads` threads; the flags
-// are those of cells_matching, or-ed.
+// are those of cells_matching, or-ed. With `earlier` (figures of a mesh
+// `mesh` shares elements with), those elements' figures are taken, not
+// measured (mesh_quality).
 std::vector<std::uint8_t> cells_matching_any(const Mesh& mesh, const std::vector<Requirement>& requirements,
-                                             int threads = 1);
+                                             int threads = 1, const EarlierFigures* earlier = nullptr);
 
 }  // namespace pam::smooth

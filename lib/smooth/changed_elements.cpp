@@ -4,6 +4,8 @@
 #include <array>
 #include <memory>
 
+#include "quality/figure_reuse.h"
+
 namespace pam::smooth {
 namespace {
 
@@ -80,13 +82,8 @@ class TuplesByLowestNode {
 }  // namespace
 
 std::vector<std::uint8_t> changed_cells(const Mesh& mesh, const Mesh& reference) {
-  std::vector<std::uint8_t> node_kept(mesh.node_count(), 0);
+  const std::vector<std::uint8_t> node_kept = nodes_in_place(mesh, reference);
   const std::size_t shared = std::min(mesh.node_count(), reference.node_count());
-  for (std::size_t n = 0; n < shared; ++n) {
-    const double* p = mesh.point(static_cast<Index>(n));
-    const double* q = reference.point(static_cast<Index>(n));
-    node_kept[n] = p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
-  }
 
   std::vector<std::uint8_t> changed(mesh.element_count(), 0);
   for (ElementType t : kAllElementTypes) {

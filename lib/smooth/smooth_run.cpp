@@ -7,6 +7,7 @@
 
 #include "io/mesh_io.h"
 #include "mesh/classification.h"
+#include "quality/element_figures.h"
 #include "smooth/cells_matching.h"
 #include "smooth/changed_elements.h"
 
@@ -31,6 +32,13 @@ SmoothRun::SmoothRun(const Mesh& input, const std::function<const MeshModel&()>&
       }
     });
   mesh_ = order_.renumbered(input);
+  // With the input's own figures the region needs no measuring: every
+  // element is one of the mesh they were measured on.
+  if (!options.input_figures.empty() && !only_below_.empty()) {
+    const StoredFigures stored(options.input_figures);
+    const EarlierFigures earlier = stored.figures_of(input, "the input mesh");
+    matching_ = order_.cells_to_working(cells_matching_any(input, only_below_, options_.threads, &earlier));
+  }
   const Classification classification = node_classification(mesh_);
   const std::vector<std::uint8_t> on_boundary = boundary_nodes(mesh_, options_.threads);
   if (comparing.valid()) comparing.get();
@@ -50,7 +58,8 @@ SmoothRun::SmoothRun(const Mesh& input, const std::function<const MeshModel&()>&
 void SmoothRun::constrain() {
   constraints_.emplace(*model_, entities_.entities, mesh_.dimension == 2, &mesh_);
   if (!only_below_.empty()) {
-    const std::vector<std::uint8_t> matching = cells_matching_any(mesh_, only_below_, options_.threads);
+    const std::vector<std::uint8_t> matching =
+        !matching_.empty() ? std::move(matching_) : cells_matching_any(mesh_, only_below_, options_.threads);
     if (options_.poor_cells.empty())
       options_.poor_cells = matching;
     else

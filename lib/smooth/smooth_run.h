@@ -44,6 +44,10 @@ struct SmoothRunOptions {
   // (cell-data order; hexsheet's sheet operations, whose output has no
   // node-for-node reference to compare with); with changed_from, the union.
   std::vector<std::uint8_t> changed_cells;
+  // --figures: the input's figures file (quality/element_figures.h, as
+  // reassign --figures writes it), from which the --only-below region
+  // takes its elements' figures instead of measuring them. "": measured.
+  std::string input_figures;
 };
 
 class SmoothRun {
@@ -78,6 +82,9 @@ class SmoothRun {
   NodeEntities entities_;
   std::vector<std::string> reference_warnings_;
   std::vector<Requirement> only_below_;
+  // The --only-below region in working order, when the input's figures
+  // gave it in step 1; empty: measured in step 2.
+  std::vector<std::uint8_t> matching_;
   SmoothOptions options_;
   std::optional<ModelConstraints> constraints_;
 };

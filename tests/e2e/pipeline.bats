@@ -934,3 +934,64 @@ EOF
   [ "$status" -eq 0 ]
   [ "$(json_value "$whole/lineage-report.json" 'r["nodes"]["kept"]')" -lt $((kept / 4)) ]
 }
+
+@test "booster's fins widened: the gate measures only the elements that changed since the copy, with the same figures" {
+  # reassign keeps the copy's figures (OUT/copied.figures); the gate takes
+  # those of the elements the first smoothing left alone (REUSE_FIGURES).
+  need_example booster
+  out="$BATS_TEST_TMPDIR/finw"
+  adapt_to booster finw "$out"
+  [ "$status" -eq 0 ]
+  [ -s "$out/copied.figures" ]
+  reused=$(json_value "$out/gate.json" 'r["figures"]["reused"]')
+  measured=$(json_value "$out/gate.json" 'r["figures"]["measured"]')
+  [ "$reused" -gt 0 ] && [ "$measured" -gt 0 ]
+  [ "$(json_value "$out/gate.json" 'r["figures"]["reused"] + r["figures"]["measured"] == sum(r["counts"].values())')" = True ]
+  plain="$BATS_TEST_TMPDIR/finw-measured"
+  adapt_to booster finw "$plain" REUSE_FIGURES=
+  [ "$status" -eq 0 ]
+  [ ! -e "$plain/copied.figures" ]
+  cmp "$out/final.mesh" "$plain/final.mesh"
+  "$PY" -c 'import json,sys
+a, b = (json.load(open(f)) for f in sys.argv[1:])
+a.pop("figures")
+for r in (a, b):
+    r["input"] = ""
+    for q in r["requirements"]: q["input"] = ""
+sys.exit(a != b)' "$out/gate.json" "$plain/gate.json"
+}
+
+@test "booster's fins widened twice from one original (OLD_FIGURES): the second run measures only what the change moved, with the same results" {
+  # A design study's original measured once: the first run writes the
+  # file, the second reads it; reassign's copy figures, the gates and the
+  # final gate take the figures of the elements left in place.
+  need_example booster
+  figures="$BATS_TEST_TMPDIR/old.figures"
+  plain="$BATS_TEST_TMPDIR/plain"
+  adapt_to booster finw "$plain"
+  [ "$status" -eq 0 ]
+  for k in 1 2; do
+    adapt_to booster finw "$BATS_TEST_TMPDIR/study-$k" OLD_FIGURES="$figures"
+    [ "$status" -eq 0 ]
+    [ -s "$figures" ]
+    cmp "$plain/final.mesh" "$BATS_TEST_TMPDIR/study-$k/final.mesh"
+    cmp "$plain/lineage.json" "$BATS_TEST_TMPDIR/study-$k/lineage.json"
+    cmp "$plain/copied.figures" "$BATS_TEST_TMPDIR/study-$k/copied.figures"
+  done
+  final="$BATS_TEST_TMPDIR/study-2/final-gate.json"
+  [ "$(json_value "$final" 'r["figures"]["reused"] > 0 and r["figures"]["measured"] > 0')" = True ]
+  "$PY" -c 'import json,sys
+a, b = (json.load(open(f)) for f in sys.argv[1:])
+a.pop("figures")
+for r in (a, b):
+    r["input"] = r["output"] = ""
+    for q in r["requirements"]: q["input"] = ""
+sys.exit(a != b)' "$final" "$plain/final-gate.json"
+  # A file of another original stops the run at reassign, in one line.
+  ex=$(example_dir bracket)
+  run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$ex/mesh-old.mesh" --from "$ex/model-old.msh" \
+    --to "$ex/model-new.msh" -o "$BATS_TEST_TMPDIR/other" -- OLD_FIGURES="$figures"
+  [ "$status" -eq 3 ]
+  [[ "$stderr" == *"reassign"*"figures of another mesh"* ]]
+  [ ! -e "$BATS_TEST_TMPDIR/other/final.mesh" ]
+}

@@ -122,6 +122,41 @@ PYEOF
   [ ! -e "$OUT/l.mesh" ]
 }
 
+@test "--old-figures is measured once, then read; the copy's report and --figures are the same either way" {
+  # booster's fins widened: with the pipeline's reach most of the copy is
+  # the old mesh's, whose figures the second run reads instead of measuring.
+  BO="$EX/booster/out"
+  args=(-q -i "$BO/mesh-old.mesh" --from "$BO/model-old.msh" --to "$BO/model-finw.msh" --reach 5
+        --figure-metrics radius_edge,min_dihedral,scaled_jacobian,edge_ratio)
+  run -0 "$PAM_BIN/reassign" "${args[@]}" -o "$OUT/plain.meshb" --json "$OUT/plain.json" --figures "$OUT/plain.figures"
+  run -0 "$PAM_BIN/reassign" "${args[@]}" -o "$OUT/first.meshb" --json "$OUT/first.json" --figures "$OUT/first.figures" \
+    --old-figures "$OUT/old.figures"
+  [ -s "$OUT/old.figures" ]
+  cp "$OUT/old.figures" "$OUT/old.figures.first"
+  run -0 "$PAM_BIN/reassign" "${args[@]}" -o "$OUT/second.meshb" --json "$OUT/second.json" --figures "$OUT/second.figures" \
+    --old-figures "$OUT/old.figures"
+  cmp "$OUT/old.figures" "$OUT/old.figures.first"  # read, not written again
+  for run_name in first second; do
+    cmp "$OUT/plain.meshb" "$OUT/$run_name.meshb"
+    cmp "$OUT/plain.figures" "$OUT/$run_name.figures"
+    "$PY" -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); a["output"]=b["output"]; sys.exit(a != b)' \
+      "$OUT/plain.json" "$OUT/$run_name.json"
+  done
+  # The copy's figures are those quality measures on it.
+  run -0 "$PAM_BIN/quality" -q -i "$OUT/plain.meshb" --metrics radius_edge,min_dihedral,scaled_jacobian,edge_ratio \
+    --json "$OUT/q.json" --reuse-figures "$OUT/plain.figures"
+  run -0 "$PAM_BIN/quality" -q -i "$OUT/plain.meshb" --metrics radius_edge,min_dihedral,scaled_jacobian,edge_ratio \
+    --json "$OUT/q-measured.json"
+  "$PY" -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); assert a.pop("figures")["measured"] == 0; sys.exit(a != b)' \
+    "$OUT/q.json" "$OUT/q-measured.json"
+  # Figures of another mesh are refused, and nothing is written.
+  run -3 --separate-stderr "$PAM_BIN/reassign" -q -i "$BR/mesh-old.mesh" --from "$BR/model-old.msh" --to "$BR/model-new.msh" \
+    -o "$OUT/br.mesh" --old-figures "$OUT/old.figures"
+  [ "${#stderr_lines[@]}" -eq 1 ]
+  [[ "$stderr" == "reassign: error: figures of another mesh '$OUT/old.figures': they were not measured on $BR/mesh-old.mesh" ]]
+  [ ! -e "$OUT/br.mesh" ]
+}
+
 @test "--lineage writes the displacement per node as JSON or as VTK point data" {
   run -0 "$PAM_BIN/reassign" -q -i "$BR/mesh-old.mesh" --from "$BR/model-old.msh" --to "$BR/model-new.msh" \
     -o "$OUT/n.mesh" --lineage "$OUT/lin.json"

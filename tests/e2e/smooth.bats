@@ -462,3 +462,26 @@ booster_keep_copy() {
     --json "$OUT/r.json"
   [ "$(json_value "$OUT/r.json" "r['keep'], r['moves_refused_by_keep']")" = "(['inverted==0'], 0)" ]
 }
+
+@test "booster: --figures gives --only-below the region it measures, and figures of another mesh are refused" {
+  need_booster
+  refined=$(booster_stage refine output)
+  run -0 "$PAM_BIN/quality" -q -i "$refined" --metrics radius_edge,min_dihedral --figures-out "$OUT/refined.figures"
+  region=(--only-below "tet:radius_edge>2" --only-below "tet:min_dihedral<15" --layers 1)
+  booster_smooth "${region[@]}" -o "$OUT/measured.meshb" --json "$OUT/measured.json"
+  [ "$status" -eq 0 ]
+  booster_smooth "${region[@]}" --figures "$OUT/refined.figures" -o "$OUT/taken.meshb" --json "$OUT/taken.json"
+  [ "$status" -eq 0 ]
+  cmp "$OUT/measured.meshb" "$OUT/taken.meshb"
+  [ "$(json_value "$OUT/taken.json" "r['elements_selected'] > 0")" = True ]
+  "$PY" -c 'import json,sys; a,b=(json.load(open(f)) for f in sys.argv[1:]); a["output"]=b["output"]; sys.exit(a != b)' \
+    "$OUT/measured.json" "$OUT/taken.json"
+  # The copy's figures are not the refined mesh's.
+  run -0 "$PAM_BIN/quality" -q -i "$(booster_stage smooth output)" --metrics radius_edge,min_dihedral \
+    --figures-out "$OUT/other.figures"
+  booster_smooth "${region[@]}" --figures "$OUT/other.figures" -o "$OUT/other.meshb"
+  [ "$status" -eq 3 ]
+  [ "${#stderr_lines[@]}" -eq 1 ]
+  [[ "$stderr" == "smooth: error: figures of another mesh '$OUT/other.figures': they were not measured on the input mesh" ]]
+  [ ! -e "$OUT/other.meshb" ]
+}

@@ -15,7 +15,10 @@
 #include "lineage/lineage.h"
 #include "lineage/lineage_file.h"
 #include "model/design_model.h"
+#include "quality/element_figures.h"
+#include "quality/kept_figures.h"
 #include "quality/mesh_quality.h"
+#include "quality/metric_selection.h"
 #include "reassign/background_file.h"
 #include "reassign/design_id_map.h"
 #include "reassign/reassign.h"
@@ -38,7 +41,8 @@ int main(int argc, char** argv) {
   CLI::App app{"reassign: place an old mesh on a changed model (same connectivity, new node positions).\n"
                "  reassign -i OLD_MESH --from OLD_MODEL --to NEW_MODEL [--map MAP.json] [--vt NEW.vt.json]\n"
                "           -o NEW_MESH [--interior background|harmonic|keep] [--faces uv|background] [--reach F] [--local-hex] [--background FILE]\n"
-               "           [--lineage FILE.json|FILE.vtk] [--json REPORT|-]\n"
+               "           [--lineage FILE.json|FILE.vtk] [--json REPORT|-] [--figures FIGURES [--figure-metrics a,b,c]]\n"
+               "           [--old-figures FIGURES]\n"
                "Exit 0: done; 1: the copy has inverted elements (it is still written, for smooth to untangle);\n"
                "3: bad input (a map naming missing entities, an entity without geometry, a mesh on entities\n"
                "the model lacks)."};
@@ -75,6 +79,20 @@ int main(int argc, char** argv) {
                  "write where each node came from (pam.lineage/1, with each node's displacement and placement method): JSON, or VTK arrays on the copy when FILE ends in .vtk");
   app.add_option("--radius-edge-bound", radius_edge_bound, "report the tets above this radius-edge ratio")
       ->check(pam::cli::positive_number());
+  std::string figures_path;
+  std::vector<std::string> figure_metric_names;
+  app.add_option("--figures", figures_path,
+                 "write the copy's per-element figures (quality's figures file), which a later quality "
+                 "--reuse-figures takes for the elements left alone since");
+  app.add_option("--figure-metrics", figure_metric_names,
+                 "metrics measured and kept in --figures besides the report's, comma separated (a later gate's "
+                 "--metrics)")
+      ->delimiter(',');
+  std::string old_figures_path;
+  app.add_option("--old-figures", old_figures_path,
+                 "the old mesh's figures file: read when it exists, else measured (every metric that needs no "
+                 "size) and written, so the old mesh is measured once for many variants; the copy's elements "
+                 "that are the old mesh's, unmoved, take their figures from it");
   int threads = 1;
   pam::cli::add_threads_flag(app, threads, "placing face nodes");
 
@@ -154,7 +172,21 @@ int main(int argc, char** argv) {
     log.progress("measuring the copy");
     pam::QualityOptions reported = pam::reported_metrics();
     reported.threads = threads;
-    const pam::MeshQuality quality = pam::mesh_quality(copy, reported, o.output);
+    // The report names only its own metrics (reassign_report), and its
+    // tets are measured by the full kernel either way, so the figures
+    // file's extra metrics change nothing there.
+    if (!figures_path.empty())
+      for (pam::Metric m : pam::metrics_from_names(figure_metric_names)) pam::add_unique(reported.metrics, m);
+    // The old mesh's figures, from --old-figures's file or measured for it:
+    // the copy's elements that kept their nodes' places take theirs.
+    pam::OutputSet outputs;  // all or nothing
+    std::optional<pam::KeptFigures> old_figures;
+    if (!old_figures_path.empty()) {
+      log.progress("the old mesh's figures");
+      old_figures.emplace(old_figures_path, old_mesh, o.input(), threads, outputs);
+    }
+    const pam::MeshQuality quality =
+        pam::mesh_quality(copy, reported, o.output, old_figures ? &old_figures->figures() : nullptr);
     const std::size_t inverted = report.validation.inverted.count;
     const int exit_code = inverted ? pam::cli::kCheckFailed : pam::cli::kDone;
 
@@ -179,7 +211,6 @@ int main(int argc, char** argv) {
     pam::WriteOptions wopt;
     wopt.format = o.format;
     wopt.vtk_binary = o.vtk_binary;
-    pam::OutputSet outputs;  // all or nothing
     pam::write_mesh(copy, o.output, wopt, outputs);
     if (!background_path.empty() && report.built_background)
       outputs.add(background_path, pam::background_json(*report.built_background, old_mesh));
@@ -191,6 +222,7 @@ int main(int argc, char** argv) {
                                   copy, lopt, &extra);
     }
     if (!o.json.empty()) outputs.add(o.json, json_text);
+    if (!figures_path.empty()) pam::write_figures(outputs.open(figures_path), copy, quality);
     outputs.commit();
 
     log.info(o.output + ": " + std::to_string(copy.node_count()) + " nodes placed (" +

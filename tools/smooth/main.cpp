@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   CLI::App app{"smooth: move the nodes of a mesh to better positions, keeping its connectivity (paper §4.2).\n"
                "  smooth -i MESH --model MODEL [--vt VT.json] -o OUT [--method laplace|smart|optimize|regularized]\n"
                "         [--untangler regularized|beta] [--untangling-epsilon E] [--iterations N] [--only-below EXPR]\n"
-               "         [--changed-from REF] [--layers K] [--keep EXPR]... [--lineage FILE] [--json REPORT]\n"
+               "         [--changed-from REF] [--figures FIGURES] [--layers K] [--keep EXPR]... [--lineage FILE] [--json REPORT]\n"
                "Boundary nodes slide on the model entity they are classified on and are projected onto its\n"
                "geometry; model vertices never move; a move that would invert an element is refused.\n"
                "Exit 1 when inverted elements remain (the mesh is written so it can be inspected)."};
@@ -63,6 +63,10 @@ int main(int argc, char** argv) {
                  "smooth only the elements this holds for, e.g. \"mean_ratio<0.3\" (tets) or \"shape<0.3\" "
                  "(any type; names as `quality --list-metrics`), plus inverted ones; repeatable: where any holds")
       ->allow_extra_args(false);
+  std::string figures_path;
+  app.add_option("--figures", figures_path,
+                 "the input's figures file (reassign --figures, quality --figures-out): --only-below takes the "
+                 "elements' figures from it instead of measuring them");
   app.add_option("--changed-from", changed_from,
                  "smooth only the elements that are not elements of REF, a mesh with the same node numbering "
                  "(refine's input: refine keeps the old node ids and appends new ones), or whose nodes moved; "
@@ -131,6 +135,7 @@ int main(int argc, char** argv) {
     sopt.keep = keep;
     run_options.only_below = region;
     run_options.changed_from = changed_from;
+    run_options.input_figures = figures_path;
     pam::smooth::SmoothRun run(
         input, [&]() -> const pam::MeshModel& { return *loading.get(log).mesh_model; }, run_options);
     for (const std::string& w : run.reference_warnings()) log.warn(w);
