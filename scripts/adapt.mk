@@ -12,7 +12,9 @@
 #               which read it instead of the geometry mesh with the same
 #               results; a model given compiled is used as it is
 #   vtcopy   -> DIR/new.vt.json, DIR/map.json          (§3)
-#   reassign -> DIR/copied.meshb                        (§4.1)
+#   reassign -> DIR/copied.meshb                        (§4.1), and
+#               DIR/old.meshb: OLD_MESH as it read it, which the later
+#               stages read instead of OLD_MESH (none for a .meshb)
 #   smooth   -> DIR/smoothed.meshb                      (§4.2)
 #   gate     -> DIR/gate.json, DIR/gate.status          (quality on the gate's
 #               metrics; 0 pass, 1 fail)
@@ -105,6 +107,15 @@ SMOOTH_FLAGS ?= --method optimize --iterations 2
 # smallest factor tried that passes every case 20 passed (bench/sweep,
 # bench/external), with far more nodes left in place (docs/pipeline.md).
 REASSIGN_FLAGS ?= --reach 5 --local-hex
+# The old mesh as the stages after reassign read it: reassign parses
+# OLD_MESH and writes what it read as OUT/old.meshb (--old-mesh-out), and
+# the first smoothing's region, the density gate, hexsheet, packing, the
+# lineage check and the final gate read that binary copy instead of
+# parsing OLD_MESH's text again, four to six times. The same mesh: node
+# ids, elements, refs and positions to the bit (the stages use nothing
+# else of it). An OLD_MESH given as .meshb is read as it is.
+OLD_MESH_OUT := $(if $(filter %.meshb,$(OLD_MESH)),,$(OUT)/old.meshb)
+OLD_READ := $(or $(OLD_MESH_OUT),$(OLD_MESH))
 # Where the first smoothing works (smooth's region flags; empty: the whole
 # mesh): the elements with a node reassign moved (--changed-from the old
 # mesh, whose node ids the copy keeps) and those the gate fails, inverted
@@ -112,7 +123,7 @@ REASSIGN_FLAGS ?= --reach 5 --local-hex
 # exactly where the old mesh had it: an unchanged model gives back the old
 # mesh, and a local change moves only nodes near it (docs/pipeline.md).
 FIRST_SMOOTH_LAYERS ?= 0
-FIRST_SMOOTH_REGION ?= --changed-from $(OLD_MESH) $(FAILING_GATE) --layers $(FIRST_SMOOTH_LAYERS)
+FIRST_SMOOTH_REGION ?= --changed-from $(OLD_READ) $(FAILING_GATE) --layers $(FIRST_SMOOTH_LAYERS)
 REFINE_FLAGS ?=
 # refine after remesh-region (both rounds) with --keep-going: refine gives
 # up where its insertions leave more tets over the bound than it began with
@@ -131,7 +142,7 @@ COARSEN_FLAGS ?=
 # the stretched one's (docs/coarsen.md).
 SIZE_FROM ?= $(OLD_MESH)
 SIZE_LINEAGE ?=
-SIZE_FLAGS := --size-from $(SIZE_FROM) $(if $(SIZE_LINEAGE),--size-lineage $(SIZE_LINEAGE))
+SIZE_FLAGS := --size-from $(if $(filter $(OLD_MESH),$(SIZE_FROM)),$(OLD_READ),$(SIZE_FROM)) $(if $(SIZE_LINEAGE),--size-lineage $(SIZE_LINEAGE))
 # After coarsen, smoothing where the coarsened mesh fails the gate, grown by
 # COARSENED_LAYERS rings (coarsen renumbers the nodes, so --changed-from has
 # no reference here): refine then has fewer tets to split (docs/pipeline.md
@@ -239,7 +250,7 @@ OLD_FIGURES ?=
 # The final gate measures every metric, which OLD_FIGURES holds (reassign
 # measures them all when it writes the file): the final mesh's elements
 # that are the original's, unmoved, take their figures from it.
-FINAL_FIGURES = $(if $(OLD_FIGURES),--reuse-figures $(OLD_FIGURES) --figures-of $(OLD_MESH))
+FINAL_FIGURES = $(if $(OLD_FIGURES),--reuse-figures $(OLD_FIGURES) --figures-of $(OLD_READ))
 COPY_FIGURES = $(if $(REUSE_FIGURES),--figures $(OUT)/copied.figures --figure-metrics $(GATE_METRICS)) \
                $(if $(OLD_FIGURES),--old-figures $(OLD_FIGURES))
 GATE_FIGURES = $(if $(REUSE_FIGURES),--reuse-figures $(OUT)/copied.figures --figures-of $(OUT)/copied.meshb)
@@ -385,13 +396,14 @@ $(OUT)/new.vt.json $(OUT)/map.json &: $(OLD_COMPILED) $(NEW_COMPILED) $(OLD_VT) 
 	  -o $(OUT)/new.vt.json --map $(OUT)/map.json --json $(OUT)/vtcopy.json $(call or_fail,vtcopy)
 
 # ---- §4.1: mesh reassignment ----
-$(OUT)/copied.meshb: $(OLD_MESH) $(OUT)/map.json $(OUT)/new.vt.json $(call stage_id,reassign)
+$(OUT)/copied.meshb $(OLD_MESH_OUT) &: $(OLD_MESH) $(OUT)/map.json $(OUT)/new.vt.json $(call stage_id,reassign)
 	$(BIN)/reassign $(QUIET) -i $(OLD_MESH) --from $(OLD_COMPILED) --to $(NEW_COMPILED) \
-	  --map $(OUT)/map.json --vt $(OUT)/new.vt.json $(REASSIGN_FLAGS) -o $@ --json $(OUT)/reassign.json \
+	  --map $(OUT)/map.json --vt $(OUT)/new.vt.json $(REASSIGN_FLAGS) -o $(OUT)/copied.meshb --json $(OUT)/reassign.json \
+	  $(if $(OLD_MESH_OUT),--old-mesh-out $(OLD_MESH_OUT)) \
 	  --lineage $(OUT)/reassign-lineage.json $(COPY_FIGURES) $(call or_fail_over_1,reassign)
 
 # ---- §4.2: smoothing ----
-$(OUT)/smoothed.meshb: $(OUT)/copied.meshb $(call stage_id,smooth)
+$(OUT)/smoothed.meshb: $(OUT)/copied.meshb $(OLD_MESH_OUT) $(call stage_id,smooth)
 	$(BIN)/smooth $(QUIET) -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json $(SMOOTH_FLAGS) \
 	  $(FIRST_SMOOTH_REGION) $(SMOOTH_FIGURES) -o $@ --json $(OUT)/smooth.json --lineage $(OUT)/smooth-lineage.json $(call or_fail,smooth)
 
@@ -485,7 +497,7 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	 elif [ -n "$$sheet" ]; then \
 	   $(call rm_f,$(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(PACKING_FILES))); \
 	   $(BIN)/hexsheet $(QUIET) -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json --auto $(HEXSHEET_FLAGS) \
-	     --old-mesh $(OLD_MESH) --unsmoothed $(OUT)/copied.meshb -o $(OUT)/sheeted.meshb --json $(OUT)/hexsheet.json --lineage $(OUT)/hexsheet-lineage.json; rc=$$?; \
+	     --old-mesh $(OLD_READ) --unsmoothed $(OUT)/copied.meshb -o $(OUT)/sheeted.meshb --json $(OUT)/hexsheet.json --lineage $(OUT)/hexsheet-lineage.json; rc=$$?; \
 	   if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo hexsheet > $(OUT)/failed.stage; exit $$rc; fi; \
 	   if [ $$rc = 1 ]; then echo "adapt: hexsheet left whisker sheets outside its aspect-ratio bounds" \
 	     "(see out_of_bounds in $(OUT)/hexsheet.json)" >&2; fi; \
@@ -493,7 +505,7 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	   ln -f $(OUT)/sheeted.meshb $@; \
 	 elif [ -n "$(PACKING)" ]; then \
 	   $(call rm_f,$(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(HEXSHEET_FILES))); \
-	   $(BIN)/refine $(QUIET) --packing -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json --size-from $(OLD_MESH) \
+	   $(BIN)/refine $(QUIET) --packing -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json --size-from $(OLD_READ) \
 	     --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(PACKING_FLAGS) -o $(OUT)/packed.meshb \
 	     --json $(OUT)/packing.json --lineage $(OUT)/packing-lineage.json $(call or_fail_over_1,packing); \
 	   $(BIN)/smooth $(QUIET) -i $(OUT)/packed.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
@@ -598,7 +610,7 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 # and is left out when the variable is empty (the stage did not run).
 lineage_input = $(if $(filter $$%,$(1)),$${$(1:$$%=%):+-i $(OUT)/$(1)-lineage.json},-i $(OUT)/$(1)-lineage.json)
 compose_lineage = $(BIN)/compose-lineage $(QUIET) $(foreach s,$(2),$(call lineage_input,$(s))) \
-	     --check-meshes $(OLD_MESH) $(1) -o $(OUT)/lineage.json --json $(OUT)/lineage-report.json $(call or_fail,lineage-report);
+	     --check-meshes $(OLD_READ) $(1) -o $(OUT)/lineage.json --json $(OUT)/lineage-report.json $(call or_fail,lineage-report);
 
 # ---- the final gate; it writes the result, which is kept whatever it says ----
 # quality -o writes the mesh it measured; MEDIT carries no cell data, so

@@ -995,3 +995,25 @@ sys.exit(a != b)' "$final" "$plain/final-gate.json"
   [[ "$stderr" == *"reassign"*"figures of another mesh"* ]]
   [ ! -e "$BATS_TEST_TMPDIR/other/final.mesh" ]
 }
+
+@test "booster's fins widened: the stages after reassign read its binary copy of the old mesh; an old mesh given as .meshb is read as it is, with the same results" {
+  # reassign writes OUT/old.meshb, the mesh it parsed; the first smoothing's
+  # region, the density gate and the lineage check read it, not the text.
+  need_example booster
+  ex=$(example_dir booster)
+  out="$BATS_TEST_TMPDIR/finw"
+  adapt_to booster finw "$out"
+  [ "$status" -eq 0 ]
+  run -0 "$PAM_BIN/quality" -q -i "$ex/mesh-old.mesh" -o "$BATS_TEST_TMPDIR/old-as-read.meshb"
+  cmp "$out/old.meshb" "$BATS_TEST_TMPDIR/old-as-read.meshb"
+  [ "$(json_value "$out/smooth.json" 'r["changed_from"]')" = "$out/old.meshb" ]
+  [ "$(json_value "$out/density.json" 'r["options"]["size_from"]')" = "$out/old.meshb" ]
+  binary="$BATS_TEST_TMPDIR/binary"
+  run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$BATS_TEST_TMPDIR/old-as-read.meshb" \
+    --from "$ex/model-old.msh" --to "$ex/model-finw.msh" -o "$binary"
+  [ "$status" -eq 0 ]
+  [ ! -e "$binary/old.meshb" ]
+  [ "$(json_value "$binary/density.json" 'r["options"]["size_from"]')" = "$BATS_TEST_TMPDIR/old-as-read.meshb" ]
+  cmp "$out/final.mesh" "$binary/final.mesh"
+  cmp "$out/lineage.json" "$binary/lineage.json"
+}

@@ -157,6 +157,34 @@ PYEOF
   [ ! -e "$OUT/br.mesh" ]
 }
 
+@test "--old-mesh-out writes the old mesh as read: what quality -o writes of it, and what meshio reads in the original" {
+  # The pipeline's later stages read this copy instead of the old mesh's
+  # text: a gmsh .msh with its entities and a MEDIT .mesh.
+  BO="$EX/booster/out"
+  run -0 "$PAM_BIN/reassign" -q -i "$BR/mesh-old.msh" --from "$BR/model-old.msh" --to "$BR/model-new.msh" \
+    -o "$OUT/br.meshb" --old-mesh-out "$OUT/br-old.meshb"
+  run -0 "$PAM_BIN/reassign" -q -i "$BO/mesh-old.mesh" --from "$BO/model-old.msh" --to "$BO/model-finw.msh" \
+    -o "$OUT/bo.meshb" --old-mesh-out "$OUT/bo-old.meshb"
+  run -0 "$PAM_BIN/quality" -q -i "$BR/mesh-old.msh" -o "$OUT/br-quality.meshb"
+  run -0 "$PAM_BIN/quality" -q -i "$BO/mesh-old.mesh" -o "$OUT/bo-quality.meshb"
+  cmp "$OUT/br-old.meshb" "$OUT/br-quality.meshb"
+  cmp "$OUT/bo-old.meshb" "$OUT/bo-quality.meshb"
+  # meshio: the same points to the bit and the same tets as the original.
+  "$PY" - "$BO/mesh-old.mesh" "$OUT/bo-old.meshb" <<'PY'
+import sys, meshio, numpy as np
+a, b = (meshio.read(f) for f in sys.argv[1:])
+assert np.array_equal(a.points, b.points)
+ta, tb = (m.get_cells_type("tetra") for m in (a, b))
+assert len(ta) > 0 and np.array_equal(ta, tb)
+PY
+  # An output format it cannot write: exit 3 before any work, nothing written.
+  run -3 --separate-stderr "$PAM_BIN/reassign" -q -i "$BO/mesh-old.mesh" --from "$BO/model-old.msh" \
+    --to "$BO/model-finw.msh" -o "$OUT/none.meshb" --old-mesh-out "$OUT/old.txt"
+  [ "${#stderr_lines[@]}" -eq 1 ]
+  [[ "$stderr" == "reassign: error: unknown format '$OUT/old.txt': 'txt'"* ]]
+  [ ! -e "$OUT/none.meshb" ] && [ ! -e "$OUT/old.txt" ]
+}
+
 @test "--lineage writes the displacement per node as JSON or as VTK point data" {
   run -0 "$PAM_BIN/reassign" -q -i "$BR/mesh-old.mesh" --from "$BR/model-old.msh" --to "$BR/model-new.msh" \
     -o "$OUT/n.mesh" --lineage "$OUT/lin.json"

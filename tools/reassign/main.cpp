@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
                "  reassign -i OLD_MESH --from OLD_MODEL --to NEW_MODEL [--map MAP.json] [--vt NEW.vt.json]\n"
                "           -o NEW_MESH [--interior background|harmonic|keep] [--faces uv|background] [--reach F] [--local-hex] [--background FILE]\n"
                "           [--lineage FILE.json|FILE.vtk] [--json REPORT|-] [--figures FIGURES [--figure-metrics a,b,c]]\n"
-               "           [--old-figures FIGURES]\n"
+               "           [--old-figures FIGURES] [--old-mesh-out OLD.meshb]\n"
                "Exit 0: done; 1: the copy has inverted elements (it is still written, for smooth to untangle);\n"
                "3: bad input (a map naming missing entities, an entity without geometry, a mesh on entities\n"
                "the model lacks)."};
@@ -93,6 +93,10 @@ int main(int argc, char** argv) {
                  "the old mesh's figures file: read when it exists, else measured (every metric that needs no "
                  "size) and written, so the old mesh is measured once for many variants; the copy's elements "
                  "that are the old mesh's, unmoved, take their figures from it");
+  std::string old_mesh_out;
+  app.add_option("--old-mesh-out", old_mesh_out,
+                 "also write the old mesh as it was read (its extension picks the format): a .meshb that the "
+                 "later stages needing the old mesh read instead of parsing its text again");
   int threads = 1;
   pam::cli::add_threads_flag(app, threads, "placing face nodes");
 
@@ -100,6 +104,7 @@ int main(int argc, char** argv) {
     const pam::cli::Log log("reassign", o);
     if (pam::cli::missing_output(log, o, "no output mesh; give -o NEW_MESH")) return pam::cli::kUsage;
     pam::format_for_path(o.output, o.format);  // fail before any work
+    if (!old_mesh_out.empty()) pam::format_for_path(old_mesh_out);
     if (!lineage_path.empty() && ends_with(lineage_path, ".vtk")) pam::format_for_path(lineage_path);
 
     // The two design models load on threads of their own while the old
@@ -223,6 +228,7 @@ int main(int argc, char** argv) {
     }
     if (!o.json.empty()) outputs.add(o.json, json_text);
     if (!figures_path.empty()) pam::write_figures(outputs.open(figures_path), copy, quality);
+    if (!old_mesh_out.empty()) pam::write_mesh(old_mesh, old_mesh_out, pam::WriteOptions{}, outputs);
     outputs.commit();
 
     log.info(o.output + ": " + std::to_string(copy.node_count()) + " nodes placed (" +
