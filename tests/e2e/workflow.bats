@@ -57,6 +57,12 @@ for r in rows:
     assert r["invariants"] == "ok", r
     assert r["stages"].split() == [s["stage"] for s in summary["stages"]], r
     assert r["transfer"] == "done", r
+    # The original was read once for the study: each run was given its
+    # .meshb, and wrote no copy of it.
+    run = os.path.join(study, "variants", r["variant"], "run")
+    assert not os.path.exists(os.path.join(run, "old.meshb")), r["variant"]
+    density = reports.get("density")
+    assert density["options"]["size_from"].endswith("old/mesh-old.meshb"), density["options"]
     import meshio
     f = meshio.read(os.path.join(study, "variants", r["variant"], "field.vtk"))
     assert len(f.point_data["u"]) == len(f.points), r["variant"]
