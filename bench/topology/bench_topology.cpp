@@ -61,6 +61,9 @@ int main(int argc, char** argv) {
   pam::Index n2e_size = 0, edge_count = 0, face_count = 0, boundary_count = 0;
   const Timing t_n2e = best_of(repeat, [&] { n2e_size = static_cast<pam::Index>(pam::nodes2elements(tets, nodes).values.size()); });
   const Timing t_edges = best_of(repeat, [&] { edge_count = pam::unique_edges(tets, nodes).size(); });
+  pam::Index edge_node_pairs = 0;
+  const Timing t_edge_nodes =
+      best_of(repeat, [&] { edge_node_pairs = static_cast<pam::Index>(pam::unique_edge_nodes(tets, nodes).size() / 2); });
   const Timing t_faces = best_of(repeat, [&] {
     const pam::Faces f = pam::unique_faces(tets, nodes);
     face_count = f.size();
@@ -70,6 +73,8 @@ int main(int argc, char** argv) {
               shuffle ? " shuffled" : "", repeat);
   std::printf("nodes2elements  %6.3f / %6.3f  (%d entries)\n", t_n2e.wall, t_n2e.cpu, n2e_size);
   std::printf("unique_edges    %6.3f / %6.3f  (%d edges)\n", t_edges.wall, t_edges.cpu, edge_count);
+  std::printf("unique_edge_nodes %4.3f / %6.3f  (%d edges; the pairs alone, for the density gate and coarsen)\n",
+              t_edge_nodes.wall, t_edge_nodes.cpu, edge_node_pairs);
   std::printf("unique_faces    %6.3f / %6.3f  (%d faces, %d on the boundary)\n", t_faces.wall, t_faces.cpu,
               face_count, boundary_count);
   std::printf("total           %6.3f / %6.3f\n", t_n2e.wall + t_edges.wall + t_faces.wall,

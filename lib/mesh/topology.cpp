@@ -368,14 +368,33 @@ std::vector<Index> unique_edge_nodes(const ElementSet& elements, Index node_coun
     std::vector<std::size_t> fill(first.begin(), first.end() - 1);
     for_each_edge([&](Index low, Index h) { high[fill[static_cast<std::size_t>(low)]++] = h; });
   }
-  std::vector<Index> ev2v;
+  // Each bucket lists an edge once per element around it (five or six
+  // times in a tet mesh): repeats are dropped by a mark per higher node
+  // before the sort, which then orders only the distinct ones, and the
+  // pairs are counted before they are written, into one allocation.
+  std::vector<Index> last_low(static_cast<std::size_t>(node_count), kNoIndex);
+  std::vector<Index> distinct(static_cast<std::size_t>(node_count), 0);
+  std::size_t pairs = 0;
   for (Index low = 0; low < node_count; ++low) {
     const auto begin = high.begin() + static_cast<std::ptrdiff_t>(first[static_cast<std::size_t>(low)]);
     const auto end = high.begin() + static_cast<std::ptrdiff_t>(first[static_cast<std::size_t>(low) + 1]);
-    std::sort(begin, end);
-    for (auto it = begin; it != end; it = std::upper_bound(it, end, *it)) {
-      ev2v.push_back(low);
-      ev2v.push_back(*it);
+    auto kept = begin;
+    for (auto it = begin; it != end; ++it)
+      if (Index& mark = last_low[static_cast<std::size_t>(*it)]; mark != low) {
+        mark = low;
+        *kept++ = *it;
+      }
+    std::sort(begin, kept);
+    distinct[static_cast<std::size_t>(low)] = static_cast<Index>(kept - begin);
+    pairs += static_cast<std::size_t>(kept - begin);
+  }
+  std::vector<Index> ev2v(2 * pairs);
+  Index* out = ev2v.data();
+  for (Index low = 0; low < node_count; ++low) {
+    const Index* h = high.data() + first[static_cast<std::size_t>(low)];
+    for (Index k = 0; k < distinct[static_cast<std::size_t>(low)]; ++k) {
+      *out++ = low;
+      *out++ = h[k];
     }
   }
   return ev2v;
