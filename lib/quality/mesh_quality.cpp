@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/parallel_chunks.h"
+#include "core/rank_select.h"
 #include "quality/figure_reuse.h"
 #include "quality/hex_quad_metrics.h"
 #include "quality/simplex_metrics.h"
@@ -292,9 +293,13 @@ void element_metrics(const Mesh& mesh, ElementType t, std::size_t e, const Metri
 
 namespace {
 
+// Below this many values the median is selected on a copy of them all:
+// bucketing them first would cost more than it saves.
+constexpr std::size_t kBucketedMedianFrom = 4096;
+
 // The figures of `count` values, value(j) for j < count standing for
 // element index(j): one pass for the extremes and the sum, a selection for
-// the median.
+// the median (by buckets, core/rank_select.h, where the values allow it).
 template <class Value, class IndexOf>
 Stats stats_of(std::size_t count, Value value, IndexOf index) {
   Stats s;
@@ -303,16 +308,23 @@ Stats stats_of(std::size_t count, Value value, IndexOf index) {
   s.min = s.max = value(0);
   s.argmin = s.argmax = index(0);
   double sum = 0;
-  std::vector<double> sorted(count);
+  bool ordered = true;  // no NaN, no -0.0: values_at_rank's answer is nth_element's
   for (std::size_t j = 0; j < count; ++j) {
     const double v = value(j);
     if (v < s.min) { s.min = v; s.argmin = index(j); }
     if (v > s.max) { s.max = v; s.argmax = index(j); }
     sum += v;
-    sorted[j] = v;
+    if (std::isnan(v) || (v == 0 && std::signbit(v))) ordered = false;
   }
   s.mean = sum / static_cast<double>(count);
-  const std::size_t mid = sorted.size() / 2;
+  const std::size_t mid = count / 2;
+  if (ordered && count >= kBucketedMedianFrom && std::isfinite(s.min) && std::isfinite(s.max)) {
+    const RankValues r = values_at_rank(count, value, s.min, s.max, mid);
+    s.median = count % 2 == 0 ? 0.5 * (r.below + r.at) : r.at;
+    return s;
+  }
+  std::vector<double> sorted(count);
+  for (std::size_t j = 0; j < count; ++j) sorted[j] = value(j);
   std::nth_element(sorted.begin(), sorted.begin() + mid, sorted.end());
   s.median = sorted[mid];
   if (sorted.size() % 2 == 0) {
@@ -386,14 +398,20 @@ Histogram histogram(const std::vector<double>& values, const std::vector<double>
   const std::size_t bins = edges.size() - 1;
   h.counts.assign(bins, 0);
   const double lo = edges.front(), hi = edges.back();
+  // Bins per unit, once: the bin it gives is only a first guess, which the
+  // exact edges below correct, so a product in place of each value's
+  // division changes no count.
+  double per_unit = static_cast<double>(bins) / (hi - lo);
+  if (!std::isfinite(per_unit)) per_unit = 0;  // the edges below find the bin from the first
   for (double v : values) {
     if (v < lo) { ++h.below; continue; }
     if (v > hi) { ++h.above; continue; }
     // The last bin is closed on the right so that the ideal value of a
     // bounded metric (1 for a shape measure) falls inside.
-    auto bin = static_cast<std::size_t>((v - lo) / (hi - lo) * static_cast<double>(bins));
-    if (bin >= bins) bin = bins - 1;
-    // Guard the rounding of the division against the exact edges.
+    // (NaN, which no comparison above caught, to the last bin.)
+    const double guess = (v - lo) * per_unit;
+    auto bin = !(guess < static_cast<double>(bins)) ? bins - 1 : static_cast<std::size_t>(guess);
+    // Guard the rounding of the guess against the exact edges.
     while (bin > 0 && v < edges[bin]) --bin;
     while (bin + 1 < bins && v >= edges[bin + 1]) ++bin;
     ++h.counts[bin];

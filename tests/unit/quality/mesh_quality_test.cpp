@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "core/error.h"
 #include "quality/quality_report.h"
@@ -105,6 +106,66 @@ TEST(QualityMeshQuality, StatsMedianAndArgs) {
   EXPECT_DOUBLE_EQ(s.mean, 23.0 / 6.0);
   EXPECT_DOUBLE_EQ(s.median, 3.5);
   EXPECT_DOUBLE_EQ(stats({2, 7, 5}).median, 5);
+}
+
+// A long sequence's median comes from its buckets (core/rank_select.h): the
+// same value as a selection on a copy, odd and even counts, ties, a subset;
+// and -0.0 or NaN among the values keeps the plain selection.
+TEST(QualityMeshQuality, LongStatsMedianIsTheSelectionsMedian) {
+  const auto plain_median = [](std::vector<double> v) {
+    const std::size_t mid = v.size() / 2;
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid), v.end());
+    double m = v[mid];
+    if (v.size() % 2 == 0) m = 0.5 * (*std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid)) + m);
+    return m;
+  };
+  std::mt19937_64 rng(1);
+  std::lognormal_distribution<double> metric(0.2, 0.3);
+  for (std::size_t n : {4095, 4096, 4097, 100000, 100001}) {
+    std::vector<double> v(n);
+    for (double& x : v) x = metric(rng);
+    EXPECT_EQ(stats(v).median, plain_median(v)) << n;
+    std::vector<std::size_t> odd_ones;
+    std::vector<double> picked;
+    for (std::size_t j = 1; j < n; j += 2) {
+      odd_ones.push_back(j);
+      picked.push_back(v[j]);
+    }
+    EXPECT_EQ(stats(v, odd_ones).median, plain_median(picked)) << n;
+    for (double& x : v) x = std::round(x * 4) / 4;  // ties
+    EXPECT_EQ(stats(v).median, plain_median(v)) << n;
+  }
+  std::vector<double> zeros(5000, 0.0);
+  for (std::size_t j = 0; j < zeros.size(); j += 3) zeros[j] = -0.0;
+  EXPECT_EQ(std::signbit(stats(zeros).median), std::signbit(plain_median(zeros)));
+}
+
+// The histogram's bins from a product per value, corrected at the exact
+// edges, count as a division per value did.
+TEST(QualityMeshQuality, HistogramCountsAsTheDivisionDid) {
+  std::mt19937_64 rng(2);
+  std::uniform_real_distribution<double> u(-1.2, 1.2);
+  std::vector<double> v(200000);
+  for (double& x : v) x = u(rng);
+  const std::vector<double> edges = histogram_edges(Metric::ScaledJacobian, ElementType::Tetrahedron, {});
+  for (double e : edges) v.push_back(e);  // every edge itself, and just beside it
+  for (double e : edges) v.push_back(std::nextafter(e, -2.0));
+  for (double e : edges) v.push_back(std::nextafter(e, 2.0));
+  const Histogram h = histogram(v, edges);
+  const std::size_t bins = edges.size() - 1;
+  std::vector<std::size_t> want(bins, 0);
+  std::size_t below = 0, above = 0;
+  for (double x : v) {
+    if (x < edges.front()) { ++below; continue; }
+    if (x > edges.back()) { ++above; continue; }
+    std::size_t bin = bins - 1;  // the last bin is closed on the right
+    for (std::size_t b = 0; b + 1 < bins; ++b)
+      if (x < edges[b + 1]) { bin = b; break; }
+    ++want[bin];
+  }
+  EXPECT_EQ(h.below, below);
+  EXPECT_EQ(h.above, above);
+  EXPECT_EQ(h.counts, want);
 }
 
 TEST(QualityMeshQuality, HistogramUsesFixedBinsWithClosedLastBin) {
