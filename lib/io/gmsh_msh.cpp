@@ -478,10 +478,11 @@ class MshReader {
 
 }  // namespace
 
-Mesh read_gmsh_msh(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings) {
+Mesh read_gmsh_msh(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings,
+                   bool check_repeated_elements) {
   if (bytes.empty()) throw_bad_input("cannot read mesh", path, 0, "empty file");
   Mesh mesh = MshReader(bytes, path, warnings).read();
-  check_read_mesh(mesh, path);
+  check_read_mesh(mesh, path, check_repeated_elements);
   return mesh;
 }
 

@@ -50,10 +50,10 @@ Mesh read_mesh(const std::string& path, const ReadOptions& options, std::vector<
   if (bytes.empty()) throw_bad_input("cannot read mesh", path, 0, "empty file");
   Mesh m;
   switch (f) {
-    case MeshFormat::MeditAscii: m = read_medit_ascii(bytes, path, warnings); break;
-    case MeshFormat::MeditBinary: m = read_medit_binary(bytes, path, warnings); break;
-    case MeshFormat::Vtk: m = read_vtk_legacy(bytes, path, warnings); break;
-    case MeshFormat::Msh: m = read_gmsh_msh(bytes, path, warnings); break;
+    case MeshFormat::MeditAscii: m = read_medit_ascii(bytes, path, warnings, options.check_repeated_elements); break;
+    case MeshFormat::MeditBinary: m = read_medit_binary(bytes, path, warnings, options.check_repeated_elements); break;
+    case MeshFormat::Vtk: m = read_vtk_legacy(bytes, path, warnings, options.check_repeated_elements); break;
+    case MeshFormat::Msh: m = read_gmsh_msh(bytes, path, warnings, options.check_repeated_elements); break;
   }
   return m;  // each reader checked it (check_read_mesh)
 }
@@ -239,7 +239,7 @@ std::optional<std::pair<std::size_t, std::size_t>> first_repeated_element(const 
 
 }  // namespace
 
-void check_read_mesh(const Mesh& mesh, const std::string& path) {
+void check_read_mesh(const Mesh& mesh, const std::string& path, bool check_repeated_elements) {
   const std::size_t n = mesh.node_count();
   if (mesh.coords.size() != 3 * n) throw_internal("coordinate array does not match the node count");
   for (std::size_t i = 0; i < mesh.coords.size(); ++i)
@@ -259,7 +259,7 @@ void check_read_mesh(const Mesh& mesh, const std::string& path) {
   // An element listed twice (a section repeated) shares each of its faces
   // with its copy, so no conformity check would see it.
   for (const auto& b : mesh.blocks)
-    if (const auto twice = first_repeated_element(b, n))
+    if (const auto twice = check_repeated_elements ? first_repeated_element(b, n) : std::nullopt)
       throw_bad_input("cannot read mesh", path, 0,
                       std::string(element_type_plural(b.type)) + " " + std::to_string(twice->first + 1) + " and " +
                           std::to_string(twice->second + 1) + " have the same nodes (an element listed twice)");

@@ -25,6 +25,14 @@ MeshFormat format_for_path(const std::string& path, const std::string& override_
 
 struct ReadOptions {
   std::string format;  // empty: by extension
+  // Whether to look for an element listed twice (two elements with the same
+  // nodes), which no later check would see. A mesh read only to be compared
+  // with (the old mesh a smoothing's region starts from, a size source,
+  // the mesh a figures file describes, a lineage's two ends) can skip it:
+  // there an element listed twice changes no answer, and the search is a
+  // pass over every element, a large share of reading a big mesh
+  // (docs/pipeline.md). Every other check is made either way.
+  bool check_repeated_elements = true;
 };
 
 struct WriteOptions {
@@ -58,10 +66,14 @@ void write_mesh_to(const Mesh& mesh, MeshFormat f, const WriteOptions& options, 
 bool stores_cell_data(MeshFormat f);
 
 // Per-format entry points (used by read_mesh/write_mesh and by tests).
-Mesh read_medit_ascii(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings);
-Mesh read_medit_binary(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings);
-Mesh read_vtk_legacy(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings);
-Mesh read_gmsh_msh(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings);
+Mesh read_medit_ascii(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings,
+                      bool check_repeated_elements = true);
+Mesh read_medit_binary(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings,
+                       bool check_repeated_elements = true);
+Mesh read_vtk_legacy(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings,
+                     bool check_repeated_elements = true);
+Mesh read_gmsh_msh(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings,
+                   bool check_repeated_elements = true);
 
 // Each returns the file's content; write_mesh writes it atomically.
 std::string medit_ascii_bytes(const Mesh& mesh, const WriteOptions& options);
@@ -73,6 +85,7 @@ std::string vtk_legacy_bytes(const Mesh& mesh, const WriteOptions& options);
 // Checks a mesh a reader produced: node indices in range, refs arrays of the
 // right length, finite coordinates, data arrays of the right length. Throws
 // BadInput naming `path` (line 0) otherwise. Every reader calls it last.
-void check_read_mesh(const Mesh& mesh, const std::string& path);
+// With check_repeated_elements, also no two elements of a type with the same nodes.
+void check_read_mesh(const Mesh& mesh, const std::string& path, bool check_repeated_elements = true);
 
 }  // namespace pam

@@ -596,10 +596,11 @@ class VtkReader {
 }  // namespace
 
 // Reads a VTK legacy unstructured grid (see the top of this file).
-Mesh read_vtk_legacy(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings) {
+Mesh read_vtk_legacy(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings,
+                     bool check_repeated_elements) {
   if (bytes.empty()) throw_bad_input("cannot read mesh", path, 0, "empty file");
   Mesh mesh = VtkReader(bytes, path, warnings).read();
-  check_read_mesh(mesh, path);
+  check_read_mesh(mesh, path, check_repeated_elements);
   return mesh;
 }
 

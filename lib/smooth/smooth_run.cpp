@@ -25,7 +25,10 @@ SmoothRun::SmoothRun(const Mesh& input, const std::function<const MeshModel&()>&
   if (!options.changed_from.empty())
     comparing = std::async(std::launch::async, [&] {
       try {
-        const Mesh reference = read_mesh(options.changed_from, ReadOptions{}, &reference_warnings_);
+        // Only compared with, so an element listed twice is not looked for (io/mesh_io.h).
+        ReadOptions compared;
+        compared.check_repeated_elements = false;
+        const Mesh reference = read_mesh(options.changed_from, compared, &reference_warnings_);
         changed = order_.cells_to_working(changed_cells(input, reference));
       } catch (...) {
         reference_error = std::current_exception();

@@ -56,8 +56,15 @@ int main(int argc, char** argv) {
     }
     pam::Mesh last;
     if (!check.empty()) {
-      const pam::Mesh first = pam::read_mesh(check[0]);
-      last = pam::read_mesh(check[1]);
+      // Both are only compared with the lineage, so an element listed twice
+      // is not looked for (io/mesh_io.h), but in the last where the lineage
+      // is written onto it as VTK arrays.
+      pam::ReadOptions compared;
+      compared.check_repeated_elements = false;
+      const pam::Mesh first = pam::read_mesh(check[0], compared);
+      pam::ReadOptions written;
+      written.check_repeated_elements = pam::lineage::lineage_path_is_vtk(o.output);
+      last = pam::read_mesh(check[1], written);
       if (const std::string why = pam::lineage::mismatch(l, first, last); !why.empty())
         pam::throw_bad_input("the lineage does not describe these meshes", check[1], 0, why);
     }

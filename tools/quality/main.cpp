@@ -170,6 +170,9 @@ int main(int argc, char** argv) {
         std::vector<std::string> other_warnings;
         pam::ReadOptions oopt;
         oopt.format = o.input_format;
+        // Only compared with, element by element, so an element listed
+        // twice is not looked for (io/mesh_io.h).
+        oopt.check_repeated_elements = false;
         other = pam::read_mesh(figures_of, oopt, &other_warnings);
       }
       const pam::EarlierFigures earlier =

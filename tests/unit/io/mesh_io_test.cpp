@@ -173,5 +173,28 @@ TEST(ReadMesh, RejectsARepeatedTetrahedraSectionNamingTheFile) {
   std::filesystem::remove(path);
 }
 
+// A mesh read only to be compared with skips the search for an element
+// listed twice, and only it: an index out of range is refused either way.
+TEST(ReadMesh, AMeshReadToCompareWithSkipsOnlyTheRepeatSearch) {
+  const std::string path = (std::filesystem::path(::testing::TempDir()) /
+                            ("pam_mesh_io_compared_" + std::to_string(::getpid()) + ".mesh"))
+                               .string();
+  const std::string head = "MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n";
+  const std::string tet = "Tetrahedra\n1\n1 2 3 4 1\n";
+  ReadOptions compared;
+  compared.check_repeated_elements = false;
+  write_file_atomically(path, head + tet + tet + "End\n");
+  EXPECT_THROW((void)read_mesh(path), Error);
+  EXPECT_EQ(read_mesh(path, compared).block(ElementType::Tetrahedron).size(), 2u);
+  write_file_atomically(path, head + "Tetrahedra\n1\n1 2 3 5 1\nEnd\n");
+  try {
+    (void)read_mesh(path, compared);
+    ADD_FAILURE() << "a tet naming node 5 of 4 was read";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::BadInput);
+  }
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace pam
