@@ -350,13 +350,14 @@ ID_smooth      := $(call stat_of,$(BIN)/smooth) $(SMOOTH_FLAGS) $(FIRST_SMOOTH_R
 ID_gate        := $(call stat_of,$(BIN)/quality) $(GATE) $(GATE_FIGURES)
 ID_density     := $(abspath $(SIZE_FROM) $(SIZE_LINEAGE)) $(call stat_of,$(SIZE_FROM) $(SIZE_LINEAGE) $(BIN)/coarsen) \
                   $(COARSEN_FLAGS) $(DENSITY_FRACTION)
-ID_repair      := $(call stat_of,$(BIN)/refine $(BIN)/smooth $(BIN)/compose-lineage $(BIN)/coarsen $(BIN)/hexsheet \
+ID_repair      := $(call stat_of,$(BIN)/refine $(BIN)/smooth $(BIN)/coarsen $(BIN)/hexsheet \
                     $(BIN)/quality $(BIN)/remesh-region) $(REFINE_FLAGS) $(REMESH_REFINE_FLAGS) $(HEXSHEET_FLAGS) $(REMESH_FLAGS) \
                   $(REFINED_LAYERS) $(SMOOTH_FLAGS) $(RADIUS_EDGE) $(MIN_DIHEDRAL) $(COARSEN_FLAGS) $(COARSENED_LAYERS) \
                   $(abspath $(SIZE_FROM) $(SIZE_LINEAGE)) $(DENSITY_FRACTION) $(if $(PACKING),packing $(PACKING_FLAGS)) \
                   $(GATE_FIGURES)
+ID_lineage     := $(call stat_of,$(BIN)/compose-lineage) $(abspath $(OLD_READ))
 ID_final       := $(call stat_of,$(BIN)/quality) $(GATE) $(FINAL_FORMAT) $(FINAL_FIGURES)
-STAGE_IDS := compile-old compile-new vtcopy reassign smooth gate density repair final
+STAGE_IDS := compile-old compile-new vtcopy reassign smooth gate density repair lineage final
 stage_id = $(OUT)/.id-$(1)
 # same TEXT,FILE: non-empty when FILE holds exactly TEXT.
 same = $(and $(findstring x$(1)x,x$(call report_text,$(2))x),$(findstring x$(call report_text,$(2))x,x$(1)x))
@@ -492,7 +493,7 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	 sheet="$(call is_sheet_mesh,$(file <$(OUT)/gate.json))"; under="$(call is_under_dense)"; \
 	 if [ "$$gate" = 0 ] && [ "$$dense" = 0 ] && { [ -z "$$sheet" ] || [ -z "$$under" ]; }; then \
 	   $(call rm_f,$(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(HEXSHEET_FILES) $(PACKING_FILES))); \
-	   $(call compose_lineage,$<,reassign smooth) \
+	   $(call lineage_stages,reassign smooth) \
 	   ln -f $< $@; \
 	 elif [ -n "$$sheet" ]; then \
 	   $(call rm_f,$(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(PACKING_FILES))); \
@@ -501,7 +502,7 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	   if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo hexsheet > $(OUT)/failed.stage; exit $$rc; fi; \
 	   if [ $$rc = 1 ]; then echo "adapt: hexsheet left whisker sheets outside its aspect-ratio bounds" \
 	     "(see out_of_bounds in $(OUT)/hexsheet.json)" >&2; fi; \
-	   $(call compose_lineage,$(OUT)/sheeted.meshb,reassign smooth hexsheet) \
+	   $(call lineage_stages,reassign smooth hexsheet) \
 	   ln -f $(OUT)/sheeted.meshb $@; \
 	 elif [ -n "$(PACKING)" ]; then \
 	   $(call rm_f,$(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(HEXSHEET_FILES))); \
@@ -512,7 +513,7 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	     $(SMOOTH_FLAGS) --changed-from $< --layers $(REFINED_LAYERS) $(KEEP) \
 	     -o $(OUT)/packed-smoothed.meshb --json $(OUT)/smooth-after-packing.json \
 	     --lineage $(OUT)/smooth-after-packing-lineage.json $(call or_fail,smooth-after-packing); \
-	   $(call compose_lineage,$(OUT)/packed-smoothed.meshb,reassign smooth packing smooth-after-packing) \
+	   $(call lineage_stages,reassign smooth packing smooth-after-packing) \
 	   ln -f $(OUT)/packed-smoothed.meshb $@; \
 	 else \
 	   src=$<; coarsened=; coarsened_smoothed=; \
@@ -599,18 +600,29 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	       fi; \
 	     fi; \
 	   fi; \
-	   $(call compose_lineage,$$repaired,reassign smooth $$coarsened $$coarsened_smoothed refine smooth-after-refine $$remeshed $$refined_again $$remeshed_smoothed $$remeshed2 $$refined_again2 $$remeshed_smoothed2) \
+	   $(call lineage_stages,reassign smooth $$coarsened $$coarsened_smoothed refine smooth-after-refine $$remeshed $$refined_again $$remeshed_smoothed $$remeshed2 $$refined_again2 $$remeshed_smoothed2) \
 	   ln -f $$repaired $@; \
 	 fi
 
-# compose_lineage MESH,STAGES: OUT/lineage.json from the stages' lineages,
-# checked against the old mesh and MESH (the repaired mesh), with its report
-# OUT/lineage-report.json; a shell command ending in ';' for the repair recipe.
-# A stage written as a shell variable ($$coarsened) is the variable's value,
-# and is left out when the variable is empty (the stage did not run).
+# lineage_stages STAGES: a shell command ending in ';' for the repair
+# recipe, writing OUT/lineage.stages, compose-lineage's -i arguments for the
+# lineages of STAGES in order. A stage written as a shell variable
+# ($$coarsened) is the variable's value, and is left out when the variable
+# is empty (the stage did not run).
 lineage_input = $(if $(filter $$%,$(1)),$${$(1:$$%=%):+-i $(OUT)/$(1)-lineage.json},-i $(OUT)/$(1)-lineage.json)
-compose_lineage = $(BIN)/compose-lineage $(QUIET) $(foreach s,$(2),$(call lineage_input,$(s))) \
-	     --check-meshes $(OLD_READ) $(1) -o $(OUT)/lineage.json --json $(OUT)/lineage-report.json $(call or_fail,lineage-report);
+lineage_stages = echo "$(strip $(foreach s,$(1),$(call lineage_input,$(s))))" > $(OUT)/lineage.stages;
+
+# ---- the lineage: OUT/lineage.json from the repaired mesh's stages ----
+# Composed from the stages the repair recipe listed, and checked against
+# the old mesh and the repaired mesh, with its report
+# OUT/lineage-report.json. A target of its own, beside the final gate
+# rather than before it: the two read the repaired mesh and nothing the
+# other writes, so make's two jobs run them at once (docs/pipeline.md,
+# "The lineage beside the final gate"). The list is read when make starts
+# the recipe, after the repair wrote it.
+$(OUT)/lineage.json $(OUT)/lineage-report.json &: $(OUT)/repaired.meshb $(call stage_id,lineage)
+	@$(BIN)/compose-lineage $(QUIET) $(strip $(file <$(OUT)/lineage.stages)) \
+	   --check-meshes $(OLD_READ) $< -o $(OUT)/lineage.json --json $(OUT)/lineage-report.json $(call or_fail,lineage-report)
 
 # ---- the final gate; it writes the result, which is kept whatever it says ----
 # quality -o writes the mesh it measured; MEDIT carries no cell data, so
@@ -670,6 +682,6 @@ summary_stages = $(foreach s,$(SUMMARY_STAGES),$(if $(call stage_in_run,$(s)),$(
 summary_entries = $(call summary_entry,$(firstword $(1)))$(foreach s,$(wordlist 2,99,$(1)),,$(newline)$(call summary_entry,$(s)))
 summary_json = {$(newline)  "schema": "pam.adapt-summary/1",$(newline)  "folder": $(call json_string,$(OUT)),$(newline)  "stages": [$(newline)$(call summary_entries,$(summary_stages))$(newline)  ],$(newline)  "final_mesh": $(call json_string,$(FINAL)),$(newline)  "final_gate_passed": $(if $(filter 0,$(file <$(OUT)/final.status)),true,false)$(newline)}
 
-$(OUT)/summary.json: $(OUT)/final.status
+$(OUT)/summary.json: $(OUT)/final.status $(OUT)/lineage.json
 	$(file >$@.tmp,$(summary_json))
 	@mv -f $@.tmp $@
