@@ -805,6 +805,27 @@ EOF
   [ ! -e "$out/failed.stage" ]
 }
 
+@test "a lineage check that fails, beside the final gate, ends the run in one line and leaves no result" {
+  need_example plate2d
+  # The tools, with a compose-lineage that refuses its lineage.
+  bin="$BATS_TEST_TMPDIR/bin-bad-lineage"
+  mkdir -p "$bin"
+  for t in "$PAM_BIN"/*; do ln -s "$t" "$bin/${t##*/}"; done
+  rm "$bin/compose-lineage"
+  printf '#!/bin/sh\necho "compose-lineage: error: the lineage does not describe these meshes (a stand-in)" >&2\nexit 3\n' \
+    > "$bin/compose-lineage"
+  chmod +x "$bin/compose-lineage"
+  out="$BATS_TEST_TMPDIR/plate2d-bad-lineage"
+  adapt plate2d "$out" BIN="$bin"
+  [ "$status" -eq 3 ]
+  [ "${stderr_lines[-1]}" = "adapt: stage lineage-report could not finish (exit 3, bad input) and wrote no report; its message is above; the stages after it did not run" ]
+  [[ "$stderr" == *"compose-lineage: error: the lineage does not describe these meshes (a stand-in)"* ]]
+  [[ "$stderr" != *"make: ***"* ]]
+  [ "$(cat "$out/failed.stage")" = lineage-report ]
+  [ -e "$out/repaired.meshb" ]
+  for f in final.mesh final.status final-gate.json lineage.json summary.json; do [ ! -e "$out/$f" ]; done
+}
+
 @test "a rerun into the same folder with another model (older than the last run's outputs) or other flags redoes what they change" {
   need_example plate2d
   ex=$(example_dir plate2d)
