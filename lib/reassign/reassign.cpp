@@ -187,6 +187,25 @@ const char* placement_method_name(PlacementMethod m) {
   return "?";
 }
 
+namespace {
+
+// What to do about a ref that names no mesh-model entity but a design entity
+// the mesh model takes in (a member of a composite, or an entity absorbed
+// into one): the mesh was classified on the design model, as gmsh writes a
+// mesh of the .geo, where the refs must be the mesh model's ids
+// (ARCHITECTURE §2.2). Empty for any other ref.
+std::string design_classified_hint(const MeshModel& model, EntityKey e) {
+  if (model.has(e) || !model.design().has(e)) return "";
+  const EntityKey into = model.absorbed_into(e);
+  return "; " + entity_name(e) + " is a design-model entity that the mesh model takes into its " +
+         entity_name(into) +
+         ", so the mesh looks classified on the design model (as gmsh writes it): give it refs in the mesh "
+         "model's ids (examples/tools/msh2medit.py MESH.msh --model MODEL.msh --vt VT.json -o MESH.mesh "
+         "writes them)";
+}
+
+}  // namespace
+
 Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshModel& new_model, const DesignIdMap& map,
                    const ReassignOptions& options, ReassignReport* report) {
   ReassignReport local;
@@ -208,7 +227,7 @@ Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshM
         throw_bad_input("mesh classified on entities the model does not have", options.mesh_path, 0,
                         std::string(element_type_name(t)) + " " + std::to_string(e + 1) + " lies on " +
                             entity_name(entity) + ", which the old model '" + old_model.design().source() +
-                            "' (with its mesh model) does not have");
+                            "' (with its mesh model) does not have" + design_classified_hint(old_model, entity));
     }
   }
   r.node_entities = node_entities(old_mesh);
@@ -226,7 +245,8 @@ Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshM
       if (!old_model.has(e))
         throw_bad_input("mesh classified on entities the model does not have", options.mesh_path, 0,
                         "node " + std::to_string(i + 1) + " lies on " + entity_name(e) + ", which the old model '" +
-                            old_model.design().source() + "' (with its mesh model) does not have");
+                            old_model.design().source() + "' (with its mesh model) does not have" +
+                            design_classified_hint(old_model, e));
       it = seen.emplace(e, counterpart(e, old_model, new_model, map)).first;
     }
     new_entities[i] = it->second;

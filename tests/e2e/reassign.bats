@@ -9,7 +9,7 @@ bats_require_minimum_version 1.5.0
 
 setup_file() {
   # Incremental: instant when the examples are already built.
-  make -s -C "$BATS_TEST_DIRNAME/../../examples" bracket lshape booster > "$BATS_FILE_TMPDIR/make.log" 2>&1 \
+  make -s -C "$BATS_TEST_DIRNAME/../../examples" bracket lshape booster tube > "$BATS_FILE_TMPDIR/make.log" 2>&1 \
     || { cat "$BATS_FILE_TMPDIR/make.log" >&3; return 1; }
 }
 
@@ -306,4 +306,24 @@ GEO
   [ ! -e "$OUT/copy.mesh" ]
   gmsh -3 "$OUT/box.geo" -clmax 0.4 -save_all -format msh41 -o "$OUT/all.msh" -v 0
   run -0 "$PAM_BIN/reassign" -q -i "$OUT/all.msh" --from "$OUT/model.msh" --to "$OUT/model.msh" -o "$OUT/copy.mesh"
+}
+
+@test "a gmsh mesh classified on the design model, given a mesh model that composites, is refused with the conversion that fixes it" {
+  T="$EX/tube/out"
+  VT="$EX/tube/tube.vt.json"
+  # tube's gmsh mesh names the design model's entities; its .vt.json takes
+  # some of them into composites, so the refs must be the mesh model's.
+  run -3 --separate-stderr "$PAM_BIN/reassign" -i "$T/mesh-old.msh" --from "$T/model-old.msh" \
+    --to "$T/model-new.msh" --vt "$VT" -o "$OUT/x.meshb"
+  [ "${#stderr_lines[@]}" -eq 1 ]
+  [[ "$stderr" == "reassign: error: mesh classified on entities the model does not have '$T/mesh-old.msh'"* ]]
+  [[ "$stderr" == *"is a design-model entity that the mesh model takes into its "*"so the mesh looks classified on the design model"* ]]
+  [[ "$stderr" == *"examples/tools/msh2medit.py MESH.msh --model MODEL.msh --vt VT.json -o MESH.mesh"* ]]
+  [ ! -e "$OUT/x.meshb" ]
+  # The conversion the message names gives a mesh reassign takes.
+  run -0 "$PY" "$EX/tools/msh2medit.py" "$T/mesh-old.msh" --model "$T/model-old.msh" --vt "$VT" -o "$OUT/tube.mesh"
+  run "$PAM_BIN/reassign" -q -i "$OUT/tube.mesh" --from "$T/model-old.msh" --to "$T/model-new.msh" --vt "$VT" \
+    -o "$OUT/x.meshb"
+  [ "$status" -le 1 ]
+  [ -s "$OUT/x.meshb" ]
 }
