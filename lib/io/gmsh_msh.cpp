@@ -478,6 +478,10 @@ class MshReader {
 
 }  // namespace
 
+Mesh read_gmsh_msh(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings) {
+  return read_gmsh_msh(bytes, path, warnings, true);
+}
+
 Mesh read_gmsh_msh(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings,
                    bool check_repeated_elements) {
   if (bytes.empty()) throw_bad_input("cannot read mesh", path, 0, "empty file");

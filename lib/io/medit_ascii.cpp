@@ -227,6 +227,10 @@ constexpr std::size_t kIntWidth = 11;
 
 }  // namespace
 
+Mesh read_medit_ascii(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings) {
+  return read_medit_ascii(bytes, path, warnings, true);
+}
+
 Mesh read_medit_ascii(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings,
                       bool check_repeated_elements) {
   Mesh mesh = AsciiReader(bytes, path, warnings).read();

@@ -363,6 +363,10 @@ std::size_t binary_size(const Mesh& mesh, int version) {
 
 }  // namespace
 
+Mesh read_medit_binary(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings) {
+  return read_medit_binary(bytes, path, warnings, true);
+}
+
 Mesh read_medit_binary(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings,
                        bool check_repeated_elements) {
   if (bytes.size() < 8) fail_at(path, 0, "file too short for a .meshb header (" + std::to_string(bytes.size()) + " bytes)");

@@ -65,15 +65,20 @@ void write_mesh_to(const Mesh& mesh, MeshFormat f, const WriteOptions& options, 
 // on them.
 bool stores_cell_data(MeshFormat f);
 
-// Per-format entry points (used by read_mesh/write_mesh and by tests).
+// Per-format entry points (used by read_mesh/write_mesh and by tests); the
+// three-argument ones check for repeated elements (ReadOptions).
+Mesh read_medit_ascii(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings);
 Mesh read_medit_ascii(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings,
-                      bool check_repeated_elements = true);
+                      bool check_repeated_elements);
+Mesh read_medit_binary(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings);
 Mesh read_medit_binary(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings,
-                       bool check_repeated_elements = true);
+                       bool check_repeated_elements);
+Mesh read_vtk_legacy(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings);
 Mesh read_vtk_legacy(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings,
-                     bool check_repeated_elements = true);
+                     bool check_repeated_elements);
+Mesh read_gmsh_msh(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings);
 Mesh read_gmsh_msh(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings,
-                   bool check_repeated_elements = true);
+                   bool check_repeated_elements);
 
 // Each returns the file's content; write_mesh writes it atomically.
 std::string medit_ascii_bytes(const Mesh& mesh, const WriteOptions& options);

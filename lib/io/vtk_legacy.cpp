@@ -596,6 +596,10 @@ class VtkReader {
 }  // namespace
 
 // Reads a VTK legacy unstructured grid (see the top of this file).
+Mesh read_vtk_legacy(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings) {
+  return read_vtk_legacy(bytes, path, warnings, true);
+}
+
 Mesh read_vtk_legacy(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings,
                      bool check_repeated_elements) {
   if (bytes.empty()) throw_bad_input("cannot read mesh", path, 0, "empty file");
