@@ -11,6 +11,7 @@
 // mean. The same targets bound the edges a collapse makes
 // (makes_long_edge).
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -38,6 +39,15 @@ class EdgeTargets {
 
   // Length over target: the edge is short below min_length().
   double ratio(double length, Index a, Index b) const;
+  // The same for the original's edge e of original_edge_nodes(), on a copy
+  // with the original's node ids: ratio(length, its ends) without looking
+  // the edge up.
+  double ratio_of_original_edge(double length, Index e) const {
+    const std::size_t k = static_cast<std::size_t>(e);
+    return length / std::min(size_.target(original_ev2v_[2 * k], original_ev2v_[2 * k + 1]), original_length_[k]);
+  }
+  // The original's edge e's length there.
+  double original_length(Index e) const { return original_length_[static_cast<std::size_t>(e)]; }
   // The target is at most the size at the ends, so an edge that is not
   // short against that is not short at all: only the others look up the
   // original's edges.

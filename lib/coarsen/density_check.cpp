@@ -45,15 +45,15 @@ DensityCheck check_density(const Mesh& mesh, const CoarsenOptions& o, double fra
   for (std::size_t e = 0; 2 * e < ev2v.size(); ++e) {
     const Index a = ev2v[2 * e], b = ev2v[2 * e + 1];
     const double length = std::sqrt(simplex::dist2(mesh.point(a), mesh.point(b)));
-    const double r = targets.ratio(length, a, b);
+    // An original's edge needs no lookup: it is edge e of the list.
+    const double r = as_original ? targets.ratio_of_original_edge(length, static_cast<Index>(e)) : targets.ratio(length, a, b);
     d.shortest_ratio = std::min(d.shortest_ratio, r);
     if (r < o.min_length) ++d.short_edges;
     // A copy's edge is long when it stretched past max_length: against its
     // own length in the original, not the size at its ends, which is a mean
     // of the edges there (a tet's long edges are over sqrt 2 of that mean in
     // any original).
-    const double stretch =
-        as_original ? length / std::sqrt(simplex::dist2(o.size_from->point(a), o.size_from->point(b))) : r;
+    const double stretch = as_original ? length / targets.original_length(static_cast<Index>(e)) : r;
     d.longest_ratio = std::max(d.longest_ratio, stretch);
     if (stretch > max_length) ++d.long_edges;
   }
