@@ -444,14 +444,26 @@ is_under_dense = $(findstring "under_dense": true,$(file <$(OUT)/density.json))
 # plus REFINED_LAYERS rings) and with the simplex gate as a guard (--keep): a move that
 # would break it, or worsen a tet already over it, is refused, so this pass
 # can only improve on what refine left.
-# The repaired mesh is a hard link to the mesh kept, not a copy. gate.status
-# is order-only: it changes only with smoothed.meshb, and a link to that
-# mesh has its time stamp, older than gate.status, which would otherwise
-# redo the repair on every run.
+# The repaired mesh is a hard link to the mesh kept, not a copy, so its
+# time stamp is that mesh's, and can be older than what made it (the
+# smoothed mesh kept after a change of the repair's identity) or than an
+# earlier run's final mesh and lineage (a repair that now keeps the
+# smoothed mesh where that run refined or coarsened it). So the repair's
+# time stamp is OUT/lineage.stages, which every repair writes: the
+# rule makes that file (and the link, OUT/repaired.meshb, made again when
+# it is missing), and the lineage and the final gate depend on it. gate.status
+# is order-only: it changes only with smoothed.meshb, or with the gate's
+# bounds, which are the repair's identity too.
 # A branch that does not coarsen or refine removes what those stages and the
 # smoothings after them left in OUT from an earlier run into the same
 # folder: those files belong to another mesh, and nothing of this run may
 # be read from them.
+# FORCE when the repaired mesh is missing (removed by hand): the repair
+# runs again, whatever the time stamps say.
+REPAIRED_MISSING := $(if $(wildcard $(OUT)/repaired.meshb),,FORCE)
+.PHONY: FORCE
+FORCE:
+$(OUT)/repaired.meshb: $(OUT)/lineage.stages ;
 COARSEN_FILES := coarsened.meshb coarsen.json coarsen-lineage.json coarsened-smoothed.meshb \
                  smooth-after-coarsen.json smooth-after-coarsen-lineage.json
 REMESH_FILES := after-refine-gate.json remeshed.meshb remesh-region.json remesh-region-lineage.json \
@@ -488,13 +500,13 @@ REFINE_FILES := refined.meshb refine.json refine-lineage.json refined-smoothed.m
 HEXSHEET_FILES := sheeted.meshb hexsheet.json hexsheet-lineage.json
 PACKING_FILES := packed.meshb packing.json packing-lineage.json packed-smoothed.meshb \
                  smooth-after-packing.json smooth-after-packing-lineage.json
-$(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/gate.status $(OUT)/density.status
+$(OUT)/lineage.stages: $(OUT)/smoothed.meshb $(call stage_id,repair) $(REPAIRED_MISSING) | $(OUT)/gate.status $(OUT)/density.status
 	@read -r gate < $(OUT)/gate.status; read -r dense < $(OUT)/density.status; \
 	 sheet="$(call is_sheet_mesh,$(file <$(OUT)/gate.json))"; under="$(call is_under_dense)"; \
 	 if [ "$$gate" = 0 ] && [ "$$dense" = 0 ] && { [ -z "$$sheet" ] || [ -z "$$under" ]; }; then \
 	   $(call rm_f,$(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(HEXSHEET_FILES) $(PACKING_FILES))); \
 	   $(call lineage_stages,reassign smooth) \
-	   ln -f $< $@; \
+	   ln -f $< $(OUT)/repaired.meshb; \
 	 elif [ -n "$$sheet" ]; then \
 	   $(call rm_f,$(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(PACKING_FILES))); \
 	   $(BIN)/hexsheet $(QUIET) -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json --auto $(HEXSHEET_FLAGS) \
@@ -503,7 +515,7 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	   if [ $$rc = 1 ]; then echo "adapt: hexsheet left whisker sheets outside its aspect-ratio bounds" \
 	     "(see out_of_bounds in $(OUT)/hexsheet.json)" >&2; fi; \
 	   $(call lineage_stages,reassign smooth hexsheet) \
-	   ln -f $(OUT)/sheeted.meshb $@; \
+	   ln -f $(OUT)/sheeted.meshb $(OUT)/repaired.meshb; \
 	 elif [ -n "$(PACKING)" ]; then \
 	   $(call rm_f,$(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(HEXSHEET_FILES))); \
 	   $(BIN)/refine $(QUIET) --packing -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json --size-from $(OLD_READ) \
@@ -514,7 +526,7 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	     -o $(OUT)/packed-smoothed.meshb --json $(OUT)/smooth-after-packing.json \
 	     --lineage $(OUT)/smooth-after-packing-lineage.json $(call or_fail,smooth-after-packing); \
 	   $(call lineage_stages,reassign smooth packing smooth-after-packing) \
-	   ln -f $(OUT)/packed-smoothed.meshb $@; \
+	   ln -f $(OUT)/packed-smoothed.meshb $(OUT)/repaired.meshb; \
 	 else \
 	   src=$<; coarsened=; coarsened_smoothed=; \
 	   $(call rm_f,$(addprefix $(OUT)/,$(COARSEN_FILES) $(HEXSHEET_FILES) $(PACKING_FILES))); \
@@ -601,7 +613,7 @@ $(OUT)/repaired.meshb: $(OUT)/smoothed.meshb $(call stage_id,repair) | $(OUT)/ga
 	     fi; \
 	   fi; \
 	   $(call lineage_stages,reassign smooth $$coarsened $$coarsened_smoothed refine smooth-after-refine $$remeshed $$refined_again $$remeshed_smoothed $$remeshed2 $$refined_again2 $$remeshed_smoothed2) \
-	   ln -f $$repaired $@; \
+	   ln -f $$repaired $(OUT)/repaired.meshb; \
 	 fi
 
 # lineage_stages STAGES: a shell command ending in ';' for the repair
@@ -620,17 +632,17 @@ lineage_stages = echo "$(strip $(foreach s,$(1),$(call lineage_input,$(s))))" > 
 # other writes, so make's two jobs run them at once (docs/pipeline.md,
 # "The lineage beside the final gate"). The list is read when make starts
 # the recipe, after the repair wrote it.
-$(OUT)/lineage.json $(OUT)/lineage-report.json &: $(OUT)/repaired.meshb $(call stage_id,lineage)
+$(OUT)/lineage.json $(OUT)/lineage-report.json &: $(OUT)/lineage.stages $(call stage_id,lineage)
 	@$(BIN)/compose-lineage $(QUIET) $(strip $(file <$(OUT)/lineage.stages)) \
-	   --check-meshes $(OLD_READ) $< -o $(OUT)/lineage.json --json $(OUT)/lineage-report.json $(call or_fail,lineage-report)
+	   --check-meshes $(OLD_READ) $(OUT)/repaired.meshb -o $(OUT)/lineage.json --json $(OUT)/lineage-report.json $(call or_fail,lineage-report)
 
 # ---- the final gate; it writes the result, which is kept whatever it says ----
 # quality -o writes the mesh it measured; MEDIT carries no cell data, so
 # the result is the repaired mesh in FINAL_FORMAT, converted once. A result
 # of another format from an earlier run into OUT is not this run's.
-$(FINAL) $(OUT)/final.status &: $(OUT)/repaired.meshb $(call stage_id,final)
+$(FINAL) $(OUT)/final.status &: $(OUT)/lineage.stages $(call stage_id,final)
 	@$(call rm_f,$(filter-out $(FINAL),$(OUT)/final.mesh $(OUT)/final.meshb $(OUT)/final.vtk)); \
-	 $(BIN)/quality $(QUIET) -i $< -o $(FINAL) --json $(OUT)/final-gate.json \
+	 $(BIN)/quality $(QUIET) -i $(OUT)/repaired.meshb -o $(FINAL) --json $(OUT)/final-gate.json \
 	   --plot $(OUT)/final-quality.svg $(GATE) $(FINAL_FIGURES); rc=$$?; \
 	 if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo final-gate > $(OUT)/failed.stage; exit $$rc; fi; \
 	 echo $$rc > $(OUT)/final.status

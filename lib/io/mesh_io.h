@@ -27,11 +27,12 @@ struct ReadOptions {
   std::string format;  // empty: by extension
   // Whether to look for an element listed twice (two elements with the same
   // nodes), which no later check would see. A mesh read only to be compared
-  // with (the old mesh a smoothing's region starts from, a size source,
-  // the mesh a figures file describes, a lineage's two ends) can skip it:
-  // there an element listed twice changes no answer, and the search is a
-  // pass over every element, a large share of reading a big mesh
-  // (docs/pipeline.md). Every other check is made either way.
+  // with (the old mesh a smoothing's region starts from, the mesh a figures
+  // file describes, a lineage's two ends) can skip it: there an element
+  // listed twice changes no answer, and the search is a pass over every
+  // element, a large share of reading a big mesh (docs/pipeline.md, "Meshes
+  // read to compare with"; a size source is not one of them). Every other
+  // check is made either way.
   bool check_repeated_elements = true;
 };
 

@@ -167,3 +167,20 @@ PY
   echo "round trip: $got tets (original $original), $kept of the original's tets back unchanged" >&3
   [ "$kept" -gt $((original / 2)) ]
 }
+
+@test "a rerun into the same folder that no longer coarsens gives what a fresh run gives, not the coarsened result" {
+  out="$BATS_TEST_TMPDIR/shrink-rerun"
+  run_adapt shrink new "$out"
+  [ "$status" -eq 0 ]
+  [ -e "$out/coarsened.meshb" ]
+  # The density gate off: the repair keeps the smoothed mesh, older than
+  # the first run's final mesh and lineage, which must not stand.
+  run_adapt shrink new "$out" DENSITY_FRACTION=1
+  [ "$status" -eq 0 ]
+  [ ! -e "$out/coarsened.meshb" ]
+  fresh="$BATS_TEST_TMPDIR/shrink-fresh"
+  run_adapt shrink new "$fresh" DENSITY_FRACTION=1
+  [ "$status" -eq 0 ]
+  cmp "$out/final.mesh" "$fresh/final.mesh"
+  cmp "$out/lineage.json" "$fresh/lineage.json"
+}
