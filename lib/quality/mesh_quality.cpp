@@ -110,6 +110,14 @@ const double* EarlierType::find(Metric m) const {
   return nullptr;
 }
 
+const double* figures_in_place(const EarlierFigures& earlier, const Mesh& mesh, ElementType t, Metric m) {
+  if (earlier.mesh != &mesh || is_sizing(m)) return nullptr;
+  TypeQuality now;
+  now.metrics = {m};
+  if (!reusable(earlier, t, now, is_planar(mesh))) return nullptr;
+  return earlier.types[static_cast<int>(t)].find(m);
+}
+
 EarlierFigures earlier_figures(const Mesh& mesh, const MeshQuality& quality) {
   EarlierFigures f;
   f.mesh = &mesh;

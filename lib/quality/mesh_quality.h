@@ -86,6 +86,14 @@ struct EarlierFigures {
 // process, for a second mesh that shares elements with `mesh`.
 EarlierFigures earlier_figures(const Mesh& mesh, const MeshQuality& quality);
 
+// The values of metric `m` for the elements of type `t` of `mesh` straight
+// from `earlier`, where those are figures of this very mesh (earlier.mesh
+// is &mesh) holding `m` for every such element, as mesh_quality() would
+// take them: the same numbers, without copying a whole mesh's worth of
+// them. nullptr otherwise (another mesh, a type or metric not there, a
+// sizing metric), where mesh_quality() is the way.
+const double* figures_in_place(const EarlierFigures& earlier, const Mesh& mesh, ElementType t, Metric m);
+
 // Throws BadInput when a sizing metric is asked for without a target size,
 // or when the 'size' point array is not positive everywhere. With
 // `earlier`, the figures are the same numbers, only fewer are measured.

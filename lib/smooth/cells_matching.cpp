@@ -37,8 +37,21 @@ std::vector<std::uint8_t> cells_matching_any(const Mesh& mesh, const std::vector
       if (std::find(q.metrics.begin(), q.metrics.end(), r.metric) == q.metrics.end()) q.metrics.push_back(r.metric);
     }
     if (applying.empty()) continue;
-    const MeshQuality quality = mesh_quality(mesh, q, "", earlier);
     const std::size_t offset = mesh.cell_offset(t);
+    const std::size_t count = mesh.block(t).size();
+    // Figures of this very mesh (the input's own, as smooth --figures
+    // gives them) are compared where they lie: copying them into a
+    // MeshQuality first gives the same values.
+    std::vector<const double*> in_place;
+    for (const Requirement* r : applying)
+      if (const double* v = earlier ? figures_in_place(*earlier, mesh, t, r->metric) : nullptr) in_place.push_back(v);
+    if (in_place.size() == applying.size()) {
+      for (std::size_t k = 0; k < applying.size(); ++k)
+        for (std::size_t e = 0; e < count; ++e)
+          if (compare(in_place[k][e], applying[k]->op, applying[k]->bound)) cells[offset + e] = 1;
+      continue;
+    }
+    const MeshQuality quality = mesh_quality(mesh, q, "", earlier);
     for (const Requirement* r : applying) {
       const std::vector<double>* values = quality.of(t).find(r->metric);
       if (!values) continue;

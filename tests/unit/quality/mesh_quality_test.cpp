@@ -239,5 +239,26 @@ TEST(QualityMeshQuality, ReportHasStableKeysAndByRef) {
   EXPECT_EQ(quality_report({mm}, opt).dump(), j.dump());
 }
 
+
+TEST(QualityMeshQuality, FiguresInPlaceAreThoseOfThisVeryMeshOnly) {
+  // The stored array itself where the figures are this mesh's and hold the
+  // metric; nothing for a copy of the mesh (figure_reuse's matching is for
+  // that), a metric not measured, a type without figures or a sizing metric.
+  const Mesh m = two_tets(false);
+  QualityOptions q;
+  q.metrics = {Metric::RadiusEdge, Metric::MinDihedral};
+  const MeshQuality measured = mesh_quality(m, q);
+  const EarlierFigures earlier = earlier_figures(m, measured);
+  const double* radius_edge = figures_in_place(earlier, m, ElementType::Tetrahedron, Metric::RadiusEdge);
+  ASSERT_NE(radius_edge, nullptr);
+  EXPECT_EQ(radius_edge, measured.of(ElementType::Tetrahedron).find(Metric::RadiusEdge)->data());
+  EXPECT_NE(figures_in_place(earlier, m, ElementType::Tetrahedron, Metric::MinDihedral), nullptr);
+  EXPECT_EQ(figures_in_place(earlier, m, ElementType::Tetrahedron, Metric::MeanRatio), nullptr);
+  EXPECT_EQ(figures_in_place(earlier, m, ElementType::Tetrahedron, Metric::SizeMax), nullptr);
+  EXPECT_EQ(figures_in_place(earlier, m, ElementType::Hexahedron, Metric::RadiusEdge), nullptr);
+  const Mesh copy = m;
+  EXPECT_EQ(figures_in_place(earlier, copy, ElementType::Tetrahedron, Metric::RadiusEdge), nullptr);
+}
+
 }  // namespace
 }  // namespace pam

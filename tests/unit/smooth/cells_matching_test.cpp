@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstddef>
 
 #include "smooth/smoothing_fixtures.h"
@@ -101,6 +102,45 @@ TEST(SmoothCellsMatching, SeveralRequirementsAtOnceAreTheOneByOneFlagsOred) {
   EXPECT_EQ(cells_matching_any(m, gate), expected);
   EXPECT_EQ(cells_matching_any(m, gate, 3), expected);
   EXPECT_EQ(cells_matching_any(m, {}), std::vector<std::uint8_t>(m.element_count(), 0));
+}
+
+
+TEST(SmoothCellsMatching, FiguresOfThisVeryMeshFlagWhatTheyWouldThroughMeshQuality) {
+  // Figures of the mesh itself are compared where they lie; the same
+  // figures given for a copy of it go through mesh_quality's reuse. The
+  // figures are altered so that measuring would flag other cells: both
+  // ways must flag from the figures, alike, per type and requirement.
+  Mesh m = testing::square_grid(3, ElementType::Quadrilateral);
+  const Index t[3] = {grid_node(3, 3, 0), grid_node(3, 3, 1), grid_node(3, 2, 0)};
+  m.block(ElementType::Triangle).add(t, 1);
+  QualityOptions q;
+  q.metrics = {Metric::Shape, Metric::RadiusEdge, Metric::EdgeRatio};
+  MeshQuality measured = mesh_quality(m, q);
+  TypeQuality& quads = measured.types[static_cast<int>(ElementType::Quadrilateral)];
+  ASSERT_GE(quads.count, 9u);
+  const auto values_of = [&](Metric metric) -> std::vector<double>& {
+    const std::size_t k = static_cast<std::size_t>(
+        std::find(quads.metrics.begin(), quads.metrics.end(), metric) - quads.metrics.begin());
+    EXPECT_LT(k, quads.metrics.size());
+    return quads.values[k];
+  };
+  std::vector<double>& shape = values_of(Metric::Shape);
+  std::vector<double>& ratio = values_of(Metric::EdgeRatio);
+  shape[1] = 0.5;  // quad 1 only under the shape bound
+  ratio[4] = 3.0;  // quad 4 only over the edge-ratio bound
+  const EarlierFigures earlier = earlier_figures(m, measured);
+  const Mesh copy = m;
+  EarlierFigures of_copy = earlier;
+  of_copy.mesh = &copy;
+  const std::vector<Requirement> gate = {metric_requirement("quad:shape<0.99"), metric_requirement("quad:edge_ratio>1.2"),
+                                         metric_requirement("tri:radius_edge>0.9")};
+  const std::vector<std::uint8_t> in_place = cells_matching_any(m, gate, 1, &earlier);
+  EXPECT_EQ(in_place, cells_matching_any(m, gate, 1, &of_copy));
+  std::vector<std::uint8_t> expected(m.element_count(), 0);
+  expected[m.cell_offset(ElementType::Quadrilateral) + 1] = 1;
+  expected[m.cell_offset(ElementType::Quadrilateral) + 4] = 1;
+  EXPECT_EQ(in_place, expected);
+  EXPECT_EQ(cells_matching_any(m, gate, 3, &earlier), expected);
 }
 
 }  // namespace
