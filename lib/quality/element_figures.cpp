@@ -3,6 +3,7 @@
 #include <cstring>
 #include <optional>
 
+#include "core/binary_file.h"
 #include "core/error.h"
 #include "core/output_set.h"
 #include "quality/metric_catalog.h"
@@ -11,81 +12,16 @@ namespace pam {
 
 namespace {
 
-// "PAMFIG1" and a newline, then a word that reads 0x01020304 only in the
-// byte order that wrote it: the file is in the writer's own order, and a
-// reader of the other order refuses it rather than misreading it. Every
-// field and array starts at a multiple of 8 bytes, so the values are read
-// in place as doubles.
+// "PAMFIG1" and a newline, then core/binary_file.h's byte-order mark;
+// every field and array at a multiple of 8 bytes, the values read in place
+// as doubles.
 constexpr char kMagic[8] = {'P', 'A', 'M', 'F', 'I', 'G', '1', '\n'};
-constexpr std::uint32_t kOrderMark = 0x01020304;
 constexpr std::size_t kNameField = 16;  // a metric's name, NUL-padded
 
-constexpr std::size_t padded(std::size_t n) { return (n + 7) / 8 * 8; }
-
-// A multiply-xorshift mix of 8-byte words: fast over a million elements
-// (one pass over the arrays), and any changed bit changes the digest.
-class Digest {
- public:
-  void add(const void* data, std::size_t bytes) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    std::size_t i = 0;
-    for (; i + 8 <= bytes; i += 8) {
-      std::uint64_t w;
-      std::memcpy(&w, p + i, 8);
-      mix(w);
-    }
-    if (i < bytes) {
-      std::uint64_t tail = 0;
-      std::memcpy(&tail, p + i, bytes - i);
-      mix(tail);
-    }
-    mix(bytes);  // the length ends each array: [a][bc] is not [ab][c]
-  }
-  std::uint64_t value() const { return h_; }
-
- private:
-  void mix(std::uint64_t w) {
-    h_ = (h_ ^ w) * 0x9E3779B97F4A7C15ull;
-    h_ ^= h_ >> 29;
-  }
-  std::uint64_t h_ = 0x6A09E667F3BCC909ull;
-};
-
-template <class T>
-void put(AtomicFile& file, const T& value) {
-  file.write(&value, sizeof value);
-}
-
-void pad(AtomicFile& file, std::size_t written) {
-  static const char zeros[8] = {};
-  file.write(zeros, padded(written) - written);
-}
-
-class Reader {
- public:
-  Reader(std::string_view bytes, const std::string& path) : bytes_(bytes), path_(path) {}
-
-  template <class T>
-  T get(const char* what) {
-    T value;
-    std::memcpy(&value, take(sizeof value, what), sizeof value);
-    return value;
-  }
-  const char* take(std::size_t n, const char* what) {
-    if (n > bytes_.size() - at_) fail(std::string("it ends inside ") + what);
-    const char* p = bytes_.data() + at_;
-    at_ += n;
-    return p;
-  }
-  std::size_t left() const { return bytes_.size() - at_; }
-  bool at_end() const { return at_ == bytes_.size(); }
-  [[noreturn]] void fail(const std::string& why) const { throw_bad_input("bad figures file", path_, 0, why); }
-
- private:
-  std::string_view bytes_;
-  const std::string& path_;
-  std::size_t at_ = 0;
-};
+using binary_file::Digest;
+using binary_file::pad;
+using binary_file::padded;
+using binary_file::put;
 
 }  // namespace
 
@@ -107,7 +43,7 @@ MeshSignature mesh_signature(const Mesh& mesh) {
 void write_figures(AtomicFile& file, const Mesh& mesh, const MeshQuality& quality) {
   const MeshSignature s = mesh_signature(mesh);
   file.write(kMagic, sizeof kMagic);
-  put(file, kOrderMark);
+  put(file, binary_file::kOrderMark);
   put(file, std::int32_t{s.dimension});
   put(file, std::uint64_t{quality.planar});
   put(file, s.digest);
@@ -147,13 +83,8 @@ EarlierFigures StoredFigures::figures_of(const Mesh& measured_on, const std::str
 
 StoredFigures::StoredFigures(const std::string& path) : path_(path), file_(path) {
   const std::string_view bytes = file_.bytes();
-  Reader r(bytes, path);
-  if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
-    r.fail("not a pam figures file (no PAMFIG1 header)");
-  if (reinterpret_cast<std::uintptr_t>(bytes.data()) % alignof(double) != 0)
-    r.fail("read into memory not aligned for its values");  // a mapped file always is
-  r.take(sizeof kMagic, "the header");
-  if (r.get<std::uint32_t>("the header") != kOrderMark) r.fail("written in the other byte order");
+  binary_file::Reader r(bytes, path, "bad figures file");
+  r.header(kMagic, "not a pam figures file (no PAMFIG1 header)");
   signature_.dimension = r.get<std::int32_t>("the header");
   if (signature_.dimension != 2 && signature_.dimension != 3) r.fail("dimension must be 2 or 3");
   figures_.planar = r.get<std::uint64_t>("the header") != 0;
