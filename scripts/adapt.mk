@@ -153,6 +153,19 @@ COARSENED_LAYERS ?= 1
 # shortens a few edges of a stretched copy too, a shrunk copy has many times
 # more; the bound lies between (docs/pipeline.md has the shares measured).
 DENSITY_FRACTION ?= 0.02
+# OLD_TARGETS (empty): a density targets file of OLD_MESH kept outside OUT
+# for a design study's many variants of one original (coarsen
+# --targets-out: OLD_MESH's size at each node, its edges and their
+# lengths). Every variant's density gate reads it in place of OLD_MESH,
+# whose edges it would list again; made here when it is missing or older
+# than OLD_MESH (not than coarsen: the timing wrappers are remade per run;
+# a file of another format version is refused, naming it). The same
+# counts (docs/coarsen.md, "Density targets"). Taken only where the gate
+# sizes the copy by OLD_MESH's node ids (SIZE_FROM is OLD_MESH, no
+# SIZE_LINEAGE); coarsen itself, when it runs, still reads OLD_MESH.
+OLD_TARGETS ?=
+DENSITY_TARGETS := $(if $(and $(OLD_TARGETS),$(filter $(OLD_MESH),$(SIZE_FROM))),$(if $(SIZE_LINEAGE),,$(OLD_TARGETS)))
+DENSITY_SIZE_FLAGS := $(if $(DENSITY_TARGETS),--targets $(DENSITY_TARGETS),$(SIZE_FLAGS))
 # Rings of elements around refine's changes that the second smoothing may
 # move: each ring takes in many times the changed elements. None: the
 # nodes of the changed elements only, a fraction of the movable nodes and
@@ -348,7 +361,10 @@ ID_vtcopy      := $(abspath $(OLD_VT)) $(call stat_of,$(OLD_VT) $(BIN)/vtcopy)
 ID_reassign    := $(abspath $(OLD_MESH)) $(call stat_of,$(OLD_MESH) $(BIN)/reassign) $(REASSIGN_FLAGS) $(COPY_FIGURES)
 ID_smooth      := $(call stat_of,$(BIN)/smooth) $(SMOOTH_FLAGS) $(FIRST_SMOOTH_REGION) $(SMOOTH_FIGURES)
 ID_gate        := $(call stat_of,$(BIN)/quality) $(GATE) $(GATE_FIGURES)
-ID_density     := $(abspath $(SIZE_FROM) $(SIZE_LINEAGE)) $(call stat_of,$(SIZE_FROM) $(SIZE_LINEAGE) $(BIN)/coarsen) \
+# The targets file by name only: it may be made during the run, and the
+# density gate's rule remakes the gate when the file is newer.
+ID_density     := $(abspath $(SIZE_FROM) $(SIZE_LINEAGE) $(DENSITY_TARGETS)) \
+                  $(call stat_of,$(SIZE_FROM) $(SIZE_LINEAGE) $(BIN)/coarsen) \
                   $(COARSEN_FLAGS) $(DENSITY_FRACTION)
 ID_repair      := $(call stat_of,$(BIN)/refine $(BIN)/smooth $(BIN)/coarsen $(BIN)/hexsheet \
                     $(BIN)/quality $(BIN)/remesh-region) $(REFINE_FLAGS) $(REMESH_REFINE_FLAGS) $(HEXSHEET_FLAGS) $(REMESH_FLAGS) \
@@ -418,10 +434,15 @@ $(OUT)/gate.status: $(OUT)/smoothed.meshb $(call stage_id,gate)
 # the old mesh's own size there (an edge that did not shrink never is):
 # 0 not over-dense, 1 over-dense (more than DENSITY_FRACTION of the edges),
 # which sends the copy through coarsen before refine.
-$(OUT)/density.status: $(OUT)/smoothed.meshb $(SIZE_FROM) $(SIZE_LINEAGE) $(call stage_id,density)
-	@$(BIN)/coarsen $(QUIET) --check -i $< $(SIZE_FLAGS) --min-fraction $(DENSITY_FRACTION) $(COARSEN_FLAGS) \
+$(OUT)/density.status: $(OUT)/smoothed.meshb $(SIZE_FROM) $(SIZE_LINEAGE) $(DENSITY_TARGETS) $(call stage_id,density)
+	@$(BIN)/coarsen $(QUIET) --check -i $< $(DENSITY_SIZE_FLAGS) --min-fraction $(DENSITY_FRACTION) $(COARSEN_FLAGS) \
 	   --json $(OUT)/density.json; rc=$$?; \
 	 if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo density > $(OUT)/failed.stage; exit $$rc; fi; echo $$rc > $@
+
+ifneq ($(DENSITY_TARGETS),)
+$(DENSITY_TARGETS): $(OLD_MESH)
+	@$(BIN)/coarsen $(QUIET) --targets-out $@ -i $(OLD_MESH) $(call or_fail,density-targets)
+endif
 
 # is_under_dense: non-empty when the density gate found more than
 # DENSITY_FRACTION of the copy's edges stretched past coarsen's max length

@@ -87,7 +87,7 @@ Json coarsen_report(const CoarsenReportInput& in) {
 }
 
 Json density_report(const std::string& input, const std::string& size_from, int exit_code, const CoarsenOptions& o,
-                    const DensityCheck& d, const std::string& size_lineage) {
+                    const DensityCheck& d, const std::string& size_lineage, const std::string& targets) {
   Json j;
   j["schema"] = "pam.report/1";
   j["tool"] = "coarsen";
@@ -103,6 +103,7 @@ Json density_report(const std::string& input, const std::string& size_from, int 
                       {"max_length", d.max_length},
                       {"min_fraction", d.fraction}};
   if (!o.size_map.empty()) j["options"]["size_map_source"] = o.size_map.source;
+  if (!targets.empty()) j["options"]["targets"] = targets;
   j["edges"] = d.edges;
   j["short_edges"] = d.short_edges;
   j["shortest_ratio"] = d.shortest_ratio;

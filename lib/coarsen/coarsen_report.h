@@ -25,9 +25,10 @@ struct CoarsenReportInput {
 nlohmann::ordered_json coarsen_report(const CoarsenReportInput& in);
 
 // The report of coarsen --check (schemas/coarsen-check-report.schema.json):
-// mode "check", no output, status "over-dense" or "not over-dense".
+// mode "check", no output, status "over-dense" or "not over-dense";
+// `targets` names the density targets file checked against (--targets).
 nlohmann::ordered_json density_report(const std::string& input, const std::string& size_from, int exit_code,
                                       const CoarsenOptions& options, const DensityCheck& check,
-                                      const std::string& size_lineage = "");
+                                      const std::string& size_lineage = "", const std::string& targets = "");
 
 }  // namespace pam::coarsen

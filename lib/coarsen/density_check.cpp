@@ -37,27 +37,19 @@ DensityCheck check_density(const Mesh& mesh, const CoarsenOptions& o, double fra
   const std::vector<Index> listed =
       as_original ? std::vector<Index>{} : unique_edge_nodes(top, static_cast<Index>(mesh.node_count()));
   const std::vector<Index>& ev2v = as_original ? targets.original_edge_nodes() : listed;
-  DensityCheck d;
-  d.fraction = fraction;
-  d.max_length = max_length;
-  d.edges = static_cast<std::int64_t>(ev2v.size() / 2);
-  d.shortest_ratio = d.edges > 0 ? INFINITY : 0;
-  for (std::size_t e = 0; 2 * e < ev2v.size(); ++e) {
-    const Index a = ev2v[2 * e], b = ev2v[2 * e + 1];
-    const double length = std::sqrt(simplex::dist2(mesh.point(a), mesh.point(b)));
-    // An original's edge needs no lookup: it is edge e of the list.
-    const double r = as_original ? targets.ratio_of_original_edge(length, static_cast<Index>(e)) : targets.ratio(length, a, b);
-    d.shortest_ratio = std::min(d.shortest_ratio, r);
-    if (r < o.min_length) ++d.short_edges;
-    // A copy's edge is long when it stretched past max_length: against its
-    // own length in the original, not the size at its ends, which is a mean
-    // of the edges there (a tet's long edges are over sqrt 2 of that mean in
-    // any original).
-    const double stretch = as_original ? length / targets.original_length(static_cast<Index>(e)) : r;
-    d.longest_ratio = std::max(d.longest_ratio, stretch);
-    if (stretch > max_length) ++d.long_edges;
-  }
-  return d;
+  // An original's edge needs no lookup: it is edge e of the list. A copy's
+  // edge is long when it stretched past max_length: against its own length
+  // in the original, not the size at its ends, which is a mean of the edges
+  // there (a tet's long edges are over sqrt 2 of that mean in any original).
+  if (as_original)
+    return count_density(
+        mesh, ev2v.data(), ev2v.size() / 2, o.min_length, fraction, max_length,
+        [&](std::size_t e, double length) { return targets.ratio_of_original_edge(length, static_cast<Index>(e)); },
+        [&](std::size_t e, double length, double) { return length / targets.original_length(static_cast<Index>(e)); });
+  return count_density(
+      mesh, ev2v.data(), ev2v.size() / 2, o.min_length, fraction, max_length,
+      [&](std::size_t e, double length) { return targets.ratio(length, ev2v[2 * e], ev2v[2 * e + 1]); },
+      [](std::size_t, double, double r) { return r; });
 }
 
 }  // namespace pam::coarsen

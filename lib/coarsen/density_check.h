@@ -8,9 +8,12 @@
 // one pass over its edges. Any element type: the gate runs before the
 // pipeline knows whether the mesh is simplicial.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include "coarsen/coarsen.h"
+#include "simplex/simplex_geometry.h"
 
 namespace pam::coarsen {
 
@@ -34,5 +37,31 @@ struct DensityCheck {
 inline constexpr double kDefaultMaxLength = 1.4142135623730951;  // Omega_h's, the inverse of min_length's
 DensityCheck check_density(const Mesh& mesh, const CoarsenOptions& options, double fraction = 0,
                            double max_length = kDefaultMaxLength);
+
+// The counting both ways of checking share (check_density, and a targets
+// file's check, density_targets.h), so that they give the same numbers:
+// over `edges` edges, edge e joining edge_nodes[2e] and edge_nodes[2e + 1]
+// of `mesh`, ratio(e, length) its length over its target and
+// stretch(e, length) its length over its length in the original (or its
+// ratio, for an edge the original lacks).
+template <class Ratio, class Stretch>
+DensityCheck count_density(const Mesh& mesh, const Index* edge_nodes, std::size_t edges, double min_length,
+                           double fraction, double max_length, Ratio ratio, Stretch stretch) {
+  DensityCheck d;
+  d.fraction = fraction;
+  d.max_length = max_length;
+  d.edges = static_cast<std::int64_t>(edges);
+  d.shortest_ratio = d.edges > 0 ? INFINITY : 0;
+  for (std::size_t e = 0; e < edges; ++e) {
+    const double length = std::sqrt(simplex::dist2(mesh.point(edge_nodes[2 * e]), mesh.point(edge_nodes[2 * e + 1])));
+    const double r = ratio(e, length);
+    d.shortest_ratio = std::min(d.shortest_ratio, r);
+    if (r < min_length) ++d.short_edges;
+    const double s = stretch(e, length, r);
+    d.longest_ratio = std::max(d.longest_ratio, s);
+    if (s > max_length) ++d.long_edges;
+  }
+  return d;
+}
 
 }  // namespace pam::coarsen

@@ -201,6 +201,53 @@ PY
   [ ! -e out.mesh ]
 }
 
+@test "--targets-out once, then --check --targets: the counts --size-from gives, the original not read" {
+  run -0 --separate-stderr "$BIN/coarsen" --targets-out original.targets -i original.mesh
+  [ -s original.targets ]
+  run -1 "$BIN/coarsen" --check -i copy.mesh --size-from original.mesh --json from.json
+  run -1 "$BIN/coarsen" --check -i copy.mesh --targets original.targets --json targets.json
+  run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$TOP/schemas/coarsen-check-report.schema.json" targets.json
+  keys='[r[k] for k in ("edges", "short_edges", "shortest_ratio", "long_edges", "longest_ratio", "over_dense", "under_dense", "status", "exit_code")]'
+  [ "$(json_value from.json "$keys")" = "$(json_value targets.json "$keys")" ]
+  [ "$(json_value targets.json 'r["options"]["targets"], r["options"]["size_from"]')" = "('original.targets', '')" ]
+  # The original is not read: moved away, the check gives the same.
+  mv original.mesh elsewhere.mesh
+  run -1 "$BIN/coarsen" --check -i copy.mesh --targets original.targets --json again.json
+  [ "$(json_value again.json "$keys")" = "$(json_value targets.json "$keys")" ]
+  run -0 "$BIN/coarsen" --check -i copy.mesh --targets original.targets --min-fraction 0.9
+}
+
+@test "--targets of another mesh, or a file that is none, is bad input: exit 3, one line naming it" {
+  "$PY" "$TOP/tests/data/coarsen/make_box.py" other.mesh 4 1
+  run -0 "$BIN/coarsen" -q --targets-out other.targets -i other.mesh
+  run -3 --separate-stderr "$BIN/coarsen" --check -i copy.mesh --targets other.targets --json r.json
+  [ "${#lines[@]}" -eq 0 ]
+  [[ "$stderr" == "coarsen: error: density targets of another mesh 'other.targets': "*"'copy.mesh'"* ]]
+  [ "$(printf '%s\n' "$stderr" | wc -l)" -eq 1 ]
+  [ ! -e r.json ]
+  printf 'MeshVersionFormatted 2\n' > none.targets
+  run -3 --separate-stderr "$BIN/coarsen" --check -i copy.mesh --targets none.targets --json r.json
+  [[ "$stderr" == "coarsen: error: bad density targets file 'none.targets': not a pam density targets file"* ]]
+  [ ! -e r.json ]
+  # A mesh without edges to measure writes no targets file.
+  printf 'MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 0 0 0\nEnd\n' > point.mesh
+  run -3 --separate-stderr "$BIN/coarsen" --targets-out point.targets -i point.mesh
+  [[ "$stderr" == "coarsen: error:"*"point.mesh"* ]]
+  [ ! -e point.targets ]
+}
+
+@test "--targets and --targets-out refuse options they do not take: exit 2" {
+  run -0 "$BIN/coarsen" -q --targets-out original.targets -i original.mesh
+  run -2 "$BIN/coarsen" --targets-out t2.targets -i original.mesh -o out.mesh
+  run -2 "$BIN/coarsen" --targets-out t2.targets -i original.mesh --check
+  run -2 "$BIN/coarsen" --targets-out t2.targets -i original.mesh --size-from original.mesh
+  [ ! -e t2.targets ]
+  run -2 "$BIN/coarsen" -i copy.mesh --targets original.targets -o out.mesh
+  run -2 "$BIN/coarsen" --check -i copy.mesh --targets original.targets --size-from original.mesh
+  run -2 "$BIN/coarsen" --check -i copy.mesh --targets original.targets --size 1
+  [ ! -e out.mesh ]
+}
+
 @test "--size-lineage that does not join the two meshes is bad input naming it" {
   printf '{"schema": "pam.lineage/1"}\n' > bad-lineage.json
   run -3 --separate-stderr "$BIN/coarsen" -i copy.mesh --size-from original.mesh --size-lineage bad-lineage.json -o out.mesh

@@ -184,3 +184,39 @@ PY
   cmp "$out/final.mesh" "$fresh/final.mesh"
   cmp "$out/lineage.json" "$fresh/lineage.json"
 }
+
+@test "booster shrunk to 0.5 from one original twice (OLD_TARGETS): the density gate reads the targets, made once, with the same results" {
+  # A design study's original measured once for the density gate: the
+  # first run makes the file, the second reads it; coarsen, which runs on
+  # this over-dense copy, still reads the old mesh. The same final mesh,
+  # lineage and gate counts as without the file.
+  targets="$BATS_TEST_TMPDIR/old.targets"
+  plain="$BATS_TEST_TMPDIR/plain"
+  run_adapt booster z05 "$plain"
+  [ "$status" -eq 0 ]
+  for k in 1 2; do
+    run_adapt booster z05 "$BATS_TEST_TMPDIR/study-$k" OLD_TARGETS="$targets"
+    [ "$status" -eq 0 ]
+    [ -s "$targets" ]
+    [ "$k" -eq 2 ] || made=$(stat -c %Y.%s "$targets")
+    out="$BATS_TEST_TMPDIR/study-$k"
+    cmp "$plain/final.mesh" "$out/final.mesh"
+    cmp "$plain/lineage.json" "$out/lineage.json"
+    [ -s "$out/coarsen.json" ]
+    [ "$(json_value "$out/density.json" 'r["options"]["targets"]')" = "$targets" ]
+    "$PY" -c 'import json,sys
+a, b = (json.load(open(f)) for f in sys.argv[1:])
+for r in (a, b):
+    r["input"] = ""
+    r["options"] = {}
+sys.exit(a != b)' "$out/density.json" "$plain/density.json"
+  done
+  [ "$(stat -c %Y.%s "$targets")" = "$made" ]
+  # Targets of another original stop the run at the density gate, in one line.
+  ex=$(example_dir shrink)
+  run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$ex/mesh-old.mesh" --from "$ex/model-old.msh" \
+    --to "$ex/model-new.msh" -o "$BATS_TEST_TMPDIR/other" -- OLD_TARGETS="$targets"
+  [ "$status" -eq 3 ]
+  [[ "$stderr" == *"density targets of another mesh"*"stage density"* ]]
+  [ ! -e "$BATS_TEST_TMPDIR/other/final.mesh" ]
+}

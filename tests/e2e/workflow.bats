@@ -61,8 +61,10 @@ for r in rows:
     # .meshb, and wrote no copy of it.
     run = os.path.join(study, "variants", r["variant"], "run")
     assert not os.path.exists(os.path.join(run, "old.meshb")), r["variant"]
+    # Its density gate read the original's targets, measured once.
     density = reports.get("density")
-    assert density["options"]["size_from"].endswith("old/mesh-old.meshb"), density["options"]
+    assert density["options"]["targets"].endswith("old/mesh-old.targets"), density["options"]
+    assert density["options"]["size_from"] == "", density["options"]
     import meshio
     f = meshio.read(os.path.join(study, "variants", r["variant"], "field.vtk"))
     assert len(f.point_data["u"]) == len(f.points), r["variant"]

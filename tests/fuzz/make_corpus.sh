@@ -11,7 +11,7 @@ out=$top/tests/fuzz/corpus
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 rm -rf "$out"
-mkdir -p "$out"/{medit_ascii,medit_binary,vtk,msh,sol,vt_json,entity_map,lineage_json,background,pamodel,figures}
+mkdir -p "$out"/{medit_ascii,medit_binary,vtk,msh,sol,vt_json,entity_map,lineage_json,background,pamodel,figures,density_targets}
 
 meshes=("$data"/quality/*.mesh "$data/mixed_small.mesh")
 for m in "${meshes[@]}"; do
@@ -90,6 +90,9 @@ MESH
 "$bin/quality" -q -i "$tmp/cube.mesh" --metrics radius_edge,min_dihedral,scaled_jacobian,edge_ratio \
   --figures-out "$out/figures/cube-gate.figures"
 "$bin/quality" -q -i "$data/quality/regular_tet.mesh" --figures-out "$out/figures/regular_tet.figures"
+# The density targets of the same cube, and of another mesh.
+"$bin/coarsen" -q --targets-out "$out/density_targets/cube.targets" -i "$tmp/cube.mesh"
+"$bin/coarsen" -q --targets-out "$out/density_targets/regular_tet.targets" -i "$data/quality/regular_tet.mesh"
 
 # A background over the harness's old mesh (a cube's corners and centre):
 # six tets and the centre placed in one of them. The harness fits the

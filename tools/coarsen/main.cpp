@@ -9,6 +9,7 @@
 #include "coarsen/coarsen_lineage.h"
 #include "coarsen/coarsen_report.h"
 #include "coarsen/density_check.h"
+#include "coarsen/density_targets.h"
 #include "common/model_loading.h"
 #include "common/number_text.h"
 #include "common/tool.h"
@@ -28,14 +29,17 @@ int main(int argc, char** argv) {
                "          [--min-length F] [--radius-edge B] [--min-dihedral D] [--no-swap] [--no-smooth]\n"
                "          [--no-quality-pass] [--no-relocate]\n"
                "          [--lineage FILE] [--json REPORT|-]\n"
-               "  coarsen --check -i MESH [size flags] [--min-length F] [--min-fraction P] [--json REPORT|-]\n"
+               "  coarsen --check -i MESH [size flags | --targets TARGETS] [--min-length F] [--min-fraction P] [--json REPORT|-]\n"
+               "  coarsen --targets-out TARGETS -i ORIGINAL_MESH\n"
                "An edge is short below F x its target; a collapse is applied only when the classification\n"
                "rules and the link condition allow it, it makes no long edge, its new elements are valid,\n"
                "and a cavity within B and D stays within them (one past them gets no worse than itself or\n"
                "the input's worst). Tets, planar and surface triangles. The output's nodes are renumbered\n"
                "densely; --lineage says where each went. Exit 0: no short edge left; 1: some left (output\n"
                "written and valid); 3: bad input. --check only counts the short edges (the pipeline's\n"
-               "density gate): exit 0 none, 1 the mesh is over-dense; nothing but the report is written."};
+               "density gate): exit 0 none, 1 the mesh is over-dense; nothing but the report is written.\n"
+               "--targets-out measures what --check --size-from ORIGINAL_MESH takes from the original, once for\n"
+               "a design study's runs, which --check --targets reads in its place (the same counts)."};
   pam::cli::CommonOptions o;
   pam::cli::add_common_flags(app, o, {.output = true, .model = true, .many_inputs = false, .input_required = true});
   pam::coarsen::CoarsenOptions co;
@@ -50,13 +54,24 @@ int main(int argc, char** argv) {
   auto* array_opt = app.add_option("--size-array", size_array, "the same from the input's point data array NAME")
                         ->excludes(size_opt)
                         ->excludes(field_opt);
-  app.add_option("--size-from", size_from_path,
+  auto* size_from_opt = app.add_option("--size-from", size_from_path,
                  "the mesh the input was copied from (same node ids): its mean edge length at each node is the "
                  "target, and an edge it had is measured against the shorter of that and its own length there "
                  "(so an edge that did not shrink is never short)")
       ->excludes(size_opt)
       ->excludes(field_opt)
       ->excludes(array_opt);
+  std::string targets_path, targets_out_path;
+  app.add_option("--targets", targets_path,
+                 "with --check: the density targets of the mesh the input was copied from (--targets-out), "
+                 "read in place of --size-from's mesh; the input must have that mesh's elements")
+      ->excludes(size_opt)
+      ->excludes(field_opt)
+      ->excludes(array_opt)
+      ->excludes(size_from_opt);
+  app.add_option("--targets-out", targets_out_path,
+                 "write the input's density targets (its size at each node, its edges and their lengths, as "
+                 "--size-from takes them) to FILE for --check --targets, and do nothing else");
   app.add_option("--size-lineage", size_lineage_path,
                  "with --size-from: the lineage (pam.lineage/1) from that mesh to the input, when the input's "
                  "nodes are not its by id (a second change after a first: the first run's OUT/lineage.json)");
@@ -98,6 +113,21 @@ int main(int argc, char** argv) {
     co.quality_pass = !no_quality_pass;
     co.relocate = !no_relocate;
     co.smooth = !no_smooth;
+    if (!targets_out_path.empty()) {
+      if (check || !o.output.empty() || !o.json.empty() || !targets_path.empty() || co.size > 0 ||
+          !size_field_path.empty() || !size_array.empty() || !size_from_path.empty() || !size_lineage_path.empty() ||
+          !o.model.empty() || min_fraction > 0 || app.count("--max-length") > 0) {
+        log.error("--targets-out takes -i ORIGINAL_MESH alone (run 'coarsen --help' for usage)");
+        return pam::cli::kUsage;
+      }
+      const pam::Mesh original = pam::read_mesh(o.input(), pam::ReadOptions{.format = o.input_format}, nullptr);
+      pam::OutputSet outputs;
+      pam::cli::naming_input("cannot measure the density targets of", o.input(),
+                             [&] { pam::coarsen::write_density_targets(outputs.open(targets_out_path), original); });
+      outputs.commit();
+      log.info(o.input() + ": density targets written to " + targets_out_path);
+      return pam::cli::kDone;
+    }
     if (!check && min_fraction > 0) {
       log.error("--min-fraction is --check's (run 'coarsen --help' for usage)");
       return pam::cli::kUsage;
@@ -115,8 +145,12 @@ int main(int argc, char** argv) {
       log.error("--vt needs --model (the design model it is built on)");
       return pam::cli::kUsage;
     }
-    if (co.size <= 0 && size_field_path.empty() && size_array.empty() && size_from_path.empty()) {
-      log.error("no target size: give --size, --size-field, --size-array or --size-from (run 'coarsen --help' for usage)");
+    if (!targets_path.empty() && (!check || !size_lineage_path.empty())) {
+      log.error("--targets is --check's, without --size-lineage (run 'coarsen --help' for usage)");
+      return pam::cli::kUsage;
+    }
+    if (co.size <= 0 && size_field_path.empty() && size_array.empty() && size_from_path.empty() && targets_path.empty()) {
+      log.error("no target size: give --size, --size-field, --size-array, --size-from or --targets (run 'coarsen --help' for usage)");
       return pam::cli::kUsage;
     }
     if (!check) pam::format_for_path(o.output, o.format);  // fail before any work
@@ -127,6 +161,9 @@ int main(int argc, char** argv) {
     std::vector<std::string> warnings;
     pam::ReadOptions ropt;
     ropt.format = o.input_format;
+    // The targets first: a file that is not one fails before the mesh is read.
+    std::optional<pam::coarsen::StoredDensityTargets> targets;
+    if (!targets_path.empty()) targets.emplace(targets_path);
     const pam::Mesh mesh = pam::read_mesh(o.input(), ropt, &warnings);
     for (const std::string& w : warnings) log.warn(w);
     if (!size_field_path.empty()) {
@@ -164,11 +201,13 @@ int main(int argc, char** argv) {
     }
     const pam::MeshModel* model = loading ? loading->get(log).mesh_model.get() : nullptr;
     if (check) {
-      const pam::coarsen::DensityCheck d = pam::cli::naming_input(
-          "cannot check the density of", o.input(), [&] { return pam::coarsen::check_density(mesh, co, min_fraction, max_length); });
+      const pam::coarsen::DensityCheck d = pam::cli::naming_input("cannot check the density of", o.input(), [&] {
+        return targets ? targets->check(mesh, "'" + o.input() + "'", co.min_length, min_fraction, max_length)
+                       : pam::coarsen::check_density(mesh, co, min_fraction, max_length);
+      });
       const int rc = d.over_dense() ? pam::cli::kCheckFailed : pam::cli::kDone;
       if (!o.json.empty())
-        pam::write_file_atomically(o.json, pam::coarsen::density_report(o.input(), size_from_path, rc, co, d, size_lineage_path).dump(2) + "\n");
+        pam::write_file_atomically(o.json, pam::coarsen::density_report(o.input(), size_from_path, rc, co, d, size_lineage_path, targets_path).dump(2) + "\n");
       log.info(o.input() + ": " + std::to_string(d.short_edges) + " of " + std::to_string(d.edges) +
                " edges shorter than " + pam::cli::number_text(co.min_length) + " x their target" +
                (d.over_dense() ? ": over-dense" : "") + ", " + std::to_string(d.long_edges) + " longer than " +

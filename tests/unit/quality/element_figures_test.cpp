@@ -7,12 +7,12 @@
 #include <cstring>
 #include <unistd.h>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "core/error.h"
 #include "core/output_set.h"
 #include "quality/metric_selection.h"
+#include "../core/damaged_file_test_support.h"
 #include "../smooth/smoothing_fixtures.h"
 
 namespace pam {
@@ -233,23 +233,9 @@ TEST(QualityElementFigures, APlanarMeshsFiguresAreNotTakenForASurfaces) {
 TEST(QualityElementFigures, ADamagedFileIsBadInput) {
   const Mesh mesh = cube_grid(1, ElementType::Tetrahedron);
   const std::string path = write_figures_file(mesh, mesh_quality(mesh, gate_metrics()), "damaged");
-  std::string bytes;
-  {
-    std::ifstream in(path, std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), {});
-  }
+  const std::string bytes = test::file_bytes(path);
   const auto expect_bad = [&](const std::string& content, const std::string& why) {
-    {
-      std::ofstream out(path, std::ios::binary | std::ios::trunc);
-      out << content;
-    }
-    try {
-      const StoredFigures stored(path);
-      ADD_FAILURE() << "accepted: " << why;
-    } catch (const Error& e) {
-      EXPECT_EQ(e.kind(), ErrorKind::BadInput) << why;
-      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
-    }
+    test::expect_refused(path, content, why, [](const std::string& p) { const StoredFigures stored(p); });
   };
   expect_bad("MeshVersionFormatted 2\n", "no PAMFIG1 header");
   expect_bad(bytes.substr(0, bytes.size() - 8), "ends inside");
