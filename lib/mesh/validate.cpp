@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "core/parallel_chunks.h"
 #include "geom/predicates.h"
 #include "mesh/topology.h"
 
@@ -59,28 +60,58 @@ Shape element_shape(const Mesh& mesh, ElementType type, const Index* v, bool pla
   return Shape::Fine;
 }
 
-void check_elements(const Mesh& mesh, Validation& report) {
+// The element findings of elements [begin, end) of block b, in order.
+void check_block_elements(const Mesh& mesh, const ElementBlock& b, std::size_t begin, std::size_t end,
+                          Validation& report) {
   const Index n = static_cast<Index>(mesh.node_count());
+  const int m = b.stride();
+  for (std::size_t e = begin; e < end; ++e) {
+    const Index* v = b.element(e);
+    const ElementId id{b.type, static_cast<Index>(e)};
+    if (std::any_of(v, v + m, [&](Index x) { return x < 0 || x >= n; })) {
+      report.out_of_range.add(id);
+      continue;
+    }
+    bool repeated = false;
+    for (int i = 0; i < m && !repeated; ++i)
+      for (int j = i + 1; j < m && !repeated; ++j) repeated = v[i] == v[j];
+    if (repeated) {
+      report.repeated_nodes.add(id);
+      continue;
+    }
+    const Shape s = element_shape(mesh, b.type, v, report.planar);
+    if (s == Shape::Inverted) report.inverted.add(id);
+    if (s == Shape::Degenerate) report.degenerate.add(id);
+  }
+}
+
+template <class Id>
+void append(Findings<Id>& to, const Findings<Id>& from) {
+  to.count += from.count;
+  for (const Id& id : from.first)
+    if (to.first.size() < kFindingsListed) to.first.push_back(id);
+}
+
+// Each block in chunks on `threads` threads, each chunk's findings kept
+// apart and appended in the chunks' order: the counts and the first
+// offenders in mesh order are those of one pass, for any thread count.
+void check_elements(const Mesh& mesh, Validation& report, int threads = 1) {
+  constexpr std::size_t kMinPerThread = 16384;
   for (ElementType t : kAllElementTypes) {
     const ElementBlock& b = mesh.block(t);
-    const int m = b.stride();
-    for (std::size_t e = 0; e < b.size(); ++e) {
-      const Index* v = b.element(e);
-      const ElementId id{t, static_cast<Index>(e)};
-      if (std::any_of(v, v + m, [&](Index x) { return x < 0 || x >= n; })) {
-        report.out_of_range.add(id);
-        continue;
-      }
-      bool repeated = false;
-      for (int i = 0; i < m && !repeated; ++i)
-        for (int j = i + 1; j < m && !repeated; ++j) repeated = v[i] == v[j];
-      if (repeated) {
-        report.repeated_nodes.add(id);
-        continue;
-      }
-      const Shape s = element_shape(mesh, t, v, report.planar);
-      if (s == Shape::Inverted) report.inverted.add(id);
-      if (s == Shape::Degenerate) report.degenerate.add(id);
+    const std::size_t workers = std::max<std::size_t>(
+        1, std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), b.size() / kMinPerThread));
+    std::vector<Validation> parts(workers);
+    for (Validation& part : parts) part.planar = report.planar;
+    parallel_chunks(b.size(), static_cast<int>(workers), kMinPerThread,
+                    [&](std::size_t begin, std::size_t end, int w) {
+                      check_block_elements(mesh, b, begin, end, parts[static_cast<std::size_t>(w)]);
+                    });
+    for (const Validation& part : parts) {
+      append(report.out_of_range, part.out_of_range);
+      append(report.repeated_nodes, part.repeated_nodes);
+      append(report.inverted, part.inverted);
+      append(report.degenerate, part.degenerate);
     }
   }
 }
@@ -214,10 +245,10 @@ bool Validation::valid() const {
          nonmanifold_vertices.empty();
 }
 
-Validation validate_elements(const Mesh& mesh) {
+Validation validate_elements(const Mesh& mesh, int threads) {
   Validation report;
   report.planar = mesh.dimension == 2;
-  check_elements(mesh, report);
+  check_elements(mesh, report, threads);
   return report;
 }
 

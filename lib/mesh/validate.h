@@ -89,7 +89,8 @@ struct Validation {
 Validation validate(const Mesh& mesh);
 // The element checks alone (index range, repeats, inversion, degeneracy),
 // for a mesh that only moved the nodes of another: conformity and the
-// boundary depend on the connectivity alone, so they are the other's.
-Validation validate_elements(const Mesh& mesh);
+// boundary depend on the connectivity alone, so they are the other's. On
+// up to `threads` threads; the same findings for any count.
+Validation validate_elements(const Mesh& mesh, int threads = 1);
 
 }  // namespace pam

@@ -334,7 +334,7 @@ Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshM
       }
   }
   r.model_size = new_model.design().diagonal();
-  r.validation = validate_elements(copy);
+  r.validation = validate_elements(copy, options.threads);
   refuse_inside_out(copy, r.validation, options);
   return copy;
 }

@@ -302,5 +302,35 @@ TEST(Validate, FindingsKeepTheFirstOffendersInMeshOrder) {
   EXPECT_EQ(v.nonmanifold_edges.count, 0u);
 }
 
+TEST(Validate, ElementChecksOnThreadsFindWhatOnePassFinds) {
+  // A grid large enough for several chunks, with inverted, flat and
+  // repeated-node tets in each: the counts and the first offenders, in
+  // mesh order, are those of one thread, whichever chunk they fall in.
+  Mesh m = tet_grid(24, 24, 24, kBare);
+  ElementBlock& tets = m.block(ElementType::Tetrahedron);
+  ASSERT_GT(tets.size(), 4u * 16384u);
+  for (std::size_t e = 3; e < tets.size(); e += 997) std::swap(tets.element(e)[0], tets.element(e)[1]);
+  for (std::size_t e = tets.size() / 2 + 5; e < tets.size(); e += 4999) tets.element(e)[3] = tets.element(e)[2];
+  const auto same = [](const auto& a, const auto& b) {
+    EXPECT_EQ(a.count, b.count);
+    EXPECT_EQ(a.first, b.first);
+  };
+  const Validation one = validate_elements(m, 1);
+  EXPECT_GT(one.inverted.count, kFindingsListed);
+  EXPECT_GT(one.repeated_nodes.count, 0u);
+  for (int threads : {2, 3, 8}) {
+    const Validation v = validate_elements(m, threads);
+    same(v.inverted, one.inverted);
+    same(v.degenerate, one.degenerate);
+    same(v.repeated_nodes, one.repeated_nodes);
+    same(v.out_of_range, one.out_of_range);
+  }
+  // The repeated-node tets are past the first chunk: the first named is
+  // the first of them.
+  ASSERT_FALSE(one.repeated_nodes.first.empty());
+  EXPECT_EQ(one.repeated_nodes.first.front().index, static_cast<Index>(tets.size() / 2 + 5));
+  same(validate(m).inverted, one.inverted);
+}
+
 }  // namespace
 }  // namespace pam
