@@ -479,14 +479,14 @@ class MshReader {
 }  // namespace
 
 Mesh read_gmsh_msh(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings) {
-  return read_gmsh_msh(bytes, path, warnings, true);
+  return read_gmsh_msh(bytes, path, warnings, ReadOptions{});
 }
 
 Mesh read_gmsh_msh(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings,
-                   bool check_repeated_elements) {
+                   const ReadOptions& options) {
   if (bytes.empty()) throw_bad_input("cannot read mesh", path, 0, "empty file");
   Mesh mesh = MshReader(bytes, path, warnings).read();
-  check_read_mesh(mesh, path, check_repeated_elements);
+  check_read_mesh(mesh, path, options);
   return mesh;
 }
 

@@ -228,13 +228,13 @@ constexpr std::size_t kIntWidth = 11;
 }  // namespace
 
 Mesh read_medit_ascii(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings) {
-  return read_medit_ascii(bytes, path, warnings, true);
+  return read_medit_ascii(bytes, path, warnings, ReadOptions{});
 }
 
 Mesh read_medit_ascii(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings,
-                      bool check_repeated_elements) {
+                      const ReadOptions& options) {
   Mesh mesh = AsciiReader(bytes, path, warnings).read();
-  check_read_mesh(mesh, path, check_repeated_elements);
+  check_read_mesh(mesh, path, options);
   return mesh;
 }
 

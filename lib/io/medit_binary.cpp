@@ -364,11 +364,11 @@ std::size_t binary_size(const Mesh& mesh, int version) {
 }  // namespace
 
 Mesh read_medit_binary(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings) {
-  return read_medit_binary(bytes, path, warnings, true);
+  return read_medit_binary(bytes, path, warnings, ReadOptions{});
 }
 
 Mesh read_medit_binary(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings,
-                       bool check_repeated_elements) {
+                       const ReadOptions& options) {
   if (bytes.size() < 8) fail_at(path, 0, "file too short for a .meshb header (" + std::to_string(bytes.size()) + " bytes)");
   const std::int32_t code = load<std::int32_t, false>(bytes.data());
   bool swap = false;
@@ -382,7 +382,7 @@ Mesh read_medit_binary(std::string_view bytes, const std::string& path, std::vec
   const std::int32_t version = swap ? load<std::int32_t, true>(bytes.data() + 4) : load<std::int32_t, false>(bytes.data() + 4);
   if (version < 1 || version > 4) fail_at(path, 4, "unsupported .meshb version " + std::to_string(version) + " (1 to 4 are known)");
   Mesh mesh = swap ? read_version<true>(version, bytes, path, warnings) : read_version<false>(version, bytes, path, warnings);
-  check_read_mesh(mesh, path, check_repeated_elements);
+  check_read_mesh(mesh, path, options);
   return mesh;
 }
 

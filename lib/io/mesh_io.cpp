@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/file_bytes.h"
+#include "core/parallel_chunks.h"
 
 namespace pam {
 
@@ -50,10 +51,10 @@ Mesh read_mesh(const std::string& path, const ReadOptions& options, std::vector<
   if (bytes.empty()) throw_bad_input("cannot read mesh", path, 0, "empty file");
   Mesh m;
   switch (f) {
-    case MeshFormat::MeditAscii: m = read_medit_ascii(bytes, path, warnings, options.check_repeated_elements); break;
-    case MeshFormat::MeditBinary: m = read_medit_binary(bytes, path, warnings, options.check_repeated_elements); break;
-    case MeshFormat::Vtk: m = read_vtk_legacy(bytes, path, warnings, options.check_repeated_elements); break;
-    case MeshFormat::Msh: m = read_gmsh_msh(bytes, path, warnings, options.check_repeated_elements); break;
+    case MeshFormat::MeditAscii: m = read_medit_ascii(bytes, path, warnings, options); break;
+    case MeshFormat::MeditBinary: m = read_medit_binary(bytes, path, warnings, options); break;
+    case MeshFormat::Vtk: m = read_vtk_legacy(bytes, path, warnings, options); break;
+    case MeshFormat::Msh: m = read_gmsh_msh(bytes, path, warnings, options); break;
   }
   return m;  // each reader checked it (check_read_mesh)
 }
@@ -120,9 +121,15 @@ namespace {
 // nodes, and two elements' nodes are compared, sorted, only when their
 // signatures agree, which for a valid mesh is almost never (BENCHMARKS.md,
 // bench/scaling's bracket, has the figures).
+// On `threads` threads: the counting sort counts and files each worker's
+// run of elements apart (worker w's elements of a bucket after those of the
+// workers before it, so the buckets hold what one pass would put there, in
+// the same order), and the buckets are searched in runs of nodes, each
+// worker keeping its own first repeat; the one with the earliest later
+// element is the answer, as in one pass (an element lies in one bucket).
 template <int N>
 std::optional<std::pair<std::size_t, std::size_t>> first_repeated_element(const ElementBlock& b,
-                                                                          std::size_t node_count) {
+                                                                          std::size_t node_count, int threads) {
   using Nodes = std::array<Index, N>;
   struct Keyed {
     Nodes nodes;  // sorted
@@ -160,86 +167,117 @@ std::optional<std::pair<std::size_t, std::size_t>> first_repeated_element(const 
     return true;
   };
   const std::size_t n = b.size();
-  std::vector<Index> start(node_count + 1, 0);
-  for (std::size_t e = 0; e < n; ++e) ++start[static_cast<std::size_t>(lowest(b.element(e))) + 1];
-  for (std::size_t i = 1; i <= node_count; ++i) start[i] += start[i - 1];
+  constexpr std::size_t kMinPerWorker = 1 << 16;
+  const std::size_t workers =
+      std::max<std::size_t>(1, std::min(static_cast<std::size_t>(std::max(threads, 1)), n / kMinPerWorker));
+  // count[w][v + 1]: worker w's elements whose lowest node is v; then, from
+  // the prefix sums, where worker w's first element of bucket v goes.
+  std::vector<std::vector<Index>> count(workers);
+  parallel_chunks(n, static_cast<int>(workers), kMinPerWorker, [&](std::size_t begin, std::size_t end, int w) {
+    std::vector<Index>& c = count[static_cast<std::size_t>(w)];
+    c.assign(node_count + 1, 0);
+    for (std::size_t e = begin; e < end; ++e) ++c[static_cast<std::size_t>(lowest(b.element(e))) + 1];
+  });
+  // end_of[v]: the end of v's bucket, and the start of v + 1's.
+  std::vector<Index> end_of(node_count + 1, 0);
+  {
+    Index at = 0;
+    for (std::size_t v = 0; v < node_count; ++v)
+      for (std::size_t w = 0; w < workers; ++w) {
+        const Index here = count[w][v + 1];
+        count[w][v + 1] = at;  // worker w's next slot in bucket v
+        at += here;
+        end_of[v] = at;
+      }
+  }
   // Default-initialised: every slot is written below, so zeroing them
   // first would be a pass over as many bytes as the elements take, for
   // nothing.
   const std::unique_ptr<Entry[]> slots(new Entry[n]);
   Entry* const bucketed = slots.get();
-  for (std::size_t e = 0; e < n; ++e) {
-    const Index* v = b.element(e);
-    bucketed[static_cast<std::size_t>(start[static_cast<std::size_t>(lowest(v))]++)] = {signature(v),
-                                                                                         static_cast<Index>(e)};
-  }
-  // start[v] is now the end of v's bucket, and the start of v + 1's.
-  std::optional<std::pair<std::size_t, std::size_t>> first;
-  auto found = [&](Index earlier, Index later) {
-    if (!first || static_cast<std::size_t>(later) < first->second)
-      first = std::pair<std::size_t, std::size_t>(static_cast<std::size_t>(earlier), static_cast<std::size_t>(later));
-  };
-  std::vector<Keyed> fan;
-  for (std::size_t v = 0, begin = 0; v < node_count; begin = static_cast<std::size_t>(start[v++])) {
-    Entry* const bucket_begin = bucketed + begin;
-    Entry* const bucket_end = bucketed + start[v];
-    if (bucket_end - bucket_begin < 2) continue;
-    if (bucket_end - bucket_begin <= 16) {  // the usual few: each against those before it
-      bool repeat = false;  // the rest of the bucket comes later in the file
-      for (auto later = bucket_begin + 1; later != bucket_end && !repeat; ++later)
-        for (auto earlier = bucket_begin; earlier != later && !repeat; ++earlier)
-          if (earlier->signature == later->signature && same_nodes(sorted(earlier->element), sorted(later->element))) {
-            found(earlier->element, later->element);
-            repeat = true;
-          }
-      continue;
+  parallel_chunks(n, static_cast<int>(workers), kMinPerWorker, [&](std::size_t begin, std::size_t end, int w) {
+    std::vector<Index>& next = count[static_cast<std::size_t>(w)];
+    for (std::size_t e = begin; e < end; ++e) {
+      const Index* v = b.element(e);
+      bucketed[static_cast<std::size_t>(next[static_cast<std::size_t>(lowest(v)) + 1]++)] = {signature(v),
+                                                                                             static_cast<Index>(e)};
     }
-    // A node in many elements (a fan's centre): sorted by signature, and
-    // only the runs of one signature compared; a long run (signatures that
-    // collide) by its sorted nodes, then neighbours.
-    std::sort(bucket_begin, bucket_end, [](const Entry& x, const Entry& y) {
-      return x.signature != y.signature ? x.signature < y.signature : x.element < y.element;
-    });
-    for (Entry* run = bucket_begin; run != bucket_end;) {
-      Entry* run_end = run + 1;
-      while (run_end != bucket_end && run_end->signature == run->signature) ++run_end;
-      if (run_end - run <= 16) {
-        for (auto later = run + 1; later != run_end; ++later)
-          for (auto earlier = run; earlier != later; ++earlier)
-            if (same_nodes(sorted(earlier->element), sorted(later->element))) {
+  });
+  count.clear();
+
+  using Repeat = std::optional<std::pair<std::size_t, std::size_t>>;
+  std::vector<Repeat> firsts(workers);
+  parallel_chunks(node_count, static_cast<int>(workers), 1, [&](std::size_t v_begin, std::size_t v_end, int w) {
+    Repeat& first = firsts[static_cast<std::size_t>(w)];
+    auto found = [&](Index earlier, Index later) {
+      if (!first || static_cast<std::size_t>(later) < first->second)
+        first = std::pair<std::size_t, std::size_t>(static_cast<std::size_t>(earlier), static_cast<std::size_t>(later));
+    };
+    std::vector<Keyed> fan;
+    for (std::size_t v = v_begin; v < v_end; ++v) {
+      Entry* const bucket_begin = bucketed + (v == 0 ? 0 : end_of[v - 1]);
+      Entry* const bucket_end = bucketed + end_of[v];
+      if (bucket_end - bucket_begin < 2) continue;
+      if (bucket_end - bucket_begin <= 16) {  // the usual few: each against those before it
+        bool repeat = false;  // the rest of the bucket comes later in the file
+        for (auto later = bucket_begin + 1; later != bucket_end && !repeat; ++later)
+          for (auto earlier = bucket_begin; earlier != later && !repeat; ++earlier)
+            if (earlier->signature == later->signature && same_nodes(sorted(earlier->element), sorted(later->element))) {
               found(earlier->element, later->element);
-              break;
+              repeat = true;
             }
-      } else {
-        fan.clear();
-        for (auto k = run; k != run_end; ++k) fan.push_back({sorted(k->element), k->element});
-        std::sort(fan.begin(), fan.end(), [](const Keyed& x, const Keyed& y) {
-          return x.nodes != y.nodes ? x.nodes < y.nodes : x.element < y.element;
-        });
-        for (std::size_t k = 1; k < fan.size(); ++k)
-          if (same_nodes(fan[k].nodes, fan[k - 1].nodes)) found(fan[k - 1].element, fan[k].element);
+        continue;
       }
-      run = run_end;
+      // A node in many elements (a fan's centre): sorted by signature, and
+      // only the runs of one signature compared; a long run (signatures that
+      // collide) by its sorted nodes, then neighbours.
+      std::sort(bucket_begin, bucket_end, [](const Entry& x, const Entry& y) {
+        return x.signature != y.signature ? x.signature < y.signature : x.element < y.element;
+      });
+      for (Entry* run = bucket_begin; run != bucket_end;) {
+        Entry* run_end = run + 1;
+        while (run_end != bucket_end && run_end->signature == run->signature) ++run_end;
+        if (run_end - run <= 16) {
+          for (auto later = run + 1; later != run_end; ++later)
+            for (auto earlier = run; earlier != later; ++earlier)
+              if (same_nodes(sorted(earlier->element), sorted(later->element))) {
+                found(earlier->element, later->element);
+                break;
+              }
+        } else {
+          fan.clear();
+          for (auto k = run; k != run_end; ++k) fan.push_back({sorted(k->element), k->element});
+          std::sort(fan.begin(), fan.end(), [](const Keyed& x, const Keyed& y) {
+            return x.nodes != y.nodes ? x.nodes < y.nodes : x.element < y.element;
+          });
+          for (std::size_t k = 1; k < fan.size(); ++k)
+            if (same_nodes(fan[k].nodes, fan[k - 1].nodes)) found(fan[k - 1].element, fan[k].element);
+        }
+        run = run_end;
+      }
     }
-  }
+  });
+  Repeat first;
+  for (const Repeat& r : firsts)
+    if (r && (!first || r->second < first->second)) first = r;
   return first;
 }
 
 std::optional<std::pair<std::size_t, std::size_t>> first_repeated_element(const ElementBlock& b,
-                                                                          std::size_t node_count) {
+                                                                          std::size_t node_count, int threads) {
   if (b.size() < 2) return std::nullopt;
   switch (b.stride()) {
-    case 2: return first_repeated_element<2>(b, node_count);
-    case 3: return first_repeated_element<3>(b, node_count);
-    case 4: return first_repeated_element<4>(b, node_count);
-    case 8: return first_repeated_element<8>(b, node_count);
+    case 2: return first_repeated_element<2>(b, node_count, threads);
+    case 3: return first_repeated_element<3>(b, node_count, threads);
+    case 4: return first_repeated_element<4>(b, node_count, threads);
+    case 8: return first_repeated_element<8>(b, node_count, threads);
   }
   throw_internal("no duplicate check for elements of " + std::to_string(b.stride()) + " nodes");
 }
 
 }  // namespace
 
-void check_read_mesh(const Mesh& mesh, const std::string& path, bool check_repeated_elements) {
+void check_read_mesh(const Mesh& mesh, const std::string& path, const ReadOptions& options) {
   const std::size_t n = mesh.node_count();
   if (mesh.coords.size() != 3 * n) throw_internal("coordinate array does not match the node count");
   for (std::size_t i = 0; i < mesh.coords.size(); ++i)
@@ -259,7 +297,7 @@ void check_read_mesh(const Mesh& mesh, const std::string& path, bool check_repea
   // An element listed twice (a section repeated) shares each of its faces
   // with its copy, so no conformity check would see it.
   for (const auto& b : mesh.blocks)
-    if (const auto twice = check_repeated_elements ? first_repeated_element(b, n) : std::nullopt)
+    if (const auto twice = options.check_repeated_elements ? first_repeated_element(b, n, options.threads) : std::nullopt)
       throw_bad_input("cannot read mesh", path, 0,
                       std::string(element_type_plural(b.type)) + " " + std::to_string(twice->first + 1) + " and " +
                           std::to_string(twice->second + 1) + " have the same nodes (an element listed twice)");

@@ -34,6 +34,9 @@ struct ReadOptions {
   // read to compare with"; a size source is not one of them). Every other
   // check is made either way.
   bool check_repeated_elements = true;
+  // Threads the checks may use (the search for an element listed twice);
+  // the same answers for any count.
+  int threads = 1;
 };
 
 struct WriteOptions {
@@ -67,19 +70,20 @@ void write_mesh_to(const Mesh& mesh, MeshFormat f, const WriteOptions& options, 
 bool stores_cell_data(MeshFormat f);
 
 // Per-format entry points (used by read_mesh/write_mesh and by tests); the
-// three-argument ones check for repeated elements (ReadOptions).
+// three-argument ones check for repeated elements on one thread, the others
+// as `options` say.
 Mesh read_medit_ascii(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings);
 Mesh read_medit_ascii(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings,
-                      bool check_repeated_elements);
+                      const ReadOptions& options);
 Mesh read_medit_binary(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings);
 Mesh read_medit_binary(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings,
-                       bool check_repeated_elements);
+                       const ReadOptions& options);
 Mesh read_vtk_legacy(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings);
 Mesh read_vtk_legacy(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings,
-                     bool check_repeated_elements);
+                     const ReadOptions& options);
 Mesh read_gmsh_msh(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings);
 Mesh read_gmsh_msh(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings,
-                   bool check_repeated_elements);
+                   const ReadOptions& options);
 
 // Each returns the file's content; write_mesh writes it atomically.
 std::string medit_ascii_bytes(const Mesh& mesh, const WriteOptions& options);
@@ -91,7 +95,8 @@ std::string vtk_legacy_bytes(const Mesh& mesh, const WriteOptions& options);
 // Checks a mesh a reader produced: node indices in range, refs arrays of the
 // right length, finite coordinates, data arrays of the right length. Throws
 // BadInput naming `path` (line 0) otherwise. Every reader calls it last.
-// With check_repeated_elements, also no two elements of a type with the same nodes.
-void check_read_mesh(const Mesh& mesh, const std::string& path, bool check_repeated_elements = true);
+// With options.check_repeated_elements, also no two elements of a type with
+// the same nodes (on options.threads threads).
+void check_read_mesh(const Mesh& mesh, const std::string& path, const ReadOptions& options = {});
 
 }  // namespace pam

@@ -597,14 +597,14 @@ class VtkReader {
 
 // Reads a VTK legacy unstructured grid (see the top of this file).
 Mesh read_vtk_legacy(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings) {
-  return read_vtk_legacy(bytes, path, warnings, true);
+  return read_vtk_legacy(bytes, path, warnings, ReadOptions{});
 }
 
 Mesh read_vtk_legacy(std::string_view bytes, const std::string& path, std::vector<std::string>* warnings,
-                     bool check_repeated_elements) {
+                     const ReadOptions& options) {
   if (bytes.empty()) throw_bad_input("cannot read mesh", path, 0, "empty file");
   Mesh mesh = VtkReader(bytes, path, warnings).read();
-  check_read_mesh(mesh, path, check_repeated_elements);
+  check_read_mesh(mesh, path, options);
   return mesh;
 }
 

@@ -142,6 +142,7 @@ int main(int argc, char** argv) {
     for (const std::string& path : o.inputs) {
       std::vector<std::string> warnings;
       pam::ReadOptions ropt;
+      ropt.threads = threads;  // the read's checks; the same mesh for any count
       ropt.format = o.input_format;
       meshes.push_back(pam::read_mesh(path, ropt, &warnings));
       for (const std::string& w : warnings) log.warn(w);

@@ -116,6 +116,7 @@ int main(int argc, char** argv) {
     pam::cli::ModelLoading loading_new(to, pam::cli::ModelLoading::What::DesignModel);
     std::vector<std::string> warnings;
     pam::ReadOptions ropt;
+    ropt.threads = threads;  // the read's checks; the same mesh for any count
     ropt.format = o.input_format;
     const pam::Mesh old_mesh = pam::read_mesh(o.input(), ropt, &warnings);
     for (const std::string& w : warnings) log.warn(w);

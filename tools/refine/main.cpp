@@ -193,6 +193,7 @@ int main(int argc, char** argv) {
 
     std::vector<std::string> warnings;
     pam::ReadOptions ropt;
+    ropt.threads = ro.threads;  // the read's checks; the same mesh for any count
     ropt.format = o.input_format;
     const pam::Mesh mesh = pam::read_mesh(o.input(), ropt, &warnings);
     for (const std::string& w : warnings) log.warn(w);

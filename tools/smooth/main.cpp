@@ -115,6 +115,7 @@ int main(int argc, char** argv) {
     pam::cli::ModelLoading loading(o.model, pam::cli::ModelLoading::What::MeshModel, vt_path);
     std::vector<std::string> warnings;
     pam::ReadOptions ropt;
+    ropt.threads = threads;  // the read's checks; the same mesh for any count
     ropt.format = o.input_format;
     pam::Mesh input = pam::read_mesh(o.input(), ropt, &warnings);
     for (const std::string& w : warnings) log.warn(w);

@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "core/file_bytes.h"
 #include "io/mesh_io.h"
+#include "mesh/generated_meshes_test_support.h"
 
 namespace pam {
 namespace {
@@ -140,6 +141,41 @@ TEST(CheckReadMesh, NamesTheSameRepeatAsAPairByPairSearch) {
           expected = "tetrahedra " + std::to_string(earlier + 1) + " and " + std::to_string(later + 1) + " have";
     ASSERT_FALSE(expected.empty());
     EXPECT_NE(check_message(m).find(expected), std::string::npos) << round << ": " << check_message(m);
+  }
+}
+
+TEST(CheckReadMesh, TheSearchOnThreadsNamesWhatOnePassNames) {
+  // A mesh large enough for several workers, with repeats whose later
+  // element and whose bucket fall in different workers' runs: every thread
+  // count names the repeat with the earliest later element, as one pass
+  // does, and a mesh without repeats passes at every count.
+  Mesh m = test::tet_grid(36, 36, 36);
+  ElementBlock& tets = m.block(ElementType::Tetrahedron);
+  ASSERT_GT(tets.size(), 4u * 65536u);
+  const auto check_on = [&](int threads) {
+    ReadOptions o;
+    o.threads = threads;
+    try {
+      check_read_mesh(m, "t.mesh", o);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  for (int threads : {1, 2, 3, 4}) EXPECT_EQ(check_on(threads), "") << threads;
+  const auto copy_into = [&](std::size_t from, std::size_t to) {
+    std::array<Index, 4> t;
+    std::copy_n(tets.element(from), 4, t.begin());
+    std::rotate(t.begin(), t.begin() + 1, t.end());
+    std::copy(t.begin(), t.end(), tets.element(to));
+  };
+  copy_into(10, 250000);      // an early element's nodes, late in the file
+  copy_into(150000, 200000);  // the first repeat: the earliest later element
+  copy_into(260000, 270000);
+  const std::string expected = "tetrahedra 150001 and 200001 have the same nodes";
+  for (int threads : {1, 2, 3, 4}) {
+    const std::string message = check_on(threads);
+    EXPECT_NE(message.find(expected), std::string::npos) << threads << ": " << message;
   }
 }
 
