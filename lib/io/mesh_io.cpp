@@ -207,7 +207,17 @@ std::optional<std::pair<std::size_t, std::size_t>> first_repeated_element(const 
 
   using Repeat = std::optional<std::pair<std::size_t, std::size_t>>;
   std::vector<Repeat> firsts(workers);
-  parallel_chunks(node_count, static_cast<int>(workers), 1, [&](std::size_t v_begin, std::size_t v_end, int w) {
+  // Runs of nodes holding about as many elements each: the buckets of the
+  // low node numbers are the full ones (an element's lowest node), so equal
+  // runs of nodes would leave the first worker most of the search.
+  std::vector<std::size_t> run_start(workers + 1, node_count);
+  run_start[0] = 0;
+  for (std::size_t w = 1; w < workers; ++w)
+    run_start[w] = static_cast<std::size_t>(
+        std::lower_bound(end_of.begin(), end_of.begin() + static_cast<std::ptrdiff_t>(node_count),
+                         static_cast<Index>(n * w / workers)) - end_of.begin());
+  parallel_chunks(workers, static_cast<int>(workers), 1, [&](std::size_t part, std::size_t, int w) {
+    const std::size_t v_begin = run_start[part], v_end = std::max(v_begin, run_start[part + 1]);
     Repeat& first = firsts[static_cast<std::size_t>(w)];
     auto found = [&](Index earlier, Index later) {
       if (!first || static_cast<std::size_t>(later) < first->second)
