@@ -5,6 +5,8 @@
 // times, and prints one JSON object per line on stdout:
 //   {"format":..., "bytes":..., "read_s":median, "write_s":median,
 //    "read_MBps":..., "write_MBps":...}
+// Each read checks the mesh as the tools' reads do, on every core (their
+// --threads default).
 // The comparison with meshio and gmsh is bench/io/run, which calls this.
 
 #include <sys/stat.h>
@@ -13,6 +15,7 @@
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "io/mesh_io.h"
@@ -45,6 +48,8 @@ int main(int argc, char** argv) {
   const std::string dir = argc > 3 ? argv[3] : ".";
   try {
     pam::Mesh mesh = pam::read_mesh(input);
+    pam::ReadOptions read_options;
+    read_options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     struct Case {
       const char* label;
       const char* ext;
@@ -60,7 +65,7 @@ int main(int argc, char** argv) {
       std::vector<double> reads, writes;
       for (int r = 0; r < repeats; ++r) {
         auto t0 = std::chrono::steady_clock::now();
-        pam::Mesh m = pam::read_mesh(path);
+        pam::Mesh m = pam::read_mesh(path, read_options);
         reads.push_back(seconds_since(t0));
         if (m.node_count() != mesh.node_count()) {
           std::fprintf(stderr, "bench_io: %s: node count changed on read\n", path.c_str());
