@@ -70,8 +70,8 @@ int main(int argc, char** argv) {
       ->excludes(array_opt)
       ->excludes(size_from_opt);
   app.add_option("--targets-out", targets_out_path,
-                 "write the input's density targets (its size at each node, its edges and their lengths, as "
-                 "--size-from takes them) to FILE for --check --targets, and do nothing else");
+                 "write the input's density targets (its edges, each one's target from the size at its ends "
+                 "and its length, as --size-from takes them) to FILE for --check --targets, and do nothing else");
   app.add_option("--size-lineage", size_lineage_path,
                  "with --size-from: the lineage (pam.lineage/1) from that mesh to the input, when the input's "
                  "nodes are not its by id (a second change after a first: the first run's OUT/lineage.json)");
