@@ -65,6 +65,10 @@ struct CoarsenOptions {
   // Tets: where a collapse onto either end fails on its new elements, the
   // same collapse onto the edge's midpoint (collapse_relocation.h).
   bool relocate = true;
+  // Tets: building the complex and listing the short edges run on up to
+  // this many threads; the collapses run in order on one. The result does
+  // not depend on how many.
+  int threads = 1;
 };
 
 // The area (2D, surfaces) or volume (tets) of one ref, before and after.

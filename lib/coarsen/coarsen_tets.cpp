@@ -479,7 +479,7 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
   CoarsenStats& st = out.stats;
   st.tets = true;
   const EdgeTargets targets = coarsen_targets(mesh, o);
-  TetComplex c = TetComplex::from_mesh(mesh);
+  TetComplex c = TetComplex::from_mesh(mesh, o.threads);
   const NodeClasses classes = node_classes(c, mesh);
   const QualityBounds bounds{o.radius_edge, o.min_dihedral};
   std::map<Ref, long double> volume_before, volume_after;
@@ -526,7 +526,7 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
     coarsener.stars_changed(flipped_nodes(c, alive_before, first_new));
   };
   for (int pass = 0; pass < o.max_passes; ++pass) {
-    const std::vector<ShortEdge> candidates = short_edges(c, targets, around);
+    const std::vector<ShortEdge> candidates = short_edges(c, targets, around, o.threads);
     if (pass == 0) st.short_before = static_cast<std::int64_t>(candidates.size());
     if (candidates.empty()) break;
     ++st.passes;
@@ -606,7 +606,7 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
 
   if (o.smooth) st.smoothing_moves = smooth_touched(c, all_touched, bounds, figures);
 
-  st.short_after = static_cast<std::int64_t>(short_edges(c, targets).size());
+  st.short_after = static_cast<std::int64_t>(short_edges(c, targets, {}, o.threads).size());
   st.target_met = st.short_after == 0;
   st.quality_after = measure(c, bounds, &volume_after, figures);
   for (const auto& [ref, v] : volume_before) st.regions.push_back({ref, static_cast<double>(v), static_cast<double>(volume_after[ref])});

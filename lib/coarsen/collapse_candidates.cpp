@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "coarsen/coarsen.h"
+#include "core/parallel_chunks.h"
 #include "simplex/simplex_geometry.h"
 
 namespace pam::coarsen {
@@ -82,31 +85,54 @@ void add(std::vector<ShortEdge>& out, const EdgeTargets& targets, const double* 
   if (targets.is_short(length, a, b, r)) out.push_back({r, a, b});
 }
 
-void finish(std::vector<ShortEdge>& out) {
-  std::sort(out.begin(), out.end());
+// A sorted list's repeats (the same edge from several tets) dropped.
+void drop_repeats(std::vector<ShortEdge>& out) {
   out.erase(std::unique(out.begin(), out.end(), [](const ShortEdge& x, const ShortEdge& y) { return x.a == y.a && x.b == y.b; }),
             out.end());
 }
 
+void finish(std::vector<ShortEdge>& out) {
+  std::sort(out.begin(), out.end());
+  drop_repeats(out);
+}
+
 constexpr int kTetEdges[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+
+// Below these a second worker listing short edges costs more than it saves.
+constexpr std::size_t kMinTetsPerWorker = 50000;
+constexpr std::size_t kMinNodesPerWorker = 5000;
 
 }  // namespace
 
-std::vector<ShortEdge> short_edges(const TetComplex& c, const EdgeTargets& targets, std::span<const Index> around) {
-  std::vector<ShortEdge> out;
-  if (around.empty()) {
-    for (Index t = 0; t < c.tet_slots(); ++t) {
-      if (!c.alive(t)) continue;
-      const Index* v = c.tet(t);
-      for (const auto& e : kTetEdges) {
-        // Each edge once per tet; duplicates across tets go in finish().
-        add(out, targets, c.point(v[e[0]]), c.point(v[e[1]]), v[e[0]], v[e[1]]);
+std::vector<ShortEdge> short_edges(const TetComplex& c, const EdgeTargets& targets, std::span<const Index> around,
+                                   int threads) {
+  // Each worker lists the short edges of its run of tets (or of `around`)
+  // on its own; the lists are then ordered and merged and the repeats
+  // dropped. The order is total on distinct edges and a repeat is the same
+  // edge with the same ratio (add() measures it the same way whichever tet
+  // gave it), so the list does not depend on how the runs were cut.
+  const std::size_t items = around.empty() ? static_cast<std::size_t>(c.tet_slots()) : around.size();
+  const std::size_t per_worker = around.empty() ? kMinTetsPerWorker : kMinNodesPerWorker;
+  const int workers = static_cast<int>(
+      std::max<std::size_t>(1, std::min<std::size_t>(std::max(threads, 1), items / per_worker)));
+  std::vector<std::vector<ShortEdge>> found(static_cast<std::size_t>(workers));
+  parallel_chunks(items, workers, per_worker, [&](std::size_t begin, std::size_t end, int w) {
+    std::vector<ShortEdge>& out = found[static_cast<std::size_t>(w)];
+    if (around.empty()) {
+      for (Index t = static_cast<Index>(begin); t < static_cast<Index>(end); ++t) {
+        if (!c.alive(t)) continue;
+        const Index* v = c.tet(t);
+        for (const auto& e : kTetEdges) {
+          // Each edge once per tet; its repeats from other tets are dropped below.
+          add(out, targets, c.point(v[e[0]]), c.point(v[e[1]]), v[e[0]], v[e[1]]);
+        }
       }
+      return;
     }
-  } else {
     std::vector<Index> star;
     NodeMarks seen;  // n's neighbours measured, each once
-    for (Index n : around) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const Index n = around[i];
       if (!c.node_alive(n) || c.node_tet[n] == kNoIndex) continue;
       c.node_star(n, star);
       seen.clear(static_cast<std::size_t>(c.node_count()));
@@ -117,8 +143,22 @@ std::vector<ShortEdge> short_edges(const TetComplex& c, const EdgeTargets& targe
           if (seen.add(u)) add(out, targets, c.point(n), c.point(u), n, u);
         }
     }
+  });
+  if (workers == 1) {
+    finish(found.front());
+    return std::move(found.front());
   }
-  finish(out);
+  // Each list sorted on its own thread, then merged: the one sort's order.
+  parallel_chunks(found.size(), workers, 1, [&](std::size_t begin, std::size_t end, int) {
+    for (std::size_t w = begin; w < end; ++w) std::sort(found[w].begin(), found[w].end());
+  });
+  std::vector<ShortEdge> out = std::move(found.front());
+  for (std::size_t w = 1; w < found.size(); ++w) {
+    const std::size_t middle = out.size();
+    out.insert(out.end(), found[w].begin(), found[w].end());
+    std::inplace_merge(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(middle), out.end());
+  }
+  drop_repeats(out);
   return out;
 }
 

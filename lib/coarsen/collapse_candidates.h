@@ -101,9 +101,10 @@ struct ShortEdge {
 EdgeTargets coarsen_targets(const Mesh& mesh, const CoarsenOptions& options);
 
 // The short edges of the live elements (around: only edges at those nodes;
-// empty: all), shortest relative to their target first, ties by nodes.
+// empty: all), shortest relative to their target first, ties by nodes. The
+// tets' are measured on up to `threads` threads (the same list for any count).
 std::vector<ShortEdge> short_edges(const simplex::TetComplex& c, const EdgeTargets& targets,
-                                   std::span<const Index> around = {});
+                                   std::span<const Index> around = {}, int threads = 1);
 std::vector<ShortEdge> short_edges(const simplex::TriComplex& c, const EdgeTargets& targets,
                                    std::span<const Index> around = {});
 

@@ -776,7 +776,7 @@ RefineResult refine_run(const Mesh& mesh, const std::function<const MeshModel*()
   RefineResult out;
   RefineStats& st = out.stats;
   SizeField size = SizeField::of(mesh, o.size, o.size_map, &st.sizes_graded);
-  TetComplex c = TetComplex::from_mesh(mesh);
+  TetComplex c = TetComplex::from_mesh(mesh, o.threads);
   c.remember_input_adjacency();
   TetQualityCache quality(c, o.threads);
   out.floor = o.quality_floor ? QualityFloor::of(c, quality, o.radius_edge) : QualityFloor::none();

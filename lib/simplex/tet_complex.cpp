@@ -6,8 +6,11 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/error.h"
+#include "core/parallel_chunks.h"
 #include "geom/predicates.h"
 #include "mesh/compact_nodes.h"
 
@@ -18,6 +21,10 @@ const std::array<std::array<int, 3>, 4> kTetFaceSlots = {{{2, 1, 3}, {0, 2, 3}, 
 namespace {
 
 using Key3 = std::array<Index, 3>;
+
+// Below these a second worker in from_mesh costs more than it saves.
+constexpr std::size_t kMinTetsPerWorker = 20000;
+constexpr std::size_t kMinNodesPerWorker = 5000;
 
 Key3 sorted3(Index a, Index b, Index c) {
   // Three compare-exchanges: the ascending order std::sort gives.
@@ -306,7 +313,7 @@ bool TetComplex::replace(std::span<const Index> old_tets, std::span<const NewTet
   return true;
 }
 
-TetComplex TetComplex::from_mesh(const Mesh& mesh) {
+TetComplex TetComplex::from_mesh(const Mesh& mesh, int threads) {
   TetComplex c;
   const ElementBlock& tets = mesh.block(ElementType::Tetrahedron);
   const Index nt = static_cast<Index>(tets.size());
@@ -333,21 +340,31 @@ TetComplex TetComplex::from_mesh(const Mesh& mesh) {
   c.tet_alive.assign(nt, 1);
   c.tet_origin.resize(nt);
   c.live_tets_ = nt;
+  // Each chunk stops at its first bad tet and the first chunk's error is the
+  // one thrown: the lowest bad tet, as one pass would name it.
+  parallel_chunks(static_cast<std::size_t>(nt), threads, kMinTetsPerWorker, [&](std::size_t begin, std::size_t end, int) {
+    for (Index t = static_cast<Index>(begin); t < static_cast<Index>(end); ++t) {
+      c.tet_origin[t] = t;
+      const Index* v = c.tet(t);
+      const Sign s = orient3d(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]));
+      if (s != Sign::Positive)
+        throw_bad_input("not a valid tetrahedral mesh", "", 0,
+                        std::string(s == Sign::Zero ? "degenerate" : "inverted") + " tetrahedron " + std::to_string(t) +
+                            " (editing needs a valid mesh; smooth or untangle it first)");
+    }
+  });
+  // A node's tet is the last one listing it, as the walks expect it.
   for (Index t = 0; t < nt; ++t) {
-    c.tet_origin[t] = t;
     const Index* v = c.tet(t);
-    const Sign s = orient3d(c.point(v[0]), c.point(v[1]), c.point(v[2]), c.point(v[3]));
-    if (s != Sign::Positive)
-      throw_bad_input("not a valid tetrahedral mesh", "", 0,
-                      std::string(s == Sign::Zero ? "degenerate" : "inverted") + " tetrahedron " + std::to_string(t) +
-                          " (editing needs a valid mesh; smooth or untangle it first)");
     for (int k = 0; k < 4; ++k) c.node_tet[v[k]] = t;
   }
 
   // Faces by sorted node triple; equal triples are neighbours. Ordered by
   // (key, code): bucketed by the smallest node first (counting sort), then
   // each small bucket sorted, which is much cheaper than one sort of all
-  // 4 #tets faces.
+  // 4 #tets faces. Each worker counts and files the faces of its own run of
+  // tets; a bucket's order is then its sort's (a total order: the codes
+  // differ), whoever filed what, so the complex is the same for any count.
   struct Slot {
     Key3 key;
     Index code;  // 4 * tet + face
@@ -359,47 +376,75 @@ TetComplex TetComplex::from_mesh(const Mesh& mesh) {
     }
   };
   const std::size_t n_nodes = mesh.node_count();
-  std::vector<std::size_t> bucket(n_nodes + 1, 0);
-  for (Index t = 0; t < nt; ++t) {
-    const Index* v = c.tet(t);
-    // Face k is opposite node k: its smallest node is the smallest of the others.
-    for (int k = 0; k < 4; ++k) {
-      Index lo = kNoIndex;
-      for (int j = 0; j < 4; ++j)
-        if (j != k && (lo == kNoIndex || v[j] < lo)) lo = v[j];
-      ++bucket[static_cast<std::size_t>(lo) + 1];
+  const int workers = static_cast<int>(std::max<std::size_t>(
+      1, std::min<std::size_t>(std::max(threads, 1), static_cast<std::size_t>(nt) / kMinTetsPerWorker)));
+  const auto run_of = [&](int w) {
+    return std::pair<Index, Index>(static_cast<Index>(static_cast<std::int64_t>(nt) * w / workers),
+                                   static_cast<Index>(static_cast<std::int64_t>(nt) * (w + 1) / workers));
+  };
+  std::vector<std::vector<std::size_t>> at(static_cast<std::size_t>(workers), std::vector<std::size_t>(n_nodes, 0));
+  parallel_chunks(static_cast<std::size_t>(workers), workers, 1, [&](std::size_t, std::size_t, int w) {
+    std::vector<std::size_t>& count = at[static_cast<std::size_t>(w)];
+    const auto [first, last] = run_of(w);
+    for (Index t = first; t < last; ++t) {
+      const Index* v = c.tet(t);
+      // Face k is opposite node k: its smallest node is the smallest of the others.
+      for (int k = 0; k < 4; ++k) {
+        Index lo = kNoIndex;
+        for (int j = 0; j < 4; ++j)
+          if (j != k && (lo == kNoIndex || v[j] < lo)) lo = v[j];
+        ++count[static_cast<std::size_t>(lo)];
+      }
     }
+  });
+  std::vector<std::size_t> bucket(n_nodes + 1, 0);
+  for (std::size_t n = 0; n < n_nodes; ++n) {
+    std::size_t next = bucket[n];
+    for (std::vector<std::size_t>& count : at) {
+      const std::size_t k = count[n];
+      count[n] = next;  // where this worker's first face of node n goes
+      next += k;
+    }
+    bucket[n + 1] = next;
   }
-  for (std::size_t n = 0; n < n_nodes; ++n) bucket[n + 1] += bucket[n];
   // Every entry is written below: no zero fill of the 4 #tets slots first.
   const std::size_t n_slots = 4 * static_cast<std::size_t>(nt);
   const std::unique_ptr<Slot[]> slot_array(new Slot[n_slots]);
   const std::span<Slot> slots(slot_array.get(), n_slots);
-  {
-    std::vector<std::size_t> fill(bucket.begin(), bucket.end() - 1);
-    for (Index t = 0; t < nt; ++t)
+  parallel_chunks(static_cast<std::size_t>(workers), workers, 1, [&](std::size_t, std::size_t, int w) {
+    std::vector<std::size_t>& fill = at[static_cast<std::size_t>(w)];
+    const auto [first, last] = run_of(w);
+    for (Index t = first; t < last; ++t)
       for (int k = 0; k < 4; ++k) {
         const auto f = c.face_nodes(t, k);
         const Key3 key = sorted3(f[0], f[1], f[2]);
         slots[fill[static_cast<std::size_t>(key[0])]++] = {key, 4 * t + k};
       }
-  }
-  for (std::size_t n = 0; n < n_nodes; ++n)
-    std::sort(slots.begin() + static_cast<std::ptrdiff_t>(bucket[n]),
-              slots.begin() + static_cast<std::ptrdiff_t>(bucket[n + 1]));
-  for (std::size_t i = 0; i < slots.size();) {
-    std::size_t j = i + 1;
-    while (j < slots.size() && same_key(slots[j].key, slots[i].key)) ++j;
-    if (j - i > 2)
-      throw_bad_input("not a valid tetrahedral mesh", "", 0,
-                      "non-manifold face of tetrahedron " + std::to_string(slots[i].code / 4) + " (shared by " +
-                          std::to_string(j - i) + " tetrahedra)");
-    if (j - i == 2) {
-      c.tet_adj[slots[i].code] = slots[i + 1].code / 4;
-      c.tet_adj[slots[i + 1].code] = slots[i].code / 4;
+  });
+  at.clear();
+  // The buckets of a run of nodes each, sorted and matched: a face's uses
+  // share its smallest node, so they meet in one bucket. Each chunk stops at
+  // its first face of more than two tets and the first chunk's is thrown,
+  // the one a single pass meets first.
+  parallel_chunks(n_nodes, workers, kMinNodesPerWorker, [&](std::size_t first, std::size_t last, int) {
+    for (std::size_t n = first; n < last; ++n)
+      std::sort(slots.begin() + static_cast<std::ptrdiff_t>(bucket[n]),
+                slots.begin() + static_cast<std::ptrdiff_t>(bucket[n + 1]));
+    const std::size_t end = bucket[last];
+    for (std::size_t i = bucket[first]; i < end;) {
+      std::size_t j = i + 1;
+      while (j < end && same_key(slots[j].key, slots[i].key)) ++j;
+      if (j - i > 2)
+        throw_bad_input("not a valid tetrahedral mesh", "", 0,
+                        "non-manifold face of tetrahedron " + std::to_string(slots[i].code / 4) + " (shared by " +
+                            std::to_string(j - i) + " tetrahedra)");
+      if (j - i == 2) {
+        c.tet_adj[slots[i].code] = slots[i + 1].code / 4;
+        c.tet_adj[slots[i + 1].code] = slots[i].code / 4;
+      }
+      i = j;
     }
-    i = j;
-  }
+  });
 
   const ElementBlock& tris = mesh.block(ElementType::Triangle);
   for (std::size_t e = 0; e < tris.size(); ++e) {

@@ -69,7 +69,9 @@ class TetComplex {
   // Throws BadInput for an inverted or degenerate tet, a non-manifold face,
   // a triangle that is no face of any tet. Faces on the domain boundary or
   // between tets of different refs without a triangle get a derived one.
-  static TetComplex from_mesh(const Mesh& mesh);
+  // The tets' checks and face matching run on up to `threads` threads; the
+  // complex, and the error for a bad mesh, do not depend on how many.
+  static TetComplex from_mesh(const Mesh& mesh, int threads = 1);
 
   // The mesh with the current tets, triangles and edges: input survivors
   // first in their order, then new pieces in creation order. Other blocks

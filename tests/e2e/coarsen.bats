@@ -75,6 +75,37 @@ PY
   cmp a2.json b2.json
 }
 
+@test "--threads 1 and 2 give byte-identical outputs (a box large enough for two workers)" {
+  # 26^3 Kuhn cubes (105,456 tets) squashed to 0.4 along z, as setup's box.
+  "$PY" "$TOP/tests/data/coarsen/make_box.py" big.mesh 26 1
+  "$PY" - <<'PY'
+lines = open("big.mesh").read().split("\n")
+out, i = [], 0
+while i < len(lines):
+    out.append(lines[i])
+    if lines[i] == "Vertices":
+        n = int(lines[i + 1]); out.append(lines[i + 1])
+        for k in range(n):
+            x, y, z, r = lines[i + 2 + k].split()
+            out.append("%r %r %r %s" % (float(x), float(y), float(z) * 0.4, r))
+        i += 2 + n
+        continue
+    i += 1
+open("big-copy.mesh", "w").write("\n".join(out))
+PY
+  for t in 1 2; do
+    run "$BIN/coarsen" -q --threads "$t" -i big-copy.mesh --model model.mesh --size-from big.mesh -o "t$t.meshb" \
+      --json "t$t.json" --lineage "t$t-l.json"
+    [ "$status" -le 1 ]
+  done
+  [ "$(json_value t1.json 'r["collapses"]["total"] > 1000')" = True ]
+  cmp t1.meshb t2.meshb
+  cmp t1-l.json t2-l.json
+  sed 's/t1\./X./' t1.json > t1x.json
+  sed 's/t2\./X./' t2.json > t2x.json
+  cmp t1x.json t2x.json
+}
+
 @test "the original against itself: nothing is short, the mesh comes back as it was" {
   run -0 "$BIN/coarsen" -i original.mesh --size-from original.mesh -o same.mesh --json r.json
   [ "$(json_value r.json 'r["collapses"]["total"]')" = 0 ]

@@ -36,7 +36,7 @@ refused() {
   refused refine --threads 2x "must be a number, got '2x'" -i "$CUBE" -o out.mesh
 }
 
-@test "smooth, reassign, quality and vtcopy: the same checks" {
+@test "smooth, reassign, quality, vtcopy and coarsen: the same checks" {
   refused smooth --relaxation nan "must be a finite number" -i "$CUBE" --model "$MODEL" -o out.mesh
   refused smooth --relaxation 2 "must be in [0, 1], got 2" -i "$CUBE" --model "$MODEL" -o out.mesh
   refused smooth --iterations -1 "must be zero or more" -i "$CUBE" --model "$MODEL" -o out.mesh
@@ -46,4 +46,5 @@ refused() {
   refused reassign --radius-edge-bound nan "must be a finite number" -i "$CUBE" --from "$MODEL" --to "$MODEL" -o out.mesh
   refused quality --size inf "must be a finite number" -i "$CUBE" --json out.json
   refused vtcopy --mesh-size nan "must be a finite number" --from "$MODEL" --to "$MODEL" -o out.json
+  refused coarsen --threads 0 "must be a positive number" -i "$CUBE" --size 1 -o out.mesh
 }

@@ -106,6 +106,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--lineage", lineage_path, "write where each node and element came from (pam.lineage/1: JSON, or VTK "
                  "arrays on the output mesh when FILE ends in .vtk)");
+  pam::cli::add_threads_flag(app, co.threads, "tets: building the complex and listing the short edges");
 
   return pam::cli::run("coarsen", app, argc, argv, o, [&]() -> int {
     const pam::cli::Log log("coarsen", o);
@@ -161,6 +162,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> warnings;
     pam::ReadOptions ropt;
     ropt.format = o.input_format;
+    ropt.threads = co.threads;  // the read's checks; the same mesh for any count
     // The targets first: a file that is not one fails before the mesh is read.
     std::optional<pam::coarsen::StoredDensityTargets> targets;
     if (!targets_path.empty()) targets.emplace(targets_path);
@@ -181,7 +183,7 @@ int main(int argc, char** argv) {
     std::optional<pam::Mesh> original;
     std::optional<pam::lineage::Lineage> size_lineage;
     if (!size_from_path.empty()) {
-      original.emplace(pam::read_mesh(size_from_path, pam::ReadOptions{}, nullptr));
+      original.emplace(pam::read_mesh(size_from_path, pam::ReadOptions{.threads = co.threads}, nullptr));
       if (!size_lineage_path.empty()) {
         size_lineage.emplace(pam::lineage::read_lineage(size_lineage_path));
         if (static_cast<std::size_t>(size_lineage->input_nodes) != original->node_count() ||

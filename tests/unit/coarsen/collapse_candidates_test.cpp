@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "mesh/generated_meshes_test_support.h"
 #include "size/local_edge_length.h"
@@ -30,6 +32,35 @@ TEST(CollapseCandidates, OneSizeMakesEveryEdgeUnderItsFractionShort) {
   // Only around one node: its four sides.
   const Index around[1] = {5};
   EXPECT_EQ(short_edges(c, t, around).size(), 4u);
+}
+
+TEST(CollapseCandidates, TheTetsShortEdgesAreTheSameForAnyThreadCount) {
+  // Nodes moved off the grid so that the ratios differ, and numbered apart
+  // from the tets; enough tets and nodes for several workers either way.
+  Mesh m = test::shuffled(test::tet_grid(30, 30, 30));
+  for (std::size_t v = 0; v < m.node_count(); ++v)
+    for (int k = 0; k < 3; ++k) m.coords[3 * v + k] += 0.1 * std::sin(1.7 * static_cast<double>(v) + k);
+  const TetComplex c = TetComplex::from_mesh(m);
+  ASSERT_GT(c.tet_slots(), 150000);
+  const EdgeTargets t(sizing::SizeField(1.5), sizing::SizeField::kDefaultMinLength);
+  std::vector<Index> around;
+  for (Index n = 0; n < c.node_count(); n += 2) around.push_back(n);
+  ASSERT_GT(around.size(), 10000u);
+  const std::vector<ShortEdge> all = short_edges(c, t, {}, 1);
+  const std::vector<ShortEdge> near = short_edges(c, t, around, 1);
+  ASSERT_GT(all.size(), near.size());
+  ASSERT_FALSE(near.empty());
+  const auto same = [](const std::vector<ShortEdge>& x, const std::vector<ShortEdge>& y) {
+    if (x.size() != y.size()) return false;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (x[i].ratio != y[i].ratio || x[i].a != y[i].a || x[i].b != y[i].b) return false;
+    return true;
+  };
+  for (int threads : {2, 3, 4}) {
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    EXPECT_TRUE(same(short_edges(c, t, {}, threads), all));
+    EXPECT_TRUE(same(short_edges(c, t, around, threads), near));
+  }
 }
 
 TEST(CollapseCandidates, WithTheOriginalAnEdgeThatDidNotShrinkIsNeverShort) {

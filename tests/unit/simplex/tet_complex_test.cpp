@@ -6,7 +6,9 @@
 #include <cstring>
 #include <random>
 #include <set>
+#include <string>
 
+#include "core/error.h"
 #include "geom/predicates.h"
 #include "mesh/validate.h"
 #include "simplex/cavity_insertion.h"
@@ -111,6 +113,66 @@ TEST(TetComplex, AdjacencyIsConsistentOverGeneratedMeshes) {
       expect_consistent(TetComplex::from_mesh(test::displaced_box(n, n > 1 ? 0.2 : 0.0, seed)));
     }
   expect_consistent(TetComplex::from_mesh(test::shuffled(test::tet_grid(3, 2, 2))));
+}
+
+// The triangles' and edges' nodes, refs and flags, in the complex's order.
+std::vector<std::array<Index, 6>> pieces(const TetComplex& c) {
+  std::vector<std::array<Index, 6>> out;
+  for (const SurfaceTriangle& t : c.triangles)
+    out.push_back({t.nodes[0], t.nodes[1], t.nodes[2], t.ref, t.tet, t.input_index});
+  for (const ConstrainedEdge& e : c.edges)
+    out.push_back({e.nodes[0], e.nodes[1], e.origin[0], e.ref, e.origin[1], e.input_index});
+  return out;
+}
+
+// Large enough for four workers, with node numbers that do not follow the tets.
+Mesh mesh_for_workers() { return test::shuffled(test::displaced_box(24, 0.2, 5)); }
+
+TEST(TetComplex, TheComplexIsTheSameForAnyThreadCount) {
+  const Mesh m = mesh_for_workers();
+  ASSERT_GT(m.block(ElementType::Tetrahedron).size(), 80000u);
+  const TetComplex one = TetComplex::from_mesh(m, 1);
+  expect_consistent(one);
+  for (int threads : {2, 3, 4}) {
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    const TetComplex c = TetComplex::from_mesh(m, threads);
+    EXPECT_TRUE(Snapshot(c) == Snapshot(one));
+    EXPECT_EQ(pieces(c), pieces(one));
+    EXPECT_EQ(c.tet_origin, one.tet_origin);
+  }
+}
+
+std::string from_mesh_error(const Mesh& m, int threads) {
+  try {
+    TetComplex::from_mesh(m, threads);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(TetComplex, ABadMeshIsNamedAsOnOneThreadForAnyCount) {
+  const Mesh good = mesh_for_workers();
+  // Two inverted tets, both past the first worker's run: the first is named.
+  Mesh inverted = good;
+  ElementBlock& tets = inverted.block(ElementType::Tetrahedron);
+  for (std::size_t t : {60000u, 75000u}) std::swap(tets.nodes[4 * t], tets.nodes[4 * t + 1]);
+  // And a face of three tets: two tets listed again, late in the mesh.
+  Mesh repeated = good;
+  ElementBlock& more = repeated.block(ElementType::Tetrahedron);
+  for (std::size_t t : {70000u, 50000u}) {
+    const Index v[4] = {more.nodes[4 * t], more.nodes[4 * t + 1], more.nodes[4 * t + 2], more.nodes[4 * t + 3]};
+    more.add(v, more.refs[t]);
+  }
+  const std::string first_inverted = from_mesh_error(inverted, 1);
+  EXPECT_NE(first_inverted.find("inverted tetrahedron 60000 "), std::string::npos) << first_inverted;
+  const std::string first_repeated = from_mesh_error(repeated, 1);
+  EXPECT_NE(first_repeated.find("non-manifold face of tetrahedron"), std::string::npos) << first_repeated;
+  for (int threads : {2, 3, 4}) {
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    EXPECT_EQ(from_mesh_error(inverted, threads), first_inverted);
+    EXPECT_EQ(from_mesh_error(repeated, threads), first_repeated);
+  }
 }
 
 TEST(TetComplex, AdjacencyStaysConsistentThroughInsertions) {
