@@ -21,6 +21,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,15 @@
 #include "vt/mesh_model.h"
 
 namespace pam::coarsen {
+
+// One pass over the candidates, as CoarsenOptions::on_pass reports it.
+struct CoarsenPass {
+  bool quality_pass = false;   // the tets' quality pass, not the short edges'
+  int pass = 0;                // from 1, counted within its kind
+  std::int64_t candidates = 0;  // edges tried
+  std::int64_t collapses = 0;   // of which collapsed
+  std::int64_t elements = 0;    // top-dimension elements after its collapses (before its flips)
+};
 
 struct CoarsenOptions {
   double size = 0;              // H: one target edge length
@@ -69,6 +79,9 @@ struct CoarsenOptions {
   // this many threads; the collapses run in order on one. The result does
   // not depend on how many.
   int threads = 1;
+  // Called after each pass over the candidates (a long run's progress; the
+  // result does not depend on it).
+  std::function<void(const CoarsenPass&)> on_pass;
 };
 
 // The area (2D, surfaces) or volume (tets) of one ref, before and after.

@@ -537,6 +537,8 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
       if (!c.node_alive(e.a) || !c.node_alive(e.b)) continue;
       if (coarsener.collapse(e.a, e.b, touched, created)) ++applied;
     }
+    if (o.on_pass)
+      o.on_pass({false, st.passes, static_cast<std::int64_t>(candidates.size()), applied, c.live_tet_count()});
     if (applied == 0) break;
     flip_what_the_pass_made();
     sort_distinct(touched, distinct, static_cast<std::size_t>(c.node_count()));
@@ -591,6 +593,7 @@ CoarsenResult coarsen_tets(const Mesh& mesh, const MeshModel* model, const Coars
       if (coarsener.collapse(e.a, e.b, touched, created)) ++applied;
     }
     st.quality_collapses += applied;
+    if (o.on_pass) o.on_pass({true, pass + 1, static_cast<std::int64_t>(bad_edges.size()), applied, c.live_tet_count()});
     if (applied == 0) break;
     flip_what_the_pass_made();
     sort_distinct(touched, distinct, static_cast<std::size_t>(c.node_count()));

@@ -244,6 +244,11 @@ CoarsenResult coarsen_triangles(const Mesh& mesh, const MeshModel* model, const 
       if (!c.node_alive(e.a) || !c.node_alive(e.b)) continue;
       if (coarsener.collapse(e.a, e.b, touched)) ++applied;
     }
+    if (o.on_pass) {
+      std::int64_t live = 0;
+      for (Index t = 0; t < c.slots(); ++t) live += c.alive(t) ? 1 : 0;
+      o.on_pass({false, st.passes, static_cast<std::int64_t>(candidates.size()), applied, live});
+    }
     if (applied == 0) break;
     // Flips toward Delaunay of what the pass made: they shorten the long
     // sides a collapse would have joined, so a collapse refused for a long

@@ -106,6 +106,23 @@ PY
   cmp t1x.json t2x.json
 }
 
+@test "--progress says each pass's collapses as it ends; without it no pass is named" {
+  run --separate-stderr "$BIN/coarsen" --progress -i copy.mesh --model model.mesh --size-from original.mesh \
+    -o p.mesh --json p.json
+  [ "$status" -le 1 ]
+  [ "${stderr_lines[0]}" = "coarsen: coarsening copy.mesh" ] || { echo "$stderr" >&2; return 1; }
+  [[ "${stderr_lines[1]}" =~ ^coarsen:\ pass\ 1:\ [0-9]+\ of\ [0-9]+\ edges\ collapsed,\ [0-9]+\ elements$ ]] ||
+    { echo "$stderr" >&2; return 1; }
+  # The passes' collapses add up to the report's.
+  total=$(printf '%s\n' "${stderr_lines[@]}" |
+    awk '/^coarsen: (quality )?pass [0-9]+: / { n += $(NF - 6) } END { print n }')
+  [ "$total" = "$(json_value p.json 'r["collapses"]["total"]')" ]
+  run --separate-stderr "$BIN/coarsen" -i copy.mesh --model model.mesh --size-from original.mesh -o q.mesh
+  [ "$status" -le 1 ]
+  [[ "$stderr" != *"pass 1"* ]]
+  cmp p.mesh q.mesh
+}
+
 @test "the original against itself: nothing is short, the mesh comes back as it was" {
   run -0 "$BIN/coarsen" -i original.mesh --size-from original.mesh -o same.mesh --json r.json
   [ "$(json_value r.json 'r["collapses"]["total"]')" = 0 ]

@@ -218,6 +218,12 @@ int main(int argc, char** argv) {
     }
 
     log.progress("coarsening " + o.input());
+    if (o.progress)
+      co.on_pass = [&log](const pam::coarsen::CoarsenPass& p) {
+        log.progress(std::string(p.quality_pass ? "quality pass " : "pass ") + std::to_string(p.pass) + ": " +
+                     std::to_string(p.collapses) + " of " + std::to_string(p.candidates) + " edges collapsed, " +
+                     std::to_string(p.elements) + " elements");
+      };
     const pam::coarsen::CoarsenResult result =
         pam::cli::naming_input("cannot coarsen", o.input(), [&] { return pam::coarsen::coarsen(mesh, model, co); });
     const pam::coarsen::CoarsenStats& s = result.stats;
