@@ -9,7 +9,11 @@
 // folds in every plane (a cylinder around a hole, a closed surface) is placed
 // by a harmonic map over its own mesh, then projected likewise: of the
 // change of (u, v) at its boundary nodes where both models parameterise it
-// (face_harmonic_uv.h), else of their 3D displacement.
+// (face_harmonic_uv.h), else of their 3D displacement. So is a face whose
+// old patch projects but whose new face does not (it wraps past that
+// plane: bench/external's revolve swept from 90 to 300 degrees, whose
+// collar the plane's interpolation folded), where both models parameterise
+// it; with FaceMethod::Background the plane is kept there, as §4.1.1.
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <map>
@@ -19,6 +23,7 @@
 #include "geom/vec3.h"
 #include "mesh/topology.h"
 #include "model/closest_point_tree.h"
+#include "model/design_model.h"
 #include "reassign/background_mesh.h"
 #include "reassign/change_reach.h"
 #include "reassign/face_harmonic_uv.h"
@@ -68,6 +73,35 @@ bool projects_injectively(const FacePatch& patch, const std::vector<Index>& loca
       if (sign == 0) sign = si;
       if (si != sign) return false;
     }
+  }
+  return true;
+}
+
+// Whether the new face's geometry triangles, projected onto the old face's
+// best-fit plane (axes), keep one orientation, none flat: then the plane is
+// a parameterisation of the new face too. A face whose old patch projects
+// one to one but whose new one wraps past it (a collar swept from 90 to 300
+// degrees) does not, and displacements interpolated in that plane fold it
+// when projected onto the new face. A composite face (several design faces,
+// each triangulated its own way) is taken as projecting.
+bool new_face_projects_injectively(const MeshModel& model, EntityKey face, const std::array<Vec3, 2>& axes) {
+  const std::vector<int>& members = model.members(face);
+  if (members.size() != 1) return true;
+  const DesignModel& design = model.design();
+  const Mesh& geometry = design.mesh();
+  const auto at = [&](Index n) {
+    const double* p = geometry.point(n);
+    const Vec3 v{p[0], p[1], p[2]};
+    return std::array<double, 2>{dot(v, axes[0]), dot(v, axes[1])};
+  };
+  int sign = 0;
+  for (const std::array<Index, 3>& t : design.face_triangles(members.front())) {
+    const std::array<double, 2> a = at(t[0]), b = at(t[1]), d = at(t[2]);
+    const Sign s = orient2d(a.data(), b.data(), d.data());
+    if (s == Sign::Zero) return false;
+    const int si = s == Sign::Positive ? 1 : -1;
+    if (sign == 0) sign = si;
+    if (si != sign) return false;
   }
   return true;
 }
@@ -126,7 +160,8 @@ bool spans_plane(const std::vector<Index>& nodes, At at) {
 
 }  // namespace
 
-void place_face_nodes(PlacementContext& c, int threads, std::size_t* faces_background, std::size_t* faces_harmonic) {
+void place_face_nodes(PlacementContext& c, int threads, std::size_t* faces_background, std::size_t* faces_harmonic,
+                      bool uv_where_the_plane_fails) {
   std::map<int, FacePatch> patches;  // by old face id
   for (ElementType t : {ElementType::Triangle, ElementType::Quadrilateral}) {
     const ElementBlock& block = c.old_mesh.block(t);
@@ -224,7 +259,22 @@ void place_face_nodes(PlacementContext& c, int threads, std::size_t* faces_backg
       });
     };
 
-    if (from_nodes.size() >= 3 && projects_injectively(patch, local, plane)) {
+    std::vector<NodeRole> roles(nodes.size(), NodeRole::Ignored);
+    const bool planar = from_nodes.size() >= 3 && projects_injectively(patch, local, plane);
+    // The old patch is planar but the new face is not in that plane: its
+    // (u, v) map where both models parameterise it (a whole face's, as
+    // below), else the plane as before.
+    if (planar && uv_where_the_plane_fails && beyond.empty() &&
+        !new_face_projects_injectively(c.new_model, new_face, axes)) {
+      for (Index n : boundary) roles[local_of(n)] = NodeRole::Known;
+      for (Index n : inner) roles[local_of(n)] = NodeRole::Free;
+      if (place_face_harmonic_uv(c, old_face, new_face, nodes, roles, edges, threads)) {
+        ++*faces_harmonic;
+        continue;
+      }
+      std::fill(roles.begin(), roles.end(), NodeRole::Ignored);
+    }
+    if (planar) {
       std::vector<std::array<double, 2>> bpts, ipts;
       for (Index n : from_nodes) bpts.push_back({plane[local_of(n)][0], plane[local_of(n)][1]});
       for (Index n : inner) ipts.push_back({plane[local_of(n)][0], plane[local_of(n)][1]});
@@ -246,7 +296,6 @@ void place_face_nodes(PlacementContext& c, int threads, std::size_t* faces_backg
       continue;
     }
 
-    std::vector<NodeRole> roles(nodes.size(), NodeRole::Ignored);
     // In the face's (u, v) where both models give them, over the whole face
     // (the reach is not applied there); else in 3D.
     if (beyond.empty()) {

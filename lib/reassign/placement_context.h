@@ -71,7 +71,12 @@ void place_edge_nodes(PlacementContext& c);
 // Adds the faces placed by each method to the counts.
 // threads: the nodes of a face are placed on up to that many threads (each
 // from placed nodes only, so the result does not depend on the count).
-void place_face_nodes(PlacementContext& c, int threads, std::size_t* faces_background, std::size_t* faces_harmonic);
+// uv_where_the_plane_fails: a face whose old patch projects one to one onto
+// its plane but whose new face does not is mapped in its (u, v) where both
+// models parameterise it (FaceMethod::Uv); false: the plane wherever the
+// old patch projects, as §4.1.1 (FaceMethod::Background).
+void place_face_nodes(PlacementContext& c, int threads, std::size_t* faces_background, std::size_t* faces_harmonic,
+                      bool uv_where_the_plane_fails = true);
 // The background built ahead (reassign.h) from the classification, which
 // says exactly which nodes the vertex, edge and face steps place (a node on
 // a vertex, edge or face with geometry in the new model), for a caller that

@@ -274,7 +274,8 @@ Mesh reassign_mesh(const Mesh& old_mesh, const MeshModel& old_model, const MeshM
   if (options.faces == FaceMethod::Uv) reassign_detail::place_face_nodes_uv(c, &r.faces_uv);
   // While the background is built ahead it holds one of the threads.
   const int face_threads = ahead ? std::max(1, options.threads - 1) : options.threads;
-  reassign_detail::place_face_nodes(c, face_threads, &r.faces_background, &r.faces_harmonic);
+  reassign_detail::place_face_nodes(c, face_threads, &r.faces_background, &r.faces_harmonic,
+                                    options.faces == FaceMethod::Uv);
   r.built_background = reassign_detail::place_interior_nodes(c, options, std::move(ahead));
   r.face_nodes_beyond_reach = c.face_nodes_beyond_reach;
   r.interior_nodes_beyond_reach = c.interior_nodes_beyond_reach;

@@ -3,8 +3,10 @@
 # bench's sizes (docs/remesh.md): holeblock with its fillets at 1.4 (the
 # region is most of the part, and the surface remesh once folded its
 # fillets over each other at a corner, where TetGen died), and revolve at
-# 300 degrees (the copy's own boundary crosses itself: no filling can be
-# made, and the pipeline keeps the mesh before the remesh), and lbracket
+# 300 degrees (its collar mapped in its (u, v), the pipeline passes; with
+# the plane's interpolation kept there, --faces background, the copy's own
+# boundary crosses itself: no filling can be made, and the pipeline keeps
+# the mesh before the remesh), and lbracket
 # at base 25 and upright 14 (each ring more fills worse: the search stops).
 
 bats_require_minimum_version 1.5.0
@@ -84,12 +86,30 @@ invariants() {
   invariants "$out" xlarge
 }
 
-@test "revolve xlarge: no region can be filled where the copy's boundary crosses itself; the mesh before the remesh is kept" {
+@test "revolve xlarge: the collar that leaves its old plane is mapped in its (u, v), remesh-region fills and the final gate passes" {
   models revolve xlarge
   local out="$BATS_TEST_TMPDIR/rv"
   adapt_to_xlarge "$out"
+  [ "$status" -eq 0 ] || { echo "$stderr"; cat "$out/remesh-region.json"; false; }
+  [ "$(json_value "$out/summary.json" 'r["final_gate_passed"]')" = True ]
+  # The collar cylinders and the end faces swept from 90 to 300 degrees no
+  # longer lie in their old patches' planes: four faces go to the (u, v)
+  # map, and the copy's boundary does not cross itself (with the plane
+  # kept there it does: the next test).
+  [ "$(json_value "$out/reassign.json" 'r["faces"]["harmonic"] >= 4')" = True ]
+  [ "$(json_value "$out/remesh-region.json" 'r["remeshed"], r["region"]["failure"]')" = "(True, '')" ]
+  invariants "$out" xlarge
+}
+
+@test "revolve xlarge with reassign's --faces background: no region can be filled where the copy's boundary crosses itself; the mesh before the remesh is kept" {
+  models revolve xlarge
+  local out="$BATS_TEST_TMPDIR/rv"
+  run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$models/mesh-old.mesh" \
+    --from "$models/model-old.msh" --to "$models/model-xlarge.msh" -o "$out" -- \
+    REASSIGN_FLAGS="--reach 5 --local-hex --faces background"
   [ "$status" -eq 1 ]
   [ "$(json_value "$out/summary.json" 'r["final_gate_passed"]')" = False ]
+  [ "$(json_value "$out/reassign.json" 'r["faces"]["harmonic"]')" = 2 ]
   # One clear reason, found before any surface remesh or TetGen run, and
   # no larger region tried after it.
   [ "$(json_value "$out/remesh-region.json" 'r["status"], r["remeshed"], r["region"]["attempts"]')" = "('not remeshed', False, 1)" ]

@@ -61,7 +61,8 @@ int main(int argc, char** argv) {
                                               "(Laplace extension of the boundary displacement), keep (old positions)")
       ->check(CLI::IsMember({"background", "harmonic", "keep"}));
   app.add_option("--faces", faces_name, "face nodes: uv (same normalised (u, v) where the old mesh and both models "
-                                        "carry them, background elsewhere), background (§4.1.1 for every face)")
+                                        "carry them; a face that leaves its old plane mapped in its (u, v) where both "
+                                        "models do; background elsewhere), background (§4.1.1 for every face)")
       ->check(CLI::IsMember({"uv", "background"}));
   app.add_option("--background", background_path,
                  "volume background mesh file (JSON): read when it exists, else built and written, so it is built "
