@@ -15,8 +15,14 @@ setup() {
   # ids), with the squashed box's model.
   "$PY" "$TOP/tests/data/coarsen/make_box.py" original.mesh 5 1
   "$PY" "$TOP/tests/data/coarsen/make_box.py" model.mesh 1 0.4
-  "$PY" - <<'PY'
-lines = open("original.mesh").read().split("\n")
+  squashed original.mesh copy.mesh
+}
+
+# squashed IN OUT: the MEDIT mesh IN with z scaled by 0.4 (the same node ids).
+squashed() {
+  "$PY" - "$1" "$2" <<'PY'
+import sys
+lines = open(sys.argv[1]).read().split("\n")
 out, i = [], 0
 while i < len(lines):
     out.append(lines[i])
@@ -28,7 +34,7 @@ while i < len(lines):
         i += 2 + n
         continue
     i += 1
-open("copy.mesh", "w").write("\n".join(out))
+open(sys.argv[2], "w").write("\n".join(out))
 PY
 }
 
@@ -78,21 +84,7 @@ PY
 @test "--threads 1 and 2 give byte-identical outputs (a box large enough for two workers)" {
   # 26^3 Kuhn cubes (105,456 tets) squashed to 0.4 along z, as setup's box.
   "$PY" "$TOP/tests/data/coarsen/make_box.py" big.mesh 26 1
-  "$PY" - <<'PY'
-lines = open("big.mesh").read().split("\n")
-out, i = [], 0
-while i < len(lines):
-    out.append(lines[i])
-    if lines[i] == "Vertices":
-        n = int(lines[i + 1]); out.append(lines[i + 1])
-        for k in range(n):
-            x, y, z, r = lines[i + 2 + k].split()
-            out.append("%r %r %r %s" % (float(x), float(y), float(z) * 0.4, r))
-        i += 2 + n
-        continue
-    i += 1
-open("big-copy.mesh", "w").write("\n".join(out))
-PY
+  squashed big.mesh big-copy.mesh
   for t in 1 2; do
     run "$BIN/coarsen" -q --threads "$t" -i big-copy.mesh --model model.mesh --size-from big.mesh -o "t$t.meshb" \
       --json "t$t.json" --lineage "t$t-l.json"
