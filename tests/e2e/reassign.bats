@@ -95,6 +95,25 @@ assert new <= 1e-3 * size, new
 PYEOF
 }
 
+@test "an old mesh with (u, v), a revolve swept from 90 to 120 and 200 degrees: the planes' (u, v) would fold them, the faces go to the other methods, no tet inverts" {
+  # bench/external's revolve at h 0.6: gmsh's (u, v) of a plane is x and
+  # y, which a sweep does not change affinely; the cylinders' (u, v) are
+  # angle and height, which it does.
+  local geo="$BATS_TEST_DIRNAME/../../bench/external/revolve/revolve.geo"
+  cd "$OUT"
+  for a in 90 120 200; do
+    run -0 gmsh "$geo" -nopopup -format msh41 -2 -setnumber angle "$a" -setnumber h 0.6 -save_parametric -o "model-$a.msh"
+  done
+  run -0 gmsh "$geo" -nopopup -format msh41 -3 -setnumber angle 90 -setnumber h 0.6 -save_parametric -o mesh-old.msh
+  for a in 120 200; do
+    run -0 "$PAM_BIN/reassign" -q -i mesh-old.msh --from model-90.msh --to "model-$a.msh" -o "copy-$a.meshb" \
+      --json "r-$a.json"
+    [ "$(json_value "r-$a.json" 'r["validity"]["inverted"], r["faces"]["uv"]')" = "(0, 4)" ]
+    run -0 "$PAM_BIN/pam_check_invariants" "copy-$a.meshb" --reference mesh-old.msh --same-connectivity \
+      --model "model-$a.msh"
+  done
+}
+
 @test "the report validates against its schema and reruns are byte-identical" {
   run -0 "$PAM_BIN/reassign" -q -i "$BR/mesh-old.mesh" --from "$BR/model-old.msh" --to "$BR/model-new.msh" \
     -o "$OUT/a.mesh" --json "$OUT/a.json" --lineage "$OUT/a.lineage.json"
