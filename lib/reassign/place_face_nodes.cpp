@@ -56,23 +56,34 @@ std::array<Vec3, 2> best_fit_axes(const std::vector<Vec3>& points) {
   return {Vec3{a[0], a[1], a[2]}, Vec3{b[0], b[1], b[2]}};
 }
 
+// Keeps the orientation of planar triangles seen one after the other:
+// false from the first that is flat or turned against the first one.
+class OneOrientation {
+ public:
+  bool keeps(const double* a, const double* b, const double* c) {
+    const Sign s = orient2d(a, b, c);
+    if (s == Sign::Zero) return false;
+    const int si = s == Sign::Positive ? 1 : -1;
+    if (sign_ == 0) sign_ = si;
+    return si == sign_;
+  }
+
+ private:
+  int sign_ = 0;
+};
+
 // True when the patch projected onto the plane keeps every element's
 // orientation the same (all counter-clockwise or all clockwise, none flat).
 // plane[local[n]]: node n in the plane.
 bool projects_injectively(const FacePatch& patch, const std::vector<Index>& local,
                           const std::vector<std::array<double, 3>>& plane) {
   const auto at = [&](Index n) { return plane[static_cast<std::size_t>(local[static_cast<std::size_t>(n)])].data(); };
-  int sign = 0;
+  OneOrientation orientation;
   for (std::size_t e = 0; e < patch.elements.size(); ++e) {
     const Index* v = patch.elements[e];
     const int corners = nodes_per_element(patch.types[e]);
-    for (int k = 1; k + 1 < corners; ++k) {
-      const Sign s = orient2d(at(v[0]), at(v[k]), at(v[k + 1]));
-      if (s == Sign::Zero) return false;
-      const int si = s == Sign::Positive ? 1 : -1;
-      if (sign == 0) sign = si;
-      if (si != sign) return false;
-    }
+    for (int k = 1; k + 1 < corners; ++k)
+      if (!orientation.keeps(at(v[0]), at(v[k]), at(v[k + 1]))) return false;
   }
   return true;
 }
@@ -94,14 +105,10 @@ bool new_face_projects_injectively(const MeshModel& model, EntityKey face, const
     const Vec3 v{p[0], p[1], p[2]};
     return std::array<double, 2>{dot(v, axes[0]), dot(v, axes[1])};
   };
-  int sign = 0;
+  OneOrientation orientation;
   for (const std::array<Index, 3>& t : design.face_triangles(members.front())) {
     const std::array<double, 2> a = at(t[0]), b = at(t[1]), d = at(t[2]);
-    const Sign s = orient2d(a.data(), b.data(), d.data());
-    if (s == Sign::Zero) return false;
-    const int si = s == Sign::Positive ? 1 : -1;
-    if (sign == 0) sign = si;
-    if (si != sign) return false;
+    if (!orientation.keeps(a.data(), b.data(), d.data())) return false;
   }
   return true;
 }
