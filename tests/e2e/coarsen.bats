@@ -40,6 +40,17 @@ PY
 
 json_value() { "$PY" -c 'import json,sys; r=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))' "$1" "$2"; }
 
+# same_outputs A B EXT: runs A and B wrote the same mesh (A.EXT, B.EXT),
+# lineage (A-l.json, B-l.json) and report (A.json, B.json) but for the
+# output's name in the report.
+same_outputs() {
+  cmp "$1.$3" "$2.$3"
+  cmp "$1-l.json" "$2-l.json"
+  sed "s/$1\.$3/X/" "$1.json" > "$1-x.json"
+  sed "s/$2\.$3/X/" "$2.json" > "$2-x.json"
+  cmp "$1-x.json" "$2-x.json"
+}
+
 @test "a squashed box: fewer tets, the invariants kept, the report valid, the lineage whole" {
   run "$BIN/coarsen" -i copy.mesh --model model.mesh --size-from original.mesh -o out.mesh \
     --json report.json --lineage lineage.json
@@ -74,11 +85,7 @@ PY
 @test "two runs give byte-identical outputs" {
   run "$BIN/coarsen" -i copy.mesh --size-from original.mesh -o a.mesh --json a.json --lineage a-l.json
   run "$BIN/coarsen" -i copy.mesh --size-from original.mesh -o b.mesh --json b.json --lineage b-l.json
-  cmp a.mesh b.mesh
-  cmp a-l.json b-l.json
-  sed 's/a\.mesh/X/' a.json > a2.json
-  sed 's/b\.mesh/X/' b.json > b2.json
-  cmp a2.json b2.json
+  same_outputs a b mesh
 }
 
 @test "--threads 1 and 2 give byte-identical outputs (a box large enough for two workers)" {
@@ -91,11 +98,7 @@ PY
     [ "$status" -le 1 ]
   done
   [ "$(json_value t1.json 'r["collapses"]["total"] > 1000')" = True ]
-  cmp t1.meshb t2.meshb
-  cmp t1-l.json t2-l.json
-  sed 's/t1\./X./' t1.json > t1x.json
-  sed 's/t2\./X./' t2.json > t2x.json
-  cmp t1x.json t2x.json
+  same_outputs t1 t2 meshb
 }
 
 @test "--progress says each pass's collapses as it ends; without it no pass is named" {
