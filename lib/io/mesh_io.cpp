@@ -4,10 +4,10 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <memory>
 #include <utility>
 #include <vector>
 
+#include "core/bucket_sort.h"
 #include "core/error.h"
 #include "core/file_bytes.h"
 #include "core/parallel_chunks.h"
@@ -121,10 +121,9 @@ namespace {
 // nodes, and two elements' nodes are compared, sorted, only when their
 // signatures agree, which for a valid mesh is almost never (BENCHMARKS.md,
 // bench/scaling's bracket, has the figures).
-// On `threads` threads: the counting sort counts and files each worker's
-// run of elements apart (worker w's elements of a bucket after those of the
-// workers before it, so the buckets hold what one pass would put there, in
-// the same order), and the buckets are searched in runs of nodes, each
+// On `threads` threads: the counting sort is core/bucket_sort.h's (the
+// buckets hold what one pass would put there, in the same order), and the
+// buckets are searched in runs of nodes, each
 // worker keeping its own first repeat; the one with the earliest later
 // element is the answer, as in one pass (an element lies in one bucket).
 template <int N>
@@ -170,40 +169,15 @@ std::optional<std::pair<std::size_t, std::size_t>> first_repeated_element(const 
   constexpr std::size_t kMinPerWorker = 1 << 16;
   const std::size_t workers =
       std::max<std::size_t>(1, std::min(static_cast<std::size_t>(std::max(threads, 1)), n / kMinPerWorker));
-  // count[w][v + 1]: worker w's elements whose lowest node is v; then, from
-  // the prefix sums, where worker w's first element of bucket v goes.
-  std::vector<std::vector<Index>> count(workers);
-  parallel_chunks(n, static_cast<int>(workers), kMinPerWorker, [&](std::size_t begin, std::size_t end, int w) {
-    std::vector<Index>& c = count[static_cast<std::size_t>(w)];
-    c.assign(node_count + 1, 0);
-    for (std::size_t e = begin; e < end; ++e) ++c[static_cast<std::size_t>(lowest(b.element(e))) + 1];
-  });
+  const Buckets<Entry> buckets = bucket_sort<Entry>(
+      n, node_count, static_cast<int>(workers), kMinPerWorker, [&](std::size_t begin, std::size_t end, auto&& emit) {
+        for (std::size_t e = begin; e < end; ++e) {
+          const Index* v = b.element(e);
+          emit(lowest(v), [&] { return Entry{signature(v), static_cast<Index>(e)}; });
+        }
+      });
   // end_of[v]: the end of v's bucket, and the start of v + 1's.
-  std::vector<Index> end_of(node_count + 1, 0);
-  {
-    Index at = 0;
-    for (std::size_t v = 0; v < node_count; ++v)
-      for (std::size_t w = 0; w < workers; ++w) {
-        const Index here = count[w][v + 1];
-        count[w][v + 1] = at;  // worker w's next slot in bucket v
-        at += here;
-        end_of[v] = at;
-      }
-  }
-  // Default-initialised: every slot is written below, so zeroing them
-  // first would be a pass over as many bytes as the elements take, for
-  // nothing.
-  const std::unique_ptr<Entry[]> slots(new Entry[n]);
-  Entry* const bucketed = slots.get();
-  parallel_chunks(n, static_cast<int>(workers), kMinPerWorker, [&](std::size_t begin, std::size_t end, int w) {
-    std::vector<Index>& next = count[static_cast<std::size_t>(w)];
-    for (std::size_t e = begin; e < end; ++e) {
-      const Index* v = b.element(e);
-      bucketed[static_cast<std::size_t>(next[static_cast<std::size_t>(lowest(v)) + 1]++)] = {signature(v),
-                                                                                             static_cast<Index>(e)};
-    }
-  });
-  count.clear();
+  const auto end_of = buckets.start.begin() + 1;
 
   using Repeat = std::optional<std::pair<std::size_t, std::size_t>>;
   std::vector<Repeat> firsts(workers);
@@ -214,8 +188,7 @@ std::optional<std::pair<std::size_t, std::size_t>> first_repeated_element(const 
   run_start[0] = 0;
   for (std::size_t w = 1; w < workers; ++w)
     run_start[w] = static_cast<std::size_t>(
-        std::lower_bound(end_of.begin(), end_of.begin() + static_cast<std::ptrdiff_t>(node_count),
-                         static_cast<Index>(n * w / workers)) - end_of.begin());
+        std::lower_bound(end_of, end_of + static_cast<std::ptrdiff_t>(node_count), n * w / workers) - end_of);
   parallel_chunks(workers, static_cast<int>(workers), 1, [&](std::size_t part, std::size_t, int w) {
     const std::size_t v_begin = run_start[part], v_end = std::max(v_begin, run_start[part + 1]);
     Repeat& first = firsts[static_cast<std::size_t>(w)];
@@ -225,8 +198,8 @@ std::optional<std::pair<std::size_t, std::size_t>> first_repeated_element(const 
     };
     std::vector<Keyed> fan;
     for (std::size_t v = v_begin; v < v_end; ++v) {
-      Entry* const bucket_begin = bucketed + (v == 0 ? 0 : end_of[v - 1]);
-      Entry* const bucket_end = bucketed + end_of[v];
+      Entry* const bucket_begin = buckets.begin(v);
+      Entry* const bucket_end = buckets.end(v);
       if (bucket_end - bucket_begin < 2) continue;
       if (bucket_end - bucket_begin <= 16) {  // the usual few: each against those before it
         bool repeat = false;  // the rest of the bucket comes later in the file

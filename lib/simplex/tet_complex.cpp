@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <memory>
 #include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "core/bucket_sort.h"
 #include "core/error.h"
 #include "core/parallel_chunks.h"
 #include "geom/predicates.h"
@@ -362,9 +362,9 @@ TetComplex TetComplex::from_mesh(const Mesh& mesh, int threads) {
   // Faces by sorted node triple; equal triples are neighbours. Ordered by
   // (key, code): bucketed by the smallest node first (counting sort), then
   // each small bucket sorted, which is much cheaper than one sort of all
-  // 4 #tets faces. Each worker counts and files the faces of its own run of
-  // tets; a bucket's order is then its sort's (a total order: the codes
-  // differ), whoever filed what, so the complex is the same for any count.
+  // 4 #tets faces. The filing is core/bucket_sort.h's on threads, and a
+  // bucket's order is then its sort's (a total order: the codes differ),
+  // so the complex is the same for any count.
   struct Slot {
     Key3 key;
     Index code;  // 4 * tet + face
@@ -376,57 +376,23 @@ TetComplex TetComplex::from_mesh(const Mesh& mesh, int threads) {
     }
   };
   const std::size_t n_nodes = mesh.node_count();
-  const int workers = static_cast<int>(std::max<std::size_t>(
-      1, std::min<std::size_t>(std::max(threads, 1), static_cast<std::size_t>(nt) / kMinTetsPerWorker)));
-  const auto run_of = [&](int w) {
-    return std::pair<Index, Index>(static_cast<Index>(static_cast<std::int64_t>(nt) * w / workers),
-                                   static_cast<Index>(static_cast<std::int64_t>(nt) * (w + 1) / workers));
-  };
-  std::vector<std::vector<std::size_t>> at(static_cast<std::size_t>(workers), std::vector<std::size_t>(n_nodes, 0));
-  parallel_chunks(static_cast<std::size_t>(workers), workers, 1, [&](std::size_t, std::size_t, int w) {
-    std::vector<std::size_t>& count = at[static_cast<std::size_t>(w)];
-    const auto [first, last] = run_of(w);
-    for (Index t = first; t < last; ++t) {
-      const Index* v = c.tet(t);
-      // Face k is opposite node k: its smallest node is the smallest of the others.
-      for (int k = 0; k < 4; ++k) {
-        Index lo = kNoIndex;
-        for (int j = 0; j < 4; ++j)
-          if (j != k && (lo == kNoIndex || v[j] < lo)) lo = v[j];
-        ++count[static_cast<std::size_t>(lo)];
-      }
-    }
-  });
-  std::vector<std::size_t> bucket(n_nodes + 1, 0);
-  for (std::size_t n = 0; n < n_nodes; ++n) {
-    std::size_t next = bucket[n];
-    for (std::vector<std::size_t>& count : at) {
-      const std::size_t k = count[n];
-      count[n] = next;  // where this worker's first face of node n goes
-      next += k;
-    }
-    bucket[n + 1] = next;
-  }
-  // Every entry is written below: no zero fill of the 4 #tets slots first.
-  const std::size_t n_slots = 4 * static_cast<std::size_t>(nt);
-  const std::unique_ptr<Slot[]> slot_array(new Slot[n_slots]);
-  const std::span<Slot> slots(slot_array.get(), n_slots);
-  parallel_chunks(static_cast<std::size_t>(workers), workers, 1, [&](std::size_t, std::size_t, int w) {
-    std::vector<std::size_t>& fill = at[static_cast<std::size_t>(w)];
-    const auto [first, last] = run_of(w);
-    for (Index t = first; t < last; ++t)
-      for (int k = 0; k < 4; ++k) {
-        const auto f = c.face_nodes(t, k);
-        const Key3 key = sorted3(f[0], f[1], f[2]);
-        slots[fill[static_cast<std::size_t>(key[0])]++] = {key, 4 * t + k};
-      }
-  });
-  at.clear();
+  const Buckets<Slot> faces = bucket_sort<Slot>(
+      static_cast<std::size_t>(nt), n_nodes, threads, kMinTetsPerWorker,
+      [&](std::size_t first, std::size_t last, auto&& emit) {
+        for (Index t = static_cast<Index>(first); t < static_cast<Index>(last); ++t)
+          for (int k = 0; k < 4; ++k) {
+            const auto f = c.face_nodes(t, k);
+            const Key3 key = sorted3(f[0], f[1], f[2]);
+            emit(key[0], [&] { return Slot{key, 4 * t + k}; });
+          }
+      });
+  const std::span<Slot> slots(faces.slots.get(), faces.size());
+  const std::vector<std::size_t>& bucket = faces.start;
   // The buckets of a run of nodes each, sorted and matched: a face's uses
   // share its smallest node, so they meet in one bucket. Each chunk stops at
   // its first face of more than two tets and the first chunk's is thrown,
   // the one a single pass meets first.
-  parallel_chunks(n_nodes, workers, kMinNodesPerWorker, [&](std::size_t first, std::size_t last, int) {
+  parallel_chunks(n_nodes, threads, kMinNodesPerWorker, [&](std::size_t first, std::size_t last, int) {
     for (std::size_t n = first; n < last; ++n)
       std::sort(slots.begin() + static_cast<std::ptrdiff_t>(bucket[n]),
                 slots.begin() + static_cast<std::ptrdiff_t>(bucket[n + 1]));

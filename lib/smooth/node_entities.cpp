@@ -5,9 +5,9 @@
 #include <atomic>
 #include <cstdint>
 #include <limits>
-#include <memory>
 #include <string>
 
+#include "core/bucket_sort.h"
 #include "core/error.h"
 #include "core/parallel_chunks.h"
 #include "mesh/topology.h"
@@ -92,50 +92,23 @@ std::vector<std::uint8_t> flag_boundary_nodes(const ElementSet& top, std::size_t
     }
   };
 
-  // The uses are filed by a counting sort, each worker counting and then
-  // filling the uses of its own run of elements: worker w's uses of a node
-  // follow those of workers before it, so the buckets hold what one worker
-  // would have put there, in the same order.
-  const int workers = static_cast<int>(
-      std::max<std::size_t>(1, std::min<std::size_t>(std::max(threads, 1), top.size() / kMinElementsPerWorker)));
-  const auto run_of = [&](int w) {
-    return std::pair<Index, Index>(static_cast<Index>(static_cast<std::int64_t>(top.size()) * w / workers),
-                                   static_cast<Index>(static_cast<std::int64_t>(top.size()) * (w + 1) / workers));
-  };
-  std::vector<std::vector<Index>> at(static_cast<std::size_t>(workers), std::vector<Index>(node_count, 0));
-  parallel_chunks(static_cast<std::size_t>(workers), workers, 1, [&](std::size_t, std::size_t, int w) {
-    std::vector<Index>& count = at[static_cast<std::size_t>(w)];
-    const auto [begin, end] = run_of(w);
-    for_each_side(begin, end, [&](Index low, const Use&) { ++count[static_cast<std::size_t>(low)]; });
-  });
-  std::vector<Index> offsets(node_count + 1, 0);
-  for (std::size_t n = 0; n < node_count; ++n) {
-    Index next = offsets[n];
-    for (std::vector<Index>& count : at) {
-      const Index c = count[n];
-      count[n] = next;  // where this worker's first use of node n goes
-      next += c;
-    }
-    offsets[n + 1] = next;
-  }
-  // Default-initialised: every slot is written by the fill below, and
-  // zeroing tens of megabytes first would cost as much as the fill.
-  const std::unique_ptr<Use[]> uses(new Use[static_cast<std::size_t>(offsets.back())]);
-  parallel_chunks(static_cast<std::size_t>(workers), workers, 1, [&](std::size_t, std::size_t, int w) {
-    std::vector<Index>& fill = at[static_cast<std::size_t>(w)];
-    const auto [begin, end] = run_of(w);
-    for_each_side(begin, end, [&](Index low, const Use& u) { uses[static_cast<std::size_t>(fill[low]++)] = u; });
-  });
+  // The uses filed by their lowest node (core/bucket_sort.h: the buckets
+  // hold what one pass would put there, in the same order).
+  const Buckets<Use> uses = bucket_sort<Use>(
+      top.size(), node_count, threads, kMinElementsPerWorker, [&](std::size_t begin, std::size_t end, auto&& emit) {
+        for_each_side(static_cast<Index>(begin), static_cast<Index>(end),
+                      [&](Index low, const Use& u) { emit(low, [&] { return u; }); });
+      });
 
   // Each bucket on its own; a side's other nodes may be any node, so
   // their flags are set through atomic references (all set the same 1).
-  parallel_chunks(node_count, workers, kMinNodesPerWorker, [&](std::size_t first, std::size_t last, int) {
+  parallel_chunks(node_count, threads, kMinNodesPerWorker, [&](std::size_t first, std::size_t last, int) {
     auto flag = [&](Index n) {
       std::atomic_ref<std::uint8_t>(on[static_cast<std::size_t>(n)]).store(1, std::memory_order_relaxed);
     };
     for (std::size_t low = first; low < last; ++low) {
-      Use* const begin = uses.get() + offsets[low];
-      Use* const end = uses.get() + offsets[low + 1];
+      Use* const begin = uses.begin(low);
+      Use* const end = uses.end(low);
       std::sort(begin, end);
       for (Use* it = begin; it != end;) {
         Use* next = it + 1;
