@@ -11,21 +11,12 @@
 #include "geom/predicates.h"
 #include "quality/simplex_metrics.h"
 #include "refine/tetgen_child.h"
+#include "remesh/orientation.h"
 #include "remesh/surface_crossings.h"
 
 namespace pam::remesh {
 
 namespace {
-
-double signed_volume(const double* a, const double* b, const double* c, const double* d) {
-  double u[3], v[3], w[3];
-  for (int k = 0; k < 3; ++k) {
-    u[k] = b[k] - a[k];
-    v[k] = c[k] - a[k];
-    w[k] = d[k] - a[k];
-  }
-  return (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0])) / 6;
-}
 
 std::string switches_for(const FillOptions& o) {
   // p: a piecewise linear complex; Y: its triangles as they are; q: the

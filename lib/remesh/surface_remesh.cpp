@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "quality/simplex_metrics.h"
 #include "refine/refine_triangles.h"
+#include "remesh/orientation.h"
 #include "remesh/surface_crossings.h"
 
 namespace pam::remesh {
@@ -39,23 +40,6 @@ std::pair<std::vector<FaceOwner>::const_iterator, std::vector<FaceOwner>::const_
   auto hi = lo;
   while (hi != owners.end() && hi->key == key) ++hi;
   return {lo, hi};
-}
-
-// True when b is a as it is or turned (the same orientation).
-bool same_orientation(const std::array<Index, 3>& a, const std::array<Index, 3>& b) {
-  for (int r = 0; r < 3; ++r)
-    if (a[0] == b[r] && a[1] == b[(r + 1) % 3] && a[2] == b[(r + 2) % 3]) return true;
-  return false;
-}
-
-double signed_volume(const double* a, const double* b, const double* c, const double* d) {
-  double u[3], v[3], w[3];
-  for (int k = 0; k < 3; ++k) {
-    u[k] = b[k] - a[k];
-    v[k] = c[k] - a[k];
-    w[k] = d[k] - a[k];
-  }
-  return (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0])) / 6;
 }
 
 // The size of a node whose triangles are refined to the bound alone: no
