@@ -12,6 +12,7 @@
 #include "coarsen/density_targets.h"
 #include "common/model_loading.h"
 #include "common/number_text.h"
+#include "common/size_from.h"
 #include "common/tool.h"
 #include "core/error.h"
 #include "core/file_bytes.h"
@@ -180,27 +181,10 @@ int main(int argc, char** argv) {
       log.error("--size-lineage needs --size-from (the mesh the lineage starts from)");
       return pam::cli::kUsage;
     }
-    std::optional<pam::Mesh> original;
-    std::optional<pam::lineage::Lineage> size_lineage;
-    if (!size_from_path.empty()) {
-      original.emplace(pam::read_mesh(size_from_path, pam::ReadOptions{.threads = co.threads}, nullptr));
-      if (!size_lineage_path.empty()) {
-        size_lineage.emplace(pam::lineage::read_lineage(size_lineage_path));
-        if (static_cast<std::size_t>(size_lineage->input_nodes) != original->node_count() ||
-            static_cast<std::size_t>(size_lineage->output_nodes()) != mesh.node_count())
-          pam::throw_bad_input("cannot take the size through", size_lineage_path, 0,
-                               "it goes from " + std::to_string(size_lineage->input_nodes) + " to " +
-                                   std::to_string(size_lineage->output_nodes()) + " nodes; '" + size_from_path +
-                                   "' has " + std::to_string(original->node_count()) + " and '" + o.input() + "' " +
-                                   std::to_string(mesh.node_count()));
-        co.size_lineage = &*size_lineage;
-      } else if (original->node_count() != mesh.node_count())
-        pam::throw_bad_input("cannot take the size from", size_from_path, 0,
-                             "it has " + std::to_string(original->node_count()) + " nodes and '" + o.input() + "' " +
-                                 std::to_string(mesh.node_count()) +
-                                 "; --size-from needs the mesh the input was copied from (the same node ids)");
-      co.size_from = &*original;
-    }
+    const pam::cli::SizeFrom size_from =
+        pam::cli::read_size_from(size_from_path, size_lineage_path, mesh.node_count(), o.input(), co.threads);
+    co.size_from = size_from.mesh();
+    co.size_lineage = size_from.through();
     const pam::MeshModel* model = loading ? loading->get(log).mesh_model.get() : nullptr;
     if (check) {
       const pam::coarsen::DensityCheck d = pam::cli::naming_input("cannot check the density of", o.input(), [&] {
