@@ -207,7 +207,15 @@ HEXSHEET_FLAGS ?=
 # smooth-after-remesh-2, OUT/after-remesh-2-gate.json), kept only when it
 # fails in fewer figures: the first round's region can be most of the mesh
 # (a large change), and what it leaves is a few tets that a small region
-# around them mends (docs/remesh.md, holeblock xlarge).
+# around them mends (docs/remesh.md, holeblock xlarge). Both rounds run
+# with --no-model-fallback. Where the first smoothing leaves tets inverted
+# (coarsen and refine take valid meshes only), the repair starts at
+# remesh-region with the smoothed copy. Where the gate still fails after
+# all that, a last round makes the whole mesh again inside the new model's
+# own surface, sized by the original through the stages' lineages
+# (remesh-model, refine-after-remesh-model, smooth-after-remesh-model,
+# OUT/after-remesh-model-gate.json), kept on the same rule; it keeps no old
+# element (docs/pipeline.md, "The last round").
 REMESH_FLAGS ?=
 QUIET        ?= -q
 # glibc's malloc backs its heap with transparent huge pages under this
@@ -422,7 +430,7 @@ $(OUT)/copied.meshb $(OLD_MESH_OUT) &: $(OLD_MESH) $(OUT)/map.json $(OUT)/new.vt
 # ---- §4.2: smoothing ----
 $(OUT)/smoothed.meshb: $(OUT)/copied.meshb $(OLD_MESH_OUT) $(call stage_id,smooth)
 	$(BIN)/smooth $(QUIET) -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json $(SMOOTH_FLAGS) \
-	  $(FIRST_SMOOTH_REGION) $(SMOOTH_FIGURES) -o $@ --json $(OUT)/smooth.json --lineage $(OUT)/smooth-lineage.json $(call or_fail,smooth)
+	  $(FIRST_SMOOTH_REGION) $(SMOOTH_FIGURES) -o $@ --json $(OUT)/smooth.json --lineage $(OUT)/smooth-lineage.json $(call or_fail_over_1,smooth)
 
 # ---- the quality gate: its exit status decides which repairs run ----
 $(OUT)/gate.status: $(OUT)/smoothed.meshb $(call stage_id,gate)
@@ -492,7 +500,11 @@ REMESH_FILES := after-refine-gate.json remeshed.meshb remesh-region.json remesh-
                 remeshed-smoothed.meshb smooth-after-remesh.json smooth-after-remesh-lineage.json after-remesh-gate.json \
                 remeshed-2.meshb remesh-region-2.json remesh-region-2-lineage.json remeshed-2-refined.meshb \
                 refine-after-remesh-2.json refine-after-remesh-2-lineage.json remeshed-2-smoothed.meshb \
-                smooth-after-remesh-2.json smooth-after-remesh-2-lineage.json after-remesh-2-gate.json
+                smooth-after-remesh-2.json smooth-after-remesh-2-lineage.json after-remesh-2-gate.json \
+                remeshed-model.meshb remesh-model.json remesh-model-lineage.json remeshed-model-refined.meshb \
+                refine-after-remesh-model.json refine-after-remesh-model-lineage.json remeshed-model-smoothed.meshb \
+                smooth-after-remesh-model.json smooth-after-remesh-model-lineage.json after-remesh-model-gate.json \
+                remesh-model-sizes.json
 # A remesh whose result, refined and smoothed, fails the gate in no fewer
 # figures than the mesh before it (the sum of the requirements' failing
 # counts) is not kept (docs/remesh.md has the case that showed it). Its
@@ -505,6 +517,10 @@ REMESH_NOT_KEPT := remeshed.meshb remesh-region-lineage.json remeshed-refined.me
 REMESH_2_NOT_KEPT := remeshed-2.meshb remesh-region-2-lineage.json remeshed-2-refined.meshb refine-after-remesh-2.json \
                      refine-after-remesh-2-lineage.json remeshed-2-smoothed.meshb smooth-after-remesh-2.json \
                      smooth-after-remesh-2-lineage.json
+# And the last round's, the whole mesh inside the model's own surface.
+REMESH_MODEL_NOT_KEPT := remeshed-model.meshb remesh-model-lineage.json remeshed-model-refined.meshb \
+                         refine-after-remesh-model.json refine-after-remesh-model-lineage.json \
+                         remeshed-model-smoothed.meshb smooth-after-remesh-model.json smooth-after-remesh-model-lineage.json
 # failing_sums BEFORE,AFTER: shell commands setting $$before and $$after to
 # the sums of the two quality reports' "failing" counts: one awk for both
 # reports, where a grep and an awk in a subshell for each were six
@@ -549,8 +565,14 @@ $(OUT)/lineage.stages: $(OUT)/smoothed.meshb $(call stage_id,repair) $(REPAIRED_
 	   $(call lineage_stages,reassign smooth packing smooth-after-packing) \
 	   ln -f $(OUT)/packed-smoothed.meshb $(OUT)/repaired.meshb; \
 	 else \
-	   src=$<; coarsened=; coarsened_smoothed=; \
+	   src=$<; coarsened=; coarsened_smoothed=; refined=; refined_smoothed=; \
 	   $(call rm_f,$(addprefix $(OUT)/,$(COARSEN_FILES) $(HEXSHEET_FILES) $(PACKING_FILES))); \
+	   if grep -q '^  "status": "inverted elements remain",$$' $(OUT)/smooth.json; then \
+	     $(call rm_f,$(addprefix $(OUT)/,$(REFINE_FILES))); \
+	     echo "adapt: the smoothing left elements inverted (see $(OUT)/smooth.json): coarsen and refine take" \
+	          "valid meshes only, so remesh-region takes the smoothed copy" >&2; \
+	     repaired=$<; last_gate=$(OUT)/gate.json; after_gate=1; \
+	   else \
 	   if [ "$$dense" = 1 ]; then \
 	     $(BIN)/coarsen $(QUIET) -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json $(SIZE_FLAGS) \
 	       --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(COARSEN_FLAGS) -o $(OUT)/coarsened.meshb \
@@ -569,14 +591,18 @@ $(OUT)/lineage.stages: $(OUT)/smoothed.meshb $(call stage_id,repair) $(REPAIRED_
 	     $(SMOOTH_FLAGS) --changed-from $$src --layers $(REFINED_LAYERS) $(KEEP) \
 	     -o $(OUT)/refined-smoothed.meshb --json $(OUT)/smooth-after-refine.json \
 	     --lineage $(OUT)/smooth-after-refine-lineage.json $(call or_fail,smooth-after-refine); \
-	   repaired=$(OUT)/refined-smoothed.meshb; remeshed=; refined_again=; remeshed_smoothed=; \
+	   refined=refine; refined_smoothed=smooth-after-refine; \
+	   repaired=$(OUT)/refined-smoothed.meshb; \
 	   $(call rm_f,$(addprefix $(OUT)/,$(REMESH_FILES))); \
 	   $(BIN)/quality $(QUIET) -i $$repaired --metrics $(GATE_METRICS) $(GATE) $(GATE_FIGURES) \
 	     --json $(OUT)/after-refine-gate.json; after_gate=$$?; \
 	   if [ $$after_gate -gt 1 ]; then echo $$after_gate > $(OUT)/exit.status; echo after-refine-gate > $(OUT)/failed.stage; exit $$after_gate; fi; \
+	   last_gate=$(OUT)/after-refine-gate.json; \
+	   fi; \
+	   remeshed=; refined_again=; remeshed_smoothed=; last_rc=$$after_gate; \
 	   if [ $$after_gate = 1 ]; then \
 	     $(BIN)/remesh-region $(QUIET) -i $$repaired --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
-	       --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REMESH_FLAGS) -o $(OUT)/remeshed.meshb --json $(OUT)/remesh-region.json \
+	       --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) --no-model-fallback $(REMESH_FLAGS) -o $(OUT)/remeshed.meshb --json $(OUT)/remesh-region.json \
 	       --lineage $(OUT)/remesh-region-lineage.json $(call or_fail_over_1,remesh-region); \
 	   fi; \
 	   if [ $$after_gate = 1 ] && ! grep -q '^  "remeshed": true,$$' $(OUT)/remesh-region.json; then \
@@ -593,9 +619,9 @@ $(OUT)/lineage.stages: $(OUT)/smoothed.meshb $(call stage_id,repair) $(REPAIRED_
 	     $(BIN)/quality $(QUIET) -i $(OUT)/remeshed-smoothed.meshb --metrics $(GATE_METRICS) $(GATE) $(GATE_FIGURES) \
 	       --json $(OUT)/after-remesh-gate.json; rc=$$?; \
 	     if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo after-remesh-gate > $(OUT)/failed.stage; exit $$rc; fi; \
-	     $(call failing_sums,$(OUT)/after-refine-gate.json,$(OUT)/after-remesh-gate.json); \
+	     $(call failing_sums,$$last_gate,$(OUT)/after-remesh-gate.json); \
 	     if [ "$$after" -lt "$$before" ]; then \
-	       repaired=$(OUT)/remeshed-smoothed.meshb; \
+	       repaired=$(OUT)/remeshed-smoothed.meshb; last_gate=$(OUT)/after-remesh-gate.json; last_rc=$$rc; \
 	       remeshed=remesh-region; refined_again=refine-after-remesh; remeshed_smoothed=smooth-after-remesh; \
 	     else \
 	       echo "adapt: remesh-region's result, refined and smoothed, fails the gate in $$after element figures" \
@@ -606,7 +632,7 @@ $(OUT)/lineage.stages: $(OUT)/smoothed.meshb $(call stage_id,repair) $(REPAIRED_
 	   remeshed2=; refined_again2=; remeshed_smoothed2=; \
 	   if [ -n "$$remeshed" ] && [ $$rc = 1 ]; then \
 	     $(BIN)/remesh-region $(QUIET) -i $(OUT)/remeshed-smoothed.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
-	       --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REMESH_FLAGS) -o $(OUT)/remeshed-2.meshb \
+	       --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) --no-model-fallback $(REMESH_FLAGS) -o $(OUT)/remeshed-2.meshb \
 	       --json $(OUT)/remesh-region-2.json --lineage $(OUT)/remesh-region-2-lineage.json $(call or_fail_over_1,remesh-region-2); \
 	     if ! grep -q '^  "remeshed": true,$$' $(OUT)/remesh-region-2.json; then \
 	       rm -f $(OUT)/remeshed-2.meshb $(OUT)/remesh-region-2-lineage.json; \
@@ -622,9 +648,9 @@ $(OUT)/lineage.stages: $(OUT)/smoothed.meshb $(call stage_id,repair) $(REPAIRED_
 	       $(BIN)/quality $(QUIET) -i $(OUT)/remeshed-2-smoothed.meshb --metrics $(GATE_METRICS) $(GATE) $(GATE_FIGURES) \
 	         --json $(OUT)/after-remesh-2-gate.json; rc=$$?; \
 	       if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo after-remesh-2-gate > $(OUT)/failed.stage; exit $$rc; fi; \
-	       $(call failing_sums,$(OUT)/after-remesh-gate.json,$(OUT)/after-remesh-2-gate.json); \
+	       $(call failing_sums,$$last_gate,$(OUT)/after-remesh-2-gate.json); \
 	       if [ "$$after" -lt "$$before" ]; then \
-	         repaired=$(OUT)/remeshed-2-smoothed.meshb; \
+	         repaired=$(OUT)/remeshed-2-smoothed.meshb; last_gate=$(OUT)/after-remesh-2-gate.json; last_rc=$$rc; \
 	         remeshed2=remesh-region-2; refined_again2=refine-after-remesh-2; remeshed_smoothed2=smooth-after-remesh-2; \
 	       else \
 	         echo "adapt: the second remesh-region's result, refined and smoothed, fails the gate in $$after element figures" \
@@ -633,7 +659,44 @@ $(OUT)/lineage.stages: $(OUT)/smoothed.meshb $(call stage_id,repair) $(REPAIRED_
 	       fi; \
 	     fi; \
 	   fi; \
-	   $(call lineage_stages,reassign smooth $$coarsened $$coarsened_smoothed refine smooth-after-refine $$remeshed $$refined_again $$remeshed_smoothed $$remeshed2 $$refined_again2 $$remeshed_smoothed2) \
+	   remeshed3=; refined_again3=; remeshed_smoothed3=; \
+	   if [ "$$last_rc" = 1 ] && ! grep -q '^    "from_model_surface": true,$$' $(OUT)/remesh-region.json $(OUT)/remesh-region-2.json 2>/dev/null; then \
+	     $(BIN)/compose-lineage $(QUIET) $(if $(SIZE_LINEAGE),-i $(SIZE_LINEAGE)) $(foreach s,$(REPAIR_STAGES),$(call lineage_input,$(s))) \
+	       -o $(OUT)/remesh-model-sizes.json $(call or_fail,remesh-model-sizes); \
+	     $(BIN)/remesh-region $(QUIET) -i $$repaired --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json --whole-from-model \
+	       --size-from $(MODEL_SIZE_FROM) --size-lineage $(OUT)/remesh-model-sizes.json \
+	       --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REMESH_FLAGS) -o $(OUT)/remeshed-model.meshb \
+	       --json $(OUT)/remesh-model.json --lineage $(OUT)/remesh-model-lineage.json $(call or_fail_over_1,remesh-model); \
+	     rm -f $(OUT)/remesh-model-sizes.json; \
+	     if ! grep -q '^  "remeshed": true,$$' $(OUT)/remesh-model.json; then \
+	       rm -f $(OUT)/remeshed-model.meshb $(OUT)/remesh-model-lineage.json; \
+	     else \
+	       $(BIN)/refine $(QUIET) -i $(OUT)/remeshed-model.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
+	         --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REFINE_FLAGS) $(REMESH_REFINE_FLAGS) \
+	         -o $(OUT)/remeshed-model-refined.meshb --json $(OUT)/refine-after-remesh-model.json \
+	         --lineage $(OUT)/refine-after-remesh-model-lineage.json $(call or_fail_over_1,refine-after-remesh-model); \
+	       $(BIN)/smooth $(QUIET) -i $(OUT)/remeshed-model-refined.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
+	         $(SMOOTH_FLAGS) --changed-from $(OUT)/remeshed-model.meshb --layers $(REFINED_LAYERS) $(KEEP) \
+	         -o $(OUT)/remeshed-model-smoothed.meshb --json $(OUT)/smooth-after-remesh-model.json \
+	         --lineage $(OUT)/smooth-after-remesh-model-lineage.json $(call or_fail,smooth-after-remesh-model); \
+	       $(BIN)/quality $(QUIET) -i $(OUT)/remeshed-model-smoothed.meshb --metrics $(GATE_METRICS) $(GATE) $(GATE_FIGURES) \
+	         --json $(OUT)/after-remesh-model-gate.json; rc=$$?; \
+	       if [ $$rc -gt 1 ]; then echo $$rc > $(OUT)/exit.status; echo after-remesh-model-gate > $(OUT)/failed.stage; exit $$rc; fi; \
+	       $(call failing_sums,$$last_gate,$(OUT)/after-remesh-model-gate.json); \
+	       if [ "$$after" -lt "$$before" ]; then \
+	         echo "adapt: the repair left the gate failed (see $$last_gate); the whole mesh was made again inside" \
+	              "the new model's own surface (see $(OUT)/remesh-model.json): no old element is kept" >&2; \
+	         repaired=$(OUT)/remeshed-model-smoothed.meshb; \
+	         remeshed3=remesh-model; refined_again3=refine-after-remesh-model; remeshed_smoothed3=smooth-after-remesh-model; \
+	       else \
+	         echo "adapt: the whole mesh made again inside the new model's own surface, refined and smoothed, fails" \
+	              "the gate in $$after element figures against $$before before it (see $(OUT)/after-remesh-model-gate.json):" \
+	              "the mesh before it is kept" >&2; \
+	         rm -f $(addprefix $(OUT)/,$(REMESH_MODEL_NOT_KEPT)); \
+	       fi; \
+	     fi; \
+	   fi; \
+	   $(call lineage_stages,$(REPAIR_STAGES) $$remeshed3 $$refined_again3 $$remeshed_smoothed3) \
 	   ln -f $$repaired $(OUT)/repaired.meshb; \
 	 fi
 
@@ -644,6 +707,13 @@ $(OUT)/lineage.stages: $(OUT)/smoothed.meshb $(call stage_id,repair) $(REPAIRED_
 # is empty (the stage did not run).
 lineage_input = $(if $(filter $$%,$(1)),$${$(1:$$%=%):+-i $(OUT)/$(1)-lineage.json},-i $(OUT)/$(1)-lineage.json)
 lineage_stages = echo "$(strip $(foreach s,$(1),$(call lineage_input,$(s))))" > $(OUT)/lineage.stages;
+# The simplex repair's stages up to its last round, each a shell variable
+# of the recipe where it may not have run.
+REPAIR_STAGES := reassign smooth $$coarsened $$coarsened_smoothed $$refined $$refined_smoothed $$remeshed $$refined_again \
+                 $$remeshed_smoothed $$remeshed2 $$refined_again2 $$remeshed_smoothed2
+# The mesh whose sizes the last round's filling takes (coarsen's), through
+# the stages' lineages composed (and SIZE_LINEAGE before them).
+MODEL_SIZE_FROM = $(if $(filter $(OLD_MESH),$(SIZE_FROM)),$(OLD_READ),$(SIZE_FROM))
 
 # ---- the lineage: OUT/lineage.json from the repaired mesh's stages ----
 # Composed from the stages the repair recipe listed, and checked against
@@ -687,7 +757,8 @@ $(FINAL) $(OUT)/final.status &: $(OUT)/lineage.stages $(call stage_id,final)
 # their reports otherwise, so only this run's are there to list).
 SUMMARY_STAGES := compile-old compile-new vtcopy reassign smooth gate density coarsen smooth-after-coarsen refine \
                   smooth-after-refine after-refine-gate remesh-region refine-after-remesh smooth-after-remesh \
-                  remesh-region-2 refine-after-remesh-2 smooth-after-remesh-2 packing smooth-after-packing hexsheet \
+                  remesh-region-2 refine-after-remesh-2 smooth-after-remesh-2 remesh-model refine-after-remesh-model \
+                  smooth-after-remesh-model packing smooth-after-packing hexsheet \
                   lineage-report final-gate
 in_run_compile-old = $(filter-out %.pamodel,$(OLD_MODEL))
 in_run_compile-new = $(filter-out %.pamodel,$(NEW_MODEL))
@@ -707,6 +778,9 @@ in_run_smooth-after-remesh = $(in_run_refine)
 in_run_remesh-region-2 = $(in_run_refine)
 in_run_refine-after-remesh-2 = $(in_run_refine)
 in_run_smooth-after-remesh-2 = $(in_run_refine)
+in_run_remesh-model = $(in_run_refine)
+in_run_refine-after-remesh-model = $(in_run_refine)
+in_run_smooth-after-remesh-model = $(in_run_refine)
 stage_in_run = $(if $(filter undefined,$(origin in_run_$(1))),yes,$(in_run_$(1)))
 summary_entry = {"stage": "$(1)", "report": $(call report_text,$(OUT)/$(1).json)}
 summary_stages = $(foreach s,$(SUMMARY_STAGES),$(if $(call stage_in_run,$(s)),$(if $(file <$(OUT)/$(s).json),$(s))))

@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 
+#include "coarsen/coarsen.h"
 #include "core/error.h"
 #include "geom/predicates.h"
 #include "mesh/compact_nodes.h"
@@ -14,6 +15,7 @@
 #include "refine/tetgen_child.h"
 #include "remesh/fill_hole.h"
 #include "remesh/part_locator.h"
+#include "remesh/model_surface.h"
 #include "remesh/region.h"
 #include "remesh/surface_crossings.h"
 #include "remesh/surface_remesh.h"
@@ -72,6 +74,8 @@ struct Attempt {
   bool whole = false;        // widened to the whole mesh (RemeshOptions::whole_above)
   std::int64_t failing = 0;  // new tets that fail the bounds, and triangles left over the bound in the region
   bool hopeless = false;     // a larger region cannot do better
+  bool from_model_surface = false;  // the whole mesh inside the model's surface (model_surface.h)
+  std::int64_t model_surface_collapses = 0;
 };
 
 bool fails(const double* a, const double* b, const double* c, const double* d, double radius_edge, double min_dihedral) {
@@ -122,6 +126,33 @@ bool region_meets_crossing(const Region& region, const BoundaryCrossings& b) {
   return false;
 }
 
+// Each part of the attempt's region filled (fill_hole.h) inside the
+// attempt's surface, the new tets that fail the bounds counted; the first
+// part that cannot be filled fails the attempt.
+void fill_parts(const Mesh& input, const std::vector<double>& size, const RemeshOptions& o, Attempt& a) {
+  const Mesh& mesh = a.surface.changed ? a.surface.mesh : input;
+  Index next_node = static_cast<Index>(mesh.node_count());
+  // Only the surface remesh's new triangles are checked for crossings
+  // before TetGen: the copy's own boundary was checked once (above), and
+  // the faces of kept tets cross nothing in a conforming mesh.
+  const FillOptions fo{o.radius_edge, o.min_dihedral, static_cast<Index>(input.node_count())};
+  for (const RegionPart& p : a.region.parts) {
+    HoleFilling f = fill_hole(mesh, p, size, fo, next_node);
+    if (!f.failure.empty()) {
+      a.failure = "part of volume " + std::to_string(p.ref) + " (" + std::to_string(p.tets.size()) + " tets): " + f.failure;
+      return;
+    }
+    const auto point = [&](Index n) {
+      return n < static_cast<Index>(mesh.node_count()) ? mesh.point(n)
+                                                       : f.new_points.data() + 3 * static_cast<std::size_t>(n - next_node);
+    };
+    for (const auto& t : f.tets)
+      a.failing += fails(point(t[0]), point(t[1]), point(t[2]), point(t[3]), o.radius_edge, o.min_dihedral) ? 1 : 0;
+    next_node += static_cast<Index>(f.new_points.size() / 3);
+    a.fillings.push_back(std::move(f));
+  }
+}
+
 Attempt try_region(const Mesh& input, const TetFaces& faces, const std::vector<std::uint8_t>& seeds, int layers,
                    const RemeshOptions& o, const MeshModel* model, const BoundaryCrossings& crossings) {
   std::vector<std::uint8_t> in = seeds;
@@ -148,27 +179,39 @@ Attempt try_region(const Mesh& input, const TetFaces& faces, const std::vector<s
     a.failing += a.surface.bad_after;
     if (a.surface.changed) size = a.surface.node_size;
   }
-  const Mesh& mesh = a.surface.changed ? a.surface.mesh : input;
-  Index next_node = static_cast<Index>(mesh.node_count());
-  // Only the surface remesh's new triangles are checked for crossings
-  // before TetGen: the copy's own boundary was checked once (above), and
-  // the faces of kept tets cross nothing in a conforming mesh.
-  const FillOptions fo{o.radius_edge, o.min_dihedral, static_cast<Index>(input.node_count())};
-  for (const RegionPart& p : a.region.parts) {
-    HoleFilling f = fill_hole(mesh, p, size, fo, next_node);
-    if (!f.failure.empty()) {
-      a.failure = "part of volume " + std::to_string(p.ref) + " (" + std::to_string(p.tets.size()) + " tets): " + f.failure;
-      return a;
-    }
-    const auto point = [&](Index n) {
-      return n < static_cast<Index>(mesh.node_count()) ? mesh.point(n)
-                                                       : f.new_points.data() + 3 * static_cast<std::size_t>(n - next_node);
-    };
-    for (const auto& t : f.tets)
-      a.failing += fails(point(t[0]), point(t[1]), point(t[2]), point(t[3]), o.radius_edge, o.min_dihedral) ? 1 : 0;
-    next_node += static_cast<Index>(f.new_points.size() / 3);
-    a.fillings.push_back(std::move(f));
+  fill_parts(input, size, o, a);
+  return a;
+}
+
+// The whole mesh filled inside the model's own surface (model_surface.h).
+Attempt model_surface_attempt(const Mesh& input, const TetFaces& faces, const RemeshOptions& o, const MeshModel& model) {
+  Attempt a;
+  a.whole = true;
+  a.from_model_surface = true;
+  a.region = manifold_region(faces, input, std::vector<std::uint8_t>(input.block(ElementType::Tetrahedron).size(), 1));
+  std::optional<ModelSurfaceSizing> sizing;
+  if (o.size_from) {
+    coarsen::CoarsenOptions co;
+    co.size_from = o.size_from;
+    co.size_lineage = o.size_lineage;
+    const sizing::SizeField size = coarsen::coarsen_size_field(input, co);
+    sizing.emplace();
+    sizing->radius_edge = std::min(o.surface_radius_edge, o.radius_edge);
+    sizing->input_size.resize(input.node_count());
+    for (std::size_t n = 0; n < input.node_count(); ++n)
+      sizing->input_size[n] = size.target(static_cast<Index>(n), static_cast<Index>(n));
   }
+  ModelSurface ms = model_surface(input, a.region, model, o.radius_edge, sizing ? &*sizing : nullptr);
+  a.model_surface_collapses = ms.surface_collapses;
+  if (!ms.failure.empty()) {
+    a.failure = "the model's own surface: " + ms.failure;
+    return a;
+  }
+  a.surface = std::move(ms.surface);
+  a.failing += a.surface.bad_after;
+  std::vector<double> size = a.surface.node_size;
+  fill_parts(input, size, o, a);
+  if (!a.failure.empty()) a.failure = "the model's own surface: " + a.failure;
   return a;
 }
 
@@ -257,7 +300,8 @@ RemeshResult remesh_tets(const Mesh& mesh, std::span<const std::uint8_t> seeds, 
     if (orient3d(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3])) != Sign::Positive) ++s.inverted_before;
   }
   const TetFaces faces = tet_faces(mesh);
-  const BoundaryCrossings crossings = any_seed ? boundary_crossings(mesh) : BoundaryCrossings{};
+  const BoundaryCrossings crossings =
+      any_seed && !(model && o.whole_from_model) ? boundary_crossings(mesh) : BoundaryCrossings{};
 
   // Each attempt one ring larger, until a filling leaves no new tet
   // failing; of the fillings made, the one with the fewest failing tets
@@ -266,7 +310,7 @@ RemeshResult remesh_tets(const Mesh& mesh, std::span<const std::uint8_t> seeds, 
   // tets TetGen can make on them.
   Attempt kept;
   bool found = false;
-  for (int attempt = 0; any_seed && attempt < o.max_attempts; ++attempt) {
+  for (int attempt = 0; any_seed && !(model && o.whole_from_model) && attempt < o.max_attempts; ++attempt) {
     ++s.attempts;
     Attempt a = try_region(mesh, faces, seed_flags, o.layers + attempt, o, model, crossings);
     a.layers = o.layers + attempt;
@@ -293,8 +337,22 @@ RemeshResult remesh_tets(const Mesh& mesh, std::span<const std::uint8_t> seeds, 
     }
     if (whole || a.hopeless) break;  // the whole mesh, or a fold every larger region has: nothing to try
   }
+  // No region could be filled (or none was to be looked for): the whole
+  // mesh inside the model's own surface, when it fills.
+  if (model && !found && ((any_seed && o.model_surface_fallback) || o.whole_from_model)) {
+    ++s.attempts;
+    Attempt a = model_surface_attempt(mesh, faces, o, *model);
+    if (a.failure.empty()) {
+      kept = std::move(a);
+      found = true;
+    } else {
+      s.failure = s.failure.empty() ? a.failure : s.failure + "; then " + a.failure;
+    }
+  }
   s.layers = kept.layers;
   s.whole = kept.whole;
+  s.from_model_surface = found && kept.from_model_surface;
+  s.model_surface_collapses = s.from_model_surface ? kept.model_surface_collapses : 0;
   if (!found) {
     result.mesh = mesh;
     result.lineage = unchanged_lineage(mesh);

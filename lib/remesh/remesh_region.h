@@ -13,8 +13,10 @@
 // tried again too: the region grows by one more ring and every part is
 // filled again, up to max_attempts times, or until a filling fails in
 // more figures than the best so far (a larger region that did worse);
-// the filling with the fewest failing new tets is kept. When no attempt makes one the mesh comes back
-// unchanged with the reason.
+// the filling with the fewest failing new tets is kept. With a model, when
+// no attempt makes one, the whole mesh is filled inside the model's own
+// surface (model_surface.h); when that fails too, or without a model, the
+// mesh comes back unchanged with the reason.
 //
 // Stitched back: every kept tet, triangle and edge in its order (tets:
 // the kept ones first, then the new ones part by part); the nodes inside
@@ -56,6 +58,21 @@ struct RemeshOptions {
   // above the sqrt(2) (20.7 degrees) where Ruppert-style refinement stops
   // being sure to end (docs/remesh.md has the measurements).
   double surface_radius_edge = 1.6;
+  // With a model: where no region around the failing tets could be filled
+  // (the copy's boundary crosses itself there, or every filling failed),
+  // the whole mesh is filled again inside the model's own surface
+  // (model_surface.h) as a last attempt.
+  bool model_surface_fallback = true;
+  // With a model: only that, the whole mesh inside the model's surface,
+  // without looking for a region (the pipeline's last round, where the
+  // rounds before it left the gate failed: docs/pipeline.md).
+  bool whole_from_model = false;
+  // The sizes the mesh inside the model's surface should have: the
+  // original mesh's own (coarsen's --size-from), through the lineage from
+  // it to the input when the input's nodes are not its by id. Null: the
+  // model's surface as it is (model_surface.h).
+  const Mesh* size_from = nullptr;
+  const lineage::Lineage* size_lineage = nullptr;
 };
 
 struct RemeshPart {
@@ -84,6 +101,10 @@ struct RemeshStats {
   std::int64_t patch_triangles = 0;       // triangles whose every tet was cut out
   std::int64_t triangles_removed = 0, triangles_created = 0, surface_nodes_inserted = 0;
   std::string switches;  // TetGen's
+  // The filling kept is the whole mesh inside the model's own surface
+  // (model_surface.h): asked for, or the last resort.
+  bool from_model_surface = false;
+  std::int64_t model_surface_collapses = 0;  // the model's surface coarsened to the sizes (size_from)
   bool remeshed = false;    // a filling was stitched in
   std::string failure;      // why the last attempt failed, when none succeeded
   bool target_met = false;  // no tet fails after (with a model: and no triangle is over the bound)

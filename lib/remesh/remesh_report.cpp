@@ -23,7 +23,9 @@ Json remesh_report(const std::string& input, const std::string& output, int exit
                       {"layers", o.layers},
                       {"max_attempts", o.max_attempts},
                       {"whole_above", o.whole_above},
-                      {"surface_radius_edge", o.surface_radius_edge}};
+                      {"surface_radius_edge", o.surface_radius_edge},
+                      {"model_surface_fallback", o.model_surface_fallback},
+                      {"whole_from_model", o.whole_from_model}};
   j["failing"] = Json{{"before", s.failing_before},
                       {"inverted_before", s.inverted_before},
                       {"after", s.failing_after},
@@ -32,6 +34,8 @@ Json remesh_report(const std::string& input, const std::string& output, int exit
   region["attempts"] = s.attempts;
   region["layers"] = s.layers;
   region["whole"] = s.whole;
+  region["from_model_surface"] = s.from_model_surface;
+  region["model_surface_collapses"] = s.model_surface_collapses;
   region["tets"] = s.region_tets;
   region["pinched_edges"] = s.pinched_edges;
   region["pinched_vertices"] = s.pinched_vertices;

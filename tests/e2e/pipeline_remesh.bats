@@ -5,9 +5,12 @@
 # fillets over each other at a corner, where TetGen died), and revolve at
 # 300 degrees (its collar mapped in its (u, v), the pipeline passes; with
 # the plane's interpolation kept there, --faces background, the copy's own
-# boundary crosses itself: no filling can be made, and the pipeline keeps
-# the mesh before the remesh), and lbracket
-# at base 25 and upright 14 (each ring more fills worse: the search stops).
+# boundary crosses itself: no region can be filled, and the last round
+# fills the whole part inside the model's own surface), lbracket at base 25
+# and upright 14 (each ring more fills worse: the search stops), and the
+# revolve as a gmsh user saves it at h 0.6, swept to 300 and 340 degrees
+# (the last round passes the gate; at 340 the first smoothing leaves tets
+# inverted and the repair starts at remesh-region).
 
 bats_require_minimum_version 1.5.0
 
@@ -101,24 +104,68 @@ invariants() {
   invariants "$out" xlarge
 }
 
-@test "revolve xlarge with reassign's --faces background: no region can be filled where the copy's boundary crosses itself; the mesh before the remesh is kept" {
+@test "revolve xlarge with reassign's --faces background: no region can be filled where the copy's boundary crosses itself; the last round fills the whole part inside the model's own surface and the final gate passes" {
   models revolve xlarge
   local out="$BATS_TEST_TMPDIR/rv"
   run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$models/mesh-old.mesh" \
     --from "$models/model-old.msh" --to "$models/model-xlarge.msh" -o "$out" -- \
     REASSIGN_FLAGS="--reach 5 --local-hex --faces background"
-  [ "$status" -eq 1 ]
-  [ "$(json_value "$out/summary.json" 'r["final_gate_passed"]')" = False ]
+  [ "$status" -eq 0 ] || { echo "$stderr"; false; }
+  [ "$(json_value "$out/summary.json" 'r["final_gate_passed"]')" = True ]
   [ "$(json_value "$out/reassign.json" 'r["faces"]["harmonic"]')" = 2 ]
   # One clear reason, found before any surface remesh or TetGen run, and
   # no larger region tried after it.
   [ "$(json_value "$out/remesh-region.json" 'r["status"], r["remeshed"], r["region"]["attempts"]')" = "('not remeshed', False, 1)" ]
   json_value "$out/remesh-region.json" 'r["region"]["failure"]' | grep -q "the mesh's boundary crosses itself in the region ([0-9]* pairs of its triangles"
-  # The revert branch: no remeshed mesh or lineage, the repair is the
-  # smoothed refinement, the summary has remesh-region's report and no
-  # stage after it.
-  [ ! -e "$out/remeshed.meshb" ] && [ ! -e "$out/remesh-region-lineage.json" ] && [ ! -e "$out/remeshed-smoothed.meshb" ]
-  [ "$out/refined-smoothed.meshb" -ef "$out/repaired.meshb" ]
-  [ "$(json_value "$out/summary.json" '[s["stage"] for s in r["stages"]][-5:]')" = "['smooth-after-refine', 'after-refine-gate', 'remesh-region', 'lineage-report', 'final-gate']" ]
+  # The last round: the whole part inside the new model's own surface,
+  # coarsened to the original's sizes first; no old element kept, and the
+  # pipeline says so.
+  [ "$(json_value "$out/remesh-model.json" 'r["remeshed"], r["region"]["from_model_surface"], r["tets"]["kept"]')" = "(True, True, 0)" ]
+  [ "$(json_value "$out/remesh-model.json" 'r["region"]["model_surface_collapses"] > 0')" = True ]
+  [[ "$stderr" == *"adapt: the repair left the gate failed"*"the whole mesh was made again inside the new model's own surface"*"no old element is kept"* ]]
+  [ ! -e "$out/remeshed.meshb" ] && [ ! -e "$out/remesh-region-lineage.json" ] && [ ! -e "$out/remesh-model-sizes.json" ]
+  [ "$out/remeshed-model-smoothed.meshb" -ef "$out/repaired.meshb" ]
+  [ "$(json_value "$out/summary.json" '[s["stage"] for s in r["stages"]][-7:]')" = "['after-refine-gate', 'remesh-region', 'remesh-model', 'refine-after-remesh-model', 'smooth-after-remesh-model', 'lineage-report', 'final-gate']" ]
   invariants "$out" xlarge
+}
+
+# revolve_user_case OUT ANGLE: bench/external's revolve as a gmsh user
+# saves it (README): the models and the mesh in MSH 4.1 with their (u, v),
+# here all at the mesh's size h 0.6, the old swept 90 degrees and the new
+# ANGLE; then the pipeline into OUT.
+revolve_user_case() {
+  local geo="$TOP/bench/external/revolve/revolve.geo" d="$BATS_TEST_TMPDIR/user"
+  mkdir -p "$d"
+  for a in 90 "$2"; do
+    [ -f "$d/model-$a.msh" ] || run -0 gmsh "$geo" -nopopup -format msh41 -2 -setnumber angle "$a" -setnumber h 0.6 \
+      -save_parametric -o "$d/model-$a.msh" -v 0
+  done
+  [ -f "$d/mesh-old.msh" ] || run -0 gmsh "$geo" -nopopup -format msh41 -3 -setnumber angle 90 -setnumber h 0.6 \
+    -save_parametric -o "$d/mesh-old.msh" -v 0
+  run --separate-stderr env BIN="$PAM_BIN" "$TOP/scripts/adapt" --mesh "$d/mesh-old.msh" --from "$d/model-90.msh" \
+    --to "$d/model-$2.msh" -o "$1"
+}
+
+@test "revolve from a gmsh user's files, 90 to 340 degrees: the first smoothing leaves tets inverted, coarsen and refine are skipped, the whole part is filled inside the model's surface and the final gate passes" {
+  local out="$BATS_TEST_TMPDIR/u340"
+  revolve_user_case "$out" 340
+  [ "$status" -eq 0 ] || { echo "$stderr"; false; }
+  [ "$(json_value "$out/smooth.json" 'r["status"]')" = "inverted elements remain" ]
+  [[ "$stderr" == *"adapt: the smoothing left elements inverted"*"remesh-region takes the smoothed copy"* ]]
+  [ ! -e "$out/refine.json" ] && [ ! -e "$out/coarsen.json" ] && [ ! -e "$out/after-refine-gate.json" ]
+  [ "$(json_value "$out/summary.json" '[s["stage"] for s in r["stages"]][7:]')" = "['remesh-region', 'remesh-model', 'refine-after-remesh-model', 'smooth-after-remesh-model', 'lineage-report', 'final-gate']" ]
+  [ "$(json_value "$out/summary.json" 'r["final_gate_passed"]')" = True ]
+  run -0 "$CHECK" "$out/final.mesh" --reference "$BATS_TEST_TMPDIR/user/mesh-old.msh" --lineage "$out/lineage.json" \
+    --model "$BATS_TEST_TMPDIR/user/model-340.msh"
+}
+
+@test "revolve from a gmsh user's files, 90 to 300 degrees: the rounds of remesh-region leave the gate failed, the last round passes it" {
+  local out="$BATS_TEST_TMPDIR/u300"
+  revolve_user_case "$out" 300
+  [ "$status" -eq 0 ] || { echo "$stderr"; false; }
+  [ "$(json_value "$out/remesh-region.json" 'r["remeshed"]')" = True ]
+  [ "$(json_value "$out/remesh-model.json" 'r["region"]["from_model_surface"]')" = True ]
+  [ "$(json_value "$out/summary.json" 'r["final_gate_passed"]')" = True ]
+  run -0 "$CHECK" "$out/final.mesh" --reference "$BATS_TEST_TMPDIR/user/mesh-old.msh" --lineage "$out/lineage.json" \
+    --model "$BATS_TEST_TMPDIR/user/model-300.msh"
 }

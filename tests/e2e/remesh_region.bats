@@ -61,6 +61,50 @@ PY
     --volumes-preserved 1e-12 --kept-fraction-min 0.5
 }
 
+@test "--whole-from-model: the whole box filled inside its model's own surface, every element new, the invariants hold" {
+  # The model: the same box, its faces cut 3 x 3 (the folded mesh's are 6 x 6).
+  "$PY" "$TOP/tests/data/coarsen/make_box.py" model.mesh 3 1
+  run -0 "$BIN/remesh-region" -i folded.mesh --model model.mesh --whole-from-model -o out.mesh --json report.json \
+    --lineage lineage.json
+  run -0 "$PY" "$TOP/tests/tools/check_json_schema.py" "$SCHEMA" report.json
+  "$PY" - <<'PY'
+import json
+r = json.load(open("report.json"))
+assert r["remeshed"] and r["status"] == "target met", r["status"]
+assert r["region"]["from_model_surface"] and r["region"]["whole"] and r["tets"]["kept"] == 0, r["region"]
+assert r["surface"]["triangles_created"] == 6 * 18 and r["region"]["model_surface_collapses"] == 0, r["surface"]
+assert r["options"]["whole_from_model"] is True
+PY
+  run -0 "$BIN/pam_check_invariants" out.mesh --reference folded.mesh --lineage lineage.json --volumes-preserved 1e-12 \
+    --model model.mesh
+  # With the folded mesh's own sizes (the same node ids), a model finer
+  # than the mesh is coarsened to them first: the box cut 12 x 12.
+  "$PY" "$TOP/tests/data/coarsen/make_box.py" fine.mesh 12 1
+  # (Exit 1 when a new tet is still past the bounds: the pipeline's refine
+  # after it takes those on.)
+  run "$BIN/remesh-region" -i folded.mesh --model fine.mesh --whole-from-model --size-from folded.mesh \
+    -o sized.mesh --json sized.json --lineage sized-lineage.json
+  [ "$status" -le 1 ]
+  [ "$("$PY" -c 'import json; r = json.load(open("sized.json")); print(r["remeshed"] and r["region"]["model_surface_collapses"] > 0 and r["surface"]["triangles_created"] < 6 * 288 // 4)')" = True ]
+  run -0 "$BIN/pam_check_invariants" sized.mesh --reference folded.mesh --lineage sized-lineage.json \
+    --volumes-preserved 1e-12 --model fine.mesh
+}
+
+@test "--whole-from-model and --size-from: usage errors exit 2, a size lineage of other meshes is bad input on one line" {
+  "$PY" "$TOP/tests/data/coarsen/make_box.py" model.mesh 3 1
+  run -2 --separate-stderr "$BIN/remesh-region" -i folded.mesh --whole-from-model -o out.mesh
+  [[ "$stderr" == *"--whole-from-model needs --model"* ]]
+  run -2 --separate-stderr "$BIN/remesh-region" -i folded.mesh --model model.mesh --whole-from-model --no-model-fallback -o out.mesh
+  run -2 --separate-stderr "$BIN/remesh-region" -i folded.mesh --model model.mesh --size-lineage l.json -o out.mesh
+  [[ "$stderr" == *"--size-lineage needs --size-from"* ]]
+  # The model's geometry mesh has other nodes than the folded box.
+  run -3 --separate-stderr "$BIN/remesh-region" -i folded.mesh --model model.mesh --whole-from-model --size-from model.mesh \
+    -o out.mesh --json report.json
+  [ "${#stderr_lines[@]}" -eq 1 ]
+  [[ "$stderr" == "remesh-region: error: cannot take the size from 'model.mesh': it has 64 nodes and 'folded.mesh' 343;"* ]] || { echo "$stderr"; false; }
+  [ ! -e out.mesh ] && [ ! -e report.json ]
+}
+
 @test "two runs give byte-identical outputs" {
   run -0 "$BIN/remesh-region" -i folded.mesh -o a.mesh --json a.json --lineage a-l.json
   run -0 "$BIN/remesh-region" -i folded.mesh -o b.mesh --json b.json --lineage b-l.json

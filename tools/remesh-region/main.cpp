@@ -8,6 +8,7 @@
 
 #include "common/model_loading.h"
 #include "common/number_text.h"
+#include "common/size_from.h"
 #include "common/tool.h"
 #include "core/error.h"
 #include "core/output_set.h"
@@ -24,9 +25,13 @@ int main(int argc, char** argv) {
                "TetGen cannot fill grows by a ring and is tried again. With --model (the new design model), the\n"
                "region also takes the tets on boundary triangles over B, and the model's faces inside it are\n"
                "meshed again on the model first (new nodes projected onto it, the border with the kept mesh\n"
-               "fixed), so TetGen fills a surface that meets the bound.\n"
-               "  remesh-region -i MESH -o OUT [--model MODEL [--vt VT.json]] [--radius-edge B] [--min-dihedral D] [--layers K]\n"
-               "                [--max-attempts N] [--whole-above F] [--surface-radius-edge S] [--lineage FILE] [--json REPORT|-]\n"
+               "fixed), so TetGen fills a surface that meets the bound. Where no region can be filled (the mesh's\n"
+               "boundary crosses itself, or every filling failed), the whole mesh is filled inside the model's own\n"
+               "surface (its face triangles) as a last resort; --whole-from-model does only that.\n"
+               "  remesh-region -i MESH -o OUT [--model MODEL [--vt VT.json] [--whole-from-model | --no-model-fallback]\n"
+               "                [--size-from ORIGINAL [--size-lineage L]]]\n"
+               "                [--radius-edge B] [--min-dihedral D] [--layers K] [--max-attempts N] [--whole-above F]\n"
+               "                [--surface-radius-edge S] [--lineage FILE] [--json REPORT|-]\n"
                "The nodes inside the region are dropped and the rest numbered densely; the new surface nodes and\n"
                "TetGen's are appended; --lineage says where each went. Exit 0: no tet fails the bounds after\n"
                "(with --model: and no triangle is over B); 1: some do,\n"
@@ -58,6 +63,21 @@ int main(int argc, char** argv) {
                  "on a triangle near B is over B)")
       ->check(pam::cli::positive_number())
       ->capture_default_str();
+  bool no_fallback = false;
+  app.add_flag("--whole-from-model", ro.whole_from_model,
+               "with --model: fill the whole mesh inside the model's own surface (its face triangles, edges and "
+               "vertices), without looking for a region; every element is new");
+  app.add_flag("--no-model-fallback", no_fallback,
+               "with --model: where no region can be filled, leave the mesh as it is instead of filling it whole "
+               "inside the model's own surface");
+  std::string size_from_path, size_lineage_path;
+  app.add_option("--size-from", size_from_path,
+                 "with --model: the original mesh whose local edge length the mesh filled inside the model's own "
+                 "surface takes (the model's surface is coarsened to it first); without it that surface is taken "
+                 "as it is");
+  app.add_option("--size-lineage", size_lineage_path,
+                 "with --size-from: the lineage (pam.lineage/1) from that mesh to the input, whose nodes are not "
+                 "its by id (the pipeline's stages so far, composed)");
   app.add_option("--lineage", lineage_path, "write where each node and element came from (pam.lineage/1: JSON, or VTK "
                  "arrays on the output mesh when FILE ends in .vtk)");
 
@@ -66,6 +86,24 @@ int main(int argc, char** argv) {
     if (pam::cli::missing_output(log, o, "no output mesh; give -o OUT")) return pam::cli::kUsage;
     if (!vt_path.empty() && o.model.empty()) {
       log.error("--vt needs --model (the design model it is built on)");
+      return pam::cli::kUsage;
+    }
+    if ((ro.whole_from_model || no_fallback) && o.model.empty()) {
+      log.error(std::string(ro.whole_from_model ? "--whole-from-model" : "--no-model-fallback") +
+                " needs --model (the model whose surface fills the mesh)");
+      return pam::cli::kUsage;
+    }
+    if (ro.whole_from_model && no_fallback) {
+      log.error("--whole-from-model and --no-model-fallback ask for opposite things; give one");
+      return pam::cli::kUsage;
+    }
+    ro.model_surface_fallback = !no_fallback;
+    if (!size_from_path.empty() && o.model.empty()) {
+      log.error("--size-from needs --model (it sizes the mesh filled inside the model's surface)");
+      return pam::cli::kUsage;
+    }
+    if (!size_lineage_path.empty() && size_from_path.empty()) {
+      log.error("--size-lineage needs --size-from (the mesh the lineage starts from)");
       return pam::cli::kUsage;
     }
     pam::format_for_path(o.output, o.format);  // fail before any work
@@ -77,6 +115,10 @@ int main(int argc, char** argv) {
     ropt.format = o.input_format;
     const pam::Mesh mesh = pam::read_mesh(o.input(), ropt, &warnings);
     for (const std::string& w : warnings) log.warn(w);
+    const pam::cli::SizeFrom size_from =
+        pam::cli::read_size_from(size_from_path, size_lineage_path, mesh.node_count(), o.input(), 1);
+    ro.size_from = size_from.mesh();
+    ro.size_lineage = size_from.through();
     const pam::MeshModel* model = loading ? loading->get(log).mesh_model.get() : nullptr;
     log.progress("remeshing " + o.input());
     const pam::remesh::RemeshResult result =
@@ -97,6 +139,7 @@ int main(int argc, char** argv) {
     using pam::cli::number_text;
     log.info(o.input() + ": " + std::to_string(s.failing_before) + " tets failing (" + std::to_string(s.inverted_before) +
              " inverted); " +
+             (s.from_model_surface ? std::string("the whole mesh filled inside the model's own surface, ") : std::string()) +
              (s.remeshed ? std::to_string(s.region_tets) + " remeshed into " + std::to_string(s.tets_created) + " in " +
                                std::to_string(s.parts.size()) + " parts, " + std::to_string(s.tets_kept) + " of " +
                                std::to_string(s.tets_before) + " kept"
