@@ -80,6 +80,65 @@ std::string filling_problem(const Mesh& mesh, const RegionPart& part, const Hole
   return "";
 }
 
+// A point inside each cavity of the part, for TetGen's hole list (it
+// would fill a cavity too, and the volume check would refuse the filling):
+// a closed shell of the surface other than the outer one bounds one, and,
+// with the part on the faces' positive side, encloses a negative volume.
+// The point lies a thousandth of its largest triangle's inradius behind it.
+std::vector<double> cavity_points(const Mesh& mesh, const RegionPart& part) {
+  const std::vector<std::array<Index, 3>>& tris = part.surface;
+  std::vector<std::size_t> parent(tris.size());
+  for (std::size_t t = 0; t < tris.size(); ++t) parent[t] = t;
+  const auto root = [&](std::size_t t) {
+    while (parent[t] != t) t = parent[t] = parent[parent[t]];
+    return t;
+  };
+  // Triangles that share a side are in one shell.
+  std::vector<std::pair<std::pair<Index, Index>, std::size_t>> sides;
+  sides.reserve(3 * tris.size());
+  for (std::size_t t = 0; t < tris.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const Index a = tris[t][k], b = tris[t][(k + 1) % 3];
+      sides.push_back({{std::min(a, b), std::max(a, b)}, t});
+    }
+  std::sort(sides.begin(), sides.end());
+  for (std::size_t i = 1; i < sides.size(); ++i)
+    if (sides[i].first == sides[i - 1].first) parent[root(sides[i].second)] = root(sides[i - 1].second);
+  std::map<std::size_t, double> volume;  // by shell root
+  std::map<std::size_t, std::size_t> largest;
+  std::map<std::size_t, double> largest_area;
+  const double* origin = tris.empty() ? nullptr : mesh.point(tris.front()[0]);
+  for (std::size_t t = 0; t < tris.size(); ++t) {
+    const double *a = mesh.point(tris[t][0]), *b = mesh.point(tris[t][1]), *c = mesh.point(tris[t][2]);
+    const std::size_t r = root(t);
+    volume[r] += signed_volume(a, b, c, origin);
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const double area = 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (!largest_area.count(r) || area > largest_area[r]) largest_area[r] = area, largest[r] = t;
+  }
+  std::vector<double> points;
+  if (volume.size() < 2) return points;
+  for (const auto& [r, v] : volume) {
+    if (!(v < 0)) continue;
+    const auto& f = tris[largest[r]];
+    const double *a = mesh.point(f[0]), *b = mesh.point(f[1]), *c = mesh.point(f[2]);
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    const double twice_area = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    double perimeter = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double* p = mesh.point(f[k]);
+      const double* q = mesh.point(f[(k + 1) % 3]);
+      perimeter += std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+    }
+    if (!(twice_area > 0) || !(perimeter > 0)) continue;
+    const double step = 1e-3 / perimeter;  // times |n| = twice the area: a thousandth of the inradius
+    for (int k = 0; k < 3; ++k) points.push_back((a[k] + b[k] + c[k]) / 3 - step * n[k]);
+  }
+  return points;
+}
+
 }  // namespace
 
 HoleFilling fill_hole(const Mesh& mesh, const RegionPart& part, std::span<const double> node_size,
@@ -147,6 +206,12 @@ HoleFilling fill_hole(const Mesh& mesh, const RegionPart& part, std::span<const 
       in.facetmarkerlist[i] = 1;
       ++i;
     }
+  }
+
+  const std::vector<double> holes = cavity_points(mesh, part);
+  if (!holes.empty()) {
+    in.numberofholes = static_cast<int>(holes.size() / 3);
+    in.holelist = refine::tetgen_array(holes);
   }
 
   refine::TetgenOutput out;

@@ -9,6 +9,11 @@
 // runs through refine's child process (refine/tetgen_child.h), so TetGen
 // dying on an input is a failure to report, not the tool's crash.
 //
+// A surface of several closed shells bounds cavities (a box's volume
+// around a sphere's, filled whole): every shell but the outer one (its
+// enclosed volume negative, the part being on the faces' positive side) is
+// given to TetGen as a hole, a point a thousandth of its largest
+// triangle's inradius behind it, so that TetGen does not fill it.
 // A surface that crosses itself (surface_crossings.h) is refused before
 // TetGen sees it. The filling is checked before it is used: every new tet positive
 // (exact orient3d), every surface triangle a face of exactly one new tet,

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "../mesh/generated_meshes_test_support.h"
+#include "remesh/orientation.h"
 #include "remesh/region.h"
 #include "remesh/tet_faces.h"
 
@@ -38,11 +39,15 @@ TEST(FillHole, AWholeBoxIsFilledWithItsSurfaceKept) {
   EXPECT_EQ(h.switches, "pYq2.5mQ");
 }
 
-TEST(FillHole, AShellAroundKeptTetsIsRefused) {
-  // A part that is the box without its centre cube: its surface has two
-  // pieces, the box's and the cube's. TetGen meshes the cube too; the check
-  // finds the filling's volume larger than the hole's. (manifold_region
-  // never makes such a part: it takes the enclosed cube in.)
+// A part that is the box without its centre cube: its surface has two
+// closed shells, the box's and the cube's (the cube's faces turned into
+// the cube, the part on their positive side). TetGen would mesh the cube
+// too, and the volume check refuse the filling; the cube is given to it as
+// a hole, so the part fills around it, conforming to the kept cube's faces.
+// (manifold_region never makes such a part from kept tets: it takes an
+// enclosed cube in; a volume around another volume's, as a box around a
+// sphere filled whole, is one.) This fails without the hole.
+TEST(FillHole, AShellAroundACavityIsFilledAroundIt) {
   const Mesh m = test::tet_grid(3, 3, 3);
   const TetFaces f = tet_faces(m);
   const std::vector<std::uint8_t> shell = all_but_the_centre_cube(m);
@@ -63,9 +68,22 @@ TEST(FillHole, AShellAroundKeptTetsIsRefused) {
   }
   const HoleFilling h = fill_hole(m, part, unit_sizes(m), {.radius_edge = 2.5, .min_dihedral = 10},
                                   static_cast<Index>(m.node_count()));
-  EXPECT_NE(h.failure, "");
+  ASSERT_EQ(h.failure, "");
   EXPECT_EQ(h.switches, "pYq2.5/10mQ");
-  // The whole box fills.
+  const auto point = [&](Index n) {
+    return n < static_cast<Index>(m.node_count()) ? m.point(n)
+                                                 : h.new_points.data() + 3 * static_cast<std::size_t>(n - static_cast<Index>(m.node_count()));
+  };
+  double volume = 0;
+  for (const auto& t : h.tets) {
+    double c[3] = {0, 0, 0};
+    for (int k = 0; k < 4; ++k)
+      for (int d = 0; d < 3; ++d) c[d] += point(t[k])[d] / 4;
+    EXPECT_FALSE(c[0] > 1 && c[0] < 2 && c[1] > 1 && c[1] < 2 && c[2] > 1 && c[2] < 2) << "a new tet in the cavity";
+    volume += signed_volume(point(t[0]), point(t[1]), point(t[2]), point(t[3]));
+  }
+  EXPECT_NEAR(volume, 26.0, 1e-9);
+  // The whole box fills as well.
   const HoleFilling whole = fill_hole(m, r.parts[0], unit_sizes(m), {.radius_edge = 2.5, .min_dihedral = 10},
                                       static_cast<Index>(m.node_count()));
   EXPECT_EQ(whole.failure, "");
