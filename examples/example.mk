@@ -6,6 +6,8 @@
 #   MESH_DIM      2 or 3: dimension of the analysis mesh
 #   MESHER        gmsh (default) or tetgen (gmsh surface mesh + TetGen tets)
 #   CONVERT       extra msh2medit.py flags (--match-bbox, --warp, --planar)
+#   MESH_FLAGS    extra gmsh flags for the analysis mesh's .msh (-save_parametric:
+#                 its nodes' (u, v), as the README has a user save it)
 # With PAM_BIN set (the folder of the pam executables), `all` also writes
 # out/quality-old.json, pam's quality report on the original mesh.
 # The .geo gets `-setnumber analysis 1` for the analysis mesh, so it can set
@@ -24,6 +26,7 @@ VT        := $(wildcard $(NAME).vt.json)
 MESHER    ?= gmsh
 MESH_DIM  ?= 3
 CONVERT   ?=
+MESH_FLAGS ?=
 MODELS    := $(foreach s,$(SETS),$(OUT)/model-$(s).msh)
 HELPERS   := $(TOOLS)/msh41.py $(TOOLS)/medit.py $(TOOLS)/mesh_model.py
 GMSH_RUN   = $(GMSH) $(GEO) -nopopup -format msh41
@@ -74,7 +77,7 @@ $(OUT)/mesh-old.mesh: $(OUT)/tets.1.ele $(OUT)/model-old.msh $(VT) $(TOOLS)/tetg
 	  --model $(OUT)/model-old.msh $(CONVERT) -o $@
 else
 $(OUT)/mesh-old.msh: $(GEO) params.mk | $(OUT)
-	$(GMSH_RUN) -$(MESH_DIM) $(SET_old) -setnumber h $(H) -setnumber analysis 1 \
+	$(GMSH_RUN) -$(MESH_DIM) $(SET_old) -setnumber h $(H) -setnumber analysis 1 $(MESH_FLAGS) \
 	  -o $(OUT)/mesh-old.tmp.msh > $(OUT)/mesh-old.gmsh.log 2>&1 \
 	  || { tail -3 $(OUT)/mesh-old.gmsh.log; exit 1; }
 	mv $(OUT)/mesh-old.tmp.msh $@

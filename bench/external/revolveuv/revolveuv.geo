@@ -1,0 +1,1 @@
+../revolve/revolve.geo
