@@ -539,11 +539,14 @@ PACKING_FILES := packed.meshb packing.json packing-lineage.json packed-smoothed.
                  smooth-after-packing.json smooth-after-packing-lineage.json
 $(OUT)/lineage.stages: $(OUT)/smoothed.meshb $(call stage_id,repair) $(REPAIRED_MISSING) | $(OUT)/gate.status $(OUT)/density.status
 	@read -r gate < $(OUT)/gate.status; read -r dense < $(OUT)/density.status; \
+	 tangled=; if grep -q '^  "status": "inverted elements remain",$$' $(OUT)/smooth.json; then tangled=1; fi; \
 	 sheet="$(call is_sheet_mesh,$(file <$(OUT)/gate.json))"; under="$(call is_under_dense)"; \
 	 if [ "$$gate" = 0 ] && [ "$$dense" = 0 ] && { [ -z "$$sheet" ] || [ -z "$$under" ]; }; then \
 	   $(call rm_f,$(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(HEXSHEET_FILES) $(PACKING_FILES))); \
 	   $(call lineage_stages,reassign smooth) \
 	   ln -f $< $(OUT)/repaired.meshb; \
+	 elif [ -n "$$tangled" ] && { [ -n "$$sheet" ] || [ -n "$(PACKING)" ]; }; then \
+	   echo 1 > $(OUT)/exit.status; echo smooth > $(OUT)/failed.stage; exit 1; \
 	 elif [ -n "$$sheet" ]; then \
 	   $(call rm_f,$(addprefix $(OUT)/,$(COARSEN_FILES) $(REFINE_FILES) $(PACKING_FILES))); \
 	   $(BIN)/hexsheet $(QUIET) -i $< --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json --auto $(HEXSHEET_FLAGS) \
@@ -567,7 +570,7 @@ $(OUT)/lineage.stages: $(OUT)/smoothed.meshb $(call stage_id,repair) $(REPAIRED_
 	 else \
 	   src=$<; coarsened=; coarsened_smoothed=; refined=; refined_smoothed=; \
 	   $(call rm_f,$(addprefix $(OUT)/,$(COARSEN_FILES) $(HEXSHEET_FILES) $(PACKING_FILES))); \
-	   if grep -q '^  "status": "inverted elements remain",$$' $(OUT)/smooth.json; then \
+	   if [ -n "$$tangled" ]; then \
 	     $(call rm_f,$(addprefix $(OUT)/,$(REFINE_FILES))); \
 	     echo "adapt: the smoothing left elements inverted (see $(OUT)/smooth.json): coarsen and refine take" \
 	          "valid meshes only, so remesh-region takes the smoothed copy" >&2; \

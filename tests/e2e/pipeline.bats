@@ -789,6 +789,48 @@ EOF
     --vt "$out/new.vt.json" --geometry-tol "$tol"
 }
 
+# tangling_bin DIR: the pam tools in DIR, but a smooth whose first
+# smoothing (OUT/smoothed.meshb) reports that inverted elements remain and
+# exits 1, as where a copy folds past what smoothing untangles.
+tangling_bin() {
+  mkdir -p "$1"
+  for t in "$PAM_BIN"/*; do ln -sf "$t" "$1/"; done
+  rm -f "$1/smooth"
+  cat > "$1/smooth" <<SH
+#!/bin/bash
+"$PAM_BIN/smooth" "\$@" || exit \$?
+for ((i = 1; i < \$#; i++)); do
+  if [ "\${!i}" = -o ]; then j=\$((i + 1)); out=\${!j}; fi
+  if [ "\${!i}" = --json ]; then j=\$((i + 1)); report=\${!j}; fi
+done
+case "\$out" in */smoothed.meshb) sed -i 's/^  "status": "[^"]*",\$/  "status": "inverted elements remain",/' "\$report"; exit 1 ;; esac
+SH
+  chmod +x "$1/smooth"
+}
+
+@test "where the first smoothing leaves elements inverted, a hex mesh and the packing repair stop there, named in one line; a tet mesh goes on to remesh-region" {
+  need_example cone
+  need_example booster
+  tangling_bin "$BATS_TEST_TMPDIR/tbin"
+  # hexsheet takes no tangled mesh: the run stops at smooth, as before.
+  out="$BATS_TEST_TMPDIR/cone-tangled"
+  adapt cone "$out" BIN="$BATS_TEST_TMPDIR/tbin"
+  [ "$status" -eq 1 ]
+  [ "${stderr_lines[-1]}" = "adapt: stage smooth could not finish (exit 1, a check failed); the stages after it did not run: see $out/smooth.json" ]
+  [ "$(cat "$out/failed.stage")" = smooth ] && [ ! -e "$out/hexsheet.json" ] && [ ! -e "$out/final.mesh" ]
+  # Nor does the packing repair (refine --packing).
+  out="$BATS_TEST_TMPDIR/booster-tangled-packing"
+  adapt booster "$out" BIN="$BATS_TEST_TMPDIR/tbin" PACKING=1
+  [ "$status" -eq 1 ]
+  [ "${stderr_lines[-1]}" = "adapt: stage smooth could not finish (exit 1, a check failed); the stages after it did not run: see $out/smooth.json" ]
+  [ ! -e "$out/packing.json" ]
+  # A tet mesh goes on from remesh-region, coarsen and refine skipped.
+  out="$BATS_TEST_TMPDIR/booster-tangled"
+  adapt booster "$out" BIN="$BATS_TEST_TMPDIR/tbin"
+  [[ "$stderr" == *"adapt: the smoothing left elements inverted (see $out/smooth.json)"* ]]
+  [ -e "$out/remesh-region.json" ] && [ ! -e "$out/refine.json" ] && [ ! -e "$out/coarsen.json" ]
+}
+
 @test "a stage that cannot finish is named in one line with its status and report, without make's noise" {
   need_example plate2d
   out="$BATS_TEST_TMPDIR/plate2d-bad-smooth"
