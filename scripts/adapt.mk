@@ -213,7 +213,7 @@ HEXSHEET_FLAGS ?=
 # remesh-region with the smoothed copy. Where the gate still fails after
 # all that, a last round makes the whole mesh again inside the new model's
 # own surface, sized by the original through the stages' lineages
-# (remesh-model, refine-after-remesh-model, smooth-after-remesh-model,
+# (remesh-model, coarsen-after-remesh-model, refine-after-remesh-model, smooth-after-remesh-model,
 # OUT/after-remesh-model-gate.json), kept on the same rule; it keeps no old
 # element (docs/pipeline.md, "The last round").
 REMESH_FLAGS ?=
@@ -504,7 +504,8 @@ REMESH_FILES := after-refine-gate.json remeshed.meshb remesh-region.json remesh-
                 remeshed-model.meshb remesh-model.json remesh-model-lineage.json remeshed-model-refined.meshb \
                 refine-after-remesh-model.json refine-after-remesh-model-lineage.json remeshed-model-smoothed.meshb \
                 smooth-after-remesh-model.json smooth-after-remesh-model-lineage.json after-remesh-model-gate.json \
-                remesh-model-sizes.json
+                remesh-model-sizes.json remeshed-model-coarsened.meshb coarsen-after-remesh-model.json \
+                coarsen-after-remesh-model-lineage.json
 # A remesh whose result, refined and smoothed, fails the gate in no fewer
 # figures than the mesh before it (the sum of the requirements' failing
 # counts) is not kept (docs/remesh.md has the case that showed it). Its
@@ -518,7 +519,8 @@ REMESH_2_NOT_KEPT := remeshed-2.meshb remesh-region-2-lineage.json remeshed-2-re
                      refine-after-remesh-2-lineage.json remeshed-2-smoothed.meshb smooth-after-remesh-2.json \
                      smooth-after-remesh-2-lineage.json
 # And the last round's, the whole mesh inside the model's own surface.
-REMESH_MODEL_NOT_KEPT := remeshed-model.meshb remesh-model-lineage.json remeshed-model-refined.meshb \
+REMESH_MODEL_NOT_KEPT := remeshed-model.meshb remesh-model-lineage.json remeshed-model-coarsened.meshb \
+                         coarsen-after-remesh-model.json coarsen-after-remesh-model-lineage.json remeshed-model-refined.meshb \
                          refine-after-remesh-model.json refine-after-remesh-model-lineage.json \
                          remeshed-model-smoothed.meshb smooth-after-remesh-model.json smooth-after-remesh-model-lineage.json
 # failing_sums BEFORE,AFTER: shell commands setting $$before and $$after to
@@ -662,7 +664,7 @@ $(OUT)/lineage.stages: $(OUT)/smoothed.meshb $(call stage_id,repair) $(REPAIRED_
 	       fi; \
 	     fi; \
 	   fi; \
-	   remeshed3=; refined_again3=; remeshed_smoothed3=; \
+	   remeshed3=; coarsened3=; refined_again3=; remeshed_smoothed3=; \
 	   if [ "$$last_rc" = 1 ] && ! grep -q '^    "from_model_surface": true,$$' $(OUT)/remesh-region.json $(OUT)/remesh-region-2.json 2>/dev/null; then \
 	     $(BIN)/compose-lineage $(QUIET) $(if $(SIZE_LINEAGE),-i $(SIZE_LINEAGE)) $(foreach s,$(REPAIR_STAGES),$(call lineage_input,$(s))) \
 	       -o $(OUT)/remesh-model-sizes.json $(call or_fail,remesh-model-sizes); \
@@ -670,16 +672,23 @@ $(OUT)/lineage.stages: $(OUT)/smoothed.meshb $(call stage_id,repair) $(REPAIRED_
 	       --size-from $(MODEL_SIZE_FROM) --size-lineage $(OUT)/remesh-model-sizes.json \
 	       --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REMESH_FLAGS) -o $(OUT)/remeshed-model.meshb \
 	       --json $(OUT)/remesh-model.json --lineage $(OUT)/remesh-model-lineage.json $(call or_fail_over_1,remesh-model); \
-	     rm -f $(OUT)/remesh-model-sizes.json; \
 	     if ! grep -q '^  "remeshed": true,$$' $(OUT)/remesh-model.json; then \
-	       rm -f $(OUT)/remeshed-model.meshb $(OUT)/remesh-model-lineage.json; \
+	       rm -f $(OUT)/remeshed-model.meshb $(OUT)/remesh-model-lineage.json $(OUT)/remesh-model-sizes.json; \
 	     else \
-	       $(BIN)/refine $(QUIET) -i $(OUT)/remeshed-model.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
+	       $(BIN)/compose-lineage $(QUIET) $(if $(SIZE_LINEAGE),-i $(SIZE_LINEAGE)) $(foreach s,$(REPAIR_STAGES) remesh-model,$(call lineage_input,$(s))) \
+	         -o $(OUT)/remesh-model-sizes.json $(call or_fail,remesh-model-sizes); \
+	       $(BIN)/coarsen $(QUIET) -i $(OUT)/remeshed-model.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
+	         --size-from $(MODEL_SIZE_FROM) --size-lineage $(OUT)/remesh-model-sizes.json \
+	         --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(COARSEN_FLAGS) -o $(OUT)/remeshed-model-coarsened.meshb \
+	         --json $(OUT)/coarsen-after-remesh-model.json --lineage $(OUT)/coarsen-after-remesh-model-lineage.json \
+	         $(call or_fail_over_1,coarsen-after-remesh-model); \
+	       rm -f $(OUT)/remesh-model-sizes.json; \
+	       $(BIN)/refine $(QUIET) -i $(OUT)/remeshed-model-coarsened.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
 	         --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REFINE_FLAGS) $(REMESH_REFINE_FLAGS) \
 	         -o $(OUT)/remeshed-model-refined.meshb --json $(OUT)/refine-after-remesh-model.json \
 	         --lineage $(OUT)/refine-after-remesh-model-lineage.json $(call or_fail_over_1,refine-after-remesh-model); \
 	       $(BIN)/smooth $(QUIET) -i $(OUT)/remeshed-model-refined.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
-	         $(SMOOTH_FLAGS) --changed-from $(OUT)/remeshed-model.meshb --layers $(REFINED_LAYERS) $(KEEP) \
+	         $(SMOOTH_FLAGS) --changed-from $(OUT)/remeshed-model-coarsened.meshb --layers $(REFINED_LAYERS) $(KEEP) \
 	         -o $(OUT)/remeshed-model-smoothed.meshb --json $(OUT)/smooth-after-remesh-model.json \
 	         --lineage $(OUT)/smooth-after-remesh-model-lineage.json $(call or_fail,smooth-after-remesh-model); \
 	       $(BIN)/quality $(QUIET) -i $(OUT)/remeshed-model-smoothed.meshb --metrics $(GATE_METRICS) $(GATE) $(GATE_FIGURES) \
@@ -690,7 +699,8 @@ $(OUT)/lineage.stages: $(OUT)/smoothed.meshb $(call stage_id,repair) $(REPAIRED_
 	         echo "adapt: the repair left the gate failed (see $$last_gate); the whole mesh was made again inside" \
 	              "the new model's own surface (see $(OUT)/remesh-model.json): no old element is kept" >&2; \
 	         repaired=$(OUT)/remeshed-model-smoothed.meshb; \
-	         remeshed3=remesh-model; refined_again3=refine-after-remesh-model; remeshed_smoothed3=smooth-after-remesh-model; \
+	         remeshed3=remesh-model; coarsened3=coarsen-after-remesh-model; refined_again3=refine-after-remesh-model; \
+	         remeshed_smoothed3=smooth-after-remesh-model; \
 	       else \
 	         echo "adapt: the whole mesh made again inside the new model's own surface, refined and smoothed, fails" \
 	              "the gate in $$after element figures against $$before before it (see $(OUT)/after-remesh-model-gate.json):" \
@@ -699,7 +709,7 @@ $(OUT)/lineage.stages: $(OUT)/smoothed.meshb $(call stage_id,repair) $(REPAIRED_
 	       fi; \
 	     fi; \
 	   fi; \
-	   $(call lineage_stages,$(REPAIR_STAGES) $$remeshed3 $$refined_again3 $$remeshed_smoothed3) \
+	   $(call lineage_stages,$(REPAIR_STAGES) $$remeshed3 $$coarsened3 $$refined_again3 $$remeshed_smoothed3) \
 	   ln -f $$repaired $(OUT)/repaired.meshb; \
 	 fi
 
@@ -760,8 +770,8 @@ $(FINAL) $(OUT)/final.status &: $(OUT)/lineage.stages $(call stage_id,final)
 # their reports otherwise, so only this run's are there to list).
 SUMMARY_STAGES := compile-old compile-new vtcopy reassign smooth gate density coarsen smooth-after-coarsen refine \
                   smooth-after-refine after-refine-gate remesh-region refine-after-remesh smooth-after-remesh \
-                  remesh-region-2 refine-after-remesh-2 smooth-after-remesh-2 remesh-model refine-after-remesh-model \
-                  smooth-after-remesh-model packing smooth-after-packing hexsheet \
+                  remesh-region-2 refine-after-remesh-2 smooth-after-remesh-2 remesh-model coarsen-after-remesh-model \
+                  refine-after-remesh-model smooth-after-remesh-model packing smooth-after-packing hexsheet \
                   lineage-report final-gate
 in_run_compile-old = $(filter-out %.pamodel,$(OLD_MODEL))
 in_run_compile-new = $(filter-out %.pamodel,$(NEW_MODEL))
@@ -782,6 +792,7 @@ in_run_remesh-region-2 = $(in_run_refine)
 in_run_refine-after-remesh-2 = $(in_run_refine)
 in_run_smooth-after-remesh-2 = $(in_run_refine)
 in_run_remesh-model = $(in_run_refine)
+in_run_coarsen-after-remesh-model = $(in_run_refine)
 in_run_refine-after-remesh-model = $(in_run_refine)
 in_run_smooth-after-remesh-model = $(in_run_refine)
 stage_in_run = $(if $(filter undefined,$(origin in_run_$(1))),yes,$(in_run_$(1)))

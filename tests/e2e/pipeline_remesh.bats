@@ -124,8 +124,11 @@ invariants() {
   [ "$(json_value "$out/remesh-model.json" 'r["region"]["model_surface_collapses"] > 0')" = True ]
   [[ "$stderr" == *"adapt: the repair left the gate failed"*"the whole mesh was made again inside the new model's own surface"*"no old element is kept"* ]]
   [ ! -e "$out/remeshed.meshb" ] && [ ! -e "$out/remesh-region-lineage.json" ] && [ ! -e "$out/remesh-model-sizes.json" ]
+  # The filling coarsened where its edges are short of the original's sizes
+  # (through the lineages composed), before refine.
+  [ "$(json_value "$out/coarsen-after-remesh-model.json" 'r["collapses"]["total"] > 0')" = True ]
   [ "$out/remeshed-model-smoothed.meshb" -ef "$out/repaired.meshb" ]
-  [ "$(json_value "$out/summary.json" '[s["stage"] for s in r["stages"]][-7:]')" = "['after-refine-gate', 'remesh-region', 'remesh-model', 'refine-after-remesh-model', 'smooth-after-remesh-model', 'lineage-report', 'final-gate']" ]
+  [ "$(json_value "$out/summary.json" '[s["stage"] for s in r["stages"]][-8:]')" = "['after-refine-gate', 'remesh-region', 'remesh-model', 'coarsen-after-remesh-model', 'refine-after-remesh-model', 'smooth-after-remesh-model', 'lineage-report', 'final-gate']" ]
   invariants "$out" xlarge
 }
 
@@ -153,7 +156,7 @@ revolve_user_case() {
   [ "$(json_value "$out/smooth.json" 'r["status"]')" = "inverted elements remain" ]
   [[ "$stderr" == *"adapt: the smoothing left elements inverted"*"remesh-region takes the smoothed copy"* ]]
   [ ! -e "$out/refine.json" ] && [ ! -e "$out/coarsen.json" ] && [ ! -e "$out/after-refine-gate.json" ]
-  [ "$(json_value "$out/summary.json" '[s["stage"] for s in r["stages"]][7:]')" = "['remesh-region', 'remesh-model', 'refine-after-remesh-model', 'smooth-after-remesh-model', 'lineage-report', 'final-gate']" ]
+  [ "$(json_value "$out/summary.json" '[s["stage"] for s in r["stages"]][7:]')" = "['remesh-region', 'remesh-model', 'coarsen-after-remesh-model', 'refine-after-remesh-model', 'smooth-after-remesh-model', 'lineage-report', 'final-gate']" ]
   [ "$(json_value "$out/summary.json" 'r["final_gate_passed"]')" = True ]
   run -0 "$CHECK" "$out/final.mesh" --reference "$BATS_TEST_TMPDIR/user/mesh-old.msh" --lineage "$out/lineage.json" \
     --model "$BATS_TEST_TMPDIR/user/model-340.msh"
