@@ -504,7 +504,7 @@ REMESH_FILES := after-refine-gate.json remeshed.meshb remesh-region.json remesh-
                 remeshed-model.meshb remesh-model.json remesh-model-lineage.json remeshed-model-refined.meshb \
                 refine-after-remesh-model.json refine-after-remesh-model-lineage.json remeshed-model-smoothed.meshb \
                 smooth-after-remesh-model.json smooth-after-remesh-model-lineage.json after-remesh-model-gate.json \
-                remesh-model-sizes.json remeshed-model-coarsened.meshb coarsen-after-remesh-model.json \
+                remesh-model-sizes.json remesh-model-coarsen-sizes.json remeshed-model-coarsened.meshb coarsen-after-remesh-model.json \
                 coarsen-after-remesh-model-lineage.json
 # A remesh whose result, refined and smoothed, fails the gate in no fewer
 # figures than the mesh before it (the sum of the requirements' failing
@@ -675,14 +675,14 @@ $(OUT)/lineage.stages: $(OUT)/smoothed.meshb $(call stage_id,repair) $(REPAIRED_
 	     if ! grep -q '^  "remeshed": true,$$' $(OUT)/remesh-model.json; then \
 	       rm -f $(OUT)/remeshed-model.meshb $(OUT)/remesh-model-lineage.json $(OUT)/remesh-model-sizes.json; \
 	     else \
-	       $(BIN)/compose-lineage $(QUIET) $(if $(SIZE_LINEAGE),-i $(SIZE_LINEAGE)) $(foreach s,$(REPAIR_STAGES) remesh-model,$(call lineage_input,$(s))) \
-	         -o $(OUT)/remesh-model-sizes.json $(call or_fail,remesh-model-sizes); \
+	       $(BIN)/compose-lineage $(QUIET) -i $(OUT)/remesh-model-sizes.json -i $(OUT)/remesh-model-lineage.json \
+	         -o $(OUT)/remesh-model-coarsen-sizes.json $(call or_fail,remesh-model-sizes); \
 	       $(BIN)/coarsen $(QUIET) -i $(OUT)/remeshed-model.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
-	         --size-from $(MODEL_SIZE_FROM) --size-lineage $(OUT)/remesh-model-sizes.json \
+	         --size-from $(MODEL_SIZE_FROM) --size-lineage $(OUT)/remesh-model-coarsen-sizes.json \
 	         --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(COARSEN_FLAGS) -o $(OUT)/remeshed-model-coarsened.meshb \
 	         --json $(OUT)/coarsen-after-remesh-model.json --lineage $(OUT)/coarsen-after-remesh-model-lineage.json \
 	         $(call or_fail_over_1,coarsen-after-remesh-model); \
-	       rm -f $(OUT)/remesh-model-sizes.json; \
+	       rm -f $(OUT)/remesh-model-sizes.json $(OUT)/remesh-model-coarsen-sizes.json; \
 	       $(BIN)/refine $(QUIET) -i $(OUT)/remeshed-model-coarsened.meshb --model $(NEW_COMPILED) --vt $(OUT)/new.vt.json \
 	         --radius-edge $(RADIUS_EDGE) --min-dihedral $(MIN_DIHEDRAL) $(REFINE_FLAGS) $(REMESH_REFINE_FLAGS) \
 	         -o $(OUT)/remeshed-model-refined.meshb --json $(OUT)/refine-after-remesh-model.json \

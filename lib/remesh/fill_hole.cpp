@@ -3,16 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
 
 #include <tetgen.h>
 
 #include "core/error.h"
 #include "geom/predicates.h"
+#include "geom/vec3.h"
 #include "quality/simplex_metrics.h"
 #include "refine/tetgen_child.h"
 #include "remesh/orientation.h"
 #include "remesh/surface_crossings.h"
+#include "remesh/surface_shells.h"
 
 namespace pam::remesh {
 
@@ -82,59 +83,33 @@ std::string filling_problem(const Mesh& mesh, const RegionPart& part, const Hole
 
 // A point inside each cavity of the part, for TetGen's hole list (it
 // would fill a cavity too, and the volume check would refuse the filling):
-// a closed shell of the surface other than the outer one bounds one, and,
-// with the part on the faces' positive side, encloses a negative volume.
-// The point lies a thousandth of its largest triangle's inradius behind it.
+// every shell of the surface but the outer one (surface_shells.h), a
+// thousandth of its largest triangle's inradius behind that triangle.
 std::vector<double> cavity_points(const Mesh& mesh, const RegionPart& part) {
   const std::vector<std::array<Index, 3>>& tris = part.surface;
-  std::vector<std::size_t> parent(tris.size());
-  for (std::size_t t = 0; t < tris.size(); ++t) parent[t] = t;
-  const auto root = [&](std::size_t t) {
-    while (parent[t] != t) t = parent[t] = parent[parent[t]];
-    return t;
-  };
-  // Triangles that share a side are in one shell.
-  std::vector<std::pair<std::pair<Index, Index>, std::size_t>> sides;
-  sides.reserve(3 * tris.size());
-  for (std::size_t t = 0; t < tris.size(); ++t)
-    for (int k = 0; k < 3; ++k) {
-      const Index a = tris[t][k], b = tris[t][(k + 1) % 3];
-      sides.push_back({{std::min(a, b), std::max(a, b)}, t});
-    }
-  std::sort(sides.begin(), sides.end());
-  for (std::size_t i = 1; i < sides.size(); ++i)
-    if (sides[i].first == sides[i - 1].first) parent[root(sides[i].second)] = root(sides[i - 1].second);
-  std::map<std::size_t, double> volume;  // by shell root
-  std::map<std::size_t, std::size_t> largest;
-  std::map<std::size_t, double> largest_area;
-  const double* origin = tris.empty() ? nullptr : mesh.point(tris.front()[0]);
-  for (std::size_t t = 0; t < tris.size(); ++t) {
-    const double *a = mesh.point(tris[t][0]), *b = mesh.point(tris[t][1]), *c = mesh.point(tris[t][2]);
-    const std::size_t r = root(t);
-    volume[r] += signed_volume(a, b, c, origin);
-    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-    const double area = 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (!largest_area.count(r) || area > largest_area[r]) largest_area[r] = area, largest[r] = t;
-  }
   std::vector<double> points;
-  if (volume.size() < 2) return points;
-  for (const auto& [r, v] : volume) {
-    if (!(v < 0)) continue;
-    const auto& f = tris[largest[r]];
-    const double *a = mesh.point(f[0]), *b = mesh.point(f[1]), *c = mesh.point(f[2]);
-    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
-    const double twice_area = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    double perimeter = 0;
-    for (int k = 0; k < 3; ++k) {
-      const double* p = mesh.point(f[k]);
-      const double* q = mesh.point(f[(k + 1) % 3]);
-      perimeter += std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
-    }
-    if (!(twice_area > 0) || !(perimeter > 0)) continue;
-    const double step = 1e-3 / perimeter;  // times |n| = twice the area: a thousandth of the inradius
-    for (int k = 0; k < 3; ++k) points.push_back((a[k] + b[k] + c[k]) / 3 - step * n[k]);
+  const SurfaceShells shells = surface_shells(mesh, tris);
+  if (shells.volume.size() < 2) return points;
+  std::vector<std::size_t> largest(shells.volume.size(), tris.size());
+  std::vector<double> largest_area(shells.volume.size(), -1);
+  for (std::size_t t = 0; t < tris.size(); ++t) {
+    const auto& f = tris[t];
+    const double area = norm(cross(to_vec3(mesh.point(f[1])) - to_vec3(mesh.point(f[0])),
+                                   to_vec3(mesh.point(f[2])) - to_vec3(mesh.point(f[0]))));
+    const std::size_t k = static_cast<std::size_t>(shells.shell[t]);
+    if (area > largest_area[k]) largest_area[k] = area, largest[k] = t;
+  }
+  for (std::size_t k = 0; k < shells.volume.size(); ++k) {
+    if (k == shells.outer || !(shells.volume[k] < 0)) continue;
+    const auto& f = tris[largest[k]];
+    const Vec3 a = to_vec3(mesh.point(f[0])), b = to_vec3(mesh.point(f[1])), c = to_vec3(mesh.point(f[2]));
+    // |n| is twice the area and the inradius twice the area over the
+    // perimeter: n / perimeter is the inradius along the normal.
+    const Vec3 n = cross(b - a, c - a);
+    const double perimeter = distance(a, b) + distance(b, c) + distance(c, a);
+    if (!(norm(n) > 0) || !(perimeter > 0)) continue;
+    const Vec3 p = (1.0 / 3.0) * (a + b + c) - (1e-3 / perimeter) * n;
+    points.insert(points.end(), p.begin(), p.end());
   }
   return points;
 }

@@ -13,6 +13,7 @@
 #include "model/local_projection.h"
 #include "quality/simplex_metrics.h"
 #include "remesh/orientation.h"
+#include "remesh/surface_shells.h"
 #include "remesh/tet_faces.h"
 #include "simplex/simplex_geometry.h"
 
@@ -65,44 +66,33 @@ bool orient_shells(const Mesh& mesh, std::vector<Tri>& tris, Ref volume, std::st
     i = j;
   }
 
-  // Shells: triangles joined through sides, each turned to agree with the
-  // first of its shell; then each shell's enclosed volume, with one point.
-  std::vector<int> shell(tris.size(), -1);
-  std::vector<std::uint8_t> turn(tris.size(), 0);
-  std::vector<double> shell_volume;
-  const double* origin = mesh.point(tris.front()[0]);
+  // Each triangle turned to agree with the first of its shell (a walk
+  // through the sides), then each shell turned whole to the rule of
+  // surface_shells.h: the outer one enclosing a positive volume, the
+  // others (cavities) a negative one.
+  std::vector<std::uint8_t> reached(tris.size(), 0), turn(tris.size(), 0);
   for (std::size_t seed = 0; seed < tris.size(); ++seed) {
-    if (shell[seed] >= 0) continue;
-    const int id = static_cast<int>(shell_volume.size());
-    shell_volume.push_back(0);
+    if (reached[seed]) continue;
+    reached[seed] = 1;
     std::vector<Index> stack{static_cast<Index>(seed)};
-    shell[seed] = id;
     while (!stack.empty()) {
       const std::size_t t = static_cast<std::size_t>(stack.back());
       stack.pop_back();
       for (const auto& [u, same_way] : across[t]) {
         const std::size_t ui = static_cast<std::size_t>(u);
-        if (shell[ui] >= 0) continue;
-        shell[ui] = id;
+        if (reached[ui]) continue;
+        reached[ui] = 1;
         turn[ui] = static_cast<std::uint8_t>(turn[t] ^ (same_way ? 1 : 0));
         stack.push_back(u);
       }
     }
   }
-  for (std::size_t t = 0; t < tris.size(); ++t) {
+  for (std::size_t t = 0; t < tris.size(); ++t)
     if (turn[t]) std::swap(tris[t][1], tris[t][2]);
-    shell_volume[static_cast<std::size_t>(shell[t])] +=
-        signed_volume(mesh.point(tris[t][0]), mesh.point(tris[t][1]), mesh.point(tris[t][2]), origin);
-  }
-  // The shell that encloses the most is the outside, its volume positive;
-  // any other bounds a cavity, whose enclosed volume the part does not hold.
-  std::size_t outer = 0;
-  for (std::size_t s = 1; s < shell_volume.size(); ++s)
-    if (std::abs(shell_volume[s]) > std::abs(shell_volume[outer])) outer = s;
+  const SurfaceShells shells = surface_shells(mesh, tris);
   for (std::size_t t = 0; t < tris.size(); ++t) {
-    const std::size_t s = static_cast<std::size_t>(shell[t]);
-    const bool positive = shell_volume[s] > 0;
-    if (positive != (s == outer)) std::swap(tris[t][1], tris[t][2]);
+    const std::size_t k = static_cast<std::size_t>(shells.shell[t]);
+    if ((shells.volume[k] > 0) != (k == shells.outer)) std::swap(tris[t][1], tris[t][2]);
   }
   return true;
 }
@@ -148,12 +138,10 @@ struct OldTriangles {
       const auto it = trees.find(ref);
       if (it == trees.end()) return;
       const std::vector<Index>& ids = by_ref.at(ref);
-      Vec3 at = p;
       const Index piece = it->second.closest(p, &best_d2, [&](Index i) {
         const Index e = ids[static_cast<std::size_t>(i)];
         TriangleRegion region;
-        at = closest_on_triangle(p, corner(e, 0), corner(e, 1), corner(e, 2), &region);
-        return squared_norm(at - p);
+        return squared_norm(closest_on_triangle(p, corner(e, 0), corner(e, 1), corner(e, 2), &region) - p);
       });
       if (piece == kNoIndex) return;
       best = ids[static_cast<std::size_t>(piece)];
@@ -351,7 +339,6 @@ ModelSurface model_surface(const Mesh& mesh, Region& region, const MeshModel& mo
   }
   ElementBlock& ot = out.block(ElementType::Triangle);
   ot.clear();
-  std::map<Index, std::set<Ref>> faces_at;  // new node -> the faces whose triangles use it
   for (const auto& [f, list] : face_mesh_triangles)
     for (const Tri& t : list) {
       Tri w = oriented.at(sorted_face(t));
@@ -360,7 +347,6 @@ ModelSurface model_surface(const Mesh& mesh, Region& region, const MeshModel& mo
       s.triangle_source.push_back(kNoIndex);
       ++s.triangles_created;
       s.bad_after += triangle_metrics(out.point(w[0]), out.point(w[1]), out.point(w[2]), false).radius_edge > radius_edge;
-      for (Index n : w) faces_at[n].insert(f);
     }
   out.block(ElementType::Edge) = std::move(new_edges);
   s.edge_source.assign(out.block(ElementType::Edge).size(), kNoIndex);
@@ -396,12 +382,13 @@ ModelSurface model_surface(const Mesh& mesh, Region& region, const MeshModel& mo
 
   // Lineage: each new node on the old boundary triangle nearest it, on the
   // faces it lies on.
+  const std::vector<std::set<Ref>> faces_at = faces_of_nodes(surface);  // by surface node: first_new + n here
   for (Index n = first_new; n < static_cast<Index>(out.node_count()); ++n) {
     lineage::Insertion at;
     at.node = n;
     const auto edge = edge_of.find(n);
     at.kind = edge != edge_of.end() ? lineage::InsertionKind::BoundaryEdge : lineage::InsertionKind::BoundaryFace;
-    const std::set<Ref>& refs = faces_at[n];
+    const std::set<Ref>& refs = faces_at[static_cast<std::size_t>(n - first_new)];
     at.entity = edge != edge_of.end() ? edge->second : (refs.empty() ? 0 : *refs.begin());
     const auto [triangle, weights] = old.nearest(to_vec3(out.point(n)), refs);
     at.triangle = triangle;
