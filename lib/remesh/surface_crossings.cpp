@@ -201,7 +201,8 @@ bool crossing(const Mesh& mesh, const std::array<Index, 3>& t, const std::array<
 
 std::vector<std::pair<std::size_t, std::size_t>> surface_crossings(const Mesh& mesh,
                                                                    std::span<const std::array<Index, 3>> triangles,
-                                                                   std::span<const std::uint8_t> only) {
+                                                                   std::span<const std::uint8_t> only,
+                                                                   std::span<const std::uint8_t> not_together) {
   std::vector<std::pair<std::size_t, std::size_t>> found;
   const std::size_t n = triangles.size();
   struct Box {
@@ -229,10 +230,12 @@ std::vector<std::pair<std::size_t, std::size_t>> surface_crossings(const Mesh& m
     const std::size_t a = order[i];
     const auto& ta = triangles[a];
     const bool a_flagged = only.empty() || only[a];
+    const bool a_apart = !not_together.empty() && not_together[a];
     if (a_flagged && collinear3d(mesh.point(ta[0]), mesh.point(ta[1]), mesh.point(ta[2]))) found.push_back({a, a});
     for (std::size_t j = i + 1; j < n && box[order[j]].lo[0] <= box[a].hi[0]; ++j) {
       const std::size_t b = order[j];
       if (!a_flagged && !only[b]) continue;
+      if (a_apart && not_together[b]) continue;
       if (box[b].lo[1] > box[a].hi[1] || box[a].lo[1] > box[b].hi[1] || box[b].lo[2] > box[a].hi[2] ||
           box[a].lo[2] > box[b].hi[2])
         continue;

@@ -25,8 +25,12 @@ namespace pam::remesh {
 // With `only` (one flag per triangle) just the pairs with a flagged
 // triangle in them are looked at: exactly coplanar neighbours (a planar
 // face) cost exact arithmetic, and most of a surface is known not to cross.
+// With `not_together` (one flag per triangle) no pair of two flagged there
+// is looked at: triangles whose crossings among themselves do not matter
+// (the surface remesh's refinements that are thrown away anyway).
 std::vector<std::pair<std::size_t, std::size_t>> surface_crossings(const Mesh& mesh,
                                                                    std::span<const std::array<Index, 3>> triangles,
-                                                                   std::span<const std::uint8_t> only = {});
+                                                                   std::span<const std::uint8_t> only = {},
+                                                                   std::span<const std::uint8_t> not_together = {});
 
 }  // namespace pam::remesh

@@ -360,7 +360,14 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
       // them, and TetGen died on that surface), and the one across from it.
       // The triangles left as they were in earlier rounds are looked at with
       // the refined ones: the new ones next to them must not cross them.
+      // Two triangles of components this round leaves as they were already
+      // (they ran away, or put a node off the model) are not looked at
+      // together: that refinement is thrown away, and a runaway one is a
+      // fan of needles whose every box meets every other, which made the
+      // check quadratic in it (docs/remesh.md, "Walks and crossings on a
+      // finer mesh"). Its triangles still meet the rest, as before.
       {
+        const std::vector<std::uint8_t> thrown_away = drop;  // per patch triangle
         const ElementBlock& rt = r.mesh.block(ElementType::Triangle);
         Mesh check;
         check.coords = r.mesh.coords;
@@ -384,8 +391,10 @@ SurfaceRemesh remesh_surface(const Mesh& mesh, const TetFaces& faces, Region& re
         const std::size_t tri_offset = r.mesh.cell_offset(ElementType::Triangle);
         std::vector<std::uint8_t> made(tris.size(), 0);
         for (std::size_t k = 0; k < rt.size(); ++k) made[k] = r.element_source[tri_offset + k] == kNoIndex;
+        std::vector<std::uint8_t> apart(tris.size(), 0);
+        for (std::size_t k = 0; k < rt.size(); ++k) apart[k] = thrown_away[static_cast<std::size_t>(r.triangle_origin[k])];
         bool crossed = false;
-        for (const auto& [i, j] : surface_crossings(check, tris, made)) {
+        for (const auto& [i, j] : surface_crossings(check, tris, made, apart)) {
           for (const std::size_t k : {i, j})
             if (k < rt.size()) drop[static_cast<std::size_t>(r.triangle_origin[k])] = 1;
           ++result.crossings;

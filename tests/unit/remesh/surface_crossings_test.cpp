@@ -178,5 +178,32 @@ TEST(SurfaceCrossings, ATriangleWithNoAreaOrTwiceTheSameAreListed) {
   EXPECT_EQ(surface_crossings(m, std::vector<Tri>{{0, 1, 3}, {1, 0, 3}}), (Pairs{{0, 1}}));
 }
 
+TEST(SurfaceCrossings, TwoTrianglesNotLookedAtTogetherAreNotPairedButStillMeetTheRest) {
+  // Three triangles piercing (0, 1, 2) in z = 0, the last two each other
+  // too. Flagged not_together, a pair of two flagged is not found; every
+  // other pair is, as without the flags.
+  const Mesh m = points({{0, 0, 0}, {2, 0, 0}, {0, 2, 0},
+                         {0.5, 0.5, -1}, {0.5, 0.5, 1}, {3, 3, 1},
+                         {0.6, 0.4, -1}, {0.6, 0.4, 1}, {-3, 3, 1},
+                         {0.4, 0.6, -1}, {0.4, 0.6, 1}, {3, -3, 1}});
+  const std::vector<Tri> s{{0, 1, 2}, {3, 4, 5}, {6, 7, 8}, {9, 10, 11}};
+  const Pairs all = surface_crossings(m, s);
+  ASSERT_EQ(all, (Pairs{{0, 1}, {0, 2}, {0, 3}, {2, 3}}));
+  for (const std::vector<std::uint8_t>& apart : {std::vector<std::uint8_t>{0, 1, 1, 1}, {1, 0, 1, 1}, {0, 0, 1, 1}}) {
+    Pairs want;
+    bool dropped = false;
+    for (const auto& [i, j] : all) {
+      if (apart[i] && apart[j]) {
+        dropped = true;
+        continue;
+      }
+      want.push_back({i, j});
+    }
+    EXPECT_TRUE(dropped) << "a pair of two flagged crosses";
+    EXPECT_EQ(surface_crossings(m, s, {}, apart), want);
+    EXPECT_EQ(surface_crossings(m, s, std::vector<std::uint8_t>(4, 1), apart), want);
+  }
+}
+
 }  // namespace
 }  // namespace pam::remesh
